@@ -1,0 +1,39 @@
+#include "engine/assets/mesh_data.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include <glm/common.hpp>
+#include <stdexcept>
+
+namespace engine::assets {
+
+MeshHandle MeshLibrary::add(MeshData mesh) {
+    meshes_.push_back(std::move(mesh));
+    return static_cast<MeshHandle>(meshes_.size() - 1);
+}
+
+const MeshData& MeshLibrary::get(MeshHandle handle) const {
+    if (handle >= meshes_.size()) {
+        throw std::out_of_range("mesh handle " + std::to_string(handle) + " is not in the library of " +
+                                std::to_string(meshes_.size()) + " meshes");
+    }
+    return meshes_[handle];
+}
+
+void compute_bounds(MeshData& mesh) {
+    if (mesh.vertices.empty()) {
+        mesh.bounds_min = mesh.bounds_max = glm::vec3(0.0f);
+        return;
+    }
+    glm::vec3 lo = mesh.vertices.front().position;
+    glm::vec3 hi = lo;
+    for (const Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    mesh.bounds_min = lo;
+    mesh.bounds_max = hi;
+}
+
+} // namespace engine::assets

@@ -1,0 +1,49 @@
+#pragma once
+// CPU-side mesh data: what a loader or a primitive generator produces and the backend uploads.
+// Meshes live in a MeshLibrary; a scene refers to one by its MeshHandle (the index in the library),
+// and the backend mirrors the library index-for-index on the GPU.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+namespace engine::assets {
+
+// 48 bytes, interleaved: the layout the vertex shaders read (location 0..3).
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec4 tangent; // xyz tangent, w = handedness of the bitangent
+};
+static_assert(sizeof(Vertex) == 48, "vertex layout is shared with the shaders");
+
+struct MeshData {
+    std::string name;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices; // triangle list, counter-clockwise front faces
+    glm::vec3 bounds_min{0.0f};
+    glm::vec3 bounds_max{0.0f};
+};
+
+using MeshHandle = std::uint32_t;
+inline constexpr MeshHandle kInvalidMesh = 0xFFFFFFFFu;
+
+class MeshLibrary {
+public:
+    MeshHandle add(MeshData mesh);
+    const MeshData& get(MeshHandle handle) const;
+    std::size_t size() const { return meshes_.size(); }
+    const std::vector<MeshData>& all() const { return meshes_; }
+
+private:
+    std::vector<MeshData> meshes_;
+};
+
+// Recomputes bounds_min/bounds_max from the vertices.
+void compute_bounds(MeshData& mesh);
+
+} // namespace engine::assets

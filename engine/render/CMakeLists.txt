@@ -1,0 +1,4 @@
+add_library(engine_render
+  frame_plan.cpp
+  frame_planner.cpp)
+target_link_libraries(engine_render PUBLIC engine_assets engine_scene engine_ecs glm::glm PRIVATE engine_warnings)

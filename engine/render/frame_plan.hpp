@@ -1,0 +1,114 @@
+#pragma once
+// The frame plan: the whole frame as plain data, built by the CPU frontend and executed by a backend.
+// Nothing in it points back into the ECS; meshes are MeshLibrary indices, materials and objects are
+// indices into the plan's own arrays. Tests and the frame report read it exactly as the backend does.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec4.hpp>
+
+#include "engine/assets/mesh_data.hpp"
+
+namespace engine::render {
+
+// In execution order. The names are the ones the frame report uses.
+enum class PassId : std::uint8_t {
+    Shadows,
+    GBuffer,
+    Reflections,
+    LightStencil,
+    Lights,
+    Final,
+    Skybox,
+    ForwardBase,
+    ForwardAdd,
+    ForwardOpaque,
+    Transparent,
+    Post,
+    Count
+};
+inline constexpr std::size_t kPassCount = static_cast<std::size_t>(PassId::Count);
+std::string_view pass_name(PassId pass);
+
+enum class RenderingPath : std::uint8_t { Forward, Deferred };
+std::string_view path_name(RenderingPath path);
+
+// Why a draw could not be merged with the one before it (frame-debugger style).
+enum class BreakReason : std::uint8_t {
+    FirstInPass,
+    DifferentMesh,
+    DifferentMaterial,
+    BatchingDisabled,
+};
+std::string_view break_reason_name(BreakReason reason);
+
+// Draws a backend understands without a mesh from the library.
+inline constexpr assets::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
+
+// GPU-ready per-object data (std430, 128 bytes): the shaders index it by gl_InstanceIndex.
+struct ObjectGpu {
+    glm::mat4 model;
+    glm::vec4 normal_matrix[3]; // columns of inverse-transpose(mat3(model))
+    std::uint32_t material;
+    std::uint32_t padding[3];
+};
+static_assert(sizeof(ObjectGpu) == 128);
+
+// GPU-ready material parameters (std430, 48 bytes), colours linear.
+struct MaterialGpu {
+    glm::vec4 albedo;
+    glm::vec4 emission;   // rgb emission, a unused
+    float metallic;
+    float smoothness;
+    float alpha_cutoff;
+    std::uint32_t mode;   // scene::RenderingMode
+};
+static_assert(sizeof(MaterialGpu) == 48);
+
+// Per-frame constants (std140 uniform block, mirrored in shaders/frame.glsl).
+struct FrameConstants {
+    glm::mat4 view;
+    glm::mat4 projection;
+    glm::mat4 view_projection;
+    glm::mat4 inverse_view_projection;
+    glm::vec4 camera_position;       // xyz, w unused
+    glm::vec4 ambient;               // rgb ambient light (already times intensity)
+    glm::vec4 main_light_direction;  // xyz direction *towards* the light, w = 1 when there is one
+    glm::vec4 main_light_color;      // rgb colour times intensity
+    glm::vec4 sky_zenith;            // rgb
+    glm::vec4 sky_horizon;           // rgb
+    glm::vec4 ground;                // rgb
+};
+
+struct DrawCommand {
+    assets::MeshHandle mesh = assets::kInvalidMesh;
+    std::uint32_t material = 0;        // index into FramePlan::materials
+    std::uint32_t first_object = 0;    // index into FramePlan::objects (== firstInstance)
+    std::uint32_t instance_count = 1;
+    std::uint32_t batched_objects = 1; // objects this one draw covers
+    BreakReason break_reason = BreakReason::FirstInPass;
+};
+
+struct PassPlan {
+    PassId id = PassId::ForwardBase;
+    std::vector<DrawCommand> draws;
+};
+
+struct FramePlan {
+    RenderingPath path = RenderingPath::Forward;
+    bool hdr = false;
+    std::string path_fallback_reason; // empty unless the requested path could not be used
+    FrameConstants constants{};
+    std::vector<ObjectGpu> objects;
+    std::vector<MaterialGpu> materials;
+    std::vector<PassPlan> passes; // in execution order, only the passes that run this frame
+
+    std::size_t draw_call_count() const;
+    const PassPlan* find_pass(PassId id) const;
+};
+
+} // namespace engine::render

@@ -1,0 +1,70 @@
+#pragma once
+// The Vulkan backend's public face: it executes a render::FramePlan. No Vulkan types appear here,
+// so the frontend, the game and most tests compile without <vulkan/vulkan.h>.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/assets/image_io.hpp"
+#include "engine/assets/mesh_data.hpp"
+#include "engine/render/frame_plan.hpp"
+
+namespace engine::platform {
+class Window;
+}
+
+namespace engine::vulkan {
+
+using assets::RgbaImage;
+
+struct BackendOptions {
+    bool validation = true;          // Khronos validation layer + messenger; errors are counted
+    std::string device_preference;   // substring of the device name; empty = discrete GPU, else any
+    platform::Window* window = nullptr; // null = headless (offscreen only)
+    std::uint32_t width = 1280;      // headless output size; a window uses its framebuffer size
+    std::uint32_t height = 720;
+    bool vsync = true;
+    std::string shader_dir;          // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
+};
+
+struct FrameRequest {
+    bool capture = false; // read the output back after this frame (waits for it to finish)
+};
+
+struct FrameResult {
+    bool rendered = false; // false when skipped: minimised window or out-of-date swapchain
+    double cpu_record_ms = 0.0;
+};
+
+class Backend {
+public:
+    explicit Backend(const BackendOptions& options);
+    ~Backend();
+    Backend(const Backend&) = delete;
+    Backend& operator=(const Backend&) = delete;
+
+    // Uploads every library mesh not uploaded yet; GPU meshes mirror the library's indices.
+    void upload_meshes(const assets::MeshLibrary& library);
+
+    FrameResult render(const render::FramePlan& plan, const FrameRequest& request = {});
+    const RgbaImage& captured() const;
+
+    // Headless only: the size of the offscreen output.
+    void set_output_size(std::uint32_t width, std::uint32_t height);
+    std::uint32_t output_width() const;
+    std::uint32_t output_height() const;
+
+    std::string device_name() const;
+    std::uint32_t validation_errors() const;
+    bool validation_enabled() const;
+    void wait_idle();
+
+    struct Impl;
+    Impl& impl() { return *impl_; } // for engine/vulkan's own test helpers
+
+private:
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace engine::vulkan

@@ -1,0 +1,249 @@
+#include "engine/vulkan/context.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+namespace engine::vulkan {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool has_layer(const char* name) {
+    std::uint32_t count = 0;
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
+    std::vector<VkLayerProperties> layers(count);
+    VK_CHECK(vkEnumerateInstanceLayerProperties(&count, layers.data()));
+    return std::any_of(layers.begin(), layers.end(),
+                       [&](const VkLayerProperties& l) { return std::strcmp(l.layerName, name) == 0; });
+}
+
+int device_rank(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3; // lavapipe
+    default: return 4;
+    }
+}
+
+// What the backend relies on; a device that lacks one is skipped, and if none is left the error
+// says which feature was missing on which device.
+std::string missing_requirement(VkPhysicalDevice device) {
+    VkPhysicalDeviceProperties props{};
+    vkGetPhysicalDeviceProperties(device, &props);
+    if (props.apiVersion < VK_API_VERSION_1_3) return "Vulkan 1.3";
+    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+    vkGetPhysicalDeviceFeatures2(device, &features);
+    if (!features13.dynamicRendering) return "dynamicRendering";
+    if (!features13.synchronization2) return "synchronization2";
+    return {};
+}
+
+} // namespace
+
+VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                        VkDebugUtilsMessageTypeFlagsEXT, const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                        void* user) {
+    auto* self = static_cast<Context*>(user);
+    if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
+        self->validation_errors_.fetch_add(1);
+        std::fprintf(stderr, "[vulkan validation error] %s\n", data->pMessage);
+    } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
+        std::fprintf(stderr, "[vulkan validation warning] %s\n", data->pMessage);
+    }
+    return VK_FALSE;
+}
+
+Context::Context(const ContextOptions& options) {
+    const bool validation = options.validation;
+    if (validation && !has_layer(kValidationLayer)) {
+        throw Error(std::string("vulkan: validation was requested but ") + kValidationLayer +
+                    " is not installed (Debian package vulkan-validationlayers)");
+    }
+
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "deferred-engine";
+    app.pEngineName = "deferred-engine";
+    app.apiVersion = VK_API_VERSION_1_3;
+
+    std::vector<const char*> extensions = options.instance_extensions;
+    if (validation) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+
+    // The messenger is chained into instance creation too, so errors in vkCreateInstance count.
+    VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    messenger_info.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                 VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                 VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    messenger_info.pfnUserCallback = &Context::on_validation_message;
+    messenger_info.pUserData = this;
+
+    VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    instance_info.pApplicationInfo = &app;
+    instance_info.enabledExtensionCount = static_cast<std::uint32_t>(extensions.size());
+    instance_info.ppEnabledExtensionNames = extensions.data();
+    if (validation) {
+        instance_info.enabledLayerCount = 1;
+        instance_info.ppEnabledLayerNames = &kValidationLayer;
+        instance_info.pNext = &messenger_info;
+    }
+    const VkResult created = vkCreateInstance(&instance_info, nullptr, &instance);
+    if (created == VK_ERROR_INCOMPATIBLE_DRIVER) {
+        throw Error("vulkan: no Vulkan 1.3 driver found (install mesa-vulkan-drivers for lavapipe)");
+    }
+    VK_CHECK(created);
+
+    if (validation) {
+        auto create_messenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create_messenger) throw Error("vulkan: vkCreateDebugUtilsMessengerEXT is not available");
+        VK_CHECK(create_messenger(instance, &messenger_info, nullptr, &messenger_));
+    }
+
+    if (options.create_surface) surface = options.create_surface(instance);
+
+    // Pick a device: the preferred name if given, else discrete > integrated > virtual > CPU.
+    std::uint32_t count = 0;
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
+    std::vector<VkPhysicalDevice> devices(count);
+    VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, devices.data()));
+    std::string rejected;
+    int best_rank = 1 << 30;
+    for (VkPhysicalDevice candidate : devices) {
+        VkPhysicalDeviceProperties props{};
+        vkGetPhysicalDeviceProperties(candidate, &props);
+        const std::string name = props.deviceName;
+        if (const std::string missing = missing_requirement(candidate); !missing.empty()) {
+            rejected += " '" + name + "' lacks " + missing + ";";
+            continue;
+        }
+        if (!options.device_preference.empty() && name.find(options.device_preference) == std::string::npos) {
+            rejected += " '" + name + "' does not match '" + options.device_preference + "';";
+            continue;
+        }
+        std::uint32_t family_count = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, nullptr);
+        std::vector<VkQueueFamilyProperties> families(family_count);
+        vkGetPhysicalDeviceQueueFamilyProperties(candidate, &family_count, families.data());
+        for (std::uint32_t f = 0; f < family_count; ++f) {
+            if (!(families[f].queueFlags & VK_QUEUE_GRAPHICS_BIT)) continue;
+            if (surface) {
+                VkBool32 present = VK_FALSE;
+                VK_CHECK(vkGetPhysicalDeviceSurfaceSupportKHR(candidate, f, surface, &present));
+                if (!present) continue;
+            }
+            const int rank = device_rank(props.deviceType);
+            if (rank < best_rank) {
+                best_rank = rank;
+                physical_device = candidate;
+                queue_family = f;
+            }
+            break;
+        }
+    }
+    if (!physical_device) {
+        throw Error("vulkan: no usable device among " + std::to_string(count) + ":" +
+                    (rejected.empty() ? std::string(" none has a graphics queue") : rejected));
+    }
+    vkGetPhysicalDeviceProperties(physical_device, &properties);
+    vkGetPhysicalDeviceMemoryProperties(physical_device, &memory_properties);
+
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queue_info.queueFamilyIndex = queue_family;
+    queue_info.queueCount = 1;
+    queue_info.pQueuePriorities = &priority;
+
+    VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+    features13.dynamicRendering = VK_TRUE;
+    features13.synchronization2 = VK_TRUE;
+    VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+
+    std::vector<const char*> device_extensions;
+    if (surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+
+    VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
+    device_info.queueCreateInfoCount = 1;
+    device_info.pQueueCreateInfos = &queue_info;
+    device_info.enabledExtensionCount = static_cast<std::uint32_t>(device_extensions.size());
+    device_info.ppEnabledExtensionNames = device_extensions.data();
+    VK_CHECK(vkCreateDevice(physical_device, &device_info, nullptr, &device));
+    vkGetDeviceQueue(device, queue_family, 0, &queue);
+
+    // Depth with stencil: the deferred light volumes need the stencil bits.
+    for (VkFormat candidate : {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
+        if (format_supports(candidate, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
+            depth_stencil_format = candidate;
+            break;
+        }
+    }
+    if (depth_stencil_format == VK_FORMAT_UNDEFINED) {
+        throw Error(std::string("vulkan: device '") + properties.deviceName +
+                    "' supports neither D24S8 nor D32S8 as a depth/stencil attachment");
+    }
+
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
+    pool_info.queueFamilyIndex = queue_family;
+    VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &upload_pool));
+}
+
+Context::~Context() {
+    if (device) {
+        vkDeviceWaitIdle(device);
+        vkDestroyCommandPool(device, upload_pool, nullptr);
+        vkDestroyDevice(device, nullptr);
+    }
+    if (surface) vkDestroySurfaceKHR(instance, surface, nullptr);
+    if (messenger_) {
+        auto destroy_messenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy_messenger) destroy_messenger(instance, messenger_, nullptr);
+    }
+    if (instance) vkDestroyInstance(instance, nullptr);
+}
+
+std::uint32_t Context::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
+    for (std::uint32_t i = 0; i < memory_properties.memoryTypeCount; ++i) {
+        if ((type_bits & (1u << i)) && (memory_properties.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+    }
+    throw Error("vulkan: no memory type with the required properties (flags " + std::to_string(wanted) + ")");
+}
+
+bool Context::format_supports(VkFormat format, VkFormatFeatureFlags features) const {
+    VkFormatProperties props{};
+    vkGetPhysicalDeviceFormatProperties(physical_device, format, &props);
+    return (props.optimalTilingFeatures & features) == features;
+}
+
+void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = upload_pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &cmd));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    record(cmd);
+    VK_CHECK(vkEndCommandBuffer(cmd));
+
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &fence));
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    const VkResult submitted = vkQueueSubmit(queue, 1, &submit, fence);
+    const VkResult waited = submitted == VK_SUCCESS ? vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX) : submitted;
+    vkDestroyFence(device, fence, nullptr);
+    vkFreeCommandBuffers(device, upload_pool, 1, &cmd);
+    VK_CHECK(waited);
+}
+
+} // namespace engine::vulkan

@@ -1,0 +1,93 @@
+#pragma once
+// RAII owners for buffers, images and the deferred release of whatever a frame in flight may use.
+#include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "engine/vulkan/context.hpp"
+
+namespace engine::vulkan {
+
+// One VkDeviceMemory per resource: the engine owns a few dozen resources, so a sub-allocator
+// would add code without saving anything measurable.
+class Buffer {
+public:
+    Buffer() = default;
+    Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible);
+    ~Buffer() { reset(); }
+    Buffer(Buffer&& other) noexcept { *this = std::move(other); }
+    Buffer& operator=(Buffer&& other) noexcept;
+
+    VkBuffer handle() const { return buffer_; }
+    VkDeviceSize size() const { return size_; }
+    void* mapped() const { return mapped_; } // host-visible buffers stay mapped for their lifetime
+    explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+    void reset();
+
+private:
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkBuffer buffer_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkDeviceSize size_ = 0;
+    void* mapped_ = nullptr;
+};
+
+struct ImageDesc {
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    VkExtent2D extent{};
+    VkImageUsageFlags usage = 0;
+    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+};
+
+class Image {
+public:
+    Image() = default;
+    Image(Context& context, const ImageDesc& desc);
+    ~Image() { reset(); }
+    Image(Image&& other) noexcept { *this = std::move(other); }
+    Image& operator=(Image&& other) noexcept;
+
+    VkImage handle() const { return image_; }
+    VkImageView view() const { return view_; }
+    const ImageDesc& desc() const { return desc_; }
+    explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
+    void reset();
+
+private:
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkImage image_ = VK_NULL_HANDLE;
+    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    VkImageView view_ = VK_NULL_HANDLE;
+    ImageDesc desc_{};
+};
+
+// Objects a frame in flight may still read are moved here and destroyed once that frame's fence
+// has signalled (the fence covers all earlier submissions too, so any frame slot's queue is safe).
+class RetireQueue {
+public:
+    template <class T>
+    void retire(T&& object) {
+        items_.push_back(std::make_unique<Holder<std::decay_t<T>>>(std::forward<T>(object)));
+    }
+    void release_all() { items_.clear(); }
+    std::size_t size() const { return items_.size(); }
+
+private:
+    struct Retired {
+        virtual ~Retired() = default;
+    };
+    template <class T>
+    struct Holder final : Retired {
+        explicit Holder(T&& o) : object(std::move(o)) {}
+        T object;
+    };
+    std::vector<std::unique_ptr<Retired>> items_;
+};
+
+// A full image layout transition (sync2), coarse on purpose: the passes are few and large.
+void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                      VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                      VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
+
+} // namespace engine::vulkan

@@ -1,0 +1,10 @@
+#pragma once
+// Test-only hooks into the backend. Production code never calls these.
+namespace engine::vulkan {
+class Backend;
+
+// Makes one deliberate, harmless API misuse that the validation layer reports as an error
+// (a sampler with anisotropy enabled although the feature was not), so a test can prove that
+// validation errors are counted and fail the run.
+void provoke_validation_error_for_test(Backend& backend);
+} // namespace engine::vulkan

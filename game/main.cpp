@@ -1,0 +1,81 @@
+// The demo's command line. Bad flags get a clear message and exit code 2; a bad scene or device
+// gets an error naming it and exit code 2; validation errors make the run exit with code 1.
+#include <cstdio>
+#include <regex>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "demo_app.hpp"
+#include "engine/core/error.hpp"
+#include "engine/platform/window.hpp"
+
+namespace {
+
+bool parse_size(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
+    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
+    std::smatch match;
+    if (!std::regex_match(text, match, pattern)) return false;
+    width = static_cast<std::uint32_t>(std::stoul(match[1]));
+    height = static_cast<std::uint32_t>(std::stoul(match[2]));
+    return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    game::DemoOptions options;
+    CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};
+    std::string path = "use-tier", hdr = "tier", size = "1280x720", validation = "on", vsync = "on";
+    app.add_option("--scene", options.scene, "Built-in scene name or glTF file")->capture_default_str();
+    app.add_option("--path", path, "Rendering path")
+        ->check(CLI::IsMember({"use-tier", "forward", "deferred"}))
+        ->capture_default_str();
+    app.add_option("--tier", options.tier, "Quality tier (graphics emulation)")->check(CLI::Range(1, 3));
+    app.add_option("--hdr", hdr, "HDR camera")->check(CLI::IsMember({"on", "off", "tier"}))->capture_default_str();
+    app.add_option("--size", size, "Output size WxH")->capture_default_str();
+    app.add_flag("--headless", options.headless, "Render offscreen only (implied without a display)");
+    app.add_option("--frames", options.frames, "Frames to render (default: 1 headless, until closed in a window)")
+        ->check(CLI::Range(1, 1000000));
+    app.add_option("--screenshot", options.screenshot, "Write the last frame to this PNG");
+    app.add_option("--report", options.report, "Write the frame report to this JSON file");
+    app.add_option("--validation", validation, "Vulkan validation layer")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    app.add_option("--vsync", vsync, "Wait for vertical sync in a window")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    app.add_option("--device", options.device, "Use the device whose name contains this text");
+
+    try {
+        app.parse(argc, argv);
+        if (!parse_size(size, options.width, options.height)) {
+            throw CLI::ValidationError("--size", "expected WxH with each side 1..16384, got '" + size + "'");
+        }
+    } catch (const CLI::ParseError& error) {
+        const int code = app.exit(error);
+        return code == 0 ? 0 : 2;
+    }
+    options.path = path == "forward" ? game::PathChoice::Forward
+                   : path == "deferred" ? game::PathChoice::Deferred
+                                        : game::PathChoice::UseTier;
+    if (hdr != "tier") options.hdr = hdr == "on";
+    options.validation = validation == "on";
+    // Headless, the image is the output: write one even when no --screenshot was given.
+    if (options.screenshot.empty() && (options.headless || !engine::platform::display_available())) {
+        options.screenshot = "demo.png";
+    }
+    options.vsync = vsync == "on";
+
+    try {
+        const game::DemoRun run = game::run_demo(options);
+        if (run.validation_errors > 0) {
+            std::fprintf(stderr, "demo: %u Vulkan validation error(s); failing the run\n", run.validation_errors);
+            return 1;
+        }
+        return 0;
+    } catch (const engine::Error& error) {
+        std::fprintf(stderr, "demo: %s\n", error.what());
+        return 2;
+    }
+}

@@ -1,0 +1,26 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Mesh vertices for the forward passes; the object comes from gl_InstanceIndex (which includes
+// firstInstance), so one draw can cover an instanced batch.
+#include "frame.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) in vec4 in_tangent;
+
+layout(location = 0) out vec3 out_world_position;
+layout(location = 1) out vec3 out_world_normal;
+layout(location = 2) out vec2 out_uv;
+layout(location = 3) flat out uint out_material;
+
+void main() {
+    ObjectData object = objects[gl_InstanceIndex];
+    vec4 world = object.model * vec4(in_position, 1.0);
+    mat3 normal_matrix = mat3(object.normal_matrix[0].xyz, object.normal_matrix[1].xyz, object.normal_matrix[2].xyz);
+    out_world_position = world.xyz;
+    out_world_normal = normal_matrix * in_normal;
+    out_uv = in_uv;
+    out_material = object.material;
+    gl_Position = frame.view_projection * world;
+}

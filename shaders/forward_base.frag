@@ -1,0 +1,25 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Forward base pass: the main directional light, ambient and emission.
+#include "frame.glsl"
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 in_world_position;
+layout(location = 1) in vec3 in_world_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) flat in uint in_material;
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    MaterialData material = materials[in_material];
+    if (material.mode == 1u && material.albedo.a < material.alpha_cutoff) discard;
+    Surface s = surface_from_metallic(material.albedo.rgb, material.metallic, material.smoothness, 1.0,
+                                      normalize(in_world_normal));
+    vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
+    vec3 color = s.diffuse * frame.ambient.rgb * s.occlusion + material.emission.rgb;
+    if (frame.main_light_direction.w > 0.0) {
+        color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);
+    }
+    out_color = vec4(color, 1.0);
+}

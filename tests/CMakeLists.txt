@@ -1,0 +1,14 @@
+# Unit tests mirror engine/; render tests run headless on lavapipe with validation on.
+# Every gtest executable registers its tests with ctest (gtest_discover_tests, PRE_TEST discovery so
+# building does not need to run the binaries).
+set(ENGINE_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+file(MAKE_DIRECTORY ${ENGINE_TEST_OUTPUT_DIR})
+
+add_subdirectory(support)
+add_subdirectory(ecs)
+add_subdirectory(scene)
+add_subdirectory(render)
+add_subdirectory(vulkan)
+if(ENGINE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,23 @@
+# Frontend tests run without a device; demo render tests go through the demo's own code headless.
+add_executable(render_frontend_tests frame_planner_test.cpp)
+target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main engine_warnings)
+gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(demo_render_tests demo_render_test.cpp)
+target_link_libraries(demo_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+
+# The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
+foreach(bad_flags "--size;banana" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag")
+  string(REPLACE ";" "_" test_suffix "${bad_flags}")
+  string(REGEX REPLACE "[^A-Za-z0-9_]" "" test_suffix "${test_suffix}")
+  add_test(NAME demo_cli_rejects${test_suffix}
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> "-DARGS=${bad_flags}" -DEXPECTED_EXIT=2
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endforeach()
+
+# The README's headless command end to end: a PNG and a report with 0 validation errors.
+add_test(NAME demo_cli_headless_screenshot_and_report
+         COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_headless_run.cmake)
+set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "render")

@@ -1,0 +1,10 @@
+# Runs ${DEMO} ${ARGS} and checks its exit code is ${EXPECTED_EXIT} and that it explained why on stderr.
+execute_process(COMMAND ${DEMO} ${ARGS} RESULT_VARIABLE code ERROR_VARIABLE err OUTPUT_VARIABLE out TIMEOUT 120)
+if(NOT code EQUAL ${EXPECTED_EXIT})
+  message(FATAL_ERROR "demo ${ARGS}: exit code ${code}, expected ${EXPECTED_EXIT}\nstdout: ${out}\nstderr: ${err}")
+endif()
+string(STRIP "${err}" err)
+if(err STREQUAL "")
+  message(FATAL_ERROR "demo ${ARGS}: exited ${code} without a message on stderr")
+endif()
+message(STATUS "demo ${ARGS} -> ${code}: ${err}")

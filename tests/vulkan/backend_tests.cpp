@@ -1,0 +1,138 @@
+// The backend on its own, headless with the validation layer on: device selection, offscreen
+// rendering and readback, resizing, and that validation errors are really counted.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "engine/assets/primitives.hpp"
+#include "engine/core/error.hpp"
+#include "engine/vulkan/backend.hpp"
+#include "engine/vulkan/testing.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+BackendOptions headless(std::uint32_t width, std::uint32_t height) {
+    BackendOptions options;
+    options.validation = true;
+    options.width = width;
+    options.height = height;
+    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
+    return options;
+}
+
+// A sky-only frame: the smallest plan that touches the whole output.
+render::FramePlan sky_plan(bool hdr) {
+    render::FramePlan plan;
+    plan.hdr = hdr;
+    plan.constants.view = plan.constants.projection = plan.constants.view_projection =
+        plan.constants.inverse_view_projection = glm::mat4(1.0f);
+    plan.constants.sky_zenith = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.constants.sky_horizon = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.constants.ground = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.passes.push_back({render::PassId::Skybox, {render::DrawCommand{render::kFullscreenTriangle}}});
+    if (hdr) plan.passes.push_back({render::PassId::Post, {render::DrawCommand{render::kFullscreenTriangle}}});
+    return plan;
+}
+
+TEST(Backend, ValidationErrorsAreCountedSoTheyCanFailARun) {
+    Backend backend(headless(8, 8));
+    ASSERT_TRUE(backend.validation_enabled());
+    EXPECT_EQ(backend.validation_errors(), 0u);
+    provoke_validation_error_for_test(backend);
+    EXPECT_EQ(backend.validation_errors(), 1u);
+}
+
+TEST(Backend, RendersHeadlessAndReadsTheOutputBack) {
+    Backend backend(headless(32, 16));
+    EXPECT_FALSE(backend.device_name().empty());
+    backend.render(sky_plan(false), {.capture = true});
+    const RgbaImage& image = backend.captured();
+    ASSERT_EQ(image.width, 32u);
+    ASSERT_EQ(image.height, 16u);
+    ASSERT_EQ(image.pixels.size(), 32u * 16u * 4u);
+    // Linear 0.2/0.4/0.8 encoded to sRGB by the output format: 124, 170, 231.
+    EXPECT_NEAR(image.pixels[0], 124, 2);
+    EXPECT_NEAR(image.pixels[1], 170, 2);
+    EXPECT_NEAR(image.pixels[2], 231, 2);
+    EXPECT_EQ(image.pixels[3], 255);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, HdrGoesThroughThePostPassToTheSameColour) {
+    Backend backend(headless(16, 16));
+    backend.render(sky_plan(true), {.capture = true});
+    const RgbaImage& image = backend.captured();
+    EXPECT_NEAR(image.pixels[0], 124, 2);
+    EXPECT_NEAR(image.pixels[2], 231, 2);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, ResizingTheOutputBetweenFramesKeepsRendering) {
+    Backend backend(headless(32, 16));
+    for (int i = 0; i < 3; ++i) backend.render(sky_plan(false));
+    backend.set_output_size(16, 24);
+    backend.render(sky_plan(true), {.capture = true});
+    EXPECT_EQ(backend.captured().width, 16u);
+    EXPECT_EQ(backend.captured().height, 24u);
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, DrawsUploadedMeshes) {
+    Backend backend(headless(16, 16));
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    render::FramePlan plan = sky_plan(false);
+    render::ObjectGpu object{};
+    object.model = glm::mat4(1.0f);
+    object.normal_matrix[0] = {1, 0, 0, 0};
+    object.normal_matrix[1] = {0, 1, 0, 0};
+    object.normal_matrix[2] = {0, 0, 1, 0};
+    plan.objects.push_back(object);
+    plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
+    plan.constants.ambient = glm::vec4(1.0f);
+    // A view-projection that maps the cube to the middle half of the screen, inside the depth range;
+    // with no main light the colour is ambient times diffuse, whichever face survives culling.
+    plan.constants.view_projection = glm::mat4(0.5f);
+    plan.constants.view_projection[3][3] = 1.0f;
+    plan.constants.view_projection[2][2] = 0.25f;
+    plan.constants.view_projection[3][2] = 0.5f;
+    plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
+    backend.render(plan, {.capture = true});
+    const RgbaImage& image = backend.captured();
+    const std::size_t centre = (8 * 16 + 8) * 4;
+    // Ambient 1 times the dielectric diffuse (0.96) of a red albedo: sRGB(0.96) = 250.
+    EXPECT_NEAR(image.pixels[centre + 0], 250, 2);
+    EXPECT_EQ(image.pixels[centre + 1], 0);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
+    Backend backend(headless(8, 8));
+    render::FramePlan plan = sky_plan(false);
+    plan.objects.resize(1);
+    plan.materials.resize(1);
+    plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{7, 0, 0, 1, 1}}});
+    try {
+        backend.render(plan);
+        FAIL() << "expected an error";
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("mesh 7"), std::string::npos) << error.what();
+    }
+}
+
+TEST(Backend, AMissingShaderFolderNamesThePath) {
+    BackendOptions options = headless(8, 8);
+    options.shader_dir = "/nonexistent/shaders";
+    try {
+        Backend backend(options);
+        FAIL() << "expected an error";
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("/nonexistent/shaders/"), std::string::npos) << error.what();
+    }
+}
+
+} // namespace
+} // namespace engine::vulkan
