@@ -11,3 +11,4 @@ target_link_libraries(game_demo
 
 add_executable(demo main.cpp)
 target_link_libraries(demo PRIVATE game_demo engine_platform CLI11::CLI11 engine_warnings)
+target_compile_definitions(demo PRIVATE ENGINE_VALIDATION_DEFAULT=$<IF:$<CONFIG:Release>,0,1>)

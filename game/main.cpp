@@ -26,7 +26,9 @@ bool parse_size(const std::string& text, std::uint32_t& width, std::uint32_t& he
 int main(int argc, char** argv) {
     game::DemoOptions options;
     CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};
-    std::string path = "use-tier", hdr = "tier", size = "1280x720", validation = "on", vsync = "on";
+    // Validation is on by default in development builds and off in Release (timing) builds.
+    std::string path = "use-tier", hdr = "tier", size = "1280x720", vsync = "on";
+    std::string validation = ENGINE_VALIDATION_DEFAULT ? "on" : "off";
     app.add_option("--scene", options.scene, "Built-in scene name or glTF file")->capture_default_str();
     app.add_option("--path", path, "Rendering path")
         ->check(CLI::IsMember({"use-tier", "forward", "deferred"}))

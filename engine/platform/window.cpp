@@ -59,6 +59,10 @@ Extent Window::framebuffer_size() const {
     return {static_cast<std::uint32_t>(w < 0 ? 0 : w), static_cast<std::uint32_t>(h < 0 ? 0 : h)};
 }
 
+void Window::set_size(Extent size) {
+    glfwSetWindowSize(window_, static_cast<int>(size.width), static_cast<int>(size.height));
+}
+
 bool Window::take_resized() {
     const bool was = resized_;
     resized_ = false;

@@ -29,6 +29,7 @@ public:
     void poll_events();
     void wait_events(); // blocks; used while minimised (0x0) so a hidden window costs nothing
     Extent framebuffer_size() const;
+    void set_size(Extent size); // asks the window system; the framebuffer follows on a later event
 
     // Set by GLFW's framebuffer-size callback; cleared by the reader.
     bool take_resized();

@@ -1,3 +1,15 @@
 add_executable(vulkan_tests backend_tests.cpp)
 target_link_libraries(vulkan_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main engine_warnings)
 gtest_discover_tests(vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+
+# Window + swapchain under a private Xvfb display.
+add_executable(window_tests window_tests.cpp)
+target_link_libraries(window_tests PRIVATE engine_vulkan engine_platform GTest::gtest_main engine_warnings)
+add_test(NAME window_tests COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:window_tests>)
+set_tests_properties(window_tests PROPERTIES LABELS "render;window")
+
+# The demo in a window: 30 frames, a screenshot, exit 0 with no validation errors.
+add_test(NAME demo_window_30_frames
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:demo> --frames 30 --size 320x180
+                 --screenshot ${ENGINE_TEST_OUTPUT_DIR}/demo_window.png)
+set_tests_properties(demo_window_30_frames PROPERTIES LABELS "render;window")
