@@ -48,8 +48,9 @@ DemoRun run_demo(const DemoOptions& options) {
     const bool headless = options.headless || !engine::platform::display_available();
 
     std::unique_ptr<engine::platform::Window> window;
-    if (!headless) window = std::make_unique<engine::platform::Window>("deferred-engine demo: " + world->name,
-                                                                       engine::platform::Extent{options.width, options.height});
+    if (!headless)
+        window = std::make_unique<engine::platform::Window>("deferred-engine demo: " + world->name,
+                                                            engine::platform::Extent{options.width, options.height});
 
     engine::vulkan::BackendOptions backend_options;
     backend_options.validation = options.validation;
@@ -121,10 +122,11 @@ DemoRun run_demo(const DemoOptions& options) {
                     run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR");
     }
     if (!options.report.empty()) write_report(options.report, run.report);
-    std::printf("demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms), %zu draw calls, %u validation errors\n",
-                world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR",
-                context.frame_ms.size(), median_after_first(context.frame_ms), median_after_first(context.cpu_frame_ms),
-                plan.draw_call_count(), run.validation_errors);
+    std::printf(
+        "demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms), %zu draw calls, %u validation errors\n",
+        world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR",
+        context.frame_ms.size(), median_after_first(context.frame_ms), median_after_first(context.cpu_frame_ms),
+        plan.draw_call_count(), run.validation_errors);
     return run;
 }
 

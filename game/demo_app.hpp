@@ -11,7 +11,7 @@
 namespace game {
 
 struct DemoRun {
-    nlohmann::json report;          // what --report writes
+    nlohmann::json report;           // what --report writes
     engine::assets::RgbaImage image; // the last frame (always captured headless)
     std::uint32_t validation_errors = 0;
 };

@@ -9,19 +9,19 @@ namespace game {
 enum class PathChoice { UseTier, Forward, Deferred };
 
 struct DemoOptions {
-    std::string scene = "demo";           // a built-in scene name or a file
+    std::string scene = "demo"; // a built-in scene name or a file
     PathChoice path = PathChoice::UseTier;
-    int tier = 0;                         // 1..3; 0 = from the device's capabilities
-    std::optional<bool> hdr;              // unset = the tier's (or camera's) setting
+    int tier = 0;            // 1..3; 0 = from the device's capabilities
+    std::optional<bool> hdr; // unset = the tier's (or camera's) setting
     std::uint32_t width = 1280;
     std::uint32_t height = 720;
-    bool headless = false;                // implied when no display is available
-    int frames = -1;                      // -1 = 1 frame headless, until closed in a window
-    std::string screenshot;               // PNG written after the last frame
-    std::string report;                   // JSON frame report written after the last frame
+    bool headless = false;  // implied when no display is available
+    int frames = -1;        // -1 = 1 frame headless, until closed in a window
+    std::string screenshot; // PNG written after the last frame
+    std::string report;     // JSON frame report written after the last frame
     bool validation = true;
     bool vsync = true;
-    std::string device;                   // substring of the device name; empty = best
+    std::string device; // substring of the device name; empty = best
 };
 
 } // namespace game

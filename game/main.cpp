@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
         const int code = app.exit(error);
         return code == 0 ? 0 : 2;
     }
-    options.path = path == "forward" ? game::PathChoice::Forward
+    options.path = path == "forward"    ? game::PathChoice::Forward
                    : path == "deferred" ? game::PathChoice::Deferred
                                         : game::PathChoice::UseTier;
     if (hdr != "tier") options.hdr = hdr == "on";

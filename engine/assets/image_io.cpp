@@ -22,8 +22,8 @@ void write_png(const std::string& path, const RgbaImage& image) {
                     std::to_string(image.height) + " with " + std::to_string(image.pixels.size()) + " bytes");
     }
     const std::string temporary = path + ".tmp";
-    const int ok = stbi_write_png(temporary.c_str(), static_cast<int>(image.width), static_cast<int>(image.height),
-                                  4, image.pixels.data(), static_cast<int>(image.width * 4));
+    const int ok = stbi_write_png(temporary.c_str(), static_cast<int>(image.width), static_cast<int>(image.height), 4,
+                                  image.pixels.data(), static_cast<int>(image.width * 4));
     if (!ok) {
         std::remove(temporary.c_str());
         throw Error("png: cannot write " + path + " (is the folder there and writable?)");

@@ -25,7 +25,9 @@ MeshData make_cube(float size) {
     mesh.name = "cube";
     const float h = size * 0.5f;
     // Each face: normal, then the two in-plane axes (u, v) chosen so that (u x v) == normal (CCW front).
-    struct Face { glm::vec3 n, u, v; };
+    struct Face {
+        glm::vec3 n, u, v;
+    };
     const std::array<Face, 6> faces = {{
         {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},
         {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
@@ -105,7 +107,13 @@ MeshData make_uv_sphere(float radius, int rings, int segments) {
         for (int s = 0; s < segments; ++s) {
             const std::uint32_t i0 = static_cast<std::uint32_t>(r) * row + static_cast<std::uint32_t>(s);
             const std::uint32_t i1 = i0 + 1, i2 = i0 + row, i3 = i2 + 1;
-            for (std::uint32_t i : {i0, i2, i1, i1, i2, i3}) mesh.indices.push_back(i);
+            // The first and last rings touch a pole: one of the quad's two triangles is degenerate there.
+            if (r != 0) {
+                for (std::uint32_t i : {i0, i2, i1}) mesh.indices.push_back(i);
+            }
+            if (r != rings - 1) {
+                for (std::uint32_t i : {i1, i2, i3}) mesh.indices.push_back(i);
+            }
         }
     }
     compute_bounds(mesh);
@@ -117,13 +125,12 @@ MeshData make_icosphere(float radius, int subdivisions) {
     // the vertices on the sphere, so the volume is inscribed; the caller scales it by
     // 1 / cos(pi / 5) or so to make it contain the sphere (see the light volume builder).
     const float t = (1.0f + std::sqrt(5.0f)) * 0.5f;
-    std::vector<glm::vec3> points = {
-        {-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-        {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    std::vector<glm::vec3> points = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                     {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
     for (glm::vec3& p : points) p = glm::normalize(p);
-    std::vector<std::uint32_t> tris = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
-                                       11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8,
-                                       3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    std::vector<std::uint32_t> tris = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                                       4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                                       6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     for (int level = 0; level < subdivisions; ++level) {
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
         auto midpoint = [&](std::uint32_t a, std::uint32_t b) {

@@ -4,7 +4,7 @@
 
 namespace engine::assets {
 
-MeshData make_cube(float size = 1.0f);                       // centred, 24 vertices
+MeshData make_cube(float size = 1.0f);                         // centred, 24 vertices
 MeshData make_plane(float size = 10.0f, int subdivisions = 1); // in XZ, facing +Y
 MeshData make_uv_sphere(float radius = 0.5f, int rings = 12, int segments = 24);
 MeshData make_icosphere(float radius = 1.0f, int subdivisions = 1); // light volume for point lights

@@ -12,3 +12,6 @@ target_include_directories(engine_core PUBLIC ${engine_source_root})
 
 target_compile_features(engine_core PUBLIC cxx_std_20)
 target_link_libraries(engine_core PRIVATE engine_warnings)
+# Asserts are on in every build but Release, so the dev build (RelWithDebInfo) that tests run in
+# checks them too.
+target_compile_definitions(engine_core PUBLIC ENGINE_ENABLE_ASSERTS=$<IF:$<CONFIG:Release>,0,1>)

@@ -6,9 +6,9 @@
 namespace engine::detail {
 
 void assert_failed(const char* condition, const char* message, const char* file, int line) noexcept {
-  std::fprintf(stderr, "%s:%d: assertion failed: %s (%s)\n", file, line, message, condition);
-  std::fflush(stderr);
-  std::abort();
+    std::fprintf(stderr, "%s:%d: assertion failed: %s (%s)\n", file, line, message, condition);
+    std::fflush(stderr);
+    std::abort();
 }
 
-}  // namespace engine::detail
+} // namespace engine::detail

@@ -14,12 +14,12 @@
 namespace engine {
 
 class Error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
+public:
+    using std::runtime_error::runtime_error;
 
-  // Formats "where: what", e.g. Error("scene.json: node 12", "parent index 40 out of range").
-  Error(std::string_view where, std::string_view what)
-      : std::runtime_error(std::string(where).append(": ").append(what)) {}
+    // Formats "where: what", e.g. Error("scene.json: node 12", "parent index 40 out of range").
+    Error(std::string_view where, std::string_view what)
+        : std::runtime_error(std::string(where).append(": ").append(what)) {}
 };
 
-}  // namespace engine
+} // namespace engine

@@ -12,17 +12,17 @@ namespace engine {
 
 template <class Tag>
 struct Handle {
-  static constexpr std::uint32_t invalid_id = std::numeric_limits<std::uint32_t>::max();
+    static constexpr std::uint32_t invalid_id = std::numeric_limits<std::uint32_t>::max();
 
-  std::uint32_t id = invalid_id;  // default-constructed handles refer to nothing
+    std::uint32_t id = invalid_id; // default-constructed handles refer to nothing
 
-  [[nodiscard]] constexpr bool valid() const noexcept { return id != invalid_id; }
-  friend constexpr bool operator==(Handle, Handle) noexcept = default;
+    [[nodiscard]] constexpr bool valid() const noexcept { return id != invalid_id; }
+    friend constexpr bool operator==(Handle, Handle) noexcept = default;
 };
 
-}  // namespace engine
+} // namespace engine
 
 template <class Tag>
 struct std::hash<engine::Handle<Tag>> {
-  std::size_t operator()(engine::Handle<Tag> handle) const noexcept { return std::hash<std::uint32_t>{}(handle.id); }
+    std::size_t operator()(engine::Handle<Tag> handle) const noexcept { return std::hash<std::uint32_t>{}(handle.id); }
 };

@@ -11,4 +11,4 @@ void info(std::string_view message);
 void warn(std::string_view message);
 void error(std::string_view message);
 
-}  // namespace engine::log
+} // namespace engine::log

@@ -3,8 +3,8 @@
 namespace engine::ecs {
 
 std::string to_string(Entity entity) {
-  if (entity.is_null()) return "null";
-  return std::to_string(entity.index) + "v" + std::to_string(entity.generation);
+    if (entity.is_null()) return "null";
+    return std::to_string(entity.index) + "v" + std::to_string(entity.generation);
 }
 
-}  // namespace engine::ecs
+} // namespace engine::ecs

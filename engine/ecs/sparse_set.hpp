@@ -28,59 +28,59 @@ class WalkScope;
 }
 
 class SparseSet {
- public:
-  // Returned by find() for an entity that is not in the set.
-  static constexpr std::uint32_t npos = std::numeric_limits<std::uint32_t>::max();
-  static constexpr std::size_t page_size = 4096;  // sparse entries per page: 16 KiB
+public:
+    // Returned by find() for an entity that is not in the set.
+    static constexpr std::uint32_t npos = std::numeric_limits<std::uint32_t>::max();
+    static constexpr std::size_t page_size = 4096; // sparse entries per page: 16 KiB
 
-  SparseSet(const SparseSet&) = delete;
-  SparseSet& operator=(const SparseSet&) = delete;
-  virtual ~SparseSet() = default;
+    SparseSet(const SparseSet&) = delete;
+    SparseSet& operator=(const SparseSet&) = delete;
+    virtual ~SparseSet() = default;
 
-  // Dense position of `entity`, or npos. A stale handle (older generation) is not found.
-  [[nodiscard]] std::uint32_t find(Entity entity) const noexcept {
-    const std::size_t page = entity.index / page_size;
-    if (page >= pages_.size() || !pages_[page]) return npos;
-    const std::uint32_t position = (*pages_[page])[entity.index % page_size];
-    return position != npos && entities_[position] == entity ? position : npos;
-  }
-  [[nodiscard]] bool contains(Entity entity) const noexcept { return find(entity) != npos; }
+    // Dense position of `entity`, or npos. A stale handle (older generation) is not found.
+    [[nodiscard]] std::uint32_t find(Entity entity) const noexcept {
+        const std::size_t page = entity.index / page_size;
+        if (page >= pages_.size() || !pages_[page]) return npos;
+        const std::uint32_t position = (*pages_[page])[entity.index % page_size];
+        return position != npos && entities_[position] == entity ? position : npos;
+    }
+    [[nodiscard]] bool contains(Entity entity) const noexcept { return find(entity) != npos; }
 
-  [[nodiscard]] std::size_t size() const noexcept { return entities_.size(); }
-  [[nodiscard]] bool empty() const noexcept { return entities_.empty(); }
+    [[nodiscard]] std::size_t size() const noexcept { return entities_.size(); }
+    [[nodiscard]] bool empty() const noexcept { return entities_.empty(); }
 
-  // The dense entity array, in iteration order (views walk it from the back).
-  [[nodiscard]] std::span<const Entity> entities() const noexcept { return entities_; }
+    // The dense entity array, in iteration order (views walk it from the back).
+    [[nodiscard]] std::span<const Entity> entities() const noexcept { return entities_; }
 
-  // Swap-and-pop removal of the entity and its payload. Returns false if it was not in the set.
-  bool remove(Entity entity);
-  void clear();
+    // Swap-and-pop removal of the entity and its payload. Returns false if it was not in the set.
+    bool remove(Entity entity);
+    void clear();
 
- protected:
-  SparseSet() = default;
+protected:
+    SparseSet() = default;
 
-  // Appends `entity` (which must not be in the set) to the dense array; the caller appends its
-  // payload in the same order.
-  void insert_entity(Entity entity);
-  void reserve_entities(std::size_t count);
+    // Appends `entity` (which must not be in the set) to the dense array; the caller appends its
+    // payload in the same order.
+    void insert_entity(Entity entity);
+    void reserve_entities(std::size_t count);
 
-  // Payload hooks: keep the payload array in step with the entity array.
-  virtual void swap_and_pop_payload(std::size_t position, std::size_t last) = 0;
-  virtual void clear_payload() noexcept = 0;
+    // Payload hooks: keep the payload array in step with the entity array.
+    virtual void swap_and_pop_payload(std::size_t position, std::size_t last) = 0;
+    virtual void clear_payload() noexcept = 0;
 
- private:
-  friend class detail::WalkScope;
-  using Page = std::array<std::uint32_t, page_size>;
-  static constexpr std::size_t not_walking = std::numeric_limits<std::size_t>::max();
+private:
+    friend class detail::WalkScope;
+    using Page = std::array<std::uint32_t, page_size>;
+    static constexpr std::size_t not_walking = std::numeric_limits<std::size_t>::max();
 
-  std::uint32_t& sparse_slot(std::uint32_t index) noexcept;
+    std::uint32_t& sparse_slot(std::uint32_t index) noexcept;
 
-  std::vector<std::unique_ptr<Page>> pages_;
-  std::vector<Entity> entities_;
-  // Debug builds only: the dense position a view is visiting while it walks this set, so remove()
-  // can catch a removal that would break the walk (see view.hpp). Present in every build so the
-  // class layout does not depend on NDEBUG.
-  mutable std::size_t walk_position_ = not_walking;
+    std::vector<std::unique_ptr<Page>> pages_;
+    std::vector<Entity> entities_;
+    // Assert-enabled builds only: the dense position a view is visiting while it walks this set, so remove()
+    // can catch a removal that would break the walk (see view.hpp). Present in every build so the
+    // class layout does not depend on ENGINE_ENABLE_ASSERTS.
+    mutable std::size_t walk_position_ = not_walking;
 };
 
 namespace detail {
@@ -88,31 +88,31 @@ namespace detail {
 // Marks a set as being walked back to front by View::each (debug builds; empty otherwise).
 // Scopes nest: an inner walk of the same set restores the outer position when it ends.
 class WalkScope {
- public:
-  WalkScope(const SparseSet& set, bool track) noexcept : set_(track ? &set : nullptr) {
-#ifndef NDEBUG
-    if (set_) saved_position_ = set_->walk_position_;
+public:
+    WalkScope(const SparseSet& set, bool track) noexcept : set_(track ? &set : nullptr) {
+#if ENGINE_ENABLE_ASSERTS
+        if (set_) saved_position_ = set_->walk_position_;
 #endif
-  }
-  ~WalkScope() {
-#ifndef NDEBUG
-    if (set_) set_->walk_position_ = saved_position_;
+    }
+    ~WalkScope() {
+#if ENGINE_ENABLE_ASSERTS
+        if (set_) set_->walk_position_ = saved_position_;
 #endif
-  }
-  WalkScope(const WalkScope&) = delete;
-  WalkScope& operator=(const WalkScope&) = delete;
+    }
+    WalkScope(const WalkScope&) = delete;
+    WalkScope& operator=(const WalkScope&) = delete;
 
-  void visit([[maybe_unused]] std::size_t position) noexcept {
-#ifndef NDEBUG
-    if (set_) set_->walk_position_ = position;
+    void visit([[maybe_unused]] std::size_t position) noexcept {
+#if ENGINE_ENABLE_ASSERTS
+        if (set_) set_->walk_position_ = position;
 #endif
-  }
+    }
 
- private:
-  const SparseSet* set_;
-  [[maybe_unused]] std::size_t saved_position_ = SparseSet::not_walking;
+private:
+    const SparseSet* set_;
+    [[maybe_unused]] std::size_t saved_position_ = SparseSet::not_walking;
 };
 
-}  // namespace detail
+} // namespace detail
 
-}  // namespace engine::ecs
+} // namespace engine::ecs

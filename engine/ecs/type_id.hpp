@@ -14,9 +14,9 @@ std::uint32_t next_component_type_id() noexcept;
 
 template <class T>
 [[nodiscard]] std::uint32_t component_type_id() noexcept {
-  static_assert(std::is_same_v<T, std::remove_cvref_t<T>>, "ids are for unqualified component types");
-  static const std::uint32_t id = next_component_type_id();
-  return id;
+    static_assert(std::is_same_v<T, std::remove_cvref_t<T>>, "ids are for unqualified component types");
+    static const std::uint32_t id = next_component_type_id();
+    return id;
 }
 
-}  // namespace engine::ecs::detail
+} // namespace engine::ecs::detail

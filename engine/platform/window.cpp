@@ -31,14 +31,14 @@ Window::Window(const std::string& title, Extent size) {
     if (!glfwVulkanSupported()) throw Error("window: GLFW found no Vulkan loader for window surfaces");
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-    window_ = glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(),
-                               nullptr, nullptr);
-    if (!window_) throw Error("window: glfwCreateWindow failed for a " + std::to_string(size.width) + "x" +
-                              std::to_string(size.height) + " window");
+    window_ =
+        glfwCreateWindow(static_cast<int>(size.width), static_cast<int>(size.height), title.c_str(), nullptr, nullptr);
+    if (!window_)
+        throw Error("window: glfwCreateWindow failed for a " + std::to_string(size.width) + "x" +
+                    std::to_string(size.height) + " window");
     glfwSetWindowUserPointer(window_, this);
-    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) {
-        static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true;
-    });
+    glfwSetFramebufferSizeCallback(
+        window_, [](GLFWwindow* w, int, int) { static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true; });
     glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
         if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
     });

@@ -61,11 +61,11 @@ static_assert(sizeof(ObjectGpu) == 128);
 // GPU-ready material parameters (std430, 48 bytes), colours linear.
 struct MaterialGpu {
     glm::vec4 albedo;
-    glm::vec4 emission;   // rgb emission, a unused
+    glm::vec4 emission; // rgb emission, a unused
     float metallic;
     float smoothness;
     float alpha_cutoff;
-    std::uint32_t mode;   // scene::RenderingMode
+    std::uint32_t mode; // scene::RenderingMode
 };
 static_assert(sizeof(MaterialGpu) == 48);
 
@@ -75,19 +75,19 @@ struct FrameConstants {
     glm::mat4 projection;
     glm::mat4 view_projection;
     glm::mat4 inverse_view_projection;
-    glm::vec4 camera_position;       // xyz, w unused
-    glm::vec4 ambient;               // rgb ambient light (already times intensity)
-    glm::vec4 main_light_direction;  // xyz direction *towards* the light, w = 1 when there is one
-    glm::vec4 main_light_color;      // rgb colour times intensity
-    glm::vec4 sky_zenith;            // rgb
-    glm::vec4 sky_horizon;           // rgb
-    glm::vec4 ground;                // rgb
+    glm::vec4 camera_position;      // xyz, w unused
+    glm::vec4 ambient;              // rgb ambient light (already times intensity)
+    glm::vec4 main_light_direction; // xyz direction *towards* the light, w = 1 when there is one
+    glm::vec4 main_light_color;     // rgb colour times intensity
+    glm::vec4 sky_zenith;           // rgb
+    glm::vec4 sky_horizon;          // rgb
+    glm::vec4 ground;               // rgb
 };
 
 struct DrawCommand {
     assets::MeshHandle mesh = assets::kInvalidMesh;
-    std::uint32_t material = 0;        // index into FramePlan::materials
-    std::uint32_t first_object = 0;    // index into FramePlan::objects (== firstInstance)
+    std::uint32_t material = 0;     // index into FramePlan::materials
+    std::uint32_t first_object = 0; // index into FramePlan::objects (== firstInstance)
     std::uint32_t instance_count = 1;
     std::uint32_t batched_objects = 1; // objects this one draw covers
     BreakReason break_reason = BreakReason::FirstInPass;

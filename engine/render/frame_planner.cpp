@@ -39,13 +39,12 @@ MaterialGpu to_gpu(const scene::Material& material) {
     return gpu;
 }
 
-FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
-                     const PlanRequest& request) {
+FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials, const PlanRequest& request) {
     const auto* camera = registry.try_get<scene::Camera>(request.camera);
     const auto* camera_world = registry.try_get<scene::WorldTransform>(request.camera);
     if (!registry.alive(request.camera) || !camera || !camera_world) {
-        throw Error("frame plan", "the camera " + entity_name(request.camera) +
-                                      " needs Camera and WorldTransform components");
+        throw Error("frame plan",
+                    "the camera " + entity_name(request.camera) + " needs Camera and WorldTransform components");
     }
 
     FramePlan plan;

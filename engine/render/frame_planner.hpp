@@ -13,7 +13,7 @@ namespace engine::render {
 
 // Scene-wide lighting that is not a component (Unity's Lighting window).
 struct Environment {
-    glm::vec3 ambient{0.2f};               // ambient light colour times intensity
+    glm::vec3 ambient{0.2f}; // ambient light colour times intensity
     glm::vec3 sky_zenith{0.25f, 0.45f, 0.85f};
     glm::vec3 sky_horizon{0.75f, 0.8f, 0.9f};
     glm::vec3 ground{0.3f, 0.28f, 0.25f};
@@ -29,8 +29,7 @@ struct PlanRequest {
 
 // Throws engine::Error when the camera entity is missing its components or a renderable names a
 // material the table does not hold. WorldTransforms must be up to date (update_world_transforms).
-FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
-                     const PlanRequest& request);
+FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials, const PlanRequest& request);
 
 // The GPU form of a material (linear colours, mode as a number the shaders switch on).
 MaterialGpu to_gpu(const scene::Material& material);

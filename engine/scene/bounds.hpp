@@ -9,14 +9,14 @@
 namespace engine::scene {
 
 struct Bounds {
-  glm::vec3 min{0.0f};
-  glm::vec3 max{0.0f};
+    glm::vec3 min{0.0f};
+    glm::vec3 max{0.0f};
 
-  // The box that contains nothing (min = +inf, max = -inf): the identity of merge_bounds().
-  [[nodiscard]] static Bounds empty() noexcept;
-  [[nodiscard]] bool is_empty() const noexcept { return min.x > max.x || min.y > max.y || min.z > max.z; }
-  [[nodiscard]] glm::vec3 center() const noexcept { return (min + max) * 0.5f; }
-  [[nodiscard]] glm::vec3 half_extents() const noexcept { return (max - min) * 0.5f; }
+    // The box that contains nothing (min = +inf, max = -inf): the identity of merge_bounds().
+    [[nodiscard]] static Bounds empty() noexcept;
+    [[nodiscard]] bool is_empty() const noexcept { return min.x > max.x || min.y > max.y || min.z > max.z; }
+    [[nodiscard]] glm::vec3 center() const noexcept { return (min + max) * 0.5f; }
+    [[nodiscard]] glm::vec3 half_extents() const noexcept { return (max - min) * 0.5f; }
 };
 
 // The smallest AABB that contains `local` transformed by the affine matrix `matrix`
@@ -26,4 +26,4 @@ struct Bounds {
 // The smallest AABB that contains both.
 [[nodiscard]] Bounds merge_bounds(const Bounds& a, const Bounds& b) noexcept;
 
-}  // namespace engine::scene
+} // namespace engine::scene

@@ -21,13 +21,13 @@ namespace engine::scene {
 enum class RenderingPathOverride : std::uint8_t { UseTier, Forward, Deferred };
 
 struct Camera {
-  float fov_y_degrees = 60.0f;  // perspective: full vertical field of view
-  float near_plane = 0.1f;
-  float far_plane = 1000.0f;
-  bool orthographic = false;
-  float ortho_size = 5.0f;  // orthographic: half the vertical extent, world units
-  bool hdr = true;          // render to a floating-point target before tone mapping
-  RenderingPathOverride path = RenderingPathOverride::UseTier;
+    float fov_y_degrees = 60.0f; // perspective: full vertical field of view
+    float near_plane = 0.1f;
+    float far_plane = 1000.0f;
+    bool orthographic = false;
+    float ortho_size = 5.0f; // orthographic: half the vertical extent, world units
+    bool hdr = true;         // render to a floating-point target before tone mapping
+    RenderingPathOverride path = RenderingPathOverride::UseTier;
 };
 
 // World -> view: the inverse of the camera's world matrix (which must be affine; keep cameras
@@ -37,4 +37,4 @@ struct Camera {
 // View -> Vulkan clip space (depth 0..1, y down), perspective or orthographic. aspect = width/height.
 [[nodiscard]] glm::mat4 projection_matrix(const Camera& camera, float aspect) noexcept;
 
-}  // namespace engine::scene
+} // namespace engine::scene

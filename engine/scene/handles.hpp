@@ -8,8 +8,8 @@
 
 namespace engine::scene {
 
-using MeshHandle = Handle<struct MeshTag>;          // a mesh in the asset mesh table
-using TextureHandle = Handle<struct TextureTag>;    // a texture in the asset texture table
-using MaterialHandle = Handle<struct MaterialTag>;  // a Material in a MaterialTable (material.hpp)
+using MeshHandle = Handle<struct MeshTag>;         // a mesh in the asset mesh table
+using TextureHandle = Handle<struct TextureTag>;   // a texture in the asset texture table
+using MaterialHandle = Handle<struct MaterialTag>; // a Material in a MaterialTable (material.hpp)
 
-}  // namespace engine::scene
+} // namespace engine::scene

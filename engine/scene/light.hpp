@@ -16,21 +16,21 @@ namespace engine::scene {
 enum class LightType : std::uint8_t { Directional, Point, Spot };
 
 enum class ShadowMode : std::uint8_t {
-  None,
-  Hard,  // one shadow-map tap
-  Soft,  // filtered (PCF)
+    None,
+    Hard, // one shadow-map tap
+    Soft, // filtered (PCF)
 };
 
 struct Light {
-  LightType type = LightType::Point;
-  glm::vec3 color{1.0f};  // linear RGB
-  float intensity = 1.0f;
-  float range = 10.0f;               // point and spot: distance at which the light reaches zero
-  float spot_angle_degrees = 30.0f;  // spot: the full apex angle of the cone (not the half angle)
-  ShadowMode shadows = ShadowMode::None;
+    LightType type = LightType::Point;
+    glm::vec3 color{1.0f}; // linear RGB
+    float intensity = 1.0f;
+    float range = 10.0f;              // point and spot: distance at which the light reaches zero
+    float spot_angle_degrees = 30.0f; // spot: the full apex angle of the cone (not the half angle)
+    ShadowMode shadows = ShadowMode::None;
 };
 
 // The direction light travels, in world space: the entity's -Z axis.
 [[nodiscard]] inline glm::vec3 light_direction(const glm::mat4& world) noexcept { return world_forward(world); }
 
-}  // namespace engine::scene
+} // namespace engine::scene

@@ -21,50 +21,50 @@ namespace engine::scene {
 
 // How a surface treats alpha (the Unity Standard shader's four modes).
 enum class RenderingMode : std::uint8_t {
-  Opaque,       // alpha ignored
-  Cutout,       // alpha tested against alpha_cutoff; still opaque, may render deferred
-  Fade,         // alpha blended, lighting fades too (holograms, fading objects); forward only
-  Transparent,  // alpha blended, specular highlights stay (glass); forward only
+    Opaque,      // alpha ignored
+    Cutout,      // alpha tested against alpha_cutoff; still opaque, may render deferred
+    Fade,        // alpha blended, lighting fades too (holograms, fading objects); forward only
+    Transparent, // alpha blended, specular highlights stay (glass); forward only
 };
 
 struct Material {
-  glm::vec4 albedo{1.0f};  // linear RGBA; multiplies albedo_texture
-  TextureHandle albedo_texture;
-  float metallic = 0.0f;
-  float smoothness = 0.5f;  // 1 - roughness
-  TextureHandle normal_map;
-  float normal_scale = 1.0f;
-  TextureHandle occlusion_map;
-  float occlusion_strength = 1.0f;
-  glm::vec3 emission{0.0f};  // linear RGB, multiplies emission_map
-  TextureHandle emission_map;
-  RenderingMode mode = RenderingMode::Opaque;
-  float alpha_cutoff = 0.5f;       // used by RenderingMode::Cutout
-  bool supports_deferred = true;   // false forces the forward path even for opaque surfaces
+    glm::vec4 albedo{1.0f}; // linear RGBA; multiplies albedo_texture
+    TextureHandle albedo_texture;
+    float metallic = 0.0f;
+    float smoothness = 0.5f; // 1 - roughness
+    TextureHandle normal_map;
+    float normal_scale = 1.0f;
+    TextureHandle occlusion_map;
+    float occlusion_strength = 1.0f;
+    glm::vec3 emission{0.0f}; // linear RGB, multiplies emission_map
+    TextureHandle emission_map;
+    RenderingMode mode = RenderingMode::Opaque;
+    float alpha_cutoff = 0.5f;     // used by RenderingMode::Cutout
+    bool supports_deferred = true; // false forces the forward path even for opaque surfaces
 };
 
 // The component: which shared Material the entity is drawn with.
 struct MaterialRef {
-  MaterialHandle material;
+    MaterialHandle material;
 };
 
 class MaterialTable {
- public:
-  MaterialHandle add(const Material& material);
+public:
+    MaterialHandle add(const Material& material);
 
-  [[nodiscard]] bool contains(MaterialHandle handle) const noexcept {
-    return handle.valid() && handle.id < materials_.size();
-  }
-  // The handle must come from this table (asserts).
-  [[nodiscard]] const Material& get(MaterialHandle handle) const noexcept;
-  [[nodiscard]] Material& get(MaterialHandle handle) noexcept;
+    [[nodiscard]] bool contains(MaterialHandle handle) const noexcept {
+        return handle.valid() && handle.id < materials_.size();
+    }
+    // The handle must come from this table (asserts).
+    [[nodiscard]] const Material& get(MaterialHandle handle) const noexcept;
+    [[nodiscard]] Material& get(MaterialHandle handle) noexcept;
 
-  [[nodiscard]] std::size_t size() const noexcept { return materials_.size(); }
-  // All materials, indexed by handle id.
-  [[nodiscard]] std::span<const Material> materials() const noexcept { return materials_; }
+    [[nodiscard]] std::size_t size() const noexcept { return materials_.size(); }
+    // All materials, indexed by handle id.
+    [[nodiscard]] std::span<const Material> materials() const noexcept { return materials_; }
 
- private:
-  std::vector<Material> materials_;
+private:
+    std::vector<Material> materials_;
 };
 
-}  // namespace engine::scene
+} // namespace engine::scene

@@ -10,8 +10,8 @@
 namespace engine::scene {
 
 struct MeshRef {
-  MeshHandle mesh;
-  Bounds local_bounds;
+    MeshHandle mesh;
+    Bounds local_bounds;
 };
 
-}  // namespace engine::scene
+} // namespace engine::scene

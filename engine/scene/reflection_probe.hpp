@@ -13,14 +13,14 @@
 namespace engine::scene {
 
 struct ReflectionProbe {
-  glm::vec3 box_size{10.0f};       // full size of the influence box, world units
-  glm::vec3 center_offset{0.0f};   // box centre relative to the entity's position, world axes
-  int importance = 1;
-  float blend_distance = 1.0f;     // width of the band inside the box faces where the probe fades out
-  bool box_projection = false;     // parallax-correct the lookup against the box (rooms, corridors)
+    glm::vec3 box_size{10.0f};     // full size of the influence box, world units
+    glm::vec3 center_offset{0.0f}; // box centre relative to the entity's position, world axes
+    int importance = 1;
+    float blend_distance = 1.0f; // width of the band inside the box faces where the probe fades out
+    bool box_projection = false; // parallax-correct the lookup against the box (rooms, corridors)
 };
 
 // The probe's influence box in world space.
 [[nodiscard]] Bounds probe_bounds(const ReflectionProbe& probe, const glm::mat4& world) noexcept;
 
-}  // namespace engine::scene
+} // namespace engine::scene

@@ -16,14 +16,14 @@
 namespace engine::scene {
 
 struct Transform {
-  glm::vec3 position{0.0f};
-  glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};  // identity; glm's constructor takes w first
-  glm::vec3 scale{1.0f};
-  ecs::Entity parent = ecs::Entity::null();  // null: a root
+    glm::vec3 position{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f}; // identity; glm's constructor takes w first
+    glm::vec3 scale{1.0f};
+    ecs::Entity parent = ecs::Entity::null(); // null: a root
 };
 
 struct WorldTransform {
-  glm::mat4 matrix{1.0f};
+    glm::mat4 matrix{1.0f};
 };
 
 // translate(position) * rotate(rotation) * scale(scale).
@@ -35,4 +35,4 @@ struct WorldTransform {
 // The world-space position: the matrix's translation column.
 [[nodiscard]] inline glm::vec3 world_position(const glm::mat4& world) noexcept { return glm::vec3(world[3]); }
 
-}  // namespace engine::scene
+} // namespace engine::scene

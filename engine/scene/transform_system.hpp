@@ -21,10 +21,10 @@
 namespace engine::scene {
 
 struct TransformUpdateResult {
-  std::size_t updated = 0;  // entities whose WorldTransform was written
-  std::size_t orphans = 0;  // of those, how many had a parent that is gone (treated as roots)
+    std::size_t updated = 0; // entities whose WorldTransform was written
+    std::size_t orphans = 0; // of those, how many had a parent that is gone (treated as roots)
 };
 
 TransformUpdateResult update_world_transforms(ecs::Registry& registry);
 
-}  // namespace engine::scene
+} // namespace engine::scene

@@ -118,8 +118,8 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
     headless_extent = {opts.width, opts.height};
     if (!opts.window && (opts.width == 0 || opts.height == 0)) {
-        throw Error("backend: headless output size " + std::to_string(opts.width) + "x" +
-                    std::to_string(opts.height) + " must be at least 1x1");
+        throw Error("backend: headless output size " + std::to_string(opts.width) + "x" + std::to_string(opts.height) +
+                    " must be at least 1x1");
     }
 
     ContextOptions context_options;
@@ -139,10 +139,10 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
     }
     context = std::make_unique<Context>(context_options);
 
-    if (!context->format_supports(kOutputFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT |
-                                                     VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
-        !context->format_supports(kHdrColorFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
-                                                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
+    if (!context->format_supports(kOutputFormat,
+                                  VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_BLIT_SRC_BIT) ||
+        !context->format_supports(kHdrColorFormat,
+                                  VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
         throw Error(std::string("backend: device '") + context->properties.deviceName +
                     "' lacks RGBA8 sRGB or RGBA16F colour attachments");
     }
@@ -318,14 +318,13 @@ void Backend::Impl::ensure_targets(VkExtent2D extent) {
         frame.retired.retire(std::move(targets.depth));
     }
     targets.extent = extent;
-    targets.output = Image(*context, {kOutputFormat, extent,
-                                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                      VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.hdr_color = Image(*context, {kHdrColorFormat, extent,
-                                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                                         VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.depth = Image(*context, {context->depth_stencil_format, extent,
-                                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+    targets.output =
+        Image(*context, {kOutputFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.hdr_color =
+        Image(*context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.depth = Image(*context, {context->depth_stencil_format, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                      VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT});
 }
 
@@ -375,38 +374,39 @@ void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const render::Frame
     assets::MeshHandle bound_mesh = assets::kInvalidMesh;
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {
-        case render::PassId::ForwardBase:
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_base[variant].handle());
-            for (const render::DrawCommand& draw : pass.draws) {
-                if (draw.mesh >= meshes.size()) {
-                    throw Error("backend: draw in pass " + std::string(render::pass_name(pass.id)) + " uses mesh " +
-                                std::to_string(draw.mesh) + " but only " + std::to_string(meshes.size()) +
-                                " are uploaded");
+            case render::PassId::ForwardBase:
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_base[variant].handle());
+                for (const render::DrawCommand& draw : pass.draws) {
+                    if (draw.mesh >= meshes.size()) {
+                        throw Error("backend: draw in pass " + std::string(render::pass_name(pass.id)) + " uses mesh " +
+                                    std::to_string(draw.mesh) + " but only " + std::to_string(meshes.size()) +
+                                    " are uploaded");
+                    }
+                    if (draw.first_object + draw.instance_count > plan.objects.size()) {
+                        throw Error("backend: draw reads objects past the plan's " +
+                                    std::to_string(plan.objects.size()));
+                    }
+                    // Skip binds already bound: neighbouring draws of one mesh are common after sorting.
+                    if (draw.mesh != bound_mesh) {
+                        const GpuMesh& mesh = meshes[draw.mesh];
+                        const VkDeviceSize offset = 0;
+                        const VkBuffer vertex_buffer = mesh.vertices.handle();
+                        vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
+                        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+                        bound_mesh = draw.mesh;
+                    }
+                    vkCmdDrawIndexed(cmd, meshes[draw.mesh].index_count, draw.instance_count, 0, 0, draw.first_object);
                 }
-                if (draw.first_object + draw.instance_count > plan.objects.size()) {
-                    throw Error("backend: draw reads objects past the plan's " + std::to_string(plan.objects.size()));
-                }
-                // Skip binds already bound: neighbouring draws of one mesh are common after sorting.
-                if (draw.mesh != bound_mesh) {
-                    const GpuMesh& mesh = meshes[draw.mesh];
-                    const VkDeviceSize offset = 0;
-                    const VkBuffer vertex_buffer = mesh.vertices.handle();
-                    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-                    vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-                    bound_mesh = draw.mesh;
-                }
-                vkCmdDrawIndexed(cmd, meshes[draw.mesh].index_count, draw.instance_count, 0, 0, draw.first_object);
-            }
-            break;
-        case render::PassId::Skybox:
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox[variant].handle());
-            for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
-            break;
-        case render::PassId::Post:
-            break; // resolved into the output after the scene pass ends
-        default:
-            throw Error("backend: the frame plan has a '" + std::string(render::pass_name(pass.id)) +
-                        "' pass, which this backend does not execute yet");
+                break;
+            case render::PassId::Skybox:
+                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox[variant].handle());
+                for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
+                break;
+            case render::PassId::Post:
+                break; // resolved into the output after the scene pass ends
+            default:
+                throw Error("backend: the frame plan has a '" + std::string(render::pass_name(pass.id)) +
+                            "' pass, which this backend does not execute yet");
         }
     }
 }
@@ -537,8 +537,8 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
         vkCmdBlitImage(cmd, targets.output.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
         transition_image(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_NONE, 0);
     }
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
@@ -563,8 +563,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
             swapchain->recreate({size.width, size.height});
         }
         std::uint32_t index = 0;
-        const VkResult acquired =
-            vkAcquireNextImageKHR(device, swapchain->handle(), UINT64_MAX, frame.image_acquired, VK_NULL_HANDLE, &index);
+        const VkResult acquired = vkAcquireNextImageKHR(device, swapchain->handle(), UINT64_MAX, frame.image_acquired,
+                                                        VK_NULL_HANDLE, &index);
         if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
             swapchain->recreate({size.width, size.height});
             return {}; // the semaphore was not signalled; try again next frame
@@ -601,7 +601,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame.in_flight = true;
     FrameResult result;
     result.rendered = true;
-    result.cpu_record_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    result.cpu_record_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
     if (image_index) {
         const VkSemaphore wait = swapchain->present_semaphore(*image_index);
@@ -652,8 +653,8 @@ void Backend::upload_meshes(const assets::MeshLibrary& library) {
         GpuMesh mesh;
         mesh.vertices = Buffer(*s.context, vertex_bytes,
                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-        mesh.indices = Buffer(*s.context, index_bytes,
-                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+        mesh.indices =
+            Buffer(*s.context, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
         mesh.index_count = static_cast<std::uint32_t>(data.indices.size());
         s.context->submit_and_wait([&](VkCommandBuffer cmd) {
             const VkBufferCopy vertex_copy{0, 0, vertex_bytes};

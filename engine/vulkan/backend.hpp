@@ -19,13 +19,13 @@ namespace engine::vulkan {
 using assets::RgbaImage;
 
 struct BackendOptions {
-    bool validation = true;          // Khronos validation layer + messenger; errors are counted
-    std::string device_preference;   // substring of the device name; empty = discrete GPU, else any
+    bool validation = true;             // Khronos validation layer + messenger; errors are counted
+    std::string device_preference;      // substring of the device name; empty = discrete GPU, else any
     platform::Window* window = nullptr; // null = headless (offscreen only)
-    std::uint32_t width = 1280;      // headless output size; a window uses its framebuffer size
+    std::uint32_t width = 1280;         // headless output size; a window uses its framebuffer size
     std::uint32_t height = 720;
     bool vsync = true;
-    std::string shader_dir;          // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
+    std::string shader_dir; // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
 };
 
 struct FrameRequest {

@@ -20,11 +20,16 @@ bool has_layer(const char* name) {
 
 int device_rank(VkPhysicalDeviceType type) {
     switch (type) {
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 0;
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 1;
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 3; // lavapipe
-    default: return 4;
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+            return 0;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+            return 1;
+        case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+            return 2;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU:
+            return 3; // lavapipe
+        default:
+            return 4;
     }
 }
 
@@ -45,8 +50,8 @@ std::string missing_requirement(VkPhysicalDevice device) {
 } // namespace
 
 VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
-                                        VkDebugUtilsMessageTypeFlagsEXT, const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                        void* user) {
+                                        VkDebugUtilsMessageTypeFlagsEXT,
+                                        const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<Context*>(user);
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
         self->validation_errors_.fetch_add(1);
@@ -240,7 +245,8 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
     const VkResult submitted = vkQueueSubmit(queue, 1, &submit, fence);
-    const VkResult waited = submitted == VK_SUCCESS ? vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX) : submitted;
+    const VkResult waited =
+        submitted == VK_SUCCESS ? vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX) : submitted;
     vkDestroyFence(device, fence, nullptr);
     vkFreeCommandBuffers(device, upload_pool, 1, &cmd);
     VK_CHECK(waited);

@@ -12,8 +12,8 @@ namespace engine::vulkan {
 
 struct ContextOptions {
     bool validation = true;
-    std::string device_preference;                 // substring of the device name; empty = best
-    std::vector<const char*> instance_extensions;  // e.g. what GLFW needs for a surface
+    std::string device_preference;                // substring of the device name; empty = best
+    std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
     // Called once the instance exists, to make the window surface the device must present to.
     std::function<VkSurfaceKHR(VkInstance)> create_surface;
 };
@@ -49,9 +49,10 @@ private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     std::atomic<std::uint32_t> validation_errors_{0};
 
-    static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(
-        VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
-        const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+    static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                                VkDebugUtilsMessageTypeFlagsEXT types,
+                                                                const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                                void* user);
 };
 
 } // namespace engine::vulkan

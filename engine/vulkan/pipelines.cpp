@@ -14,7 +14,8 @@ VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file) throw Error("shader: cannot open " + path + " (was the project built?)");
     const std::streamsize size = file.tellg();
-    if (size <= 0 || size % 4 != 0) throw Error("shader: " + path + " is not SPIR-V (size " + std::to_string(size) + ")");
+    if (size <= 0 || size % 4 != 0)
+        throw Error("shader: " + path + " is not SPIR-V (size " + std::to_string(size) + ")");
     std::vector<std::uint32_t> code(static_cast<std::size_t>(size) / 4);
     file.seekg(0);
     file.read(reinterpret_cast<char*>(code.data()), size);
@@ -95,8 +96,8 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
         b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
         b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         b.alphaBlendOp = VK_BLEND_OP_ADD;
-        b.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                           VK_COLOR_COMPONENT_A_BIT;
+        b.colorWriteMask =
+            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<std::uint32_t>(blends.size());

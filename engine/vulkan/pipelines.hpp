@@ -11,7 +11,7 @@ namespace engine::vulkan {
 VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir, const std::string& name);
 
 struct PipelineDesc {
-    std::string vertex_shader;   // file name without .spv, e.g. "forward.vert"
+    std::string vertex_shader; // file name without .spv, e.g. "forward.vert"
     std::string fragment_shader;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkFormat> color_formats;

@@ -96,7 +96,8 @@ void Swapchain::create(VkExtent2D wanted, VkSwapchainKHR old) {
     VK_CHECK(vkGetSwapchainImagesKHR(context_.device, swapchain_, &count, images_.data()));
     present_semaphores_.resize(count, VK_NULL_HANDLE);
     VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-    for (VkSemaphore& s : present_semaphores_) VK_CHECK(vkCreateSemaphore(context_.device, &semaphore_info, nullptr, &s));
+    for (VkSemaphore& s : present_semaphores_)
+        VK_CHECK(vkCreateSemaphore(context_.device, &semaphore_info, nullptr, &s));
 }
 
 } // namespace engine::vulkan

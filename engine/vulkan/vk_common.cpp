@@ -4,7 +4,9 @@ namespace engine::vulkan {
 
 const char* result_name(VkResult result) {
     switch (result) {
-#define ENGINE_RESULT_CASE(name) case name: return #name
+#define ENGINE_RESULT_CASE(name) \
+    case name:                   \
+        return #name
         ENGINE_RESULT_CASE(VK_SUCCESS);
         ENGINE_RESULT_CASE(VK_NOT_READY);
         ENGINE_RESULT_CASE(VK_TIMEOUT);
@@ -25,7 +27,8 @@ const char* result_name(VkResult result) {
         ENGINE_RESULT_CASE(VK_ERROR_NATIVE_WINDOW_IN_USE_KHR);
         ENGINE_RESULT_CASE(VK_ERROR_OUT_OF_DATE_KHR);
 #undef ENGINE_RESULT_CASE
-    default: return "VkResult(unknown)";
+        default:
+            return "VkResult(unknown)";
     }
 }
 

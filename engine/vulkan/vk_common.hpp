@@ -16,9 +16,9 @@ const char* result_name(VkResult result);
 
 // Every create/submit result is checked in every build: a failure becomes an engine::Error that
 // names the call, the result and the place.
-#define VK_CHECK(call)                                                                   \
-    do {                                                                                 \
-        const VkResult vk_check_result_ = (call);                                        \
-        if (vk_check_result_ != VK_SUCCESS)                                              \
+#define VK_CHECK(call)                                                                         \
+    do {                                                                                       \
+        const VkResult vk_check_result_ = (call);                                              \
+        if (vk_check_result_ != VK_SUCCESS)                                                    \
             ::engine::vulkan::throw_vulkan_error(vk_check_result_, #call, __FILE__, __LINE__); \
     } while (false)

@@ -17,8 +17,8 @@ ImageComparison compare_images(const assets::RgbaImage& actual, const assets::Rg
     ImageComparison result;
     if (actual.width != expected.width || actual.height != expected.height) {
         std::ostringstream message;
-        message << "size differs: actual " << actual.width << "x" << actual.height << ", expected "
-                << expected.width << "x" << expected.height;
+        message << "size differs: actual " << actual.width << "x" << actual.height << ", expected " << expected.width
+                << "x" << expected.height;
         result.message = message.str();
         return result;
     }

@@ -28,7 +28,7 @@ ImageComparison compare_with_golden(const assets::RgbaImage& actual, const std::
 ImageComparison compare_images(const assets::RgbaImage& actual, const assets::RgbaImage& expected,
                                const ImageTolerance& tolerance, assets::RgbaImage* difference);
 
-std::string source_path(const std::string& relative); // relative to the repository root
+std::string source_path(const std::string& relative);  // relative to the repository root
 std::string output_path(const std::string& file_name); // under build/test-output
 
 } // namespace engine::testing

@@ -1,0 +1,3 @@
+add_executable(assets_tests primitives_test.cpp image_io_test.cpp)
+target_link_libraries(assets_tests PRIVATE engine_assets engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(assets_tests DISCOVERY_MODE PRE_TEST)
