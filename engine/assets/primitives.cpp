@@ -162,4 +162,28 @@ MeshData make_icosphere(float radius, int subdivisions) {
     return mesh;
 }
 
+MeshData make_spot_pyramid() {
+    MeshData mesh;
+    mesh.name = "spot pyramid";
+    const glm::vec3 apex(0.0f);
+    const std::array<glm::vec3, 4> base = {{{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}}};
+    // Flat-shaded faces (normals matter only for the primitive tests: volumes use positions).
+    auto add_triangle = [&](const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+        for (const glm::vec3& p : {a, b, c}) {
+            Vertex vtx{};
+            vtx.position = p;
+            vtx.normal = n;
+            vtx.tangent = tangent_from_normal(n);
+            mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
+            mesh.vertices.push_back(vtx);
+        }
+    };
+    for (int i = 0; i < 4; ++i) add_triangle(apex, base[i], base[(i + 1) % 4]);
+    add_triangle(base[0], base[2], base[1]); // the base faces -Z, away from the apex
+    add_triangle(base[0], base[3], base[2]);
+    compute_bounds(mesh);
+    return mesh;
+}
+
 } // namespace engine::assets

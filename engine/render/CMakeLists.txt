@@ -1,4 +1,10 @@
 add_library(engine_render
   frame_plan.cpp
-  frame_planner.cpp)
+  frame_planner.cpp
+  render_data.cpp
+  culling.cpp
+  light_volumes.cpp
+  reflection_probes.cpp
+  sort_key.cpp
+  batching.cpp)
 target_link_libraries(engine_render PUBLIC engine_assets engine_scene engine_ecs glm::glm PRIVATE engine_warnings)

@@ -38,14 +38,16 @@ std::string_view path_name(RenderingPath path) { return path == RenderingPath::D
 
 std::string_view break_reason_name(BreakReason reason) {
     switch (reason) {
-        case BreakReason::FirstInPass:
-            return "first draw in pass";
-        case BreakReason::DifferentMesh:
-            return "different mesh";
-        case BreakReason::DifferentMaterial:
-            return "different material";
-        case BreakReason::BatchingDisabled:
-            return "batching disabled";
+        case BreakReason::FirstInPass: return "first draw in the pass";
+        case BreakReason::DifferentMaterial: return "objects have different materials";
+        case BreakReason::DifferentMesh: return "instancing needs the same mesh";
+        case BreakReason::DifferentLight: return "objects are lit by different lights";
+        case BreakReason::MultipleLights: return "objects are affected by multiple lights";
+        case BreakReason::TooManyVertices: return "mesh has too many vertices or vertex attributes for dynamic batching";
+        case BreakReason::BatchFull: return "the dynamic batch is full";
+        case BreakReason::MirroredScale: return "objects have different winding (mirrored scale)";
+        case BreakReason::BatchingDisabled: return "batching is turned off";
+        case BreakReason::DifferentVolume: return "a different light volume kind or stencil use";
     }
     return "unknown";
 }

@@ -39,15 +39,27 @@ std::string_view path_name(RenderingPath path);
 
 // Why a draw could not be merged with the one before it (frame-debugger style).
 enum class BreakReason : std::uint8_t {
-    FirstInPass,
-    DifferentMesh,
-    DifferentMaterial,
-    BatchingDisabled,
+    FirstInPass,       // nothing before it to merge with
+    DifferentMaterial, // objects have different materials
+    DifferentMesh,     // instancing needs the same mesh
+    DifferentLight,    // forward add: lit by a different light
+    MultipleLights,    // forward: objects lit by more than one light are not dynamically batched
+    TooManyVertices,   // mesh over the dynamic batching limits (300 vertices, 900 vertex attributes)
+    BatchFull,         // the dynamic batch reached its vertex limit
+    MirroredScale,     // different winding: a mirrored (negative determinant) transform
+    BatchingDisabled,  // dynamic batching and instancing are both off
+    DifferentVolume,   // light volumes: a different kind or stencil use
 };
 std::string_view break_reason_name(BreakReason reason);
 
 // Draws a backend understands without a mesh from the library.
 inline constexpr assets::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
+// Geometry from FramePlan::batched_vertices/indices (a dynamic batch, transformed on the CPU).
+inline constexpr assets::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
+// The light volume meshes (unit icosphere, unit spot pyramid), owned by the backend.
+inline constexpr assets::MeshHandle kLightSphere = 0xFFFFFFF2u;
+inline constexpr assets::MeshHandle kLightPyramid = 0xFFFFFFF3u;
+inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 
 // GPU-ready per-object data (std430, 128 bytes): the shaders index it by gl_InstanceIndex.
 struct ObjectGpu {
@@ -86,11 +98,16 @@ struct FrameConstants {
 
 struct DrawCommand {
     assets::MeshHandle mesh = assets::kInvalidMesh;
-    std::uint32_t material = 0;     // index into FramePlan::materials
-    std::uint32_t first_object = 0; // index into FramePlan::objects (== firstInstance)
+    std::uint32_t material = 0;        // index into FramePlan::materials
+    std::uint32_t first_object = 0;    // index into FramePlan::objects (== firstInstance)
     std::uint32_t instance_count = 1;
-    std::uint32_t batched_objects = 1; // objects this one draw covers
+    std::uint32_t batched_objects = 1; // objects this one draw covers (instances or a dynamic batch)
     BreakReason break_reason = BreakReason::FirstInPass;
+    std::uint32_t light = kNoLight;    // forward add / light passes: index into FramePlan::lights
+    // kDynamicBatch only: the range in batched_indices, whose values are relative to vertex_offset.
+    std::uint32_t first_index = 0;
+    std::uint32_t index_count = 0;
+    std::uint32_t vertex_offset = 0;
 };
 
 struct PassPlan {

@@ -9,7 +9,8 @@
 namespace engine::assets {
 namespace {
 
-void expect_well_formed(const MeshData& mesh) {
+// `convex`: also check each face points away from the mesh's centre, independently of the normals.
+void expect_well_formed(const MeshData& mesh, bool convex = true) {
     ASSERT_FALSE(mesh.vertices.empty());
     ASSERT_EQ(mesh.indices.size() % 3, 0u);
     for (std::size_t i = 0; i < mesh.indices.size(); i += 3) {
@@ -21,6 +22,11 @@ void expect_well_formed(const MeshData& mesh) {
         EXPECT_GT(glm::length(face), 1e-6f) << mesh.name << " triangle " << i / 3 << " is degenerate";
         // Counter-clockwise seen from outside: the winding normal agrees with the vertex normals.
         EXPECT_GT(glm::dot(face, a.normal + b.normal + c.normal), 0.0f) << mesh.name << " triangle " << i / 3;
+        if (convex) {
+            const glm::vec3 centre = (mesh.bounds_min + mesh.bounds_max) * 0.5f;
+            const glm::vec3 centroid = (a.position + b.position + c.position) / 3.0f;
+            EXPECT_GT(glm::dot(face, centroid - centre), 0.0f) << mesh.name << " triangle " << i / 3 << " faces inwards";
+        }
     }
     for (const Vertex& v : mesh.vertices) {
         EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-4f) << mesh.name;
@@ -43,7 +49,7 @@ TEST(Primitives, PlaneFacesUp) {
     EXPECT_EQ(plane.vertices.size(), 16u);
     EXPECT_EQ(plane.indices.size(), 3u * 3u * 6u);
     EXPECT_EQ(plane.bounds_max, glm::vec3(2.0f, 0.0f, 2.0f));
-    expect_well_formed(plane);
+    expect_well_formed(plane, false);
 }
 
 TEST(Primitives, SphereAndIcosphereAreOutwardFacing) {
@@ -51,6 +57,14 @@ TEST(Primitives, SphereAndIcosphereAreOutwardFacing) {
     const MeshData ico = make_icosphere(1.0f, 1);
     EXPECT_EQ(ico.indices.size(), 80u * 3u); // 20 faces, each split into 4
     expect_well_formed(ico);
+}
+
+TEST(Primitives, SpotPyramidIsClosedAndOutwardFacing) {
+    const MeshData pyramid = make_spot_pyramid();
+    EXPECT_EQ(pyramid.indices.size(), 6u * 3u);
+    EXPECT_EQ(pyramid.bounds_min, glm::vec3(-1, -1, -1));
+    EXPECT_EQ(pyramid.bounds_max, glm::vec3(1, 1, 0));
+    expect_well_formed(pyramid);
 }
 
 } // namespace

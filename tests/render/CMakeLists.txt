@@ -1,5 +1,11 @@
 # Frontend tests run without a device; demo render tests go through the demo's own code headless.
-add_executable(render_frontend_tests frame_planner_test.cpp)
+add_executable(render_frontend_tests
+  frame_planner_test.cpp
+  culling_test.cpp
+  light_volumes_test.cpp
+  reflection_probes_test.cpp
+  sort_key_test.cpp
+  batching_test.cpp)
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main engine_warnings)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 

@@ -1,0 +1,1 @@
+#include "engine/render/batching.hpp"

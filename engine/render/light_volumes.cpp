@@ -1,0 +1,1 @@
+#include "engine/render/light_volumes.hpp"

@@ -1,0 +1,1 @@
+#include "engine/render/reflection_probes.hpp"

@@ -1,0 +1,67 @@
+#pragma once
+// Render data: what extraction copies out of the ECS for one view, as plain structure-of-arrays.
+// Nothing here points back into the ECS; indices are positions in these arrays. Each column's
+// comment gives its bytes per element, so the memory a view costs can be read off the header.
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/scene/bounds.hpp"
+#include "engine/scene/light.hpp"
+
+namespace engine::render {
+
+// The camera of one view, in the form the frontend's systems need.
+struct ViewInfo {
+    glm::mat4 view{1.0f};            // world -> view (camera looks down -Z)
+    glm::mat4 projection{1.0f};      // view -> Vulkan clip (depth 0..1, y flipped)
+    glm::mat4 view_projection{1.0f};
+    glm::vec3 position{0.0f};        // world
+    glm::vec3 forward{0.0f, 0.0f, -1.0f}; // world, normalised
+    float near_plane = 0.1f;
+    float far_plane = 1000.0f;
+    bool orthographic = false;
+};
+
+// Renderables (MeshRef + MaterialRef + WorldTransform), all of them before culling.
+struct RenderableSoa {
+    std::vector<glm::mat4> world;             // 64 B
+    std::vector<scene::Bounds> world_bounds;  // 24 B, AABB in world space
+    std::vector<std::uint32_t> mesh;          // 4 B, MeshLibrary index
+    std::vector<std::uint32_t> material;      // 4 B, MaterialTable index
+    std::vector<std::uint8_t> mirrored;       // 1 B, determinant < 0 (flips the winding)
+
+    std::size_t size() const { return mesh.size(); }
+    void clear();
+    void reserve(std::size_t n);
+};
+
+// Lights. `color` already includes the intensity.
+struct LightSoa {
+    std::vector<scene::LightType> type;      // 1 B
+    std::vector<glm::vec3> position;         // 12 B, world (point, spot)
+    std::vector<glm::vec3> direction;        // 12 B, world, the way the light travels (directional, spot)
+    std::vector<glm::vec3> color;            // 12 B, linear colour * intensity
+    std::vector<float> range;                // 4 B (point, spot)
+    std::vector<float> spot_angle_degrees;   // 4 B, full cone angle (spot)
+
+    std::size_t size() const { return type.size(); }
+    void clear();
+    void push_back(scene::LightType t, const glm::vec3& pos, const glm::vec3& dir, const glm::vec3& col, float r,
+                   float spot_angle);
+};
+
+// Reflection probes. `box` is the probe's influence box (not grown by the blend distance).
+struct ProbeSoa {
+    std::vector<scene::Bounds> box;          // 24 B, world AABB
+    std::vector<int> importance;             // 4 B
+    std::vector<float> blend_distance;       // 4 B
+    std::vector<std::uint8_t> box_projection; // 1 B
+
+    std::size_t size() const { return box.size(); }
+    void clear();
+};
+
+} // namespace engine::render
