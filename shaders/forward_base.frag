@@ -3,6 +3,7 @@
 // Forward base pass: the main directional light, ambient and emission.
 #include "frame.glsl"
 #include "lighting.glsl"
+#include "forward_surface.glsl"
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -13,13 +14,12 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
     MaterialData material = materials[in_material];
-    if (material.mode == 1u && material.albedo.a < material.alpha_cutoff) discard;
-    Surface s = surface_from_metallic(material.albedo.rgb, material.metallic, material.smoothness, 1.0,
-                                      normalize(in_world_normal));
+    float alpha;
+    Surface s = forward_surface(material, in_world_normal, alpha);
     vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
     vec3 color = s.diffuse * frame.ambient.rgb * s.occlusion + material.emission.rgb;
     if (frame.main_light_direction.w > 0.0) {
         color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);
     }
-    out_color = vec4(color, 1.0);
+    out_color = forward_output(material, color, alpha);
 }

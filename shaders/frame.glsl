@@ -37,4 +37,14 @@ struct MaterialData {
 };
 layout(set = 0, binding = 2, std430) readonly buffer MaterialBlock { MaterialData materials[]; };
 
+struct LightData {
+    vec4 position_range;   // xyz world position, w range
+    vec4 direction_spot;   // xyz direction the light travels, w cos(half spot angle)
+    vec4 color_type;       // rgb colour * intensity, w type: 0 directional, 1 point, 2 spot
+};
+layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData lights[]; };
+
+// Per draw: which light an additive pass adds (DrawCommand::light).
+layout(push_constant) uniform DrawBlock { uint light_index; } draw;
+
 #endif

@@ -69,4 +69,21 @@ float spot_attenuation(float cos_angle, float cos_outer) {
     return clamp((cos_angle - cos_outer) / max(cos_inner - cos_outer, 1e-4), 0.0, 1.0);
 }
 
+// One punctual light at a world position: direction and radiance (colour * attenuation).
+void punctual_light(vec4 position_range, vec4 direction_spot, vec4 color_type, vec3 world_position,
+                    out vec3 to_light, out vec3 radiance) {
+    int type = int(color_type.w + 0.5);
+    if (type == 0) {
+        to_light = -normalize(direction_spot.xyz);
+        radiance = color_type.rgb;
+        return;
+    }
+    vec3 offset = position_range.xyz - world_position;
+    float distance = length(offset);
+    to_light = offset / max(distance, 1e-5);
+    float attenuation = range_attenuation(distance, position_range.w);
+    if (type == 2) attenuation *= spot_attenuation(dot(-to_light, normalize(direction_spot.xyz)), direction_spot.w);
+    radiance = color_type.rgb * attenuation;
+}
+
 #endif

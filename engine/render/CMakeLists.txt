@@ -2,6 +2,9 @@ add_library(engine_render
   frame_plan.cpp
   frame_planner.cpp
   render_data.cpp
+  extract.cpp
+  forward_lights.cpp
+  quality_tiers.cpp
   culling.cpp
   light_volumes.cpp
   reflection_probes.cpp

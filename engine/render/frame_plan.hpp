@@ -81,6 +81,14 @@ struct MaterialGpu {
 };
 static_assert(sizeof(MaterialGpu) == 48);
 
+// GPU-ready light (std430, 48 bytes), indexed by DrawCommand::light and by light volume instances.
+struct LightGpu {
+    glm::vec4 position_range;      // xyz world position, w range
+    glm::vec4 direction_spot;      // xyz direction the light travels, w cos(half spot angle)
+    glm::vec4 color_type;          // rgb colour * intensity, w type (0 directional, 1 point, 2 spot)
+};
+static_assert(sizeof(LightGpu) == 48);
+
 // Per-frame constants (std140 uniform block, mirrored in shaders/frame.glsl).
 struct FrameConstants {
     glm::mat4 view;
@@ -122,6 +130,9 @@ struct FramePlan {
     FrameConstants constants{};
     std::vector<ObjectGpu> objects;
     std::vector<MaterialGpu> materials;
+    std::vector<LightGpu> lights;                 // the view's visible lights
+    std::vector<assets::Vertex> batched_vertices; // dynamic batches, already in world space
+    std::vector<std::uint32_t> batched_indices;
     std::vector<PassPlan> passes; // in execution order, only the passes that run this frame
 
     std::size_t draw_call_count() const;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
+#include <unordered_map>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -35,6 +36,22 @@ struct GpuMesh {
     std::uint32_t index_count = 0;
 };
 
+// Scene pipelines are created on first use, keyed by shader, blend and colour format.
+enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
+enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
+
+std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr) {
+    return static_cast<std::uint32_t>(shader) << 8 | static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
+}
+
+SceneBlend blend_for_mode(std::uint32_t material_mode) {
+    switch (material_mode) {
+        case 2: return SceneBlend::Fade;          // scene::RenderingMode::Fade
+        case 3: return SceneBlend::Premultiplied; // scene::RenderingMode::Transparent
+        default: return SceneBlend::Opaque;
+    }
+}
+
 struct FrameSlot {
     VkCommandPool pool = VK_NULL_HANDLE;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
@@ -44,6 +61,9 @@ struct FrameSlot {
     Buffer constants; // FrameConstants, host visible
     Buffer objects;   // ObjectGpu[], host visible, grows
     Buffer materials; // MaterialGpu[], host visible, grows
+    Buffer lights;    // LightGpu[], host visible, grows
+    Buffer batch_vertices; // dynamic batches' world-space vertices
+    Buffer batch_indices;
     Buffer readback;  // output pixels for a capture
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
     VkDescriptorSet post_set = VK_NULL_HANDLE;
@@ -88,9 +108,7 @@ struct Backend::Impl {
     VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
     VkSampler linear_sampler = VK_NULL_HANDLE;
 
-    // Two variants of the scene pipelines: one per scene colour format (LDR output, HDR).
-    std::array<Pipeline, 2> forward_base;
-    std::array<Pipeline, 2> skybox;
+    std::unordered_map<std::uint32_t, Pipeline> scene_pipelines; // see pipeline_key()
     Pipeline post;
 
     std::vector<GpuMesh> meshes;
@@ -105,12 +123,13 @@ struct Backend::Impl {
 
     void create_layouts();
     void create_pipelines();
+    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr);
     void create_frame_slots();
     void ensure_targets(VkExtent2D extent);
     void write_descriptors(FrameSlot& frame);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, const render::FramePlan& plan, bool capture, std::optional<std::uint32_t> image);
-    void record_scene_passes(VkCommandBuffer cmd, const render::FramePlan& plan);
+    void record_scene_passes(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
 };
 
@@ -173,13 +192,15 @@ void Backend::Impl::destroy() {
         frame.constants.reset();
         frame.objects.reset();
         frame.materials.reset();
+        frame.lights.reset();
+        frame.batch_vertices.reset();
+        frame.batch_indices.reset();
         frame.readback.reset();
     }
     swapchain.reset();
     targets = Targets{};
     meshes.clear();
-    for (Pipeline& p : forward_base) p.reset();
-    for (Pipeline& p : skybox) p.reset();
+    scene_pipelines.clear();
     post.reset();
     vkDestroySampler(device, linear_sampler, nullptr);
     vkDestroyDescriptorPool(device, descriptor_pool, nullptr);
@@ -192,11 +213,12 @@ void Backend::Impl::destroy() {
 
 void Backend::Impl::create_layouts() {
     VkDevice device = context->device;
-    // Scene set: 0 = FrameConstants (uniform), 1 = objects (storage), 2 = materials (storage).
-    const std::array<VkDescriptorSetLayoutBinding, 3> scene_bindings = {{
+    // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights (storage).
+    const std::array<VkDescriptorSetLayoutBinding, 4> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     VkDescriptorSetLayoutCreateInfo scene_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
@@ -211,16 +233,23 @@ void Backend::Impl::create_layouts() {
     post_info.pBindings = &post_binding;
     VK_CHECK(vkCreateDescriptorSetLayout(device, &post_info, nullptr, &post_set_layout));
 
+    // One push constant per draw: the light an additive pass adds (DrawCommand::light).
+    const VkPushConstantRange draw_constants{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                             sizeof(std::uint32_t)};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &scene_set_layout;
+    layout_info.pushConstantRangeCount = 1;
+    layout_info.pPushConstantRanges = &draw_constants;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &scene_layout));
+    layout_info.pushConstantRangeCount = 0;
+    layout_info.pPushConstantRanges = nullptr;
     layout_info.pSetLayouts = &post_set_layout;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &post_layout));
 
     const std::array<VkDescriptorPoolSize, 3> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 2 * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -240,31 +269,11 @@ void Backend::Impl::create_layouts() {
 }
 
 void Backend::Impl::create_pipelines() {
-    VkDevice device = context->device;
-    const std::array<VkFormat, 2> scene_formats = {kOutputFormat, kHdrColorFormat};
-    for (std::size_t i = 0; i < scene_formats.size(); ++i) {
-        PipelineDesc base;
-        base.vertex_shader = "forward.vert";
-        base.fragment_shader = "forward_base.frag";
-        base.layout = scene_layout;
-        base.color_formats = {scene_formats[i]};
-        base.depth_format = context->depth_stencil_format;
-        base.stencil_format = context->depth_stencil_format;
-        forward_base[i] = Pipeline(device, shader_dir, base);
-
-        // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
-        PipelineDesc sky;
-        sky.vertex_shader = "fullscreen.vert";
-        sky.fragment_shader = "skybox.frag";
-        sky.layout = scene_layout;
-        sky.color_formats = {scene_formats[i]};
-        sky.depth_format = context->depth_stencil_format;
-        sky.stencil_format = context->depth_stencil_format;
-        sky.mesh_vertices = false;
-        sky.cull = VK_CULL_MODE_NONE;
-        sky.depth_write = false;
-        sky.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
-        skybox[i] = Pipeline(device, shader_dir, sky);
+    // The scene pipelines every frame needs are made up front, so the first frame's time is not
+    // spent compiling them; the rest appear on first use.
+    for (const bool hdr : {false, true}) {
+        scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
+        scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
     }
     PipelineDesc resolve;
     resolve.vertex_shader = "fullscreen.vert";
@@ -275,7 +284,47 @@ void Backend::Impl::create_pipelines() {
     resolve.cull = VK_CULL_MODE_NONE;
     resolve.depth_test = false;
     resolve.depth_write = false;
-    post = Pipeline(device, shader_dir, resolve);
+    post = Pipeline(context->device, shader_dir, resolve);
+}
+
+VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr) {
+    const std::uint32_t key = pipeline_key(shader, blend, hdr);
+    if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second.handle();
+
+    PipelineDesc desc;
+    desc.layout = scene_layout;
+    desc.color_formats = {hdr ? kHdrColorFormat : kOutputFormat};
+    desc.depth_format = context->depth_stencil_format;
+    desc.stencil_format = context->depth_stencil_format;
+    switch (shader) {
+        case SceneShader::ForwardBase:
+        case SceneShader::ForwardAdd:
+            desc.vertex_shader = "forward.vert";
+            desc.fragment_shader = shader == SceneShader::ForwardBase ? "forward_base.frag" : "forward_add.frag";
+            break;
+        case SceneShader::Skybox:
+            // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
+            desc.vertex_shader = "fullscreen.vert";
+            desc.fragment_shader = "skybox.frag";
+            desc.mesh_vertices = false;
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.depth_write = false;
+            desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+            break;
+    }
+    const bool additive = shader == SceneShader::ForwardAdd;
+    if (additive || blend != SceneBlend::Opaque) {
+        // Additive passes and blended materials test against the depth the base pass (or the
+        // opaque geometry) wrote and leave it alone.
+        desc.depth_write = false;
+        desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+        desc.blend = true;
+        desc.src_color = blend == SceneBlend::Fade ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
+        desc.dst_color = additive ? VK_BLEND_FACTOR_ONE
+                         : blend == SceneBlend::Opaque ? VK_BLEND_FACTOR_ZERO
+                                                       : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    }
+    return scene_pipelines.emplace(key, Pipeline(context->device, shader_dir, desc)).first->second.handle();
 }
 
 void Backend::Impl::create_frame_slots() {
@@ -332,10 +381,19 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
     const VkDeviceSize object_bytes = plan.objects.size() * sizeof(render::ObjectGpu);
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
+    const VkDeviceSize light_bytes = plan.lights.size() * sizeof(render::LightGpu);
+    const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(assets::Vertex);
+    const VkDeviceSize index_bytes = plan.batched_indices.size() * sizeof(std::uint32_t);
     ensure_capacity(*context, frame.objects, object_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.materials, material_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensure_capacity(*context, frame.lights, light_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensure_capacity(*context, frame.batch_vertices, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    ensure_capacity(*context, frame.batch_indices, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (object_bytes) std::memcpy(frame.objects.mapped(), plan.objects.data(), object_bytes);
     if (material_bytes) std::memcpy(frame.materials.mapped(), plan.materials.data(), material_bytes);
+    if (light_bytes) std::memcpy(frame.lights.mapped(), plan.lights.data(), light_bytes);
+    if (vertex_bytes) std::memcpy(frame.batch_vertices.mapped(), plan.batched_vertices.data(), vertex_bytes);
+    if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
 
 void Backend::Impl::write_descriptors(FrameSlot& frame) {
@@ -344,8 +402,9 @@ void Backend::Impl::write_descriptors(FrameSlot& frame) {
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
     const VkDescriptorBufferInfo objects{frame.objects.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
+    const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorImageInfo hdr{linear_sampler, targets.hdr_color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    std::array<VkWriteDescriptorSet, 4> writes{};
+    std::array<VkWriteDescriptorSet, 5> writes{};
     for (VkWriteDescriptorSet& w : writes) {
         w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
         w.descriptorCount = 1;
@@ -362,44 +421,93 @@ void Backend::Impl::write_descriptors(FrameSlot& frame) {
     writes[2].dstBinding = 2;
     writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[2].pBufferInfo = &materials;
-    writes[3].dstSet = frame.post_set;
-    writes[3].dstBinding = 0;
-    writes[3].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[3].pImageInfo = &hdr;
+    writes[3].dstSet = frame.scene_set;
+    writes[3].dstBinding = 3;
+    writes[3].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[3].pBufferInfo = &lights;
+    writes[4].dstSet = frame.post_set;
+    writes[4].dstBinding = 0;
+    writes[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[4].pImageInfo = &hdr;
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
-void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const render::FramePlan& plan) {
-    const std::size_t variant = plan.hdr ? 1 : 0;
+void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan) {
     assets::MeshHandle bound_mesh = assets::kInvalidMesh;
+    VkPipeline bound_pipeline = VK_NULL_HANDLE;
+    auto bind_pipeline = [&](VkPipeline pipeline) {
+        if (pipeline == bound_pipeline) return; // skip binds already bound
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        bound_pipeline = pipeline;
+    };
+    auto draw_geometry = [&](const render::PassPlan& pass, const render::DrawCommand& draw) {
+        if (draw.first_object + draw.instance_count > plan.objects.size()) {
+            throw Error("backend: a draw in pass " + std::string(render::pass_name(pass.id)) +
+                        " reads objects past the plan's " + std::to_string(plan.objects.size()));
+        }
+        if (draw.light != render::kNoLight) {
+            if (draw.light >= plan.lights.size()) {
+                throw Error("backend: a draw uses light " + std::to_string(draw.light) + " of " +
+                            std::to_string(plan.lights.size()));
+            }
+            vkCmdPushConstants(cmd, scene_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                               sizeof(std::uint32_t), &draw.light);
+        }
+        if (draw.mesh == render::kDynamicBatch) {
+            if (std::size_t(draw.first_index) + draw.index_count > plan.batched_indices.size()) {
+                throw Error("backend: a dynamic batch reads indices past the plan's " +
+                            std::to_string(plan.batched_indices.size()));
+            }
+            if (bound_mesh != render::kDynamicBatch) {
+                const VkDeviceSize offset = 0;
+                const VkBuffer vertex_buffer = frame.batch_vertices.handle();
+                vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
+                vkCmdBindIndexBuffer(cmd, frame.batch_indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+                bound_mesh = render::kDynamicBatch;
+            }
+            vkCmdDrawIndexed(cmd, draw.index_count, draw.instance_count, draw.first_index,
+                             static_cast<std::int32_t>(draw.vertex_offset), draw.first_object);
+            return;
+        }
+        if (draw.mesh >= meshes.size()) {
+            throw Error("backend: draw in pass " + std::string(render::pass_name(pass.id)) + " uses mesh " +
+                        std::to_string(draw.mesh) + " but only " + std::to_string(meshes.size()) + " are uploaded");
+        }
+        // Skip binds already bound: neighbouring draws of one mesh are common after sorting.
+        if (draw.mesh != bound_mesh) {
+            const GpuMesh& mesh = meshes[draw.mesh];
+            const VkDeviceSize offset = 0;
+            const VkBuffer vertex_buffer = mesh.vertices.handle();
+            vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
+            vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+            bound_mesh = draw.mesh;
+        }
+        vkCmdDrawIndexed(cmd, meshes[draw.mesh].index_count, draw.instance_count, 0, 0, draw.first_object);
+    };
+
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {
             case render::PassId::ForwardBase:
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, forward_base[variant].handle());
+            case render::PassId::ForwardAdd:
+            case render::PassId::ForwardOpaque:
+            case render::PassId::Transparent:
                 for (const render::DrawCommand& draw : pass.draws) {
-                    if (draw.mesh >= meshes.size()) {
-                        throw Error("backend: draw in pass " + std::string(render::pass_name(pass.id)) + " uses mesh " +
-                                    std::to_string(draw.mesh) + " but only " + std::to_string(meshes.size()) +
-                                    " are uploaded");
+                    if (draw.material >= plan.materials.size()) {
+                        throw Error("backend: a draw uses material " + std::to_string(draw.material) + " of " +
+                                    std::to_string(plan.materials.size()));
                     }
-                    if (draw.first_object + draw.instance_count > plan.objects.size()) {
-                        throw Error("backend: draw reads objects past the plan's " +
-                                    std::to_string(plan.objects.size()));
-                    }
-                    // Skip binds already bound: neighbouring draws of one mesh are common after sorting.
-                    if (draw.mesh != bound_mesh) {
-                        const GpuMesh& mesh = meshes[draw.mesh];
-                        const VkDeviceSize offset = 0;
-                        const VkBuffer vertex_buffer = mesh.vertices.handle();
-                        vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-                        vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-                        bound_mesh = draw.mesh;
-                    }
-                    vkCmdDrawIndexed(cmd, meshes[draw.mesh].index_count, draw.instance_count, 0, 0, draw.first_object);
+                    // Opaque passes ignore the material's blend mode; the transparent pass uses it.
+                    const SceneBlend blend = pass.id == render::PassId::Transparent
+                                                 ? blend_for_mode(plan.materials[draw.material].mode)
+                                                 : SceneBlend::Opaque;
+                    const SceneShader shader =
+                        draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
+                    bind_pipeline(scene_pipeline(shader, blend, plan.hdr));
+                    draw_geometry(pass, draw);
                 }
                 break;
             case render::PassId::Skybox:
-                vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, skybox[variant].handle());
+                bind_pipeline(scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, plan.hdr));
                 for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
                 break;
             case render::PassId::Post:
@@ -465,7 +573,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, scene_layout, 0, 1, &frame.scene_set, 0, nullptr);
-    record_scene_passes(cmd, plan);
+    record_scene_passes(cmd, frame, plan);
     vkCmdEndRendering(cmd);
 
     if (has_post) {

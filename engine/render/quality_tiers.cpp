@@ -1,0 +1,112 @@
+#include "engine/render/quality_tiers.hpp"
+
+#include <algorithm>
+
+#include "engine/core/error.hpp"
+
+namespace engine::render {
+namespace {
+
+void check_tier(int tier) {
+    if (tier < 1 || tier > 3) throw Error("quality tier " + std::to_string(tier), "tiers are 1, 2 and 3");
+}
+
+} // namespace
+
+TierSettings default_tier_settings(int tier) {
+    check_tier(tier);
+    TierSettings s;
+    s.tier = tier;
+    switch (tier) {
+        case 1: // low end: forward, LDR, the cheapest BRDF, no probe blending, no cascades
+            s.path = RenderingPath::Forward;
+            s.hdr = false;
+            s.brdf = 3;
+            s.probe_box_projection = false;
+            s.probe_blending = false;
+            s.cascaded_shadows = false;
+            s.shadow_cascades = 1;
+            s.shadow_resolution = 512;
+            s.msaa_samples = 1;
+            s.pixel_light_count = 2;
+            break;
+        case 2: // mid: deferred in LDR (the logarithmic light buffer), two cascades
+            s.path = RenderingPath::Deferred;
+            s.hdr = false;
+            s.brdf = 2;
+            s.shadow_cascades = 2;
+            s.shadow_resolution = 1024;
+            s.msaa_samples = 2;
+            s.pixel_light_count = 4;
+            break;
+        default: // high end: deferred in HDR, BRDF1, four cascades
+            s.path = RenderingPath::Deferred;
+            s.hdr = true;
+            s.brdf = 1;
+            s.shadow_cascades = 4;
+            s.shadow_resolution = 2048;
+            s.msaa_samples = 4;
+            s.pixel_light_count = 4;
+            break;
+    }
+    return s;
+}
+
+int default_tier_for(const DeviceCaps& caps) {
+    if (caps.max_color_attachments < 4) return 1;
+    return caps.device_class == DeviceCaps::Class::Discrete ? 3 : 2;
+}
+
+QualitySettings::QualitySettings(const DeviceCaps& caps)
+    : caps_(caps),
+      default_tier_(default_tier_for(caps)),
+      tiers_{default_tier_settings(1), default_tier_settings(2), default_tier_settings(3)} {}
+
+void QualitySettings::emulate(std::optional<int> tier) {
+    if (tier) check_tier(*tier);
+    emulated_ = tier;
+}
+
+TierSettings& QualitySettings::tier(int tier) {
+    check_tier(tier);
+    return tiers_[static_cast<std::size_t>(tier - 1)];
+}
+
+ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::Camera& camera,
+                                   const ViewOverrides& overrides) {
+    const TierSettings& tier = quality.active();
+    const DeviceCaps& caps = quality.caps();
+    ViewSettings v;
+    v.tier = tier.tier;
+    v.requested_path = tier.path;
+    if (camera.path == scene::RenderingPathOverride::Forward) v.requested_path = RenderingPath::Forward;
+    if (camera.path == scene::RenderingPathOverride::Deferred) v.requested_path = RenderingPath::Deferred;
+    if (overrides.path) v.requested_path = *overrides.path;
+    v.path = v.requested_path;
+    if (v.path == RenderingPath::Deferred) {
+        if (caps.max_color_attachments < 4) {
+            v.fallback_reason = "the device has " + std::to_string(caps.max_color_attachments) +
+                                " colour attachments; deferred shading needs 4 G-buffer targets";
+        } else if (camera.orthographic) {
+            v.fallback_reason = "the camera is orthographic; deferred shading renders it forward, as Unity does";
+        } else if (!caps.backend_executes_deferred) {
+            v.fallback_reason = "this backend does not execute the deferred passes yet";
+        }
+        if (!v.fallback_reason.empty()) v.path = RenderingPath::Forward;
+    }
+    // The camera's HDR flag is the base (Unity's Camera.allowHDR), the tier can switch it off, and
+    // an explicit override wins over both.
+    v.hdr = overrides.hdr.value_or(camera.hdr && tier.hdr);
+    v.hdr_format = tier.hdr_format;
+    v.msaa_samples = v.path == RenderingPath::Forward
+                         ? std::clamp(tier.msaa_samples, 1, static_cast<int>(caps.max_msaa_samples))
+                         : 1;
+    v.pixel_light_count = std::max(1, tier.pixel_light_count);
+    v.deferred_reflections = tier.deferred_reflections;
+    v.probe_box_projection = tier.probe_box_projection;
+    v.probe_blending = tier.probe_blending;
+    v.brdf = tier.brdf;
+    return v;
+}
+
+} // namespace engine::render

@@ -1,0 +1,26 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Forward additive pass: one more per-pixel light (draw.light_index), added to what the base pass
+// wrote. No ambient, no emission: those were the base pass's.
+#include "frame.glsl"
+#include "lighting.glsl"
+#include "forward_surface.glsl"
+
+layout(location = 0) in vec3 in_world_position;
+layout(location = 1) in vec3 in_world_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) flat in uint in_material;
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    MaterialData material = materials[in_material];
+    float alpha;
+    Surface s = forward_surface(material, in_world_normal, alpha);
+    LightData light = lights[draw.light_index];
+    vec3 to_light;
+    vec3 radiance;
+    punctual_light(light.position_range, light.direction_spot, light.color_type, in_world_position, to_light, radiance);
+    vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
+    out_color = forward_output(material, brdf_direct(s, to_view, to_light, radiance), alpha);
+}
