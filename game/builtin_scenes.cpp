@@ -96,12 +96,44 @@ void build_demo(SceneWorld& world) {
     add_camera(world, glm::vec3(0.0f, 4.0f, 8.0f), glm::vec3(0.0f, 0.5f, 0.0f), false);
 }
 
+// Catlike Coding's Shadows scene (Rendering 7, used by the deferred tutorial): 66 objects, cubes and
+// spheres on a plane, all with one standard material, two directional lights and ambient 0, so the
+// draw-call table of ../shared/reference/deferred-path-facts.md can be checked against it.
+void build_shadows(SceneWorld& world) {
+    world.environment.ambient = glm::vec3(0.0f);
+    const scene::MeshHandle plane = add_mesh(world, assets::make_plane(24.0f));
+    const scene::MeshHandle cube = add_mesh(world, assets::make_cube(1.0f));
+    const scene::MeshHandle sphere = add_mesh(world, assets::make_uv_sphere(0.5f, 16, 32));
+    const scene::MaterialHandle standard = add_material(world, glm::vec3(0.8f), 0.0f, 0.5f);
+
+    add_renderable(world, plane, standard, glm::vec3(0.0f));
+    // 65 objects on a 13 x 5 grid: cubes and spheres alternate, some cubes rotated and stacked.
+    int placed = 0;
+    for (int row = 0; row < 5; ++row) {
+        for (int column = 0; column < 13; ++column, ++placed) {
+            const glm::vec3 position(-9.0f + 1.5f * float(column), 0.5f, -4.0f + 2.0f * float(row));
+            if ((row + column) % 2 == 0) {
+                const float angle = glm::radians(15.0f * float((row * 13 + column) % 6));
+                const float height = 1.0f + 0.5f * float((column + 2 * row) % 3);
+                add_renderable(world, cube, standard, position + glm::vec3(0.0f, 0.5f * (height - 1.0f), 0.0f),
+                               glm::vec3(1.0f, height, 1.0f), glm::angleAxis(angle, glm::vec3(0, 1, 0)));
+            } else {
+                add_renderable(world, sphere, standard, position);
+            }
+        }
+    }
+    add_directional_light(world, glm::vec3(-0.3f, -1.0f, -0.5f), glm::vec3(1.0f, 0.95f, 0.85f), 1.0f);
+    add_directional_light(world, glm::vec3(0.6f, -0.7f, 0.4f), glm::vec3(0.45f, 0.55f, 0.75f), 0.6f);
+    add_camera(world, glm::vec3(0.0f, 9.0f, 13.0f), glm::vec3(0.0f, 0.0f, 0.0f), true);
+}
+
 struct BuiltinScene {
     const char* name;
     void (*build)(SceneWorld&);
 };
 constexpr BuiltinScene kBuiltinScenes[] = {
     {"demo", &build_demo},
+    {"shadows", &build_shadows},
 };
 
 } // namespace

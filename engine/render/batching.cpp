@@ -1,1 +1,349 @@
 #include "engine/render/batching.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+#include <type_traits>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+
+#include "engine/core/assert.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace engine::render {
+namespace {
+
+// The columns of inverse-transpose(mat3(model)) and the determinant. inverse(M) has the rows
+// (b x c, c x a, a x b) / det for M's columns a, b, c, so its transpose has them as columns: three
+// cross products, no general 3x3 inverse.
+struct NormalMatrix {
+    glm::mat3 matrix;
+    float determinant;
+};
+
+NormalMatrix normal_matrix_of(const glm::mat4& model) {
+    const glm::vec3 a(model[0]);
+    const glm::vec3 b(model[1]);
+    const glm::vec3 c(model[2]);
+    NormalMatrix n{glm::mat3(glm::cross(b, c), glm::cross(c, a), glm::cross(a, b)), 0.0f};
+    n.determinant = glm::dot(a, n.matrix[0]);
+    if (n.determinant != 0.0f) n.matrix *= 1.0f / n.determinant;
+    return n;
+}
+
+static_assert(offsetof(ObjectGpu, normal_matrix) == 64 && offsetof(ObjectGpu, material) == 112 &&
+              offsetof(ObjectGpu, probe) == 116 && std::is_trivially_default_constructible_v<ObjectGpu>);
+
+#if defined(__SSE2__)
+// (a.y b.z - a.z b.y, a.z b.x - a.x b.z, a.x b.y - a.y b.x, 0) for w = 0 or any finite w.
+inline __m128 cross3(__m128 a, __m128 b) {
+    const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 c = _mm_sub_ps(_mm_mul_ps(a, b_yzx), _mm_mul_ps(a_yzx, b));
+    return _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1));
+}
+#endif
+
+// Writes every byte of *dst. One object is 128 bytes, 8 stores with SSE: per renderable, this is
+// most of what batching costs, and the scalar form takes about twice as long.
+inline void write_object(ObjectGpu* dst, const glm::mat4& model, std::uint32_t material) {
+#if defined(__SSE2__)
+    const float* m = &model[0][0];
+    const __m128 a = _mm_loadu_ps(m);
+    const __m128 b = _mm_loadu_ps(m + 4);
+    const __m128 c = _mm_loadu_ps(m + 8);
+    const __m128 x = cross3(b, c);
+    const __m128 y = cross3(c, a);
+    const __m128 z = cross3(a, b);
+    __m128 d = _mm_mul_ps(a, x); // w lane 0: x.w is 0
+    d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(2, 3, 0, 1)));
+    d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(1, 0, 3, 2)));
+    const float determinant = _mm_cvtss_f32(d);
+    const __m128 inverse = _mm_set1_ps(determinant != 0.0f ? 1.0f / determinant : 1.0f);
+    float* out = &dst->model[0][0];
+    _mm_storeu_ps(out, a);
+    _mm_storeu_ps(out + 4, b);
+    _mm_storeu_ps(out + 8, c);
+    _mm_storeu_ps(out + 12, _mm_loadu_ps(m + 12));
+    _mm_storeu_ps(&dst->normal_matrix[0][0], _mm_mul_ps(x, inverse));
+    _mm_storeu_ps(&dst->normal_matrix[1][0], _mm_mul_ps(y, inverse));
+    _mm_storeu_ps(&dst->normal_matrix[2][0], _mm_mul_ps(z, inverse));
+    // material, probe[0] = probe[1] = kNoObjectProbe (the planner fills probes in where it uses
+    // them), probe_weight = 1.0f (0x3F800000): one 16-byte store.
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(&dst->material),
+                     _mm_set_epi32(0x3F800000, -1, -1, static_cast<int>(material)));
+#else
+    const NormalMatrix normal = normal_matrix_of(model);
+    dst->model = model;
+    for (int c = 0; c < 3; ++c) dst->normal_matrix[c] = glm::vec4(normal.matrix[c], 0.0f);
+    dst->material = material;
+    dst->probe[0] = dst->probe[1] = kNoObjectProbe; // the planner fills probes in where it uses them
+    dst->probe_weight = 1.0f;
+#endif
+}
+
+// emplace_back(ObjectSource{...}) constructs the object straight in the vector's storage (through
+// the conversion and the return value): emplace_back() would zero the 128 bytes first, and building
+// the object elsewhere and copying it in stalls on store forwarding; either costs about as much as
+// writing the object itself.
+struct ObjectSource {
+    const glm::mat4& model;
+    std::uint32_t material;
+    operator ObjectGpu() const {
+        ObjectGpu object;
+        write_object(&object, model, material);
+        return object;
+    }
+};
+
+inline glm::vec3 normalized_or_zero(const glm::vec3& v) {
+    const float length_squared = glm::dot(v, v);
+    return length_squared > 0.0f ? v * (1.0f / std::sqrt(length_squared)) : v;
+}
+
+// Appends `mesh` in world space; its indices are offset by `base_vertex` (relative to the batch).
+void append_world_geometry(const assets::MeshData& mesh, const glm::mat4& model, std::uint32_t base_vertex,
+                           BatchOutput& out) {
+    const NormalMatrix normal = normal_matrix_of(model);
+    const glm::mat3 linear(model);
+    const glm::vec3 translation(model[3]);
+    // The batch's object is the identity, so what the mirroring did to the winding and to the
+    // bitangent's handedness must be baked into the geometry here.
+    const bool mirrored = normal.determinant < 0.0f;
+    const float handedness = mirrored ? -1.0f : 1.0f;
+
+    const std::size_t first_vertex = out.batched_vertices.size();
+    out.batched_vertices.resize(first_vertex + mesh.vertices.size());
+    assets::Vertex* dst = out.batched_vertices.data() + first_vertex;
+    for (const assets::Vertex& v : mesh.vertices) {
+        dst->position = linear * v.position + translation;
+        dst->normal = normalized_or_zero(normal.matrix * v.normal);
+        dst->uv = v.uv;
+        // A tangent lies in the surface, so it follows the model matrix (as Unity's
+        // UnityObjectToWorldDir), not the normal matrix; the two differ under non-uniform scale.
+        dst->tangent = glm::vec4(normalized_or_zero(linear * glm::vec3(v.tangent)), v.tangent.w * handedness);
+        ++dst;
+    }
+
+    const std::size_t first_index = out.batched_indices.size();
+    const std::size_t index_count = mesh.indices.size();
+    out.batched_indices.resize(first_index + index_count);
+    std::uint32_t* idx = out.batched_indices.data() + first_index;
+    const std::uint32_t* src = mesh.indices.data();
+    if (mirrored) {
+        for (std::size_t t = 0; t + 2 < index_count; t += 3) {
+            idx[t] = src[t] + base_vertex;
+            idx[t + 1] = src[t + 2] + base_vertex;
+            idx[t + 2] = src[t + 1] + base_vertex;
+        }
+    } else {
+        for (std::size_t t = 0; t < index_count; ++t) idx[t] = src[t] + base_vertex;
+    }
+}
+
+template <typename T>
+void reserve_for_append(std::vector<T>& v, std::size_t extra) {
+    const std::size_t needed = v.size() + extra;
+    // Geometric, so passes appending one after another do not reallocate once each.
+    if (needed > v.capacity()) v.reserve(std::max(needed, v.capacity() * 2));
+}
+
+// What must match for two items to share a draw at all (mesh only for instancing).
+struct MergeKey {
+    std::uint32_t mesh;
+    std::uint32_t material;
+    std::uint32_t light;
+    std::uint8_t mirrored;
+
+    bool operator==(const MergeKey&) const = default;
+};
+
+enum class OpenKind : std::uint8_t { None, Single, Instanced, Batch };
+
+// The last draw appended by this call: the only one an item may merge into.
+struct OpenDraw {
+    OpenKind kind = OpenKind::None;
+    std::size_t draw = 0; // index in out.draws
+    MergeKey key{};
+    std::uint32_t renderable = 0;     // Single: its object, transformed when a second item joins
+    std::uint32_t batch_vertices = 0; // Batch: vertices so far
+};
+
+class DrawBuilder {
+public:
+    DrawBuilder(const BatchingInputs& in, const BatchingSettings& settings, BatchOutput& out)
+        : in_(in), settings_(settings), out_(out) {}
+
+    void build(std::span<const DrawItem> sorted) {
+        const std::size_t n = sorted.size();
+        if (n == 0) return;
+        reserve_for_append(out_.objects, n);
+        reserve_for_append(out_.draws, n);
+
+        MergeKey current = key_of(sorted[0]);
+        std::size_t i = 0;
+        while (i < n) {
+            std::size_t j = i + 1;
+            MergeKey next{};
+            if (j < n) next = key_of(sorted[j]);
+
+            if (settings_.instancing && j < n && next == current) {
+                // Two or more of one mesh in a row: instance them, even where they could batch.
+                const BreakReason reason = open_.kind == OpenKind::None
+                                               ? BreakReason::FirstInPass
+                                               : state_break(current).value_or(BreakReason::DifferentMesh);
+                ++j;
+                while (j < n && (next = key_of(sorted[j])) == current) ++j;
+                begin_draw(current, sorted.subspan(i, j - i), reason, OpenKind::Instanced);
+            } else {
+                add_single(sorted[i], current);
+            }
+            i = j;
+            current = next;
+        }
+    }
+
+private:
+    MergeKey key_of(const DrawItem& item) const {
+        const RenderableSoa& r = in_.renderables;
+        return {r.mesh[item.index], r.material[item.index], item.light, r.mirrored[item.index]};
+    }
+
+    // The reasons that rule out any merge, whatever the technique.
+    std::optional<BreakReason> state_break(const MergeKey& key) const {
+        if (key.material != open_.key.material) return BreakReason::DifferentMaterial;
+        if (key.light != open_.key.light) return BreakReason::DifferentLight;
+        if (key.mirrored != open_.key.mirrored) return BreakReason::MirroredScale;
+        return std::nullopt;
+    }
+
+    void add_single(const DrawItem& item, const MergeKey& key) {
+        const std::uint32_t renderable = item.index;
+        BreakReason reason = BreakReason::FirstInPass;
+        if (open_.kind != OpenKind::None) {
+            if (!settings_.dynamic_batching && !settings_.instancing) {
+                reason = BreakReason::BatchingDisabled;
+            } else if (const auto broken = state_break(key)) {
+                reason = *broken;
+            } else if (settings_.dynamic_batching &&
+                       (open_.kind == OpenKind::Single || open_.kind == OpenKind::Batch)) {
+                const auto refused = join_batch(renderable, key);
+                if (!refused) return;
+                reason = *refused;
+            } else {
+                // Only instancing could merge it, and that needs the mesh of an instanced run.
+                reason = BreakReason::DifferentMesh;
+            }
+        }
+        begin_draw(key, {&item, 1}, reason, OpenKind::Single);
+    }
+
+    std::uint8_t attributes_of(std::uint32_t material) const {
+        return material < in_.attributes_per_vertex.size() ? in_.attributes_per_vertex[material] : kAllVertexAttributes;
+    }
+
+    const assets::MeshData& mesh_of(std::uint32_t renderable) const {
+        const std::uint32_t mesh = in_.renderables.mesh[renderable];
+        ENGINE_ASSERT(mesh < in_.meshes.size(), "a renderable's mesh must be in the MeshLibrary");
+        return in_.meshes.all()[mesh];
+    }
+
+    bool lit_by_several(std::uint32_t renderable) const {
+        return !in_.lights_affecting.empty() && in_.lights_affecting[renderable] > 1;
+    }
+
+    // Dynamic batching into the open Single or Batch draw; nullopt when the item joined it.
+    std::optional<BreakReason> join_batch(std::uint32_t renderable, const MergeKey& key) {
+        const bool single = open_.kind == OpenKind::Single;
+        if (lit_by_several(renderable) || (single && lit_by_several(open_.renderable))) {
+            return BreakReason::MultipleLights;
+        }
+        const std::uint8_t attributes = attributes_of(key.material);
+        const assets::MeshData& mesh = mesh_of(renderable);
+        if (!dynamically_batchable(mesh, attributes)) return BreakReason::TooManyVertices;
+        const assets::MeshData* open_mesh = single ? &mesh_of(open_.renderable) : nullptr;
+        if (open_mesh && !dynamically_batchable(*open_mesh, attributes)) return BreakReason::TooManyVertices;
+
+        const std::uint32_t vertices = static_cast<std::uint32_t>(mesh.vertices.size());
+        const std::uint32_t so_far =
+            single ? static_cast<std::uint32_t>(open_mesh->vertices.size()) : open_.batch_vertices;
+        if (so_far + vertices > kMaxBatchVertices) return BreakReason::BatchFull;
+
+        if (single) convert_to_batch(*open_mesh);
+        append_to_batch(mesh, renderable);
+        return std::nullopt;
+    }
+
+    // The open Single gets a second item: only now is its own object worth transforming.
+    void convert_to_batch(const assets::MeshData& mesh) {
+        DrawCommand& draw = out_.draws[open_.draw];
+        draw.mesh = kDynamicBatch;
+        draw.vertex_offset = static_cast<std::uint32_t>(out_.batched_vertices.size());
+        draw.first_index = static_cast<std::uint32_t>(out_.batched_indices.size());
+        draw.index_count = 0;
+        draw.batched_objects = 0;
+        open_.kind = OpenKind::Batch;
+        open_.batch_vertices = 0;
+        append_to_batch(mesh, open_.renderable);
+        write_object(&out_.objects[draw.first_object], glm::mat4(1.0f), open_.key.material);
+    }
+
+    void append_to_batch(const assets::MeshData& mesh, std::uint32_t renderable) {
+        append_world_geometry(mesh, in_.renderables.world[renderable], open_.batch_vertices, out_);
+        DrawCommand& draw = out_.draws[open_.draw];
+        draw.index_count += static_cast<std::uint32_t>(mesh.indices.size());
+        ++draw.batched_objects;
+        open_.batch_vertices += static_cast<std::uint32_t>(mesh.vertices.size());
+    }
+
+    // A new draw of `items` (one, or an instanced run), one object each. Flattened so that emplace_back's fast path is
+    // inlined (GCC keeps it out of line because of the growth path, which the reserve in build() makes unreachable): a
+    // quarter of the time per object.
+    [[gnu::flatten]] void begin_draw(const MergeKey& key, std::span<const DrawItem> items, BreakReason reason,
+                                     OpenKind kind) {
+        DrawCommand draw;
+        draw.mesh = key.mesh;
+        draw.material = key.material;
+        draw.first_object = static_cast<std::uint32_t>(out_.objects.size());
+        draw.instance_count = draw.batched_objects = static_cast<std::uint32_t>(items.size());
+        draw.break_reason = reason;
+        draw.light = key.light;
+        out_.draws.push_back(draw);
+        for (const DrawItem& item : items) {
+            out_.objects.emplace_back(ObjectSource{in_.renderables.world[item.index], key.material});
+        }
+        open_ = {kind, out_.draws.size() - 1, key, items.front().index, 0};
+    }
+
+    const BatchingInputs& in_;
+    const BatchingSettings& settings_;
+    BatchOutput& out_;
+    OpenDraw open_;
+};
+
+} // namespace
+
+ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material) {
+    ObjectGpu object;
+    write_object(&object, model, material);
+    return object;
+}
+
+bool dynamically_batchable(const assets::MeshData& mesh, std::uint8_t attributes) {
+    const std::size_t vertices = mesh.vertices.size();
+    return vertices <= kMaxBatchableMeshVertices && vertices * attributes < kMaxBatchableVertexAttributes;
+}
+
+void build_draws(std::span<const DrawItem> sorted, const BatchingInputs& inputs, const BatchingSettings& settings,
+                 BatchOutput& out) {
+    ENGINE_ASSERT(inputs.lights_affecting.empty() || inputs.lights_affecting.size() >= inputs.renderables.size(),
+                  "lights_affecting must have one count per renderable (or be empty: deferred)");
+    DrawBuilder(inputs, settings, out).build(sorted);
+}
+
+} // namespace engine::render

@@ -59,6 +59,8 @@ inline constexpr assets::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
 // The light volume meshes (unit icosphere, unit spot pyramid), owned by the backend.
 inline constexpr assets::MeshHandle kLightSphere = 0xFFFFFFF2u;
 inline constexpr assets::MeshHandle kLightPyramid = 0xFFFFFFF3u;
+// The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
+inline constexpr assets::MeshHandle kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 
 // GPU-ready per-object data (std430, 128 bytes): the shaders index it by gl_InstanceIndex.
@@ -66,9 +68,11 @@ struct ObjectGpu {
     glm::mat4 model;
     glm::vec4 normal_matrix[3]; // columns of inverse-transpose(mat3(model))
     std::uint32_t material;
-    std::uint32_t padding[3];
+    std::uint32_t probe[2]; // reflection probes for forward lighting (kNoObjectProbe = the sky)
+    float probe_weight;     // weight of probe[0]; probe[1] gets 1 - probe_weight
 };
 static_assert(sizeof(ObjectGpu) == 128);
+inline constexpr std::uint32_t kNoObjectProbe = 0xFFFFFFFFu;
 
 // GPU-ready material parameters (std430, 48 bytes), colours linear.
 struct MaterialGpu {

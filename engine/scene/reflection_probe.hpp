@@ -16,7 +16,7 @@ struct ReflectionProbe {
     glm::vec3 box_size{10.0f};     // full size of the influence box, world units
     glm::vec3 center_offset{0.0f}; // box centre relative to the entity's position, world axes
     int importance = 1;
-    float blend_distance = 1.0f; // width of the band inside the box faces where the probe fades out
+    float blend_distance = 1.0f; // the box grows by this on every side; the probe fades out linearly over it (deferred)
     bool box_projection = false; // parallax-correct the lookup against the box (rooms, corridors)
 };
 

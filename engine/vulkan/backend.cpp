@@ -793,6 +793,31 @@ std::uint32_t Backend::output_height() const {
 }
 
 std::string Backend::device_name() const { return impl_->context->properties.deviceName; }
+
+render::DeviceCaps Backend::device_caps() const {
+    const VkPhysicalDeviceProperties& props = impl_->context->properties;
+    render::DeviceCaps caps;
+    switch (props.deviceType) {
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: caps.device_class = render::DeviceCaps::Class::Discrete; break;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: caps.device_class = render::DeviceCaps::Class::Integrated; break;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU: caps.device_class = render::DeviceCaps::Class::Cpu; break;
+        default: caps.device_class = render::DeviceCaps::Class::Other; break;
+    }
+    caps.max_color_attachments = props.limits.maxColorAttachments;
+    const VkSampleCountFlags samples =
+        props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
+    caps.max_msaa_samples = 1;
+    for (std::uint32_t s = 64; s > 1; s /= 2) {
+        if (samples & s) {
+            caps.max_msaa_samples = s;
+            break;
+        }
+    }
+    // The G-buffer and light-volume passes are the shading issue's; until then deferred plans fall
+    // back to forward, and the report says so.
+    caps.backend_executes_deferred = false;
+    return caps;
+}
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }

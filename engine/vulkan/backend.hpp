@@ -9,6 +9,7 @@
 #include "engine/assets/image_io.hpp"
 #include "engine/assets/mesh_data.hpp"
 #include "engine/render/frame_plan.hpp"
+#include "engine/render/quality_tiers.hpp"
 
 namespace engine::platform {
 class Window;
@@ -56,6 +57,8 @@ public:
     std::uint32_t output_height() const;
 
     std::string device_name() const;
+    // What the device and this backend can do, for picking the default tier and path fallbacks.
+    render::DeviceCaps device_caps() const;
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();

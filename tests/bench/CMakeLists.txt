@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(ecs_bench ecs_bench.cpp)
 target_link_libraries(ecs_bench PRIVATE engine_ecs engine_warnings benchmark::benchmark)
+
+# sort_bench: radix_sort and build_draws at 100k items against std::sort and a memcpy of the component bytes.
+add_executable(sort_bench sort_bench.cpp)
+target_link_libraries(sort_bench PRIVATE engine_render engine_warnings benchmark::benchmark)

@@ -1,3 +1,513 @@
+#include "engine/render/batching.hpp"
+
 #include <gtest/gtest.h>
 
-#include "engine/render/batching.hpp"
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
+
+#include "engine/assets/primitives.hpp"
+
+namespace engine::render {
+namespace {
+
+using assets::MeshData;
+using assets::MeshHandle;
+using assets::Vertex;
+
+constexpr float kTolerance = 1e-5f;
+
+// A hand-built view: renderables, meshes, the items in the order a sort would give them, and the
+// output arrays one plan would own.
+struct Scene {
+    RenderableSoa renderables;
+    assets::MeshLibrary meshes;
+    std::vector<std::uint8_t> attributes{3, 3, 3, 3}; // per material
+    std::vector<std::uint8_t> lights_affecting;       // empty: deferred
+    std::vector<DrawItem> items;
+
+    std::vector<DrawCommand> draws;
+    std::vector<ObjectGpu> objects;
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+
+    std::uint32_t add(MeshHandle mesh, std::uint32_t material, const glm::mat4& world, std::uint32_t light = kNoLight) {
+        const auto index = static_cast<std::uint32_t>(renderables.size());
+        renderables.world.push_back(world);
+        renderables.world_bounds.push_back({});
+        renderables.mesh.push_back(mesh);
+        renderables.material.push_back(material);
+        renderables.mirrored.push_back(glm::determinant(glm::mat3(world)) < 0.0f ? 1 : 0);
+        items.push_back({0, index, light});
+        return index;
+    }
+
+    void forward(std::uint8_t lights_per_object) { lights_affecting.assign(renderables.size(), lights_per_object); }
+
+    void build(bool dynamic_batching, bool instancing) {
+        BatchOutput out{draws, objects, vertices, indices};
+        build_draws(items, {renderables, meshes, attributes, lights_affecting}, {dynamic_batching, instancing}, out);
+    }
+};
+
+glm::mat4 placed(int i, float scale = 1.0f) {
+    const glm::vec3 position(static_cast<float>(i % 11) * 2.0f, 0.5f * static_cast<float>(i % 3),
+                             static_cast<float>(i / 11) * 2.0f);
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), position);
+    m = glm::rotate(m, 0.3f * static_cast<float>(i), glm::normalize(glm::vec3(1.0f, 2.0f, 0.5f)));
+    return glm::scale(m, glm::vec3(scale, scale * 1.5f, scale * 0.75f));
+}
+
+// A UV sphere with (rings + 1) * (segments + 1) vertices: any vertex count the tests need.
+MeshData sphere(int rings, int segments) { return assets::make_uv_sphere(0.5f, rings, segments); }
+
+void expect_vec_near(const glm::vec3& a, const glm::vec3& b, float tolerance = kTolerance) {
+    EXPECT_NEAR(a.x, b.x, tolerance);
+    EXPECT_NEAR(a.y, b.y, tolerance);
+    EXPECT_NEAR(a.z, b.z, tolerance);
+}
+
+// Every triangle corner of the frame in world space (position, unit normal), in draw order: what
+// the GPU would rasterise, whether the geometry was batched on the CPU or transformed per object.
+struct Corner {
+    glm::vec3 position;
+    glm::vec3 normal;
+};
+
+std::vector<Corner> world_triangles(const Scene& s) {
+    std::vector<Corner> corners;
+    for (const DrawCommand& draw : s.draws) {
+        for (std::uint32_t instance = 0; instance < draw.instance_count; ++instance) {
+            const ObjectGpu& object = s.objects[draw.first_object + instance];
+            const glm::mat3 normal_matrix(glm::vec3(object.normal_matrix[0]), glm::vec3(object.normal_matrix[1]),
+                                          glm::vec3(object.normal_matrix[2]));
+            const auto emit = [&](const Vertex& v) {
+                corners.push_back(
+                    {glm::vec3(object.model * glm::vec4(v.position, 1.0f)), glm::normalize(normal_matrix * v.normal)});
+            };
+            if (draw.mesh == kDynamicBatch) {
+                for (std::uint32_t i = 0; i < draw.index_count; ++i) {
+                    emit(s.vertices[draw.vertex_offset + s.indices[draw.first_index + i]]);
+                }
+            } else {
+                const MeshData& mesh = s.meshes.get(draw.mesh);
+                for (const std::uint32_t i : mesh.indices) emit(mesh.vertices[i]);
+            }
+        }
+    }
+    return corners;
+}
+
+std::uint32_t covered_objects(const Scene& s) {
+    std::uint32_t n = 0;
+    for (const DrawCommand& draw : s.draws) n += draw.batched_objects;
+    return n;
+}
+
+Scene cubes(int count, std::uint32_t material = 0) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    for (int i = 0; i < count; ++i) s.add(cube, material, placed(i));
+    return s;
+}
+
+TEST(Batching, DeferredCubesBatchDynamicallyWithTheUnbatchedGeometry) {
+    Scene batched = cubes(66);
+    batched.build(/*dynamic_batching=*/true, /*instancing=*/false);
+    Scene unbatched = cubes(66);
+    unbatched.build(false, false);
+
+    ASSERT_EQ(unbatched.draws.size(), 66u);
+    ASSERT_EQ(batched.draws.size(), 1u); // 66 * 24 vertices fit one batch
+    const DrawCommand& draw = batched.draws[0];
+    EXPECT_EQ(draw.mesh, kDynamicBatch);
+    EXPECT_EQ(draw.break_reason, BreakReason::FirstInPass);
+    EXPECT_EQ(draw.batched_objects, 66u);
+    EXPECT_EQ(draw.instance_count, 1u);
+    EXPECT_EQ(draw.index_count, 66u * 36u);
+    EXPECT_EQ(batched.vertices.size(), 66u * 24u);
+    ASSERT_EQ(batched.objects.size(), 1u);
+    EXPECT_EQ(batched.objects[0].model, glm::mat4(1.0f));
+    EXPECT_EQ(batched.objects[0].material, 0u);
+    EXPECT_EQ(covered_objects(batched), 66u);
+
+    // One vertex by hand: cube 40's vertex 5, by the object's model and normal matrix.
+    const MeshData& cube = batched.meshes.get(0);
+    const glm::mat4 model = placed(40);
+    const Vertex& v = batched.vertices[40 * 24 + 5];
+    expect_vec_near(v.position, glm::vec3(model * glm::vec4(cube.vertices[5].position, 1.0f)));
+    const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+    expect_vec_near(v.normal, glm::normalize(normal_matrix * cube.vertices[5].normal));
+    EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, kTolerance);
+    EXPECT_EQ(v.uv, cube.vertices[5].uv);
+
+    const auto a = world_triangles(batched);
+    const auto b = world_triangles(unbatched);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        expect_vec_near(a[i].position, b[i].position);
+        expect_vec_near(a[i].normal, b[i].normal);
+    }
+}
+
+TEST(Batching, ForwardObjectsLitByTwoLightsAreNotDynamicallyBatched) {
+    Scene s = cubes(66);
+    s.forward(2);
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 66u);
+    EXPECT_EQ(s.draws[0].break_reason, BreakReason::FirstInPass);
+    for (std::size_t i = 1; i < s.draws.size(); ++i) {
+        EXPECT_EQ(s.draws[i].break_reason, BreakReason::MultipleLights) << i;
+        EXPECT_EQ(s.draws[i].mesh, 0u);
+    }
+    EXPECT_TRUE(s.vertices.empty());
+
+    // One light each: the forward path batches like deferred.
+    Scene one = cubes(66);
+    one.forward(1);
+    one.build(true, false);
+    EXPECT_EQ(one.draws.size(), 1u);
+    EXPECT_EQ(one.draws[0].batched_objects, 66u);
+}
+
+TEST(Batching, InstancingDrawsTheCubesOnceEvenWithSeveralLights) {
+    for (const bool forward : {false, true}) {
+        Scene s = cubes(66);
+        if (forward) s.forward(2);
+        s.build(true, true);
+        ASSERT_EQ(s.draws.size(), 1u);
+        const DrawCommand& draw = s.draws[0];
+        EXPECT_EQ(draw.mesh, 0u);
+        EXPECT_EQ(draw.instance_count, 66u);
+        EXPECT_EQ(draw.batched_objects, 66u);
+        EXPECT_EQ(draw.first_object, 0u);
+        ASSERT_EQ(s.objects.size(), 66u);
+        for (int i = 0; i < 66; ++i) EXPECT_EQ(s.objects[static_cast<std::size_t>(i)].model, placed(i));
+        EXPECT_TRUE(s.vertices.empty()) << "instancing takes precedence over dynamic batching";
+    }
+}
+
+TEST(Batching, SpheresAreInstancedButNeverDynamicallyBatched) {
+    for (const bool instancing : {false, true}) {
+        Scene s;
+        const MeshHandle ball = s.meshes.add(sphere(16, 32));
+        ASSERT_EQ(s.meshes.get(ball).vertices.size(), 561u);
+        for (int i = 0; i < 10; ++i) s.add(ball, 0, placed(i));
+        s.build(true, instancing);
+        if (instancing) {
+            ASSERT_EQ(s.draws.size(), 1u);
+            EXPECT_EQ(s.draws[0].instance_count, 10u);
+        } else {
+            ASSERT_EQ(s.draws.size(), 10u);
+            for (std::size_t i = 1; i < 10; ++i) EXPECT_EQ(s.draws[i].break_reason, BreakReason::TooManyVertices);
+        }
+        EXPECT_TRUE(s.vertices.empty());
+    }
+}
+
+// Draws for `count` copies of a sphere with the given vertex count, shader reading `attributes`.
+std::size_t draws_for(int rings, int segments, std::uint8_t attributes, std::size_t expected_vertices) {
+    Scene s;
+    const MeshHandle mesh = s.meshes.add(sphere(rings, segments));
+    EXPECT_EQ(s.meshes.get(mesh).vertices.size(), expected_vertices);
+    s.attributes = {attributes};
+    for (int i = 0; i < 4; ++i) s.add(mesh, 0, placed(i));
+    s.build(true, false);
+    if (s.draws.size() > 1) {
+        EXPECT_EQ(s.draws[1].break_reason, BreakReason::TooManyVertices);
+    }
+    return s.draws.size();
+}
+
+TEST(Batching, VertexAndAttributeLimitsFollowUnity) {
+    EXPECT_EQ(draws_for(15, 14, 4, 240), 4u) << "240 vertices x 4 attributes = 960 > 900";
+    EXPECT_EQ(draws_for(15, 14, 3, 240), 1u) << "240 x 3 = 720";
+    EXPECT_EQ(draws_for(12, 22, 3, 299), 1u) << "299 x 3 = 897";
+    EXPECT_EQ(draws_for(14, 19, 3, 300), 4u) << "300 x 3 = 900 is not below 900";
+    EXPECT_EQ(draws_for(14, 19, 2, 300), 1u) << "300 vertices is the inclusive vertex limit";
+    EXPECT_EQ(draws_for(6, 42, 2, 301), 4u) << "over 300 vertices, whatever the attributes";
+
+    // A material the table does not describe counts as reading every attribute (4).
+    Scene s;
+    const MeshHandle mesh = s.meshes.add(sphere(15, 14));
+    s.attributes.clear();
+    for (int i = 0; i < 3; ++i) s.add(mesh, 0, placed(i));
+    s.build(true, false);
+    EXPECT_EQ(s.draws.size(), 3u);
+}
+
+TEST(Batching, MirroredScaleBreaksAndMirroredBatchesKeepOutwardWinding) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    for (int i = 0; i < 3; ++i) s.add(cube, 0, placed(i));
+    const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
+    for (int i = 3; i < 6; ++i) s.add(cube, 0, placed(i) * mirror);
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::MirroredScale);
+    EXPECT_EQ(s.draws[0].batched_objects, 3u);
+    EXPECT_EQ(s.draws[1].batched_objects, 3u);
+
+    // Both batches draw with the standard winding: every triangle's counter-clockwise face normal
+    // agrees with its (outward) vertex normals, and the mirrored tangents flipped handedness.
+    for (const DrawCommand& draw : s.draws) {
+        ASSERT_EQ(draw.mesh, kDynamicBatch);
+        EXPECT_EQ(glm::determinant(s.objects[draw.first_object].model), 1.0f);
+        for (std::uint32_t t = 0; t < draw.index_count; t += 3) {
+            const Vertex& a = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t]];
+            const Vertex& b = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t + 1]];
+            const Vertex& c = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t + 2]];
+            const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
+            ASSERT_GT(glm::dot(face, a.normal), 0.0f) << "triangle " << t / 3;
+        }
+    }
+    const Vertex& plain = s.vertices[s.draws[0].vertex_offset];
+    const Vertex& flipped = s.vertices[s.draws[1].vertex_offset];
+    EXPECT_EQ(flipped.tangent.w, -plain.tangent.w);
+}
+
+TEST(Batching, DifferentMaterialsBreak) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    for (int i = 0; i < 4; ++i) s.add(cube, i < 2 ? 0 : 1, placed(i));
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMaterial);
+    EXPECT_EQ(s.draws[0].material, 0u);
+    EXPECT_EQ(s.draws[1].material, 1u);
+    EXPECT_EQ(s.objects[s.draws[1].first_object].material, 1u);
+
+    // Instanced too.
+    s.draws.clear();
+    s.objects.clear();
+    s.build(true, true);
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMaterial);
+    EXPECT_EQ(s.draws[1].instance_count, 2u);
+}
+
+TEST(Batching, DifferentLightsBreak) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    for (int i = 0; i < 4; ++i) s.add(cube, 0, placed(i), i < 2 ? 0u : 1u);
+    s.forward(1);
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentLight);
+    EXPECT_EQ(s.draws[0].light, 0u);
+    EXPECT_EQ(s.draws[1].light, 1u);
+    EXPECT_EQ(s.draws[1].mesh, kDynamicBatch);
+}
+
+TEST(Batching, TheOpenDrawItselfMustQualifyToStartABatch) {
+    Scene s;
+    const MeshHandle ball = s.meshes.add(sphere(16, 32));
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    s.add(ball, 0, placed(0)); // too big to start a batch
+    s.add(cube, 0, placed(1));
+    s.add(cube, 0, placed(2)); // lit by two lights
+    s.add(cube, 0, placed(3));
+    s.add(cube, 0, placed(4));
+    s.forward(1);
+    s.lights_affecting[2] = 2;
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 4u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::TooManyVertices);
+    EXPECT_EQ(s.draws[2].break_reason, BreakReason::MultipleLights);
+    EXPECT_EQ(s.draws[3].break_reason, BreakReason::MultipleLights) << "its neighbour before it has two lights";
+    EXPECT_EQ(s.draws[3].batched_objects, 2u);
+    EXPECT_EQ(s.draws[3].mesh, kDynamicBatch);
+}
+
+TEST(Batching, NoItemsAppendNothing) {
+    Scene s = cubes(3);
+    s.items.clear();
+    s.build(true, true);
+    EXPECT_TRUE(s.draws.empty());
+    EXPECT_TRUE(s.objects.empty());
+}
+
+TEST(Batching, BatchIsFullAt32768Vertices) {
+    Scene s = cubes(3000); // 24 vertices each: 1365 cubes (32760 vertices) per batch
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 3u);
+    EXPECT_EQ(s.draws[0].batched_objects, 1365u);
+    EXPECT_EQ(s.draws[1].batched_objects, 1365u);
+    EXPECT_EQ(s.draws[2].batched_objects, 270u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::BatchFull);
+    EXPECT_EQ(s.draws[2].break_reason, BreakReason::BatchFull);
+    EXPECT_EQ(s.draws[1].vertex_offset, 1365u * 24u);
+
+    // The limit is inclusive: 128 meshes of 256 vertices fill one batch exactly, the 129th starts one.
+    Scene exact;
+    const MeshHandle mesh = exact.meshes.add(sphere(15, 15));
+    ASSERT_EQ(exact.meshes.get(mesh).vertices.size(), 256u);
+    for (int i = 0; i < 129; ++i) exact.add(mesh, 0, placed(i));
+    exact.build(true, false);
+    ASSERT_EQ(exact.draws.size(), 2u);
+    EXPECT_EQ(exact.draws[0].batched_objects, 128u);
+    EXPECT_EQ(exact.draws[1].break_reason, BreakReason::BatchFull);
+    EXPECT_EQ(exact.draws[1].mesh, mesh) << "the lone 129th stays an ordinary draw";
+    EXPECT_EQ(exact.vertices.size(), kMaxBatchVertices);
+}
+
+TEST(Batching, BothSwitchesOffGiveOneDrawPerItem) {
+    Scene s = cubes(10);
+    s.build(false, false);
+    ASSERT_EQ(s.draws.size(), 10u);
+    ASSERT_EQ(s.objects.size(), 10u);
+    EXPECT_EQ(s.draws[0].break_reason, BreakReason::FirstInPass);
+    for (std::uint32_t i = 1; i < 10; ++i) {
+        EXPECT_EQ(s.draws[i].break_reason, BreakReason::BatchingDisabled);
+        EXPECT_EQ(s.draws[i].first_object, i);
+        EXPECT_EQ(s.draws[i].mesh, 0u);
+    }
+    EXPECT_TRUE(s.vertices.empty());
+}
+
+TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    s.add(cube, 0, placed(0));
+    s.add(cube, 0, placed(1));
+    s.add(cube, 1, placed(2)); // nothing joins it
+    s.build(true, false);
+    ASSERT_EQ(s.draws.size(), 2u);
+    EXPECT_EQ(s.draws[0].mesh, kDynamicBatch);
+    EXPECT_EQ(s.draws[1].mesh, cube);
+    EXPECT_EQ(s.draws[1].batched_objects, 1u);
+    EXPECT_EQ(s.objects[s.draws[1].first_object].model, placed(2));
+    EXPECT_EQ(s.vertices.size(), 48u) << "only the two batched cubes were transformed";
+}
+
+TEST(Batching, DifferentMeshesBatchDynamicallyButNeedTheSameMeshToInstance) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle plane = s.meshes.add(assets::make_plane(1.0f, 2));
+    s.add(cube, 0, placed(0));
+    s.add(plane, 0, placed(1));
+    s.add(cube, 0, placed(2));
+    s.build(true, true); // no two neighbours share a mesh: dynamic batching merges all three
+    ASSERT_EQ(s.draws.size(), 1u);
+    EXPECT_EQ(s.draws[0].batched_objects, 3u);
+    EXPECT_EQ(s.draws[0].index_count, 36u + 24u + 36u);
+
+    s.draws.clear();
+    s.objects.clear();
+    s.build(false, true); // instancing only
+    ASSERT_EQ(s.draws.size(), 3u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMesh);
+    EXPECT_EQ(s.draws[2].break_reason, BreakReason::DifferentMesh);
+}
+
+TEST(Batching, InstancingTakesPrecedenceOverDynamicBatching) {
+    Scene s;
+    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle plane = s.meshes.add(assets::make_plane(1.0f, 1));
+    const MeshHandle other = s.meshes.add(assets::make_plane(1.0f, 2));
+    s.add(plane, 0, placed(0));
+    for (int i = 1; i <= 3; ++i) s.add(cube, 0, placed(i));
+    s.add(plane, 0, placed(4));
+    s.add(other, 0, placed(5));
+    s.build(true, true);
+    ASSERT_EQ(s.draws.size(), 3u);
+    EXPECT_EQ(s.draws[0].mesh, plane); // alone before the run: an ordinary draw
+    EXPECT_EQ(s.draws[1].mesh, cube);
+    EXPECT_EQ(s.draws[1].instance_count, 3u);
+    EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMesh);
+    EXPECT_EQ(s.draws[2].mesh, kDynamicBatch); // the two lone planes after it batch
+    EXPECT_EQ(s.draws[2].break_reason, BreakReason::DifferentMesh);
+    EXPECT_EQ(s.draws[2].batched_objects, 2u);
+    EXPECT_EQ(covered_objects(s), 6u);
+}
+
+// Over a shuffled mix of everything: objects follow the draws contiguously, every item is covered
+// once, and every index stays inside its batch.
+TEST(Batching, ObjectsAreContiguousAndIndicesInRange) {
+    std::mt19937 rng(21);
+    for (const bool dynamic : {false, true}) {
+        for (const bool instancing : {false, true}) {
+            Scene s;
+            const MeshHandle meshes[] = {s.meshes.add(assets::make_cube()), s.meshes.add(assets::make_plane(1.0f, 3)),
+                                         s.meshes.add(sphere(16, 32))};
+            const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f));
+            for (int i = 0; i < 2000; ++i) {
+                const glm::mat4 world = rng() % 7 == 0 ? placed(i) * mirror : placed(i);
+                // Runs of repeated state, as a sort gives them.
+                const std::uint32_t group = static_cast<std::uint32_t>(i / 5);
+                s.add(meshes[group % 3], group % 4, world, (rng() % 9 == 0) ? 1u : kNoLight);
+            }
+            s.forward(1);
+            s.lights_affecting[17] = 3;
+            // Earlier passes' output stays put: this run appends after it.
+            s.objects.resize(5);
+            s.vertices.resize(7);
+            s.indices.resize(9);
+            s.draws.resize(2);
+            s.build(dynamic, instancing);
+
+            EXPECT_EQ(s.draws[2].break_reason, BreakReason::FirstInPass);
+            std::uint32_t next_object = 5;
+            std::uint32_t covered = 0;
+            for (std::size_t d = 2; d < s.draws.size(); ++d) {
+                const DrawCommand& draw = s.draws[d];
+                ASSERT_EQ(draw.first_object, next_object) << d;
+                next_object += draw.instance_count;
+                covered += draw.batched_objects;
+                ASSERT_EQ(s.objects[draw.first_object].material, draw.material);
+                if (draw.mesh == kDynamicBatch) {
+                    ASSERT_EQ(draw.instance_count, 1u);
+                    ASSERT_GE(draw.batched_objects, 2u);
+                    ASSERT_GE(draw.vertex_offset, 7u);
+                    ASSERT_GE(draw.first_index, 9u);
+                    ASSERT_LE(draw.first_index + draw.index_count, s.indices.size());
+                    for (std::uint32_t i = 0; i < draw.index_count; ++i) {
+                        const std::uint32_t v = draw.vertex_offset + s.indices[draw.first_index + i];
+                        ASSERT_LT(v, s.vertices.size());
+                    }
+                } else {
+                    ASSERT_EQ(draw.batched_objects, draw.instance_count);
+                    ASSERT_LT(draw.mesh, s.meshes.size());
+                }
+            }
+            EXPECT_EQ(next_object, s.objects.size());
+            EXPECT_EQ(covered, 2000u);
+        }
+    }
+}
+
+TEST(Batching, NormalMatrixIsTheInverseTranspose) {
+    const glm::mat4 model = placed(7, 2.5f);
+    const ObjectGpu object = make_object_gpu(model, 3);
+    const glm::mat3 expected = glm::transpose(glm::inverse(glm::mat3(model)));
+    for (int c = 0; c < 3; ++c) {
+        expect_vec_near(glm::vec3(object.normal_matrix[c]), expected[c]);
+        EXPECT_EQ(object.normal_matrix[c].w, 0.0f);
+    }
+    EXPECT_EQ(object.model, model);
+    EXPECT_EQ(object.material, 3u);
+    EXPECT_EQ(object.probe[0], kNoObjectProbe);
+    EXPECT_EQ(object.probe[1], kNoObjectProbe);
+    EXPECT_EQ(object.probe_weight, 1.0f);
+
+    // Mirrored: the inverse-transpose keeps normals pointing out of the flipped surface.
+    const glm::mat4 mirrored = glm::scale(model, glm::vec3(-1.0f, 1.0f, 1.0f));
+    const ObjectGpu m = make_object_gpu(mirrored, 0);
+    const glm::mat3 expected_mirrored = glm::transpose(glm::inverse(glm::mat3(mirrored)));
+    for (int c = 0; c < 3; ++c) expect_vec_near(glm::vec3(m.normal_matrix[c]), expected_mirrored[c]);
+
+    // Flattened to nothing on one axis: finite, and it still points the flat side's normal up.
+    const ObjectGpu flat = make_object_gpu(glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.0f, 2.0f)), 0);
+    for (int c = 0; c < 3; ++c) {
+        for (int r = 0; r < 3; ++r) EXPECT_TRUE(std::isfinite(flat.normal_matrix[c][r]));
+    }
+    EXPECT_GT(flat.normal_matrix[1].y, 0.0f);
+}
+
+} // namespace
+} // namespace engine::render
