@@ -92,8 +92,17 @@ void build_demo(SceneWorld& world) {
     add_renderable(world, cube, blue, glm::vec3(2.5f, 0.5f, -0.5f), glm::vec3(1.0f, 1.0f, 2.0f),
                    glm::angleAxis(glm::radians(-20.0f), glm::vec3(0, 1, 0)));
     add_renderable(world, sphere, gold, glm::vec3(1.4f, 0.6f, 2.4f), glm::vec3(1.2f));
+    // A low wall of small stones with one material: with one light they batch (dynamically, or
+    // instanced when the mirrored one is left aside).
+    const scene::MaterialHandle stone = add_material(world, glm::vec3(0.45f, 0.42f, 0.38f), 0.0f, 0.3f);
+    for (int i = 0; i < 8; ++i) {
+        const float x = -4.2f + 1.2f * float(i);
+        const glm::vec3 scale = i == 5 ? glm::vec3(-0.4f, 0.3f, 0.4f) : glm::vec3(0.4f, 0.3f + 0.05f * float(i % 3), 0.4f);
+        add_renderable(world, cube, stone, glm::vec3(x, 0.15f, 3.6f), scale,
+                       glm::angleAxis(glm::radians(10.0f * float(i)), glm::vec3(0, 1, 0)));
+    }
     add_directional_light(world, glm::vec3(-0.4f, -1.0f, 0.6f), glm::vec3(1.0f, 0.96f, 0.88f), 1.0f);
-    add_camera(world, glm::vec3(0.0f, 4.0f, 8.0f), glm::vec3(0.0f, 0.5f, 0.0f), false);
+    add_camera(world, glm::vec3(0.0f, 4.0f, 8.0f), glm::vec3(0.0f, 0.5f, 0.0f), true);
 }
 
 // Catlike Coding's Shadows scene (Rendering 7, used by the deferred tutorial): 66 objects, cubes and

@@ -62,13 +62,20 @@ DemoRun run_demo(const DemoOptions& options) {
     engine::vulkan::Backend backend(backend_options);
     backend.upload_meshes(world->meshes);
 
-    const auto& camera = world->registry.get<engine::scene::Camera>(world->camera);
+    // Graphics settings: the device picks the default tier; --tier emulates another one.
+    engine::render::QualitySettings quality(backend.device_caps());
+    if (options.tier != 0) quality.emulate(options.tier);
+    engine::render::ViewOverrides overrides;
+    if (options.path == PathChoice::Forward) overrides.path = engine::render::RenderingPath::Forward;
+    if (options.path == PathChoice::Deferred) overrides.path = engine::render::RenderingPath::Deferred;
+    overrides.hdr = options.hdr;
+
     engine::render::PlanRequest request;
     request.camera = world->camera;
-    request.path = options.path == PathChoice::Deferred ? engine::render::RenderingPath::Deferred
-                                                        : engine::render::RenderingPath::Forward;
-    request.hdr = options.hdr.value_or(camera.hdr);
+    request.batching.instancing = options.instancing;
+    request.batching.dynamic_batching = options.dynamic_batching;
     request.environment = world->environment;
+    engine::render::FramePlanner planner;
 
     const int frame_count = options.frames > 0 ? options.frames : (headless ? 1 : INT_MAX);
     const bool want_image = headless || !options.screenshot.empty();
@@ -89,7 +96,9 @@ DemoRun run_demo(const DemoOptions& options) {
             continue;
         }
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
-        plan = engine::render::plan_frame(world->registry, world->materials, request);
+        request.view = engine::render::resolve_view_settings(
+            quality, world->registry.get<engine::scene::Camera>(world->camera), overrides);
+        planner.plan(world->registry, world->materials, world->meshes, request, plan);
         const double plan_ms = ms_since(started);
         const bool last = frame + 1 == frame_count;
         const engine::vulkan::FrameResult result = backend.render(plan, {.capture = last && want_image});
@@ -107,7 +116,8 @@ DemoRun run_demo(const DemoOptions& options) {
     DemoRun run;
     run.validation_errors = backend.validation_errors();
     context.scene = world->name;
-    context.tier = options.tier != 0 ? options.tier : 3; // tier selection arrives with the tier settings
+    context.tier = quality.active_tier();
+    context.instancing = options.instancing;
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();

@@ -19,6 +19,8 @@ struct DemoOptions {
     int frames = -1;        // -1 = 1 frame headless, until closed in a window
     std::string screenshot; // PNG written after the last frame
     std::string report;     // JSON frame report written after the last frame
+    bool instancing = true;               // off = exactly Unity's batching (dynamic batching only)
+    bool dynamic_batching = true;         // Unity's Player setting of the same name
     bool validation = true;
     bool vsync = true;
     std::string device; // substring of the device name; empty = best

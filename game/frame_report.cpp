@@ -33,7 +33,43 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["device"] = context.device;
     report["passes"] = passes;
     report["drawCalls"] = {{"total", plan.draw_call_count()}, {"byPass", by_pass}};
-    report["objects"] = plan.objects.size();
+    report["msaaSamples"] = plan.msaa_samples;
+    report["instancing"] = context.instancing;
+    const engine::render::FrameStats& s = plan.stats;
+    report["stats"] = {
+        {"renderables", s.renderables},
+        {"visibleObjects", s.visible_objects},
+        {"queues",
+         {{"gbuffer", s.gbuffer_objects},
+          {"forward", s.forward_objects},
+          {"forwardOpaque", s.forward_opaque_objects},
+          {"transparent", s.transparent_objects}}},
+        {"lights",
+         {{"visible", s.visible_lights},
+          {"directional", s.directional_lights},
+          {"point", s.point_lights},
+          {"spot", s.spot_lights},
+          {"volumeBatches", s.light_volume_batches}}},
+        {"reflectionProbes", s.visible_probes},
+        {"batches", s.batches},
+        {"batchedObjects", s.batched_objects},
+    };
+    // Frame-debugger style: one event per draw, in execution order.
+    nlohmann::json events = nlohmann::json::array();
+    for (const engine::render::PassPlan& pass : plan.passes) {
+        for (const engine::render::DrawCommand& draw : pass.draws) {
+            events.push_back({{"pass", std::string(pass_name(pass.id))},
+                              {"mesh", std::string(engine::render::mesh_label(draw.mesh))},
+                              {"meshId", draw.mesh},
+                              {"material", draw.material},
+                              {"light", draw.light == engine::render::kNoLight ? nlohmann::json(nullptr)
+                                                                               : nlohmann::json(draw.light)},
+                              {"instances", draw.instance_count},
+                              {"batchedObjects", draw.batched_objects},
+                              {"breakReason", std::string(engine::render::break_reason_name(draw.break_reason))}});
+        }
+    }
+    report["events"] = std::move(events);
     report["validationEnabled"] = context.validation_enabled;
     report["validationErrors"] = context.validation_errors;
     report["timings"] = {

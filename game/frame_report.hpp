@@ -18,6 +18,7 @@ struct ReportContext {
     std::string device;
     std::uint32_t validation_errors = 0;
     bool validation_enabled = false;
+    bool instancing = true;
     std::vector<double> frame_ms;     // wall time of each frame, GPU work included
     std::vector<double> cpu_frame_ms; // CPU time of each frame: planning plus command recording
 };

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
     game::DemoOptions options;
     CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};
     // Validation is on by default in development builds and off in Release (timing) builds.
-    std::string path = "use-tier", hdr = "tier", size = "1280x720", vsync = "on";
+    std::string path = "use-tier", hdr = "tier", size = "1280x720", vsync = "on", instancing = "on",
+                dynamic_batching = "on";
     std::string validation = ENGINE_VALIDATION_DEFAULT ? "on" : "off";
     app.add_option("--scene", options.scene, "Built-in scene name or glTF file")->capture_default_str();
     app.add_option("--path", path, "Rendering path")
@@ -48,6 +49,12 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
     app.add_option("--device", options.device, "Use the device whose name contains this text");
+    app.add_option("--instancing", instancing, "GPU instancing (off: Unity's dynamic batching only)")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    app.add_option("--dynamic-batching", dynamic_batching, "Unity's dynamic batching of small meshes")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
 
     try {
         app.parse(argc, argv);
@@ -68,6 +75,8 @@ int main(int argc, char** argv) {
         options.screenshot = "demo.png";
     }
     options.vsync = vsync == "on";
+    options.instancing = instancing == "on";
+    options.dynamic_batching = dynamic_batching == "on";
 
     try {
         const game::DemoRun run = game::run_demo(options);

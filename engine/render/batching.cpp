@@ -283,6 +283,7 @@ private:
     void convert_to_batch(const assets::MeshData& mesh) {
         DrawCommand& draw = out_.draws[open_.draw];
         draw.mesh = kDynamicBatch;
+        draw.mirrored = false; // batched geometry is re-wound counter-clockwise in world space
         draw.vertex_offset = static_cast<std::uint32_t>(out_.batched_vertices.size());
         draw.first_index = static_cast<std::uint32_t>(out_.batched_indices.size());
         draw.index_count = 0;
@@ -313,6 +314,7 @@ private:
         draw.instance_count = draw.batched_objects = static_cast<std::uint32_t>(items.size());
         draw.break_reason = reason;
         draw.light = key.light;
+        draw.mirrored = key.mirrored != 0;
         out_.draws.push_back(draw);
         for (const DrawItem& item : items) {
             out_.objects.emplace_back(ObjectSource{in_.renderables.world[item.index], key.material});

@@ -52,6 +52,17 @@ std::string_view break_reason_name(BreakReason reason) {
     return "unknown";
 }
 
+std::string_view mesh_label(assets::MeshHandle mesh) {
+    switch (mesh) {
+        case kFullscreenTriangle: return "full-screen triangle";
+        case kDynamicBatch: return "dynamic batch";
+        case kLightSphere: return "light sphere";
+        case kLightPyramid: return "light pyramid";
+        case kReflectionProbeBox: return "reflection probe box";
+        default: return "mesh";
+    }
+}
+
 std::size_t FramePlan::draw_call_count() const {
     std::size_t total = 0;
     for (const PassPlan& pass : passes) total += pass.draws.size();

@@ -63,6 +63,9 @@ inline constexpr assets::MeshHandle kLightPyramid = 0xFFFFFFF3u;
 inline constexpr assets::MeshHandle kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 
+// "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
+std::string_view mesh_label(assets::MeshHandle mesh);
+
 // GPU-ready per-object data (std430, 128 bytes): the shaders index it by gl_InstanceIndex.
 struct ObjectGpu {
     glm::mat4 model;
@@ -93,6 +96,31 @@ struct LightGpu {
 };
 static_assert(sizeof(LightGpu) == 48);
 
+// GPU-ready reflection probe (std430, 32 bytes): the influence box (not grown) and how to blend.
+struct ProbeGpu {
+    glm::vec4 box_min_blend;      // xyz box min, w blend distance
+    glm::vec4 box_max_projection; // xyz box max, w 1 = box projection
+};
+static_assert(sizeof(ProbeGpu) == 32);
+
+// What the frontend saw and did this frame, for stats panels and tests.
+struct FrameStats {
+    std::uint32_t renderables = 0;     // before culling
+    std::uint32_t visible_objects = 0; // after culling
+    std::uint32_t gbuffer_objects = 0;
+    std::uint32_t forward_objects = 0;       // forward path: opaque and cutout objects
+    std::uint32_t forward_opaque_objects = 0; // deferred path: opaque objects without a deferred pass
+    std::uint32_t transparent_objects = 0;
+    std::uint32_t visible_lights = 0;
+    std::uint32_t directional_lights = 0;
+    std::uint32_t point_lights = 0;
+    std::uint32_t spot_lights = 0;
+    std::uint32_t light_volume_batches = 0;
+    std::uint32_t visible_probes = 0;
+    std::uint32_t batches = 0;        // draws that cover more than one object
+    std::uint32_t batched_objects = 0; // objects those draws cover
+};
+
 // Per-frame constants (std140 uniform block, mirrored in shaders/frame.glsl).
 struct FrameConstants {
     glm::mat4 view;
@@ -116,6 +144,7 @@ struct DrawCommand {
     std::uint32_t batched_objects = 1; // objects this one draw covers (instances or a dynamic batch)
     BreakReason break_reason = BreakReason::FirstInPass;
     std::uint32_t light = kNoLight;    // forward add / light passes: index into FramePlan::lights
+    bool mirrored = false;             // negative-determinant objects: their triangles wind clockwise
     // kDynamicBatch only: the range in batched_indices, whose values are relative to vertex_offset.
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
@@ -131,10 +160,14 @@ struct FramePlan {
     RenderingPath path = RenderingPath::Forward;
     bool hdr = false;
     std::string path_fallback_reason; // empty unless the requested path could not be used
+    int tier = 3;
+    int msaa_samples = 1;
+    FrameStats stats;
     FrameConstants constants{};
     std::vector<ObjectGpu> objects;
     std::vector<MaterialGpu> materials;
     std::vector<LightGpu> lights;                 // the view's visible lights
+    std::vector<ProbeGpu> probes;                 // the view's visible reflection probes
     std::vector<assets::Vertex> batched_vertices; // dynamic batches, already in world space
     std::vector<std::uint32_t> batched_indices;
     std::vector<PassPlan> passes; // in execution order, only the passes that run this frame

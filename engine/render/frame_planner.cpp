@@ -1,29 +1,45 @@
 #include "engine/render/frame_planner.hpp"
 
+#include <algorithm>
+
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
-#include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
 #include "engine/core/error.hpp"
-#include "engine/scene/camera.hpp"
-#include "engine/scene/light.hpp"
-#include "engine/scene/mesh.hpp"
-#include "engine/scene/transform.hpp"
+#include "engine/render/culling.hpp"
 
 namespace engine::render {
 namespace {
 
-ObjectGpu make_object(const glm::mat4& model, std::uint32_t material) {
-    ObjectGpu object{};
-    object.model = model;
-    const glm::mat3 normal = glm::transpose(glm::inverse(glm::mat3(model)));
-    for (int c = 0; c < 3; ++c) object.normal_matrix[c] = glm::vec4(normal[c], 0.0f);
-    object.material = material;
-    return object;
+// Shader variants in the key's pipeline field: a transparent object's base draw (0) precedes its
+// additive draws (1) at equal depth.
+constexpr std::uint8_t kBasePipeline = 0;
+constexpr std::uint8_t kAddPipeline = 1;
+
+LightGpu to_gpu(const LightSoa& lights, std::uint32_t i) {
+    LightGpu gpu{};
+    gpu.position_range = glm::vec4(lights.position[i], lights.range[i]);
+    const float half_angle = glm::radians(std::clamp(lights.spot_angle_degrees[i], 1.0f, 179.0f) * 0.5f);
+    gpu.direction_spot = glm::vec4(glm::normalize(lights.direction[i]), std::cos(half_angle));
+    gpu.color_type = glm::vec4(lights.color[i], static_cast<float>(lights.type[i]));
+    return gpu;
 }
 
-std::string entity_name(ecs::Entity entity) {
-    return "entity " + std::to_string(entity.index) + " (generation " + std::to_string(entity.generation) + ")";
+PassPlan& add_pass(FramePlan& plan, PassId id) {
+    plan.passes.push_back(PassPlan{id, {}});
+    return plan.passes.back();
+}
+
+void add_fullscreen_pass(FramePlan& plan, PassId id) {
+    add_pass(plan, id).draws.push_back(DrawCommand{kFullscreenTriangle});
+}
+
+// An instance of a full-screen or volume draw: the model places the unit mesh; `material` carries
+// the light (or probe) index the shader reads.
+std::uint32_t add_volume_object(FramePlan& plan, const glm::mat4& model, std::uint32_t payload) {
+    plan.objects.push_back(make_object_gpu(model, payload));
+    return static_cast<std::uint32_t>(plan.objects.size() - 1);
 }
 
 } // namespace
@@ -39,69 +55,275 @@ MaterialGpu to_gpu(const scene::Material& material) {
     return gpu;
 }
 
-FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials, const PlanRequest& request) {
-    const auto* camera = registry.try_get<scene::Camera>(request.camera);
-    const auto* camera_world = registry.try_get<scene::WorldTransform>(request.camera);
-    if (!registry.alive(request.camera) || !camera || !camera_world) {
-        throw Error("frame plan",
-                    "the camera " + entity_name(request.camera) + " needs Camera and WorldTransform components");
+void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTable& materials,
+                        const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out) {
+    // Extract.
+    const ViewInfo view = extract_view(registry, request.camera, request.aspect);
+    extract_scene(registry, scene_);
+    const RenderableSoa& renderables = scene_.renderables;
+    const LightSoa& lights = scene_.lights;
+
+    out.path = request.view.path;
+    out.hdr = request.view.hdr;
+    out.path_fallback_reason = request.view.fallback_reason;
+    out.tier = request.view.tier;
+    out.msaa_samples = request.view.msaa_samples;
+    out.stats = FrameStats{};
+    out.objects.clear();
+    out.materials.clear();
+    out.lights.clear();
+    out.probes.clear();
+    out.batched_vertices.clear();
+    out.batched_indices.clear();
+    out.passes.clear();
+
+    // Cull.
+    const Frustum frustum = frustum_from_view_projection(view.view_projection);
+    visible_objects_.clear();
+    cull_aabbs(frustum, renderables.world_bounds, visible_objects_);
+    visible_lights_.clear();
+    cull_lights(frustum, lights, visible_lights_);
+
+    // Lights the frame uses, in visible order; draws and volumes refer to their slot.
+    light_slot_.assign(lights.size(), kNoLight);
+    for (const std::uint32_t light : visible_lights_) {
+        light_slot_[light] = static_cast<std::uint32_t>(out.lights.size());
+        out.lights.push_back(to_gpu(lights, light));
+        switch (lights.type[light]) {
+            case scene::LightType::Directional: ++out.stats.directional_lights; break;
+            case scene::LightType::Point: ++out.stats.point_lights; break;
+            case scene::LightType::Spot: ++out.stats.spot_lights; break;
+        }
+    }
+    main_light_ = pick_main_light(lights, visible_lights_);
+    out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
+    out.stats.visible_objects = static_cast<std::uint32_t>(visible_objects_.size());
+    out.stats.visible_lights = static_cast<std::uint32_t>(visible_lights_.size());
+
+    FrameConstants& c = out.constants;
+    c.view = view.view;
+    c.projection = view.projection;
+    c.view_projection = view.view_projection;
+    c.inverse_view_projection = glm::inverse(view.view_projection);
+    c.camera_position = glm::vec4(view.position, 1.0f);
+    c.ambient = glm::vec4(request.environment.ambient, 0.0f);
+    c.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
+    c.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);
+    c.ground = glm::vec4(request.environment.ground, 0.0f);
+    c.main_light_direction = glm::vec4(0.0f);
+    c.main_light_color = glm::vec4(0.0f);
+    if (main_light_ != kNoLight) {
+        c.main_light_direction = glm::vec4(-glm::normalize(lights.direction[main_light_]), 1.0f);
+        c.main_light_color = glm::vec4(lights.color[main_light_], 0.0f);
     }
 
-    FramePlan plan;
-    plan.path = RenderingPath::Forward;
-    plan.hdr = request.hdr;
-    if (request.path == RenderingPath::Deferred) {
-        plan.path_fallback_reason = "the deferred path is not in this build yet; drawing the forward path";
+    out.materials.reserve(materials.size());
+    attributes_per_vertex_.clear();
+    for (const scene::Material& material : materials.materials()) {
+        out.materials.push_back(to_gpu(material));
+        // Dynamic batching counts the attributes the shader reads: the tangent only with a normal map.
+        attributes_per_vertex_.push_back(material.normal_map.valid() ? 4 : 3);
     }
 
-    FrameConstants& constants = plan.constants;
-    constants.view = scene::view_matrix(camera_world->matrix);
-    constants.projection = scene::projection_matrix(*camera, request.aspect);
-    constants.view_projection = constants.projection * constants.view;
-    constants.inverse_view_projection = glm::inverse(constants.view_projection);
-    constants.camera_position = glm::vec4(scene::world_position(camera_world->matrix), 1.0f);
-    constants.ambient = glm::vec4(request.environment.ambient, 0.0f);
-    constants.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
-    constants.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);
-    constants.ground = glm::vec4(request.environment.ground, 0.0f);
+    // Classify into queues and sort once.
+    classify(materials, view, request);
+    radix_sort(items_, scratch_);
 
-    // The forward base pass's main light: the brightest directional light (as Unity picks it).
-    float brightest = -1.0f;
-    registry.view<const scene::Light, const scene::WorldTransform>().each(
-        [&](ecs::Entity, const scene::Light& light, const scene::WorldTransform& world) {
-            if (light.type != scene::LightType::Directional) return;
-            const float brightness = light.intensity * glm::dot(light.color, glm::vec3(0.2126f, 0.7152f, 0.0722f));
-            if (brightness <= brightest) return;
-            brightest = brightness;
-            constants.main_light_direction = glm::vec4(-scene::light_direction(world.matrix), 1.0f);
-            constants.main_light_color = glm::vec4(light.color * light.intensity, 0.0f);
-        });
+    // Passes in execution order.
+    const bool deferred = request.view.path == RenderingPath::Deferred;
+    if (deferred) {
+        add_geometry_pass(PassId::GBuffer, meshes, request, false, out);
+        if (request.view.deferred_reflections == DeferredReflections::BuiltIn) add_reflection_passes(view, out);
+        add_light_passes(view, out);
+        if (!request.view.hdr) add_fullscreen_pass(out, PassId::Final); // decode the LDR light buffer
+        add_fullscreen_pass(out, PassId::Skybox);
+        add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
+    } else {
+        add_geometry_pass(PassId::ForwardBase, meshes, request, true, out);
+        add_geometry_pass(PassId::ForwardAdd, meshes, request, true, out);
+        add_fullscreen_pass(out, PassId::Skybox);
+    }
+    add_geometry_pass(PassId::Transparent, meshes, request, true, out);
+    if (request.view.hdr) add_fullscreen_pass(out, PassId::Post); // HDR -> 8-bit output
 
-    plan.materials.reserve(materials.size());
-    for (const scene::Material& material : materials.materials()) plan.materials.push_back(to_gpu(material));
-
-    PassPlan base{PassId::ForwardBase, {}};
-    registry.view<const scene::MeshRef, const scene::MaterialRef, const scene::WorldTransform>().each(
-        [&](ecs::Entity entity, const scene::MeshRef& mesh, const scene::MaterialRef& material,
-            const scene::WorldTransform& world) {
-            if (!materials.contains(material.material)) {
-                throw Error("frame plan", entity_name(entity) + " uses material " +
-                                              std::to_string(material.material.id) + ", but the table holds " +
-                                              std::to_string(materials.size()));
+    for (const PassPlan& pass : out.passes) {
+        for (const DrawCommand& draw : pass.draws) {
+            if (draw.batched_objects > 1) {
+                ++out.stats.batches;
+                out.stats.batched_objects += draw.batched_objects;
             }
-            DrawCommand draw;
-            draw.mesh = mesh.mesh.id;
-            draw.material = material.material.id;
-            draw.first_object = static_cast<std::uint32_t>(plan.objects.size());
-            // Each object is its own draw until the batching frontend lands.
-            draw.break_reason = base.draws.empty() ? BreakReason::FirstInPass : BreakReason::BatchingDisabled;
-            plan.objects.push_back(make_object(world.matrix, material.material.id));
-            base.draws.push_back(draw);
-        });
+        }
+    }
+}
 
-    plan.passes.push_back(std::move(base));
-    plan.passes.push_back({PassId::Skybox, {DrawCommand{kFullscreenTriangle}}});
-    if (plan.hdr) plan.passes.push_back({PassId::Post, {DrawCommand{kFullscreenTriangle}}});
+void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInfo& view, const PlanRequest& request) {
+    const RenderableSoa& renderables = scene_.renderables;
+    const bool deferred = request.view.path == RenderingPath::Deferred;
+    const std::span<const scene::Material> table = materials.materials();
+    items_.clear();
+    forward_lit_.clear();
+
+    // First pass: the G-buffer queue and which objects the forward passes light.
+    for (const std::uint32_t object : visible_objects_) {
+        const std::uint32_t material = renderables.material[object];
+        if (material >= table.size()) {
+            throw Error("frame plan", "renderable " + std::to_string(object) + " uses material " +
+                                          std::to_string(material) + ", but the table holds " +
+                                          std::to_string(table.size()));
+        }
+        const scene::Material& m = table[material];
+        const RenderQueue queue = queue_for(m.mode);
+        if (deferred && queue != RenderQueue::Transparent && m.supports_deferred) {
+            const float depth = glm::dot(renderables.world_bounds[object].center() - view.position, view.forward);
+            items_.push_back(make_draw_item({.pass = PassId::GBuffer,
+                                             .queue = queue,
+                                             .pipeline = kBasePipeline,
+                                             .mirrored = renderables.mirrored[object] != 0,
+                                             .light = kNoLight,
+                                             .material = material,
+                                             .mesh = renderables.mesh[object],
+                                             .view_depth = depth,
+                                             .far_plane = view.far_plane},
+                                            object));
+        } else {
+            forward_lit_.push_back(object);
+        }
+    }
+
+    // Forward-lit objects: per-pixel lights, probes, a base draw and one additive draw per extra light.
+    select_pixel_lights(renderables, forward_lit_, scene_.lights, visible_lights_, main_light_,
+                        request.view.pixel_light_count, forward_lights_);
+    lights_affecting_.assign(renderables.size(), 0);
+    object_probes_.resize(renderables.size());
+    for (std::size_t k = 0; k < forward_lit_.size(); ++k) {
+        const std::uint32_t object = forward_lit_[k];
+        const std::uint32_t material = renderables.material[object];
+        const scene::Material& m = table[material];
+        const RenderQueue queue = queue_for(m.mode);
+        lights_affecting_[object] = forward_lights_.per_pixel[k];
+        object_probes_[object] = select_object_probes(scene_.probes, renderables.world_bounds[object]);
+        const PassId base_pass = queue == RenderQueue::Transparent ? PassId::Transparent
+                                 : deferred                        ? PassId::ForwardOpaque
+                                                                   : PassId::ForwardBase;
+        // Forward-only objects in the deferred path keep their additive draws in their own pass.
+        const PassId add_pass = base_pass == PassId::ForwardBase ? PassId::ForwardAdd : base_pass;
+        SortKeyFields fields{.pass = base_pass,
+                             .queue = queue,
+                             .pipeline = kBasePipeline,
+                             .mirrored = renderables.mirrored[object] != 0,
+                             .light = kNoLight,
+                             .material = material,
+                             .mesh = renderables.mesh[object],
+                             .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position,
+                                                    view.forward),
+                             .far_plane = view.far_plane};
+        items_.push_back(make_draw_item(fields, object));
+        fields.pass = add_pass;
+        fields.pipeline = kAddPipeline;
+        for (std::uint32_t i = 0; i < forward_lights_.count[k]; ++i) {
+            const std::uint32_t slot = light_slot_[forward_lights_.lights[forward_lights_.first[k] + i]];
+            fields.light = slot;
+            items_.push_back(make_draw_item(fields, object));
+        }
+    }
+}
+
+void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request,
+                                     bool forward_lit, FramePlan& out) {
+    const std::span<const DrawItem> range = pass_range(items_, pass);
+    if (range.empty()) return;
+    PassPlan& plan = add_pass(out, pass);
+    BatchingInputs inputs{scene_.renderables, meshes, attributes_per_vertex_,
+                          forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>()};
+    BatchOutput output{plan.draws, out.objects, out.batched_vertices, out.batched_indices};
+    build_draws(range, inputs, request.batching, output);
+
+    // Queue statistics count objects, not draws: additive draws repeat their object.
+    for (const DrawItem& item : range) {
+        if (item.light != kNoLight) continue;
+        switch (pass) {
+            case PassId::GBuffer: ++out.stats.gbuffer_objects; break;
+            case PassId::ForwardBase: ++out.stats.forward_objects; break;
+            case PassId::ForwardOpaque: ++out.stats.forward_opaque_objects; break;
+            case PassId::Transparent: ++out.stats.transparent_objects; break;
+            default: break;
+        }
+    }
+    if (!forward_lit || scene_.probes.size() == 0) return;
+    // Forward lighting samples up to two probes per object: the batcher wrote the objects in item
+    // order, one per instance (or one per dynamic batch), so walk both together.
+    std::size_t item = 0;
+    for (const DrawCommand& draw : plan.draws) {
+        for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
+            ObjectGpu& object = out.objects[draw.first_object + i];
+            const ObjectProbes& probes = object_probes_[range[item + i].index];
+            object.probe[0] = probes.count > 0 ? probes.probe[0] : kNoObjectProbe;
+            object.probe[1] = probes.count > 1 ? probes.probe[1] : kNoObjectProbe;
+            object.probe_weight = probes.count > 0 ? probes.weight[0] : 1.0f;
+        }
+        item += draw.batched_objects;
+    }
+}
+
+void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
+    // The sky's reflection first over everything, then each visible probe's grown box, larger
+    // volumes first, more important ones later (they win).
+    PassPlan& pass = add_pass(out, PassId::Reflections);
+    pass.draws.push_back(DrawCommand{kFullscreenTriangle});
+    const ProbeSoa& probes = scene_.probes;
+    const Frustum frustum = frustum_from_view_projection(view.view_projection);
+    visible_probes_.clear();
+    for (std::uint32_t p = 0; p < probes.size(); ++p) {
+        const scene::Bounds grown = grown_box(probes, p);
+        if (sphere_visible(frustum, grown.center(), glm::length(grown.half_extents()))) visible_probes_.push_back(p);
+    }
+    order_probes_for_deferred(probes, visible_probes_, probe_order_);
+    for (const std::uint32_t p : probe_order_) {
+        const scene::Bounds grown = grown_box(probes, p);
+        ProbeGpu gpu{glm::vec4(probes.box[p].min, probes.blend_distance[p]),
+                     glm::vec4(probes.box[p].max, probes.box_projection[p] ? 1.0f : 0.0f)};
+        const auto slot = static_cast<std::uint32_t>(out.probes.size());
+        out.probes.push_back(gpu);
+        // The unit cube spans [-0.5, 0.5]: scale it to the grown box.
+        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), grown.center()), grown.max - grown.min);
+        DrawCommand draw{kReflectionProbeBox};
+        draw.first_object = add_volume_object(out, model, slot);
+        draw.break_reason = BreakReason::DifferentVolume;
+        pass.draws.push_back(draw);
+    }
+    out.stats.visible_probes = static_cast<std::uint32_t>(probe_order_.size());
+}
+
+void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
+    build_light_volumes(scene_.lights, visible_lights_, view, volumes_);
+    out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
+    bool first = true;
+    for (const LightVolumeBatch& batch : volumes_.batches) {
+        DrawCommand draw;
+        draw.mesh = batch.kind == LightVolumeKind::FullScreen ? kFullscreenTriangle
+                    : batch.kind == LightVolumeKind::Sphere   ? kLightSphere
+                                                              : kLightPyramid;
+        draw.first_object = static_cast<std::uint32_t>(out.objects.size());
+        draw.instance_count = batch.count;
+        draw.batched_objects = batch.count;
+        draw.break_reason = first ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
+        first = false;
+        for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
+            const LightVolume& volume = volumes_.volumes[v];
+            add_volume_object(out, volume.model, light_slot_[volume.light]);
+        }
+        // Volumes that don't cross the near plane first mark the pixels whose geometry lies inside
+        // them, then shade only those; the others are shaded directly (back faces or full screen).
+        if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
+        add_pass(out, PassId::Lights).draws.push_back(draw);
+    }
+}
+
+FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
+                     const assets::MeshLibrary& meshes, const PlanRequest& request) {
+    FramePlanner planner;
+    FramePlan plan;
+    planner.plan(registry, materials, meshes, request, plan);
     return plan;
 }
 

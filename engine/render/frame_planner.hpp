@@ -1,12 +1,24 @@
 #pragma once
-// plan_frame: ECS world -> FramePlan for one camera. Read-only over the registry: it extracts what
-// the backend needs into the plan's own arrays and keeps nothing pointing back into the ECS.
-#include <string>
+// FramePlanner: ECS world -> FramePlan for one camera, the whole CPU frontend in order:
+//   extract -> cull -> classify (+ forward pixel lights) -> sort (one radix sort) -> batch
+//   -> light volumes -> reflection probes -> passes.
+// Read-only over the registry; the planner keeps its scratch arrays between frames, so a steady
+// scene plans without allocating. Nothing in the plan points back into the ECS.
+#include <cstdint>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "engine/assets/mesh_data.hpp"
 #include "engine/ecs/registry.hpp"
+#include "engine/render/batching.hpp"
+#include "engine/render/extract.hpp"
+#include "engine/render/forward_lights.hpp"
 #include "engine/render/frame_plan.hpp"
+#include "engine/render/light_volumes.hpp"
+#include "engine/render/quality_tiers.hpp"
+#include "engine/render/reflection_probes.hpp"
+#include "engine/render/sort_key.hpp"
 #include "engine/scene/material.hpp"
 
 namespace engine::render {
@@ -22,14 +34,45 @@ struct Environment {
 struct PlanRequest {
     ecs::Entity camera;          // must have Camera and WorldTransform
     float aspect = 16.0f / 9.0f; // output width / height
-    RenderingPath path = RenderingPath::Forward;
-    bool hdr = false;
+    ViewSettings view;           // resolve_view_settings(quality, camera, overrides)
+    BatchingSettings batching;   // instancing off = exactly Unity's dynamic batching
     Environment environment;
 };
 
-// Throws engine::Error when the camera entity is missing its components or a renderable names a
-// material the table does not hold. WorldTransforms must be up to date (update_world_transforms).
-FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials, const PlanRequest& request);
+class FramePlanner {
+public:
+    // Throws engine::Error when the camera lacks its components or a renderable names a material
+    // the table does not hold. WorldTransforms must be up to date (update_world_transforms).
+    void plan(const ecs::Registry& registry, const scene::MaterialTable& materials,
+              const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out);
+
+private:
+    void classify(const scene::MaterialTable& materials, const ViewInfo& view, const PlanRequest& request);
+    void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request,
+                           bool forward_lit, FramePlan& out);
+    void add_reflection_passes(const ViewInfo& view, FramePlan& out);
+    void add_light_passes(const ViewInfo& view, FramePlan& out);
+
+    ExtractedScene scene_;
+    std::vector<std::uint32_t> visible_objects_;
+    std::vector<std::uint32_t> visible_lights_;
+    std::vector<std::uint32_t> light_slot_;        // LightSoa index -> FramePlan::lights index
+    std::vector<std::uint32_t> forward_lit_;       // visible objects lit by forward passes
+    ObjectLightLists forward_lights_;              // rows follow forward_lit_
+    std::vector<std::uint8_t> lights_affecting_;   // per renderable: per-pixel lights (forward)
+    std::vector<std::uint8_t> attributes_per_vertex_; // per material
+    std::vector<ObjectProbes> object_probes_;      // per renderable (forward-lit ones are filled)
+    std::vector<DrawItem> items_;
+    std::vector<DrawItem> scratch_;
+    LightVolumeSet volumes_;
+    std::vector<std::uint32_t> visible_probes_;
+    std::vector<std::uint32_t> probe_order_;
+    std::uint32_t main_light_ = kNoLight;
+};
+
+// One-shot convenience for tests and tools: a fresh planner per call.
+FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
+                     const assets::MeshLibrary& meshes, const PlanRequest& request);
 
 // The GPU form of a material (linear colours, mode as a number the shaders switch on).
 MaterialGpu to_gpu(const scene::Material& material);

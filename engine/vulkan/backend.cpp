@@ -440,7 +440,15 @@ void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const FrameSlot& fr
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
         bound_pipeline = pipeline;
     };
+    // Every pipeline takes its front face from dynamic state: set it once per command buffer, then
+    // only when a mirrored object changes it.
+    bool front_face_clockwise = false;
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
     auto draw_geometry = [&](const render::PassPlan& pass, const render::DrawCommand& draw) {
+        if (draw.mirrored != front_face_clockwise) {
+            vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+            front_face_clockwise = draw.mirrored;
+        }
         if (draw.first_object + draw.instance_count > plan.objects.size()) {
             throw Error("backend: a draw in pass " + std::string(render::pass_name(pass.id)) +
                         " reads objects past the plan's " + std::to_string(plan.objects.size()));
@@ -600,6 +608,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
         vkCmdBeginRendering(cmd, &post_rendering);
         vkCmdSetViewport(cmd, 0, 1, &viewport);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
+        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post.handle());
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post_layout, 0, 1, &frame.post_set, 0, nullptr);
         vkCmdDraw(cmd, 3, 1, 0, 0);

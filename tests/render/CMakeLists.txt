@@ -29,3 +29,8 @@ add_test(NAME demo_cli_headless_screenshot_and_report
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_headless_run.cmake)
 set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "render")
+
+# The seed's scenes against the tutorial's draw-call table (frontend only, no device).
+add_executable(seed_scene_tests seed_scene_test.cpp)
+target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main engine_warnings)
+gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)

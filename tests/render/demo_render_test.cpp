@@ -51,20 +51,49 @@ TEST_P(DemoRender, MatchesGoldenWithoutValidationErrors) {
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DemoRender, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
+// Batching changes how the frame is drawn, never what it shows: instancing, dynamic batching
+// (CPU-transformed vertices) and one draw per object must give the same image.
+TEST(DemoRender, BatchingDoesNotChangeTheImage) {
+    for (const char* scene : {"demo", "shadows"}) {
+        DemoOptions options = small_headless(false);
+        options.scene = scene;
+        options.path = PathChoice::Forward;
+        options.instancing = false;
+        options.dynamic_batching = false;
+        const DemoRun unbatched = run_demo(options);
+        for (const auto [instancing, dynamic] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+            options.instancing = instancing;
+            options.dynamic_batching = dynamic;
+            const DemoRun batched = run_demo(options);
+            EXPECT_EQ(batched.validation_errors, 0u);
+            EXPECT_LE(batched.report["drawCalls"]["total"].get<int>(), unbatched.report["drawCalls"]["total"].get<int>());
+            const auto comparison = engine::testing::compare_images(
+                batched.image, unbatched.image, {.max_channel_difference = 2, .max_fraction_off = 0.001}, nullptr);
+            EXPECT_TRUE(comparison.passed) << scene << " instancing " << instancing << " dynamic " << dynamic << ": "
+                                           << comparison.message;
+        }
+    }
+}
+
 TEST(DemoReport, CarriesTheFieldsToolsRead) {
     const DemoRun run = run_demo(small_headless(false));
     const nlohmann::json& r = run.report;
     EXPECT_EQ(r["scene"], "demo");
-    EXPECT_EQ(r["path"], "forward");
+    EXPECT_EQ(r["path"], "forward"); // the deferred passes are not executed by the backend yet
+    EXPECT_TRUE(r.contains("pathFallbackReason"));
     EXPECT_EQ(r["hdr"], false);
     EXPECT_EQ(r["width"], 160);
     EXPECT_EQ(r["height"], 90);
     EXPECT_FALSE(r["device"].get<std::string>().empty());
     EXPECT_EQ(r["validationErrors"], 0);
-    // 5 objects in the forward base pass plus the sky.
-    EXPECT_EQ(r["drawCalls"]["byPass"]["forwardBase"], 5);
+    // 13 objects: the floor, three cubes and a sphere of their own materials, and 8 stones of one
+    // material, 7 instanced plus a mirrored one (different winding) -> 7 forward base draws.
+    EXPECT_EQ(r["stats"]["visibleObjects"], 13);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["forwardBase"], 7);
     EXPECT_EQ(r["drawCalls"]["byPass"]["skybox"], 1);
-    EXPECT_EQ(r["drawCalls"]["total"], 6);
+    EXPECT_EQ(r["drawCalls"]["total"], 8);
+    ASSERT_EQ(r["events"].size(), 8u);
+    EXPECT_EQ(r["events"][0]["breakReason"], "first draw in the pass");
     EXPECT_GT(r["timings"]["frameMsMedian"].get<double>(), 0.0);
     EXPECT_GT(r["timings"]["cpuFrameMs"].get<double>(), 0.0);
 }
@@ -72,7 +101,7 @@ TEST(DemoReport, CarriesTheFieldsToolsRead) {
 TEST(DemoReport, HdrCountsThePostPass) {
     const DemoRun run = run_demo(small_headless(true));
     EXPECT_EQ(run.report["drawCalls"]["byPass"]["post"], 1);
-    EXPECT_EQ(run.report["drawCalls"]["total"], 7);
+    EXPECT_EQ(run.report["drawCalls"]["total"], 9);
 }
 
 } // namespace

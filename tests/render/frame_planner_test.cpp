@@ -1,125 +1,241 @@
-// plan_frame without a device: what the forward plan contains for a small world.
+// The planner end to end without a device: which passes a small world gets in each path, what
+// goes where, and that the plan carries everything the backend needs.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
+#include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
 
 namespace engine::render {
 namespace {
 
+std::vector<PassId> pass_ids(const FramePlan& plan) {
+    std::vector<PassId> ids;
+    for (const PassPlan& p : plan.passes) ids.push_back(p.id);
+    return ids;
+}
+
+std::size_t draws_in(const FramePlan& plan, PassId id) {
+    std::size_t n = 0;
+    for (const PassPlan& p : plan.passes) n += p.id == id ? p.draws.size() : 0;
+    return n;
+}
+
 struct SmallWorld {
     ecs::Registry registry;
     scene::MaterialTable materials;
+    assets::MeshLibrary meshes;
     ecs::Entity camera;
+    scene::MeshHandle cube{meshes.add(assets::make_cube(1.0f))};
+    scene::MaterialHandle standard{materials.add(scene::Material{})};
 
     SmallWorld() {
         camera = registry.create();
-        registry.emplace<scene::Transform>(camera, scene::Transform{glm::vec3(0, 0, 5)});
+        registry.emplace<scene::Transform>(camera, scene::Transform{glm::vec3(0, 0, 10)});
         registry.emplace<scene::Camera>(camera, scene::Camera{});
     }
-    ecs::Entity add_object(std::uint32_t mesh, scene::MaterialHandle material, glm::vec3 position) {
+    ecs::Entity add_object(glm::vec3 position, scene::MaterialHandle material) {
         const ecs::Entity e = registry.create();
         registry.emplace<scene::Transform>(e, scene::Transform{position});
-        registry.emplace<scene::MeshRef>(e, scene::MeshRef{scene::MeshHandle{mesh}, {glm::vec3(-1), glm::vec3(1)}});
+        const assets::MeshData& mesh = meshes.get(cube.id);
+        registry.emplace<scene::MeshRef>(e, scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
         registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{material});
         return e;
     }
-    ecs::Entity add_light(scene::LightType type, float intensity, glm::quat rotation) {
+    ecs::Entity add_object(glm::vec3 position) { return add_object(position, standard); }
+    ecs::Entity add_light(scene::LightType type, glm::vec3 position, float range = 5.0f) {
         const ecs::Entity e = registry.create();
-        registry.emplace<scene::Transform>(e, scene::Transform{glm::vec3(0), rotation});
+        registry.emplace<scene::Transform>(
+            e, scene::Transform{position, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0))});
         scene::Light light;
         light.type = type;
-        light.intensity = intensity;
+        light.range = range;
         registry.emplace<scene::Light>(e, light);
         return e;
     }
-    FramePlan plan(bool hdr = false, RenderingPath path = RenderingPath::Forward) {
+    FramePlan plan(RenderingPath path, bool hdr = false, BatchingSettings batching = {}) {
         scene::update_world_transforms(registry);
         PlanRequest request;
         request.camera = camera;
-        request.hdr = hdr;
-        request.path = path;
-        return plan_frame(registry, materials, request);
+        request.view.path = path;
+        request.view.hdr = hdr;
+        request.batching = batching;
+        return plan_frame(registry, materials, meshes, request);
     }
 };
 
-TEST(FramePlanner, OneForwardBaseDrawPerObjectThenTheSky) {
+TEST(FramePlanner, ForwardPassesInOrder) {
     SmallWorld world;
-    const scene::MaterialHandle red = world.materials.add(scene::Material{.albedo = {1, 0, 0, 1}});
-    world.add_object(0, red, glm::vec3(1, 0, 0));
-    world.add_object(1, red, glm::vec3(-1, 0, 0));
-    const FramePlan plan = world.plan();
-    ASSERT_EQ(plan.passes.size(), 2u);
-    EXPECT_EQ(plan.passes[0].id, PassId::ForwardBase);
-    EXPECT_EQ(plan.passes[0].draws.size(), 2u);
-    EXPECT_EQ(plan.passes[1].id, PassId::Skybox);
-    EXPECT_EQ(plan.draw_call_count(), 3u);
-    ASSERT_EQ(plan.objects.size(), 2u);
-    ASSERT_EQ(plan.materials.size(), 1u);
-    EXPECT_EQ(plan.materials[0].albedo, glm::vec4(1, 0, 0, 1));
-    // Each draw points at its own object, whose model matrix carries the world position.
-    for (const DrawCommand& draw : plan.passes[0].draws) {
-        EXPECT_EQ(draw.instance_count, 1u);
-        const glm::vec4 translation = plan.objects[draw.first_object].model[3];
-        EXPECT_FLOAT_EQ(std::abs(translation.x), 1.0f);
-    }
-    EXPECT_EQ(plan.passes[0].draws[0].break_reason, BreakReason::FirstInPass);
-}
-
-TEST(FramePlanner, HdrAddsThePostPassThatResolvesToTheOutput) {
-    SmallWorld world;
-    const FramePlan plan = world.plan(true);
-    ASSERT_NE(plan.find_pass(PassId::Post), nullptr);
-    EXPECT_EQ(plan.passes.back().id, PassId::Post);
-    EXPECT_EQ(world.plan(false).find_pass(PassId::Post), nullptr);
-}
-
-TEST(FramePlanner, TheBrightestDirectionalLightIsTheMainLight) {
-    SmallWorld world;
-    world.add_light(scene::LightType::Directional, 0.5f, glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0)));
-    world.add_light(scene::LightType::Directional, 2.0f, glm::quat(1, 0, 0, 0)); // shines along -Z
-    world.add_light(scene::LightType::Point, 100.0f, glm::quat(1, 0, 0, 0));
-    const FramePlan plan = world.plan();
+    world.add_object(glm::vec3(1, 0, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    const FramePlan plan = world.plan(RenderingPath::Forward);
+    EXPECT_EQ(pass_ids(plan), (std::vector<PassId>{PassId::ForwardBase, PassId::Skybox}));
     EXPECT_FLOAT_EQ(plan.constants.main_light_direction.w, 1.0f);
-    // The direction *towards* the light: +Z for a light shining along -Z.
-    EXPECT_NEAR(plan.constants.main_light_direction.z, 1.0f, 1e-5f);
-    EXPECT_NEAR(plan.constants.main_light_color.r, 2.0f, 1e-5f);
+    EXPECT_EQ(world.plan(RenderingPath::Forward, true).passes.back().id, PassId::Post);
 }
 
-TEST(FramePlanner, NoDirectionalLightMeansNoMainLight) {
+TEST(FramePlanner, DeferredPassesInOrderLdrAndHdr) {
     SmallWorld world;
-    world.add_light(scene::LightType::Point, 1.0f, glm::quat(1, 0, 0, 0));
-    EXPECT_EQ(world.plan().constants.main_light_direction.w, 0.0f);
+    world.add_object(glm::vec3(1, 0, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    world.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
+    const FramePlan ldr = world.plan(RenderingPath::Deferred);
+    EXPECT_EQ(pass_ids(ldr), (std::vector<PassId>{PassId::GBuffer, PassId::Reflections, PassId::Lights,
+                                                  PassId::LightStencil, PassId::Lights, PassId::Final,
+                                                  PassId::Skybox}));
+    const FramePlan hdr = world.plan(RenderingPath::Deferred, true);
+    EXPECT_EQ(draws_in(hdr, PassId::Final), 0u); // HDR: no encoding, no final pass
+    EXPECT_EQ(hdr.passes.back().id, PassId::Post);
 }
 
-TEST(FramePlanner, AskingForDeferredSaysWhyItDrewForward) {
+TEST(FramePlanner, MaterialsWithoutADeferredPassAndTransparentOnesAreDrawnForward) {
     SmallWorld world;
-    const FramePlan plan = world.plan(false, RenderingPath::Deferred);
-    EXPECT_EQ(plan.path, RenderingPath::Forward);
-    EXPECT_FALSE(plan.path_fallback_reason.empty());
+    scene::Material forward_only;
+    forward_only.supports_deferred = false;
+    scene::Material fade;
+    fade.mode = scene::RenderingMode::Fade;
+    scene::Material cutout;
+    cutout.mode = scene::RenderingMode::Cutout;
+    world.add_object(glm::vec3(-2, 0, 0), world.materials.add(forward_only));
+    world.add_object(glm::vec3(0, 0, 0), world.materials.add(fade));
+    world.add_object(glm::vec3(2, 0, 0), world.materials.add(cutout));
+    world.add_object(glm::vec3(3, 0, 0));
+    const FramePlan plan = world.plan(RenderingPath::Deferred, false, {.dynamic_batching = false, .instancing = false});
+    EXPECT_EQ(plan.stats.gbuffer_objects, 2u); // the cutout and the standard cube
+    EXPECT_EQ(plan.stats.forward_opaque_objects, 1u);
+    EXPECT_EQ(plan.stats.transparent_objects, 1u);
+    EXPECT_EQ(draws_in(plan, PassId::GBuffer), 2u);
+    EXPECT_EQ(draws_in(plan, PassId::ForwardOpaque), 1u);
+    EXPECT_EQ(draws_in(plan, PassId::Transparent), 1u);
+    // The forward opaque phase comes after the deferred lighting and the sky, transparency last.
+    const std::vector<PassId> ids = pass_ids(plan);
+    const auto at = [&](PassId id) { return std::find(ids.begin(), ids.end(), id) - ids.begin(); };
+    EXPECT_LT(at(PassId::Final), at(PassId::ForwardOpaque));
+    EXPECT_LT(at(PassId::ForwardOpaque), at(PassId::Transparent));
+}
+
+TEST(FramePlanner, TransparentObjectsAreDrawnBackToFront) {
+    SmallWorld world;
+    scene::Material fade;
+    fade.mode = scene::RenderingMode::Fade;
+    const scene::MaterialHandle a = world.materials.add(fade);
+    const scene::MaterialHandle b = world.materials.add(fade);
+    // Camera at z = 10 looking down -Z: z = -5 is farthest.
+    world.add_object(glm::vec3(0, 0, 2), a);
+    world.add_object(glm::vec3(0, 0, -5), b);
+    world.add_object(glm::vec3(0, 0, -1), a);
+    // Batching off to see every object's draw (adjacent ones could merge, keeping their order).
+    const FramePlan plan = world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
+    const PassPlan* pass = plan.find_pass(PassId::Transparent);
+    ASSERT_NE(pass, nullptr);
+    ASSERT_EQ(pass->draws.size(), 3u);
+    float previous = 1e9f;
+    for (const DrawCommand& draw : pass->draws) {
+        const float z = plan.objects[draw.first_object].model[3].z;
+        const float distance = 10.0f - z;
+        EXPECT_LT(distance, previous);
+        previous = distance;
+    }
+}
+
+TEST(FramePlanner, CulledObjectsAndLightsAreNotDrawn) {
+    SmallWorld world;
+    world.add_object(glm::vec3(0, 0, 0));
+    world.add_object(glm::vec3(0, 0, 50)); // behind the camera
+    world.add_light(scene::LightType::Point, glm::vec3(0, 0, 40), 2.0f); // behind the camera too
+    const FramePlan plan = world.plan(RenderingPath::Deferred);
+    EXPECT_EQ(plan.stats.renderables, 2u);
+    EXPECT_EQ(plan.stats.visible_objects, 1u);
+    EXPECT_EQ(plan.stats.visible_lights, 0u);
+    EXPECT_EQ(draws_in(plan, PassId::Lights), 0u);
+}
+
+TEST(FramePlanner, AdditiveDrawsReferToThePlansLights) {
+    SmallWorld world;
+    world.add_object(glm::vec3(0, 0, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    world.add_light(scene::LightType::Point, glm::vec3(0, 1, 0), 5.0f);
+    world.add_light(scene::LightType::Spot, glm::vec3(0, 2, 0), 5.0f);
+    const FramePlan plan = world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
+    const PassPlan* add = plan.find_pass(PassId::ForwardAdd);
+    ASSERT_NE(add, nullptr);
+    ASSERT_EQ(add->draws.size(), 2u);
+    for (const DrawCommand& draw : add->draws) {
+        ASSERT_LT(draw.light, plan.lights.size());
+        EXPECT_NE(plan.lights[draw.light].color_type.w, 0.0f); // not the (main) directional light
+    }
+}
+
+TEST(FramePlanner, ProbesAreDrawnLargerFirstAndObjectsGetTheirs) {
+    SmallWorld world;
+    world.add_object(glm::vec3(0, 0, 0));
+    auto add_probe = [&](glm::vec3 position, glm::vec3 size, int importance) {
+        const ecs::Entity e = world.registry.create();
+        world.registry.emplace<scene::Transform>(e, scene::Transform{position});
+        scene::ReflectionProbe probe;
+        probe.box_size = size;
+        probe.importance = importance;
+        world.registry.emplace<scene::ReflectionProbe>(e, probe);
+    };
+    add_probe(glm::vec3(0), glm::vec3(4), 1);
+    add_probe(glm::vec3(0), glm::vec3(10), 1);
+    const FramePlan deferred = world.plan(RenderingPath::Deferred);
+    const PassPlan* reflections = deferred.find_pass(PassId::Reflections);
+    ASSERT_NE(reflections, nullptr);
+    ASSERT_EQ(reflections->draws.size(), 3u); // the sky, then two probe boxes
+    EXPECT_EQ(reflections->draws[0].mesh, kFullscreenTriangle);
+    ASSERT_EQ(deferred.probes.size(), 2u);
+    const auto size_x = [&](const ProbeGpu& p) { return p.box_max_projection.x - p.box_min_blend.x; };
+    EXPECT_GT(size_x(deferred.probes[0]), size_x(deferred.probes[1]));
+
+    const FramePlan forward = world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
+    const ObjectGpu& object = forward.objects[forward.find_pass(PassId::ForwardBase)->draws[0].first_object];
+    EXPECT_NE(object.probe[0], kNoObjectProbe);
 }
 
 TEST(FramePlanner, ACameraWithoutComponentsIsAClearError) {
     SmallWorld world;
     world.registry.remove<scene::Camera>(world.camera);
-    EXPECT_THROW(world.plan(), Error);
+    EXPECT_THROW(world.plan(RenderingPath::Forward), Error);
 }
 
 TEST(FramePlanner, AMaterialNotInTheTableIsAClearError) {
     SmallWorld world;
-    world.add_object(0, scene::MaterialHandle{3}, glm::vec3(0));
+    world.add_object(glm::vec3(0), scene::MaterialHandle{7});
     try {
-        world.plan();
+        world.plan(RenderingPath::Forward);
         FAIL();
     } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("material 3"), std::string::npos) << error.what();
+        EXPECT_NE(std::string(error.what()).find("material 7"), std::string::npos) << error.what();
+    }
+}
+
+TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
+    SmallWorld world;
+    for (int i = 0; i < 20; ++i) world.add_object(glm::vec3(float(i % 5) - 2.0f, float(i / 5) - 2.0f, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    for (int i = 0; i < 6; ++i) world.add_light(scene::LightType::Point, glm::vec3(float(i) - 3.0f, 0, 1), 3.0f);
+    for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
+        for (const bool instancing : {false, true}) {
+            const FramePlan plan = world.plan(path, false, {.dynamic_batching = true, .instancing = instancing});
+            for (const PassPlan& pass : plan.passes) {
+                for (const DrawCommand& draw : pass.draws) {
+                    EXPECT_LE(draw.first_object + draw.instance_count, plan.objects.size());
+                    if (draw.light != kNoLight) EXPECT_LT(draw.light, plan.lights.size());
+                    if (draw.mesh == kDynamicBatch) {
+                        EXPECT_LE(draw.first_index + draw.index_count, plan.batched_indices.size());
+                    }
+                }
+            }
+        }
     }
 }
 

@@ -1,0 +1,106 @@
+// The seed's Shadows scene (66 objects, 2 directional lights, ambient 0, no shadows) against the
+// tutorial's draw-call table, planned without a device.
+#include <gtest/gtest.h>
+
+#include "builtin_scenes.hpp"
+#include "engine/render/frame_planner.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
+
+namespace game {
+namespace {
+
+using namespace engine::render;
+
+FramePlan plan_scene(SceneWorld& world, RenderingPath path, bool instancing) {
+    engine::scene::update_world_transforms(world.registry);
+    PlanRequest request;
+    request.camera = world.camera;
+    request.aspect = 16.0f / 9.0f;
+    request.view.path = path;
+    request.view.hdr = false;
+    request.batching.instancing = instancing;
+    request.environment = world.environment;
+    return plan_frame(world.registry, world.materials, world.meshes, request);
+}
+
+std::size_t draws_in(const FramePlan& plan, PassId id) {
+    std::size_t n = 0;
+    for (const PassPlan& p : plan.passes) n += p.id == id ? p.draws.size() : 0;
+    return n;
+}
+
+TEST(ShadowsScene, AllSixtySixObjectsAreVisible) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false);
+    EXPECT_EQ(plan.stats.renderables, 66u);
+    EXPECT_EQ(plan.stats.visible_objects, 66u);
+    EXPECT_EQ(plan.stats.directional_lights, 2u);
+}
+
+TEST(ShadowsScene, ForwardWithoutInstancingIs133DrawCalls) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false);
+    // 66 objects x 2 lights + the skybox; two lights leave forward with no dynamic batching.
+    EXPECT_EQ(draws_in(plan, PassId::ForwardBase), 66u);
+    EXPECT_EQ(draws_in(plan, PassId::ForwardAdd), 66u);
+    EXPECT_EQ(draws_in(plan, PassId::Skybox), 1u);
+    EXPECT_EQ(plan.draw_call_count(), 133u);
+    for (const DrawCommand& draw : plan.find_pass(PassId::ForwardBase)->draws) {
+        if (draw.break_reason != BreakReason::FirstInPass) {
+            EXPECT_EQ(draw.break_reason, BreakReason::MultipleLights);
+        }
+    }
+}
+
+TEST(ShadowsScene, DeferredIsAtMostUnitysFiftyFive) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, false);
+    EXPECT_LE(plan.draw_call_count(), 55u);
+    // Both directional lights in one instanced full-screen draw; one final pass; one sky.
+    EXPECT_EQ(draws_in(plan, PassId::Lights), 1u);
+    EXPECT_EQ(draws_in(plan, PassId::LightStencil), 0u);
+    EXPECT_EQ(draws_in(plan, PassId::Final), 1u);
+    EXPECT_EQ(draws_in(plan, PassId::Skybox), 1u);
+    // The cubes (24 vertices) batch dynamically; the spheres (561 vertices) cannot.
+    EXPECT_LT(draws_in(plan, PassId::GBuffer), 66u);
+    EXPECT_GT(plan.stats.batches, 0u);
+    std::size_t covered = 0;
+    for (const DrawCommand& draw : plan.find_pass(PassId::GBuffer)->draws) covered += draw.batched_objects;
+    EXPECT_EQ(covered, 66u);
+}
+
+TEST(ShadowsScene, InstancingDrawsFewerInBothPaths) {
+    auto world = make_builtin_scene("shadows");
+    for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
+        const std::size_t without = plan_scene(*world, path, false).draw_call_count();
+        const std::size_t with = plan_scene(*world, path, true).draw_call_count();
+        EXPECT_LT(with, without) << path_name(path);
+    }
+    EXPECT_LE(plan_scene(*world, RenderingPath::Forward, true).draw_call_count(), 7u);
+}
+
+TEST(ShadowsScene, DeferredDrawsDoNotGrowWithObjectsTimesLights) {
+    auto world = make_builtin_scene("shadows");
+    const std::size_t before = plan_scene(*world, RenderingPath::Deferred, false).draw_call_count();
+    // 40 more point lights among the objects: at most two more draws per light batch kind.
+    for (int i = 0; i < 40; ++i) {
+        const auto e = world->registry.create();
+        world->registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{glm::vec3(-8.0f + 0.4f * float(i), 1.0f, float(i % 5) - 2.0f)});
+        engine::scene::Light light;
+        light.type = engine::scene::LightType::Point;
+        light.range = 2.0f;
+        world->registry.emplace<engine::scene::Light>(e, light);
+    }
+    const FramePlan after = plan_scene(*world, RenderingPath::Deferred, false);
+    EXPECT_EQ(after.stats.point_lights, 40u);
+    EXPECT_LE(after.draw_call_count(), before + 4u); // stencil + shade, with and without stencil
+    // Forward pays per object per light instead.
+    EXPECT_GT(plan_scene(*world, RenderingPath::Forward, false).draw_call_count(), 133u + 40u);
+}
+
+} // namespace
+} // namespace game
