@@ -16,10 +16,9 @@ layout(location = 3) flat out uint out_material;
 
 void main() {
     ObjectData object = objects[gl_InstanceIndex];
-    vec4 world = object.model * vec4(in_position, 1.0);
-    mat3 normal_matrix = mat3(object.normal_matrix[0].xyz, object.normal_matrix[1].xyz, object.normal_matrix[2].xyz);
+    vec4 world = vec4(object_to_world(object, in_position), 1.0);
     out_world_position = world.xyz;
-    out_world_normal = normal_matrix * in_normal;
+    out_world_normal = object_normal_matrix(object) * in_normal;
     out_uv = in_uv;
     out_material = object.material;
     gl_Position = frame.view_projection * world;

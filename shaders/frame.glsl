@@ -18,13 +18,28 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
 } frame;
 
 struct ObjectData {
-    mat4 model;
-    vec4 normal_matrix[3];
+    vec4 model_rows[3]; // the affine rows of the model matrix
     uint material;
-    uint padding0;
-    uint padding1;
-    uint padding2;
+    uint probe0;
+    uint probe1;
+    float probe_weight;
 };
+
+vec3 object_to_world(ObjectData object, vec3 position) {
+    vec4 p = vec4(position, 1.0);
+    return vec3(dot(object.model_rows[0], p), dot(object.model_rows[1], p), dot(object.model_rows[2], p));
+}
+
+// The normal matrix from cofactors: det(A) * inverse(A)^T, with the determinant's sign kept so a
+// mirrored object's normals still point out. Normals are renormalised per fragment, so the scale
+// does not matter and no inverse is needed.
+mat3 object_normal_matrix(ObjectData object) {
+    vec3 a0 = vec3(object.model_rows[0].x, object.model_rows[1].x, object.model_rows[2].x);
+    vec3 a1 = vec3(object.model_rows[0].y, object.model_rows[1].y, object.model_rows[2].y);
+    vec3 a2 = vec3(object.model_rows[0].z, object.model_rows[1].z, object.model_rows[2].z);
+    mat3 cofactor = mat3(cross(a1, a2), cross(a2, a0), cross(a0, a1));
+    return dot(a0, cofactor[0]) < 0.0 ? -cofactor : cofactor;
+}
 layout(set = 0, binding = 1, std430) readonly buffer ObjectBlock { ObjectData objects[]; };
 
 struct MaterialData {

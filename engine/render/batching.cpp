@@ -36,51 +36,31 @@ NormalMatrix normal_matrix_of(const glm::mat4& model) {
     return n;
 }
 
-static_assert(offsetof(ObjectGpu, normal_matrix) == 64 && offsetof(ObjectGpu, material) == 112 &&
-              offsetof(ObjectGpu, probe) == 116 && std::is_trivially_default_constructible_v<ObjectGpu>);
+static_assert(offsetof(ObjectGpu, material) == 48 && offsetof(ObjectGpu, probe) == 52 &&
+              std::is_trivially_default_constructible_v<ObjectGpu>);
 
-#if defined(__SSE2__)
-// (a.y b.z - a.z b.y, a.z b.x - a.x b.z, a.x b.y - a.y b.x, 0) for w = 0 or any finite w.
-inline __m128 cross3(__m128 a, __m128 b) {
-    const __m128 a_yzx = _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 b_yzx = _mm_shuffle_ps(b, b, _MM_SHUFFLE(3, 0, 2, 1));
-    const __m128 c = _mm_sub_ps(_mm_mul_ps(a, b_yzx), _mm_mul_ps(a_yzx, b));
-    return _mm_shuffle_ps(c, c, _MM_SHUFFLE(3, 0, 2, 1));
-}
-#endif
-
-// Writes every byte of *dst. One object is 128 bytes, 8 stores with SSE: per renderable, this is
-// most of what batching costs, and the scalar form takes about twice as long.
+// Writes every byte of *dst: the model's three affine rows, the material, no probes. One object is
+// 64 bytes, four stores with SSE; per renderable this is most of what batching costs.
 inline void write_object(ObjectGpu* dst, const glm::mat4& model, std::uint32_t material) {
 #if defined(__SSE2__)
     const float* m = &model[0][0];
-    const __m128 a = _mm_loadu_ps(m);
-    const __m128 b = _mm_loadu_ps(m + 4);
-    const __m128 c = _mm_loadu_ps(m + 8);
-    const __m128 x = cross3(b, c);
-    const __m128 y = cross3(c, a);
-    const __m128 z = cross3(a, b);
-    __m128 d = _mm_mul_ps(a, x); // w lane 0: x.w is 0
-    d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(2, 3, 0, 1)));
-    d = _mm_add_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(1, 0, 3, 2)));
-    const float determinant = _mm_cvtss_f32(d);
-    const __m128 inverse = _mm_set1_ps(determinant != 0.0f ? 1.0f / determinant : 1.0f);
-    float* out = &dst->model[0][0];
-    _mm_storeu_ps(out, a);
-    _mm_storeu_ps(out + 4, b);
-    _mm_storeu_ps(out + 8, c);
-    _mm_storeu_ps(out + 12, _mm_loadu_ps(m + 12));
-    _mm_storeu_ps(&dst->normal_matrix[0][0], _mm_mul_ps(x, inverse));
-    _mm_storeu_ps(&dst->normal_matrix[1][0], _mm_mul_ps(y, inverse));
-    _mm_storeu_ps(&dst->normal_matrix[2][0], _mm_mul_ps(z, inverse));
+    __m128 c0 = _mm_loadu_ps(m);
+    __m128 c1 = _mm_loadu_ps(m + 4);
+    __m128 c2 = _mm_loadu_ps(m + 8);
+    __m128 c3 = _mm_loadu_ps(m + 12);
+    _MM_TRANSPOSE4_PS(c0, c1, c2, c3); // columns -> rows
+    float* out = &dst->model_rows[0][0];
+    _mm_storeu_ps(out, c0);
+    _mm_storeu_ps(out + 4, c1);
+    _mm_storeu_ps(out + 8, c2);
     // material, probe[0] = probe[1] = kNoObjectProbe (the planner fills probes in where it uses
     // them), probe_weight = 1.0f (0x3F800000): one 16-byte store.
     _mm_storeu_si128(reinterpret_cast<__m128i*>(&dst->material),
                      _mm_set_epi32(0x3F800000, -1, -1, static_cast<int>(material)));
 #else
-    const NormalMatrix normal = normal_matrix_of(model);
-    dst->model = model;
-    for (int c = 0; c < 3; ++c) dst->normal_matrix[c] = glm::vec4(normal.matrix[c], 0.0f);
+    for (int row = 0; row < 3; ++row) {
+        dst->model_rows[row] = glm::vec4(model[0][row], model[1][row], model[2][row], model[3][row]);
+    }
     dst->material = material;
     dst->probe[0] = dst->probe[1] = kNoObjectProbe; // the planner fills probes in where it uses them
     dst->probe_weight = 1.0f;
@@ -88,7 +68,7 @@ inline void write_object(ObjectGpu* dst, const glm::mat4& model, std::uint32_t m
 }
 
 // emplace_back(ObjectSource{...}) constructs the object straight in the vector's storage (through
-// the conversion and the return value): emplace_back() would zero the 128 bytes first, and building
+// the conversion and the return value): emplace_back() would zero the 64 bytes first, and building
 // the object elsewhere and copying it in stalls on store forwarding; either costs about as much as
 // writing the object itself.
 struct ObjectSource {

@@ -1,5 +1,8 @@
 #include "engine/render/extract.hpp"
 
+#include <algorithm>
+
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -14,20 +17,73 @@
 
 namespace engine::render {
 
+namespace {
+
+// The world AABB of a local AABB (Arvo's method, as scene::transform_bounds), written out on the
+// matrix columns so it inlines into the extraction loop: this runs once per renderable per frame.
+inline scene::Bounds world_box(const scene::Bounds& local, const glm::mat4& m) {
+    const glm::vec3 centre = (local.min + local.max) * 0.5f;
+    const glm::vec3 half = (local.max - local.min) * 0.5f;
+    const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]), c3(m[3]);
+    const glm::vec3 world_centre = c0 * centre.x + c1 * centre.y + c2 * centre.z + c3;
+    const glm::vec3 extent = glm::abs(c0) * half.x + glm::abs(c1) * half.y + glm::abs(c2) * half.z;
+    return {world_centre - extent, world_centre + extent};
+}
+
+// The sign of det(mat3(m)) without forming the determinant's full expression twice.
+inline bool is_mirrored(const glm::mat4& m) {
+    return glm::dot(glm::vec3(m[0]), glm::cross(glm::vec3(m[1]), glm::vec3(m[2]))) < 0.0f;
+}
+
+} // namespace
+
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out) {
     RenderableSoa& r = out.renderables;
-    r.clear();
     auto renderables = registry.view<const scene::MeshRef, const scene::MaterialRef, const scene::WorldTransform>();
-    r.reserve(renderables.candidate_count());
-    renderables.each([&](const scene::MeshRef& mesh, const scene::MaterialRef& material,
-                         const scene::WorldTransform& world) {
-        r.world.push_back(world.matrix);
-        r.world_bounds.push_back(scene::transform_bounds(mesh.local_bounds, world.matrix));
-        r.mesh.push_back(mesh.mesh.id);
-        r.material.push_back(material.material.id);
+    // Sized once, then written by index: five push_backs a renderable cost more than the copies.
+    const std::size_t capacity = renderables.candidate_count();
+    r.world.resize(capacity);
+    r.world_bounds.resize(capacity);
+    r.mesh.resize(capacity);
+    r.material.resize(capacity);
+    r.mirrored.resize(capacity);
+    std::size_t n = 0;
+    auto write = [&](const scene::MeshRef& mesh, const scene::MaterialRef& material,
+                     const scene::WorldTransform& world) {
+        const glm::mat4& m = world.matrix;
+        r.world[n] = m;
+        // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
+        r.world_bounds[n] = mesh.local_bounds.is_empty() ? scene::Bounds::empty() : world_box(mesh.local_bounds, m);
+        r.mesh[n] = mesh.mesh.id;
+        r.material[n] = material.material.id;
         // A negative determinant mirrors the mesh, which flips its triangles' winding.
-        r.mirrored.push_back(glm::determinant(glm::mat3(world.matrix)) < 0.0f ? 1 : 0);
-    });
+        r.mirrored[n] = is_mirrored(m) ? 1 : 0;
+        ++n;
+    };
+    // Fast path: when the renderables lead the material and world storages in the same order
+    // (components added together, the usual case; lights and cameras add world transforms after
+    // them), walk the dense arrays side by side instead of looking every entity up in the other
+    // sets. One comparison of the entity arrays decides it.
+    const auto* meshes = registry.find_storage<scene::MeshRef>();
+    const auto* materials = registry.find_storage<scene::MaterialRef>();
+    const auto* worlds = registry.find_storage<scene::WorldTransform>();
+    const auto leads = [](std::span<const ecs::Entity> a, std::span<const ecs::Entity> b) {
+        return a.size() <= b.size() && std::equal(a.begin(), a.end(), b.begin());
+    };
+    if (meshes && materials && worlds && leads(meshes->entities(), materials->entities()) &&
+        leads(meshes->entities(), worlds->entities())) {
+        const std::span<const scene::MeshRef> mesh = meshes->components();
+        const std::span<const scene::MaterialRef> material = materials->components();
+        const std::span<const scene::WorldTransform> world = worlds->components();
+        for (std::size_t i = 0; i < mesh.size(); ++i) write(mesh[i], material[i], world[i]);
+    } else {
+        renderables.each(write);
+    }
+    r.world.resize(n);
+    r.world_bounds.resize(n);
+    r.mesh.resize(n);
+    r.material.resize(n);
+    r.mirrored.resize(n);
 
     out.lights.clear();
     registry.view<const scene::Light, const scene::WorldTransform>().each(

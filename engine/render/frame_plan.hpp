@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
@@ -66,15 +67,21 @@ inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
 std::string_view mesh_label(assets::MeshHandle mesh);
 
-// GPU-ready per-object data (std430, 128 bytes): the shaders index it by gl_InstanceIndex.
+// GPU-ready per-object data (std430, 64 bytes): the shaders index it by gl_InstanceIndex. The model
+// matrix is stored as its three affine rows (the fourth is 0 0 0 1); the vertex shader derives the
+// normal matrix from cofactors, so the frontend writes half the bytes a mat4 + mat3 would take.
 struct ObjectGpu {
-    glm::mat4 model;
-    glm::vec4 normal_matrix[3]; // columns of inverse-transpose(mat3(model))
+    glm::vec4 model_rows[3];
     std::uint32_t material;
     std::uint32_t probe[2]; // reflection probes for forward lighting (kNoObjectProbe = the sky)
     float probe_weight;     // weight of probe[0]; probe[1] gets 1 - probe_weight
 };
-static_assert(sizeof(ObjectGpu) == 128);
+static_assert(sizeof(ObjectGpu) == 64);
+// The full model matrix of an object (for tests and tools; the GPU reads the rows).
+glm::mat4 model_matrix(const ObjectGpu& object);
+// What the vertex shader uses for normals (shaders/frame.glsl): the cofactor matrix with the
+// determinant's sign, i.e. the inverse-transpose up to a positive scale. Normalise after use.
+glm::mat3 normal_matrix(const ObjectGpu& object);
 inline constexpr std::uint32_t kNoObjectProbe = 0xFFFFFFFFu;
 
 // GPU-ready material parameters (std430, 48 bytes), colours linear.

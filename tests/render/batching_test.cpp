@@ -84,11 +84,11 @@ std::vector<Corner> world_triangles(const Scene& s) {
     for (const DrawCommand& draw : s.draws) {
         for (std::uint32_t instance = 0; instance < draw.instance_count; ++instance) {
             const ObjectGpu& object = s.objects[draw.first_object + instance];
-            const glm::mat3 normal_matrix(glm::vec3(object.normal_matrix[0]), glm::vec3(object.normal_matrix[1]),
-                                          glm::vec3(object.normal_matrix[2]));
+            const glm::mat3 normals = normal_matrix(object);
+            const glm::mat4 model = model_matrix(object);
             const auto emit = [&](const Vertex& v) {
                 corners.push_back(
-                    {glm::vec3(object.model * glm::vec4(v.position, 1.0f)), glm::normalize(normal_matrix * v.normal)});
+                    {glm::vec3(model * glm::vec4(v.position, 1.0f)), glm::normalize(normals * v.normal)});
             };
             if (draw.mesh == kDynamicBatch) {
                 for (std::uint32_t i = 0; i < draw.index_count; ++i) {
@@ -132,7 +132,7 @@ TEST(Batching, DeferredCubesBatchDynamicallyWithTheUnbatchedGeometry) {
     EXPECT_EQ(draw.index_count, 66u * 36u);
     EXPECT_EQ(batched.vertices.size(), 66u * 24u);
     ASSERT_EQ(batched.objects.size(), 1u);
-    EXPECT_EQ(batched.objects[0].model, glm::mat4(1.0f));
+    EXPECT_EQ(model_matrix(batched.objects[0]), glm::mat4(1.0f));
     EXPECT_EQ(batched.objects[0].material, 0u);
     EXPECT_EQ(covered_objects(batched), 66u);
 
@@ -187,7 +187,7 @@ TEST(Batching, InstancingDrawsTheCubesOnceEvenWithSeveralLights) {
         EXPECT_EQ(draw.batched_objects, 66u);
         EXPECT_EQ(draw.first_object, 0u);
         ASSERT_EQ(s.objects.size(), 66u);
-        for (int i = 0; i < 66; ++i) EXPECT_EQ(s.objects[static_cast<std::size_t>(i)].model, placed(i));
+        for (int i = 0; i < 66; ++i) EXPECT_EQ(model_matrix(s.objects[static_cast<std::size_t>(i)]), placed(i));
         EXPECT_TRUE(s.vertices.empty()) << "instancing takes precedence over dynamic batching";
     }
 }
@@ -257,7 +257,7 @@ TEST(Batching, MirroredScaleBreaksAndMirroredBatchesKeepOutwardWinding) {
     // agrees with its (outward) vertex normals, and the mirrored tangents flipped handedness.
     for (const DrawCommand& draw : s.draws) {
         ASSERT_EQ(draw.mesh, kDynamicBatch);
-        EXPECT_EQ(glm::determinant(s.objects[draw.first_object].model), 1.0f);
+        EXPECT_EQ(glm::determinant(model_matrix(s.objects[draw.first_object])), 1.0f);
         for (std::uint32_t t = 0; t < draw.index_count; t += 3) {
             const Vertex& a = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t]];
             const Vertex& b = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t + 1]];
@@ -381,7 +381,7 @@ TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
     EXPECT_EQ(s.draws[0].mesh, kDynamicBatch);
     EXPECT_EQ(s.draws[1].mesh, cube);
     EXPECT_EQ(s.draws[1].batched_objects, 1u);
-    EXPECT_EQ(s.objects[s.draws[1].first_object].model, placed(2));
+    EXPECT_EQ(model_matrix(s.objects[s.draws[1].first_object]), placed(2));
     EXPECT_EQ(s.vertices.size(), 48u) << "only the two batched cubes were transformed";
 }
 
@@ -481,32 +481,33 @@ TEST(Batching, ObjectsAreContiguousAndIndicesInRange) {
     }
 }
 
-TEST(Batching, NormalMatrixIsTheInverseTranspose) {
+TEST(Batching, ObjectsCarryTheModelAndNormalsFollowTheInverseTranspose) {
     const glm::mat4 model = placed(7, 2.5f);
     const ObjectGpu object = make_object_gpu(model, 3);
-    const glm::mat3 expected = glm::transpose(glm::inverse(glm::mat3(model)));
-    for (int c = 0; c < 3; ++c) {
-        expect_vec_near(glm::vec3(object.normal_matrix[c]), expected[c]);
-        EXPECT_EQ(object.normal_matrix[c].w, 0.0f);
-    }
-    EXPECT_EQ(object.model, model);
+    EXPECT_EQ(model_matrix(object), model);
     EXPECT_EQ(object.material, 3u);
     EXPECT_EQ(object.probe[0], kNoObjectProbe);
     EXPECT_EQ(object.probe[1], kNoObjectProbe);
     EXPECT_EQ(object.probe_weight, 1.0f);
 
-    // Mirrored: the inverse-transpose keeps normals pointing out of the flipped surface.
+    // The shader's cofactor normal matrix points normals where the inverse-transpose does, also
+    // when mirrored (the normals stay outside the flipped surface).
+    const glm::mat4 non_uniform = glm::scale(model, glm::vec3(3.0f, 0.5f, 1.0f));
     const glm::mat4 mirrored = glm::scale(model, glm::vec3(-1.0f, 1.0f, 1.0f));
-    const ObjectGpu m = make_object_gpu(mirrored, 0);
-    const glm::mat3 expected_mirrored = glm::transpose(glm::inverse(glm::mat3(mirrored)));
-    for (int c = 0; c < 3; ++c) expect_vec_near(glm::vec3(m.normal_matrix[c]), expected_mirrored[c]);
+    for (const glm::mat4& m : {model, non_uniform, mirrored}) {
+        const glm::mat3 expected = glm::transpose(glm::inverse(glm::mat3(m)));
+        const glm::mat3 actual = normal_matrix(make_object_gpu(m, 0));
+        for (const glm::vec3 n : {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::normalize(glm::vec3(1, 2, 3))}) {
+            expect_vec_near(glm::normalize(actual * n), glm::normalize(expected * n));
+        }
+    }
 
     // Flattened to nothing on one axis: finite, and it still points the flat side's normal up.
-    const ObjectGpu flat = make_object_gpu(glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.0f, 2.0f)), 0);
+    const glm::mat3 flat = normal_matrix(make_object_gpu(glm::scale(glm::mat4(1.0f), glm::vec3(2.0f, 0.0f, 2.0f)), 0));
     for (int c = 0; c < 3; ++c) {
-        for (int r = 0; r < 3; ++r) EXPECT_TRUE(std::isfinite(flat.normal_matrix[c][r]));
+        for (int r = 0; r < 3; ++r) EXPECT_TRUE(std::isfinite(flat[c][r]));
     }
-    EXPECT_GT(flat.normal_matrix[1].y, 0.0f);
+    EXPECT_GT(flat[1].y, 0.0f);
 }
 
 } // namespace

@@ -139,7 +139,7 @@ TEST(FramePlanner, TransparentObjectsAreDrawnBackToFront) {
     ASSERT_EQ(pass->draws.size(), 3u);
     float previous = 1e9f;
     for (const DrawCommand& draw : pass->draws) {
-        const float z = plan.objects[draw.first_object].model[3].z;
+        const float z = model_matrix(plan.objects[draw.first_object])[3].z;
         const float distance = 10.0f - z;
         EXPECT_LT(distance, previous);
         previous = distance;

@@ -6,6 +6,7 @@
 
 #include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
+#include "engine/render/batching.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/testing.hpp"
 
@@ -85,12 +86,7 @@ TEST(Backend, DrawsUploadedMeshes) {
     library.add(assets::make_cube(2.0f));
     backend.upload_meshes(library);
     render::FramePlan plan = sky_plan(false);
-    render::ObjectGpu object{};
-    object.model = glm::mat4(1.0f);
-    object.normal_matrix[0] = {1, 0, 0, 0};
-    object.normal_matrix[1] = {0, 1, 0, 0};
-    object.normal_matrix[2] = {0, 0, 1, 0};
-    plan.objects.push_back(object);
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(1.0f);
     // A view-projection that maps the cube to the middle half of the screen, inside the depth range;
