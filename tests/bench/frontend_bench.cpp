@@ -90,6 +90,8 @@ void run_frontend(benchmark::State& state, render::RenderingPath path, bool inst
     request.batching.instancing = instancing;
     render::FramePlanner planner;
     render::FramePlan plan;
+    // One untimed frame first: it grows every buffer (page faults); steady frames do not.
+    planner.plan(world->registry, world->materials, world->meshes, request, plan);
     for (auto _ : state) {
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
         benchmark::DoNotOptimize(plan.passes.data());
@@ -98,6 +100,7 @@ void run_frontend(benchmark::State& state, render::RenderingPath path, bool inst
         static_cast<double>(count), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
     state.counters["visible"] = static_cast<double>(plan.stats.visible_objects);
     state.counters["draws"] = static_cast<double>(plan.draw_call_count());
+    state.counters["batched_vertices"] = static_cast<double>(plan.batched_vertices.size());
 }
 
 void FrontendDeferred(benchmark::State& state) { run_frontend(state, render::RenderingPath::Deferred, true); }
