@@ -1,0 +1,74 @@
+#pragma once
+// SceneAsset: what a scene file holds, decoded into plain data the engine understands, before
+// anything enters the ECS. The glTF loader (gltf_loader.hpp) produces it; instantiate_scene
+// (scene_instantiate.hpp) turns it into entities; the scene writer (tools/) produces files from it.
+// Indices refer to positions in the vectors here; -1 / kNone means "none".
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/ext/quaternion_float.hpp>
+#include <glm/vec3.hpp>
+
+#include "engine/assets/image_io.hpp"
+#include "engine/assets/mesh_data.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/material.hpp"
+#include "engine/scene/reflection_probe.hpp"
+
+namespace engine::assets {
+
+inline constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+
+enum class TextureWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+enum class TextureFilter : std::uint8_t { Nearest, Linear };
+
+struct TextureAsset {
+    std::string name;
+    std::vector<RgbaImage> mips; // mips[0] is the full image; each next level halves (>= 1x1)
+    bool srgb = true;            // colour data (albedo, emission); false for normal/occlusion maps
+    TextureWrap wrap_u = TextureWrap::Repeat;
+    TextureWrap wrap_v = TextureWrap::Repeat;
+    TextureFilter mag_filter = TextureFilter::Linear;
+    TextureFilter min_filter = TextureFilter::Linear;
+    bool mipmaps = true;
+};
+
+// One drawable piece: a glTF primitive (triangles) with its material. A node's mesh is a list of these.
+struct MeshAsset {
+    MeshData data;
+    std::uint32_t material = kNone; // index into SceneAsset::materials; kNone = the default material
+};
+
+struct NodeAsset {
+    std::string name;
+    std::uint32_t parent = kNone;
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    std::vector<std::uint32_t> meshes;          // indices into SceneAsset::meshes
+    std::optional<scene::Light> light;          // KHR_lights_punctual
+    std::optional<scene::Camera> camera;        // glTF camera
+    std::optional<scene::ReflectionProbe> probe; // our extras (assets/README.md)
+};
+
+// Scene-wide lighting from our extras (assets/README.md).
+struct EnvironmentAsset {
+    glm::vec3 ambient{0.2f}; // colour times intensity
+    glm::vec3 sky_zenith{0.25f, 0.45f, 0.85f};
+    glm::vec3 sky_horizon{0.75f, 0.8f, 0.9f};
+    glm::vec3 ground{0.3f, 0.28f, 0.25f};
+};
+
+struct SceneAsset {
+    std::string source; // the file it came from
+    std::vector<MeshAsset> meshes;
+    std::vector<scene::Material> materials; // texture handles index `textures`
+    std::vector<TextureAsset> textures;
+    std::vector<NodeAsset> nodes; // parents come before children
+    EnvironmentAsset environment;
+};
+
+} // namespace engine::assets
