@@ -13,12 +13,19 @@ layout(location = 0) out vec3 out_world_position;
 layout(location = 1) out vec3 out_world_normal;
 layout(location = 2) out vec2 out_uv;
 layout(location = 3) flat out uint out_material;
+layout(location = 4) out vec4 out_world_tangent; // xyz tangent, w bitangent sign
 
 void main() {
     ObjectData object = objects[gl_InstanceIndex];
     vec4 world = vec4(object_to_world(object, in_position), 1.0);
     out_world_position = world.xyz;
-    out_world_normal = object_normal_matrix(object) * in_normal;
+    mat3 normal_matrix = object_normal_matrix(object);
+    out_world_normal = normal_matrix * in_normal;
+    // Tangents lie in the surface and follow the model matrix; a mirrored object flips the
+    // bitangent (the cofactor's determinant sign tells which).
+    mat3 linear = transpose(mat3(object.model_rows[0].xyz, object.model_rows[1].xyz, object.model_rows[2].xyz));
+    float mirrored = dot(linear[0], cross(linear[1], linear[2])) < 0.0 ? -1.0 : 1.0;
+    out_world_tangent = vec4(linear * in_tangent.xyz, in_tangent.w * mirrored);
     out_uv = in_uv;
     out_material = object.material;
     gl_Position = frame.view_projection * world;

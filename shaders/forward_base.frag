@@ -9,15 +9,17 @@ layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
+layout(location = 4) in vec4 in_world_tangent;
 
 layout(location = 0) out vec4 out_color;
 
 void main() {
     MaterialData material = materials[in_material];
     float alpha;
-    Surface s = forward_surface(material, in_world_normal, alpha);
+    vec3 emission;
+    Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
     vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
-    vec3 color = s.diffuse * frame.ambient.rgb * s.occlusion + material.emission.rgb;
+    vec3 color = s.diffuse * frame.ambient.rgb * s.occlusion + emission;
     if (frame.main_light_direction.w > 0.0) {
         color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);
     }

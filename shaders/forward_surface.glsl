@@ -9,11 +9,25 @@ const uint MODE_CUTOUT = 1u;
 const uint MODE_FADE = 2u;
 const uint MODE_TRANSPARENT = 3u;
 
-Surface forward_surface(MaterialData material, vec3 world_normal, out float alpha) {
-    alpha = material.albedo.a;
+// The material at this fragment: textures (sRGB ones decode to linear in the sampler) times factors,
+// and the normal map applied in the tangent frame.
+Surface forward_surface(MaterialData material, vec3 world_normal, vec4 world_tangent, vec2 uv, out float alpha,
+                        out vec3 emission) {
+    vec4 albedo = material.albedo * texture(albedo_map, uv);
+    alpha = albedo.a;
     if (material.mode == MODE_CUTOUT && alpha < material.alpha_cutoff) discard;
-    Surface s = surface_from_metallic(material.albedo.rgb, material.metallic, material.smoothness, 1.0,
-                                      normalize(world_normal));
+    vec3 n = normalize(world_normal);
+    vec3 t = world_tangent.xyz - n * dot(n, world_tangent.xyz);
+    if (dot(t, t) > 1e-12) {
+        t = normalize(t);
+        vec3 b = cross(n, t) * (world_tangent.w < 0.0 ? -1.0 : 1.0);
+        vec3 mapped = texture(normal_map, uv).xyz * 2.0 - 1.0;
+        mapped.xy *= material.emission.a; // normal scale
+        n = normalize(t * mapped.x + b * mapped.y + n * mapped.z);
+    }
+    float occlusion = texture(occlusion_map, uv).r;
+    emission = material.emission.rgb * texture(emission_map, uv).rgb;
+    Surface s = surface_from_metallic(albedo.rgb, material.metallic, material.smoothness, occlusion, n);
     if (material.mode == MODE_TRANSPARENT) s.diffuse *= alpha;
     return s;
 }

@@ -44,11 +44,15 @@ layout(set = 0, binding = 1, std430) readonly buffer ObjectBlock { ObjectData ob
 
 struct MaterialData {
     vec4 albedo;
-    vec4 emission;
+    vec4 emission; // rgb emission, a normal map scale
     float metallic;
     float smoothness;
     float alpha_cutoff;
     uint mode; // 0 opaque, 1 cutout, 2 fade, 3 transparent
+    uint albedo_texture;    // texture slots: the backend binds them as set 1 (the shaders don't read these)
+    uint normal_texture;
+    uint occlusion_texture;
+    uint emission_texture;
 };
 layout(set = 0, binding = 2, std430) readonly buffer MaterialBlock { MaterialData materials[]; };
 
@@ -58,6 +62,12 @@ struct LightData {
     vec4 color_type;       // rgb colour * intensity, w type: 0 directional, 1 point, 2 spot
 };
 layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData lights[]; };
+
+// Set 1: the draw's material textures (white / flat normal when the material has none).
+layout(set = 1, binding = 0) uniform sampler2D albedo_map;
+layout(set = 1, binding = 1) uniform sampler2D normal_map;
+layout(set = 1, binding = 2) uniform sampler2D occlusion_map;
+layout(set = 1, binding = 3) uniform sampler2D emission_map;
 
 // Per draw: which light an additive pass adds (DrawCommand::light).
 layout(push_constant) uniform DrawBlock { uint light_index; } draw;

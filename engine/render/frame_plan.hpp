@@ -84,16 +84,27 @@ glm::mat4 model_matrix(const ObjectGpu& object);
 glm::mat3 normal_matrix(const ObjectGpu& object);
 inline constexpr std::uint32_t kNoObjectProbe = 0xFFFFFFFFu;
 
-// GPU-ready material parameters (std430, 48 bytes), colours linear.
+// Texture slots the shaders sample: the first two are the backend's defaults, a scene's texture i
+// is slot kFirstSceneTexture + i.
+inline constexpr std::uint32_t kWhiteTexture = 0;      // albedo, occlusion, emission when none
+inline constexpr std::uint32_t kFlatNormalTexture = 1; // normal map when none
+inline constexpr std::uint32_t kFirstSceneTexture = 2;
+inline constexpr std::uint32_t kMaxTextures = 256;     // slots, defaults included
+
+// GPU-ready material parameters (std430, 64 bytes), colours linear.
 struct MaterialGpu {
     glm::vec4 albedo;
-    glm::vec4 emission; // rgb emission, a unused
+    glm::vec4 emission; // rgb emission, a = normal map scale
     float metallic;
     float smoothness;
     float alpha_cutoff;
     std::uint32_t mode; // scene::RenderingMode
+    std::uint32_t albedo_texture = kWhiteTexture; // texture slots (see kFirstSceneTexture)
+    std::uint32_t normal_texture = kFlatNormalTexture;
+    std::uint32_t occlusion_texture = kWhiteTexture; // occlusion in the red channel
+    std::uint32_t emission_texture = kWhiteTexture;
 };
-static_assert(sizeof(MaterialGpu) == 48);
+static_assert(sizeof(MaterialGpu) == 64);
 
 // GPU-ready light (std430, 48 bytes), indexed by DrawCommand::light and by light volume instances.
 struct LightGpu {

@@ -47,7 +47,14 @@ std::uint32_t add_volume_object(FramePlan& plan, const glm::mat4& model, std::ui
 MaterialGpu to_gpu(const scene::Material& material) {
     MaterialGpu gpu{};
     gpu.albedo = material.albedo;
-    gpu.emission = glm::vec4(material.emission, 0.0f);
+    gpu.emission = glm::vec4(material.emission, material.normal_scale);
+    const auto slot = [](scene::TextureHandle texture, std::uint32_t fallback) {
+        return texture.valid() ? kFirstSceneTexture + texture.id : fallback;
+    };
+    gpu.albedo_texture = slot(material.albedo_texture, kWhiteTexture);
+    gpu.normal_texture = slot(material.normal_map, kFlatNormalTexture);
+    gpu.occlusion_texture = slot(material.occlusion_map, kWhiteTexture);
+    gpu.emission_texture = slot(material.emission_map, kWhiteTexture);
     gpu.metallic = material.metallic;
     gpu.smoothness = material.smoothness;
     gpu.alpha_cutoff = material.alpha_cutoff;

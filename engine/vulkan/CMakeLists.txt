@@ -5,6 +5,7 @@ add_library(engine_vulkan
   resources.cpp
   pipelines.cpp
   swapchain.cpp
+  textures.cpp
   backend.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets

@@ -16,6 +16,7 @@
 #include "engine/vulkan/resources.hpp"
 #include "engine/vulkan/swapchain.hpp"
 #include "engine/vulkan/testing.hpp"
+#include "engine/vulkan/textures.hpp"
 
 #ifndef ENGINE_DEFAULT_SHADER_DIR
 #define ENGINE_DEFAULT_SHADER_DIR "shaders"
@@ -112,6 +113,7 @@ struct Backend::Impl {
     Pipeline post;
 
     std::vector<GpuMesh> meshes;
+    std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
     Targets targets;
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
@@ -200,6 +202,7 @@ void Backend::Impl::destroy() {
     swapchain.reset();
     targets = Targets{};
     meshes.clear();
+    textures.reset();
     scene_pipelines.clear();
     post.reset();
     vkDestroySampler(device, linear_sampler, nullptr);
@@ -213,6 +216,7 @@ void Backend::Impl::destroy() {
 
 void Backend::Impl::create_layouts() {
     VkDevice device = context->device;
+    textures = std::make_unique<TextureTable>(*context);
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights (storage).
     const std::array<VkDescriptorSetLayoutBinding, 4> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -236,14 +240,16 @@ void Backend::Impl::create_layouts() {
     // One push constant per draw: the light an additive pass adds (DrawCommand::light).
     const VkPushConstantRange draw_constants{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                              sizeof(std::uint32_t)};
+    const std::array<VkDescriptorSetLayout, 2> scene_sets = {scene_set_layout, textures->layout()};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &scene_set_layout;
+    layout_info.setLayoutCount = static_cast<std::uint32_t>(scene_sets.size());
+    layout_info.pSetLayouts = scene_sets.data();
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &draw_constants;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &scene_layout));
     layout_info.pushConstantRangeCount = 0;
     layout_info.pPushConstantRanges = nullptr;
+    layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &post_set_layout;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &post_layout));
 
@@ -444,6 +450,16 @@ void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const FrameSlot& fr
     // only when a mirrored object changes it.
     bool front_face_clockwise = false;
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    // Set 1 (the material's textures) changes with the material; draws are sorted by material.
+    VkDescriptorSet bound_textures = VK_NULL_HANDLE;
+    auto bind_textures = [&](std::uint32_t material) {
+        const render::MaterialGpu& m = plan.materials[material];
+        const VkDescriptorSet set =
+            textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
+        if (set == bound_textures) return;
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, scene_layout, 1, 1, &set, 0, nullptr);
+        bound_textures = set;
+    };
     auto draw_geometry = [&](const render::PassPlan& pass, const render::DrawCommand& draw) {
         if (draw.mirrored != front_face_clockwise) {
             vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
@@ -511,6 +527,7 @@ void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const FrameSlot& fr
                     const SceneShader shader =
                         draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
                     bind_pipeline(scene_pipeline(shader, blend, plan.hdr));
+                    bind_textures(draw.material);
                     draw_geometry(pass, draw);
                 }
                 break;
@@ -782,6 +799,8 @@ void Backend::upload_meshes(const assets::MeshLibrary& library) {
         s.meshes.push_back(std::move(mesh));
     }
 }
+
+void Backend::upload_textures(std::span<const assets::TextureAsset> list) { impl_->textures->upload(list); }
 
 FrameResult Backend::render(const render::FramePlan& plan, const FrameRequest& request) {
     return impl_->render(plan, request);

@@ -3,11 +3,13 @@
 // so the frontend, the game and most tests compile without <vulkan/vulkan.h>.
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "engine/assets/image_io.hpp"
 #include "engine/assets/mesh_data.hpp"
+#include "engine/assets/scene_asset.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/quality_tiers.hpp"
 
@@ -47,6 +49,9 @@ public:
 
     // Uploads every library mesh not uploaded yet; GPU meshes mirror the library's indices.
     void upload_meshes(const assets::MeshLibrary& library);
+    // Uploads every texture not uploaded yet: texture i of the list is slot kFirstSceneTexture + i
+    // (see render/frame_plan.hpp), mipmaps and sampler included. Throws past kMaxTextures.
+    void upload_textures(std::span<const assets::TextureAsset> textures);
 
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request = {});
     const RgbaImage& captured() const;

@@ -51,7 +51,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = desc.mip_levels;
     info.arrayLayers = 1;
     info.samples = VK_SAMPLE_COUNT_1_BIT;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -72,7 +72,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
     view_info.image = image_;
     view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
 }
 

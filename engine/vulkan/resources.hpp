@@ -38,6 +38,7 @@ struct ImageDesc {
     VkExtent2D extent{};
     VkImageUsageFlags usage = 0;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
+    std::uint32_t mip_levels = 1;
 };
 
 class Image {

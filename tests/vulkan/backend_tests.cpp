@@ -105,6 +105,38 @@ TEST(Backend, DrawsUploadedMeshes) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+TEST(Backend, MaterialsSampleTheirUploadedTextures) {
+    Backend backend(headless(16, 16));
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    assets::TextureAsset green;
+    green.name = "green";
+    green.mips.push_back(assets::RgbaImage{1, 1, {0, 255, 0, 255}});
+    backend.upload_textures(std::vector<assets::TextureAsset>{green});
+
+    render::FramePlan plan = sky_plan(false);
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    render::MaterialGpu material{glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 0.0f, 0.0f, 0.5f, 0};
+    material.albedo_texture = render::kFirstSceneTexture; // scene texture 0
+    plan.materials.push_back(material);
+    plan.constants.ambient = glm::vec4(1.0f);
+    plan.constants.view_projection = glm::mat4(0.5f);
+    plan.constants.view_projection[3][3] = 1.0f;
+    plan.constants.view_projection[2][2] = 0.25f;
+    plan.constants.view_projection[3][2] = 0.5f;
+    plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
+    backend.render(plan, {.capture = true});
+    const std::size_t centre = (8 * 16 + 8) * 4;
+    EXPECT_EQ(backend.captured().pixels[centre + 0], 0);
+    EXPECT_NEAR(backend.captured().pixels[centre + 1], 250, 2); // white albedo x green texel x 0.96
+    EXPECT_EQ(backend.validation_errors(), 0u);
+
+    // A material naming a texture that was never uploaded is an error, not a crash.
+    plan.materials[0].albedo_texture = render::kFirstSceneTexture + 5;
+    EXPECT_THROW(backend.render(plan), Error);
+}
+
 TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
     Backend backend(headless(8, 8));
     render::FramePlan plan = sky_plan(false);
