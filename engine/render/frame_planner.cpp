@@ -169,6 +169,20 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
     const std::span<const scene::Material> table = materials.materials();
     items_.clear();
     forward_lit_.clear();
+    // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
+    const auto base_fields = [&](std::uint32_t object, PassId pass) {
+        const std::uint32_t material = renderables.material[object];
+        return SortKeyFields{.pass = pass,
+                             .queue = queue_for(table[material].mode),
+                             .pipeline = kBasePipeline,
+                             .mirrored = renderables.mirrored[object] != 0,
+                             .light = kNoLight,
+                             .material = material,
+                             .mesh = renderables.mesh[object],
+                             .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position,
+                                                    view.forward),
+                             .far_plane = view.far_plane};
+    };
 
     // First pass: the G-buffer queue and which objects the forward passes light.
     for (const std::uint32_t object : visible_objects_) {
@@ -181,17 +195,7 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
         const scene::Material& m = table[material];
         const RenderQueue queue = queue_for(m.mode);
         if (deferred && queue != RenderQueue::Transparent && m.supports_deferred) {
-            const float depth = glm::dot(renderables.world_bounds[object].center() - view.position, view.forward);
-            items_.push_back(make_draw_item({.pass = PassId::GBuffer,
-                                             .queue = queue,
-                                             .pipeline = kBasePipeline,
-                                             .mirrored = renderables.mirrored[object] != 0,
-                                             .light = kNoLight,
-                                             .material = material,
-                                             .mesh = renderables.mesh[object],
-                                             .view_depth = depth,
-                                             .far_plane = view.far_plane},
-                                            object));
+            items_.push_back(make_draw_item(base_fields(object, PassId::GBuffer), object));
         } else {
             forward_lit_.push_back(object);
         }
@@ -204,9 +208,7 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
     object_probes_.resize(renderables.size());
     for (std::size_t k = 0; k < forward_lit_.size(); ++k) {
         const std::uint32_t object = forward_lit_[k];
-        const std::uint32_t material = renderables.material[object];
-        const scene::Material& m = table[material];
-        const RenderQueue queue = queue_for(m.mode);
+        const RenderQueue queue = queue_for(table[renderables.material[object]].mode);
         lights_affecting_[object] = forward_lights_.per_pixel[k];
         object_probes_[object] = select_object_probes(scene_.probes, renderables.world_bounds[object]);
         const PassId base_pass = queue == RenderQueue::Transparent ? PassId::Transparent
@@ -214,16 +216,7 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
                                                                    : PassId::ForwardBase;
         // Forward-only objects in the deferred path keep their additive draws in their own pass.
         const PassId add_pass = base_pass == PassId::ForwardBase ? PassId::ForwardAdd : base_pass;
-        SortKeyFields fields{.pass = base_pass,
-                             .queue = queue,
-                             .pipeline = kBasePipeline,
-                             .mirrored = renderables.mirrored[object] != 0,
-                             .light = kNoLight,
-                             .material = material,
-                             .mesh = renderables.mesh[object],
-                             .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position,
-                                                    view.forward),
-                             .far_plane = view.far_plane};
+        SortKeyFields fields = base_fields(object, base_pass);
         items_.push_back(make_draw_item(fields, object));
         fields.pass = add_pass;
         fields.pipeline = kAddPipeline;
