@@ -28,6 +28,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/tools/cmake)
 add_subdirectory(shaders)
 add_subdirectory(engine)
 add_subdirectory(game)
+add_subdirectory(tools)
 
 if(ENGINE_BUILD_TESTS)
   enable_testing()

@@ -1,12 +1,18 @@
-# The demo: built-in scenes, the run loop and the frame report live in a library so the render
-# tests drive exactly the code the demo runs; main.cpp only parses flags.
+# The built-in scenes on their own (code, and the files under assets/scenes): tools/make_scenes and
+# the scene tests use them without Vulkan. ENGINE_SOURCE_DIR is where assets/ (and ../shared) are.
+add_library(game_scenes builtin_scenes.cpp)
+target_include_directories(game_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(game_scenes PUBLIC engine_render engine_scene engine_assets PRIVATE engine_warnings)
+target_compile_definitions(game_scenes PRIVATE ENGINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The demo: the run loop and the frame report live in a library so the render tests drive exactly
+# the code the demo runs; main.cpp only parses flags.
 add_library(game_demo
-  builtin_scenes.cpp
   demo_app.cpp
   frame_report.cpp)
 target_include_directories(game_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(game_demo
-  PUBLIC engine_render engine_scene engine_assets nlohmann_json::nlohmann_json
+  PUBLIC game_scenes engine_render engine_scene engine_assets nlohmann_json::nlohmann_json
   PRIVATE engine_vulkan engine_platform engine_warnings)
 
 add_executable(demo main.cpp)

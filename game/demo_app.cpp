@@ -44,7 +44,7 @@ void write_report(const std::string& path, const nlohmann::json& report) {
 } // namespace
 
 DemoRun run_demo(const DemoOptions& options) {
-    std::unique_ptr<SceneWorld> world = make_builtin_scene(options.scene);
+    std::unique_ptr<SceneWorld> world = open_scene(options.scene, {.lights = options.lights});
     const bool headless = options.headless || !engine::platform::display_available();
 
     std::unique_ptr<engine::platform::Window> window;
@@ -61,6 +61,7 @@ DemoRun run_demo(const DemoOptions& options) {
     backend_options.vsync = options.vsync;
     engine::vulkan::Backend backend(backend_options);
     backend.upload_meshes(world->meshes);
+    backend.upload_textures(world->textures.all());
 
     // Graphics settings: the device picks the default tier; --tier emulates another one.
     engine::render::QualitySettings quality(backend.device_caps());

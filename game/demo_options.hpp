@@ -9,7 +9,8 @@ namespace game {
 enum class PathChoice { UseTier, Forward, Deferred };
 
 struct DemoOptions {
-    std::string scene = "demo"; // a built-in scene name or a file
+    std::string scene = "demo"; // a built-in scene name or a .gltf/.glb file
+    int lights = 32;            // manylights: number of point lights
     PathChoice path = PathChoice::UseTier;
     int tier = 0;            // 1..3; 0 = from the device's capabilities
     std::optional<bool> hdr; // unset = the tier's (or camera's) setting

@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "builtin_scenes.hpp"
 #include "demo_app.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
@@ -31,6 +32,9 @@ int main(int argc, char** argv) {
                 dynamic_batching = "on";
     std::string validation = ENGINE_VALIDATION_DEFAULT ? "on" : "off";
     app.add_option("--scene", options.scene, "Built-in scene name or glTF file")->capture_default_str();
+    app.add_option("--lights", options.lights, "manylights: number of point lights")
+        ->check(CLI::Range(0, game::kMaxManyLights))
+        ->capture_default_str();
     app.add_option("--path", path, "Rendering path")
         ->check(CLI::IsMember({"use-tier", "forward", "deferred"}))
         ->capture_default_str();

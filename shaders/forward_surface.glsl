@@ -1,8 +1,15 @@
-// What the forward fragment shaders share: the material's surface at this fragment, and the
-// output for the material's rendering mode (Unity's Standard shader: fade multiplies everything by
-// alpha through the blend; transparent premultiplies only the diffuse, so highlights stay).
+// What the forward fragment shaders and the G-buffer pass share: the material's surface at this
+// fragment (so both paths read materials identically), and the output for the material's
+// rendering mode (Unity's Standard shader: fade multiplies everything by alpha through the blend;
+// transparent premultiplies only the diffuse, so highlights stay).
 #ifndef FORWARD_SURFACE_GLSL
 #define FORWARD_SURFACE_GLSL
+
+// Set 1: the draw's material textures (white / flat normal when the material has none).
+layout(set = 1, binding = 0) uniform sampler2D albedo_map;
+layout(set = 1, binding = 1) uniform sampler2D normal_map;
+layout(set = 1, binding = 2) uniform sampler2D occlusion_map;
+layout(set = 1, binding = 3) uniform sampler2D emission_map;
 
 const uint MODE_OPAQUE = 0u;
 const uint MODE_CUTOUT = 1u;
@@ -31,6 +38,10 @@ Surface forward_surface(MaterialData material, vec3 world_normal, vec4 world_tan
     if (material.mode == MODE_TRANSPARENT) s.diffuse *= alpha;
     return s;
 }
+
+// The light a surface has before any direct light: ambient (occluded) and emission. The forward
+// base pass starts from it; the G-buffer pass writes it into the light buffer (RT3).
+vec3 ambient_and_emission(Surface s, vec3 emission) { return s.diffuse * frame.ambient.rgb * s.occlusion + emission; }
 
 vec4 forward_output(MaterialData material, vec3 color, float alpha) {
     if (material.mode == MODE_FADE || material.mode == MODE_TRANSPARENT) return vec4(color, alpha);

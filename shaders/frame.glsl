@@ -63,11 +63,8 @@ struct LightData {
 };
 layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData lights[]; };
 
-// Set 1: the draw's material textures (white / flat normal when the material has none).
-layout(set = 1, binding = 0) uniform sampler2D albedo_map;
-layout(set = 1, binding = 1) uniform sampler2D normal_map;
-layout(set = 1, binding = 2) uniform sampler2D occlusion_map;
-layout(set = 1, binding = 3) uniform sampler2D emission_map;
+// Set 1 is the pass's own: the material textures (forward_surface.glsl) or the deferred inputs
+// (gbuffer_inputs.glsl).
 
 // Per draw: which light an additive pass adds (DrawCommand::light).
 layout(push_constant) uniform DrawBlock { uint light_index; } draw;

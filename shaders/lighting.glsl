@@ -1,5 +1,5 @@
-// The one BRDF and light falloff, shared by the forward passes and (later) the deferred light
-// passes: using the same functions is what makes both paths give the same image.
+// The one BRDF and light falloff, shared by the forward passes and the deferred light passes:
+// using the same functions is what makes both paths give the same image.
 // Follows Unity's BRDF1 conventions: light colour is not divided by pi for diffuse, the specular
 // term is multiplied by pi, metallic workflow with a dielectric specular of 0.04 (linear).
 #ifndef LIGHTING_GLSL

@@ -1,6 +1,8 @@
 #pragma once
-// 8-bit RGBA images on disk (PNG via stb): screenshots, goldens and their diff images.
+// 8-bit RGBA images: PNG on disk (screenshots, goldens, their diff images) and PNG/JPEG decoding from
+// memory for scene textures, all through stb.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,11 +15,21 @@ struct RgbaImage {
     std::vector<std::uint8_t> pixels;
 };
 
+// What decode_image accepts: a texture beyond these is refused before any pixel is decoded, so a
+// small file cannot claim an image that would take gigabytes to hold.
+inline constexpr std::uint32_t kMaxImageDimension = 16384;
+inline constexpr std::uint64_t kMaxImageBytes = 256ull << 20; // decoded RGBA8
+
 // Writes atomically (a temporary file renamed into place), so a failed write never leaves a
 // half-written file. Throws engine::Error naming the path and the problem.
 void write_png(const std::string& path, const RgbaImage& image);
 
 // Throws engine::Error naming the path when it can't be read or decoded.
 RgbaImage read_png(const std::string& path);
+
+// Decodes a PNG or JPEG held in memory to RGBA8. `what` names the image in errors (e.g.
+// "Duck.gltf: image 0"); throws engine::Error when the data is not a PNG/JPEG stb can decode or
+// when its header claims more than kMaxImageDimension per side or kMaxImageBytes in all.
+RgbaImage decode_image(std::span<const std::uint8_t> bytes, const std::string& what);
 
 } // namespace engine::assets

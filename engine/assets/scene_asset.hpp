@@ -69,6 +69,7 @@ struct SceneAsset {
     std::vector<TextureAsset> textures;
     std::vector<NodeAsset> nodes; // parents come before children
     EnvironmentAsset environment;
+    std::vector<std::string> notes; // what the loader dropped or approximated, one line each, for tools to show
 };
 
 } // namespace engine::assets

@@ -6,6 +6,9 @@ add_library(engine_vulkan
   pipelines.cpp
   swapchain.cpp
   textures.cpp
+  draw_recorder.cpp
+  forward_passes.cpp
+  deferred_passes.cpp
   backend.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets

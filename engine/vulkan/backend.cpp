@@ -5,18 +5,16 @@
 #include <cstdlib>
 #include <cstring>
 #include <optional>
-#include <unordered_map>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "engine/assets/primitives.hpp"
 #include "engine/platform/window.hpp"
-#include "engine/vulkan/context.hpp"
-#include "engine/vulkan/pipelines.hpp"
-#include "engine/vulkan/resources.hpp"
-#include "engine/vulkan/swapchain.hpp"
+#include "engine/render/light_volumes.hpp"
+#include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/testing.hpp"
-#include "engine/vulkan/textures.hpp"
 
 #ifndef ENGINE_DEFAULT_SHADER_DIR
 #define ENGINE_DEFAULT_SHADER_DIR "shaders"
@@ -24,59 +22,6 @@
 
 namespace engine::vulkan {
 namespace {
-
-constexpr std::uint32_t kFramesInFlight = 2;
-// The output is sRGB so shaders write linear colour and the hardware encodes it, as Unity's
-// linear colour space does; the HDR scene colour is RGBA16F (Unity's ARGBHalf).
-constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
-constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-
-struct GpuMesh {
-    Buffer vertices;
-    Buffer indices;
-    std::uint32_t index_count = 0;
-};
-
-// Scene pipelines are created on first use, keyed by shader, blend and colour format.
-enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
-enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
-
-std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr) {
-    return static_cast<std::uint32_t>(shader) << 8 | static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
-}
-
-SceneBlend blend_for_mode(std::uint32_t material_mode) {
-    switch (material_mode) {
-        case 2: return SceneBlend::Fade;          // scene::RenderingMode::Fade
-        case 3: return SceneBlend::Premultiplied; // scene::RenderingMode::Transparent
-        default: return SceneBlend::Opaque;
-    }
-}
-
-struct FrameSlot {
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    VkSemaphore image_acquired = VK_NULL_HANDLE;
-    bool in_flight = false;
-    Buffer constants; // FrameConstants, host visible
-    Buffer objects;   // ObjectGpu[], host visible, grows
-    Buffer materials; // MaterialGpu[], host visible, grows
-    Buffer lights;    // LightGpu[], host visible, grows
-    Buffer batch_vertices; // dynamic batches' world-space vertices
-    Buffer batch_indices;
-    Buffer readback;  // output pixels for a capture
-    VkDescriptorSet scene_set = VK_NULL_HANDLE;
-    VkDescriptorSet post_set = VK_NULL_HANDLE;
-    RetireQueue retired;
-};
-
-struct Targets {
-    VkExtent2D extent{};
-    Image output;    // kOutputFormat: what is presented, captured and written to PNG
-    Image hdr_color; // kHdrColorFormat: the scene colour when the camera is HDR
-    Image depth;     // depth + stencil
-};
 
 std::string default_shader_dir() {
     if (const char* env = std::getenv("ENGINE_SHADER_DIR"); env && *env) return env;
@@ -93,49 +38,55 @@ void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBuf
     buffer = Buffer(context, size, usage, true);
 }
 
+// Names and sizes of the formats the G-buffer report lists.
+const char* format_name(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
+        case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return "A2B10G10R10_UNORM_PACK32";
+        case VK_FORMAT_R16G16B16A16_SFLOAT: return "R16G16B16A16_SFLOAT";
+        case VK_FORMAT_D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
+        case VK_FORMAT_D32_SFLOAT_S8_UINT: return "D32_SFLOAT_S8_UINT";
+        default: return "unknown";
+    }
+}
+
+int format_bits(VkFormat format) {
+    switch (format) {
+        case VK_FORMAT_R16G16B16A16_SFLOAT: return 64;
+        case VK_FORMAT_D32_SFLOAT_S8_UINT: return 40; // 32 depth + 8 stencil bits of data
+        default: return 32;
+    }
+}
+
+VkDescriptorSetLayout make_sampler_set_layout(VkDevice device, std::uint32_t bindings) {
+    std::vector<VkDescriptorSetLayoutBinding> list(bindings);
+    for (std::uint32_t b = 0; b < bindings; ++b) {
+        list[b] = {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    }
+    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    info.bindingCount = bindings;
+    info.pBindings = list.data();
+    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+    return layout;
+}
+
+VkSampler make_sampler(VkDevice device, VkFilter filter) {
+    VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.magFilter = filter;
+    info.minFilter = filter;
+    info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    info.maxLod = 0.0f;
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
+    return sampler;
+}
+
 } // namespace
 
-struct Backend::Impl {
-    BackendOptions options;
-    std::string shader_dir;
-    std::unique_ptr<Context> context;
-    std::unique_ptr<Swapchain> swapchain;
-    VkExtent2D headless_extent{};
-
-    VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
-    VkDescriptorSetLayout post_set_layout = VK_NULL_HANDLE;
-    VkPipelineLayout scene_layout = VK_NULL_HANDLE;
-    VkPipelineLayout post_layout = VK_NULL_HANDLE;
-    VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
-    VkSampler linear_sampler = VK_NULL_HANDLE;
-
-    std::unordered_map<std::uint32_t, Pipeline> scene_pipelines; // see pipeline_key()
-    Pipeline post;
-
-    std::vector<GpuMesh> meshes;
-    std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
-    Targets targets;
-    std::array<FrameSlot, kFramesInFlight> frames;
-    std::uint32_t frame_index = 0;
-    RgbaImage captured;
-
-    explicit Impl(const BackendOptions& opts);
-    ~Impl() { destroy(); }
-    void destroy(); // safe on a half-built Impl: a failed constructor calls it too
-
-    void create_layouts();
-    void create_pipelines();
-    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr);
-    void create_frame_slots();
-    void ensure_targets(VkExtent2D extent);
-    void write_descriptors(FrameSlot& frame);
-    void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
-    void record(FrameSlot& frame, const render::FramePlan& plan, bool capture, std::optional<std::uint32_t> image);
-    void record_scene_passes(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
-    FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
-};
-
-Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
+Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts.debug_view) {
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
     headless_extent = {opts.width, opts.height};
     if (!opts.window && (opts.width == 0 || opts.height == 0)) {
@@ -169,9 +120,14 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
     }
 
     try {
+        check_deferred_support();
         create_layouts();
         create_pipelines();
         create_frame_slots();
+        // The light volumes' meshes are the backend's own: exactly the meshes the frontend's
+        // volume scales were measured on (render/light_volumes.hpp).
+        light_sphere = upload_mesh(assets::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
+        light_pyramid = upload_mesh(assets::make_spot_pyramid());
         if (opts.window) {
             const platform::Extent size = opts.window->framebuffer_size();
             swapchain = std::make_unique<Swapchain>(*context, VkExtent2D{size.width, size.height}, opts.vsync);
@@ -202,16 +158,41 @@ void Backend::Impl::destroy() {
     swapchain.reset();
     targets = Targets{};
     meshes.clear();
+    light_sphere = GpuMesh{};
+    light_pyramid = GpuMesh{};
     textures.reset();
+    dummy_texture.reset();
     scene_pipelines.clear();
+    deferred_pipelines.clear();
     post.reset();
     vkDestroySampler(device, linear_sampler, nullptr);
+    vkDestroySampler(device, nearest_sampler, nullptr);
     vkDestroyDescriptorPool(device, descriptor_pool, nullptr);
     vkDestroyPipelineLayout(device, scene_layout, nullptr);
+    vkDestroyPipelineLayout(device, deferred_layout, nullptr);
     vkDestroyPipelineLayout(device, post_layout, nullptr);
     vkDestroyDescriptorSetLayout(device, scene_set_layout, nullptr);
     vkDestroyDescriptorSetLayout(device, post_set_layout, nullptr);
+    vkDestroyDescriptorSetLayout(device, deferred_set_layout, nullptr);
     context.reset();
+}
+
+void Backend::Impl::check_deferred_support() {
+    // Unity falls back to forward where multiple render targets are missing; so do we, with the
+    // reason, for each thing the deferred passes rely on.
+    const VkFormatFeatureFlags target = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
+    const VkFormatFeatureFlags blended = target | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
+    if (context->properties.limits.maxColorAttachments < 4) {
+        deferred_unsupported = "fewer than 4 colour attachments";
+    } else if (!context->format_supports(kAlbedoFormat, target)) {
+        deferred_unsupported = "no RGBA8 sRGB G-buffer target";
+    } else if (!context->format_supports(kNormalFormat, blended)) {
+        deferred_unsupported = "no A2B10G10R10 G-buffer target with blending";
+    } else if (!context->format_supports(kOverdrawFormat, blended)) {
+        deferred_unsupported = "no R16F target with blending";
+    } else if (!context->format_supports(context->depth_stencil_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
+        deferred_unsupported = "the depth/stencil format cannot be sampled";
+    }
 }
 
 void Backend::Impl::create_layouts() {
@@ -228,55 +209,65 @@ void Backend::Impl::create_layouts() {
     scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
     scene_info.pBindings = scene_bindings.data();
     VK_CHECK(vkCreateDescriptorSetLayout(device, &scene_info, nullptr, &scene_set_layout));
+    post_set_layout = make_sampler_set_layout(device, 1);                       // the HDR scene colour
+    deferred_set_layout = make_sampler_set_layout(device, kDeferredInputCount); // gbuffer_inputs.glsl
 
-    // Post set: 0 = the HDR scene colour.
-    const VkDescriptorSetLayoutBinding post_binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                    VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo post_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    post_info.bindingCount = 1;
-    post_info.pBindings = &post_binding;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &post_info, nullptr, &post_set_layout));
-
-    // One push constant per draw: the light an additive pass adds (DrawCommand::light).
+    // One push constant per draw: the light an additive pass adds (DrawCommand::light). The
+    // deferred layout has the same range, so the two stay compatible for set 0 (one bind serves both).
     const VkPushConstantRange draw_constants{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                                              sizeof(std::uint32_t)};
-    const std::array<VkDescriptorSetLayout, 2> scene_sets = {scene_set_layout, textures->layout()};
+    std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, textures->layout()};
     VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = static_cast<std::uint32_t>(scene_sets.size());
-    layout_info.pSetLayouts = scene_sets.data();
+    layout_info.setLayoutCount = static_cast<std::uint32_t>(sets.size());
+    layout_info.pSetLayouts = sets.data();
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &draw_constants;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &scene_layout));
+    sets[1] = deferred_set_layout;
+    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &deferred_layout));
     layout_info.pushConstantRangeCount = 0;
     layout_info.pPushConstantRanges = nullptr;
     layout_info.setLayoutCount = 1;
     layout_info.pSetLayouts = &post_set_layout;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &post_layout));
 
+    // Per frame slot: the scene set, the post set and three deferred input sets.
     const std::array<VkDescriptorPoolSize, 3> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (1 + 3 * kDeferredInputCount) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = 2 * kFramesInFlight;
+    pool_info.maxSets = 5 * kFramesInFlight;
     pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
     pool_info.pPoolSizes = sizes.data();
     VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool));
 
-    VkSamplerCreateInfo sampler_info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-    sampler_info.magFilter = VK_FILTER_LINEAR;
-    sampler_info.minFilter = VK_FILTER_LINEAR;
-    sampler_info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler_info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler_info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    sampler_info.maxLod = 0.0f;
-    VK_CHECK(vkCreateSampler(device, &sampler_info, nullptr, &linear_sampler));
+    linear_sampler = make_sampler(device, VK_FILTER_LINEAR);
+    // The deferred passes read their inputs texel for texel; nearest also suits the depth format,
+    // which need not support linear filtering.
+    nearest_sampler = make_sampler(device, VK_FILTER_NEAREST);
+
+    dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM, {1, 1},
+                                     VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                     VK_IMAGE_ASPECT_COLOR_BIT});
+    context->submit_and_wait([&](VkCommandBuffer cmd) {
+        transition_image(cmd, dummy_texture.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                         VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 0.0f}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, dummy_texture.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
+        transition_image(cmd, dummy_texture.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
 }
 
 void Backend::Impl::create_pipelines() {
     // The scene pipelines every frame needs are made up front, so the first frame's time is not
-    // spent compiling them; the rest appear on first use.
+    // spent compiling them; the rest (the deferred ones included) appear on first use.
     for (const bool hdr : {false, true}) {
         scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
         scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
@@ -291,46 +282,6 @@ void Backend::Impl::create_pipelines() {
     resolve.depth_test = false;
     resolve.depth_write = false;
     post = Pipeline(context->device, shader_dir, resolve);
-}
-
-VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr) {
-    const std::uint32_t key = pipeline_key(shader, blend, hdr);
-    if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second.handle();
-
-    PipelineDesc desc;
-    desc.layout = scene_layout;
-    desc.color_formats = {hdr ? kHdrColorFormat : kOutputFormat};
-    desc.depth_format = context->depth_stencil_format;
-    desc.stencil_format = context->depth_stencil_format;
-    switch (shader) {
-        case SceneShader::ForwardBase:
-        case SceneShader::ForwardAdd:
-            desc.vertex_shader = "forward.vert";
-            desc.fragment_shader = shader == SceneShader::ForwardBase ? "forward_base.frag" : "forward_add.frag";
-            break;
-        case SceneShader::Skybox:
-            // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
-            desc.vertex_shader = "fullscreen.vert";
-            desc.fragment_shader = "skybox.frag";
-            desc.mesh_vertices = false;
-            desc.cull = VK_CULL_MODE_NONE;
-            desc.depth_write = false;
-            desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
-            break;
-    }
-    const bool additive = shader == SceneShader::ForwardAdd;
-    if (additive || blend != SceneBlend::Opaque) {
-        // Additive passes and blended materials test against the depth the base pass (or the
-        // opaque geometry) wrote and leave it alone.
-        desc.depth_write = false;
-        desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
-        desc.blend = true;
-        desc.src_color = blend == SceneBlend::Fade ? VK_BLEND_FACTOR_SRC_ALPHA : VK_BLEND_FACTOR_ONE;
-        desc.dst_color = additive ? VK_BLEND_FACTOR_ONE
-                         : blend == SceneBlend::Opaque ? VK_BLEND_FACTOR_ZERO
-                                                       : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    }
-    return scene_pipelines.emplace(key, Pipeline(context->device, shader_dir, desc)).first->second.handle();
 }
 
 void Backend::Impl::create_frame_slots() {
@@ -350,8 +301,9 @@ void Backend::Impl::create_frame_slots() {
         VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &frame.image_acquired));
 
-        const std::array<VkDescriptorSetLayout, 2> layouts = {scene_set_layout, post_set_layout};
-        std::array<VkDescriptorSet, 2> sets{};
+        const std::array<VkDescriptorSetLayout, 5> layouts = {scene_set_layout, post_set_layout, deferred_set_layout,
+                                                              deferred_set_layout, deferred_set_layout};
+        std::array<VkDescriptorSet, 5> sets{};
         VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         set_alloc.descriptorPool = descriptor_pool;
         set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
@@ -359,28 +311,68 @@ void Backend::Impl::create_frame_slots() {
         VK_CHECK(vkAllocateDescriptorSets(device, &set_alloc, sets.data()));
         frame.scene_set = sets[0];
         frame.post_set = sets[1];
+        frame.light_inputs = sets[2];
+        frame.final_inputs = sets[3];
+        frame.debug_inputs = sets[4];
         frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     }
 }
 
-void Backend::Impl::ensure_targets(VkExtent2D extent) {
-    if (targets.output && targets.extent.width == extent.width && targets.extent.height == extent.height) return;
+GpuMesh Backend::Impl::upload_mesh(const assets::MeshData& data) {
+    const VkDeviceSize vertex_bytes = data.vertices.size() * sizeof(assets::Vertex);
+    const VkDeviceSize index_bytes = data.indices.size() * sizeof(std::uint32_t);
+    Buffer staging(*context, vertex_bytes + index_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    std::memcpy(staging.mapped(), data.vertices.data(), vertex_bytes);
+    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vertex_bytes, data.indices.data(), index_bytes);
+    GpuMesh mesh;
+    mesh.vertices =
+        Buffer(*context, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    mesh.indices =
+        Buffer(*context, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    mesh.index_count = static_cast<std::uint32_t>(data.indices.size());
+    context->submit_and_wait([&](VkCommandBuffer cmd) {
+        const VkBufferCopy vertex_copy{0, 0, vertex_bytes};
+        vkCmdCopyBuffer(cmd, staging.handle(), mesh.vertices.handle(), 1, &vertex_copy);
+        const VkBufferCopy index_copy{vertex_bytes, 0, index_bytes};
+        vkCmdCopyBuffer(cmd, staging.handle(), mesh.indices.handle(), 1, &index_copy);
+    });
+    return mesh;
+}
+
+void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
+    const bool resized = !targets.output || targets.extent.width != extent.width ||
+                         targets.extent.height != extent.height;
+    if (!resized && (!deferred || targets.albedo)) return;
     // The previous frame may still be drawing into the old targets: retire them with this frame.
     FrameSlot& frame = frames[frame_index];
-    if (targets.output) {
-        frame.retired.retire(std::move(targets.output));
-        frame.retired.retire(std::move(targets.hdr_color));
-        frame.retired.retire(std::move(targets.depth));
+    if (resized) {
+        for (Image* image : {&targets.output, &targets.hdr_color, &targets.depth, &targets.albedo, &targets.specular,
+                             &targets.normal, &targets.ldr_light, &targets.overdraw}) {
+            if (*image) frame.retired.retire(std::move(*image));
+        }
+        targets.extent = extent;
+        targets.output = Image(*context, {kOutputFormat, extent,
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                                          VK_IMAGE_ASPECT_COLOR_BIT});
+        targets.hdr_color = Image(
+            *context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                       VK_IMAGE_ASPECT_COLOR_BIT});
+        // Sampled through a depth-only view by the deferred light passes (world positions come
+        // from depth; there is no position target).
+        const bool sampled = deferred_unsupported.empty();
+        VkImageUsageFlags depth_usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+        if (sampled) depth_usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
+        targets.depth = Image(*context, {context->depth_stencil_format, extent, depth_usage,
+                                         VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 1,
+                                         sampled ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT) : 0u});
     }
-    targets.extent = extent;
-    targets.output =
-        Image(*context, {kOutputFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                         VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.hdr_color =
-        Image(*context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                         VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.depth = Image(*context, {context->depth_stencil_format, extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                     VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT});
+    if (!deferred) return;
+    const VkImageUsageFlags gbuffer_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
+    targets.albedo = Image(*context, {kAlbedoFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.specular = Image(*context, {kSpecularFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.normal = Image(*context, {kNormalFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.ldr_light = Image(*context, {kLdrLightFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.overdraw = Image(*context, {kOverdrawFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
 }
 
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
@@ -402,7 +394,7 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
 
-void Backend::Impl::write_descriptors(FrameSlot& frame) {
+void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan& plan) {
     // Every binding of every bound set is written each frame: lavapipe reads NULL from unwritten
     // bindings even when no shader uses them (../shared/reference/lavapipe-notes.md).
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
@@ -436,112 +428,8 @@ void Backend::Impl::write_descriptors(FrameSlot& frame) {
     writes[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     writes[4].pImageInfo = &hdr;
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-}
-
-void Backend::Impl::record_scene_passes(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan) {
-    assets::MeshHandle bound_mesh = assets::kInvalidMesh;
-    VkPipeline bound_pipeline = VK_NULL_HANDLE;
-    auto bind_pipeline = [&](VkPipeline pipeline) {
-        if (pipeline == bound_pipeline) return; // skip binds already bound
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-        bound_pipeline = pipeline;
-    };
-    // Every pipeline takes its front face from dynamic state: set it once per command buffer, then
-    // only when a mirrored object changes it.
-    bool front_face_clockwise = false;
-    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    // Set 1 (the material's textures) changes with the material; draws are sorted by material.
-    VkDescriptorSet bound_textures = VK_NULL_HANDLE;
-    auto bind_textures = [&](std::uint32_t material) {
-        const render::MaterialGpu& m = plan.materials[material];
-        const VkDescriptorSet set =
-            textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
-        if (set == bound_textures) return;
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, scene_layout, 1, 1, &set, 0, nullptr);
-        bound_textures = set;
-    };
-    auto draw_geometry = [&](const render::PassPlan& pass, const render::DrawCommand& draw) {
-        if (draw.mirrored != front_face_clockwise) {
-            vkCmdSetFrontFace(cmd, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-            front_face_clockwise = draw.mirrored;
-        }
-        if (draw.first_object + draw.instance_count > plan.objects.size()) {
-            throw Error("backend: a draw in pass " + std::string(render::pass_name(pass.id)) +
-                        " reads objects past the plan's " + std::to_string(plan.objects.size()));
-        }
-        if (draw.light != render::kNoLight) {
-            if (draw.light >= plan.lights.size()) {
-                throw Error("backend: a draw uses light " + std::to_string(draw.light) + " of " +
-                            std::to_string(plan.lights.size()));
-            }
-            vkCmdPushConstants(cmd, scene_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                               sizeof(std::uint32_t), &draw.light);
-        }
-        if (draw.mesh == render::kDynamicBatch) {
-            if (std::size_t(draw.first_index) + draw.index_count > plan.batched_indices.size()) {
-                throw Error("backend: a dynamic batch reads indices past the plan's " +
-                            std::to_string(plan.batched_indices.size()));
-            }
-            if (bound_mesh != render::kDynamicBatch) {
-                const VkDeviceSize offset = 0;
-                const VkBuffer vertex_buffer = frame.batch_vertices.handle();
-                vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-                vkCmdBindIndexBuffer(cmd, frame.batch_indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-                bound_mesh = render::kDynamicBatch;
-            }
-            vkCmdDrawIndexed(cmd, draw.index_count, draw.instance_count, draw.first_index,
-                             static_cast<std::int32_t>(draw.vertex_offset), draw.first_object);
-            return;
-        }
-        if (draw.mesh >= meshes.size()) {
-            throw Error("backend: draw in pass " + std::string(render::pass_name(pass.id)) + " uses mesh " +
-                        std::to_string(draw.mesh) + " but only " + std::to_string(meshes.size()) + " are uploaded");
-        }
-        // Skip binds already bound: neighbouring draws of one mesh are common after sorting.
-        if (draw.mesh != bound_mesh) {
-            const GpuMesh& mesh = meshes[draw.mesh];
-            const VkDeviceSize offset = 0;
-            const VkBuffer vertex_buffer = mesh.vertices.handle();
-            vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &offset);
-            vkCmdBindIndexBuffer(cmd, mesh.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-            bound_mesh = draw.mesh;
-        }
-        vkCmdDrawIndexed(cmd, meshes[draw.mesh].index_count, draw.instance_count, 0, 0, draw.first_object);
-    };
-
-    for (const render::PassPlan& pass : plan.passes) {
-        switch (pass.id) {
-            case render::PassId::ForwardBase:
-            case render::PassId::ForwardAdd:
-            case render::PassId::ForwardOpaque:
-            case render::PassId::Transparent:
-                for (const render::DrawCommand& draw : pass.draws) {
-                    if (draw.material >= plan.materials.size()) {
-                        throw Error("backend: a draw uses material " + std::to_string(draw.material) + " of " +
-                                    std::to_string(plan.materials.size()));
-                    }
-                    // Opaque passes ignore the material's blend mode; the transparent pass uses it.
-                    const SceneBlend blend = pass.id == render::PassId::Transparent
-                                                 ? blend_for_mode(plan.materials[draw.material].mode)
-                                                 : SceneBlend::Opaque;
-                    const SceneShader shader =
-                        draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
-                    bind_pipeline(scene_pipeline(shader, blend, plan.hdr));
-                    bind_textures(draw.material);
-                    draw_geometry(pass, draw);
-                }
-                break;
-            case render::PassId::Skybox:
-                bind_pipeline(scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, plan.hdr));
-                for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
-                break;
-            case render::PassId::Post:
-                break; // resolved into the output after the scene pass ends
-            default:
-                throw Error("backend: the frame plan has a '" + std::string(render::pass_name(pass.id)) +
-                            "' pass, which this backend does not execute yet");
-        }
-    }
+    // The deferred sets are bound only by deferred frames, which write them.
+    if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame, plan.hdr);
 }
 
 void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool capture,
@@ -551,85 +439,13 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-
-    const bool has_post = plan.find_pass(render::PassId::Post) != nullptr;
-    if (plan.hdr && !has_post) throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
-    const Image& scene_color = plan.hdr ? targets.hdr_color : targets.output;
     const VkExtent2D extent = targets.extent;
-    const VkImageAspectFlags depth_aspect = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
 
-    // Contents are cleared, so the old layout is UNDEFINED; the source scope covers the previous
-    // frame's use of the same (shared) targets.
-    transition_image(cmd, scene_color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                     VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    transition_image(cmd, targets.depth.handle(), depth_aspect, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                     VK_ACCESS_2_MEMORY_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-
-    VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color.imageView = scene_color.view();
-    color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color.clearValue.color = {{0.0f, 0.0f, 0.0f, 1.0f}};
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = targets.depth.view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &color;
-    rendering.pDepthAttachment = &depth;
-    rendering.pStencilAttachment = &depth;
-
-    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
-                              0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
-
-    vkCmdBeginRendering(cmd, &rendering);
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, scene_layout, 0, 1, &frame.scene_set, 0, nullptr);
-    record_scene_passes(cmd, frame, plan);
-    vkCmdEndRendering(cmd);
-
-    if (has_post) {
-        // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as
-        // Unity's built-in path shows an HDR camera without post-processing.
-        transition_image(cmd, targets.hdr_color.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                         VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        VkRenderingAttachmentInfo out{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-        out.imageView = targets.output.view();
-        out.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        out.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        out.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        VkRenderingInfo post_rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-        post_rendering.renderArea = {{0, 0}, extent};
-        post_rendering.layerCount = 1;
-        post_rendering.colorAttachmentCount = 1;
-        post_rendering.pColorAttachments = &out;
-        vkCmdBeginRendering(cmd, &post_rendering);
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-        vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post.handle());
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post_layout, 0, 1, &frame.post_set, 0, nullptr);
-        vkCmdDraw(cmd, 3, 1, 0, 0);
-        vkCmdEndRendering(cmd);
+    // Both paths leave the output written, as a colour attachment.
+    if (plan.path == render::RenderingPath::Deferred) {
+        record_deferred(cmd, frame, plan);
+    } else {
+        record_forward(cmd, frame, plan);
     }
 
     transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -708,9 +524,13 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         extent = swapchain->extent();
     }
 
-    ensure_targets(extent);
+    const bool deferred = plan.path == render::RenderingPath::Deferred;
+    if (deferred && !deferred_unsupported.empty()) {
+        throw Error("backend: a deferred frame plan on a device that cannot run it: " + deferred_unsupported);
+    }
+    ensure_targets(extent, deferred);
     upload_plan_data(frame, plan);
-    write_descriptors(frame);
+    write_descriptors(frame, plan);
     record(frame, plan, request.capture, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -779,24 +599,7 @@ void Backend::upload_meshes(const assets::MeshLibrary& library) {
         if (data.vertices.empty() || data.indices.empty()) {
             throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name + "') has no vertices or indices");
         }
-        const VkDeviceSize vertex_bytes = data.vertices.size() * sizeof(assets::Vertex);
-        const VkDeviceSize index_bytes = data.indices.size() * sizeof(std::uint32_t);
-        Buffer staging(*s.context, vertex_bytes + index_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-        std::memcpy(staging.mapped(), data.vertices.data(), vertex_bytes);
-        std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vertex_bytes, data.indices.data(), index_bytes);
-        GpuMesh mesh;
-        mesh.vertices = Buffer(*s.context, vertex_bytes,
-                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-        mesh.indices =
-            Buffer(*s.context, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-        mesh.index_count = static_cast<std::uint32_t>(data.indices.size());
-        s.context->submit_and_wait([&](VkCommandBuffer cmd) {
-            const VkBufferCopy vertex_copy{0, 0, vertex_bytes};
-            vkCmdCopyBuffer(cmd, staging.handle(), mesh.vertices.handle(), 1, &vertex_copy);
-            const VkBufferCopy index_copy{vertex_bytes, 0, index_bytes};
-            vkCmdCopyBuffer(cmd, staging.handle(), mesh.indices.handle(), 1, &index_copy);
-        });
-        s.meshes.push_back(std::move(mesh));
+        s.meshes.push_back(s.upload_mesh(data));
     }
 }
 
@@ -841,10 +644,52 @@ render::DeviceCaps Backend::device_caps() const {
             break;
         }
     }
-    // The G-buffer and light-volume passes are the shading issue's; until then deferred plans fall
-    // back to forward, and the report says so.
-    caps.backend_executes_deferred = false;
+    // Deferred needs the G-buffer formats as blendable/sampled attachments and a sampled depth;
+    // without them deferred plans fall back to forward, and the report says so.
+    caps.backend_executes_deferred = impl_->deferred_unsupported.empty();
     return caps;
+}
+
+GBufferInfo Backend::gbuffer_info(bool hdr) const {
+    const VkFormat depth = impl_->context->depth_stencil_format;
+    const std::array<VkFormat, 5> formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat,
+                                             hdr ? kHdrColorFormat : kLdrLightFormat, depth};
+    GBufferInfo info;
+    for (const VkFormat format : formats) {
+        info.targets.emplace_back(format_name(format));
+        info.bits_per_pixel += format_bits(format);
+    }
+    return info;
+}
+
+void Backend::set_debug_view(DebugView view) { impl_->debug_view = view; }
+DebugView Backend::debug_view() const { return impl_->debug_view; }
+
+namespace {
+constexpr std::array<std::pair<DebugView, std::string_view>, 8> kDebugViewNames = {{
+    {DebugView::Shaded, "shaded"},
+    {DebugView::Albedo, "albedo"},
+    {DebugView::Specular, "specular"},
+    {DebugView::Smoothness, "smoothness"},
+    {DebugView::Normal, "normal"},
+    {DebugView::Emission, "emission"},
+    {DebugView::Depth, "depth"},
+    {DebugView::LightOverdraw, "light-overdraw"},
+}};
+} // namespace
+
+std::string_view debug_view_name(DebugView view) {
+    for (const auto& [v, name] : kDebugViewNames) {
+        if (v == view) return name;
+    }
+    return "shaded";
+}
+
+std::optional<DebugView> parse_debug_view(std::string_view name) {
+    for (const auto& [v, n] : kDebugViewNames) {
+        if (n == name) return v;
+    }
+    return std::nullopt;
 }
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }

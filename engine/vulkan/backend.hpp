@@ -3,8 +3,10 @@
 // so the frontend, the game and most tests compile without <vulkan/vulkan.h>.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/assets/image_io.hpp"
@@ -21,6 +23,29 @@ namespace engine::vulkan {
 
 using assets::RgbaImage;
 
+// What a deferred frame shows: the shaded image, or one G-buffer target made visible (Unity's
+// scene view draw modes). Forward frames have no G-buffer and always show the shaded image.
+enum class DebugView : std::uint8_t {
+    Shaded,
+    Albedo,        // RT0 rgb: diffuse colour
+    Specular,      // RT1 rgb: specular colour
+    Smoothness,    // RT1 a, as grey
+    Normal,        // RT2 rgb: world normal * 0.5 + 0.5
+    Emission,      // RT3 before the lights: emission + ambient (decoded in LDR)
+    Depth,         // distance from the camera: near is bright, background black
+    LightOverdraw, // how many lights shaded each pixel: black none, blue 1 ... red 8 or more
+};
+// The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw.
+std::string_view debug_view_name(DebugView view);
+std::optional<DebugView> parse_debug_view(std::string_view name);
+
+// The deferred path's G-buffer as the report shows it: RT0..RT3 then depth/stencil, as Vulkan format
+// names without the VK_FORMAT_ prefix, and the bits per pixel of all five together.
+struct GBufferInfo {
+    std::vector<std::string> targets;
+    int bits_per_pixel = 0;
+};
+
 struct BackendOptions {
     bool validation = true;             // Khronos validation layer + messenger; errors are counted
     std::string device_preference;      // substring of the device name; empty = discrete GPU, else any
@@ -29,6 +54,7 @@ struct BackendOptions {
     std::uint32_t height = 720;
     bool vsync = true;
     std::string shader_dir; // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
+    DebugView debug_view = DebugView::Shaded; // see set_debug_view()
 };
 
 struct FrameRequest {
@@ -64,6 +90,11 @@ public:
     std::string device_name() const;
     // What the device and this backend can do, for picking the default tier and path fallbacks.
     render::DeviceCaps device_caps() const;
+    // The G-buffer a deferred frame with this HDR setting renders into (on this device).
+    GBufferInfo gbuffer_info(bool hdr) const;
+    // Takes effect from the next frame; only deferred frames have targets to show.
+    void set_debug_view(DebugView view);
+    DebugView debug_view() const;
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();

@@ -167,6 +167,11 @@ Context::Context(const ContextOptions& options) {
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
+    // Optional: depth clamp keeps light volumes whose back faces pass the far plane from being clipped.
+    VkPhysicalDeviceFeatures supported{};
+    vkGetPhysicalDeviceFeatures(physical_device, &supported);
+    depth_clamp = supported.depthClamp == VK_TRUE;
+    features.features.depthClamp = depth_clamp ? VK_TRUE : VK_FALSE;
 
     std::vector<const char*> device_extensions;
     if (surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
@@ -179,12 +184,18 @@ Context::Context(const ContextOptions& options) {
     VK_CHECK(vkCreateDevice(physical_device, &device_info, nullptr, &device));
     vkGetDeviceQueue(device, queue_family, 0, &queue);
 
-    // Depth with stencil: the deferred light volumes need the stencil bits.
-    for (VkFormat candidate : {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
-        if (format_supports(candidate, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)) {
-            depth_stencil_format = candidate;
-            break;
+    // Depth with stencil: the deferred light volumes need the stencil bits, and the light passes
+    // sample the depth, so a format that can also be sampled wins over one that cannot.
+    for (const VkFormatFeatureFlags wanted :
+         {VkFormatFeatureFlags(VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT),
+          VkFormatFeatureFlags(VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT)}) {
+        for (VkFormat candidate : {VK_FORMAT_D24_UNORM_S8_UINT, VK_FORMAT_D32_SFLOAT_S8_UINT}) {
+            if (format_supports(candidate, wanted)) {
+                depth_stencil_format = candidate;
+                break;
+            }
         }
+        if (depth_stencil_format != VK_FORMAT_UNDEFINED) break;
     }
     if (depth_stencil_format == VK_FORMAT_UNDEFINED) {
         throw Error(std::string("vulkan: device '") + properties.deviceName +

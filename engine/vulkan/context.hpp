@@ -34,6 +34,7 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory_properties{};
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
+    bool depth_clamp = false; // the depthClamp feature is enabled
     VkCommandPool upload_pool = VK_NULL_HANDLE;
 
     std::uint32_t validation_errors() const { return validation_errors_.load(); }

@@ -33,7 +33,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     const VkShaderModule vertex = load_shader_module(device, shader_dir, desc.vertex_shader);
     VkShaderModule fragment = VK_NULL_HANDLE;
     try {
-        fragment = load_shader_module(device, shader_dir, desc.fragment_shader);
+        if (!desc.fragment_shader.empty()) fragment = load_shader_module(device, shader_dir, desc.fragment_shader);
     } catch (...) {
         vkDestroyShaderModule(device, vertex, nullptr);
         throw;
@@ -48,6 +48,18 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fragment;
     stages[1].pName = "main";
+    std::vector<VkSpecializationMapEntry> constant_entries;
+    for (std::uint32_t i = 0; i < desc.fragment_constants.size(); ++i) {
+        constant_entries.push_back({i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+    }
+    VkSpecializationInfo specialization{};
+    if (!constant_entries.empty()) {
+        specialization.mapEntryCount = static_cast<std::uint32_t>(constant_entries.size());
+        specialization.pMapEntries = constant_entries.data();
+        specialization.dataSize = desc.fragment_constants.size() * sizeof(std::uint32_t);
+        specialization.pData = desc.fragment_constants.data();
+        stages[1].pSpecializationInfo = &specialization;
+    }
 
     // The one mesh vertex layout (assets::Vertex): position, normal, uv, tangent.
     const VkVertexInputBindingDescription binding{0, sizeof(assets::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -73,6 +85,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     viewport.scissorCount = 1;
 
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.depthClampEnable = desc.depth_clamp ? VK_TRUE : VK_FALSE;
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = desc.cull;
     // Projection flips Y for Vulkan, which keeps counter-clockwise triangles front-facing.
@@ -86,6 +99,9 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     depth.depthTestEnable = desc.depth_test ? VK_TRUE : VK_FALSE;
     depth.depthWriteEnable = desc.depth_write ? VK_TRUE : VK_FALSE;
     depth.depthCompareOp = desc.depth_compare;
+    depth.stencilTestEnable = desc.stencil_test ? VK_TRUE : VK_FALSE;
+    depth.front = desc.stencil_front;
+    depth.back = desc.stencil_back;
 
     std::vector<VkPipelineColorBlendAttachmentState> blends(desc.color_formats.size());
     for (VkPipelineColorBlendAttachmentState& b : blends) {
@@ -96,8 +112,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
         b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
         b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
         b.alphaBlendOp = VK_BLEND_OP_ADD;
-        b.colorWriteMask =
-            VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+        b.colorWriteMask = desc.color_write_mask;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<std::uint32_t>(blends.size());
@@ -117,7 +132,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     rendering.stencilAttachmentFormat = desc.stencil_format;
 
     VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &rendering};
-    info.stageCount = static_cast<std::uint32_t>(stages.size());
+    info.stageCount = fragment ? 2u : 1u;
     info.pStages = stages.data();
     info.pVertexInputState = &vertex_input;
     info.pInputAssemblyState = &assembly;
@@ -130,7 +145,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     info.layout = desc.layout;
     const VkResult result = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
     vkDestroyShaderModule(device, vertex, nullptr);
-    vkDestroyShaderModule(device, fragment, nullptr);
+    if (fragment) vkDestroyShaderModule(device, fragment, nullptr);
     VK_CHECK(result);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // SPIR-V loading and graphics pipelines for dynamic rendering.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,7 @@ VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir
 
 struct PipelineDesc {
     std::string vertex_shader; // file name without .spv, e.g. "forward.vert"
-    std::string fragment_shader;
+    std::string fragment_shader; // empty: no fragment stage (depth and stencil only)
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkFormat> color_formats;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
@@ -25,6 +26,14 @@ struct PipelineDesc {
     bool blend = false;
     VkBlendFactor src_color = VK_BLEND_FACTOR_ONE;
     VkBlendFactor dst_color = VK_BLEND_FACTOR_ZERO;
+    VkColorComponentFlags color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                             VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    bool depth_clamp = false; // needs the depthClamp feature (Context::depth_clamp)
+    bool stencil_test = false;
+    VkStencilOpState stencil_front{}; // reference and masks included
+    VkStencilOpState stencil_back{};
+    // Fragment shader specialization constants: value i is constant_id i (32-bit each).
+    std::vector<std::uint32_t> fragment_constants;
 };
 
 // Owns a VkPipeline; moved into a RetireQueue when replaced while frames are in flight.

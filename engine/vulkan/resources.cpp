@@ -74,6 +74,10 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
     VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
+    if (desc.sampled_aspect != 0) {
+        view_info.subresourceRange.aspectMask = desc.sampled_aspect;
+        VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
+    }
 }
 
 Image& Image::operator=(Image&& other) noexcept {
@@ -83,6 +87,7 @@ Image& Image::operator=(Image&& other) noexcept {
         image_ = std::exchange(other.image_, VK_NULL_HANDLE);
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+        sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
         desc_ = other.desc_;
     }
     return *this;
@@ -90,10 +95,12 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::reset() {
     if (!device_) return;
+    if (sampled_view_) vkDestroyImageView(device_, sampled_view_, nullptr);
     if (view_) vkDestroyImageView(device_, view_, nullptr);
     if (image_) vkDestroyImage(device_, image_, nullptr);
     if (memory_) vkFreeMemory(device_, memory_, nullptr);
     view_ = VK_NULL_HANDLE;
+    sampled_view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;

@@ -39,6 +39,9 @@ struct ImageDesc {
     VkImageUsageFlags usage = 0;
     VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT;
     std::uint32_t mip_levels = 1;
+    // Non-zero: a second view of just these aspects, for sampling (a depth/stencil image can only
+    // be sampled through a view of one aspect).
+    VkImageAspectFlags sampled_aspect = 0;
 };
 
 class Image {
@@ -51,6 +54,7 @@ public:
 
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
+    VkImageView sampled_view() const { return sampled_view_ ? sampled_view_ : view_; }
     const ImageDesc& desc() const { return desc_; }
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
     void reset();
@@ -60,6 +64,7 @@ private:
     VkImage image_ = VK_NULL_HANDLE;
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
+    VkImageView sampled_view_ = VK_NULL_HANDLE;
     ImageDesc desc_{};
 };
 

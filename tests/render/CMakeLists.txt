@@ -15,6 +15,12 @@ add_executable(demo_render_tests demo_render_test.cpp)
 target_link_libraries(demo_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main engine_warnings)
 gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
 
+# The deferred path against the forward path, its light-volume stencil, debug views and goldens.
+add_executable(deferred_render_tests deferred_render_test.cpp)
+target_link_libraries(deferred_render_tests
+  PRIVATE game_demo engine_vulkan engine_scene engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag")
   string(REPLACE ";" "_" test_suffix "${bad_flags}")

@@ -14,8 +14,10 @@ namespace {
 // The same driver renders the same pixels; the slack covers other lavapipe/LLVM builds.
 constexpr engine::testing::ImageTolerance kTolerance{.max_channel_difference = 3, .max_fraction_off = 0.002};
 
+// The forward path: the goldens below are forward images (deferred_render_test.cpp has the deferred ones).
 DemoOptions small_headless(bool hdr) {
     DemoOptions options;
+    options.path = PathChoice::Forward;
     options.scene = "demo";
     options.headless = true;
     options.width = 160;
@@ -61,7 +63,7 @@ TEST(DemoRender, BatchingDoesNotChangeTheImage) {
         options.instancing = false;
         options.dynamic_batching = false;
         const DemoRun unbatched = run_demo(options);
-        for (const auto [instancing, dynamic] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+        for (const auto& [instancing, dynamic] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
             options.instancing = instancing;
             options.dynamic_batching = dynamic;
             const DemoRun batched = run_demo(options);
@@ -79,8 +81,8 @@ TEST(DemoReport, CarriesTheFieldsToolsRead) {
     const DemoRun run = run_demo(small_headless(false));
     const nlohmann::json& r = run.report;
     EXPECT_EQ(r["scene"], "demo");
-    EXPECT_EQ(r["path"], "forward"); // the deferred passes are not executed by the backend yet
-    EXPECT_TRUE(r.contains("pathFallbackReason"));
+    EXPECT_EQ(r["path"], "forward");
+    EXPECT_FALSE(r.contains("pathFallbackReason")); // forward was asked for
     EXPECT_EQ(r["hdr"], false);
     EXPECT_EQ(r["width"], 160);
     EXPECT_EQ(r["height"], 90);
@@ -98,10 +100,37 @@ TEST(DemoReport, CarriesTheFieldsToolsRead) {
     EXPECT_GT(r["timings"]["cpuFrameMs"].get<double>(), 0.0);
 }
 
+// lavapipe is a CPU device: tier 2, deferred in LDR, which the backend executes (no fallback).
+TEST(DemoReport, TheDefaultTierRendersDeferred) {
+    DemoOptions options = small_headless(false);
+    options.path = PathChoice::UseTier;
+    const DemoRun run = run_demo(options);
+    const nlohmann::json& r = run.report;
+    EXPECT_EQ(r["tier"], 2);
+    EXPECT_EQ(r["path"], "deferred");
+    EXPECT_FALSE(r.contains("pathFallbackReason")) << r.value("pathFallbackReason", "");
+    EXPECT_EQ(r["validationErrors"], 0);
+    // The same 7 batches fill the G-buffer; one reflection draw (the sky, no probes), one
+    // directional light, the LDR final pass and the sky.
+    EXPECT_EQ(r["drawCalls"]["byPass"]["gbuffer"], 7);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["reflections"], 1);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["lights"], 1);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["final"], 1);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["skybox"], 1);
+    EXPECT_EQ(r["drawCalls"]["total"], 11);
+}
+
 TEST(DemoReport, HdrCountsThePostPass) {
-    const DemoRun run = run_demo(small_headless(true));
-    EXPECT_EQ(run.report["drawCalls"]["byPass"]["post"], 1);
-    EXPECT_EQ(run.report["drawCalls"]["total"], 9);
+    DemoOptions options = small_headless(true);
+    const DemoRun forward = run_demo(options);
+    EXPECT_EQ(forward.report["drawCalls"]["byPass"]["post"], 1);
+    EXPECT_EQ(forward.report["drawCalls"]["total"], 9);
+    options.path = PathChoice::Deferred;
+    const DemoRun deferred = run_demo(options);
+    EXPECT_EQ(deferred.report["path"], "deferred");
+    EXPECT_EQ(deferred.report["drawCalls"]["byPass"]["post"], 1);
+    EXPECT_FALSE(deferred.report["drawCalls"]["byPass"].contains("final")); // HDR: no encoding to decode
+    EXPECT_EQ(deferred.report["drawCalls"]["total"], 11);
 }
 
 } // namespace

@@ -4,11 +4,14 @@
 
 #include <cstdlib>
 
+#include <glm/matrix.hpp>
+
 #include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
 #include "engine/render/batching.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/testing.hpp"
+#include "golden_image.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -135,6 +138,88 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     // A material naming a texture that was never uploaded is an error, not a crash.
     plan.materials[0].albedo_texture = render::kFirstSceneTexture + 5;
     EXPECT_THROW(backend.render(plan), Error);
+}
+
+// A red cube in the middle of the screen under ambient light and one directional light, drawn
+// forward (base pass, main light) or deferred (G-buffer, one full-screen light, final/post).
+render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
+    render::FramePlan plan = sky_plan(hdr);
+    plan.path = path;
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
+    plan.constants.ambient = glm::vec4(0.2f);
+    plan.constants.view_projection = glm::mat4(0.5f);
+    plan.constants.view_projection[3][3] = 1.0f;
+    plan.constants.view_projection[2][2] = 0.25f;
+    plan.constants.view_projection[3][2] = 0.5f;
+    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
+    plan.constants.camera_position = glm::vec4(0.0f, 0.0f, -8.0f, 1.0f);
+    const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
+    plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});
+    const render::DrawCommand cube{0, 0, 0, 1, 1};
+    if (path == render::RenderingPath::Forward) {
+        plan.constants.main_light_direction = glm::vec4(-travel, 1.0f);
+        plan.constants.main_light_color = glm::vec4(0.9f, 0.9f, 0.8f, 0.0f);
+        plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {cube}});
+        return plan;
+    }
+    // The light's instance: model unused, `material` = its index in plan.lights.
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    render::DrawCommand light{render::kFullscreenTriangle, 0, 1, 1, 1};
+    std::vector<render::PassPlan> deferred = {{render::PassId::GBuffer, {cube}}, {render::PassId::Lights, {light}}};
+    if (!hdr) deferred.push_back({render::PassId::Final, {render::DrawCommand{render::kFullscreenTriangle}}});
+    plan.passes.insert(plan.passes.begin(), deferred.begin(), deferred.end());
+    return plan;
+}
+
+TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {
+    Backend backend(headless(32, 32));
+    ASSERT_TRUE(backend.device_caps().backend_executes_deferred);
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    for (const bool hdr : {false, true}) {
+        backend.render(lit_cube_plan(render::RenderingPath::Forward, hdr), {.capture = true});
+        const RgbaImage forward = backend.captured();
+        backend.render(lit_cube_plan(render::RenderingPath::Deferred, hdr), {.capture = true});
+        const RgbaImage deferred = backend.captured();
+        const std::size_t centre = (16 * 32 + 16) * 4;
+        EXPECT_GT(deferred.pixels[centre], 150) << "the cube is lit"; // red channel
+        EXPECT_NEAR(deferred.pixels[0 + 2], 231, 2) << "the sky is drawn behind it";
+        const auto comparison = testing::compare_images(deferred, forward, {.max_channel_difference = 2}, nullptr);
+        EXPECT_TRUE(comparison.passed) << (hdr ? "HDR: " : "LDR: ") << comparison.message;
+    }
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, ResizingBetweenDeferredFramesRemakesTheGBuffer) {
+    Backend backend(headless(32, 32));
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    for (int i = 0; i < 3; ++i) backend.render(lit_cube_plan(render::RenderingPath::Deferred, i % 2 == 1));
+    backend.set_output_size(24, 16);
+    backend.render(lit_cube_plan(render::RenderingPath::Deferred, false), {.capture = true});
+    EXPECT_EQ(backend.captured().width, 24u);
+    EXPECT_EQ(backend.captured().height, 16u);
+    EXPECT_GT(backend.captured().pixels[(8 * 24 + 12) * 4], 150); // the cube, lit
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
+    Backend backend(headless(8, 8));
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
+    std::erase_if(plan.passes, [](const render::PassPlan& p) { return p.id == render::PassId::Final; });
+    try {
+        backend.render(plan);
+        FAIL() << "expected an error";
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("final pass"), std::string::npos) << error.what();
+    }
 }
 
 TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {

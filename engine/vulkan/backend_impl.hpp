@@ -1,0 +1,202 @@
+#pragma once
+// Internal to engine/vulkan: the backend's state (Backend::Impl) and the draw recorder, shared by
+//   backend.cpp         setup, uploads, targets, descriptors, submit and present
+//   draw_recorder.cpp   binds (skipping repeats) and draws of one plan's DrawCommands
+//   forward_passes.cpp  the forward path, the forward phases of the deferred path, post
+//   deferred_passes.cpp G-buffer, light volumes, final decode, debug views
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "engine/vulkan/backend.hpp"
+#include "engine/vulkan/context.hpp"
+#include "engine/vulkan/pipelines.hpp"
+#include "engine/vulkan/resources.hpp"
+#include "engine/vulkan/swapchain.hpp"
+#include "engine/vulkan/textures.hpp"
+
+namespace engine::vulkan {
+
+inline constexpr std::uint32_t kFramesInFlight = 2;
+// The output is sRGB so shaders write linear colour and the hardware encodes it, as Unity's
+// linear colour space does; the HDR scene colour is RGBA16F (Unity's ARGBHalf).
+inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
+inline constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// The G-buffer, as Unity's built-in deferred path lays it out (../shared/reference/
+// deferred-path-facts.md). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
+// (kHdrColorFormat) in HDR, so HDR frames need no copy before the post pass.
+inline constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;                // RT0: diffuse, occlusion
+inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;              // RT1: specular, smoothness
+inline constexpr VkFormat kNormalFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;     // RT2: normal * 0.5 + 0.5
+inline constexpr VkFormat kLdrLightFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;   // RT3 LDR: exp2(-light)
+inline constexpr VkFormat kOverdrawFormat = VK_FORMAT_R16_SFLOAT; // light-overdraw view: lights per pixel
+
+struct GpuMesh {
+    Buffer vertices;
+    Buffer indices;
+    std::uint32_t index_count = 0;
+};
+
+// Scene pipelines are created on first use, keyed by shader, blend and colour format.
+enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
+enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
+
+// Deferred pipelines, likewise made on first use (deferred_passes.cpp).
+enum class DeferredShader : std::uint8_t {
+    GBuffer,           // forward.vert + gbuffer.frag into RT0..RT3
+    LightStencil,      // volume, colour off: z-fail count of the geometry inside the volumes
+    LightDirectional,  // full-screen, only where geometry was drawn
+    LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)
+    LightVolumeMarked, // volume back faces where the stencil pass marked geometry
+    Final,             // LDR: decode the light buffer into the output
+    Debug,             // a G-buffer target made visible
+};
+
+struct FrameSlot {
+    VkCommandPool pool = VK_NULL_HANDLE;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkFence fence = VK_NULL_HANDLE;
+    VkSemaphore image_acquired = VK_NULL_HANDLE;
+    bool in_flight = false;
+    Buffer constants;      // FrameConstants, host visible
+    Buffer objects;        // ObjectGpu[], host visible, grows
+    Buffer materials;      // MaterialGpu[], host visible, grows
+    Buffer lights;         // LightGpu[], host visible, grows
+    Buffer batch_vertices; // dynamic batches' world-space vertices
+    Buffer batch_indices;
+    Buffer readback; // output pixels for a capture
+    VkDescriptorSet scene_set = VK_NULL_HANDLE;
+    VkDescriptorSet post_set = VK_NULL_HANDLE;
+    // Set 1 of the deferred layout, one per reader, so each declares the layouts its images are in
+    // while it runs (see write_deferred_descriptors()).
+    VkDescriptorSet light_inputs = VK_NULL_HANDLE; // depth + RT0..RT2, for the light passes
+    VkDescriptorSet final_inputs = VK_NULL_HANDLE; // RT3, for the LDR final pass
+    VkDescriptorSet debug_inputs = VK_NULL_HANDLE; // everything, for the debug views
+    RetireQueue retired;
+};
+
+struct Targets {
+    VkExtent2D extent{};
+    Image output;    // kOutputFormat: what is presented, captured and written to PNG
+    Image hdr_color; // kHdrColorFormat: the scene colour when the camera is HDR (RT3 when deferred)
+    Image depth;     // depth + stencil; sampled (depth aspect) by the deferred light passes
+    // Deferred only: made on the first deferred frame at this size.
+    Image albedo;    // RT0
+    Image specular;  // RT1
+    Image normal;    // RT2
+    Image ldr_light; // RT3 in LDR
+    Image overdraw;  // the light-overdraw debug view's count
+};
+
+// What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
+inline constexpr std::uint32_t kDeferredInputCount = 6;
+
+class DrawRecorder;
+
+struct Backend::Impl {
+    BackendOptions options;
+    std::string shader_dir;
+    std::unique_ptr<Context> context;
+    std::unique_ptr<Swapchain> swapchain;
+    VkExtent2D headless_extent{};
+    DebugView debug_view = DebugView::Shaded;
+    std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
+
+    VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout post_set_layout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout deferred_set_layout = VK_NULL_HANDLE;
+    VkPipelineLayout scene_layout = VK_NULL_HANDLE;    // set 0 scene, set 1 material textures
+    VkPipelineLayout deferred_layout = VK_NULL_HANDLE; // set 0 scene, set 1 deferred inputs
+    VkPipelineLayout post_layout = VK_NULL_HANDLE;
+    VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
+    VkSampler linear_sampler = VK_NULL_HANDLE;
+    VkSampler nearest_sampler = VK_NULL_HANDLE;
+    Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
+
+    std::unordered_map<std::uint32_t, Pipeline> scene_pipelines;    // see scene_pipeline()
+    std::unordered_map<std::uint32_t, Pipeline> deferred_pipelines; // see deferred_pipeline()
+    Pipeline post;
+
+    std::vector<GpuMesh> meshes;
+    GpuMesh light_sphere;  // render::kLightSphere
+    GpuMesh light_pyramid; // render::kLightPyramid
+    std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
+    Targets targets;
+    std::array<FrameSlot, kFramesInFlight> frames;
+    std::uint32_t frame_index = 0;
+    RgbaImage captured;
+
+    explicit Impl(const BackendOptions& opts);
+    ~Impl() { destroy(); }
+    void destroy(); // safe on a half-built Impl: a failed constructor calls it too
+
+    // backend.cpp
+    void create_layouts();
+    void create_pipelines();
+    void create_frame_slots();
+    void check_deferred_support();
+    GpuMesh upload_mesh(const assets::MeshData& data);
+    void ensure_targets(VkExtent2D extent, bool deferred);
+    void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
+    void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
+    void record(FrameSlot& frame, const render::FramePlan& plan, bool capture, std::optional<std::uint32_t> image);
+    FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
+
+    // forward_passes.cpp
+    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr);
+    // The forward path: every scene pass into the scene colour, then (HDR) the post pass.
+    void record_forward(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
+    // Passes drawn with the forward pipelines in either path: forward base/add/opaque, transparent, sky.
+    void record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr);
+    // HDR scene colour -> 8-bit output (leaves the output as a colour attachment, written).
+    void record_post(VkCommandBuffer cmd, const FrameSlot& frame);
+
+    // deferred_passes.cpp
+    VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
+    void write_deferred_descriptors(FrameSlot& frame, bool hdr);
+    void record_deferred(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
+    void record_gbuffer(DrawRecorder& recorder);
+    void record_lights(DrawRecorder& recorder, const FrameSlot& frame);
+    void record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame);
+    void record_debug_view(DrawRecorder& recorder, const FrameSlot& frame);
+};
+
+// Records a plan's draws into one command buffer, skipping binds already bound: after sorting,
+// neighbouring draws often share a pipeline, a material's textures and a mesh.
+class DrawRecorder {
+public:
+    DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
+
+    VkCommandBuffer cmd() const { return cmd_; }
+    const render::FramePlan& plan() const { return plan_; }
+    void bind_pipeline(VkPipeline pipeline);
+    void bind_scene_set(); // set 0; after a pipeline with another layout for set 0 (post)
+    void bind_material_textures(std::uint32_t material); // set 1 of the scene layout
+    void bind_deferred_inputs(VkDescriptorSet set);       // set 1 of the deferred layout
+    // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
+    // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
+    void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
+
+private:
+    Backend::Impl& backend_;
+    VkCommandBuffer cmd_;
+    const FrameSlot& frame_;
+    const render::FramePlan& plan_;
+    VkPipeline pipeline_ = VK_NULL_HANDLE;
+    VkDescriptorSet set1_ = VK_NULL_HANDLE;
+    assets::MeshHandle mesh_ = assets::kInvalidMesh;
+    bool clockwise_ = false;
+};
+
+// A colour attachment of a dynamic rendering instance.
+VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear = {});
+// Begins dynamic rendering over the whole `extent` and sets the viewport and scissor to it.
+void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
+                     const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil);
+
+} // namespace engine::vulkan

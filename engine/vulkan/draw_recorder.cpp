@@ -1,0 +1,137 @@
+#include <string>
+
+#include "engine/vulkan/backend_impl.hpp"
+
+namespace engine::vulkan {
+
+DrawRecorder::DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame,
+                           const render::FramePlan& plan)
+    : backend_(backend), cmd_(cmd), frame_(frame), plan_(plan) {
+    // Every pipeline takes its front face from dynamic state: set it once, then only when a
+    // mirrored object changes it.
+    vkCmdSetFrontFace(cmd_, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    bind_scene_set();
+}
+
+void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
+    if (pipeline == pipeline_) return;
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    pipeline_ = pipeline;
+}
+
+void DrawRecorder::bind_scene_set() {
+    // The scene and deferred layouts share set 0 and the push constant range, so this one bind
+    // serves both; binding it again disturbs set 1.
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 0, 1, &frame_.scene_set, 0,
+                            nullptr);
+    set1_ = VK_NULL_HANDLE;
+}
+
+void DrawRecorder::bind_material_textures(std::uint32_t material) {
+    if (material >= plan_.materials.size()) {
+        throw Error("backend: a draw uses material " + std::to_string(material) + " of " +
+                    std::to_string(plan_.materials.size()));
+    }
+    const render::MaterialGpu& m = plan_.materials[material];
+    const VkDescriptorSet set =
+        backend_.textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
+    if (set == set1_) return;
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 1, 1, &set, 0, nullptr);
+    set1_ = set;
+}
+
+void DrawRecorder::bind_deferred_inputs(VkDescriptorSet set) {
+    if (set == set1_) return;
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.deferred_layout, 1, 1, &set, 0, nullptr);
+    set1_ = set;
+}
+
+void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand& draw) {
+    const std::string pass_name(render::pass_name(pass.id));
+    if (std::size_t(draw.first_object) + draw.instance_count > plan_.objects.size()) {
+        throw Error("backend: a draw in pass " + pass_name + " reads objects past the plan's " +
+                    std::to_string(plan_.objects.size()));
+    }
+    if (draw.mirrored != clockwise_) {
+        vkCmdSetFrontFace(cmd_, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        clockwise_ = draw.mirrored;
+    }
+    if (draw.light != render::kNoLight) {
+        if (draw.light >= plan_.lights.size()) {
+            throw Error("backend: a draw in pass " + pass_name + " uses light " + std::to_string(draw.light) + " of " +
+                        std::to_string(plan_.lights.size()));
+        }
+        vkCmdPushConstants(cmd_, backend_.scene_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(std::uint32_t), &draw.light);
+    }
+
+    if (draw.mesh == render::kFullscreenTriangle) {
+        vkCmdDraw(cmd_, 3, draw.instance_count, 0, draw.first_object);
+        return;
+    }
+    if (draw.mesh == render::kDynamicBatch) {
+        if (std::size_t(draw.first_index) + draw.index_count > plan_.batched_indices.size()) {
+            throw Error("backend: a dynamic batch in pass " + pass_name + " reads indices past the plan's " +
+                        std::to_string(plan_.batched_indices.size()));
+        }
+        if (mesh_ != render::kDynamicBatch) {
+            const VkDeviceSize offset = 0;
+            const VkBuffer vertex_buffer = frame_.batch_vertices.handle();
+            vkCmdBindVertexBuffers(cmd_, 0, 1, &vertex_buffer, &offset);
+            vkCmdBindIndexBuffer(cmd_, frame_.batch_indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+            mesh_ = render::kDynamicBatch;
+        }
+        vkCmdDrawIndexed(cmd_, draw.index_count, draw.instance_count, draw.first_index,
+                         static_cast<std::int32_t>(draw.vertex_offset), draw.first_object);
+        return;
+    }
+
+    const GpuMesh* mesh = nullptr;
+    if (draw.mesh == render::kLightSphere) {
+        mesh = &backend_.light_sphere;
+    } else if (draw.mesh == render::kLightPyramid) {
+        mesh = &backend_.light_pyramid;
+    } else if (draw.mesh < backend_.meshes.size()) {
+        mesh = &backend_.meshes[draw.mesh];
+    } else {
+        throw Error("backend: draw in pass " + pass_name + " uses mesh " + std::to_string(draw.mesh) + " but only " +
+                    std::to_string(backend_.meshes.size()) + " are uploaded");
+    }
+    if (draw.mesh != mesh_) {
+        const VkDeviceSize offset = 0;
+        const VkBuffer vertex_buffer = mesh->vertices.handle();
+        vkCmdBindVertexBuffers(cmd_, 0, 1, &vertex_buffer, &offset);
+        vkCmdBindIndexBuffer(cmd_, mesh->indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+        mesh_ = draw.mesh;
+    }
+    vkCmdDrawIndexed(cmd_, mesh->index_count, draw.instance_count, 0, 0, draw.first_object);
+}
+
+VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear) {
+    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    info.imageView = view;
+    info.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    info.loadOp = load;
+    info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    info.clearValue.color = clear;
+    return info;
+}
+
+void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
+                     const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
+    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    rendering.renderArea = {{0, 0}, extent};
+    rendering.layerCount = 1;
+    rendering.colorAttachmentCount = static_cast<std::uint32_t>(colors.size());
+    rendering.pColorAttachments = colors.data();
+    rendering.pDepthAttachment = depth;
+    rendering.pStencilAttachment = stencil;
+    vkCmdBeginRendering(cmd, &rendering);
+    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
+                              0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+}
+
+} // namespace engine::vulkan

@@ -1,0 +1,52 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Debug views: one G-buffer target made visible in place of the shaded image. Colours (albedo,
+// specular, emission) are shown as colours; data (smoothness, normals) so the PNG holds the stored
+// values themselves.
+#include "frame.glsl"
+#include "lighting.glsl"
+#include "gbuffer_inputs.glsl"
+
+// engine::vulkan::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
+// 7 light overdraw.
+layout(constant_id = 0) const uint VIEW = 1u;
+layout(constant_id = 1) const bool LDR_ENCODED = false;
+
+layout(location = 0) out vec4 out_color;
+
+// The output encodes linear to sRGB; this undoes it, so a stored value v lands in the PNG as v.
+vec3 as_stored(vec3 v) {
+    return mix(v / 12.92, pow((v + 0.055) / 1.055, vec3(2.4)), greaterThan(v, vec3(0.04045)));
+}
+
+vec3 heat(float lights) {
+    if (lights < 0.5) return vec3(0.0);
+    float t = clamp((lights - 1.0) / 7.0, 0.0, 1.0); // 1 light blue ... 8 or more red
+    return vec3(t, 1.0 - abs(2.0 * t - 1.0), 1.0 - t);
+}
+
+void main() {
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    float depth = texelFetch(gbuffer_depth, pixel, 0).r;
+    vec3 color = vec3(0.0);
+    if (VIEW == 1u) {
+        color = texelFetch(gbuffer_albedo, pixel, 0).rgb;
+    } else if (VIEW == 2u) {
+        color = texelFetch(gbuffer_specular, pixel, 0).rgb;
+    } else if (VIEW == 3u) {
+        color = as_stored(vec3(texelFetch(gbuffer_specular, pixel, 0).a));
+    } else if (VIEW == 4u) {
+        color = as_stored(texelFetch(gbuffer_normal, pixel, 0).rgb);
+    } else if (VIEW == 5u) {
+        vec3 stored = texelFetch(light_buffer, pixel, 0).rgb;
+        color = LDR_ENCODED ? -log2(max(stored, vec3(1.0 / 4096.0))) : stored;
+    } else if (VIEW == 6u) {
+        if (depth < 1.0) {
+            float distance = length(world_position_at(gl_FragCoord.xy, depth) - frame.camera_position.xyz);
+            color = as_stored(vec3(exp2(-distance / 16.0)));
+        }
+    } else if (VIEW == 7u) {
+        color = as_stored(heat(texelFetch(light_overdraw, pixel, 0).r));
+    }
+    out_color = vec4(color, 1.0);
+}

@@ -1,0 +1,32 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Deferred light pass: one light at the geometry this fragment covers, from the G-buffer, with the
+// same BRDF and attenuation as forward_add.frag (lighting.glsl) and no indirect light.
+#include "frame.glsl"
+#include "lighting.glsl"
+#include "gbuffer_inputs.glsl"
+
+// 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
+// for the light-overdraw view.
+layout(constant_id = 0) const uint OUTPUT = 0u;
+
+layout(location = 0) flat in uint in_light;
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+    if (OUTPUT == 2u) {
+        out_color = vec4(1.0);
+        return;
+    }
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec3 world_position = world_position_at(gl_FragCoord.xy, texelFetch(gbuffer_depth, pixel, 0).r);
+    Surface s = gbuffer_surface(pixel);
+    LightData light = lights[in_light];
+    vec3 to_light;
+    vec3 radiance;
+    punctual_light(light.position_range, light.direction_spot, light.color_type, world_position, to_light, radiance);
+    vec3 to_view = normalize(frame.camera_position.xyz - world_position);
+    vec3 color = brdf_direct(s, to_view, to_light, radiance);
+    out_color = vec4(OUTPUT == 1u ? exp2(-color) : color, 1.0);
+}

@@ -1,0 +1,34 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Deferred G-buffer pass: the surface the forward passes would light (the same material sampling,
+// forward_surface.glsl), stored for the light passes, and the light the surface has before any
+// direct light (ambient + emission) as the light buffer's start.
+#include "frame.glsl"
+#include "lighting.glsl"
+#include "forward_surface.glsl"
+
+// LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
+layout(constant_id = 0) const bool LDR_ENCODED = false;
+
+layout(location = 0) in vec3 in_world_position;
+layout(location = 1) in vec3 in_world_normal;
+layout(location = 2) in vec2 in_uv;
+layout(location = 3) flat in uint in_material;
+layout(location = 4) in vec4 in_world_tangent;
+
+layout(location = 0) out vec4 out_albedo;   // RT0: diffuse colour, occlusion
+layout(location = 1) out vec4 out_specular; // RT1: specular colour, smoothness
+layout(location = 2) out vec4 out_normal;   // RT2: world normal * 0.5 + 0.5, 1
+layout(location = 3) out vec4 out_light;    // RT3: ambient + emission
+
+void main() {
+    MaterialData material = materials[in_material];
+    float alpha;
+    vec3 emission;
+    Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
+    vec3 light = ambient_and_emission(s, emission);
+    out_albedo = vec4(s.diffuse, s.occlusion);
+    out_specular = vec4(s.specular, s.smoothness);
+    out_normal = vec4(s.normal * 0.5 + 0.5, 1.0);
+    out_light = vec4(LDR_ENCODED ? exp2(-light) : light, 1.0);
+}

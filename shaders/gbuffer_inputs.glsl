@@ -1,0 +1,34 @@
+// Set 1 of the deferred light, final and debug passes: what the G-buffer pass left. The backend
+// writes every binding (deferred_passes.cpp); a pass that does not read one gets a 1x1 dummy.
+// Everything is read texel for texel at the fragment's own pixel.
+#ifndef GBUFFER_INPUTS_GLSL
+#define GBUFFER_INPUTS_GLSL
+
+layout(set = 1, binding = 0) uniform sampler2D gbuffer_depth;    // the depth aspect of the depth/stencil
+layout(set = 1, binding = 1) uniform sampler2D gbuffer_albedo;   // RT0
+layout(set = 1, binding = 2) uniform sampler2D gbuffer_specular; // RT1
+layout(set = 1, binding = 3) uniform sampler2D gbuffer_normal;   // RT2
+layout(set = 1, binding = 4) uniform sampler2D light_buffer;     // RT3
+layout(set = 1, binding = 5) uniform sampler2D light_overdraw;   // lights per pixel (a debug view)
+
+// The world position of the geometry at a pixel, from its depth: no position target is stored.
+vec3 world_position_at(vec2 frag_coord, float depth) {
+    vec2 ndc = frag_coord / vec2(textureSize(gbuffer_depth, 0)) * 2.0 - 1.0;
+    vec4 world = frame.inverse_view_projection * vec4(ndc, depth, 1.0);
+    return world.xyz / world.w;
+}
+
+// The surface the G-buffer pass stored (lighting.glsl's Surface).
+Surface gbuffer_surface(ivec2 pixel) {
+    vec4 albedo = texelFetch(gbuffer_albedo, pixel, 0);
+    vec4 specular = texelFetch(gbuffer_specular, pixel, 0);
+    Surface s;
+    s.diffuse = albedo.rgb;
+    s.occlusion = albedo.a;
+    s.specular = specular.rgb;
+    s.smoothness = specular.a;
+    s.normal = normalize(texelFetch(gbuffer_normal, pixel, 0).rgb * 2.0 - 1.0);
+    return s;
+}
+
+#endif

@@ -1,0 +1,421 @@
+// The deferred path on lavapipe with validation on: the same image as the forward path (parity),
+// the light-volume stencil culling, the debug views and goldens of the demo scene.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <set>
+#include <sstream>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "demo_app.hpp"
+#include "engine/assets/primitives.hpp"
+#include "engine/render/frame_planner.hpp"
+#include "engine/render/light_volumes.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
+#include "engine/vulkan/backend.hpp"
+#include "golden_image.hpp"
+
+namespace {
+
+using engine::assets::RgbaImage;
+using engine::render::FramePlan;
+using engine::render::PassId;
+using engine::render::RenderingPath;
+using engine::vulkan::DebugView;
+
+// The parity bar: forward and deferred differ by at most 2/255 (HDR) or 4/255 (LDR, whose
+// light buffer is exp2-encoded in 10 bits) on at least 99.9% of the pixels.
+constexpr engine::testing::ImageTolerance kHdrParity{.max_channel_difference = 2, .max_fraction_off = 0.001};
+constexpr engine::testing::ImageTolerance kLdrParity{.max_channel_difference = 4, .max_fraction_off = 0.001};
+// Goldens: the same driver renders the same pixels; the slack covers other lavapipe/LLVM builds.
+constexpr engine::testing::ImageTolerance kGolden{.max_channel_difference = 3, .max_fraction_off = 0.002};
+
+engine::vulkan::BackendOptions headless(std::uint32_t width, std::uint32_t height) {
+    engine::vulkan::BackendOptions options;
+    options.validation = true;
+    options.width = width;
+    options.height = height;
+    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
+    return options;
+}
+
+game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice path) {
+    game::DemoOptions options;
+    options.scene = scene;
+    options.headless = true;
+    options.width = 160;
+    options.height = 90;
+    options.frames = 2;
+    options.hdr = hdr;
+    options.path = path;
+    options.validation = true;
+    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
+    return options;
+}
+
+std::size_t distinct_colours(const RgbaImage& image) {
+    std::set<std::uint32_t> colours;
+    for (std::size_t p = 0; p < image.pixels.size(); p += 4) {
+        colours.insert(image.pixels[p] | image.pixels[p + 1] << 8 | image.pixels[p + 2] << 16);
+    }
+    return colours.size();
+}
+
+void write_for_review(const RgbaImage& image, const std::string& name) {
+    engine::assets::write_png(engine::testing::output_path(name + ".png"), image);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Parity: the demo's own scenes, forward and deferred, through the demo's run loop.
+
+struct ParityCase {
+    const char* scene;
+    bool hdr;
+};
+
+class DeferredParity : public ::testing::TestWithParam<ParityCase> {};
+
+TEST_P(DeferredParity, MatchesTheForwardPath) {
+    const ParityCase c = GetParam();
+    const game::DemoRun forward = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Forward));
+    const game::DemoRun deferred = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Deferred));
+    EXPECT_EQ(forward.report["path"], "forward");
+    ASSERT_EQ(deferred.report["path"], "deferred") << deferred.report.value("pathFallbackReason", "");
+    EXPECT_EQ(deferred.validation_errors, 0u);
+    EXPECT_GT(distinct_colours(deferred.image), 100u);
+    engine::assets::RgbaImage difference;
+    const auto comparison =
+        engine::testing::compare_images(deferred.image, forward.image, c.hdr ? kHdrParity : kLdrParity, &difference);
+    const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
+    if (!comparison.passed) {
+        write_for_review(forward.image, name + "_forward");
+        write_for_review(deferred.image, name + "_deferred");
+        write_for_review(difference, name + "_difference");
+    }
+    std::printf("parity %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
+                         ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
+                                           ParityCase{"shadows", false}, ParityCase{"shadows", true}),
+                         [](const auto& info) {
+                             return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr");
+                         });
+
+// ---------------------------------------------------------------------------------------------
+// Goldens of the deferred demo scene.
+
+class DeferredGolden : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DeferredGolden, DemoSceneMatchesGolden) {
+    const bool hdr = GetParam();
+    const game::DemoRun run = game::run_demo(demo_options("demo", hdr, game::PathChoice::Deferred));
+    ASSERT_EQ(run.report["path"], "deferred");
+    EXPECT_EQ(run.validation_errors, 0u);
+    EXPECT_GT(distinct_colours(run.image), 200u);
+    const auto comparison =
+        engine::testing::compare_with_golden(run.image, hdr ? "demo_deferred_hdr" : "demo_deferred_ldr", kGolden);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredGolden, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// ---------------------------------------------------------------------------------------------
+// Light volumes: a small world built here, planned by the frontend, rendered by the backend.
+
+struct VolumeWorld {
+    engine::ecs::Registry registry;
+    engine::scene::MaterialTable materials;
+    engine::assets::MeshLibrary meshes;
+    engine::ecs::Entity camera;
+    engine::scene::MeshHandle cube{meshes.add(engine::assets::make_cube(1.0f))};
+    engine::scene::MaterialHandle matte{materials.add(material(glm::vec3(0.7f), 0.3f))};
+
+    static engine::scene::Material material(glm::vec3 albedo, float smoothness) {
+        engine::scene::Material m;
+        m.albedo = glm::vec4(albedo, 1.0f);
+        m.smoothness = smoothness;
+        return m;
+    }
+
+    // The camera looks down -Z.
+    explicit VolumeWorld(glm::vec3 camera_position, float far_plane = 100.0f) {
+        camera = registry.create();
+        registry.emplace<engine::scene::Transform>(camera, engine::scene::Transform{camera_position});
+        engine::scene::Camera c;
+        c.near_plane = 0.3f;
+        c.far_plane = far_plane;
+        registry.emplace<engine::scene::Camera>(camera, c);
+    }
+    void add_box(glm::vec3 position, glm::vec3 scale) {
+        const engine::ecs::Entity e = registry.create();
+        registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{position, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), scale});
+        const engine::assets::MeshData& mesh = meshes.get(cube.id);
+        registry.emplace<engine::scene::MeshRef>(e, engine::scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
+        registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{matte});
+    }
+    void add_point_light(glm::vec3 position, float range, glm::vec3 color) {
+        const engine::ecs::Entity e = registry.create();
+        registry.emplace<engine::scene::Transform>(e, engine::scene::Transform{position});
+        engine::scene::Light light;
+        light.type = engine::scene::LightType::Point;
+        light.range = range;
+        light.color = color;
+        light.intensity = 2.0f;
+        registry.emplace<engine::scene::Light>(e, light);
+    }
+    void add_spot_light(glm::vec3 position, glm::vec3 direction, float range, float angle_degrees) {
+        const engine::ecs::Entity e = registry.create();
+        registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{position, glm::quatLookAtRH(glm::normalize(direction), glm::vec3(0, 1, 0))});
+        engine::scene::Light light;
+        light.type = engine::scene::LightType::Spot;
+        light.range = range;
+        light.spot_angle_degrees = angle_degrees;
+        registry.emplace<engine::scene::Light>(e, light);
+    }
+    void add_directional_light(glm::vec3 direction) {
+        const engine::ecs::Entity e = registry.create();
+        const glm::vec3 forward = glm::normalize(direction);
+        registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{glm::vec3(0.0f), glm::quatLookAtRH(forward, glm::vec3(0.0f, 0.0f, 1.0f))});
+        engine::scene::Light light;
+        light.type = engine::scene::LightType::Directional;
+        registry.emplace<engine::scene::Light>(e, light);
+    }
+    FramePlan plan(RenderingPath path, bool hdr, float aspect) {
+        engine::scene::update_world_transforms(registry);
+        engine::render::PlanRequest request;
+        request.camera = camera;
+        request.aspect = aspect;
+        request.view.path = path;
+        request.view.hdr = hdr;
+        request.environment.ambient = glm::vec3(0.05f);
+        return engine::render::plan_frame(registry, materials, meshes, request);
+    }
+};
+
+constexpr std::uint32_t kWidth = 160;
+constexpr std::uint32_t kHeight = 90;
+
+struct Pixel {
+    std::uint32_t x, y;
+};
+
+Pixel pixel_of(const FramePlan& plan, glm::vec3 world) {
+    const glm::vec4 clip = plan.constants.view_projection * glm::vec4(world, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    return {static_cast<std::uint32_t>((ndc.x * 0.5f + 0.5f) * kWidth),
+            static_cast<std::uint32_t>((ndc.y * 0.5f + 0.5f) * kHeight)};
+}
+
+int brightest_channel(const RgbaImage& image, Pixel p) {
+    const std::size_t i = (std::size_t(p.y) * image.width + p.x) * 4;
+    return std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]});
+}
+
+bool has_pass(const FramePlan& plan, PassId id) { return plan.find_pass(id) != nullptr; }
+
+// Two point lights float in front of a wall, their volumes overlapping around a small box; a
+// second box stands between the camera and the volumes. The spheres are one stencil batch; a spot
+// light's pyramid behind the small box, lighting nothing, is a second one.
+struct FloatingVolumes {
+    static constexpr glm::vec3 kCamera{0.0f, 1.0f, 8.0f};
+    static constexpr glm::vec3 kLight{0.0f, 1.0f, 1.0f};
+    static constexpr glm::vec3 kInside{0.7f, 1.0f, 1.0f};    // inside both volumes
+    static constexpr glm::vec3 kOccluder{-0.6f, 1.0f, 3.5f}; // in front of the volumes
+    VolumeWorld world{kCamera};
+    FloatingVolumes() {
+        world.add_box(glm::vec3(0.0f, 1.0f, -3.0f), glm::vec3(12.0f, 8.0f, 0.2f)); // the wall
+        world.add_box(kInside, glm::vec3(0.4f));
+        world.add_box(kOccluder, glm::vec3(0.3f));
+        world.add_point_light(kLight, 1.5f, glm::vec3(1.0f, 0.8f, 0.6f));
+        world.add_point_light(glm::vec3(0.9f, 1.0f, 0.6f), 1.2f, glm::vec3(0.4f, 0.6f, 1.0f));
+        world.add_spot_light(glm::vec3(0.7f, 1.0f, -1.5f), glm::vec3(0.0f, 0.0f, 1.0f), 1.0f, 60.0f);
+    }
+    // A wall point seen through light A's volume, beside both boxes.
+    glm::vec3 wall_behind_volume() const {
+        const glm::vec3 through(-0.4f, 1.3f, 1.0f);
+        const glm::vec3 ray = through - kCamera;
+        return kCamera + ray * ((-2.9f - kCamera.z) / ray.z);
+    }
+};
+
+RgbaImage render(engine::vulkan::Backend& backend, const FramePlan& plan) {
+    backend.render(plan, {.capture = true});
+    return backend.captured();
+}
+
+TEST(DeferredLightVolumes, StencilShadesOnlyGeometryInsideTheVolumes) {
+    FloatingVolumes scene;
+    const FramePlan plan = scene.world.plan(RenderingPath::Deferred, true, float(kWidth) / float(kHeight));
+    const auto stencil_batches = std::count_if(plan.passes.begin(), plan.passes.end(),
+                                               [](const auto& pass) { return pass.id == PassId::LightStencil; });
+    ASSERT_EQ(stencil_batches, 2) << "spheres and pyramid should be stencil batches";
+    ASSERT_EQ(plan.find_pass(PassId::LightStencil)->draws.at(0).instance_count, 2u);
+
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(scene.world.meshes);
+    backend.set_debug_view(DebugView::LightOverdraw);
+    const RgbaImage overdraw = render(backend, plan);
+    write_for_review(overdraw, "deferred_stencil_overdraw");
+    // The box inside the volumes is shaded; the wall seen through them and the box in front of
+    // them are not (without the stencil marks, back faces at GEQUAL would shade the box in front).
+    const Pixel inside = pixel_of(plan, FloatingVolumes::kInside);
+    EXPECT_GT(brightest_channel(overdraw, inside), 100);
+    // Exactly the two spheres shade it (heat: red 36 for 2, 73 for 3): the pyramid behind it does
+    // not, because the spheres' marks were cleared before the pyramid's batch.
+    EXPECT_NEAR(overdraw.pixels[(std::size_t(inside.y) * kWidth + inside.x) * 4], 36, 8);
+    EXPECT_EQ(brightest_channel(overdraw, pixel_of(plan, scene.wall_behind_volume())), 0);
+    EXPECT_EQ(brightest_channel(overdraw, pixel_of(plan, FloatingVolumes::kOccluder)), 0);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+class DeferredVolumeParity : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DeferredVolumeParity, StencilledVolumesLightLikeForward) {
+    const bool hdr = GetParam();
+    FloatingVolumes scene;
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(scene.world.meshes);
+    const float aspect = float(kWidth) / float(kHeight);
+    const RgbaImage forward = render(backend, scene.world.plan(RenderingPath::Forward, hdr, aspect));
+    const RgbaImage deferred = render(backend, scene.world.plan(RenderingPath::Deferred, hdr, aspect));
+    write_for_review(deferred, std::string("deferred_stencil_") + (hdr ? "hdr" : "ldr"));
+    const auto comparison = engine::testing::compare_images(deferred, forward, hdr ? kHdrParity : kLdrParity, nullptr);
+    std::printf("stencilled volumes %s: %s\n", hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+TEST_P(DeferredVolumeParity, CameraInsideAVolumeStillLightsCorrectly) {
+    const bool hdr = GetParam();
+    // The light sits just in front of the camera: its volume crosses the near plane, so it is drawn
+    // through its back faces without a stencil pass. Those back faces lie past the far plane (8),
+    // where only depth clamping keeps them from being clipped away.
+    VolumeWorld world(glm::vec3(0.0f, 1.0f, 8.0f), 8.0f);
+    world.add_box(glm::vec3(0.0f, 1.0f, 5.0f), glm::vec3(12.0f, 8.0f, 0.2f));
+    world.add_box(glm::vec3(0.8f, 0.6f, 6.5f), glm::vec3(0.4f));
+    world.add_point_light(glm::vec3(0.0f, 1.0f, 7.6f), 8.0f, glm::vec3(1.0f, 0.9f, 0.7f));
+    const float aspect = float(kWidth) / float(kHeight);
+    const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, aspect);
+    ASSERT_TRUE(has_pass(plan, PassId::Lights));
+    EXPECT_FALSE(has_pass(plan, PassId::LightStencil)) << "a volume around the camera cannot use the stencil";
+
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage forward = render(backend, world.plan(RenderingPath::Forward, hdr, aspect));
+    const RgbaImage deferred = render(backend, plan);
+    write_for_review(deferred, std::string("deferred_camera_inside_") + (hdr ? "hdr" : "ldr"));
+    // Lit: the wall's centre is far brighter than the ambient alone would make it.
+    EXPECT_GT(brightest_channel(deferred, {kWidth / 2, kHeight / 2}), 120);
+    const auto comparison = engine::testing::compare_images(deferred, forward, hdr ? kHdrParity : kLdrParity, nullptr);
+    std::printf("camera inside a volume %s: %s\n", hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredVolumeParity, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// ---------------------------------------------------------------------------------------------
+// Debug views and the G-buffer description.
+
+TEST(DeferredBackend, DescribesItsGBuffer) {
+    engine::vulkan::Backend backend(headless(8, 8));
+    EXPECT_TRUE(backend.device_caps().backend_executes_deferred);
+    const engine::vulkan::GBufferInfo ldr = backend.gbuffer_info(false);
+    const engine::vulkan::GBufferInfo hdr = backend.gbuffer_info(true);
+    ASSERT_EQ(ldr.targets.size(), 5u);
+    EXPECT_EQ(ldr.targets[0], "R8G8B8A8_SRGB");
+    EXPECT_EQ(ldr.targets[1], "R8G8B8A8_SRGB");
+    EXPECT_EQ(ldr.targets[2], "A2B10G10R10_UNORM_PACK32");
+    EXPECT_EQ(ldr.targets[3], "A2B10G10R10_UNORM_PACK32");
+    EXPECT_EQ(hdr.targets[3], "R16G16B16A16_SFLOAT");
+    if (ldr.targets[4] == "D24_UNORM_S8_UINT") {
+        EXPECT_EQ(ldr.bits_per_pixel, 160);
+        EXPECT_EQ(hdr.bits_per_pixel, 192);
+    } else {
+        EXPECT_EQ(ldr.targets[4], "D32_SFLOAT_S8_UINT"); // where D24S8 is missing: 8 bits more
+        EXPECT_EQ(ldr.bits_per_pixel, 168);
+    }
+}
+
+TEST(DeferredBackend, DebugViewNamesRoundTrip) {
+    for (const DebugView view : {DebugView::Shaded, DebugView::Albedo, DebugView::Specular, DebugView::Smoothness,
+                                 DebugView::Normal, DebugView::Emission, DebugView::Depth, DebugView::LightOverdraw}) {
+        EXPECT_EQ(engine::vulkan::parse_debug_view(engine::vulkan::debug_view_name(view)), view);
+    }
+    EXPECT_EQ(engine::vulkan::parse_debug_view("light-overdraw"), DebugView::LightOverdraw);
+    EXPECT_FALSE(engine::vulkan::parse_debug_view("banana").has_value());
+}
+
+class DeferredDebugViews : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
+    const bool hdr = GetParam();
+    // A floor (albedo 0.7, smoothness 0.3, normal +Y) under one directional light, a box on it,
+    // sky above.
+    VolumeWorld world(glm::vec3(0.0f, 1.0f, 8.0f));
+    world.add_box(glm::vec3(0.0f, -0.1f, 0.0f), glm::vec3(40.0f, 0.2f, 40.0f));
+    world.add_box(glm::vec3(0.0f, 0.5f, 3.0f), glm::vec3(1.0f));
+    world.add_directional_light(glm::vec3(-0.3f, -1.0f, -0.4f));
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(world.meshes);
+    const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, float(kWidth) / float(kHeight));
+
+    const RgbaImage shaded = render(backend, plan);
+    const Pixel floor{kWidth / 2, kHeight - 2};
+    const auto channel = [](const RgbaImage& image, Pixel p, int c) {
+        return int(image.pixels[(std::size_t(p.y) * image.width + p.x) * 4 + c]);
+    };
+    for (const DebugView view : {DebugView::Albedo, DebugView::Specular, DebugView::Smoothness, DebugView::Normal,
+                                 DebugView::Emission, DebugView::Depth, DebugView::LightOverdraw}) {
+        backend.set_debug_view(view);
+        const RgbaImage image = render(backend, plan);
+        write_for_review(image, std::string("deferred_view_") + std::string(engine::vulkan::debug_view_name(view)) +
+                                    (hdr ? "_hdr" : "_ldr"));
+        EXPECT_NE(image.pixels, shaded.pixels) << engine::vulkan::debug_view_name(view);
+        switch (view) {
+            case DebugView::Albedo: // 0.7 * 0.96 (the dielectric's diffuse share), sRGB-encoded
+                EXPECT_NEAR(channel(image, floor, 0), 214, 2);
+                break;
+            case DebugView::Specular: // the dielectric 0.04, sRGB-encoded
+                EXPECT_NEAR(channel(image, floor, 1), 56, 2);
+                break;
+            case DebugView::Smoothness: EXPECT_NEAR(channel(image, floor, 0), 77, 1); break;
+            case DebugView::Normal:
+                EXPECT_NEAR(channel(image, floor, 0), 128, 1);
+                EXPECT_NEAR(channel(image, floor, 1), 255, 1);
+                break;
+            case DebugView::Emission: // ambient only: 0.05 * 0.672, sRGB-encoded
+                EXPECT_NEAR(channel(image, floor, 0), 51, 3);
+                break;
+            case DebugView::LightOverdraw: // one directional light: blue everywhere there is geometry
+                EXPECT_EQ(channel(image, floor, 0), 0);
+                EXPECT_EQ(channel(image, floor, 2), 255);
+                EXPECT_EQ(channel(image, {kWidth / 2, 0}, 2), 0); // the sky
+                break;
+            default: break;
+        }
+    }
+    backend.set_debug_view(DebugView::Shaded);
+    EXPECT_EQ(render(backend, plan).pixels, shaded.pixels);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredDebugViews, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+} // namespace

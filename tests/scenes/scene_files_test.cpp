@@ -1,0 +1,325 @@
+// The built-in scenes and their files: every stored scene survives write_gltf -> load_gltf ->
+// instantiate_scene unchanged, the files committed under assets/scenes match the code (so a scene
+// edited in code without running make-scenes fails here), every name makes a world the frontend
+// can plan, and each scene holds what its description promises.
+#include <gtest/gtest-spi.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "builtin_scenes.hpp"
+#include "engine/assets/gltf_loader.hpp"
+#include "engine/assets/gltf_writer.hpp"
+#include "engine/core/error.hpp"
+#include "engine/render/frame_planner.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/reflection_probe.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
+#include "world_compare.hpp"
+
+namespace game {
+namespace {
+
+using namespace engine;
+using testing::count;
+using testing::expect_same_world;
+
+std::filesystem::path fresh_folder(const std::string& name) {
+    const std::filesystem::path folder = std::filesystem::path(ENGINE_TEST_OUTPUT_DIR) / "scenes" / name;
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    return folder;
+}
+
+std::size_t lights_of_type(const SceneWorld& world, scene::LightType type) {
+    std::size_t n = 0;
+    world.registry.view<const scene::Light>().each([&](const scene::Light& light) { n += light.type == type; });
+    return n;
+}
+
+std::set<scene::RenderingMode> modes_used(const SceneWorld& world) {
+    std::set<scene::RenderingMode> modes;
+    world.registry.view<const scene::MaterialRef>().each(
+        [&](const scene::MaterialRef& ref) { modes.insert(world.materials.get(ref.material).mode); });
+    return modes;
+}
+
+// The mixed scene against a copy with one value changed: what the comparison must catch.
+void compare_mixed_with_a_change(const char* change) {
+    const assets::SceneAsset asset = build_builtin_scene("mixed");
+    assets::SceneAsset changed = asset;
+    const std::string what = change;
+    for (assets::NodeAsset& node : changed.nodes) {
+        if (what == "light" && node.light) node.light->intensity += 0.01f;
+        if (what == "camera" && node.camera) node.camera->far_plane += 1.0f;
+        if (what == "transform" && !node.meshes.empty()) node.translation.y += 0.001f;
+    }
+    if (what == "material") changed.materials[3].supports_deferred = !changed.materials[3].supports_deferred;
+    if (what == "mesh") changed.meshes[1].data.vertices[7].uv.x += 0.01f;
+    if (what == "ambient") changed.environment.ambient.g += 0.01f;
+    std::unique_ptr<SceneWorld> expected = make_scene_world("mixed", asset);
+    std::unique_ptr<SceneWorld> actual = make_scene_world("mixed", changed);
+    expect_same_world(*expected, *actual, change);
+}
+
+// The messages of the failures the comparison reports, intercepted so they do not fail this test.
+std::vector<std::string> failures_for(const char* change) {
+    ::testing::TestPartResultArray results;
+    {
+        ::testing::ScopedFakeTestPartResultReporter reporter(
+            ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &results);
+        compare_mixed_with_a_change(change);
+    }
+    std::vector<std::string> messages;
+    for (int i = 0; i < results.size(); ++i) messages.emplace_back(results.GetTestPartResult(i).message());
+    return messages;
+}
+
+bool any_contains(const std::vector<std::string>& messages, const std::string& fragment) {
+    return std::any_of(messages.begin(), messages.end(),
+                       [&](const std::string& m) { return m.find(fragment) != std::string::npos; });
+}
+
+TEST(WorldComparison, CatchesAChangeInAnyComponent) {
+    EXPECT_TRUE(failures_for("nothing").empty());
+    for (const char* change : {"light", "camera", "transform", "material", "mesh"}) {
+        EXPECT_TRUE(any_contains(failures_for(change), "no entity matches")) << change;
+    }
+    EXPECT_TRUE(any_contains(failures_for("ambient"), "ambient"));
+}
+
+class StoredScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StoredScene, SurvivesWriteLoadAndInstantiate) {
+    const std::string name = GetParam();
+    const assets::SceneAsset asset = build_builtin_scene(name);
+    const std::string path = (fresh_folder("round-trip-" + name) / (name + ".gltf")).string();
+    assets::write_gltf(asset, path);
+    std::unique_ptr<SceneWorld> from_code = make_scene_world(name, asset);
+    std::unique_ptr<SceneWorld> from_file = make_scene_world(name, assets::load_gltf(path));
+    expect_same_world(*from_code, *from_file, name + " written to " + path + " and loaded back");
+}
+
+TEST_P(StoredScene, CommittedFileMatchesTheCode) {
+    const std::string name = GetParam();
+    const std::string file = builtin_scene_file(name);
+    ASSERT_TRUE(std::filesystem::exists(file)) << file << " is missing: run build/tools/make-scenes";
+    std::unique_ptr<SceneWorld> from_code = make_scene_world(name, build_builtin_scene(name));
+    std::unique_ptr<SceneWorld> from_file = make_scene_world(name, assets::load_gltf(file));
+    expect_same_world(*from_code, *from_file,
+                      file + " differs from game/builtin_scenes.cpp: run build/tools/make-scenes and commit the files");
+}
+
+TEST_P(StoredScene, MakeBuiltinSceneReadsTheFile) {
+    // The world the demo gets by name is the file's, and equals the code's.
+    const std::string name = GetParam();
+    std::unique_ptr<SceneWorld> world = make_builtin_scene(name);
+    std::unique_ptr<SceneWorld> from_code = make_scene_world(name, build_builtin_scene(name));
+    EXPECT_EQ(world->name, name);
+    expect_same_world(*from_code, *world, "make_builtin_scene(\"" + name + "\")");
+}
+
+INSTANTIATE_TEST_SUITE_P(AllStored, StoredScene, ::testing::ValuesIn(stored_scene_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+class BuiltinScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(BuiltinScene, MakesAWorldBothPathsCanPlan) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene(GetParam());
+    EXPECT_EQ(world->name, GetParam());
+    ASSERT_FALSE(world->camera.is_null());
+    ASSERT_TRUE(world->registry.has<scene::Camera>(world->camera));
+    EXPECT_GT(world->registry.count<scene::MeshRef>(), 0u);
+    scene::update_world_transforms(world->registry);
+    for (const render::RenderingPath path : {render::RenderingPath::Forward, render::RenderingPath::Deferred}) {
+        render::PlanRequest request;
+        request.camera = world->camera;
+        request.view.path = path;
+        request.environment = world->environment;
+        const render::FramePlan plan = render::plan_frame(world->registry, world->materials, world->meshes, request);
+        EXPECT_GT(plan.stats.visible_objects, 0u) << render::path_name(path);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BuiltinScene, ::testing::ValuesIn(builtin_scene_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+TEST(BuiltinScenes, NamesAreTheSeedsAndStoredOnesAllButPeer) {
+    const std::vector<std::string> expected = {"demo",  "shadows",     "spotlights", "reflections",
+                                               "mixed", "transparent", "manylights", "peer"};
+    EXPECT_EQ(builtin_scene_names(), expected);
+    std::vector<std::string> stored = expected;
+    stored.pop_back();
+    EXPECT_EQ(stored_scene_names(), stored);
+}
+
+TEST(BuiltinScenes, UnknownNameErrorListsTheKnownOnes) {
+    try {
+        make_builtin_scene("no-such-scene");
+        FAIL() << "expected engine::Error";
+    } catch (const Error& error) {
+        const std::string message = error.what();
+        EXPECT_NE(message.find("no-such-scene"), std::string::npos) << message;
+        for (const std::string& name : builtin_scene_names()) {
+            EXPECT_NE(message.find(name), std::string::npos) << name << " missing from: " << message;
+        }
+    }
+    EXPECT_THROW(build_builtin_scene("Demo"), Error); // names are exact
+}
+
+TEST(BuiltinScenes, ManyLightsHonoursTheLightCount) {
+    for (const int n : {0, 1, 5, 32, 100}) {
+        BuiltinSceneOptions options;
+        options.lights = n;
+        std::unique_ptr<SceneWorld> world = make_builtin_scene("manylights", options);
+        EXPECT_EQ(lights_of_type(*world, scene::LightType::Point), std::size_t(n)) << n;
+        EXPECT_EQ(world->registry.count<scene::Light>(), std::size_t(n)) << n;
+        EXPECT_EQ(world->registry.count<scene::MeshRef>(), 50u) << "the objects do not change with the lights";
+    }
+    EXPECT_EQ(BuiltinSceneOptions{}.lights, 32);
+    for (const int bad : {-1, kMaxManyLights + 1}) {
+        BuiltinSceneOptions options;
+        options.lights = bad;
+        EXPECT_THROW(make_builtin_scene("manylights", options), Error) << bad;
+    }
+}
+
+TEST(BuiltinScenes, SeedScenesKeepTheirCounts) {
+    std::unique_ptr<SceneWorld> demo = make_builtin_scene("demo");
+    EXPECT_EQ(demo->registry.count<scene::MeshRef>(), 13u);
+    EXPECT_EQ(demo->meshes.size(), 3u); // plane, cube, sphere: the cubes share one mesh
+    EXPECT_EQ(demo->materials.size(), 6u);
+    EXPECT_EQ(lights_of_type(*demo, scene::LightType::Directional), 1u);
+
+    std::unique_ptr<SceneWorld> shadows = make_builtin_scene("shadows");
+    EXPECT_EQ(shadows->registry.count<scene::MeshRef>(), 66u);
+    EXPECT_EQ(shadows->meshes.size(), 3u);
+    EXPECT_EQ(shadows->materials.size(), 1u);
+    EXPECT_EQ(lights_of_type(*shadows, scene::LightType::Directional), 2u);
+    EXPECT_EQ(shadows->registry.count<scene::Light>(), 2u);
+    EXPECT_EQ(shadows->environment.ambient, glm::vec3(0.0f));
+}
+
+TEST(BuiltinScenes, SpotlightsHasTenSpotsAndMultiPartLamps) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("spotlights");
+    EXPECT_EQ(lights_of_type(*world, scene::LightType::Spot), 10u);
+    EXPECT_EQ(world->registry.count<scene::Light>(), 10u);
+    // floor + 12 objects + 2 lamp posts of two parts each (child entities of the post's node)
+    EXPECT_EQ(world->registry.count<scene::MeshRef>(), 17u);
+    std::size_t parts = 0;
+    world->registry.view<const scene::Transform, const scene::MeshRef>().each(
+        [&](const scene::Transform& t, const scene::MeshRef&) { parts += !t.parent.is_null(); });
+    EXPECT_EQ(parts, 4u);
+}
+
+TEST(BuiltinScenes, ReflectionsHasThreeProbesAMirrorAndNoAmbient) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("reflections");
+    EXPECT_EQ(world->environment.ambient, glm::vec3(0.0f));
+    ASSERT_EQ(world->registry.count<scene::ReflectionProbe>(), 3u);
+    scene::update_world_transforms(world->registry);
+    std::vector<scene::Bounds> boxes;
+    world->registry.view<const scene::ReflectionProbe, const scene::WorldTransform>().each(
+        [&](const scene::ReflectionProbe& p, const scene::WorldTransform& w) {
+            boxes.push_back(scene::probe_bounds(p, w.matrix));
+        });
+    const auto overlap = [](const scene::Bounds& a, const scene::Bounds& b) {
+        return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y && a.min.z < b.max.z &&
+               b.min.z < a.max.z;
+    };
+    int overlapping_pairs = 0;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+        int overlaps = 0;
+        for (std::size_t j = 0; j < boxes.size(); ++j) overlaps += i != j && overlap(boxes[i], boxes[j]);
+        overlapping_pairs += overlaps;
+        EXPECT_GE(overlaps, 1) << "probe " << i << " overlaps nothing";
+    }
+    EXPECT_EQ(overlapping_pairs, 4) << "inside and outside do not overlap; the one between overlaps both";
+    std::size_t mirrors = 0;
+    world->registry.view<const scene::MaterialRef>().each([&](const scene::MaterialRef& ref) {
+        const scene::Material& m = world->materials.get(ref.material);
+        mirrors += m.metallic == 1.0f && m.smoothness == 1.0f;
+    });
+    EXPECT_EQ(mirrors, 2u) << "the mirrored sphere and the mirror floor";
+}
+
+TEST(BuiltinScenes, MixedHasDeferredAndForwardOnlySpheres) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("mixed");
+    std::size_t deferred = 0, forward_only = 0;
+    world->registry.view<const scene::MaterialRef>().each([&](const scene::MaterialRef& ref) {
+        (world->materials.get(ref.material).supports_deferred ? deferred : forward_only) += 1;
+    });
+    EXPECT_EQ(deferred, 5u); // the floor and four spheres
+    EXPECT_EQ(forward_only, 4u);
+}
+
+TEST(BuiltinScenes, TransparentUsesAllFourModes) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("transparent");
+    const std::set<scene::RenderingMode> all = {scene::RenderingMode::Opaque, scene::RenderingMode::Cutout,
+                                                scene::RenderingMode::Fade, scene::RenderingMode::Transparent};
+    EXPECT_EQ(modes_used(*world), all);
+}
+
+TEST(BuiltinScenes, PeerIsTheSampleWorkload) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("peer");
+    EXPECT_EQ(world->registry.count<scene::MeshRef>(), 7u); // 3 x the armor's 2 meshes + the floor
+    EXPECT_EQ(world->meshes.size(), 3u) << "the three instances share the armor's meshes";
+    EXPECT_EQ(lights_of_type(*world, scene::LightType::Point), 6u);
+    EXPECT_EQ(world->registry.count<scene::Light>(), 6u);
+    std::size_t triangles = 0;
+    for (std::size_t m = 0; m + 1 < world->meshes.size(); ++m) triangles += world->meshes.get(m).indices.size() / 3;
+    EXPECT_EQ(triangles, 19217u);
+    const scene::Camera& camera = world->registry.get<scene::Camera>(world->camera);
+    EXPECT_FLOAT_EQ(camera.fov_y_degrees, 60.0f);
+    EXPECT_FLOAT_EQ(camera.near_plane, 0.1f);
+    EXPECT_FLOAT_EQ(camera.far_plane, 256.0f);
+    // Our camera looks down -Z from in front of the models, towards them.
+    scene::update_world_transforms(world->registry);
+    const glm::mat4& eye = world->registry.get<scene::WorldTransform>(world->camera).matrix;
+    const glm::vec3 forward = scene::world_forward(eye);
+    const glm::vec3 to_models = glm::normalize(glm::vec3(0.0f, 0.0f, -8.0f / 3.0f) - scene::world_position(eye));
+    EXPECT_GT(glm::dot(forward, to_models), 0.99f);
+    // The sample's y points down: its light 2 at y = -1 is above our floor.
+    bool found = false;
+    world->registry.view<const scene::Light, const scene::WorldTransform>().each(
+        [&](const scene::Light& light, const scene::WorldTransform& w) {
+            if (light.range == 5.0f && light.color == glm::vec3(0.0f, 0.0f, 2.5f)) {
+                found = true;
+                EXPECT_FLOAT_EQ(scene::world_position(w.matrix).y, 1.0f);
+            }
+        });
+    EXPECT_TRUE(found);
+}
+
+TEST(SceneFiles, OpenSceneTakesANameOrAFile) {
+    const std::string file = builtin_scene_file("mixed");
+    std::unique_ptr<SceneWorld> by_file = open_scene(file);
+    EXPECT_EQ(by_file->name, file);
+    std::unique_ptr<SceneWorld> by_name = open_scene("mixed");
+    expect_same_world(*by_name, *by_file, "open_scene by name and by file");
+    EXPECT_THROW(load_scene_file(file + ".txt"), Error);
+    EXPECT_THROW(open_scene("missing-file.gltf"), Error);
+}
+
+TEST(SceneFiles, AFileWithoutACameraGetsOneThatSeesEverything) {
+    assets::SceneAsset asset = build_builtin_scene("mixed");
+    std::erase_if(asset.nodes, [](const assets::NodeAsset& node) { return node.camera.has_value(); });
+    const std::string path = (fresh_folder("no-camera") / "no-camera.gltf").string();
+    assets::write_gltf(asset, path);
+    std::unique_ptr<SceneWorld> world = load_scene_file(path);
+    ASSERT_FALSE(world->camera.is_null());
+    EXPECT_EQ(world->registry.count<scene::Camera>(), 1u);
+    scene::update_world_transforms(world->registry);
+    render::PlanRequest request;
+    request.camera = world->camera;
+    request.view.path = render::RenderingPath::Forward;
+    const render::FramePlan plan = render::plan_frame(world->registry, world->materials, world->meshes, request);
+    EXPECT_EQ(plan.stats.visible_objects, world->registry.count<scene::MeshRef>());
+}
+
+} // namespace
+} // namespace game

@@ -1,0 +1,168 @@
+// instantiate_scene: nodes become entities with the right components, tables are appended to (so
+// two scenes can share a world), and a bad asset is refused before anything is created.
+#include <gtest/gtest.h>
+
+#include "engine/assets/primitives.hpp"
+#include "engine/assets/scene_instantiate.hpp"
+#include "engine/core/error.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/reflection_probe.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
+
+namespace engine::assets {
+namespace {
+
+struct World {
+    ecs::Registry registry;
+    MeshLibrary meshes;
+    scene::MaterialTable materials;
+    TextureLibrary textures;
+
+    InstantiatedScene add(const SceneAsset& asset) {
+        return instantiate_scene(asset, registry, meshes, materials, textures);
+    }
+};
+
+TextureAsset tiny_texture(std::uint8_t value) {
+    TextureAsset texture;
+    texture.name = "tiny";
+    texture.mips.push_back(RgbaImage{1, 1, {value, value, value, 255}});
+    return texture;
+}
+
+// A root with one mesh, a child with two (a red cube and an untextured, material-less sphere), a
+// light, a probe and two cameras.
+SceneAsset sample_scene() {
+    SceneAsset asset;
+    asset.source = "sample";
+    asset.textures.push_back(tiny_texture(10));
+    scene::Material red;
+    red.albedo = glm::vec4(1, 0, 0, 1);
+    red.albedo_texture = scene::TextureHandle{0};
+    asset.materials.push_back(red);
+    asset.meshes.push_back({make_cube(1.0f), 0});
+    asset.meshes.push_back({make_uv_sphere(0.5f, 4, 8), kNone});
+    asset.meshes.push_back({make_cube(1.0f), kNone}); // the cube's geometry again
+
+    NodeAsset root;
+    root.name = "root";
+    root.translation = glm::vec3(1, 2, 3);
+    root.scale = glm::vec3(2.0f);
+    root.meshes = {0};
+    asset.nodes.push_back(root);
+    NodeAsset child;
+    child.name = "child";
+    child.parent = 0;
+    child.translation = glm::vec3(0, 1, 0);
+    child.meshes = {1, 2};
+    asset.nodes.push_back(child);
+    NodeAsset lamp;
+    lamp.parent = 1;
+    lamp.light = scene::Light{};
+    lamp.probe = scene::ReflectionProbe{};
+    asset.nodes.push_back(lamp);
+    NodeAsset first_camera, second_camera;
+    first_camera.camera = scene::Camera{};
+    first_camera.camera->fov_y_degrees = 45.0f;
+    second_camera.camera = scene::Camera{};
+    asset.nodes.push_back(first_camera);
+    asset.nodes.push_back(second_camera);
+    asset.environment.ambient = glm::vec3(0.5f);
+    return asset;
+}
+
+TEST(InstantiateScene, NodesBecomeEntitiesWithTheirComponents) {
+    World world;
+    const InstantiatedScene scene = world.add(sample_scene());
+    ASSERT_EQ(scene.nodes.size(), 5u);
+    EXPECT_EQ(world.registry.alive_count(), 7u) << "five nodes and two mesh parts";
+    EXPECT_EQ(scene.environment.ambient, glm::vec3(0.5f));
+
+    const ecs::Entity root = scene.nodes[0], child = scene.nodes[1], lamp = scene.nodes[2];
+    EXPECT_TRUE(world.registry.get<scene::Transform>(root).parent.is_null());
+    EXPECT_EQ(world.registry.get<scene::Transform>(child).parent, root);
+    EXPECT_EQ(world.registry.get<scene::Transform>(lamp).parent, child);
+    // One mesh: on the node itself. Two: one child entity each, none on the node.
+    ASSERT_TRUE(world.registry.has<scene::MeshRef>(root));
+    EXPECT_FALSE(world.registry.has<scene::MeshRef>(child));
+    std::vector<ecs::Entity> parts;
+    world.registry.view<const scene::Transform, const scene::MeshRef>().each(
+        [&](ecs::Entity e, const scene::Transform& t, const scene::MeshRef&) {
+            if (t.parent == child) parts.push_back(e);
+        });
+    EXPECT_EQ(parts.size(), 2u);
+    EXPECT_TRUE(world.registry.has<scene::Light>(lamp));
+    EXPECT_TRUE(world.registry.has<scene::ReflectionProbe>(lamp));
+    EXPECT_EQ(scene.camera, scene.nodes[3]) << "the first camera in node order";
+    EXPECT_EQ(world.registry.get<scene::Camera>(scene.camera).fov_y_degrees, 45.0f);
+
+    scene::update_world_transforms(world.registry);
+    const glm::vec3 lamp_at = scene::world_position(world.registry.get<scene::WorldTransform>(lamp).matrix);
+    EXPECT_EQ(lamp_at, glm::vec3(1, 4, 3)) << "child offset scaled by the root's 2";
+}
+
+TEST(InstantiateScene, SharesGeometryAndAddsOneDefaultMaterial) {
+    World world;
+    const InstantiatedScene scene = world.add(sample_scene());
+    EXPECT_EQ(world.meshes.size(), 2u) << "the two cubes share one library mesh";
+    EXPECT_EQ(world.materials.size(), 2u) << "red, then one default for both material-less meshes";
+    const scene::MeshRef& root_mesh = world.registry.get<scene::MeshRef>(scene.nodes[0]);
+    EXPECT_EQ(root_mesh.mesh.id, 0u);
+    EXPECT_EQ(root_mesh.local_bounds.min, glm::vec3(-0.5f));
+    EXPECT_EQ(root_mesh.local_bounds.max, glm::vec3(0.5f));
+    const scene::Material& fallback = world.materials.get(scene::MaterialHandle{1});
+    EXPECT_EQ(fallback.albedo, scene::Material{}.albedo);
+}
+
+TEST(InstantiateScene, AppendsToTablesThatAlreadyHoldAScene) {
+    World world;
+    world.add(sample_scene());
+    const InstantiatedScene second = world.add(sample_scene());
+    EXPECT_EQ(world.meshes.size(), 4u);
+    EXPECT_EQ(world.materials.size(), 4u);
+    ASSERT_EQ(world.textures.size(), 2u);
+    const scene::MaterialRef& ref = world.registry.get<scene::MaterialRef>(second.nodes[0]);
+    EXPECT_EQ(ref.material.id, 2u);
+    EXPECT_EQ(world.materials.get(ref.material).albedo_texture.id, 1u) << "texture handles are rebased";
+    EXPECT_EQ(world.registry.get<scene::MeshRef>(second.nodes[0]).mesh.id, 2u);
+}
+
+TEST(InstantiateScene, RefusesABadAssetBeforeCreatingAnything) {
+    const auto expect_refused = [](SceneAsset asset, const std::string& fragment) {
+        World world;
+        try {
+            world.add(asset);
+            ADD_FAILURE() << "expected engine::Error mentioning " << fragment;
+        } catch (const Error& error) {
+            EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos) << error.what();
+            EXPECT_NE(std::string(error.what()).find("sample"), std::string::npos) << "names the source";
+        }
+        EXPECT_EQ(world.registry.alive_count(), 0u);
+        EXPECT_EQ(world.meshes.size(), 0u);
+        EXPECT_EQ(world.materials.size(), 0u);
+    };
+    SceneAsset parent_after = sample_scene();
+    parent_after.nodes[1].parent = 4;
+    expect_refused(parent_after, "node 1");
+    SceneAsset bad_mesh = sample_scene();
+    bad_mesh.nodes[0].meshes = {7};
+    expect_refused(bad_mesh, "mesh 7");
+    SceneAsset bad_material = sample_scene();
+    bad_material.meshes[1].material = 3;
+    expect_refused(bad_material, "material 3");
+    SceneAsset bad_texture = sample_scene();
+    bad_texture.materials[0].normal_map = scene::TextureHandle{2};
+    expect_refused(bad_texture, "texture 2");
+    SceneAsset bad_index = sample_scene();
+    bad_index.meshes[0].data.indices[4] = 1000;
+    expect_refused(bad_index, "vertex index 1000");
+    SceneAsset not_triangles = sample_scene();
+    not_triangles.meshes[0].data.indices.pop_back();
+    expect_refused(not_triangles, "triangle list");
+}
+
+} // namespace
+} // namespace engine::assets
