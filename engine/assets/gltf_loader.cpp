@@ -111,10 +111,18 @@ std::uint32_t read_u32(const std::uint8_t* p) {
 
 // ---- JSON before tinygltf sees it ----------------------------------------------------------------
 
-// The deepest nesting of arrays/objects in the text. tinygltf copies extras and extensions into its
-// Value tree recursively, so a file nested a million levels deep would overflow the stack there.
-std::uint32_t json_depth(std::string_view text) {
-    std::uint32_t depth = 0, deepest = 0;
+struct JsonShape {
+    std::uint32_t depth = 0;  // deepest nesting of arrays/objects
+    std::uint64_t values = 0; // about how many values it holds (separators and openings)
+};
+
+// Measured on the text before it is parsed. tinygltf copies extras and extensions into its Value
+// tree recursively, so a file nested a million levels deep would overflow the stack there; and each
+// JSON value costs tens of bytes once parsed (twice: here and in tinygltf), so "[0,0,0,...]" would
+// cost far more memory than its size suggests.
+JsonShape json_shape(std::string_view text) {
+    JsonShape shape;
+    std::uint32_t depth = 0;
     bool in_string = false, escaped = false;
     for (const char c : text) {
         if (in_string) {
@@ -128,12 +136,15 @@ std::uint32_t json_depth(std::string_view text) {
         } else if (c == '"') {
             in_string = true;
         } else if (c == '[' || c == '{') {
-            deepest = std::max(deepest, ++depth);
+            shape.depth = std::max(shape.depth, ++depth);
+            ++shape.values;
         } else if ((c == ']' || c == '}') && depth > 0) {
             --depth;
+        } else if (c == ',') {
+            ++shape.values;
         }
     }
-    return deepest;
+    return shape;
 }
 
 // glTF's integers may be written as 1.0 or 1e0 (the JSON number model has no integer type), but
@@ -372,6 +383,8 @@ bool hook_write(std::string* err, const std::string&, const std::vector<unsigned
     return false;
 }
 
+// Images are taken out of the document too; should tinygltf ever decode one, it goes through
+// decode_image and its limits, not a decoder of tinygltf's own.
 bool hook_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
                 const unsigned char* bytes, int size, void*) {
     try {
@@ -434,71 +447,93 @@ bool finite(std::span<const double> values) {
 
 std::uint32_t component_size(int component_type) {
     switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
-    case TINYGLTF_COMPONENT_TYPE_SHORT:
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-    default: return 0; // INT and DOUBLE are not glTF accessor types
+        case TINYGLTF_COMPONENT_TYPE_BYTE:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
+        case TINYGLTF_COMPONENT_TYPE_SHORT:
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0; // INT and DOUBLE are not glTF accessor types
     }
 }
 
 std::uint32_t component_count(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        case TINYGLTF_TYPE_MAT2:
+            return 4;
+        case TINYGLTF_TYPE_MAT3:
+            return 9;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
     }
 }
 
 const char* type_name(int type) {
     switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return "SCALAR";
-    case TINYGLTF_TYPE_VEC2: return "VEC2";
-    case TINYGLTF_TYPE_VEC3: return "VEC3";
-    case TINYGLTF_TYPE_VEC4: return "VEC4";
-    case TINYGLTF_TYPE_MAT2: return "MAT2";
-    case TINYGLTF_TYPE_MAT3: return "MAT3";
-    case TINYGLTF_TYPE_MAT4: return "MAT4";
-    default: return "?";
+        case TINYGLTF_TYPE_SCALAR:
+            return "SCALAR";
+        case TINYGLTF_TYPE_VEC2:
+            return "VEC2";
+        case TINYGLTF_TYPE_VEC3:
+            return "VEC3";
+        case TINYGLTF_TYPE_VEC4:
+            return "VEC4";
+        case TINYGLTF_TYPE_MAT2:
+            return "MAT2";
+        case TINYGLTF_TYPE_MAT3:
+            return "MAT3";
+        case TINYGLTF_TYPE_MAT4:
+            return "MAT4";
+        default:
+            return "?";
     }
 }
 
 // One component as a float, normalized integers mapped to [0,1] / [-1,1] as the spec says.
 float read_component(const std::uint8_t* p, int component_type, bool normalized) {
     switch (component_type) {
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-        float f;
-        std::memcpy(&f, p, 4);
-        return f;
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? float(p[0]) / 255.0f : float(p[0]);
-    case TINYGLTF_COMPONENT_TYPE_BYTE: {
-        const auto v = static_cast<std::int8_t>(p[0]);
-        return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-        std::uint16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? float(v) / 65535.0f : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_SHORT: {
-        std::int16_t v;
-        std::memcpy(&v, p, 2);
-        return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
-    }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-        std::uint32_t v;
-        std::memcpy(&v, p, 4);
-        return float(v);
-    }
-    default: return 0.0f;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+            float f;
+            std::memcpy(&f, p, 4);
+            return f;
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return normalized ? float(p[0]) / 255.0f : float(p[0]);
+        case TINYGLTF_COMPONENT_TYPE_BYTE: {
+            const auto v = static_cast<std::int8_t>(p[0]);
+            return normalized ? std::max(float(v) / 127.0f, -1.0f) : float(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+            std::uint16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? float(v) / 65535.0f : float(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_SHORT: {
+            std::int16_t v;
+            std::memcpy(&v, p, 2);
+            return normalized ? std::max(float(v) / 32767.0f, -1.0f) : float(v);
+        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
+            std::uint32_t v;
+            std::memcpy(&v, p, 4);
+            return float(v);
+        }
+        default:
+            return 0.0f;
     }
 }
 
@@ -624,7 +659,8 @@ std::vector<RgbaImage> build_mips(RgbaImage base, bool srgb) {
                     if (srgb && c < 3) {
                         float sum = 0.0f;
                         for (const std::uint8_t* tap : taps) sum += to_linear[tap[c]];
-                        out[c] = to_srgb[static_cast<std::size_t>(std::clamp(sum * 0.25f, 0.0f, 1.0f) * 4095.0f + 0.5f)];
+                        out[c] =
+                            to_srgb[static_cast<std::size_t>(std::clamp(sum * 0.25f, 0.0f, 1.0f) * 4095.0f + 0.5f)];
                     } else {
                         const unsigned sum = unsigned(taps[0][c]) + taps[1][c] + taps[2][c] + taps[3][c];
                         out[c] = static_cast<std::uint8_t>((sum + 2) / 4);
@@ -801,8 +837,12 @@ private:
     }
 
     void parse_document() {
-        if (json_depth(json_text_) > limits_.max_json_depth) {
+        const JsonShape shape = json_shape(json_text_);
+        if (shape.depth > limits_.max_json_depth) {
             fail("the JSON nests deeper than " + str(std::uint64_t{limits_.max_json_depth}) + " levels");
+        }
+        if (shape.values > limits_.max_json_values) {
+            fail("the JSON holds more than " + str(limits_.max_json_values) + " values");
         }
         Json document;
         try {
@@ -873,9 +913,8 @@ private:
         parser.SetFsCallbacks({&hook_exists, &hook_expand, &hook_read, &hook_write, &hooks_});
         parser.SetImageLoader(&hook_image, nullptr);
         std::string err, warn;
-        const bool ok = parser.LoadASCIIFromString(&model_, &err, &warn, text.c_str(),
-                                                   static_cast<unsigned int>(text.size()), "",
-                                                   tinygltf::REQUIRE_VERSION);
+        const bool ok = parser.LoadASCIIFromString(
+            &model_, &err, &warn, text.c_str(), static_cast<unsigned int>(text.size()), "", tinygltf::REQUIRE_VERSION);
         if (!ok) fail(one_line(err.empty() ? "tinygltf could not parse the document" : err));
         for (const std::string& line : lines(warn)) note("tinygltf: " + line);
         for (const std::string& line : lines(err)) note("tinygltf: " + line);
@@ -998,8 +1037,8 @@ private:
         const BufferData& buffer = this->buffer(bv.buffer);
         const auto end = checked_add(bv.byteOffset, bv.byteLength);
         if (!end || *end > buffer.bytes.size()) {
-            fail(label + " reads past the end of buffer " + str(bv.buffer) + " (bytes " + str(std::uint64_t{bv.byteOffset}) +
-                 " + " + str(std::uint64_t{bv.byteLength}) + ", the buffer has " +
+            fail(label + " reads past the end of buffer " + str(bv.buffer) + " (bytes " +
+                 str(std::uint64_t{bv.byteOffset}) + " + " + str(std::uint64_t{bv.byteLength}) + ", the buffer has " +
                  str(std::uint64_t{buffer.bytes.size()}) + ")");
         }
         if (bv.byteStride != 0 && (bv.byteStride < 4 || bv.byteStride > 252 || bv.byteStride % 4 != 0)) {
@@ -1056,8 +1095,7 @@ private:
             }
             if ((bv.byteOffset + a.byteOffset) % size != 0) {
                 fail(data.label + ": its data starts at byte " + str(std::uint64_t{bv.byteOffset + a.byteOffset}) +
-                     " of its buffer, which is not a multiple of its " + str(std::uint64_t{size}) +
-                     "-byte components");
+                     " of its buffer, which is not a multiple of its " + str(std::uint64_t{size}) + "-byte components");
             }
             data.base = view.data() + a.byteOffset;
         }
@@ -1074,7 +1112,8 @@ private:
         }
         data.sparse_count = static_cast<std::uint64_t>(a.sparse.count);
         const int index_type = a.sparse.indices.componentType;
-        if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
             fail(label + " indices: componentType " + str(index_type) + " is not an unsigned integer type");
         }
@@ -1091,12 +1130,14 @@ private:
             }
             return bytes.data() + offset;
         };
-        data.sparse_indices = locate(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, data.sparse_index_size,
-                                     "indices");
-        data.sparse_values = locate(a.sparse.values.bufferView, a.sparse.values.byteOffset, data.element_size, "values");
+        data.sparse_indices =
+            locate(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, data.sparse_index_size, "indices");
+        data.sparse_values =
+            locate(a.sparse.values.bufferView, a.sparse.values.byteOffset, data.element_size, "values");
         std::uint64_t previous = 0;
         for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-            const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+            const std::uint32_t i =
+                read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
             if (i >= data.count) {
                 fail(label + " index " + str(k) + " is " + str(std::uint64_t{i}) + ", past the accessor's " +
                      str(data.count) + " elements");
@@ -1114,13 +1155,16 @@ private:
         const std::uint32_t size = component_size(data.component_type);
         std::vector<float> out(static_cast<std::size_t>(data.count) * n, 0.0f);
         auto decode = [&](const std::uint8_t* element, float* target) {
-            for (std::uint32_t c = 0; c < n; ++c) target[c] = read_component(element + c * size, data.component_type, data.normalized);
+            for (std::uint32_t c = 0; c < n; ++c) {
+                target[c] = read_component(element + c * size, data.component_type, data.normalized);
+            }
         };
         if (data.base) {
             for (std::uint64_t i = 0; i < data.count; ++i) decode(data.base + i * data.stride, &out[i * n]);
         }
         for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-            const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+            const std::uint32_t i =
+                read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
             decode(data.sparse_values + k * data.element_size, &out[std::size_t(i) * n]);
         }
         return out;
@@ -1133,13 +1177,14 @@ private:
             for (std::uint64_t i = 0; i < data.count; ++i) out[i] = read_unsigned(data.base + i * data.stride, size);
         }
         for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-            const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+            const std::uint32_t i =
+                read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
             out[i] = read_unsigned(data.sparse_values + k * size, size);
         }
         return out;
     }
 
-    // A vertex attribute: its type must be the semantic's, its count the primitive's.
+    // The accessor at `index`, or a refusal naming what wanted it.
     const tinygltf::Accessor& accessor_at(int index, const std::string& role) const {
         if (index < 0 || static_cast<std::size_t>(index) >= model_.accessors.size()) {
             fail(role + ": accessor " + str(index) + " does not exist");
@@ -1221,20 +1266,19 @@ private:
                 if (!primitive.targets.empty()) note("morph targets are not used");
 
                 Streams streams;
+                const tinygltf::Value* draco = extension(primitive.extensions, "KHR_draco_mesh_compression");
                 try {
-                    if (const tinygltf::Value* draco = extension(primitive.extensions, "KHR_draco_mesh_compression")) {
-                        streams = read_draco(primitive, *draco, where);
-                    } else {
-                        streams = read_streams(primitive, where);
-                    }
+                    streams = draco ? read_draco(primitive, *draco, where) : read_streams(primitive, where);
                 } catch (const MissingData& missing) {
                     note(where + " reads " + missing.what + "; skipped");
                     continue;
                 }
+                // Draco decodes strips too into a list of triangles.
+                const int mode = draco ? TINYGLTF_MODE_TRIANGLES : primitive.mode;
                 MeshAsset asset;
-                asset.data = build_mesh(std::move(streams), primitive.mode, where);
-                asset.data.name = (mesh.name.empty() ? "mesh " + str(std::uint64_t{m}) : mesh.name) + "/" +
-                                  str(std::uint64_t{p});
+                asset.data = build_mesh(std::move(streams), mode, where);
+                asset.data.name =
+                    (mesh.name.empty() ? "mesh " + str(std::uint64_t{m}) : mesh.name) + "/" + str(std::uint64_t{p});
                 asset.material = primitive.material < 0 ? kNone : static_cast<std::uint32_t>(primitive.material);
                 mesh_primitives_[m].push_back(static_cast<std::uint32_t>(scene_.meshes.size()));
                 scene_.meshes.push_back(std::move(asset));
@@ -1281,8 +1325,8 @@ private:
 
     Streams read_streams(const tinygltf::Primitive& primitive, const std::string& where) {
         Streams streams;
-        const AccessorData position = attribute(*attribute_index(primitive, "POSITION"), "POSITION",
-                                                TINYGLTF_TYPE_VEC3, where, std::nullopt);
+        const AccessorData position =
+            attribute(*attribute_index(primitive, "POSITION"), "POSITION", TINYGLTF_TYPE_VEC3, where, std::nullopt);
         streams.vertex_count = position.count;
         read_plain_attributes(primitive, where, streams, {});
         if (const int indices = indices_accessor(primitive, where); indices >= 0) {
@@ -1312,8 +1356,8 @@ private:
         if (!ids || !ids->IsObject()) fail(label + ": attributes is missing or not an object");
 
         Streams streams;
-        const AccessorData position = attribute(*attribute_index(primitive, "POSITION"), "POSITION",
-                                                TINYGLTF_TYPE_VEC3, where, std::nullopt);
+        const AccessorData position =
+            attribute(*attribute_index(primitive, "POSITION"), "POSITION", TINYGLTF_TYPE_VEC3, where, std::nullopt);
         streams.vertex_count = position.count;
         std::optional<AccessorData> indices;
         if (const int index = indices_accessor(primitive, where); index >= 0) {
@@ -1370,19 +1414,21 @@ private:
             const auto found = by_semantic.find(w.semantic);
             if (found == by_semantic.end()) continue;
             compressed.insert(w.semantic);
-            const AccessorData data = attribute(*attribute_index(primitive, w.semantic), w.semantic, w.type, where,
-                                                streams.vertex_count);
+            const AccessorData data =
+                attribute(*attribute_index(primitive, w.semantic), w.semantic, w.type, where, streams.vertex_count);
             const draco::PointAttribute& source = *found->second;
             if (source.num_components() != data.components) {
                 fail(label + ": " + w.semantic + " has " + str(int{source.num_components()}) +
-                     " components in the Draco data, but " + data.label + " has " + str(std::uint64_t{data.components}));
+                     " components in the Draco data, but " + data.label + " has " +
+                     str(std::uint64_t{data.components}));
             }
             std::vector<float>& out = *w.out;
             out.assign(static_cast<std::size_t>(streams.vertex_count) * data.components, 0.0f);
             for (std::uint32_t i = 0; i < mesh->num_points(); ++i) {
                 const draco::AttributeValueIndex value = source.mapped_index(draco::PointIndex(i));
                 if (value.value() >= source.size() ||
-                    !source.ConvertValue<float>(value, static_cast<std::int8_t>(data.components), &out[std::size_t(i) * data.components])) {
+                    !source.ConvertValue<float>(value, static_cast<std::int8_t>(data.components),
+                                                &out[std::size_t(i) * data.components])) {
                     fail(label + ": " + w.semantic + " value of point " + str(std::uint64_t{i}) + " cannot be read");
                 }
             }
@@ -1404,7 +1450,9 @@ private:
             const draco::Mesh::Face& face = mesh->face(draco::FaceIndex(f));
             for (int k = 0; k < 3; ++k) {
                 const std::uint32_t point = face[k].value();
-                if (point >= streams.vertex_count) fail(label + ": triangle " + str(std::uint64_t{f}) + " uses a point past the end");
+                if (point >= streams.vertex_count) {
+                    fail(label + ": triangle " + str(std::uint64_t{f}) + " uses a point past the end");
+                }
                 streams.indices[std::size_t(f) * 3 + k] = point;
             }
         }
@@ -1421,7 +1469,9 @@ private:
         };
         std::vector<std::uint32_t> triangles;
         if (mode == TINYGLTF_MODE_TRIANGLES) {
-            if (corners % 3 != 0) note(where + ": " + str(corners % 3) + " trailing indices do not make a triangle; dropped");
+            if (corners % 3 != 0) {
+                note(where + ": " + str(corners % 3) + " trailing indices do not make a triangle; dropped");
+            }
             charge_vertex_bytes(corners / 3 * 3 * sizeof(std::uint32_t), where);
             triangles.reserve(static_cast<std::size_t>(corners / 3 * 3));
             for (std::uint64_t i = 0; i + 2 < corners; i += 3) {
@@ -1455,8 +1505,9 @@ private:
             Vertex v{};
             v.position = {streams.positions[i * 3], streams.positions[i * 3 + 1], streams.positions[i * 3 + 2]};
             if (has_normals) {
-                v.normal = safe_normalize({streams.normals[i * 3], streams.normals[i * 3 + 1], streams.normals[i * 3 + 2]},
-                                          glm::vec3(0, 1, 0));
+                v.normal =
+                    safe_normalize({streams.normals[i * 3], streams.normals[i * 3 + 1], streams.normals[i * 3 + 2]},
+                                   glm::vec3(0, 1, 0));
             }
             if (has_uvs) v.uv = {streams.uvs[i * 2], streams.uvs[i * 2 + 1]};
             return v;
@@ -1470,9 +1521,10 @@ private:
             charge_vertex_bytes(triangles.size() * sizeof(Vertex), where);
             mesh.vertices.reserve(triangles.size());
             for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-                Vertex a = make_vertex(triangles[t]), b = make_vertex(triangles[t + 1]), c = make_vertex(triangles[t + 2]);
-                const glm::vec3 n = safe_normalize(glm::cross(b.position - a.position, c.position - a.position),
-                                                   glm::vec3(0, 1, 0));
+                Vertex a = make_vertex(triangles[t]), b = make_vertex(triangles[t + 1]),
+                       c = make_vertex(triangles[t + 2]);
+                const glm::vec3 n =
+                    safe_normalize(glm::cross(b.position - a.position, c.position - a.position), glm::vec3(0, 1, 0));
                 a.normal = b.normal = c.normal = n;
                 mesh.vertices.insert(mesh.vertices.end(), {a, b, c});
             }
@@ -1483,9 +1535,9 @@ private:
         // against those normals); otherwise they are derived from the UVs.
         if (has_normals && !streams.tangents.empty()) {
             for (std::uint32_t i = 0; i < streams.vertex_count; ++i) {
-                const glm::vec3 t = safe_normalize({streams.tangents[i * 4], streams.tangents[i * 4 + 1],
-                                                    streams.tangents[i * 4 + 2]},
-                                                   any_perpendicular(mesh.vertices[i].normal));
+                const glm::vec3 t =
+                    safe_normalize({streams.tangents[i * 4], streams.tangents[i * 4 + 1], streams.tangents[i * 4 + 2]},
+                                   any_perpendicular(mesh.vertices[i].normal));
                 mesh.vertices[i].tangent = glm::vec4(t, streams.tangents[i * 4 + 3] < 0.0f ? -1.0f : 1.0f);
             }
         } else {
@@ -1574,17 +1626,21 @@ private:
             asset.mag_filter =
                 sampler.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST ? TextureFilter::Nearest : TextureFilter::Linear;
             switch (sampler.minFilter) {
-            case TINYGLTF_TEXTURE_FILTER_NEAREST:
-                asset.min_filter = TextureFilter::Nearest;
-                asset.mipmaps = false;
-                break;
-            case TINYGLTF_TEXTURE_FILTER_LINEAR:
-                asset.min_filter = TextureFilter::Linear;
-                asset.mipmaps = false;
-                break;
-            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
-            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: asset.min_filter = TextureFilter::Nearest; break;
-            default: asset.min_filter = TextureFilter::Linear; break;
+                case TINYGLTF_TEXTURE_FILTER_NEAREST:
+                    asset.min_filter = TextureFilter::Nearest;
+                    asset.mipmaps = false;
+                    break;
+                case TINYGLTF_TEXTURE_FILTER_LINEAR:
+                    asset.min_filter = TextureFilter::Linear;
+                    asset.mipmaps = false;
+                    break;
+                case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+                case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+                    asset.min_filter = TextureFilter::Nearest;
+                    break;
+                default:
+                    asset.min_filter = TextureFilter::Linear;
+                    break;
             }
         }
         const RgbaImage* found = nullptr;
@@ -1640,8 +1696,8 @@ private:
                         false, who + " normalTexture");
             use_texture(source.occlusionTexture.index, source.occlusionTexture.texCoord,
                         source.occlusionTexture.extensions, false, who + " occlusionTexture");
-            use_texture(source.emissiveTexture.index, source.emissiveTexture.texCoord, source.emissiveTexture.extensions,
-                        true, who + " emissiveTexture");
+            use_texture(source.emissiveTexture.index, source.emissiveTexture.texCoord,
+                        source.emissiveTexture.extensions, true, who + " emissiveTexture");
             if (source.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0) {
                 note("metallicRoughnessTexture is not used (scene::Material has no metallic/roughness map)");
             }
@@ -1660,7 +1716,9 @@ private:
                                         pbr.baseColorFactor[3]);
             material.albedo_texture = texture_handle(pbr.baseColorTexture.index, true);
             const double metallic = pbr.metallicFactor, roughness = pbr.roughnessFactor;
-            if (!std::isfinite(metallic) || !std::isfinite(roughness)) fail(who + ": metallic/roughness factor is not a number");
+            if (!std::isfinite(metallic) || !std::isfinite(roughness)) {
+                fail(who + ": metallic/roughness factor is not a number");
+            }
             material.metallic = static_cast<float>(std::clamp(metallic, 0.0, 1.0));
             material.smoothness = static_cast<float>(1.0 - std::clamp(roughness, 0.0, 1.0));
             material.normal_map = texture_handle(source.normalTexture.index, false);
@@ -1671,13 +1729,16 @@ private:
                 if (source.emissiveFactor.size() != 3 || !finite(source.emissiveFactor)) {
                     fail(who + ": emissiveFactor must be 3 numbers");
                 }
-                material.emission = glm::vec3(source.emissiveFactor[0], source.emissiveFactor[1], source.emissiveFactor[2]);
+                material.emission =
+                    glm::vec3(source.emissiveFactor[0], source.emissiveFactor[1], source.emissiveFactor[2]);
             }
             if (const tinygltf::Value* strength = extension(source.extensions, "KHR_materials_emissive_strength")) {
                 const tinygltf::Value* value = member(*strength, "emissiveStrength");
                 if (value) {
                     const auto k = number(value);
-                    if (!k || *k < 0) fail(who + ": KHR_materials_emissive_strength.emissiveStrength must be a number >= 0");
+                    if (!k || *k < 0) {
+                        fail(who + ": KHR_materials_emissive_strength.emissiveStrength must be a number >= 0");
+                    }
                     material.emission *= static_cast<float>(*k);
                 }
             }
@@ -1716,7 +1777,9 @@ private:
                     note(who + ": extras.deferred must be true or false; ignored");
                 }
             }
-            if (source.doubleSided) note("double-sided materials are drawn one-sided (scene::Material has no flag for it)");
+            if (source.doubleSided) {
+                note("double-sided materials are drawn one-sided (scene::Material has no flag for it)");
+            }
             scene_.materials.push_back(material);
         }
     }
@@ -1733,11 +1796,15 @@ private:
                 const tinygltf::PerspectiveCamera& p = source.perspective;
                 double yfov = p.yfov;
                 if (!(yfov > 0.0 && yfov < kPi)) {
-                    if (!std::isfinite(yfov) || yfov <= 0.0) fail(who + ": yfov " + str(yfov) + " is not a positive angle");
+                    if (!std::isfinite(yfov) || yfov <= 0.0) {
+                        fail(who + ": yfov " + str(yfov) + " is not a positive angle");
+                    }
                     yfov = std::min(yfov, kPi * 179.0 / 180.0);
                     note(who + ": yfov " + str(p.yfov) + " is not below pi; using 179 degrees");
                 }
-                if (!(p.znear > 0.0 && std::isfinite(p.znear))) fail(who + ": znear " + str(p.znear) + " is not positive");
+                if (!(p.znear > 0.0 && std::isfinite(p.znear))) {
+                    fail(who + ": znear " + str(p.znear) + " is not positive");
+                }
                 camera.fov_y_degrees = static_cast<float>(yfov * 180.0 / kPi);
                 camera.near_plane = static_cast<float>(p.znear);
                 if (p.zfar == 0.0) {
@@ -1753,7 +1820,8 @@ private:
                 const tinygltf::OrthographicCamera& o = source.orthographic;
                 if (!(o.ymag != 0.0 && std::isfinite(o.ymag))) fail(who + ": ymag must be a non-zero number");
                 if (!(o.znear >= 0.0 && o.zfar > o.znear && std::isfinite(o.zfar))) {
-                    fail(who + ": znear " + str(o.znear) + " and zfar " + str(o.zfar) + " must satisfy 0 <= znear < zfar");
+                    fail(who + ": znear " + str(o.znear) + " and zfar " + str(o.zfar) +
+                         " must satisfy 0 <= znear < zfar");
                 }
                 camera.orthographic = true;
                 camera.ortho_size = static_cast<float>(std::fabs(o.ymag));
@@ -1783,7 +1851,8 @@ private:
                 light.spot_angle_degrees = static_cast<float>(2.0 * outer * 180.0 / kPi);
             } else {
                 // Light types may be added by later versions of the extension; such a light is left out.
-                note(who + ": type " + in_quotes(source.type) + " is not directional, point or spot; the light is left out");
+                note(who + ": type " + in_quotes(source.type) +
+                     " is not directional, point or spot; the light is left out");
                 lights_.emplace_back();
                 continue;
             }
@@ -1822,7 +1891,8 @@ private:
         if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) scale.x = -scale.x;
         const glm::mat3 rotation(c0 / scale.x, c1 / scale.y, c2 / scale.z);
         // A sheared matrix has no exact TRS form.
-        const float shear = std::fabs(glm::dot(rotation[0], rotation[1])) + std::fabs(glm::dot(rotation[0], rotation[2])) +
+        const float shear = std::fabs(glm::dot(rotation[0], rotation[1])) +
+                            std::fabs(glm::dot(rotation[0], rotation[2])) +
                             std::fabs(glm::dot(rotation[1], rotation[2]));
         if (shear > 1e-3f) exact = false;
         node.scale = scale;
@@ -1858,7 +1928,9 @@ private:
             std::set<int> seen;
             for (const int node : model_.scenes[static_cast<std::size_t>(scene_index)].nodes) {
                 const std::string who = "scene " + str(scene_index);
-                if (node < 0 || static_cast<std::size_t>(node) >= count) fail(who + ": node " + str(node) + " does not exist");
+                if (node < 0 || static_cast<std::size_t>(node) >= count) {
+                    fail(who + ": node " + str(node) + " does not exist");
+                }
                 if (parents[node] != 0) {
                     fail(who + " lists node " + str(node) + " as a root, but it is a child of node " +
                          str(first_parent[node]));
@@ -1895,7 +1967,7 @@ private:
     // Depth-first over the child lists; a child that is still on the walk closes a loop.
     void find_loops() const {
         const std::size_t count = model_.nodes.size();
-        std::vector<std::uint8_t> state(count, 0); // 0 not seen, 1 on the current walk, 2 done
+        std::vector<std::uint8_t> state(count, 0);     // 0 not seen, 1 on the current walk, 2 done
         std::vector<std::pair<int, std::size_t>> walk; // node, next child to visit
         for (std::size_t start = 0; start < count; ++start) {
             if (state[start] != 0) continue;
@@ -1912,7 +1984,8 @@ private:
                 const int child = children[next++];
                 if (state[child] == 1) {
                     std::string chain;
-                    auto it = std::find_if(walk.begin(), walk.end(), [&](const auto& step) { return step.first == child; });
+                    auto it =
+                        std::find_if(walk.begin(), walk.end(), [&](const auto& step) { return step.first == child; });
                     for (; it != walk.end(); ++it) chain += "node " + str(it->first) + " -> ";
                     fail("node loop: " + chain + "node " + str(child) + " (each is the parent of the next)");
                 }
@@ -1942,10 +2015,14 @@ private:
             if (source.matrix.size() != 16 || !finite(source.matrix)) fail(who + ": matrix must be 16 numbers");
             bool exact = true;
             decompose(source.matrix, node, exact);
-            if (!exact) note(who + ": its matrix is not a pure translation/rotation/scale; shear or projection dropped");
+            if (!exact) {
+                note(who + ": its matrix is not a pure translation/rotation/scale; shear or projection dropped");
+            }
         } else {
             if (!source.translation.empty()) {
-                if (source.translation.size() != 3 || !finite(source.translation)) fail(who + ": translation must be 3 numbers");
+                if (source.translation.size() != 3 || !finite(source.translation)) {
+                    fail(who + ": translation must be 3 numbers");
+                }
                 node.translation = glm::vec3(source.translation[0], source.translation[1], source.translation[2]);
             }
             if (!source.rotation.empty()) {
@@ -1987,7 +2064,9 @@ private:
         scene::ReflectionProbe probe;
         if (const tinygltf::Value* v = member(value, "boxSize")) {
             const auto size = vec3(v);
-            if (!size || size->x <= 0 || size->y <= 0 || size->z <= 0) fail(who + ".boxSize must be 3 positive numbers");
+            if (!size || size->x <= 0 || size->y <= 0 || size->z <= 0) {
+                fail(who + ".boxSize must be 3 positive numbers");
+            }
             probe.box_size = *size;
         }
         if (const tinygltf::Value* v = member(value, "centerOffset")) {
@@ -2014,7 +2093,8 @@ private:
 
     // ---- environment -----------------------------------------------------------------------------
 
-    void apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient, float& intensity) {
+    void apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient,
+                           float& intensity) {
         if (!extras.IsObject()) return;
         if (const tinygltf::Value* v = member(extras, "ambient")) {
             const auto colour = vec3(v);
@@ -2066,12 +2146,12 @@ private:
     tinygltf::Model model_;
     std::vector<std::optional<BufferData>> buffers_; // read on first use
     std::vector<scene::Camera> cameras_;
-    std::vector<std::optional<scene::Light>> lights_; // empty where the type is unknown
-    std::vector<std::vector<std::uint32_t>> mesh_primitives_; // glTF mesh -> its MeshAssets
+    std::vector<std::optional<scene::Light>> lights_;               // empty where the type is unknown
+    std::vector<std::vector<std::uint32_t>> mesh_primitives_;       // glTF mesh -> its MeshAssets
     std::set<std::pair<int, bool>> texture_uses_;                   // (glTF texture, sRGB) the materials use
     std::map<std::pair<int, bool>, scene::TextureHandle> textures_; // (glTF texture, sRGB) -> TextureAsset
     std::map<std::tuple<int, int, bool>, scene::TextureHandle> shared_textures_; // (image, sampler, sRGB)
-    std::map<int, RgbaImage> images_;                               // decoded once, shared by both colour spaces
+    std::map<int, RgbaImage> images_; // decoded once, shared by both colour spaces
     std::uint64_t resource_bytes_ = 0;
     std::uint64_t vertex_bytes_ = 0;
     std::uint64_t texture_bytes_ = 0;

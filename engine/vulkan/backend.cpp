@@ -41,20 +41,29 @@ void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBuf
 // Names and sizes of the formats the G-buffer report lists.
 const char* format_name(VkFormat format) {
     switch (format) {
-        case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
-        case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return "A2B10G10R10_UNORM_PACK32";
-        case VK_FORMAT_R16G16B16A16_SFLOAT: return "R16G16B16A16_SFLOAT";
-        case VK_FORMAT_D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
-        case VK_FORMAT_D32_SFLOAT_S8_UINT: return "D32_SFLOAT_S8_UINT";
-        default: return "unknown";
+        case VK_FORMAT_R8G8B8A8_SRGB:
+            return "R8G8B8A8_SRGB";
+        case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+            return "A2B10G10R10_UNORM_PACK32";
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            return "R16G16B16A16_SFLOAT";
+        case VK_FORMAT_D24_UNORM_S8_UINT:
+            return "D24_UNORM_S8_UINT";
+        case VK_FORMAT_D32_SFLOAT_S8_UINT:
+            return "D32_SFLOAT_S8_UINT";
+        default:
+            return "unknown";
     }
 }
 
 int format_bits(VkFormat format) {
     switch (format) {
-        case VK_FORMAT_R16G16B16A16_SFLOAT: return 64;
-        case VK_FORMAT_D32_SFLOAT_S8_UINT: return 40; // 32 depth + 8 stencil bits of data
-        default: return 32;
+        case VK_FORMAT_R16G16B16A16_SFLOAT:
+            return 64;
+        case VK_FORMAT_D32_SFLOAT_S8_UINT:
+            return 40; // 32 depth + 8 stencil bits of data
+        default:
+            return 32;
     }
 }
 
@@ -86,7 +95,7 @@ VkSampler make_sampler(VkDevice device, VkFilter filter) {
 
 } // namespace
 
-Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts.debug_view) {
+Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts.debug_view), fxaa(opts.fxaa) {
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
     headless_extent = {opts.width, opts.height};
     if (!opts.window && (opts.width == 0 || opts.height == 0)) {
@@ -126,7 +135,8 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts
         create_frame_slots();
         // The light volumes' meshes are the backend's own: exactly the meshes the frontend's
         // volume scales were measured on (render/light_volumes.hpp).
-        light_sphere = upload_mesh(assets::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
+        light_sphere =
+            upload_mesh(assets::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
         light_pyramid = upload_mesh(assets::make_spot_pyramid());
         if (opts.window) {
             const platform::Extent size = opts.window->framebuffer_size();
@@ -165,6 +175,7 @@ void Backend::Impl::destroy() {
     scene_pipelines.clear();
     deferred_pipelines.clear();
     post.reset();
+    fxaa_pipeline.reset();
     vkDestroySampler(device, linear_sampler, nullptr);
     vkDestroySampler(device, nearest_sampler, nullptr);
     vkDestroyDescriptorPool(device, descriptor_pool, nullptr);
@@ -231,14 +242,14 @@ void Backend::Impl::create_layouts() {
     layout_info.pSetLayouts = &post_set_layout;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &post_layout));
 
-    // Per frame slot: the scene set, the post set and three deferred input sets.
+    // Per frame slot: the scene set, two post-layout sets and three deferred input sets.
     const std::array<VkDescriptorPoolSize, 3> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (1 + 3 * kDeferredInputCount) * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (2 + 3 * kDeferredInputCount) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = 5 * kFramesInFlight;
+    pool_info.maxSets = 6 * kFramesInFlight;
     pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
     pool_info.pPoolSizes = sizes.data();
     VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool));
@@ -248,7 +259,8 @@ void Backend::Impl::create_layouts() {
     // which need not support linear filtering.
     nearest_sampler = make_sampler(device, VK_FILTER_NEAREST);
 
-    dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM, {1, 1},
+    dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM,
+                                     {1, 1},
                                      VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                      VK_IMAGE_ASPECT_COLOR_BIT});
     context->submit_and_wait([&](VkCommandBuffer cmd) {
@@ -301,9 +313,10 @@ void Backend::Impl::create_frame_slots() {
         VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &frame.image_acquired));
 
-        const std::array<VkDescriptorSetLayout, 5> layouts = {scene_set_layout, post_set_layout, deferred_set_layout,
+        const std::array<VkDescriptorSetLayout, 6> layouts = {scene_set_layout,    post_set_layout,
+                                                              post_set_layout,     deferred_set_layout,
                                                               deferred_set_layout, deferred_set_layout};
-        std::array<VkDescriptorSet, 5> sets{};
+        std::array<VkDescriptorSet, 6> sets{};
         VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         set_alloc.descriptorPool = descriptor_pool;
         set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
@@ -311,9 +324,10 @@ void Backend::Impl::create_frame_slots() {
         VK_CHECK(vkAllocateDescriptorSets(device, &set_alloc, sets.data()));
         frame.scene_set = sets[0];
         frame.post_set = sets[1];
-        frame.light_inputs = sets[2];
-        frame.final_inputs = sets[3];
-        frame.debug_inputs = sets[4];
+        frame.ldr_set = sets[2];
+        frame.light_inputs = sets[3];
+        frame.final_inputs = sets[4];
+        frame.debug_inputs = sets[5];
         frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     }
 }
@@ -340,23 +354,23 @@ GpuMesh Backend::Impl::upload_mesh(const assets::MeshData& data) {
 }
 
 void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
-    const bool resized = !targets.output || targets.extent.width != extent.width ||
-                         targets.extent.height != extent.height;
+    const bool resized =
+        !targets.output || targets.extent.width != extent.width || targets.extent.height != extent.height;
     if (!resized && (!deferred || targets.albedo)) return;
     // The previous frame may still be drawing into the old targets: retire them with this frame.
     FrameSlot& frame = frames[frame_index];
     if (resized) {
         for (Image* image : {&targets.output, &targets.hdr_color, &targets.depth, &targets.albedo, &targets.specular,
-                             &targets.normal, &targets.ldr_light, &targets.overdraw}) {
+                             &targets.normal, &targets.ldr_light, &targets.overdraw, &targets.ldr_color}) {
             if (*image) frame.retired.retire(std::move(*image));
         }
         targets.extent = extent;
-        targets.output = Image(*context, {kOutputFormat, extent,
-                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                          VK_IMAGE_ASPECT_COLOR_BIT});
-        targets.hdr_color = Image(
-            *context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+        targets.output = Image(
+            *context, {kOutputFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                        VK_IMAGE_ASPECT_COLOR_BIT});
+        targets.hdr_color =
+            Image(*context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                             VK_IMAGE_ASPECT_COLOR_BIT});
         // Sampled through a depth-only view by the deferred light passes (world positions come
         // from depth; there is no position target).
         const bool sampled = deferred_unsupported.empty();
@@ -373,6 +387,7 @@ void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
     targets.normal = Image(*context, {kNormalFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
     targets.ldr_light = Image(*context, {kLdrLightFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
     targets.overdraw = Image(*context, {kOverdrawFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    targets.ldr_color = Image(*context, {kOutputFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
 }
 
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
@@ -629,10 +644,18 @@ render::DeviceCaps Backend::device_caps() const {
     const VkPhysicalDeviceProperties& props = impl_->context->properties;
     render::DeviceCaps caps;
     switch (props.deviceType) {
-        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: caps.device_class = render::DeviceCaps::Class::Discrete; break;
-        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: caps.device_class = render::DeviceCaps::Class::Integrated; break;
-        case VK_PHYSICAL_DEVICE_TYPE_CPU: caps.device_class = render::DeviceCaps::Class::Cpu; break;
-        default: caps.device_class = render::DeviceCaps::Class::Other; break;
+        case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+            caps.device_class = render::DeviceCaps::Class::Discrete;
+            break;
+        case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+            caps.device_class = render::DeviceCaps::Class::Integrated;
+            break;
+        case VK_PHYSICAL_DEVICE_TYPE_CPU:
+            caps.device_class = render::DeviceCaps::Class::Cpu;
+            break;
+        default:
+            caps.device_class = render::DeviceCaps::Class::Other;
+            break;
     }
     caps.max_color_attachments = props.limits.maxColorAttachments;
     const VkSampleCountFlags samples =
@@ -664,6 +687,8 @@ GBufferInfo Backend::gbuffer_info(bool hdr) const {
 
 void Backend::set_debug_view(DebugView view) { impl_->debug_view = view; }
 DebugView Backend::debug_view() const { return impl_->debug_view; }
+void Backend::set_fxaa(bool enabled) { impl_->fxaa = enabled; }
+bool Backend::fxaa() const { return impl_->fxaa; }
 
 namespace {
 constexpr std::array<std::pair<DebugView, std::string_view>, 8> kDebugViewNames = {{

@@ -53,8 +53,9 @@ struct BackendOptions {
     std::uint32_t width = 1280;         // headless output size; a window uses its framebuffer size
     std::uint32_t height = 720;
     bool vsync = true;
-    std::string shader_dir; // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
+    std::string shader_dir;                   // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
     DebugView debug_view = DebugView::Shaded; // see set_debug_view()
+    bool fxaa = false;                        // see set_fxaa()
 };
 
 struct FrameRequest {
@@ -95,6 +96,11 @@ public:
     // Takes effect from the next frame; only deferred frames have targets to show.
     void set_debug_view(DebugView view);
     DebugView debug_view() const;
+    // FXAA as the deferred path's post pass (deferred has no MSAA): from the next deferred frame
+    // on, the output is anti-aliased (in HDR the resolve and FXAA are one pass). Forward frames
+    // ignore it.
+    void set_fxaa(bool enabled);
+    bool fxaa() const;
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();

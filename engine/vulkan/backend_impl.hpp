@@ -30,11 +30,11 @@ inline constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
 // The G-buffer, as Unity's built-in deferred path lays it out (../shared/reference/
 // deferred-path-facts.md). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
 // (kHdrColorFormat) in HDR, so HDR frames need no copy before the post pass.
-inline constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;                // RT0: diffuse, occlusion
-inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;              // RT1: specular, smoothness
-inline constexpr VkFormat kNormalFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;     // RT2: normal * 0.5 + 0.5
-inline constexpr VkFormat kLdrLightFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;   // RT3 LDR: exp2(-light)
-inline constexpr VkFormat kOverdrawFormat = VK_FORMAT_R16_SFLOAT; // light-overdraw view: lights per pixel
+inline constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;              // RT0: diffuse, occlusion
+inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;            // RT1: specular, smoothness
+inline constexpr VkFormat kNormalFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;   // RT2: normal * 0.5 + 0.5
+inline constexpr VkFormat kLdrLightFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32; // RT3 LDR: exp2(-light)
+inline constexpr VkFormat kOverdrawFormat = VK_FORMAT_R16_SFLOAT;               // light-overdraw view: lights per pixel
 
 struct GpuMesh {
     Buffer vertices;
@@ -71,7 +71,8 @@ struct FrameSlot {
     Buffer batch_indices;
     Buffer readback; // output pixels for a capture
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
-    VkDescriptorSet post_set = VK_NULL_HANDLE;
+    VkDescriptorSet post_set = VK_NULL_HANDLE; // the HDR scene colour, for the post pass
+    VkDescriptorSet ldr_set = VK_NULL_HANDLE;  // the deferred LDR colour, for FXAA
     // Set 1 of the deferred layout, one per reader, so each declares the layouts its images are in
     // while it runs (see write_deferred_descriptors()).
     VkDescriptorSet light_inputs = VK_NULL_HANDLE; // depth + RT0..RT2, for the light passes
@@ -91,6 +92,7 @@ struct Targets {
     Image normal;    // RT2
     Image ldr_light; // RT3 in LDR
     Image overdraw;  // the light-overdraw debug view's count
+    Image ldr_color; // with FXAA in LDR: the image before anti-aliasing
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
@@ -105,6 +107,7 @@ struct Backend::Impl {
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
     DebugView debug_view = DebugView::Shaded;
+    bool fxaa = false;
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
 
     VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
@@ -121,10 +124,11 @@ struct Backend::Impl {
     std::unordered_map<std::uint32_t, Pipeline> scene_pipelines;    // see scene_pipeline()
     std::unordered_map<std::uint32_t, Pipeline> deferred_pipelines; // see deferred_pipeline()
     Pipeline post;
+    Pipeline fxaa_pipeline;
 
     std::vector<GpuMesh> meshes;
-    GpuMesh light_sphere;  // render::kLightSphere
-    GpuMesh light_pyramid; // render::kLightPyramid
+    GpuMesh light_sphere;                   // render::kLightSphere
+    GpuMesh light_pyramid;                  // render::kLightPyramid
     std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
     Targets targets;
     std::array<FrameSlot, kFramesInFlight> frames;
@@ -153,8 +157,10 @@ struct Backend::Impl {
     void record_forward(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
     // Passes drawn with the forward pipelines in either path: forward base/add/opaque, transparent, sky.
     void record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr);
-    // HDR scene colour -> 8-bit output (leaves the output as a colour attachment, written).
-    void record_post(VkCommandBuffer cmd, const FrameSlot& frame);
+    // A full-screen pass from `source` (bound as `set`, post layout) into the 8-bit output: the HDR
+    // resolve, or FXAA. Leaves the output as a colour attachment, written.
+    void record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source);
+    VkPipeline fxaa_post(); // the FXAA pipeline (made on first use)
 
     // deferred_passes.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
@@ -162,7 +168,7 @@ struct Backend::Impl {
     void record_deferred(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
     void record_gbuffer(DrawRecorder& recorder);
     void record_lights(DrawRecorder& recorder, const FrameSlot& frame);
-    void record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame);
+    void record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame, const Image& ldr_target);
     void record_debug_view(DrawRecorder& recorder, const FrameSlot& frame);
 };
 
@@ -175,9 +181,9 @@ public:
     VkCommandBuffer cmd() const { return cmd_; }
     const render::FramePlan& plan() const { return plan_; }
     void bind_pipeline(VkPipeline pipeline);
-    void bind_scene_set(); // set 0; after a pipeline with another layout for set 0 (post)
+    void bind_scene_set();                               // set 0; after a pipeline with another layout for set 0 (post)
     void bind_material_textures(std::uint32_t material); // set 1 of the scene layout
-    void bind_deferred_inputs(VkDescriptorSet set);       // set 1 of the deferred layout
+    void bind_deferred_inputs(VkDescriptorSet set);      // set 1 of the deferred layout
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
     // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);

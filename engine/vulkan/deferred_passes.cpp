@@ -120,7 +120,8 @@ void check_deferred_plan(const render::FramePlan& plan) {
             case render::PassId::Skybox:
             case render::PassId::ForwardOpaque:
             case render::PassId::Transparent:
-            case render::PassId::Post: break;
+            case render::PassId::Post:
+                break;
             default:
                 throw Error("backend: the deferred frame plan has a '" + std::string(render::pass_name(pass.id)) +
                             "' pass, which the deferred path does not execute");
@@ -200,8 +201,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.depth_clamp = clamp;
             if (shader == DeferredShader::LightVolumeMarked) {
                 desc.stencil_test = true;
-                desc.stencil_front = desc.stencil_back =
-                    stencil_state(VK_STENCIL_OP_KEEP, VK_COMPARE_OP_NOT_EQUAL, 0);
+                desc.stencil_front = desc.stencil_back = stencil_state(VK_STENCIL_OP_KEEP, VK_COMPARE_OP_NOT_EQUAL, 0);
             }
             light_blend();
             break;
@@ -260,6 +260,16 @@ void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, bool hdr) {
         }
     }
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+
+    // FXAA filters between texels, hence the linear sampler.
+    const VkDescriptorImageInfo ldr{linear_sampler, targets.ldr_color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = frame.ldr_set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &ldr;
+    vkUpdateDescriptorSets(context->device, 1, &write, 0, nullptr);
 }
 
 void Backend::Impl::record_deferred(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan) {
@@ -272,8 +282,13 @@ void Backend::Impl::record_deferred(VkCommandBuffer cmd, const FrameSlot& frame,
         record_debug_view(recorder, frame);
         return;
     }
-    record_deferred_forward_phases(recorder, frame);
-    if (plan.hdr) record_post(cmd, frame);
+    // Without FXAA, LDR draws straight into the output; with it, into ldr_color first.
+    record_deferred_forward_phases(recorder, frame, fxaa ? targets.ldr_color : targets.output);
+    if (plan.hdr) {
+        record_post(cmd, fxaa ? fxaa_post() : post.handle(), frame.post_set, targets.hdr_color);
+    } else if (fxaa) {
+        record_post(cmd, fxaa_post(), frame.ldr_set, targets.ldr_color);
+    }
 }
 
 void Backend::Impl::record_gbuffer(DrawRecorder& recorder) {
@@ -302,17 +317,17 @@ void Backend::Impl::record_gbuffer(DrawRecorder& recorder) {
     barriers.submit(cmd);
 
     // RT3 starts as no light: 0, or exp2(-0) = 1 in LDR.
-    const VkClearColorValue no_light = hdr ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}}
-                                           : VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}};
+    const VkClearColorValue no_light =
+        hdr ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}} : VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}};
     const std::array<VkRenderingAttachmentInfo, 4> gbuffer = {
         color_attachment(targets.albedo.view(), VK_ATTACHMENT_LOAD_OP_CLEAR),
         color_attachment(targets.specular.view(), VK_ATTACHMENT_LOAD_OP_CLEAR),
         color_attachment(targets.normal.view(), VK_ATTACHMENT_LOAD_OP_CLEAR),
         color_attachment(light_buffer.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, no_light),
     };
-    const VkRenderingAttachmentInfo depth = depth_stencil_attachment(
-        targets.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR,
-        VK_ATTACHMENT_STORE_OP_STORE);
+    const VkRenderingAttachmentInfo depth =
+        depth_stencil_attachment(targets.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                 VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE);
     begin_rendering(cmd, targets.extent, gbuffer, &depth, &depth);
     for (const render::PassPlan& pass : plan.passes) {
         if (pass.id != render::PassId::GBuffer) continue;
@@ -389,7 +404,8 @@ void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame
                     }
                     break;
                 }
-                default: break;
+                default:
+                    break;
             }
             previous = &pass;
         }
@@ -397,7 +413,8 @@ void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame
     vkCmdEndRendering(cmd);
 }
 
-void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame) {
+void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame,
+                                                   const Image& ldr_target) {
     // The forward phases over the lit image, with the G-buffer's depth (writable again: forward
     // opaque objects write it). LDR decodes RT3 into the output first; HDR keeps drawing into RT3.
     VkCommandBuffer cmd = recorder.cmd();
@@ -413,13 +430,13 @@ void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const
         barriers.color_to_color(light_buffer);
     } else {
         barriers.color_to_sampled(light_buffer);
-        barriers.discard_to(targets.output, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+        barriers.discard_to(ldr_target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                             VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, kColorAccess);
     }
     barriers.submit(cmd);
     const VkRenderingAttachmentInfo color =
         hdr ? color_attachment(light_buffer.view(), VK_ATTACHMENT_LOAD_OP_LOAD)
-            : color_attachment(targets.output.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 1.0f}});
+            : color_attachment(ldr_target.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 1.0f}});
     // The depth is not needed after this frame's last draw; neither is the stencil.
     const VkRenderingAttachmentInfo depth =
         depth_stencil_attachment(targets.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
@@ -437,8 +454,11 @@ void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const
                 break;
             case render::PassId::Skybox:
             case render::PassId::ForwardOpaque:
-            case render::PassId::Transparent: record_forward_pass(recorder, pass, hdr); break;
-            default: break;
+            case render::PassId::Transparent:
+                record_forward_pass(recorder, pass, hdr);
+                break;
+            default:
+                break;
         }
     }
     vkCmdEndRendering(cmd);

@@ -11,9 +11,12 @@ std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr) {
 
 SceneBlend blend_for_mode(std::uint32_t material_mode) {
     switch (material_mode) {
-        case 2: return SceneBlend::Fade;          // scene::RenderingMode::Fade
-        case 3: return SceneBlend::Premultiplied; // scene::RenderingMode::Transparent
-        default: return SceneBlend::Opaque;
+        case 2:
+            return SceneBlend::Fade; // scene::RenderingMode::Fade
+        case 3:
+            return SceneBlend::Premultiplied; // scene::RenderingMode::Transparent
+        default:
+            return SceneBlend::Opaque;
     }
 }
 
@@ -116,24 +119,43 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
             case render::PassId::ForwardAdd:
             case render::PassId::ForwardOpaque:
             case render::PassId::Transparent:
-            case render::PassId::Skybox: record_forward_pass(recorder, pass, plan.hdr); break;
-            case render::PassId::Post: break; // resolved into the output after the scene pass ends
+            case render::PassId::Skybox:
+                record_forward_pass(recorder, pass, plan.hdr);
+                break;
+            case render::PassId::Post:
+                break; // resolved into the output after the scene pass ends
             default:
                 throw Error("backend: the forward frame plan has a '" + std::string(render::pass_name(pass.id)) +
                             "' pass, which the forward path does not execute");
         }
     }
     vkCmdEndRendering(cmd);
-    if (has_post) record_post(cmd, frame);
-}
-
-void Backend::Impl::record_post(VkCommandBuffer cmd, const FrameSlot& frame) {
     // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
     // built-in path shows an HDR camera without post-processing.
-    transition_image(cmd, targets.hdr_color.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    if (has_post) record_post(cmd, post.handle(), frame.post_set, targets.hdr_color);
+}
+
+VkPipeline Backend::Impl::fxaa_post() {
+    if (!fxaa_pipeline.handle()) {
+        PipelineDesc desc;
+        desc.vertex_shader = "fullscreen.vert";
+        desc.fragment_shader = "fxaa.frag";
+        desc.layout = post_layout;
+        desc.color_formats = {kOutputFormat};
+        desc.mesh_vertices = false;
+        desc.cull = VK_CULL_MODE_NONE;
+        desc.depth_test = false;
+        desc.depth_write = false;
+        fxaa_pipeline = Pipeline(context->device, shader_dir, desc);
+    }
+    return fxaa_pipeline.handle();
+}
+
+void Backend::Impl::record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source) {
+    transition_image(cmd, source.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                      VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
@@ -141,8 +163,8 @@ void Backend::Impl::record_post(VkCommandBuffer cmd, const FrameSlot& frame) {
     const VkRenderingAttachmentInfo out = color_attachment(targets.output.view(), VK_ATTACHMENT_LOAD_OP_DONT_CARE);
     begin_rendering(cmd, targets.extent, {&out, 1}, nullptr, nullptr);
     vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post.handle());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post_layout, 0, 1, &frame.post_set, 0, nullptr);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post_layout, 0, 1, &set, 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
 }

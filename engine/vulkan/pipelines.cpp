@@ -120,7 +120,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
 
     // Front face is dynamic (core in Vulkan 1.3) so mirrored objects flip it per draw.
     const std::array<VkDynamicState, 3> dynamic_states = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                                           VK_DYNAMIC_STATE_FRONT_FACE};
+                                                          VK_DYNAMIC_STATE_FRONT_FACE};
     VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
     dynamic.dynamicStateCount = static_cast<std::uint32_t>(dynamic_states.size());
     dynamic.pDynamicStates = dynamic_states.data();

@@ -12,7 +12,7 @@ namespace engine::vulkan {
 VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir, const std::string& name);
 
 struct PipelineDesc {
-    std::string vertex_shader; // file name without .spv, e.g. "forward.vert"
+    std::string vertex_shader;   // file name without .spv, e.g. "forward.vert"
     std::string fragment_shader; // empty: no fragment stage (depth and stencil only)
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkFormat> color_formats;
@@ -26,8 +26,8 @@ struct PipelineDesc {
     bool blend = false;
     VkBlendFactor src_color = VK_BLEND_FACTOR_ONE;
     VkBlendFactor dst_color = VK_BLEND_FACTOR_ZERO;
-    VkColorComponentFlags color_write_mask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                             VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkColorComponentFlags color_write_mask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     bool depth_clamp = false; // needs the depthClamp feature (Context::depth_clamp)
     bool stencil_test = false;
     VkStencilOpState stencil_front{}; // reference and masks included

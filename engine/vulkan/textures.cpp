@@ -11,9 +11,12 @@ namespace {
 
 VkSamplerAddressMode address_mode(assets::TextureWrap wrap) {
     switch (wrap) {
-        case assets::TextureWrap::ClampToEdge: return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-        case assets::TextureWrap::MirroredRepeat: return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
-        case assets::TextureWrap::Repeat: break;
+        case assets::TextureWrap::ClampToEdge:
+            return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        case assets::TextureWrap::MirroredRepeat:
+            return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+        case assets::TextureWrap::Repeat:
+            break;
     }
     return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
@@ -98,14 +101,17 @@ void TextureTable::add(const assets::TextureAsset& texture) {
     VkDeviceSize total = 0;
     for (const assets::RgbaImage& mip : texture.mips) {
         if (mip.pixels.size() != std::size_t(mip.width) * mip.height * 4) {
-            throw Error("textures: texture '" + texture.name + "' has a mip level whose size does not match its pixels");
+            throw Error("textures: texture '" + texture.name +
+                        "' has a mip level whose size does not match its pixels");
         }
         total += mip.pixels.size();
     }
     const VkFormat format = texture.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
     const auto levels = static_cast<std::uint32_t>(texture.mips.size());
-    Image image(context_, {format, {texture.mips[0].width, texture.mips[0].height},
-                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+    Image image(context_, {format,
+                           {texture.mips[0].width, texture.mips[0].height},
+                           VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                           VK_IMAGE_ASPECT_COLOR_BIT,
                            levels});
     Buffer staging(context_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
     std::vector<VkBufferImageCopy> copies;
@@ -136,7 +142,7 @@ void TextureTable::add(const assets::TextureAsset& texture) {
 }
 
 VkDescriptorSet TextureTable::set_for(std::uint32_t albedo, std::uint32_t normal, std::uint32_t occlusion,
-                                     std::uint32_t emission) {
+                                      std::uint32_t emission) {
     const std::array<std::uint32_t, kBindings> slots = {albedo, normal, occlusion, emission};
     std::uint64_t key = 0;
     for (const std::uint32_t slot : slots) {

@@ -39,8 +39,8 @@ private:
     std::vector<VkDescriptorPool> pools_; // each holds kSetsPerPool sets; a new one when full
     std::uint32_t sets_in_last_pool_ = 0;
     std::map<std::uint64_t, VkDescriptorSet> sets_;
-    std::vector<Image> images_;         // by slot
-    std::vector<VkSampler> samplers_;   // by slot, owned by sampler_cache_
+    std::vector<Image> images_;       // by slot
+    std::vector<VkSampler> samplers_; // by slot, owned by sampler_cache_
     std::map<std::uint32_t, VkSampler> sampler_cache_;
 };
 

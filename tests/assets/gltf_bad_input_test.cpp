@@ -26,7 +26,8 @@ Json triangle(const std::vector<std::uint8_t>& bytes = triangle_bytes()) {
         {"asset", {{"version", "2.0"}}},
         {"buffers", {{{"byteLength", bytes.size()}, {"uri", data_uri(bytes)}}}},
         {"bufferViews",
-         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}}, {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
+         {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 36}},
+          {{"buffer", 0}, {"byteOffset", 36}, {"byteLength", 6}}}},
         {"accessors",
          {{{"bufferView", 0}, {"componentType", 5126}, {"count", 3}, {"type", "VEC3"}},
           {{"bufferView", 1}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}}}},
@@ -95,8 +96,9 @@ TEST(GltfBadInput, MisalignedAccessorOffset) {
 }
 
 TEST(GltfBadInput, IndexPastTheVertices) {
-    expect_refused(write_gltf_case("index_out_of_range", triangle(triangle_bytes({0, 1, 7}))),
-                   "accessor 1 (indices of mesh 0 primitive 0): element 2 is vertex 7, but the primitive has 3 vertices");
+    expect_refused(
+        write_gltf_case("index_out_of_range", triangle(triangle_bytes({0, 1, 7}))),
+        "accessor 1 (indices of mesh 0 primitive 0): element 2 is vertex 7, but the primitive has 3 vertices");
 }
 
 TEST(GltfBadInput, IndicesThatAreNotUnsignedIntegers) {
@@ -157,22 +159,25 @@ TEST(GltfBadInput, SceneRootThatIsAChild) {
     Json doc = triangle();
     doc["nodes"] = {{{"children", {1}}}, {{"mesh", 0}}};
     doc["scenes"] = {{{"nodes", {0, 1}}}};
-    expect_refused(write_gltf_case("root_is_child", doc), "scene 0 lists node 1 as a root, but it is a child of node 0");
+    expect_refused(write_gltf_case("root_is_child", doc),
+                   "scene 0 lists node 1 as a root, but it is a child of node 0");
 }
 
 TEST(GltfBadInput, UriEscapingTheAssetFolder) {
     Json doc = triangle();
     for (const char* uri : {"../../etc/passwd", "sub/../../x.bin", "%2e%2e/x.bin", "..\\x.bin"}) {
         doc["buffers"][0]["uri"] = uri;
-        expect_refused(write_gltf_case("uri_escapes", doc), "buffer 0: uri '" + std::string(uri) + "' leaves the asset's folder");
+        expect_refused(write_gltf_case("uri_escapes", doc),
+                       "buffer 0: uri '" + std::string(uri) + "' leaves the asset's folder");
     }
 }
 
 TEST(GltfBadInput, AbsoluteUri) {
     Json doc = triangle();
     doc["buffers"][0]["uri"] = "/etc/passwd";
-    expect_refused(write_gltf_case("uri_absolute", doc),
-                   "buffer 0: uri '/etc/passwd' is an absolute path; only paths relative to the asset's folder are read");
+    expect_refused(
+        write_gltf_case("uri_absolute", doc),
+        "buffer 0: uri '/etc/passwd' is an absolute path; only paths relative to the asset's folder are read");
     doc["buffers"][0]["uri"] = "file:///etc/passwd";
     expect_refused(write_gltf_case("uri_scheme", doc), "buffer 0: uri 'file:///etc/passwd' uses the scheme 'file:'");
 }
@@ -257,7 +262,9 @@ TEST(GltfBadInput, GlbWithoutTheMagic) {
 
 class DracoBox : public ::testing::Test {
 protected:
-    void SetUp() override { std::tie(json_, bin_) = read_glb(source_path("../shared/models/Box/glTF_Binary/Box_Draco.glb")); }
+    void SetUp() override {
+        std::tie(json_, bin_) = read_glb(source_path("../shared/models/Box/glTF_Binary/Box_Draco.glb"));
+    }
 
     std::string write(const std::string& name) {
         const fs::path path = case_folder(name) / (name + ".glb");
@@ -279,8 +286,9 @@ TEST_F(DracoBox, LoadsWhenRewritten) {
 
 TEST_F(DracoBox, AttributeIdNotInTheCompressedData) {
     draco()["attributes"]["NORMAL"] = 7;
-    expect_refused(write("draco_bad_id"), "mesh 0 primitive 0: KHR_draco_mesh_compression: attribute NORMAL has Draco id 7, "
-                                          "which the compressed data does not contain");
+    expect_refused(write("draco_bad_id"),
+                   "mesh 0 primitive 0: KHR_draco_mesh_compression: attribute NORMAL has Draco id 7, "
+                   "which the compressed data does not contain");
 }
 
 TEST_F(DracoBox, BufferViewThatDoesNotExist) {
@@ -290,8 +298,9 @@ TEST_F(DracoBox, BufferViewThatDoesNotExist) {
 
 TEST_F(DracoBox, AccessorCountsThatDisagreeWithTheDecodedMesh) {
     json_["accessors"][1]["count"] = 25;
-    expect_refused(write("draco_bad_count"), "the Draco data has 24 points, but accessor 1 (POSITION of mesh 0 primitive 0) "
-                                             "says 25");
+    expect_refused(write("draco_bad_count"),
+                   "the Draco data has 24 points, but accessor 1 (POSITION of mesh 0 primitive 0) "
+                   "says 25");
     json_["accessors"][1]["count"] = 24;
     json_["accessors"][0]["count"] = 30;
     expect_refused(write("draco_bad_index_count"), "the Draco data has 12 triangles (36 indices), but accessor 0");
@@ -312,19 +321,21 @@ TEST_F(DracoBox, CorruptCompressedData) {
 TEST(GltfBadInput, HugeCountOverflowsTheByteArithmetic) {
     Json doc = triangle();
     doc["accessors"][0]["count"] = std::uint64_t{1} << 62; // times 48 bytes a vertex wraps 64 bits
-    expect_refused(write_gltf_case("count_overflow", doc),
-                   "accessor 0 (POSITION of mesh 0 primitive 0): count 4611686018427387904 would decode to more than the "
-                   "512 MiB of vertex and index data");
+    expect_refused(
+        write_gltf_case("count_overflow", doc),
+        "accessor 0 (POSITION of mesh 0 primitive 0): count 4611686018427387904 would decode to more than the "
+        "512 MiB of vertex and index data");
     // Without the vertex cap, the wrap is still caught, and so is a count the view cannot hold.
     assets::GltfLimits unlimited;
     unlimited.max_vertex_bytes = ~std::uint64_t{0};
     expect_refused(write_gltf_case("count_overflow_unlimited", doc), "count 4611686018427387904 would decode to more",
                    unlimited);
     doc["accessors"][0]["count"] = std::uint64_t{1} << 40;
-    expect_refused(write_gltf_case("count_past_view", doc),
-                   "accessor 0 (POSITION of mesh 0 primitive 0) reads past the end of bufferView 0 (needs 13194139533312 "
-                   "bytes, the view has 36)",
-                   unlimited);
+    expect_refused(
+        write_gltf_case("count_past_view", doc),
+        "accessor 0 (POSITION of mesh 0 primitive 0) reads past the end of bufferView 0 (needs 13194139533312 "
+        "bytes, the view has 36)",
+        unlimited);
 }
 
 TEST(GltfBadInput, HugeCountWithoutDataIsNotAllocated) {
@@ -339,7 +350,8 @@ TEST(GltfBadInput, HugeCountWithoutDataIsNotAllocated) {
 TEST(GltfBadInput, VertexDataPastTheLimit) {
     assets::GltfLimits limits;
     limits.max_vertex_bytes = 100;
-    expect_refused(write_gltf_case("vertex_limit", triangle()), "more than the 100 bytes of vertex and index data", limits);
+    expect_refused(write_gltf_case("vertex_limit", triangle()), "more than the 100 bytes of vertex and index data",
+                   limits);
 }
 
 TEST(GltfBadInput, SparseIndicesOutOfOrder) {
@@ -349,9 +361,8 @@ TEST(GltfBadInput, SparseIndicesOutOfOrder) {
     Json doc = triangle(bytes);
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 44}, {"byteLength", 4}});
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 48}, {"byteLength", 24}});
-    doc["accessors"][0]["sparse"] = {{"count", 2},
-                                     {"indices", {{"bufferView", 2}, {"componentType", 5123}}},
-                                     {"values", {{"bufferView", 3}}}};
+    doc["accessors"][0]["sparse"] = {
+        {"count", 2}, {"indices", {{"bufferView", 2}, {"componentType", 5123}}}, {"values", {{"bufferView", 3}}}};
     expect_refused(write_gltf_case("sparse_order", doc),
                    "accessor 0 (POSITION of mesh 0 primitive 0): sparse indices are not strictly increasing");
     doc["accessors"][0]["sparse"]["count"] = 3;
@@ -365,6 +376,12 @@ TEST(GltfBadInput, JsonNestedTooDeep) {
     const fs::path path = case_folder("json_depth") / "json_depth.gltf";
     std::ofstream(path) << R"({"asset": {"version": "2.0", "extras": )" << extras << "}}";
     expect_refused(path.string(), "the JSON nests deeper than 64 levels");
+}
+
+TEST(GltfBadInput, JsonWithMoreValuesThanTheLimit) {
+    assets::GltfLimits limits;
+    limits.max_json_values = 10;
+    expect_refused(write_gltf_case("json_values", triangle()), "the JSON holds more than 10 values", limits);
 }
 
 TEST(GltfBadInput, MalformedJson) {
@@ -391,14 +408,15 @@ TEST(GltfBadInput, MissingTextureImageIsNamed) {
 
 TEST(GltfBadInput, ImageClaimingHugeDimensionsIsNotDecoded) {
     // A PNG signature and an IHDR chunk for 17000 x 100 pixels, and nothing else.
-    std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                     0, 0, 0x42, 0x68, 0, 0, 0, 100, 8, 6, 0, 0, 0, 0, 0, 0, 0};
+    std::vector<std::uint8_t> png = {0x89, 'P',  'N',  'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R', 0,
+                                     0,    0x42, 0x68, 0,   0,    0,    100,  8,    6, 0, 0, 0,  0,   0,   0,   0};
     Json doc = triangle();
     doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}};
     doc["textures"] = {{{"source", 0}}};
     doc["images"] = {{{"uri", "data:image/png;base64," + base64(png)}}};
     doc["meshes"][0]["primitives"][0]["material"] = 0;
-    expect_refused(write_gltf_case("image_huge", doc), "image 0: the image is 17000x100, more than the 16384 pixels a side");
+    expect_refused(write_gltf_case("image_huge", doc),
+                   "image 0: the image is 17000x100, more than the 16384 pixels a side");
 }
 
 TEST(GltfBadInput, ImageThatIsNotAnImage) {
@@ -419,7 +437,8 @@ TEST(GltfBadInput, ReferencesThatDoNotExist) {
     expect_refused(write_gltf_case("bad_mesh", doc), "node 0: mesh 2 does not exist");
     doc = triangle();
     doc["accessors"][0]["bufferView"] = 5;
-    expect_refused(write_gltf_case("bad_view", doc), "accessor 0 (POSITION of mesh 0 primitive 0): bufferView 5 does not exist");
+    expect_refused(write_gltf_case("bad_view", doc),
+                   "accessor 0 (POSITION of mesh 0 primitive 0): bufferView 5 does not exist");
     doc = triangle();
     doc["bufferViews"][0]["buffer"] = 4;
     expect_refused(write_gltf_case("bad_buffer", doc), "bufferView 0: buffer 4 does not exist");

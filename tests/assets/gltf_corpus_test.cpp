@@ -3,9 +3,9 @@
 // watchdog aborts the run, naming the case, if one takes longer than a few seconds (a hang).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -116,7 +116,9 @@ std::vector<Case> corpus_cases() {
 // rough kind of refusal, to print how the refusals spread.
 std::string category(const std::string& message, const std::string& file) {
     std::string text = message;
-    if (const std::size_t at = text.find(file + ": "); at != std::string::npos) text = text.substr(at + file.size() + 2);
+    if (const std::size_t at = text.find(file + ": "); at != std::string::npos) {
+        text = text.substr(at + file.size() + 2);
+    }
     std::string out;
     bool digits = false;
     for (const char c : text.substr(0, 48)) {
@@ -150,8 +152,10 @@ TEST(GltfCorpus, EveryCaseLoadsOrIsRefusedClearly) {
             invalid_refused += c.errors != 0;
             const std::string message = error.what();
             const std::string file = c.file.filename().string();
-            EXPECT_NE(message.find(file), std::string::npos) << c.name << ": the message does not name the file: " << message;
-            EXPECT_FALSE(c.errors == 0 && c.has_meshes) << c.name << " is valid and has meshes, but was refused: " << message;
+            EXPECT_NE(message.find(file), std::string::npos)
+                << c.name << ": the message does not name the file: " << message;
+            EXPECT_FALSE(c.errors == 0 && c.has_meshes)
+                << c.name << " is valid and has meshes, but was refused: " << message;
             ++categories[category(message, file)];
         } catch (const std::exception& error) {
             ADD_FAILURE() << c.name << ": threw something other than engine::Error: " << error.what();

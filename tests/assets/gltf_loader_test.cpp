@@ -19,14 +19,14 @@ namespace {
 namespace fs = std::filesystem;
 
 // Byte offsets of the parts of the one buffer.
-constexpr int kQuadPositions = 0;   // 4 x vec3 float: (0,0,0) (1,0,0) (0,1,0) (1,1,0)
-constexpr int kQuadNormals = 48;    // 4 x vec3 float: +Z
-constexpr int kQuadUvs = 96;        // 4 x vec2 normalized u16
-constexpr int kQuadIndices = 112;   // 6 x u8, padded to 8
-constexpr int kInterleaved = 120;   // 3 x (vec3 position, vec3 normal), stride 24
-constexpr int kSparseIndex = 192;   // 1 x u8, padded to 4
-constexpr int kSparseValue = 196;   // 1 x vec3 float
-constexpr int kByteNormals = 208;   // 4 x (3 x i8 normalized + 1 pad), stride 4
+constexpr int kQuadPositions = 0; // 4 x vec3 float: (0,0,0) (1,0,0) (0,1,0) (1,1,0)
+constexpr int kQuadNormals = 48;  // 4 x vec3 float: +Z
+constexpr int kQuadUvs = 96;      // 4 x vec2 normalized u16
+constexpr int kQuadIndices = 112; // 6 x u8, padded to 8
+constexpr int kInterleaved = 120; // 3 x (vec3 position, vec3 normal), stride 24
+constexpr int kSparseIndex = 192; // 1 x u8, padded to 4
+constexpr int kSparseValue = 196; // 1 x vec3 float
+constexpr int kByteNormals = 208; // 4 x (3 x i8 normalized + 1 pad), stride 4
 constexpr int kBufferLength = 224;
 
 std::vector<std::uint8_t> buffer_bytes() {
@@ -62,23 +62,22 @@ Json feature_document() {
     doc["asset"] = {{"version", "2.0"}, {"extras", {{"ambient", {9, 9, 9}}, {"sky", {{"horizon", {0.5, 0.5, 0.5}}}}}}};
     doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_emissive_strength"};
     doc["buffers"] = {{{"byteLength", bytes.size()}, {"uri", "features.bin"}}};
-    doc["bufferViews"] = {view(kQuadPositions, 48), view(kQuadNormals, 48), view(kQuadUvs, 16), view(kQuadIndices, 6),
-                          view(kInterleaved, 72, 24),  view(kSparseIndex, 1),  view(kSparseValue, 12),
-                          view(kByteNormals, 16, 4)};
+    doc["bufferViews"] = {view(kQuadPositions, 48), view(kQuadNormals, 48),     view(kQuadUvs, 16),
+                          view(kQuadIndices, 6),    view(kInterleaved, 72, 24), view(kSparseIndex, 1),
+                          view(kSparseValue, 12),   view(kByteNormals, 16, 4)};
     doc["accessors"] = {
-        accessor(0, 5126, 4, "VEC3"),             // 0 quad positions
-        accessor(1, 5126, 4, "VEC3"),             // 1 quad normals
-        accessor(2, 5123, 4, "VEC2", true),       // 2 quad uvs (normalized u16)
-        accessor(3, 5121, 6, "SCALAR"),           // 3 u8 indices
-        accessor(4, 5126, 3, "VEC3"),             // 4 interleaved positions
-        accessor(4, 5126, 3, "VEC3", false, 12),  // 5 interleaved normals
-        accessor(7, 5120, 4, "VEC3", true),       // 6 i8 normalized normals
+        accessor(0, 5126, 4, "VEC3"),            // 0 quad positions
+        accessor(1, 5126, 4, "VEC3"),            // 1 quad normals
+        accessor(2, 5123, 4, "VEC2", true),      // 2 quad uvs (normalized u16)
+        accessor(3, 5121, 6, "SCALAR"),          // 3 u8 indices
+        accessor(4, 5126, 3, "VEC3"),            // 4 interleaved positions
+        accessor(4, 5126, 3, "VEC3", false, 12), // 5 interleaved normals
+        accessor(7, 5120, 4, "VEC3", true),      // 6 i8 normalized normals
     };
     // 7: the interleaved positions with vertex 1 replaced by (3,0,0) (sparse).
     Json sparse = accessor(4, 5126, 3, "VEC3");
-    sparse["sparse"] = {{"count", 1},
-                        {"indices", {{"bufferView", 5}, {"componentType", 5121}}},
-                        {"values", {{"bufferView", 6}}}};
+    sparse["sparse"] = {
+        {"count", 1}, {"indices", {{"bufferView", 5}, {"componentType", 5121}}}, {"values", {{"bufferView", 6}}}};
     doc["accessors"].push_back(sparse);
 
     const Json quad = {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}};
@@ -89,7 +88,8 @@ Json feature_document() {
           {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 5}, {"material", 1}},
            {{"attributes", {{"POSITION", 0}, {"NORMAL", 1}}}, {"mode", 6}, {"material", 2}},
            {{"attributes", {{"POSITION", 0}}}, {"mode", 0}}}}},
-        {{"name", "interleaved"}, {"primitives", {{{"attributes", {{"POSITION", 7}, {"NORMAL", 5}}}, {"material", 3}}}}},
+        {{"name", "interleaved"},
+         {"primitives", {{{"attributes", {{"POSITION", 7}, {"NORMAL", 5}}}, {"material", 3}}}}},
         {{"name", "flat"}, {"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 2}}}, {"indices", 3}}}}},
         {{"name", "bytes"}, {"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 6}}}, {"indices", 3}}}}},
     };
@@ -119,29 +119,37 @@ Json feature_document() {
         {{"type", "directional"}, {"color", {1, 0.9, 0.8}}, {"intensity", 3}},
         {{"type", "area"}},
     };
-    doc["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 50}}}},
-                      {{"type", "orthographic"},
-                       {"orthographic", {{"xmag", 4}, {"ymag", 3}, {"znear", 0.5}, {"zfar", 20}}}},
-                      {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}};
+    doc["cameras"] = {
+        {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}, {"zfar", 50}}}},
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 4}, {"ymag", 3}, {"znear", 0.5}, {"zfar", 20}}}},
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}}}}};
     auto light = [](int i) { return Json{{"KHR_lights_punctual", {{"light", i}}}}; };
     // The child (node 0) comes before its parent (node 1) in the file.
     doc["nodes"] = {
         {{"name", "child"}, {"mesh", 0}, {"translation", {1, 2, 3}}},
-        {{"name", "root"}, {"children", {0, 2, 3, 4, 5, 6, 7}}, {"rotation", {0, 0.7071068, 0, 0.7071068}}, {"scale", {2, 2, 2}}},
+        {{"name", "root"},
+         {"children", {0, 2, 3, 4, 5, 6, 7}},
+         {"rotation", {0, 0.7071068, 0, 0.7071068}},
+         {"scale", {2, 2, 2}}},
         {{"matrix", {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1}}, {"extensions", light(0)}, {"camera", 0}},
         {{"extensions", light(1)},
          {"camera", 1},
          {"extras",
           {{"reflectionProbe",
-            {{"boxSize", {4, 5, 6}}, {"centerOffset", {0, 1, 0}}, {"importance", 3}, {"blendDistance", 0.5}, {"boxProjection", true}}}}}},
+            {{"boxSize", {4, 5, 6}},
+             {"centerOffset", {0, 1, 0}},
+             {"importance", 3},
+             {"blendDistance", 0.5},
+             {"boxProjection", true}}}}}},
         {{"extensions", light(2)}, {"mesh", 1}, {"camera", 2}},
         {{"extensions", light(3)}, {"mesh", 2}},
         {{"mesh", 3}},
         {{"mesh", 4}},
     };
-    doc["scenes"] = {{{"nodes", Json::array()}},
-                     {{"nodes", {1}},
-                      {"extras", {{"ambient", {0.1, 0.2, 0.3}}, {"ambientIntensity", 2}, {"sky", {{"zenith", {0, 0, 1}}}}}}}};
+    doc["scenes"] = {
+        {{"nodes", Json::array()}},
+        {{"nodes", {1}},
+         {"extras", {{"ambient", {0.1, 0.2, 0.3}}, {"ambientIntensity", 2}, {"sky", {{"zenith", {0, 0, 1}}}}}}}};
     doc["scene"] = 1;
     return doc;
 }
@@ -150,7 +158,8 @@ Json feature_document() {
 class GltfFeatures : public ::testing::Test {
 protected:
     void SetUp() override {
-        const std::string name = std::string("features_") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        const std::string name =
+            std::string("features_") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
         const std::string path = write_gltf_case(name, feature_document());
         const fs::path folder = fs::path(path).parent_path();
         write_bytes(folder / "features.bin", buffer_bytes());

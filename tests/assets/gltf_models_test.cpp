@@ -39,6 +39,9 @@ const Expected kModels[] = {
     {"peer-deferred/armor.gltf", 2, 15843, 19217, 0, 6}, // SCENE.md: 19,217 triangles, 15,843 vertices
 };
 
+// Names the case in ctest's list instead of printing the struct's bytes.
+void PrintTo(const Expected& expected, std::ostream* out) { *out << expected.path; }
+
 std::string model(const std::string& path) { return source_path("../shared/models/" + path); }
 
 class GltfModels : public ::testing::TestWithParam<Expected> {};
@@ -97,7 +100,8 @@ INSTANTIATE_TEST_SUITE_P(SharedModels, GltfModels, ::testing::ValuesIn(kModels),
                          [](const ::testing::TestParamInfo<Expected>& info) {
                              std::string name = info.param.path;
                              name = name.substr(name.find_last_of('/') + 1);
-                             std::replace_if(name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
+                             std::replace_if(
+                                 name.begin(), name.end(), [](char c) { return !std::isalnum(c); }, '_');
                              return name;
                          });
 
@@ -108,7 +112,8 @@ TEST(GltfModelsDuck, HasItsTextureAndCamera) {
     EXPECT_EQ(scene.textures[0].mips.size(), 10u);
     ASSERT_EQ(scene.materials.size(), 1u);
     EXPECT_EQ(scene.materials[0].albedo_texture.id, 0u);
-    const auto camera = std::find_if(scene.nodes.begin(), scene.nodes.end(), [](const auto& n) { return n.camera.has_value(); });
+    const auto camera =
+        std::find_if(scene.nodes.begin(), scene.nodes.end(), [](const auto& n) { return n.camera.has_value(); });
     ASSERT_NE(camera, scene.nodes.end());
     EXPECT_GT(camera->camera->fov_y_degrees, 10.0f);
 }
@@ -131,13 +136,18 @@ void expect_same_geometry(const std::string& original_path, const std::string& d
         }
         for (std::size_t i = 0; i < a.vertices.size(); i += 7) {
             float nearest = std::numeric_limits<float>::max();
-            for (const assets::Vertex& v : b.vertices) nearest = std::min(nearest, glm::length(v.position - a.vertices[i].position));
-            ASSERT_LE(nearest, tolerance * 1.7320508f) << "mesh " << m << " vertex " << i << " has no Draco counterpart";
+            for (const assets::Vertex& v : b.vertices) {
+                nearest = std::min(nearest, glm::length(v.position - a.vertices[i].position));
+            }
+            ASSERT_LE(nearest, tolerance * 1.7320508f)
+                << "mesh " << m << " vertex " << i << " has no Draco counterpart";
         }
     }
 }
 
-TEST(GltfModelsDraco, DuckMatchesItsOriginal) { expect_same_geometry("Duck/glTF/Duck.gltf", "draco-compressed/Duck_Draco.glb"); }
+TEST(GltfModelsDraco, DuckMatchesItsOriginal) {
+    expect_same_geometry("Duck/glTF/Duck.gltf", "draco-compressed/Duck_Draco.glb");
+}
 
 TEST(GltfModelsDraco, BoxMatchesItsOriginal) {
     expect_same_geometry("Box/glTF/Box.gltf", "Box/glTF_Binary/Box_Draco.glb");

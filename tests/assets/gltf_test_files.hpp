@@ -76,7 +76,8 @@ inline std::vector<std::uint8_t> glb_bytes(const std::string& json, std::span<co
     while (text.size() % 4 != 0) text += ' ';
     std::vector<std::uint8_t> data(bin.begin(), bin.end());
     while (data.size() % 4 != 0) data.push_back(0);
-    const std::uint32_t length = static_cast<std::uint32_t>(12 + 8 + text.size() + (data.empty() ? 0 : 8 + data.size()));
+    const std::uint32_t length =
+        static_cast<std::uint32_t>(12 + 8 + text.size() + (data.empty() ? 0 : 8 + data.size()));
     u32(0x46546C67);
     u32(2);
     u32(length);

@@ -105,8 +105,8 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
-                         ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
-                                           ParityCase{"shadows", false}, ParityCase{"shadows", true}),
+                         ::testing::Values(ParityCase{"transparent", true},ParityCase{"reflections", false}, ParityCase{"reflections", true},
+ParityCase{"manylights", false}, ParityCase{"manylights", true}),
                          [](const auto& info) {
                              return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr");
                          });
@@ -394,7 +394,9 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
             case DebugView::Specular: // the dielectric 0.04, sRGB-encoded
                 EXPECT_NEAR(channel(image, floor, 1), 56, 2);
                 break;
-            case DebugView::Smoothness: EXPECT_NEAR(channel(image, floor, 0), 77, 1); break;
+            case DebugView::Smoothness:
+                EXPECT_NEAR(channel(image, floor, 0), 77, 1);
+                break;
             case DebugView::Normal:
                 EXPECT_NEAR(channel(image, floor, 0), 128, 1);
                 EXPECT_NEAR(channel(image, floor, 1), 255, 1);
@@ -407,7 +409,8 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
                 EXPECT_EQ(channel(image, floor, 2), 255);
                 EXPECT_EQ(channel(image, {kWidth / 2, 0}, 2), 0); // the sky
                 break;
-            default: break;
+            default:
+                break;
         }
     }
     backend.set_debug_view(DebugView::Shaded);
@@ -416,6 +419,36 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredDebugViews, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// FXAA as the deferred path's post pass: it smooths edges and leaves flat areas alone.
+class DeferredFxaa : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DeferredFxaa, SmoothsEdgesOnly) {
+    const bool hdr = GetParam();
+    VolumeWorld world(glm::vec3(0.0f, 1.0f, 8.0f));
+    world.add_box(glm::vec3(0.0f, -0.1f, 0.0f), glm::vec3(40.0f, 0.2f, 40.0f));
+    world.add_box(glm::vec3(0.0f, 0.8f, 3.0f), glm::vec3(1.0f, 1.6f, 1.0f));
+    world.add_directional_light(glm::vec3(-0.3f, -1.0f, -0.4f));
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(world.meshes);
+    const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, float(kWidth) / float(kHeight));
+    const RgbaImage plain = render(backend, plan);
+    backend.set_fxaa(true);
+    const RgbaImage smoothed = render(backend, plan);
+    write_for_review(smoothed, std::string("deferred_fxaa_") + (hdr ? "hdr" : "ldr"));
+    EXPECT_NE(smoothed.pixels, plain.pixels);
+    // Only pixels near edges change: a few percent of a frame with one box on a floor.
+    const auto comparison = engine::testing::compare_images(
+        smoothed, plain, {.max_channel_difference = 1, .max_fraction_off = 0.05}, nullptr);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    EXPECT_EQ(smoothed.pixels[0], plain.pixels[0]); // the sky's corner
+    backend.set_fxaa(false);
+    EXPECT_EQ(render(backend, plan).pixels, plain.pixels);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredFxaa, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
 } // namespace

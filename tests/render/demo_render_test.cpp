@@ -63,16 +63,18 @@ TEST(DemoRender, BatchingDoesNotChangeTheImage) {
         options.instancing = false;
         options.dynamic_batching = false;
         const DemoRun unbatched = run_demo(options);
-        for (const auto& [instancing, dynamic] : {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
+        for (const auto& [instancing, dynamic] :
+             {std::pair{true, false}, std::pair{false, true}, std::pair{true, true}}) {
             options.instancing = instancing;
             options.dynamic_batching = dynamic;
             const DemoRun batched = run_demo(options);
             EXPECT_EQ(batched.validation_errors, 0u);
-            EXPECT_LE(batched.report["drawCalls"]["total"].get<int>(), unbatched.report["drawCalls"]["total"].get<int>());
+            EXPECT_LE(batched.report["drawCalls"]["total"].get<int>(),
+                      unbatched.report["drawCalls"]["total"].get<int>());
             const auto comparison = engine::testing::compare_images(
                 batched.image, unbatched.image, {.max_channel_difference = 2, .max_fraction_off = 0.001}, nullptr);
-            EXPECT_TRUE(comparison.passed) << scene << " instancing " << instancing << " dynamic " << dynamic << ": "
-                                           << comparison.message;
+            EXPECT_TRUE(comparison.passed)
+                << scene << " instancing " << instancing << " dynamic " << dynamic << ": " << comparison.message;
         }
     }
 }

@@ -31,19 +31,26 @@ std::string index(std::uint32_t value) { return value == assets::kNone ? "-" : s
 
 const char* mode_name(scene::RenderingMode mode) {
     switch (mode) {
-    case scene::RenderingMode::Opaque: return "opaque";
-    case scene::RenderingMode::Cutout: return "cutout";
-    case scene::RenderingMode::Fade: return "fade";
-    case scene::RenderingMode::Transparent: return "transparent";
+        case scene::RenderingMode::Opaque:
+            return "opaque";
+        case scene::RenderingMode::Cutout:
+            return "cutout";
+        case scene::RenderingMode::Fade:
+            return "fade";
+        case scene::RenderingMode::Transparent:
+            return "transparent";
     }
     return "?";
 }
 
 const char* wrap_name(assets::TextureWrap wrap) {
     switch (wrap) {
-    case assets::TextureWrap::Repeat: return "repeat";
-    case assets::TextureWrap::ClampToEdge: return "clamp";
-    case assets::TextureWrap::MirroredRepeat: return "mirror";
+        case assets::TextureWrap::Repeat:
+            return "repeat";
+        case assets::TextureWrap::ClampToEdge:
+            return "clamp";
+        case assets::TextureWrap::MirroredRepeat:
+            return "mirror";
     }
     return "?";
 }
@@ -54,9 +61,12 @@ const char* filter_name(assets::TextureFilter filter) {
 
 const char* light_name(scene::LightType type) {
     switch (type) {
-    case scene::LightType::Directional: return "directional";
-    case scene::LightType::Point: return "point";
-    case scene::LightType::Spot: return "spot";
+        case scene::LightType::Directional:
+            return "directional";
+        case scene::LightType::Point:
+            return "point";
+        case scene::LightType::Spot:
+            return "spot";
     }
     return "?";
 }
@@ -78,12 +88,13 @@ void print(const assets::SceneAsset& scene) {
     std::printf("materials: %zu\n", scene.materials.size());
     for (std::size_t i = 0; i < scene.materials.size(); ++i) {
         const scene::Material& m = scene.materials[i];
-        std::printf("  material %zu: %s%s, albedo %s tex %s, metallic %g, smoothness %g, normal %s (x%g), "
-                    "occlusion %s (x%g), emission %s tex %s",
-                    i, mode_name(m.mode), m.supports_deferred ? "" : " (forward only)", vec(m.albedo).c_str(),
-                    texture(m.albedo_texture).c_str(), m.metallic, m.smoothness, texture(m.normal_map).c_str(),
-                    m.normal_scale, texture(m.occlusion_map).c_str(), m.occlusion_strength, vec(m.emission).c_str(),
-                    texture(m.emission_map).c_str());
+        std::printf(
+            "  material %zu: %s%s, albedo %s tex %s, metallic %g, smoothness %g, normal %s (x%g), "
+            "occlusion %s (x%g), emission %s tex %s",
+            i, mode_name(m.mode), m.supports_deferred ? "" : " (forward only)", vec(m.albedo).c_str(),
+            texture(m.albedo_texture).c_str(), m.metallic, m.smoothness, texture(m.normal_map).c_str(), m.normal_scale,
+            texture(m.occlusion_map).c_str(), m.occlusion_strength, vec(m.emission).c_str(),
+            texture(m.emission_map).c_str());
         if (m.mode == scene::RenderingMode::Cutout) std::printf(", cutoff %g", m.alpha_cutoff);
         std::printf("\n");
     }
@@ -105,8 +116,8 @@ void print(const assets::SceneAsset& scene) {
     std::printf("lights: %zu\n", lights);
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
         if (const auto& l = scene.nodes[i].light) {
-            std::printf("  node %zu: %s, color %s, intensity %g, range %g", i, light_name(l->type), vec(l->color).c_str(),
-                        l->intensity, l->range);
+            std::printf("  node %zu: %s, color %s, intensity %g, range %g", i, light_name(l->type),
+                        vec(l->color).c_str(), l->intensity, l->range);
             if (l->type == scene::LightType::Spot) std::printf(", spot angle %g deg", l->spot_angle_degrees);
             std::printf("\n");
         }
@@ -118,8 +129,8 @@ void print(const assets::SceneAsset& scene) {
                 std::printf("  node %zu: orthographic, size %g, near %g, far %g\n", i, c->ortho_size, c->near_plane,
                             c->far_plane);
             } else {
-                std::printf("  node %zu: perspective, fov %g deg, near %g, far %g\n", i, c->fov_y_degrees, c->near_plane,
-                            c->far_plane);
+                std::printf("  node %zu: perspective, fov %g deg, near %g, far %g\n", i, c->fov_y_degrees,
+                            c->near_plane, c->far_plane);
             }
         }
     }
