@@ -40,3 +40,8 @@ set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "
 add_executable(seed_scene_tests seed_scene_test.cpp)
 target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main engine_warnings)
 gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)
+
+# The shared models rendered through the demo; Draco files against their originals.
+add_executable(model_render_tests model_render_test.cpp)
+target_link_libraries(model_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
