@@ -135,6 +135,18 @@ void check_deferred_plan(const render::FramePlan& plan) {
     }
 }
 
+// Light-volume instances carry their light's index in `material`; the shaders index the lights
+// with it, so a bad one is an Error here rather than a read past the buffer.
+void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& pass, const render::DrawCommand& draw) {
+    if (std::size_t(draw.first_object) + draw.instance_count > plan.objects.size()) return; // the recorder says so
+    for (std::uint32_t i = draw.first_object; i < draw.first_object + draw.instance_count; ++i) {
+        if (plan.objects[i].material >= plan.lights.size()) {
+            throw Error("backend: a light volume in pass " + std::string(render::pass_name(pass.id)) + " names light " +
+                        std::to_string(plan.objects[i].material) + " of " + std::to_string(plan.lights.size()));
+        }
+    }
+}
+
 } // namespace
 
 VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant) {
@@ -388,7 +400,10 @@ void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame
                         vkCmdClearAttachments(cmd, 1, &clear, 1, &rect);
                     }
                     recorder.bind_pipeline(deferred_pipeline(DeferredShader::LightStencil, hdr, variant));
-                    for (const render::DrawCommand& draw : pass.draws) recorder.draw(pass, draw);
+                    for (const render::DrawCommand& draw : pass.draws) {
+                        check_volume_lights(plan, pass, draw);
+                        recorder.draw(pass, draw);
+                    }
                     stencil_marked = true;
                     break;
                 case render::PassId::Lights: {
@@ -400,6 +415,7 @@ void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame
                                                       : marked ? DeferredShader::LightVolumeMarked
                                                                : DeferredShader::LightVolume;
                         recorder.bind_pipeline(deferred_pipeline(shader, hdr, variant));
+                        check_volume_lights(plan, pass, draw);
                         recorder.draw(pass, draw);
                     }
                     break;

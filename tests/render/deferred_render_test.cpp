@@ -105,8 +105,8 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
-                         ::testing::Values(ParityCase{"transparent", true},ParityCase{"reflections", false}, ParityCase{"reflections", true},
-ParityCase{"manylights", false}, ParityCase{"manylights", true}),
+                         ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
+                                           ParityCase{"shadows", false}, ParityCase{"shadows", true}),
                          [](const auto& info) {
                              return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr");
                          });
@@ -157,13 +157,14 @@ struct VolumeWorld {
         c.far_plane = far_plane;
         registry.emplace<engine::scene::Camera>(camera, c);
     }
-    void add_box(glm::vec3 position, glm::vec3 scale) {
+    void add_box(glm::vec3 position, glm::vec3 scale) { add_box(position, scale, matte); }
+    void add_box(glm::vec3 position, glm::vec3 scale, engine::scene::MaterialHandle material) {
         const engine::ecs::Entity e = registry.create();
         registry.emplace<engine::scene::Transform>(
             e, engine::scene::Transform{position, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), scale});
         const engine::assets::MeshData& mesh = meshes.get(cube.id);
         registry.emplace<engine::scene::MeshRef>(e, engine::scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
-        registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{matte});
+        registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{material});
     }
     void add_point_light(glm::vec3 position, float range, glm::vec3 color) {
         const engine::ecs::Entity e = registry.create();
@@ -183,6 +184,7 @@ struct VolumeWorld {
         light.type = engine::scene::LightType::Spot;
         light.range = range;
         light.spot_angle_degrees = angle_degrees;
+        light.intensity = 4.0f;
         registry.emplace<engine::scene::Light>(e, light);
     }
     void add_directional_light(glm::vec3 direction) {
@@ -326,6 +328,42 @@ TEST_P(DeferredVolumeParity, CameraInsideAVolumeStillLightsCorrectly) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+TEST_P(DeferredVolumeParity, SpotLightPyramidsLightLikeForward) {
+    const bool hdr = GetParam();
+    // Two spots on the floor from above (a stencil batch of pyramids) and one beside the camera,
+    // whose pyramid crosses the near plane (back faces, no stencil).
+    VolumeWorld world(glm::vec3(0.0f, 1.0f, 8.0f));
+    world.add_box(glm::vec3(0.0f, -0.1f, 0.0f), glm::vec3(40.0f, 0.2f, 40.0f));
+    world.add_box(glm::vec3(0.0f, 1.0f, -2.0f), glm::vec3(12.0f, 8.0f, 0.2f));
+    world.add_box(glm::vec3(-1.0f, 0.4f, 2.5f), glm::vec3(0.8f));
+    world.add_spot_light(glm::vec3(-1.5f, 3.0f, 2.0f), glm::vec3(0.2f, -1.0f, -0.3f), 6.0f, 50.0f);
+    world.add_spot_light(glm::vec3(1.8f, 2.5f, 1.0f), glm::vec3(-0.1f, -1.0f, -0.5f), 5.0f, 35.0f);
+    world.add_spot_light(glm::vec3(0.6f, 1.2f, 7.9f), glm::vec3(0.0f, -0.2f, -1.0f), 12.0f, 30.0f);
+    const float aspect = float(kWidth) / float(kHeight);
+    const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, aspect);
+    std::size_t stencilled = 0, unstencilled = 0;
+    for (std::size_t i = 0; i < plan.passes.size(); ++i) {
+        if (plan.passes[i].id != PassId::Lights) continue;
+        const bool marked = i > 0 && plan.passes[i - 1].id == PassId::LightStencil;
+        for (const auto& draw : plan.passes[i].draws) {
+            EXPECT_EQ(draw.mesh, engine::render::kLightPyramid);
+            (marked ? stencilled : unstencilled) += draw.instance_count;
+        }
+    }
+    EXPECT_EQ(stencilled, 2u);
+    EXPECT_EQ(unstencilled, 1u);
+
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage forward = render(backend, world.plan(RenderingPath::Forward, hdr, aspect));
+    const RgbaImage deferred = render(backend, plan);
+    write_for_review(deferred, std::string("deferred_spots_") + (hdr ? "hdr" : "ldr"));
+    const auto comparison = engine::testing::compare_images(deferred, forward, hdr ? kHdrParity : kLdrParity, nullptr);
+    std::printf("spot pyramids %s: %s\n", hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredVolumeParity, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
@@ -419,6 +457,62 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredDebugViews, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// What deferred cannot draw is drawn forward after its lighting: opaque materials without a
+// deferred pass (black in the G-buffer), then fade/transparent ones back to front. Cutout materials
+// stay deferred and alpha-test in the G-buffer pass.
+class DeferredMixedQueues : public ::testing::TestWithParam<bool> {};
+
+TEST_P(DeferredMixedQueues, ForwardOnlyTransparentAndCutoutObjectsLookAsInForward) {
+    const bool hdr = GetParam();
+    VolumeWorld world(glm::vec3(0.0f, 1.0f, 8.0f));
+    engine::scene::Material forward_only = VolumeWorld::material(glm::vec3(0.2f, 0.7f, 0.3f), 0.6f);
+    forward_only.supports_deferred = false;
+    engine::scene::Material fade = VolumeWorld::material(glm::vec3(0.9f, 0.2f, 0.2f), 0.5f);
+    fade.mode = engine::scene::RenderingMode::Fade;
+    fade.albedo.a = 0.5f;
+    engine::scene::Material cutout = VolumeWorld::material(glm::vec3(0.9f, 0.9f, 0.2f), 0.5f);
+    cutout.mode = engine::scene::RenderingMode::Cutout;
+    cutout.albedo.a = 0.3f; // under the cutoff: every fragment is discarded
+    world.add_box(glm::vec3(0.0f, 1.0f, -2.0f), glm::vec3(12.0f, 8.0f, 0.2f));
+    const glm::vec3 forward_box(-1.2f, 1.0f, 2.0f), fade_box(1.2f, 1.0f, 2.0f), cutout_box(0.0f, 2.0f, 2.0f);
+    world.add_box(forward_box, glm::vec3(0.8f), world.materials.add(forward_only));
+    world.add_box(fade_box, glm::vec3(0.8f), world.materials.add(fade));
+    world.add_box(cutout_box, glm::vec3(0.8f), world.materials.add(cutout));
+    world.add_directional_light(glm::vec3(-0.3f, -0.5f, -1.0f));
+    world.add_point_light(glm::vec3(0.0f, 1.0f, 3.0f), 4.0f, glm::vec3(1.0f, 0.8f, 0.6f));
+    const float aspect = float(kWidth) / float(kHeight);
+    const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, aspect);
+    ASSERT_TRUE(has_pass(plan, PassId::ForwardOpaque));
+    ASSERT_TRUE(has_pass(plan, PassId::Transparent));
+
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage forward = render(backend, world.plan(RenderingPath::Forward, hdr, aspect));
+    const RgbaImage deferred = render(backend, plan);
+    write_for_review(deferred, std::string("deferred_mixed_") + (hdr ? "hdr" : "ldr"));
+    const auto comparison = engine::testing::compare_images(deferred, forward, hdr ? kHdrParity : kLdrParity, nullptr);
+    std::printf("mixed queues %s: %s\n", hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    // The forward-only box is drawn (lit green, not the wall's grey) but is not in the G-buffer:
+    // its albedo view shows the wall behind it, as Unity's does without directional shadows (whose
+    // depth pass is what paints forward objects black there). The cutout box leaves the wall visible.
+    const Pixel forward_pixel = pixel_of(plan, forward_box + glm::vec3(0.0f, 0.0f, 0.4f));
+    const auto green = [&](const RgbaImage& image, Pixel p) { return int(image.pixels[(p.y * kWidth + p.x) * 4 + 1]); };
+    const auto red = [&](const RgbaImage& image, Pixel p) { return int(image.pixels[(p.y * kWidth + p.x) * 4]); };
+    EXPECT_GT(green(deferred, forward_pixel), red(deferred, forward_pixel) + 40);
+    const Pixel cutout_pixel = pixel_of(plan, cutout_box + glm::vec3(0.0f, 0.0f, 0.4f));
+    const Pixel wall_pixel = pixel_of(plan, glm::vec3(0.0f, 2.0f, -1.9f));
+    EXPECT_NEAR(red(deferred, cutout_pixel), red(deferred, wall_pixel), 12);
+    backend.set_debug_view(DebugView::Albedo);
+    const RgbaImage albedo = render(backend, plan);
+    EXPECT_NEAR(red(albedo, forward_pixel), 214, 2); // the wall's 0.7 * 0.96, sRGB-encoded
+    EXPECT_NEAR(green(albedo, forward_pixel), 214, 2);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredMixedQueues, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
 // FXAA as the deferred path's post pass: it smooths edges and leaves flat areas alone.

@@ -222,6 +222,21 @@ TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
     }
 }
 
+TEST(Backend, ALightVolumeNamingAMissingLightIsAClearError) {
+    Backend backend(headless(8, 8));
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
+    plan.objects[1].material = 3; // the light instance; the plan has one light
+    try {
+        backend.render(plan);
+        FAIL() << "expected an error";
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("light 3 of 1"), std::string::npos) << error.what();
+    }
+}
+
 TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
     Backend backend(headless(8, 8));
     render::FramePlan plan = sky_plan(false);
