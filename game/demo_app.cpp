@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 
 #include "builtin_scenes.hpp"
 #include "engine/core/error.hpp"
@@ -59,6 +60,11 @@ DemoRun run_demo(const DemoOptions& options) {
     backend_options.width = options.width;
     backend_options.height = options.height;
     backend_options.vsync = options.vsync;
+    const std::optional<engine::vulkan::DebugView> view = engine::vulkan::parse_debug_view(options.view);
+    if (!view) throw engine::Error("--view " + options.view, "not a view (shaded, albedo, specular, smoothness, "
+                                                            "normal, emission, depth, light-overdraw)");
+    backend_options.debug_view = *view;
+    backend_options.fxaa = options.fxaa;
     engine::vulkan::Backend backend(backend_options);
     backend.upload_meshes(world->meshes);
     backend.upload_textures(world->textures.all());
@@ -119,6 +125,12 @@ DemoRun run_demo(const DemoOptions& options) {
     context.scene = world->name;
     context.tier = quality.active_tier();
     context.instancing = options.instancing;
+    if (plan.path == engine::render::RenderingPath::Deferred) {
+        const engine::vulkan::GBufferInfo gbuffer = backend.gbuffer_info(plan.hdr);
+        context.gbuffer_targets = gbuffer.targets;
+        context.gbuffer_bits_per_pixel = gbuffer.bits_per_pixel;
+    }
+    context.view = options.view;
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();

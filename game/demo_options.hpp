@@ -22,6 +22,8 @@ struct DemoOptions {
     std::string report;     // JSON frame report written after the last frame
     bool instancing = true;               // off = exactly Unity's batching (dynamic batching only)
     bool dynamic_batching = true;         // Unity's Player setting of the same name
+    std::string view = "shaded";          // --view: shaded or a G-buffer debug view (deferred frames)
+    bool fxaa = false;                    // --fxaa: FXAA post pass in the deferred path
     bool validation = true;
     bool vsync = true;
     std::string device; // substring of the device name; empty = best

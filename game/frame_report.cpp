@@ -35,6 +35,10 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["drawCalls"] = {{"total", plan.draw_call_count()}, {"byPass", by_pass}};
     report["msaaSamples"] = plan.msaa_samples;
     report["instancing"] = context.instancing;
+    report["view"] = context.view;
+    if (!context.gbuffer_targets.empty()) {
+        report["gbuffer"] = {{"targets", context.gbuffer_targets}, {"bitsPerPixel", context.gbuffer_bits_per_pixel}};
+    }
     const engine::render::FrameStats& s = plan.stats;
     report["stats"] = {
         {"renderables", s.renderables},

@@ -19,6 +19,9 @@ struct ReportContext {
     std::uint32_t validation_errors = 0;
     bool validation_enabled = false;
     bool instancing = true;
+    std::string view = "shaded";
+    std::vector<std::string> gbuffer_targets; // deferred frames only
+    int gbuffer_bits_per_pixel = 0;
     std::vector<double> frame_ms;     // wall time of each frame, GPU work included
     std::vector<double> cpu_frame_ms; // CPU time of each frame: planning plus command recording
 };

@@ -56,6 +56,14 @@ int main(int argc, char** argv) {
     app.add_option("--instancing", instancing, "GPU instancing (off: Unity's dynamic batching only)")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
+    app.add_option("--view", options.view, "Scene view mode (deferred: the G-buffer debug views)")
+        ->check(CLI::IsMember({"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth",
+                               "light-overdraw"}))
+        ->capture_default_str();
+    std::string fxaa = "off";
+    app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
     app.add_option("--dynamic-batching", dynamic_batching, "Unity's dynamic batching of small meshes")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
@@ -81,6 +89,7 @@ int main(int argc, char** argv) {
     options.vsync = vsync == "on";
     options.instancing = instancing == "on";
     options.dynamic_batching = dynamic_batching == "on";
+    options.fxaa = fxaa == "on";
 
     try {
         const game::DemoRun run = game::run_demo(options);
