@@ -120,6 +120,17 @@ TEST(DemoReport, TheDefaultTierRendersDeferred) {
     EXPECT_EQ(r["drawCalls"]["byPass"]["final"], 1);
     EXPECT_EQ(r["drawCalls"]["byPass"]["skybox"], 1);
     EXPECT_EQ(r["drawCalls"]["total"], 11);
+    // The G-buffer as the report states it: four colour targets + depth/stencil, 160 bits in LDR.
+    ASSERT_TRUE(r.contains("gbuffer"));
+    EXPECT_EQ(r["gbuffer"]["targets"].size(), 5u);
+    EXPECT_EQ(r["gbuffer"]["targets"][2], "A2B10G10R10_UNORM_PACK32");
+    // D24S8 where the device has it (lavapipe does): 160 / 192; D32S8 adds 8 bits.
+    const int depth_extra = r["gbuffer"]["targets"][4] == "D24_UNORM_S8_UINT" ? 0 : 8;
+    EXPECT_EQ(r["gbuffer"]["bitsPerPixel"], 160 + depth_extra);
+    options.hdr = true;
+    const DemoRun hdr = run_demo(options);
+    EXPECT_EQ(hdr.report["gbuffer"]["targets"][3], "R16G16B16A16_SFLOAT");
+    EXPECT_EQ(hdr.report["gbuffer"]["bitsPerPixel"], 192 + depth_extra);
 }
 
 TEST(DemoReport, HdrCountsThePostPass) {
