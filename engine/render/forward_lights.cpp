@@ -12,8 +12,8 @@ namespace {
 
 float luminance(const glm::vec3& c) { return glm::dot(c, glm::vec3(0.2126f, 0.7152f, 0.0722f)); }
 
-// The most additive lights one object can get: the tiers ask for at most a handful.
-constexpr std::size_t kMaxAdditiveLights = 15;
+// The most additive lights one object can get (--pixel-lights goes up to 64, main light included).
+constexpr std::size_t kMaxAdditiveLights = 63;
 
 } // namespace
 
