@@ -5,6 +5,7 @@
 
 #include "engine/assets/image_io.hpp"
 #include "engine/core/error.hpp"
+#include "expect_error.hpp"
 #include "golden_image.hpp"
 
 namespace engine::assets {
@@ -28,12 +29,7 @@ TEST(ImageIo, PngRoundTripIsExact) {
 
 TEST(ImageIo, WritingIntoAMissingFolderFailsWithoutLeavingAFile) {
     const std::string path = engine::testing::output_path("no-such-folder/out.png");
-    try {
-        write_png(path, gradient(2, 2));
-        FAIL() << "expected an error";
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
-    }
+    engine::testing::expect_error_containing([&] { write_png(path, gradient(2, 2)); }, path);
     EXPECT_FALSE(std::filesystem::exists(path));
     EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
 }
@@ -45,12 +41,7 @@ TEST(ImageIo, AnImageWhoseSizeDoesNotMatchItsPixelsIsRefused) {
 }
 
 TEST(ImageIo, ReadingAMissingFileNamesIt) {
-    try {
-        read_png("/nonexistent/golden.png");
-        FAIL();
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("/nonexistent/golden.png"), std::string::npos);
-    }
+    engine::testing::expect_error_containing([&] { read_png("/nonexistent/golden.png"); }, "/nonexistent/golden.png");
 }
 
 TEST(GoldenComparison, ToleranceCountsPixelsOffByMoreThanTheChannelLimit) {
@@ -59,8 +50,8 @@ TEST(GoldenComparison, ToleranceCountsPixelsOffByMoreThanTheChannelLimit) {
     b.pixels[0] = static_cast<std::uint8_t>(b.pixels[0] + 10); // one pixel off by 10
     b.pixels[5] = static_cast<std::uint8_t>(b.pixels[5] + 2);  // another within the limit
     RgbaImage diff;
-    EXPECT_TRUE(engine::testing::compare_images(a, b, {.max_channel_difference = 3, .max_fraction_off = 0.01}, &diff)
-                    .passed);
+    EXPECT_TRUE(
+        engine::testing::compare_images(a, b, {.max_channel_difference = 3, .max_fraction_off = 0.01}, &diff).passed);
     EXPECT_FALSE(
         engine::testing::compare_images(a, b, {.max_channel_difference = 3, .max_fraction_off = 0.0}, &diff).passed);
     EXPECT_EQ(diff.pixels[0], 80); // |difference| * 8

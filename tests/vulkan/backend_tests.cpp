@@ -11,6 +11,7 @@
 #include "engine/render/batching.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/testing.hpp"
+#include "expect_error.hpp"
 #include "golden_image.hpp"
 
 namespace engine::vulkan {
@@ -214,12 +215,7 @@ TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
     backend.upload_meshes(library);
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
     std::erase_if(plan.passes, [](const render::PassPlan& p) { return p.id == render::PassId::Final; });
-    try {
-        backend.render(plan);
-        FAIL() << "expected an error";
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("final pass"), std::string::npos) << error.what();
-    }
+    testing::expect_error_containing([&] { backend.render(plan); }, "final pass");
 }
 
 TEST(Backend, ALightVolumeNamingAMissingLightIsAClearError) {
@@ -229,12 +225,7 @@ TEST(Backend, ALightVolumeNamingAMissingLightIsAClearError) {
     backend.upload_meshes(library);
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
     plan.objects[1].material = 3; // the light instance; the plan has one light
-    try {
-        backend.render(plan);
-        FAIL() << "expected an error";
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("light 3 of 1"), std::string::npos) << error.what();
-    }
+    testing::expect_error_containing([&] { backend.render(plan); }, "light 3 of 1");
 }
 
 TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
@@ -243,23 +234,13 @@ TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
     plan.objects.resize(1);
     plan.materials.resize(1);
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{7, 0, 0, 1, 1}}});
-    try {
-        backend.render(plan);
-        FAIL() << "expected an error";
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("mesh 7"), std::string::npos) << error.what();
-    }
+    testing::expect_error_containing([&] { backend.render(plan); }, "mesh 7");
 }
 
 TEST(Backend, AMissingShaderFolderNamesThePath) {
     BackendOptions options = headless(8, 8);
     options.shader_dir = "/nonexistent/shaders";
-    try {
-        Backend backend(options);
-        FAIL() << "expected an error";
-    } catch (const Error& error) {
-        EXPECT_NE(std::string(error.what()).find("/nonexistent/shaders/"), std::string::npos) << error.what();
-    }
+    testing::expect_error_containing([&] { Backend backend(options); }, "/nonexistent/shaders/");
 }
 
 } // namespace
