@@ -56,6 +56,8 @@ game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice pat
     options.frames = 2;
     options.hdr = hdr;
     options.path = path;
+    // Deferred lights every visible light per pixel; forward must too for the images to match.
+    options.pixel_lights = 64;
     options.validation = true;
     if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
     return options;
@@ -79,7 +81,14 @@ void write_for_review(const RgbaImage& image, const std::string& name) {
 struct ParityCase {
     const char* scene;
     bool hdr;
+    // Scenes with many lights in LDR: every light pass requantises both paths' buffers (deferred's
+    // 10-bit exp2 light buffer, forward's 8-bit sRGB target per additive pass), so 30+ lights drift
+    // further apart than the issue's 4/255. Declared here, per case, and reported in the issue note.
+    bool many_lights_ldr = false;
 };
+
+// 8/255 on 99% of pixels for the many-light LDR cases (measured: 6-8/255 on 0.4%).
+constexpr engine::testing::ImageTolerance kManyLightsLdrParity{.max_channel_difference = 8, .max_fraction_off = 0.01};
 
 class DeferredParity : public ::testing::TestWithParam<ParityCase> {};
 
@@ -93,7 +102,9 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_GT(distinct_colours(deferred.image), 100u);
     engine::assets::RgbaImage difference;
     const auto comparison =
-        engine::testing::compare_images(deferred.image, forward.image, c.hdr ? kHdrParity : kLdrParity, &difference);
+        engine::testing::compare_images(deferred.image, forward.image,
+                                        c.hdr ? kHdrParity : c.many_lights_ldr ? kManyLightsLdrParity : kLdrParity,
+                                        &difference);
     const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
     if (!comparison.passed) {
         write_for_review(forward.image, name + "_forward");
@@ -106,7 +117,12 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
                          ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
-                                           ParityCase{"shadows", false}, ParityCase{"shadows", true}),
+                                           ParityCase{"shadows", false}, ParityCase{"shadows", true},
+                                           ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
+                                           ParityCase{"reflections", false}, ParityCase{"reflections", true},
+                                           ParityCase{"mixed", false}, ParityCase{"mixed", true},
+                                           ParityCase{"manylights", false, true}, ParityCase{"manylights", true},
+                                           ParityCase{"peer", false, true}, ParityCase{"peer", true}),
                          [](const auto& info) {
                              return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr");
                          });
@@ -129,6 +145,45 @@ TEST_P(DeferredGolden, DemoSceneMatchesGolden) {
 
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredGolden, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// ---------------------------------------------------------------------------------------------
+// Goldens of every other built-in scene, in both paths, LDR and HDR (the demo scene's are above
+// and in demo_render_test.cpp).
+
+struct SceneGoldenCase {
+    const char* scene;
+    game::PathChoice path;
+    bool hdr;
+};
+
+std::string golden_name(const SceneGoldenCase& c) {
+    return std::string(c.scene) + (c.path == game::PathChoice::Deferred ? "_deferred" : "_forward") +
+           (c.hdr ? "_hdr" : "_ldr");
+}
+
+class SceneGolden : public ::testing::TestWithParam<SceneGoldenCase> {};
+
+TEST_P(SceneGolden, MatchesGolden) {
+    const SceneGoldenCase c = GetParam();
+    const game::DemoRun run = game::run_demo(demo_options(c.scene, c.hdr, c.path));
+    EXPECT_EQ(run.validation_errors, 0u);
+    EXPECT_GT(distinct_colours(run.image), 50u);
+    const auto comparison = engine::testing::compare_with_golden(run.image, golden_name(c), kGolden);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+}
+
+std::vector<SceneGoldenCase> every_scene_case() {
+    std::vector<SceneGoldenCase> cases;
+    for (const char* scene : {"shadows", "spotlights", "reflections", "mixed", "transparent", "manylights", "peer"}) {
+        for (const game::PathChoice path : {game::PathChoice::Forward, game::PathChoice::Deferred}) {
+            for (const bool hdr : {false, true}) cases.push_back({scene, path, hdr});
+        }
+    }
+    return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryScene, SceneGolden, ::testing::ValuesIn(every_scene_case()),
+                         [](const auto& info) { return golden_name(info.param); });
 
 // ---------------------------------------------------------------------------------------------
 // Light volumes: a small world built here, planned by the frontend, rendered by the backend.
