@@ -61,8 +61,10 @@ DemoRun run_demo(const DemoOptions& options) {
     backend_options.height = options.height;
     backend_options.vsync = options.vsync;
     const std::optional<engine::vulkan::DebugView> view = engine::vulkan::parse_debug_view(options.view);
-    if (!view) throw engine::Error("--view " + options.view, "not a view (shaded, albedo, specular, smoothness, "
-                                                            "normal, emission, depth, light-overdraw)");
+    if (!view)
+        throw engine::Error("--view " + options.view,
+                            "not a view (shaded, albedo, specular, smoothness, "
+                            "normal, emission, depth, light-overdraw)");
     backend_options.debug_view = *view;
     backend_options.fxaa = options.fxaa;
     engine::vulkan::Backend backend(backend_options);

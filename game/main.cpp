@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
     app.add_option("--view", options.view, "Scene view mode (deferred: the G-buffer debug views)")
-        ->check(CLI::IsMember({"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth",
-                               "light-overdraw"}))
+        ->check(CLI::IsMember(
+            {"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth", "light-overdraw"}))
         ->capture_default_str();
     std::string fxaa = "off";
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")

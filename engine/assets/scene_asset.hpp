@@ -48,9 +48,9 @@ struct NodeAsset {
     glm::vec3 translation{0.0f};
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
-    std::vector<std::uint32_t> meshes;          // indices into SceneAsset::meshes
-    std::optional<scene::Light> light;          // KHR_lights_punctual
-    std::optional<scene::Camera> camera;        // glTF camera
+    std::vector<std::uint32_t> meshes;           // indices into SceneAsset::meshes
+    std::optional<scene::Light> light;           // KHR_lights_punctual
+    std::optional<scene::Camera> camera;         // glTF camera
     std::optional<scene::ReflectionProbe> probe; // our extras (assets/README.md)
 };
 

@@ -88,9 +88,8 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out) {
     out.lights.clear();
     registry.view<const scene::Light, const scene::WorldTransform>().each(
         [&](const scene::Light& light, const scene::WorldTransform& world) {
-            out.lights.push_back(light.type, scene::world_position(world.matrix),
-                                 scene::light_direction(world.matrix), light.color * light.intensity, light.range,
-                                 light.spot_angle_degrees);
+            out.lights.push_back(light.type, scene::world_position(world.matrix), scene::light_direction(world.matrix),
+                                 light.color * light.intensity, light.range, light.spot_angle_degrees);
         });
 
     ProbeSoa& p = out.probes;
@@ -106,7 +105,8 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out) {
 
 ViewInfo extract_view(const ecs::Registry& registry, ecs::Entity camera_entity, float aspect) {
     const auto* camera = registry.alive(camera_entity) ? registry.try_get<scene::Camera>(camera_entity) : nullptr;
-    const auto* world = registry.alive(camera_entity) ? registry.try_get<scene::WorldTransform>(camera_entity) : nullptr;
+    const auto* world =
+        registry.alive(camera_entity) ? registry.try_get<scene::WorldTransform>(camera_entity) : nullptr;
     if (!camera || !world) {
         throw Error("frame plan", "the camera entity " + ecs::to_string(camera_entity) +
                                       " needs Camera and WorldTransform components");

@@ -72,8 +72,7 @@ void select_pixel_lights(const RenderableSoa& renderables, std::span<const std::
             const float importance =
                 lights.type[light] == scene::LightType::Directional
                     ? std::numeric_limits<float>::max() * 0.5f + luminance(lights.color[light])
-                    : luminance(lights.color[light]) /
-                          std::max(glm::distance(lights.position[light], centre), 1e-3f);
+                    : luminance(lights.color[light]) / std::max(glm::distance(lights.position[light], centre), 1e-3f);
             if (kept < additive_limit) {
                 best[kept++] = {importance, light};
             } else if (additive_limit > 0 && importance > best[kept - 1].importance) {

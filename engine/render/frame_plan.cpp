@@ -40,28 +40,44 @@ std::string_view path_name(RenderingPath path) { return path == RenderingPath::D
 
 std::string_view break_reason_name(BreakReason reason) {
     switch (reason) {
-        case BreakReason::FirstInPass: return "first draw in the pass";
-        case BreakReason::DifferentMaterial: return "objects have different materials";
-        case BreakReason::DifferentMesh: return "instancing needs the same mesh";
-        case BreakReason::DifferentLight: return "objects are lit by different lights";
-        case BreakReason::MultipleLights: return "objects are affected by multiple lights";
-        case BreakReason::TooManyVertices: return "mesh has too many vertices or vertex attributes for dynamic batching";
-        case BreakReason::BatchFull: return "the dynamic batch is full";
-        case BreakReason::MirroredScale: return "objects have different winding (mirrored scale)";
-        case BreakReason::BatchingDisabled: return "batching is turned off";
-        case BreakReason::DifferentVolume: return "a different light volume kind or stencil use";
+        case BreakReason::FirstInPass:
+            return "first draw in the pass";
+        case BreakReason::DifferentMaterial:
+            return "objects have different materials";
+        case BreakReason::DifferentMesh:
+            return "instancing needs the same mesh";
+        case BreakReason::DifferentLight:
+            return "objects are lit by different lights";
+        case BreakReason::MultipleLights:
+            return "objects are affected by multiple lights";
+        case BreakReason::TooManyVertices:
+            return "mesh has too many vertices or vertex attributes for dynamic batching";
+        case BreakReason::BatchFull:
+            return "the dynamic batch is full";
+        case BreakReason::MirroredScale:
+            return "objects have different winding (mirrored scale)";
+        case BreakReason::BatchingDisabled:
+            return "batching is turned off";
+        case BreakReason::DifferentVolume:
+            return "a different light volume kind or stencil use";
     }
     return "unknown";
 }
 
 std::string_view mesh_label(assets::MeshHandle mesh) {
     switch (mesh) {
-        case kFullscreenTriangle: return "full-screen triangle";
-        case kDynamicBatch: return "dynamic batch";
-        case kLightSphere: return "light sphere";
-        case kLightPyramid: return "light pyramid";
-        case kReflectionProbeBox: return "reflection probe box";
-        default: return "mesh";
+        case kFullscreenTriangle:
+            return "full-screen triangle";
+        case kDynamicBatch:
+            return "dynamic batch";
+        case kLightSphere:
+            return "light sphere";
+        case kLightPyramid:
+            return "light pyramid";
+        case kReflectionProbeBox:
+            return "reflection probe box";
+        default:
+            return "mesh";
     }
 }
 

@@ -57,7 +57,8 @@ std::string_view break_reason_name(BreakReason reason);
 inline constexpr assets::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
 // Geometry from FramePlan::batched_vertices/indices (a dynamic batch, transformed on the CPU).
 inline constexpr assets::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
-// The light volume meshes (unit icosphere, unit spot pyramid), owned by the backend.
+// The light volume meshes, owned by the backend: exactly make_icosphere(kLightSphereRadius,
+// kLightSphereSubdivisions) and make_spot_pyramid(), whose scales light_volumes.hpp derives.
 inline constexpr assets::MeshHandle kLightSphere = 0xFFFFFFF2u;
 inline constexpr assets::MeshHandle kLightPyramid = 0xFFFFFFF3u;
 // The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
@@ -89,7 +90,7 @@ inline constexpr std::uint32_t kNoObjectProbe = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kWhiteTexture = 0;      // albedo, occlusion, emission when none
 inline constexpr std::uint32_t kFlatNormalTexture = 1; // normal map when none
 inline constexpr std::uint32_t kFirstSceneTexture = 2;
-inline constexpr std::uint32_t kMaxTextures = 256;     // slots, defaults included
+inline constexpr std::uint32_t kMaxTextures = 256; // slots, defaults included
 
 // GPU-ready material parameters (std430, 64 bytes), colours linear.
 struct MaterialGpu {
@@ -98,7 +99,7 @@ struct MaterialGpu {
     float metallic;
     float smoothness;
     float alpha_cutoff;
-    std::uint32_t mode; // scene::RenderingMode
+    std::uint32_t mode;                           // scene::RenderingMode
     std::uint32_t albedo_texture = kWhiteTexture; // texture slots (see kFirstSceneTexture)
     std::uint32_t normal_texture = kFlatNormalTexture;
     std::uint32_t occlusion_texture = kWhiteTexture; // occlusion in the red channel
@@ -108,9 +109,9 @@ static_assert(sizeof(MaterialGpu) == 64);
 
 // GPU-ready light (std430, 48 bytes), indexed by DrawCommand::light and by light volume instances.
 struct LightGpu {
-    glm::vec4 position_range;      // xyz world position, w range
-    glm::vec4 direction_spot;      // xyz direction the light travels, w cos(half spot angle)
-    glm::vec4 color_type;          // rgb colour * intensity, w type (0 directional, 1 point, 2 spot)
+    glm::vec4 position_range; // xyz world position, w range
+    glm::vec4 direction_spot; // xyz direction the light travels, w cos(half spot angle)
+    glm::vec4 color_type;     // rgb colour * intensity, w type (0 directional, 1 point, 2 spot)
 };
 static_assert(sizeof(LightGpu) == 48);
 
@@ -126,7 +127,7 @@ struct FrameStats {
     std::uint32_t renderables = 0;     // before culling
     std::uint32_t visible_objects = 0; // after culling
     std::uint32_t gbuffer_objects = 0;
-    std::uint32_t forward_objects = 0;       // forward path: opaque and cutout objects
+    std::uint32_t forward_objects = 0;        // forward path: opaque and cutout objects
     std::uint32_t forward_opaque_objects = 0; // deferred path: opaque objects without a deferred pass
     std::uint32_t transparent_objects = 0;
     std::uint32_t visible_lights = 0;
@@ -135,7 +136,7 @@ struct FrameStats {
     std::uint32_t spot_lights = 0;
     std::uint32_t light_volume_batches = 0;
     std::uint32_t visible_probes = 0;
-    std::uint32_t batches = 0;        // draws that cover more than one object
+    std::uint32_t batches = 0;         // draws that cover more than one object
     std::uint32_t batched_objects = 0; // objects those draws cover
 };
 
@@ -156,13 +157,13 @@ struct FrameConstants {
 
 struct DrawCommand {
     assets::MeshHandle mesh = assets::kInvalidMesh;
-    std::uint32_t material = 0;        // index into FramePlan::materials
-    std::uint32_t first_object = 0;    // index into FramePlan::objects (== firstInstance)
+    std::uint32_t material = 0;     // index into FramePlan::materials
+    std::uint32_t first_object = 0; // index into FramePlan::objects (== firstInstance)
     std::uint32_t instance_count = 1;
     std::uint32_t batched_objects = 1; // objects this one draw covers (instances or a dynamic batch)
     BreakReason break_reason = BreakReason::FirstInPass;
-    std::uint32_t light = kNoLight;    // forward add / light passes: index into FramePlan::lights
-    bool mirrored = false;             // negative-determinant objects: their triangles wind clockwise
+    std::uint32_t light = kNoLight; // forward add / light passes: index into FramePlan::lights
+    bool mirrored = false;          // negative-determinant objects: their triangles wind clockwise
     // kDynamicBatch only: the range in batched_indices, whose values are relative to vertex_offset.
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;

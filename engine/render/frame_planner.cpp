@@ -97,9 +97,15 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         light_slot_[light] = static_cast<std::uint32_t>(out.lights.size());
         out.lights.push_back(to_gpu(lights, light));
         switch (lights.type[light]) {
-            case scene::LightType::Directional: ++out.stats.directional_lights; break;
-            case scene::LightType::Point: ++out.stats.point_lights; break;
-            case scene::LightType::Spot: ++out.stats.spot_lights; break;
+            case scene::LightType::Directional:
+                ++out.stats.directional_lights;
+                break;
+            case scene::LightType::Point:
+                ++out.stats.point_lights;
+                break;
+            case scene::LightType::Spot:
+                ++out.stats.spot_lights;
+                break;
         }
     }
     main_light_ = pick_main_light(lights, visible_lights_);
@@ -172,16 +178,16 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
     // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
     const auto base_fields = [&](std::uint32_t object, PassId pass) {
         const std::uint32_t material = renderables.material[object];
-        return SortKeyFields{.pass = pass,
-                             .queue = queue_for(table[material].mode),
-                             .pipeline = kBasePipeline,
-                             .mirrored = renderables.mirrored[object] != 0,
-                             .light = kNoLight,
-                             .material = material,
-                             .mesh = renderables.mesh[object],
-                             .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position,
-                                                    view.forward),
-                             .far_plane = view.far_plane};
+        return SortKeyFields{
+            .pass = pass,
+            .queue = queue_for(table[material].mode),
+            .pipeline = kBasePipeline,
+            .mirrored = renderables.mirrored[object] != 0,
+            .light = kNoLight,
+            .material = material,
+            .mesh = renderables.mesh[object],
+            .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position, view.forward),
+            .far_plane = view.far_plane};
     };
 
     // First pass: the G-buffer queue and which objects the forward passes light.
@@ -233,8 +239,9 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
     const std::span<const DrawItem> range = pass_range(items_, pass);
     if (range.empty()) return;
     PassPlan& plan = add_pass(out, pass);
-    BatchingInputs inputs{scene_.renderables, meshes, attributes_per_vertex_,
-                          forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>()};
+    BatchingInputs inputs{
+        scene_.renderables, meshes, attributes_per_vertex_,
+        forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>()};
     BatchOutput output{plan.draws, out.objects, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
 
@@ -242,11 +249,20 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
     for (const DrawItem& item : range) {
         if (item.light != kNoLight) continue;
         switch (pass) {
-            case PassId::GBuffer: ++out.stats.gbuffer_objects; break;
-            case PassId::ForwardBase: ++out.stats.forward_objects; break;
-            case PassId::ForwardOpaque: ++out.stats.forward_opaque_objects; break;
-            case PassId::Transparent: ++out.stats.transparent_objects; break;
-            default: break;
+            case PassId::GBuffer:
+                ++out.stats.gbuffer_objects;
+                break;
+            case PassId::ForwardBase:
+                ++out.stats.forward_objects;
+                break;
+            case PassId::ForwardOpaque:
+                ++out.stats.forward_opaque_objects;
+                break;
+            case PassId::Transparent:
+                ++out.stats.transparent_objects;
+                break;
+            default:
+                break;
         }
     }
     if (!forward_lit || scene_.probes.size() == 0) return;

@@ -43,25 +43,25 @@ class FramePlanner {
 public:
     // Throws engine::Error when the camera lacks its components or a renderable names a material
     // the table does not hold. WorldTransforms must be up to date (update_world_transforms).
-    void plan(const ecs::Registry& registry, const scene::MaterialTable& materials,
-              const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out);
+    void plan(const ecs::Registry& registry, const scene::MaterialTable& materials, const assets::MeshLibrary& meshes,
+              const PlanRequest& request, FramePlan& out);
 
 private:
     void classify(const scene::MaterialTable& materials, const ViewInfo& view, const PlanRequest& request);
-    void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request,
-                           bool forward_lit, FramePlan& out);
+    void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request, bool forward_lit,
+                           FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
     void add_light_passes(const ViewInfo& view, FramePlan& out);
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_objects_;
     std::vector<std::uint32_t> visible_lights_;
-    std::vector<std::uint32_t> light_slot_;        // LightSoa index -> FramePlan::lights index
-    std::vector<std::uint32_t> forward_lit_;       // visible objects lit by forward passes
-    ObjectLightLists forward_lights_;              // rows follow forward_lit_
-    std::vector<std::uint8_t> lights_affecting_;   // per renderable: per-pixel lights (forward)
+    std::vector<std::uint32_t> light_slot_;           // LightSoa index -> FramePlan::lights index
+    std::vector<std::uint32_t> forward_lit_;          // visible objects lit by forward passes
+    ObjectLightLists forward_lights_;                 // rows follow forward_lit_
+    std::vector<std::uint8_t> lights_affecting_;      // per renderable: per-pixel lights (forward)
     std::vector<std::uint8_t> attributes_per_vertex_; // per material
-    std::vector<ObjectProbes> object_probes_;      // per renderable (forward-lit ones are filled)
+    std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     std::vector<DrawItem> scratch_;
     LightVolumeSet volumes_;

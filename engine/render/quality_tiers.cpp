@@ -90,7 +90,8 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
         } else if (camera.orthographic) {
             v.fallback_reason = "the camera is orthographic; deferred shading renders it forward, as Unity does";
         } else if (!caps.backend_executes_deferred) {
-            v.fallback_reason = "the device lacks what the deferred passes need (G-buffer formats or a sampleable depth)";
+            v.fallback_reason =
+                "the device lacks what the deferred passes need (G-buffer formats or a sampleable depth)";
         }
         if (!v.fallback_reason.empty()) v.path = RenderingPath::Forward;
     }

@@ -20,15 +20,15 @@ struct TierSettings {
     RenderingPath path = RenderingPath::Deferred;
     bool hdr = true;
     HdrFormat hdr_format = HdrFormat::Rgba16F;
-    int brdf = 1;                       // Standard shader quality: 1 = high (BRDF1), 3 = low (BRDF3)
+    int brdf = 1; // Standard shader quality: 1 = high (BRDF1), 3 = low (BRDF3)
     bool probe_box_projection = true;
     bool probe_blending = true;
     bool cascaded_shadows = true;
     int shadow_cascades = 4;
     int shadow_resolution = 2048;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
-    int msaa_samples = 4;               // forward only: deferred has no per-sample G-buffer
-    int pixel_light_count = 4;          // forward: per-pixel lights per object, main light included
+    int msaa_samples = 4;      // forward only: deferred has no per-sample G-buffer
+    int pixel_light_count = 4; // forward: per-pixel lights per object, main light included
 };
 
 // The defaults, from low-end (1) to high-end (3). Throws engine::Error for a tier outside 1..3.
@@ -55,7 +55,7 @@ public:
     int default_tier() const { return default_tier_; }
     void emulate(std::optional<int> tier); // nullopt = back to the device's tier; throws for 0 or 4+
     const TierSettings& active() const { return tiers_[static_cast<std::size_t>(active_tier() - 1)]; }
-    TierSettings& tier(int tier);           // edit a tier's settings ("Use Defaults" off)
+    TierSettings& tier(int tier); // edit a tier's settings ("Use Defaults" off)
     const DeviceCaps& caps() const { return caps_; }
 
 private:

@@ -27,8 +27,8 @@ void LightSoa::clear() {
     spot_angle_degrees.clear();
 }
 
-void LightSoa::push_back(scene::LightType t, const glm::vec3& pos, const glm::vec3& dir, const glm::vec3& col,
-                         float r, float spot_angle) {
+void LightSoa::push_back(scene::LightType t, const glm::vec3& pos, const glm::vec3& dir, const glm::vec3& col, float r,
+                         float spot_angle) {
     type.push_back(t);
     position.push_back(pos);
     direction.push_back(dir);

@@ -15,10 +15,10 @@ namespace engine::render {
 
 // The camera of one view, in the form the frontend's systems need.
 struct ViewInfo {
-    glm::mat4 view{1.0f};            // world -> view (camera looks down -Z)
-    glm::mat4 projection{1.0f};      // view -> Vulkan clip (depth 0..1, y flipped)
+    glm::mat4 view{1.0f};       // world -> view (camera looks down -Z)
+    glm::mat4 projection{1.0f}; // view -> Vulkan clip (depth 0..1, y flipped)
     glm::mat4 view_projection{1.0f};
-    glm::vec3 position{0.0f};        // world
+    glm::vec3 position{0.0f};             // world
     glm::vec3 forward{0.0f, 0.0f, -1.0f}; // world, normalised
     float near_plane = 0.1f;
     float far_plane = 1000.0f;
@@ -27,11 +27,11 @@ struct ViewInfo {
 
 // Renderables (MeshRef + MaterialRef + WorldTransform), all of them before culling.
 struct RenderableSoa {
-    std::vector<glm::mat4> world;             // 64 B
-    std::vector<scene::Bounds> world_bounds;  // 24 B, AABB in world space
-    std::vector<std::uint32_t> mesh;          // 4 B, MeshLibrary index
-    std::vector<std::uint32_t> material;      // 4 B, MaterialTable index
-    std::vector<std::uint8_t> mirrored;       // 1 B, determinant < 0 (flips the winding)
+    std::vector<glm::mat4> world;            // 64 B
+    std::vector<scene::Bounds> world_bounds; // 24 B, AABB in world space
+    std::vector<std::uint32_t> mesh;         // 4 B, MeshLibrary index
+    std::vector<std::uint32_t> material;     // 4 B, MaterialTable index
+    std::vector<std::uint8_t> mirrored;      // 1 B, determinant < 0 (flips the winding)
 
     std::size_t size() const { return mesh.size(); }
     void clear();
@@ -40,12 +40,12 @@ struct RenderableSoa {
 
 // Lights. `color` already includes the intensity.
 struct LightSoa {
-    std::vector<scene::LightType> type;      // 1 B
-    std::vector<glm::vec3> position;         // 12 B, world (point, spot)
-    std::vector<glm::vec3> direction;        // 12 B, world, the way the light travels (directional, spot)
-    std::vector<glm::vec3> color;            // 12 B, linear colour * intensity
-    std::vector<float> range;                // 4 B (point, spot)
-    std::vector<float> spot_angle_degrees;   // 4 B, full cone angle (spot)
+    std::vector<scene::LightType> type;    // 1 B
+    std::vector<glm::vec3> position;       // 12 B, world (point, spot)
+    std::vector<glm::vec3> direction;      // 12 B, world, the way the light travels (directional, spot)
+    std::vector<glm::vec3> color;          // 12 B, linear colour * intensity
+    std::vector<float> range;              // 4 B (point, spot)
+    std::vector<float> spot_angle_degrees; // 4 B, full cone angle (spot)
 
     std::size_t size() const { return type.size(); }
     void clear();
@@ -55,9 +55,9 @@ struct LightSoa {
 
 // Reflection probes. `box` is the probe's influence box (not grown by the blend distance).
 struct ProbeSoa {
-    std::vector<scene::Bounds> box;          // 24 B, world AABB
-    std::vector<int> importance;             // 4 B
-    std::vector<float> blend_distance;       // 4 B
+    std::vector<scene::Bounds> box;           // 24 B, world AABB
+    std::vector<int> importance;              // 4 B
+    std::vector<float> blend_distance;        // 4 B
     std::vector<std::uint8_t> box_projection; // 1 B
 
     std::size_t size() const { return box.size(); }

@@ -25,7 +25,8 @@ void expect_well_formed(const MeshData& mesh, bool convex = true) {
         if (convex) {
             const glm::vec3 centre = (mesh.bounds_min + mesh.bounds_max) * 0.5f;
             const glm::vec3 centroid = (a.position + b.position + c.position) / 3.0f;
-            EXPECT_GT(glm::dot(face, centroid - centre), 0.0f) << mesh.name << " triangle " << i / 3 << " faces inwards";
+            EXPECT_GT(glm::dot(face, centroid - centre), 0.0f)
+                << mesh.name << " triangle " << i / 3 << " faces inwards";
         }
     }
     for (const Vertex& v : mesh.vertices) {

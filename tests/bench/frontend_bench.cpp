@@ -69,9 +69,9 @@ struct BenchWorld {
             registry.emplace<scene::Light>(e, light);
         }
         camera = registry.create();
-        registry.emplace<scene::Transform>(
-            camera, scene::Transform{glm::vec3(0.0f, side * 0.6f, side * 0.35f),
-                                     glm::angleAxis(glm::radians(-45.0f), glm::vec3(1, 0, 0))});
+        registry.emplace<scene::Transform>(camera,
+                                           scene::Transform{glm::vec3(0.0f, side * 0.6f, side * 0.35f),
+                                                            glm::angleAxis(glm::radians(-45.0f), glm::vec3(1, 0, 0))});
         scene::Camera c;
         c.fov_y_degrees = 90.0f;
         c.far_plane = side * 4.0f;

@@ -87,8 +87,7 @@ std::vector<Corner> world_triangles(const Scene& s) {
             const glm::mat3 normals = normal_matrix(object);
             const glm::mat4 model = model_matrix(object);
             const auto emit = [&](const Vertex& v) {
-                corners.push_back(
-                    {glm::vec3(model * glm::vec4(v.position, 1.0f)), glm::normalize(normals * v.normal)});
+                corners.push_back({glm::vec3(model * glm::vec4(v.position, 1.0f)), glm::normalize(normals * v.normal)});
             };
             if (draw.mesh == kDynamicBatch) {
                 for (std::uint32_t i = 0; i < draw.index_count; ++i) {

@@ -101,10 +101,11 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_EQ(deferred.validation_errors, 0u);
     EXPECT_GT(distinct_colours(deferred.image), 100u);
     engine::assets::RgbaImage difference;
-    const auto comparison =
-        engine::testing::compare_images(deferred.image, forward.image,
-                                        c.hdr ? kHdrParity : c.many_lights_ldr ? kManyLightsLdrParity : kLdrParity,
-                                        &difference);
+    const auto comparison = engine::testing::compare_images(deferred.image, forward.image,
+                                                            c.hdr               ? kHdrParity
+                                                            : c.many_lights_ldr ? kManyLightsLdrParity
+                                                                                : kLdrParity,
+                                                            &difference);
     const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
     if (!comparison.passed) {
         write_for_review(forward.image, name + "_forward");
@@ -115,17 +116,14 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
-                         ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
-                                           ParityCase{"shadows", false}, ParityCase{"shadows", true},
-                                           ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
-                                           ParityCase{"reflections", false}, ParityCase{"reflections", true},
-                                           ParityCase{"mixed", false}, ParityCase{"mixed", true},
-                                           ParityCase{"manylights", false, true}, ParityCase{"manylights", true},
-                                           ParityCase{"peer", false, true}, ParityCase{"peer", true}),
-                         [](const auto& info) {
-                             return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, DeferredParity,
+    ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true}, ParityCase{"shadows", false},
+                      ParityCase{"shadows", true}, ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
+                      ParityCase{"reflections", false}, ParityCase{"reflections", true}, ParityCase{"mixed", false},
+                      ParityCase{"mixed", true}, ParityCase{"manylights", false, true}, ParityCase{"manylights", true},
+                      ParityCase{"peer", false, true}, ParityCase{"peer", true}),
+    [](const auto& info) { return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr"); });
 
 // ---------------------------------------------------------------------------------------------
 // Goldens of the deferred demo scene.

@@ -88,9 +88,9 @@ TEST(FramePlanner, DeferredPassesInOrderLdrAndHdr) {
     world.add_light(scene::LightType::Directional, glm::vec3(0));
     world.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
     const FramePlan ldr = world.plan(RenderingPath::Deferred);
-    EXPECT_EQ(pass_ids(ldr), (std::vector<PassId>{PassId::GBuffer, PassId::Reflections, PassId::Lights,
-                                                  PassId::LightStencil, PassId::Lights, PassId::Final,
-                                                  PassId::Skybox}));
+    EXPECT_EQ(pass_ids(ldr),
+              (std::vector<PassId>{PassId::GBuffer, PassId::Reflections, PassId::Lights, PassId::LightStencil,
+                                   PassId::Lights, PassId::Final, PassId::Skybox}));
     const FramePlan hdr = world.plan(RenderingPath::Deferred, true);
     EXPECT_EQ(draws_in(hdr, PassId::Final), 0u); // HDR: no encoding, no final pass
     EXPECT_EQ(hdr.passes.back().id, PassId::Post);
@@ -149,7 +149,7 @@ TEST(FramePlanner, TransparentObjectsAreDrawnBackToFront) {
 TEST(FramePlanner, CulledObjectsAndLightsAreNotDrawn) {
     SmallWorld world;
     world.add_object(glm::vec3(0, 0, 0));
-    world.add_object(glm::vec3(0, 0, 50)); // behind the camera
+    world.add_object(glm::vec3(0, 0, 50));                               // behind the camera
     world.add_light(scene::LightType::Point, glm::vec3(0, 0, 40), 2.0f); // behind the camera too
     const FramePlan plan = world.plan(RenderingPath::Deferred);
     EXPECT_EQ(plan.stats.renderables, 2u);
@@ -196,7 +196,8 @@ TEST(FramePlanner, ProbesAreDrawnLargerFirstAndObjectsGetTheirs) {
     const auto size_x = [&](const ProbeGpu& p) { return p.box_max_projection.x - p.box_min_blend.x; };
     EXPECT_GT(size_x(deferred.probes[0]), size_x(deferred.probes[1]));
 
-    const FramePlan forward = world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
+    const FramePlan forward =
+        world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
     const ObjectGpu& object = forward.objects[forward.find_pass(PassId::ForwardBase)->draws[0].first_object];
     EXPECT_NE(object.probe[0], kNoObjectProbe);
 }

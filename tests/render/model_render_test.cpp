@@ -42,23 +42,21 @@ TEST_P(ModelRender, RendersWithoutValidationErrors) {
     EXPECT_GT(distinct_colours(run.image), 20u) << "the image looks blank";
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedModels, ModelRender,
-                         ::testing::Values("Box/glTF/Box.gltf", "Box/glTF_Binary/Box.glb",
-                                           "Box/glTF_Binary/Box_Draco.glb", "BoxMetaDraco/glTF/BoxMetaDraco.gltf",
-                                           "CesiumMan/glTF_Binary/CesiumMan.glb",
-                                           "CesiumMilkTruck/glTF/CesiumMilkTruck.gltf",
-                                           "CubeScaledInstances/glTF/cube_att.gltf", "Duck/glTF/Duck.gltf",
-                                           "Duck/glTF_Binary/Duck.glb", "Fox/glTF/Fox.gltf",
-                                           "draco-compressed/Duck_Draco.glb",
-                                           "draco-compressed/CesiumMilkTruck_Draco.glb",
-                                           "draco-compressed/Fox_Draco.glb", "peer-deferred/armor.gltf"),
-                         [](const auto& info) {
-                             std::string name = info.param;
-                             for (char& c : name) {
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             }
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    SharedModels, ModelRender,
+    ::testing::Values("Box/glTF/Box.gltf", "Box/glTF_Binary/Box.glb", "Box/glTF_Binary/Box_Draco.glb",
+                      "BoxMetaDraco/glTF/BoxMetaDraco.gltf", "CesiumMan/glTF_Binary/CesiumMan.glb",
+                      "CesiumMilkTruck/glTF/CesiumMilkTruck.gltf", "CubeScaledInstances/glTF/cube_att.gltf",
+                      "Duck/glTF/Duck.gltf", "Duck/glTF_Binary/Duck.glb", "Fox/glTF/Fox.gltf",
+                      "draco-compressed/Duck_Draco.glb", "draco-compressed/CesiumMilkTruck_Draco.glb",
+                      "draco-compressed/Fox_Draco.glb", "peer-deferred/armor.gltf"),
+    [](const auto& info) {
+        std::string name = info.param;
+        for (char& c : name) {
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        }
+        return name;
+    });
 
 // Quantised positions, normals and UVs move edges by a fraction of a pixel and shading by a few
 // levels: allow 12/255 on at most 2% of the pixels.
