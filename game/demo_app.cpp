@@ -75,6 +75,7 @@ DemoRun run_demo(const DemoOptions& options) {
     engine::render::QualitySettings quality(backend.device_caps());
     if (options.tier != 0) quality.emulate(options.tier);
     if (options.pixel_lights > 0) quality.tier(quality.active_tier()).pixel_light_count = options.pixel_lights;
+    if (options.msaa > 0) quality.tier(quality.active_tier()).msaa_samples = options.msaa;
     engine::render::ViewOverrides overrides;
     if (options.path == PathChoice::Forward) overrides.path = engine::render::RenderingPath::Forward;
     if (options.path == PathChoice::Deferred) overrides.path = engine::render::RenderingPath::Deferred;

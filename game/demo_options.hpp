@@ -21,6 +21,7 @@ struct DemoOptions {
     std::string screenshot;       // PNG written after the last frame
     std::string report;           // JSON frame report written after the last frame
     int pixel_lights = 0;         // forward pixel light count; 0 = the tier's
+    int msaa = 0;                 // forward MSAA samples; 0 = the tier's
     bool instancing = true;       // off = exactly Unity's batching (dynamic batching only)
     bool dynamic_batching = true; // Unity's Player setting of the same name
     std::string view = "shaded";  // --view: shaded or a G-buffer debug view (deferred frames)

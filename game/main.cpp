@@ -59,6 +59,9 @@ int main(int argc, char** argv) {
     app.add_option("--pixel-lights", options.pixel_lights, "Forward pixel light count (0: the tier's)")
         ->check(CLI::Range(0, 64))
         ->capture_default_str();
+    app.add_option("--msaa", options.msaa, "Forward MSAA samples (0: the tier's; the device's nearest count is used)")
+        ->check(CLI::IsMember({0, 1, 2, 4, 8}))
+        ->capture_default_str();
     app.add_option("--view", options.view, "Scene view mode (deferred: the G-buffer debug views)")
         ->check(CLI::IsMember(
             {"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth", "light-overdraw"}))

@@ -93,6 +93,9 @@ struct Targets {
     Image ldr_light; // RT3 in LDR
     Image overdraw;  // the light-overdraw debug view's count
     Image ldr_color; // with FXAA in LDR: the image before anti-aliasing
+    // Forward MSAA only: multisampled colour and depth, resolved into the scene colour.
+    Image msaa_color;
+    Image msaa_depth;
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
@@ -152,11 +155,16 @@ struct Backend::Impl {
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
 
     // forward_passes.cpp
-    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr);
+    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
+                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+    // The largest sample count the device renders colour and depth with that is <= requested.
+    VkSampleCountFlagBits supported_samples(int requested) const;
+    void ensure_msaa_targets(VkFormat color_format, VkSampleCountFlagBits samples);
     // The forward path: every scene pass into the scene colour, then (HDR) the post pass.
     void record_forward(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
     // Passes drawn with the forward pipelines in either path: forward base/add/opaque, transparent, sky.
-    void record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr);
+    void record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr,
+                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     // A full-screen pass from `source` (bound as `set`, post layout) into the 8-bit output: the HDR
     // resolve, or FXAA. Leaves the output as a colour attachment, written.
     void record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source);

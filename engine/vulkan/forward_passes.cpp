@@ -5,8 +5,9 @@
 namespace engine::vulkan {
 namespace {
 
-std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr) {
-    return static_cast<std::uint32_t>(shader) << 8 | static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
+std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples) {
+    return static_cast<std::uint32_t>(samples) << 16 | static_cast<std::uint32_t>(shader) << 8 |
+           static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
 }
 
 SceneBlend blend_for_mode(std::uint32_t material_mode) {
@@ -22,11 +23,13 @@ SceneBlend blend_for_mode(std::uint32_t material_mode) {
 
 } // namespace
 
-VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr) {
-    const std::uint32_t key = pipeline_key(shader, blend, hdr);
+VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
+                                         VkSampleCountFlagBits samples) {
+    const std::uint32_t key = pipeline_key(shader, blend, hdr, samples);
     if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second.handle();
 
     PipelineDesc desc;
+    desc.samples = samples;
     desc.layout = scene_layout;
     desc.color_formats = {hdr ? kHdrColorFormat : kOutputFormat};
     desc.depth_format = context->depth_stencil_format;
@@ -62,10 +65,41 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
     return scene_pipelines.emplace(key, Pipeline(context->device, shader_dir, desc)).first->second.handle();
 }
 
-void Backend::Impl::record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr) {
+VkSampleCountFlagBits Backend::Impl::supported_samples(int requested) const {
+    const VkPhysicalDeviceLimits& limits = context->properties.limits;
+    const VkSampleCountFlags counts = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts &
+                                      limits.framebufferStencilSampleCounts;
+    for (int s = 64; s > 1; s /= 2) {
+        if (s <= requested && (counts & static_cast<VkSampleCountFlags>(s)))
+            return static_cast<VkSampleCountFlagBits>(s);
+    }
+    return VK_SAMPLE_COUNT_1_BIT;
+}
+
+void Backend::Impl::ensure_msaa_targets(VkFormat color_format, VkSampleCountFlagBits samples) {
+    const Image& c = targets.msaa_color;
+    if (c && c.desc().format == color_format && c.desc().samples == samples &&
+        c.desc().extent.width == targets.extent.width && c.desc().extent.height == targets.extent.height) {
+        return;
+    }
+    // A frame in flight may still render into the old ones.
+    FrameSlot& frame = frames[frame_index];
+    if (targets.msaa_color) frame.retired.retire(std::move(targets.msaa_color));
+    if (targets.msaa_depth) frame.retired.retire(std::move(targets.msaa_depth));
+    ImageDesc color{color_format, targets.extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, VK_IMAGE_ASPECT_COLOR_BIT};
+    color.samples = samples;
+    targets.msaa_color = Image(*context, color);
+    ImageDesc depth{context->depth_stencil_format, targets.extent, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                    VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT};
+    depth.samples = samples;
+    targets.msaa_depth = Image(*context, depth);
+}
+
+void Backend::Impl::record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr,
+                                        VkSampleCountFlagBits samples) {
     const render::FramePlan& plan = recorder.plan();
     if (pass.id == render::PassId::Skybox) {
-        recorder.bind_pipeline(scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr));
+        recorder.bind_pipeline(scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples));
         for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(recorder.cmd(), 3, 1, 0, 0);
         return;
     }
@@ -79,7 +113,7 @@ void Backend::Impl::record_forward_pass(DrawRecorder& recorder, const render::Pa
                                      ? blend_for_mode(plan.materials[draw.material].mode)
                                      : SceneBlend::Opaque;
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
-        recorder.bind_pipeline(scene_pipeline(shader, blend, hdr));
+        recorder.bind_pipeline(scene_pipeline(shader, blend, hdr, samples));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }
@@ -90,6 +124,24 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
     if (plan.hdr && !has_post) throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
     const Image& scene_color = plan.hdr ? targets.hdr_color : targets.output;
     const VkImageAspectFlags depth_aspect = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+    // MSAA (forward only, per tier): draw into multisampled colour and depth, resolve the colour
+    // into the scene colour at the end of the pass. The device's nearest count at or below the
+    // tier's is used (lavapipe offers 1 and 4).
+    const VkSampleCountFlagBits samples = supported_samples(plan.msaa_samples);
+    const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+    if (msaa) {
+        ensure_msaa_targets(scene_color.desc().format, samples);
+        transition_image(cmd, targets.msaa_color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                         VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        transition_image(
+            cmd, targets.msaa_depth.handle(), depth_aspect, VK_IMAGE_LAYOUT_UNDEFINED,
+            VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+            VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT,
+            VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    }
 
     // Contents are cleared, so the old layout is UNDEFINED; the source scope covers the previous
     // frame's use of the same (shared) targets.
@@ -103,10 +155,16 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
                      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
 
-    const VkRenderingAttachmentInfo color =
-        color_attachment(scene_color.view(), VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 1.0f}});
+    VkRenderingAttachmentInfo color = color_attachment(msaa ? targets.msaa_color.view() : scene_color.view(),
+                                                       VK_ATTACHMENT_LOAD_OP_CLEAR, {{0.0f, 0.0f, 0.0f, 1.0f}});
+    if (msaa) {
+        color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE; // only the resolved image is kept
+        color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        color.resolveImageView = scene_color.view();
+        color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = targets.depth.view();
+    depth.imageView = msaa ? targets.msaa_depth.view() : targets.depth.view();
     depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
@@ -120,7 +178,7 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
             case render::PassId::ForwardOpaque:
             case render::PassId::Transparent:
             case render::PassId::Skybox:
-                record_forward_pass(recorder, pass, plan.hdr);
+                record_forward_pass(recorder, pass, plan.hdr, samples);
                 break;
             case render::PassId::Post:
                 break; // resolved into the output after the scene pass ends

@@ -23,6 +23,7 @@ struct PipelineDesc {
     bool depth_test = true;
     bool depth_write = true;
     VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // must match the attachments' (forward MSAA)
     bool blend = false;
     VkBlendFactor src_color = VK_BLEND_FACTOR_ONE;
     VkBlendFactor dst_color = VK_BLEND_FACTOR_ZERO;

@@ -42,6 +42,7 @@ struct ImageDesc {
     // Non-zero: a second view of just these aspects, for sampling (a depth/stencil image can only
     // be sampled through a view of one aspect).
     VkImageAspectFlags sampled_aspect = 0;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // > 1: a multisampled attachment (forward MSAA)
 };
 
 class Image {

@@ -79,6 +79,25 @@ TEST(DemoRender, BatchingDoesNotChangeTheImage) {
     }
 }
 
+// Forward MSAA (tier 3's 4x, or --msaa): the same scene, smoother edges, no validation errors.
+TEST(DemoRender, ForwardMsaaSmoothsEdgesOnly) {
+    DemoOptions options = small_headless(false);
+    options.path = PathChoice::Forward;
+    options.msaa = 1;
+    const DemoRun aliased = run_demo(options);
+    options.msaa = 4;
+    const DemoRun smoothed = run_demo(options);
+    EXPECT_EQ(smoothed.validation_errors, 0u);
+    EXPECT_EQ(smoothed.report["msaaSamples"], 4);
+    // Interiors are untouched: most pixels are identical; edges change.
+    const auto same = engine::testing::compare_images(smoothed.image, aliased.image,
+                                                      {.max_channel_difference = 2, .max_fraction_off = 0.15}, nullptr);
+    EXPECT_TRUE(same.passed) << same.message;
+    const auto identical = engine::testing::compare_images(
+        smoothed.image, aliased.image, {.max_channel_difference = 0, .max_fraction_off = 0.0}, nullptr);
+    EXPECT_FALSE(identical.passed) << "4x MSAA changed no pixel";
+}
+
 TEST(DemoReport, CarriesTheFieldsToolsRead) {
     const DemoRun run = run_demo(small_headless(false));
     const nlohmann::json& r = run.report;
