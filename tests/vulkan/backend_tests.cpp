@@ -26,6 +26,13 @@ BackendOptions headless(std::uint32_t width, std::uint32_t height) {
     return options;
 }
 
+// Mesh 0 of the backend: a cube of side 2 at the origin, which the plans below draw.
+void upload_cube(Backend& backend) {
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+}
+
 // A sky-only frame: the smallest plan that touches the whole output.
 render::FramePlan sky_plan(bool hdr) {
     render::FramePlan plan;
@@ -86,9 +93,7 @@ TEST(Backend, ResizingTheOutputBetweenFramesKeepsRendering) {
 
 TEST(Backend, DrawsUploadedMeshes) {
     Backend backend(headless(16, 16));
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     render::FramePlan plan = sky_plan(false);
     plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
@@ -111,9 +116,7 @@ TEST(Backend, DrawsUploadedMeshes) {
 
 TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     Backend backend(headless(16, 16));
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     assets::TextureAsset green;
     green.name = "green";
     green.mips.push_back(assets::RgbaImage{1, 1, {0, 255, 0, 255}});
@@ -176,9 +179,7 @@ render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
 TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {
     Backend backend(headless(32, 32));
     ASSERT_TRUE(backend.device_caps().backend_executes_deferred);
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     for (const bool hdr : {false, true}) {
         backend.render(lit_cube_plan(render::RenderingPath::Forward, hdr), {.capture = true});
         const RgbaImage forward = backend.captured();
@@ -195,9 +196,7 @@ TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {
 
 TEST(Backend, ResizingBetweenDeferredFramesRemakesTheGBuffer) {
     Backend backend(headless(32, 32));
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     for (int i = 0; i < 3; ++i) backend.render(lit_cube_plan(render::RenderingPath::Deferred, i % 2 == 1));
     backend.set_output_size(24, 16);
     backend.render(lit_cube_plan(render::RenderingPath::Deferred, false), {.capture = true});
@@ -210,9 +209,7 @@ TEST(Backend, ResizingBetweenDeferredFramesRemakesTheGBuffer) {
 
 TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
     Backend backend(headless(8, 8));
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
     std::erase_if(plan.passes, [](const render::PassPlan& p) { return p.id == render::PassId::Final; });
     testing::expect_error_containing([&] { backend.render(plan); }, "final pass");
@@ -220,9 +217,7 @@ TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
 
 TEST(Backend, ALightVolumeNamingAMissingLightIsAClearError) {
     Backend backend(headless(8, 8));
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
+    upload_cube(backend);
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
     plan.objects[1].material = 3; // the light instance; the plan has one light
     testing::expect_error_containing([&] { backend.render(plan); }, "light 3 of 1");
