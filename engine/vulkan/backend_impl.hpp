@@ -209,6 +209,9 @@ private:
 
 // A colour attachment of a dynamic rendering instance.
 VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear = {});
+// The depth/stencil attachment of a dynamic rendering instance (cleared to depth 1, stencil 0).
+VkRenderingAttachmentInfo depth_stencil_attachment(const Image& depth, VkImageLayout layout, VkAttachmentLoadOp load,
+                                                   VkAttachmentStoreOp store);
 // Begins dynamic rendering over the whole `extent` and sets the viewport and scissor to it.
 void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
                      const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil);

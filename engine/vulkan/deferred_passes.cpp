@@ -52,18 +52,8 @@ public:
     Barriers& image(const Image& image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
                     VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
                     VkAccessFlags2 dst_access) {
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.srcStageMask = src_stage;
-        b.srcAccessMask = src_access;
-        b.dstStageMask = dst_stage;
-        b.dstAccessMask = dst_access;
-        b.oldLayout = from;
-        b.newLayout = to;
-        b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = image.handle();
-        b.subresourceRange = {aspect, 0, VK_REMAINING_MIP_LEVELS, 0, VK_REMAINING_ARRAY_LAYERS};
-        barriers_.push_back(b);
+        barriers_.push_back(
+            image_barrier(image.handle(), aspect, from, to, src_stage, src_access, dst_stage, dst_access));
         return *this;
     }
     // Colour written by one rendering instance, then read as a texture.
@@ -97,17 +87,6 @@ public:
 private:
     std::vector<VkImageMemoryBarrier2> barriers_;
 };
-
-VkRenderingAttachmentInfo depth_stencil_attachment(const Image& depth, VkImageLayout layout, VkAttachmentLoadOp load,
-                                                   VkAttachmentStoreOp store) {
-    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    info.imageView = depth.view();
-    info.imageLayout = layout;
-    info.loadOp = load;
-    info.storeOp = store;
-    info.clearValue.depthStencil = {1.0f, 0};
-    return info;
-}
 
 void check_deferred_plan(const render::FramePlan& plan) {
     for (const render::PassPlan& pass : plan.passes) {

@@ -117,6 +117,17 @@ VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp 
     return info;
 }
 
+VkRenderingAttachmentInfo depth_stencil_attachment(const Image& depth, VkImageLayout layout, VkAttachmentLoadOp load,
+                                                   VkAttachmentStoreOp store) {
+    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    info.imageView = depth.view();
+    info.imageLayout = layout;
+    info.loadOp = load;
+    info.storeOp = store;
+    info.clearValue.depthStencil = {1.0f, 0};
+    return info;
+}
+
 void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
                      const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
     VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};

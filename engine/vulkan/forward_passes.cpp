@@ -163,12 +163,9 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
         color.resolveImageView = scene_color.view();
         color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
-    VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    depth.imageView = msaa ? targets.msaa_depth.view() : targets.depth.view();
-    depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    depth.clearValue.depthStencil = {1.0f, 0};
+    const VkRenderingAttachmentInfo depth = depth_stencil_attachment(
+        msaa ? targets.msaa_depth : targets.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+        VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE);
     begin_rendering(cmd, targets.extent, {&color, 1}, &depth, &depth);
     DrawRecorder recorder(*this, cmd, frame, plan);
     for (const render::PassPlan& pass : plan.passes) {

@@ -92,6 +92,11 @@ private:
     std::vector<std::unique_ptr<Retired>> items_;
 };
 
+// One image layout transition as a sync2 barrier, whole image (all mips and layers).
+VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                                    VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
+
 // A full image layout transition (sync2), coarse on purpose: the passes are few and large.
 void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                       VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
