@@ -417,31 +417,24 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorImageInfo hdr{linear_sampler, targets.hdr_color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    std::array<VkWriteDescriptorSet, 5> writes{};
-    for (VkWriteDescriptorSet& w : writes) {
-        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    const auto write = [](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
+                          const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set;
+        w.dstBinding = binding;
         w.descriptorCount = 1;
-    }
-    writes[0].dstSet = frame.scene_set;
-    writes[0].dstBinding = 0;
-    writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    writes[0].pBufferInfo = &constants;
-    writes[1].dstSet = frame.scene_set;
-    writes[1].dstBinding = 1;
-    writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[1].pBufferInfo = &objects;
-    writes[2].dstSet = frame.scene_set;
-    writes[2].dstBinding = 2;
-    writes[2].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[2].pBufferInfo = &materials;
-    writes[3].dstSet = frame.scene_set;
-    writes[3].dstBinding = 3;
-    writes[3].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[3].pBufferInfo = &lights;
-    writes[4].dstSet = frame.post_set;
-    writes[4].dstBinding = 0;
-    writes[4].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    writes[4].pImageInfo = &hdr;
+        w.descriptorType = type;
+        w.pBufferInfo = buffer;
+        w.pImageInfo = image;
+        return w;
+    };
+    const std::array<VkWriteDescriptorSet, 5> writes = {
+        write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
+        write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
+        write(frame.scene_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),
+        write(frame.scene_set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &lights, nullptr),
+        write(frame.post_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &hdr),
+    };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
     // The deferred sets are bound only by deferred frames, which write them.
     if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame, plan.hdr);
