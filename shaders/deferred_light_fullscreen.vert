@@ -9,5 +9,5 @@ layout(location = 0) flat out uint out_light;
 void main() {
     vec2 uv = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
     gl_Position = vec4(uv * 2.0 - 1.0, 1.0, 1.0);
-    out_light = objects[gl_InstanceIndex].material;
+    out_light = instance_object(gl_InstanceIndex).material;
 }

@@ -9,7 +9,7 @@ layout(location = 0) in vec3 in_position;
 layout(location = 0) flat out uint out_light;
 
 void main() {
-    ObjectData volume = objects[gl_InstanceIndex];
+    ObjectData volume = instance_object(gl_InstanceIndex);
     out_light = volume.material;
     gl_Position = frame.view_projection * vec4(object_to_world(volume, in_position), 1.0);
 }

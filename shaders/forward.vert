@@ -16,7 +16,7 @@ layout(location = 3) flat out uint out_material;
 layout(location = 4) out vec4 out_world_tangent; // xyz tangent, w bitangent sign
 
 void main() {
-    ObjectData object = objects[gl_InstanceIndex];
+    ObjectData object = instance_object(gl_InstanceIndex);
     vec4 world = vec4(object_to_world(object, in_position), 1.0);
     out_world_position = world.xyz;
     mat3 normal_matrix = object_normal_matrix(object);

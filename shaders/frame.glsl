@@ -41,6 +41,10 @@ mat3 object_normal_matrix(ObjectData object) {
     return dot(a0, cofactor[0]) < 0.0 ? -cofactor : cofactor;
 }
 layout(set = 0, binding = 1, std430) readonly buffer ObjectBlock { ObjectData objects[]; };
+// A draw's instance i is objects[instances[firstInstance + i]]: the frontend writes each renderable's
+// object once and draws refer to it by index (FramePlan::instances).
+layout(set = 0, binding = 4, std430) readonly buffer InstanceBlock { uint instances[]; };
+ObjectData instance_object(int instance_index) { return objects[instances[instance_index]]; }
 
 struct MaterialData {
     vec4 albedo;

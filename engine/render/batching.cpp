@@ -10,10 +10,7 @@
 #include <glm/mat3x3.hpp>
 
 #include "engine/core/assert.hpp"
-
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "engine/render/object_writer.hpp"
 
 namespace engine::render {
 namespace {
@@ -35,51 +32,6 @@ NormalMatrix normal_matrix_of(const glm::mat4& model) {
     if (n.determinant != 0.0f) n.matrix *= 1.0f / n.determinant;
     return n;
 }
-
-static_assert(offsetof(ObjectGpu, material) == 48 && offsetof(ObjectGpu, probe) == 52 &&
-              std::is_trivially_default_constructible_v<ObjectGpu>);
-
-// Writes every byte of *dst: the model's three affine rows, the material, no probes. One object is
-// 64 bytes, four stores with SSE; per renderable this is most of what batching costs.
-inline void write_object(ObjectGpu* dst, const glm::mat4& model, std::uint32_t material) {
-#if defined(__SSE2__)
-    const float* m = &model[0][0];
-    __m128 c0 = _mm_loadu_ps(m);
-    __m128 c1 = _mm_loadu_ps(m + 4);
-    __m128 c2 = _mm_loadu_ps(m + 8);
-    __m128 c3 = _mm_loadu_ps(m + 12);
-    _MM_TRANSPOSE4_PS(c0, c1, c2, c3); // columns -> rows
-    float* out = &dst->model_rows[0][0];
-    _mm_storeu_ps(out, c0);
-    _mm_storeu_ps(out + 4, c1);
-    _mm_storeu_ps(out + 8, c2);
-    // material, probe[0] = probe[1] = kNoObjectProbe (the planner fills probes in where it uses
-    // them), probe_weight = 1.0f (0x3F800000): one 16-byte store.
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(&dst->material),
-                     _mm_set_epi32(0x3F800000, -1, -1, static_cast<int>(material)));
-#else
-    for (int row = 0; row < 3; ++row) {
-        dst->model_rows[row] = glm::vec4(model[0][row], model[1][row], model[2][row], model[3][row]);
-    }
-    dst->material = material;
-    dst->probe[0] = dst->probe[1] = kNoObjectProbe; // the planner fills probes in where it uses them
-    dst->probe_weight = 1.0f;
-#endif
-}
-
-// emplace_back(ObjectSource{...}) constructs the object straight in the vector's storage (through
-// the conversion and the return value): emplace_back() would zero the 64 bytes first, and building
-// the object elsewhere and copying it in stalls on store forwarding; either costs about as much as
-// writing the object itself.
-struct ObjectSource {
-    const glm::mat4& model;
-    std::uint32_t material;
-    operator ObjectGpu() const {
-        ObjectGpu object;
-        write_object(&object, model, material);
-        return object;
-    }
-};
 
 inline glm::vec3 normalized_or_zero(const glm::vec3& v) {
     const float length_squared = glm::dot(v, v);
@@ -162,7 +114,9 @@ public:
     void build(std::span<const DrawItem> sorted) {
         const std::size_t n = sorted.size();
         if (n == 0) return;
-        reserve_for_append(out_.objects, n);
+        ENGINE_ASSERT(out_.objects.size() >= in_.renderables.size(),
+                      "out.objects must start with the renderables' objects (extract_scene)");
+        reserve_for_append(out_.instances, n);
         reserve_for_append(out_.draws, n);
 
         MergeKey current = key_of(sorted[0]);
@@ -270,35 +224,34 @@ private:
         draw.batched_objects = 0;
         open_.kind = OpenKind::Batch;
         open_.batch_vertices = 0;
+        // The batch's one instance becomes an identity object of its own: the renderable's
+        // object stays as it is for the other passes that draw it.
+        out_.instances[draw.first_instance] = static_cast<std::uint32_t>(out_.objects.size());
+        write_object_gpu(&out_.objects.emplace_back(), glm::mat4(1.0f), open_.key.material);
         append_to_batch(mesh, open_.renderable);
-        write_object(&out_.objects[draw.first_object], glm::mat4(1.0f), open_.key.material);
     }
 
     void append_to_batch(const assets::MeshData& mesh, std::uint32_t renderable) {
-        append_world_geometry(mesh, in_.renderables.world[renderable], open_.batch_vertices, out_);
+        append_world_geometry(mesh, model_matrix(out_.objects[renderable]), open_.batch_vertices, out_);
         DrawCommand& draw = out_.draws[open_.draw];
         draw.index_count += static_cast<std::uint32_t>(mesh.indices.size());
         ++draw.batched_objects;
         open_.batch_vertices += static_cast<std::uint32_t>(mesh.vertices.size());
     }
 
-    // A new draw of `items` (one, or an instanced run), one object each. Flattened so that emplace_back's fast path is
-    // inlined (GCC keeps it out of line because of the growth path, which the reserve in build() makes unreachable): a
-    // quarter of the time per object.
-    [[gnu::flatten]] void begin_draw(const MergeKey& key, std::span<const DrawItem> items, BreakReason reason,
-                                     OpenKind kind) {
+    // A new draw of `items` (one, or an instanced run): one instance each, the renderable's own
+    // object (extraction wrote it), so a draw costs four bytes an instance, not a 64-byte copy.
+    void begin_draw(const MergeKey& key, std::span<const DrawItem> items, BreakReason reason, OpenKind kind) {
         DrawCommand draw;
         draw.mesh = key.mesh;
         draw.material = key.material;
-        draw.first_object = static_cast<std::uint32_t>(out_.objects.size());
+        draw.first_instance = static_cast<std::uint32_t>(out_.instances.size());
         draw.instance_count = draw.batched_objects = static_cast<std::uint32_t>(items.size());
         draw.break_reason = reason;
         draw.light = key.light;
         draw.mirrored = key.mirrored != 0;
         out_.draws.push_back(draw);
-        for (const DrawItem& item : items) {
-            out_.objects.emplace_back(ObjectSource{in_.renderables.world[item.index], key.material});
-        }
+        for (const DrawItem& item : items) out_.instances.push_back(item.index);
         open_ = {kind, out_.draws.size() - 1, key, items.front().index, 0};
     }
 
@@ -312,7 +265,7 @@ private:
 
 ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material) {
     ObjectGpu object;
-    write_object(&object, model, material);
+    write_object_gpu(&object, model, material);
     return object;
 }
 

@@ -13,9 +13,11 @@
 // FirstInPass, BatchingDisabled, DifferentMaterial, DifferentLight, MirroredScale, MultipleLights,
 // TooManyVertices, BatchFull, DifferentMesh.
 //
-// Objects are appended in draw order, so an instanced draw's instances are contiguous:
-// draw.first_object is the first, draw.instance_count how many. A dynamic batch has exactly one
-// object (identity model and normal matrix, the material) and its geometry in batched_vertices /
+// Instances are appended in draw order: draw.first_instance is the draw's first entry in
+// out.instances, draw.instance_count how many; each entry is an index into out.objects, which
+// starts with the renderables' own objects (extract_scene: object i = renderable i), so an instance
+// is the renderable's index. A dynamic batch has exactly one instance, a new object appended for it
+// (identity model, the material), and its geometry in batched_vertices /
 // batched_indices: indices relative to draw.vertex_offset, always counter-clockwise in world space
 // (a mirrored object's triangles are re-wound and its tangent handedness flipped, since the identity
 // object no longer says it was mirrored), so a batch draws with the standard winding.
@@ -60,7 +62,8 @@ struct BatchingInputs {
 // while each pass has its own draws.
 struct BatchOutput {
     std::vector<DrawCommand>& draws;
-    std::vector<ObjectGpu>& objects;
+    std::vector<ObjectGpu>& objects; // starts with one object per renderable (extract_scene)
+    std::vector<std::uint32_t>& instances;
     std::vector<assets::Vertex>& batched_vertices;
     std::vector<std::uint32_t>& batched_indices;
 };

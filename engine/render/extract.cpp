@@ -8,6 +8,7 @@
 #include <glm/matrix.hpp>
 
 #include "engine/core/error.hpp"
+#include "engine/render/object_writer.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/material.hpp"
@@ -35,31 +36,77 @@ inline bool is_mirrored(const glm::mat4& m) {
     return glm::dot(glm::vec3(m[0]), glm::cross(glm::vec3(m[1]), glm::vec3(m[2]))) < 0.0f;
 }
 
+// The columns that the extraction loop writes, one entry per renderable.
+struct RenderableColumns {
+    ObjectGpu* objects;
+    scene::Bounds* bounds;
+    std::uint32_t* mesh;
+    std::uint32_t* material;
+    std::uint8_t* mirrored;
+};
+
+// One renderable: its GPU object, world box, ids and winding. The SSE path does the box on the
+// matrix columns four lanes at a time (the scalar form is world_box above), reusing the columns the
+// object write loads: extraction is the frontend's largest step, once per renderable per frame.
+inline void extract_renderable(const scene::MeshRef& mesh, std::uint32_t material, const glm::mat4& m,
+                               const RenderableColumns& out, std::size_t n) {
+    out.mesh[n] = mesh.mesh.id;
+    out.material[n] = material;
+    // A negative determinant mirrors the mesh, which flips its triangles' winding.
+    out.mirrored[n] = is_mirrored(m) ? 1 : 0;
+    // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
+    if (mesh.local_bounds.is_empty()) {
+        write_object_gpu(&out.objects[n], m, material);
+        out.bounds[n] = scene::Bounds::empty();
+        return;
+    }
+#if defined(__SSE2__)
+    const float* f = &m[0][0];
+    const __m128 c0 = _mm_loadu_ps(f);
+    const __m128 c1 = _mm_loadu_ps(f + 4);
+    const __m128 c2 = _mm_loadu_ps(f + 8);
+    const __m128 c3 = _mm_loadu_ps(f + 12);
+    const glm::vec3& lo = mesh.local_bounds.min;
+    const glm::vec3& hi = mesh.local_bounds.max;
+    const __m128 half = _mm_set1_ps(0.5f);
+    const auto centre = [&](float a, float b) { return _mm_set1_ps((a + b) * 0.5f); };
+    const auto extent = [&](float a, float b) { return _mm_mul_ps(_mm_set1_ps(b - a), half); };
+    const __m128 sign_clear = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
+    const __m128 world_centre =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, centre(lo.x, hi.x)), _mm_mul_ps(c1, centre(lo.y, hi.y))),
+                   _mm_add_ps(_mm_mul_ps(c2, centre(lo.z, hi.z)), c3));
+    const __m128 world_extent = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_and_ps(c0, sign_clear), extent(lo.x, hi.x)),
+                                                      _mm_mul_ps(_mm_and_ps(c1, sign_clear), extent(lo.y, hi.y))),
+                                           _mm_mul_ps(_mm_and_ps(c2, sign_clear), extent(lo.z, hi.z)));
+    const __m128 box_min = _mm_sub_ps(world_centre, world_extent); // x y z _
+    const __m128 box_max = _mm_add_ps(world_centre, world_extent); // x y z _
+    // Bounds is min.xyz then max.xyz: one 16-byte store of (min.xyz, max.x), one 8-byte of max.yz.
+    float* bounds = &out.bounds[n].min.x;
+    const __m128 max_x_min_z = _mm_shuffle_ps(box_max, box_min, _MM_SHUFFLE(2, 2, 0, 0)); // max.x max.x min.z min.z
+    _mm_storeu_ps(bounds, _mm_shuffle_ps(box_min, max_x_min_z, _MM_SHUFFLE(0, 2, 1, 0))); // min.xyz max.x
+    _mm_storel_pi(reinterpret_cast<__m64*>(bounds + 4), _mm_shuffle_ps(box_max, box_max, _MM_SHUFFLE(3, 3, 2, 1)));
+    write_object_gpu(&out.objects[n], m, material);
+#else
+    write_object_gpu(&out.objects[n], m, material);
+    out.bounds[n] = world_box(mesh.local_bounds, m);
+#endif
+}
+
 } // namespace
 
-void extract_scene(const ecs::Registry& registry, ExtractedScene& out) {
+void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects) {
     RenderableSoa& r = out.renderables;
     auto renderables = registry.view<const scene::MeshRef, const scene::MaterialRef, const scene::WorldTransform>();
     // Sized once, then written by index: five push_backs a renderable cost more than the copies.
     const std::size_t capacity = renderables.candidate_count();
-    r.world.resize(capacity);
+    objects.resize(capacity);
     r.world_bounds.resize(capacity);
     r.mesh.resize(capacity);
     r.material.resize(capacity);
     r.mirrored.resize(capacity);
+    const RenderableColumns columns{objects.data(), r.world_bounds.data(), r.mesh.data(), r.material.data(),
+                                    r.mirrored.data()};
     std::size_t n = 0;
-    auto write = [&](const scene::MeshRef& mesh, const scene::MaterialRef& material,
-                     const scene::WorldTransform& world) {
-        const glm::mat4& m = world.matrix;
-        r.world[n] = m;
-        // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
-        r.world_bounds[n] = mesh.local_bounds.is_empty() ? scene::Bounds::empty() : world_box(mesh.local_bounds, m);
-        r.mesh[n] = mesh.mesh.id;
-        r.material[n] = material.material.id;
-        // A negative determinant mirrors the mesh, which flips its triangles' winding.
-        r.mirrored[n] = is_mirrored(m) ? 1 : 0;
-        ++n;
-    };
     // Fast path: when the renderables lead the material and world storages in the same order
     // (components added together, the usual case; lights and cameras add world transforms after
     // them), walk the dense arrays side by side instead of looking every entity up in the other
@@ -75,11 +122,17 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out) {
         const std::span<const scene::MeshRef> mesh = meshes->components();
         const std::span<const scene::MaterialRef> material = materials->components();
         const std::span<const scene::WorldTransform> world = worlds->components();
-        for (std::size_t i = 0; i < mesh.size(); ++i) write(mesh[i], material[i], world[i]);
+        for (std::size_t i = 0; i < mesh.size(); ++i) {
+            extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
+        }
+        n = mesh.size();
     } else {
-        renderables.each(write);
+        renderables.each(
+            [&](const scene::MeshRef& mesh, const scene::MaterialRef& material, const scene::WorldTransform& world) {
+                extract_renderable(mesh, material.material.id, world.matrix, columns, n++);
+            });
     }
-    r.world.resize(n);
+    objects.resize(n);
     r.world_bounds.resize(n);
     r.mesh.resize(n);
     r.material.resize(n);

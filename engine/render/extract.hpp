@@ -2,7 +2,10 @@
 // Extraction: one read-only pass over the ECS that copies what rendering needs into plain
 // structure-of-arrays render data (Bevy's extract step). Runs before culling; the output vectors
 // keep their capacity between frames, so a steady scene allocates nothing.
+#include <vector>
+
 #include "engine/ecs/registry.hpp"
+#include "engine/render/frame_plan.hpp"
 #include "engine/render/render_data.hpp"
 
 namespace engine::render {
@@ -15,8 +18,11 @@ struct ExtractedScene {
 
 // Renderables: entities with MeshRef, MaterialRef and WorldTransform. Lights: Light +
 // WorldTransform. Probes: ReflectionProbe + WorldTransform. Iteration order is the ECS's
-// (deterministic), so indices are stable for an unchanged scene.
-void extract_scene(const ecs::Registry& registry, ExtractedScene& out);
+// (deterministic), so indices are stable for an unchanged scene. `objects` is overwritten with one
+// ObjectGpu per renderable, same index (model rows, material, no probes): the world matrices go
+// straight into the GPU's layout in one sequential write, and every later step refers to them by
+// index (a draw's instances are indices into them), so no step copies a matrix in sorted order.
+void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects);
 
 // The camera entity's view for an output of the given aspect (width / height). Throws
 // engine::Error when the entity is gone or lacks Camera or WorldTransform.

@@ -68,7 +68,7 @@ inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
 std::string_view mesh_label(assets::MeshHandle mesh);
 
-// GPU-ready per-object data (std430, 64 bytes): the shaders index it by gl_InstanceIndex. The model
+// GPU-ready per-object data (std430, 64 bytes): the shaders read objects[instances[gl_InstanceIndex]]. The model
 // matrix is stored as its three affine rows (the fourth is 0 0 0 1); the vertex shader derives the
 // normal matrix from cofactors, so the frontend writes half the bytes a mat4 + mat3 would take.
 struct ObjectGpu {
@@ -157,8 +157,10 @@ struct FrameConstants {
 
 struct DrawCommand {
     assets::MeshHandle mesh = assets::kInvalidMesh;
-    std::uint32_t material = 0;     // index into FramePlan::materials
-    std::uint32_t first_object = 0; // index into FramePlan::objects (== firstInstance)
+    std::uint32_t material = 0; // index into FramePlan::materials
+    // Instance i of the draw is FramePlan::objects[FramePlan::instances[first_instance + i]];
+    // first_instance is the draw's firstInstance.
+    std::uint32_t first_instance = 0;
     std::uint32_t instance_count = 1;
     std::uint32_t batched_objects = 1; // objects this one draw covers (instances or a dynamic batch)
     BreakReason break_reason = BreakReason::FirstInPass;
@@ -183,7 +185,10 @@ struct FramePlan {
     int msaa_samples = 1;
     FrameStats stats;
     FrameConstants constants{};
+    // The renderables' objects first (index = the view's renderable index, culled ones included),
+    // then one per dynamic batch, light volume and probe box.
     std::vector<ObjectGpu> objects;
+    std::vector<std::uint32_t> instances; // indices into objects, in draw order (see DrawCommand)
     std::vector<MaterialGpu> materials;
     std::vector<LightGpu> lights;                 // the view's visible lights
     std::vector<ProbeGpu> probes;                 // the view's visible reflection probes

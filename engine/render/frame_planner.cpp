@@ -36,10 +36,11 @@ void add_fullscreen_pass(FramePlan& plan, PassId id) {
 }
 
 // An instance of a full-screen or volume draw: the model places the unit mesh; `material` carries
-// the light (or probe) index the shader reads.
-std::uint32_t add_volume_object(FramePlan& plan, const glm::mat4& model, std::uint32_t payload) {
+// the light (or probe) index the shader reads. Returns the instance's index.
+std::uint32_t add_volume_instance(FramePlan& plan, const glm::mat4& model, std::uint32_t payload) {
+    plan.instances.push_back(static_cast<std::uint32_t>(plan.objects.size()));
     plan.objects.push_back(make_object_gpu(model, payload));
-    return static_cast<std::uint32_t>(plan.objects.size() - 1);
+    return static_cast<std::uint32_t>(plan.instances.size() - 1);
 }
 
 } // namespace
@@ -66,7 +67,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
                         const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out) {
     // Extract.
     const ViewInfo view = extract_view(registry, request.camera, request.aspect);
-    extract_scene(registry, scene_);
+    extract_scene(registry, scene_, out.objects);
     const RenderableSoa& renderables = scene_.renderables;
     const LightSoa& lights = scene_.lights;
 
@@ -76,7 +77,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
     out.stats = FrameStats{};
-    out.objects.clear();
+    out.instances.clear();
     out.materials.clear();
     out.lights.clear();
     out.probes.clear();
@@ -140,7 +141,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
 
     // Classify into queues and sort once.
     classify(materials, view, request);
-    radix_sort(items_, scratch_);
+    radix_sort(items_, sort_scratch_);
 
     // Passes in execution order.
     const bool deferred = request.view.path == RenderingPath::Deferred;
@@ -242,7 +243,7 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
     BatchingInputs inputs{
         scene_.renderables, meshes, attributes_per_vertex_,
         forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>()};
-    BatchOutput output{plan.draws, out.objects, out.batched_vertices, out.batched_indices};
+    BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
 
     // Queue statistics count objects, not draws: additive draws repeat their object.
@@ -266,12 +267,12 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
         }
     }
     if (!forward_lit || scene_.probes.size() == 0) return;
-    // Forward lighting samples up to two probes per object: the batcher wrote the objects in item
-    // order, one per instance (or one per dynamic batch), so walk both together.
+    // Forward lighting samples up to two probes per object: the batcher wrote the instances in item
+    // order, one per item (or one per dynamic batch, its own object), so walk both together.
     std::size_t item = 0;
     for (const DrawCommand& draw : plan.draws) {
         for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
-            ObjectGpu& object = out.objects[draw.first_object + i];
+            ObjectGpu& object = out.objects[out.instances[draw.first_instance + i]];
             const ObjectProbes& probes = object_probes_[range[item + i].index];
             object.probe[0] = probes.count > 0 ? probes.probe[0] : kNoObjectProbe;
             object.probe[1] = probes.count > 1 ? probes.probe[1] : kNoObjectProbe;
@@ -303,7 +304,7 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
         // The unit cube spans [-0.5, 0.5]: scale it to the grown box.
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), grown.center()), grown.max - grown.min);
         DrawCommand draw{kReflectionProbeBox};
-        draw.first_object = add_volume_object(out, model, slot);
+        draw.first_instance = add_volume_instance(out, model, slot);
         draw.break_reason = BreakReason::DifferentVolume;
         pass.draws.push_back(draw);
     }
@@ -319,14 +320,14 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
         draw.mesh = batch.kind == LightVolumeKind::FullScreen ? kFullscreenTriangle
                     : batch.kind == LightVolumeKind::Sphere   ? kLightSphere
                                                               : kLightPyramid;
-        draw.first_object = static_cast<std::uint32_t>(out.objects.size());
+        draw.first_instance = static_cast<std::uint32_t>(out.instances.size());
         draw.instance_count = batch.count;
         draw.batched_objects = batch.count;
         draw.break_reason = first ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
         first = false;
         for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
             const LightVolume& volume = volumes_.volumes[v];
-            add_volume_object(out, volume.model, light_slot_[volume.light]);
+            add_volume_instance(out, volume.model, light_slot_[volume.light]);
         }
         // Volumes that don't cross the near plane first mark the pixels whose geometry lies inside
         // them, then shade only those; the others are shaded directly (back faces or full screen).

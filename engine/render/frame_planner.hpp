@@ -63,7 +63,7 @@ private:
     std::vector<std::uint8_t> attributes_per_vertex_; // per material
     std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
-    std::vector<DrawItem> scratch_;
+    SortScratch sort_scratch_;
     LightVolumeSet volumes_;
     std::vector<std::uint32_t> visible_probes_;
     std::vector<std::uint32_t> probe_order_;

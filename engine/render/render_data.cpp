@@ -3,7 +3,6 @@
 namespace engine::render {
 
 void RenderableSoa::clear() {
-    world.clear();
     world_bounds.clear();
     mesh.clear();
     material.clear();
@@ -11,7 +10,6 @@ void RenderableSoa::clear() {
 }
 
 void RenderableSoa::reserve(std::size_t n) {
-    world.reserve(n);
     world_bounds.reserve(n);
     mesh.reserve(n);
     material.reserve(n);

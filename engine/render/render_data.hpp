@@ -25,9 +25,11 @@ struct ViewInfo {
     bool orthographic = false;
 };
 
-// Renderables (MeshRef + MaterialRef + WorldTransform), all of them before culling.
+// Renderables (MeshRef + MaterialRef + WorldTransform), all of them before culling. Their model
+// matrices are not here: extraction writes them once, already in the GPU's form, as the frame's
+// ObjectGpu array (FramePlan::objects, index = renderable index), which draws then reference by
+// index instead of copying (see extract.hpp).
 struct RenderableSoa {
-    std::vector<glm::mat4> world;            // 64 B
     std::vector<scene::Bounds> world_bounds; // 24 B, AABB in world space
     std::vector<std::uint32_t> mesh;         // 4 B, MeshLibrary index
     std::vector<std::uint32_t> material;     // 4 B, MaterialTable index

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstddef>
 
 #include "engine/core/assert.hpp"
@@ -9,19 +10,12 @@
 namespace engine::render {
 namespace {
 
-constexpr unsigned kDigitBits = 11;
-constexpr std::size_t kBuckets = std::size_t{1} << kDigitBits;
-constexpr std::uint64_t kDigitMask = kBuckets - 1;
-constexpr unsigned kDigitCount = (64 + kDigitBits - 1) / kDigitBits; // 6: the last digit has 9 bits
-// Below this the 6 x 2048 histogram costs more than the sort: insertion sort (stable too).
+// Digits are at most this wide: 8192 buckets (32 KiB of counts each) still sit in L1/L2 while
+// they fill, and 13 bits take a whole 12-bit depth bucket plus a mesh bit in one pass.
+constexpr unsigned kMaxDigitBits = 13;
+constexpr unsigned kMaxDigits = (64 + kMaxDigitBits - 1) / kMaxDigitBits; // 5
+// Below this the histograms cost more than the sort: insertion sort (stable too).
 constexpr std::size_t kInsertionSortMax = 48;
-
-bool is_sorted_by_key(const DrawItem* items, std::size_t n) {
-    for (std::size_t i = 1; i < n; ++i) {
-        if (items[i].key < items[i - 1].key) return false;
-    }
-    return true;
-}
 
 void insertion_sort(DrawItem* items, std::size_t n) {
     for (std::size_t i = 1; i < n; ++i) {
@@ -33,55 +27,96 @@ void insertion_sort(DrawItem* items, std::size_t n) {
     }
 }
 
+struct Digit {
+    unsigned shift;
+    unsigned bits;
+    std::uint64_t mask() const { return (std::uint64_t{1} << bits) - 1; }
+};
+
+// Windows over the bits that differ between keys, lowest first: each starts at the lowest varying
+// bit not covered yet and ends at the highest varying bit within kMaxDigitBits of it. Bits that
+// every key shares need no pass, and a window never spends buckets on constant bits above its
+// last varying one. A frame's keys vary in few places (depth, a few mesh and material bits), so
+// this is usually two passes where fixed 11-bit digits need three.
+unsigned place_digits(std::uint64_t varying, std::array<Digit, kMaxDigits>& digits) {
+    unsigned count = 0;
+    while (varying != 0) {
+        const auto shift = static_cast<unsigned>(std::countr_zero(varying));
+        const std::uint64_t window = (varying >> shift) & ((std::uint64_t{1} << kMaxDigitBits) - 1);
+        const auto bits = static_cast<unsigned>(std::bit_width(window));
+        digits[count++] = {shift, bits};
+        const unsigned end = shift + bits;
+        varying = end >= 64 ? 0 : varying & (~std::uint64_t{0} << end);
+    }
+    return count;
+}
+
 } // namespace
 
-unsigned radix_sort(std::vector<DrawItem>& items, std::vector<DrawItem>& scratch) {
+unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
     const std::size_t n = items.size();
-    if (n < 2 || is_sorted_by_key(items.data(), n)) return 0;
+    if (n < 2) return 0;
+    // One read: already sorted? And which key bits differ between items (set in some, clear in others).
+    std::uint64_t any_set = 0;
+    std::uint64_t all_set = ~std::uint64_t{0};
+    bool sorted = true;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t key = items[i].key;
+        any_set |= key;
+        all_set &= key;
+        sorted &= i == 0 || items[i - 1].key <= key;
+    }
+    if (sorted) return 0;
     if (n <= kInsertionSortMax) {
         insertion_sort(items.data(), n);
         return 1;
     }
 
     ENGINE_ASSERT(n <= 0xFFFFFFFFu, "radix_sort counts items in 32 bits");
-    // All six histograms in one read of the keys; 48 KiB, so it stays in L1/L2 while it fills.
-    std::array<std::array<std::uint32_t, kBuckets>, kDigitCount> counts{};
+    std::array<Digit, kMaxDigits> digits{};
+    const unsigned digit_count = place_digits(any_set ^ all_set, digits);
+    // Every digit's histogram, filled in one more read of the keys. Sized once: capacity stays.
+    std::array<std::uint32_t*, kMaxDigits> counts{};
+    std::size_t buckets = 0;
+    for (unsigned d = 0; d < digit_count; ++d) buckets += std::size_t{1} << digits[d].bits;
+    scratch.counts.assign(buckets, 0);
+    std::uint32_t* next = scratch.counts.data();
+    for (unsigned d = 0; d < digit_count; ++d) {
+        counts[d] = next;
+        next += std::size_t{1} << digits[d].bits;
+    }
     for (std::size_t i = 0; i < n; ++i) {
         const std::uint64_t key = items[i].key;
-        for (unsigned d = 0; d < kDigitCount; ++d) ++counts[d][(key >> (d * kDigitBits)) & kDigitMask];
+        for (unsigned d = 0; d < digit_count; ++d) ++counts[d][(key >> digits[d].shift) & digits[d].mask()];
     }
 
     // Only grows: clear() between frames keeps the capacity, so this allocates once.
-    if (scratch.size() < n) scratch.resize(n);
+    if (scratch.items.size() < n) scratch.items.resize(n);
     DrawItem* source = items.data();
-    DrawItem* target = scratch.data();
-    unsigned passes = 0;
-    for (unsigned d = 0; d < kDigitCount; ++d) {
-        const unsigned shift = d * kDigitBits;
-        std::array<std::uint32_t, kBuckets>& bucket = counts[d];
-        // Every item has the same digit: the pass would copy the array unchanged.
-        if (bucket[(source[0].key >> shift) & kDigitMask] == n) continue;
-
+    DrawItem* target = scratch.items.data();
+    for (unsigned d = 0; d < digit_count; ++d) {
+        const unsigned shift = digits[d].shift;
+        const std::uint64_t mask = digits[d].mask();
+        std::uint32_t* bucket = counts[d];
         std::uint32_t offset = 0;
-        for (std::uint32_t& count : bucket) {
-            const std::uint32_t c = count;
-            count = offset;
+        for (std::size_t b = 0, size = std::size_t{1} << digits[d].bits; b < size; ++b) {
+            const std::uint32_t c = bucket[b];
+            bucket[b] = offset;
             offset += c;
         }
         for (std::size_t i = 0; i < n; ++i) {
             const DrawItem item = source[i];
-            target[bucket[(item.key >> shift) & kDigitMask]++] = item;
+            target[bucket[(item.key >> shift) & mask]++] = item;
         }
         std::swap(source, target);
-        ++passes;
     }
 
     // After an odd number of passes the result sits in scratch: trade the buffers instead of copying.
     if (source != items.data()) {
-        scratch.resize(n); // only ever shrinks here; the extra capacity stays
-        items.swap(scratch);
+        scratch.items.resize(n); // only ever shrinks here; the extra capacity stays
+        items.swap(scratch.items);
     }
-    return passes;
+    return digit_count;
 }
 
 std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, PassId pass) {

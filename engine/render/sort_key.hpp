@@ -218,14 +218,20 @@ constexpr DrawItem make_draw_item(const SortKeyFields& fields, std::uint32_t ind
     return {make_sort_key(fields), index, fields.light};
 }
 
-// Sorts by key, stable (equal keys keep their order), LSD radix with 11-bit digits (6 passes). It
-// returns after one read when the items are already sorted, and skips every digit that all items
-// share (a frame with small ids and few passes leaves whole digits constant). Short arrays get an
-// insertion sort instead, which beats filling the histograms. `scratch` is a buffer it may grow; the
-// result ends in `items`, which may trade its storage with `scratch` (both keep their capacity, so
-// reusing the two vectors every frame allocates nothing). Returns the number of scatter passes it
+// What radix_sort may grow and keeps between calls: reused every frame, it allocates nothing.
+struct SortScratch {
+    std::vector<DrawItem> items;
+    std::vector<std::uint32_t> counts;
+};
+
+// Sorts by key, stable (equal keys keep their order): LSD radix whose digits sit only on the bits
+// that differ between the keys (up to 13 bits a digit, so a frame's keys, varying in depth and a few
+// mesh and material bits, usually take two passes; random 64-bit keys take five). One read finds
+// those bits and returns at once when the items are already sorted; short arrays get an insertion
+// sort instead, which beats filling the histograms. The result ends in `items`, which may trade its
+// storage with scratch.items (both keep their capacity). Returns the number of scatter passes it
 // ran: 0 when already sorted, 1 for an insertion sort.
-unsigned radix_sort(std::vector<DrawItem>& items, std::vector<DrawItem>& scratch);
+unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch);
 
 // The run of `sorted` (sorted by key) that belongs to `pass`; empty when it has none.
 std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, PassId pass);

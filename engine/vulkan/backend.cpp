@@ -1,5 +1,6 @@
 #include "engine/vulkan/backend.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdlib>
@@ -159,6 +160,7 @@ void Backend::Impl::destroy() {
         vkDestroyCommandPool(device, frame.pool, nullptr);
         frame.constants.reset();
         frame.objects.reset();
+        frame.instances.reset();
         frame.materials.reset();
         frame.lights.reset();
         frame.batch_vertices.reset();
@@ -209,12 +211,14 @@ void Backend::Impl::check_deferred_support() {
 void Backend::Impl::create_layouts() {
     VkDevice device = context->device;
     textures = std::make_unique<TextureTable>(*context);
-    // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights (storage).
-    const std::array<VkDescriptorSetLayoutBinding, 4> scene_bindings = {{
+    // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
+    // (storage; a draw's instance i is objects[instances[firstInstance + i]]).
+    const std::array<VkDescriptorSetLayoutBinding, 5> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     VkDescriptorSetLayoutCreateInfo scene_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
@@ -245,7 +249,7 @@ void Backend::Impl::create_layouts() {
     // Per frame slot: the scene set, two post-layout sets and three deferred input sets.
     const std::array<VkDescriptorPoolSize, 3> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3 * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (2 + 3 * kDeferredInputCount) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
@@ -391,18 +395,28 @@ void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
 }
 
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
+    // The shaders index objects with these: one bad index is an Error here, not a read past the buffer.
+    std::uint32_t largest_instance = 0;
+    for (const std::uint32_t object : plan.instances) largest_instance = std::max(largest_instance, object);
+    if (!plan.instances.empty() && largest_instance >= plan.objects.size()) {
+        throw Error("backend: a frame plan instance names object " + std::to_string(largest_instance) + " of " +
+                    std::to_string(plan.objects.size()));
+    }
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
     const VkDeviceSize object_bytes = plan.objects.size() * sizeof(render::ObjectGpu);
+    const VkDeviceSize instance_bytes = plan.instances.size() * sizeof(std::uint32_t);
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
     const VkDeviceSize light_bytes = plan.lights.size() * sizeof(render::LightGpu);
     const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(assets::Vertex);
     const VkDeviceSize index_bytes = plan.batched_indices.size() * sizeof(std::uint32_t);
     ensure_capacity(*context, frame.objects, object_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensure_capacity(*context, frame.instances, instance_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.materials, material_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.lights, light_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_vertices, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_indices, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (object_bytes) std::memcpy(frame.objects.mapped(), plan.objects.data(), object_bytes);
+    if (instance_bytes) std::memcpy(frame.instances.mapped(), plan.instances.data(), instance_bytes);
     if (material_bytes) std::memcpy(frame.materials.mapped(), plan.materials.data(), material_bytes);
     if (light_bytes) std::memcpy(frame.lights.mapped(), plan.lights.data(), light_bytes);
     if (vertex_bytes) std::memcpy(frame.batch_vertices.mapped(), plan.batched_vertices.data(), vertex_bytes);
@@ -416,6 +430,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     const VkDescriptorBufferInfo objects{frame.objects.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
+    const VkDescriptorBufferInfo instances{frame.instances.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorImageInfo hdr{linear_sampler, targets.hdr_color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const auto write = [](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
                           const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
@@ -428,11 +443,12 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
         w.pImageInfo = image;
         return w;
     };
-    const std::array<VkWriteDescriptorSet, 5> writes = {
+    const std::array<VkWriteDescriptorSet, 6> writes = {
         write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
         write(frame.scene_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),
         write(frame.scene_set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &lights, nullptr),
+        write(frame.scene_set, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &instances, nullptr),
         write(frame.post_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &hdr),
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);

@@ -65,6 +65,7 @@ struct FrameSlot {
     bool in_flight = false;
     Buffer constants;      // FrameConstants, host visible
     Buffer objects;        // ObjectGpu[], host visible, grows
+    Buffer instances;      // uint32 per instance: index into objects (FramePlan::instances)
     Buffer materials;      // MaterialGpu[], host visible, grows
     Buffer lights;         // LightGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices

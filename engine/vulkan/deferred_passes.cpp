@@ -117,11 +117,12 @@ void check_deferred_plan(const render::FramePlan& plan) {
 // Light-volume instances carry their light's index in `material`; the shaders index the lights
 // with it, so a bad one is an Error here rather than a read past the buffer.
 void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& pass, const render::DrawCommand& draw) {
-    if (std::size_t(draw.first_object) + draw.instance_count > plan.objects.size()) return; // the recorder says so
-    for (std::uint32_t i = draw.first_object; i < draw.first_object + draw.instance_count; ++i) {
-        if (plan.objects[i].material >= plan.lights.size()) {
+    if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) return; // the recorder says so
+    for (std::uint32_t i = draw.first_instance; i < draw.first_instance + draw.instance_count; ++i) {
+        const std::uint32_t light = plan.objects[plan.instances[i]].material; // instances checked on upload
+        if (light >= plan.lights.size()) {
             throw Error("backend: a light volume in pass " + std::string(render::pass_name(pass.id)) + " names light " +
-                        std::to_string(plan.objects[i].material) + " of " + std::to_string(plan.lights.size()));
+                        std::to_string(light) + " of " + std::to_string(plan.lights.size()));
         }
     }
 }

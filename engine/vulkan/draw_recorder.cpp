@@ -48,9 +48,12 @@ void DrawRecorder::bind_deferred_inputs(VkDescriptorSet set) {
 
 void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand& draw) {
     const std::string pass_name(render::pass_name(pass.id));
-    if (std::size_t(draw.first_object) + draw.instance_count > plan_.objects.size()) {
-        throw Error("backend: a draw in pass " + pass_name + " reads objects past the plan's " +
-                    std::to_string(plan_.objects.size()));
+    // Full-screen passes (final, skybox, post, the sky's reflection) read no object; directional
+    // lights are full-screen triangles that do.
+    const bool reads_objects = draw.mesh != render::kFullscreenTriangle || pass.id == render::PassId::Lights;
+    if (reads_objects && std::size_t(draw.first_instance) + draw.instance_count > plan_.instances.size()) {
+        throw Error("backend: a draw in pass " + pass_name + " reads instances past the plan's " +
+                    std::to_string(plan_.instances.size()));
     }
     if (draw.mirrored != clockwise_) {
         vkCmdSetFrontFace(cmd_, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
@@ -66,7 +69,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
     }
 
     if (draw.mesh == render::kFullscreenTriangle) {
-        vkCmdDraw(cmd_, 3, draw.instance_count, 0, draw.first_object);
+        vkCmdDraw(cmd_, 3, draw.instance_count, 0, draw.first_instance);
         return;
     }
     if (draw.mesh == render::kDynamicBatch) {
@@ -82,7 +85,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
             mesh_ = render::kDynamicBatch;
         }
         vkCmdDrawIndexed(cmd_, draw.index_count, draw.instance_count, draw.first_index,
-                         static_cast<std::int32_t>(draw.vertex_offset), draw.first_object);
+                         static_cast<std::int32_t>(draw.vertex_offset), draw.first_instance);
         return;
     }
 
@@ -104,7 +107,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         vkCmdBindIndexBuffer(cmd_, mesh->indices.handle(), 0, VK_INDEX_TYPE_UINT32);
         mesh_ = draw.mesh;
     }
-    vkCmdDrawIndexed(cmd_, mesh->index_count, draw.instance_count, 0, 0, draw.first_object);
+    vkCmdDrawIndexed(cmd_, mesh->index_count, draw.instance_count, 0, 0, draw.first_instance);
 }
 
 VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear) {

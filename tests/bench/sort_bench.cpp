@@ -69,7 +69,8 @@ std::vector<DrawItem> realistic_items() {
 
 void sort_each_iteration(benchmark::State& state, const std::vector<DrawItem>& input) {
     std::vector<DrawItem> items = input;
-    std::vector<DrawItem> scratch(input.size());
+    SortScratch scratch;
+    scratch.items.resize(input.size());
     for (auto _ : state) {
         state.PauseTiming();
         std::copy(input.begin(), input.end(), items.begin());
@@ -93,7 +94,7 @@ void std_sort_each_iteration(benchmark::State& state, const std::vector<DrawItem
 }
 
 std::vector<DrawItem> sorted(std::vector<DrawItem> items) {
-    std::vector<DrawItem> scratch;
+    SortScratch scratch;
     radix_sort(items, scratch);
     return items;
 }
@@ -122,6 +123,7 @@ void MakeSortKeys(benchmark::State& state) {
 // 100k cubes in a grid, one material, keyed by depth along -Z and sorted as the planner would.
 struct CubeField {
     RenderableSoa renderables;
+    std::vector<ObjectGpu> objects; // one per renderable, as extraction writes them
     assets::MeshLibrary meshes;
     std::vector<std::uint8_t> attributes{3};
     std::vector<DrawItem> items;
@@ -131,8 +133,10 @@ struct CubeField {
         renderables.reserve(item_count);
         for (std::uint32_t i = 0; i < item_count; ++i) {
             const glm::vec3 position(static_cast<float>(i % 316) * 2.0f, 0.0f, -static_cast<float>(i / 316) * 2.0f);
-            renderables.world.push_back(glm::rotate(glm::translate(glm::mat4(1.0f), position),
-                                                    0.01f * static_cast<float>(i % 97), glm::vec3(0.0f, 1.0f, 0.0f)));
+            objects.push_back(
+                make_object_gpu(glm::rotate(glm::translate(glm::mat4(1.0f), position),
+                                            0.01f * static_cast<float>(i % 97), glm::vec3(0.0f, 1.0f, 0.0f)),
+                                0));
             renderables.world_bounds.push_back({});
             renderables.mesh.push_back(0);
             renderables.material.push_back(0);
@@ -151,22 +155,24 @@ struct CubeField {
 void build_each_iteration(benchmark::State& state, const BatchingSettings& settings, bool scattered = false) {
     const CubeField field(scattered);
     std::vector<DrawCommand> draws;
-    std::vector<ObjectGpu> objects;
+    std::vector<ObjectGpu> objects = field.objects;
+    std::vector<std::uint32_t> instances;
     std::vector<assets::Vertex> vertices;
     std::vector<std::uint32_t> indices;
     const BatchingInputs inputs{field.renderables, field.meshes, field.attributes, {}};
     // One frame before timing: what is measured is a steady frame, whose arrays already have their capacity.
-    BatchOutput warm_up{draws, objects, vertices, indices};
+    BatchOutput warm_up{draws, objects, instances, vertices, indices};
     build_draws(field.items, inputs, settings, warm_up);
     for (auto _ : state) {
         // Cleared, not freed: the frame after the first allocates nothing.
         draws.clear();
-        objects.clear();
+        objects.resize(field.objects.size()); // the renderables' own objects stay
+        instances.clear();
         vertices.clear();
         indices.clear();
-        BatchOutput out{draws, objects, vertices, indices};
+        BatchOutput out{draws, objects, instances, vertices, indices};
         build_draws(field.items, inputs, settings, out);
-        benchmark::DoNotOptimize(objects.data());
+        benchmark::DoNotOptimize(instances.data());
         benchmark::ClobberMemory();
     }
     state.counters["draws"] = static_cast<double>(draws.size());

@@ -7,7 +7,8 @@ add_executable(render_frontend_tests
   sort_key_test.cpp
   batching_test.cpp
   quality_tiers_test.cpp
-  forward_lights_test.cpp)
+  forward_lights_test.cpp
+  extract_test.cpp)
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main engine_warnings)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 

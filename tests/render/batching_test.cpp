@@ -32,13 +32,14 @@ struct Scene {
     std::vector<DrawItem> items;
 
     std::vector<DrawCommand> draws;
-    std::vector<ObjectGpu> objects;
+    std::vector<ObjectGpu> objects; // the renderables' own objects first, as extraction writes them
+    std::vector<std::uint32_t> instances;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;
 
     std::uint32_t add(MeshHandle mesh, std::uint32_t material, const glm::mat4& world, std::uint32_t light = kNoLight) {
         const auto index = static_cast<std::uint32_t>(renderables.size());
-        renderables.world.push_back(world);
+        objects.push_back(make_object_gpu(world, material));
         renderables.world_bounds.push_back({});
         renderables.mesh.push_back(mesh);
         renderables.material.push_back(material);
@@ -49,8 +50,22 @@ struct Scene {
 
     void forward(std::uint8_t lights_per_object) { lights_affecting.assign(renderables.size(), lights_per_object); }
 
+    // The object an instance of a draw reads.
+    const ObjectGpu& object_of(const DrawCommand& draw, std::uint32_t instance = 0) const {
+        return objects[instances[draw.first_instance + instance]];
+    }
+
+    // Back to the state before build(): only the renderables' objects.
+    void clear_output() {
+        draws.clear();
+        instances.clear();
+        objects.resize(renderables.size());
+        vertices.clear();
+        indices.clear();
+    }
+
     void build(bool dynamic_batching, bool instancing) {
-        BatchOutput out{draws, objects, vertices, indices};
+        BatchOutput out{draws, objects, instances, vertices, indices};
         build_draws(items, {renderables, meshes, attributes, lights_affecting}, {dynamic_batching, instancing}, out);
     }
 };
@@ -83,7 +98,7 @@ std::vector<Corner> world_triangles(const Scene& s) {
     std::vector<Corner> corners;
     for (const DrawCommand& draw : s.draws) {
         for (std::uint32_t instance = 0; instance < draw.instance_count; ++instance) {
-            const ObjectGpu& object = s.objects[draw.first_object + instance];
+            const ObjectGpu& object = s.object_of(draw, instance);
             const glm::mat3 normals = normal_matrix(object);
             const glm::mat4 model = model_matrix(object);
             const auto emit = [&](const Vertex& v) {
@@ -130,9 +145,13 @@ TEST(Batching, DeferredCubesBatchDynamicallyWithTheUnbatchedGeometry) {
     EXPECT_EQ(draw.instance_count, 1u);
     EXPECT_EQ(draw.index_count, 66u * 36u);
     EXPECT_EQ(batched.vertices.size(), 66u * 24u);
-    ASSERT_EQ(batched.objects.size(), 1u);
-    EXPECT_EQ(model_matrix(batched.objects[0]), glm::mat4(1.0f));
-    EXPECT_EQ(batched.objects[0].material, 0u);
+    // One new object for the batch (identity, the material); the renderables' own stay as they were.
+    ASSERT_EQ(batched.objects.size(), 66u + 1u);
+    ASSERT_EQ(batched.instances.size(), 1u);
+    EXPECT_EQ(batched.instances[0], 66u);
+    EXPECT_EQ(model_matrix(batched.object_of(draw)), glm::mat4(1.0f));
+    EXPECT_EQ(batched.object_of(draw).material, 0u);
+    EXPECT_EQ(model_matrix(batched.objects[40]), placed(40));
     EXPECT_EQ(covered_objects(batched), 66u);
 
     // One vertex by hand: cube 40's vertex 5, by the object's model and normal matrix.
@@ -184,9 +203,13 @@ TEST(Batching, InstancingDrawsTheCubesOnceEvenWithSeveralLights) {
         EXPECT_EQ(draw.mesh, 0u);
         EXPECT_EQ(draw.instance_count, 66u);
         EXPECT_EQ(draw.batched_objects, 66u);
-        EXPECT_EQ(draw.first_object, 0u);
-        ASSERT_EQ(s.objects.size(), 66u);
-        for (int i = 0; i < 66; ++i) EXPECT_EQ(model_matrix(s.objects[static_cast<std::size_t>(i)]), placed(i));
+        EXPECT_EQ(draw.first_instance, 0u);
+        EXPECT_EQ(s.objects.size(), 66u) << "instances refer to the renderables' objects, no copies";
+        ASSERT_EQ(s.instances.size(), 66u);
+        for (std::uint32_t i = 0; i < 66; ++i) {
+            EXPECT_EQ(s.instances[i], i);
+            EXPECT_EQ(model_matrix(s.object_of(draw, i)), placed(static_cast<int>(i)));
+        }
         EXPECT_TRUE(s.vertices.empty()) << "instancing takes precedence over dynamic batching";
     }
 }
@@ -256,7 +279,7 @@ TEST(Batching, MirroredScaleBreaksAndMirroredBatchesKeepOutwardWinding) {
     // agrees with its (outward) vertex normals, and the mirrored tangents flipped handedness.
     for (const DrawCommand& draw : s.draws) {
         ASSERT_EQ(draw.mesh, kDynamicBatch);
-        EXPECT_EQ(glm::determinant(model_matrix(s.objects[draw.first_object])), 1.0f);
+        EXPECT_EQ(glm::determinant(model_matrix(s.object_of(draw))), 1.0f);
         for (std::uint32_t t = 0; t < draw.index_count; t += 3) {
             const Vertex& a = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t]];
             const Vertex& b = s.vertices[draw.vertex_offset + s.indices[draw.first_index + t + 1]];
@@ -279,11 +302,10 @@ TEST(Batching, DifferentMaterialsBreak) {
     EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMaterial);
     EXPECT_EQ(s.draws[0].material, 0u);
     EXPECT_EQ(s.draws[1].material, 1u);
-    EXPECT_EQ(s.objects[s.draws[1].first_object].material, 1u);
+    EXPECT_EQ(s.object_of(s.draws[1]).material, 1u);
 
     // Instanced too.
-    s.draws.clear();
-    s.objects.clear();
+    s.clear_output();
     s.build(true, true);
     ASSERT_EQ(s.draws.size(), 2u);
     EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMaterial);
@@ -328,7 +350,8 @@ TEST(Batching, NoItemsAppendNothing) {
     s.items.clear();
     s.build(true, true);
     EXPECT_TRUE(s.draws.empty());
-    EXPECT_TRUE(s.objects.empty());
+    EXPECT_TRUE(s.instances.empty());
+    EXPECT_EQ(s.objects.size(), 3u);
 }
 
 TEST(Batching, BatchIsFullAt32768Vertices) {
@@ -359,11 +382,13 @@ TEST(Batching, BothSwitchesOffGiveOneDrawPerItem) {
     Scene s = cubes(10);
     s.build(false, false);
     ASSERT_EQ(s.draws.size(), 10u);
-    ASSERT_EQ(s.objects.size(), 10u);
+    ASSERT_EQ(s.instances.size(), 10u);
+    EXPECT_EQ(s.objects.size(), 10u);
     EXPECT_EQ(s.draws[0].break_reason, BreakReason::FirstInPass);
     for (std::uint32_t i = 1; i < 10; ++i) {
         EXPECT_EQ(s.draws[i].break_reason, BreakReason::BatchingDisabled);
-        EXPECT_EQ(s.draws[i].first_object, i);
+        EXPECT_EQ(s.draws[i].first_instance, i);
+        EXPECT_EQ(s.instances[i], i);
         EXPECT_EQ(s.draws[i].mesh, 0u);
     }
     EXPECT_TRUE(s.vertices.empty());
@@ -380,7 +405,7 @@ TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
     EXPECT_EQ(s.draws[0].mesh, kDynamicBatch);
     EXPECT_EQ(s.draws[1].mesh, cube);
     EXPECT_EQ(s.draws[1].batched_objects, 1u);
-    EXPECT_EQ(model_matrix(s.objects[s.draws[1].first_object]), placed(2));
+    EXPECT_EQ(model_matrix(s.object_of(s.draws[1])), placed(2));
     EXPECT_EQ(s.vertices.size(), 48u) << "only the two batched cubes were transformed";
 }
 
@@ -396,8 +421,7 @@ TEST(Batching, DifferentMeshesBatchDynamicallyButNeedTheSameMeshToInstance) {
     EXPECT_EQ(s.draws[0].batched_objects, 3u);
     EXPECT_EQ(s.draws[0].index_count, 36u + 24u + 36u);
 
-    s.draws.clear();
-    s.objects.clear();
+    s.clear_output();
     s.build(false, true); // instancing only
     ASSERT_EQ(s.draws.size(), 3u);
     EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMesh);
@@ -425,9 +449,10 @@ TEST(Batching, InstancingTakesPrecedenceOverDynamicBatching) {
     EXPECT_EQ(covered_objects(s), 6u);
 }
 
-// Over a shuffled mix of everything: objects follow the draws contiguously, every item is covered
-// once, and every index stays inside its batch.
-TEST(Batching, ObjectsAreContiguousAndIndicesInRange) {
+// Over a shuffled mix of everything: instances follow the draws contiguously, each names the
+// renderable's own object or its batch's new one, every item is covered once, and every index stays
+// inside its batch.
+TEST(Batching, InstancesAreContiguousAndIndicesInRange) {
     std::mt19937 rng(21);
     for (const bool dynamic : {false, true}) {
         for (const bool instancing : {false, true}) {
@@ -444,23 +469,27 @@ TEST(Batching, ObjectsAreContiguousAndIndicesInRange) {
             s.forward(1);
             s.lights_affecting[17] = 3;
             // Earlier passes' output stays put: this run appends after it.
-            s.objects.resize(5);
+            s.instances.resize(5);
+            s.objects.resize(2000 + 3);
             s.vertices.resize(7);
             s.indices.resize(9);
             s.draws.resize(2);
             s.build(dynamic, instancing);
 
             EXPECT_EQ(s.draws[2].break_reason, BreakReason::FirstInPass);
-            std::uint32_t next_object = 5;
+            std::uint32_t next_instance = 5;
+            std::uint32_t next_batch_object = 2003;
             std::uint32_t covered = 0;
             for (std::size_t d = 2; d < s.draws.size(); ++d) {
                 const DrawCommand& draw = s.draws[d];
-                ASSERT_EQ(draw.first_object, next_object) << d;
-                next_object += draw.instance_count;
+                ASSERT_EQ(draw.first_instance, next_instance) << d;
+                next_instance += draw.instance_count;
                 covered += draw.batched_objects;
-                ASSERT_EQ(s.objects[draw.first_object].material, draw.material);
+                ASSERT_EQ(s.object_of(draw).material, draw.material);
                 if (draw.mesh == kDynamicBatch) {
                     ASSERT_EQ(draw.instance_count, 1u);
+                    ASSERT_EQ(s.instances[draw.first_instance], next_batch_object++) << "a new object per batch";
+                    ASSERT_EQ(model_matrix(s.object_of(draw)), glm::mat4(1.0f));
                     ASSERT_GE(draw.batched_objects, 2u);
                     ASSERT_GE(draw.vertex_offset, 7u);
                     ASSERT_GE(draw.first_index, 9u);
@@ -472,9 +501,13 @@ TEST(Batching, ObjectsAreContiguousAndIndicesInRange) {
                 } else {
                     ASSERT_EQ(draw.batched_objects, draw.instance_count);
                     ASSERT_LT(draw.mesh, s.meshes.size());
+                    for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
+                        ASSERT_LT(s.instances[draw.first_instance + i], 2000u) << "a renderable's own object";
+                    }
                 }
             }
-            EXPECT_EQ(next_object, s.objects.size());
+            EXPECT_EQ(next_instance, s.instances.size());
+            EXPECT_EQ(next_batch_object, s.objects.size());
             EXPECT_EQ(covered, 2000u);
         }
     }

@@ -10,7 +10,6 @@ namespace {
 
 RenderableSoa one_object_at_origin() {
     RenderableSoa r;
-    r.world.push_back(glm::mat4(1.0f));
     r.world_bounds.push_back({glm::vec3(-0.5f), glm::vec3(0.5f)});
     r.mesh.push_back(0);
     r.material.push_back(0);

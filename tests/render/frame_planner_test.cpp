@@ -139,7 +139,7 @@ TEST(FramePlanner, TransparentObjectsAreDrawnBackToFront) {
     ASSERT_EQ(pass->draws.size(), 3u);
     float previous = 1e9f;
     for (const DrawCommand& draw : pass->draws) {
-        const float z = model_matrix(plan.objects[draw.first_object])[3].z;
+        const float z = model_matrix(plan.objects[plan.instances[draw.first_instance]])[3].z;
         const float distance = 10.0f - z;
         EXPECT_LT(distance, previous);
         previous = distance;
@@ -198,7 +198,8 @@ TEST(FramePlanner, ProbesAreDrawnLargerFirstAndObjectsGetTheirs) {
 
     const FramePlan forward =
         world.plan(RenderingPath::Forward, false, {.dynamic_batching = false, .instancing = false});
-    const ObjectGpu& object = forward.objects[forward.find_pass(PassId::ForwardBase)->draws[0].first_object];
+    const ObjectGpu& object =
+        forward.objects[forward.instances[forward.find_pass(PassId::ForwardBase)->draws[0].first_instance]];
     EXPECT_NE(object.probe[0], kNoObjectProbe);
 }
 
@@ -229,7 +230,13 @@ TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
             const FramePlan plan = world.plan(path, false, {.dynamic_batching = true, .instancing = instancing});
             for (const PassPlan& pass : plan.passes) {
                 for (const DrawCommand& draw : pass.draws) {
-                    EXPECT_LE(draw.first_object + draw.instance_count, plan.objects.size());
+                    const bool reads_objects = draw.mesh != kFullscreenTriangle || pass.id == PassId::Lights;
+                    if (reads_objects) {
+                        ASSERT_LE(draw.first_instance + draw.instance_count, plan.instances.size());
+                        for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
+                            EXPECT_LT(plan.instances[draw.first_instance + i], plan.objects.size());
+                        }
+                    }
                     if (draw.light != kNoLight) EXPECT_LT(draw.light, plan.lights.size());
                     if (draw.mesh == kDynamicBatch) {
                         EXPECT_LE(draw.first_index + draw.index_count, plan.batched_indices.size());

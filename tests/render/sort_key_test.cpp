@@ -288,7 +288,7 @@ TEST(RadixSort, MatchesStableSortOnRandomKeys) {
         SCOPED_TRACE(n);
         std::vector<DrawItem> items = random_items(n, ~0ull, static_cast<std::uint32_t>(n) + 1);
         const std::vector<DrawItem> expected = stable_sorted(items);
-        std::vector<DrawItem> scratch;
+        SortScratch scratch;
         radix_sort(items, scratch);
         expect_same_items(items, expected);
     }
@@ -301,7 +301,7 @@ TEST(RadixSort, IsStableWithManyDuplicateKeys) {
         SCOPED_TRACE(n);
         std::vector<DrawItem> items = random_items(n, mask, 7);
         const std::vector<DrawItem> expected = stable_sorted(items);
-        std::vector<DrawItem> scratch;
+        SortScratch scratch;
         radix_sort(items, scratch);
         expect_same_items(items, expected);
         for (std::size_t i = 1; i < items.size(); ++i) {
@@ -316,10 +316,10 @@ TEST(RadixSort, ReturnsAtOnceWhenAlreadySorted) {
     std::vector<DrawItem> items = stable_sorted(random_items(1000, ~0ull, 3));
     const std::vector<DrawItem> before = items;
     const DrawItem* storage = items.data();
-    std::vector<DrawItem> scratch;
+    SortScratch scratch;
     EXPECT_EQ(radix_sort(items, scratch), 0u);
     EXPECT_EQ(items.data(), storage);
-    EXPECT_EQ(scratch.capacity(), 0u) << "no scratch needed for sorted input";
+    EXPECT_EQ(scratch.items.capacity(), 0u) << "no scratch needed for sorted input";
     expect_same_items(items, before);
 
     std::vector<DrawItem> equal_keys = random_items(1000, 0, 4);
@@ -328,7 +328,7 @@ TEST(RadixSort, ReturnsAtOnceWhenAlreadySorted) {
 }
 
 TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
-    std::vector<DrawItem> scratch;
+    SortScratch scratch;
     // Keys differing only in the lowest digit: one pass.
     std::vector<DrawItem> low = random_items(1000, 0x7FFull, 5);
     for (DrawItem& item : low) item.key |= 0xABCull << 40; // the same high bits everywhere
@@ -340,26 +340,35 @@ TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
     const auto two_expected = stable_sorted(two);
     EXPECT_EQ(radix_sort(two, scratch), 2u);
     expect_same_items(two, two_expected);
-    // Random 64-bit keys: all six.
+    // Random 64-bit keys: five 13-bit digits cover them.
     std::vector<DrawItem> all = random_items(1000, ~0ull, 7);
-    EXPECT_EQ(radix_sort(all, scratch), 6u);
+    const auto all_expected = stable_sorted(all);
+    EXPECT_EQ(radix_sort(all, scratch), 5u);
+    expect_same_items(all, all_expected);
+    // A 12-bit depth and a mesh bit right above it, a few material bits far above: two passes
+    // (fixed digits would need three), the first 13 bits wide.
+    std::vector<DrawItem> frame = random_items(1000, 0x1FFFull | (0x7ull << 28), 8);
+    const auto frame_expected = stable_sorted(frame);
+    EXPECT_EQ(radix_sort(frame, scratch), 2u);
+    expect_same_items(frame, frame_expected);
 }
 
 TEST(RadixSort, SortsReversedInputAndReusesBuffers) {
     std::vector<DrawItem> items = stable_sorted(random_items(10'000, ~0ull, 8));
     std::reverse(items.begin(), items.end());
     const auto expected = stable_sorted(items);
-    std::vector<DrawItem> scratch(25'000); // larger than needed: may shrink in size, keeps capacity
+    SortScratch scratch;
+    scratch.items.resize(25'000); // larger than needed: may shrink in size, keeps capacity
     radix_sort(items, scratch);
     expect_same_items(items, expected);
 
     // Frame after frame with the same two vectors: no allocation once both have grown.
-    const std::size_t capacity = std::max(items.capacity(), scratch.capacity());
+    const std::size_t capacity = std::max(items.capacity(), scratch.items.capacity());
     for (std::uint32_t frame = 0; frame < 5; ++frame) {
         items = random_items(10'000, ~0ull, 100 + frame);
         items.reserve(capacity);
         const DrawItem* a = items.data();
-        const DrawItem* b = scratch.data();
+        const DrawItem* b = scratch.items.data();
         radix_sort(items, scratch);
         EXPECT_TRUE(items.data() == a || items.data() == b);
         EXPECT_TRUE(std::is_sorted(items.begin(), items.end(),
@@ -382,7 +391,7 @@ TEST(RadixSort, SortsRealKeysIntoPassOrder) {
         items.push_back(make_draw_item(f, i));
     }
     const auto expected = stable_sorted(items);
-    std::vector<DrawItem> scratch;
+    SortScratch scratch;
     radix_sort(items, scratch);
     expect_same_items(items, expected);
     std::size_t total = 0;

@@ -34,6 +34,12 @@ void upload_cube(Backend& backend) {
 }
 
 // A sky-only frame: the smallest plan that touches the whole output.
+// Appends an object and the instance that draws it (instance i of the plan = object i here).
+void add_instance(render::FramePlan& plan, const render::ObjectGpu& object) {
+    plan.instances.push_back(static_cast<std::uint32_t>(plan.objects.size()));
+    plan.objects.push_back(object);
+}
+
 render::FramePlan sky_plan(bool hdr) {
     render::FramePlan plan;
     plan.hdr = hdr;
@@ -95,7 +101,7 @@ TEST(Backend, DrawsUploadedMeshes) {
     Backend backend(headless(16, 16));
     upload_cube(backend);
     render::FramePlan plan = sky_plan(false);
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(1.0f);
     // A view-projection that maps the cube to the middle half of the screen, inside the depth range;
@@ -123,7 +129,7 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     backend.upload_textures(std::vector<assets::TextureAsset>{green});
 
     render::FramePlan plan = sky_plan(false);
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     render::MaterialGpu material{glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 0.0f, 0.0f, 0.5f, 0};
     material.albedo_texture = render::kFirstSceneTexture; // scene texture 0
     plan.materials.push_back(material);
@@ -149,7 +155,7 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
 render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
     render::FramePlan plan = sky_plan(hdr);
     plan.path = path;
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(0.2f);
     plan.constants.view_projection = glm::mat4(0.5f);
@@ -168,7 +174,7 @@ render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
         return plan;
     }
     // The light's instance: model unused, `material` = its index in plan.lights.
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     render::DrawCommand light{render::kFullscreenTriangle, 0, 1, 1, 1};
     std::vector<render::PassPlan> deferred = {{render::PassId::GBuffer, {cube}}, {render::PassId::Lights, {light}}};
     if (!hdr) deferred.push_back({render::PassId::Final, {render::DrawCommand{render::kFullscreenTriangle}}});
@@ -227,9 +233,18 @@ TEST(Backend, APlanWithAMeshThatWasNeverUploadedIsAClearError) {
     Backend backend(headless(8, 8));
     render::FramePlan plan = sky_plan(false);
     plan.objects.resize(1);
+    plan.instances.resize(1);
     plan.materials.resize(1);
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{7, 0, 0, 1, 1}}});
     testing::expect_error_containing([&] { backend.render(plan); }, "mesh 7");
+}
+
+TEST(Backend, AnInstanceNamingAMissingObjectIsAClearError) {
+    Backend backend(headless(8, 8));
+    upload_cube(backend);
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Forward, false);
+    plan.instances[0] = 9;
+    testing::expect_error_containing([&] { backend.render(plan); }, "object 9 of 1");
 }
 
 TEST(Backend, AMissingShaderFolderNamesThePath) {

@@ -1,0 +1,123 @@
+// Extraction without a device: what extract_scene copies out of the ECS, on both of its paths (the
+// dense walk when the storages line up, the view otherwise), against the scene module's own maths.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include <glm/ext/matrix_transform.hpp>
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "engine/render/extract.hpp"
+#include "engine/scene/bounds.hpp"
+#include "engine/scene/material.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/transform.hpp"
+
+namespace engine::render {
+namespace {
+
+struct Expected {
+    ecs::Entity entity;
+    glm::mat4 world;
+    scene::Bounds local;
+    std::uint32_t mesh;
+    std::uint32_t material;
+};
+
+// Rotations, non-uniform and mirroring scales and translations, so every column of the matrix
+// matters for the box.
+glm::mat4 random_world(std::mt19937& rng) {
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), glm::vec3(unit(rng), unit(rng), unit(rng)) * 50.0f);
+    m = glm::rotate(m, unit(rng) * 3.0f, glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + 0.01f));
+    glm::vec3 scale(1.0f + 2.0f * std::abs(unit(rng)), 0.2f + std::abs(unit(rng)), 1.5f);
+    if (rng() % 4 == 0) scale.y = -scale.y; // mirrored
+    return glm::scale(m, scale);
+}
+
+// `renderables` entities with MeshRef, MaterialRef and WorldTransform, plus lights that take world
+// transforms too. `interleaved` adds components in a different order per storage, so the dense
+// arrays don't line up and extraction must take the view.
+std::vector<Expected> make_world(ecs::Registry& registry, int renderables, bool interleaved) {
+    std::mt19937 rng(5);
+    std::vector<Expected> expected;
+    for (int i = 0; i < renderables; ++i) {
+        const ecs::Entity e = registry.create();
+        Expected x{e,
+                   random_world(rng),
+                   {glm::vec3(-0.5f, -1.0f, -0.25f), glm::vec3(0.5f, 2.0f, 0.75f)},
+                   static_cast<std::uint32_t>(i % 3),
+                   static_cast<std::uint32_t>(i % 5)};
+        if (i % 7 == 3) x.local = scene::Bounds::empty(); // a mesh without vertices
+        expected.push_back(x);
+    }
+    const auto add_world = [&](const Expected& x) { registry.emplace<scene::WorldTransform>(x.entity, x.world); };
+    if (interleaved) {
+        for (auto it = expected.rbegin(); it != expected.rend(); ++it) add_world(*it);
+    }
+    for (const Expected& x : expected) {
+        registry.emplace<scene::MeshRef>(x.entity, scene::MeshRef{{x.mesh}, x.local});
+        registry.emplace<scene::MaterialRef>(x.entity, scene::MaterialRef{{x.material}});
+        if (!interleaved) add_world(x);
+    }
+    return expected;
+}
+
+void expect_extracted(const std::vector<Expected>& expected, const ExtractedScene& scene,
+                      const std::vector<ObjectGpu>& objects, bool same_order) {
+    const RenderableSoa& r = scene.renderables;
+    ASSERT_EQ(r.size(), expected.size());
+    ASSERT_EQ(objects.size(), expected.size());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        // The view walks the smallest storage back to front; find the entity by its mesh + material.
+        const Expected& x = same_order ? expected[i] : expected[expected.size() - 1 - i];
+        SCOPED_TRACE(i);
+        EXPECT_EQ(r.mesh[i], x.mesh);
+        EXPECT_EQ(r.material[i], x.material);
+        EXPECT_EQ(objects[i].material, x.material);
+        EXPECT_EQ(objects[i].probe[0], kNoObjectProbe);
+        EXPECT_EQ(model_matrix(objects[i]), x.world);
+        EXPECT_EQ(r.mirrored[i] != 0, glm::determinant(glm::mat3(x.world)) < 0.0f);
+        const scene::Bounds box = scene::transform_bounds(x.local, x.world);
+        if (x.local.is_empty()) {
+            EXPECT_TRUE(r.world_bounds[i].is_empty());
+            continue;
+        }
+        for (int axis = 0; axis < 3; ++axis) {
+            EXPECT_NEAR(r.world_bounds[i].min[axis], box.min[axis], 1e-4f) << axis;
+            EXPECT_NEAR(r.world_bounds[i].max[axis], box.max[axis], 1e-4f) << axis;
+        }
+    }
+}
+
+// The dense walk (storages line up) and the view (they don't) give the same columns.
+TEST(Extract, ObjectsBoxesAndIdsMatchTheSceneOnBothPaths) {
+    for (const bool interleaved : {false, true}) {
+        SCOPED_TRACE(interleaved ? "view" : "dense arrays");
+        ecs::Registry registry;
+        const std::vector<Expected> expected = make_world(registry, 300, interleaved);
+        ExtractedScene scene;
+        std::vector<ObjectGpu> objects;
+        extract_scene(registry, scene, objects);
+        expect_extracted(expected, scene, objects, !interleaved);
+    }
+}
+
+TEST(Extract, AShrinkingSceneLeavesNoStaleEntries) {
+    ecs::Registry registry;
+    std::vector<Expected> expected = make_world(registry, 50, false);
+    ExtractedScene scene;
+    std::vector<ObjectGpu> objects;
+    extract_scene(registry, scene, objects);
+    for (int i = 0; i < 20; ++i) {
+        registry.destroy(expected.back().entity);
+        expected.pop_back();
+    }
+    extract_scene(registry, scene, objects);
+    expect_extracted(expected, scene, objects, true);
+}
+
+} // namespace
+} // namespace engine::render
