@@ -109,7 +109,7 @@ struct OpenDraw {
 class DrawBuilder {
 public:
     DrawBuilder(const BatchingInputs& in, const BatchingSettings& settings, BatchOutput& out)
-        : in_(in), settings_(settings), out_(out) {}
+        : in_(in), settings_(settings), out_(out), ids_in_keys_(in.keys_hold_ids) {}
 
     void build(std::span<const DrawItem> sorted) {
         const std::size_t n = sorted.size();
@@ -144,6 +144,19 @@ public:
 
 private:
     MergeKey key_of(const DrawItem& item) const {
+        if (ids_in_keys_ && !sorts_back_to_front(key_queue(item.key))) {
+            // The sorted keys already hold the ids whole: no lookups by index, which would read
+            // three arrays in the sort's (random) order.
+            namespace opaque = key_layout::opaque;
+            const MergeKey decoded{static_cast<std::uint32_t>(opaque::kMesh.decode(item.key)),
+                                   static_cast<std::uint32_t>(opaque::kMaterial.decode(item.key)), item.light,
+                                   static_cast<std::uint8_t>(opaque::kWinding.decode(item.key))};
+            ENGINE_ASSERT(decoded.mesh == in_.renderables.mesh[item.index] &&
+                              decoded.material == in_.renderables.material[item.index] &&
+                              decoded.mirrored == in_.renderables.mirrored[item.index],
+                          "a sort key must hold its item's ids");
+            return decoded;
+        }
         const RenderableSoa& r = in_.renderables;
         return {r.mesh[item.index], r.material[item.index], item.light, r.mirrored[item.index]};
     }
@@ -258,6 +271,7 @@ private:
     const BatchingInputs& in_;
     const BatchingSettings& settings_;
     BatchOutput& out_;
+    bool ids_in_keys_;
     OpenDraw open_;
 };
 

@@ -56,7 +56,19 @@ struct BatchingInputs {
     // Per renderable: how many per-pixel lights light it (forward path). Empty = deferred, where no
     // light limit applies.
     std::span<const std::uint8_t> lights_affecting;
+    // True when the items' keys were made by make_sort_key from the renderables' own ids and every
+    // mesh and material id fits the opaque layout's fields whole (ids_fit_opaque_key): batching
+    // then reads opaque items' ids from the sorted keys instead of from the renderables by index,
+    // which in the sort's order is a cache miss each.
+    bool keys_hold_ids = false;
 };
+
+// Whether mesh and material ids below these counts fit the opaque key layout unshortened.
+constexpr bool ids_fit_opaque_key(std::size_t mesh_count, std::size_t material_count) {
+    namespace opaque = key_layout::opaque;
+    return mesh_count <= (opaque::kMesh.mask >> opaque::kMesh.shift) + 1 &&
+           material_count <= (opaque::kMaterial.mask >> opaque::kMaterial.shift) + 1;
+}
 
 // Appended to, never cleared, so several passes fill one plan's arrays (objects, batched geometry)
 // while each pass has its own draws.

@@ -48,8 +48,8 @@ struct RenderableColumns {
 // One renderable: its GPU object, world box, ids and winding. The SSE path does the box on the
 // matrix columns four lanes at a time (the scalar form is world_box above), reusing the columns the
 // object write loads: extraction is the frontend's largest step, once per renderable per frame.
-inline void extract_renderable(const scene::MeshRef& mesh, std::uint32_t material, const glm::mat4& m,
-                               const RenderableColumns& out, std::size_t n) {
+[[gnu::always_inline]] inline void extract_renderable(const scene::MeshRef& mesh, std::uint32_t material,
+                                                      const glm::mat4& m, const RenderableColumns& out, std::size_t n) {
     out.mesh[n] = mesh.mesh.id;
     out.material[n] = material;
     // A negative determinant mirrors the mesh, which flips its triangles' winding.
@@ -85,7 +85,7 @@ inline void extract_renderable(const scene::MeshRef& mesh, std::uint32_t materia
     const __m128 max_x_min_z = _mm_shuffle_ps(box_max, box_min, _MM_SHUFFLE(2, 2, 0, 0)); // max.x max.x min.z min.z
     _mm_storeu_ps(bounds, _mm_shuffle_ps(box_min, max_x_min_z, _MM_SHUFFLE(0, 2, 1, 0))); // min.xyz max.x
     _mm_storel_pi(reinterpret_cast<__m64*>(bounds + 4), _mm_shuffle_ps(box_max, box_max, _MM_SHUFFLE(3, 3, 2, 1)));
-    write_object_gpu(&out.objects[n], m, material);
+    write_object_gpu<true>(&out.objects[n], m, material);
 #else
     write_object_gpu(&out.objects[n], m, material);
     out.bounds[n] = world_box(mesh.local_bounds, m);
@@ -126,6 +126,9 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
             extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
         }
         n = mesh.size();
+#if defined(__SSE2__)
+        _mm_sfence(); // the streaming object stores are ordered before anything after extraction
+#endif
     } else {
         renderables.each(
             [&](const scene::MeshRef& mesh, const scene::MaterialRef& material, const scene::WorldTransform& world) {

@@ -71,7 +71,7 @@ std::string_view mesh_label(assets::MeshHandle mesh);
 // GPU-ready per-object data (std430, 64 bytes): the shaders read objects[instances[gl_InstanceIndex]]. The model
 // matrix is stored as its three affine rows (the fourth is 0 0 0 1); the vertex shader derives the
 // normal matrix from cofactors, so the frontend writes half the bytes a mat4 + mat3 would take.
-struct ObjectGpu {
+struct alignas(16) ObjectGpu { // aligned for 16-byte (streaming) stores; std430 layout unchanged
     glm::vec4 model_rows[3];
     std::uint32_t material;
     std::uint32_t probe[2]; // reflection probes for forward lighting (kNoObjectProbe = the sky)

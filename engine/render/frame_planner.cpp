@@ -140,7 +140,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
 
     // Classify into queues and sort once.
-    classify(materials, view, request);
+    classify(materials, meshes.size(), view, request);
     radix_sort(items_, sort_scratch_);
 
     // Passes in execution order.
@@ -170,7 +170,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
 }
 
-void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInfo& view, const PlanRequest& request) {
+void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t mesh_count, const ViewInfo& view,
+                            const PlanRequest& request) {
     const RenderableSoa& renderables = scene_.renderables;
     const bool deferred = request.view.path == RenderingPath::Deferred;
     const std::span<const scene::Material> table = materials.materials();
@@ -198,6 +199,11 @@ void FramePlanner::classify(const scene::MaterialTable& materials, const ViewInf
             throw Error("frame plan", "renderable " + std::to_string(object) + " uses material " +
                                           std::to_string(material) + ", but the table holds " +
                                           std::to_string(table.size()));
+        }
+        if (renderables.mesh[object] >= mesh_count) {
+            throw Error("frame plan", "renderable " + std::to_string(object) + " uses mesh " +
+                                          std::to_string(renderables.mesh[object]) + ", but the library holds " +
+                                          std::to_string(mesh_count));
         }
         const scene::Material& m = table[material];
         const RenderQueue queue = queue_for(m.mode);
@@ -242,7 +248,8 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
     PassPlan& plan = add_pass(out, pass);
     BatchingInputs inputs{
         scene_.renderables, meshes, attributes_per_vertex_,
-        forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>()};
+        forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>(),
+        ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
     BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
 

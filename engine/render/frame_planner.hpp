@@ -41,13 +41,15 @@ struct PlanRequest {
 
 class FramePlanner {
 public:
-    // Throws engine::Error when the camera lacks its components or a renderable names a material
-    // the table does not hold. WorldTransforms must be up to date (update_world_transforms).
+    // Throws engine::Error when the camera lacks its components or a visible renderable names a
+    // material the table or a mesh the library does not hold. WorldTransforms must be up to date
+    // (update_world_transforms).
     void plan(const ecs::Registry& registry, const scene::MaterialTable& materials, const assets::MeshLibrary& meshes,
               const PlanRequest& request, FramePlan& out);
 
 private:
-    void classify(const scene::MaterialTable& materials, const ViewInfo& view, const PlanRequest& request);
+    void classify(const scene::MaterialTable& materials, std::size_t mesh_count, const ViewInfo& view,
+                  const PlanRequest& request);
     void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request, bool forward_lit,
                            FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);

@@ -11,9 +11,11 @@ namespace engine::render {
 namespace {
 
 // Digits are at most this wide: 8192 buckets (32 KiB of counts each) still sit in L1/L2 while
-// they fill, and 13 bits take a whole 12-bit depth bucket plus a mesh bit in one pass.
+// they fill, and 13 bits take a whole 12-bit depth bucket plus a mesh bit in one pass. Fewer items
+// get narrower digits (digit_bits_for): clearing and summing buckets must not cost more than the items.
 constexpr unsigned kMaxDigitBits = 13;
-constexpr unsigned kMaxDigits = (64 + kMaxDigitBits - 1) / kMaxDigitBits; // 5
+constexpr unsigned kMinDigitBits = 8;
+constexpr unsigned kMaxDigits = (64 + kMinDigitBits - 1) / kMinDigitBits; // 8
 // Below this the histograms cost more than the sort: insertion sort (stable too).
 constexpr std::size_t kInsertionSortMax = 48;
 
@@ -38,11 +40,11 @@ struct Digit {
 // every key shares need no pass, and a window never spends buckets on constant bits above its
 // last varying one. A frame's keys vary in few places (depth, a few mesh and material bits), so
 // this is usually two passes where fixed 11-bit digits need three.
-unsigned place_digits(std::uint64_t varying, std::array<Digit, kMaxDigits>& digits) {
+unsigned place_digits(std::uint64_t varying, unsigned max_bits, std::array<Digit, kMaxDigits>& digits) {
     unsigned count = 0;
     while (varying != 0) {
         const auto shift = static_cast<unsigned>(std::countr_zero(varying));
-        const std::uint64_t window = (varying >> shift) & ((std::uint64_t{1} << kMaxDigitBits) - 1);
+        const std::uint64_t window = (varying >> shift) & ((std::uint64_t{1} << max_bits) - 1);
         const auto bits = static_cast<unsigned>(std::bit_width(window));
         digits[count++] = {shift, bits};
         const unsigned end = shift + bits;
@@ -74,7 +76,9 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
 
     ENGINE_ASSERT(n <= 0xFFFFFFFFu, "radix_sort counts items in 32 bits");
     std::array<Digit, kMaxDigits> digits{};
-    const unsigned digit_count = place_digits(any_set ^ all_set, digits);
+    // About twice as many buckets as items at most (1000 items: 11 bits, 100k: 13).
+    const unsigned max_bits = std::clamp(static_cast<unsigned>(std::bit_width(n)) + 1, kMinDigitBits, kMaxDigitBits);
+    const unsigned digit_count = place_digits(any_set ^ all_set, max_bits, digits);
     // Every digit's histogram, filled in one more read of the keys. Sized once: capacity stays.
     std::array<std::uint32_t*, kMaxDigits> counts{};
     std::size_t buckets = 0;

@@ -225,8 +225,9 @@ struct SortScratch {
 };
 
 // Sorts by key, stable (equal keys keep their order): LSD radix whose digits sit only on the bits
-// that differ between the keys (up to 13 bits a digit, so a frame's keys, varying in depth and a few
-// mesh and material bits, usually take two passes; random 64-bit keys take five). One read finds
+// that differ between the keys (up to 13 bits a digit at 4096 items and more, so a frame's keys,
+// varying in depth and a few mesh and material bits, usually take two passes; random 64-bit keys
+// take five; smaller arrays get narrower digits). One read finds
 // those bits and returns at once when the items are already sorted; short arrays get an insertion
 // sort instead, which beats filling the histograms. The result ends in `items`, which may trade its
 // storage with scratch.items (both keep their capacity). Returns the number of scatter passes it

@@ -220,6 +220,18 @@ TEST(FramePlanner, AMaterialNotInTheTableIsAClearError) {
     }
 }
 
+TEST(FramePlanner, AMeshNotInTheLibraryIsAClearError) {
+    SmallWorld world;
+    const ecs::Entity object = world.add_object(glm::vec3(0));
+    world.registry.get<scene::MeshRef>(object).mesh = scene::MeshHandle{70000}; // past the key's 16 bits too
+    try {
+        world.plan(RenderingPath::Deferred);
+        FAIL();
+    } catch (const Error& error) {
+        EXPECT_NE(std::string(error.what()).find("mesh 70000"), std::string::npos) << error.what();
+    }
+}
+
 TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
     SmallWorld world;
     for (int i = 0; i < 20; ++i) world.add_object(glm::vec3(float(i % 5) - 2.0f, float(i / 5) - 2.0f, 0));

@@ -340,14 +340,18 @@ TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
     const auto two_expected = stable_sorted(two);
     EXPECT_EQ(radix_sort(two, scratch), 2u);
     expect_same_items(two, two_expected);
-    // Random 64-bit keys: five 13-bit digits cover them.
+    // Random 64-bit keys over 1000 items: 11-bit digits (about twice the items in buckets), six.
     std::vector<DrawItem> all = random_items(1000, ~0ull, 7);
     const auto all_expected = stable_sorted(all);
-    EXPECT_EQ(radix_sort(all, scratch), 5u);
+    EXPECT_EQ(radix_sort(all, scratch), 6u);
     expect_same_items(all, all_expected);
-    // A 12-bit depth and a mesh bit right above it, a few material bits far above: two passes
-    // (fixed digits would need three), the first 13 bits wide.
-    std::vector<DrawItem> frame = random_items(1000, 0x1FFFull | (0x7ull << 28), 8);
+    // 10'000 items get 13-bit digits: random keys take five, and a 12-bit depth with a mesh bit
+    // right above it and a few material bits far above take two (fixed digits would need three).
+    std::vector<DrawItem> many = random_items(10'000, ~0ull, 9);
+    const auto many_expected = stable_sorted(many);
+    EXPECT_EQ(radix_sort(many, scratch), 5u);
+    expect_same_items(many, many_expected);
+    std::vector<DrawItem> frame = random_items(10'000, 0x1FFFull | (0x7ull << 28), 8);
     const auto frame_expected = stable_sorted(frame);
     EXPECT_EQ(radix_sort(frame, scratch), 2u);
     expect_same_items(frame, frame_expected);
