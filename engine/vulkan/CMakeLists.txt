@@ -1,3 +1,12 @@
+# GLSL -> SPIR-V with the glslang library (shader hot reload): no Vulkan, so its tests need no device.
+# Debian 12's glslang config names Threads::Threads without finding it itself.
+find_package(Threads REQUIRED)
+find_package(glslang REQUIRED CONFIG)
+add_library(engine_shader_compiler shader_compiler.cpp)
+target_link_libraries(engine_shader_compiler
+  PUBLIC engine_core
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits engine_warnings)
+
 # The only module that includes Vulkan headers.
 add_library(engine_vulkan
   vk_common.cpp
@@ -12,6 +21,8 @@ add_library(engine_vulkan
   backend.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
-  PRIVATE engine_platform Vulkan::Vulkan glfw engine_warnings)
-target_compile_definitions(engine_vulkan PRIVATE ENGINE_DEFAULT_SHADER_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
+  PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_warnings)
+target_compile_definitions(engine_vulkan PRIVATE
+  ENGINE_DEFAULT_SHADER_DIR="${ENGINE_SHADER_OUTPUT_DIR}"
+  ENGINE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(engine_vulkan engine_shaders)

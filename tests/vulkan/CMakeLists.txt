@@ -13,3 +13,11 @@ add_test(NAME demo_window_30_frames
          COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:demo> --frames 30 --size 320x180
                  --screenshot ${ENGINE_TEST_OUTPUT_DIR}/demo_window.png)
 set_tests_properties(demo_window_30_frames PROPERTIES LABELS "render;window")
+
+# The glslang-library compiler and the shader folder watcher: CPU only, no device.
+add_executable(shader_compiler_tests shader_compiler_tests.cpp)
+target_link_libraries(shader_compiler_tests
+  PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main engine_warnings)
+target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
+add_dependencies(shader_compiler_tests engine_shaders)
+gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
