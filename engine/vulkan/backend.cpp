@@ -19,9 +19,18 @@
 #ifndef ENGINE_DEFAULT_SHADER_DIR
 #define ENGINE_DEFAULT_SHADER_DIR "shaders"
 #endif
+#ifndef ENGINE_SHADER_SOURCE_DIR
+#define ENGINE_SHADER_SOURCE_DIR "shaders"
+#endif
 
 namespace engine::vulkan {
 namespace {
+
+// Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA) and the
+// three deferred input sets.
+constexpr std::uint32_t kSetsPerFrame = 6;
+// How often render() looks at the watched shader files: often enough to feel immediate.
+constexpr std::chrono::milliseconds kShaderPollInterval{250};
 
 std::string default_shader_dir() {
     if (const char* env = std::getenv("ENGINE_SHADER_DIR"); env && *env) return env;
@@ -97,6 +106,7 @@ VkSampler make_sampler(VkDevice device, VkFilter filter) {
 
 Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts.debug_view), fxaa(opts.fxaa) {
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
+    shaders = ShaderStore(shader_dir);
     headless_extent = {opts.width, opts.height};
     if (!opts.window && (opts.width == 0 || opts.height == 0)) {
         throw Error("backend: headless output size " + std::to_string(opts.width) + "x" + std::to_string(opts.height) +
@@ -106,6 +116,7 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts
     ContextOptions context_options;
     context_options.validation = opts.validation;
     context_options.device_preference = opts.device_preference;
+    context_options.validation_error_count = opts.validation_error_count;
     if (opts.window) {
         std::uint32_t count = 0;
         const char** names = glfwGetRequiredInstanceExtensions(&count);
@@ -249,7 +260,7 @@ void Backend::Impl::create_layouts() {
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (2 + 3 * kDeferredInputCount) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = 6 * kFramesInFlight;
+    pool_info.maxSets = kSetsPerFrame * kFramesInFlight;
     pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
     pool_info.pPoolSizes = sizes.data();
     VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool));
@@ -293,7 +304,7 @@ void Backend::Impl::create_pipelines() {
     resolve.cull = VK_CULL_MODE_NONE;
     resolve.depth_test = false;
     resolve.depth_write = false;
-    post = Pipeline(context->device, shader_dir, resolve);
+    post = Pipeline(*context, shaders, resolve);
 }
 
 void Backend::Impl::create_frame_slots() {
@@ -313,10 +324,10 @@ void Backend::Impl::create_frame_slots() {
         VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &frame.image_acquired));
 
-        const std::array<VkDescriptorSetLayout, 6> layouts = {scene_set_layout,    post_set_layout,
-                                                              post_set_layout,     deferred_set_layout,
-                                                              deferred_set_layout, deferred_set_layout};
-        std::array<VkDescriptorSet, 6> sets{};
+        const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {scene_set_layout,    post_set_layout,
+                                                                          post_set_layout,     deferred_set_layout,
+                                                                          deferred_set_layout, deferred_set_layout};
+        std::array<VkDescriptorSet, kSetsPerFrame> sets{};
         VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         set_alloc.descriptorPool = descriptor_pool;
         set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
@@ -501,6 +512,47 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
+bool Backend::Impl::reload_changed_shaders() {
+    const std::optional<ShaderWatcher::Update> update = shader_watcher->poll();
+    if (!update) return false;
+    if (!update->error.empty()) {
+        reload_status.error = update->error; // the last good code and pipelines stay
+        return false;
+    }
+    // Every pipeline that uses a changed shader is built from the new code before anything is
+    // swapped, so a failure leaves the old set whole.
+    ShaderStore next = shaders;
+    next.replace(update->shaders);
+    std::vector<std::pair<Pipeline*, Pipeline>> rebuilt;
+    try {
+        for_each_pipeline([&](Pipeline& pipeline) {
+            for (const auto& [name, code] : update->shaders) {
+                if (!pipeline.uses_shader(name)) continue;
+                rebuilt.emplace_back(&pipeline, Pipeline(*context, next, pipeline.desc()));
+                break;
+            }
+        });
+    } catch (const Error& error) {
+        reload_status.error =
+            std::string("shader reload: a pipeline could not be rebuilt, the old ones stay: ") + error.what();
+        return false;
+    }
+    // The old pipelines go with the most recently submitted frame: its fence covers every frame in
+    // flight that may still use them, and frames recorded from now on use the new ones.
+    FrameSlot& latest = frames[(frame_index + kFramesInFlight - 1) % kFramesInFlight];
+    for (auto& [slot, fresh] : rebuilt) {
+        latest.retired.retire(std::move(*slot));
+        *slot = std::move(fresh);
+    }
+    shaders = std::move(next);
+    shader_watcher->accept();
+    reload_status.generation += 1;
+    reload_status.error.clear();
+    reload_status.reloaded.clear();
+    for (const auto& [name, code] : update->shaders) reload_status.reloaded.push_back(name);
+    return true;
+}
+
 FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequest& request) {
     FrameSlot& frame = frames[frame_index];
     VkDevice device = context->device;
@@ -511,6 +563,10 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame.retired.release_all(); // everything retired into this slot is now unused by the GPU
 
     const auto started = std::chrono::steady_clock::now();
+    if (shader_watcher && started >= next_shader_poll) {
+        next_shader_poll = started + kShaderPollInterval;
+        reload_changed_shaders();
+    }
     VkExtent2D extent = headless_extent;
     std::optional<std::uint32_t> image_index;
     if (swapchain) {
@@ -710,6 +766,29 @@ std::optional<DebugView> parse_debug_view(std::string_view name) {
     return std::nullopt;
 }
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
+
+std::string default_shader_source_dir() { return ENGINE_SHADER_SOURCE_DIR; }
+
+void Backend::watch_shaders(const std::string& source_dir) {
+    impl_->shader_watcher = std::make_unique<ShaderWatcher>(source_dir);
+    impl_->next_shader_poll = std::chrono::steady_clock::now() + kShaderPollInterval;
+    impl_->reload_status.error.clear();
+}
+
+bool Backend::poll_shader_changes() { return impl_->shader_watcher && impl_->reload_changed_shaders(); }
+
+const ShaderReloadStatus& Backend::shader_reload_status() const { return impl_->reload_status; }
+
+BackendStats Backend::stats() const {
+    const Impl& s = *impl_;
+    BackendStats stats;
+    stats.buffers = s.context->live.buffers.load();
+    stats.images = s.context->live.images.load();
+    stats.pipelines = s.context->live.pipelines.load();
+    stats.descriptor_sets = kSetsPerFrame * kFramesInFlight + static_cast<std::uint32_t>(s.textures->set_count());
+    for (const FrameSlot& frame : s.frames) stats.retired += static_cast<std::uint32_t>(frame.retired.size());
+    return stats;
+}
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 

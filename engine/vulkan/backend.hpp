@@ -1,6 +1,7 @@
 #pragma once
 // The Vulkan backend's public face: it executes a render::FramePlan. No Vulkan types appear here,
 // so the frontend, the game and most tests compile without <vulkan/vulkan.h>.
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -56,7 +57,31 @@ struct BackendOptions {
     std::string shader_dir;                   // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
     DebugView debug_view = DebugView::Shaded; // see set_debug_view()
     bool fxaa = false;                        // see set_fxaa()
+    // Validation errors are also counted here (null: only inside the backend). The counter outlives
+    // the Backend, so a test can read the errors reported while it is destroyed: the validation
+    // layer's object tracker reports every object still alive at vkDestroyDevice as an error.
+    std::shared_ptr<std::atomic<std::uint32_t>> validation_error_count;
 };
+
+// Shader hot reload (watch_shaders): what the last attempt did.
+struct ShaderReloadStatus {
+    std::uint64_t generation = 0;      // bumps on every successful swap
+    std::string error;                 // empty, or glslang's message naming the file (last attempt)
+    std::vector<std::string> reloaded; // shader names swapped by the last successful reload
+};
+
+// What the backend holds right now, for leak checks: the same after the 10th and the 100th round
+// of the same settings switches, or a cache grows on every switch.
+struct BackendStats {
+    std::int64_t buffers = 0;          // live Buffer objects (frame data, meshes, readback, staging)
+    std::int64_t images = 0;           // live Image objects (targets, textures, retired ones not yet freed)
+    std::int64_t pipelines = 0;        // live pipelines, retired ones included
+    std::uint32_t descriptor_sets = 0; // frame sets plus the material texture sets
+    std::uint32_t retired = 0;         // objects waiting in the frame slots' retire queues
+};
+
+// The GLSL sources of the build's shaders (<repository>/shaders), for watch_shaders().
+std::string default_shader_source_dir();
 
 struct FrameRequest {
     bool capture = false; // read the output back after this frame (waits for it to finish)
@@ -104,6 +129,20 @@ public:
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();
+
+    // Shader hot reload. From now on render() polls `source_dir` (the GLSL sources, e.g.
+    // default_shader_source_dir()) at most 4 times a second, by file times and sizes. Changed
+    // stages, and every stage including a changed file, are compiled with the glslang library;
+    // if all compile, their pipelines are rebuilt and swapped in before that frame records (the
+    // old ones are retired, never destroyed while a frame in flight uses them). If any fails,
+    // nothing is swapped: the last good pipelines stay and status().error holds glslang's message.
+    // Throws engine::Error when `source_dir` is not a folder.
+    void watch_shaders(const std::string& source_dir);
+    // Polls now instead of waiting for render()'s next poll; true when shaders were swapped.
+    bool poll_shader_changes();
+    const ShaderReloadStatus& shader_reload_status() const;
+
+    BackendStats stats() const;
 
     struct Impl;
     Impl& impl() { return *impl_; } // for engine/vulkan's own test helpers

@@ -5,6 +5,7 @@
 //   forward_passes.cpp  the forward path, the forward phases of the deferred path, post
 //   deferred_passes.cpp G-buffer, light volumes, final decode, debug views
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -17,6 +18,7 @@
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/pipelines.hpp"
 #include "engine/vulkan/resources.hpp"
+#include "engine/vulkan/shader_compiler.hpp"
 #include "engine/vulkan/swapchain.hpp"
 #include "engine/vulkan/textures.hpp"
 
@@ -106,6 +108,10 @@ class DrawRecorder;
 struct Backend::Impl {
     BackendOptions options;
     std::string shader_dir;
+    ShaderStore shaders; // the build's SPIR-V from shader_dir, or hot-reloaded code in its place
+    std::unique_ptr<ShaderWatcher> shader_watcher; // null until watch_shaders()
+    ShaderReloadStatus reload_status;
+    std::chrono::steady_clock::time_point next_shader_poll{};
     std::unique_ptr<Context> context;
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
@@ -153,6 +159,17 @@ struct Backend::Impl {
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, const render::FramePlan& plan, bool capture, std::optional<std::uint32_t> image);
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
+    // Shader hot reload: polls the watcher and, when every changed shader compiled, rebuilds the
+    // pipelines that use them and swaps them in. True when something was swapped.
+    bool reload_changed_shaders();
+    // Every pipeline the backend holds, for hot reload to rebuild the ones a new shader affects.
+    template <class Visit>
+    void for_each_pipeline(Visit&& visit) {
+        for (auto& [key, pipeline] : scene_pipelines) visit(pipeline);
+        for (auto& [key, pipeline] : deferred_pipelines) visit(pipeline);
+        visit(post);
+        visit(fxaa_pipeline);
+    }
 
     // forward_passes.cpp
     VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,

@@ -54,7 +54,7 @@ VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT s
                                         const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
     auto* self = static_cast<Context*>(user);
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
-        self->validation_errors_.fetch_add(1);
+        self->validation_errors_->fetch_add(1);
         std::fprintf(stderr, "[vulkan validation error] %s\n", data->pMessage);
     } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
         std::fprintf(stderr, "[vulkan validation warning] %s\n", data->pMessage);
@@ -62,7 +62,9 @@ VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT s
     return VK_FALSE;
 }
 
-Context::Context(const ContextOptions& options) {
+Context::Context(const ContextOptions& options)
+    : validation_errors_(options.validation_error_count ? options.validation_error_count
+                                                        : std::make_shared<std::atomic<std::uint32_t>>(0)) {
     const bool validation = options.validation;
     if (validation && !has_layer(kValidationLayer)) {
         throw Error(std::string("vulkan: validation was requested but ") + kValidationLayer +

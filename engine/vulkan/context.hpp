@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/vulkan/vk_common.hpp"
@@ -16,6 +18,41 @@ struct ContextOptions {
     std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
     // Called once the instance exists, to make the window surface the device must present to.
     std::function<VkSurfaceKHR(VkInstance)> create_surface;
+    // Where validation errors are counted; null = a counter of the context's own. A caller's
+    // counter outlives the context, so errors reported while it is destroyed (the object tracker's
+    // "still alive at vkDestroyDevice") can still be read.
+    std::shared_ptr<std::atomic<std::uint32_t>> validation_error_count;
+};
+
+// How many buffers, images and pipelines the RAII owners hold right now (Backend::stats()): a
+// cache that grows on every settings switch shows here long before it runs out of memory.
+struct LiveObjects {
+    std::atomic<std::int64_t> buffers{0};
+    std::atomic<std::int64_t> images{0};
+    std::atomic<std::int64_t> pipelines{0};
+};
+
+// One object's share of a LiveObjects count: counted while held, moved with its owner.
+class LiveTally {
+public:
+    LiveTally() = default;
+    explicit LiveTally(std::atomic<std::int64_t>& count) : count_(&count) { ++count; }
+    ~LiveTally() { release(); }
+    LiveTally(LiveTally&& other) noexcept : count_(std::exchange(other.count_, nullptr)) {}
+    LiveTally& operator=(LiveTally&& other) noexcept {
+        if (this != &other) {
+            release();
+            count_ = std::exchange(other.count_, nullptr);
+        }
+        return *this;
+    }
+    void release() {
+        if (count_) --*count_;
+        count_ = nullptr;
+    }
+
+private:
+    std::atomic<std::int64_t>* count_ = nullptr;
 };
 
 class Context {
@@ -36,8 +73,9 @@ public:
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
     bool depth_clamp = false; // the depthClamp feature is enabled
     VkCommandPool upload_pool = VK_NULL_HANDLE;
+    LiveObjects live;
 
-    std::uint32_t validation_errors() const { return validation_errors_.load(); }
+    std::uint32_t validation_errors() const { return validation_errors_->load(); }
     bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
 
     std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const;
@@ -48,7 +86,7 @@ public:
 
 private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
-    std::atomic<std::uint32_t> validation_errors_{0};
+    std::shared_ptr<std::atomic<std::uint32_t>> validation_errors_;
 
     static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                                 VkDebugUtilsMessageTypeFlagsEXT types,

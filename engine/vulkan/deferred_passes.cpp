@@ -216,7 +216,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.fragment_constants = {variant, hdr ? 0u : 1u};
             break;
     }
-    return deferred_pipelines.emplace(key, Pipeline(context->device, shader_dir, desc)).first->second.handle();
+    return deferred_pipelines.emplace(key, Pipeline(*context, shaders, desc)).first->second.handle();
 }
 
 void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, bool hdr) {

@@ -62,7 +62,7 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
                          : blend == SceneBlend::Opaque ? VK_BLEND_FACTOR_ZERO
                                                        : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     }
-    return scene_pipelines.emplace(key, Pipeline(context->device, shader_dir, desc)).first->second.handle();
+    return scene_pipelines.emplace(key, Pipeline(*context, shaders, desc)).first->second.handle();
 }
 
 VkSampleCountFlagBits Backend::Impl::supported_samples(int requested) const {
@@ -201,7 +201,7 @@ VkPipeline Backend::Impl::fxaa_post() {
         desc.cull = VK_CULL_MODE_NONE;
         desc.depth_test = false;
         desc.depth_write = false;
-        fxaa_pipeline = Pipeline(context->device, shader_dir, desc);
+        fxaa_pipeline = Pipeline(*context, shaders, desc);
     }
     return fxaa_pipeline.handle();
 }

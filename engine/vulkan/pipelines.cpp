@@ -9,7 +9,7 @@
 
 namespace engine::vulkan {
 
-VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir, const std::string& name) {
+std::vector<std::uint32_t> load_spirv_file(const std::string& shader_dir, const std::string& name) {
     const std::string path = shader_dir + "/" + name + ".spv";
     std::ifstream file(path, std::ios::binary | std::ios::ate);
     if (!file) throw Error("shader: cannot open " + path + " (was the project built?)");
@@ -20,20 +20,42 @@ VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir
     file.seekg(0);
     file.read(reinterpret_cast<char*>(code.data()), size);
     if (!file || code[0] != 0x07230203u) throw Error("shader: " + path + " is not SPIR-V (bad magic number)");
+    return code;
+}
 
+const std::vector<std::uint32_t>& ShaderStore::code(const std::string& name) {
+    if (auto found = code_.find(name); found != code_.end()) return found->second;
+    return code_.emplace(name, load_spirv_file(dir_, name)).first->second;
+}
+
+void ShaderStore::replace(const std::map<std::string, std::vector<std::uint32_t>>& reloaded) {
+    for (const auto& [name, code] : reloaded) code_[name] = code;
+}
+
+namespace {
+
+VkShaderModule create_shader_module(VkDevice device, const std::vector<std::uint32_t>& code) {
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = static_cast<std::size_t>(size);
+    info.codeSize = code.size() * sizeof(std::uint32_t);
     info.pCode = code.data();
     VkShaderModule module = VK_NULL_HANDLE;
     VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &module));
     return module;
 }
 
-Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const PipelineDesc& desc) : device_(device) {
-    const VkShaderModule vertex = load_shader_module(device, shader_dir, desc.vertex_shader);
+} // namespace
+
+Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& desc)
+    : device_(context.device), desc_(desc) {
+    VkDevice device = device_;
+    // Both stages' code first: a missing file throws before any Vulkan object exists.
+    const std::vector<std::uint32_t>& vertex_code = shaders.code(desc.vertex_shader);
+    const std::vector<std::uint32_t>* fragment_code =
+        desc.fragment_shader.empty() ? nullptr : &shaders.code(desc.fragment_shader);
+    const VkShaderModule vertex = create_shader_module(device, vertex_code);
     VkShaderModule fragment = VK_NULL_HANDLE;
     try {
-        if (!desc.fragment_shader.empty()) fragment = load_shader_module(device, shader_dir, desc.fragment_shader);
+        if (fragment_code) fragment = create_shader_module(device, *fragment_code);
     } catch (...) {
         vkDestroyShaderModule(device, vertex, nullptr);
         throw;
@@ -147,6 +169,7 @@ Pipeline::Pipeline(VkDevice device, const std::string& shader_dir, const Pipelin
     vkDestroyShaderModule(device, vertex, nullptr);
     if (fragment) vkDestroyShaderModule(device, fragment, nullptr);
     VK_CHECK(result);
+    tally_ = LiveTally(context.live.pipelines);
 }
 
 Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
@@ -154,6 +177,8 @@ Pipeline& Pipeline::operator=(Pipeline&& other) noexcept {
         reset();
         device_ = std::exchange(other.device_, VK_NULL_HANDLE);
         pipeline_ = std::exchange(other.pipeline_, VK_NULL_HANDLE);
+        desc_ = std::move(other.desc_);
+        tally_ = std::move(other.tally_);
     }
     return *this;
 }
@@ -162,6 +187,7 @@ void Pipeline::reset() {
     if (device_ && pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
     pipeline_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;
+    tally_.release();
 }
 
 } // namespace engine::vulkan

@@ -1,7 +1,9 @@
 #pragma once
 // SPIR-V loading and graphics pipelines for dynamic rendering.
 #include <cstdint>
+#include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/vulkan/context.hpp"
@@ -9,7 +11,24 @@
 namespace engine::vulkan {
 
 // Reads `<shader_dir>/<name>.spv`; a missing or malformed file is an Error naming the path.
-VkShaderModule load_shader_module(VkDevice device, const std::string& shader_dir, const std::string& name);
+std::vector<std::uint32_t> load_spirv_file(const std::string& shader_dir, const std::string& name);
+
+// Where pipelines get their SPIR-V: the build's `<dir>/<name>.spv` files (read once), or code that
+// shader hot reload compiled and put in their place (held in memory, never written to disk).
+class ShaderStore {
+public:
+    ShaderStore() = default;
+    explicit ShaderStore(std::string spirv_dir) : dir_(std::move(spirv_dir)) {}
+    // The code of `name`, e.g. "forward.vert"; throws what load_spirv_file throws.
+    const std::vector<std::uint32_t>& code(const std::string& name);
+    // From now on these names (stage file name -> SPIR-V) give the new code.
+    void replace(const std::map<std::string, std::vector<std::uint32_t>>& reloaded);
+    const std::string& dir() const { return dir_; }
+
+private:
+    std::string dir_;
+    std::unordered_map<std::string, std::vector<std::uint32_t>> code_;
+};
 
 struct PipelineDesc {
     std::string vertex_shader;   // file name without .spv, e.g. "forward.vert"
@@ -37,20 +56,27 @@ struct PipelineDesc {
     std::vector<std::uint32_t> fragment_constants;
 };
 
-// Owns a VkPipeline; moved into a RetireQueue when replaced while frames are in flight.
+// Owns a VkPipeline; moved into a RetireQueue when replaced while frames are in flight. It keeps
+// its description, so hot reload can build the same pipeline again from new shader code.
 class Pipeline {
 public:
     Pipeline() = default;
-    Pipeline(VkDevice device, const std::string& shader_dir, const PipelineDesc& desc);
+    Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& desc);
     ~Pipeline() { reset(); }
     Pipeline(Pipeline&& other) noexcept { *this = std::move(other); }
     Pipeline& operator=(Pipeline&& other) noexcept;
     VkPipeline handle() const { return pipeline_; }
+    const PipelineDesc& desc() const { return desc_; }
+    bool uses_shader(const std::string& name) const {
+        return pipeline_ && (desc_.vertex_shader == name || desc_.fragment_shader == name);
+    }
     void reset();
 
 private:
     VkDevice device_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
+    PipelineDesc desc_;
+    LiveTally tally_;
 };
 
 } // namespace engine::vulkan

@@ -21,6 +21,7 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bo
     VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
     VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
     if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+    tally_ = LiveTally(context.live.buffers);
 }
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
@@ -31,6 +32,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
+        tally_ = std::move(other.tally_);
     }
     return *this;
 }
@@ -44,6 +46,7 @@ void Buffer::reset() {
     mapped_ = nullptr;
     size_ = 0;
     device_ = VK_NULL_HANDLE;
+    tally_.release();
 }
 
 Image::Image(Context& context, const ImageDesc& desc) : device_(context.device), desc_(desc) {
@@ -78,6 +81,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
         view_info.subresourceRange.aspectMask = desc.sampled_aspect;
         VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
     }
+    tally_ = LiveTally(context.live.images);
 }
 
 Image& Image::operator=(Image&& other) noexcept {
@@ -89,6 +93,7 @@ Image& Image::operator=(Image&& other) noexcept {
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
         sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
         desc_ = other.desc_;
+        tally_ = std::move(other.tally_);
     }
     return *this;
 }
@@ -104,6 +109,7 @@ void Image::reset() {
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;
+    tally_.release();
 }
 
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,

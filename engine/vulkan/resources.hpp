@@ -31,6 +31,7 @@ private:
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
+    LiveTally tally_;
 };
 
 struct ImageDesc {
@@ -67,6 +68,7 @@ private:
     VkImageView view_ = VK_NULL_HANDLE;
     VkImageView sampled_view_ = VK_NULL_HANDLE;
     ImageDesc desc_{};
+    LiveTally tally_;
 };
 
 // Objects a frame in flight may still read are moved here and destroyed once that frame's fence

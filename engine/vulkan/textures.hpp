@@ -29,6 +29,7 @@ public:
     VkDescriptorSet set_for(std::uint32_t albedo, std::uint32_t normal, std::uint32_t occlusion,
                             std::uint32_t emission);
     std::size_t scene_texture_count() const;
+    std::size_t set_count() const { return sets_.size(); } // material texture sets made so far
 
 private:
     void add(const assets::TextureAsset& texture);

@@ -21,3 +21,8 @@ target_link_libraries(shader_compiler_tests
 target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
 add_dependencies(shader_compiler_tests engine_shaders)
 gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
+
+# Shader hot reload on the device: edited, broken and included shaders in a copy of shaders/.
+add_executable(shader_reload_tests shader_reload_tests.cpp)
+target_link_libraries(shader_reload_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(shader_reload_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")

@@ -6,6 +6,7 @@
 
 #include <glm/matrix.hpp>
 
+#include "backend_test_plans.hpp"
 #include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
 #include "engine/render/batching.hpp"
@@ -16,36 +17,6 @@
 
 namespace engine::vulkan {
 namespace {
-
-BackendOptions headless(std::uint32_t width, std::uint32_t height) {
-    BackendOptions options;
-    options.validation = true;
-    options.width = width;
-    options.height = height;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
-    return options;
-}
-
-// Mesh 0 of the backend: a cube of side 2 at the origin, which the plans below draw.
-void upload_cube(Backend& backend) {
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
-    backend.upload_meshes(library);
-}
-
-// A sky-only frame: the smallest plan that touches the whole output.
-render::FramePlan sky_plan(bool hdr) {
-    render::FramePlan plan;
-    plan.hdr = hdr;
-    plan.constants.view = plan.constants.projection = plan.constants.view_projection =
-        plan.constants.inverse_view_projection = glm::mat4(1.0f);
-    plan.constants.sky_zenith = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
-    plan.constants.sky_horizon = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
-    plan.constants.ground = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
-    plan.passes.push_back({render::PassId::Skybox, {render::DrawCommand{render::kFullscreenTriangle}}});
-    if (hdr) plan.passes.push_back({render::PassId::Post, {render::DrawCommand{render::kFullscreenTriangle}}});
-    return plan;
-}
 
 TEST(Backend, ValidationErrorsAreCountedSoTheyCanFailARun) {
     Backend backend(headless(8, 8));
@@ -98,12 +69,8 @@ TEST(Backend, DrawsUploadedMeshes) {
     plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(1.0f);
-    // A view-projection that maps the cube to the middle half of the screen, inside the depth range;
-    // with no main light the colour is ambient times diffuse, whichever face survives culling.
-    plan.constants.view_projection = glm::mat4(0.5f);
-    plan.constants.view_projection[3][3] = 1.0f;
-    plan.constants.view_projection[2][2] = 0.25f;
-    plan.constants.view_projection[3][2] = 0.5f;
+    // With no main light the colour is ambient times diffuse, whichever face survives culling.
+    plan.constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
     backend.render(plan, {.capture = true});
     const RgbaImage& image = backend.captured();
@@ -128,10 +95,7 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     material.albedo_texture = render::kFirstSceneTexture; // scene texture 0
     plan.materials.push_back(material);
     plan.constants.ambient = glm::vec4(1.0f);
-    plan.constants.view_projection = glm::mat4(0.5f);
-    plan.constants.view_projection[3][3] = 1.0f;
-    plan.constants.view_projection[2][2] = 0.25f;
-    plan.constants.view_projection[3][2] = 0.5f;
+    plan.constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
     backend.render(plan, {.capture = true});
     const std::size_t centre = (8 * 16 + 8) * 4;
@@ -142,38 +106,6 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     // A material naming a texture that was never uploaded is an error, not a crash.
     plan.materials[0].albedo_texture = render::kFirstSceneTexture + 5;
     EXPECT_THROW(backend.render(plan), Error);
-}
-
-// A red cube in the middle of the screen under ambient light and one directional light, drawn
-// forward (base pass, main light) or deferred (G-buffer, one full-screen light, final/post).
-render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
-    render::FramePlan plan = sky_plan(hdr);
-    plan.path = path;
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
-    plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
-    plan.constants.ambient = glm::vec4(0.2f);
-    plan.constants.view_projection = glm::mat4(0.5f);
-    plan.constants.view_projection[3][3] = 1.0f;
-    plan.constants.view_projection[2][2] = 0.25f;
-    plan.constants.view_projection[3][2] = 0.5f;
-    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
-    plan.constants.camera_position = glm::vec4(0.0f, 0.0f, -8.0f, 1.0f);
-    const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
-    plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});
-    const render::DrawCommand cube{0, 0, 0, 1, 1};
-    if (path == render::RenderingPath::Forward) {
-        plan.constants.main_light_direction = glm::vec4(-travel, 1.0f);
-        plan.constants.main_light_color = glm::vec4(0.9f, 0.9f, 0.8f, 0.0f);
-        plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {cube}});
-        return plan;
-    }
-    // The light's instance: model unused, `material` = its index in plan.lights.
-    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
-    render::DrawCommand light{render::kFullscreenTriangle, 0, 1, 1, 1};
-    std::vector<render::PassPlan> deferred = {{render::PassId::GBuffer, {cube}}, {render::PassId::Lights, {light}}};
-    if (!hdr) deferred.push_back({render::PassId::Final, {render::DrawCommand{render::kFullscreenTriangle}}});
-    plan.passes.insert(plan.passes.begin(), deferred.begin(), deferred.end());
-    return plan;
 }
 
 TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {

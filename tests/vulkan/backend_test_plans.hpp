@@ -1,0 +1,84 @@
+#pragma once
+// Small frame plans the backend tests render without the frontend, and the headless options
+// they render with (validation on; $ENGINE_DEVICE picks the device).
+#include <cstdlib>
+#include <vector>
+
+#include <glm/matrix.hpp>
+
+#include "engine/assets/primitives.hpp"
+#include "engine/render/batching.hpp"
+#include "engine/vulkan/backend.hpp"
+
+namespace engine::vulkan {
+
+inline BackendOptions headless(std::uint32_t width, std::uint32_t height) {
+    BackendOptions options;
+    options.validation = true;
+    options.width = width;
+    options.height = height;
+    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
+    return options;
+}
+
+// Mesh 0 of the backend: a cube of side 2 at the origin, which the plans below draw.
+inline void upload_cube(Backend& backend) {
+    assets::MeshLibrary library;
+    library.add(assets::make_cube(2.0f));
+    backend.upload_meshes(library);
+}
+
+// A view-projection that maps upload_cube()'s cube to the middle half of the screen, inside the
+// depth range.
+inline glm::mat4 cube_in_the_middle() {
+    glm::mat4 view_projection(0.5f);
+    view_projection[3][3] = 1.0f;
+    view_projection[2][2] = 0.25f;
+    view_projection[3][2] = 0.5f;
+    return view_projection;
+}
+
+// A sky-only frame: the smallest plan that touches the whole output.
+inline render::FramePlan sky_plan(bool hdr) {
+    render::FramePlan plan;
+    plan.hdr = hdr;
+    plan.constants.view = plan.constants.projection = plan.constants.view_projection =
+        plan.constants.inverse_view_projection = glm::mat4(1.0f);
+    plan.constants.sky_zenith = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.constants.sky_horizon = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.constants.ground = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plan.passes.push_back({render::PassId::Skybox, {render::DrawCommand{render::kFullscreenTriangle}}});
+    if (hdr) plan.passes.push_back({render::PassId::Post, {render::DrawCommand{render::kFullscreenTriangle}}});
+    return plan;
+}
+
+// A red cube in the middle of the screen under ambient light and one directional light, drawn
+// forward (base pass, main light) or deferred (G-buffer, one full-screen light, final/post).
+inline render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
+    render::FramePlan plan = sky_plan(hdr);
+    plan.path = path;
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
+    plan.constants.ambient = glm::vec4(0.2f);
+    plan.constants.view_projection = cube_in_the_middle();
+    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
+    plan.constants.camera_position = glm::vec4(0.0f, 0.0f, -8.0f, 1.0f);
+    const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
+    plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});
+    const render::DrawCommand cube{0, 0, 0, 1, 1};
+    if (path == render::RenderingPath::Forward) {
+        plan.constants.main_light_direction = glm::vec4(-travel, 1.0f);
+        plan.constants.main_light_color = glm::vec4(0.9f, 0.9f, 0.8f, 0.0f);
+        plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {cube}});
+        return plan;
+    }
+    // The light's instance: model unused, `material` = its index in plan.lights.
+    plan.objects.push_back(render::make_object_gpu(glm::mat4(1.0f), 0));
+    render::DrawCommand light{render::kFullscreenTriangle, 0, 1, 1, 1};
+    std::vector<render::PassPlan> deferred = {{render::PassId::GBuffer, {cube}}, {render::PassId::Lights, {light}}};
+    if (!hdr) deferred.push_back({render::PassId::Final, {render::DrawCommand{render::kFullscreenTriangle}}});
+    plan.passes.insert(plan.passes.begin(), deferred.begin(), deferred.end());
+    return plan;
+}
+
+} // namespace engine::vulkan
