@@ -42,6 +42,15 @@ void write_report(const std::string& path, const nlohmann::json& report) {
     }
 }
 
+// Shader hot reload's failures go to stderr, once per new message (the panel shows them too).
+void print_new_shader_reload_error(const engine::vulkan::Backend& backend, std::string& shown) {
+    const std::string& error = backend.shader_reload_status().error;
+    if (error == shown) return;
+    shown = error;
+    if (!error.empty())
+        std::fprintf(stderr, "demo: shader reload failed, the last good shaders stay:\n%s\n", error.c_str());
+}
+
 } // namespace
 
 DemoRun run_demo(const DemoOptions& options) {
@@ -68,6 +77,15 @@ DemoRun run_demo(const DemoOptions& options) {
     backend_options.debug_view = *view;
     backend_options.fxaa = options.fxaa;
     engine::vulkan::Backend backend(backend_options);
+    // Windowed runs watch the GLSL sources: a saved shader is swapped in on the next frame.
+    std::string shown_reload_error;
+    if (window) {
+        try {
+            backend.watch_shaders(engine::vulkan::default_shader_source_dir());
+        } catch (const engine::Error& error) {
+            std::fprintf(stderr, "demo: shader hot reload is off: %s\n", error.what());
+        }
+    }
     backend.upload_meshes(world->meshes);
     backend.upload_textures(world->textures.all());
 
@@ -113,6 +131,7 @@ DemoRun run_demo(const DemoOptions& options) {
         const double plan_ms = ms_since(started);
         const bool last = frame + 1 == frame_count;
         const engine::vulkan::FrameResult result = backend.render(plan, {.capture = last && want_image});
+        print_new_shader_reload_error(backend, shown_reload_error);
         if (!result.rendered) continue;
         captured_last = last && want_image;
         if (last) backend.wait_idle(); // the last frame's time includes finishing its GPU work

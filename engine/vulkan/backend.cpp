@@ -766,6 +766,8 @@ std::optional<DebugView> parse_debug_view(std::string_view name) {
     return std::nullopt;
 }
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
+bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
+void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 
 std::string default_shader_source_dir() { return ENGINE_SHADER_SOURCE_DIR; }
 
@@ -789,8 +791,6 @@ BackendStats Backend::stats() const {
     for (const FrameSlot& frame : s.frames) stats.retired += static_cast<std::uint32_t>(frame.retired.size());
     return stats;
 }
-bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
-void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 
 void provoke_validation_error_for_test(Backend& backend) {
     // samplerAnisotropy is never enabled at device creation, so asking for it is a valid-usage
@@ -803,6 +803,12 @@ void provoke_validation_error_for_test(Backend& backend) {
     if (vkCreateSampler(context.device, &info, nullptr, &sampler) == VK_SUCCESS) {
         vkDestroySampler(context.device, sampler, nullptr);
     }
+}
+
+void leak_a_sampler_for_test(Backend& backend) {
+    const VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    VkSampler sampler = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateSampler(backend.impl().context->device, &info, nullptr, &sampler));
 }
 
 } // namespace engine::vulkan

@@ -7,4 +7,9 @@ class Backend;
 // (a sampler with anisotropy enabled although the feature was not), so a test can prove that
 // validation errors are counted and fail the run.
 void provoke_validation_error_for_test(Backend& backend);
+
+// Creates a sampler and never destroys it, so the validation layer's object tracker reports it
+// when the backend destroys its device: proves that leaks reported at teardown are counted (in
+// BackendOptions::validation_error_count, which outlives the backend).
+void leak_a_sampler_for_test(Backend& backend);
 } // namespace engine::vulkan

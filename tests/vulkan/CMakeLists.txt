@@ -26,3 +26,9 @@ gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
 add_executable(shader_reload_tests shader_reload_tests.cpp)
 target_link_libraries(shader_reload_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main engine_warnings)
 gtest_discover_tests(shader_reload_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+
+# Every settings switch back and forth 100 times: nothing grows, nothing is left at teardown.
+add_executable(switching_leak_tests switching_leak_tests.cpp)
+target_link_libraries(switching_leak_tests
+  PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main engine_warnings)
+gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")

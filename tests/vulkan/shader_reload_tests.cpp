@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <memory>
 #include <string>
 #include <thread>
 
@@ -92,7 +94,11 @@ TEST(ShaderHotReload, AnEditedShaderIsSwappedInAndABrokenOneKeepsTheLastGoodPipe
 // must reach both paths (forward base pass, deferred light pass) and nothing else.
 TEST(ShaderHotReload, AnEditedIncludeSwapsEveryShaderThatIncludesItInBothPaths) {
     WatchedShaders shaders;
-    Backend backend(headless(32, 32));
+    auto errors = std::make_shared<std::atomic<std::uint32_t>>(0);
+    BackendOptions options = headless(32, 32);
+    options.validation_error_count = errors;
+    auto owned = std::make_unique<Backend>(options);
+    Backend& backend = *owned;
     upload_cube(backend);
     backend.watch_shaders(shaders.folder.path().string());
     const render::FramePlan forward = lit_cube_plan(render::RenderingPath::Forward, false);
@@ -100,6 +106,7 @@ TEST(ShaderHotReload, AnEditedIncludeSwapsEveryShaderThatIncludesItInBothPaths) 
     const std::size_t centre = (16 * 32 + 16) * 4;
     const int lit_forward = render_captured(backend, forward).pixels[centre];
     const int lit_deferred = render_captured(backend, deferred).pixels[centre];
+    const std::int64_t pipelines = backend.stats().pipelines;
 
     std::string lighting = shaders.folder.read("lighting.glsl");
     const std::string brdf = "vec3 brdf_direct(Surface s, vec3 to_view, vec3 to_light, vec3 radiance) {";
@@ -121,8 +128,13 @@ TEST(ShaderHotReload, AnEditedIncludeSwapsEveryShaderThatIncludesItInBothPaths) 
     const auto parity =
         engine::testing::compare_images(ambient_deferred, ambient_forward, {.max_channel_difference = 2}, nullptr);
     EXPECT_TRUE(parity.passed) << parity.message;
-    backend.wait_idle();
-    EXPECT_EQ(backend.validation_errors(), 0u);
+    // Once both frame slots have come round again, the replaced pipelines are freed, not kept.
+    backend.render(forward);
+    backend.render(forward);
+    EXPECT_EQ(backend.stats().pipelines, pipelines);
+    EXPECT_EQ(backend.stats().retired, 0u);
+    owned.reset();
+    EXPECT_EQ(errors->load(), 0u) << "validation errors, those reported at teardown included";
 }
 
 TEST(ShaderHotReload, WatchingAFolderThatDoesNotExistIsAClearError) {
