@@ -119,7 +119,7 @@ CompiledShader compile_shader_file(const fs::path& source_dir, const std::string
     if (!stage) throw Error(where, "not a shader stage (expected .vert, .frag or .comp)");
     std::error_code error;
     const fs::path root = fs::canonical(source_dir, error);
-    if (error || !fs::is_directory(root))
+    if (error || !fs::is_directory(root, error))
         throw Error(where, "the shader folder " + source_dir.string() + " does not exist");
     const std::optional<fs::path> relative = inside(root, root / file_name);
     if (!relative) throw Error(where, "outside the shader folder " + root.string());

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <thread>
@@ -113,7 +114,11 @@ TEST(ShaderHotReload, AnEditedIncludeSwapsEveryShaderThatIncludesItInBothPaths) 
     ASSERT_NE(lighting.find(brdf), std::string::npos);
     lighting.replace(lighting.find(brdf), brdf.size(), brdf + " return vec3(0.0);");
     shaders.folder.write("lighting.glsl", lighting);
+    const auto started = std::chrono::steady_clock::now();
     ASSERT_TRUE(backend.poll_shader_changes()) << backend.shader_reload_status().error;
+    std::printf("reload of lighting.glsl: %zu shaders compiled and their pipelines rebuilt in %.1f ms\n",
+                backend.shader_reload_status().reloaded.size(),
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
     const ShaderReloadStatus& status = backend.shader_reload_status();
     EXPECT_TRUE(reloaded(status, "forward_base.frag"));
     EXPECT_TRUE(reloaded(status, "forward_add.frag"));

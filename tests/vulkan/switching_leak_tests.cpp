@@ -184,7 +184,7 @@ TEST(Switching, EverySwitchBackAndForth100TimesLeaksNoVulkanObjects) {
     SwitchingScene scene(*backend);
 
     // Round 1 checks that every switch took effect on its frame: the plan follows the settings,
-    // and the debug views, FXAA and MSAA change the image.
+    // and the debug views, FXAA and the tier change the image.
     std::vector<RgbaImage> first_round;
     for (const Settings& settings : kRound) {
         const render::FramePlan& plan = scene.plan(*backend, settings);
@@ -200,7 +200,7 @@ TEST(Switching, EverySwitchBackAndForth100TimesLeaksNoVulkanObjects) {
     EXPECT_TRUE(differs(1, 4)) << "the normal view replaces the shaded deferred image";
     EXPECT_TRUE(differs(1, 7)) << "the light overdraw view replaces it too";
     EXPECT_TRUE(differs(2, 5)) << "FXAA changes the HDR deferred image";
-    EXPECT_TRUE(differs(0, 6)) << "4x MSAA (tier 2's pixel lights too) changes the forward LDR image";
+    EXPECT_TRUE(differs(0, 6)) << "forward LDR follows the tier (tier 1's BRDF3 vs tier 2 with 4x MSAA)";
 
     const auto started = std::chrono::steady_clock::now();
     std::optional<BackendStats> after_round_10;
