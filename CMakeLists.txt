@@ -19,6 +19,15 @@ find_package(glfw3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# Dear ImGui from Debian's libimgui-dev: the library, and its GLFW + Vulkan backends compiled from
+# the sources the package ships as examples (engine/vulkan builds them).
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY imgui REQUIRED)
+find_library(STB_LIBRARY stb REQUIRED) # Debian's imgui uses libstb-dev's stb_truetype and stb_rect_pack
+set(IMGUI_BACKEND_DIR /usr/share/doc/libimgui-dev/examples/backends CACHE PATH "imgui_impl_*.cpp from libimgui-dev")
+add_library(imgui_lib INTERFACE)
+target_include_directories(imgui_lib SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(imgui_lib INTERFACE ${IMGUI_LIBRARY} ${STB_LIBRARY})
 
 add_library(engine_warnings INTERFACE)
 target_compile_options(engine_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers)

@@ -9,11 +9,14 @@ target_compile_definitions(game_scenes PRIVATE ENGINE_SOURCE_DIR="${PROJECT_SOUR
 # the code the demo runs; main.cpp only parses flags.
 add_library(game_demo
   demo_app.cpp
+  demo_controls.cpp
+  demo_panel.cpp
+  fly_camera.cpp
   frame_report.cpp)
 target_include_directories(game_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(game_demo
   PUBLIC game_scenes engine_render engine_scene engine_assets nlohmann_json::nlohmann_json
-  PRIVATE engine_vulkan engine_platform engine_warnings)
+  PRIVATE engine_vulkan engine_platform imgui_lib engine_warnings)
 
 add_executable(demo main.cpp)
 target_link_libraries(demo PRIVATE game_demo engine_platform CLI11::CLI11 engine_warnings)

@@ -7,13 +7,18 @@
 #include <memory>
 #include <optional>
 
+#include <imgui.h>
+
 #include "builtin_scenes.hpp"
+#include "demo_controls.hpp"
+#include "demo_panel.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
+#include "fly_camera.hpp"
 #include "frame_report.hpp"
 
 namespace game {
@@ -42,16 +47,68 @@ void write_report(const std::string& path, const nlohmann::json& report) {
     }
 }
 
+// The ImGui context of a windowed run; made before the Backend and destroyed after it, which
+// shuts its ImGui backends down first. No imgui.ini: runs write nothing into the working folder.
+struct ImGuiContextGuard {
+    ImGuiContextGuard() {
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGui::GetIO().IniFilename = nullptr;
+        ImGui::StyleColorsDark();
+    }
+    ~ImGuiContextGuard() { ImGui::DestroyContext(); }
+    ImGuiContextGuard(const ImGuiContextGuard&) = delete;
+    ImGuiContextGuard& operator=(const ImGuiContextGuard&) = delete;
+};
+
+FlyInput fly_input(const engine::platform::InputFrame& input, bool ui_has_mouse, bool ui_has_keyboard) {
+    using engine::platform::Key;
+    FlyInput fly;
+    if (!ui_has_keyboard) {
+        fly.forward = input.is_held(Key::W);
+        fly.back = input.is_held(Key::S);
+        fly.left = input.is_held(Key::A);
+        fly.right = input.is_held(Key::D);
+        fly.down = input.is_held(Key::Q);
+        fly.up = input.is_held(Key::E);
+        fly.fast = input.is_held(Key::LeftShift) || input.is_held(Key::RightShift);
+    }
+    if (!ui_has_mouse) {
+        fly.look = input.right_button;
+        fly.mouse_dx = static_cast<float>(input.cursor_dx);
+        fly.mouse_dy = static_cast<float>(input.cursor_dy);
+        fly.scroll = static_cast<float>(input.scroll);
+    }
+    return fly;
+}
+
+void upload_world(engine::vulkan::Backend& backend, const SceneWorld& world) {
+    backend.upload_meshes(world.meshes);
+    backend.upload_textures(world.textures.all());
+}
+
+std::string screenshot_path(const DemoOptions& options, const std::string& scene, int frame) {
+    std::string name = scene;
+    for (char& c : name) {
+        if (c == '/' || c == '\\' || c == '.' || c == ' ') c = '_';
+    }
+    return options.screenshot_dir + "/demo-" + name + "-" + std::to_string(frame) + ".png";
+}
+
 } // namespace
 
 DemoRun run_demo(const DemoOptions& options) {
-    std::unique_ptr<SceneWorld> world = open_scene(options.scene, {.lights = options.lights});
+    DemoSettings settings = settings_from(options);
+    const std::vector<ScriptedKey> script = parse_script(options.script);
+    std::unique_ptr<SceneWorld> world = open_scene(settings.scene, {.lights = settings.lights});
     const bool headless = options.headless || !engine::platform::display_available();
 
     std::unique_ptr<engine::platform::Window> window;
     if (!headless)
-        window = std::make_unique<engine::platform::Window>("deferred-engine demo: " + world->name,
+        window = std::make_unique<engine::platform::Window>("deferred-engine demo",
                                                             engine::platform::Extent{options.width, options.height});
+    std::optional<ImGuiContextGuard> imgui;
+    if (window && options.ui) imgui.emplace();
 
     engine::vulkan::BackendOptions backend_options;
     backend_options.validation = options.validation;
@@ -60,45 +117,95 @@ DemoRun run_demo(const DemoOptions& options) {
     backend_options.width = options.width;
     backend_options.height = options.height;
     backend_options.vsync = options.vsync;
-    const std::optional<engine::vulkan::DebugView> view = engine::vulkan::parse_debug_view(options.view);
-    if (!view)
-        throw engine::Error("--view " + options.view,
-                            "not a view (shaded, albedo, specular, smoothness, "
-                            "normal, emission, depth, light-overdraw)");
-    backend_options.debug_view = *view;
-    backend_options.fxaa = options.fxaa;
+    backend_options.debug_view = settings.view;
+    backend_options.fxaa = settings.fxaa;
     engine::vulkan::Backend backend(backend_options);
-    backend.upload_meshes(world->meshes);
-    backend.upload_textures(world->textures.all());
-
-    // Graphics settings: the device picks the default tier; --tier emulates another one.
-    engine::render::QualitySettings quality(backend.device_caps());
-    if (options.tier != 0) quality.emulate(options.tier);
-    if (options.pixel_lights > 0) quality.tier(quality.active_tier()).pixel_light_count = options.pixel_lights;
-    if (options.msaa > 0) quality.tier(quality.active_tier()).msaa_samples = options.msaa;
-    engine::render::ViewOverrides overrides;
-    if (options.path == PathChoice::Forward) overrides.path = engine::render::RenderingPath::Forward;
-    if (options.path == PathChoice::Deferred) overrides.path = engine::render::RenderingPath::Deferred;
-    overrides.hdr = options.hdr;
+    if (imgui) backend.enable_ui();
+    upload_world(backend, *world);
 
     engine::render::PlanRequest request;
-    request.camera = world->camera;
     request.batching.instancing = options.instancing;
     request.batching.dynamic_batching = options.dynamic_batching;
-    request.environment = world->environment;
     engine::render::FramePlanner planner;
+    FlyCamera fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
 
     const int frame_count = options.frames > 0 ? options.frames : (headless ? 1 : INT_MAX);
     const bool want_image = headless || !options.screenshot.empty();
     ReportContext context;
+    context.gpu_timestamps = backend.gpu_timestamps();
     engine::render::FramePlan plan;
+    engine::render::QualitySettings quality = make_quality(settings, backend.device_caps());
+    FrameState now;
+    PanelState panel_state;
+    panel_state.lights = settings.lights;
+    std::string status;
+    std::vector<Action> pending; // from the panel: applied at the start of the next frame
+    std::optional<double> gpu_ms;
+    double last_frame_ms = 0.0, last_cpu_ms = 0.0;
     bool captured_last = false;
-    for (int frame = 0; frame < frame_count; ++frame) {
+    bool quit = false;
+    Clock::time_point previous_frame = Clock::now();
+
+    // Every switch goes through here, whatever produced it: a key, the panel or the script.
+    bool screenshot_requested = false;
+    const auto handle = [&](const Action& action, int frame) {
+        const DemoSettings before = settings;
+        try {
+            const Effect effect = apply(settings, action, now);
+            if (effect.reload_scene) {
+                std::unique_ptr<SceneWorld> next = open_scene(settings.scene, {.lights = settings.lights});
+                backend.release_scene();
+                world = std::move(next);
+                upload_world(backend, *world);
+                fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
+                plan = {}; // it named the old world's meshes
+            }
+            screenshot_requested |= effect.screenshot;
+            quit |= effect.quit;
+            status = effect.summary;
+            context.actions.push_back({{"frame", frame}, {"action", effect.summary}});
+        } catch (const engine::Error& error) {
+            // Bad input from the panel (a file that does not load, ...): said, not fatal.
+            status = error.what();
+            settings = before;
+            context.actions.push_back({{"frame", frame}, {"error", status}});
+            std::fprintf(stderr, "demo: %s\n", error.what());
+        }
+    };
+
+    for (int frame = 0; frame < frame_count && !quit; ++frame) {
+        bool ui_has_mouse = false, ui_has_keyboard = false;
+        engine::platform::InputFrame input;
         if (window) {
             window->poll_events();
             if (window->should_close()) break;
+            input = window->take_input();
+            if (imgui && settings.panel) {
+                ui_has_mouse = ImGui::GetIO().WantCaptureMouse;
+                ui_has_keyboard = ImGui::GetIO().WantCaptureKeyboard;
+            }
         }
+        for (const Action& action : pending) handle(action, frame);
+        pending.clear();
+        if (!ui_has_keyboard) {
+            for (const engine::platform::Key key : input.pressed) {
+                if (const std::optional<Action> action = key_action(key)) handle(*action, frame);
+            }
+        }
+        for (const ScriptedKey& scripted : script) {
+            if (scripted.frame != frame) continue;
+            if (const std::optional<Action> action = key_action(scripted.key)) handle(*action, frame);
+        }
+        if (quit) break;
+
         const Clock::time_point started = Clock::now();
+        const float seconds = std::chrono::duration<float>(started - previous_frame).count();
+        previous_frame = started;
+        auto& camera_transform = world->registry.get<engine::scene::Transform>(world->camera);
+        if (window) {
+            update_fly_camera(fly, fly_input(input, ui_has_mouse, ui_has_keyboard), seconds);
+            apply_fly_camera(fly, camera_transform);
+        }
         engine::scene::update_world_transforms(world->registry);
         const std::uint32_t width = window ? window->framebuffer_size().width : backend.output_width();
         const std::uint32_t height = window ? window->framebuffer_size().height : backend.output_height();
@@ -106,18 +213,58 @@ DemoRun run_demo(const DemoOptions& options) {
             window->wait_events(); // minimised: wait instead of spinning
             continue;
         }
+        backend.set_debug_view(settings.view);
+        backend.set_fxaa(settings.fxaa);
+        quality = make_quality(settings, backend.device_caps());
+        request.camera = world->camera;
+        request.environment = world->environment;
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
         request.view = engine::render::resolve_view_settings(
-            quality, world->registry.get<engine::scene::Camera>(world->camera), overrides);
+            quality, world->registry.get<engine::scene::Camera>(world->camera), make_overrides(settings));
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
+        now = {plan.path, plan.hdr, request.view.deferred_reflections};
         const double plan_ms = ms_since(started);
+
+        const bool draw_ui = imgui && settings.panel;
+        if (draw_ui) {
+            backend.begin_ui_frame();
+            ImGui::NewFrame();
+            PanelFrame shown;
+            shown.settings = &settings;
+            shown.plan = &plan;
+            shown.backend = &backend;
+            shown.active_tier = quality.active_tier();
+            shown.reflections = request.view.deferred_reflections;
+            shown.cpu_ms = last_cpu_ms;
+            shown.frame_ms = last_frame_ms;
+            shown.gpu_ms = gpu_ms;
+            shown.status = status;
+            shown.scene_names = builtin_scene_names();
+            pending = draw_panels(shown, panel_state);
+            ImGui::Render();
+        }
+
         const bool last = frame + 1 == frame_count;
-        const engine::vulkan::FrameResult result = backend.render(plan, {.capture = last && want_image});
+        const bool capture = (last && want_image) || screenshot_requested;
+        const engine::vulkan::FrameResult result =
+            backend.render(plan, {.capture = capture, .draw_ui = draw_ui, .ui_in_capture = options.ui_in_screenshot});
         if (!result.rendered) continue;
+        gpu_ms = result.gpu_ms;
+        if (gpu_ms) context.gpu_frame_ms.push_back(*gpu_ms);
+        if (screenshot_requested) {
+            screenshot_requested = false;
+            const std::string path = screenshot_path(options, world->name, frame);
+            engine::assets::write_png(path, backend.captured());
+            std::printf("demo: F12 wrote %s (%ux%u)\n", path.c_str(), backend.captured().width,
+                        backend.captured().height);
+            status = "screenshot: " + path;
+        }
         captured_last = last && want_image;
         if (last) backend.wait_idle(); // the last frame's time includes finishing its GPU work
-        context.cpu_frame_ms.push_back(plan_ms + result.cpu_record_ms);
-        context.frame_ms.push_back(ms_since(started));
+        last_cpu_ms = plan_ms + result.cpu_record_ms;
+        last_frame_ms = ms_since(started);
+        context.cpu_frame_ms.push_back(last_cpu_ms);
+        context.frame_ms.push_back(last_frame_ms);
     }
     if (want_image && !captured_last && !plan.passes.empty()) {
         backend.render(plan, {.capture = true}); // a window closed early: capture what it showed
@@ -134,7 +281,7 @@ DemoRun run_demo(const DemoOptions& options) {
         context.gbuffer_targets = gbuffer.targets;
         context.gbuffer_bits_per_pixel = gbuffer.bits_per_pixel;
     }
-    context.view = options.view;
+    context.view = std::string(engine::vulkan::debug_view_name(settings.view));
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();
@@ -150,10 +297,11 @@ DemoRun run_demo(const DemoOptions& options) {
     }
     if (!options.report.empty()) write_report(options.report, run.report);
     std::printf(
-        "demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms), %zu draw calls, %u validation errors\n",
+        "demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms, gpu %s), %zu draw calls, %u validation "
+        "errors\n",
         world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR",
         context.frame_ms.size(), median_after_first(context.frame_ms), median_after_first(context.cpu_frame_ms),
-        plan.draw_call_count(), run.validation_errors);
+        run.report["timings"]["gpuFrameMs"].dump().c_str(), plan.draw_call_count(), run.validation_errors);
     return run;
 }
 

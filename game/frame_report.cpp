@@ -13,15 +13,37 @@ double median_after_first(const std::vector<double>& samples) {
     return rest.size() % 2 ? rest[mid] : 0.5 * (rest[mid - 1] + rest[mid]);
 }
 
+FrameEvent describe_draw(const engine::render::PassPlan& pass, const engine::render::DrawCommand& draw) {
+    return {engine::render::pass_name(pass.id),
+            engine::render::mesh_label(draw.mesh),
+            draw.mesh,
+            draw.material,
+            draw.light,
+            draw.instance_count,
+            draw.batched_objects,
+            engine::render::break_reason_name(draw.break_reason)};
+}
+
+std::vector<std::pair<std::string_view, int>> draw_calls_by_pass(const engine::render::FramePlan& plan) {
+    std::vector<std::pair<std::string_view, int>> counts;
+    for (const engine::render::PassPlan& pass : plan.passes) {
+        const std::string_view name = engine::render::pass_name(pass.id);
+        const auto found = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return c.first == name; });
+        if (found != counts.end()) {
+            found->second += static_cast<int>(pass.draws.size());
+        } else {
+            counts.emplace_back(name, static_cast<int>(pass.draws.size()));
+        }
+    }
+    return counts;
+}
+
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context) {
     using engine::render::pass_name;
     nlohmann::json by_pass = nlohmann::json::object();
+    for (const auto& [name, count] : draw_calls_by_pass(plan)) by_pass[std::string(name)] = count;
     nlohmann::json passes = nlohmann::json::array();
-    for (const engine::render::PassPlan& pass : plan.passes) {
-        const std::string name(pass_name(pass.id));
-        by_pass[name] = by_pass.value(name, 0) + static_cast<int>(pass.draws.size());
-        passes.push_back(name);
-    }
+    for (const engine::render::PassPlan& pass : plan.passes) passes.push_back(std::string(pass_name(pass.id)));
     nlohmann::json report;
     report["scene"] = context.scene;
     report["path"] = std::string(engine::render::path_name(plan.path));
@@ -62,15 +84,16 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     nlohmann::json events = nlohmann::json::array();
     for (const engine::render::PassPlan& pass : plan.passes) {
         for (const engine::render::DrawCommand& draw : pass.draws) {
-            events.push_back({{"pass", std::string(pass_name(pass.id))},
-                              {"mesh", std::string(engine::render::mesh_label(draw.mesh))},
-                              {"meshId", draw.mesh},
-                              {"material", draw.material},
-                              {"light", draw.light == engine::render::kNoLight ? nlohmann::json(nullptr)
-                                                                               : nlohmann::json(draw.light)},
-                              {"instances", draw.instance_count},
-                              {"batchedObjects", draw.batched_objects},
-                              {"breakReason", std::string(engine::render::break_reason_name(draw.break_reason))}});
+            const FrameEvent e = describe_draw(pass, draw);
+            events.push_back(
+                {{"pass", std::string(e.pass)},
+                 {"mesh", std::string(e.mesh)},
+                 {"meshId", e.mesh_id},
+                 {"material", e.material},
+                 {"light", e.light == engine::render::kNoLight ? nlohmann::json(nullptr) : nlohmann::json(e.light)},
+                 {"instances", e.instances},
+                 {"batchedObjects", e.batched_objects},
+                 {"breakReason", std::string(e.break_reason)}});
         }
     }
     report["events"] = std::move(events);
@@ -80,7 +103,12 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         {"frames", context.frame_ms.size()},
         {"cpuFrameMs", median_after_first(context.cpu_frame_ms)},
         {"frameMsMedian", median_after_first(context.frame_ms)},
+        // GPU time from timestamp queries; "n/a" where the device writes none.
+        {"gpuFrameMs", context.gpu_timestamps && !context.gpu_frame_ms.empty()
+                           ? nlohmann::json(median_after_first(context.gpu_frame_ms))
+                           : nlohmann::json("n/a")},
     };
+    report["actions"] = context.actions;
     return report;
 }
 

@@ -2,6 +2,8 @@
 // The frame report (--report): what was drawn, how, on which device, and how long it took.
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,9 +24,28 @@ struct ReportContext {
     std::string view = "shaded";
     std::vector<std::string> gbuffer_targets; // deferred frames only
     int gbuffer_bits_per_pixel = 0;
-    std::vector<double> frame_ms;     // wall time of each frame, GPU work included
-    std::vector<double> cpu_frame_ms; // CPU time of each frame: planning plus command recording
+    std::vector<double> frame_ms;                     // wall time of each frame, GPU work included
+    std::vector<double> cpu_frame_ms;                 // CPU time of each frame: planning plus command recording
+    std::vector<double> gpu_frame_ms;                 // GPU time (timestamp queries) of the frames that reported one
+    bool gpu_timestamps = false;                      // the device writes timestamps at all
+    nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
 };
+
+// One draw as the frame debugger and the report show it.
+struct FrameEvent {
+    std::string_view pass;
+    std::string_view mesh; // "mesh" for library meshes, else the built-in draw's name
+    std::uint32_t mesh_id = 0;
+    std::uint32_t material = 0;
+    std::uint32_t light = engine::render::kNoLight;
+    std::uint32_t instances = 1;
+    std::uint32_t batched_objects = 1;
+    std::string_view break_reason; // why it was not merged with the draw before it
+};
+FrameEvent describe_draw(const engine::render::PassPlan& pass, const engine::render::DrawCommand& draw);
+
+// Draw calls per pass name, in execution order (a pass that runs twice is counted once, summed).
+std::vector<std::pair<std::string_view, int>> draw_calls_by_pass(const engine::render::FramePlan& plan);
 
 // The median of the frames after the first (the first pays for pipeline and target creation);
 // with a single frame, that frame.

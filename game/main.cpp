@@ -63,8 +63,9 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({0, 1, 2, 4, 8}))
         ->capture_default_str();
     app.add_option("--view", options.view, "Scene view mode (deferred: the G-buffer debug views)")
-        ->check(CLI::IsMember(
-            {"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth", "light-overdraw"}))
+        ->check(CLI::IsMember({"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth",
+                               "light-overdraw", "rt0", "rt0-alpha", "rt1", "rt1-alpha", "rt2", "rt2-alpha", "rt3",
+                               "rt3-alpha"}))
         ->capture_default_str();
     std::string fxaa = "off";
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
@@ -73,6 +74,14 @@ int main(int argc, char** argv) {
     app.add_option("--dynamic-batching", dynamic_batching, "Unity's dynamic batching of small meshes")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
+    std::string ui = "on";
+    app.add_option("--ui", ui, "The ImGui panel in a window")
+        ->check(CLI::IsMember({"on", "off"}))
+        ->capture_default_str();
+    app.add_flag("--ui-in-screenshot", options.ui_in_screenshot, "Draw the panel into screenshots too");
+    app.add_option("--script", options.script,
+                   "Key presses injected at frames, e.g. \"F1@5,F4@10,V@15,F12@29\" (same handler as the keys)");
+    app.add_option("--screenshot-dir", options.screenshot_dir, "Where F12 writes its PNGs")->capture_default_str();
 
     try {
         app.parse(argc, argv);
@@ -96,6 +105,7 @@ int main(int argc, char** argv) {
     options.instancing = instancing == "on";
     options.dynamic_batching = dynamic_batching == "on";
     options.fxaa = fxaa == "on";
+    options.ui = ui == "on";
 
     try {
         const game::DemoRun run = game::run_demo(options);

@@ -8,7 +8,7 @@
 #include "gbuffer_inputs.glsl"
 
 // engine::vulkan::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
-// 7 light overdraw.
+// 7 light overdraw, then 8..15 the raw targets for the frame debugger: RT0 rgb, RT0 a, ... RT3 a.
 layout(constant_id = 0) const uint VIEW = 1u;
 layout(constant_id = 1) const bool LDR_ENCODED = false;
 
@@ -47,6 +47,17 @@ void main() {
         }
     } else if (VIEW == 7u) {
         color = as_stored(heat(texelFetch(light_overdraw, pixel, 0).r));
+    } else if (VIEW >= 8u && VIEW <= 15u) {
+        // The stored values themselves (sRGB targets decode on read, so re-encode those).
+        uint target = (VIEW - 8u) / 2u;
+        vec4 texel = target == 0u   ? texelFetch(gbuffer_albedo, pixel, 0)
+                     : target == 1u ? texelFetch(gbuffer_specular, pixel, 0)
+                     : target == 2u ? texelFetch(gbuffer_normal, pixel, 0)
+                                    : texelFetch(light_buffer, pixel, 0);
+        bool srgb_target = target <= 1u;
+        bool alpha = (VIEW - 8u) % 2u == 1u;
+        // An sRGB target's alpha is linear, like every other stored value here.
+        color = alpha ? as_stored(vec3(texel.a)) : (srgb_target ? texel.rgb : as_stored(texel.rgb));
     }
     out_color = vec4(color, 1.0);
 }

@@ -1,7 +1,8 @@
 #include "engine/platform/window.hpp"
 
+#include <array>
 #include <cstdlib>
-#include <stdexcept>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 
@@ -17,7 +18,56 @@ bool ensure_glfw() {
     return g_glfw_initialised;
 }
 
+struct KeyInfo {
+    Key key;
+    int glfw;
+    std::string_view name;
+};
+constexpr std::array<KeyInfo, static_cast<std::size_t>(Key::Count)> kKeys = {{
+    {Key::W, GLFW_KEY_W, "W"},
+    {Key::A, GLFW_KEY_A, "A"},
+    {Key::S, GLFW_KEY_S, "S"},
+    {Key::D, GLFW_KEY_D, "D"},
+    {Key::Q, GLFW_KEY_Q, "Q"},
+    {Key::E, GLFW_KEY_E, "E"},
+    {Key::H, GLFW_KEY_H, "H"},
+    {Key::R, GLFW_KEY_R, "R"},
+    {Key::V, GLFW_KEY_V, "V"},
+    {Key::Tab, GLFW_KEY_TAB, "Tab"},
+    {Key::Escape, GLFW_KEY_ESCAPE, "Escape"},
+    {Key::LeftShift, GLFW_KEY_LEFT_SHIFT, "LeftShift"},
+    {Key::RightShift, GLFW_KEY_RIGHT_SHIFT, "RightShift"},
+    {Key::F1, GLFW_KEY_F1, "F1"},
+    {Key::F2, GLFW_KEY_F2, "F2"},
+    {Key::F3, GLFW_KEY_F3, "F3"},
+    {Key::F4, GLFW_KEY_F4, "F4"},
+    {Key::F5, GLFW_KEY_F5, "F5"},
+    {Key::F6, GLFW_KEY_F6, "F6"},
+    {Key::F7, GLFW_KEY_F7, "F7"},
+    {Key::F8, GLFW_KEY_F8, "F8"},
+    {Key::F9, GLFW_KEY_F9, "F9"},
+    {Key::F10, GLFW_KEY_F10, "F10"},
+    {Key::F11, GLFW_KEY_F11, "F11"},
+    {Key::F12, GLFW_KEY_F12, "F12"},
+}};
+
+Window& owner(GLFWwindow* w) { return *static_cast<Window*>(glfwGetWindowUserPointer(w)); }
+
 } // namespace
+
+std::string_view key_name(Key key) {
+    for (const KeyInfo& info : kKeys) {
+        if (info.key == key) return info.name;
+    }
+    return "?";
+}
+
+std::optional<Key> parse_key(std::string_view name) {
+    for (const KeyInfo& info : kKeys) {
+        if (info.name == name) return info.key;
+    }
+    return std::nullopt;
+}
 
 bool display_available() {
     const char* x11 = std::getenv("DISPLAY");
@@ -37,11 +87,31 @@ Window::Window(const std::string& title, Extent size) {
         throw Error("window: glfwCreateWindow failed for a " + std::to_string(size.width) + "x" +
                     std::to_string(size.height) + " window");
     glfwSetWindowUserPointer(window_, this);
-    glfwSetFramebufferSizeCallback(
-        window_, [](GLFWwindow* w, int, int) { static_cast<Window*>(glfwGetWindowUserPointer(w))->resized_ = true; });
-    glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-        if (key == GLFW_KEY_ESCAPE && action == GLFW_PRESS) glfwSetWindowShouldClose(w, GLFW_TRUE);
+    // These are installed before any UI library's: Dear ImGui's GLFW backend chains to them.
+    glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { owner(w).resized_ = true; });
+    glfwSetKeyCallback(window_, [](GLFWwindow* w, int glfw_key, int, int action, int) {
+        if (action == GLFW_REPEAT) return;
+        for (const KeyInfo& info : kKeys) {
+            if (info.glfw != glfw_key) continue;
+            InputFrame& input = owner(w).input_;
+            input.held[static_cast<std::size_t>(info.key)] = action == GLFW_PRESS;
+            if (action == GLFW_PRESS) input.pressed.push_back(info.key);
+        }
     });
+    glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+        if (button == GLFW_MOUSE_BUTTON_RIGHT) owner(w).input_.right_button = action == GLFW_PRESS;
+    });
+    glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+        Window& window = owner(w);
+        if (window.have_cursor_) {
+            window.input_.cursor_dx += x - window.cursor_x_;
+            window.input_.cursor_dy += y - window.cursor_y_;
+        }
+        window.have_cursor_ = true;
+        window.cursor_x_ = x;
+        window.cursor_y_ = y;
+    });
+    glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double y) { owner(w).input_.scroll += y; });
 }
 
 Window::~Window() {
@@ -67,6 +137,14 @@ bool Window::take_resized() {
     const bool was = resized_;
     resized_ = false;
     return was;
+}
+
+InputFrame Window::take_input() {
+    InputFrame taken = input_;
+    input_.pressed.clear();
+    input_.cursor_dx = input_.cursor_dy = 0.0;
+    input_.scroll = 0.0;
+    return taken;
 }
 
 } // namespace engine::platform

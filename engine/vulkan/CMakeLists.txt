@@ -9,9 +9,21 @@ add_library(engine_vulkan
   draw_recorder.cpp
   forward_passes.cpp
   deferred_passes.cpp
+  ui_overlay.cpp
   backend.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
-  PRIVATE engine_platform Vulkan::Vulkan glfw engine_warnings)
+  PRIVATE engine_platform Vulkan::Vulkan glfw engine_warnings engine_imgui_backends)
 target_compile_definitions(engine_vulkan PRIVATE ENGINE_DEFAULT_SHADER_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
 add_dependencies(engine_vulkan engine_shaders)
+
+# ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's copies (not vendored here). Only
+# ui_overlay.cpp includes their headers.
+if(NOT EXISTS ${IMGUI_BACKEND_DIR}/imgui_impl_vulkan.cpp)
+  message(FATAL_ERROR "imgui_impl_vulkan.cpp not found in ${IMGUI_BACKEND_DIR} (Debian package libimgui-dev)")
+endif()
+add_library(engine_imgui_backends STATIC
+  ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
+  ${IMGUI_BACKEND_DIR}/imgui_impl_vulkan.cpp)
+target_link_libraries(engine_imgui_backends PUBLIC imgui_lib Vulkan::Vulkan glfw)
+set_target_properties(engine_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)

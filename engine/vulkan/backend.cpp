@@ -15,6 +15,7 @@
 #include "engine/render/light_volumes.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/testing.hpp"
+#include "engine/vulkan/ui_overlay.hpp"
 
 #ifndef ENGINE_DEFAULT_SHADER_DIR
 #define ENGINE_DEFAULT_SHADER_DIR "shaders"
@@ -148,12 +149,16 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts
     }
 }
 
+Backend::Impl::~Impl() { destroy(); }
+
 void Backend::Impl::destroy() {
     if (!context) return;
     vkDeviceWaitIdle(context->device);
     VkDevice device = context->device;
+    ui.reset();
     for (FrameSlot& frame : frames) {
         frame.retired.release_all();
+        vkDestroyQueryPool(device, frame.timestamps, nullptr);
         vkDestroyFence(device, frame.fence, nullptr);
         vkDestroySemaphore(device, frame.image_acquired, nullptr);
         vkDestroyCommandPool(device, frame.pool, nullptr);
@@ -298,7 +303,18 @@ void Backend::Impl::create_pipelines() {
 
 void Backend::Impl::create_frame_slots() {
     VkDevice device = context->device;
+    std::uint32_t family_count = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, nullptr);
+    std::vector<VkQueueFamilyProperties> families(family_count);
+    vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, families.data());
+    timestamp_bits = context->queue_family < family_count ? families[context->queue_family].timestampValidBits : 0;
     for (FrameSlot& frame : frames) {
+        if (timestamp_bits > 0) {
+            VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+            query_info.queryCount = 2;
+            VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, &frame.timestamps));
+        }
         VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
         pool_info.queueFamilyIndex = context->queue_family;
@@ -440,7 +456,21 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame, plan.hdr);
 }
 
-void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool capture,
+void Backend::Impl::read_timestamps(FrameSlot& frame) {
+    if (!frame.timestamps_written) return;
+    frame.timestamps_written = false;
+    std::array<std::uint64_t, 2> ticks{};
+    // The slot's fence has signalled, so the results are there: no WAIT flag, nothing blocks.
+    const VkResult got = vkGetQueryPoolResults(context->device, frame.timestamps, 0, 2, sizeof(ticks), ticks.data(),
+                                               sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT);
+    if (got == VK_NOT_READY) return;
+    VK_CHECK(got);
+    const std::uint64_t mask = timestamp_bits >= 64 ? ~0ull : (1ull << timestamp_bits) - 1;
+    const std::uint64_t elapsed = ((ticks[1] & mask) - (ticks[0] & mask)) & mask;
+    last_gpu_ms = double(elapsed) * double(context->properties.limits.timestampPeriod) * 1e-6;
+}
+
+void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
                            std::optional<std::uint32_t> swapchain_image) {
     VkCommandBuffer cmd = frame.cmd;
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -448,12 +478,30 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
     const VkExtent2D extent = targets.extent;
+    const bool capture = request.capture;
+    if (frame.timestamps) {
+        vkCmdResetQueryPool(cmd, frame.timestamps, 0, 2);
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
+    }
+    // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
+    // else after it, so screenshots show the scene alone.
+    const bool ui = request.draw_ui && this->ui;
+    const bool ui_before_copy = ui && (request.ui_in_capture || !capture);
 
     // Both paths leave the output written, as a colour attachment.
     if (plan.path == render::RenderingPath::Deferred) {
         record_deferred(cmd, frame, plan);
     } else {
         record_forward(cmd, frame, plan);
+    }
+    if (ui_before_copy) {
+        // Loading the output reads what the scene passes wrote.
+        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        this->ui->record(cmd, targets.output, frame.retired);
     }
 
     transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -479,6 +527,17 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
         dependency.pMemoryBarriers = &to_host;
         vkCmdPipelineBarrier2(cmd, &dependency);
     }
+    if (ui && !ui_before_copy) {
+        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                         VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        this->ui->record(cmd, targets.output, frame.retired);
+        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    }
 
     if (swapchain_image) {
         const VkImage target = swapchain->image(*swapchain_image);
@@ -498,6 +557,10 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, bool
                          VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                          VK_PIPELINE_STAGE_2_NONE, 0);
     }
+    if (frame.timestamps) {
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, frame.timestamps, 1);
+        frame.timestamps_written = true;
+    }
     VK_CHECK(vkEndCommandBuffer(cmd));
 }
 
@@ -508,6 +571,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         VK_CHECK(vkWaitForFences(device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
     }
+    read_timestamps(frame);
     frame.retired.release_all(); // everything retired into this slot is now unused by the GPU
 
     const auto started = std::chrono::steady_clock::now();
@@ -539,7 +603,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     ensure_targets(extent, deferred);
     upload_plan_data(frame, plan);
     write_descriptors(frame, plan);
-    record(frame, plan, request.capture, image_index);
+    record(frame, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmd_info.commandBuffer = frame.cmd;
@@ -587,6 +651,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     if (request.capture) {
         VK_CHECK(vkWaitForFences(device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
+        read_timestamps(frame);
         captured.width = extent.width;
         captured.height = extent.height;
         const std::size_t bytes = std::size_t(extent.width) * extent.height * 4;
@@ -594,6 +659,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         captured.pixels.assign(source, source + bytes);
     }
     frame_index = (frame_index + 1) % kFramesInFlight;
+    result.gpu_ms = last_gpu_ms;
     return result;
 }
 
@@ -678,13 +744,34 @@ GBufferInfo Backend::gbuffer_info(bool hdr) const {
     return info;
 }
 
+void Backend::release_scene() {
+    wait_idle();
+    impl_->meshes.clear();
+    impl_->textures->release_scene_textures();
+}
+
+bool Backend::gpu_timestamps() const { return impl_->timestamp_bits > 0; }
+
+void Backend::enable_ui() {
+    if (impl_->ui) return;
+    if (!impl_->options.window) throw Error("backend: the UI overlay needs a window; this backend is headless");
+    impl_->ui = std::make_unique<UiOverlay>(*impl_->context, impl_->options.window->native(), kFramesInFlight);
+}
+
+bool Backend::ui_enabled() const { return impl_->ui != nullptr; }
+
+void Backend::begin_ui_frame() {
+    if (!impl_->ui) throw Error("backend: begin_ui_frame() before enable_ui()");
+    impl_->ui->new_frame();
+}
+
 void Backend::set_debug_view(DebugView view) { impl_->debug_view = view; }
 DebugView Backend::debug_view() const { return impl_->debug_view; }
 void Backend::set_fxaa(bool enabled) { impl_->fxaa = enabled; }
 bool Backend::fxaa() const { return impl_->fxaa; }
 
 namespace {
-constexpr std::array<std::pair<DebugView, std::string_view>, 8> kDebugViewNames = {{
+constexpr std::array<std::pair<DebugView, std::string_view>, 16> kDebugViewNames = {{
     {DebugView::Shaded, "shaded"},
     {DebugView::Albedo, "albedo"},
     {DebugView::Specular, "specular"},
@@ -693,8 +780,21 @@ constexpr std::array<std::pair<DebugView, std::string_view>, 8> kDebugViewNames 
     {DebugView::Emission, "emission"},
     {DebugView::Depth, "depth"},
     {DebugView::LightOverdraw, "light-overdraw"},
+    {DebugView::Rt0Rgb, "rt0"},
+    {DebugView::Rt0Alpha, "rt0-alpha"},
+    {DebugView::Rt1Rgb, "rt1"},
+    {DebugView::Rt1Alpha, "rt1-alpha"},
+    {DebugView::Rt2Rgb, "rt2"},
+    {DebugView::Rt2Alpha, "rt2-alpha"},
+    {DebugView::Rt3Rgb, "rt3"},
+    {DebugView::Rt3Alpha, "rt3-alpha"},
 }};
 } // namespace
+
+DebugView gbuffer_target_view(int target, bool alpha) {
+    const int clamped = target < 0 ? 0 : (target > 3 ? 3 : target);
+    return static_cast<DebugView>(static_cast<int>(DebugView::Rt0Rgb) + 2 * clamped + (alpha ? 1 : 0));
+}
 
 std::string_view debug_view_name(DebugView view) {
     for (const auto& [v, name] : kDebugViewNames) {

@@ -34,8 +34,23 @@ enum class DebugView : std::uint8_t {
     Emission,      // RT3 before the lights: emission + ambient (decoded in LDR)
     Depth,         // distance from the camera: near is bright, background black
     LightOverdraw, // how many lights shaded each pixel: black none, blue 1 ... red 8 or more
+    // One G-buffer target as stored, after the lights (the frame debugger's target view): RT0..RT3,
+    // colour or alpha as grey. RT3 in LDR holds exp2(-light), so it looks inverted.
+    Rt0Rgb,
+    Rt0Alpha,
+    Rt1Rgb,
+    Rt1Alpha,
+    Rt2Rgb,
+    Rt2Alpha,
+    Rt3Rgb,
+    Rt3Alpha,
 };
-// The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw.
+// The views V cycles through (Shaded .. LightOverdraw); the RT views follow them.
+inline constexpr int kSceneViewCount = 8;
+// The target view of RT `target` (0..3), colour or alpha.
+DebugView gbuffer_target_view(int target, bool alpha);
+// The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw,
+// then rt0, rt0-alpha, ... rt3-alpha.
 std::string_view debug_view_name(DebugView view);
 std::optional<DebugView> parse_debug_view(std::string_view name);
 
@@ -60,11 +75,19 @@ struct BackendOptions {
 
 struct FrameRequest {
     bool capture = false; // read the output back after this frame (waits for it to finish)
+    // Draw the current ImGui draw data (ImGui::Render called this frame) over the output; needs
+    // enable_ui(). The UI goes to the window only, unless ui_in_capture puts it in the capture too.
+    bool draw_ui = false;
+    bool ui_in_capture = false;
 };
 
 struct FrameResult {
     bool rendered = false; // false when skipped: minimised window or out-of-date swapchain
     double cpu_record_ms = 0.0;
+    // GPU time (timestamp queries) of the latest frame known to be finished: an earlier frame, read
+    // when its slot is reused so nothing waits; this frame's own when it was captured. Empty until
+    // one has finished, or when the queue has no timestamps (timestampValidBits == 0).
+    std::optional<double> gpu_ms;
 };
 
 class Backend {
@@ -104,6 +127,19 @@ public:
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();
+    // Whether the queue writes timestamps (FrameResult::gpu_ms).
+    bool gpu_timestamps() const;
+
+    // Frees every uploaded mesh and scene texture (after waiting for the device), so the next
+    // upload_meshes/upload_textures start again at index 0: switching to another scene world.
+    void release_scene();
+
+    // The ImGui overlay (window only): initialises ImGui's GLFW and Vulkan backends for the
+    // window. An ImGui context must be current and outlive the Backend. Throws when headless.
+    void enable_ui();
+    bool ui_enabled() const;
+    // Before ImGui::NewFrame each frame: the ImGui backends' new-frame work (input, display size).
+    void begin_ui_frame();
 
     struct Impl;
     Impl& impl() { return *impl_; } // for engine/vulkan's own test helpers

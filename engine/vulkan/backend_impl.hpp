@@ -69,7 +69,9 @@ struct FrameSlot {
     Buffer lights;         // LightGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices
     Buffer batch_indices;
-    Buffer readback; // output pixels for a capture
+    Buffer readback;                         // output pixels for a capture
+    VkQueryPool timestamps = VK_NULL_HANDLE; // [0] start, [1] end of the frame's commands
+    bool timestamps_written = false;         // the last submit from this slot wrote them
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
     VkDescriptorSet post_set = VK_NULL_HANDLE; // the HDR scene colour, for the post pass
     VkDescriptorSet ldr_set = VK_NULL_HANDLE;  // the deferred LDR colour, for FXAA
@@ -102,6 +104,7 @@ struct Targets {
 inline constexpr std::uint32_t kDeferredInputCount = 6;
 
 class DrawRecorder;
+class UiOverlay;
 
 struct Backend::Impl {
     BackendOptions options;
@@ -137,9 +140,12 @@ struct Backend::Impl {
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
     RgbaImage captured;
+    std::unique_ptr<UiOverlay> ui;
+    std::uint32_t timestamp_bits = 0; // the queue family's timestampValidBits; 0 = no GPU timing
+    std::optional<double> last_gpu_ms;
 
     explicit Impl(const BackendOptions& opts);
-    ~Impl() { destroy(); }
+    ~Impl();
     void destroy(); // safe on a half-built Impl: a failed constructor calls it too
 
     // backend.cpp
@@ -151,7 +157,9 @@ struct Backend::Impl {
     void ensure_targets(VkExtent2D extent, bool deferred);
     void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
-    void record(FrameSlot& frame, const render::FramePlan& plan, bool capture, std::optional<std::uint32_t> image);
+    void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
+                std::optional<std::uint32_t> image);
+    void read_timestamps(FrameSlot& frame); // after the slot's fence: its frame's GPU time
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
 
     // forward_passes.cpp

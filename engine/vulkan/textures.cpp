@@ -65,6 +65,16 @@ TextureTable::~TextureTable() {
 
 std::size_t TextureTable::scene_texture_count() const { return images_.size() - render::kFirstSceneTexture; }
 
+void TextureTable::release_scene_textures() {
+    VK_CHECK(vkDeviceWaitIdle(context_.device));
+    images_.resize(render::kFirstSceneTexture);
+    samplers_.resize(render::kFirstSceneTexture);
+    sets_.clear();
+    for (VkDescriptorPool pool : pools_) vkDestroyDescriptorPool(context_.device, pool, nullptr);
+    pools_.clear();
+    sets_in_last_pool_ = 0;
+}
+
 void TextureTable::upload(std::span<const assets::TextureAsset> textures) {
     const std::size_t already = scene_texture_count();
     if (textures.size() <= already) return;

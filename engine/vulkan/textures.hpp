@@ -29,6 +29,9 @@ public:
     VkDescriptorSet set_for(std::uint32_t albedo, std::uint32_t normal, std::uint32_t occlusion,
                             std::uint32_t emission);
     std::size_t scene_texture_count() const;
+    // Drops every scene texture and cached set (waiting for the device first); the defaults stay,
+    // so the next upload() starts again at scene texture 0.
+    void release_scene_textures();
 
 private:
     void add(const assets::TextureAsset& texture);

@@ -1,0 +1,102 @@
+#pragma once
+// The demo's switches as plain data, and every way to change them: keys, the panel and scripted
+// runs all produce Actions and go through apply(), so a test that drives actions exercises exactly
+// what a key press does. No Vulkan, no ImGui, no GLFW here.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "demo_options.hpp"
+#include "engine/platform/window.hpp"
+#include "engine/render/quality_tiers.hpp"
+#include "engine/vulkan/backend.hpp"
+
+namespace game {
+
+// What the next frame renders with. Zero / empty means "the tier's" (or the device's tier).
+struct DemoSettings {
+    std::string scene = "demo";
+    int lights = 32; // manylights only
+    int tier = 0;    // 1..3; 0 = the device's
+    PathChoice path = PathChoice::UseTier;
+    std::optional<bool> hdr;
+    std::optional<engine::render::DeferredReflections> reflections;
+    int msaa = 0;         // forward MSAA samples
+    int pixel_lights = 0; // forward per-pixel lights
+    engine::vulkan::DebugView view = engine::vulkan::DebugView::Shaded;
+    bool fxaa = false;
+    bool panel = true; // the ImGui panel (window runs only)
+};
+
+DemoSettings settings_from(const DemoOptions& options);
+
+enum class ActionKind : std::uint8_t {
+    SetTier,           // value 1..3
+    TogglePath,        // forward <-> deferred, from the path the last frame used
+    SetPath,           // value: PathChoice
+    ToggleHdr,         // from the last frame's HDR
+    SetHdr,            // value: -1 = the tier's, 0 off, 1 on
+    ToggleReflections, // deferred reflections built-in <-> no support
+    SetReflections,    // value: -1 = the tier's, else DeferredReflections
+    CycleView,         // shaded -> albedo -> ... -> light overdraw -> shaded
+    SetView,           // value: DebugView
+    SetMsaa,           // value: samples, 0 = the tier's
+    SetPixelLights,    // value: count, 0 = the tier's
+    SetLights,         // value: manylights' point lights
+    SetScene,          // text: a built-in scene name or a file
+    ToggleFxaa,
+    TogglePanel,
+    Screenshot,
+    Quit,
+};
+
+struct Action {
+    ActionKind kind = ActionKind::Quit;
+    int value = 0;
+    std::string text;
+};
+
+// What the last frame actually used, for the toggles (the tier may have chosen the path, a fallback
+// may have overruled it).
+struct FrameState {
+    engine::render::RenderingPath path = engine::render::RenderingPath::Forward;
+    bool hdr = false;
+    engine::render::DeferredReflections reflections = engine::render::DeferredReflections::BuiltIn;
+};
+
+// What the caller has to do besides re-planning (every change takes effect on the next frame).
+struct Effect {
+    bool reload_scene = false; // scene or light count changed: open the world again
+    bool screenshot = false;
+    bool quit = false;
+    std::string summary; // e.g. "tier 1", "path deferred": for logs and the report's action list
+};
+
+// Throws engine::Error for a value out of range (tier 4, lights -1, ...), leaving `settings` as it was.
+Effect apply(DemoSettings& settings, const Action& action, const FrameState& now);
+
+// The demo's keys: F1-F3 tier, F4 path, H HDR, R reflections, V view, F12 screenshot, Tab panel,
+// Escape quit. Keys the fly camera uses (WASD QE, shift) map to nothing.
+std::optional<Action> key_action(engine::platform::Key key);
+struct KeyHelp {
+    std::string_view keys;
+    std::string_view what;
+};
+// For the panel and the README: every key and what it does.
+std::vector<KeyHelp> key_help();
+
+// --script "F1@5,F4@10,V@15,F12@29": key presses injected at frame numbers (0-based) into the same
+// handler as the window's. Throws engine::Error naming the bad entry.
+struct ScriptedKey {
+    int frame = 0;
+    engine::platform::Key key = engine::platform::Key::Escape;
+};
+std::vector<ScriptedKey> parse_script(std::string_view script);
+
+// The quality settings and overrides a frame is planned with.
+engine::render::QualitySettings make_quality(const DemoSettings& settings, const engine::render::DeviceCaps& caps);
+engine::render::ViewOverrides make_overrides(const DemoSettings& settings);
+
+} // namespace game

@@ -1,0 +1,226 @@
+#include "demo_panel.hpp"
+
+#include <cstdio>
+#include <string_view>
+
+#include <imgui.h>
+
+#include "frame_report.hpp"
+
+namespace game {
+namespace {
+
+using engine::render::DeferredReflections;
+using engine::render::RenderingPath;
+using engine::vulkan::DebugView;
+
+// The Backend gains shader_reload_status() with the shader hot reload work; until then (or in a
+// build without it) the panel says so. The requires-expression keeps this compiling either way.
+template <class B>
+void shader_reload_section(const B& backend) {
+    if constexpr (requires { backend.shader_reload_status(); }) {
+        const auto& status = backend.shader_reload_status();
+        ImGui::Text("Shader reload: generation %llu", static_cast<unsigned long long>(status.generation));
+        if (!status.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.3f, 0.3f, 1.0f), "%s", status.error.c_str());
+        for (const auto& name : status.reloaded) ImGui::BulletText("%s", name.c_str());
+    } else {
+        ImGui::TextDisabled("Shader hot reload: not in this build");
+    }
+}
+
+void radio(const char* label, bool active, std::vector<Action>& out, Action action) {
+    if (ImGui::RadioButton(label, active)) out.push_back(std::move(action));
+}
+
+void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
+    const DemoSettings& s = *frame.settings;
+    const engine::render::FramePlan& plan = *frame.plan;
+    if (!ImGui::Begin("Demo", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    if (ImGui::BeginCombo("scene", s.scene.c_str())) {
+        for (const std::string& name : frame.scene_names) {
+            if (ImGui::Selectable(name.c_str(), name == s.scene)) out.push_back({ActionKind::SetScene, 0, name});
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::InputText("file", state.scene_file.data(), state.scene_file.size());
+    ImGui::SameLine();
+    if (ImGui::Button("open") && state.scene_file[0] != '\0') {
+        out.push_back({ActionKind::SetScene, 0, state.scene_file.data()});
+    }
+    if (s.scene == "manylights") {
+        ImGui::SliderInt("lights", &state.lights, 0, 512);
+        if (ImGui::IsItemDeactivatedAfterEdit()) out.push_back({ActionKind::SetLights, state.lights});
+    }
+
+    ImGui::Separator();
+    ImGui::Text("graphics emulation (tier %d)", frame.active_tier);
+    for (int tier = 1; tier <= 3; ++tier) {
+        const std::string label = "tier " + std::to_string(tier);
+        ImGui::SameLine();
+        radio(label.c_str(), frame.active_tier == tier, out, {ActionKind::SetTier, tier});
+    }
+    ImGui::Text("rendering path");
+    ImGui::SameLine();
+    radio("use tier", s.path == PathChoice::UseTier, out, {ActionKind::SetPath, static_cast<int>(PathChoice::UseTier)});
+    ImGui::SameLine();
+    radio("forward", s.path == PathChoice::Forward, out, {ActionKind::SetPath, static_cast<int>(PathChoice::Forward)});
+    ImGui::SameLine();
+    radio("deferred", s.path == PathChoice::Deferred, out,
+          {ActionKind::SetPath, static_cast<int>(PathChoice::Deferred)});
+    ImGui::Text("now: %s%s%s", std::string(engine::render::path_name(plan.path)).c_str(),
+                plan.path_fallback_reason.empty() ? "" : ", fallback: ", plan.path_fallback_reason.c_str());
+    bool hdr = plan.hdr;
+    if (ImGui::Checkbox("HDR", &hdr)) out.push_back({ActionKind::SetHdr, hdr ? 1 : 0});
+    ImGui::SameLine();
+    bool fxaa = s.fxaa;
+    if (ImGui::Checkbox("FXAA (deferred)", &fxaa)) out.push_back({ActionKind::ToggleFxaa});
+    ImGui::Text("deferred reflections");
+    ImGui::SameLine();
+    radio("built-in", frame.reflections == DeferredReflections::BuiltIn, out,
+          {ActionKind::SetReflections, static_cast<int>(DeferredReflections::BuiltIn)});
+    ImGui::SameLine();
+    radio("no support", frame.reflections == DeferredReflections::NoSupport, out,
+          {ActionKind::SetReflections, static_cast<int>(DeferredReflections::NoSupport)});
+
+    static constexpr std::array<int, 5> kMsaa = {0, 1, 2, 4, 8};
+    const std::string msaa_now =
+        s.msaa == 0 ? "tier's (" + std::to_string(plan.msaa_samples) + "x)" : std::to_string(s.msaa) + "x";
+    if (ImGui::BeginCombo("MSAA (forward)", msaa_now.c_str())) {
+        for (const int samples : kMsaa) {
+            const std::string label = samples == 0 ? "tier's" : std::to_string(samples) + "x";
+            if (ImGui::Selectable(label.c_str(), s.msaa == samples)) out.push_back({ActionKind::SetMsaa, samples});
+        }
+        ImGui::EndCombo();
+    }
+    int pixel_lights = s.pixel_lights;
+    if (ImGui::SliderInt("pixel lights (0: tier's)", &pixel_lights, 0, 16)) {
+        out.push_back({ActionKind::SetPixelLights, pixel_lights});
+    }
+    const std::string view_now(engine::vulkan::debug_view_name(s.view));
+    if (ImGui::BeginCombo("view (deferred)", view_now.c_str())) {
+        for (int v = 0; v < engine::vulkan::kSceneViewCount; ++v) {
+            const DebugView view = static_cast<DebugView>(v);
+            const std::string name(engine::vulkan::debug_view_name(view));
+            if (ImGui::Selectable(name.c_str(), view == s.view)) out.push_back({ActionKind::SetView, v});
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::Checkbox("stats", &state.show_stats);
+    ImGui::SameLine();
+    ImGui::Checkbox("frame debugger", &state.show_frame_debugger);
+    if (!frame.status.empty()) ImGui::TextWrapped("%s", frame.status.c_str());
+
+    ImGui::Separator();
+    shader_reload_section(*frame.backend);
+    if (ImGui::CollapsingHeader("keys")) {
+        for (const KeyHelp& help : key_help()) {
+            ImGui::BulletText("%.*s: %.*s", static_cast<int>(help.keys.size()), help.keys.data(),
+                              static_cast<int>(help.what.size()), help.what.data());
+        }
+    }
+    ImGui::End();
+}
+
+void stats_panel(const PanelFrame& frame) {
+    const engine::render::FramePlan& plan = *frame.plan;
+    const engine::render::FrameStats& st = plan.stats;
+    ImGui::SetNextWindowPos(ImVec2(10, 420), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::End();
+        return;
+    }
+    char gpu[32] = "n/a";
+    if (frame.gpu_ms) std::snprintf(gpu, sizeof(gpu), "%.3f ms", *frame.gpu_ms);
+    ImGui::Text("frame %.2f ms, CPU %.3f ms, GPU %s", frame.frame_ms, frame.cpu_ms, gpu);
+    ImGui::Text("draw calls: %zu", plan.draw_call_count());
+    for (const auto& [pass, count] : draw_calls_by_pass(plan)) {
+        ImGui::BulletText("%.*s: %d", static_cast<int>(pass.size()), pass.data(), count);
+    }
+    ImGui::Text("batches %u merging %u objects", st.batches, st.batched_objects);
+    ImGui::Text("visible objects %u of %u: gbuffer %u, forward %u, forward-only opaque %u, transparent %u",
+                st.visible_objects, st.renderables, st.gbuffer_objects, st.forward_objects, st.forward_opaque_objects,
+                st.transparent_objects);
+    ImGui::Text("lights %u: directional %u, point %u, spot %u (%u volume batches)", st.visible_lights,
+                st.directional_lights, st.point_lights, st.spot_lights, st.light_volume_batches);
+    if (plan.path == RenderingPath::Deferred) {
+        const engine::vulkan::GBufferInfo gbuffer = frame.backend->gbuffer_info(plan.hdr);
+        const double bytes =
+            double(gbuffer.bits_per_pixel) / 8.0 * frame.backend->output_width() * frame.backend->output_height();
+        ImGui::Text("G-buffer: %d bits per pixel, %.1f MiB at %ux%u", gbuffer.bits_per_pixel, bytes / (1024.0 * 1024.0),
+                    frame.backend->output_width(), frame.backend->output_height());
+        for (std::size_t i = 0; i < gbuffer.targets.size(); ++i) {
+            ImGui::BulletText("%s: %s", i < 4 ? ("RT" + std::to_string(i)).c_str() : "depth",
+                              gbuffer.targets[i].c_str());
+        }
+    } else {
+        ImGui::TextDisabled("G-buffer: none (forward)");
+    }
+    ImGui::End();
+}
+
+void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
+    const engine::render::FramePlan& plan = *frame.plan;
+    ImGui::SetNextWindowPos(ImVec2(520, 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(420, 400), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Frame debugger")) {
+        ImGui::End();
+        return;
+    }
+    if (plan.path == RenderingPath::Deferred) {
+        ImGui::Text("show G-buffer target:");
+        ImGui::SameLine();
+        radio("off", frame.settings->view == DebugView::Shaded, out,
+              {ActionKind::SetView, static_cast<int>(DebugView::Shaded)});
+        for (const bool alpha : {false, true}) {
+            for (int target = 0; target < 4; ++target) {
+                const DebugView view = engine::vulkan::gbuffer_target_view(target, alpha);
+                const std::string label = "RT" + std::to_string(target) + (alpha ? " A" : " RGB");
+                if (target > 0) ImGui::SameLine();
+                radio(label.c_str(), frame.settings->view == view, out, {ActionKind::SetView, static_cast<int>(view)});
+            }
+        }
+    }
+    int index = 0;
+    for (const engine::render::PassPlan& pass : plan.passes) {
+        const std::string header = std::string(engine::render::pass_name(pass.id)) + " (" +
+                                   std::to_string(pass.draws.size()) + ")##" + std::to_string(index);
+        if (!ImGui::TreeNode(header.c_str())) {
+            index += static_cast<int>(pass.draws.size());
+            continue;
+        }
+        for (const engine::render::DrawCommand& draw : pass.draws) {
+            const FrameEvent e = describe_draw(pass, draw);
+            char label[160];
+            std::snprintf(label, sizeof(label), "#%d %.*s %u, material %u, x%u##e%d", index,
+                          static_cast<int>(e.mesh.size()), e.mesh.data(), e.mesh_id, e.material, e.instances, index);
+            if (ImGui::Selectable(label, state.selected_event == index)) state.selected_event = index;
+            if (state.selected_event == index) {
+                ImGui::Indent();
+                ImGui::Text("objects merged: %u", e.batched_objects);
+                if (e.light != engine::render::kNoLight) ImGui::Text("light %u", e.light);
+                ImGui::Text("not batched with the previous: %.*s", static_cast<int>(e.break_reason.size()),
+                            e.break_reason.data());
+                ImGui::Unindent();
+            }
+            ++index;
+        }
+        ImGui::TreePop();
+    }
+    ImGui::End();
+}
+
+} // namespace
+
+std::vector<Action> draw_panels(const PanelFrame& frame, PanelState& state) {
+    std::vector<Action> actions;
+    ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+    settings_panel(frame, state, actions);
+    if (state.show_stats) stats_panel(frame);
+    if (state.show_frame_debugger) frame_debugger(frame, state, actions);
+    return actions;
+}
+
+} // namespace game

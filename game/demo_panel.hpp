@@ -1,0 +1,42 @@
+#pragma once
+// The demo's Dear ImGui windows: the settings panel, the stats and the frame debugger. They only
+// read what the frame used and return Actions, which the run loop applies through the same
+// apply() the keys use (so a panel change takes effect on the next frame, exactly like a key).
+// Call between ImGui::NewFrame and ImGui::Render.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demo_controls.hpp"
+#include "engine/render/frame_plan.hpp"
+#include "engine/vulkan/backend.hpp"
+
+namespace game {
+
+// What the panels show about the last frame.
+struct PanelFrame {
+    const DemoSettings* settings = nullptr;
+    const engine::render::FramePlan* plan = nullptr;
+    const engine::vulkan::Backend* backend = nullptr;
+    int active_tier = 0;
+    engine::render::DeferredReflections reflections = engine::render::DeferredReflections::BuiltIn;
+    double cpu_ms = 0.0;          // planning + recording
+    double frame_ms = 0.0;        // wall time
+    std::optional<double> gpu_ms; // timestamp queries; empty = n/a
+    std::string status;           // the last action's summary or error
+    std::vector<std::string> scene_names;
+};
+
+// The panel's own state between frames (text being typed, the selected event).
+struct PanelState {
+    std::array<char, 512> scene_file{};
+    int lights = 32;
+    int selected_event = -1;
+    bool show_stats = true;
+    bool show_frame_debugger = true;
+};
+
+std::vector<Action> draw_panels(const PanelFrame& frame, PanelState& state);
+
+} // namespace game

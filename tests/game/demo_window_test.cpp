@@ -1,0 +1,110 @@
+// The demo in a real window (under Xvfb, started by tests/support/with_xvfb.sh) on lavapipe with
+// validation on: scripted key presses go through the same handler as the keyboard, switching tier,
+// path, view, HDR and reflections while the panel is drawn, and F12 writes screenshots.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <string>
+
+#include "demo_app.hpp"
+#include "engine/assets/image_io.hpp"
+#include "engine/platform/window.hpp"
+
+namespace game {
+namespace {
+
+const std::string kOut = ENGINE_TEST_OUTPUT_DIR;
+
+DemoOptions windowed(const std::string& script) {
+    DemoOptions options;
+    options.scene = "demo";
+    options.width = 320;
+    options.height = 180;
+    options.frames = 30;
+    options.vsync = false;
+    options.validation = true;
+    options.script = script;
+    options.screenshot_dir = kOut;
+    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
+    return options;
+}
+
+// Not blank: a spread of brightness and more than a handful of colours.
+void expect_not_blank(const engine::assets::RgbaImage& image) {
+    ASSERT_FALSE(image.pixels.empty());
+    int darkest = 255, brightest = 0;
+    std::set<std::uint32_t> colours;
+    for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
+        const int luma = (image.pixels[i] * 3 + image.pixels[i + 1] * 6 + image.pixels[i + 2]) / 10;
+        darkest = std::min(darkest, luma);
+        brightest = std::max(brightest, luma);
+        colours.insert(image.pixels[i] | image.pixels[i + 1] << 8 | image.pixels[i + 2] << 16);
+    }
+    EXPECT_GT(brightest - darkest, 40);
+    EXPECT_GT(colours.size(), 16u);
+}
+
+std::uint64_t pixel_difference(const engine::assets::RgbaImage& a, const engine::assets::RgbaImage& b) {
+    std::uint64_t differing = 0;
+    for (std::size_t i = 0; i < std::min(a.pixels.size(), b.pixels.size()); ++i) {
+        differing += a.pixels[i] != b.pixels[i] ? 1 : 0;
+    }
+    return differing;
+}
+
+TEST(DemoWindow, ScriptedKeysSwitchEverythingWithoutValidationErrors) {
+    ASSERT_TRUE(engine::platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
+    for (const char* name : {"/demo-demo-10.png", "/demo-demo-29.png"}) std::remove((kOut + name).c_str());
+    const DemoRun run = run_demo(windowed("F1@2,F4@4,V@6,V@7,V@8,V@9,F12@10,F3@12,H@14,R@16,F4@18,F12@29"));
+    EXPECT_EQ(run.validation_errors, 0u);
+
+    // Every press reached the key handler at its frame, and the last frame used the result.
+    const nlohmann::json& actions = run.report["actions"];
+    ASSERT_EQ(actions.size(), 12u) << actions.dump();
+    EXPECT_EQ(actions[0]["action"], "tier 1");
+    EXPECT_EQ(actions[0]["frame"], 2);
+    EXPECT_EQ(actions[1]["action"], "path deferred"); // tier 1 renders forward, so F4 goes deferred
+    EXPECT_EQ(actions[5]["action"], "view normal");
+    EXPECT_EQ(actions[8]["action"], "hdr off"); // tier 3 has HDR on
+    EXPECT_EQ(actions[9]["action"], "reflections no-support");
+    EXPECT_EQ(actions[10]["action"], "path forward");
+    EXPECT_EQ(run.report["tier"], 3);
+    EXPECT_EQ(run.report["path"], "forward");
+    EXPECT_EQ(run.report["hdr"], false);
+    EXPECT_EQ(run.report["view"], "normal");
+    EXPECT_EQ(run.report["width"], 320);
+    EXPECT_TRUE(run.report["timings"]["gpuFrameMs"].is_number()) << "lavapipe writes timestamps";
+
+    // F12 in the deferred normal view, then of the shaded forward frame: neither is blank.
+    const engine::assets::RgbaImage normals = engine::assets::read_png(kOut + "/demo-demo-10.png");
+    const engine::assets::RgbaImage shaded = engine::assets::read_png(kOut + "/demo-demo-29.png");
+    EXPECT_EQ(shaded.width, 320u);
+    expect_not_blank(normals);
+    expect_not_blank(shaded);
+    EXPECT_GT(pixel_difference(normals, shaded), shaded.pixels.size() / 4);
+}
+
+TEST(DemoWindow, ThePanelIsInScreenshotsOnlyWhenAsked) {
+    ASSERT_TRUE(engine::platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
+    DemoOptions options = windowed("F12@5");
+    options.frames = 6;
+    options.path = PathChoice::Forward;
+    const std::string shot = kOut + "/demo-demo-5.png";
+    run_demo(options);
+    const engine::assets::RgbaImage without = engine::assets::read_png(shot);
+    options.ui_in_screenshot = true;
+    const DemoRun with_panel = run_demo(options);
+    EXPECT_EQ(with_panel.validation_errors, 0u);
+    const engine::assets::RgbaImage with = engine::assets::read_png(shot);
+    // The panel covers the top-left corner; the scene alone renders the same pixels both times.
+    EXPECT_GT(pixel_difference(without, with), without.pixels.size() / 20);
+    options.ui_in_screenshot = false;
+    run_demo(options);
+    EXPECT_EQ(pixel_difference(without, engine::assets::read_png(shot)), 0u);
+}
+
+} // namespace
+} // namespace game
