@@ -3,6 +3,7 @@
 #include <chrono>
 #include <climits>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -97,9 +98,12 @@ std::string screenshot_path(const DemoOptions& options, const std::string& scene
 
 } // namespace
 
-DemoRun run_demo(const DemoOptions& options) {
+DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& actions) {
     DemoSettings settings = settings_from(options);
     const std::vector<ScriptedKey> script = parse_script(options.script);
+    if (std::error_code error; !std::filesystem::is_directory(options.screenshot_dir, error)) {
+        throw engine::Error("--screenshot-dir " + options.screenshot_dir, "not a folder (F12 writes its PNGs there)");
+    }
     std::unique_ptr<SceneWorld> world = open_scene(settings.scene, {.lights = settings.lights});
     const bool headless = options.headless || !engine::platform::display_available();
 
@@ -146,6 +150,12 @@ DemoRun run_demo(const DemoOptions& options) {
     bool quit = false;
     Clock::time_point previous_frame = Clock::now();
 
+    // What went wrong during the run: on stderr, in the panel and in the report's actions.
+    const auto report_error = [&](const engine::Error& error, int frame) {
+        status = error.what();
+        context.actions.push_back({{"frame", frame}, {"error", status}});
+        std::fprintf(stderr, "demo: %s\n", error.what());
+    };
     // Every switch goes through here, whatever produced it: a key, the panel or the script.
     bool screenshot_requested = false;
     const auto handle = [&](const Action& action, int frame) {
@@ -166,10 +176,8 @@ DemoRun run_demo(const DemoOptions& options) {
             context.actions.push_back({{"frame", frame}, {"action", effect.summary}});
         } catch (const engine::Error& error) {
             // Bad input from the panel (a file that does not load, ...): said, not fatal.
-            status = error.what();
             settings = before;
-            context.actions.push_back({{"frame", frame}, {"error", status}});
-            std::fprintf(stderr, "demo: %s\n", error.what());
+            report_error(error, frame);
         }
     };
 
@@ -195,6 +203,9 @@ DemoRun run_demo(const DemoOptions& options) {
         for (const ScriptedKey& scripted : script) {
             if (scripted.frame != frame) continue;
             if (const std::optional<Action> action = key_action(scripted.key)) handle(*action, frame);
+        }
+        for (const ScriptedAction& scripted : actions) {
+            if (scripted.frame == frame) handle(scripted.action, frame);
         }
         if (quit) break;
 
@@ -254,10 +265,14 @@ DemoRun run_demo(const DemoOptions& options) {
         if (screenshot_requested) {
             screenshot_requested = false;
             const std::string path = screenshot_path(options, world->name, frame);
-            engine::assets::write_png(path, backend.captured());
-            std::printf("demo: F12 wrote %s (%ux%u)\n", path.c_str(), backend.captured().width,
-                        backend.captured().height);
-            status = "screenshot: " + path;
+            try {
+                engine::assets::write_png(path, backend.captured());
+                std::printf("demo: F12 wrote %s (%ux%u)\n", path.c_str(), backend.captured().width,
+                            backend.captured().height);
+                status = "screenshot: " + path;
+            } catch (const engine::Error& error) {
+                report_error(error, frame); // a full disk or a folder removed mid-run: the demo goes on
+            }
         }
         captured_last = last && want_image;
         if (last) backend.wait_idle(); // the last frame's time includes finishing its GPU work

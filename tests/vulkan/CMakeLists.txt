@@ -4,7 +4,7 @@ gtest_discover_tests(vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "ren
 
 # Window + swapchain under a private Xvfb display.
 add_executable(window_tests window_tests.cpp)
-target_link_libraries(window_tests PRIVATE engine_vulkan engine_platform GTest::gtest_main engine_warnings)
+target_link_libraries(window_tests PRIVATE engine_vulkan engine_platform imgui_lib GTest::gtest_main engine_warnings)
 add_test(NAME window_tests COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:window_tests>)
 set_tests_properties(window_tests PROPERTIES LABELS "render;window")
 
