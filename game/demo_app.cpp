@@ -311,12 +311,15 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                     run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR");
     }
     if (!options.report.empty()) write_report(options.report, run.report);
+    const nlohmann::json& gpu_median = run.report["timings"]["gpuFrameMs"];
+    char gpu_summary[32] = "n/a";
+    if (gpu_median.is_number()) std::snprintf(gpu_summary, sizeof(gpu_summary), "%.2f ms", gpu_median.get<double>());
     std::printf(
         "demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms, gpu %s), %zu draw calls, %u validation "
         "errors\n",
         world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR",
         context.frame_ms.size(), median_after_first(context.frame_ms), median_after_first(context.cpu_frame_ms),
-        run.report["timings"]["gpuFrameMs"].dump().c_str(), plan.draw_call_count(), run.validation_errors);
+        gpu_summary, plan.draw_call_count(), run.validation_errors);
     return run;
 }
 
