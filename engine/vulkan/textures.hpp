@@ -30,6 +30,9 @@ public:
                             std::uint32_t emission);
     std::size_t scene_texture_count() const;
     std::size_t set_count() const { return sets_.size(); } // material texture sets made so far
+    // Drops every scene texture and cached set (waiting for the device first); the defaults stay,
+    // so the next upload() starts again at scene texture 0.
+    void release_scene_textures();
 
 private:
     void add(const assets::TextureAsset& texture);
