@@ -14,18 +14,13 @@ using engine::render::DeferredReflections;
 using engine::render::RenderingPath;
 using engine::vulkan::DebugView;
 
-// The Backend gains shader_reload_status() with the shader hot reload work; until then (or in a
-// build without it) the panel says so. The requires-expression keeps this compiling either way.
-template <class B>
-void shader_reload_section(const B& backend) {
-    if constexpr (requires { backend.shader_reload_status(); }) {
-        const auto& status = backend.shader_reload_status();
-        ImGui::Text("Shader reload: generation %llu", static_cast<unsigned long long>(status.generation));
-        if (!status.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.3f, 0.3f, 1.0f), "%s", status.error.c_str());
-        for (const auto& name : status.reloaded) ImGui::BulletText("%s", name.c_str());
-    } else {
-        ImGui::TextDisabled("Shader hot reload: not in this build");
-    }
+// Shader hot reload (Backend::watch_shaders, windowed runs): how many swaps so far, glslang's
+// message when the last attempt failed (the last good pipelines stay), what the last swap changed.
+void shader_reload_section(const engine::vulkan::Backend& backend) {
+    const engine::vulkan::ShaderReloadStatus& status = backend.shader_reload_status();
+    ImGui::Text("Shader reload: generation %llu", static_cast<unsigned long long>(status.generation));
+    if (!status.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.3f, 0.3f, 1.0f), "%s", status.error.c_str());
+    for (const std::string& name : status.reloaded) ImGui::BulletText("%s", name.c_str());
 }
 
 void radio(const char* label, bool active, std::vector<Action>& out, Action action) {
