@@ -148,14 +148,10 @@ private:
             // The sorted keys already hold the ids whole: no lookups by index, which would read
             // three arrays in the sort's (random) order.
             namespace opaque = key_layout::opaque;
-            const MergeKey decoded{static_cast<std::uint32_t>(opaque::kMesh.decode(item.key)),
-                                   static_cast<std::uint32_t>(opaque::kMaterial.decode(item.key)), item.light,
-                                   static_cast<std::uint8_t>(opaque::kWinding.decode(item.key))};
-            ENGINE_ASSERT(decoded.mesh == in_.renderables.mesh[item.index] &&
-                              decoded.material == in_.renderables.material[item.index] &&
-                              decoded.mirrored == in_.renderables.mirrored[item.index],
-                          "a sort key must hold its item's ids");
-            return decoded;
+            // (The planner tests check every draw's ids against its instances' objects.)
+            return {static_cast<std::uint32_t>(opaque::kMesh.decode(item.key)),
+                    static_cast<std::uint32_t>(opaque::kMaterial.decode(item.key)), item.light,
+                    static_cast<std::uint8_t>(opaque::kWinding.decode(item.key))};
         }
         const RenderableSoa& r = in_.renderables;
         return {r.mesh[item.index], r.material[item.index], item.light, r.mirrored[item.index]};

@@ -43,6 +43,19 @@ std::uint32_t add_volume_instance(FramePlan& plan, const glm::mat4& model, std::
     return static_cast<std::uint32_t>(plan.instances.size() - 1);
 }
 
+// A visible renderable naming a material the table, or a mesh the library, does not hold.
+[[noreturn]] void throw_missing_ids(std::uint32_t object, std::size_t material_count, std::size_t mesh_count,
+                                    const RenderableSoa& renderables) {
+    if (renderables.material[object] >= material_count) {
+        throw Error("frame plan", "renderable " + std::to_string(object) + " uses material " +
+                                      std::to_string(renderables.material[object]) + ", but the table holds " +
+                                      std::to_string(material_count));
+    }
+    throw Error("frame plan", "renderable " + std::to_string(object) + " uses mesh " +
+                                  std::to_string(renderables.mesh[object]) + ", but the library holds " +
+                                  std::to_string(mesh_count));
+}
+
 } // namespace
 
 MaterialGpu to_gpu(const scene::Material& material) {
@@ -182,7 +195,7 @@ void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t m
         const std::uint32_t material = renderables.material[object];
         return SortKeyFields{
             .pass = pass,
-            .queue = queue_for(table[material].mode),
+            .queue = material_queue_[material],
             .pipeline = kBasePipeline,
             .mirrored = renderables.mirrored[object] != 0,
             .light = kNoLight,
@@ -192,27 +205,32 @@ void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t m
             .far_plane = view.far_plane};
     };
 
-    // First pass: the G-buffer queue and which objects the forward passes light.
+    // Per material, once: its queue and whether its objects go to the G-buffer, so the loop over
+    // objects reads one byte a material instead of the whole Material.
+    material_queue_.resize(table.size());
+    material_in_gbuffer_.resize(table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        material_queue_[i] = queue_for(table[i].mode);
+        material_in_gbuffer_[i] =
+            deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred ? 1 : 0;
+    }
+
+    // First pass: the G-buffer queue and which objects the forward passes light. Sized for every
+    // visible object and trimmed after: one store an item instead of a push_back's capacity check.
+    items_.resize(visible_objects_.size());
+    std::size_t gbuffer_items = 0;
     for (const std::uint32_t object : visible_objects_) {
         const std::uint32_t material = renderables.material[object];
-        if (material >= table.size()) {
-            throw Error("frame plan", "renderable " + std::to_string(object) + " uses material " +
-                                          std::to_string(material) + ", but the table holds " +
-                                          std::to_string(table.size()));
+        if (material >= table.size() || renderables.mesh[object] >= mesh_count) {
+            throw_missing_ids(object, table.size(), mesh_count, renderables);
         }
-        if (renderables.mesh[object] >= mesh_count) {
-            throw Error("frame plan", "renderable " + std::to_string(object) + " uses mesh " +
-                                          std::to_string(renderables.mesh[object]) + ", but the library holds " +
-                                          std::to_string(mesh_count));
-        }
-        const scene::Material& m = table[material];
-        const RenderQueue queue = queue_for(m.mode);
-        if (deferred && queue != RenderQueue::Transparent && m.supports_deferred) {
-            items_.push_back(make_draw_item(base_fields(object, PassId::GBuffer), object));
+        if (material_in_gbuffer_[material]) {
+            items_[gbuffer_items++] = make_draw_item(base_fields(object, PassId::GBuffer), object);
         } else {
             forward_lit_.push_back(object);
         }
     }
+    items_.resize(gbuffer_items);
 
     // Forward-lit objects: per-pixel lights, probes, a base draw and one additive draw per extra light.
     select_pixel_lights(renderables, forward_lit_, scene_.lights, visible_lights_, main_light_,

@@ -63,6 +63,8 @@ private:
     ObjectLightLists forward_lights_;                 // rows follow forward_lit_
     std::vector<std::uint8_t> lights_affecting_;      // per renderable: per-pixel lights (forward)
     std::vector<std::uint8_t> attributes_per_vertex_; // per material
+    std::vector<RenderQueue> material_queue_;         // per material
+    std::vector<std::uint8_t> material_in_gbuffer_;   // per material: 1 = its objects fill the G-buffer
     std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;

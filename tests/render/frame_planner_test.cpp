@@ -2,6 +2,8 @@
 // goes where, and that the plan carries everything the backend needs.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/primitives.hpp"
@@ -255,6 +257,50 @@ TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
                     }
                 }
             }
+        }
+    }
+}
+
+// Batching reads opaque items' mesh and material from the sort keys: every draw's ids must still be
+// its instances' own, with several meshes, materials and a mirrored object in the mix.
+TEST(FramePlanner, DrawsCarryTheMeshAndMaterialOfTheirInstances) {
+    SmallWorld world;
+    const scene::MeshHandle meshes[] = {world.cube, scene::MeshHandle{world.meshes.add(assets::make_plane(1.0f, 2))},
+                                        scene::MeshHandle{world.meshes.add(assets::make_uv_sphere(0.5f, 8, 8))}};
+    const scene::MaterialHandle materials[] = {world.standard, world.materials.add(scene::Material{}),
+                                               world.materials.add(scene::Material{})};
+    std::vector<std::uint32_t> mesh_of; // per object number i, which its position gives back
+    for (int i = 0; i < 30; ++i) {
+        const ecs::Entity e =
+            world.add_object(glm::vec3(float(i % 6) - 3.0f, float(i / 6) - 2.0f, 0), materials[i % 3]);
+        const scene::MeshHandle mesh = meshes[(i / 3) % 3];
+        world.registry.get<scene::MeshRef>(e).mesh = mesh;
+        mesh_of.push_back(mesh.id);
+        if (i == 7) world.registry.get<scene::Transform>(e).scale = glm::vec3(-1.0f, 1.0f, 1.0f);
+    }
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
+        for (const bool instancing : {false, true}) {
+            const FramePlan plan = world.plan(path, false, {.dynamic_batching = false, .instancing = instancing});
+            std::size_t checked = 0;
+            for (const PassPlan& pass : plan.passes) {
+                for (const DrawCommand& draw : pass.draws) {
+                    if (draw.mesh >= world.meshes.size()) continue; // full-screen, volumes
+                    for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
+                        const ObjectGpu& object = plan.objects[plan.instances[draw.first_instance + i]];
+                        const glm::vec3 position(model_matrix(object)[3]);
+                        const auto number = static_cast<std::size_t>(std::lround((position.y + 2.0f) * 6.0f) +
+                                                                     std::lround(position.x + 3.0f));
+                        ASSERT_LT(number, mesh_of.size());
+                        EXPECT_EQ(draw.mesh, mesh_of[number]);
+                        EXPECT_EQ(draw.material, materials[number % 3].id);
+                        EXPECT_EQ(draw.material, object.material);
+                        EXPECT_EQ(draw.mirrored, number == 7);
+                        ++checked;
+                    }
+                }
+            }
+            EXPECT_GE(checked, 30u);
         }
     }
 }
