@@ -3,11 +3,19 @@
 #include "engine/core/assert.hpp"
 
 #include <algorithm>
+#include <atomic>
 
 namespace engine::ecs {
 
 std::uint32_t& SparseSet::sparse_slot(std::uint32_t index) noexcept {
     return (*pages_[index / page_size])[index % page_size];
+}
+
+std::uint64_t SparseSet::next_order_version() noexcept {
+    // Process-wide, so a version names one set's order and no other set's (relaxed: uniqueness is
+    // all that is needed, not ordering with other memory).
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1, std::memory_order_relaxed);
 }
 
 void SparseSet::insert_entity(Entity entity) {
@@ -23,6 +31,7 @@ void SparseSet::insert_entity(Entity entity) {
     }
     entities_.push_back(entity);
     sparse_slot(entity.index) = static_cast<std::uint32_t>(entities_.size() - 1);
+    order_version_ = next_order_version();
 }
 
 void SparseSet::reserve_entities(std::size_t count) { entities_.reserve(count); }
@@ -43,6 +52,7 @@ bool SparseSet::remove(Entity entity) {
     sparse_slot(moved.index) = position;
     entities_.pop_back();
     sparse_slot(entity.index) = npos; // after the move: when position == last, moved == entity
+    order_version_ = next_order_version();
     return true;
 }
 
@@ -51,6 +61,7 @@ void SparseSet::clear() {
     for (const Entity entity : entities_) sparse_slot(entity.index) = npos;
     entities_.clear();
     clear_payload();
+    order_version_ = next_order_version();
 }
 
 } // namespace engine::ecs

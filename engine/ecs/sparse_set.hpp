@@ -52,12 +52,17 @@ public:
     // The dense entity array, in iteration order (views walk it from the back).
     [[nodiscard]] std::span<const Entity> entities() const noexcept { return entities_; }
 
+    // Changes whenever the entity array does (insert, remove, clear) and is never handed out twice
+    // in the process, by any set: two reads that give the same number saw the same entities in the
+    // same order. Systems cache what they derive from the order (e.g. whether two sets line up).
+    [[nodiscard]] std::uint64_t order_version() const noexcept { return order_version_; }
+
     // Swap-and-pop removal of the entity and its payload. Returns false if it was not in the set.
     bool remove(Entity entity);
     void clear();
 
 protected:
-    SparseSet() = default;
+    SparseSet() : order_version_(next_order_version()) {}
 
     // Appends `entity` (which must not be in the set) to the dense array; the caller appends its
     // payload in the same order.
@@ -74,9 +79,11 @@ private:
     static constexpr std::size_t not_walking = std::numeric_limits<std::size_t>::max();
 
     std::uint32_t& sparse_slot(std::uint32_t index) noexcept;
+    static std::uint64_t next_order_version() noexcept;
 
     std::vector<std::unique_ptr<Page>> pages_;
     std::vector<Entity> entities_;
+    std::uint64_t order_version_;
     // Assert-enabled builds only: the dense position a view is visiting while it walks this set, so remove()
     // can catch a removal that would break the walk (see view.hpp). Present in every build so the
     // class layout does not depend on ENGINE_ENABLE_ASSERTS.

@@ -42,6 +42,11 @@ Frustum frustum_from_view_projection(const glm::mat4& view_projection) noexcept 
     return frustum;
 }
 
+// Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 and FMA
+// the plane tests run eight boxes a lane group, and the loader picks the version once at start-up.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
+#endif
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,
                 std::vector<std::uint32_t>& visible_indices) {
     ENGINE_ASSERT(boxes.size() <= std::numeric_limits<std::uint32_t>::max(), "box indices must fit in 32 bits");

@@ -110,15 +110,24 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
     // Fast path: when the renderables lead the material and world storages in the same order
     // (components added together, the usual case; lights and cameras add world transforms after
     // them), walk the dense arrays side by side instead of looking every entity up in the other
-    // sets. One comparison of the entity arrays decides it.
+    // sets. One comparison of the entity arrays decides it, redone only when a storage's order changed.
     const auto* meshes = registry.find_storage<scene::MeshRef>();
     const auto* materials = registry.find_storage<scene::MaterialRef>();
     const auto* worlds = registry.find_storage<scene::WorldTransform>();
     const auto leads = [](std::span<const ecs::Entity> a, std::span<const ecs::Entity> b) {
         return a.size() <= b.size() && std::equal(a.begin(), a.end(), b.begin());
     };
-    if (meshes && materials && worlds && leads(meshes->entities(), materials->entities()) &&
-        leads(meshes->entities(), worlds->entities())) {
+    bool aligned = false;
+    if (meshes && materials && worlds) {
+        ExtractedScene::StorageOrder& known = out.storage_order;
+        if (known.mesh != meshes->order_version() || known.material != materials->order_version() ||
+            known.world != worlds->order_version()) {
+            known = {meshes->order_version(), materials->order_version(), worlds->order_version(),
+                     leads(meshes->entities(), materials->entities()) && leads(meshes->entities(), worlds->entities())};
+        }
+        aligned = known.aligned;
+    }
+    if (aligned) {
         const std::span<const scene::MeshRef> mesh = meshes->components();
         const std::span<const scene::MaterialRef> material = materials->components();
         const std::span<const scene::WorldTransform> world = worlds->components();

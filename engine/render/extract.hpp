@@ -14,6 +14,12 @@ struct ExtractedScene {
     RenderableSoa renderables;
     LightSoa lights;
     ProbeSoa probes;
+    // Whether the MeshRef, MaterialRef and WorldTransform storages lined up, for the storage order
+    // versions it was decided at (ecs::SparseSet::order_version): a steady scene decides it once.
+    struct StorageOrder {
+        std::uint64_t mesh = 0, material = 0, world = 0;
+        bool aligned = false;
+    } storage_order;
 };
 
 // Renderables: entities with MeshRef, MaterialRef and WorldTransform. Lights: Light +

@@ -188,23 +188,8 @@ void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t m
     const RenderableSoa& renderables = scene_.renderables;
     const bool deferred = request.view.path == RenderingPath::Deferred;
     const std::span<const scene::Material> table = materials.materials();
-    items_.clear();
+    // items_ is not cleared: resize() below overwrites last frame's items instead of zeroing new ones.
     forward_lit_.clear();
-    // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
-    const auto base_fields = [&](std::uint32_t object, PassId pass) {
-        const std::uint32_t material = renderables.material[object];
-        return SortKeyFields{
-            .pass = pass,
-            .queue = material_queue_[material],
-            .pipeline = kBasePipeline,
-            .mirrored = renderables.mirrored[object] != 0,
-            .light = kNoLight,
-            .material = material,
-            .mesh = renderables.mesh[object],
-            .view_depth = glm::dot(renderables.world_bounds[object].center() - view.position, view.forward),
-            .far_plane = view.far_plane};
-    };
-
     // Per material, once: its queue and whether its objects go to the G-buffer, so the loop over
     // objects reads one byte a material instead of the whole Material.
     material_queue_.resize(table.size());
@@ -215,17 +200,43 @@ void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t m
             deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred ? 1 : 0;
     }
 
+    // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
+    // The columns are read through local pointers (the compiler cannot prove the item stores leave
+    // the vectors' own pointers alone), and the depth is scaled to the far plane here, by one
+    // multiplication, so the key's division by the far plane is by 1 (folded away).
+    const std::uint32_t* const material_of = renderables.material.data();
+    const std::uint32_t* const mesh_of = renderables.mesh.data();
+    const std::uint8_t* const mirrored = renderables.mirrored.data();
+    const scene::Bounds* const bounds = renderables.world_bounds.data();
+    const RenderQueue* const queue_of = material_queue_.data();
+    const glm::vec3 depth_axis = view.forward * (1.0f / view.far_plane);
+    const float depth_offset = glm::dot(view.position, depth_axis);
+    const auto base_fields = [=](std::uint32_t object, PassId pass) {
+        const std::uint32_t material = material_of[object];
+        return SortKeyFields{.pass = pass,
+                             .queue = queue_of[material],
+                             .pipeline = kBasePipeline,
+                             .mirrored = mirrored[object] != 0,
+                             .light = kNoLight,
+                             .material = material,
+                             .mesh = mesh_of[object],
+                             .view_depth = glm::dot(bounds[object].center(), depth_axis) - depth_offset,
+                             .far_plane = 1.0f};
+    };
+
     // First pass: the G-buffer queue and which objects the forward passes light. Sized for every
     // visible object and trimmed after: one store an item instead of a push_back's capacity check.
     items_.resize(visible_objects_.size());
+    DrawItem* const items = items_.data();
+    const std::uint8_t* const in_gbuffer = material_in_gbuffer_.data();
     std::size_t gbuffer_items = 0;
     for (const std::uint32_t object : visible_objects_) {
-        const std::uint32_t material = renderables.material[object];
-        if (material >= table.size() || renderables.mesh[object] >= mesh_count) {
+        const std::uint32_t material = material_of[object];
+        if (material >= table.size() || mesh_of[object] >= mesh_count) {
             throw_missing_ids(object, table.size(), mesh_count, renderables);
         }
-        if (material_in_gbuffer_[material]) {
-            items_[gbuffer_items++] = make_draw_item(base_fields(object, PassId::GBuffer), object);
+        if (in_gbuffer[material]) {
+            items[gbuffer_items++] = make_draw_item(base_fields(object, PassId::GBuffer), object);
         } else {
             forward_lit_.push_back(object);
         }

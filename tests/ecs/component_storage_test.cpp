@@ -14,6 +14,30 @@ struct Health {
 
 std::vector<Entity> entities_of(const SparseSet& set) { return {set.entities().begin(), set.entities().end()}; }
 
+TEST(ComponentStorage, OrderVersionChangesWithTheEntityArrayOnly) {
+    ComponentStorage<Health> a;
+    ComponentStorage<Health> b;
+    EXPECT_NE(a.order_version(), b.order_version()) << "no two sets share a version";
+    const std::uint64_t empty = a.order_version();
+    a.emplace(Entity{1, 0}, 10);
+    const std::uint64_t one = a.order_version();
+    EXPECT_NE(one, empty);
+    a.emplace(Entity{1, 0}, 11); // replaced in place: same entities, same order
+    a.get(Entity{1, 0}).points = 12;
+    EXPECT_EQ(a.order_version(), one);
+    a.emplace(Entity{2, 0}, 20);
+    const std::uint64_t two = a.order_version();
+    EXPECT_NE(two, one);
+    EXPECT_FALSE(a.remove(Entity{9, 0}));
+    EXPECT_EQ(a.order_version(), two) << "removing what is not there changes nothing";
+    EXPECT_TRUE(a.remove(Entity{1, 0}));
+    const std::uint64_t removed = a.order_version();
+    EXPECT_NE(removed, two);
+    a.clear();
+    EXPECT_NE(a.order_version(), removed);
+    for (const std::uint64_t v : {empty, one, two, removed}) EXPECT_NE(b.order_version(), v);
+}
+
 TEST(ComponentStorage, EmplaceAppendsInDenseOrder) {
     ComponentStorage<Health> storage;
     storage.emplace(Entity{7, 0}, 70);

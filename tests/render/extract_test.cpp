@@ -92,31 +92,60 @@ void expect_extracted(const std::vector<Expected>& expected, const ExtractedScen
     }
 }
 
+// A world of `renderables` objects and the extraction's outputs, reused frame after frame.
+struct Extraction {
+    ecs::Registry registry;
+    std::vector<Expected> expected;
+    ExtractedScene scene;
+    std::vector<ObjectGpu> objects;
+
+    explicit Extraction(int renderables, bool interleaved = false)
+        : expected(make_world(registry, renderables, interleaved)) {}
+    void run() { extract_scene(registry, scene, objects); }
+};
+
 // The dense walk (storages line up) and the view (they don't) give the same columns.
 TEST(Extract, ObjectsBoxesAndIdsMatchTheSceneOnBothPaths) {
     for (const bool interleaved : {false, true}) {
         SCOPED_TRACE(interleaved ? "view" : "dense arrays");
-        ecs::Registry registry;
-        const std::vector<Expected> expected = make_world(registry, 300, interleaved);
-        ExtractedScene scene;
-        std::vector<ObjectGpu> objects;
-        extract_scene(registry, scene, objects);
-        expect_extracted(expected, scene, objects, !interleaved);
+        Extraction x(300, interleaved);
+        x.run();
+        expect_extracted(x.expected, x.scene, x.objects, !interleaved);
     }
 }
 
 TEST(Extract, AShrinkingSceneLeavesNoStaleEntries) {
-    ecs::Registry registry;
-    std::vector<Expected> expected = make_world(registry, 50, false);
-    ExtractedScene scene;
-    std::vector<ObjectGpu> objects;
-    extract_scene(registry, scene, objects);
+    Extraction x(50);
+    x.run();
     for (int i = 0; i < 20; ++i) {
-        registry.destroy(expected.back().entity);
-        expected.pop_back();
+        x.registry.destroy(x.expected.back().entity);
+        x.expected.pop_back();
     }
-    extract_scene(registry, scene, objects);
-    expect_extracted(expected, scene, objects, true);
+    x.run();
+    expect_extracted(x.expected, x.scene, x.objects, true);
+}
+
+// Extraction remembers whether the storages lined up; a change of order must be noticed.
+TEST(Extract, AStorageThatFallsOutOfLineIsNoticedNextFrame) {
+    Extraction x(40);
+    x.run();
+    expect_extracted(x.expected, x.scene, x.objects, true);
+    // The first entity's world transform goes to the back of its storage: the dense arrays no
+    // longer line up, and the object has moved.
+    Expected& moved = x.expected[0];
+    moved.world = glm::translate(glm::mat4(1.0f), glm::vec3(7.0f, 8.0f, 9.0f));
+    x.registry.remove<scene::WorldTransform>(moved.entity);
+    x.registry.emplace<scene::WorldTransform>(moved.entity, moved.world);
+    x.run();
+    bool found = false;
+    for (std::size_t i = 0; i < x.objects.size(); ++i) {
+        if (model_matrix(x.objects[i]) == moved.world) {
+            found = true;
+            EXPECT_EQ(x.scene.renderables.material[i], moved.material);
+            EXPECT_EQ(x.scene.renderables.mesh[i], moved.mesh);
+        }
+    }
+    EXPECT_TRUE(found) << "the moved object's new matrix, with its own ids";
 }
 
 } // namespace

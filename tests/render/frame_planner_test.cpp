@@ -251,7 +251,9 @@ TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
                             EXPECT_LT(plan.instances[draw.first_instance + i], plan.objects.size());
                         }
                     }
-                    if (draw.light != kNoLight) EXPECT_LT(draw.light, plan.lights.size());
+                    if (draw.light != kNoLight) {
+                        EXPECT_LT(draw.light, plan.lights.size());
+                    }
                     if (draw.mesh == kDynamicBatch) {
                         EXPECT_LE(draw.first_index + draw.index_count, plan.batched_indices.size());
                     }
