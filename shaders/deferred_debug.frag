@@ -4,6 +4,7 @@
 // specular, emission) are shown as colours; data (smoothness, normals) so the PNG holds the stored
 // values themselves.
 #include "frame.glsl"
+#include "ldr_light_buffer.glsl"
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
 
@@ -39,7 +40,7 @@ void main() {
         color = as_stored(texelFetch(gbuffer_normal, pixel, 0).rgb);
     } else if (VIEW == 5u) {
         vec3 stored = texelFetch(light_buffer, pixel, 0).rgb;
-        color = LDR_ENCODED ? -log2(max(stored, vec3(1.0 / 4096.0))) : stored;
+        color = LDR_ENCODED ? ldr_light_decode(stored) : stored;
     } else if (VIEW == 6u) {
         if (depth < 1.0) {
             float distance = length(world_position_at(gl_FragCoord.xy, depth) - frame.camera_position.xyz);

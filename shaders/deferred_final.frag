@@ -5,11 +5,11 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
+#include "ldr_light_buffer.glsl"
 
 layout(location = 0) out vec4 out_color;
 
 void main() {
     vec3 encoded = texelFetch(light_buffer, ivec2(gl_FragCoord.xy), 0).rgb;
-    // The smallest 10-bit step already decodes past 1, where the 8-bit output clamps.
-    out_color = vec4(-log2(max(encoded, vec3(1.0 / 4096.0))), 1.0);
+    out_color = vec4(ldr_light_decode(encoded), 1.0);
 }

@@ -5,6 +5,7 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
+#include "ldr_light_buffer.glsl"
 
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
 // for the light-overdraw view.
@@ -28,5 +29,5 @@ void main() {
     punctual_light(light.position_range, light.direction_spot, light.color_type, world_position, to_light, radiance);
     vec3 to_view = normalize(frame.camera_position.xyz - world_position);
     vec3 color = brdf_direct(s, to_view, to_light, radiance);
-    out_color = vec4(OUTPUT == 1u ? exp2(-color) : color, 1.0);
+    out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);
 }

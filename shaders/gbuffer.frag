@@ -6,6 +6,7 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "forward_surface.glsl"
+#include "ldr_light_buffer.glsl"
 
 // LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
 layout(constant_id = 0) const bool LDR_ENCODED = false;
@@ -30,5 +31,5 @@ void main() {
     out_albedo = vec4(s.diffuse, s.occlusion);
     out_specular = vec4(s.specular, s.smoothness);
     out_normal = vec4(s.normal * 0.5 + 0.5, 1.0);
-    out_light = vec4(LDR_ENCODED ? exp2(-light) : light, 1.0);
+    out_light = vec4(LDR_ENCODED ? ldr_light_encode(light) : light, 1.0);
 }

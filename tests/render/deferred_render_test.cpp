@@ -78,17 +78,13 @@ void write_for_review(const RgbaImage& image, const std::string& name) {
 // ---------------------------------------------------------------------------------------------
 // Parity: the demo's own scenes, forward and deferred, through the demo's run loop.
 
+// Every scene, the 30+ light ones included, is held to the issue's bounds: the LDR light buffer
+// rounds each light's exp2(-light) to its nearest 10-bit code itself (shaders/ldr_light_buffer.glsl),
+// so the driver's rounding (lavapipe rounds up) adds no bias per light.
 struct ParityCase {
     const char* scene;
     bool hdr;
-    // Scenes with many lights in LDR: every light pass requantises both paths' buffers (deferred's
-    // 10-bit exp2 light buffer, forward's 8-bit sRGB target per additive pass), so 30+ lights drift
-    // further apart than the issue's 4/255. Declared here, per case, and reported in the issue note.
-    bool many_lights_ldr = false;
 };
-
-// 8/255 on 99% of pixels for the many-light LDR cases (measured: 6-8/255 on 0.4%).
-constexpr engine::testing::ImageTolerance kManyLightsLdrParity{.max_channel_difference = 8, .max_fraction_off = 0.01};
 
 class DeferredParity : public ::testing::TestWithParam<ParityCase> {};
 
@@ -101,11 +97,8 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_EQ(deferred.validation_errors, 0u);
     EXPECT_GT(distinct_colours(deferred.image), 100u);
     engine::assets::RgbaImage difference;
-    const auto comparison = engine::testing::compare_images(deferred.image, forward.image,
-                                                            c.hdr               ? kHdrParity
-                                                            : c.many_lights_ldr ? kManyLightsLdrParity
-                                                                                : kLdrParity,
-                                                            &difference);
+    const auto comparison =
+        engine::testing::compare_images(deferred.image, forward.image, c.hdr ? kHdrParity : kLdrParity, &difference);
     const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
     if (!comparison.passed) {
         write_for_review(forward.image, name + "_forward");
@@ -121,8 +114,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true}, ParityCase{"shadows", false},
                       ParityCase{"shadows", true}, ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
                       ParityCase{"reflections", false}, ParityCase{"reflections", true}, ParityCase{"mixed", false},
-                      ParityCase{"mixed", true}, ParityCase{"manylights", false, true}, ParityCase{"manylights", true},
-                      ParityCase{"peer", false, true}, ParityCase{"peer", true}),
+                      ParityCase{"mixed", true}, ParityCase{"manylights", false}, ParityCase{"manylights", true},
+                      ParityCase{"peer", false}, ParityCase{"peer", true}),
     [](const auto& info) { return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr"); });
 
 // ---------------------------------------------------------------------------------------------
