@@ -156,7 +156,10 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     ReportContext context;
     context.gpu_timestamps = backend.gpu_timestamps();
     engine::render::FramePlan plan;
-    engine::render::QualitySettings quality = make_quality(settings, backend.device_caps());
+    const engine::render::DeviceCaps device_caps = backend.device_caps();
+    const std::vector<std::string> scene_names = builtin_scene_names();
+    // Rebuilt from the settings when a switch changes them, not every frame.
+    engine::render::QualitySettings quality = make_quality(settings, device_caps);
     FrameState now;
     PanelState panel_state;
     panel_state.lights = settings.lights;
@@ -180,6 +183,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         const DemoSettings before = settings;
         try {
             const Effect effect = apply(settings, action, now);
+            quality = make_quality(settings, device_caps);
             if (effect.reload_scene) {
                 std::unique_ptr<SceneWorld> next = open_scene(settings.scene, {.lights = settings.lights});
                 backend.release_scene();
@@ -195,6 +199,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         } catch (const engine::Error& error) {
             // Bad input from the panel (a file that does not load, ...): said, not fatal.
             settings = before;
+            quality = make_quality(settings, device_caps);
             report_error(error, frame);
         }
     };
@@ -244,7 +249,6 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         }
         backend.set_debug_view(settings.view);
         backend.set_fxaa(settings.fxaa);
-        quality = make_quality(settings, backend.device_caps());
         request.camera = world->camera;
         request.environment = world->environment;
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -268,7 +272,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             shown.frame_ms = last_frame_ms;
             shown.gpu_ms = gpu_ms;
             shown.status = status;
-            shown.scene_names = builtin_scene_names();
+            shown.scene_names = scene_names;
             pending = draw_panels(shown, panel_state);
             ImGui::Render();
         }

@@ -5,6 +5,7 @@
 // Call between ImGui::NewFrame and ImGui::Render.
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,11 @@ struct PanelFrame {
     const engine::vulkan::Backend* backend = nullptr;
     int active_tier = 0;
     engine::render::DeferredReflections reflections = engine::render::DeferredReflections::BuiltIn;
-    double cpu_ms = 0.0;          // planning + recording
-    double frame_ms = 0.0;        // wall time
-    std::optional<double> gpu_ms; // timestamp queries; empty = n/a
-    std::string status;           // the last action's summary or error
-    std::vector<std::string> scene_names;
+    double cpu_ms = 0.0;                      // planning + recording
+    double frame_ms = 0.0;                    // wall time
+    std::optional<double> gpu_ms;             // timestamp queries; empty = n/a
+    std::string status;                       // the last action's summary or error
+    std::span<const std::string> scene_names; // built-in scenes the picker lists
 };
 
 // The panel's own state between frames (text being typed, the selected event).
