@@ -1,5 +1,6 @@
 #include "demo_panel.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string_view>
 
@@ -158,8 +159,11 @@ void stats_panel(const PanelFrame& frame) {
 
 void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
     const engine::render::FramePlan& plan = *frame.plan;
-    ImGui::SetNextWindowPos(ImVec2(520, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(420, 400), ImGuiCond_FirstUseEver);
+    // Against the right edge, out of the way of the Demo and Stats panels on the left.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(std::max(10.0f, display.x - 430.0f), 10), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(420, std::min(400.0f, std::max(100.0f, display.y - 20.0f))),
+                             ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Frame debugger")) {
         ImGui::End();
         return;
