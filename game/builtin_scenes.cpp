@@ -492,8 +492,9 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
 
     assets::SceneAsset scene;
     scene.source = "built-in scene peer (" + file + ")";
-    scene.environment.ambient = glm::vec3(0.0f); // SCENE.md names only the six point lights
-    scene::Material grey;                        // the sample's textures are not shipped
+    scene.environment.ambient = glm::vec3(0.0f);   // SCENE.md names only the six point lights
+    scene.environment.reflection_intensity = 0.0f; // and no environment reflections
+    scene::Material grey;                          // the sample's textures are not shipped
     grey.albedo = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
     grey.smoothness = 0.4f;
     scene.materials.push_back(grey);
@@ -683,6 +684,7 @@ std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, const asse
     world->environment.sky_zenith = scene.environment.sky_zenith;
     world->environment.sky_horizon = scene.environment.sky_horizon;
     world->environment.ground = scene.environment.ground;
+    world->environment.reflection_intensity = scene.environment.reflection_intensity;
     if (world->camera.is_null()) add_framing_camera(*world);
     return world;
 }

@@ -1,9 +1,10 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Forward base pass: the main directional light, ambient and emission.
+// Forward base pass: the main directional light, ambient, the sky's reflection and emission.
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "forward_surface.glsl"
+#include "environment.glsl"
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -19,7 +20,7 @@ void main() {
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
     vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
-    vec3 color = ambient_and_emission(s, emission);
+    vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view);
     if (frame.main_light_direction.w > 0.0) {
         color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);
     }

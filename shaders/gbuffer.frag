@@ -7,6 +7,7 @@
 #include "lighting.glsl"
 #include "forward_surface.glsl"
 #include "ldr_light_buffer.glsl"
+#include "environment.glsl"
 
 // LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
 layout(constant_id = 0) const bool LDR_ENCODED = false;
@@ -28,6 +29,11 @@ void main() {
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
     vec3 light = ambient_and_emission(s, emission);
+    // Deferred reflections "no support": the G-buffer pass reflects the sky itself, into the
+    // emission it writes, as the forward base pass does.
+    if (frame.reflections.y > 0.5) {
+        light += environment_specular(s, normalize(frame.camera_position.xyz - in_world_position));
+    }
     out_albedo = vec4(s.diffuse, s.occlusion);
     out_specular = vec4(s.specular, s.smoothness);
     out_normal = vec4(s.normal * 0.5 + 0.5, 1.0);

@@ -2,6 +2,8 @@
 #extension GL_GOOGLE_include_directive : require
 // A procedural sky: zenith-to-horizon gradient above, ground colour below, and the main light's disc.
 #include "frame.glsl"
+#include "lighting.glsl"
+#include "environment.glsl"
 
 layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
@@ -9,9 +11,7 @@ layout(location = 0) out vec4 out_color;
 void main() {
     vec4 far_point = frame.inverse_view_projection * vec4(in_ndc, 1.0, 1.0);
     vec3 direction = normalize(far_point.xyz / far_point.w - frame.camera_position.xyz);
-    float up = direction.y;
-    vec3 sky = mix(frame.sky_horizon.rgb, frame.sky_zenith.rgb, pow(clamp(up, 0.0, 1.0), 0.5));
-    vec3 color = up >= 0.0 ? sky : mix(frame.sky_horizon.rgb, frame.ground.rgb, clamp(-up * 8.0, 0.0, 1.0));
+    vec3 color = sky_radiance(direction);
     if (frame.main_light_direction.w > 0.0) {
         float sun = dot(direction, normalize(frame.main_light_direction.xyz));
         color += frame.main_light_color.rgb * smoothstep(0.9990, 0.9995, sun);

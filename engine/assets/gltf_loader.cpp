@@ -2106,6 +2106,11 @@ private:
             if (!k || *k < 0) fail(who + ".ambientIntensity must be a number >= 0");
             intensity = static_cast<float>(*k);
         }
+        if (const tinygltf::Value* v = member(extras, "reflectionIntensity")) {
+            const auto k = number(v);
+            if (!k || *k < 0) fail(who + ".reflectionIntensity must be a number >= 0");
+            scene_.environment.reflection_intensity = static_cast<float>(*k);
+        }
         if (const tinygltf::Value* sky = member(extras, "sky")) {
             if (!sky->IsObject()) fail(who + ".sky is not an object");
             const std::pair<const char*, glm::vec3*> colours[] = {{"zenith", &scene_.environment.sky_zenith},

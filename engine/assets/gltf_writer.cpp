@@ -389,6 +389,7 @@ private:
                       {"extras",
                        {{"ambient", vector(environment.ambient)},
                         {"ambientIntensity", 1.0},
+                        {"reflectionIntensity", environment.reflection_intensity},
                         {"sky",
                          {{"zenith", vector(environment.sky_zenith)},
                           {"horizon", vector(environment.sky_horizon)},

@@ -60,6 +60,7 @@ struct EnvironmentAsset {
     glm::vec3 sky_zenith{0.25f, 0.45f, 0.85f};
     glm::vec3 sky_horizon{0.75f, 0.8f, 0.9f};
     glm::vec3 ground{0.3f, 0.28f, 0.25f};
+    float reflection_intensity = 1.0f; // the sky's reflection on surfaces (Unity: environment reflections)
 };
 
 struct SceneAsset {

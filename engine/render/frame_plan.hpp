@@ -153,6 +153,10 @@ struct FrameConstants {
     glm::vec4 sky_zenith;           // rgb
     glm::vec4 sky_horizon;          // rgb
     glm::vec4 ground;               // rgb
+    // x: the sky's reflection intensity (Environment::reflection_intensity); y: 1 when the G-buffer
+    // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
+    // reflections pass does (or in the forward path, whose base pass always adds it).
+    glm::vec4 reflections;
 };
 
 struct DrawCommand {

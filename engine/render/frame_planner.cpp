@@ -137,6 +137,10 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     c.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
     c.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);
     c.ground = glm::vec4(request.environment.ground, 0.0f);
+    const bool reflections_in_gbuffer = request.view.path == RenderingPath::Deferred &&
+                                        request.view.deferred_reflections == DeferredReflections::NoSupport;
+    c.reflections =
+        glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f, 0.0f, 0.0f);
     c.main_light_direction = glm::vec4(0.0f);
     c.main_light_color = glm::vec4(0.0f);
     if (main_light_ != kNoLight) {

@@ -55,6 +55,7 @@ enum class DeferredShader : std::uint8_t {
     LightDirectional,  // full-screen, only where geometry was drawn
     LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)
     LightVolumeMarked, // volume back faces where the stencil pass marked geometry
+    SkyReflection,     // full-screen, only where geometry was drawn: the sky's reflection into RT3
     Final,             // LDR: decode the light buffer into the output
     Debug,             // a G-buffer target made visible
 };

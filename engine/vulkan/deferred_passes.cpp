@@ -141,8 +141,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     desc.stencil_format = context->depth_stencil_format;
     desc.depth_write = false;
     desc.color_formats = {overdraw ? kOverdrawFormat : light_buffer};
-    auto light_blend = [&] {
-        desc.fragment_shader = "deferred_light.frag";
+    auto light_blend = [&, fragment_shader = shader == DeferredShader::SkyReflection ? "deferred_reflections.frag"
+                                                                                     : "deferred_light.frag"] {
+        desc.fragment_shader = fragment_shader;
         desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded};
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
@@ -177,8 +178,11 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.stencil_back = stencil_state(VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
             break;
         case DeferredShader::LightDirectional:
-            // Full screen at the far plane: GREATER passes exactly where geometry was drawn.
-            desc.vertex_shader = "deferred_light_fullscreen.vert";
+        case DeferredShader::SkyReflection:
+            // Full screen at the far plane: GREATER passes exactly where geometry was drawn. The
+            // sky's reflection is blended into RT3 like a light; it reads no light instance.
+            desc.vertex_shader =
+                shader == DeferredShader::SkyReflection ? "fullscreen.vert" : "deferred_light_fullscreen.vert";
             desc.mesh_vertices = false;
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
@@ -368,9 +372,17 @@ void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame
         for (const render::PassPlan& pass : plan.passes) {
             switch (pass.id) {
                 case render::PassId::Reflections:
-                    // The forward path has no environment reflections (its base pass adds ambient
-                    // and emission only), so the sky's reflection and the probe boxes add nothing
-                    // here either: drawing them would cost full-screen work for no contribution.
+                    // The sky's reflection (the pass's first, full-screen draw) into RT3, as the
+                    // forward base pass adds it. The probe boxes after it would blend each probe's
+                    // capture over it; probes are not captured yet (they would all show this sky),
+                    // so they are not drawn. Nothing to add when the scene reflects nothing, and
+                    // reflections are not lights: the overdraw view leaves them out.
+                    if (overdraw || plan.constants.reflections.x <= 0.0f) break;
+                    for (const render::DrawCommand& draw : pass.draws) {
+                        if (draw.mesh != render::kFullscreenTriangle) continue;
+                        recorder.bind_pipeline(deferred_pipeline(DeferredShader::SkyReflection, hdr, variant));
+                        recorder.draw(pass, draw);
+                    }
                     break;
                 case render::PassId::LightStencil:
                     if (stencil_marked) {

@@ -59,6 +59,15 @@ TEST(GltfBadInput, AccessorPastItsBufferView) {
                    "the view has 36)");
 }
 
+TEST(GltfBadInput, NegativeEnvironmentIntensities) {
+    for (const char* key : {"ambientIntensity", "reflectionIntensity"}) {
+        Json doc = triangle();
+        doc["scenes"][0]["extras"] = {{key, -1}};
+        expect_refused(write_gltf_case(std::string("negative_") + key, doc),
+                       std::string(".") + key + " must be a number >= 0");
+    }
+}
+
 TEST(GltfBadInput, AccessorOffsetPastItsBufferView) {
     Json doc = triangle();
     doc["accessors"][0]["byteOffset"] = 4;

@@ -146,10 +146,13 @@ Json feature_document() {
         {{"mesh", 3}},
         {{"mesh", 4}},
     };
-    doc["scenes"] = {
-        {{"nodes", Json::array()}},
-        {{"nodes", {1}},
-         {"extras", {{"ambient", {0.1, 0.2, 0.3}}, {"ambientIntensity", 2}, {"sky", {{"zenith", {0, 0, 1}}}}}}}};
+    doc["scenes"] = {{{"nodes", Json::array()}},
+                     {{"nodes", {1}},
+                      {"extras",
+                       {{"ambient", {0.1, 0.2, 0.3}},
+                        {"ambientIntensity", 2},
+                        {"reflectionIntensity", 0.25},
+                        {"sky", {{"zenith", {0, 0, 1}}}}}}}};
     doc["scene"] = 1;
     return doc;
 }
@@ -349,6 +352,7 @@ TEST_F(GltfFeatures, EnvironmentFromTheSceneOverridesTheAsset) {
     expect_vec(e.sky_zenith, {0, 0, 1});
     expect_vec(e.sky_horizon, {0.5f, 0.5f, 0.5f}); // from the asset's extras
     expect_vec(e.ground, assets::EnvironmentAsset{}.ground);
+    EXPECT_FLOAT_EQ(e.reflection_intensity, 0.25f);
 }
 
 } // namespace

@@ -155,6 +155,7 @@ SceneAsset everything_scene() {
     asset.environment.sky_zenith = glm::vec3(0.1f, 0.3f, 0.9f);
     asset.environment.sky_horizon = glm::vec3(0.8f, 0.7f, 0.6f);
     asset.environment.ground = glm::vec3(0.2f, 0.15f, 0.1f);
+    asset.environment.reflection_intensity = 0.5f;
     return asset;
 }
 
@@ -242,6 +243,7 @@ TEST(GltfWriter, WritesTheGltfTheSpecAsksFor) {
     EXPECT_EQ(scene["nodes"], nlohmann::json::array({0, 2, 3, 5, 6, 7, 8, 9, 10}));
     EXPECT_EQ(scene["extras"]["ambient"], nlohmann::json::array({0.1, 0.2, 0.3}));
     EXPECT_EQ(scene["extras"]["ambientIntensity"], 1.0);
+    EXPECT_EQ(scene["extras"]["reflectionIntensity"], 0.5);
     EXPECT_EQ(scene["extras"]["sky"]["horizon"], nlohmann::json::array({0.8, 0.7, 0.6}));
 }
 

@@ -191,6 +191,8 @@ void expect_same_world(SceneWorld& expected, SceneWorld& actual, const std::stri
     EXPECT_TRUE(near(actual.environment.sky_zenith, expected.environment.sky_zenith)) << "sky zenith";
     EXPECT_TRUE(near(actual.environment.sky_horizon, expected.environment.sky_horizon)) << "sky horizon";
     EXPECT_TRUE(near(actual.environment.ground, expected.environment.ground)) << "ground colour";
+    EXPECT_NEAR(actual.environment.reflection_intensity, expected.environment.reflection_intensity, 1e-6f)
+        << "reflection intensity";
 
     const std::vector<Record> want = records(expected), got = records(actual);
     std::vector<bool> taken(got.size(), false);

@@ -173,6 +173,42 @@ TEST(Backend, AnInstanceNamingAMissingObjectIsAClearError) {
     testing::expect_error_containing([&] { backend.render(plan); }, "object 9 of 1");
 }
 
+// The sky's reflection on a smooth metal cube: forward adds it in the base pass, deferred in the
+// reflections pass's full-screen draw ("built-in") or in the G-buffer pass ("no support"); all
+// three give the same image, and it is really there (brighter than with the reflection off).
+TEST(Backend, SkyReflectionIsTheSameInEveryPathAndMode) {
+    Backend backend(headless(32, 32));
+    upload_cube(backend);
+    const std::size_t centre = (16 * 32 + 16) * 4;
+    for (const bool hdr : {false, true}) {
+        SCOPED_TRACE(hdr ? "HDR" : "LDR");
+        const auto render = [&](render::RenderingPath path, float intensity, bool in_gbuffer) {
+            render::FramePlan plan = lit_cube_plan(path, hdr);
+            plan.materials[0].metallic = 1.0f;
+            plan.materials[0].smoothness = 0.9f;
+            plan.materials[0].albedo = glm::vec4(0.9f, 0.9f, 0.9f, 1.0f);
+            plan.constants.reflections = glm::vec4(intensity, in_gbuffer ? 1.0f : 0.0f, 0.0f, 0.0f);
+            if (path == render::RenderingPath::Deferred && !in_gbuffer) {
+                plan.passes.insert(plan.passes.begin() + 1,
+                                   {render::PassId::Reflections, {render::DrawCommand{render::kFullscreenTriangle}}});
+            }
+            backend.render(plan, {.capture = true});
+            return backend.captured();
+        };
+        const RgbaImage forward = render(render::RenderingPath::Forward, 1.0f, false);
+        const RgbaImage unreflected = render(render::RenderingPath::Forward, 0.0f, false);
+        const RgbaImage built_in = render(render::RenderingPath::Deferred, 1.0f, false);
+        const RgbaImage no_support = render(render::RenderingPath::Deferred, 1.0f, true);
+        EXPECT_GT(forward.pixels[centre + 2], unreflected.pixels[centre + 2] + 20) << "the sky's blue is reflected";
+        const testing::ImageTolerance same{.max_channel_difference = hdr ? 2 : 4};
+        const auto a = testing::compare_images(built_in, forward, same, nullptr);
+        EXPECT_TRUE(a.passed) << "built-in vs forward: " << a.message;
+        const auto b = testing::compare_images(no_support, forward, same, nullptr);
+        EXPECT_TRUE(b.passed) << "no support vs forward: " << b.message;
+    }
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 TEST(Backend, AMissingShaderFolderNamesThePath) {
     BackendOptions options = headless(8, 8);
     options.shader_dir = "/nonexistent/shaders";
