@@ -304,16 +304,20 @@ void Backend::Impl::create_pipelines() {
         scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
         scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
     }
-    PipelineDesc resolve;
-    resolve.vertex_shader = "fullscreen.vert";
-    resolve.fragment_shader = "post.frag";
-    resolve.layout = post_layout;
-    resolve.color_formats = {kOutputFormat};
-    resolve.mesh_vertices = false;
-    resolve.cull = VK_CULL_MODE_NONE;
-    resolve.depth_test = false;
-    resolve.depth_write = false;
-    post = Pipeline(*context, shaders, resolve);
+    post = Pipeline(*context, shaders, output_pass_desc("post.frag"));
+}
+
+PipelineDesc Backend::Impl::output_pass_desc(const char* fragment_shader) const {
+    PipelineDesc desc;
+    desc.vertex_shader = "fullscreen.vert";
+    desc.fragment_shader = fragment_shader;
+    desc.layout = post_layout;
+    desc.color_formats = {kOutputFormat};
+    desc.mesh_vertices = false;
+    desc.cull = VK_CULL_MODE_NONE;
+    desc.depth_test = false;
+    desc.depth_write = false;
+    return desc;
 }
 
 void Backend::Impl::create_frame_slots() {

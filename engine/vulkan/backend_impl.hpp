@@ -196,6 +196,9 @@ struct Backend::Impl {
     // resolve, or FXAA. Leaves the output as a colour attachment, written.
     void record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source);
     VkPipeline fxaa_post(); // the FXAA pipeline (made on first use)
+    // A full-screen pass from the HDR scene colour (the post set) into the 8-bit output, no depth:
+    // the HDR resolve and FXAA differ only in their fragment shader.
+    PipelineDesc output_pass_desc(const char* fragment_shader) const;
 
     // deferred_passes.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);

@@ -191,18 +191,7 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
 }
 
 VkPipeline Backend::Impl::fxaa_post() {
-    if (!fxaa_pipeline.handle()) {
-        PipelineDesc desc;
-        desc.vertex_shader = "fullscreen.vert";
-        desc.fragment_shader = "fxaa.frag";
-        desc.layout = post_layout;
-        desc.color_formats = {kOutputFormat};
-        desc.mesh_vertices = false;
-        desc.cull = VK_CULL_MODE_NONE;
-        desc.depth_test = false;
-        desc.depth_write = false;
-        fxaa_pipeline = Pipeline(*context, shaders, desc);
-    }
+    if (!fxaa_pipeline.handle()) fxaa_pipeline = Pipeline(*context, shaders, output_pass_desc("fxaa.frag"));
     return fxaa_pipeline.handle();
 }
 
