@@ -6,12 +6,12 @@
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
 #include "ldr_light_buffer.glsl"
+#define DEFERRED_LIGHT_FRAGMENT
+#include "deferred_light_varyings.glsl"
 
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
 // for the light-overdraw view.
 layout(constant_id = 0) const uint OUTPUT = 0u;
-
-layout(location = 0) flat in uint in_light;
 
 layout(location = 0) out vec4 out_color;
 
@@ -21,12 +21,11 @@ void main() {
         return;
     }
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    vec3 world_position = world_position_at(gl_FragCoord.xy, texelFetch(gbuffer_depth, pixel, 0).r);
+    vec3 world_position = world_position_along(view_ray, texelFetch(gbuffer_depth, pixel, 0).r);
     Surface s = gbuffer_surface(pixel);
-    LightData light = lights[in_light];
     vec3 to_light;
     vec3 radiance;
-    punctual_light(light.position_range, light.direction_spot, light.color_type, world_position, to_light, radiance);
+    punctual_light(light_position_range, light_direction_spot, light_color_type, world_position, to_light, radiance);
     vec3 to_view = normalize(frame.camera_position.xyz - world_position);
     vec3 color = brdf_direct(s, to_view, to_light, radiance);
     out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);

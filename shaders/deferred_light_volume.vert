@@ -3,13 +3,15 @@
 // A light volume (icosphere or spot pyramid) per instance: the instance's object places the unit
 // mesh, and its `material` field is the light's index in the frame's lights.
 #include "frame.glsl"
+#include "deferred_light_varyings.glsl"
 
 layout(location = 0) in vec3 in_position;
 
-layout(location = 0) flat out uint out_light;
-
 void main() {
     ObjectData volume = instance_object(gl_InstanceIndex);
-    out_light = volume.material;
-    gl_Position = frame.view_projection * vec4(object_to_world(volume, in_position), 1.0);
+    vec3 world = object_to_world(volume, in_position);
+    // The volume's surface point is affine in world space, so its perspective-correct
+    // interpolation is the exact camera-to-surface ray at every fragment.
+    write_light_varyings(lights[volume.material], world - frame.camera_position.xyz);
+    gl_Position = frame.view_projection * vec4(world, 1.0);
 }

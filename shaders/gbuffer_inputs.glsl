@@ -18,6 +18,16 @@ vec3 world_position_at(vec2 frag_coord, float depth) {
     return world.xyz / world.w;
 }
 
+// The same from a world-space ray from the camera through the pixel (any length), as the light
+// volumes interpolate it: the stored depth gives the geometry's view-space z (a perspective
+// projection, whose clip w is -z: the deferred path is never orthographic), and the ray's own
+// view z scales the ray to it. A dot product and a division instead of a 4x4 transform.
+vec3 world_position_along(vec3 view_ray, float depth) {
+    float ray_view_z = dot(vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2]), view_ray);
+    float geometry_view_z = -frame.projection[3][2] / (depth + frame.projection[2][2]);
+    return frame.camera_position.xyz + view_ray * (geometry_view_z / ray_view_z);
+}
+
 // The surface the G-buffer pass stored (lighting.glsl's Surface).
 Surface gbuffer_surface(ivec2 pixel) {
     vec4 albedo = texelFetch(gbuffer_albedo, pixel, 0);

@@ -112,6 +112,13 @@ void check_deferred_plan(const render::FramePlan& plan) {
     if (!plan.hdr && !plan.find_pass(render::PassId::Final)) {
         throw Error("backend: an LDR deferred frame plan needs a final pass to decode the light buffer");
     }
+    // The light shader rebuilds positions along camera rays (deferred_light.frag), which needs a
+    // perspective projection: clip w = -view z. The frontend draws orthographic cameras forward.
+    const glm::mat4& projection = plan.constants.projection;
+    if (projection[2][3] != -1.0f || projection[3][3] != 0.0f) {
+        throw Error("backend: a deferred frame plan needs a perspective projection (FrameConstants::projection "
+                    "is not one; orthographic cameras take the forward path)");
+    }
 }
 
 // Light-volume instances carry their light's index in `material`; the shaders index the lights

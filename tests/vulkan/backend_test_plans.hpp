@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <vector>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
 #include "engine/assets/primitives.hpp"
 #include "engine/render/batching.hpp"
+#include "engine/scene/camera.hpp"
 #include "engine/vulkan/backend.hpp"
 
 namespace engine::vulkan {
@@ -38,6 +40,17 @@ inline glm::mat4 cube_in_the_middle() {
     return view_projection;
 }
 
+// A perspective camera (as the deferred path needs) 5 units in front of upload_cube()'s cube,
+// which then fills about the middle half of the screen.
+inline void look_at_the_cube(render::FramePlan& plan) {
+    const glm::vec3 eye(0.0f, 0.0f, -5.0f);
+    plan.constants.view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    plan.constants.projection = scene::projection_matrix({.fov_y_degrees = 50.0f, .near_plane = 0.5f, .far_plane = 20.0f}, 1.0f);
+    plan.constants.view_projection = plan.constants.projection * plan.constants.view;
+    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
+    plan.constants.camera_position = glm::vec4(eye, 1.0f);
+}
+
 // Appends an object and the instance that draws it (instance i of the plan = object i here).
 inline void add_instance(render::FramePlan& plan, const render::ObjectGpu& object) {
     plan.instances.push_back(static_cast<std::uint32_t>(plan.objects.size()));
@@ -66,9 +79,7 @@ inline render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
     add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(0.2f);
-    plan.constants.view_projection = cube_in_the_middle();
-    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
-    plan.constants.camera_position = glm::vec4(0.0f, 0.0f, -8.0f, 1.0f);
+    look_at_the_cube(plan);
     const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
     plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});
     const render::DrawCommand cube{0, 0, 0, 1, 1};

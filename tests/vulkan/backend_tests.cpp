@@ -147,6 +147,15 @@ TEST(Backend, ADeferredLdrPlanWithoutItsFinalPassIsAClearError) {
     testing::expect_error_containing([&] { backend.render(plan); }, "final pass");
 }
 
+TEST(Backend, ADeferredPlanWithAnOrthographicProjectionIsAClearError) {
+    // The light shader rebuilds positions along camera rays; the frontend never plans this.
+    Backend backend(headless(8, 8));
+    upload_cube(backend);
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
+    plan.constants.projection = glm::orthoRH_ZO(-2.0f, 2.0f, -2.0f, 2.0f, 0.5f, 20.0f);
+    testing::expect_error_containing([&] { backend.render(plan); }, "perspective projection");
+}
+
 TEST(Backend, ALightVolumeNamingAMissingLightIsAClearError) {
     Backend backend(headless(8, 8));
     upload_cube(backend);
@@ -186,6 +195,10 @@ TEST(Backend, SkyReflectionIsTheSameInEveryPathAndMode) {
             render::FramePlan plan = lit_cube_plan(path, hdr);
             plan.materials[0].metallic = 1.0f;
             plan.materials[0].smoothness = 0.9f;
+            // The reflection alone: the light's highlight on so smooth a metal is sharp enough to
+            // show the G-buffer's 8-bit smoothness (ExecutesDeferredPlansLikeForwardOnes covers lights).
+            plan.lights[0].color_type = glm::vec4(0.0f);
+            plan.constants.main_light_color = glm::vec4(0.0f);
             plan.materials[0].albedo = glm::vec4(0.9f, 0.9f, 0.9f, 1.0f);
             plan.constants.reflections = glm::vec4(intensity, in_gbuffer ? 1.0f : 0.0f, 0.0f, 0.0f);
             if (path == render::RenderingPath::Deferred && !in_gbuffer) {
