@@ -9,6 +9,11 @@
 
 #include "engine/core/assert.hpp"
 
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#include <emmintrin.h>
+#endif
+
 namespace engine::render {
 namespace {
 
@@ -42,70 +47,106 @@ Frustum frustum_from_view_projection(const glm::mat4& view_projection) noexcept 
     return frustum;
 }
 
+CullPlanes cull_planes(const Frustum& frustum) noexcept {
+    CullPlanes planes{};
+    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
+        const glm::vec4& plane = frustum.planes[p];
+        planes.nx[p] = plane.x;
+        planes.ny[p] = plane.y;
+        planes.nz[p] = plane.z;
+        planes.ax[p] = std::abs(plane.x);
+        planes.ay[p] = std::abs(plane.y);
+        planes.az[p] = std::abs(plane.z);
+        planes.w2[p] = 2.0f * plane.w;
+    }
+    return planes;
+}
+
 // Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 and FMA
 // the plane tests run eight boxes a lane group, and the loader picks the version once at start-up.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #endif
+std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
+                       std::uint32_t* out) noexcept {
+    ENGINE_ASSERT(length <= kCullBlock, "cull_block takes at most kCullBlock boxes");
+    if (length == 0) return 0;
+    // The boxes turned into columns, so the plane tests run across boxes in SIMD lanes (the
+    // compiler vectorises the fixed-length inner loops): 3.6 ns a box against 5.8 for a loop over
+    // single boxes (100k boxes, -O2, SSE2). A short block goes through the same code.
+    float cx[kCullBlock], cy[kCullBlock], cz[kCullBlock], ex[kCullBlock], ey[kCullBlock], ez[kCullBlock];
+    std::uint32_t inside[kCullBlock];
+    const auto to_columns = [&](std::size_t j, const scene::Bounds& b) {
+        cx[j] = b.min.x + b.max.x;
+        cy[j] = b.min.y + b.max.y;
+        cz[j] = b.min.z + b.max.z;
+        ex[j] = b.max.x - b.min.x;
+        ey[j] = b.max.y - b.min.y;
+        ez[j] = b.max.z - b.min.z;
+        inside[j] = 1;
+    };
+    if (length == kCullBlock) {
+#if defined(__SSE2__)
+        // Every block but the last, four boxes at a time: each box's 2c and 2e from two loads (the
+        // compiler leaves a scalar loop for the 24-byte stride), then into columns by a transpose.
+        static_assert(sizeof(scene::Bounds) == 24 && kCullBlock % 4 == 0);
+        for (std::size_t j = 0; j < kCullBlock; j += 4) {
+            __m128 c[4], e[4];
+            for (std::size_t k = 0; k < 4; ++k) {
+                const float* b = &box[j + k].min.x;
+                const __m128 lo = _mm_loadu_ps(b);     // min.x min.y min.z max.x
+                const __m128 high = _mm_loadu_ps(b + 2); // min.z max.x max.y max.z
+                const __m128 hi = _mm_shuffle_ps(high, high, _MM_SHUFFLE(3, 3, 2, 1));
+                c[k] = _mm_add_ps(lo, hi);
+                e[k] = _mm_sub_ps(hi, lo);
+            }
+            _MM_TRANSPOSE4_PS(c[0], c[1], c[2], c[3]);
+            _MM_TRANSPOSE4_PS(e[0], e[1], e[2], e[3]);
+            _mm_storeu_ps(cx + j, c[0]);
+            _mm_storeu_ps(cy + j, c[1]);
+            _mm_storeu_ps(cz + j, c[2]);
+            _mm_storeu_ps(ex + j, e[0]);
+            _mm_storeu_ps(ey + j, e[1]);
+            _mm_storeu_ps(ez + j, e[2]);
+            _mm_storeu_si128(reinterpret_cast<__m128i*>(inside + j), _mm_set1_epi32(1));
+        }
+#else
+        for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[j]);
+#endif
+    } else {
+        // Past the end of a short block, a repeat of the last box: computed, never written.
+        for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[std::min(j, length - 1)]);
+    }
+    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
+        for (std::size_t j = 0; j < kCullBlock; ++j) {
+            const float distance = planes.nx[p] * cx[j] + planes.ny[p] * cy[j] + planes.nz[p] * cz[j] +
+                                   planes.ax[p] * ex[j] + planes.ay[p] * ey[j] + planes.az[p] * ez[j] + planes.w2[p];
+            // An empty box (min = +inf, max = -inf): NaN centre, the comparison fails, culled.
+            inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
+        }
+    }
+    // Branch-free compaction: every index is written, and the write position advances only for a
+    // visible box (visibility is data-dependent and would mispredict a branch in a mixed scene).
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < length; ++j) {
+        out[count] = first + static_cast<std::uint32_t>(j);
+        count += inside[j];
+    }
+    return count;
+}
+
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,
                 std::vector<std::uint32_t>& visible_indices) {
     ENGINE_ASSERT(boxes.size() <= std::numeric_limits<std::uint32_t>::max(), "box indices must fit in 32 bits");
-    // A box is outside a plane when even its corner furthest along the normal is behind it:
-    // n.c + |n|.e + w < 0. The loop works on 2c = min + max and 2e = max - min against 2w, which
-    // saves the halving and tests the same sign.
-    float nx[Frustum::kPlaneCount], ny[Frustum::kPlaneCount], nz[Frustum::kPlaneCount];
-    float ax[Frustum::kPlaneCount], ay[Frustum::kPlaneCount], az[Frustum::kPlaneCount], w2[Frustum::kPlaneCount];
-    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
-        const glm::vec4& plane = frustum.planes[p];
-        nx[p] = plane.x;
-        ny[p] = plane.y;
-        nz[p] = plane.z;
-        ax[p] = std::abs(plane.x);
-        ay[p] = std::abs(plane.y);
-        az[p] = std::abs(plane.z);
-        w2[p] = 2.0f * plane.w;
-    }
-
-    // Branch-free compaction: every index is written, and the write position advances only for a
-    // visible box (visibility is data-dependent and would mispredict a branch in a mixed scene).
+    const CullPlanes planes = cull_planes(frustum);
     const std::size_t n = boxes.size();
     const std::size_t base = visible_indices.size();
     visible_indices.resize(base + n);
     std::uint32_t* out = visible_indices.data() + base;
     std::size_t count = 0;
-    const scene::Bounds* box = boxes.data();
-
-    // Blocks of kBlock boxes turned into columns, so the plane tests run across boxes in SIMD lanes
-    // (the compiler vectorises the fixed-length inner loops): 3.6 ns a box against 5.8 for a loop
-    // over single boxes (100k boxes, -O2, SSE2). The tail block goes through the same code.
-    constexpr std::size_t kBlock = 32;
-    for (std::size_t first = 0; first < n; first += kBlock) {
-        const std::size_t length = std::min(kBlock, n - first);
-        float cx[kBlock], cy[kBlock], cz[kBlock], ex[kBlock], ey[kBlock], ez[kBlock];
-        std::uint32_t inside[kBlock];
-        for (std::size_t j = 0; j < kBlock; ++j) {
-            // Past the end of a short tail block, a repeat of the last box: computed, never written.
-            const scene::Bounds& b = box[first + std::min(j, length - 1)];
-            cx[j] = b.min.x + b.max.x;
-            cy[j] = b.min.y + b.max.y;
-            cz[j] = b.min.z + b.max.z;
-            ex[j] = b.max.x - b.min.x;
-            ey[j] = b.max.y - b.min.y;
-            ez[j] = b.max.z - b.min.z;
-            inside[j] = 1;
-        }
-        for (int p = 0; p < Frustum::kPlaneCount; ++p) {
-            for (std::size_t j = 0; j < kBlock; ++j) {
-                const float distance = nx[p] * cx[j] + ny[p] * cy[j] + nz[p] * cz[j] + ax[p] * ex[j] + ay[p] * ey[j] +
-                                       az[p] * ez[j] + w2[p];
-                // An empty box (min = +inf, max = -inf) has a NaN centre: the comparison fails, culled.
-                inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
-            }
-        }
-        for (std::size_t j = 0; j < length; ++j) {
-            out[count] = static_cast<std::uint32_t>(first + j);
-            count += inside[j];
-        }
+    for (std::size_t first = 0; first < n; first += kCullBlock) {
+        const std::size_t length = std::min(kCullBlock, n - first);
+        count += cull_block(planes, boxes.data() + first, length, static_cast<std::uint32_t>(first), out + count);
     }
     visible_indices.resize(base + count);
 }

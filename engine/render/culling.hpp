@@ -5,6 +5,7 @@
 //
 // Conservative everywhere: a shape reported culled is certainly outside the frustum; a shape reported
 // visible may still be just outside it near a frustum corner (the plane tests do not check edges).
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -44,6 +45,24 @@ struct Frustum {
 // has the capacity.
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,
                 std::vector<std::uint32_t>& visible_indices);
+
+// The frustum's planes as the box test uses them: normals, their absolute values and twice the
+// distance, one array per component (the test runs across boxes in SIMD lanes). Made once per view.
+struct CullPlanes {
+    float nx[Frustum::kPlaneCount], ny[Frustum::kPlaneCount], nz[Frustum::kPlaneCount];
+    float ax[Frustum::kPlaneCount], ay[Frustum::kPlaneCount], az[Frustum::kPlaneCount];
+    float w2[Frustum::kPlaneCount];
+};
+[[nodiscard]] CullPlanes cull_planes(const Frustum& frustum) noexcept;
+
+// The boxes cull_block tests at once.
+inline constexpr std::size_t kCullBlock = 32;
+
+// cull_aabbs for one block of at most kCullBlock boxes, for a caller that culls boxes as it makes
+// them (extraction, while they are in L1): writes `first + j` for every visible box[j] to `out`,
+// in increasing order, and returns how many. `out` must have room for `length` indices.
+std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
+                       std::uint32_t* out) noexcept;
 
 [[nodiscard]] bool sphere_visible(const Frustum& frustum, glm::vec3 centre, float radius) noexcept;
 

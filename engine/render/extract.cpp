@@ -36,6 +36,14 @@ inline bool is_mirrored(const glm::mat4& m) {
     return glm::dot(glm::vec3(m[0]), glm::cross(glm::vec3(m[1]), glm::vec3(m[2]))) < 0.0f;
 }
 
+#if defined(__SSE2__)
+// Lane i of v in all four lanes.
+template <int i>
+inline __m128 splat(__m128 v) {
+    return _mm_shuffle_ps(v, v, _MM_SHUFFLE(i, i, i, i));
+}
+#endif
+
 // The columns that the extraction loop writes, one entry per renderable.
 struct RenderableColumns {
     ObjectGpu* objects;
@@ -54,30 +62,34 @@ struct RenderableColumns {
     out.material[n] = material;
     // A negative determinant mirrors the mesh, which flips its triangles' winding.
     out.mirrored[n] = is_mirrored(m) ? 1 : 0;
-    // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
-    if (mesh.local_bounds.is_empty()) {
-        write_object_gpu(&out.objects[n], m, material);
-        out.bounds[n] = scene::Bounds::empty();
-        return;
-    }
 #if defined(__SSE2__)
     const float* f = &m[0][0];
     const __m128 c0 = _mm_loadu_ps(f);
     const __m128 c1 = _mm_loadu_ps(f + 4);
     const __m128 c2 = _mm_loadu_ps(f + 8);
     const __m128 c3 = _mm_loadu_ps(f + 12);
-    const glm::vec3& lo = mesh.local_bounds.min;
-    const glm::vec3& hi = mesh.local_bounds.max;
+    // The local box's corners as two vectors in two loads (Bounds is min.xyz then max.xyz; the
+    // fourth lanes are unused), its centre and half size in two operations each, for all axes.
+    const float* local = &mesh.local_bounds.min.x;
+    const __m128 lo = _mm_loadu_ps(local);                          // min.x min.y min.z max.x
+    const __m128 from_min_z = _mm_loadu_ps(local + 2);              // min.z max.x max.y max.z
+    const __m128 hi = _mm_shuffle_ps(from_min_z, from_min_z, _MM_SHUFFLE(3, 3, 2, 1)); // max.x max.y max.z max.z
+    // An empty local box (min > max on an axis) stays empty (culled), as scene::transform_bounds keeps it.
+    if ((_mm_movemask_ps(_mm_cmplt_ps(hi, lo)) & 0x7) != 0) {
+        write_object_gpu<true>(&out.objects[n], m, material);
+        out.bounds[n] = scene::Bounds::empty();
+        return;
+    }
     const __m128 half = _mm_set1_ps(0.5f);
-    const auto centre = [&](float a, float b) { return _mm_set1_ps((a + b) * 0.5f); };
-    const auto extent = [&](float a, float b) { return _mm_mul_ps(_mm_set1_ps(b - a), half); };
+    const __m128 centre = _mm_mul_ps(_mm_add_ps(lo, hi), half);
+    const __m128 extent = _mm_mul_ps(_mm_sub_ps(hi, lo), half);
     const __m128 sign_clear = _mm_castsi128_ps(_mm_set1_epi32(0x7FFFFFFF));
     const __m128 world_centre =
-        _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, centre(lo.x, hi.x)), _mm_mul_ps(c1, centre(lo.y, hi.y))),
-                   _mm_add_ps(_mm_mul_ps(c2, centre(lo.z, hi.z)), c3));
-    const __m128 world_extent = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_and_ps(c0, sign_clear), extent(lo.x, hi.x)),
-                                                      _mm_mul_ps(_mm_and_ps(c1, sign_clear), extent(lo.y, hi.y))),
-                                           _mm_mul_ps(_mm_and_ps(c2, sign_clear), extent(lo.z, hi.z)));
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(c0, splat<0>(centre)), _mm_mul_ps(c1, splat<1>(centre))),
+                   _mm_add_ps(_mm_mul_ps(c2, splat<2>(centre)), c3));
+    const __m128 world_extent = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_and_ps(c0, sign_clear), splat<0>(extent)),
+                                                      _mm_mul_ps(_mm_and_ps(c1, sign_clear), splat<1>(extent))),
+                                           _mm_mul_ps(_mm_and_ps(c2, sign_clear), splat<2>(extent)));
     const __m128 box_min = _mm_sub_ps(world_centre, world_extent); // x y z _
     const __m128 box_max = _mm_add_ps(world_centre, world_extent); // x y z _
     // Bounds is min.xyz then max.xyz: one 16-byte store of (min.xyz, max.x), one 8-byte of max.yz.
@@ -88,13 +100,35 @@ struct RenderableColumns {
     write_object_gpu<true>(&out.objects[n], m, material);
 #else
     write_object_gpu(&out.objects[n], m, material);
-    out.bounds[n] = world_box(mesh.local_bounds, m);
+    // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
+    out.bounds[n] = mesh.local_bounds.is_empty() ? scene::Bounds::empty() : world_box(mesh.local_bounds, m);
 #endif
 }
 
-} // namespace
+// Culls each block of renderables right after extraction wrote it, while its boxes are in L1, and
+// hands the visible ones on. Without planes it does nothing (plain extraction).
+class BlockCuller {
+public:
+    BlockCuller(const CullPlanes* planes, VisibleRenderables* visible, const scene::Bounds* bounds)
+        : planes_(planes), visible_(visible), bounds_(bounds) {}
 
-void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects) {
+    // Renderables [first, last) are written; last - first <= kCullBlock.
+    void cull(std::size_t first, std::size_t last) {
+        if (planes_ == nullptr || first == last) return;
+        const std::size_t count = cull_block(*planes_, bounds_ + first, last - first,
+                                             static_cast<std::uint32_t>(first), indices_);
+        if (count > 0) visible_->add({indices_, count});
+    }
+
+private:
+    const CullPlanes* planes_;
+    VisibleRenderables* visible_;
+    const scene::Bounds* bounds_;
+    std::uint32_t indices_[kCullBlock];
+};
+
+void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,
+             const CullPlanes* planes, VisibleRenderables* visible) {
     RenderableSoa& r = out.renderables;
     auto renderables = registry.view<const scene::MeshRef, const scene::MaterialRef, const scene::WorldTransform>();
     // Sized once, then written by index: five push_backs a renderable cost more than the copies.
@@ -106,6 +140,7 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
     r.mirrored.resize(capacity);
     const RenderableColumns columns{objects.data(), r.world_bounds.data(), r.mesh.data(), r.material.data(),
                                     r.mirrored.data()};
+    BlockCuller culler(planes, visible, r.world_bounds.data());
     std::size_t n = 0;
     // Fast path: when the renderables lead the material and world storages in the same order
     // (components added together, the usual case; lights and cameras add world transforms after
@@ -131,10 +166,14 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
         const std::span<const scene::MeshRef> mesh = meshes->components();
         const std::span<const scene::MaterialRef> material = materials->components();
         const std::span<const scene::WorldTransform> world = worlds->components();
-        for (std::size_t i = 0; i < mesh.size(); ++i) {
-            extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
-        }
         n = mesh.size();
+        for (std::size_t first = 0; first < n; first += kCullBlock) {
+            const std::size_t last = std::min(first + kCullBlock, n);
+            for (std::size_t i = first; i < last; ++i) {
+                extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
+            }
+            culler.cull(first, last);
+        }
 #if defined(__SSE2__)
         _mm_sfence(); // the streaming object stores are ordered before anything after extraction
 #endif
@@ -142,7 +181,9 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
         renderables.each(
             [&](const scene::MeshRef& mesh, const scene::MaterialRef& material, const scene::WorldTransform& world) {
                 extract_renderable(mesh, material.material.id, world.matrix, columns, n++);
+                if (n % kCullBlock == 0) culler.cull(n - kCullBlock, n);
             });
+        culler.cull(n - n % kCullBlock, n);
     }
     objects.resize(n);
     r.world_bounds.resize(n);
@@ -166,6 +207,17 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
             p.blend_distance.push_back(probe.blend_distance);
             p.box_projection.push_back(probe.box_projection ? 1 : 0);
         });
+}
+
+} // namespace
+
+void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects) {
+    extract(registry, out, objects, nullptr, nullptr);
+}
+
+void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,
+                   const CullPlanes& planes, VisibleRenderables& visible) {
+    extract(registry, out, objects, &planes, &visible);
 }
 
 ViewInfo extract_view(const ecs::Registry& registry, ecs::Entity camera_entity, float aspect) {

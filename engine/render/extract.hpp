@@ -4,7 +4,11 @@
 // keep their capacity between frames, so a steady scene allocates nothing.
 #include <vector>
 
+#include <cstdint>
+#include <span>
+
 #include "engine/ecs/registry.hpp"
+#include "engine/render/culling.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/render_data.hpp"
 
@@ -29,6 +33,25 @@ struct ExtractedScene {
 // straight into the GPU's layout in one sequential write, and every later step refers to them by
 // index (a draw's instances are indices into them), so no step copies a matrix in sorted order.
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects);
+
+// Takes the visible renderables from extract_scene's culling, block by block.
+class VisibleRenderables {
+public:
+    // `visible`: the indices of one block's visible renderables (at most kCullBlock, increasing,
+    // each block after the one before). Their columns and objects are written; later renderables'
+    // are not yet.
+    virtual void add(std::span<const std::uint32_t> visible) = 0;
+
+protected:
+    ~VisibleRenderables() = default;
+};
+
+// extract_scene that also culls: every kCullBlock renderables it tests the world boxes it just
+// wrote against `planes` and hands the visible ones to `visible`, so culling and whatever the
+// receiver does per visible renderable read the columns from L1 instead of streaming them from
+// memory again in passes of their own. Same outputs as extract_scene.
+void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,
+                   const CullPlanes& planes, VisibleRenderables& visible);
 
 // The camera entity's view for an output of the given aspect (width / height). Throws
 // engine::Error when the entity is gone or lacks Camera or WorldTransform.

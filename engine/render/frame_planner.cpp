@@ -58,6 +58,104 @@ std::uint32_t add_volume_instance(FramePlan& plan, const glm::mat4& model, std::
 
 } // namespace
 
+// What a draw item's key is made of: the renderable's columns, read through local pointers (the
+// compiler cannot prove that the item stores leave the vectors' own pointers alone), the
+// material's queue, and the view's depth axis pre-scaled to the far plane (so the key's division by
+// the far plane is by 1, folded away).
+struct BaseKeyInputs {
+    const std::uint32_t* material_of;
+    const std::uint32_t* mesh_of;
+    const std::uint8_t* mirrored;
+    const scene::Bounds* bounds;
+    const RenderQueue* queue_of; // per material
+    glm::vec3 depth_axis;
+    float depth_offset;
+
+    BaseKeyInputs(const RenderableSoa& renderables, const RenderQueue* queues, const ViewInfo& view)
+        : material_of(renderables.material.data()), mesh_of(renderables.mesh.data()),
+          mirrored(renderables.mirrored.data()), bounds(renderables.world_bounds.data()), queue_of(queues),
+          depth_axis(view.forward * (1.0f / view.far_plane)), depth_offset(glm::dot(view.position, depth_axis)) {}
+
+    // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
+    SortKeyFields fields(std::uint32_t object, PassId pass) const {
+        const std::uint32_t material = material_of[object];
+        return SortKeyFields{.pass = pass,
+                             .queue = queue_of[material],
+                             .pipeline = kBasePipeline,
+                             .mirrored = mirrored[object] != 0,
+                             .light = kNoLight,
+                             .material = material,
+                             .mesh = mesh_of[object],
+                             .view_depth = view_depth(object),
+                             .far_plane = 1.0f};
+    }
+
+    float view_depth(std::uint32_t object) const {
+        return glm::dot(bounds[object].center(), depth_axis) - depth_offset;
+    }
+};
+
+namespace {
+
+// Classify's first step, run by extraction on each block of visible renderables as it culls them,
+// while their columns are still in L1: the G-buffer items for the objects the G-buffer draws, the
+// others listed for the forward passes. `items` grows as needed and is trimmed by the caller.
+class VisibleClassifier final : public VisibleRenderables {
+public:
+    VisibleClassifier(const ExtractedScene& scene, const std::vector<RenderQueue>& material_queue,
+                      const std::vector<std::uint64_t>& gbuffer_key, std::size_t mesh_count, const ViewInfo& view,
+                      std::vector<DrawItem>& items, std::vector<std::uint32_t>& forward_lit)
+        : scene_(scene), material_queue_(material_queue), gbuffer_key_(gbuffer_key), mesh_count_(mesh_count),
+          view_(view), items_(items), forward_lit_(forward_lit) {}
+
+    void add(std::span<const std::uint32_t> visible) override {
+        const RenderableSoa& renderables = scene_.renderables;
+        // Room for the whole block, so the loop stores by index: only a growing scene resizes.
+        if (items_.size() < gbuffer_items + visible.size()) {
+            items_.resize(std::max(2 * items_.size(), gbuffer_items + visible.size()));
+        }
+        DrawItem* const items = items_.data();
+        // Made per block: extraction sizes the columns before the first block, after this was built.
+        const BaseKeyInputs keys(renderables, material_queue_.data(), view_);
+        const std::uint64_t* const gbuffer_key = gbuffer_key_.data();
+        const std::size_t material_count = gbuffer_key_.size();
+        std::size_t count = gbuffer_items;
+        for (const std::uint32_t object : visible) {
+            const std::uint32_t material = keys.material_of[object];
+            const std::uint32_t mesh = keys.mesh_of[object];
+            if (material >= material_count || mesh >= mesh_count_) {
+                throw_missing_ids(object, material_count, mesh_count_, renderables);
+            }
+            if (gbuffer_key[material] != 0) {
+                // make_draw_item(keys.fields(object, PassId::GBuffer), object), with the material's
+                // part of the key made once per frame.
+                const std::uint64_t key =
+                    gbuffer_key[material] | opaque_object_key_bits(keys.mirrored[object] != 0, mesh,
+                                                                   keys.view_depth(object), 1.0f);
+                items[count++] = DrawItem{key, object, kNoLight};
+            } else {
+                forward_lit_.push_back(object);
+            }
+        }
+        gbuffer_items = count;
+        visible_objects += visible.size();
+    }
+
+    std::size_t visible_objects = 0;
+    std::size_t gbuffer_items = 0;
+
+private:
+    const ExtractedScene& scene_;
+    const std::vector<RenderQueue>& material_queue_;
+    const std::vector<std::uint64_t>& gbuffer_key_;
+    std::size_t mesh_count_;
+    const ViewInfo& view_;
+    std::vector<DrawItem>& items_;
+    std::vector<std::uint32_t>& forward_lit_;
+};
+
+} // namespace
+
 MaterialGpu to_gpu(const scene::Material& material) {
     MaterialGpu gpu{};
     gpu.albedo = material.albedo;
@@ -78,9 +176,16 @@ MaterialGpu to_gpu(const scene::Material& material) {
 
 void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTable& materials,
                         const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out) {
-    // Extract.
+    // Extract, cull, and classify the visible renderables that fill the G-buffer, in one pass over
+    // the renderables: extraction culls each block of boxes it wrote and hands the visible ones to
+    // the classifier while their columns are in L1.
     const ViewInfo view = extract_view(registry, request.camera, request.aspect);
-    extract_scene(registry, scene_, out.objects);
+    const Frustum frustum = frustum_from_view_projection(view.view_projection);
+    prepare_classify(materials, request);
+    VisibleClassifier classifier(scene_, material_queue_, material_gbuffer_key_, meshes.size(), view, items_,
+                                 forward_lit_);
+    extract_scene(registry, scene_, out.objects, cull_planes(frustum), classifier);
+    items_.resize(classifier.gbuffer_items);
     const RenderableSoa& renderables = scene_.renderables;
     const LightSoa& lights = scene_.lights;
 
@@ -98,10 +203,6 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.batched_indices.clear();
     out.passes.clear();
 
-    // Cull.
-    const Frustum frustum = frustum_from_view_projection(view.view_projection);
-    visible_objects_.clear();
-    cull_aabbs(frustum, renderables.world_bounds, visible_objects_);
     visible_lights_.clear();
     cull_lights(frustum, lights, visible_lights_);
 
@@ -124,7 +225,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
     main_light_ = pick_main_light(lights, visible_lights_);
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
-    out.stats.visible_objects = static_cast<std::uint32_t>(visible_objects_.size());
+    out.stats.visible_objects = static_cast<std::uint32_t>(classifier.visible_objects);
     out.stats.visible_lights = static_cast<std::uint32_t>(visible_lights_.size());
 
     FrameConstants& c = out.constants;
@@ -156,8 +257,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         attributes_per_vertex_.push_back(material.normal_map.valid() ? 4 : 3);
     }
 
-    // Classify into queues and sort once.
-    classify(materials, meshes.size(), view, request);
+    // The forward-lit objects' draws, then one sort of every item.
+    classify_forward_lit(materials, BaseKeyInputs(renderables, material_queue_.data(), view), request);
     radix_sort(items_, sort_scratch_);
 
     // Passes in execution order.
@@ -187,66 +288,36 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
 }
 
-void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t mesh_count, const ViewInfo& view,
-                            const PlanRequest& request) {
+static_assert(PassId::GBuffer != PassId{0}, "a G-buffer key is never 0: 0 marks a material the G-buffer skips");
+
+void FramePlanner::prepare_classify(const scene::MaterialTable& materials, const PlanRequest& request) {
+    const bool deferred = request.view.path == RenderingPath::Deferred;
+    const std::span<const scene::Material> table = materials.materials();
+    // items_ is not cleared: the classifier overwrites last frame's items instead of zeroing new ones.
+    forward_lit_.clear();
+    // Per material, once: its queue and, when its objects go to the G-buffer, their keys' material
+    // part (0 otherwise: a G-buffer key's pass field is never 0), so the loop over objects reads a
+    // few bytes a material instead of the whole Material.
+    material_queue_.resize(table.size());
+    material_gbuffer_key_.resize(table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        material_queue_[i] = queue_for(table[i].mode);
+        const bool in_gbuffer = deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred;
+        material_gbuffer_key_[i] =
+            in_gbuffer ? make_sort_key({.pass = PassId::GBuffer,
+                                        .queue = material_queue_[i],
+                                        .pipeline = kBasePipeline,
+                                        .light = kNoLight,
+                                        .material = static_cast<std::uint32_t>(i)})
+                       : 0;
+    }
+}
+
+void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,
+                                        const PlanRequest& request) {
     const RenderableSoa& renderables = scene_.renderables;
     const bool deferred = request.view.path == RenderingPath::Deferred;
     const std::span<const scene::Material> table = materials.materials();
-    // items_ is not cleared: resize() below overwrites last frame's items instead of zeroing new ones.
-    forward_lit_.clear();
-    // Per material, once: its queue and whether its objects go to the G-buffer, so the loop over
-    // objects reads one byte a material instead of the whole Material.
-    material_queue_.resize(table.size());
-    material_in_gbuffer_.resize(table.size());
-    for (std::size_t i = 0; i < table.size(); ++i) {
-        material_queue_[i] = queue_for(table[i].mode);
-        material_in_gbuffer_[i] =
-            deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred ? 1 : 0;
-    }
-
-    // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
-    // The columns are read through local pointers (the compiler cannot prove the item stores leave
-    // the vectors' own pointers alone), and the depth is scaled to the far plane here, by one
-    // multiplication, so the key's division by the far plane is by 1 (folded away).
-    const std::uint32_t* const material_of = renderables.material.data();
-    const std::uint32_t* const mesh_of = renderables.mesh.data();
-    const std::uint8_t* const mirrored = renderables.mirrored.data();
-    const scene::Bounds* const bounds = renderables.world_bounds.data();
-    const RenderQueue* const queue_of = material_queue_.data();
-    const glm::vec3 depth_axis = view.forward * (1.0f / view.far_plane);
-    const float depth_offset = glm::dot(view.position, depth_axis);
-    const auto base_fields = [=](std::uint32_t object, PassId pass) {
-        const std::uint32_t material = material_of[object];
-        return SortKeyFields{.pass = pass,
-                             .queue = queue_of[material],
-                             .pipeline = kBasePipeline,
-                             .mirrored = mirrored[object] != 0,
-                             .light = kNoLight,
-                             .material = material,
-                             .mesh = mesh_of[object],
-                             .view_depth = glm::dot(bounds[object].center(), depth_axis) - depth_offset,
-                             .far_plane = 1.0f};
-    };
-
-    // First pass: the G-buffer queue and which objects the forward passes light. Sized for every
-    // visible object and trimmed after: one store an item instead of a push_back's capacity check.
-    items_.resize(visible_objects_.size());
-    DrawItem* const items = items_.data();
-    const std::uint8_t* const in_gbuffer = material_in_gbuffer_.data();
-    std::size_t gbuffer_items = 0;
-    for (const std::uint32_t object : visible_objects_) {
-        const std::uint32_t material = material_of[object];
-        if (material >= table.size() || mesh_of[object] >= mesh_count) {
-            throw_missing_ids(object, table.size(), mesh_count, renderables);
-        }
-        if (in_gbuffer[material]) {
-            items[gbuffer_items++] = make_draw_item(base_fields(object, PassId::GBuffer), object);
-        } else {
-            forward_lit_.push_back(object);
-        }
-    }
-    items_.resize(gbuffer_items);
-
     // Forward-lit objects: per-pixel lights, probes, a base draw and one additive draw per extra light.
     select_pixel_lights(renderables, forward_lit_, scene_.lights, visible_lights_, main_light_,
                         request.view.pixel_light_count, forward_lights_);
@@ -262,7 +333,7 @@ void FramePlanner::classify(const scene::MaterialTable& materials, std::size_t m
                                                                    : PassId::ForwardBase;
         // Forward-only objects in the deferred path keep their additive draws in their own pass.
         const PassId add_pass = base_pass == PassId::ForwardBase ? PassId::ForwardAdd : base_pass;
-        SortKeyFields fields = base_fields(object, base_pass);
+        SortKeyFields fields = keys.fields(object, base_pass);
         items_.push_back(make_draw_item(fields, object));
         fields.pass = add_pass;
         fields.pipeline = kAddPipeline;

@@ -43,6 +43,8 @@ struct PlanRequest {
     Environment environment;
 };
 
+struct BaseKeyInputs; // frame_planner.cpp
+
 class FramePlanner {
 public:
     // Throws engine::Error when the camera lacks its components or a visible renderable names a
@@ -52,15 +54,17 @@ public:
               const PlanRequest& request, FramePlan& out);
 
 private:
-    void classify(const scene::MaterialTable& materials, std::size_t mesh_count, const ViewInfo& view,
-                  const PlanRequest& request);
+    // Classify: the per-material tables before extraction (whose culling classifies the G-buffer
+    // objects block by block), then the forward-lit objects' draws after it.
+    void prepare_classify(const scene::MaterialTable& materials, const PlanRequest& request);
+    void classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,
+                              const PlanRequest& request);
     void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request, bool forward_lit,
                            FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
     void add_light_passes(const ViewInfo& view, FramePlan& out);
 
     ExtractedScene scene_;
-    std::vector<std::uint32_t> visible_objects_;
     std::vector<std::uint32_t> visible_lights_;
     std::vector<std::uint32_t> light_slot_;           // LightSoa index -> FramePlan::lights index
     std::vector<std::uint32_t> forward_lit_;          // visible objects lit by forward passes
@@ -68,7 +72,7 @@ private:
     std::vector<std::uint8_t> lights_affecting_;      // per renderable: per-pixel lights (forward)
     std::vector<std::uint8_t> attributes_per_vertex_; // per material
     std::vector<RenderQueue> material_queue_;         // per material
-    std::vector<std::uint8_t> material_in_gbuffer_;   // per material: 1 = its objects fill the G-buffer
+    std::vector<std::uint64_t> material_gbuffer_key_; // per material: its G-buffer keys' material part, 0 = none
     std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;

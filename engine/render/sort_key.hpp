@@ -180,6 +180,16 @@ struct SortKeyFields {
     float far_plane = 1000.0f;
 };
 
+// The bits of an opaque-layout key that vary object by object: winding, mesh and depth. Every
+// other field comes from the pass, queue, material, pipeline and light, so a caller building many
+// keys can make those once (make_sort_key with mesh 0, not mirrored, depth 0) and OR these in:
+// make_sort_key(f) == make_sort_key(f without mirrored, mesh, depth) | opaque_object_key_bits(f...).
+constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh, float view_depth, float far_plane) {
+    namespace o = key_layout::opaque;
+    return o::kWinding.encode(mirrored ? 1u : 0u) | o::kMesh.encode(mesh) |
+           o::kDepth.encode(quantize_depth(view_depth, far_plane, 12));
+}
+
 constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
     namespace kl = key_layout;
     std::uint64_t key =
@@ -194,10 +204,8 @@ constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
                t::kWinding.encode(f.mirrored ? 1u : 0u) | t::kMaterial.encode(f.material) | t::kMesh.encode(f.mesh);
     } else {
         namespace o = kl::opaque;
-        constexpr unsigned depth_bits = 12;
-        key |= o::kLight.encode(light) | o::kPipeline.encode(f.pipeline) | o::kWinding.encode(f.mirrored ? 1u : 0u) |
-               o::kMaterial.encode(f.material) | o::kMesh.encode(f.mesh) |
-               o::kDepth.encode(quantize_depth(f.view_depth, f.far_plane, depth_bits));
+        key |= o::kLight.encode(light) | o::kPipeline.encode(f.pipeline) | o::kMaterial.encode(f.material) |
+               opaque_object_key_bits(f.mirrored, f.mesh, f.view_depth, f.far_plane);
     }
     return key;
 }

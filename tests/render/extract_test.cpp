@@ -5,7 +5,9 @@
 #include <random>
 #include <vector>
 
+#include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -146,6 +148,39 @@ TEST(Extract, AStorageThatFallsOutOfLineIsNoticedNextFrame) {
         }
     }
     EXPECT_TRUE(found) << "the moved object's new matrix, with its own ids";
+}
+
+// Collects what extraction's culling hands over, checking the blocks arrive in order.
+struct CollectVisible final : VisibleRenderables {
+    std::vector<std::uint32_t> indices;
+    void add(std::span<const std::uint32_t> visible) override {
+        EXPECT_LE(visible.size(), kCullBlock);
+        for (const std::uint32_t i : visible) {
+            if (!indices.empty()) EXPECT_LT(indices.back(), i);
+            indices.push_back(i);
+        }
+    }
+};
+
+// Culling while extracting (block by block) gives cull_aabbs's visible set over the extracted
+// boxes, and the same columns as plain extraction, on both paths and with a short last block.
+TEST(Extract, CullingWhileExtractingFindsWhatCullAabbsFinds) {
+    const glm::mat4 view_projection =
+        glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 60.0f) *
+        glm::lookAt(glm::vec3(0.0f, 0.0f, 10.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    const Frustum frustum = frustum_from_view_projection(view_projection);
+    for (const bool interleaved : {false, true}) {
+        SCOPED_TRACE(interleaved ? "view" : "dense arrays");
+        Extraction x(300 + 7, interleaved);
+        CollectVisible visible;
+        extract_scene(x.registry, x.scene, x.objects, cull_planes(frustum), visible);
+        expect_extracted(x.expected, x.scene, x.objects, !interleaved);
+        std::vector<std::uint32_t> expected;
+        cull_aabbs(frustum, x.scene.renderables.world_bounds, expected);
+        EXPECT_GT(expected.size(), 10u);
+        EXPECT_LT(expected.size(), x.expected.size()) << "some culled";
+        EXPECT_EQ(visible.indices, expected);
+    }
 }
 
 } // namespace

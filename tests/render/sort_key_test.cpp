@@ -205,6 +205,32 @@ TEST(SortKey, LightSlotsPutNoLightFirstAndSaturate) {
     EXPECT_LT(make_sort_key(a), make_sort_key(b)) << "forward add draws go light by light";
 }
 
+// The planner makes a material's part of its G-buffer keys once a frame and ORs in each object's
+// winding, mesh and depth: that must be make_sort_key's key, bit for bit.
+TEST(SortKey, OpaqueObjectBitsCompleteTheMaterialsKey) {
+    std::mt19937 rng(17);
+    for (int i = 0; i < 10'000; ++i) {
+        SortKeyFields f;
+        f.pass = static_cast<PassId>(rng() % kPassCount);
+        f.queue = rng() % 2 == 0 ? RenderQueue::Opaque : RenderQueue::Cutout;
+        f.pipeline = static_cast<std::uint8_t>(rng() % 3);
+        f.light = rng() % 3 == 0 ? kNoLight : static_cast<std::uint32_t>(rng() % 300);
+        f.material = static_cast<std::uint32_t>(rng() % 70'000); // past the field too: truncated alike
+        f.mesh = static_cast<std::uint32_t>(rng() % 70'000);
+        f.mirrored = rng() % 2 == 0;
+        f.view_depth = static_cast<float>(rng() % 200'000) * 0.01f - 100.0f;
+        f.far_plane = 1.0f + static_cast<float>(rng() % 1000);
+        SortKeyFields material_part = f;
+        material_part.mirrored = false;
+        material_part.mesh = 0;
+        material_part.view_depth = 0.0f;
+        ASSERT_EQ(make_sort_key(material_part) |
+                      opaque_object_key_bits(f.mirrored, f.mesh, f.view_depth, f.far_plane),
+                  make_sort_key(f))
+            << i;
+    }
+}
+
 TEST(SortKey, DepthQuantisationIsMonotonicLogarithmicAndClamped) {
     constexpr float far = 1000.0f;
     EXPECT_EQ(quantize_depth(0.0f, far, 12), 0u);
