@@ -53,6 +53,44 @@ unsigned place_digits(std::uint64_t varying, unsigned max_bits, std::array<Digit
     return count;
 }
 
+// Every digit's histogram in one read of the keys. The digit count is a template parameter so
+// the shifts and masks stay in registers and the loop over digits unrolls: with a run-time count
+// the loop reloads them per item and per digit, which made this the sort's slowest loop.
+template <unsigned kDigits>
+void fill_histograms(const DrawItem* items, std::size_t n, const Digit* digits, std::uint32_t* const* counts) {
+    unsigned shift[kDigits];
+    std::uint64_t mask[kDigits];
+    std::uint32_t* bucket[kDigits];
+    for (unsigned d = 0; d < kDigits; ++d) {
+        shift[d] = digits[d].shift;
+        mask[d] = digits[d].mask();
+        bucket[d] = counts[d];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t key = items[i].key;
+        for (unsigned d = 0; d < kDigits; ++d) ++bucket[d][(key >> shift[d]) & mask[d]];
+    }
+}
+
+void fill_histograms(const DrawItem* items, std::size_t n, const Digit* digits, unsigned digit_count,
+                     std::uint32_t* const* counts) {
+    switch (digit_count) {
+        case 1:
+            return fill_histograms<1>(items, n, digits, counts);
+        case 2: // a frame's keys
+            return fill_histograms<2>(items, n, digits, counts);
+        case 3:
+            return fill_histograms<3>(items, n, digits, counts);
+        default:
+            for (unsigned d = 0; d < digit_count; d += 3) {
+                const unsigned left = digit_count - d;
+                if (left >= 3) fill_histograms<3>(items, n, digits + d, counts + d);
+                else if (left == 2) fill_histograms<2>(items, n, digits + d, counts + d);
+                else fill_histograms<1>(items, n, digits + d, counts + d);
+            }
+    }
+}
+
 } // namespace
 
 unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
@@ -89,10 +127,7 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
         counts[d] = next;
         next += std::size_t{1} << digits[d].bits;
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t key = items[i].key;
-        for (unsigned d = 0; d < digit_count; ++d) ++counts[d][(key >> digits[d].shift) & digits[d].mask()];
-    }
+    fill_histograms(items.data(), n, digits.data(), digit_count, counts.data());
 
     // Only grows: clear() between frames keeps the capacity, so this allocates once.
     if (scratch.items.size() < n) scratch.items.resize(n);
