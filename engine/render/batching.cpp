@@ -119,32 +119,27 @@ public:
         reserve_for_append(out_.instances, n);
         reserve_for_append(out_.draws, n);
 
-        MergeKey current = key_of(sorted[0]);
         std::size_t i = 0;
         while (i < n) {
-            std::size_t j = i + 1;
-            MergeKey next{};
-            if (j < n) next = key_of(sorted[j]);
-
-            if (settings_.instancing && j < n && next == current) {
+            const MergeKey current = key_of(sorted[i]);
+            const std::size_t j = settings_.instancing ? run_end(sorted, i, current) : i + 1;
+            if (j - i >= 2) {
                 // Two or more of one mesh in a row: instance them, even where they could batch.
                 const BreakReason reason = open_.kind == OpenKind::None
                                                ? BreakReason::FirstInPass
                                                : state_break(current).value_or(BreakReason::DifferentMesh);
-                ++j;
-                while (j < n && (next = key_of(sorted[j])) == current) ++j;
                 begin_draw(current, sorted.subspan(i, j - i), reason, OpenKind::Instanced);
+                i = j;
             } else {
                 add_single(sorted[i], current);
+                ++i;
             }
-            i = j;
-            current = next;
         }
     }
 
 private:
     MergeKey key_of(const DrawItem& item) const {
-        if (ids_in_keys_ && !sorts_back_to_front(key_queue(item.key))) {
+        if (key_holds_ids(item)) {
             // The sorted keys already hold the ids whole: no lookups by index, which would read
             // three arrays in the sort's (random) order.
             namespace opaque = key_layout::opaque;
@@ -155,6 +150,31 @@ private:
         }
         const RenderableSoa& r = in_.renderables;
         return {r.mesh[item.index], r.material[item.index], item.light, r.mirrored[item.index]};
+    }
+
+    // Whether key_of reads the item's ids from its key.
+    bool key_holds_ids(const DrawItem& item) const {
+        return ids_in_keys_ && !sorts_back_to_front(key_queue(item.key));
+    }
+
+    // The end of the run of items from `first` on whose MergeKey is `key` (sorted[first]'s). Where
+    // both keys hold the ids it compares their bits (winding, material, mesh) and the light: two
+    // comparisons instead of decoding four fields, and in a frame of long instanced runs this loop
+    // sees almost every item.
+    std::size_t run_end(std::span<const DrawItem> sorted, std::size_t first, const MergeKey& key) const {
+        namespace opaque = key_layout::opaque;
+        constexpr std::uint64_t kIds = opaque::kWinding.mask | opaque::kMaterial.mask | opaque::kMesh.mask;
+        const bool first_holds_ids = key_holds_ids(sorted[first]);
+        const std::uint64_t ids = sorted[first].key & kIds;
+        std::size_t j = first + 1;
+        for (; j < sorted.size(); ++j) {
+            const DrawItem& item = sorted[j];
+            const bool same = first_holds_ids && key_holds_ids(item)
+                                  ? (item.key & kIds) == ids && item.light == key.light
+                                  : key_of(item) == key;
+            if (!same) break;
+        }
+        return j;
     }
 
     // The reasons that rule out any merge, whatever the technique.
@@ -260,7 +280,10 @@ private:
         draw.light = key.light;
         draw.mirrored = key.mirrored != 0;
         out_.draws.push_back(draw);
-        for (const DrawItem& item : items) out_.instances.push_back(item.index);
+        const std::size_t first = out_.instances.size();
+        out_.instances.resize(first + items.size()); // build() reserved room for every item
+        std::uint32_t* const instances = out_.instances.data() + first;
+        for (std::size_t i = 0; i < items.size(); ++i) instances[i] = items[i].index;
         open_ = {kind, out_.draws.size() - 1, key, items.front().index, 0};
     }
 

@@ -544,3 +544,65 @@ TEST(Batching, ObjectsCarryTheModelAndNormalsFollowTheInverseTranspose) {
 
 } // namespace
 } // namespace engine::render
+
+namespace engine::render {
+namespace {
+
+// Batching that reads the ids from the keys (and finds instanced runs by comparing key bits) must
+// give exactly the draws of batching that looks every id up, including where lights past the
+// key's 254 share its saturated light slot, mirrored objects and transparent items sit between
+// opaque runs.
+TEST(Batching, IdsFromTheKeysGiveTheSameDrawsAsLookups) {
+    std::mt19937 rng(5);
+    Scene s;
+    const MeshHandle meshes[] = {s.meshes.add(assets::make_cube()), s.meshes.add(sphere(8, 8))};
+    const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f));
+    for (int i = 0; i < 3000; ++i) {
+        const std::uint32_t group = static_cast<std::uint32_t>(i / 7);
+        const glm::mat4 world = rng() % 11 == 0 ? placed(i) * mirror : placed(i);
+        const std::uint32_t light = group % 3 == 0 ? kNoLight : 250u + static_cast<std::uint32_t>(rng() % 8);
+        const std::uint32_t index = s.add(meshes[group % 2], group % 4, world, light);
+        SortKeyFields f;
+        f.pass = PassId::ForwardAdd;
+        f.queue = group % 5 == 4 ? RenderQueue::Transparent : RenderQueue::Opaque;
+        f.pipeline = light == kNoLight ? 0 : 1;
+        f.mirrored = s.renderables.mirrored[index] != 0;
+        f.light = light;
+        f.material = s.renderables.material[index];
+        f.mesh = s.renderables.mesh[index];
+        f.view_depth = static_cast<float>(rng() % 100);
+        s.items.back().key = make_sort_key(f);
+    }
+    std::stable_sort(s.items.begin(), s.items.end(), [](const DrawItem& a, const DrawItem& b) { return a.key < b.key; });
+    for (const bool dynamic : {false, true}) {
+        for (const bool instancing : {false, true}) {
+            SCOPED_TRACE(testing::Message() << "dynamic " << dynamic << " instancing " << instancing);
+            std::vector<DrawCommand> draws[2];
+            std::vector<std::uint32_t> instances[2];
+            for (const bool keys_hold_ids : {false, true}) {
+                s.clear_output();
+                BatchOutput out{s.draws, s.objects, s.instances, s.vertices, s.indices};
+                build_draws(s.items, {s.renderables, s.meshes, s.attributes, s.lights_affecting, keys_hold_ids},
+                            {dynamic, instancing}, out);
+                draws[keys_hold_ids] = s.draws;
+                instances[keys_hold_ids] = s.instances;
+            }
+            ASSERT_EQ(draws[0].size(), draws[1].size());
+            for (std::size_t d = 0; d < draws[0].size(); ++d) {
+                SCOPED_TRACE(d);
+                EXPECT_EQ(draws[0][d].mesh, draws[1][d].mesh);
+                EXPECT_EQ(draws[0][d].material, draws[1][d].material);
+                EXPECT_EQ(draws[0][d].light, draws[1][d].light);
+                EXPECT_EQ(draws[0][d].mirrored, draws[1][d].mirrored);
+                EXPECT_EQ(draws[0][d].first_instance, draws[1][d].first_instance);
+                EXPECT_EQ(draws[0][d].instance_count, draws[1][d].instance_count);
+                EXPECT_EQ(draws[0][d].batched_objects, draws[1][d].batched_objects);
+                EXPECT_EQ(draws[0][d].break_reason, draws[1][d].break_reason);
+            }
+            EXPECT_EQ(instances[0], instances[1]);
+        }
+    }
+}
+
+} // namespace
+} // namespace engine::render
