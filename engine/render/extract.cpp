@@ -127,6 +127,25 @@ private:
     std::uint32_t indices_[kCullBlock];
 };
 
+// The dense walk over storages that line up. Built twice where the compiler can: for CPUs with
+// AVX2 the same SSE code gets the three-operand (VEX) encoding, which drops the register copies
+// the two-operand forms need (no FMA: the boxes stay bit for bit those of the default build).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void extract_dense(std::span<const scene::MeshRef> mesh, std::span<const scene::MaterialRef> material,
+                   std::span<const scene::WorldTransform> world, const RenderableColumns& columns,
+                   BlockCuller& culler) {
+    const std::size_t n = mesh.size();
+    for (std::size_t first = 0; first < n; first += kCullBlock) {
+        const std::size_t last = std::min(first + kCullBlock, n);
+        for (std::size_t i = first; i < last; ++i) {
+            extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
+        }
+        culler.cull(first, last);
+    }
+}
+
 void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,
              const CullPlanes* planes, VisibleRenderables* visible) {
     RenderableSoa& r = out.renderables;
@@ -167,13 +186,7 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
         const std::span<const scene::MaterialRef> material = materials->components();
         const std::span<const scene::WorldTransform> world = worlds->components();
         n = mesh.size();
-        for (std::size_t first = 0; first < n; first += kCullBlock) {
-            const std::size_t last = std::min(first + kCullBlock, n);
-            for (std::size_t i = first; i < last; ++i) {
-                extract_renderable(mesh[i], material[i].material.id, world[i].matrix, columns, i);
-            }
-            culler.cull(first, last);
-        }
+        extract_dense(mesh, material, world, columns, culler);
 #if defined(__SSE2__)
         _mm_sfence(); // the streaming object stores are ordered before anything after extraction
 #endif
