@@ -42,6 +42,10 @@ template <int i>
 inline __m128 splat(__m128 v) {
     return _mm_shuffle_ps(v, v, _MM_SHUFFLE(i, i, i, i));
 }
+
+// (v.y, v.z, v.x) and (v.z, v.x, v.y): a cross product's operands.
+inline __m128 yzx(__m128 v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 0, 2, 1)); }
+inline __m128 zxy(__m128 v) { return _mm_shuffle_ps(v, v, _MM_SHUFFLE(3, 1, 0, 2)); }
 #endif
 
 // The columns that the extraction loop writes, one entry per renderable.
@@ -60,14 +64,18 @@ struct RenderableColumns {
                                                       const glm::mat4& m, const RenderableColumns& out, std::size_t n) {
     out.mesh[n] = mesh.mesh.id;
     out.material[n] = material;
-    // A negative determinant mirrors the mesh, which flips its triangles' winding.
-    out.mirrored[n] = is_mirrored(m) ? 1 : 0;
 #if defined(__SSE2__)
     const float* f = &m[0][0];
     const __m128 c0 = _mm_loadu_ps(f);
     const __m128 c1 = _mm_loadu_ps(f + 4);
     const __m128 c2 = _mm_loadu_ps(f + 8);
     const __m128 c3 = _mm_loadu_ps(f + 12);
+    // A negative determinant mirrors the mesh, which flips its triangles' winding: is_mirrored's
+    // dot(c0, cross(c1, c2)) on the loaded columns, the same products summed in the same order.
+    const __m128 cross = _mm_sub_ps(_mm_mul_ps(yzx(c1), zxy(c2)), _mm_mul_ps(yzx(c2), zxy(c1)));
+    const __m128 products = _mm_mul_ps(c0, cross);
+    const __m128 determinant = _mm_add_ss(_mm_add_ss(products, splat<1>(products)), splat<2>(products));
+    out.mirrored[n] = _mm_cvtss_f32(determinant) < 0.0f ? 1 : 0;
     // The local box's corners as two vectors in two loads (Bounds is min.xyz then max.xyz; the
     // fourth lanes are unused), its centre and half size in two operations each, for all axes.
     const float* local = &mesh.local_bounds.min.x;
@@ -99,6 +107,7 @@ struct RenderableColumns {
     _mm_storel_pi(reinterpret_cast<__m64*>(bounds + 4), _mm_shuffle_ps(box_max, box_max, _MM_SHUFFLE(3, 3, 2, 1)));
     write_object_gpu<true>(&out.objects[n], m, material);
 #else
+    out.mirrored[n] = is_mirrored(m) ? 1 : 0;
     write_object_gpu(&out.objects[n], m, material);
     // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
     out.bounds[n] = mesh.local_bounds.is_empty() ? scene::Bounds::empty() : world_box(mesh.local_bounds, m);
