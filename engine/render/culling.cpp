@@ -62,65 +62,74 @@ CullPlanes cull_planes(const Frustum& frustum) noexcept {
     return planes;
 }
 
-// Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 and FMA
-// the plane tests run eight boxes a lane group, and the loader picks the version once at start-up.
+// Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 the
+// loads get the VEX encoding; the loader picks the version once at start-up.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #endif
-std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
-                       std::uint32_t* out) noexcept {
-    ENGINE_ASSERT(length <= kCullBlock, "cull_block takes at most kCullBlock boxes");
-    if (length == 0) return 0;
-    // The boxes turned into columns, so the plane tests run across boxes in SIMD lanes (the
-    // compiler vectorises the fixed-length inner loops): 3.6 ns a box against 5.8 for a loop over
-    // single boxes (100k boxes, -O2, SSE2). A short block goes through the same code.
-    float cx[kCullBlock], cy[kCullBlock], cz[kCullBlock], ex[kCullBlock], ey[kCullBlock], ez[kCullBlock];
-    std::uint32_t inside[kCullBlock];
+void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& out) noexcept {
+    ENGINE_ASSERT(length >= 1 && length <= kCullBlock, "a block holds 1 to kCullBlock boxes");
     const auto to_columns = [&](std::size_t j, const scene::Bounds& b) {
-        cx[j] = b.min.x + b.max.x;
-        cy[j] = b.min.y + b.max.y;
-        cz[j] = b.min.z + b.max.z;
-        ex[j] = b.max.x - b.min.x;
-        ey[j] = b.max.y - b.min.y;
-        ez[j] = b.max.z - b.min.z;
-        inside[j] = 1;
+        out.cx[j] = b.min.x + b.max.x;
+        out.cy[j] = b.min.y + b.max.y;
+        out.cz[j] = b.min.z + b.max.z;
+        out.ex[j] = b.max.x - b.min.x;
+        out.ey[j] = b.max.y - b.min.y;
+        out.ez[j] = b.max.z - b.min.z;
     };
-    if (length == kCullBlock) {
-#if defined(__SSE2__)
-        // Every block but the last, four boxes at a time: each box's 2c and 2e from two loads (the
-        // compiler leaves a scalar loop for the 24-byte stride), then into columns by a transpose.
-        static_assert(sizeof(scene::Bounds) == 24 && kCullBlock % 4 == 0);
-        for (std::size_t j = 0; j < kCullBlock; j += 4) {
-            __m128 c[4], e[4];
-            for (std::size_t k = 0; k < 4; ++k) {
-                const float* b = &box[j + k].min.x;
-                const __m128 lo = _mm_loadu_ps(b);     // min.x min.y min.z max.x
-                const __m128 high = _mm_loadu_ps(b + 2); // min.z max.x max.y max.z
-                const __m128 hi = _mm_shuffle_ps(high, high, _MM_SHUFFLE(3, 3, 2, 1));
-                c[k] = _mm_add_ps(lo, hi);
-                e[k] = _mm_sub_ps(hi, lo);
-            }
-            _MM_TRANSPOSE4_PS(c[0], c[1], c[2], c[3]);
-            _MM_TRANSPOSE4_PS(e[0], e[1], e[2], e[3]);
-            _mm_storeu_ps(cx + j, c[0]);
-            _mm_storeu_ps(cy + j, c[1]);
-            _mm_storeu_ps(cz + j, c[2]);
-            _mm_storeu_ps(ex + j, e[0]);
-            _mm_storeu_ps(ey + j, e[1]);
-            _mm_storeu_ps(ez + j, e[2]);
-            _mm_storeu_si128(reinterpret_cast<__m128i*>(inside + j), _mm_set1_epi32(1));
-        }
-#else
-        for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[j]);
-#endif
-    } else {
+    if (length < kCullBlock) {
         // Past the end of a short block, a repeat of the last box: computed, never written.
         for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[std::min(j, length - 1)]);
+        return;
     }
+#if defined(__SSE2__)
+    // Every block but the last, four boxes at a time: each box's 2c and 2e from two loads (the
+    // compiler leaves a scalar loop for the 24-byte stride), then into columns by a transpose.
+    static_assert(sizeof(scene::Bounds) == 24 && kCullBlock % 4 == 0);
+    // One box's (2c, 2e), written out per box so both stay in registers for the transpose.
+    const auto doubled = [](const scene::Bounds& box, __m128& c, __m128& e) {
+        const __m128 lo = _mm_loadu_ps(&box.min.x);       // min.x min.y min.z max.x
+        const __m128 high = _mm_loadu_ps(&box.min.z);     // min.z max.x max.y max.z
+        const __m128 hi = _mm_shuffle_ps(high, high, _MM_SHUFFLE(3, 3, 2, 1));
+        c = _mm_add_ps(lo, hi);
+        e = _mm_sub_ps(hi, lo);
+    };
+    for (std::size_t j = 0; j < kCullBlock; j += 4) {
+        __m128 c0, c1, c2, c3, e0, e1, e2, e3;
+        doubled(box[j], c0, e0);
+        doubled(box[j + 1], c1, e1);
+        doubled(box[j + 2], c2, e2);
+        doubled(box[j + 3], c3, e3);
+        _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+        _MM_TRANSPOSE4_PS(e0, e1, e2, e3);
+        _mm_storeu_ps(out.cx + j, c0);
+        _mm_storeu_ps(out.cy + j, c1);
+        _mm_storeu_ps(out.cz + j, c2);
+        _mm_storeu_ps(out.ex + j, e0);
+        _mm_storeu_ps(out.ey + j, e1);
+        _mm_storeu_ps(out.ez + j, e2);
+    }
+#else
+    for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[j]);
+#endif
+}
+
+// For CPUs with AVX2 and FMA the plane tests run eight boxes a lane group.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
+#endif
+std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
+                             std::uint32_t first, std::uint32_t* out) noexcept {
+    ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
+    // The plane tests run across boxes in SIMD lanes (the compiler vectorises the fixed-length
+    // inner loops): 3.6 ns a box against 5.8 for a loop over single boxes (100k boxes, -O2, SSE2).
+    std::uint32_t inside[kCullBlock];
+    for (std::size_t j = 0; j < kCullBlock; ++j) inside[j] = 1;
     for (int p = 0; p < Frustum::kPlaneCount; ++p) {
         for (std::size_t j = 0; j < kCullBlock; ++j) {
-            const float distance = planes.nx[p] * cx[j] + planes.ny[p] * cy[j] + planes.nz[p] * cz[j] +
-                                   planes.ax[p] * ex[j] + planes.ay[p] * ey[j] + planes.az[p] * ez[j] + planes.w2[p];
+            const float distance = planes.nx[p] * boxes.cx[j] + planes.ny[p] * boxes.cy[j] +
+                                   planes.nz[p] * boxes.cz[j] + planes.ax[p] * boxes.ex[j] +
+                                   planes.ay[p] * boxes.ey[j] + planes.az[p] * boxes.ez[j] + planes.w2[p];
             // An empty box (min = +inf, max = -inf): NaN centre, the comparison fails, culled.
             inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
         }
@@ -133,6 +142,14 @@ std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::
         count += inside[j];
     }
     return count;
+}
+
+std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
+                       std::uint32_t* out) noexcept {
+    if (length == 0) return 0;
+    BoxColumns columns;
+    to_box_columns(box, length, columns);
+    return cull_box_columns(planes, columns, length, first, out);
 }
 
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,

@@ -58,9 +58,22 @@ struct CullPlanes {
 // The boxes cull_block tests at once.
 inline constexpr std::size_t kCullBlock = 32;
 
-// cull_aabbs for one block of at most kCullBlock boxes, for a caller that culls boxes as it makes
-// them (extraction, while they are in L1): writes `first + j` for every visible box[j] to `out`,
-// in increasing order, and returns how many. `out` must have room for `length` indices.
+// A block of boxes as the plane test reads them: doubled centres (min + max) and doubled extents
+// (max - min), one array per axis, so the tests run across boxes in SIMD lanes.
+struct BoxColumns {
+    float cx[kCullBlock], cy[kCullBlock], cz[kCullBlock];
+    float ex[kCullBlock], ey[kCullBlock], ez[kCullBlock];
+};
+
+// box[0..length) into columns, 1 <= length <= kCullBlock; a short block is padded with its last box.
+void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& out) noexcept;
+
+// The plane test of cull_aabbs on a block of columns: writes `first + j` for every visible box j
+// < length to `out`, in increasing order, and returns how many. `out` must have room for `length`.
+std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
+                             std::uint32_t first, std::uint32_t* out) noexcept;
+
+// Both, on at most kCullBlock boxes.
 std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
                        std::uint32_t* out) noexcept;
 

@@ -124,15 +124,17 @@ public:
     // Renderables [first, last) are written; last - first <= kCullBlock.
     void cull(std::size_t first, std::size_t last) {
         if (planes_ == nullptr || first == last) return;
-        const std::size_t count = cull_block(*planes_, bounds_ + first, last - first,
-                                             static_cast<std::uint32_t>(first), indices_);
-        if (count > 0) visible_->add({indices_, count});
+        to_box_columns(bounds_ + first, last - first, columns_);
+        const auto block = static_cast<std::uint32_t>(first);
+        const std::size_t count = cull_box_columns(*planes_, columns_, last - first, block, indices_);
+        if (count > 0) visible_->add({indices_, count}, columns_, block);
     }
 
 private:
     const CullPlanes* planes_;
     VisibleRenderables* visible_;
     const scene::Bounds* bounds_;
+    BoxColumns columns_;
     std::uint32_t indices_[kCullBlock];
 };
 

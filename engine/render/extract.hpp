@@ -38,9 +38,9 @@ void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vect
 class VisibleRenderables {
 public:
     // `visible`: the indices of one block's visible renderables (at most kCullBlock, increasing,
-    // each block after the one before). Their columns and objects are written; later renderables'
-    // are not yet.
-    virtual void add(std::span<const std::uint32_t> visible) = 0;
+    // each block after the one before); `boxes`: the block's world boxes as culling read them, box
+    // j being renderable first + j. The block's columns and objects are written; later ones not yet.
+    virtual void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) = 0;
 
 protected:
     ~VisibleRenderables() = default;

@@ -97,6 +97,22 @@ struct BaseKeyInputs {
 
 namespace {
 
+// The opaque key's depth bucket of every box of a block, from the doubled centres culling read:
+// BaseKeyInputs::view_depth (glm::dot of the centre (min + max) * 0.5, its products summed in
+// glm's order) quantised, bit for bit, eight boxes a lane group where the CPU has AVX2. Not
+// built with FMA, which would round the sums differently.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void depth_buckets(const BoxColumns& boxes, glm::vec3 axis, float offset, std::uint32_t* bucket) {
+    for (std::size_t j = 0; j < kCullBlock; ++j) {
+        const float x = boxes.cx[j] * 0.5f * axis.x;
+        const float y = boxes.cy[j] * 0.5f * axis.y;
+        const float z = boxes.cz[j] * 0.5f * axis.z;
+        bucket[j] = quantize_depth(x + y + z - offset, 1.0f, kOpaqueDepthBits);
+    }
+}
+
 // Classify's first step, run by extraction on each block of visible renderables as it culls them,
 // while their columns are still in L1: the G-buffer items for the objects the G-buffer draws, the
 // others listed for the forward passes. `items` grows as needed and is trimmed by the caller.
@@ -108,7 +124,7 @@ public:
         : scene_(scene), material_queue_(material_queue), gbuffer_key_(gbuffer_key), mesh_count_(mesh_count),
           view_(view), items_(items), forward_lit_(forward_lit) {}
 
-    void add(std::span<const std::uint32_t> visible) override {
+    void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) override {
         const RenderableSoa& renderables = scene_.renderables;
         // Room for the whole block, so the loop stores by index: only a growing scene resizes.
         if (items_.size() < gbuffer_items + visible.size()) {
@@ -117,6 +133,8 @@ public:
         DrawItem* const items = items_.data();
         // Made per block: extraction sizes the columns before the first block, after this was built.
         const BaseKeyInputs keys(renderables, material_queue_.data(), view_);
+        std::uint32_t depth_bucket[kCullBlock];
+        depth_buckets(boxes, keys.depth_axis, keys.depth_offset, depth_bucket);
         const std::uint64_t* const gbuffer_key = gbuffer_key_.data();
         const std::size_t material_count = gbuffer_key_.size();
         std::size_t count = gbuffer_items;
@@ -129,9 +147,8 @@ public:
             if (gbuffer_key[material] != 0) {
                 // make_draw_item(keys.fields(object, PassId::GBuffer), object), with the material's
                 // part of the key made once per frame.
-                const std::uint64_t key =
-                    gbuffer_key[material] | opaque_object_key_bits(keys.mirrored[object] != 0, mesh,
-                                                                   keys.view_depth(object), 1.0f);
+                const std::uint64_t key = gbuffer_key[material] | opaque_object_key_bits(keys.mirrored[object] != 0,
+                                                                                          mesh, depth_bucket[object - first]);
                 items[count++] = DrawItem{key, object, kNoLight};
             } else {
                 forward_lit_.push_back(object);

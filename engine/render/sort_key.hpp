@@ -180,14 +180,17 @@ struct SortKeyFields {
     float far_plane = 1000.0f;
 };
 
-// The bits of an opaque-layout key that vary object by object: winding, mesh and depth. Every
-// other field comes from the pass, queue, material, pipeline and light, so a caller building many
-// keys can make those once (make_sort_key with mesh 0, not mirrored, depth 0) and OR these in:
-// make_sort_key(f) == make_sort_key(f without mirrored, mesh, depth) | opaque_object_key_bits(f...).
-constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh, float view_depth, float far_plane) {
+// The opaque layout's depth bucket width.
+inline constexpr unsigned kOpaqueDepthBits = 12;
+
+// The bits of an opaque-layout key that vary object by object: winding, mesh and depth bucket
+// (quantize_depth(view_depth, far_plane, kOpaqueDepthBits)). Every other field comes from the
+// pass, queue, material, pipeline and light, so a caller building many keys can make those once
+// (make_sort_key with mesh 0, not mirrored, depth 0) and OR these in: make_sort_key(f) ==
+// make_sort_key(f without mirrored, mesh, depth) | opaque_object_key_bits(f.mirrored, f.mesh, bucket).
+constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh, std::uint32_t depth_bucket) {
     namespace o = key_layout::opaque;
-    return o::kWinding.encode(mirrored ? 1u : 0u) | o::kMesh.encode(mesh) |
-           o::kDepth.encode(quantize_depth(view_depth, far_plane, 12));
+    return o::kWinding.encode(mirrored ? 1u : 0u) | o::kMesh.encode(mesh) | o::kDepth.encode(depth_bucket);
 }
 
 constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
@@ -205,7 +208,7 @@ constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
     } else {
         namespace o = kl::opaque;
         key |= o::kLight.encode(light) | o::kPipeline.encode(f.pipeline) | o::kMaterial.encode(f.material) |
-               opaque_object_key_bits(f.mirrored, f.mesh, f.view_depth, f.far_plane);
+               opaque_object_key_bits(f.mirrored, f.mesh, quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits));
     }
     return key;
 }

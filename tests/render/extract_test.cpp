@@ -153,10 +153,17 @@ TEST(Extract, AStorageThatFallsOutOfLineIsNoticedNextFrame) {
 // Collects what extraction's culling hands over, checking the blocks arrive in order.
 struct CollectVisible final : VisibleRenderables {
     std::vector<std::uint32_t> indices;
-    void add(std::span<const std::uint32_t> visible) override {
+    const ExtractedScene* scene = nullptr;
+    void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) override {
         EXPECT_LE(visible.size(), kCullBlock);
         for (const std::uint32_t i : visible) {
-            if (!indices.empty()) EXPECT_LT(indices.back(), i);
+            // The block's columns are its boxes' doubled centres and extents.
+            const scene::Bounds& box = scene->renderables.world_bounds[i];
+            EXPECT_EQ(boxes.cx[i - first], box.min.x + box.max.x);
+            EXPECT_EQ(boxes.ez[i - first], box.max.z - box.min.z);
+            if (!indices.empty()) {
+                EXPECT_LT(indices.back(), i);
+            }
             indices.push_back(i);
         }
     }
@@ -173,6 +180,7 @@ TEST(Extract, CullingWhileExtractingFindsWhatCullAabbsFinds) {
         SCOPED_TRACE(interleaved ? "view" : "dense arrays");
         Extraction x(300 + 7, interleaved);
         CollectVisible visible;
+        visible.scene = &x.scene;
         extract_scene(x.registry, x.scene, x.objects, cull_planes(frustum), visible);
         expect_extracted(x.expected, x.scene, x.objects, !interleaved);
         std::vector<std::uint32_t> expected;

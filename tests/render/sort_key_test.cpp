@@ -225,7 +225,8 @@ TEST(SortKey, OpaqueObjectBitsCompleteTheMaterialsKey) {
         material_part.mesh = 0;
         material_part.view_depth = 0.0f;
         ASSERT_EQ(make_sort_key(material_part) |
-                      opaque_object_key_bits(f.mirrored, f.mesh, f.view_depth, f.far_plane),
+                      opaque_object_key_bits(f.mirrored, f.mesh,
+                                             quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits)),
                   make_sort_key(f))
             << i;
     }
