@@ -134,8 +134,15 @@ std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, 
             inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
         }
     }
-    // Branch-free compaction: every index is written, and the write position advances only for a
-    // visible box (visibility is data-dependent and would mispredict a branch in a mixed scene).
+    // A block wholly inside (the usual case in the middle of a view): its indices in one go.
+    std::uint32_t all_inside = 1;
+    for (std::size_t j = 0; j < kCullBlock; ++j) all_inside &= inside[j];
+    if (all_inside != 0) {
+        for (std::size_t j = 0; j < length; ++j) out[j] = first + static_cast<std::uint32_t>(j);
+        return length;
+    }
+    // Otherwise branch-free compaction: every index is written, and the write position advances
+    // only for a visible box (visibility is data-dependent and would mispredict a branch).
     std::size_t count = 0;
     for (std::size_t j = 0; j < length; ++j) {
         out[count] = first + static_cast<std::uint32_t>(j);
