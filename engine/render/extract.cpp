@@ -145,8 +145,11 @@ private:
 [[gnu::target_clones("avx2", "default")]]
 #endif
 void extract_dense(std::span<const scene::MeshRef> mesh, std::span<const scene::MaterialRef> material,
-                   std::span<const scene::WorldTransform> world, const RenderableColumns& columns,
+                   std::span<const scene::WorldTransform> world, const RenderableColumns& shared_columns,
                    BlockCuller& culler) {
+    // A local copy: the compiler then knows the column stores cannot change the column pointers,
+    // and keeps them in registers instead of reloading them for every renderable.
+    const RenderableColumns columns = shared_columns;
     const std::size_t n = mesh.size();
     for (std::size_t first = 0; first < n; first += kCullBlock) {
         const std::size_t last = std::min(first + kCullBlock, n);
