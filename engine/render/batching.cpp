@@ -157,6 +157,30 @@ private:
         return ids_in_keys_ && !sorts_back_to_front(key_queue(item.key));
     }
 
+    // The end of the run of sorted items from `first` on whose keys equal sorted[first]'s above
+    // the opaque layout's depth field: exponential steps, then a binary search in the last one.
+    static std::size_t end_of_equal_state(std::span<const DrawItem> sorted, std::size_t first) {
+        const unsigned shift = key_layout::opaque::kMesh.shift; // the lowest field above the depth
+        const std::uint64_t state = sorted[first].key >> shift;
+        const auto same = [&](std::size_t i) { return (sorted[i].key >> shift) == state; };
+        std::size_t known = first + 1; // every item before it matches
+        std::size_t step = 1;
+        while (known + step <= sorted.size() && same(known + step - 1)) {
+            known += step;
+            step *= 2;
+        }
+        std::size_t last = std::min(known + step - 1, sorted.size()); // the first mismatch is in [known, last]
+        while (known < last) {
+            const std::size_t middle = known + (last - known) / 2;
+            if (same(middle)) {
+                known = middle + 1;
+            } else {
+                last = middle;
+            }
+        }
+        return known;
+    }
+
     // The end of the run of items from `first` on whose MergeKey is `key` (sorted[first]'s). Where
     // both keys hold the ids it compares their bits (winding, material, mesh) and the light: two
     // comparisons instead of decoding four fields, and in a frame of long instanced runs this loop
@@ -167,6 +191,15 @@ private:
         const bool first_holds_ids = key_holds_ids(sorted[first]);
         const std::uint64_t ids = sorted[first].key & kIds;
         std::size_t j = first + 1;
+        if (first_holds_ids) {
+            // Sorted keys that agree above the depth (pass, queue, light slot, pipeline, winding,
+            // material, mesh) are contiguous and share the ids: find where they stop by galloping
+            // and binary search, then only the lights (whose slot saturates) need a look each.
+            const std::size_t same_state = end_of_equal_state(sorted, first);
+            for (; j < same_state; ++j) {
+                if (sorted[j].light != key.light) return j;
+            }
+        }
         for (; j < sorted.size(); ++j) {
             const DrawItem& item = sorted[j];
             const bool same = first_holds_ids && key_holds_ids(item)
