@@ -374,25 +374,27 @@ void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& mes
     BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
 
-    // Queue statistics count objects, not draws: additive draws repeat their object.
-    for (const DrawItem& item : range) {
-        if (item.light != kNoLight) continue;
-        switch (pass) {
-            case PassId::GBuffer:
-                ++out.stats.gbuffer_objects;
-                break;
-            case PassId::ForwardBase:
-                ++out.stats.forward_objects;
-                break;
-            case PassId::ForwardOpaque:
-                ++out.stats.forward_opaque_objects;
-                break;
-            case PassId::Transparent:
-                ++out.stats.transparent_objects;
-                break;
-            default:
-                break;
-        }
+    // Queue statistics count objects, not draws: additive draws repeat their object. A draw
+    // merges only items of one light, so the objects are those of the draws without a light.
+    std::uint32_t objects = 0;
+    for (const DrawCommand& draw : plan.draws) {
+        if (draw.light == kNoLight) objects += draw.batched_objects;
+    }
+    switch (pass) {
+        case PassId::GBuffer:
+            out.stats.gbuffer_objects += objects;
+            break;
+        case PassId::ForwardBase:
+            out.stats.forward_objects += objects;
+            break;
+        case PassId::ForwardOpaque:
+            out.stats.forward_opaque_objects += objects;
+            break;
+        case PassId::Transparent:
+            out.stats.transparent_objects += objects;
+            break;
+        default:
+            break;
     }
     if (!forward_lit || scene_.probes.size() == 0) return;
     // Forward lighting samples up to two probes per object: the batcher wrote the instances in item

@@ -174,6 +174,8 @@ TEST(FramePlanner, AdditiveDrawsReferToThePlansLights) {
         ASSERT_LT(draw.light, plan.lights.size());
         EXPECT_NE(plan.lights[draw.light].color_type.w, 0.0f); // not the (main) directional light
     }
+    // The queue statistics count the object once, not once per additive draw.
+    EXPECT_EQ(plan.stats.forward_objects, 1u);
 }
 
 TEST(FramePlanner, ProbesAreDrawnLargerFirstAndObjectsGetTheirs) {
