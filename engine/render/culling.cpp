@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -58,6 +59,9 @@ CullPlanes cull_planes(const Frustum& frustum) noexcept {
         planes.ay[p] = std::abs(plane.y);
         planes.az[p] = std::abs(plane.z);
         planes.w2[p] = 2.0f * plane.w;
+        const float values[7] = {planes.nx[p], planes.ny[p], planes.nz[p], planes.ax[p],
+                                 planes.ay[p], planes.az[p], planes.w2[p]};
+        for (int k = 0; k < 7; ++k) std::fill_n(planes.lanes[k][p], CullPlanes::kLanes, values[k]);
     }
     return planes;
 }
@@ -121,21 +125,42 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
 std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
                              std::uint32_t first, std::uint32_t* out) noexcept {
     ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
-    // The plane tests run across boxes in SIMD lanes (the compiler vectorises the fixed-length
-    // inner loops): 3.6 ns a box against 5.8 for a loop over single boxes (100k boxes, -O2, SSE2).
-    std::uint32_t inside[kCullBlock];
-    for (std::size_t j = 0; j < kCullBlock; ++j) inside[j] = 1;
-    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
-        for (std::size_t j = 0; j < kCullBlock; ++j) {
-            const float distance = planes.nx[p] * boxes.cx[j] + planes.ny[p] * boxes.cy[j] +
-                                   planes.nz[p] * boxes.cz[j] + planes.ax[p] * boxes.ex[j] +
-                                   planes.ay[p] * boxes.ey[j] + planes.az[p] * boxes.ez[j] + planes.w2[p];
+    // The plane tests run across boxes, eight a vector (GCC's vector extension: one AVX register,
+    // or two SSE ones), all six planes before the next eight so the result stays in a register.
+    using Float8 = float __attribute__((vector_size(32)));
+    using Int8 = std::int32_t __attribute__((vector_size(32)));
+    static_assert(CullPlanes::kLanes == 8 && kCullBlock % 8 == 0);
+    // (Loads through memcpy: the arrays are plain floats. Written to a reference, not returned, so
+    // the SSE build passes no 32-byte vector by value.)
+    const auto load_to = [](Float8& v, const float* from) { std::memcpy(&v, from, sizeof v); };
+    enum { kNx, kNy, kNz, kAx, kAy, kAz, kW2 };
+    std::int32_t inside[kCullBlock];
+    for (std::size_t j = 0; j < kCullBlock; j += 8) {
+        Float8 cx, cy, cz, ex, ey, ez;
+        load_to(cx, boxes.cx + j);
+        load_to(cy, boxes.cy + j);
+        load_to(cz, boxes.cz + j);
+        load_to(ex, boxes.ex + j);
+        load_to(ey, boxes.ey + j);
+        load_to(ez, boxes.ez + j);
+        Int8 in = Int8{} == Int8{}; // all lanes true (-1)
+        for (int p = 0; p < Frustum::kPlaneCount; ++p) {
+            Float8 nx, ny, nz, ax, ay, az, w2;
+            load_to(nx, planes.lanes[kNx][p]);
+            load_to(ny, planes.lanes[kNy][p]);
+            load_to(nz, planes.lanes[kNz][p]);
+            load_to(ax, planes.lanes[kAx][p]);
+            load_to(ay, planes.lanes[kAy][p]);
+            load_to(az, planes.lanes[kAz][p]);
+            load_to(w2, planes.lanes[kW2][p]);
+            const Float8 distance = nx * cx + ny * cy + nz * cz + ax * ex + ay * ey + az * ez + w2;
             // An empty box (min = +inf, max = -inf): NaN centre, the comparison fails, culled.
-            inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
+            in &= distance >= Float8{};
         }
+        std::memcpy(inside + j, &in, sizeof in);
     }
     // A block wholly inside (the usual case in the middle of a view): its indices in one go.
-    std::uint32_t all_inside = 1;
+    std::int32_t all_inside = -1;
     for (std::size_t j = 0; j < kCullBlock; ++j) all_inside &= inside[j];
     if (all_inside != 0) {
         for (std::size_t j = 0; j < length; ++j) out[j] = first + static_cast<std::uint32_t>(j);
@@ -146,7 +171,7 @@ std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, 
     std::size_t count = 0;
     for (std::size_t j = 0; j < length; ++j) {
         out[count] = first + static_cast<std::uint32_t>(j);
-        count += inside[j];
+        count += static_cast<std::size_t>(inside[j] & 1);
     }
     return count;
 }

@@ -52,6 +52,10 @@ struct CullPlanes {
     float nx[Frustum::kPlaneCount], ny[Frustum::kPlaneCount], nz[Frustum::kPlaneCount];
     float ax[Frustum::kPlaneCount], ay[Frustum::kPlaneCount], az[Frustum::kPlaneCount];
     float w2[Frustum::kPlaneCount];
+    // The same seven numbers per plane, each repeated in eight lanes: the block test reads them
+    // as vector operands instead of broadcasting 42 numbers for every eight boxes.
+    static constexpr int kLanes = 8;
+    alignas(32) float lanes[7][Frustum::kPlaneCount][kLanes];
 };
 [[nodiscard]] CullPlanes cull_planes(const Frustum& frustum) noexcept;
 
