@@ -100,11 +100,13 @@ struct RenderableColumns {
                                            _mm_mul_ps(_mm_and_ps(c2, sign_clear), splat<2>(extent)));
     const __m128 box_min = _mm_sub_ps(world_centre, world_extent); // x y z _
     const __m128 box_max = _mm_add_ps(world_centre, world_extent); // x y z _
-    // Bounds is min.xyz then max.xyz: one 16-byte store of (min.xyz, max.x), one 8-byte of max.yz.
+    // Bounds is min.xyz then max.xyz: two overlapping 16-byte stores, no shuffles (extraction is
+    // bound by its shuffles). The first leaves junk in max.x, which the second overwrites; the
+    // second leaves junk in the next box's min.x, which that box's store overwrites (the column
+    // has one element of room past the last box, see extract).
     float* bounds = &out.bounds[n].min.x;
-    const __m128 max_x_min_z = _mm_shuffle_ps(box_max, box_min, _MM_SHUFFLE(2, 2, 0, 0)); // max.x max.x min.z min.z
-    _mm_storeu_ps(bounds, _mm_shuffle_ps(box_min, max_x_min_z, _MM_SHUFFLE(0, 2, 1, 0))); // min.xyz max.x
-    _mm_storel_pi(reinterpret_cast<__m64*>(bounds + 4), _mm_shuffle_ps(box_max, box_max, _MM_SHUFFLE(3, 3, 2, 1)));
+    _mm_storeu_ps(bounds, box_min);
+    _mm_storeu_ps(bounds + 3, box_max);
     write_object_gpu<true>(&out.objects[n], m, material);
 #else
     out.mirrored[n] = is_mirrored(m) ? 1 : 0;
@@ -167,7 +169,7 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     // Sized once, then written by index: five push_backs a renderable cost more than the copies.
     const std::size_t capacity = renderables.candidate_count();
     objects.resize(capacity);
-    r.world_bounds.resize(capacity);
+    r.world_bounds.resize(capacity + 1); // + 1: room for the last box's overlapping store
     r.mesh.resize(capacity);
     r.material.resize(capacity);
     r.mirrored.resize(capacity);
