@@ -91,22 +91,83 @@ void fill_histograms(const DrawItem* items, std::size_t n, const Digit* digits, 
     }
 }
 
+// What one read of the keys tells: which bits are set in some and which in all, and whether
+// they are in order.
+struct KeyCheck {
+    std::uint64_t any_set = 0;
+    std::uint64_t all_set = ~std::uint64_t{0};
+    bool sorted = true;
+};
+
+// The check, and in the same read the histograms of `kDigits` guessed digits (0: none).
+template <unsigned kDigits>
+KeyCheck check_and_fill(const DrawItem* items, std::size_t n, const Digit* digits, std::uint32_t* const* counts) {
+    unsigned shift[kDigits + 1];
+    std::uint64_t mask[kDigits + 1];
+    std::uint32_t* bucket[kDigits + 1];
+    for (unsigned d = 0; d < kDigits; ++d) {
+        shift[d] = digits[d].shift;
+        mask[d] = digits[d].mask();
+        bucket[d] = counts[d];
+    }
+    KeyCheck check;
+    std::uint64_t previous = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint64_t key = items[i].key;
+        check.any_set |= key;
+        check.all_set &= key;
+        check.sorted &= previous <= key;
+        previous = key;
+        for (unsigned d = 0; d < kDigits; ++d) ++bucket[d][(key >> shift[d]) & mask[d]];
+    }
+    return check;
+}
+
+// Points counts[d] at each digit's buckets in scratch.counts, all zero.
+void clear_histograms(const Digit* digits, unsigned digit_count, std::vector<std::uint32_t>& storage,
+                      std::array<std::uint32_t*, kMaxDigits>& counts) {
+    std::size_t buckets = 0;
+    for (unsigned d = 0; d < digit_count; ++d) buckets += std::size_t{1} << digits[d].bits;
+    storage.assign(buckets, 0);
+    std::uint32_t* next = storage.data();
+    for (unsigned d = 0; d < digit_count; ++d) {
+        counts[d] = next;
+        next += std::size_t{1} << digits[d].bits;
+    }
+}
+
 } // namespace
 
 unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
     const std::size_t n = items.size();
     if (n < 2) return 0;
-    // One read: already sorted? And which key bits differ between items (set in some, clear in others).
-    std::uint64_t any_set = 0;
-    std::uint64_t all_set = ~std::uint64_t{0};
-    bool sorted = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint64_t key = items[i].key;
-        any_set |= key;
-        all_set &= key;
-        sorted &= i == 0 || items[i - 1].key <= key;
+    // About twice as many buckets as items at most (1000 items: 11 bits, 100k: 13).
+    const unsigned max_bits = std::clamp(static_cast<unsigned>(std::bit_width(n)) + 1, kMinDigitBits, kMaxDigitBits);
+    // One read: already sorted? Which key bits differ between items (set in some, clear in
+    // others)? And, guessing that they are the bits that varied last time, those digits' histograms.
+    std::array<Digit, kMaxDigits> guess{};
+    unsigned guess_count = 0;
+    if (n > kInsertionSortMax && scratch.last_varying_bits != 0) {
+        guess_count = place_digits(scratch.last_varying_bits, max_bits, guess);
     }
-    if (sorted) return 0;
+    std::array<std::uint32_t*, kMaxDigits> counts{};
+    KeyCheck check;
+    switch (guess_count) {
+        case 1:
+            clear_histograms(guess.data(), 1, scratch.counts, counts);
+            check = check_and_fill<1>(items.data(), n, guess.data(), counts.data());
+            break;
+        case 2:
+            clear_histograms(guess.data(), 2, scratch.counts, counts);
+            check = check_and_fill<2>(items.data(), n, guess.data(), counts.data());
+            break;
+        default:
+            guess_count = 0;
+            check = check_and_fill<0>(items.data(), n, guess.data(), counts.data());
+    }
+    const std::uint64_t varying = check.any_set ^ check.all_set;
+    scratch.last_varying_bits = varying;
+    if (check.sorted) return 0;
     if (n <= kInsertionSortMax) {
         insertion_sort(items.data(), n);
         return 1;
@@ -114,20 +175,17 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
 
     ENGINE_ASSERT(n <= 0xFFFFFFFFu, "radix_sort counts items in 32 bits");
     std::array<Digit, kMaxDigits> digits{};
-    // About twice as many buckets as items at most (1000 items: 11 bits, 100k: 13).
-    const unsigned max_bits = std::clamp(static_cast<unsigned>(std::bit_width(n)) + 1, kMinDigitBits, kMaxDigitBits);
-    const unsigned digit_count = place_digits(any_set ^ all_set, max_bits, digits);
-    // Every digit's histogram, filled in one more read of the keys. Sized once: capacity stays.
-    std::array<std::uint32_t*, kMaxDigits> counts{};
-    std::size_t buckets = 0;
-    for (unsigned d = 0; d < digit_count; ++d) buckets += std::size_t{1} << digits[d].bits;
-    scratch.counts.assign(buckets, 0);
-    std::uint32_t* next = scratch.counts.data();
-    for (unsigned d = 0; d < digit_count; ++d) {
-        counts[d] = next;
-        next += std::size_t{1} << digits[d].bits;
+    const unsigned digit_count = place_digits(varying, max_bits, digits);
+    const bool guessed_right =
+        digit_count == guess_count && std::equal(digits.begin(), digits.begin() + digit_count, guess.begin(),
+                                                 [](const Digit& a, const Digit& b) {
+                                                     return a.shift == b.shift && a.bits == b.bits;
+                                                 });
+    if (!guessed_right) {
+        // Every digit's histogram, filled in one more read of the keys. Sized once: capacity stays.
+        clear_histograms(digits.data(), digit_count, scratch.counts, counts);
+        fill_histograms(items.data(), n, digits.data(), digit_count, counts.data());
     }
-    fill_histograms(items.data(), n, digits.data(), digit_count, counts.data());
 
     // Only grows: clear() between frames keeps the capacity, so this allocates once.
     if (scratch.items.size() < n) scratch.items.resize(n);

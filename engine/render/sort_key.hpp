@@ -233,6 +233,10 @@ constexpr DrawItem make_draw_item(const SortKeyFields& fields, std::uint32_t ind
 struct SortScratch {
     std::vector<DrawItem> items;
     std::vector<std::uint32_t> counts;
+    // The key bits that varied in the last sort: the next sort fills its digits' histograms while
+    // it reads the keys to check them, and uses them only if this sort's keys vary in the same
+    // places (a frame's keys do, frame after frame); otherwise it fills them in a read of its own.
+    std::uint64_t last_varying_bits = 0;
 };
 
 // Sorts by key, stable (equal keys keep their order): LSD radix whose digits sit only on the bits

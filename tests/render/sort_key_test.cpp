@@ -384,6 +384,24 @@ TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
     expect_same_items(frame, frame_expected);
 }
 
+// The histograms are filled during the check for the digits of the last sort's varying bits and
+// used only when this sort's digits are the same: right and wrong guesses sort alike.
+TEST(RadixSort, HistogramsGuessedFromTheLastSortGiveTheSameOrder) {
+    SortScratch scratch;
+    const std::uint64_t frame_bits = 0x1FFFull | (0x7ull << 28);
+    const std::uint64_t masks[] = {frame_bits, frame_bits, frame_bits, 0x7FFull, frame_bits, ~0ull,
+                                   frame_bits,  0x3ull << 40, 0x3ull << 40};
+    std::uint32_t seed = 40;
+    for (const std::uint64_t mask : masks) {
+        SCOPED_TRACE(testing::Message() << std::hex << mask);
+        std::vector<DrawItem> items = random_items(20'000, mask, seed++);
+        const auto expected = stable_sorted(items);
+        radix_sort(items, scratch);
+        expect_same_items(items, expected);
+        EXPECT_EQ(scratch.last_varying_bits, mask) << "random keys vary in every bit of their mask";
+    }
+}
+
 TEST(RadixSort, SortsReversedInputAndReusesBuffers) {
     std::vector<DrawItem> items = stable_sorted(random_items(10'000, ~0ull, 8));
     std::reverse(items.begin(), items.end());
