@@ -135,6 +135,7 @@ std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, 
     const auto load_to = [](Float8& v, const float* from) { std::memcpy(&v, from, sizeof v); };
     enum { kNx, kNy, kNz, kAx, kAy, kAz, kW2 };
     std::int32_t inside[kCullBlock];
+    Int8 all = Int8{} == Int8{}; // lanes stay true while every box so far in that lane is inside
     for (std::size_t j = 0; j < kCullBlock; j += 8) {
         Float8 cx, cy, cz, ex, ey, ez;
         load_to(cx, boxes.cx + j);
@@ -158,10 +159,11 @@ std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, 
             in &= distance >= Float8{};
         }
         std::memcpy(inside + j, &in, sizeof in);
+        all &= in;
     }
     // A block wholly inside (the usual case in the middle of a view): its indices in one go.
     std::int32_t all_inside = -1;
-    for (std::size_t j = 0; j < kCullBlock; ++j) all_inside &= inside[j];
+    for (int lane = 0; lane < 8; ++lane) all_inside &= all[lane];
     if (all_inside != 0) {
         for (std::size_t j = 0; j < length; ++j) out[j] = first + static_cast<std::uint32_t>(j);
         return length;
