@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
 #include "engine/core/assert.hpp"
+
+#if defined(__SSE2__)
+#include <xmmintrin.h>
+#include <emmintrin.h>
+#endif
 
 namespace engine::render {
 namespace {
@@ -42,70 +48,156 @@ Frustum frustum_from_view_projection(const glm::mat4& view_projection) noexcept 
     return frustum;
 }
 
-// Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 and FMA
-// the plane tests run eight boxes a lane group, and the loader picks the version once at start-up.
+CullPlanes cull_planes(const Frustum& frustum) noexcept {
+    CullPlanes planes{};
+    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
+        const glm::vec4& plane = frustum.planes[p];
+        planes.nx[p] = plane.x;
+        planes.ny[p] = plane.y;
+        planes.nz[p] = plane.z;
+        planes.ax[p] = std::abs(plane.x);
+        planes.ay[p] = std::abs(plane.y);
+        planes.az[p] = std::abs(plane.z);
+        planes.w2[p] = 2.0f * plane.w;
+        const float values[7] = {planes.nx[p], planes.ny[p], planes.nz[p], planes.ax[p],
+                                 planes.ay[p], planes.az[p], planes.w2[p]};
+        for (int k = 0; k < 7; ++k) std::fill_n(planes.lanes[k][p], CullPlanes::kLanes, values[k]);
+    }
+    return planes;
+}
+
+// Built twice where the compiler can (GCC's function multiversioning): for CPUs with AVX2 the
+// loads get the VEX encoding; the loader picks the version once at start-up.
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #endif
+void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& out) noexcept {
+    ENGINE_ASSERT(length >= 1 && length <= kCullBlock, "a block holds 1 to kCullBlock boxes");
+    const auto to_columns = [&](std::size_t j, const scene::Bounds& b) {
+        out.cx[j] = b.min.x + b.max.x;
+        out.cy[j] = b.min.y + b.max.y;
+        out.cz[j] = b.min.z + b.max.z;
+        out.ex[j] = b.max.x - b.min.x;
+        out.ey[j] = b.max.y - b.min.y;
+        out.ez[j] = b.max.z - b.min.z;
+    };
+    if (length < kCullBlock) {
+        // Past the end of a short block, a repeat of the last box: computed, never written.
+        for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[std::min(j, length - 1)]);
+        return;
+    }
+#if defined(__SSE2__)
+    // Every block but the last, four boxes at a time: each box's 2c and 2e from two loads (the
+    // compiler leaves a scalar loop for the 24-byte stride), then into columns by a transpose.
+    static_assert(sizeof(scene::Bounds) == 24 && kCullBlock % 4 == 0);
+    // One box's (2c, 2e), written out per box so both stay in registers for the transpose.
+    const auto doubled = [](const scene::Bounds& box, __m128& c, __m128& e) {
+        const __m128 lo = _mm_loadu_ps(&box.min.x);       // min.x min.y min.z max.x
+        const __m128 high = _mm_loadu_ps(&box.min.z);     // min.z max.x max.y max.z
+        const __m128 hi = _mm_shuffle_ps(high, high, _MM_SHUFFLE(3, 3, 2, 1));
+        c = _mm_add_ps(lo, hi);
+        e = _mm_sub_ps(hi, lo);
+    };
+    for (std::size_t j = 0; j < kCullBlock; j += 4) {
+        __m128 c0, c1, c2, c3, e0, e1, e2, e3;
+        doubled(box[j], c0, e0);
+        doubled(box[j + 1], c1, e1);
+        doubled(box[j + 2], c2, e2);
+        doubled(box[j + 3], c3, e3);
+        _MM_TRANSPOSE4_PS(c0, c1, c2, c3);
+        _MM_TRANSPOSE4_PS(e0, e1, e2, e3);
+        _mm_storeu_ps(out.cx + j, c0);
+        _mm_storeu_ps(out.cy + j, c1);
+        _mm_storeu_ps(out.cz + j, c2);
+        _mm_storeu_ps(out.ex + j, e0);
+        _mm_storeu_ps(out.ey + j, e1);
+        _mm_storeu_ps(out.ez + j, e2);
+    }
+#else
+    for (std::size_t j = 0; j < kCullBlock; ++j) to_columns(j, box[j]);
+#endif
+}
+
+// For CPUs with AVX2 and FMA the plane tests run eight boxes a lane group.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
+#endif
+std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
+                             std::uint32_t first, std::uint32_t* out) noexcept {
+    ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
+    // The plane tests run across boxes, eight a vector (GCC's vector extension: one AVX register,
+    // or two SSE ones), all six planes before the next eight so the result stays in a register.
+    using Float8 = float __attribute__((vector_size(32)));
+    using Int8 = std::int32_t __attribute__((vector_size(32)));
+    static_assert(CullPlanes::kLanes == 8 && kCullBlock % 8 == 0);
+    // (Loads through memcpy: the arrays are plain floats. Written to a reference, not returned, so
+    // the SSE build passes no 32-byte vector by value.)
+    const auto load_to = [](Float8& v, const float* from) { std::memcpy(&v, from, sizeof v); };
+    enum { kNx, kNy, kNz, kAx, kAy, kAz, kW2 };
+    std::int32_t inside[kCullBlock];
+    Int8 all = Int8{} == Int8{}; // lanes stay true while every box so far in that lane is inside
+    for (std::size_t j = 0; j < kCullBlock; j += 8) {
+        Float8 cx, cy, cz, ex, ey, ez;
+        load_to(cx, boxes.cx + j);
+        load_to(cy, boxes.cy + j);
+        load_to(cz, boxes.cz + j);
+        load_to(ex, boxes.ex + j);
+        load_to(ey, boxes.ey + j);
+        load_to(ez, boxes.ez + j);
+        Int8 in = Int8{} == Int8{}; // all lanes true (-1)
+        for (int p = 0; p < Frustum::kPlaneCount; ++p) {
+            Float8 nx, ny, nz, ax, ay, az, w2;
+            load_to(nx, planes.lanes[kNx][p]);
+            load_to(ny, planes.lanes[kNy][p]);
+            load_to(nz, planes.lanes[kNz][p]);
+            load_to(ax, planes.lanes[kAx][p]);
+            load_to(ay, planes.lanes[kAy][p]);
+            load_to(az, planes.lanes[kAz][p]);
+            load_to(w2, planes.lanes[kW2][p]);
+            const Float8 distance = nx * cx + ny * cy + nz * cz + ax * ex + ay * ey + az * ez + w2;
+            // An empty box (min = +inf, max = -inf): NaN centre, the comparison fails, culled.
+            in &= distance >= Float8{};
+        }
+        std::memcpy(inside + j, &in, sizeof in);
+        all &= in;
+    }
+    // A block wholly inside (the usual case in the middle of a view): its indices in one go.
+    std::int32_t all_inside = -1;
+    for (int lane = 0; lane < 8; ++lane) all_inside &= all[lane];
+    if (all_inside != 0) {
+        for (std::size_t j = 0; j < length; ++j) out[j] = first + static_cast<std::uint32_t>(j);
+        return length;
+    }
+    // Otherwise branch-free compaction: every index is written, and the write position advances
+    // only for a visible box (visibility is data-dependent and would mispredict a branch).
+    std::size_t count = 0;
+    for (std::size_t j = 0; j < length; ++j) {
+        out[count] = first + static_cast<std::uint32_t>(j);
+        count += static_cast<std::size_t>(inside[j] & 1);
+    }
+    return count;
+}
+
+std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
+                       std::uint32_t* out) noexcept {
+    if (length == 0) return 0;
+    BoxColumns columns;
+    to_box_columns(box, length, columns);
+    return cull_box_columns(planes, columns, length, first, out);
+}
+
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,
                 std::vector<std::uint32_t>& visible_indices) {
     ENGINE_ASSERT(boxes.size() <= std::numeric_limits<std::uint32_t>::max(), "box indices must fit in 32 bits");
-    // A box is outside a plane when even its corner furthest along the normal is behind it:
-    // n.c + |n|.e + w < 0. The loop works on 2c = min + max and 2e = max - min against 2w, which
-    // saves the halving and tests the same sign.
-    float nx[Frustum::kPlaneCount], ny[Frustum::kPlaneCount], nz[Frustum::kPlaneCount];
-    float ax[Frustum::kPlaneCount], ay[Frustum::kPlaneCount], az[Frustum::kPlaneCount], w2[Frustum::kPlaneCount];
-    for (int p = 0; p < Frustum::kPlaneCount; ++p) {
-        const glm::vec4& plane = frustum.planes[p];
-        nx[p] = plane.x;
-        ny[p] = plane.y;
-        nz[p] = plane.z;
-        ax[p] = std::abs(plane.x);
-        ay[p] = std::abs(plane.y);
-        az[p] = std::abs(plane.z);
-        w2[p] = 2.0f * plane.w;
-    }
-
-    // Branch-free compaction: every index is written, and the write position advances only for a
-    // visible box (visibility is data-dependent and would mispredict a branch in a mixed scene).
+    const CullPlanes planes = cull_planes(frustum);
     const std::size_t n = boxes.size();
     const std::size_t base = visible_indices.size();
     visible_indices.resize(base + n);
     std::uint32_t* out = visible_indices.data() + base;
     std::size_t count = 0;
-    const scene::Bounds* box = boxes.data();
-
-    // Blocks of kBlock boxes turned into columns, so the plane tests run across boxes in SIMD lanes
-    // (the compiler vectorises the fixed-length inner loops): 3.6 ns a box against 5.8 for a loop
-    // over single boxes (100k boxes, -O2, SSE2). The tail block goes through the same code.
-    constexpr std::size_t kBlock = 32;
-    for (std::size_t first = 0; first < n; first += kBlock) {
-        const std::size_t length = std::min(kBlock, n - first);
-        float cx[kBlock], cy[kBlock], cz[kBlock], ex[kBlock], ey[kBlock], ez[kBlock];
-        std::uint32_t inside[kBlock];
-        for (std::size_t j = 0; j < kBlock; ++j) {
-            // Past the end of a short tail block, a repeat of the last box: computed, never written.
-            const scene::Bounds& b = box[first + std::min(j, length - 1)];
-            cx[j] = b.min.x + b.max.x;
-            cy[j] = b.min.y + b.max.y;
-            cz[j] = b.min.z + b.max.z;
-            ex[j] = b.max.x - b.min.x;
-            ey[j] = b.max.y - b.min.y;
-            ez[j] = b.max.z - b.min.z;
-            inside[j] = 1;
-        }
-        for (int p = 0; p < Frustum::kPlaneCount; ++p) {
-            for (std::size_t j = 0; j < kBlock; ++j) {
-                const float distance = nx[p] * cx[j] + ny[p] * cy[j] + nz[p] * cz[j] + ax[p] * ex[j] + ay[p] * ey[j] +
-                                       az[p] * ez[j] + w2[p];
-                // An empty box (min = +inf, max = -inf) has a NaN centre: the comparison fails, culled.
-                inside[j] &= static_cast<std::uint32_t>(distance >= 0.0f);
-            }
-        }
-        for (std::size_t j = 0; j < length; ++j) {
-            out[count] = static_cast<std::uint32_t>(first + j);
-            count += inside[j];
-        }
+    for (std::size_t first = 0; first < n; first += kCullBlock) {
+        const std::size_t length = std::min(kCullBlock, n - first);
+        count += cull_block(planes, boxes.data() + first, length, static_cast<std::uint32_t>(first), out + count);
     }
     visible_indices.resize(base + count);
 }

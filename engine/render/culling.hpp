@@ -5,6 +5,7 @@
 //
 // Conservative everywhere: a shape reported culled is certainly outside the frustum; a shape reported
 // visible may still be just outside it near a frustum corner (the plane tests do not check edges).
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -44,6 +45,41 @@ struct Frustum {
 // has the capacity.
 void cull_aabbs(const Frustum& frustum, std::span<const scene::Bounds> boxes,
                 std::vector<std::uint32_t>& visible_indices);
+
+// The frustum's planes as the box test uses them: normals, their absolute values and twice the
+// distance, one array per component (the test runs across boxes in SIMD lanes). Made once per view.
+struct CullPlanes {
+    float nx[Frustum::kPlaneCount], ny[Frustum::kPlaneCount], nz[Frustum::kPlaneCount];
+    float ax[Frustum::kPlaneCount], ay[Frustum::kPlaneCount], az[Frustum::kPlaneCount];
+    float w2[Frustum::kPlaneCount];
+    // The same seven numbers per plane, each repeated in eight lanes: the block test reads them
+    // as vector operands instead of broadcasting 42 numbers for every eight boxes.
+    static constexpr int kLanes = 8;
+    alignas(32) float lanes[7][Frustum::kPlaneCount][kLanes];
+};
+[[nodiscard]] CullPlanes cull_planes(const Frustum& frustum) noexcept;
+
+// The boxes cull_block tests at once.
+inline constexpr std::size_t kCullBlock = 32;
+
+// A block of boxes as the plane test reads them: doubled centres (min + max) and doubled extents
+// (max - min), one array per axis, so the tests run across boxes in SIMD lanes.
+struct BoxColumns {
+    float cx[kCullBlock], cy[kCullBlock], cz[kCullBlock];
+    float ex[kCullBlock], ey[kCullBlock], ez[kCullBlock];
+};
+
+// box[0..length) into columns, 1 <= length <= kCullBlock; a short block is padded with its last box.
+void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& out) noexcept;
+
+// The plane test of cull_aabbs on a block of columns: writes `first + j` for every visible box j
+// < length to `out`, in increasing order, and returns how many. `out` must have room for `length`.
+std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
+                             std::uint32_t first, std::uint32_t* out) noexcept;
+
+// Both, on at most kCullBlock boxes.
+std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
+                       std::uint32_t* out) noexcept;
 
 [[nodiscard]] bool sphere_visible(const Frustum& frustum, glm::vec3 centre, float radius) noexcept;
 

@@ -180,6 +180,19 @@ struct SortKeyFields {
     float far_plane = 1000.0f;
 };
 
+// The opaque layout's depth bucket width.
+inline constexpr unsigned kOpaqueDepthBits = 12;
+
+// The bits of an opaque-layout key that vary object by object: winding, mesh and depth bucket
+// (quantize_depth(view_depth, far_plane, kOpaqueDepthBits)). Every other field comes from the
+// pass, queue, material, pipeline and light, so a caller building many keys can make those once
+// (make_sort_key with mesh 0, not mirrored, depth 0) and OR these in: make_sort_key(f) ==
+// make_sort_key(f without mirrored, mesh, depth) | opaque_object_key_bits(f.mirrored, f.mesh, bucket).
+constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh, std::uint32_t depth_bucket) {
+    namespace o = key_layout::opaque;
+    return o::kWinding.encode(mirrored ? 1u : 0u) | o::kMesh.encode(mesh) | o::kDepth.encode(depth_bucket);
+}
+
 constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
     namespace kl = key_layout;
     std::uint64_t key =
@@ -194,10 +207,8 @@ constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
                t::kWinding.encode(f.mirrored ? 1u : 0u) | t::kMaterial.encode(f.material) | t::kMesh.encode(f.mesh);
     } else {
         namespace o = kl::opaque;
-        constexpr unsigned depth_bits = 12;
-        key |= o::kLight.encode(light) | o::kPipeline.encode(f.pipeline) | o::kWinding.encode(f.mirrored ? 1u : 0u) |
-               o::kMaterial.encode(f.material) | o::kMesh.encode(f.mesh) |
-               o::kDepth.encode(quantize_depth(f.view_depth, f.far_plane, depth_bits));
+        key |= o::kLight.encode(light) | o::kPipeline.encode(f.pipeline) | o::kMaterial.encode(f.material) |
+               opaque_object_key_bits(f.mirrored, f.mesh, quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits));
     }
     return key;
 }
@@ -222,6 +233,10 @@ constexpr DrawItem make_draw_item(const SortKeyFields& fields, std::uint32_t ind
 struct SortScratch {
     std::vector<DrawItem> items;
     std::vector<std::uint32_t> counts;
+    // The key bits that varied in the last sort: the next sort fills its digits' histograms while
+    // it reads the keys to check them, and uses them only if this sort's keys vary in the same
+    // places (a frame's keys do, frame after frame); otherwise it fills them in a read of its own.
+    std::uint64_t last_varying_bits = 0;
 };
 
 // Sorts by key, stable (equal keys keep their order): LSD radix whose digits sit only on the bits

@@ -205,6 +205,33 @@ TEST(SortKey, LightSlotsPutNoLightFirstAndSaturate) {
     EXPECT_LT(make_sort_key(a), make_sort_key(b)) << "forward add draws go light by light";
 }
 
+// The planner makes a material's part of its G-buffer keys once a frame and ORs in each object's
+// winding, mesh and depth: that must be make_sort_key's key, bit for bit.
+TEST(SortKey, OpaqueObjectBitsCompleteTheMaterialsKey) {
+    std::mt19937 rng(17);
+    for (int i = 0; i < 10'000; ++i) {
+        SortKeyFields f;
+        f.pass = static_cast<PassId>(rng() % kPassCount);
+        f.queue = rng() % 2 == 0 ? RenderQueue::Opaque : RenderQueue::Cutout;
+        f.pipeline = static_cast<std::uint8_t>(rng() % 3);
+        f.light = rng() % 3 == 0 ? kNoLight : static_cast<std::uint32_t>(rng() % 300);
+        f.material = static_cast<std::uint32_t>(rng() % 70'000); // past the field too: truncated alike
+        f.mesh = static_cast<std::uint32_t>(rng() % 70'000);
+        f.mirrored = rng() % 2 == 0;
+        f.view_depth = static_cast<float>(rng() % 200'000) * 0.01f - 100.0f;
+        f.far_plane = 1.0f + static_cast<float>(rng() % 1000);
+        SortKeyFields material_part = f;
+        material_part.mirrored = false;
+        material_part.mesh = 0;
+        material_part.view_depth = 0.0f;
+        ASSERT_EQ(make_sort_key(material_part) |
+                      opaque_object_key_bits(f.mirrored, f.mesh,
+                                             quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits)),
+                  make_sort_key(f))
+            << i;
+    }
+}
+
 TEST(SortKey, DepthQuantisationIsMonotonicLogarithmicAndClamped) {
     constexpr float far = 1000.0f;
     EXPECT_EQ(quantize_depth(0.0f, far, 12), 0u);
@@ -355,6 +382,24 @@ TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
     const auto frame_expected = stable_sorted(frame);
     EXPECT_EQ(radix_sort(frame, scratch), 2u);
     expect_same_items(frame, frame_expected);
+}
+
+// The histograms are filled during the check for the digits of the last sort's varying bits and
+// used only when this sort's digits are the same: right and wrong guesses sort alike.
+TEST(RadixSort, HistogramsGuessedFromTheLastSortGiveTheSameOrder) {
+    SortScratch scratch;
+    const std::uint64_t frame_bits = 0x1FFFull | (0x7ull << 28);
+    const std::uint64_t masks[] = {frame_bits, frame_bits, frame_bits, 0x7FFull, frame_bits, ~0ull,
+                                   frame_bits,  0x3ull << 40, 0x3ull << 40};
+    std::uint32_t seed = 40;
+    for (const std::uint64_t mask : masks) {
+        SCOPED_TRACE(testing::Message() << std::hex << mask);
+        std::vector<DrawItem> items = random_items(20'000, mask, seed++);
+        const auto expected = stable_sorted(items);
+        radix_sort(items, scratch);
+        expect_same_items(items, expected);
+        EXPECT_EQ(scratch.last_varying_bits, mask) << "random keys vary in every bit of their mask";
+    }
 }
 
 TEST(RadixSort, SortsReversedInputAndReusesBuffers) {
