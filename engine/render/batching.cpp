@@ -153,9 +153,7 @@ private:
     }
 
     // Whether key_of reads the item's ids from its key.
-    bool key_holds_ids(const DrawItem& item) const {
-        return ids_in_keys_ && !sorts_back_to_front(key_queue(item.key));
-    }
+    bool key_holds_ids(const DrawItem& item) const { return ids_in_keys_ && !sorts_back_to_front(key_queue(item.key)); }
 
     // The end of the run of sorted items from `first` on whose keys equal sorted[first]'s above
     // the opaque layout's depth field: exponential steps, then a binary search in the last one.

@@ -11,8 +11,8 @@
 #include "engine/core/assert.hpp"
 
 #if defined(__SSE2__)
-#include <xmmintrin.h>
 #include <emmintrin.h>
+#include <xmmintrin.h>
 #endif
 
 namespace engine::render {
@@ -92,8 +92,8 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
     static_assert(sizeof(scene::Bounds) == 24 && kCullBlock % 4 == 0);
     // One box's (2c, 2e), written out per box so both stay in registers for the transpose.
     const auto doubled = [](const scene::Bounds& box, __m128& c, __m128& e) {
-        const __m128 lo = _mm_loadu_ps(&box.min.x);       // min.x min.y min.z max.x
-        const __m128 high = _mm_loadu_ps(&box.min.z);     // min.z max.x max.y max.z
+        const __m128 lo = _mm_loadu_ps(&box.min.x);   // min.x min.y min.z max.x
+        const __m128 high = _mm_loadu_ps(&box.min.z); // min.z max.x max.y max.z
         const __m128 hi = _mm_shuffle_ps(high, high, _MM_SHUFFLE(3, 3, 2, 1));
         c = _mm_add_ps(lo, hi);
         e = _mm_sub_ps(hi, lo);
@@ -122,8 +122,9 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
 [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #endif
-std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
-                             std::uint32_t first, std::uint32_t* out) noexcept {
+std::size_t
+cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length, std::uint32_t first,
+                 std::uint32_t* out) noexcept {
     ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
     // The plane tests run across boxes, eight a vector (GCC's vector extension: one AVX register,
     // or two SSE ones), all six planes before the next eight so the result stays in a register.

@@ -74,8 +74,8 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
 
 // The plane test of cull_aabbs on a block of columns: writes `first + j` for every visible box j
 // < length to `out`, in increasing order, and returns how many. `out` must have room for `length`.
-std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length,
-                             std::uint32_t first, std::uint32_t* out) noexcept;
+std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length, std::uint32_t first,
+                             std::uint32_t* out) noexcept;
 
 // Both, on at most kCullBlock boxes.
 std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,

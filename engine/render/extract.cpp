@@ -79,8 +79,8 @@ struct RenderableColumns {
     // The local box's corners as two vectors in two loads (Bounds is min.xyz then max.xyz; the
     // fourth lanes are unused), its centre and half size in two operations each, for all axes.
     const float* local = &mesh.local_bounds.min.x;
-    const __m128 lo = _mm_loadu_ps(local);                          // min.x min.y min.z max.x
-    const __m128 from_min_z = _mm_loadu_ps(local + 2);              // min.z max.x max.y max.z
+    const __m128 lo = _mm_loadu_ps(local);                                             // min.x min.y min.z max.x
+    const __m128 from_min_z = _mm_loadu_ps(local + 2);                                 // min.z max.x max.y max.z
     const __m128 hi = _mm_shuffle_ps(from_min_z, from_min_z, _MM_SHUFFLE(3, 3, 2, 1)); // max.x max.y max.z max.z
     // An empty local box (min > max on an axis) stays empty (culled), as scene::transform_bounds keeps it.
     if ((_mm_movemask_ps(_mm_cmplt_ps(hi, lo)) & 0x7) != 0) {

@@ -72,9 +72,13 @@ struct BaseKeyInputs {
     float depth_offset;
 
     BaseKeyInputs(const RenderableSoa& renderables, const RenderQueue* queues, const ViewInfo& view)
-        : material_of(renderables.material.data()), mesh_of(renderables.mesh.data()),
-          mirrored(renderables.mirrored.data()), bounds(renderables.world_bounds.data()), queue_of(queues),
-          depth_axis(view.forward * (1.0f / view.far_plane)), depth_offset(glm::dot(view.position, depth_axis)) {}
+        : material_of(renderables.material.data()),
+          mesh_of(renderables.mesh.data()),
+          mirrored(renderables.mirrored.data()),
+          bounds(renderables.world_bounds.data()),
+          queue_of(queues),
+          depth_axis(view.forward * (1.0f / view.far_plane)),
+          depth_offset(glm::dot(view.position, depth_axis)) {}
 
     // The key fields of an object's base draw; additive draws change the pass, pipeline and light.
     SortKeyFields fields(std::uint32_t object, PassId pass) const {
@@ -121,8 +125,13 @@ public:
     VisibleClassifier(const ExtractedScene& scene, const std::vector<RenderQueue>& material_queue,
                       const std::vector<std::uint64_t>& gbuffer_key, std::size_t mesh_count, const ViewInfo& view,
                       std::vector<DrawItem>& items, std::vector<std::uint32_t>& forward_lit)
-        : scene_(scene), material_queue_(material_queue), gbuffer_key_(gbuffer_key), mesh_count_(mesh_count),
-          view_(view), items_(items), forward_lit_(forward_lit) {}
+        : scene_(scene),
+          material_queue_(material_queue),
+          gbuffer_key_(gbuffer_key),
+          mesh_count_(mesh_count),
+          view_(view),
+          items_(items),
+          forward_lit_(forward_lit) {}
 
     void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) override {
         const RenderableSoa& renderables = scene_.renderables;
@@ -147,8 +156,9 @@ public:
             if (gbuffer_key[material] != 0) {
                 // make_draw_item(keys.fields(object, PassId::GBuffer), object), with the material's
                 // part of the key made once per frame.
-                const std::uint64_t key = gbuffer_key[material] | opaque_object_key_bits(keys.mirrored[object] != 0,
-                                                                                          mesh, depth_bucket[object - first]);
+                const std::uint64_t key =
+                    gbuffer_key[material] |
+                    opaque_object_key_bits(keys.mirrored[object] != 0, mesh, depth_bucket[object - first]);
                 items[count++] = DrawItem{key, object, kNoLight};
             } else {
                 forward_lit_.push_back(object);
@@ -319,14 +329,14 @@ void FramePlanner::prepare_classify(const scene::MaterialTable& materials, const
     material_gbuffer_key_.resize(table.size());
     for (std::size_t i = 0; i < table.size(); ++i) {
         material_queue_[i] = queue_for(table[i].mode);
-        const bool in_gbuffer = deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred;
-        material_gbuffer_key_[i] =
-            in_gbuffer ? make_sort_key({.pass = PassId::GBuffer,
-                                        .queue = material_queue_[i],
-                                        .pipeline = kBasePipeline,
-                                        .light = kNoLight,
-                                        .material = static_cast<std::uint32_t>(i)})
-                       : 0;
+        const bool in_gbuffer =
+            deferred && material_queue_[i] != RenderQueue::Transparent && table[i].supports_deferred;
+        material_gbuffer_key_[i] = in_gbuffer ? make_sort_key({.pass = PassId::GBuffer,
+                                                               .queue = material_queue_[i],
+                                                               .pipeline = kBasePipeline,
+                                                               .light = kNoLight,
+                                                               .material = static_cast<std::uint32_t>(i)})
+                                              : 0;
     }
 }
 

@@ -84,9 +84,12 @@ void fill_histograms(const DrawItem* items, std::size_t n, const Digit* digits, 
         default:
             for (unsigned d = 0; d < digit_count; d += 3) {
                 const unsigned left = digit_count - d;
-                if (left >= 3) fill_histograms<3>(items, n, digits + d, counts + d);
-                else if (left == 2) fill_histograms<2>(items, n, digits + d, counts + d);
-                else fill_histograms<1>(items, n, digits + d, counts + d);
+                if (left >= 3)
+                    fill_histograms<3>(items, n, digits + d, counts + d);
+                else if (left == 2)
+                    fill_histograms<2>(items, n, digits + d, counts + d);
+                else
+                    fill_histograms<1>(items, n, digits + d, counts + d);
             }
     }
 }
@@ -177,10 +180,9 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
     std::array<Digit, kMaxDigits> digits{};
     const unsigned digit_count = place_digits(varying, max_bits, digits);
     const bool guessed_right =
-        digit_count == guess_count && std::equal(digits.begin(), digits.begin() + digit_count, guess.begin(),
-                                                 [](const Digit& a, const Digit& b) {
-                                                     return a.shift == b.shift && a.bits == b.bits;
-                                                 });
+        digit_count == guess_count &&
+        std::equal(digits.begin(), digits.begin() + digit_count, guess.begin(),
+                   [](const Digit& a, const Digit& b) { return a.shift == b.shift && a.bits == b.bits; });
     if (!guessed_right) {
         // Every digit's histogram, filled in one more read of the keys. Sized once: capacity stays.
         clear_histograms(digits.data(), digit_count, scratch.counts, counts);

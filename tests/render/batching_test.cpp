@@ -573,7 +573,8 @@ TEST(Batching, IdsFromTheKeysGiveTheSameDrawsAsLookups) {
         f.view_depth = static_cast<float>(rng() % 100);
         s.items.back().key = make_sort_key(f);
     }
-    std::stable_sort(s.items.begin(), s.items.end(), [](const DrawItem& a, const DrawItem& b) { return a.key < b.key; });
+    std::stable_sort(s.items.begin(), s.items.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.key < b.key; });
     for (const bool dynamic : {false, true}) {
         for (const bool instancing : {false, true}) {
             SCOPED_TRACE(testing::Message() << "dynamic " << dynamic << " instancing " << instancing);

@@ -224,10 +224,10 @@ TEST(SortKey, OpaqueObjectBitsCompleteTheMaterialsKey) {
         material_part.mirrored = false;
         material_part.mesh = 0;
         material_part.view_depth = 0.0f;
-        ASSERT_EQ(make_sort_key(material_part) |
-                      opaque_object_key_bits(f.mirrored, f.mesh,
-                                             quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits)),
-                  make_sort_key(f))
+        ASSERT_EQ(
+            make_sort_key(material_part) |
+                opaque_object_key_bits(f.mirrored, f.mesh, quantize_depth(f.view_depth, f.far_plane, kOpaqueDepthBits)),
+            make_sort_key(f))
             << i;
     }
 }
@@ -389,8 +389,8 @@ TEST(RadixSort, SkipsDigitsThatAllItemsShare) {
 TEST(RadixSort, HistogramsGuessedFromTheLastSortGiveTheSameOrder) {
     SortScratch scratch;
     const std::uint64_t frame_bits = 0x1FFFull | (0x7ull << 28);
-    const std::uint64_t masks[] = {frame_bits, frame_bits, frame_bits, 0x7FFull, frame_bits, ~0ull,
-                                   frame_bits,  0x3ull << 40, 0x3ull << 40};
+    const std::uint64_t masks[] = {frame_bits, frame_bits, frame_bits,   0x7FFull,    frame_bits,
+                                   ~0ull,      frame_bits, 0x3ull << 40, 0x3ull << 40};
     std::uint32_t seed = 40;
     for (const std::uint64_t mask : masks) {
         SCOPED_TRACE(testing::Message() << std::hex << mask);

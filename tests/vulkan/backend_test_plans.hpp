@@ -45,7 +45,8 @@ inline glm::mat4 cube_in_the_middle() {
 inline void look_at_the_cube(render::FramePlan& plan) {
     const glm::vec3 eye(0.0f, 0.0f, -5.0f);
     plan.constants.view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-    plan.constants.projection = scene::projection_matrix({.fov_y_degrees = 50.0f, .near_plane = 0.5f, .far_plane = 20.0f}, 1.0f);
+    plan.constants.projection =
+        scene::projection_matrix({.fov_y_degrees = 50.0f, .near_plane = 0.5f, .far_plane = 20.0f}, 1.0f);
     plan.constants.view_projection = plan.constants.projection * plan.constants.view;
     plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
     plan.constants.camera_position = glm::vec4(eye, 1.0f);
