@@ -18,6 +18,7 @@
 #include "engine/assets/gltf_loader.hpp"
 #include "engine/assets/primitives.hpp"
 #include "engine/assets/scene_instantiate.hpp"
+#include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
@@ -25,10 +26,6 @@
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
-
-#ifndef ENGINE_SOURCE_DIR
-#error "ENGINE_SOURCE_DIR (the repository root) must be defined: scene files are found relative to it"
-#endif
 
 namespace game {
 namespace {
@@ -222,7 +219,7 @@ assets::SceneAsset build_demo(const BuiltinSceneOptions&) {
 
 // Catlike Coding's Shadows scene (Rendering 7, used by the deferred tutorial): 66 objects, cubes and
 // spheres on a plane, all with one standard material, two directional lights and ambient 0, so the
-// draw-call table of ../shared/reference/deferred-path-facts.md can be checked against it.
+// draw-call table of Catlike Coding's "Rendering 13, Deferred Shading" can be checked against it.
 assets::SceneAsset build_shadows(const BuiltinSceneOptions&) {
     SceneBuilder b("shadows");
     b.ambient(glm::vec3(0.0f));
@@ -475,13 +472,9 @@ assets::SceneAsset build_manylights(const BuiltinSceneOptions& options) {
     return b.finish();
 }
 
-std::string peer_model_file() {
-    return (std::filesystem::path(ENGINE_SOURCE_DIR) / ".." / "shared" / "models" / "peer-deferred" / "armor.gltf")
-        .lexically_normal()
-        .string();
-}
+std::string peer_model_file() { return engine::data_path("assets/models/armor/armor.gltf").string(); }
 
-// The peer's deferred sample (../shared/models/peer-deferred/SCENE.md), converted to our axes. The
+// The peer's deferred sample (assets/models/armor/README.md describes its workload), converted to our axes. The
 // sample's world has y pointing down, ours up: positions negate y. Its first-person camera keeps
 // the negated eye position and view = Rx(pitch) * Ry(yaw) * translate(position); mirrored into our
 // y-up world that is an eye at (-2.15, 0.3, 8.75) looking down -Z, turned by yaw -12.5 and pitch
@@ -492,7 +485,7 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
 
     assets::SceneAsset scene;
     scene.source = "built-in scene peer (" + file + ")";
-    scene.environment.ambient = glm::vec3(0.0f);   // SCENE.md names only the six point lights
+    scene.environment.ambient = glm::vec3(0.0f);   // the sample has only the six point lights
     scene.environment.reflection_intensity = 0.0f; // and no environment reflections
     scene::Material grey;                          // the sample's textures are not shipped
     grey.albedo = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
@@ -665,7 +658,7 @@ std::vector<std::string> stored_scene_names() {
 }
 
 std::string builtin_scene_file(const std::string& name) {
-    return (std::filesystem::path(ENGINE_SOURCE_DIR) / "assets" / "scenes" / (name + ".gltf")).string();
+    return engine::data_path("assets/scenes/" + name + ".gltf").string();
 }
 
 assets::SceneAsset build_builtin_scene(const std::string& name, const BuiltinSceneOptions& options) {

@@ -41,13 +41,13 @@ struct BuiltinSceneOptions {
 // Every built-in scene, in a fixed order: demo, shadows, spotlights, reflections, mixed,
 // transparent, manylights, peer.
 std::vector<std::string> builtin_scene_names();
-// The built-in scenes stored as files under assets/scenes: all but peer (its model lives in
-// ../shared and the loader refuses files that point outside their folder).
+// The built-in scenes stored as files under assets/scenes: all but peer (built in code around the
+// armor model of assets/models/armor, whose file the loader would refuse to reach from scenes/).
 std::vector<std::string> stored_scene_names();
-// Where a stored scene's file is: <repository>/assets/scenes/NAME.gltf.
+// Where a stored scene's file is: <data>/assets/scenes/NAME.gltf (engine/core/data_paths.hpp).
 std::string builtin_scene_file(const std::string& name);
 
-// The scene as data, built in code. peer loads ../shared/models/peer-deferred/armor.gltf. Throws
+// The scene as data, built in code. peer loads assets/models/armor/armor.gltf. Throws
 // engine::Error for an unknown name (listing the known ones), an out-of-range options.lights, or
 // a model that cannot be loaded.
 engine::assets::SceneAsset build_builtin_scene(const std::string& name, const BuiltinSceneOptions& options = {});

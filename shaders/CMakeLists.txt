@@ -1,7 +1,8 @@
 # GLSL -> SPIR-V at build time, one custom command per shader, into the build folder only.
 # --depfile makes a change to an included file (lighting.glsl) rebuild every shader that includes it.
 # A shader that fails to compile fails the build with glslang's own message.
-set(ENGINE_SHADER_OUTPUT_DIR ${CMAKE_BINARY_DIR}/shaders CACHE INTERNAL "Where compiled SPIR-V lives")
+# Into the build tree's data folder (engine/core/data_paths.hpp), where the backend looks for them.
+set(ENGINE_SHADER_OUTPUT_DIR ${ENGINE_DATA_BUILD_DIR}/shaders CACHE INTERNAL "Where compiled SPIR-V lives")
 file(MAKE_DIRECTORY ${ENGINE_SHADER_OUTPUT_DIR})
 
 file(GLOB ENGINE_SHADER_SOURCES CONFIGURE_DEPENDS

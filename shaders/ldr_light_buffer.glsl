@@ -2,7 +2,7 @@
 #define LDR_LIGHT_BUFFER_GLSL
 // The LDR light buffer (RT3, A2B10G10R10 unorm) holds exp2(-light): the G-buffer pass writes the
 // ambient + emission that way, each light pass multiplies its own exp2(-light) in, and the final
-// pass decodes -log2 (../shared/reference/deferred-path-facts.md).
+// pass decodes -log2 (engine/vulkan/README.md, "Unity's deferred path: the facts we follow").
 
 // exp2(-light), rounded to the buffer's nearest 10-bit code here and aimed a quarter code below it.
 // Vulkan lets a driver convert a float to either neighbouring code (nearest is only recommended)

@@ -7,5 +7,4 @@ add_library(engine_ecs STATIC
 )
 target_link_libraries(engine_ecs
   PUBLIC engine_core
-  PRIVATE engine_warnings
 )

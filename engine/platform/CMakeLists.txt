@@ -1,2 +1,2 @@
 add_library(engine_platform window.cpp)
-target_link_libraries(engine_platform PUBLIC engine_core PRIVATE glfw engine_warnings)
+target_link_libraries(engine_platform PUBLIC engine_core PRIVATE glfw)

@@ -10,4 +10,4 @@ add_library(engine_render
   reflection_probes.cpp
   sort_key.cpp
   batching.cpp)
-target_link_libraries(engine_render PUBLIC engine_assets engine_scene engine_ecs glm::glm PRIVATE engine_warnings)
+target_link_libraries(engine_render PUBLIC engine_assets engine_scene engine_ecs glm::glm)

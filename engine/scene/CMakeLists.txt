@@ -10,5 +10,4 @@ add_library(engine_scene STATIC
 )
 target_link_libraries(engine_scene
   PUBLIC engine_ecs glm::glm
-  PRIVATE engine_warnings
 )

@@ -5,7 +5,7 @@ find_package(glslang REQUIRED CONFIG)
 add_library(engine_shader_compiler shader_compiler.cpp)
 target_link_libraries(engine_shader_compiler
   PUBLIC engine_core
-  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits engine_warnings)
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
 
 # The only module that includes Vulkan headers.
 add_library(engine_vulkan
@@ -22,10 +22,7 @@ add_library(engine_vulkan
   backend.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
-  PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_warnings engine_imgui_backends)
-target_compile_definitions(engine_vulkan PRIVATE
-  ENGINE_DEFAULT_SHADER_DIR="${ENGINE_SHADER_OUTPUT_DIR}"
-  ENGINE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+  PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_imgui_backends)
 add_dependencies(engine_vulkan engine_shaders)
 
 # ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's copies (not vendored here). Only
@@ -37,4 +34,6 @@ add_library(engine_imgui_backends STATIC
   ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
   ${IMGUI_BACKEND_DIR}/imgui_impl_vulkan.cpp)
 target_link_libraries(engine_imgui_backends PUBLIC imgui_lib Vulkan::Vulkan glfw)
+# Not our code: its warnings are not ours to fix (and must not fail a -Werror build).
+target_compile_options(engine_imgui_backends PRIVATE -w)
 set_target_properties(engine_imgui_backends PROPERTIES POSITION_INDEPENDENT_CODE ON)

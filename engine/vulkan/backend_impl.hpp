@@ -29,8 +29,8 @@ inline constexpr std::uint32_t kFramesInFlight = 2;
 // linear colour space does; the HDR scene colour is RGBA16F (Unity's ARGBHalf).
 inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
 inline constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-// The G-buffer, as Unity's built-in deferred path lays it out (../shared/reference/
-// deferred-path-facts.md). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
+// The G-buffer, as Unity's built-in deferred path lays it out (engine/vulkan/README.md,
+// "Unity's deferred path: the facts we follow"). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
 // (kHdrColorFormat) in HDR, so HDR frames need no copy before the post pass.
 inline constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;              // RT0: diffuse, occlusion
 inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;            // RT1: specular, smoothness
@@ -42,6 +42,18 @@ struct GpuMesh {
     Buffer vertices;
     Buffer indices;
     std::uint32_t index_count = 0;
+    std::uint32_t vertex_count = 0;
+};
+
+// What a frame's command buffer draws, counted as it is recorded (the Stats panel and the report).
+struct DrawCounters {
+    std::uint64_t triangles = 0;
+    std::uint64_t vertices = 0;
+    std::uint32_t pipeline_binds = 0; // Unity's "SetPass calls"
+    void add_draw(std::uint64_t triangle_count, std::uint64_t vertex_count, std::uint32_t instances) {
+        triangles += triangle_count * instances;
+        vertices += vertex_count * instances;
+    }
 };
 
 // Scene pipelines are created on first use, keyed by shader, blend and colour format.
@@ -145,6 +157,7 @@ struct Backend::Impl {
     GpuMesh light_pyramid;                  // render::kLightPyramid
     std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
     Targets targets;
+    DrawCounters counters; // of the frame being recorded
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
     RgbaImage captured;
@@ -163,6 +176,7 @@ struct Backend::Impl {
     void check_deferred_support();
     GpuMesh upload_mesh(const assets::MeshData& data);
     void ensure_targets(VkExtent2D extent, bool deferred);
+    std::uint64_t render_target_bytes() const; // the device memory of `targets`
     void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
@@ -225,6 +239,8 @@ public:
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
     // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
+    // The full-screen triangle of a pass that reads no object (final, skybox, debug view).
+    void draw_fullscreen();
 
 private:
     Backend::Impl& backend_;

@@ -1,5 +1,5 @@
-// The deferred path, as Unity's built-in deferred shading runs it (../shared/reference/
-// deferred-path-facts.md), in four dynamic rendering instances:
+// The deferred path, as Unity's built-in deferred shading runs it (engine/vulkan/README.md,
+// "Unity's deferred path: the facts we follow"), in four dynamic rendering instances:
 //   1. G-buffer: RT0..RT3 + depth/stencil, cleared; opaque and cutout objects write their surface,
 //      and their emission + ambient into RT3 (exp2(-c) in LDR).
 //   2. Lights: RT3 + depth (read-only, also sampled for world positions) + stencil (writable).
@@ -116,8 +116,9 @@ void check_deferred_plan(const render::FramePlan& plan) {
     // perspective projection: clip w = -view z. The frontend draws orthographic cameras forward.
     const glm::mat4& projection = plan.constants.projection;
     if (projection[2][3] != -1.0f || projection[3][3] != 0.0f) {
-        throw Error("backend: a deferred frame plan needs a perspective projection (FrameConstants::projection "
-                    "is not one; orthographic cameras take the forward path)");
+        throw Error(
+            "backend: a deferred frame plan needs a perspective projection (FrameConstants::projection "
+            "is not one; orthographic cameras take the forward path)");
     }
 }
 
@@ -465,7 +466,7 @@ void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const
             case render::PassId::Final:
                 recorder.bind_deferred_inputs(frame.final_inputs);
                 recorder.bind_pipeline(deferred_pipeline(DeferredShader::Final, false));
-                for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(cmd, 3, 1, 0, 0);
+                for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
                 break;
             case render::PassId::Skybox:
             case render::PassId::ForwardOpaque:
@@ -498,7 +499,7 @@ void Backend::Impl::record_debug_view(DrawRecorder& recorder, const FrameSlot& f
     begin_rendering(cmd, targets.extent, {&out, 1}, nullptr, nullptr);
     recorder.bind_deferred_inputs(frame.debug_inputs);
     recorder.bind_pipeline(deferred_pipeline(DeferredShader::Debug, hdr, static_cast<std::uint32_t>(debug_view)));
-    vkCmdDraw(cmd, 3, 1, 0, 0);
+    recorder.draw_fullscreen();
     vkCmdEndRendering(cmd);
 }
 

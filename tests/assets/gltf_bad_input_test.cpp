@@ -272,7 +272,7 @@ TEST(GltfBadInput, GlbWithoutTheMagic) {
 class DracoBox : public ::testing::Test {
 protected:
     void SetUp() override {
-        std::tie(json_, bin_) = read_glb(source_path("../shared/models/Box/glTF_Binary/Box_Draco.glb"));
+        std::tie(json_, bin_) = read_glb(source_path("tests/data/models/Box/glTF_Binary/Box_Draco.glb"));
     }
 
     std::string write(const std::string& name) {

@@ -1,4 +1,4 @@
-// The Khronos glTF-Validator suite (../shared/corpus/gltf-validator): every case either loads or is
+// The Khronos glTF-Validator suite (tests/data/gltf-validator): every case either loads or is
 // refused with an engine::Error naming the file, and the valid cases that hold meshes load. A
 // watchdog aborts the run, naming the case, if one takes longer than a few seconds (a hang).
 #include <gtest/gtest.h>
@@ -92,7 +92,7 @@ Json document_of(const fs::path& file) {
 }
 
 std::vector<Case> corpus_cases() {
-    const fs::path root = source_path("../shared/corpus/gltf-validator");
+    const fs::path root = source_path("tests/data/gltf-validator");
     std::vector<Case> cases;
     for (const auto& entry : fs::recursive_directory_iterator(root / "test")) {
         const std::string extension = entry.path().extension().string();
@@ -135,7 +135,7 @@ std::string category(const std::string& message, const std::string& file) {
 
 TEST(GltfCorpus, EveryCaseLoadsOrIsRefusedClearly) {
     const std::vector<Case> cases = corpus_cases();
-    ASSERT_GE(cases.size(), 372u) << "the corpus is missing at " << source_path("../shared/corpus/gltf-validator");
+    ASSERT_GE(cases.size(), 372u) << "the corpus is missing at " << source_path("tests/data/gltf-validator");
     Watchdog watchdog;
     int loaded = 0, refused = 0, valid_loaded = 0, invalid_refused = 0;
     std::map<std::string, int> categories;

@@ -1,4 +1,4 @@
-// The real models in ../shared/models load with the counts their files describe, and the Draco
+// The real models in tests/data/models load with the counts their files describe, and the Draco
 // versions match their uncompressed originals up to quantization.
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@ namespace engine::testing::gltf {
 namespace {
 
 struct Expected {
-    const char* path; // under ../shared/models
+    const char* path; // see engine::testing::model_path
     std::size_t meshes, vertices, triangles, textures, nodes;
 };
 
@@ -36,13 +36,13 @@ const Expected kModels[] = {
     {"draco-compressed/CesiumMilkTruck_Draco.glb", 4, 3008, 2856, 1, 5},
     {"draco-compressed/Duck_Draco.glb", 1, 2399, 4212, 1, 3},
     {"draco-compressed/Fox_Draco.glb", 1, 1728, 576, 1, 26},
-    {"peer-deferred/armor.gltf", 2, 15843, 19217, 0, 6}, // SCENE.md: 19,217 triangles, 15,843 vertices
+    {"assets/models/armor/armor.gltf", 2, 15843, 19217, 0, 6}, // its README: 19,217 triangles, 15,843 vertices
 };
 
 // Names the case in ctest's list instead of printing the struct's bytes.
 void PrintTo(const Expected& expected, std::ostream* out) { *out << expected.path; }
 
-std::string model(const std::string& path) { return source_path("../shared/models/" + path); }
+std::string model(const std::string& path) { return model_path(path); }
 
 class GltfModels : public ::testing::TestWithParam<Expected> {};
 
@@ -96,7 +96,7 @@ TEST_P(GltfModels, LoadWithPlausibleData) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(SharedModels, GltfModels, ::testing::ValuesIn(kModels),
+INSTANTIATE_TEST_SUITE_P(RealModels, GltfModels, ::testing::ValuesIn(kModels),
                          [](const ::testing::TestParamInfo<Expected>& info) {
                              std::string name = info.param.path;
                              name = name.substr(name.find_last_of('/') + 1);

@@ -3,12 +3,12 @@
 find_package(benchmark REQUIRED)
 
 add_executable(ecs_bench ecs_bench.cpp)
-target_link_libraries(ecs_bench PRIVATE engine_ecs engine_warnings benchmark::benchmark)
+target_link_libraries(ecs_bench PRIVATE engine_ecs benchmark::benchmark)
 
 # sort_bench: radix_sort and build_draws at 100k items against std::sort and a memcpy of the component bytes.
 add_executable(sort_bench sort_bench.cpp)
-target_link_libraries(sort_bench PRIVATE engine_render engine_warnings benchmark::benchmark)
+target_link_libraries(sort_bench PRIVATE engine_render benchmark::benchmark)
 
 # frontend_bench: the whole CPU frontend at 1k/10k/100k renderables with 64 lights, next to a memcpy.
 add_executable(frontend_bench frontend_bench.cpp)
-target_link_libraries(frontend_bench PRIVATE engine_render engine_warnings benchmark::benchmark)
+target_link_libraries(frontend_bench PRIVATE engine_render benchmark::benchmark)

@@ -2,5 +2,5 @@
 include(GoogleTest)
 
 add_executable(core_tests core_test.cpp)
-target_link_libraries(core_tests PRIVATE engine_core engine_warnings GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE engine_core GTest::gtest_main)
 gtest_discover_tests(core_tests DISCOVERY_MODE PRE_TEST)

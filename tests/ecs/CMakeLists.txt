@@ -8,5 +8,5 @@ add_executable(ecs_tests
   stress_test.cpp
   view_test.cpp
 )
-target_link_libraries(ecs_tests PRIVATE engine_ecs engine_warnings GTest::gtest_main)
+target_link_libraries(ecs_tests PRIVATE engine_ecs GTest::gtest_main)
 gtest_discover_tests(ecs_tests DISCOVERY_MODE PRE_TEST)

@@ -1,4 +1,4 @@
-// Every model under ../shared/models renders headless (validation on, 0 errors, not blank), and the
+// Every model under tests/data/models renders headless (validation on, 0 errors, not blank), and the
 // Draco-compressed files render like their originals, up to quantisation.
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@ namespace {
 
 DemoRun render_model(const std::string& relative) {
     DemoOptions options;
-    options.scene = engine::testing::source_path("../shared/models/" + relative);
+    options.scene = engine::testing::model_path(relative);
     options.headless = true;
     options.width = 160;
     options.height = 90;
@@ -43,13 +43,13 @@ TEST_P(ModelRender, RendersWithoutValidationErrors) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    SharedModels, ModelRender,
+    RealModels, ModelRender,
     ::testing::Values("Box/glTF/Box.gltf", "Box/glTF_Binary/Box.glb", "Box/glTF_Binary/Box_Draco.glb",
                       "BoxMetaDraco/glTF/BoxMetaDraco.gltf", "CesiumMan/glTF_Binary/CesiumMan.glb",
                       "CesiumMilkTruck/glTF/CesiumMilkTruck.gltf", "CubeScaledInstances/glTF/cube_att.gltf",
                       "Duck/glTF/Duck.gltf", "Duck/glTF_Binary/Duck.glb", "Fox/glTF/Fox.gltf",
                       "draco-compressed/Duck_Draco.glb", "draco-compressed/CesiumMilkTruck_Draco.glb",
-                      "draco-compressed/Fox_Draco.glb", "peer-deferred/armor.gltf"),
+                      "draco-compressed/Fox_Draco.glb", "assets/models/armor/armor.gltf"),
     [](const auto& info) {
         std::string name = info.param;
         for (char& c : name) {

@@ -9,5 +9,5 @@ add_executable(scene_tests
   transform_system_test.cpp
   transform_test.cpp
 )
-target_link_libraries(scene_tests PRIVATE engine_scene engine_warnings GTest::gtest_main)
+target_link_libraries(scene_tests PRIVATE engine_scene GTest::gtest_main)
 gtest_discover_tests(scene_tests DISCOVERY_MODE PRE_TEST)

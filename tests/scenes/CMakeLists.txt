@@ -6,5 +6,5 @@ add_executable(scene_files_tests
   gltf_writer_test.cpp
   scene_files_test.cpp)
 target_link_libraries(scene_files_tests
-  PRIVATE game_scenes engine_assets engine_test_support nlohmann_json::nlohmann_json GTest::gtest_main engine_warnings)
+  PRIVATE game_scenes engine_assets engine_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(scene_files_tests DISCOVERY_MODE PRE_TEST)

@@ -11,6 +11,9 @@ namespace engine::testing {
 
 std::string source_path(const std::string& relative) { return std::string(ENGINE_SOURCE_DIR) + "/" + relative; }
 std::string output_path(const std::string& file_name) { return std::string(ENGINE_TEST_OUTPUT_DIR) + "/" + file_name; }
+std::string model_path(const std::string& relative) {
+    return source_path(relative.starts_with("assets/") ? relative : "tests/data/models/" + relative);
+}
 
 ImageComparison compare_images(const assets::RgbaImage& actual, const assets::RgbaImage& expected,
                                const ImageTolerance& tolerance, assets::RgbaImage* difference) {

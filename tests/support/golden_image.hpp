@@ -30,5 +30,8 @@ ImageComparison compare_images(const assets::RgbaImage& actual, const assets::Rg
 
 std::string source_path(const std::string& relative);  // relative to the repository root
 std::string output_path(const std::string& file_name); // under build/test-output
+// A real model: "assets/..." (the demo's own, e.g. the peer's armor) from the repository root, any
+// other path under tests/data/models (the glTF sample models, see tests/data/README.md).
+std::string model_path(const std::string& relative);
 
 } // namespace engine::testing

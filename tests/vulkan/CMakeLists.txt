@@ -1,10 +1,10 @@
 add_executable(vulkan_tests backend_tests.cpp)
-target_link_libraries(vulkan_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main engine_warnings)
+target_link_libraries(vulkan_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main)
 gtest_discover_tests(vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
 
 # Window + swapchain under a private Xvfb display.
 add_executable(window_tests window_tests.cpp)
-target_link_libraries(window_tests PRIVATE engine_vulkan engine_platform imgui_lib GTest::gtest_main engine_warnings)
+target_link_libraries(window_tests PRIVATE engine_vulkan engine_platform imgui_lib GTest::gtest_main)
 add_test(NAME window_tests COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:window_tests>)
 set_tests_properties(window_tests PROPERTIES LABELS "render;window")
 
@@ -20,18 +20,18 @@ set_tests_properties(demo_window_30_frames PROPERTIES LABELS "render;window")
 # The glslang-library compiler and the shader folder watcher: CPU only, no device.
 add_executable(shader_compiler_tests shader_compiler_tests.cpp)
 target_link_libraries(shader_compiler_tests
-  PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main engine_warnings)
+  PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main)
 target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
 add_dependencies(shader_compiler_tests engine_shaders)
 gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
 
 # Shader hot reload on the device: edited, broken and included shaders in a copy of shaders/.
 add_executable(shader_reload_tests shader_reload_tests.cpp)
-target_link_libraries(shader_reload_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main engine_warnings)
+target_link_libraries(shader_reload_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main)
 gtest_discover_tests(shader_reload_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
 
 # Every settings switch back and forth 100 times: nothing grows, nothing is left at teardown.
 add_executable(switching_leak_tests switching_leak_tests.cpp)
 target_link_libraries(switching_leak_tests
-  PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main engine_warnings)
+  PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
