@@ -167,9 +167,14 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     std::vector<Action> pending; // from the panel: applied at the start of the next frame
     std::optional<double> gpu_ms;
     double last_frame_ms = 0.0, last_cpu_ms = 0.0;
+    engine::vulkan::FrameResult last_result;
+    FrameTimeHistory frame_times;
     bool captured_last = false;
     bool quit = false;
     Clock::time_point previous_frame = Clock::now();
+    // A long headless run says how far it is, on stderr, at most once a second.
+    const Clock::time_point run_started = previous_frame;
+    Clock::time_point last_progress = run_started;
 
     // What went wrong during the run: on stderr, in the panel and in the report's actions.
     const auto report_error = [&](const engine::Error& error, int frame) {
@@ -271,6 +276,8 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             shown.cpu_ms = last_cpu_ms;
             shown.frame_ms = last_frame_ms;
             shown.gpu_ms = gpu_ms;
+            shown.last = &last_result;
+            shown.frame_ms_history = frame_times.oldest_first();
             shown.status = status;
             shown.scene_names = scene_names;
             pending = draw_panels(shown, panel_state);
@@ -283,6 +290,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             backend.render(plan, {.capture = capture, .draw_ui = draw_ui, .ui_in_capture = options.ui_in_screenshot});
         print_new_shader_reload_error(backend, shown_reload_error);
         if (!result.rendered) continue;
+        last_result = result;
         gpu_ms = result.gpu_ms;
         if (gpu_ms) context.gpu_frame_ms.push_back(*gpu_ms);
         if (screenshot_requested) {
@@ -303,6 +311,12 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         last_frame_ms = ms_since(started);
         context.cpu_frame_ms.push_back(last_cpu_ms);
         context.frame_ms.push_back(last_frame_ms);
+        frame_times.push(static_cast<float>(last_frame_ms));
+        if (headless && !last && Clock::now() - last_progress >= std::chrono::seconds(1)) {
+            last_progress = Clock::now();
+            std::fprintf(stderr, "demo: frame %d of %d, %.1f ms/frame\n", frame + 1, frame_count,
+                         ms_since(run_started) / (frame + 1));
+        }
     }
     if (want_image && !captured_last && !plan.passes.empty()) {
         backend.render(plan, {.capture = true}); // a window closed early: capture what it showed
@@ -325,24 +339,33 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.device = backend.device_name();
     context.validation_errors = run.validation_errors;
     context.validation_enabled = backend.validation_enabled();
+    context.triangles = last_result.triangles;
+    context.vertices = last_result.vertices;
+    context.set_pass_calls = last_result.pipeline_binds;
+    context.render_target_bytes = last_result.render_target_bytes;
     run.report = make_frame_report(plan, context);
     if (want_image) run.image = backend.captured();
 
+    std::string wrote;
     if (!options.screenshot.empty() && !run.image.pixels.empty()) {
         engine::assets::write_png(options.screenshot, run.image);
-        std::printf("demo: wrote %s (%ux%u, %s, %s)\n", options.screenshot.c_str(), run.image.width, run.image.height,
-                    run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR");
+        wrote = "; wrote " + options.screenshot;
     }
-    if (!options.report.empty()) write_report(options.report, run.report);
+    if (!options.report.empty()) {
+        write_report(options.report, run.report);
+        wrote += (wrote.empty() ? "; wrote " : " and ") + options.report;
+    }
+    // The run's one line on stdout.
     const nlohmann::json& gpu_median = run.report["timings"]["gpuFrameMs"];
     char gpu_summary[32] = "n/a";
     if (gpu_median.is_number()) std::snprintf(gpu_summary, sizeof(gpu_summary), "%.2f ms", gpu_median.get<double>());
     std::printf(
-        "demo: %s, %s %s, %zu frames, median %.2f ms/frame (cpu %.3f ms, gpu %s), %zu draw calls, %u validation "
-        "errors\n",
-        world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR",
-        context.frame_ms.size(), median_after_first(context.frame_ms), median_after_first(context.cpu_frame_ms),
-        gpu_summary, plan.draw_call_count(), run.validation_errors);
+        "demo: %s, %s %s, %ux%u, %zu frames, median %.2f ms/frame (cpu %.3f ms, gpu %s), %zu draw calls, %u "
+        "validation errors%s\n",
+        world->name.c_str(), run.report["path"].get<std::string>().c_str(), plan.hdr ? "HDR" : "LDR", context.width,
+        context.height, context.frame_ms.size(), median_after_first(context.frame_ms),
+        median_after_first(context.cpu_frame_ms), gpu_summary, plan.draw_call_count(), run.validation_errors,
+        wrote.c_str());
     return run;
 }
 

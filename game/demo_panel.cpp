@@ -131,6 +131,21 @@ void stats_panel(const PanelFrame& frame) {
     char gpu[32] = "n/a";
     if (frame.gpu_ms) std::snprintf(gpu, sizeof(gpu), "%.3f ms", *frame.gpu_ms);
     ImGui::Text("frame %.2f ms, CPU %.3f ms, GPU %s", frame.frame_ms, frame.cpu_ms, gpu);
+    if (!frame.frame_ms_history.empty()) {
+        const auto [lowest, highest] =
+            std::minmax_element(frame.frame_ms_history.begin(), frame.frame_ms_history.end());
+        char overlay[64];
+        std::snprintf(overlay, sizeof(overlay), "%.1f .. %.1f ms", *lowest, *highest);
+        ImGui::PlotLines("##frame times", frame.frame_ms_history.data(),
+                         static_cast<int>(frame.frame_ms_history.size()), 0, overlay, 0.0f, *highest * 1.2f,
+                         ImVec2(360, 60));
+    }
+    if (frame.last) {
+        ImGui::Text("triangles %llu, vertices %llu, SetPass calls %u",
+                    static_cast<unsigned long long>(frame.last->triangles),
+                    static_cast<unsigned long long>(frame.last->vertices), frame.last->pipeline_binds);
+        ImGui::Text("render targets: %.1f MiB", double(frame.last->render_target_bytes) / (1024.0 * 1024.0));
+    }
     ImGui::Text("draw calls: %zu", plan.draw_call_count());
     for (const auto& [pass, count] : draw_calls_by_pass(plan)) {
         ImGui::BulletText("%.*s: %d", static_cast<int>(pass.size()), pass.data(), count);

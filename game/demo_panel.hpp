@@ -15,6 +15,17 @@
 
 namespace game {
 
+// The latest frames' wall times for the Stats panel's graph (a few hundred bytes, shifted on push).
+struct FrameTimeHistory {
+    static constexpr std::size_t kFrames = 120;
+    std::vector<float> ms;
+    void push(float frame_ms) {
+        if (ms.size() == kFrames) ms.erase(ms.begin());
+        ms.push_back(frame_ms);
+    }
+    std::span<const float> oldest_first() const { return ms; }
+};
+
 // What the panels show about the last frame.
 struct PanelFrame {
     const DemoSettings* settings = nullptr;
@@ -22,11 +33,13 @@ struct PanelFrame {
     const engine::vulkan::Backend* backend = nullptr;
     int active_tier = 0;
     engine::render::DeferredReflections reflections = engine::render::DeferredReflections::BuiltIn;
-    double cpu_ms = 0.0;                      // planning + recording
-    double frame_ms = 0.0;                    // wall time
-    std::optional<double> gpu_ms;             // timestamp queries; empty = n/a
-    std::string status;                       // the last action's summary or error
-    std::span<const std::string> scene_names; // built-in scenes the picker lists
+    double cpu_ms = 0.0;                               // planning + recording
+    double frame_ms = 0.0;                             // wall time
+    std::optional<double> gpu_ms;                      // timestamp queries; empty = n/a
+    const engine::vulkan::FrameResult* last = nullptr; // the last rendered frame's counters
+    std::span<const float> frame_ms_history;           // the latest frames' wall times, oldest first
+    std::string status;                                // the last action's summary or error
+    std::span<const std::string> scene_names;          // built-in scenes the picker lists
 };
 
 // The panel's own state between frames (text being typed, the selected event).

@@ -45,6 +45,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     nlohmann::json passes = nlohmann::json::array();
     for (const engine::render::PassPlan& pass : plan.passes) passes.push_back(std::string(pass_name(pass.id)));
     nlohmann::json report;
+    report["schemaVersion"] = kReportSchemaVersion;
     report["scene"] = context.scene;
     report["path"] = std::string(engine::render::path_name(plan.path));
     if (!plan.path_fallback_reason.empty()) report["pathFallbackReason"] = plan.path_fallback_reason;
@@ -79,6 +80,10 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         {"reflectionProbes", s.visible_probes},
         {"batches", s.batches},
         {"batchedObjects", s.batched_objects},
+        {"triangles", context.triangles},
+        {"vertices", context.vertices},
+        {"setPassCalls", context.set_pass_calls},
+        {"renderTargetBytes", context.render_target_bytes},
     };
     // Frame-debugger style: one event per draw, in execution order.
     nlohmann::json events = nlohmann::json::array();
@@ -103,10 +108,10 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         {"frames", context.frame_ms.size()},
         {"cpuFrameMs", median_after_first(context.cpu_frame_ms)},
         {"frameMsMedian", median_after_first(context.frame_ms)},
-        // GPU time from timestamp queries; "n/a" where the device writes none.
+        // GPU time from timestamp queries; null where the device writes none.
         {"gpuFrameMs", context.gpu_timestamps && !context.gpu_frame_ms.empty()
                            ? nlohmann::json(median_after_first(context.gpu_frame_ms))
-                           : nlohmann::json("n/a")},
+                           : nlohmann::json(nullptr)},
     };
     report["actions"] = context.actions;
     return report;

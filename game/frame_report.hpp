@@ -24,10 +24,15 @@ struct ReportContext {
     std::string view = "shaded";
     std::vector<std::string> gbuffer_targets; // deferred frames only
     int gbuffer_bits_per_pixel = 0;
-    std::vector<double> frame_ms;                     // wall time of each frame, GPU work included
-    std::vector<double> cpu_frame_ms;                 // CPU time of each frame: planning plus command recording
-    std::vector<double> gpu_frame_ms;                 // GPU time (timestamp queries) of the frames that reported one
-    bool gpu_timestamps = false;                      // the device writes timestamps at all
+    std::vector<double> frame_ms;     // wall time of each frame, GPU work included
+    std::vector<double> cpu_frame_ms; // CPU time of each frame: planning plus command recording
+    std::vector<double> gpu_frame_ms; // GPU time (timestamp queries) of the frames that reported one
+    bool gpu_timestamps = false;      // the device writes timestamps at all
+    // The last frame as the backend recorded it (engine::vulkan::FrameResult).
+    std::uint64_t triangles = 0;
+    std::uint64_t vertices = 0;
+    std::uint32_t set_pass_calls = 0; // pipeline binds
+    std::uint64_t render_target_bytes = 0;
     nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
 };
 
@@ -50,6 +55,12 @@ std::vector<std::pair<std::string_view, int>> draw_calls_by_pass(const engine::r
 // The median of the frames after the first (the first pays for pipeline and target creation);
 // with a single frame, that frame.
 double median_after_first(const std::vector<double>& samples);
+
+// The report's "schemaVersion". Raised when a field changes type or meaning (adding one does not).
+// 1: the reports before it had one; timings.gpuFrameMs was a string "n/a" without timestamps.
+// 2: timings.gpuFrameMs is a number or null; stats.triangles, vertices, setPassCalls and
+//    renderTargetBytes.
+inline constexpr int kReportSchemaVersion = 2;
 
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context);
 

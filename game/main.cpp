@@ -8,6 +8,8 @@
 
 #include "builtin_scenes.hpp"
 #include "demo_app.hpp"
+#include "demo_controls.hpp"
+#include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
 
@@ -22,11 +24,33 @@ bool parse_size(const std::string& text, std::uint32_t& width, std::uint32_t& he
     return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
 }
 
+// What --help ends with: the scenes, the keys, the exit codes and an example.
+std::string help_footer() {
+    std::string text = "\nScenes (--scene):\n ";
+    for (const std::string& name : game::builtin_scene_names()) text += " " + name;
+    text += "\n  or any .gltf / .glb file\n\nKeys (in a window):\n";
+    for (const game::KeyHelp& help : game::key_help()) {
+        text += "  " + std::string(help.keys) + ": " + std::string(help.what) + "\n";
+    }
+    text +=
+        "\nFiles: shaders and scenes are read from share/deferred_engine beside the executable (or a\n"
+        "parent of its folder); ENGINE_DATA_DIR overrides it, ENGINE_SHADER_DIR the SPIR-V folder alone.\n"
+        "\nExit codes:\n"
+        "  0  the run finished with no Vulkan validation errors\n"
+        "  1  the run had Vulkan validation errors\n"
+        "  2  bad flags or bad input (the message on stderr names it)\n"
+        "\nExample:\n"
+        "  demo --scene manylights --lights 64 --path deferred --headless --frames 30 --report out.json";
+    return text;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     game::DemoOptions options;
     CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};
+    app.footer(help_footer());
+    app.set_version_flag("--version", "demo (deferred_engine) " + std::string(engine::version()));
     // Validation is on by default in development builds and off in Release (timing) builds.
     std::string path = "use-tier", hdr = "tier", size = "1280x720", vsync = "on", instancing = "on",
                 dynamic_batching = "on";

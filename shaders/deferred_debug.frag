@@ -13,6 +13,9 @@
 layout(constant_id = 0) const uint VIEW = 1u;
 layout(constant_id = 1) const bool LDR_ENCODED = false;
 
+// fullscreen.vert's output, unread here but declared so the interfaces match (no validation
+// performance warning about a vertex output nothing consumes).
+layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
 // The output encodes linear to sRGB; this undoes it, so a stored value v lands in the PNG as v.

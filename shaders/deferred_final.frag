@@ -7,6 +7,9 @@
 #include "gbuffer_inputs.glsl"
 #include "ldr_light_buffer.glsl"
 
+// fullscreen.vert's output, unread here but declared so the interfaces match (no validation
+// performance warning about a vertex output nothing consumes).
+layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
 void main() {

@@ -6,6 +6,9 @@
 // this is also the post pass's resolve.
 layout(set = 0, binding = 0) uniform sampler2D source;
 
+// fullscreen.vert's output, unread here but declared so the interfaces match (no validation
+// performance warning about a vertex output nothing consumes).
+layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
 const float kEdgeThreshold = 0.125;     // contrast relative to the brightest neighbour

@@ -12,18 +12,12 @@
 #include <GLFW/glfw3.h>
 
 #include "engine/assets/primitives.hpp"
+#include "engine/core/data_paths.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/testing.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
-
-#ifndef ENGINE_DEFAULT_SHADER_DIR
-#define ENGINE_DEFAULT_SHADER_DIR "shaders"
-#endif
-#ifndef ENGINE_SHADER_SOURCE_DIR
-#define ENGINE_SHADER_SOURCE_DIR "shaders"
-#endif
 
 namespace engine::vulkan {
 namespace {
@@ -36,7 +30,7 @@ constexpr std::chrono::milliseconds kShaderPollInterval{250};
 
 std::string default_shader_dir() {
     if (const char* env = std::getenv("ENGINE_SHADER_DIR"); env && *env) return env;
-    return ENGINE_DEFAULT_SHADER_DIR;
+    return engine::data_path("shaders").string();
 }
 
 // Grows a host-visible buffer to at least `bytes`; the old one is safe to drop because the slot's
@@ -379,6 +373,7 @@ GpuMesh Backend::Impl::upload_mesh(const assets::MeshData& data) {
     mesh.indices =
         Buffer(*context, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
     mesh.index_count = static_cast<std::uint32_t>(data.indices.size());
+    mesh.vertex_count = static_cast<std::uint32_t>(data.vertices.size());
     context->submit_and_wait([&](VkCommandBuffer cmd) {
         const VkBufferCopy vertex_copy{0, 0, vertex_bytes};
         vkCmdCopyBuffer(cmd, staging.handle(), mesh.vertices.handle(), 1, &vertex_copy);
@@ -456,7 +451,7 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
 
 void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan& plan) {
     // Every binding of every bound set is written each frame: lavapipe reads NULL from unwritten
-    // bindings even when no shader uses them (../shared/reference/lavapipe-notes.md).
+    // bindings even when no shader uses them (engine/vulkan/README.md, "lavapipe").
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
     const VkDescriptorBufferInfo objects{frame.objects.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
@@ -679,6 +674,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     ensure_targets(extent, deferred);
     upload_plan_data(frame, plan);
     write_descriptors(frame, plan);
+    counters = {};
     record(frame, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -703,6 +699,10 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame.in_flight = true;
     FrameResult result;
     result.rendered = true;
+    result.triangles = counters.triangles;
+    result.vertices = counters.vertices;
+    result.pipeline_binds = counters.pipeline_binds;
+    result.render_target_bytes = render_target_bytes();
     result.cpu_record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
 
@@ -808,6 +808,16 @@ render::DeviceCaps Backend::device_caps() const {
     return caps;
 }
 
+std::uint64_t Backend::Impl::render_target_bytes() const {
+    const Targets& t = targets;
+    std::uint64_t bytes = 0;
+    for (const Image* image : {&t.output, &t.hdr_color, &t.depth, &t.albedo, &t.specular, &t.normal, &t.ldr_light,
+                               &t.overdraw, &t.ldr_color, &t.msaa_color, &t.msaa_depth}) {
+        bytes += image->bytes();
+    }
+    return bytes;
+}
+
 GBufferInfo Backend::gbuffer_info(bool hdr) const {
     const VkFormat depth = impl_->context->depth_stencil_format;
     const std::array<VkFormat, 5> formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat,
@@ -889,7 +899,7 @@ std::uint32_t Backend::validation_errors() const { return impl_->context->valida
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 
-std::string default_shader_source_dir() { return ENGINE_SHADER_SOURCE_DIR; }
+std::string default_shader_source_dir() { return engine::data_path("glsl").string(); }
 
 void Backend::watch_shaders(const std::string& source_dir) {
     impl_->shader_watcher = std::make_unique<ShaderWatcher>(source_dir);

@@ -113,6 +113,13 @@ struct FrameResult {
     // when its slot is reused so nothing waits; this frame's own when it was captured. Empty until
     // one has finished, or when the queue has no timestamps (timestampValidBits == 0).
     std::optional<double> gpu_ms;
+    // What the frame drew, counted while recording it: triangles and vertices of every draw (times
+    // its instances), pipeline binds (Unity's SetPass calls), and the device memory of the frame's
+    // render targets (G-buffer, depth, colour, MSAA, output).
+    std::uint64_t triangles = 0;
+    std::uint64_t vertices = 0;
+    std::uint32_t pipeline_binds = 0;
+    std::uint64_t render_target_bytes = 0;
 };
 
 class Backend {

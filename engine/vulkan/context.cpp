@@ -1,5 +1,7 @@
 #include "engine/vulkan/context.hpp"
 
+#include "engine/core/log.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
@@ -55,9 +57,9 @@ VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT s
     auto* self = static_cast<Context*>(user);
     if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) {
         self->validation_errors_->fetch_add(1);
-        std::fprintf(stderr, "[vulkan validation error] %s\n", data->pMessage);
+        log::error(std::string("vulkan validation: ") + data->pMessage);
     } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
-        std::fprintf(stderr, "[vulkan validation warning] %s\n", data->pMessage);
+        log::warn(std::string("vulkan validation: ") + data->pMessage);
     }
     return VK_FALSE;
 }

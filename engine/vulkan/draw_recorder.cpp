@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <string>
 
 #include "engine/vulkan/backend_impl.hpp"
@@ -17,6 +18,7 @@ void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
     if (pipeline == pipeline_) return;
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     pipeline_ = pipeline;
+    ++backend_.counters.pipeline_binds;
 }
 
 void DrawRecorder::bind_scene_set() {
@@ -70,6 +72,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
 
     if (draw.mesh == render::kFullscreenTriangle) {
         vkCmdDraw(cmd_, 3, draw.instance_count, 0, draw.first_instance);
+        backend_.counters.add_draw(1, 3, draw.instance_count);
         return;
     }
     if (draw.mesh == render::kDynamicBatch) {
@@ -86,6 +89,12 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         }
         vkCmdDrawIndexed(cmd_, draw.index_count, draw.instance_count, draw.first_index,
                          static_cast<std::int32_t>(draw.vertex_offset), draw.first_instance);
+        // The batch's vertices are the ones its indices reach (they count from vertex_offset).
+        std::uint32_t vertex_count = 0;
+        for (std::uint32_t i = 0; i < draw.index_count; ++i) {
+            vertex_count = std::max(vertex_count, plan_.batched_indices[draw.first_index + i] + 1);
+        }
+        backend_.counters.add_draw(draw.index_count / 3, vertex_count, draw.instance_count);
         return;
     }
 
@@ -108,6 +117,12 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         mesh_ = draw.mesh;
     }
     vkCmdDrawIndexed(cmd_, mesh->index_count, draw.instance_count, 0, 0, draw.first_instance);
+    backend_.counters.add_draw(mesh->index_count / 3, mesh->vertex_count, draw.instance_count);
+}
+
+void DrawRecorder::draw_fullscreen() {
+    vkCmdDraw(cmd_, 3, 1, 0, 0);
+    backend_.counters.add_draw(1, 3, 1);
 }
 
 VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear) {

@@ -100,7 +100,7 @@ void Backend::Impl::record_forward_pass(DrawRecorder& recorder, const render::Pa
     const render::FramePlan& plan = recorder.plan();
     if (pass.id == render::PassId::Skybox) {
         recorder.bind_pipeline(scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples));
-        for (std::size_t i = 0; i < pass.draws.size(); ++i) vkCmdDraw(recorder.cmd(), 3, 1, 0, 0);
+        for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
         return;
     }
     for (const render::DrawCommand& draw : pass.draws) {
@@ -210,6 +210,8 @@ void Backend::Impl::record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDesc
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, post_layout, 0, 1, &set, 0, nullptr);
     vkCmdDraw(cmd, 3, 1, 0, 0);
+    ++counters.pipeline_binds;
+    counters.add_draw(1, 3, 1);
     vkCmdEndRendering(cmd);
 }
 

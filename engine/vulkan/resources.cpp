@@ -67,6 +67,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
     vkGetImageMemoryRequirements(device_, image_, &requirements);
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = requirements.size;
+    bytes_ = requirements.size;
     alloc.memoryTypeIndex = context.find_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
     VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
@@ -93,6 +94,7 @@ Image& Image::operator=(Image&& other) noexcept {
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
         sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
         desc_ = other.desc_;
+        bytes_ = std::exchange(other.bytes_, 0);
         tally_ = std::move(other.tally_);
     }
     return *this;
@@ -109,6 +111,7 @@ void Image::reset() {
     image_ = VK_NULL_HANDLE;
     memory_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;
+    bytes_ = 0;
     tally_.release();
 }
 

@@ -58,6 +58,7 @@ public:
     VkImageView view() const { return view_; }
     VkImageView sampled_view() const { return sampled_view_ ? sampled_view_ : view_; }
     const ImageDesc& desc() const { return desc_; }
+    VkDeviceSize bytes() const { return bytes_; } // the device memory it holds; 0 when empty
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
     void reset();
 
@@ -68,6 +69,7 @@ private:
     VkImageView view_ = VK_NULL_HANDLE;
     VkImageView sampled_view_ = VK_NULL_HANDLE;
     ImageDesc desc_{};
+    VkDeviceSize bytes_ = 0;
     LiveTally tally_;
 };
 

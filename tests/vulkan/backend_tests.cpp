@@ -126,6 +126,34 @@ TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+// The Stats panel's and the report's counters are what the command buffer drew: the cube's 12
+// triangles and 24 vertices, one triangle of 3 vertices per full-screen pass, one pipeline bind per
+// pipeline used, and every render target's memory.
+TEST(Backend, CountsTrianglesVerticesPipelineBindsAndTargetMemory) {
+    Backend backend(headless(32, 32));
+    upload_cube(backend);
+    // Forward LDR: the base pass (the cube) and the skybox.
+    const FrameResult forward = backend.render(lit_cube_plan(render::RenderingPath::Forward, false));
+    EXPECT_EQ(forward.triangles, 12u + 1u);
+    EXPECT_EQ(forward.vertices, 24u + 3u);
+    EXPECT_EQ(forward.pipeline_binds, 2u);
+    const std::uint64_t colour_and_depth = 32 * 32 * (4 + 4);
+    EXPECT_GE(forward.render_target_bytes, colour_and_depth);
+    // Forward HDR adds the post pass's triangle and pipeline.
+    const FrameResult forward_hdr = backend.render(lit_cube_plan(render::RenderingPath::Forward, true));
+    EXPECT_EQ(forward_hdr.triangles, 12u + 1u + 1u);
+    EXPECT_EQ(forward_hdr.pipeline_binds, 3u);
+    // Deferred LDR: G-buffer (the cube), the directional light, the final pass and the skybox; the
+    // four G-buffer targets add at least 4 bytes a pixel each.
+    const FrameResult deferred = backend.render(lit_cube_plan(render::RenderingPath::Deferred, false));
+    EXPECT_EQ(deferred.triangles, 12u + 1u + 1u + 1u);
+    EXPECT_EQ(deferred.vertices, 24u + 3u + 3u + 3u);
+    EXPECT_EQ(deferred.pipeline_binds, 4u);
+    EXPECT_GE(deferred.render_target_bytes, forward_hdr.render_target_bytes + 4 * 32 * 32 * 4);
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 TEST(Backend, ResizingBetweenDeferredFramesRemakesTheGBuffer) {
     Backend backend(headless(32, 32));
     upload_cube(backend);

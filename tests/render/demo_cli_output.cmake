@@ -1,0 +1,97 @@
+# What the demo prints and writes, as a user sees it (-DDEMO=... -DOUT_DIR=... -DSCENES="a;b;..."):
+#  - --help ends with the scene names, the keys, the exit codes and an example;
+#  - a default run (no flags, no display) prints its one result line and nothing else, and writes demo.png;
+#  - a long headless run prints "frame i of N" progress lines to stderr, at most one a second;
+#  - the report's fields have the types the README gives (schemaVersion, gpuFrameMs number or null, ...).
+function(demo_run)
+  cmake_parse_arguments(ARG "" "DIR" "ARGS" ${ARGN})
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY ${DEMO} ${ARG_ARGS}
+                  WORKING_DIRECTORY ${ARG_DIR} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 300)
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "demo ${ARG_ARGS} exited ${code}\nstdout: ${out}\nstderr: ${err}")
+  endif()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction()
+
+set(work ${OUT_DIR}/cli_output)
+file(REMOVE_RECURSE ${work})
+file(MAKE_DIRECTORY ${work})
+
+# --help
+demo_run(DIR ${work} ARGS --help)
+foreach(expected "Scenes (--scene):" "Keys (in a window):" "F12: screenshot" "Exit codes:" "  2  bad flags" "Example:"
+                 ${SCENES})
+  string(FIND "${out}" "${expected}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "demo --help lacks '${expected}':\n${out}")
+  endif()
+endforeach()
+string(STRIP "${out}" help)
+string(REGEX MATCH "[^\n]*$" last_line "${help}")
+if(NOT last_line MATCHES "^ *demo --scene ")
+  message(FATAL_ERROR "demo --help should end with an example, ends with '${last_line}'")
+endif()
+
+# A default run: one line on stdout, nothing on stderr.
+demo_run(DIR ${work} ARGS)
+string(STRIP "${out}" line)
+if(NOT line MATCHES "^demo: demo, [a-z]+ [HL]DR, 1280x720, 1 frames, .*0 validation errors; wrote demo.png$"
+   OR line MATCHES "\n" OR NOT err STREQUAL "")
+  message(FATAL_ERROR "a default run should print its result line only\nstdout: ${out}\nstderr: ${err}")
+endif()
+if(NOT EXISTS ${work}/demo.png)
+  message(FATAL_ERROR "a default headless run wrote no demo.png")
+endif()
+
+# Progress: at most one line a second; some when the run takes a few seconds.
+string(TIMESTAMP started "%s")
+demo_run(DIR ${work} ARGS --headless --frames 2500 --size 32x18 --report ${work}/long.json --screenshot ${work}/long.png)
+string(TIMESTAMP finished "%s")
+math(EXPR seconds "${finished} - ${started}")
+string(REGEX MATCHALL "demo: frame [0-9]+ of 2500, [0-9.]+ ms/frame\n" progress "${err}")
+list(LENGTH progress progress_lines)
+string(REGEX REPLACE "demo: frame [0-9]+ of 2500, [0-9.]+ ms/frame\n" "" other "${err}")
+if(NOT other STREQUAL "")
+  message(FATAL_ERROR "stderr holds more than progress lines:\n${err}")
+endif()
+math(EXPR most "${seconds} + 1")
+if(progress_lines GREATER most)
+  message(FATAL_ERROR "${progress_lines} progress lines in ${seconds} s (at most one a second):\n${err}")
+endif()
+if(seconds GREATER_EQUAL 4 AND progress_lines LESS 1)
+  message(FATAL_ERROR "a ${seconds} s run printed no progress")
+endif()
+
+# The report's types.
+file(READ ${work}/long.json report)
+function(expect_type type)
+  string(JSON actual TYPE "${report}" ${ARGN})
+  if(NOT actual MATCHES "^(${type})$")
+    message(FATAL_ERROR "report ${ARGN}: ${actual}, expected ${type}")
+  endif()
+endfunction()
+expect_type(NUMBER schemaVersion)
+string(JSON schema GET "${report}" schemaVersion)
+if(NOT schema EQUAL 2)
+  message(FATAL_ERROR "schemaVersion ${schema}, expected 2")
+endif()
+expect_type("NUMBER|NULL" timings gpuFrameMs)
+foreach(field "timings;frameMsMedian" "timings;cpuFrameMs" "timings;frames" "drawCalls;total" "validationErrors"
+              "stats;triangles" "stats;vertices" "stats;setPassCalls" "stats;renderTargetBytes" width height tier)
+  expect_type(NUMBER ${field})
+endforeach()
+foreach(field scene path device view)
+  expect_type(STRING ${field})
+endforeach()
+expect_type(BOOLEAN hdr)
+expect_type(ARRAY events)
+expect_type(OBJECT drawCalls byPass)
+foreach(field triangles setPassCalls renderTargetBytes)
+  string(JSON value GET "${report}" stats ${field})
+  if(value LESS 1)
+    message(FATAL_ERROR "stats.${field} is ${value}")
+  endif()
+endforeach()
+message(STATUS "help, default run, ${progress_lines} progress lines in ${seconds} s, report types: ok")

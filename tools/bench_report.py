@@ -1,0 +1,239 @@
+#!/usr/bin/env python3
+"""tools/dev bench's last step: one JSON of the run's results and PNG charts, from what
+tools/run-benchmarks wrote (Google Benchmark JSON and the demo's frame reports).
+
+    bench_report.py RESULTS_DIR [--publish REPO_ROOT]
+
+Writes RESULTS_DIR/results.json, RESULTS_DIR/chart-lights.png (frame time against light count,
+forward and deferred) and RESULTS_DIR/chart-frontend.png (frontend ns per renderable against the
+renderable count, with the memcpy line). --publish also copies the charts to
+assets/screenshots/ and rewrites README.md between its 'bench:begin' and 'bench:end' markers with
+tables made from results.json, so the README's numbers are this run's, never typed by hand.
+"""
+import argparse
+import datetime
+import json
+import pathlib
+import platform
+import re
+import shutil
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: files only
+import matplotlib.pyplot as plt  # noqa: E402
+
+LIGHT_COUNTS = (1, 8, 32, 128)
+FRONTEND_SERIES = {
+    "FrontendDeferred": "deferred, instancing on",
+    "FrontendDeferredUnity": "deferred, Unity batching",
+    "FrontendForward": "forward",
+    "MemcpyComponents": "memcpy of the component bytes",
+}
+
+
+def fail(message):
+    print(f"bench_report: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def read_json(path):
+    try:
+        return json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as error:
+        fail(f"{path}: {error}")
+
+
+def google_benchmark(path):
+    """name -> the benchmark's entry (iterations only, no aggregates)."""
+    if not path.exists():
+        return {}
+    entries = read_json(path).get("benchmarks", [])
+    return {e["name"]: e for e in entries if e.get("run_type", "iteration") == "iteration"}
+
+
+def frame_ms(report_path):
+    report = read_json(report_path)
+    return report["timings"]["frameMsMedian"], report
+
+
+def collect(results_dir):
+    results = {
+        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "machine": platform.node(),
+    }
+    frontend = google_benchmark(results_dir / "frontend_bench.json")
+    series = {}
+    for name, label in FRONTEND_SERIES.items():
+        points = []
+        for key, entry in frontend.items():
+            match = re.fullmatch(rf"{name}/(\d+)", key)
+            if match and "per_renderable" in entry:
+                points.append({"renderables": int(match.group(1)), "ns": entry["per_renderable"] * 1e9})
+        series[name] = {"label": label, "points": sorted(points, key=lambda p: p["renderables"])}
+    results["frontend"] = series
+
+    lights = {"forward": [], "deferred": []}
+    for count in LIGHT_COUNTS:
+        for path in ("forward", "deferred"):
+            report_path = results_dir / f"manylights-{count}-{path}.json"
+            if report_path.exists():
+                ms, report = frame_ms(report_path)
+                lights[path].append({"lights": count, "ms": ms, "device": report["device"]})
+    results["manylights"] = lights
+    # Per extra light: the least-squares slope over 1..32 lights, each path, and their ratio.
+    slopes = {}
+    for path, points in lights.items():
+        xs = [p["lights"] for p in points if p["lights"] <= 32]
+        ys = [p["ms"] for p in points if p["lights"] <= 32]
+        if len(xs) >= 2:
+            mean_x, mean_y = sum(xs) / len(xs), sum(ys) / len(ys)
+            slopes[path] = sum((x - mean_x) * (y - mean_y) for x, y in zip(xs, ys)) / sum(
+                (x - mean_x) ** 2 for x in xs)
+    if len(slopes) == 2 and slopes["forward"] > 0:
+        results["perLightMs"] = {**slopes, "ratio": slopes["deferred"] / slopes["forward"]}
+
+    scenes = {}
+    for name, file in (("demo, deferred LDR", "demo-hdr-off.json"), ("demo, deferred HDR", "demo-hdr-on.json"),
+                       ("peer, deferred", "peer.json")):
+        if (results_dir / file).exists():
+            ms, report = frame_ms(results_dir / file)
+            scenes[name] = {"ms": ms, "cpuMs": report["timings"]["cpuFrameMs"], "drawCalls": report["drawCalls"]["total"],
+                            "width": report["width"], "height": report["height"]}
+    results["scenes"] = scenes
+
+    other = {}
+    ecs = google_benchmark(results_dir / "ecs_bench.json")
+    for name in ("ViewEach", "PlainVectors"):
+        if name in ecs and "per_entity" in ecs[name]:
+            other[f"ecs {name} ns/entity"] = ecs[name]["per_entity"] * 1e9
+    sort = google_benchmark(results_dir / "sort_bench.json")
+    for name in ("RadixSortRealistic", "StdSortRandom"):
+        if name in sort and "per_item" in sort[name]:
+            other[f"sort {name} ns/item"] = sort[name]["per_item"] * 1e9
+    results["other"] = other
+    return results
+
+
+def chart_lights(results, out):
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=100)
+    for path, style in (("forward", "o-"), ("deferred", "s-")):
+        points = results["manylights"][path]
+        if points:
+            ax.plot([p["lights"] for p in points], [p["ms"] for p in points], style, label=path)
+    ax.set_xscale("log", base=2)
+    ax.set_xticks(LIGHT_COUNTS, [str(c) for c in LIGHT_COUNTS])
+    ax.set_xlabel("point lights (manylights, 1280x720, LDR)")
+    ax.set_ylabel("frame time (ms)")
+    ax.set_title("Frame time against light count")
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+
+
+def chart_frontend(results, out):
+    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=100)
+    for name, series in results["frontend"].items():
+        points = series["points"]
+        if points:
+            style = "k--" if name == "MemcpyComponents" else "o-"
+            ax.plot([p["renderables"] for p in points], [p["ns"] for p in points], style, label=series["label"])
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("renderables (64 point lights)")
+    ax.set_ylabel("ns per renderable")
+    ax.set_title("CPU frontend cost per renderable")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+
+
+def markdown(results):
+    lines = [f"Results of one `tools/dev bench` run ({results['date']}), written by `tools/bench_report.py`.", ""]
+    frontend = results["frontend"]
+    counts = sorted({p["renderables"] for s in frontend.values() for p in s["points"]})
+    if counts:
+        lines += ["CPU frontend per renderable (one core, 64 point lights):", "",
+                  "| renderables | " + " | ".join(s["label"] for s in frontend.values()) + " |",
+                  "|---" * (len(frontend) + 1) + "|"]
+        for count in counts:
+            cells = []
+            for series in frontend.values():
+                match = [p["ns"] for p in series["points"] if p["renderables"] == count]
+                cells.append(f"{match[0]:.1f} ns" if match else "-")
+            lines.append(f"| {count:,} | " + " | ".join(cells) + " |")
+        deferred = {p["renderables"]: p["ns"] for p in frontend["FrontendDeferred"]["points"]}
+        memcpy = {p["renderables"]: p["ns"] for p in frontend["MemcpyComponents"]["points"]}
+        if 100000 in deferred and 100000 in memcpy:
+            lines += ["", f"At 100k renderables the frontend takes {deferred[100000] / memcpy[100000]:.2f}x "
+                          "the memcpy of the same component bytes."]
+        lines += ["", "![frontend cost per renderable](assets/screenshots/chart-frontend.png)", ""]
+    lights = results["manylights"]
+    if lights["forward"] or lights["deferred"]:
+        lines += ["Deferred against forward (`manylights`, 1280x720, LDR, forward lights every light per pixel):", "",
+                  "| point lights | forward | deferred | deferred / forward |", "|---|---|---|---|"]
+        by_count = {}
+        for path in ("forward", "deferred"):
+            for p in lights[path]:
+                by_count.setdefault(p["lights"], {})[path] = p["ms"]
+        for count in sorted(by_count):
+            f, d = by_count[count].get("forward"), by_count[count].get("deferred")
+            ratio = f"{d / f:.2f}" if f and d else "-"
+            lines.append(f"| {count} | {f:.1f} ms | {d:.1f} ms | {ratio} |" if f and d else f"| {count} | - | - | - |")
+        if "perLightMs" in results:
+            per = results["perLightMs"]
+            lines += ["", f"Per extra light (least squares over 1 to 32 lights): deferred {per['deferred']:.2f} ms, "
+                          f"forward {per['forward']:.2f} ms: {per['ratio']:.3f}x."]
+        lines += ["", "![frame time against light count](assets/screenshots/chart-lights.png)", ""]
+    if results["scenes"]:
+        lines += ["| scene | frame (median) | CPU plan + record | draw calls |", "|---|---|---|---|"]
+        for name, s in results["scenes"].items():
+            lines.append(f"| {name}, {s['width']}x{s['height']}, headless | {s['ms']:.1f} ms | {s['cpuMs']:.3f} ms | "
+                         f"{s['drawCalls']} |")
+        lines.append("")
+    if results["other"]:
+        lines += ["| other | number |", "|---|---|"]
+        lines += [f"| {name} | {value:.2f} |" for name, value in results["other"].items()]
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def publish(results_dir, root):
+    shots = root / "assets" / "screenshots"
+    shots.mkdir(parents=True, exist_ok=True)
+    for chart in ("chart-lights.png", "chart-frontend.png"):
+        shutil.copyfile(results_dir / chart, shots / chart)
+    readme = root / "README.md"
+    text = readme.read_text()
+    begin, end = "<!-- bench:begin -->", "<!-- bench:end -->"
+    if begin not in text or end not in text:
+        fail(f"{readme}: no {begin} ... {end} block to rewrite")
+    head, rest = text.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    readme.write_text(head + begin + "\n" + (results_dir / "results.md").read_text() + end + tail)
+    print(f"bench_report: rewrote {readme}'s tables and {shots}/chart-*.png")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("results_dir", type=pathlib.Path)
+    parser.add_argument("--publish", type=pathlib.Path, metavar="REPO_ROOT")
+    args = parser.parse_args()
+    if not args.results_dir.is_dir():
+        fail(f"{args.results_dir}: not a folder (run tools/dev bench)")
+    results = collect(args.results_dir)
+    (args.results_dir / "results.json").write_text(json.dumps(results, indent=2) + "\n")
+    chart_lights(results, args.results_dir / "chart-lights.png")
+    chart_frontend(results, args.results_dir / "chart-frontend.png")
+    (args.results_dir / "results.md").write_text(markdown(results))
+    print(f"bench_report: wrote {args.results_dir}/results.json, results.md, chart-lights.png, chart-frontend.png")
+    if args.publish:
+        publish(args.results_dir, args.publish)
+
+
+if __name__ == "__main__":
+    main()
