@@ -135,7 +135,7 @@ def chart_lights(results, out):
 
 
 def chart_frontend(results, out):
-    fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=100)
+    fig, ax = plt.subplots(figsize=(8.4, 3.6), dpi=100)
     for name, series in results["frontend"].items():
         points = series["points"]
         if points:
@@ -147,7 +147,7 @@ def chart_frontend(results, out):
     ax.set_ylabel("ns per renderable")
     ax.set_title("CPU frontend cost per renderable")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     fig.savefig(out)
     plt.close(fig)
