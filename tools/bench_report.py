@@ -46,10 +46,14 @@ def read_json(path):
 
 
 def google_benchmark(path):
-    """name -> the benchmark's entry (iterations only, no aggregates)."""
+    """name -> the benchmark's entry: the median of its repetitions where the run repeated it
+    (tools/run-benchmarks asks for 3), else its one run."""
     if not path.exists():
         return {}
     entries = read_json(path).get("benchmarks", [])
+    medians = {e["run_name"]: e for e in entries if e.get("aggregate_name") == "median"}
+    if medians:
+        return medians
     return {e["name"]: e for e in entries if e.get("run_type", "iteration") == "iteration"}
 
 
@@ -158,7 +162,7 @@ def markdown(results):
     frontend = results["frontend"]
     counts = sorted({p["renderables"] for s in frontend.values() for p in s["points"]})
     if counts:
-        lines += ["CPU frontend per renderable (one core, 64 point lights):", "",
+        lines += ["CPU frontend per renderable (pinned to one core, median of 3, 64 point lights):", "",
                   "| renderables | " + " | ".join(s["label"] for s in frontend.values()) + " |",
                   "|---" * (len(frontend) + 1) + "|"]
         for count in counts:
