@@ -2,6 +2,9 @@
 # Every gtest executable registers its tests with ctest (gtest_discover_tests, PRE_TEST discovery so
 # building does not need to run the binaries).
 set(ENGINE_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
+# Every render test (label "render") runs with the validation layer's synchronization validation
+# on as well: a hazard is a validation error, and any validation error fails the test.
+set(ENGINE_RENDER_TEST_ENVIRONMENT "VK_LAYER_ENABLES=VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT")
 file(MAKE_DIRECTORY ${ENGINE_TEST_OUTPUT_DIR})
 
 add_subdirectory(support)

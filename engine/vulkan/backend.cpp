@@ -935,6 +935,15 @@ void provoke_validation_error_for_test(Backend& backend) {
     }
 }
 
+void provoke_sync_hazard_for_test(Backend& backend) {
+    Context& context = *backend.impl().context;
+    Buffer buffer(context, 256, VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
+    context.submit_and_wait([&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, buffer.handle(), 0, 256, 1u);
+        vkCmdFillBuffer(cmd, buffer.handle(), 0, 256, 2u); // no barrier: WRITE_AFTER_WRITE
+    });
+}
+
 void leak_a_sampler_for_test(Backend& backend) {
     const VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     VkSampler sampler = VK_NULL_HANDLE;

@@ -5,4 +5,4 @@ add_test(NAME install_consumer_and_demo
                  -DWORK_DIR=/tmp/deferred_engine_install_test_${PROJECT_VERSION}
                  -DGENERATOR=${CMAKE_GENERATOR} -DEXPECTED_VERSION=${PROJECT_VERSION}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
-set_tests_properties(install_consumer_and_demo PROPERTIES LABELS "render;install" TIMEOUT 600)
+set_tests_properties(install_consumer_and_demo PROPERTIES LABELS "render;install" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)

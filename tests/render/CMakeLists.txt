@@ -14,13 +14,13 @@ gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(demo_render_tests demo_render_test.cpp)
 target_link_libraries(demo_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
-gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # The deferred path against the forward path, its light-volume stencil, debug views and goldens.
 add_executable(deferred_render_tests deferred_render_test.cpp)
 target_link_libraries(deferred_render_tests
   PRIVATE game_demo engine_vulkan engine_scene engine_test_support GTest::gtest_main)
-gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag"
@@ -36,14 +36,14 @@ endforeach()
 add_test(NAME demo_cli_headless_screenshot_and_report
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_headless_run.cmake)
-set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "render")
+set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # --help, a default run's output, the progress lines and the report's types.
 add_test(NAME demo_cli_output
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
                  "-DSCENES=demo;shadows;spotlights;reflections;mixed;transparent;manylights;peer"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_cli_output.cmake)
-set_tests_properties(demo_cli_output PROPERTIES LABELS "render" TIMEOUT 600)
+set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 # The seed's scenes against the tutorial's draw-call table (frontend only, no device).
 add_executable(seed_scene_tests seed_scene_test.cpp)
@@ -53,4 +53,4 @@ gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)
 # The shared models rendered through the demo; Draco files against their originals.
 add_executable(model_render_tests model_render_test.cpp)
 target_link_libraries(model_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
-gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render")
+gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

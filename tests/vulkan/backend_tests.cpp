@@ -26,6 +26,19 @@ TEST(Backend, ValidationErrorsAreCountedSoTheyCanFailARun) {
     EXPECT_EQ(backend.validation_errors(), 1u);
 }
 
+// ctest runs every render test with synchronization validation on (tests/CMakeLists.txt); a
+// missing barrier is then a counted validation error like any other.
+TEST(Backend, RenderTestsRunWithSynchronizationValidationThatCountsHazards) {
+    const char* enables = std::getenv("VK_LAYER_ENABLES");
+    ASSERT_NE(enables, nullptr) << "run through ctest: it sets VK_LAYER_ENABLES for the render tests";
+    ASSERT_NE(std::string(enables).find("VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT"),
+              std::string::npos);
+    Backend backend(headless(8, 8));
+    EXPECT_EQ(backend.validation_errors(), 0u);
+    provoke_sync_hazard_for_test(backend);
+    EXPECT_GE(backend.validation_errors(), 1u) << "a write-after-write hazard went unreported";
+}
+
 TEST(Backend, RendersHeadlessAndReadsTheOutputBack) {
     Backend backend(headless(32, 16));
     EXPECT_FALSE(backend.device_name().empty());
