@@ -16,10 +16,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/gltf_loader.hpp"
-#include "engine/assets/primitives.hpp"
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
@@ -52,16 +52,16 @@ glm::vec3 hue_color(float hue) {
 
 // `mesh` with `transform` applied to its vertices: a part of a multi-part model, placed in the
 // model's own space (the node then places the whole model).
-assets::MeshData baked(assets::MeshData mesh, const glm::mat4& transform, std::string name) {
+geometry::MeshData baked(geometry::MeshData mesh, const glm::mat4& transform, std::string name) {
     const glm::mat3 linear(transform);
     const glm::mat3 normals = glm::inverseTranspose(linear);
-    for (assets::Vertex& v : mesh.vertices) {
+    for (geometry::Vertex& v : mesh.vertices) {
         v.position = glm::vec3(transform * glm::vec4(v.position, 1.0f));
         v.normal = glm::normalize(normals * v.normal);
         v.tangent = glm::vec4(glm::normalize(linear * glm::vec3(v.tangent)), v.tangent.w);
     }
     mesh.name = std::move(name);
-    assets::compute_bounds(mesh);
+    geometry::compute_bounds(mesh);
     return mesh;
 }
 
@@ -72,7 +72,7 @@ class SceneBuilder {
 public:
     explicit SceneBuilder(const std::string& name) { asset_.source = "built-in scene " + name; }
 
-    std::uint32_t shape(assets::MeshData mesh) {
+    std::uint32_t shape(geometry::MeshData mesh) {
         shapes_.push_back(std::move(mesh));
         return static_cast<std::uint32_t>(shapes_.size() - 1);
     }
@@ -180,7 +180,7 @@ public:
 
 private:
     assets::SceneAsset asset_;
-    std::vector<assets::MeshData> shapes_;
+    std::vector<geometry::MeshData> shapes_;
     std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> mesh_of_; // (shape, material) -> mesh
 };
 
@@ -188,9 +188,9 @@ private:
 assets::SceneAsset build_demo(const BuiltinSceneOptions&) {
     SceneBuilder b("demo");
     b.ambient(glm::vec3(0.15f, 0.17f, 0.2f));
-    const std::uint32_t plane = b.shape(assets::make_plane(12.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(12.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t floor = b.material(glm::vec3(0.55f), 0.0f, 0.2f);
     const std::uint32_t red = b.material(glm::vec3(0.8f, 0.1f, 0.08f), 0.0f, 0.6f);
     const std::uint32_t green = b.material(glm::vec3(0.1f, 0.6f, 0.15f), 0.0f, 0.4f);
@@ -223,9 +223,9 @@ assets::SceneAsset build_demo(const BuiltinSceneOptions&) {
 assets::SceneAsset build_shadows(const BuiltinSceneOptions&) {
     SceneBuilder b("shadows");
     b.ambient(glm::vec3(0.0f));
-    const std::uint32_t plane = b.shape(assets::make_plane(24.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(24.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t standard = b.material(glm::vec3(0.8f), 0.0f, 0.5f);
 
     b.renderable("floor", plane, standard, glm::vec3(0.0f));
@@ -256,15 +256,15 @@ assets::SceneAsset build_shadows(const BuiltinSceneOptions&) {
 assets::SceneAsset build_spotlights(const BuiltinSceneOptions&) {
     SceneBuilder b("spotlights");
     b.ambient(glm::vec3(0.03f));
-    const std::uint32_t plane = b.shape(assets::make_plane(20.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(20.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t pole = b.shape(
-        baked(assets::make_cube(1.0f),
+        baked(geometry::make_cube(1.0f),
               glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 1.5f, 0.0f)), glm::vec3(0.15f, 3.0f, 0.15f)),
               "lamp pole"));
     const std::uint32_t head =
-        b.shape(baked(assets::make_uv_sphere(0.25f, 12, 24),
+        b.shape(baked(geometry::make_uv_sphere(0.25f, 12, 24),
                       glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 3.15f, 0.0f)), "lamp head"));
     const std::uint32_t floor = b.material(glm::vec3(0.6f), 0.0f, 0.25f);
     const std::uint32_t palette[] = {
@@ -311,10 +311,10 @@ assets::SceneAsset build_spotlights(const BuiltinSceneOptions&) {
 assets::SceneAsset build_reflections(const BuiltinSceneOptions&) {
     SceneBuilder b("reflections");
     b.ambient(glm::vec3(0.0f));
-    const std::uint32_t ground_plane = b.shape(assets::make_plane(30.0f));
-    const std::uint32_t mirror_plane = b.shape(assets::make_plane(7.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t ground_plane = b.shape(geometry::make_plane(30.0f));
+    const std::uint32_t mirror_plane = b.shape(geometry::make_plane(7.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t ground = b.material(glm::vec3(0.5f), 0.0f, 0.2f);
     const std::uint32_t wall = b.material(glm::vec3(0.78f, 0.74f, 0.68f), 0.0f, 0.3f);
     const std::uint32_t roof = b.material(glm::vec3(0.45f, 0.4f, 0.38f), 0.0f, 0.25f);
@@ -370,8 +370,8 @@ assets::SceneAsset build_reflections(const BuiltinSceneOptions&) {
 assets::SceneAsset build_mixed(const BuiltinSceneOptions&) {
     SceneBuilder b("mixed");
     b.ambient(glm::vec3(0.1f));
-    const std::uint32_t plane = b.shape(assets::make_plane(12.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(12.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t floor = b.material(glm::vec3(0.55f), 0.0f, 0.3f);
     b.renderable("floor", plane, floor, glm::vec3(0.0f));
     for (int i = 0; i < 8; ++i) {
@@ -396,9 +396,9 @@ assets::SceneAsset build_mixed(const BuiltinSceneOptions&) {
 assets::SceneAsset build_transparent(const BuiltinSceneOptions&) {
     SceneBuilder b("transparent");
     b.ambient(glm::vec3(0.15f));
-    const std::uint32_t plane = b.shape(assets::make_plane(14.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(14.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const auto material = [&](const glm::vec4& albedo, scene::RenderingMode mode, float smoothness) {
         scene::Material m;
         m.albedo = albedo;
@@ -439,9 +439,9 @@ assets::SceneAsset build_transparent(const BuiltinSceneOptions&) {
 assets::SceneAsset build_manylights(const BuiltinSceneOptions& options) {
     SceneBuilder b("manylights");
     b.ambient(glm::vec3(0.02f));
-    const std::uint32_t plane = b.shape(assets::make_plane(24.0f));
-    const std::uint32_t cube = b.shape(assets::make_cube(1.0f));
-    const std::uint32_t sphere = b.shape(assets::make_uv_sphere(0.5f, 16, 32));
+    const std::uint32_t plane = b.shape(geometry::make_plane(24.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t sphere = b.shape(geometry::make_uv_sphere(0.5f, 16, 32));
     const std::uint32_t floor = b.material(glm::vec3(0.5f), 0.0f, 0.3f);
     const std::uint32_t palette[] = {
         b.material(glm::vec3(0.85f), 0.0f, 0.5f),
@@ -508,7 +508,7 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
         const glm::mat4 local = scene::local_matrix({node.translation, node.rotation, node.scale});
         world[n] = node.parent == kNone ? local : world[node.parent] * local;
         for (std::uint32_t m : node.meshes) {
-            for (const assets::Vertex& v : scene.meshes[m].data.vertices) {
+            for (const geometry::Vertex& v : scene.meshes[m].data.vertices) {
                 lowest = std::min(lowest, (world[n] * glm::vec4(v.position, 1.0f)).y);
             }
         }
@@ -538,7 +538,7 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
         }
     }
 
-    assets::MeshData floor = assets::make_plane(16.0f); // one quad, two triangles
+    geometry::MeshData floor = geometry::make_plane(16.0f); // one quad, two triangles
     floor.name = "floor";
     scene.meshes.push_back({std::move(floor), 1});
     assets::NodeAsset floor_node;

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/assets/mesh_data.hpp"
 #include "engine/assets/scene_asset.hpp"
 #include "engine/assets/texture_library.hpp"
 #include "engine/ecs/registry.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/material.hpp"
 
@@ -24,7 +24,7 @@ namespace game {
 struct SceneWorld {
     std::string name;
     engine::ecs::Registry registry;
-    engine::assets::MeshLibrary meshes;
+    engine::geometry::MeshLibrary meshes;
     engine::scene::MaterialTable materials;
     engine::assets::TextureLibrary textures; // material texture handles index it: upload_textures(textures.all())
     engine::render::Environment environment;

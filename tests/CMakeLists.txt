@@ -9,6 +9,7 @@ file(MAKE_DIRECTORY ${ENGINE_TEST_OUTPUT_DIR})
 
 add_subdirectory(support)
 add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(ecs)
 add_subdirectory(scene)
 add_subdirectory(assets)

@@ -1,9 +1,7 @@
 add_library(engine_assets
-  mesh_data.cpp
-  primitives.cpp
   image_io.cpp
   gltf_loader.cpp)
-target_link_libraries(engine_assets PUBLIC engine_core engine_scene glm::glm)
+target_link_libraries(engine_assets PUBLIC engine_core engine_geometry engine_scene glm::glm)
 
 # glTF: tinygltf is header-only here and compiled into gltf_loader.cpp alone. Debian's TinyGLTF
 # package config would link its prebuilt libtinygltf.so (with its own stb and default file hooks),

@@ -3,6 +3,9 @@
 #include <cstring>
 
 namespace engine::assets {
+
+using geometry::MeshData;
+using geometry::Vertex;
 namespace {
 
 // FNV-1a over the raw bytes: Vertex is 12 floats without padding, so equal bytes mean equal data.

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 
 namespace engine::assets {
 
@@ -14,11 +14,11 @@ class GeometryIndex {
 public:
     // The id stored with the first mesh seen whose geometry equals `mesh`; when there is none,
     // remembers `mesh` (by address: it must outlive the index) under `id` and returns `id`.
-    std::uint32_t find_or_add(const MeshData& mesh, std::uint32_t id);
+    std::uint32_t find_or_add(const geometry::MeshData& mesh, std::uint32_t id);
 
 private:
     struct Entry {
-        const MeshData* mesh;
+        const geometry::MeshData* mesh;
         std::uint32_t id;
     };
     std::unordered_multimap<std::uint64_t, Entry> by_hash_;

@@ -22,6 +22,9 @@
 #include "engine/core/error.hpp"
 
 namespace engine::assets {
+
+using geometry::MeshData;
+using geometry::Vertex;
 namespace {
 
 using Json = nlohmann::ordered_json; // keeps "asset" first and every object in a readable order

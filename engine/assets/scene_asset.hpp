@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/assets/image_io.hpp"
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/material.hpp"
@@ -38,7 +38,7 @@ struct TextureAsset {
 
 // One drawable piece: a glTF primitive (triangles) with its material. A node's mesh is a list of these.
 struct MeshAsset {
-    MeshData data;
+    geometry::MeshData data;
     std::uint32_t material = kNone; // index into SceneAsset::materials; kNone = the default material
 };
 

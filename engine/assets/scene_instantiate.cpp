@@ -11,6 +11,11 @@
 #include "engine/scene/transform.hpp"
 
 namespace engine::assets {
+
+using geometry::kInvalidMesh;
+using geometry::MeshData;
+using geometry::MeshHandle;
+using geometry::MeshLibrary;
 namespace {
 
 std::string where(const SceneAsset& asset, const char* kind, std::size_t index) {

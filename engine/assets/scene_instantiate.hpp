@@ -13,10 +13,10 @@
 // world. The asset is checked first: on a bad index nothing has been created.
 #include <vector>
 
-#include "engine/assets/mesh_data.hpp"
 #include "engine/assets/scene_asset.hpp"
 #include "engine/assets/texture_library.hpp"
 #include "engine/ecs/registry.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/scene/material.hpp"
 
 namespace engine::assets {
@@ -33,7 +33,7 @@ struct InstantiatedScene {
 void check_scene_asset(const SceneAsset& asset);
 
 // Throws what check_scene_asset throws.
-InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& registry, MeshLibrary& meshes,
+InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& registry, geometry::MeshLibrary& meshes,
                                     scene::MaterialTable& materials, TextureLibrary& textures);
 
 } // namespace engine::assets

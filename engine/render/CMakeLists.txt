@@ -10,4 +10,6 @@ add_library(engine_render
   reflection_probes.cpp
   sort_key.cpp
   batching.cpp)
-target_link_libraries(engine_render PUBLIC engine_assets engine_scene engine_ecs glm::glm)
+# Meshes come from engine_geometry alone: the frontend never links the file loaders (tinygltf,
+# Draco, JSON).
+target_link_libraries(engine_render PUBLIC engine_geometry engine_scene engine_ecs glm::glm)

@@ -39,7 +39,7 @@ inline glm::vec3 normalized_or_zero(const glm::vec3& v) {
 }
 
 // Appends `mesh` in world space; its indices are offset by `base_vertex` (relative to the batch).
-void append_world_geometry(const assets::MeshData& mesh, const glm::mat4& model, std::uint32_t base_vertex,
+void append_world_geometry(const geometry::MeshData& mesh, const glm::mat4& model, std::uint32_t base_vertex,
                            BatchOutput& out) {
     const NormalMatrix normal = normal_matrix_of(model);
     const glm::mat3 linear(model);
@@ -51,8 +51,8 @@ void append_world_geometry(const assets::MeshData& mesh, const glm::mat4& model,
 
     const std::size_t first_vertex = out.batched_vertices.size();
     out.batched_vertices.resize(first_vertex + mesh.vertices.size());
-    assets::Vertex* dst = out.batched_vertices.data() + first_vertex;
-    for (const assets::Vertex& v : mesh.vertices) {
+    geometry::Vertex* dst = out.batched_vertices.data() + first_vertex;
+    for (const geometry::Vertex& v : mesh.vertices) {
         dst->position = linear * v.position + translation;
         dst->normal = normalized_or_zero(normal.matrix * v.normal);
         dst->uv = v.uv;
@@ -241,7 +241,7 @@ private:
         return material < in_.attributes_per_vertex.size() ? in_.attributes_per_vertex[material] : kAllVertexAttributes;
     }
 
-    const assets::MeshData& mesh_of(std::uint32_t renderable) const {
+    const geometry::MeshData& mesh_of(std::uint32_t renderable) const {
         const std::uint32_t mesh = in_.renderables.mesh[renderable];
         ENGINE_ASSERT(mesh < in_.meshes.size(), "a renderable's mesh must be in the MeshLibrary");
         return in_.meshes.all()[mesh];
@@ -258,9 +258,9 @@ private:
             return BreakReason::MultipleLights;
         }
         const std::uint8_t attributes = attributes_of(key.material);
-        const assets::MeshData& mesh = mesh_of(renderable);
+        const geometry::MeshData& mesh = mesh_of(renderable);
         if (!dynamically_batchable(mesh, attributes)) return BreakReason::TooManyVertices;
-        const assets::MeshData* open_mesh = single ? &mesh_of(open_.renderable) : nullptr;
+        const geometry::MeshData* open_mesh = single ? &mesh_of(open_.renderable) : nullptr;
         if (open_mesh && !dynamically_batchable(*open_mesh, attributes)) return BreakReason::TooManyVertices;
 
         const std::uint32_t vertices = static_cast<std::uint32_t>(mesh.vertices.size());
@@ -274,7 +274,7 @@ private:
     }
 
     // The open Single gets a second item: only now is its own object worth transforming.
-    void convert_to_batch(const assets::MeshData& mesh) {
+    void convert_to_batch(const geometry::MeshData& mesh) {
         DrawCommand& draw = out_.draws[open_.draw];
         draw.mesh = kDynamicBatch;
         draw.mirrored = false; // batched geometry is re-wound counter-clockwise in world space
@@ -291,7 +291,7 @@ private:
         append_to_batch(mesh, open_.renderable);
     }
 
-    void append_to_batch(const assets::MeshData& mesh, std::uint32_t renderable) {
+    void append_to_batch(const geometry::MeshData& mesh, std::uint32_t renderable) {
         append_world_geometry(mesh, model_matrix(out_.objects[renderable]), open_.batch_vertices, out_);
         DrawCommand& draw = out_.draws[open_.draw];
         draw.index_count += static_cast<std::uint32_t>(mesh.indices.size());
@@ -333,7 +333,7 @@ ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material) {
     return object;
 }
 
-bool dynamically_batchable(const assets::MeshData& mesh, std::uint8_t attributes) {
+bool dynamically_batchable(const geometry::MeshData& mesh, std::uint8_t attributes) {
     const std::size_t vertices = mesh.vertices.size();
     return vertices <= kMaxBatchableMeshVertices && vertices * attributes < kMaxBatchableVertexAttributes;
 }

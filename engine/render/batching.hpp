@@ -27,7 +27,7 @@
 
 #include <glm/mat4x4.hpp>
 
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/render_data.hpp"
 #include "engine/render/sort_key.hpp"
@@ -39,7 +39,7 @@ inline constexpr std::uint32_t kMaxBatchableMeshVertices = 300;     // per mesh,
 inline constexpr std::uint32_t kMaxBatchableVertexAttributes = 900; // vertices * attributes, exclusive
 inline constexpr std::uint32_t kMaxBatchVertices = 32768;           // per batch, inclusive
 // Assumed for a material that attributes_per_vertex does not describe: every attribute of
-// assets::Vertex, the most conservative count.
+// geometry::Vertex, the most conservative count.
 inline constexpr std::uint8_t kAllVertexAttributes = 4;
 
 struct BatchingSettings {
@@ -49,7 +49,7 @@ struct BatchingSettings {
 
 struct BatchingInputs {
     const RenderableSoa& renderables;
-    const assets::MeshLibrary& meshes;
+    const geometry::MeshLibrary& meshes;
     // Per material id: the vertex attributes its shader reads (3 = position, normal, uv; 4 with a
     // normal map's tangent). Materials past its end count as kAllVertexAttributes.
     std::span<const std::uint8_t> attributes_per_vertex;
@@ -76,7 +76,7 @@ struct BatchOutput {
     std::vector<DrawCommand>& draws;
     std::vector<ObjectGpu>& objects; // starts with one object per renderable (extract_scene)
     std::vector<std::uint32_t>& instances;
-    std::vector<assets::Vertex>& batched_vertices;
+    std::vector<geometry::Vertex>& batched_vertices;
     std::vector<std::uint32_t>& batched_indices;
 };
 
@@ -91,6 +91,6 @@ void build_draws(std::span<const DrawItem> sorted, const BatchingInputs& inputs,
 ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material);
 
 // Whether a mesh is small enough for dynamic batching with a shader reading `attributes` attributes.
-bool dynamically_batchable(const assets::MeshData& mesh, std::uint8_t attributes);
+bool dynamically_batchable(const geometry::MeshData& mesh, std::uint8_t attributes);
 
 } // namespace engine::render

@@ -12,7 +12,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 
 namespace engine::render {
 
@@ -54,19 +54,19 @@ enum class BreakReason : std::uint8_t {
 std::string_view break_reason_name(BreakReason reason);
 
 // Draws a backend understands without a mesh from the library.
-inline constexpr assets::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
+inline constexpr geometry::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
 // Geometry from FramePlan::batched_vertices/indices (a dynamic batch, transformed on the CPU).
-inline constexpr assets::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
+inline constexpr geometry::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
 // The light volume meshes, owned by the backend: exactly make_icosphere(kLightSphereRadius,
 // kLightSphereSubdivisions) and make_spot_pyramid(), whose scales light_volumes.hpp derives.
-inline constexpr assets::MeshHandle kLightSphere = 0xFFFFFFF2u;
-inline constexpr assets::MeshHandle kLightPyramid = 0xFFFFFFF3u;
+inline constexpr geometry::MeshHandle kLightSphere = 0xFFFFFFF2u;
+inline constexpr geometry::MeshHandle kLightPyramid = 0xFFFFFFF3u;
 // The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
-inline constexpr assets::MeshHandle kReflectionProbeBox = 0xFFFFFFF4u;
+inline constexpr geometry::MeshHandle kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
-std::string_view mesh_label(assets::MeshHandle mesh);
+std::string_view mesh_label(geometry::MeshHandle mesh);
 
 // GPU-ready per-object data (std430, 64 bytes): the shaders read objects[instances[gl_InstanceIndex]]. The model
 // matrix is stored as its three affine rows (the fourth is 0 0 0 1); the vertex shader derives the
@@ -160,7 +160,7 @@ struct FrameConstants {
 };
 
 struct DrawCommand {
-    assets::MeshHandle mesh = assets::kInvalidMesh;
+    geometry::MeshHandle mesh = geometry::kInvalidMesh;
     std::uint32_t material = 0; // index into FramePlan::materials
     // Instance i of the draw is FramePlan::objects[FramePlan::instances[first_instance + i]];
     // first_instance is the draw's firstInstance.
@@ -194,9 +194,9 @@ struct FramePlan {
     std::vector<ObjectGpu> objects;
     std::vector<std::uint32_t> instances; // indices into objects, in draw order (see DrawCommand)
     std::vector<MaterialGpu> materials;
-    std::vector<LightGpu> lights;                 // the view's visible lights
-    std::vector<ProbeGpu> probes;                 // the view's visible reflection probes
-    std::vector<assets::Vertex> batched_vertices; // dynamic batches, already in world space
+    std::vector<LightGpu> lights;                   // the view's visible lights
+    std::vector<ProbeGpu> probes;                   // the view's visible reflection probes
+    std::vector<geometry::Vertex> batched_vertices; // dynamic batches, already in world space
     std::vector<std::uint32_t> batched_indices;
     std::vector<PassPlan> passes; // in execution order, only the passes that run this frame
 

@@ -202,7 +202,7 @@ MaterialGpu to_gpu(const scene::Material& material) {
 }
 
 void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTable& materials,
-                        const assets::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out) {
+                        const geometry::MeshLibrary& meshes, const PlanRequest& request, FramePlan& out) {
     // Extract, cull, and classify the visible renderables that fill the G-buffer, in one pass over
     // the renderables: extraction culls each block of boxes it wrote and hands the visible ones to
     // the classifier while their columns are in L1.
@@ -372,7 +372,7 @@ void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, c
     }
 }
 
-void FramePlanner::add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request,
+void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                                      bool forward_lit, FramePlan& out) {
     const std::span<const DrawItem> range = pass_range(items_, pass);
     if (range.empty()) return;
@@ -477,7 +477,7 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
 }
 
 FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
-                     const assets::MeshLibrary& meshes, const PlanRequest& request) {
+                     const geometry::MeshLibrary& meshes, const PlanRequest& request) {
     FramePlanner planner;
     FramePlan plan;
     planner.plan(registry, materials, meshes, request, plan);

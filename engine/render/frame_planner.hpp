@@ -9,8 +9,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/assets/mesh_data.hpp"
 #include "engine/ecs/registry.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/render/batching.hpp"
 #include "engine/render/extract.hpp"
 #include "engine/render/forward_lights.hpp"
@@ -50,7 +50,7 @@ public:
     // Throws engine::Error when the camera lacks its components or a visible renderable names a
     // material the table or a mesh the library does not hold. WorldTransforms must be up to date
     // (update_world_transforms).
-    void plan(const ecs::Registry& registry, const scene::MaterialTable& materials, const assets::MeshLibrary& meshes,
+    void plan(const ecs::Registry& registry, const scene::MaterialTable& materials, const geometry::MeshLibrary& meshes,
               const PlanRequest& request, FramePlan& out);
 
 private:
@@ -59,8 +59,8 @@ private:
     void prepare_classify(const scene::MaterialTable& materials, const PlanRequest& request);
     void classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,
                               const PlanRequest& request);
-    void add_geometry_pass(PassId pass, const assets::MeshLibrary& meshes, const PlanRequest& request, bool forward_lit,
-                           FramePlan& out);
+    void add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
+                           bool forward_lit, FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
     void add_light_passes(const ViewInfo& view, FramePlan& out);
 
@@ -84,7 +84,7 @@ private:
 
 // One-shot convenience for tests and tools: a fresh planner per call.
 FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
-                     const assets::MeshLibrary& meshes, const PlanRequest& request);
+                     const geometry::MeshLibrary& meshes, const PlanRequest& request);
 
 // The GPU form of a material (linear colours, mode as a number the shaders switch on).
 MaterialGpu to_gpu(const scene::Material& material);

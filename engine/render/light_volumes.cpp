@@ -8,8 +8,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "engine/assets/primitives.hpp"
 #include "engine/core/assert.hpp"
+#include "engine/geometry/primitives.hpp"
 
 namespace engine::render {
 namespace {
@@ -30,7 +30,7 @@ struct SphereMeasure {
 };
 
 SphereMeasure measure_light_sphere() {
-    const assets::MeshData mesh = assets::make_icosphere(kLightSphereRadius, kLightSphereSubdivisions);
+    const geometry::MeshData mesh = geometry::make_icosphere(kLightSphereRadius, kLightSphereSubdivisions);
     SphereMeasure measure{std::numeric_limits<float>::infinity(), 0.0f};
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         const glm::vec3 a = mesh.vertices[mesh.indices[i]].position;
@@ -39,7 +39,7 @@ SphereMeasure measure_light_sphere() {
         const glm::vec3 normal = glm::normalize(glm::cross(b - a, c - a));
         measure.inradius = std::min(measure.inradius, std::abs(glm::dot(normal, a)));
     }
-    for (const assets::Vertex& vertex : mesh.vertices) {
+    for (const geometry::Vertex& vertex : mesh.vertices) {
         measure.circumradius = std::max(measure.circumradius, glm::length(vertex.position));
     }
     ENGINE_ASSERT(measure.inradius > 0.0f && measure.inradius <= measure.circumradius,

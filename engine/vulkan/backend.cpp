@@ -11,8 +11,8 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include "engine/assets/primitives.hpp"
 #include "engine/core/data_paths.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/vulkan/backend_impl.hpp"
@@ -143,8 +143,8 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts
         // The light volumes' meshes are the backend's own: exactly the meshes the frontend's
         // volume scales were measured on (render/light_volumes.hpp).
         light_sphere =
-            upload_mesh(assets::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
-        light_pyramid = upload_mesh(assets::make_spot_pyramid());
+            upload_mesh(geometry::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
+        light_pyramid = upload_mesh(geometry::make_spot_pyramid());
         if (opts.window) {
             const platform::Extent size = opts.window->framebuffer_size();
             swapchain = std::make_unique<Swapchain>(*context, VkExtent2D{size.width, size.height}, opts.vsync);
@@ -361,8 +361,8 @@ void Backend::Impl::create_frame_slots() {
     }
 }
 
-GpuMesh Backend::Impl::upload_mesh(const assets::MeshData& data) {
-    const VkDeviceSize vertex_bytes = data.vertices.size() * sizeof(assets::Vertex);
+GpuMesh Backend::Impl::upload_mesh(const geometry::MeshData& data) {
+    const VkDeviceSize vertex_bytes = data.vertices.size() * sizeof(geometry::Vertex);
     const VkDeviceSize index_bytes = data.indices.size() * sizeof(std::uint32_t);
     Buffer staging(*context, vertex_bytes + index_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
     std::memcpy(staging.mapped(), data.vertices.data(), vertex_bytes);
@@ -433,7 +433,7 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     const VkDeviceSize instance_bytes = plan.instances.size() * sizeof(std::uint32_t);
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
     const VkDeviceSize light_bytes = plan.lights.size() * sizeof(render::LightGpu);
-    const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(assets::Vertex);
+    const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(geometry::Vertex);
     const VkDeviceSize index_bytes = plan.batched_indices.size() * sizeof(std::uint32_t);
     ensure_capacity(*context, frame.objects, object_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.instances, instance_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -742,10 +742,10 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
 Backend::Backend(const BackendOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Backend::~Backend() = default;
 
-void Backend::upload_meshes(const assets::MeshLibrary& library) {
+void Backend::upload_meshes(const geometry::MeshLibrary& library) {
     Impl& s = *impl_;
     for (std::size_t i = s.meshes.size(); i < library.size(); ++i) {
-        const assets::MeshData& data = library.get(static_cast<assets::MeshHandle>(i));
+        const geometry::MeshData& data = library.get(static_cast<geometry::MeshHandle>(i));
         if (data.vertices.empty() || data.indices.empty()) {
             throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name + "') has no vertices or indices");
         }

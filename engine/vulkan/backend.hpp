@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "engine/assets/image_io.hpp"
-#include "engine/assets/mesh_data.hpp"
 #include "engine/assets/scene_asset.hpp"
+#include "engine/geometry/mesh_data.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/quality_tiers.hpp"
 
@@ -130,7 +130,7 @@ public:
     Backend& operator=(const Backend&) = delete;
 
     // Uploads every library mesh not uploaded yet; GPU meshes mirror the library's indices.
-    void upload_meshes(const assets::MeshLibrary& library);
+    void upload_meshes(const geometry::MeshLibrary& library);
     // Uploads every texture not uploaded yet: texture i of the list is slot kFirstSceneTexture + i
     // (see render/frame_plan.hpp), mipmaps and sampler included. Throws past kMaxTextures.
     void upload_textures(std::span<const assets::TextureAsset> textures);

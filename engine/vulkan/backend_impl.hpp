@@ -174,7 +174,7 @@ struct Backend::Impl {
     void create_pipelines();
     void create_frame_slots();
     void check_deferred_support();
-    GpuMesh upload_mesh(const assets::MeshData& data);
+    GpuMesh upload_mesh(const geometry::MeshData& data);
     void ensure_targets(VkExtent2D extent, bool deferred);
     std::uint64_t render_target_bytes() const; // the device memory of `targets`
     void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
@@ -249,7 +249,7 @@ private:
     const render::FramePlan& plan_;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet set1_ = VK_NULL_HANDLE;
-    assets::MeshHandle mesh_ = assets::kInvalidMesh;
+    geometry::MeshHandle mesh_ = geometry::kInvalidMesh;
     bool clockwise_ = false;
 };
 

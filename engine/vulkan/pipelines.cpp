@@ -5,7 +5,7 @@
 #include <fstream>
 #include <utility>
 
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 
 namespace engine::vulkan {
 
@@ -83,13 +83,13 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
         stages[1].pSpecializationInfo = &specialization;
     }
 
-    // The one mesh vertex layout (assets::Vertex): position, normal, uv, tangent.
-    const VkVertexInputBindingDescription binding{0, sizeof(assets::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    // The one mesh vertex layout (geometry::Vertex): position, normal, uv, tangent.
+    const VkVertexInputBindingDescription binding{0, sizeof(geometry::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
     const std::array<VkVertexInputAttributeDescription, 4> attributes = {{
-        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(assets::Vertex, position)},
-        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(assets::Vertex, normal)},
-        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(assets::Vertex, uv)},
-        {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(assets::Vertex, tangent)},
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(geometry::Vertex, position)},
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(geometry::Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(geometry::Vertex, uv)},
+        {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(geometry::Vertex, tangent)},
     }};
     VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     if (desc.mesh_vertices) {

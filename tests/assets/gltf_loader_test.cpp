@@ -188,7 +188,7 @@ void expect_vec(const glm::vec3& actual, const glm::vec3& expected, float tolera
 
 TEST_F(GltfFeatures, IndexedQuadWithNormalizedUvsAndGeneratedTangents) {
     ASSERT_EQ(scene().meshes.size(), 6u); // quad, strip, fan, interleaved, flat, bytes (the points are skipped)
-    const assets::MeshData& quad = scene().meshes[0].data;
+    const geometry::MeshData& quad = scene().meshes[0].data;
     EXPECT_EQ(quad.name, "quad/0");
     EXPECT_EQ(scene().meshes[0].material, 0u);
     ASSERT_EQ(quad.vertices.size(), 4u);
@@ -197,7 +197,7 @@ TEST_F(GltfFeatures, IndexedQuadWithNormalizedUvsAndGeneratedTangents) {
     EXPECT_EQ(quad.vertices[2].uv, glm::vec2(0.0f, 0.0f));
     expect_vec(quad.bounds_min, {0, 0, 0});
     expect_vec(quad.bounds_max, {1, 1, 0});
-    for (const assets::Vertex& v : quad.vertices) {
+    for (const geometry::Vertex& v : quad.vertices) {
         // u grows along +X and v down the image (towards -Y): tangent +X, bitangent +Y, so w = +1.
         expect_vec(glm::vec3(v.tangent), {1, 0, 0});
         EXPECT_EQ(v.tangent.w, 1.0f);
@@ -213,29 +213,29 @@ TEST_F(GltfFeatures, StripsAndFansBecomeTriangleListsAndPointsAreSkipped) {
 }
 
 TEST_F(GltfFeatures, InterleavedViewsAndSparseSubstitution) {
-    const assets::MeshData& mesh = scene().meshes[3].data;
+    const geometry::MeshData& mesh = scene().meshes[3].data;
     ASSERT_EQ(mesh.vertices.size(), 3u);
     EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2}));
     expect_vec(mesh.vertices[0].position, {0, 0, 0});
     expect_vec(mesh.vertices[1].position, {3, 0, 0}); // the sparse value, not the view's (2,0,0)
     expect_vec(mesh.vertices[2].position, {0, 2, 0});
-    for (const assets::Vertex& v : mesh.vertices) {
+    for (const geometry::Vertex& v : mesh.vertices) {
         expect_vec(v.normal, {0, 0, 1});
         EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-5f) << "no UVs: any tangent across the normal";
     }
 }
 
 TEST_F(GltfFeatures, MissingNormalsAreFlat) {
-    const assets::MeshData& mesh = scene().meshes[4].data;
+    const geometry::MeshData& mesh = scene().meshes[4].data;
     ASSERT_EQ(mesh.vertices.size(), 6u) << "flat normals give every triangle its own vertices";
     EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 3, 4, 5}));
-    for (const assets::Vertex& v : mesh.vertices) expect_vec(v.normal, {0, 0, 1});
+    for (const geometry::Vertex& v : mesh.vertices) expect_vec(v.normal, {0, 0, 1});
     expect_vec(mesh.vertices[3].position, {0, 1, 0});
     EXPECT_EQ(scene().meshes[4].material, assets::kNone);
 }
 
 TEST_F(GltfFeatures, NormalizedByteNormals) {
-    for (const assets::Vertex& v : scene().meshes[5].data.vertices) expect_vec(v.normal, {0, 0, 1});
+    for (const geometry::Vertex& v : scene().meshes[5].data.vertices) expect_vec(v.normal, {0, 0, 1});
 }
 
 TEST_F(GltfFeatures, MaterialsFromPbrMetallicRoughnessAndOurExtras) {

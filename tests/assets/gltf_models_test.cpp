@@ -51,12 +51,12 @@ TEST_P(GltfModels, LoadWithPlausibleData) {
     const assets::SceneAsset scene = assets::load_gltf(model(expected.path));
     std::size_t vertices = 0, triangles = 0;
     for (const assets::MeshAsset& mesh : scene.meshes) {
-        const assets::MeshData& data = mesh.data;
+        const geometry::MeshData& data = mesh.data;
         vertices += data.vertices.size();
         triangles += data.indices.size() / 3;
         ASSERT_EQ(data.indices.size() % 3, 0u) << data.name;
         for (const std::uint32_t index : data.indices) ASSERT_LT(index, data.vertices.size()) << data.name;
-        for (const assets::Vertex& v : data.vertices) {
+        for (const geometry::Vertex& v : data.vertices) {
             ASSERT_NEAR(glm::length(v.normal), 1.0f, 1e-3f) << data.name;
             ASSERT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-3f) << data.name;
             ASSERT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f) << data.name;
@@ -125,8 +125,8 @@ void expect_same_geometry(const std::string& original_path, const std::string& d
     const assets::SceneAsset draco = assets::load_gltf(model(draco_path));
     ASSERT_EQ(original.meshes.size(), draco.meshes.size());
     for (std::size_t m = 0; m < original.meshes.size(); ++m) {
-        const assets::MeshData& a = original.meshes[m].data;
-        const assets::MeshData& b = draco.meshes[m].data;
+        const geometry::MeshData& a = original.meshes[m].data;
+        const geometry::MeshData& b = draco.meshes[m].data;
         EXPECT_EQ(a.indices.size(), b.indices.size()) << "mesh " << m << ": triangle counts differ";
         const glm::vec3 extent = a.bounds_max - a.bounds_min;
         const float tolerance = 2.0f * std::max({extent.x, extent.y, extent.z}) / 2048.0f;
@@ -136,7 +136,7 @@ void expect_same_geometry(const std::string& original_path, const std::string& d
         }
         for (std::size_t i = 0; i < a.vertices.size(); i += 7) {
             float nearest = std::numeric_limits<float>::max();
-            for (const assets::Vertex& v : b.vertices) {
+            for (const geometry::Vertex& v : b.vertices) {
                 nearest = std::min(nearest, glm::length(v.position - a.vertices[i].position));
             }
             ASSERT_LE(nearest, tolerance * 1.7320508f)

@@ -16,7 +16,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
@@ -35,15 +35,15 @@ constexpr int kLights = 64;
 struct BenchWorld {
     ecs::Registry registry;
     scene::MaterialTable materials;
-    assets::MeshLibrary meshes;
+    geometry::MeshLibrary meshes;
     ecs::Entity camera;
 
     explicit BenchWorld(int count) {
         std::mt19937 random(1234);
         std::uniform_real_distribution<float> unit(0.0f, 1.0f);
         const float side = std::sqrt(static_cast<float>(count)) * 1.5f;
-        const scene::MeshHandle cube{meshes.add(assets::make_cube(1.0f))};
-        const scene::MeshHandle sphere{meshes.add(assets::make_uv_sphere(0.5f, 16, 32))};
+        const scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
+        const scene::MeshHandle sphere{meshes.add(geometry::make_uv_sphere(0.5f, 16, 32))};
         std::vector<scene::MaterialHandle> handles;
         for (int m = 0; m < 8; ++m) {
             scene::Material material;
@@ -55,7 +55,7 @@ struct BenchWorld {
             const glm::vec3 position((unit(random) - 0.5f) * side, 0.5f, -unit(random) * side);
             registry.emplace<scene::Transform>(e, scene::Transform{position});
             const scene::MeshHandle mesh = i % 4 == 0 ? sphere : cube;
-            const assets::MeshData& data = meshes.get(mesh.id);
+            const geometry::MeshData& data = meshes.get(mesh.id);
             registry.emplace<scene::MeshRef>(e, scene::MeshRef{mesh, {data.bounds_min, data.bounds_max}});
             registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{handles[static_cast<std::size_t>(i % 8)]});
         }

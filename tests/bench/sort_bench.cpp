@@ -14,7 +14,7 @@
 //   BuildDrawsDynamic    the ordered cubes, instancing off (deferred): CPU-transformed dynamic batches
 //   MemcpyComponents     memcpy of the RenderableSoa's bytes (97 per renderable): the yardstick
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/batching.hpp"
 #include "engine/render/sort_key.hpp"
 
@@ -124,12 +124,12 @@ void MakeSortKeys(benchmark::State& state) {
 struct CubeField {
     RenderableSoa renderables;
     std::vector<ObjectGpu> objects; // one per renderable, as extraction writes them
-    assets::MeshLibrary meshes;
+    geometry::MeshLibrary meshes;
     std::vector<std::uint8_t> attributes{3};
     std::vector<DrawItem> items;
 
     explicit CubeField(bool scattered = false) {
-        meshes.add(assets::make_cube());
+        meshes.add(geometry::make_cube());
         renderables.reserve(item_count);
         for (std::uint32_t i = 0; i < item_count; ++i) {
             const glm::vec3 position(static_cast<float>(i % 316) * 2.0f, 0.0f, -static_cast<float>(i / 316) * 2.0f);
@@ -157,7 +157,7 @@ void build_each_iteration(benchmark::State& state, const BatchingSettings& setti
     std::vector<DrawCommand> draws;
     std::vector<ObjectGpu> objects = field.objects;
     std::vector<std::uint32_t> instances;
-    std::vector<assets::Vertex> vertices;
+    std::vector<geometry::Vertex> vertices;
     std::vector<std::uint32_t> indices;
     const BatchingInputs inputs{field.renderables, field.meshes, field.attributes, {}};
     // One frame before timing: what is measured is a steady frame, whose arrays already have their capacity.

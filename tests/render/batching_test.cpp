@@ -11,14 +11,14 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 
 namespace engine::render {
 namespace {
 
-using assets::MeshData;
-using assets::MeshHandle;
-using assets::Vertex;
+using geometry::MeshData;
+using geometry::MeshHandle;
+using geometry::Vertex;
 
 constexpr float kTolerance = 1e-5f;
 
@@ -26,7 +26,7 @@ constexpr float kTolerance = 1e-5f;
 // output arrays one plan would own.
 struct Scene {
     RenderableSoa renderables;
-    assets::MeshLibrary meshes;
+    geometry::MeshLibrary meshes;
     std::vector<std::uint8_t> attributes{3, 3, 3, 3}; // per material
     std::vector<std::uint8_t> lights_affecting;       // empty: deferred
     std::vector<DrawItem> items;
@@ -79,7 +79,7 @@ glm::mat4 placed(int i, float scale = 1.0f) {
 }
 
 // A UV sphere with (rings + 1) * (segments + 1) vertices: any vertex count the tests need.
-MeshData sphere(int rings, int segments) { return assets::make_uv_sphere(0.5f, rings, segments); }
+MeshData sphere(int rings, int segments) { return geometry::make_uv_sphere(0.5f, rings, segments); }
 
 void expect_vec_near(const glm::vec3& a, const glm::vec3& b, float tolerance = kTolerance) {
     EXPECT_NEAR(a.x, b.x, tolerance);
@@ -125,7 +125,7 @@ std::uint32_t covered_objects(const Scene& s) {
 
 Scene cubes(int count, std::uint32_t material = 0) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     for (int i = 0; i < count; ++i) s.add(cube, material, placed(i));
     return s;
 }
@@ -265,7 +265,7 @@ TEST(Batching, VertexAndAttributeLimitsFollowUnity) {
 
 TEST(Batching, MirroredScaleBreaksAndMirroredBatchesKeepOutwardWinding) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     for (int i = 0; i < 3; ++i) s.add(cube, 0, placed(i));
     const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f));
     for (int i = 3; i < 6; ++i) s.add(cube, 0, placed(i) * mirror);
@@ -295,7 +295,7 @@ TEST(Batching, MirroredScaleBreaksAndMirroredBatchesKeepOutwardWinding) {
 
 TEST(Batching, DifferentMaterialsBreak) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     for (int i = 0; i < 4; ++i) s.add(cube, i < 2 ? 0 : 1, placed(i));
     s.build(true, false);
     ASSERT_EQ(s.draws.size(), 2u);
@@ -314,7 +314,7 @@ TEST(Batching, DifferentMaterialsBreak) {
 
 TEST(Batching, DifferentLightsBreak) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     for (int i = 0; i < 4; ++i) s.add(cube, 0, placed(i), i < 2 ? 0u : 1u);
     s.forward(1);
     s.build(true, false);
@@ -328,7 +328,7 @@ TEST(Batching, DifferentLightsBreak) {
 TEST(Batching, TheOpenDrawItselfMustQualifyToStartABatch) {
     Scene s;
     const MeshHandle ball = s.meshes.add(sphere(16, 32));
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     s.add(ball, 0, placed(0)); // too big to start a batch
     s.add(cube, 0, placed(1));
     s.add(cube, 0, placed(2)); // lit by two lights
@@ -396,7 +396,7 @@ TEST(Batching, BothSwitchesOffGiveOneDrawPerItem) {
 
 TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
     s.add(cube, 0, placed(0));
     s.add(cube, 0, placed(1));
     s.add(cube, 1, placed(2)); // nothing joins it
@@ -411,8 +411,8 @@ TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
 
 TEST(Batching, DifferentMeshesBatchDynamicallyButNeedTheSameMeshToInstance) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
-    const MeshHandle plane = s.meshes.add(assets::make_plane(1.0f, 2));
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
+    const MeshHandle plane = s.meshes.add(geometry::make_plane(1.0f, 2));
     s.add(cube, 0, placed(0));
     s.add(plane, 0, placed(1));
     s.add(cube, 0, placed(2));
@@ -430,9 +430,9 @@ TEST(Batching, DifferentMeshesBatchDynamicallyButNeedTheSameMeshToInstance) {
 
 TEST(Batching, InstancingTakesPrecedenceOverDynamicBatching) {
     Scene s;
-    const MeshHandle cube = s.meshes.add(assets::make_cube());
-    const MeshHandle plane = s.meshes.add(assets::make_plane(1.0f, 1));
-    const MeshHandle other = s.meshes.add(assets::make_plane(1.0f, 2));
+    const MeshHandle cube = s.meshes.add(geometry::make_cube());
+    const MeshHandle plane = s.meshes.add(geometry::make_plane(1.0f, 1));
+    const MeshHandle other = s.meshes.add(geometry::make_plane(1.0f, 2));
     s.add(plane, 0, placed(0));
     for (int i = 1; i <= 3; ++i) s.add(cube, 0, placed(i));
     s.add(plane, 0, placed(4));
@@ -457,8 +457,8 @@ TEST(Batching, InstancesAreContiguousAndIndicesInRange) {
     for (const bool dynamic : {false, true}) {
         for (const bool instancing : {false, true}) {
             Scene s;
-            const MeshHandle meshes[] = {s.meshes.add(assets::make_cube()), s.meshes.add(assets::make_plane(1.0f, 3)),
-                                         s.meshes.add(sphere(16, 32))};
+            const MeshHandle meshes[] = {s.meshes.add(geometry::make_cube()),
+                                         s.meshes.add(geometry::make_plane(1.0f, 3)), s.meshes.add(sphere(16, 32))};
             const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f));
             for (int i = 0; i < 2000; ++i) {
                 const glm::mat4 world = rng() % 7 == 0 ? placed(i) * mirror : placed(i);
@@ -555,7 +555,7 @@ namespace {
 TEST(Batching, IdsFromTheKeysGiveTheSameDrawsAsLookups) {
     std::mt19937 rng(5);
     Scene s;
-    const MeshHandle meshes[] = {s.meshes.add(assets::make_cube()), s.meshes.add(sphere(8, 8))};
+    const MeshHandle meshes[] = {s.meshes.add(geometry::make_cube()), s.meshes.add(sphere(8, 8))};
     const glm::mat4 mirror = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f));
     for (int i = 0; i < 3000; ++i) {
         const std::uint32_t group = static_cast<std::uint32_t>(i / 7);

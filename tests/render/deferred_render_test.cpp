@@ -12,7 +12,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "demo_app.hpp"
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/scene/camera.hpp"
@@ -182,9 +182,9 @@ INSTANTIATE_TEST_SUITE_P(EveryScene, SceneGolden, ::testing::ValuesIn(every_scen
 struct VolumeWorld {
     engine::ecs::Registry registry;
     engine::scene::MaterialTable materials;
-    engine::assets::MeshLibrary meshes;
+    engine::geometry::MeshLibrary meshes;
     engine::ecs::Entity camera;
-    engine::scene::MeshHandle cube{meshes.add(engine::assets::make_cube(1.0f))};
+    engine::scene::MeshHandle cube{meshes.add(engine::geometry::make_cube(1.0f))};
     engine::scene::MaterialHandle matte{materials.add(material(glm::vec3(0.7f), 0.3f))};
 
     static engine::scene::Material material(glm::vec3 albedo, float smoothness) {
@@ -208,7 +208,7 @@ struct VolumeWorld {
         const engine::ecs::Entity e = registry.create();
         registry.emplace<engine::scene::Transform>(
             e, engine::scene::Transform{position, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), scale});
-        const engine::assets::MeshData& mesh = meshes.get(cube.id);
+        const engine::geometry::MeshData& mesh = meshes.get(cube.id);
         registry.emplace<engine::scene::MeshRef>(e, engine::scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
         registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{material});
     }

@@ -6,8 +6,8 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
@@ -34,9 +34,9 @@ std::size_t draws_in(const FramePlan& plan, PassId id) {
 struct SmallWorld {
     ecs::Registry registry;
     scene::MaterialTable materials;
-    assets::MeshLibrary meshes;
+    geometry::MeshLibrary meshes;
     ecs::Entity camera;
-    scene::MeshHandle cube{meshes.add(assets::make_cube(1.0f))};
+    scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
     scene::MaterialHandle standard{materials.add(scene::Material{})};
 
     SmallWorld() {
@@ -47,7 +47,7 @@ struct SmallWorld {
     ecs::Entity add_object(glm::vec3 position, scene::MaterialHandle material) {
         const ecs::Entity e = registry.create();
         registry.emplace<scene::Transform>(e, scene::Transform{position});
-        const assets::MeshData& mesh = meshes.get(cube.id);
+        const geometry::MeshData& mesh = meshes.get(cube.id);
         registry.emplace<scene::MeshRef>(e, scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
         registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{material});
         return e;
@@ -269,8 +269,8 @@ TEST(FramePlanner, EveryDrawStaysWithinThePlansArrays) {
 // its instances' own, with several meshes, materials and a mirrored object in the mix.
 TEST(FramePlanner, DrawsCarryTheMeshAndMaterialOfTheirInstances) {
     SmallWorld world;
-    const scene::MeshHandle meshes[] = {world.cube, scene::MeshHandle{world.meshes.add(assets::make_plane(1.0f, 2))},
-                                        scene::MeshHandle{world.meshes.add(assets::make_uv_sphere(0.5f, 8, 8))}};
+    const scene::MeshHandle meshes[] = {world.cube, scene::MeshHandle{world.meshes.add(geometry::make_plane(1.0f, 2))},
+                                        scene::MeshHandle{world.meshes.add(geometry::make_uv_sphere(0.5f, 8, 8))}};
     const scene::MaterialHandle materials[] = {world.standard, world.materials.add(scene::Material{}),
                                                world.materials.add(scene::Material{})};
     std::vector<std::uint32_t> mesh_of; // per object number i, which its position gives back

@@ -9,7 +9,7 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/scene/camera.hpp"
 
@@ -62,7 +62,7 @@ TEST(LightVolume, InradiusIsMeasuredFromTheMesh) {
 }
 
 TEST(LightVolume, ScaledIcosphereContainsTheRangeSphere) {
-    const assets::MeshData mesh = assets::make_icosphere(kLightSphereRadius, kLightSphereSubdivisions);
+    const geometry::MeshData mesh = geometry::make_icosphere(kLightSphereRadius, kLightSphereSubdivisions);
     const glm::vec3 position(3, -2, 7);
     const float range = 4.5f;
     const glm::mat4 model = point_light_volume_model(position, range);

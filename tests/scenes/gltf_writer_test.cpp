@@ -13,8 +13,8 @@
 #include "builtin_scenes.hpp"
 #include "engine/assets/gltf_loader.hpp"
 #include "engine/assets/gltf_writer.hpp"
-#include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "world_compare.hpp"
 
 namespace engine::assets {
@@ -86,11 +86,11 @@ SceneAsset everything_scene() {
     bright.metallic = 1.0f;
     asset.materials.push_back(bright);
 
-    asset.meshes.push_back({make_cube(1.0f), 0});
-    asset.meshes.push_back({make_uv_sphere(0.5f, 6, 12), 1});
-    asset.meshes.push_back({make_cube(1.0f), 2});
-    asset.meshes.push_back({make_plane(3.0f, 2), 3});
-    asset.meshes.push_back({make_icosphere(0.5f, 1), 4});
+    asset.meshes.push_back({geometry::make_cube(1.0f), 0});
+    asset.meshes.push_back({geometry::make_uv_sphere(0.5f, 6, 12), 1});
+    asset.meshes.push_back({geometry::make_cube(1.0f), 2});
+    asset.meshes.push_back({geometry::make_plane(3.0f, 2), 3});
+    asset.meshes.push_back({geometry::make_icosphere(0.5f, 1), 4});
 
     NodeAsset group;
     group.name = "group";

@@ -2,9 +2,9 @@
 // two scenes can share a world), and a bad asset is refused before anything is created.
 #include <gtest/gtest.h>
 
-#include "engine/assets/primitives.hpp"
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
@@ -17,7 +17,7 @@ namespace {
 
 struct World {
     ecs::Registry registry;
-    MeshLibrary meshes;
+    geometry::MeshLibrary meshes;
     scene::MaterialTable materials;
     TextureLibrary textures;
 
@@ -43,9 +43,9 @@ SceneAsset sample_scene() {
     red.albedo = glm::vec4(1, 0, 0, 1);
     red.albedo_texture = scene::TextureHandle{0};
     asset.materials.push_back(red);
-    asset.meshes.push_back({make_cube(1.0f), 0});
-    asset.meshes.push_back({make_uv_sphere(0.5f, 4, 8), kNone});
-    asset.meshes.push_back({make_cube(1.0f), kNone}); // the cube's geometry again
+    asset.meshes.push_back({geometry::make_cube(1.0f), 0});
+    asset.meshes.push_back({geometry::make_uv_sphere(0.5f, 4, 8), kNone});
+    asset.meshes.push_back({geometry::make_cube(1.0f), kNone}); // the cube's geometry again
 
     NodeAsset root;
     root.name = "root";

@@ -25,7 +25,7 @@ constexpr float kAngleTolerance = 1e-3f; // degrees, after a trip through radian
 struct Record {
     ecs::Entity entity;
     glm::mat4 world{1.0f};
-    const assets::MeshData* mesh = nullptr;
+    const geometry::MeshData* mesh = nullptr;
     scene::Bounds bounds;
     const scene::Material* material = nullptr;
     const assets::TextureAsset* textures[4] = {};
@@ -73,10 +73,10 @@ std::vector<Record> records(SceneWorld& world) {
     return out;
 }
 
-bool same_mesh(const assets::MeshData& a, const assets::MeshData& b) {
+bool same_mesh(const geometry::MeshData& a, const geometry::MeshData& b) {
     if (a.vertices.size() != b.vertices.size() || a.indices != b.indices) return false;
     for (std::size_t i = 0; i < a.vertices.size(); ++i) {
-        const assets::Vertex &x = a.vertices[i], &y = b.vertices[i];
+        const geometry::Vertex &x = a.vertices[i], &y = b.vertices[i];
         if (!near(x.position, y.position) || !near(x.normal, y.normal) || !near(x.uv, y.uv) ||
             !near(x.tangent, y.tangent)) {
             return false;

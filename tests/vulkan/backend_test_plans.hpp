@@ -7,7 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/matrix.hpp>
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/batching.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/vulkan/backend.hpp"
@@ -25,8 +25,8 @@ inline BackendOptions headless(std::uint32_t width, std::uint32_t height) {
 
 // Mesh 0 of the backend: a cube of side 2 at the origin, which the plans below draw.
 inline void upload_cube(Backend& backend) {
-    assets::MeshLibrary library;
-    library.add(assets::make_cube(2.0f));
+    geometry::MeshLibrary library;
+    library.add(geometry::make_cube(2.0f));
     backend.upload_meshes(library);
 }
 

@@ -7,8 +7,8 @@
 #include <glm/matrix.hpp>
 
 #include "backend_test_plans.hpp"
-#include "engine/assets/primitives.hpp"
 #include "engine/core/error.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/batching.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/testing.hpp"

@@ -9,7 +9,7 @@ set(ENGINE_INSTALL_DATADIR ${CMAKE_INSTALL_DATAROOTDIR}/deferred_engine)
 
 # The static libraries, with the helpers they link privately (a static library's private links
 # are still its users' link lines, so they must be in the package too).
-install(TARGETS engine_core engine_ecs engine_scene engine_assets engine_render engine_platform engine_vulkan
+install(TARGETS engine_core engine_geometry engine_ecs engine_scene engine_assets engine_render engine_platform engine_vulkan
                 engine_shader_compiler engine_imgui_backends imgui_lib
         EXPORT deferred_engine_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -8,10 +8,10 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/image_io.hpp"
-#include "engine/assets/primitives.hpp"
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/ecs/registry.hpp"
+#include "engine/geometry/primitives.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
@@ -24,11 +24,11 @@ namespace {
 
 using namespace engine;
 
-ecs::Entity add_object(ecs::Registry& registry, const assets::MeshLibrary& meshes, scene::MeshHandle mesh,
+ecs::Entity add_object(ecs::Registry& registry, const geometry::MeshLibrary& meshes, scene::MeshHandle mesh,
                        scene::MaterialHandle material, glm::vec3 position) {
     const ecs::Entity entity = registry.create();
     registry.emplace<scene::Transform>(entity, scene::Transform{position});
-    const assets::MeshData& data = meshes.get(mesh.id);
+    const geometry::MeshData& data = meshes.get(mesh.id);
     registry.emplace<scene::MeshRef>(entity, scene::MeshRef{mesh, {data.bounds_min, data.bounds_max}});
     registry.emplace<scene::MaterialRef>(entity, scene::MaterialRef{material});
     return entity;
@@ -44,9 +44,9 @@ int main(int argc, char** argv) {
     try {
         ecs::Registry registry;
         scene::MaterialTable materials;
-        assets::MeshLibrary meshes;
-        const scene::MeshHandle cube{meshes.add(assets::make_cube(1.0f))};
-        const scene::MeshHandle floor{meshes.add(assets::make_plane(6.0f))};
+        geometry::MeshLibrary meshes;
+        const scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
+        const scene::MeshHandle floor{meshes.add(geometry::make_plane(6.0f))};
         scene::Material red;
         red.albedo = glm::vec4(0.8f, 0.1f, 0.1f, 1.0f);
         add_object(registry, meshes, cube, materials.add(red), glm::vec3(0.0f, 0.5f, 0.0f));

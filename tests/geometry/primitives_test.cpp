@@ -4,9 +4,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 
-namespace engine::assets {
+namespace engine::geometry {
 namespace {
 
 // `convex`: also check each face points away from the mesh's centre, independently of the normals.
@@ -69,4 +69,4 @@ TEST(Primitives, SpotPyramidIsClosedAndOutwardFacing) {
 }
 
 } // namespace
-} // namespace engine::assets
+} // namespace engine::geometry

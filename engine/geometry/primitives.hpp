@@ -1,8 +1,8 @@
 #pragma once
 // Procedural meshes the built-in scenes and the light volumes use.
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 
-namespace engine::assets {
+namespace engine::geometry {
 
 MeshData make_cube(float size = 1.0f);                         // centred, 24 vertices
 MeshData make_plane(float size = 10.0f, int subdivisions = 1); // in XZ, facing +Y
@@ -12,4 +12,4 @@ MeshData make_icosphere(float radius = 1.0f, int subdivisions = 1); // light vol
 // (range * tan(half angle), range * tan(half angle), range) it contains the light's cone.
 MeshData make_spot_pyramid();
 
-} // namespace engine::assets
+} // namespace engine::geometry

@@ -10,7 +10,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-namespace engine::assets {
+namespace engine::geometry {
 
 // 48 bytes, interleaved: the layout the vertex shaders read (location 0..3).
 struct Vertex {
@@ -46,4 +46,4 @@ private:
 // Recomputes bounds_min/bounds_max from the vertices.
 void compute_bounds(MeshData& mesh);
 
-} // namespace engine::assets
+} // namespace engine::geometry

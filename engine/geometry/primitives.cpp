@@ -1,4 +1,4 @@
-#include "engine/assets/primitives.hpp"
+#include "engine/geometry/primitives.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-namespace engine::assets {
+namespace engine::geometry {
 namespace {
 
 // A tangent along +U for flat, axis-aligned faces and for the sphere's longitude lines.
@@ -186,4 +186,4 @@ MeshData make_spot_pyramid() {
     return mesh;
 }
 
-} // namespace engine::assets
+} // namespace engine::geometry

@@ -1,4 +1,4 @@
-#include "engine/assets/mesh_data.hpp"
+#include "engine/geometry/mesh_data.hpp"
 
 #include <algorithm>
 #include <string>
@@ -6,7 +6,7 @@
 #include <glm/common.hpp>
 #include <stdexcept>
 
-namespace engine::assets {
+namespace engine::geometry {
 
 MeshHandle MeshLibrary::add(MeshData mesh) {
     meshes_.push_back(std::move(mesh));
@@ -36,4 +36,4 @@ void compute_bounds(MeshData& mesh) {
     mesh.bounds_max = hi;
 }
 
-} // namespace engine::assets
+} // namespace engine::geometry
