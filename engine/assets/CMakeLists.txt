@@ -1,5 +1,6 @@
 add_library(engine_assets
   image_io.cpp
+  mipmaps.cpp
   gltf_loader.cpp)
 target_link_libraries(engine_assets PUBLIC engine_core engine_geometry engine_scene glm::glm)
 

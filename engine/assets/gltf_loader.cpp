@@ -41,6 +41,7 @@
 #include <draco/compression/decode.h>
 #include <draco/core/decoder_buffer.h>
 
+#include "engine/assets/mipmaps.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/tangents.hpp"
 
@@ -569,73 +570,6 @@ struct AccessorData {
 };
 
 // ---- geometry helpers ----------------------------------------------------------------------------
-
-// ---- mipmaps -------------------------------------------------------------------------------------
-
-const std::array<float, 256>& srgb_to_linear_table() {
-    static const std::array<float, 256> table = [] {
-        std::array<float, 256> t{};
-        for (int i = 0; i < 256; ++i) {
-            const float c = float(i) / 255.0f;
-            t[i] = c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-        }
-        return t;
-    }();
-    return table;
-}
-
-const std::array<std::uint8_t, 4096>& linear_to_srgb_table() {
-    static const std::array<std::uint8_t, 4096> table = [] {
-        std::array<std::uint8_t, 4096> t{};
-        for (int i = 0; i < 4096; ++i) {
-            const float l = float(i) / 4095.0f;
-            const float c = l <= 0.0031308f ? l * 12.92f : 1.055f * std::pow(l, 1.0f / 2.4f) - 0.055f;
-            t[i] = static_cast<std::uint8_t>(std::clamp(c * 255.0f + 0.5f, 0.0f, 255.0f));
-        }
-        return t;
-    }();
-    return table;
-}
-
-// Box-filtered mip chain down to 1x1. Colour textures are averaged in linear space (averaging the
-// sRGB codes would darken every level); alpha and linear data are averaged as stored.
-std::vector<RgbaImage> build_mips(RgbaImage base, bool srgb) {
-    const auto& to_linear = srgb_to_linear_table();
-    const auto& to_srgb = linear_to_srgb_table();
-    std::vector<RgbaImage> mips;
-    mips.push_back(std::move(base));
-    while (mips.back().width > 1 || mips.back().height > 1) {
-        const RgbaImage& src = mips.back();
-        RgbaImage dst;
-        dst.width = std::max(1u, src.width / 2);
-        dst.height = std::max(1u, src.height / 2);
-        dst.pixels.resize(std::size_t(dst.width) * dst.height * 4);
-        for (std::uint32_t y = 0; y < dst.height; ++y) {
-            const std::uint32_t y0 = std::min(2 * y, src.height - 1), y1 = std::min(2 * y + 1, src.height - 1);
-            for (std::uint32_t x = 0; x < dst.width; ++x) {
-                const std::uint32_t x0 = std::min(2 * x, src.width - 1), x1 = std::min(2 * x + 1, src.width - 1);
-                const std::uint8_t* taps[4] = {&src.pixels[(std::size_t(y0) * src.width + x0) * 4],
-                                               &src.pixels[(std::size_t(y0) * src.width + x1) * 4],
-                                               &src.pixels[(std::size_t(y1) * src.width + x0) * 4],
-                                               &src.pixels[(std::size_t(y1) * src.width + x1) * 4]};
-                std::uint8_t* out = &dst.pixels[(std::size_t(y) * dst.width + x) * 4];
-                for (int c = 0; c < 4; ++c) {
-                    if (srgb && c < 3) {
-                        float sum = 0.0f;
-                        for (const std::uint8_t* tap : taps) sum += to_linear[tap[c]];
-                        out[c] =
-                            to_srgb[static_cast<std::size_t>(std::clamp(sum * 0.25f, 0.0f, 1.0f) * 4095.0f + 0.5f)];
-                    } else {
-                        const unsigned sum = unsigned(taps[0][c]) + taps[1][c] + taps[2][c] + taps[3][c];
-                        out[c] = static_cast<std::uint8_t>((sum + 2) / 4);
-                    }
-                }
-            }
-        }
-        mips.push_back(std::move(dst));
-    }
-    return mips;
-}
 
 // ---- the reader ----------------------------------------------------------------------------------
 

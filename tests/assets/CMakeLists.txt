@@ -14,7 +14,7 @@ target_include_directories(gltf_test_objects PRIVATE ${PROJECT_SOURCE_DIR}/tests
 target_link_libraries(gltf_test_objects PRIVATE engine_core engine_scene glm::glm nlohmann_json::nlohmann_json
                                                 GTest::gtest)
 
-add_executable(assets_tests image_io_test.cpp $<TARGET_OBJECTS:gltf_test_objects>)
+add_executable(assets_tests image_io_test.cpp mipmaps_test.cpp $<TARGET_OBJECTS:gltf_test_objects>)
 target_link_libraries(assets_tests PRIVATE engine_assets engine_test_support GTest::gtest_main)
 gtest_discover_tests(assets_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120)
 
@@ -28,6 +28,7 @@ set(geometry_dir ${PROJECT_SOURCE_DIR}/engine/geometry)
 add_library(gltf_loader_asan STATIC
   ${assets_dir}/gltf_loader.cpp
   ${assets_dir}/image_io.cpp
+  ${assets_dir}/mipmaps.cpp
   ${geometry_dir}/mesh_data.cpp
   ${geometry_dir}/tangents.cpp)
 target_compile_options(gltf_loader_asan PRIVATE ${asan_flags} -O1)
