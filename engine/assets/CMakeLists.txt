@@ -1,7 +1,18 @@
-add_library(engine_assets
-  image_io.cpp
-  mipmaps.cpp
-  gltf_loader.cpp)
+# The glTF loader is gltf_loader.cpp (load_gltf, tinygltf's implementation) and the reader's files
+# under gltf/, split at its seams behind gltf/reader.hpp. ENGINE_GLTF_SOURCES is also what the
+# sanitizer build of tests/assets compiles.
+set(ENGINE_GLTF_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf_loader.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/helpers.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/container.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/accessors.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/meshes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/materials.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/nodes.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/image_io.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mipmaps.cpp
+  CACHE INTERNAL "The glTF loader's sources")
+add_library(engine_assets ${ENGINE_GLTF_SOURCES})
 target_link_libraries(engine_assets PUBLIC engine_core engine_geometry engine_scene glm::glm)
 
 # glTF: tinygltf is header-only here and compiled into gltf_loader.cpp alone. Debian's TinyGLTF

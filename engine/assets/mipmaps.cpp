@@ -72,7 +72,8 @@ std::vector<RgbaImage> build_mips(RgbaImage base, bool srgb) {
                 float sum[4] = {0.0f, 0.0f, 0.0f, 0.0f};
                 for (const Tap& row : rows[y]) {
                     for (const Tap& column : columns[x]) {
-                        const std::uint8_t* texel = &src.pixels[(std::size_t(row.index) * src.width + column.index) * 4];
+                        const std::uint8_t* texel =
+                            &src.pixels[(std::size_t(row.index) * src.width + column.index) * 4];
                         const float weight = row.weight * column.weight;
                         for (int c = 0; c < 4; ++c) {
                             sum[c] += weight * (srgb && c < 3 ? to_linear[texel[c]] : float(texel[c]));

@@ -23,12 +23,9 @@ gtest_discover_tests(assets_tests DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 120
 # Any report aborts the run (-fno-sanitize-recover), so the test passes only with none.
 find_package(draco CONFIG REQUIRED)
 set(asan_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-set(assets_dir ${PROJECT_SOURCE_DIR}/engine/assets)
 set(geometry_dir ${PROJECT_SOURCE_DIR}/engine/geometry)
 add_library(gltf_loader_asan STATIC
-  ${assets_dir}/gltf_loader.cpp
-  ${assets_dir}/image_io.cpp
-  ${assets_dir}/mipmaps.cpp
+  ${ENGINE_GLTF_SOURCES}
   ${geometry_dir}/mesh_data.cpp
   ${geometry_dir}/tangents.cpp)
 target_compile_options(gltf_loader_asan PRIVATE ${asan_flags} -O1)

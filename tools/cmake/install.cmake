@@ -14,8 +14,9 @@ install(TARGETS engine_core engine_geometry engine_ecs engine_scene engine_asset
         EXPORT deferred_engine_targets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The glTF reader's internal header (engine/assets/gltf/) is no part of the interface: not installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/engine
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "gltf" EXCLUDE)
 install(EXPORT deferred_engine_targets NAMESPACE deferred_engine:: DESTINATION ${ENGINE_INSTALL_CMAKEDIR}
         FILE deferred_engine-targets.cmake)
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/deferred_engine-config.cmake.in
