@@ -1,5 +1,6 @@
 #include "demo_app.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <cstdio>
@@ -95,6 +96,13 @@ FlyInput fly_input(const engine::platform::InputFrame& input, bool ui_has_mouse,
 void upload_world(engine::vulkan::Backend& backend, const SceneWorld& world) {
     backend.upload_meshes(world.meshes);
     backend.upload_textures(world.textures.all());
+}
+
+void add_pass_sample(ReportContext& context, const std::string& name, double ms) {
+    auto found = std::find_if(context.gpu_pass_ms.begin(), context.gpu_pass_ms.end(),
+                              [&](const auto& entry) { return entry.first == name; });
+    if (found == context.gpu_pass_ms.end()) found = context.gpu_pass_ms.insert(found, {name, {}});
+    found->second.push_back(ms);
 }
 
 std::string screenshot_path(const DemoOptions& options, const std::string& scene, int frame) {
@@ -293,6 +301,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         last_result = result;
         gpu_ms = result.gpu_ms;
         if (gpu_ms) context.gpu_frame_ms.push_back(*gpu_ms);
+        for (const engine::vulkan::PassTime& pass : result.gpu_pass_ms) add_pass_sample(context, pass.name, pass.ms);
         if (screenshot_requested) {
             screenshot_requested = false;
             const std::string path = screenshot_path(options, world->name, frame);

@@ -145,6 +145,9 @@ void stats_panel(const PanelFrame& frame) {
                     static_cast<unsigned long long>(frame.last->triangles),
                     static_cast<unsigned long long>(frame.last->vertices), frame.last->pipeline_binds);
         ImGui::Text("render targets: %.1f MiB", double(frame.last->render_target_bytes) / (1024.0 * 1024.0));
+        for (const engine::vulkan::PassTime& pass : frame.last->gpu_pass_ms) {
+            ImGui::BulletText("GPU %s: %.3f ms", pass.name.c_str(), pass.ms);
+        }
     }
     ImGui::Text("draw calls: %zu", plan.draw_call_count());
     for (const auto& [pass, count] : draw_calls_by_pass(plan)) {

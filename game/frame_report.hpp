@@ -27,7 +27,9 @@ struct ReportContext {
     std::vector<double> frame_ms;     // wall time of each frame, GPU work included
     std::vector<double> cpu_frame_ms; // CPU time of each frame: planning plus command recording
     std::vector<double> gpu_frame_ms; // GPU time (timestamp queries) of the frames that reported one
-    bool gpu_timestamps = false;      // the device writes timestamps at all
+    // GPU time per backend pass ("gbuffer", "lighting", ...) over those frames, in first-seen order.
+    std::vector<std::pair<std::string, std::vector<double>>> gpu_pass_ms;
+    bool gpu_timestamps = false; // the device writes timestamps at all
     // The last frame as the backend recorded it (engine::vulkan::FrameResult).
     std::uint64_t triangles = 0;
     std::uint64_t vertices = 0;
@@ -59,7 +61,7 @@ double median_after_first(const std::vector<double>& samples);
 // The report's "schemaVersion". Raised when a field changes type or meaning (adding one does not).
 // 1: the reports before it had one; timings.gpuFrameMs was a string "n/a" without timestamps.
 // 2: timings.gpuFrameMs is a number or null; stats.triangles, vertices, setPassCalls and
-//    renderTargetBytes.
+//    renderTargetBytes; timings.byPass (GPU ms per backend pass, median).
 inline constexpr int kReportSchemaVersion = 2;
 
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context);

@@ -325,7 +325,7 @@ void Backend::Impl::create_frame_slots() {
         if (timestamp_bits > 0) {
             VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
             query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-            query_info.queryCount = 2;
+            query_info.queryCount = 2 + 2 * kMaxTimedPasses;
             VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, &frame.timestamps));
         }
         VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -485,15 +485,42 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
 void Backend::Impl::read_timestamps(FrameSlot& frame) {
     if (!frame.timestamps_written) return;
     frame.timestamps_written = false;
-    std::array<std::uint64_t, 2> ticks{};
+    const auto count = static_cast<std::uint32_t>(2 + 2 * frame.pass_names.size());
+    std::array<std::uint64_t, 2 + 2 * kMaxTimedPasses> ticks{};
     // The slot's fence has signalled, so the results are there: no WAIT flag, nothing blocks.
-    const VkResult got = vkGetQueryPoolResults(context->device, frame.timestamps, 0, 2, sizeof(ticks), ticks.data(),
-                                               sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT);
+    const VkResult got =
+        vkGetQueryPoolResults(context->device, frame.timestamps, 0, count, count * sizeof(std::uint64_t), ticks.data(),
+                              sizeof(std::uint64_t), VK_QUERY_RESULT_64_BIT);
     if (got == VK_NOT_READY) return;
     VK_CHECK(got);
     const std::uint64_t mask = timestamp_bits >= 64 ? ~0ull : (1ull << timestamp_bits) - 1;
-    const std::uint64_t elapsed = ((ticks[1] & mask) - (ticks[0] & mask)) & mask;
-    last_gpu_ms = double(elapsed) * double(context->properties.limits.timestampPeriod) * 1e-6;
+    const double ms_per_tick = double(context->properties.limits.timestampPeriod) * 1e-6;
+    const auto elapsed_ms = [&](std::size_t begin, std::size_t end) {
+        return double(((ticks[end] & mask) - (ticks[begin] & mask)) & mask) * ms_per_tick;
+    };
+    last_gpu_ms = elapsed_ms(0, 1);
+    last_pass_ms.clear();
+    for (std::size_t i = 0; i < frame.pass_names.size(); ++i) {
+        last_pass_ms.push_back({frame.pass_names[i], elapsed_ms(2 + 2 * i, 3 + 2 * i)});
+    }
+}
+
+void Backend::Impl::begin_pass(VkCommandBuffer cmd, const char* name) {
+    context->begin_label(cmd, name);
+    if (!recording || !recording->timestamps || recording->pass_names.size() >= kMaxTimedPasses) return;
+    const auto query = static_cast<std::uint32_t>(2 + 2 * recording->pass_names.size());
+    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, recording->timestamps, query);
+    recording->pass_names.push_back(name);
+    timing_pass = true;
+}
+
+void Backend::Impl::end_pass(VkCommandBuffer cmd) {
+    if (timing_pass) {
+        const auto query = static_cast<std::uint32_t>(1 + 2 * recording->pass_names.size());
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, recording->timestamps, query);
+        timing_pass = false;
+    }
+    context->end_label(cmd);
 }
 
 void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
@@ -505,8 +532,10 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
     const VkExtent2D extent = targets.extent;
     const bool capture = request.capture;
+    recording = &frame;
+    frame.pass_names.clear();
     if (frame.timestamps) {
-        vkCmdResetQueryPool(cmd, frame.timestamps, 0, 2);
+        vkCmdResetQueryPool(cmd, frame.timestamps, 0, 2 + 2 * kMaxTimedPasses);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
     }
     // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
@@ -527,6 +556,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                          VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+        const PassScope scope(*this, cmd, "ui");
         this->ui->record(cmd, targets.output, frame.retired);
     }
 
@@ -536,6 +566,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
                      VK_ACCESS_2_TRANSFER_READ_BIT);
 
     if (capture) {
+        const PassScope scope(*this, cmd, "capture");
         ensure_capacity(*context, frame.readback, VkDeviceSize(extent.width) * extent.height * 4,
                         VK_BUFFER_USAGE_TRANSFER_DST_BIT);
         VkBufferImageCopy region{};
@@ -558,7 +589,10 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                          VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                          VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        this->ui->record(cmd, targets.output, frame.retired);
+        {
+            const PassScope scope(*this, cmd, "ui");
+            this->ui->record(cmd, targets.output, frame.retired);
+        }
         transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
                          VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -566,6 +600,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
     }
 
     if (swapchain_image) {
+        const PassScope scope(*this, cmd, "present blit");
         const VkImage target = swapchain->image(*swapchain_image);
         // The acquire semaphore is waited at the blit stage, so the transition's source scope is that stage.
         transition_image(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
@@ -736,6 +771,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     }
     frame_index = (frame_index + 1) % kFramesInFlight;
     result.gpu_ms = last_gpu_ms;
+    result.gpu_pass_ms = last_pass_ms;
     return result;
 }
 

@@ -106,6 +106,13 @@ struct FrameRequest {
     bool ui_in_capture = false;
 };
 
+// GPU time of one of a frame's passes (Backend::Impl::begin_pass names them: "gbuffer",
+// "lighting", "forward phases", "forward", "post", ...).
+struct PassTime {
+    std::string name;
+    double ms = 0.0;
+};
+
 struct FrameResult {
     bool rendered = false; // false when skipped: minimised window or out-of-date swapchain
     double cpu_record_ms = 0.0;
@@ -120,6 +127,8 @@ struct FrameResult {
     std::uint64_t vertices = 0;
     std::uint32_t pipeline_binds = 0;
     std::uint64_t render_target_bytes = 0;
+    // Per pass, in recording order, of the same finished frame as gpu_ms; empty without timestamps.
+    std::vector<PassTime> gpu_pass_ms;
 };
 
 class Backend {

@@ -85,9 +85,11 @@ struct FrameSlot {
     Buffer lights;         // LightGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices
     Buffer batch_indices;
-    Buffer readback;                         // output pixels for a capture
-    VkQueryPool timestamps = VK_NULL_HANDLE; // [0] start, [1] end of the frame's commands
-    bool timestamps_written = false;         // the last submit from this slot wrote them
+    Buffer readback; // output pixels for a capture
+    // [0] start, [1] end of the frame's commands, then a pair per timed pass (PassScope).
+    VkQueryPool timestamps = VK_NULL_HANDLE;
+    bool timestamps_written = false;     // the last submit from this slot wrote them
+    std::vector<const char*> pass_names; // the timed passes of that submit, in order
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
     VkDescriptorSet post_set = VK_NULL_HANDLE; // the HDR scene colour, for the post pass
     VkDescriptorSet ldr_set = VK_NULL_HANDLE;  // the deferred LDR colour, for FXAA
@@ -121,6 +123,9 @@ inline constexpr std::uint32_t kDeferredInputCount = 6;
 
 class DrawRecorder;
 class UiOverlay;
+
+// The most passes a frame times (a timestamp pair each); later ones still get their label.
+inline constexpr std::uint32_t kMaxTimedPasses = 32;
 
 struct Backend::Impl {
     BackendOptions options;
@@ -157,7 +162,10 @@ struct Backend::Impl {
     GpuMesh light_pyramid;                  // render::kLightPyramid
     std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
     Targets targets;
-    DrawCounters counters; // of the frame being recorded
+    DrawCounters counters;              // of the frame being recorded
+    FrameSlot* recording = nullptr;     // the slot whose commands record() is writing
+    bool timing_pass = false;           // the open PassScope wrote a begin timestamp
+    std::vector<PassTime> last_pass_ms; // per timed pass, of the latest finished frame
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
     RgbaImage captured;
@@ -182,6 +190,10 @@ struct Backend::Impl {
     void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
                 std::optional<std::uint32_t> image);
     void read_timestamps(FrameSlot& frame); // after the slot's fence: its frame's GPU time
+    // A pass of the frame: a debug-utils label around it (RenderDoc, validation messages) and, up to
+    // kMaxTimedPasses a frame, a timestamp pair (FrameResult::gpu_pass_ms). Use PassScope.
+    void begin_pass(VkCommandBuffer cmd, const char* name);
+    void end_pass(VkCommandBuffer cmd);
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
     // Shader hot reload: polls the watcher and, when every changed shader compiled, rebuilds the
     // pipelines that use them and swaps them in. True when something was swapped.
@@ -226,6 +238,21 @@ struct Backend::Impl {
 
 // Records a plan's draws into one command buffer, skipping binds already bound: after sorting,
 // neighbouring draws often share a pipeline, a material's textures and a mesh.
+// Labels and times the commands recorded while it lives (Backend::Impl::begin_pass).
+class PassScope {
+public:
+    PassScope(Backend::Impl& backend, VkCommandBuffer cmd, const char* name) : backend_(backend), cmd_(cmd) {
+        backend_.begin_pass(cmd_, name);
+    }
+    ~PassScope() { backend_.end_pass(cmd_); }
+    PassScope(const PassScope&) = delete;
+    PassScope& operator=(const PassScope&) = delete;
+
+private:
+    Backend::Impl& backend_;
+    VkCommandBuffer cmd_;
+};
+
 class DrawRecorder {
 public:
     DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);

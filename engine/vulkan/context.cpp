@@ -11,6 +11,15 @@ namespace {
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
+bool has_instance_extension(const char* name) {
+    std::uint32_t count = 0;
+    if (vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr) != VK_SUCCESS) return false;
+    std::vector<VkExtensionProperties> extensions(count);
+    if (vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()) != VK_SUCCESS) return false;
+    return std::any_of(extensions.begin(), extensions.end(),
+                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
 bool has_layer(const char* name) {
     std::uint32_t count = 0;
     VK_CHECK(vkEnumerateInstanceLayerProperties(&count, nullptr));
@@ -79,7 +88,10 @@ Context::Context(const ContextOptions& options)
     app.apiVersion = VK_API_VERSION_1_3;
 
     std::vector<const char*> extensions = options.instance_extensions;
-    if (validation) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    // Debug utils for the messenger, and for pass labels and object names wherever it exists
+    // (RenderDoc shows them), validation or not.
+    const bool debug_utils = validation || has_instance_extension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    if (debug_utils) extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
 
     // The messenger is chained into instance creation too, so errors in vkCreateInstance count.
     VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
@@ -111,6 +123,17 @@ Context::Context(const ContextOptions& options)
             vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
         if (!create_messenger) throw Error("vulkan: vkCreateDebugUtilsMessengerEXT is not available");
         VK_CHECK(create_messenger(instance, &messenger_info, nullptr, &messenger_));
+    }
+
+    if (debug_utils) {
+        begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(instance, "vkCmdBeginDebugUtilsLabelEXT"));
+        end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
+            vkGetInstanceProcAddr(instance, "vkCmdEndDebugUtilsLabelEXT"));
+        set_name_ = reinterpret_cast<PFN_vkSetDebugUtilsObjectNameEXT>(
+            vkGetInstanceProcAddr(instance, "vkSetDebugUtilsObjectNameEXT"));
+        if (!begin_label_ || !end_label_ || !set_name_)
+            begin_label_ = nullptr, end_label_ = nullptr, set_name_ = nullptr;
     }
 
     if (options.create_surface) surface = options.create_surface(instance);
@@ -265,6 +288,26 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
     vkDestroyFence(device, fence, nullptr);
     vkFreeCommandBuffers(device, upload_pool, 1, &cmd);
     VK_CHECK(waited);
+}
+
+void Context::begin_label(VkCommandBuffer cmd, const char* name) const {
+    if (!begin_label_) return;
+    VkDebugUtilsLabelEXT label{VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT};
+    label.pLabelName = name;
+    begin_label_(cmd, &label);
+}
+
+void Context::end_label(VkCommandBuffer cmd) const {
+    if (end_label_) end_label_(cmd);
+}
+
+void Context::set_name(VkObjectType type, std::uint64_t handle, const char* name) const {
+    if (!set_name_ || handle == 0) return;
+    VkDebugUtilsObjectNameInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT};
+    info.objectType = type;
+    info.objectHandle = handle;
+    info.pObjectName = name;
+    set_name_(device, &info);
 }
 
 } // namespace engine::vulkan

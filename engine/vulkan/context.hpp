@@ -84,8 +84,18 @@ public:
     // Records with `record` into a one-time command buffer, submits it and waits: for uploads.
     void submit_and_wait(const std::function<void(VkCommandBuffer)>& record);
 
+    // VK_EXT_debug_utils labels and names, for RenderDoc and the validation layer's messages; they
+    // do nothing where the instance has no such extension.
+    bool debug_utils() const { return begin_label_ != nullptr; }
+    void begin_label(VkCommandBuffer cmd, const char* name) const;
+    void end_label(VkCommandBuffer cmd) const;
+    void set_name(VkObjectType type, std::uint64_t handle, const char* name) const;
+
 private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
+    PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
+    PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
     std::shared_ptr<std::atomic<std::uint32_t>> validation_errors_;
 
     static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,

@@ -297,6 +297,7 @@ void Backend::Impl::record_deferred(VkCommandBuffer cmd, const FrameSlot& frame,
 
 void Backend::Impl::record_gbuffer(DrawRecorder& recorder) {
     VkCommandBuffer cmd = recorder.cmd();
+    const PassScope scope(*this, cmd, "gbuffer");
     const render::FramePlan& plan = recorder.plan();
     const bool hdr = plan.hdr;
     const Image& light_buffer = hdr ? targets.hdr_color : targets.ldr_light;
@@ -346,6 +347,7 @@ void Backend::Impl::record_gbuffer(DrawRecorder& recorder) {
 
 void Backend::Impl::record_lights(DrawRecorder& recorder, const FrameSlot& frame) {
     VkCommandBuffer cmd = recorder.cmd();
+    const PassScope scope(*this, cmd, "lighting"); // reflections, light stencil and lights
     const render::FramePlan& plan = recorder.plan();
     const bool hdr = plan.hdr;
     const bool overdraw = debug_view == DebugView::LightOverdraw;
@@ -434,6 +436,7 @@ void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const
     // The forward phases over the lit image, with the G-buffer's depth (writable again: forward
     // opaque objects write it). LDR decodes RT3 into the output first; HDR keeps drawing into RT3.
     VkCommandBuffer cmd = recorder.cmd();
+    const PassScope scope(*this, cmd, "forward phases"); // final, skybox, forward opaque, transparent
     const render::FramePlan& plan = recorder.plan();
     const bool hdr = plan.hdr;
     const Image& light_buffer = hdr ? targets.hdr_color : targets.ldr_light;
@@ -482,6 +485,7 @@ void Backend::Impl::record_deferred_forward_phases(DrawRecorder& recorder, const
 
 void Backend::Impl::record_debug_view(DrawRecorder& recorder, const FrameSlot& frame) {
     VkCommandBuffer cmd = recorder.cmd();
+    const PassScope scope(*this, cmd, "debug view");
     const bool hdr = recorder.plan().hdr;
     const Image& light_buffer = hdr ? targets.hdr_color : targets.ldr_light;
     // The depth stays read-only (the layout the debug set names); the stencil marks are done.

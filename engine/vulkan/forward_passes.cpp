@@ -166,6 +166,7 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
     const VkRenderingAttachmentInfo depth = depth_stencil_attachment(
         msaa ? targets.msaa_depth : targets.depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
         VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    std::optional<PassScope> scope(std::in_place, *this, cmd, "forward");
     begin_rendering(cmd, targets.extent, {&color, 1}, &depth, &depth);
     DrawRecorder recorder(*this, cmd, frame, plan);
     for (const render::PassPlan& pass : plan.passes) {
@@ -185,6 +186,7 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
         }
     }
     vkCmdEndRendering(cmd);
+    scope.reset();
     // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
     // built-in path shows an HDR camera without post-processing.
     if (has_post) record_post(cmd, post.handle(), frame.post_set, targets.hdr_color);
@@ -196,6 +198,7 @@ VkPipeline Backend::Impl::fxaa_post() {
 }
 
 void Backend::Impl::record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source) {
+    const PassScope scope(*this, cmd, "post");
     transition_image(cmd, source.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

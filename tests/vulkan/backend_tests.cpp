@@ -167,6 +167,36 @@ TEST(Backend, CountsTrianglesVerticesPipelineBindsAndTargetMemory) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+// Every backend pass is timed (a timestamp pair inside the frame's own pair): a captured frame
+// reports its passes in recording order, each within the frame's GPU time.
+TEST(Backend, TimesEachPassOfTheFrame) {
+    Backend backend(headless(32, 32));
+    ASSERT_TRUE(backend.gpu_timestamps()) << "lavapipe writes timestamps";
+    upload_cube(backend);
+    const auto names = [](const FrameResult& result) {
+        std::vector<std::string> out;
+        for (const PassTime& pass : result.gpu_pass_ms) out.push_back(pass.name);
+        return out;
+    };
+    const auto check_times = [](const FrameResult& result) {
+        ASSERT_TRUE(result.gpu_ms.has_value());
+        double sum = 0.0;
+        for (const PassTime& pass : result.gpu_pass_ms) {
+            EXPECT_GE(pass.ms, 0.0) << pass.name;
+            sum += pass.ms;
+        }
+        EXPECT_LE(sum, *result.gpu_ms * 1.001 + 1e-3) << "the passes are parts of the frame";
+    };
+    const FrameResult deferred =
+        backend.render(lit_cube_plan(render::RenderingPath::Deferred, false), {.capture = true});
+    EXPECT_EQ(names(deferred), (std::vector<std::string>{"gbuffer", "lighting", "forward phases", "capture"}));
+    check_times(deferred);
+    const FrameResult forward = backend.render(lit_cube_plan(render::RenderingPath::Forward, true), {.capture = true});
+    EXPECT_EQ(names(forward), (std::vector<std::string>{"forward", "post", "capture"}));
+    check_times(forward);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 TEST(Backend, ResizingBetweenDeferredFramesRemakesTheGBuffer) {
     Backend backend(headless(32, 32));
     upload_cube(backend);

@@ -91,8 +91,7 @@ std::span<const std::uint8_t> Reader::view_bytes(int view, const std::string& wh
              str(std::uint64_t{buffer.bytes.size()}) + ")");
     }
     if (bv.byteStride != 0 && (bv.byteStride < 4 || bv.byteStride > 252 || bv.byteStride % 4 != 0)) {
-        fail(label + ": byteStride " + str(std::uint64_t{bv.byteStride}) +
-             " is not a multiple of 4 between 4 and 252");
+        fail(label + ": byteStride " + str(std::uint64_t{bv.byteStride}) + " is not a multiple of 4 between 4 and 252");
     }
     return std::span<const std::uint8_t>(buffer.bytes)
         .subspan(static_cast<std::size_t>(bv.byteOffset), static_cast<std::size_t>(bv.byteLength));
@@ -115,8 +114,8 @@ AccessorData Reader::inspect_accessor(int index, const std::string& role) {
     if (a.type == TINYGLTF_TYPE_MAT2 || a.type == TINYGLTF_TYPE_MAT3 || a.type == TINYGLTF_TYPE_MAT4) {
         fail(data.label + " is a matrix; meshes read scalars and vectors");
     }
-    if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-                         a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
+    if (a.normalized &&
+        (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)) {
         fail(data.label + ": normalized is only allowed for 8- and 16-bit integers");
     }
     data.element_size = size * data.components;
@@ -154,13 +153,11 @@ AccessorData Reader::inspect_accessor(int index, const std::string& role) {
 void Reader::inspect_sparse(const tinygltf::Accessor& a, AccessorData& data) {
     const std::string label = data.label + ": sparse";
     if (a.sparse.count < 1 || static_cast<std::uint64_t>(a.sparse.count) > data.count) {
-        fail(label + " count " + str(a.sparse.count) + " is not between 1 and the accessor's count " +
-             str(data.count));
+        fail(label + " count " + str(a.sparse.count) + " is not between 1 and the accessor's count " + str(data.count));
     }
     data.sparse_count = static_cast<std::uint64_t>(a.sparse.count);
     const int index_type = a.sparse.indices.componentType;
-    if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-        index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+    if (index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
         index_type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
         fail(label + " indices: componentType " + str(index_type) + " is not an unsigned integer type");
     }
@@ -179,12 +176,10 @@ void Reader::inspect_sparse(const tinygltf::Accessor& a, AccessorData& data) {
     };
     data.sparse_indices =
         locate(a.sparse.indices.bufferView, a.sparse.indices.byteOffset, data.sparse_index_size, "indices");
-    data.sparse_values =
-        locate(a.sparse.values.bufferView, a.sparse.values.byteOffset, data.element_size, "values");
+    data.sparse_values = locate(a.sparse.values.bufferView, a.sparse.values.byteOffset, data.element_size, "values");
     std::uint64_t previous = 0;
     for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-        const std::uint32_t i =
-            read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+        const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
         if (i >= data.count) {
             fail(label + " index " + str(k) + " is " + str(std::uint64_t{i}) + ", past the accessor's " +
                  str(data.count) + " elements");
@@ -210,8 +205,7 @@ std::vector<float> Reader::read_floats(const AccessorData& data) {
         for (std::uint64_t i = 0; i < data.count; ++i) decode(data.base + i * data.stride, &out[i * n]);
     }
     for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-        const std::uint32_t i =
-            read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+        const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
         decode(data.sparse_values + k * data.element_size, &out[std::size_t(i) * n]);
     }
     return out;
@@ -224,8 +218,7 @@ std::vector<std::uint32_t> Reader::read_uints(const AccessorData& data) {
         for (std::uint64_t i = 0; i < data.count; ++i) out[i] = read_unsigned(data.base + i * data.stride, size);
     }
     for (std::uint64_t k = 0; k < data.sparse_count; ++k) {
-        const std::uint32_t i =
-            read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
+        const std::uint32_t i = read_unsigned(data.sparse_indices + k * data.sparse_index_size, data.sparse_index_size);
         out[i] = read_unsigned(data.sparse_values + k * size, size);
     }
     return out;
@@ -239,7 +232,7 @@ const tinygltf::Accessor& Reader::accessor_at(int index, const std::string& role
 }
 
 AccessorData Reader::attribute(int index, const std::string& semantic, int type, const std::string& where,
-                           std::optional<std::uint64_t> vertex_count) {
+                               std::optional<std::uint64_t> vertex_count) {
     const std::string role = semantic + " of " + where;
     const tinygltf::Accessor& a = accessor_at(index, role);
     const std::string label = "accessor " + str(index) + " (" + role + ")";

@@ -51,8 +51,8 @@ void Reader::check_vertex_room(std::uint64_t count, std::uint64_t bytes_each, co
     const auto bytes = checked_mul(count, bytes_each);
     const auto total = bytes ? checked_add(vertex_bytes_, *bytes) : std::nullopt;
     if (!total || *total > limits_.max_vertex_bytes) {
-        fail(who + ": count " + str(count) + " would decode to more than the " +
-             size_text(limits_.max_vertex_bytes) + " of vertex and index data this loader accepts");
+        fail(who + ": count " + str(count) + " would decode to more than the " + size_text(limits_.max_vertex_bytes) +
+             " of vertex and index data this loader accepts");
     }
 }
 
@@ -100,8 +100,8 @@ void Reader::read_glb_chunks() {
     bool have_json = false;
     for (int chunk = 0; offset < size; ++chunk) {
         if (size - offset < 8) {
-            fail("GLB chunk " + str(chunk) + " header is truncated at byte " + str(offset) + " (" +
-                 str(size - offset) + " bytes left, a chunk header needs 8)");
+            fail("GLB chunk " + str(chunk) + " header is truncated at byte " + str(offset) + " (" + str(size - offset) +
+                 " bytes left, a chunk header needs 8)");
         }
         const std::uint32_t chunk_length = read_u32(file_.data() + offset);
         const std::uint32_t chunk_type = read_u32(file_.data() + offset + 4);
@@ -111,8 +111,7 @@ void Reader::read_glb_chunks() {
                  " runs past the end of the file (" + str(available) + " bytes left)");
         }
         if (chunk_length % 4 != 0) {
-            fail("GLB chunk " + str(chunk) + " length " + str(std::uint64_t{chunk_length}) +
-                 " is not a multiple of 4");
+            fail("GLB chunk " + str(chunk) + " length " + str(std::uint64_t{chunk_length}) + " is not a multiple of 4");
         }
         const std::uint8_t* data = file_.data() + offset + 8;
         if (chunk == 0) {
@@ -212,8 +211,8 @@ void Reader::parse_document() {
     parser.SetFsCallbacks({&hook_exists, &hook_expand, &hook_read, &hook_write, &hooks_});
     parser.SetImageLoader(&hook_image, nullptr);
     std::string err, warn;
-    const bool ok = parser.LoadASCIIFromString(
-        &model_, &err, &warn, text.c_str(), static_cast<unsigned int>(text.size()), "", tinygltf::REQUIRE_VERSION);
+    const bool ok = parser.LoadASCIIFromString(&model_, &err, &warn, text.c_str(),
+                                               static_cast<unsigned int>(text.size()), "", tinygltf::REQUIRE_VERSION);
     if (!ok) fail(one_line(err.empty() ? "tinygltf could not parse the document" : err));
     for (const std::string& line : lines(warn)) note("tinygltf: " + line);
     for (const std::string& line : lines(err)) note("tinygltf: " + line);

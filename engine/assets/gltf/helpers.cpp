@@ -3,7 +3,6 @@
 // Free helpers: numbers and text, JSON, base64 and URIs, file hooks, tinygltf values, accessor components.
 namespace engine::assets::gltf {
 
-
 std::string str(std::uint64_t value) { return std::to_string(value); }
 
 std::string str(std::int64_t value) { return std::to_string(value); }
@@ -16,13 +15,11 @@ std::string str(double value) {
     return out.str();
 }
 
-
 // "512 MiB", or the bytes when that would round to nothing.
 std::string size_text(std::uint64_t bytes) {
     return bytes >= (1u << 20) && bytes % (1u << 20) == 0 ? std::to_string(bytes >> 20) + " MiB"
                                                           : std::to_string(bytes) + " bytes";
 }
-
 
 // A URI or name as it appears in a message: quoted, shortened, control characters escaped.
 std::string in_quotes(std::string_view text) {
@@ -42,13 +39,11 @@ std::string in_quotes(std::string_view text) {
     return out + "'";
 }
 
-
 std::optional<std::uint64_t> checked_add(std::uint64_t a, std::uint64_t b) {
     std::uint64_t sum = 0;
     if (__builtin_add_overflow(a, b, &sum)) return std::nullopt;
     return sum;
 }
-
 
 std::optional<std::uint64_t> checked_mul(std::uint64_t a, std::uint64_t b) {
     std::uint64_t product = 0;
@@ -56,11 +51,9 @@ std::optional<std::uint64_t> checked_mul(std::uint64_t a, std::uint64_t b) {
     return product;
 }
 
-
 std::uint32_t read_u32(const std::uint8_t* p) {
     return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
 }
-
 
 // Measured on the text before it is parsed. tinygltf copies extras and extensions into its Value
 // tree recursively, so a file nested a million levels deep would overflow the stack there; and each
@@ -93,7 +86,6 @@ JsonShape json_shape(std::string_view text) {
     return shape;
 }
 
-
 // glTF's integers may be written as 1.0 or 1e0 (the JSON number model has no integer type), but
 // tinygltf reads an index or a count only from a JSON integer. Integral numbers become integers.
 // Recursion is bounded by the depth check above.
@@ -112,13 +104,11 @@ void integers_as_integers(Json& value) {
     }
 }
 
-
 std::optional<std::uint64_t> json_unsigned(const Json& object, const char* key) {
     const auto it = object.find(key);
     if (it == object.end() || !it->is_number_unsigned()) return std::nullopt;
     return it->get<std::uint64_t>();
 }
-
 
 // ---- URIs ----------------------------------------------------------------------------------------
 
@@ -157,7 +147,6 @@ std::optional<std::vector<std::uint8_t>> decode_base64(std::string_view text) {
     return out;
 }
 
-
 // "http:", "file:", "C:" ... (RFC 3986: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) ":").
 std::optional<std::string> uri_scheme(std::string_view uri) {
     if (uri.empty() || !std::isalpha(static_cast<unsigned char>(uri[0]))) return std::nullopt;
@@ -168,7 +157,6 @@ std::optional<std::string> uri_scheme(std::string_view uri) {
     }
     return std::nullopt;
 }
-
 
 std::optional<std::string> percent_decode(std::string_view uri) {
     auto hex = [](char c) -> int {
@@ -192,7 +180,6 @@ std::optional<std::string> percent_decode(std::string_view uri) {
     return out;
 }
 
-
 bool inside_folder(const fs::path& file, const fs::path& folder) {
     auto f = file.begin();
     for (auto d = folder.begin(); d != folder.end(); ++d, ++f) {
@@ -201,7 +188,6 @@ bool inside_folder(const fs::path& file, const fs::path& folder) {
     }
     return true;
 }
-
 
 // Where a relative URI points inside `folder` (canonical), or why it may not be followed. Shared by
 // the buffers, the images and the file-system callbacks tinygltf is given.
@@ -278,7 +264,6 @@ std::optional<fs::path> resolve_relative(const std::string& uri, const fs::path&
     return real;
 }
 
-
 std::optional<std::vector<std::uint8_t>> read_whole_file(const fs::path& file, std::uint64_t max_bytes,
                                                          std::string& problem) {
     std::error_code error;
@@ -301,16 +286,13 @@ std::optional<std::vector<std::uint8_t>> read_whole_file(const fs::path& file, s
     return bytes;
 }
 
-
 std::string hook_expand(const std::string& path, void*) { return path; }
-
 
 bool hook_exists(const std::string& path, void* user) {
     const auto* hooks = static_cast<const FileHooks*>(user);
     std::string problem;
     return resolve_relative(path, hooks->folder, problem).has_value();
 }
-
 
 bool hook_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     const auto* hooks = static_cast<const FileHooks*>(user);
@@ -326,12 +308,10 @@ bool hook_read(std::vector<unsigned char>* out, std::string* err, const std::str
     return true;
 }
 
-
 bool hook_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
     if (err) *err += "the loader never writes files";
     return false;
 }
-
 
 // Images are taken out of the document too; should tinygltf ever decode one, it goes through
 // decode_image and its limits, not a decoder of tinygltf's own.
@@ -353,7 +333,6 @@ bool hook_image(tinygltf::Image* image, const int index, std::string* err, std::
     }
 }
 
-
 // ---- tinygltf::Value helpers (extras and extensions) ---------------------------------------------
 
 const tinygltf::Value* member(const tinygltf::Value& object, const std::string& key) {
@@ -361,12 +340,10 @@ const tinygltf::Value* member(const tinygltf::Value& object, const std::string& 
     return &object.Get(key);
 }
 
-
 const tinygltf::Value* extension(const tinygltf::ExtensionMap& extensions, const std::string& name) {
     const auto it = extensions.find(name);
     return it == extensions.end() ? nullptr : &it->second;
 }
-
 
 std::optional<double> number(const tinygltf::Value* value) {
     if (!value || !value->IsNumber()) return std::nullopt;
@@ -375,13 +352,11 @@ std::optional<double> number(const tinygltf::Value* value) {
     return d;
 }
 
-
 std::optional<std::int64_t> integer(const tinygltf::Value* value) {
     const auto d = number(value);
     if (!d || std::floor(*d) != *d || std::fabs(*d) > 2147483647.0) return std::nullopt;
     return static_cast<std::int64_t>(*d);
 }
-
 
 std::optional<glm::vec3> vec3(const tinygltf::Value* value) {
     if (!value || !value->IsArray() || value->ArrayLen() != 3) return std::nullopt;
@@ -394,11 +369,9 @@ std::optional<glm::vec3> vec3(const tinygltf::Value* value) {
     return out;
 }
 
-
 bool finite(std::span<const double> values) {
     return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }
-
 
 // ---- accessors -----------------------------------------------------------------------------------
 
@@ -417,7 +390,6 @@ std::uint32_t component_size(int component_type) {
             return 0; // INT and DOUBLE are not glTF accessor types
     }
 }
-
 
 std::uint32_t component_count(int type) {
     switch (type) {
@@ -440,7 +412,6 @@ std::uint32_t component_count(int type) {
     }
 }
 
-
 const char* type_name(int type) {
     switch (type) {
         case TINYGLTF_TYPE_SCALAR:
@@ -461,7 +432,6 @@ const char* type_name(int type) {
             return "?";
     }
 }
-
 
 // One component as a float, normalized integers mapped to [0,1] / [-1,1] as the spec says.
 float read_component(const std::uint8_t* p, int component_type, bool normalized) {
@@ -496,7 +466,6 @@ float read_component(const std::uint8_t* p, int component_type, bool normalized)
             return 0.0f;
     }
 }
-
 
 std::uint32_t read_unsigned(const std::uint8_t* p, std::uint32_t size) {
     if (size == 1) return p[0];

@@ -38,7 +38,7 @@ TextureWrap Reader::wrap_mode(int mode) {
 }
 
 void Reader::use_texture(int index, int tex_coord, const tinygltf::ExtensionMap& extensions, bool srgb,
-                     const std::string& who) {
+                         const std::string& who) {
     if (index == -1) return;
     if (index < 0 || static_cast<std::size_t>(index) >= model_.textures.size()) {
         fail(who + ": texture " + str(index) + " does not exist");
@@ -143,12 +143,12 @@ void Reader::load_materials() {
         const std::string who = "material " + str(std::uint64_t{i});
         const tinygltf::TextureInfo& base = source.pbrMetallicRoughness.baseColorTexture;
         use_texture(base.index, base.texCoord, base.extensions, true, who + " baseColorTexture");
-        use_texture(source.normalTexture.index, source.normalTexture.texCoord, source.normalTexture.extensions,
-                    false, who + " normalTexture");
-        use_texture(source.occlusionTexture.index, source.occlusionTexture.texCoord,
-                    source.occlusionTexture.extensions, false, who + " occlusionTexture");
-        use_texture(source.emissiveTexture.index, source.emissiveTexture.texCoord,
-                    source.emissiveTexture.extensions, true, who + " emissiveTexture");
+        use_texture(source.normalTexture.index, source.normalTexture.texCoord, source.normalTexture.extensions, false,
+                    who + " normalTexture");
+        use_texture(source.occlusionTexture.index, source.occlusionTexture.texCoord, source.occlusionTexture.extensions,
+                    false, who + " occlusionTexture");
+        use_texture(source.emissiveTexture.index, source.emissiveTexture.texCoord, source.emissiveTexture.extensions,
+                    true, who + " emissiveTexture");
         if (source.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0) {
             note("metallicRoughnessTexture is not used (scene::Material has no metallic/roughness map)");
         }
@@ -163,8 +163,8 @@ void Reader::load_materials() {
         if (pbr.baseColorFactor.size() != 4 || !finite(pbr.baseColorFactor)) {
             fail(who + ": baseColorFactor must be 4 numbers");
         }
-        material.albedo = glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2],
-                                    pbr.baseColorFactor[3]);
+        material.albedo =
+            glm::vec4(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2], pbr.baseColorFactor[3]);
         material.albedo_texture = texture_handle(pbr.baseColorTexture.index, true);
         const double metallic = pbr.metallicFactor, roughness = pbr.roughnessFactor;
         if (!std::isfinite(metallic) || !std::isfinite(roughness)) {
@@ -180,8 +180,7 @@ void Reader::load_materials() {
             if (source.emissiveFactor.size() != 3 || !finite(source.emissiveFactor)) {
                 fail(who + ": emissiveFactor must be 3 numbers");
             }
-            material.emission =
-                glm::vec3(source.emissiveFactor[0], source.emissiveFactor[1], source.emissiveFactor[2]);
+            material.emission = glm::vec3(source.emissiveFactor[0], source.emissiveFactor[1], source.emissiveFactor[2]);
         }
         if (const tinygltf::Value* strength = extension(source.extensions, "KHR_materials_emissive_strength")) {
             const tinygltf::Value* value = member(*strength, "emissiveStrength");

@@ -74,7 +74,7 @@ std::optional<int> Reader::attribute_index(const tinygltf::Primitive& primitive,
 }
 
 void Reader::read_plain_attributes(const tinygltf::Primitive& primitive, const std::string& where, Streams& streams,
-                               const std::set<std::string>& skip) {
+                                   const std::set<std::string>& skip) {
     struct Wanted {
         const char* semantic;
         int type;
@@ -106,15 +106,16 @@ Streams Reader::read_streams(const tinygltf::Primitive& primitive, const std::st
         for (std::size_t i = 0; i < streams.indices.size(); ++i) {
             if (streams.indices[i] >= streams.vertex_count) {
                 fail(data.label + ": element " + str(std::uint64_t{i}) + " is vertex " +
-                     str(std::uint64_t{streams.indices[i]}) + ", but the primitive has " +
-                     str(streams.vertex_count) + " vertices");
+                     str(std::uint64_t{streams.indices[i]}) + ", but the primitive has " + str(streams.vertex_count) +
+                     " vertices");
             }
         }
     }
     return streams;
 }
 
-Streams Reader::read_draco(const tinygltf::Primitive& primitive, const tinygltf::Value& draco, const std::string& where) {
+Streams Reader::read_draco(const tinygltf::Primitive& primitive, const tinygltf::Value& draco,
+                           const std::string& where) {
     const std::string label = where + ": KHR_draco_mesh_compression";
     if (!draco.IsObject()) fail(label + " is not an object");
     const auto view = integer(member(draco, "bufferView"));
@@ -186,8 +187,7 @@ Streams Reader::read_draco(const tinygltf::Primitive& primitive, const tinygltf:
         const draco::PointAttribute& source = *found->second;
         if (source.num_components() != data.components) {
             fail(label + ": " + w.semantic + " has " + str(int{source.num_components()}) +
-                 " components in the Draco data, but " + data.label + " has " +
-                 str(std::uint64_t{data.components}));
+                 " components in the Draco data, but " + data.label + " has " + str(std::uint64_t{data.components}));
         }
         std::vector<float>& out = *w.out;
         out.assign(static_cast<std::size_t>(streams.vertex_count) * data.components, 0.0f);
@@ -208,8 +208,8 @@ Streams Reader::read_draco(const tinygltf::Primitive& primitive, const tinygltf:
 
     const std::uint64_t corners = std::uint64_t{mesh->num_faces()} * 3;
     if (indices && indices->count != corners) {
-        fail(label + ": the Draco data has " + str(std::uint64_t{mesh->num_faces()}) + " triangles (" +
-             str(corners) + " indices), but " + indices->label + " says " + str(indices->count));
+        fail(label + ": the Draco data has " + str(std::uint64_t{mesh->num_faces()}) + " triangles (" + str(corners) +
+             " indices), but " + indices->label + " says " + str(indices->count));
     }
     check_vertex_room(corners, sizeof(std::uint32_t), label);
     streams.indices.resize(static_cast<std::size_t>(corners));
@@ -270,9 +270,8 @@ MeshData Reader::build_mesh(Streams streams, int mode, const std::string& where)
         Vertex v{};
         v.position = {streams.positions[i * 3], streams.positions[i * 3 + 1], streams.positions[i * 3 + 2]};
         if (has_normals) {
-            v.normal =
-                safe_normalize({streams.normals[i * 3], streams.normals[i * 3 + 1], streams.normals[i * 3 + 2]},
-                               glm::vec3(0, 1, 0));
+            v.normal = safe_normalize({streams.normals[i * 3], streams.normals[i * 3 + 1], streams.normals[i * 3 + 2]},
+                                      glm::vec3(0, 1, 0));
         }
         if (has_uvs) v.uv = {streams.uvs[i * 2], streams.uvs[i * 2 + 1]};
         return v;
@@ -286,8 +285,7 @@ MeshData Reader::build_mesh(Streams streams, int mode, const std::string& where)
         charge_vertex_bytes(triangles.size() * sizeof(Vertex), where);
         mesh.vertices.reserve(triangles.size());
         for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-            Vertex a = make_vertex(triangles[t]), b = make_vertex(triangles[t + 1]),
-                   c = make_vertex(triangles[t + 2]);
+            Vertex a = make_vertex(triangles[t]), b = make_vertex(triangles[t + 1]), c = make_vertex(triangles[t + 2]);
             const glm::vec3 n =
                 safe_normalize(glm::cross(b.position - a.position, c.position - a.position), glm::vec3(0, 1, 0));
             a.normal = b.normal = c.normal = n;

@@ -37,8 +37,7 @@ void Reader::load_cameras_and_lights() {
             const tinygltf::OrthographicCamera& o = source.orthographic;
             if (!(o.ymag != 0.0 && std::isfinite(o.ymag))) fail(who + ": ymag must be a non-zero number");
             if (!(o.znear >= 0.0 && o.zfar > o.znear && std::isfinite(o.zfar))) {
-                fail(who + ": znear " + str(o.znear) + " and zfar " + str(o.zfar) +
-                     " must satisfy 0 <= znear < zfar");
+                fail(who + ": znear " + str(o.znear) + " and zfar " + str(o.zfar) + " must satisfy 0 <= znear < zfar");
             }
             camera.orthographic = true;
             camera.ortho_size = static_cast<float>(std::fabs(o.ymag));
@@ -106,8 +105,7 @@ void Reader::decompose(const std::vector<double>& m, NodeAsset& node, bool& exac
     if (glm::dot(glm::cross(c0, c1), c2) < 0.0f) scale.x = -scale.x;
     const glm::mat3 rotation(c0 / scale.x, c1 / scale.y, c2 / scale.z);
     // A sheared matrix has no exact TRS form.
-    const float shear = std::fabs(glm::dot(rotation[0], rotation[1])) +
-                        std::fabs(glm::dot(rotation[0], rotation[2])) +
+    const float shear = std::fabs(glm::dot(rotation[0], rotation[1])) + std::fabs(glm::dot(rotation[0], rotation[2])) +
                         std::fabs(glm::dot(rotation[1], rotation[2]));
     if (shear > 1e-3f) exact = false;
     node.scale = scale;
@@ -195,8 +193,7 @@ void Reader::find_loops() const {
             const int child = children[next++];
             if (state[child] == 1) {
                 std::string chain;
-                auto it =
-                    std::find_if(walk.begin(), walk.end(), [&](const auto& step) { return step.first == child; });
+                auto it = std::find_if(walk.begin(), walk.end(), [&](const auto& step) { return step.first == child; });
                 for (; it != walk.end(); ++it) chain += "node " + str(it->first) + " -> ";
                 fail("node loop: " + chain + "node " + str(child) + " (each is the parent of the next)");
             }
@@ -302,7 +299,7 @@ scene::ReflectionProbe Reader::read_probe(const tinygltf::Value& value, const st
 }
 
 void Reader::apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient,
-                           float& intensity) {
+                               float& intensity) {
     if (!extras.IsObject()) return;
     if (const tinygltf::Value* v = member(extras, "ambient")) {
         const auto colour = vec3(v);

@@ -13,8 +13,12 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
 #include <limits>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <optional>
 #include <set>
@@ -23,13 +27,9 @@
 #include <string_view>
 #include <tuple>
 #include <utility>
-#include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
-#include <glm/mat3x3.hpp>
-#include <nlohmann/json.hpp>
 
-// tinygltf's implementation is compiled in gltf_loader.cpp and nowhere else. It parses the document's structure (accessors, views,
-// meshes, materials, nodes, ...); the bytes that come from outside the JSON (buffers and images) are
+// tinygltf's implementation is compiled in gltf_loader.cpp and nowhere else. It parses the document's structure
+// (accessors, views, meshes, materials, nodes, ...); the bytes that come from outside the JSON (buffers and images) are
 // read by these files instead, because tinygltf's own paths for them trust their input: its GLB reader
 // lets the BIN chunk run 8 bytes past the file, it hands an image callback a pointer at an unchecked
 // bufferView offset, and it refuses valid files (a .gltf buffer without a uri, integers written as
@@ -56,7 +56,6 @@ using geometry::generate_tangents;
 using geometry::MeshData;
 using geometry::safe_normalize;
 using geometry::Vertex;
-
 
 inline constexpr std::uint32_t kGlbMagic = 0x46546C67; // "glTF"
 inline constexpr std::uint32_t kChunkJson = 0x4E4F534A;
@@ -351,8 +350,7 @@ private:
 
     // ---- environment -----------------------------------------------------------------------------
 
-    void apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient,
-                           float& intensity);
+    void apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient, float& intensity);
 
     void load_environment();
 
