@@ -138,8 +138,6 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     backend_options.width = options.width;
     backend_options.height = options.height;
     backend_options.vsync = options.vsync;
-    backend_options.debug_view = settings.view;
-    backend_options.fxaa = settings.fxaa;
     engine::vulkan::Backend backend(backend_options);
     // Windowed runs watch the GLSL sources: a saved shader is swapped in on the next frame.
     std::string shown_reload_error;
@@ -260,13 +258,13 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             window->wait_events(); // minimised: wait instead of spinning
             continue;
         }
-        backend.set_debug_view(settings.view);
-        backend.set_fxaa(settings.fxaa);
         request.camera = world->camera;
         request.environment = world->environment;
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
         request.view = engine::render::resolve_view_settings(
             quality, world->registry.get<engine::scene::Camera>(world->camera), make_overrides(settings));
+        request.view.debug_view = settings.view; // view settings the plan carries to the backend
+        request.view.fxaa = settings.fxaa;
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
         now = {plan.path, plan.hdr, request.view.deferred_reflections};
         const double plan_ms = ms_since(started);
@@ -342,7 +340,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         context.gbuffer_targets = gbuffer.targets;
         context.gbuffer_bits_per_pixel = gbuffer.bits_per_pixel;
     }
-    context.view = std::string(engine::vulkan::debug_view_name(settings.view));
+    context.view = std::string(engine::render::debug_view_name(settings.view));
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();

@@ -9,9 +9,9 @@ namespace game {
 namespace {
 
 using engine::platform::Key;
+using engine::render::DebugView;
 using engine::render::DeferredReflections;
 using engine::render::RenderingPath;
-using engine::vulkan::DebugView;
 
 std::string_view path_choice_name(PathChoice path) {
     switch (path) {
@@ -40,7 +40,7 @@ DemoSettings settings_from(const DemoOptions& options) {
     s.hdr = options.hdr;
     s.msaa = options.msaa;
     s.pixel_lights = options.pixel_lights;
-    const std::optional<DebugView> view = engine::vulkan::parse_debug_view(options.view);
+    const std::optional<DebugView> view = engine::render::parse_debug_view(options.view);
     if (!view)
         throw engine::Error("--view " + options.view,
                             "not a view (shaded, albedo, specular, smoothness, "
@@ -93,17 +93,17 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             break;
         case ActionKind::CycleView: {
             // Only the scene view modes cycle; from a raw target view the cycle starts over.
-            const int next = (static_cast<int>(settings.view) + 1) % engine::vulkan::kSceneViewCount;
+            const int next = (static_cast<int>(settings.view) + 1) % engine::render::kSceneViewCount;
             settings.view =
-                static_cast<DebugView>(static_cast<int>(settings.view) >= engine::vulkan::kSceneViewCount ? 0 : next);
-            effect.summary = "view " + std::string(engine::vulkan::debug_view_name(settings.view));
+                static_cast<DebugView>(static_cast<int>(settings.view) >= engine::render::kSceneViewCount ? 0 : next);
+            effect.summary = "view " + std::string(engine::render::debug_view_name(settings.view));
             break;
         }
         case ActionKind::SetView:
             require(action.value >= 0 && action.value <= static_cast<int>(DebugView::Rt3Alpha), what,
                     "view value " + std::to_string(action.value));
             settings.view = static_cast<DebugView>(action.value);
-            effect.summary = "view " + std::string(engine::vulkan::debug_view_name(settings.view));
+            effect.summary = "view " + std::string(engine::render::debug_view_name(settings.view));
             break;
         case ActionKind::SetMsaa:
             require(

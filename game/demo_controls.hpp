@@ -25,7 +25,7 @@ struct DemoSettings {
     std::optional<engine::render::DeferredReflections> reflections;
     int msaa = 0;         // forward MSAA samples
     int pixel_lights = 0; // forward per-pixel lights
-    engine::vulkan::DebugView view = engine::vulkan::DebugView::Shaded;
+    engine::render::DebugView view = engine::render::DebugView::Shaded;
     bool fxaa = false;
     bool panel = true; // the ImGui panel (window runs only)
 };

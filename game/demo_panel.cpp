@@ -11,9 +11,9 @@
 namespace game {
 namespace {
 
+using engine::render::DebugView;
 using engine::render::DeferredReflections;
 using engine::render::RenderingPath;
-using engine::vulkan::DebugView;
 
 // Shader hot reload (Backend::watch_shaders, windowed runs): how many swaps so far, glslang's
 // message when the last attempt failed (the last good pipelines stay), what the last swap changed.
@@ -95,11 +95,11 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
     if (ImGui::SliderInt("pixel lights (0: tier's)", &pixel_lights, 0, 16)) {
         out.push_back({ActionKind::SetPixelLights, pixel_lights});
     }
-    const std::string view_now(engine::vulkan::debug_view_name(s.view));
+    const std::string view_now(engine::render::debug_view_name(s.view));
     if (ImGui::BeginCombo("view (deferred)", view_now.c_str())) {
-        for (int v = 0; v < engine::vulkan::kSceneViewCount; ++v) {
+        for (int v = 0; v < engine::render::kSceneViewCount; ++v) {
             const DebugView view = static_cast<DebugView>(v);
-            const std::string name(engine::vulkan::debug_view_name(view));
+            const std::string name(engine::render::debug_view_name(view));
             if (ImGui::Selectable(name.c_str(), view == s.view)) out.push_back({ActionKind::SetView, v});
         }
         ImGui::EndCombo();
@@ -193,7 +193,7 @@ void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Acti
               {ActionKind::SetView, static_cast<int>(DebugView::Shaded)});
         for (const bool alpha : {false, true}) {
             for (int target = 0; target < 4; ++target) {
-                const DebugView view = engine::vulkan::gbuffer_target_view(target, alpha);
+                const DebugView view = engine::render::gbuffer_target_view(target, alpha);
                 const std::string label = "RT" + std::to_string(target) + (alpha ? " A" : " RGB");
                 if (target > 0) ImGui::SameLine();
                 radio(label.c_str(), frame.settings->view == view, out, {ActionKind::SetView, static_cast<int>(view)});

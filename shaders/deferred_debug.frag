@@ -8,7 +8,7 @@
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
 
-// engine::vulkan::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
+// engine::render::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
 // 7 light overdraw, then 8..15 the raw targets for the frame debugger: RT0 rgb, RT0 a, ... RT3 a.
 layout(constant_id = 0) const uint VIEW = 1u;
 layout(constant_id = 1) const bool LDR_ENCODED = false;

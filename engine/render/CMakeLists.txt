@@ -1,5 +1,6 @@
 add_library(engine_render
   frame_plan.cpp
+  debug_view.cpp
   frame_planner.cpp
   render_data.cpp
   extract.cpp

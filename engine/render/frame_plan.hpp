@@ -13,6 +13,7 @@
 #include <glm/vec4.hpp>
 
 #include "engine/geometry/mesh_data.hpp"
+#include "engine/render/debug_view.hpp"
 
 namespace engine::render {
 
@@ -187,6 +188,11 @@ struct FramePlan {
     std::string path_fallback_reason; // empty unless the requested path could not be used
     int tier = 3;
     int msaa_samples = 1;
+    // The view's settings the backend honours: the deferred debug view and FXAA (the deferred
+    // path's anti-aliasing, in HDR one pass with the resolve). Forward frames show the shaded image
+    // and have MSAA instead.
+    DebugView debug_view = DebugView::Shaded;
+    bool fxaa = false;
     FrameStats stats;
     FrameConstants constants{};
     // The renderables' objects first (index = the view's renderable index, culled ones included),

@@ -221,6 +221,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.path_fallback_reason = request.view.fallback_reason;
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
+    out.debug_view = request.view.debug_view;
+    out.fxaa = request.view.fxaa;
     out.stats = FrameStats{};
     out.instances.clear();
     out.materials.clear();

@@ -85,6 +85,9 @@ struct ViewSettings {
     bool probe_box_projection = true;
     bool probe_blending = true;
     int brdf = 1;
+    // Not tier settings: what the view shows (the scene view's draw mode) and its post AA.
+    DebugView debug_view = DebugView::Shaded;
+    bool fxaa = false;
 };
 
 // Priority: overrides, then the camera's own path/HDR, then the tier. Deferred falls back to forward

@@ -100,7 +100,7 @@ VkSampler make_sampler(VkDevice device, VkFilter filter) {
 
 } // namespace
 
-Backend::Impl::Impl(const BackendOptions& opts) : options(opts), debug_view(opts.debug_view), fxaa(opts.fxaa) {
+Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
     shaders = ShaderStore(shader_dir);
     headless_extent = {opts.width, opts.height};
@@ -706,6 +706,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     if (deferred && !deferred_unsupported.empty()) {
         throw Error("backend: a deferred frame plan on a device that cannot run it: " + deferred_unsupported);
     }
+    debug_view = plan.debug_view;
+    fxaa = plan.fxaa;
     ensure_targets(extent, deferred);
     upload_plan_data(frame, plan);
     write_descriptors(frame, plan);
@@ -887,50 +889,6 @@ void Backend::begin_ui_frame() {
     impl_->ui->new_frame();
 }
 
-void Backend::set_debug_view(DebugView view) { impl_->debug_view = view; }
-DebugView Backend::debug_view() const { return impl_->debug_view; }
-void Backend::set_fxaa(bool enabled) { impl_->fxaa = enabled; }
-bool Backend::fxaa() const { return impl_->fxaa; }
-
-namespace {
-constexpr std::array<std::pair<DebugView, std::string_view>, 16> kDebugViewNames = {{
-    {DebugView::Shaded, "shaded"},
-    {DebugView::Albedo, "albedo"},
-    {DebugView::Specular, "specular"},
-    {DebugView::Smoothness, "smoothness"},
-    {DebugView::Normal, "normal"},
-    {DebugView::Emission, "emission"},
-    {DebugView::Depth, "depth"},
-    {DebugView::LightOverdraw, "light-overdraw"},
-    {DebugView::Rt0Rgb, "rt0"},
-    {DebugView::Rt0Alpha, "rt0-alpha"},
-    {DebugView::Rt1Rgb, "rt1"},
-    {DebugView::Rt1Alpha, "rt1-alpha"},
-    {DebugView::Rt2Rgb, "rt2"},
-    {DebugView::Rt2Alpha, "rt2-alpha"},
-    {DebugView::Rt3Rgb, "rt3"},
-    {DebugView::Rt3Alpha, "rt3-alpha"},
-}};
-} // namespace
-
-DebugView gbuffer_target_view(int target, bool alpha) {
-    const int clamped = target < 0 ? 0 : (target > 3 ? 3 : target);
-    return static_cast<DebugView>(static_cast<int>(DebugView::Rt0Rgb) + 2 * clamped + (alpha ? 1 : 0));
-}
-
-std::string_view debug_view_name(DebugView view) {
-    for (const auto& [v, name] : kDebugViewNames) {
-        if (v == view) return name;
-    }
-    return "shaded";
-}
-
-std::optional<DebugView> parse_debug_view(std::string_view name) {
-    for (const auto& [v, n] : kDebugViewNames) {
-        if (n == name) return v;
-    }
-    return std::nullopt;
-}
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }

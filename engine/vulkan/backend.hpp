@@ -24,36 +24,8 @@ namespace engine::vulkan {
 
 using assets::RgbaImage;
 
-// What a deferred frame shows: the shaded image, or one G-buffer target made visible (Unity's
-// scene view draw modes). Forward frames have no G-buffer and always show the shaded image.
-enum class DebugView : std::uint8_t {
-    Shaded,
-    Albedo,        // RT0 rgb: diffuse colour
-    Specular,      // RT1 rgb: specular colour
-    Smoothness,    // RT1 a, as grey
-    Normal,        // RT2 rgb: world normal * 0.5 + 0.5
-    Emission,      // RT3 before the lights: emission + ambient (decoded in LDR)
-    Depth,         // distance from the camera: near is bright, background black
-    LightOverdraw, // how many lights shaded each pixel: black none, blue 1 ... red 8 or more
-    // One G-buffer target as stored, after the lights (the frame debugger's target view): RT0..RT3,
-    // colour or alpha as grey. RT3 in LDR holds exp2(-light), so it looks inverted.
-    Rt0Rgb,
-    Rt0Alpha,
-    Rt1Rgb,
-    Rt1Alpha,
-    Rt2Rgb,
-    Rt2Alpha,
-    Rt3Rgb,
-    Rt3Alpha,
-};
-// The views V cycles through (Shaded .. LightOverdraw); the RT views follow them.
-inline constexpr int kSceneViewCount = 8;
-// The target view of RT `target` (0..3), colour or alpha.
-DebugView gbuffer_target_view(int target, bool alpha);
-// The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw,
-// then rt0, rt0-alpha, ... rt3-alpha.
-std::string_view debug_view_name(DebugView view);
-std::optional<DebugView> parse_debug_view(std::string_view name);
+// The debug view and FXAA are the frame plan's view settings (engine/render/debug_view.hpp).
+using render::DebugView;
 
 // The deferred path's G-buffer as the report shows it: RT0..RT3 then depth/stencil, as Vulkan format
 // names without the VK_FORMAT_ prefix, and the bits per pixel of all five together.
@@ -69,9 +41,7 @@ struct BackendOptions {
     std::uint32_t width = 1280;         // headless output size; a window uses its framebuffer size
     std::uint32_t height = 720;
     bool vsync = true;
-    std::string shader_dir;                   // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
-    DebugView debug_view = DebugView::Shaded; // see set_debug_view()
-    bool fxaa = false;                        // see set_fxaa()
+    std::string shader_dir; // empty = the build's shader folder (or $ENGINE_SHADER_DIR)
     // Validation errors are also counted here (null: only inside the backend). The counter outlives
     // the Backend, so a test can read the errors reported while it is destroyed: the validation
     // layer's object tracker reports every object still alive at vkDestroyDevice as an error.
@@ -157,14 +127,6 @@ public:
     render::DeviceCaps device_caps() const;
     // The G-buffer a deferred frame with this HDR setting renders into (on this device).
     GBufferInfo gbuffer_info(bool hdr) const;
-    // Takes effect from the next frame; only deferred frames have targets to show.
-    void set_debug_view(DebugView view);
-    DebugView debug_view() const;
-    // FXAA as the deferred path's post pass (deferred has no MSAA): from the next deferred frame
-    // on, the output is anti-aliased (in HDR the resolve and FXAA are one pass). Forward frames
-    // ignore it.
-    void set_fxaa(bool enabled);
-    bool fxaa() const;
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();

@@ -137,6 +137,7 @@ struct Backend::Impl {
     std::unique_ptr<Context> context;
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
+    // The frame being recorded's view settings, copied from its plan by render().
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can

@@ -10,9 +10,9 @@ namespace game {
 namespace {
 
 using engine::platform::Key;
+using engine::render::DebugView;
 using engine::render::DeferredReflections;
 using engine::render::RenderingPath;
-using engine::vulkan::DebugView;
 
 Effect press(DemoSettings& settings, Key key, const FrameState& now = {}) {
     const std::optional<Action> action = key_action(key);
@@ -67,7 +67,7 @@ TEST(DemoControls, RTogglesDeferredReflectionsOnTheActiveTier) {
 TEST(DemoControls, VCyclesTheSceneViewsAndWraps) {
     DemoSettings settings;
     std::vector<DebugView> seen;
-    for (int i = 0; i < engine::vulkan::kSceneViewCount; ++i) {
+    for (int i = 0; i < engine::render::kSceneViewCount; ++i) {
         press(settings, Key::V);
         seen.push_back(settings.view);
     }

@@ -54,16 +54,16 @@ TEST(DemoSwitch, AFileThatDoesNotLoadIsReportedAndTheRunGoesOn) {
 TEST(DemoSwitch, TargetViewsShowEachGBufferTarget) {
     // The frame debugger's RT views: each target's colour differs from the shaded image and from
     // the other targets, and its alpha from its colour.
-    const auto render_view = [](engine::vulkan::DebugView view) {
+    const auto render_view = [](engine::render::DebugView view) {
         const DemoRun run = run_demo(headless("demo", 1), {{0, {ActionKind::SetView, static_cast<int>(view)}}});
         EXPECT_EQ(run.validation_errors, 0u);
-        EXPECT_EQ(run.report["view"], std::string(engine::vulkan::debug_view_name(view)));
+        EXPECT_EQ(run.report["view"], std::string(engine::render::debug_view_name(view)));
         return run.image.pixels;
     };
     std::vector<std::vector<std::uint8_t>> colours = {run_demo(headless("demo", 1)).image.pixels};
     for (int target = 0; target < 4; ++target) {
-        const std::vector<std::uint8_t> colour = render_view(engine::vulkan::gbuffer_target_view(target, false));
-        const std::vector<std::uint8_t> alpha = render_view(engine::vulkan::gbuffer_target_view(target, true));
+        const std::vector<std::uint8_t> colour = render_view(engine::render::gbuffer_target_view(target, false));
+        const std::vector<std::uint8_t> alpha = render_view(engine::render::gbuffer_target_view(target, true));
         for (const auto& earlier : colours) EXPECT_FALSE(colour == earlier) << "RT" << target;
         EXPECT_FALSE(alpha == colour) << "RT" << target;
         colours.push_back(colour);

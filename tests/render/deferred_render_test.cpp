@@ -26,10 +26,10 @@
 namespace {
 
 using engine::assets::RgbaImage;
+using engine::render::DebugView;
 using engine::render::FramePlan;
 using engine::render::PassId;
 using engine::render::RenderingPath;
-using engine::vulkan::DebugView;
 
 // The parity bar: forward and deferred differ by at most 2/255 (HDR) or 4/255 (LDR, whose
 // light buffer is exp2-encoded in 10 bits) on at least 99.9% of the pixels.
@@ -300,6 +300,12 @@ struct FloatingVolumes {
     }
 };
 
+// The plan with another deferred debug view (a view setting the plan carries to the backend).
+FramePlan with_view(FramePlan plan, DebugView view) {
+    plan.debug_view = view;
+    return plan;
+}
+
 RgbaImage render(engine::vulkan::Backend& backend, const FramePlan& plan) {
     backend.render(plan, {.capture = true});
     return backend.captured();
@@ -315,8 +321,7 @@ TEST(DeferredLightVolumes, StencilShadesOnlyGeometryInsideTheVolumes) {
 
     engine::vulkan::Backend backend(headless(kWidth, kHeight));
     backend.upload_meshes(scene.world.meshes);
-    backend.set_debug_view(DebugView::LightOverdraw);
-    const RgbaImage overdraw = render(backend, plan);
+    const RgbaImage overdraw = render(backend, with_view(plan, DebugView::LightOverdraw));
     write_for_review(overdraw, "deferred_stencil_overdraw");
     // The box inside the volumes is shaded; the wall seen through them and the box in front of
     // them are not (without the stencil marks, back faces at GEQUAL would shade the box in front).
@@ -439,10 +444,10 @@ TEST(DeferredBackend, DescribesItsGBuffer) {
 TEST(DeferredBackend, DebugViewNamesRoundTrip) {
     for (const DebugView view : {DebugView::Shaded, DebugView::Albedo, DebugView::Specular, DebugView::Smoothness,
                                  DebugView::Normal, DebugView::Emission, DebugView::Depth, DebugView::LightOverdraw}) {
-        EXPECT_EQ(engine::vulkan::parse_debug_view(engine::vulkan::debug_view_name(view)), view);
+        EXPECT_EQ(engine::render::parse_debug_view(engine::render::debug_view_name(view)), view);
     }
-    EXPECT_EQ(engine::vulkan::parse_debug_view("light-overdraw"), DebugView::LightOverdraw);
-    EXPECT_FALSE(engine::vulkan::parse_debug_view("banana").has_value());
+    EXPECT_EQ(engine::render::parse_debug_view("light-overdraw"), DebugView::LightOverdraw);
+    EXPECT_FALSE(engine::render::parse_debug_view("banana").has_value());
 }
 
 class DeferredDebugViews : public ::testing::TestWithParam<bool> {};
@@ -466,11 +471,10 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
     };
     for (const DebugView view : {DebugView::Albedo, DebugView::Specular, DebugView::Smoothness, DebugView::Normal,
                                  DebugView::Emission, DebugView::Depth, DebugView::LightOverdraw}) {
-        backend.set_debug_view(view);
-        const RgbaImage image = render(backend, plan);
-        write_for_review(image, std::string("deferred_view_") + std::string(engine::vulkan::debug_view_name(view)) +
+        const RgbaImage image = render(backend, with_view(plan, view));
+        write_for_review(image, std::string("deferred_view_") + std::string(engine::render::debug_view_name(view)) +
                                     (hdr ? "_hdr" : "_ldr"));
-        EXPECT_NE(image.pixels, shaded.pixels) << engine::vulkan::debug_view_name(view);
+        EXPECT_NE(image.pixels, shaded.pixels) << engine::render::debug_view_name(view);
         switch (view) {
             case DebugView::Albedo: // 0.7 * 0.96 (the dielectric's diffuse share), sRGB-encoded
                 EXPECT_NEAR(channel(image, floor, 0), 214, 2);
@@ -497,8 +501,7 @@ TEST_P(DeferredDebugViews, ShowTheGBufferTargets) {
                 break;
         }
     }
-    backend.set_debug_view(DebugView::Shaded);
-    EXPECT_EQ(render(backend, plan).pixels, shaded.pixels);
+    EXPECT_EQ(render(backend, plan).pixels, shaded.pixels) << "the view is the plan's, not the backend's";
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
@@ -551,8 +554,7 @@ TEST_P(DeferredMixedQueues, ForwardOnlyTransparentAndCutoutObjectsLookAsInForwar
     const Pixel cutout_pixel = pixel_of(plan, cutout_box + glm::vec3(0.0f, 0.0f, 0.4f));
     const Pixel wall_pixel = pixel_of(plan, glm::vec3(0.0f, 2.0f, -1.9f));
     EXPECT_NEAR(red(deferred, cutout_pixel), red(deferred, wall_pixel), 12);
-    backend.set_debug_view(DebugView::Albedo);
-    const RgbaImage albedo = render(backend, plan);
+    const RgbaImage albedo = render(backend, with_view(plan, DebugView::Albedo));
     EXPECT_NEAR(red(albedo, forward_pixel), 214, 2); // the wall's 0.7 * 0.96, sRGB-encoded
     EXPECT_NEAR(green(albedo, forward_pixel), 214, 2);
     EXPECT_EQ(backend.validation_errors(), 0u);
@@ -574,8 +576,9 @@ TEST_P(DeferredFxaa, SmoothsEdgesOnly) {
     backend.upload_meshes(world.meshes);
     const FramePlan plan = world.plan(RenderingPath::Deferred, hdr, float(kWidth) / float(kHeight));
     const RgbaImage plain = render(backend, plan);
-    backend.set_fxaa(true);
-    const RgbaImage smoothed = render(backend, plan);
+    FramePlan with_fxaa = plan;
+    with_fxaa.fxaa = true;
+    const RgbaImage smoothed = render(backend, with_fxaa);
     write_for_review(smoothed, std::string("deferred_fxaa_") + (hdr ? "hdr" : "ldr"));
     EXPECT_NE(smoothed.pixels, plain.pixels);
     // Only pixels near edges change: a few percent of a frame with one box on a floor.
@@ -583,8 +586,7 @@ TEST_P(DeferredFxaa, SmoothsEdgesOnly) {
         smoothed, plain, {.max_channel_difference = 1, .max_fraction_off = 0.05}, nullptr);
     EXPECT_TRUE(comparison.passed) << comparison.message;
     EXPECT_EQ(smoothed.pixels[0], plain.pixels[0]); // the sky's corner
-    backend.set_fxaa(false);
-    EXPECT_EQ(render(backend, plan).pixels, plain.pixels);
+    EXPECT_EQ(render(backend, plan).pixels, plain.pixels) << "FXAA is the plan's setting, not the backend's";
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 

@@ -157,11 +157,11 @@ public:
         tier = render::default_tier_settings(settings.tier);
         if (settings.msaa > 0) tier.msaa_samples = settings.msaa;
         tier.deferred_reflections = settings.reflections;
-        backend.set_debug_view(settings.view);
-        backend.set_fxaa(settings.fxaa);
         request_.aspect = float(backend.output_width()) / float(backend.output_height());
         request_.view = render::resolve_view_settings(quality_, world_->registry.get<scene::Camera>(world_->camera),
                                                       {settings.path, settings.hdr});
+        request_.view.debug_view = settings.view;
+        request_.view.fxaa = settings.fxaa;
         planner_.plan(world_->registry, world_->materials, world_->meshes, request_, plan_);
         return plan_;
     }
