@@ -7,8 +7,8 @@
 
 namespace engine::render {
 
-// What a deferred frame shows (a view setting of the frame plan, like FXAA): the shaded image, or one G-buffer target made visible (Unity's
-// scene view draw modes). Forward frames have no G-buffer and always show the shaded image.
+// What a deferred frame shows (a view setting of the frame plan, like FXAA): the shaded image, or one G-buffer target
+// made visible (Unity's scene view draw modes). Forward frames have no G-buffer and always show the shaded image.
 enum class DebugView : std::uint8_t {
     Shaded,
     Albedo,        // RT0 rgb: diffuse colour

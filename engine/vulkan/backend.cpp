@@ -186,8 +186,8 @@ void Backend::Impl::destroy() {
     dummy_texture.reset();
     scene_pipelines.clear();
     deferred_pipelines.clear();
-    post.reset();
-    fxaa_pipeline.reset();
+    post = fxaa_pipeline = nullptr;
+    pipelines.clear();
     vkDestroySampler(device, linear_sampler, nullptr);
     vkDestroySampler(device, nearest_sampler, nullptr);
     vkDestroyDescriptorPool(device, descriptor_pool, nullptr);
@@ -298,7 +298,7 @@ void Backend::Impl::create_pipelines() {
         scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
         scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
     }
-    post = Pipeline(*context, shaders, output_pass_desc("post.frag"));
+    post = &pipelines.get(*context, shaders, output_pass_desc("post.frag"));
 }
 
 PipelineDesc Backend::Impl::output_pass_desc(const char* fragment_shader) const {

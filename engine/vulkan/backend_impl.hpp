@@ -153,10 +153,14 @@ struct Backend::Impl {
     VkSampler nearest_sampler = VK_NULL_HANDLE;
     Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
 
-    std::unordered_map<std::uint32_t, Pipeline> scene_pipelines;    // see scene_pipeline()
-    std::unordered_map<std::uint32_t, Pipeline> deferred_pipelines; // see deferred_pipeline()
-    Pipeline post;
-    Pipeline fxaa_pipeline;
+    // Every pipeline, keyed by its description. The pass families remember, by their own small
+    // keys, which cached pipeline they asked for (so a draw does not build a description); the
+    // pointers stay valid until the cache is cleared, reloads included.
+    PipelineCache pipelines;
+    std::unordered_map<std::uint32_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
+    std::unordered_map<std::uint32_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
+    Pipeline* post = nullptr;                                        // HDR resolve
+    Pipeline* fxaa_pipeline = nullptr;                               // made on first use
 
     std::vector<GpuMesh> meshes;
     GpuMesh light_sphere;                   // render::kLightSphere
@@ -202,10 +206,7 @@ struct Backend::Impl {
     // Every pipeline the backend holds, for hot reload to rebuild the ones a new shader affects.
     template <class Visit>
     void for_each_pipeline(Visit&& visit) {
-        for (auto& [key, pipeline] : scene_pipelines) visit(pipeline);
-        for (auto& [key, pipeline] : deferred_pipelines) visit(pipeline);
-        visit(post);
-        visit(fxaa_pipeline);
+        pipelines.for_each(visit);
     }
 
     // forward_passes.cpp

@@ -139,7 +139,7 @@ void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& 
 
 VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant) {
     const std::uint32_t key = deferred_key(shader, hdr, variant);
-    if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second.handle();
+    if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
 
     const VkFormat light_buffer = hdr ? kHdrColorFormat : kLdrLightFormat;
     const bool overdraw = variant == kIntoOverdraw;
@@ -229,7 +229,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.fragment_constants = {variant, hdr ? 0u : 1u};
             break;
     }
-    return deferred_pipelines.emplace(key, Pipeline(*context, shaders, desc)).first->second.handle();
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    deferred_pipelines.emplace(key, &pipeline);
+    return pipeline.handle();
 }
 
 void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, bool hdr) {
@@ -289,7 +291,7 @@ void Backend::Impl::record_deferred(VkCommandBuffer cmd, const FrameSlot& frame,
     // Without FXAA, LDR draws straight into the output; with it, into ldr_color first.
     record_deferred_forward_phases(recorder, frame, fxaa ? targets.ldr_color : targets.output);
     if (plan.hdr) {
-        record_post(cmd, fxaa ? fxaa_post() : post.handle(), frame.post_set, targets.hdr_color);
+        record_post(cmd, fxaa ? fxaa_post() : post->handle(), frame.post_set, targets.hdr_color);
     } else if (fxaa) {
         record_post(cmd, fxaa_post(), frame.ldr_set, targets.ldr_color);
     }

@@ -26,7 +26,7 @@ SceneBlend blend_for_mode(std::uint32_t material_mode) {
 VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
                                          VkSampleCountFlagBits samples) {
     const std::uint32_t key = pipeline_key(shader, blend, hdr, samples);
-    if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second.handle();
+    if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second->handle();
 
     PipelineDesc desc;
     desc.samples = samples;
@@ -62,7 +62,9 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
                          : blend == SceneBlend::Opaque ? VK_BLEND_FACTOR_ZERO
                                                        : VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
     }
-    return scene_pipelines.emplace(key, Pipeline(*context, shaders, desc)).first->second.handle();
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    scene_pipelines.emplace(key, &pipeline);
+    return pipeline.handle();
 }
 
 VkSampleCountFlagBits Backend::Impl::supported_samples(int requested) const {
@@ -189,12 +191,12 @@ void Backend::Impl::record_forward(VkCommandBuffer cmd, const FrameSlot& frame, 
     scope.reset();
     // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
     // built-in path shows an HDR camera without post-processing.
-    if (has_post) record_post(cmd, post.handle(), frame.post_set, targets.hdr_color);
+    if (has_post) record_post(cmd, post->handle(), frame.post_set, targets.hdr_color);
 }
 
 VkPipeline Backend::Impl::fxaa_post() {
-    if (!fxaa_pipeline.handle()) fxaa_pipeline = Pipeline(*context, shaders, output_pass_desc("fxaa.frag"));
-    return fxaa_pipeline.handle();
+    if (!fxaa_pipeline) fxaa_pipeline = &pipelines.get(*context, shaders, output_pass_desc("fxaa.frag"));
+    return fxaa_pipeline->handle();
 }
 
 void Backend::Impl::record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source) {

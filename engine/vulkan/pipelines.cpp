@@ -3,6 +3,7 @@
 #include <array>
 #include <cstdint>
 #include <fstream>
+#include <functional>
 #include <utility>
 
 #include "engine/geometry/mesh_data.hpp"
@@ -188,6 +189,60 @@ void Pipeline::reset() {
     pipeline_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;
     tally_.release();
+}
+
+namespace {
+
+bool same_stencil(const VkStencilOpState& a, const VkStencilOpState& b) {
+    return a.failOp == b.failOp && a.passOp == b.passOp && a.depthFailOp == b.depthFailOp &&
+           a.compareOp == b.compareOp && a.compareMask == b.compareMask && a.writeMask == b.writeMask &&
+           a.reference == b.reference;
+}
+
+void mix(std::size_t& seed, std::size_t value) { seed ^= value + 0x9e3779b97f4a7c15ull + (seed << 6) + (seed >> 2); }
+
+void mix_stencil(std::size_t& seed, const VkStencilOpState& s) {
+    for (const std::uint32_t v : {std::uint32_t(s.failOp), std::uint32_t(s.passOp), std::uint32_t(s.depthFailOp),
+                                  std::uint32_t(s.compareOp), s.compareMask, s.writeMask, s.reference}) {
+        mix(seed, v);
+    }
+}
+
+} // namespace
+
+bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b) {
+    return a.vertex_shader == b.vertex_shader && a.fragment_shader == b.fragment_shader && a.layout == b.layout &&
+           a.color_formats == b.color_formats && a.depth_format == b.depth_format &&
+           a.stencil_format == b.stencil_format && a.mesh_vertices == b.mesh_vertices && a.cull == b.cull &&
+           a.depth_test == b.depth_test && a.depth_write == b.depth_write && a.depth_compare == b.depth_compare &&
+           a.samples == b.samples && a.blend == b.blend && a.src_color == b.src_color && a.dst_color == b.dst_color &&
+           a.color_write_mask == b.color_write_mask && a.depth_clamp == b.depth_clamp &&
+           a.stencil_test == b.stencil_test && same_stencil(a.stencil_front, b.stencil_front) &&
+           same_stencil(a.stencil_back, b.stencil_back) && a.fragment_constants == b.fragment_constants;
+}
+
+std::size_t hash_pipeline(const PipelineDesc& d) {
+    std::size_t seed = std::hash<std::string>{}(d.vertex_shader);
+    mix(seed, std::hash<std::string>{}(d.fragment_shader));
+    mix(seed, std::hash<VkPipelineLayout>{}(d.layout));
+    for (const VkFormat format : d.color_formats) mix(seed, std::size_t(format));
+    for (const std::size_t v :
+         {std::size_t(d.depth_format), std::size_t(d.stencil_format), std::size_t(d.mesh_vertices), std::size_t(d.cull),
+          std::size_t(d.depth_test), std::size_t(d.depth_write), std::size_t(d.depth_compare), std::size_t(d.samples),
+          std::size_t(d.blend), std::size_t(d.src_color), std::size_t(d.dst_color), std::size_t(d.color_write_mask),
+          std::size_t(d.depth_clamp), std::size_t(d.stencil_test)}) {
+        mix(seed, v);
+    }
+    mix_stencil(seed, d.stencil_front);
+    mix_stencil(seed, d.stencil_back);
+    for (const std::uint32_t c : d.fragment_constants) mix(seed, c);
+    return seed;
+}
+
+Pipeline& PipelineCache::get(Context& context, ShaderStore& shaders, const PipelineDesc& desc) {
+    if (const auto found = pipelines_.find(desc); found != pipelines_.end()) return *found->second;
+    auto pipeline = std::make_unique<Pipeline>(context, shaders, desc);
+    return *pipelines_.emplace(desc, std::move(pipeline)).first->second;
 }
 
 } // namespace engine::vulkan

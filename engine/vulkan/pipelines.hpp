@@ -2,6 +2,7 @@
 // SPIR-V loading and graphics pipelines for dynamic rendering.
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -56,6 +57,10 @@ struct PipelineDesc {
     std::vector<std::uint32_t> fragment_constants;
 };
 
+// Equal descriptions make the same pipeline (every field, the stencil states and constants too).
+bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b);
+std::size_t hash_pipeline(const PipelineDesc& desc);
+
 // Owns a VkPipeline; moved into a RetireQueue when replaced while frames are in flight. It keeps
 // its description, so hot reload can build the same pipeline again from new shader code.
 class Pipeline {
@@ -77,6 +82,30 @@ private:
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     PipelineDesc desc_;
     LiveTally tally_;
+};
+
+// The backend's one owner of pipelines, keyed by their whole description: a pass family asks for
+// the description it needs and gets the pipeline built once. Each pipeline stays at its address
+// until clear(), so callers may remember a pointer to it (hot reload rebuilds it in place, through
+// for_each), and teardown is clear().
+class PipelineCache {
+public:
+    Pipeline& get(Context& context, ShaderStore& shaders, const PipelineDesc& desc);
+    template <class Visit>
+    void for_each(Visit&& visit) {
+        for (auto& [desc, pipeline] : pipelines_) visit(*pipeline);
+    }
+    std::size_t size() const { return pipelines_.size(); }
+    void clear() { pipelines_.clear(); }
+
+private:
+    struct Hash {
+        std::size_t operator()(const PipelineDesc& desc) const { return hash_pipeline(desc); }
+    };
+    struct Equal {
+        bool operator()(const PipelineDesc& a, const PipelineDesc& b) const { return same_pipeline(a, b); }
+    };
+    std::unordered_map<PipelineDesc, std::unique_ptr<Pipeline>, Hash, Equal> pipelines_;
 };
 
 } // namespace engine::vulkan

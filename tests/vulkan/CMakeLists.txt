@@ -35,3 +35,8 @@ add_executable(switching_leak_tests switching_leak_tests.cpp)
 target_link_libraries(switching_leak_tests
   PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
+# The pipeline cache's key (equality and hash of PipelineDesc): no device.
+add_executable(pipeline_cache_tests pipeline_cache_tests.cpp)
+target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan GTest::gtest_main)
+gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
