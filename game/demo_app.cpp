@@ -16,6 +16,7 @@
 #include "demo_panel.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
+#include "engine/render/frame_debugger.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/transform_system.hpp"
@@ -266,6 +267,10 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         request.view.debug_view = settings.view; // view settings the plan carries to the backend
         request.view.fxaa = settings.fxaa;
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
+        // The frame debugger's cut: what is rendered (and reported) is the frame up to that event.
+        if (settings.until_event >= 0) {
+            plan = engine::render::plan_until_event(plan, static_cast<std::size_t>(settings.until_event));
+        }
         now = {plan.path, plan.hdr, request.view.deferred_reflections};
         const double plan_ms = ms_since(started);
 
@@ -340,7 +345,8 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         context.gbuffer_targets = gbuffer.targets;
         context.gbuffer_bits_per_pixel = gbuffer.bits_per_pixel;
     }
-    context.view = std::string(engine::render::debug_view_name(settings.view));
+    context.view = std::string(engine::render::debug_view_name(plan.debug_view));
+    context.until_event = settings.until_event;
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();

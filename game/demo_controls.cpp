@@ -47,6 +47,8 @@ DemoSettings settings_from(const DemoOptions& options) {
                             "normal, emission, depth, light-overdraw)");
     s.view = *view;
     s.fxaa = options.fxaa;
+    if (options.until_event < -1) throw engine::Error("--until-event", "expected an event number (0 or more)");
+    s.until_event = options.until_event;
     return s;
 }
 
@@ -134,6 +136,11 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
         case ActionKind::ToggleFxaa:
             settings.fxaa = !settings.fxaa;
             effect.summary = settings.fxaa ? "fxaa on" : "fxaa off";
+            break;
+        case ActionKind::SetUntilEvent:
+            require(action.value >= -1, what, "an event number below 0");
+            settings.until_event = action.value;
+            effect.summary = action.value < 0 ? "whole frame" : "until event " + std::to_string(action.value);
             break;
         case ActionKind::TogglePanel:
             settings.panel = !settings.panel;

@@ -27,7 +27,8 @@ struct DemoSettings {
     int pixel_lights = 0; // forward per-pixel lights
     engine::render::DebugView view = engine::render::DebugView::Shaded;
     bool fxaa = false;
-    bool panel = true; // the ImGui panel (window runs only)
+    int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
+    bool panel = true;    // the ImGui panel (window runs only)
 };
 
 DemoSettings settings_from(const DemoOptions& options);
@@ -47,6 +48,7 @@ enum class ActionKind : std::uint8_t {
     SetLights,         // value: manylights' point lights
     SetScene,          // text: a built-in scene name or a file
     ToggleFxaa,
+    SetUntilEvent, // value: the last event to render, -1 = the whole frame
     TogglePanel,
     Screenshot,
     Quit,

@@ -26,6 +26,7 @@ struct DemoOptions {
     bool dynamic_batching = true; // Unity's Player setting of the same name
     std::string view = "shaded";  // --view: shaded or a G-buffer debug view (deferred frames)
     bool fxaa = false;            // --fxaa: FXAA post pass in the deferred path
+    int until_event = -1;         // --until-event N: render the frame up to its event N; -1 = all of it
     bool validation = true;
     bool vsync = true;
     std::string device; // substring of the device name; empty = best

@@ -200,6 +200,19 @@ void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Acti
             }
         }
     }
+    // Unity's frame debugger: the frame rendered up to the chosen event (the list shows what was
+    // rendered, so the slider's range is the events of the whole frame, kept from the last one).
+    bool cut = frame.settings->until_event >= 0;
+    if (!cut) state.whole_frame_events = static_cast<int>(plan.draw_call_count());
+    if (ImGui::Checkbox("render up to event", &cut)) {
+        out.push_back({ActionKind::SetUntilEvent, cut ? std::max(0, state.whole_frame_events - 1) : -1});
+    }
+    if (cut && state.whole_frame_events > 0) {
+        int event = frame.settings->until_event;
+        if (ImGui::SliderInt("event", &event, 0, state.whole_frame_events - 1)) {
+            out.push_back({ActionKind::SetUntilEvent, event});
+        }
+    }
     int index = 0;
     for (const engine::render::PassPlan& pass : plan.passes) {
         const std::string header = std::string(engine::render::pass_name(pass.id)) + " (" +

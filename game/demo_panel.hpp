@@ -47,6 +47,7 @@ struct PanelState {
     std::array<char, 512> scene_file{};
     int lights = 32;
     int selected_event = -1;
+    int whole_frame_events = 0; // the events of the last frame rendered whole (the cut's slider range)
     bool show_stats = true;
     bool show_frame_debugger = true;
 };

@@ -59,6 +59,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["msaaSamples"] = plan.msaa_samples;
     report["instancing"] = context.instancing;
     report["view"] = context.view;
+    if (context.until_event >= 0) report["untilEvent"] = context.until_event;
     if (!context.gbuffer_targets.empty()) {
         report["gbuffer"] = {{"targets", context.gbuffer_targets}, {"bitsPerPixel", context.gbuffer_bits_per_pixel}};
     }

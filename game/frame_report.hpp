@@ -22,6 +22,7 @@ struct ReportContext {
     bool validation_enabled = false;
     bool instancing = true;
     std::string view = "shaded";
+    int until_event = -1;                     // the frame debugger's cut; the plan reported is the cut one
     std::vector<std::string> gbuffer_targets; // deferred frames only
     int gbuffer_bits_per_pixel = 0;
     std::vector<double> frame_ms;     // wall time of each frame, GPU work included

@@ -95,6 +95,9 @@ int main(int argc, char** argv) {
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();
+    app.add_option("--until-event", options.until_event,
+                   "Render the frame only up to this event (the report's events, from 0): the frame debugger")
+        ->check(CLI::Range(0, 1 << 30));
     app.add_option("--dynamic-batching", dynamic_batching, "Unity's dynamic batching of small meshes")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();

@@ -1,6 +1,7 @@
 add_library(engine_render
   frame_plan.cpp
   debug_view.cpp
+  frame_debugger.cpp
   frame_planner.cpp
   render_data.cpp
   extract.cpp

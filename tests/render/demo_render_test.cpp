@@ -167,3 +167,66 @@ TEST(DemoReport, HdrCountsThePostPass) {
 
 } // namespace
 } // namespace game
+
+namespace game {
+namespace {
+
+// The frame debugger's "render up to event" on the tutorial's Shadows scene (Unity's batching, so
+// the G-buffer pass has one draw per batch): the last event is the whole frame, and a cut inside
+// the G-buffer pass shows only what was drawn so far.
+DemoRun shadows_until(int event, const char* view) {
+    DemoOptions options = small_headless(false);
+    options.scene = "shadows";
+    options.path = PathChoice::Deferred;
+    options.instancing = false;
+    options.frames = 1;
+    options.until_event = event;
+    options.view = view;
+    return run_demo(options);
+}
+
+// Pixels of the normal target (RT2 as stored) that an object's faces cover: neither the floor's
+// up-facing normal (0.5, 1, 0.5) nor the cleared background.
+std::size_t object_face_pixels(const engine::assets::RgbaImage& image) {
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < image.pixels.size(); p += 4) {
+        const int r = image.pixels[p], g = image.pixels[p + 1], b = image.pixels[p + 2];
+        const bool background = r + g + b == 0;
+        const bool floor = g > 250 && std::abs(r - 128) < 4 && std::abs(b - 128) < 4;
+        count += !background && !floor;
+    }
+    return count;
+}
+
+TEST(FrameDebugger, TheLastEventIsTheWholeFrameAndGBufferEventsShowWhatIsDrawnSoFar) {
+    DemoOptions whole_options = small_headless(false);
+    whole_options.scene = "shadows";
+    whole_options.path = PathChoice::Deferred;
+    whole_options.instancing = false;
+    whole_options.frames = 1;
+    const DemoRun whole = run_demo(whole_options);
+    const int events = whole.report["drawCalls"]["total"].get<int>();
+    const int gbuffer_draws = whole.report["drawCalls"]["byPass"]["gbuffer"].get<int>();
+    ASSERT_GT(gbuffer_draws, 10);
+
+    const DemoRun last = shadows_until(events - 1, "shaded");
+    EXPECT_EQ(last.image.pixels, whole.image.pixels) << "the last event's image is the full frame";
+    EXPECT_EQ(last.report["drawCalls"]["total"].get<int>(), events);
+
+    // The floor is the first G-buffer draw; the objects come one batch at a time after it.
+    std::vector<std::size_t> faces;
+    for (const int event : {1, gbuffer_draws / 2, gbuffer_draws - 1}) {
+        const DemoRun cut = shadows_until(event, "rt2");
+        EXPECT_EQ(cut.validation_errors, 0u);
+        EXPECT_EQ(cut.report["drawCalls"]["byPass"]["gbuffer"].get<int>(), event + 1);
+        EXPECT_EQ(cut.report["drawCalls"]["byPass"]["lights"].get<int>(), 0) << "no light yet";
+        faces.push_back(object_face_pixels(cut.image));
+    }
+    EXPECT_GT(faces[0], 0u);
+    EXPECT_LT(faces[0], faces[1]) << "half the batches cover more than the first";
+    EXPECT_LT(faces[1], faces[2]) << "and all of them more than half";
+    EXPECT_EQ(last.validation_errors + whole.validation_errors, 0u);
+}
+
+} // namespace
+} // namespace game
