@@ -19,7 +19,8 @@ add_library(engine_vulkan
   forward_passes.cpp
   deferred_passes.cpp
   ui_overlay.cpp
-  backend.cpp)
+  backend.cpp
+  presenter.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
   PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_imgui_backends)

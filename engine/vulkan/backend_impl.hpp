@@ -124,6 +124,12 @@ inline constexpr std::uint32_t kDeferredInputCount = 6;
 class DrawRecorder;
 class UiOverlay;
 
+// Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA) and the
+// three deferred input sets.
+inline constexpr std::uint32_t kSetsPerFrame = 6;
+// How often render() looks at the watched shader files: often enough to feel immediate.
+inline constexpr std::chrono::milliseconds kShaderPollInterval{250};
+
 // The most passes a frame times (a timestamp pair each); later ones still get their label.
 inline constexpr std::uint32_t kMaxTimedPasses = 32;
 

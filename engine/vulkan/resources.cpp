@@ -143,4 +143,12 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
     vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
+void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+    const VkDeviceSize wanted = bytes < 256 ? 256 : bytes;
+    if (buffer && buffer.size() >= wanted) return;
+    VkDeviceSize size = buffer ? buffer.size() : 256;
+    while (size < wanted) size *= 2;
+    buffer = Buffer(context, size, usage, true);
+}
+
 } // namespace engine::vulkan

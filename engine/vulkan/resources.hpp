@@ -73,6 +73,10 @@ private:
     LiveTally tally_;
 };
 
+// Grows a host-visible buffer to at least `bytes` (doubling, at least 256): the old one is dropped,
+// so call it only once the frame slot's fence has been waited on.
+void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);
+
 // Objects a frame in flight may still read are moved here and destroyed once that frame's fence
 // has signalled (the fence covers all earlier submissions too, so any frame slot's queue is safe).
 class RetireQueue {

@@ -16,10 +16,8 @@ std::vector<DrawCommand> draws(std::size_t n) {
 FramePlan deferred_plan() {
     FramePlan plan;
     plan.path = RenderingPath::Deferred;
-    plan.passes = {{PassId::GBuffer, draws(3)},
-                   {PassId::Lights, draws(2)},
-                   {PassId::Final, draws(1)},
-                   {PassId::Skybox, draws(1)}};
+    plan.passes = {
+        {PassId::GBuffer, draws(3)}, {PassId::Lights, draws(2)}, {PassId::Final, draws(1)}, {PassId::Skybox, draws(1)}};
     return plan;
 }
 
