@@ -6,20 +6,14 @@
 #include <cstdlib>
 
 #include "demo_app.hpp"
+#include "headless_demo.hpp"
 
 namespace game {
 namespace {
 
 DemoOptions headless(const std::string& scene, int frames) {
-    DemoOptions options;
-    options.scene = scene;
-    options.headless = true;
-    options.width = 160;
-    options.height = 90;
-    options.frames = frames;
+    DemoOptions options = engine::testing::headless_demo(scene, frames);
     options.path = PathChoice::Deferred;
-    options.validation = true;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
     return options;
 }
 

@@ -22,6 +22,7 @@
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "golden_image.hpp"
+#include "headless_demo.hpp"
 
 namespace {
 
@@ -38,28 +39,17 @@ constexpr engine::testing::ImageTolerance kLdrParity{.max_channel_difference = 4
 // Goldens: the same driver renders the same pixels; the slack covers other lavapipe/LLVM builds.
 constexpr engine::testing::ImageTolerance kGolden{.max_channel_difference = 3, .max_fraction_off = 0.002};
 
+using engine::testing::headless_backend;
 engine::vulkan::BackendOptions headless(std::uint32_t width, std::uint32_t height) {
-    engine::vulkan::BackendOptions options;
-    options.validation = true;
-    options.width = width;
-    options.height = height;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
-    return options;
+    return headless_backend(width, height);
 }
 
 game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice path) {
-    game::DemoOptions options;
-    options.scene = scene;
-    options.headless = true;
-    options.width = 160;
-    options.height = 90;
-    options.frames = 2;
+    game::DemoOptions options = engine::testing::headless_demo(scene, 2);
     options.hdr = hdr;
     options.path = path;
     // Deferred lights every visible light per pixel; forward must too for the images to match.
     options.pixel_lights = 64;
-    options.validation = true;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
     return options;
 }
 

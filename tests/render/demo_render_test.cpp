@@ -7,6 +7,7 @@
 
 #include "demo_app.hpp"
 #include "golden_image.hpp"
+#include "headless_demo.hpp"
 
 namespace game {
 namespace {
@@ -16,16 +17,9 @@ constexpr engine::testing::ImageTolerance kTolerance{.max_channel_difference = 3
 
 // The forward path: the goldens below are forward images (deferred_render_test.cpp has the deferred ones).
 DemoOptions small_headless(bool hdr) {
-    DemoOptions options;
+    DemoOptions options = engine::testing::headless_demo("demo", 2);
     options.path = PathChoice::Forward;
-    options.scene = "demo";
-    options.headless = true;
-    options.width = 160;
-    options.height = 90;
-    options.frames = 2;
     options.hdr = hdr;
-    options.validation = true;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
     return options;
 }
 

@@ -7,20 +7,14 @@
 
 #include "demo_app.hpp"
 #include "golden_image.hpp"
+#include "headless_demo.hpp"
 
 namespace game {
 namespace {
 
 DemoRun render_model(const std::string& relative) {
-    DemoOptions options;
-    options.scene = engine::testing::model_path(relative);
-    options.headless = true;
-    options.width = 160;
-    options.height = 90;
-    options.frames = 1;
+    DemoOptions options = engine::testing::headless_demo(engine::testing::model_path(relative));
     options.path = PathChoice::Forward;
-    options.validation = true;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device = device;
     return run_demo(options);
 }
 

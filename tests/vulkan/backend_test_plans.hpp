@@ -11,16 +11,12 @@
 #include "engine/render/batching.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/vulkan/backend.hpp"
+#include "headless_runs.hpp"
 
 namespace engine::vulkan {
 
 inline BackendOptions headless(std::uint32_t width, std::uint32_t height) {
-    BackendOptions options;
-    options.validation = true;
-    options.width = width;
-    options.height = height;
-    if (const char* device = std::getenv("ENGINE_DEVICE")) options.device_preference = device;
-    return options;
+    return testing::headless_backend(width, height);
 }
 
 // Mesh 0 of the backend: a cube of side 2 at the origin, which the plans below draw.
