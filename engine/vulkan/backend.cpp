@@ -143,45 +143,10 @@ Backend::Impl::~Impl() { destroy(); }
 
 void Backend::Impl::destroy() {
     if (!context) return;
+    // Nothing may be in use when the members free themselves: they do so in reverse order of
+    // declaration (Backend::Impl), after this, with the context (the device) last of all.
     vkDeviceWaitIdle(context->device);
-    VkDevice device = context->device;
-    ui.reset();
-    for (FrameSlot& frame : frames) {
-        frame.retired.release_all();
-        vkDestroyQueryPool(device, frame.timestamps, nullptr);
-        vkDestroyFence(device, frame.fence, nullptr);
-        vkDestroySemaphore(device, frame.image_acquired, nullptr);
-        vkDestroyCommandPool(device, frame.pool, nullptr);
-        frame.constants.reset();
-        frame.objects.reset();
-        frame.instances.reset();
-        frame.materials.reset();
-        frame.lights.reset();
-        frame.batch_vertices.reset();
-        frame.batch_indices.reset();
-        frame.readback.reset();
-    }
-    swapchain.reset();
-    targets = Targets{};
-    meshes.clear();
-    light_sphere = GpuMesh{};
-    light_pyramid = GpuMesh{};
-    textures.reset();
-    dummy_texture.reset();
-    scene_pipelines.clear();
-    deferred_pipelines.clear();
-    post = fxaa_pipeline = nullptr;
-    pipelines.clear();
-    vkDestroySampler(device, linear_sampler, nullptr);
-    vkDestroySampler(device, nearest_sampler, nullptr);
-    vkDestroyDescriptorPool(device, descriptor_pool, nullptr);
-    vkDestroyPipelineLayout(device, scene_layout, nullptr);
-    vkDestroyPipelineLayout(device, deferred_layout, nullptr);
-    vkDestroyPipelineLayout(device, post_layout, nullptr);
-    vkDestroyDescriptorSetLayout(device, scene_set_layout, nullptr);
-    vkDestroyDescriptorSetLayout(device, post_set_layout, nullptr);
-    vkDestroyDescriptorSetLayout(device, deferred_set_layout, nullptr);
-    context.reset();
+    ui.reset(); // ImGui's Vulkan backend keeps objects of its own: shut it down first
 }
 
 void Backend::Impl::check_deferred_support() {
@@ -217,9 +182,9 @@ void Backend::Impl::create_layouts() {
     VkDescriptorSetLayoutCreateInfo scene_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
     scene_info.pBindings = scene_bindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &scene_info, nullptr, &scene_set_layout));
-    post_set_layout = make_sampler_set_layout(device, 1);                       // the HDR scene colour
-    deferred_set_layout = make_sampler_set_layout(device, kDeferredInputCount); // gbuffer_inputs.glsl
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &scene_info, nullptr, scene_set_layout.replace(device)));
+    post_set_layout = {device, make_sampler_set_layout(device, 1)};                       // the HDR scene colour
+    deferred_set_layout = {device, make_sampler_set_layout(device, kDeferredInputCount)}; // gbuffer_inputs.glsl
 
     // One push constant per draw: the light an additive pass adds (DrawCommand::light). The
     // deferred layout has the same range, so the two stay compatible for set 0 (one bind serves both).
@@ -231,14 +196,14 @@ void Backend::Impl::create_layouts() {
     layout_info.pSetLayouts = sets.data();
     layout_info.pushConstantRangeCount = 1;
     layout_info.pPushConstantRanges = &draw_constants;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &scene_layout));
+    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, scene_layout.replace(device)));
     sets[1] = deferred_set_layout;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &deferred_layout));
+    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, deferred_layout.replace(device)));
     layout_info.pushConstantRangeCount = 0;
     layout_info.pPushConstantRanges = nullptr;
     layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = &post_set_layout;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, &post_layout));
+    layout_info.pSetLayouts = post_set_layout.address();
+    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, post_layout.replace(device)));
 
     // Per frame slot: the scene set, two post-layout sets and three deferred input sets.
     const std::array<VkDescriptorPoolSize, 3> sizes = {{
@@ -250,12 +215,12 @@ void Backend::Impl::create_layouts() {
     pool_info.maxSets = kSetsPerFrame * kFramesInFlight;
     pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
     pool_info.pPoolSizes = sizes.data();
-    VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, &descriptor_pool));
+    VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, descriptor_pool.replace(device)));
 
-    linear_sampler = make_sampler(device, VK_FILTER_LINEAR);
+    linear_sampler = {device, make_sampler(device, VK_FILTER_LINEAR)};
     // The deferred passes read their inputs texel for texel; nearest also suits the depth format,
     // which need not support linear filtering.
-    nearest_sampler = make_sampler(device, VK_FILTER_NEAREST);
+    nearest_sampler = {device, make_sampler(device, VK_FILTER_NEAREST)};
 
     dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM,
                                      {1, 1},

@@ -73,10 +73,10 @@ enum class DeferredShader : std::uint8_t {
 };
 
 struct FrameSlot {
-    VkCommandPool pool = VK_NULL_HANDLE;
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    VkFence fence = VK_NULL_HANDLE;
-    VkSemaphore image_acquired = VK_NULL_HANDLE;
+    OwnedCommandPool pool;
+    VkCommandBuffer cmd = VK_NULL_HANDLE; // freed with the pool
+    OwnedFence fence;
+    OwnedSemaphore image_acquired;
     bool in_flight = false;
     Buffer constants;      // FrameConstants, host visible
     Buffer objects;        // ObjectGpu[], host visible, grows
@@ -87,7 +87,7 @@ struct FrameSlot {
     Buffer batch_indices;
     Buffer readback; // output pixels for a capture
     // [0] start, [1] end of the frame's commands, then a pair per timed pass (PassScope).
-    VkQueryPool timestamps = VK_NULL_HANDLE;
+    OwnedQueryPool timestamps;
     bool timestamps_written = false;     // the last submit from this slot wrote them
     std::vector<const char*> pass_names; // the timed passes of that submit, in order
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
@@ -148,15 +148,15 @@ struct Backend::Impl {
     bool fxaa = false;
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
 
-    VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
-    VkDescriptorSetLayout post_set_layout = VK_NULL_HANDLE;
-    VkDescriptorSetLayout deferred_set_layout = VK_NULL_HANDLE;
-    VkPipelineLayout scene_layout = VK_NULL_HANDLE;    // set 0 scene, set 1 material textures
-    VkPipelineLayout deferred_layout = VK_NULL_HANDLE; // set 0 scene, set 1 deferred inputs
-    VkPipelineLayout post_layout = VK_NULL_HANDLE;
-    VkDescriptorPool descriptor_pool = VK_NULL_HANDLE;
-    VkSampler linear_sampler = VK_NULL_HANDLE;
-    VkSampler nearest_sampler = VK_NULL_HANDLE;
+    OwnedDescriptorSetLayout scene_set_layout;
+    OwnedDescriptorSetLayout post_set_layout;
+    OwnedDescriptorSetLayout deferred_set_layout;
+    OwnedPipelineLayout scene_layout;    // set 0 scene, set 1 material textures
+    OwnedPipelineLayout deferred_layout; // set 0 scene, set 1 deferred inputs
+    OwnedPipelineLayout post_layout;
+    OwnedDescriptorPool descriptor_pool;
+    OwnedSampler linear_sampler;
+    OwnedSampler nearest_sampler;
     Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
 
     // Every pipeline, keyed by its description. The pass families remember, by their own small

@@ -25,21 +25,21 @@ void Backend::Impl::create_frame_slots() {
             VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
             query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
             query_info.queryCount = 2 + 2 * kMaxTimedPasses;
-            VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, &frame.timestamps));
+            VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, frame.timestamps.replace(device)));
         }
         VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
         pool_info.queueFamilyIndex = context->queue_family;
-        VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, &frame.pool));
+        VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, frame.pool.replace(device)));
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = frame.pool;
         alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
         alloc.commandBufferCount = 1;
         VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &frame.cmd));
         VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK(vkCreateFence(device, &fence_info, nullptr, &frame.fence));
+        VK_CHECK(vkCreateFence(device, &fence_info, nullptr, frame.fence.replace(device)));
         VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, &frame.image_acquired));
+        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, frame.image_acquired.replace(device)));
 
         const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {scene_set_layout,    post_set_layout,
                                                                           post_set_layout,     deferred_set_layout,
@@ -207,7 +207,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     FrameSlot& frame = frames[frame_index];
     VkDevice device = context->device;
     if (frame.in_flight) {
-        VK_CHECK(vkWaitForFences(device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
+        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
     }
     read_timestamps(frame);
@@ -268,7 +268,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         submit.signalSemaphoreInfoCount = 1;
         submit.pSignalSemaphoreInfos = &signal_info;
     }
-    VK_CHECK(vkResetFences(device, 1, &frame.fence));
+    VK_CHECK(vkResetFences(device, 1, frame.fence.address()));
     VK_CHECK(vkQueueSubmit2(context->queue, 1, &submit, frame.fence));
     frame.in_flight = true;
     FrameResult result;
@@ -299,7 +299,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     }
 
     if (request.capture) {
-        VK_CHECK(vkWaitForFences(device, 1, &frame.fence, VK_TRUE, UINT64_MAX));
+        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
         read_timestamps(frame);
         captured.width = extent.width;

@@ -73,6 +73,50 @@ private:
     LiveTally tally_;
 };
 
+// Owns one handle a device made and destroys it with `Destroy` when it goes (or is replaced), so
+// the backend's teardown is the members' destructors in reverse order of declaration, not a list
+// kept by hand. Converts to the raw handle for Vulkan calls.
+template <class Handle, auto Destroy>
+class DeviceObject {
+public:
+    DeviceObject() = default;
+    DeviceObject(VkDevice device, Handle handle) : device_(device), handle_(handle) {}
+    ~DeviceObject() { reset(); }
+    DeviceObject(DeviceObject&& other) noexcept { *this = std::move(other); }
+    DeviceObject& operator=(DeviceObject&& other) noexcept {
+        if (this != &other) {
+            reset();
+            device_ = other.device_;
+            handle_ = std::exchange(other.handle_, VK_NULL_HANDLE);
+        }
+        return *this;
+    }
+    operator Handle() const { return handle_; } // NOLINT: used where Vulkan wants the handle
+    const Handle* address() const { return &handle_; }
+    // For a vkCreate* call: frees the current handle and gives where the new one goes.
+    Handle* replace(VkDevice device) {
+        reset();
+        device_ = device;
+        return &handle_;
+    }
+    void reset() {
+        if (handle_ != VK_NULL_HANDLE) Destroy(device_, handle_, nullptr);
+        handle_ = VK_NULL_HANDLE;
+    }
+
+private:
+    VkDevice device_ = VK_NULL_HANDLE;
+    Handle handle_ = VK_NULL_HANDLE;
+};
+using OwnedFence = DeviceObject<VkFence, &vkDestroyFence>;
+using OwnedSemaphore = DeviceObject<VkSemaphore, &vkDestroySemaphore>;
+using OwnedCommandPool = DeviceObject<VkCommandPool, &vkDestroyCommandPool>;
+using OwnedQueryPool = DeviceObject<VkQueryPool, &vkDestroyQueryPool>;
+using OwnedSampler = DeviceObject<VkSampler, &vkDestroySampler>;
+using OwnedDescriptorPool = DeviceObject<VkDescriptorPool, &vkDestroyDescriptorPool>;
+using OwnedDescriptorSetLayout = DeviceObject<VkDescriptorSetLayout, &vkDestroyDescriptorSetLayout>;
+using OwnedPipelineLayout = DeviceObject<VkPipelineLayout, &vkDestroyPipelineLayout>;
+
 // Grows a host-visible buffer to at least `bytes` (doubling, at least 256): the old one is dropped,
 // so call it only once the frame slot's fence has been waited on.
 void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);
