@@ -312,7 +312,10 @@ void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
                                          VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 1,
                                          sampled ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT) : 0u});
     }
-    if (!deferred) return;
+    if (!deferred) {
+        name_targets();
+        return;
+    }
     const VkImageUsageFlags gbuffer_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
     targets.albedo = Image(*context, {kAlbedoFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
     targets.specular = Image(*context, {kSpecularFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
@@ -320,6 +323,27 @@ void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
     targets.ldr_light = Image(*context, {kLdrLightFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
     targets.overdraw = Image(*context, {kOverdrawFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
     targets.ldr_color = Image(*context, {kOutputFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
+    name_targets();
+}
+
+void Backend::Impl::name_targets() const {
+    // What RenderDoc and the validation layer's messages call them.
+    const std::pair<const Image*, const char*> names[] = {
+        {&targets.output, "output (sRGB)"},
+        {&targets.hdr_color, "HDR colour / RT3 (HDR)"},
+        {&targets.depth, "depth + stencil"},
+        {&targets.albedo, "RT0 albedo, occlusion"},
+        {&targets.specular, "RT1 specular, smoothness"},
+        {&targets.normal, "RT2 normal"},
+        {&targets.ldr_light, "RT3 light buffer (LDR)"},
+        {&targets.overdraw, "light overdraw"},
+        {&targets.ldr_color, "LDR colour before FXAA"},
+        {&targets.msaa_color, "MSAA colour"},
+        {&targets.msaa_depth, "MSAA depth + stencil"},
+    };
+    for (const auto& [image, name] : names) {
+        if (*image) context->name(VK_OBJECT_TYPE_IMAGE, image->handle(), name);
+    }
 }
 
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {

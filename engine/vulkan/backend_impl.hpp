@@ -196,6 +196,7 @@ struct Backend::Impl {
     GpuMesh upload_mesh(const geometry::MeshData& data);
     void ensure_targets(VkExtent2D extent, bool deferred);
     std::uint64_t render_target_bytes() const; // the device memory of `targets`
+    void name_targets() const;                 // debug-utils names on every target made
     void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,

@@ -90,6 +90,10 @@ public:
     void begin_label(VkCommandBuffer cmd, const char* name) const;
     void end_label(VkCommandBuffer cmd) const;
     void set_name(VkObjectType type, std::uint64_t handle, const char* name) const;
+    template <class Handle>
+    void name(VkObjectType type, Handle handle, const char* name) const {
+        set_name(type, (std::uint64_t)handle, name); // a pointer or a 64-bit integer, by platform
+    }
 
 private:
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;

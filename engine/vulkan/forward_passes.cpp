@@ -95,6 +95,7 @@ void Backend::Impl::ensure_msaa_targets(VkFormat color_format, VkSampleCountFlag
                     VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT};
     depth.samples = samples;
     targets.msaa_depth = Image(*context, depth);
+    name_targets();
 }
 
 void Backend::Impl::record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr,

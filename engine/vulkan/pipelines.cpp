@@ -170,6 +170,8 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
     vkDestroyShaderModule(device, vertex, nullptr);
     if (fragment) vkDestroyShaderModule(device, fragment, nullptr);
     VK_CHECK(result);
+    const std::string name = desc.vertex_shader + (desc.fragment_shader.empty() ? "" : " + " + desc.fragment_shader);
+    context.name(VK_OBJECT_TYPE_PIPELINE, pipeline_, name.c_str());
     tally_ = LiveTally(context.live.pipelines);
 }
 
