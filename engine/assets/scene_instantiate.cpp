@@ -12,7 +12,6 @@
 
 namespace engine::assets {
 
-using geometry::kInvalidMesh;
 using geometry::MeshData;
 using geometry::MeshHandle;
 using geometry::MeshLibrary;
@@ -102,15 +101,14 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
 
     // Geometry ids are asset mesh indices; the first mesh of each shape is added to the library.
     GeometryIndex geometry;
-    std::vector<MeshHandle> mesh_of(asset.meshes.size(), kInvalidMesh);
+    std::vector<MeshHandle> mesh_of(asset.meshes.size());
     for (std::size_t m = 0; m < asset.meshes.size(); ++m) {
         const std::uint32_t first = geometry.find_or_add(asset.meshes[m].data, static_cast<std::uint32_t>(m));
         mesh_of[m] = first == m ? meshes.add(asset.meshes[m].data) : mesh_of[first];
     }
     auto attach_mesh = [&](ecs::Entity entity, std::uint32_t index) {
         const MeshData& data = meshes.get(mesh_of[index]);
-        registry.emplace<scene::MeshRef>(
-            entity, scene::MeshRef{scene::MeshHandle{mesh_of[index]}, {data.bounds_min, data.bounds_max}});
+        registry.emplace<scene::MeshRef>(entity, scene::MeshRef{mesh_of[index], {data.bounds_min, data.bounds_max}});
         registry.emplace<scene::MaterialRef>(entity, scene::MaterialRef{material_for(asset.meshes[index].material)});
     };
 

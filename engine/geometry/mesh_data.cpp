@@ -10,15 +10,15 @@ namespace engine::geometry {
 
 MeshHandle MeshLibrary::add(MeshData mesh) {
     meshes_.push_back(std::move(mesh));
-    return static_cast<MeshHandle>(meshes_.size() - 1);
+    return MeshHandle{static_cast<std::uint32_t>(meshes_.size() - 1)};
 }
 
 const MeshData& MeshLibrary::get(MeshHandle handle) const {
-    if (handle >= meshes_.size()) {
-        throw std::out_of_range("mesh handle " + std::to_string(handle) + " is not in the library of " +
+    if (handle.id >= meshes_.size()) {
+        throw std::out_of_range("mesh handle " + std::to_string(handle.id) + " is not in the library of " +
                                 std::to_string(meshes_.size()) + " meshes");
     }
-    return meshes_[handle];
+    return meshes_[handle.id];
 }
 
 void compute_bounds(MeshData& mesh) {

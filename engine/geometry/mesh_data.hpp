@@ -10,6 +10,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "engine/geometry/mesh_handle.hpp"
+
 namespace engine::geometry {
 
 // 48 bytes, interleaved: the layout the vertex shaders read (location 0..3).
@@ -29,12 +31,10 @@ struct MeshData {
     glm::vec3 bounds_max{0.0f};
 };
 
-using MeshHandle = std::uint32_t;
-inline constexpr MeshHandle kInvalidMesh = 0xFFFFFFFFu;
-
 class MeshLibrary {
 public:
     MeshHandle add(MeshData mesh);
+    // Throws std::out_of_range for a handle this library did not give out.
     const MeshData& get(MeshHandle handle) const;
     std::size_t size() const { return meshes_.size(); }
     const std::vector<MeshData>& all() const { return meshes_; }

@@ -64,7 +64,7 @@ std::string_view break_reason_name(BreakReason reason) {
     return "unknown";
 }
 
-std::string_view mesh_label(geometry::MeshHandle mesh) {
+std::string_view mesh_label(MeshId mesh) {
     switch (mesh) {
         case kFullscreenTriangle:
             return "full-screen triangle";

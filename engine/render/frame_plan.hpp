@@ -55,19 +55,22 @@ enum class BreakReason : std::uint8_t {
 std::string_view break_reason_name(BreakReason reason);
 
 // Draws a backend understands without a mesh from the library.
-inline constexpr geometry::MeshHandle kFullscreenTriangle = 0xFFFFFFF0u;
+// How the plan names a mesh: a MeshLibrary index (MeshHandle::id), or one of the meshes below.
+using MeshId = std::uint32_t;
+inline constexpr MeshId kNoMesh = geometry::MeshHandle::invalid_id;
+inline constexpr MeshId kFullscreenTriangle = 0xFFFFFFF0u;
 // Geometry from FramePlan::batched_vertices/indices (a dynamic batch, transformed on the CPU).
-inline constexpr geometry::MeshHandle kDynamicBatch = 0xFFFFFFF1u;
+inline constexpr MeshId kDynamicBatch = 0xFFFFFFF1u;
 // The light volume meshes, owned by the backend: exactly make_icosphere(kLightSphereRadius,
 // kLightSphereSubdivisions) and make_spot_pyramid(), whose scales light_volumes.hpp derives.
-inline constexpr geometry::MeshHandle kLightSphere = 0xFFFFFFF2u;
-inline constexpr geometry::MeshHandle kLightPyramid = 0xFFFFFFF3u;
+inline constexpr MeshId kLightSphere = 0xFFFFFFF2u;
+inline constexpr MeshId kLightPyramid = 0xFFFFFFF3u;
 // The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
-inline constexpr geometry::MeshHandle kReflectionProbeBox = 0xFFFFFFF4u;
+inline constexpr MeshId kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
-std::string_view mesh_label(geometry::MeshHandle mesh);
+std::string_view mesh_label(MeshId mesh);
 
 // GPU-ready per-object data (std430, 64 bytes): the shaders read objects[instances[gl_InstanceIndex]]. The model
 // matrix is stored as its three affine rows (the fourth is 0 0 0 1); the vertex shader derives the
@@ -161,7 +164,7 @@ struct FrameConstants {
 };
 
 struct DrawCommand {
-    geometry::MeshHandle mesh = geometry::kInvalidMesh;
+    MeshId mesh = kNoMesh;
     std::uint32_t material = 0; // index into FramePlan::materials
     // Instance i of the draw is FramePlan::objects[FramePlan::instances[first_instance + i]];
     // first_instance is the draw's firstInstance.

@@ -5,10 +5,11 @@
 // (default) handle means "none", e.g. a material without an albedo texture.
 
 #include "engine/core/handle.hpp"
+#include "engine/geometry/mesh_handle.hpp"
 
 namespace engine::scene {
 
-using MeshHandle = Handle<struct MeshTag>;         // a mesh in the asset mesh table
+using MeshHandle = geometry::MeshHandle;           // a mesh in the MeshLibrary (engine/geometry)
 using TextureHandle = Handle<struct TextureTag>;   // a texture in the asset texture table
 using MaterialHandle = Handle<struct MaterialTag>; // a Material in a MaterialTable (material.hpp)
 

@@ -455,7 +455,7 @@ Backend::~Backend() = default;
 void Backend::upload_meshes(const geometry::MeshLibrary& library) {
     Impl& s = *impl_;
     for (std::size_t i = s.meshes.size(); i < library.size(); ++i) {
-        const geometry::MeshData& data = library.get(static_cast<geometry::MeshHandle>(i));
+        const geometry::MeshData& data = library.get(geometry::MeshHandle{static_cast<std::uint32_t>(i)});
         if (data.vertices.empty() || data.indices.empty()) {
             throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name + "') has no vertices or indices");
         }

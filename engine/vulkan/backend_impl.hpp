@@ -285,7 +285,7 @@ private:
     const render::FramePlan& plan_;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet set1_ = VK_NULL_HANDLE;
-    geometry::MeshHandle mesh_ = geometry::kInvalidMesh;
+    render::MeshId mesh_ = render::kNoMesh;
     bool clockwise_ = false;
 };
 

@@ -55,7 +55,7 @@ struct BenchWorld {
             const glm::vec3 position((unit(random) - 0.5f) * side, 0.5f, -unit(random) * side);
             registry.emplace<scene::Transform>(e, scene::Transform{position});
             const scene::MeshHandle mesh = i % 4 == 0 ? sphere : cube;
-            const geometry::MeshData& data = meshes.get(mesh.id);
+            const geometry::MeshData& data = meshes.get(mesh);
             registry.emplace<scene::MeshRef>(e, scene::MeshRef{mesh, {data.bounds_min, data.bounds_max}});
             registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{handles[static_cast<std::size_t>(i % 8)]});
         }

@@ -41,7 +41,7 @@ struct Scene {
         const auto index = static_cast<std::uint32_t>(renderables.size());
         objects.push_back(make_object_gpu(world, material));
         renderables.world_bounds.push_back({});
-        renderables.mesh.push_back(mesh);
+        renderables.mesh.push_back(mesh.id);
         renderables.material.push_back(material);
         renderables.mirrored.push_back(glm::determinant(glm::mat3(world)) < 0.0f ? 1 : 0);
         items.push_back({0, index, light});
@@ -109,7 +109,7 @@ std::vector<Corner> world_triangles(const Scene& s) {
                     emit(s.vertices[draw.vertex_offset + s.indices[draw.first_index + i]]);
                 }
             } else {
-                const MeshData& mesh = s.meshes.get(draw.mesh);
+                const MeshData& mesh = s.meshes.all()[draw.mesh];
                 for (const std::uint32_t i : mesh.indices) emit(mesh.vertices[i]);
             }
         }
@@ -155,7 +155,7 @@ TEST(Batching, DeferredCubesBatchDynamicallyWithTheUnbatchedGeometry) {
     EXPECT_EQ(covered_objects(batched), 66u);
 
     // One vertex by hand: cube 40's vertex 5, by the object's model and normal matrix.
-    const MeshData& cube = batched.meshes.get(0);
+    const MeshData& cube = batched.meshes.all()[0];
     const glm::mat4 model = placed(40);
     const Vertex& v = batched.vertices[40 * 24 + 5];
     expect_vec_near(v.position, glm::vec3(model * glm::vec4(cube.vertices[5].position, 1.0f)));
@@ -374,7 +374,7 @@ TEST(Batching, BatchIsFullAt32768Vertices) {
     ASSERT_EQ(exact.draws.size(), 2u);
     EXPECT_EQ(exact.draws[0].batched_objects, 128u);
     EXPECT_EQ(exact.draws[1].break_reason, BreakReason::BatchFull);
-    EXPECT_EQ(exact.draws[1].mesh, mesh) << "the lone 129th stays an ordinary draw";
+    EXPECT_EQ(exact.draws[1].mesh, mesh.id) << "the lone 129th stays an ordinary draw";
     EXPECT_EQ(exact.vertices.size(), kMaxBatchVertices);
 }
 
@@ -403,7 +403,7 @@ TEST(Batching, ALoneItemStaysAnOrdinaryDraw) {
     s.build(true, false);
     ASSERT_EQ(s.draws.size(), 2u);
     EXPECT_EQ(s.draws[0].mesh, kDynamicBatch);
-    EXPECT_EQ(s.draws[1].mesh, cube);
+    EXPECT_EQ(s.draws[1].mesh, cube.id);
     EXPECT_EQ(s.draws[1].batched_objects, 1u);
     EXPECT_EQ(model_matrix(s.object_of(s.draws[1])), placed(2));
     EXPECT_EQ(s.vertices.size(), 48u) << "only the two batched cubes were transformed";
@@ -439,8 +439,8 @@ TEST(Batching, InstancingTakesPrecedenceOverDynamicBatching) {
     s.add(other, 0, placed(5));
     s.build(true, true);
     ASSERT_EQ(s.draws.size(), 3u);
-    EXPECT_EQ(s.draws[0].mesh, plane); // alone before the run: an ordinary draw
-    EXPECT_EQ(s.draws[1].mesh, cube);
+    EXPECT_EQ(s.draws[0].mesh, plane.id); // alone before the run: an ordinary draw
+    EXPECT_EQ(s.draws[1].mesh, cube.id);
     EXPECT_EQ(s.draws[1].instance_count, 3u);
     EXPECT_EQ(s.draws[1].break_reason, BreakReason::DifferentMesh);
     EXPECT_EQ(s.draws[2].mesh, kDynamicBatch); // the two lone planes after it batch

@@ -198,7 +198,7 @@ struct VolumeWorld {
         const engine::ecs::Entity e = registry.create();
         registry.emplace<engine::scene::Transform>(
             e, engine::scene::Transform{position, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), scale});
-        const engine::geometry::MeshData& mesh = meshes.get(cube.id);
+        const engine::geometry::MeshData& mesh = meshes.get(cube);
         registry.emplace<engine::scene::MeshRef>(e, engine::scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
         registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{material});
     }

@@ -47,7 +47,7 @@ struct SmallWorld {
     ecs::Entity add_object(glm::vec3 position, scene::MaterialHandle material) {
         const ecs::Entity e = registry.create();
         registry.emplace<scene::Transform>(e, scene::Transform{position});
-        const geometry::MeshData& mesh = meshes.get(cube.id);
+        const geometry::MeshData& mesh = meshes.get(cube);
         registry.emplace<scene::MeshRef>(e, scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
         registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{material});
         return e;

@@ -271,7 +271,7 @@ TEST(BuiltinScenes, PeerIsTheSampleWorkload) {
     EXPECT_EQ(lights_of_type(*world, scene::LightType::Point), 6u);
     EXPECT_EQ(world->registry.count<scene::Light>(), 6u);
     std::size_t triangles = 0;
-    for (std::size_t m = 0; m + 1 < world->meshes.size(); ++m) triangles += world->meshes.get(m).indices.size() / 3;
+    for (std::size_t m = 0; m + 1 < world->meshes.size(); ++m) triangles += world->meshes.all()[m].indices.size() / 3;
     EXPECT_EQ(triangles, 19217u);
     const scene::Camera& camera = world->registry.get<scene::Camera>(world->camera);
     EXPECT_FLOAT_EQ(camera.fov_y_degrees, 60.0f);

@@ -53,7 +53,7 @@ std::vector<Record> records(SceneWorld& world) {
             r.entity = entity;
             r.world = transform.matrix;
             if (const auto* mesh = world.registry.try_get<scene::MeshRef>(entity)) {
-                r.mesh = &world.meshes.get(mesh->mesh.id);
+                r.mesh = &world.meshes.get(mesh->mesh);
                 r.bounds = mesh->local_bounds;
             }
             if (const auto* ref = world.registry.try_get<scene::MaterialRef>(entity)) {

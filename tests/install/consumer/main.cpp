@@ -28,7 +28,7 @@ ecs::Entity add_object(ecs::Registry& registry, const geometry::MeshLibrary& mes
                        scene::MaterialHandle material, glm::vec3 position) {
     const ecs::Entity entity = registry.create();
     registry.emplace<scene::Transform>(entity, scene::Transform{position});
-    const geometry::MeshData& data = meshes.get(mesh.id);
+    const geometry::MeshData& data = meshes.get(mesh);
     registry.emplace<scene::MeshRef>(entity, scene::MeshRef{mesh, {data.bounds_min, data.bounds_max}});
     registry.emplace<scene::MaterialRef>(entity, scene::MaterialRef{material});
     return entity;
