@@ -6,6 +6,23 @@
 // Meshes: primitives' vertex streams, Draco decoding, triangle lists and tangents.
 namespace engine::assets::gltf {
 
+namespace {
+
+// The vertex streams the engine reads, by glTF semantic, with their type and where they go.
+struct WantedStream {
+    const char* semantic;
+    int type;
+    std::vector<float>* out;
+};
+std::array<WantedStream, 4> wanted_streams(Streams& streams) {
+    return {{{"POSITION", TINYGLTF_TYPE_VEC3, &streams.positions},
+             {"NORMAL", TINYGLTF_TYPE_VEC3, &streams.normals},
+             {"TANGENT", TINYGLTF_TYPE_VEC4, &streams.tangents},
+             {"TEXCOORD_0", TINYGLTF_TYPE_VEC2, &streams.uvs}}};
+}
+
+} // namespace
+
 void Reader::load_meshes() {
     mesh_primitives_.resize(model_.meshes.size());
     for (std::size_t m = 0; m < model_.meshes.size(); ++m) {
@@ -75,16 +92,8 @@ std::optional<int> Reader::attribute_index(const tinygltf::Primitive& primitive,
 
 void Reader::read_plain_attributes(const tinygltf::Primitive& primitive, const std::string& where, Streams& streams,
                                    const std::set<std::string>& skip) {
-    struct Wanted {
-        const char* semantic;
-        int type;
-        std::vector<float>* out;
-    };
-    const Wanted wanted[] = {{"POSITION", TINYGLTF_TYPE_VEC3, &streams.positions},
-                             {"NORMAL", TINYGLTF_TYPE_VEC3, &streams.normals},
-                             {"TANGENT", TINYGLTF_TYPE_VEC4, &streams.tangents},
-                             {"TEXCOORD_0", TINYGLTF_TYPE_VEC2, &streams.uvs}};
-    for (const Wanted& w : wanted) {
+    const std::array<WantedStream, 4> wanted = wanted_streams(streams);
+    for (const WantedStream& w : wanted) {
         if (skip.contains(w.semantic)) continue;
         const auto index = attribute_index(primitive, w.semantic);
         if (!index) continue;
@@ -168,17 +177,9 @@ Streams Reader::read_draco(const tinygltf::Primitive& primitive, const tinygltf:
         by_semantic[semantic] = attribute;
     }
 
-    struct Wanted {
-        const char* semantic;
-        int type;
-        std::vector<float>* out;
-    };
-    const Wanted wanted[] = {{"POSITION", TINYGLTF_TYPE_VEC3, &streams.positions},
-                             {"NORMAL", TINYGLTF_TYPE_VEC3, &streams.normals},
-                             {"TANGENT", TINYGLTF_TYPE_VEC4, &streams.tangents},
-                             {"TEXCOORD_0", TINYGLTF_TYPE_VEC2, &streams.uvs}};
+    const std::array<WantedStream, 4> wanted = wanted_streams(streams);
     std::set<std::string> compressed;
-    for (const Wanted& w : wanted) {
+    for (const WantedStream& w : wanted) {
         const auto found = by_semantic.find(w.semantic);
         if (found == by_semantic.end()) continue;
         compressed.insert(w.semantic);
