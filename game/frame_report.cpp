@@ -114,13 +114,9 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
                            ? nlohmann::json(median_after_first(context.gpu_frame_ms))
                            : nlohmann::json(nullptr)},
     };
-    // GPU time per backend pass: the median of each over the frames (empty without timestamps).
+    // GPU time per backend pass, the same median as gpuFrameMs (empty without timestamps).
     nlohmann::json by_pass_ms = nlohmann::json::object();
-    for (const auto& [name, samples] : context.gpu_pass_ms) {
-        std::vector<double> sorted = samples;
-        std::sort(sorted.begin(), sorted.end());
-        by_pass_ms[name] = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
-    }
+    for (const auto& [name, samples] : context.gpu_pass_ms) by_pass_ms[name] = median_after_first(samples);
     report["timings"]["byPass"] = std::move(by_pass_ms);
     report["actions"] = context.actions;
     return report;

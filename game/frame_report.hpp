@@ -62,7 +62,7 @@ double median_after_first(const std::vector<double>& samples);
 // The report's "schemaVersion". Raised when a field changes type or meaning (adding one does not).
 // 1: the reports before it had one; timings.gpuFrameMs was a string "n/a" without timestamps.
 // 2: timings.gpuFrameMs is a number or null; stats.triangles, vertices, setPassCalls and
-//    renderTargetBytes; timings.byPass (GPU ms per backend pass, median).
+//    renderTargetBytes; timings.byPass (GPU ms per backend pass, median after the first frame).
 inline constexpr int kReportSchemaVersion = 2;
 
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context);
