@@ -46,7 +46,7 @@ void main() {
         color = LDR_ENCODED ? ldr_light_decode(stored) : stored;
     } else if (VIEW == 6u) {
         if (depth < 1.0) {
-            float distance = length(world_position_at(gl_FragCoord.xy, depth) - frame.camera_position.xyz);
+            float distance = length(world_position_at(gl_FragCoord.xy, depth) - view.eye_position.xyz);
             color = as_stored(vec3(exp2(-distance / 16.0)));
         }
     } else if (VIEW == 7u) {

@@ -26,7 +26,7 @@ void main() {
     vec3 to_light;
     vec3 radiance;
     punctual_light(light_position_range, light_direction_spot, light_color_type, world_position, to_light, radiance);
-    vec3 to_view = normalize(frame.camera_position.xyz - world_position);
+    vec3 to_view = normalize(view.eye_position.xyz - world_position);
     vec3 color = brdf_direct(s, to_view, to_light, radiance);
     out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);
 }

@@ -12,6 +12,6 @@ void main() {
     vec3 world = object_to_world(volume, in_position);
     // The volume's surface point is affine in world space, so its perspective-correct
     // interpolation is the exact camera-to-surface ray at every fragment.
-    write_light_varyings(lights[volume.material], world - frame.camera_position.xyz);
-    gl_Position = frame.view_projection * vec4(world, 1.0);
+    write_light_varyings(lights[volume.material], world - view.eye_position.xyz);
+    gl_Position = view.view_projection * vec4(world, 1.0);
 }

@@ -20,6 +20,6 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 world_position = world_position_at(gl_FragCoord.xy, texelFetch(gbuffer_depth, pixel, 0).r);
     Surface s = gbuffer_surface(pixel);
-    vec3 color = environment_specular(s, normalize(frame.camera_position.xyz - world_position));
+    vec3 color = environment_specular(s, normalize(view.eye_position.xyz - world_position));
     out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);
 }

@@ -28,5 +28,5 @@ void main() {
     out_world_tangent = vec4(linear * in_tangent.xyz, in_tangent.w * mirrored);
     out_uv = in_uv;
     out_material = object.material;
-    gl_Position = frame.view_projection * world;
+    gl_Position = view.view_projection * world;
 }

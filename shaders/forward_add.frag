@@ -23,6 +23,6 @@ void main() {
     vec3 to_light;
     vec3 radiance;
     punctual_light(light.position_range, light.direction_spot, light.color_type, in_world_position, to_light, radiance);
-    vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
+    vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     out_color = forward_output(material, brdf_direct(s, to_view, to_light, radiance), alpha);
 }

@@ -19,7 +19,7 @@ void main() {
     float alpha;
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
-    vec3 to_view = normalize(frame.camera_position.xyz - in_world_position);
+    vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view);
     if (frame.main_light_direction.w > 0.0) {
         color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);

@@ -1,14 +1,20 @@
-// Set 0, shared by every scene pass. Mirrors engine/render/frame_plan.hpp (FrameConstants,
-// ObjectGpu, MaterialGpu): change both together.
+// Set 0, shared by every scene pass. Mirrors engine/render/frame_plan.hpp (ViewConstants,
+// FrameConstants, ObjectGpu, MaterialGpu): change both together.
 #ifndef FRAME_GLSL
 #define FRAME_GLSL
 
-layout(set = 0, binding = 0, std140) uniform FrameBlock {
+// The view being drawn (the camera, a shadow cascade, a cube face): a dynamic uniform buffer that
+// each view binds at its own offset.
+layout(set = 0, binding = 5, std140) uniform ViewBlock {
     mat4 view;
     mat4 projection;
     mat4 view_projection;
     mat4 inverse_view_projection;
-    vec4 camera_position;
+    vec4 eye_position;
+} view;
+
+// What every view of the frame shares.
+layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 ambient;
     vec4 main_light_direction; // towards the light; w = 1 when there is a main light
     vec4 main_light_color;

@@ -32,7 +32,7 @@ void main() {
     // Deferred reflections "no support": the G-buffer pass reflects the sky itself, into the
     // emission it writes, as the forward base pass does.
     if (frame.reflections.y > 0.5) {
-        light += environment_specular(s, normalize(frame.camera_position.xyz - in_world_position));
+        light += environment_specular(s, normalize(view.eye_position.xyz - in_world_position));
     }
     out_albedo = vec4(s.diffuse, s.occlusion);
     out_specular = vec4(s.specular, s.smoothness);

@@ -14,7 +14,7 @@ layout(set = 1, binding = 5) uniform sampler2D light_overdraw;   // lights per p
 // The world position of the geometry at a pixel, from its depth: no position target is stored.
 vec3 world_position_at(vec2 frag_coord, float depth) {
     vec2 ndc = frag_coord / vec2(textureSize(gbuffer_depth, 0)) * 2.0 - 1.0;
-    vec4 world = frame.inverse_view_projection * vec4(ndc, depth, 1.0);
+    vec4 world = view.inverse_view_projection * vec4(ndc, depth, 1.0);
     return world.xyz / world.w;
 }
 
@@ -23,9 +23,9 @@ vec3 world_position_at(vec2 frag_coord, float depth) {
 // projection, whose clip w is -z: the deferred path is never orthographic), and the ray's own
 // view z scales the ray to it. A dot product and a division instead of a 4x4 transform.
 vec3 world_position_along(vec3 view_ray, float depth) {
-    float ray_view_z = dot(vec3(frame.view[0][2], frame.view[1][2], frame.view[2][2]), view_ray);
-    float geometry_view_z = -frame.projection[3][2] / (depth + frame.projection[2][2]);
-    return frame.camera_position.xyz + view_ray * (geometry_view_z / ray_view_z);
+    float ray_view_z = dot(vec3(view.view[0][2], view.view[1][2], view.view[2][2]), view_ray);
+    float geometry_view_z = -view.projection[3][2] / (depth + view.projection[2][2]);
+    return view.eye_position.xyz + view_ray * (geometry_view_z / ray_view_z);
 }
 
 // The surface the G-buffer pass stored (lighting.glsl's Surface).

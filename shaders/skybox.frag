@@ -9,8 +9,8 @@ layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
 void main() {
-    vec4 far_point = frame.inverse_view_projection * vec4(in_ndc, 1.0, 1.0);
-    vec3 direction = normalize(far_point.xyz / far_point.w - frame.camera_position.xyz);
+    vec4 far_point = view.inverse_view_projection * vec4(in_ndc, 1.0, 1.0);
+    vec3 direction = normalize(far_point.xyz / far_point.w - view.eye_position.xyz);
     vec3 color = sky_radiance(direction);
     if (frame.main_light_direction.w > 0.0) {
         float sun = dot(direction, normalize(frame.main_light_direction.xyz));

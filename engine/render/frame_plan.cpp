@@ -2,6 +2,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/core/error.hpp"
+
 namespace engine::render {
 
 std::string_view pass_name(PassId pass) {
@@ -100,6 +102,21 @@ std::size_t FramePlan::draw_call_count() const {
     std::size_t total = 0;
     for (const PassPlan& pass : passes) total += pass.draws.size();
     return total;
+}
+
+const ViewPlan& FramePlan::camera() const {
+    if (views.empty()) throw Error("frame plan", "the plan has no views (views[0] must be the camera)");
+    return views.front();
+}
+
+std::string_view view_kind_name(ViewKind kind) {
+    switch (kind) {
+        case ViewKind::Camera:
+            return "camera";
+        case ViewKind::Depth:
+            return "depth";
+    }
+    return "?";
 }
 
 const PassPlan* FramePlan::find_pass(PassId id) const {

@@ -144,13 +144,19 @@ struct FrameStats {
     std::uint32_t batched_objects = 0; // objects those draws cover
 };
 
-// Per-frame constants (std140 uniform block, mirrored in shaders/frame.glsl).
-struct FrameConstants {
+// Per-view constants (std140 uniform block, shaders/frame.glsl's ViewBlock): set 0 binding 5, a
+// dynamic uniform buffer that each view binds at its own offset.
+struct ViewConstants {
     glm::mat4 view;
     glm::mat4 projection;
     glm::mat4 view_projection;
     glm::mat4 inverse_view_projection;
-    glm::vec4 camera_position;      // xyz, w unused
+    glm::vec4 eye_position; // xyz, w unused
+};
+static_assert(sizeof(ViewConstants) == 272);
+
+// Per-frame constants every view shares (std140 uniform block, shaders/frame.glsl's FrameBlock).
+struct FrameConstants {
     glm::vec4 ambient;              // rgb ambient light (already times intensity)
     glm::vec4 main_light_direction; // xyz direction *towards* the light, w = 1 when there is one
     glm::vec4 main_light_color;     // rgb colour times intensity
@@ -161,6 +167,28 @@ struct FrameConstants {
     // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
     // reflections pass does (or in the forward path, whose base pass always adds it).
     glm::vec4 reflections;
+};
+
+// What a view is for. The camera draws the shaded image; a depth view draws only depth (the
+// shadow casters' pass of a shadow cascade, a spot light's map or a point light's cube face).
+enum class ViewKind : std::uint8_t { Camera, Depth };
+std::string_view view_kind_name(ViewKind kind);
+
+// The most views a frame has: the view is the sort key's top field and a bit of the renderables'
+// view masks.
+inline constexpr std::size_t kMaxViews = 32;
+
+// One view of the world this frame: where it looks from and where it draws. The camera is view 0
+// and draws into the output's targets (output size); a depth view draws into layer `layer` of a
+// square depth map of `size` x `size` texels (a cube map's face f is layer f).
+struct ViewPlan {
+    ViewKind kind = ViewKind::Camera;
+    ViewConstants constants{};
+    float near_plane = 0.1f;
+    float far_plane = 1000.0f;
+    bool orthographic = false;
+    std::uint32_t size = 0;  // depth views: the map's width and height in texels; 0 for the camera
+    std::uint32_t layer = 0; // depth views: the array layer (or cube face) it draws into
 };
 
 struct DrawCommand {
@@ -183,6 +211,7 @@ struct DrawCommand {
 struct PassPlan {
     PassId id = PassId::ForwardBase;
     std::vector<DrawCommand> draws;
+    std::uint32_t view = 0; // index into FramePlan::views: whose constants it binds, whose target it draws into
 };
 
 struct FramePlan {
@@ -197,7 +226,8 @@ struct FramePlan {
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
     FrameStats stats;
-    FrameConstants constants{};
+    FrameConstants constants{};  // shared by every view
+    std::vector<ViewPlan> views; // views[0] is the camera
     // The renderables' objects first (index = the view's renderable index, culled ones included),
     // then one per dynamic batch, light volume and probe box.
     std::vector<ObjectGpu> objects;
@@ -210,6 +240,8 @@ struct FramePlan {
     std::vector<PassPlan> passes; // in execution order, only the passes that run this frame
 
     std::size_t draw_call_count() const;
+    // views[0]; a plan without views is an error (engine::Error), not a crash.
+    const ViewPlan& camera() const;
     const PassPlan* find_pass(PassId id) const;
 };
 

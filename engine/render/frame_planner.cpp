@@ -27,7 +27,7 @@ LightGpu to_gpu(const LightSoa& lights, std::uint32_t i) {
 }
 
 PassPlan& add_pass(FramePlan& plan, PassId id) {
-    plan.passes.push_back(PassPlan{id, {}});
+    plan.passes.push_back(PassPlan{id, {}, 0});
     return plan.passes.back();
 }
 
@@ -257,12 +257,21 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.stats.visible_objects = static_cast<std::uint32_t>(classifier.visible_objects);
     out.stats.visible_lights = static_cast<std::uint32_t>(visible_lights_.size());
 
+    out.views.resize(1);
+    ViewPlan& camera = out.views.front();
+    camera.kind = ViewKind::Camera;
+    camera.constants.view = view.view;
+    camera.constants.projection = view.projection;
+    camera.constants.view_projection = view.view_projection;
+    camera.constants.inverse_view_projection = glm::inverse(view.view_projection);
+    camera.constants.eye_position = glm::vec4(view.position, 1.0f);
+    camera.near_plane = view.near_plane;
+    camera.far_plane = view.far_plane;
+    camera.orthographic = view.orthographic;
+    camera.size = 0;
+    camera.layer = 0;
+
     FrameConstants& c = out.constants;
-    c.view = view.view;
-    c.projection = view.projection;
-    c.view_projection = view.view_projection;
-    c.inverse_view_projection = glm::inverse(view.view_projection);
-    c.camera_position = glm::vec4(view.position, 1.0f);
     c.ambient = glm::vec4(request.environment.ambient, 0.0f);
     c.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
     c.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);

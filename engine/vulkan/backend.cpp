@@ -171,14 +171,20 @@ void Backend::Impl::create_layouts() {
     VkDevice device = context->device;
     textures = std::make_unique<TextureTable>(*context);
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
-    // (storage; a draw's instance i is objects[instances[firstInstance + i]]).
-    const std::array<VkDescriptorSetLayoutBinding, 5> scene_bindings = {{
+    // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
+    // dynamic uniform: each view binds the set at its own offset).
+    const std::array<VkDescriptorSetLayoutBinding, 6> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
+         nullptr},
     }};
+    const VkDeviceSize alignment =
+        std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);
+    view_stride = (sizeof(render::ViewConstants) + alignment - 1) / alignment * alignment;
     VkDescriptorSetLayoutCreateInfo scene_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
     scene_info.pBindings = scene_bindings.data();
@@ -206,8 +212,9 @@ void Backend::Impl::create_layouts() {
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, post_layout.replace(device)));
 
     // Per frame slot: the scene set, two post-layout sets and three deferred input sets.
-    const std::array<VkDescriptorPoolSize, 3> sizes = {{
+    const std::array<VkDescriptorPoolSize, 4> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (2 + 3 * kDeferredInputCount) * kFramesInFlight},
     }};
@@ -354,7 +361,22 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
         throw Error("backend: a frame plan instance names object " + std::to_string(largest_instance) + " of " +
                     std::to_string(plan.objects.size()));
     }
+    if (plan.views.empty() || plan.views.size() > render::kMaxViews) {
+        throw Error("backend: a frame plan has " + std::to_string(plan.views.size()) + " views (1 to " +
+                    std::to_string(render::kMaxViews) + ": views[0] is the camera)");
+    }
+    for (const render::PassPlan& pass : plan.passes) {
+        if (pass.view >= plan.views.size()) {
+            throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " names view " +
+                        std::to_string(pass.view) + " of " + std::to_string(plan.views.size()));
+        }
+    }
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
+    ensure_capacity(*context, frame.views, plan.views.size() * view_stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    for (std::size_t v = 0; v < plan.views.size(); ++v) {
+        std::memcpy(static_cast<std::byte*>(frame.views.mapped()) + v * view_stride, &plan.views[v].constants,
+                    sizeof(render::ViewConstants));
+    }
     const VkDeviceSize object_bytes = plan.objects.size() * sizeof(render::ObjectGpu);
     const VkDeviceSize instance_bytes = plan.instances.size() * sizeof(std::uint32_t);
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
@@ -379,6 +401,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     // Every binding of every bound set is written each frame: lavapipe reads NULL from unwritten
     // bindings even when no shader uses them (engine/vulkan/README.md, "lavapipe").
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
+    const VkDescriptorBufferInfo views{frame.views.handle(), 0, sizeof(render::ViewConstants)};
     const VkDescriptorBufferInfo objects{frame.objects.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
@@ -395,7 +418,8 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
         w.pImageInfo = image;
         return w;
     };
-    const std::array<VkWriteDescriptorSet, 6> writes = {
+    const std::array<VkWriteDescriptorSet, 7> writes = {
+        write(frame.scene_set, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
         write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
         write(frame.scene_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),

@@ -79,6 +79,7 @@ struct FrameSlot {
     OwnedSemaphore image_acquired;
     bool in_flight = false;
     Buffer constants;      // FrameConstants, host visible
+    Buffer views;          // ViewConstants per view, Impl::view_stride apart (a dynamic uniform buffer), grows
     Buffer objects;        // ObjectGpu[], host visible, grows
     Buffer instances;      // uint32 per instance: index into objects (FramePlan::instances)
     Buffer materials;      // MaterialGpu[], host visible, grows
@@ -155,6 +156,9 @@ struct Backend::Impl {
     OwnedPipelineLayout deferred_layout; // set 0 scene, set 1 deferred inputs
     OwnedPipelineLayout post_layout;
     OwnedDescriptorPool descriptor_pool;
+    // The distance between two views' constants in FrameSlot::views: sizeof(ViewConstants) rounded
+    // up to the device's minUniformBufferOffsetAlignment.
+    VkDeviceSize view_stride = 0;
     OwnedSampler linear_sampler;
     OwnedSampler nearest_sampler;
     Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
@@ -269,7 +273,9 @@ public:
     VkCommandBuffer cmd() const { return cmd_; }
     const render::FramePlan& plan() const { return plan_; }
     void bind_pipeline(VkPipeline pipeline);
-    void bind_scene_set();                               // set 0; after a pipeline with another layout for set 0 (post)
+    void bind_scene_set(); // set 0 at the current view's offset; after a pipeline with another layout for set 0 (post)
+    // The view whose constants the next draws read (PassPlan::view): set 0 again at its offset.
+    void bind_view(std::uint32_t view);
     void bind_material_textures(std::uint32_t material); // set 1 of the scene layout
     void bind_deferred_inputs(VkDescriptorSet set);      // set 1 of the deferred layout
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
@@ -285,6 +291,7 @@ private:
     const render::FramePlan& plan_;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet set1_ = VK_NULL_HANDLE;
+    std::uint32_t view_ = 0;
     render::MeshId mesh_ = render::kNoMesh;
     bool clockwise_ = false;
 };

@@ -114,10 +114,10 @@ void check_deferred_plan(const render::FramePlan& plan) {
     }
     // The light shader rebuilds positions along camera rays (deferred_light.frag), which needs a
     // perspective projection: clip w = -view z. The frontend draws orthographic cameras forward.
-    const glm::mat4& projection = plan.constants.projection;
+    const glm::mat4& projection = plan.camera().constants.projection;
     if (projection[2][3] != -1.0f || projection[3][3] != 0.0f) {
         throw Error(
-            "backend: a deferred frame plan needs a perspective projection (FrameConstants::projection "
+            "backend: a deferred frame plan needs a perspective projection (the camera view's projection "
             "is not one; orthographic cameras take the forward path)");
     }
 }

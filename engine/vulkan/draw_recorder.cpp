@@ -23,10 +23,20 @@ void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
 
 void DrawRecorder::bind_scene_set() {
     // The scene and deferred layouts share set 0 and the push constant range, so this one bind
-    // serves both; binding it again disturbs set 1.
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 0, 1, &frame_.scene_set, 0,
-                            nullptr);
+    // serves both; binding it again disturbs set 1. Its one dynamic offset picks the view's constants.
+    const auto offset = static_cast<std::uint32_t>(view_ * backend_.view_stride);
+    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 0, 1, &frame_.scene_set, 1,
+                            &offset);
     set1_ = VK_NULL_HANDLE;
+}
+
+void DrawRecorder::bind_view(std::uint32_t view) {
+    if (view == view_) return;
+    if (view >= plan_.views.size()) {
+        throw Error("backend: a pass names view " + std::to_string(view) + " of " + std::to_string(plan_.views.size()));
+    }
+    view_ = view;
+    bind_scene_set();
 }
 
 void DrawRecorder::bind_material_textures(std::uint32_t material) {

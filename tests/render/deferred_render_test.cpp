@@ -252,7 +252,7 @@ struct Pixel {
 };
 
 Pixel pixel_of(const FramePlan& plan, glm::vec3 world) {
-    const glm::vec4 clip = plan.constants.view_projection * glm::vec4(world, 1.0f);
+    const glm::vec4 clip = plan.camera().constants.view_projection * glm::vec4(world, 1.0f);
     const glm::vec2 ndc = glm::vec2(clip) / clip.w;
     return {static_cast<std::uint32_t>((ndc.x * 0.5f + 0.5f) * kWidth),
             static_cast<std::uint32_t>((ndc.y * 0.5f + 0.5f) * kHeight)};

@@ -40,12 +40,12 @@ inline glm::mat4 cube_in_the_middle() {
 // which then fills about the middle half of the screen.
 inline void look_at_the_cube(render::FramePlan& plan) {
     const glm::vec3 eye(0.0f, 0.0f, -5.0f);
-    plan.constants.view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
-    plan.constants.projection =
-        scene::projection_matrix({.fov_y_degrees = 50.0f, .near_plane = 0.5f, .far_plane = 20.0f}, 1.0f);
-    plan.constants.view_projection = plan.constants.projection * plan.constants.view;
-    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
-    plan.constants.camera_position = glm::vec4(eye, 1.0f);
+    render::ViewConstants& view = plan.views.at(0).constants;
+    view.view = glm::lookAt(eye, glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    view.projection = scene::projection_matrix({.fov_y_degrees = 50.0f, .near_plane = 0.5f, .far_plane = 20.0f}, 1.0f);
+    view.view_projection = view.projection * view.view;
+    view.inverse_view_projection = glm::inverse(view.view_projection);
+    view.eye_position = glm::vec4(eye, 1.0f);
 }
 
 // Appends an object and the instance that draws it (instance i of the plan = object i here).
@@ -58,8 +58,9 @@ inline void add_instance(render::FramePlan& plan, const render::ObjectGpu& objec
 inline render::FramePlan sky_plan(bool hdr) {
     render::FramePlan plan;
     plan.hdr = hdr;
-    plan.constants.view = plan.constants.projection = plan.constants.view_projection =
-        plan.constants.inverse_view_projection = glm::mat4(1.0f);
+    // One camera view, every matrix the identity.
+    plan.views.push_back(render::ViewPlan{
+        .constants = {glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::vec4(0.0f)}});
     plan.constants.sky_zenith = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
     plan.constants.sky_horizon = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
     plan.constants.ground = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);

@@ -83,7 +83,7 @@ TEST(Backend, DrawsUploadedMeshes) {
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
     plan.constants.ambient = glm::vec4(1.0f);
     // With no main light the colour is ambient times diffuse, whichever face survives culling.
-    plan.constants.view_projection = cube_in_the_middle();
+    plan.views[0].constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
     backend.render(plan, {.capture = true});
     const RgbaImage& image = backend.captured();
@@ -108,7 +108,7 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     material.albedo_texture = render::kFirstSceneTexture; // scene texture 0
     plan.materials.push_back(material);
     plan.constants.ambient = glm::vec4(1.0f);
-    plan.constants.view_projection = cube_in_the_middle();
+    plan.views[0].constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
     backend.render(plan, {.capture = true});
     const std::size_t centre = (8 * 16 + 8) * 4;
@@ -223,7 +223,7 @@ TEST(Backend, ADeferredPlanWithAnOrthographicProjectionIsAClearError) {
     Backend backend(headless(8, 8));
     upload_cube(backend);
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Deferred, false);
-    plan.constants.projection = glm::orthoRH_ZO(-2.0f, 2.0f, -2.0f, 2.0f, 0.5f, 20.0f);
+    plan.views[0].constants.projection = glm::orthoRH_ZO(-2.0f, 2.0f, -2.0f, 2.0f, 0.5f, 20.0f);
     testing::expect_error_containing([&] { backend.render(plan); }, "perspective projection");
 }
 

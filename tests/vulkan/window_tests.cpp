@@ -15,8 +15,8 @@ namespace {
 
 render::FramePlan sky_plan() {
     render::FramePlan plan;
-    plan.constants.view = plan.constants.projection = plan.constants.view_projection =
-        plan.constants.inverse_view_projection = glm::mat4(1.0f);
+    plan.views.push_back(render::ViewPlan{
+        .constants = {glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::mat4(1.0f), glm::vec4(0.0f)}});
     plan.constants.sky_zenith = plan.constants.sky_horizon = plan.constants.ground = glm::vec4(0.5f);
     plan.passes.push_back({render::PassId::Skybox, {render::DrawCommand{render::kFullscreenTriangle}}});
     return plan;
