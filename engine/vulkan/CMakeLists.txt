@@ -15,9 +15,15 @@ add_library(engine_vulkan
   pipelines.cpp
   swapchain.cpp
   textures.cpp
+  render_graph.cpp
   draw_recorder.cpp
+  frame_graph.cpp
+  gbuffer_pass.cpp
+  reflection_pass.cpp
+  light_passes.cpp
   forward_passes.cpp
-  deferred_passes.cpp
+  post_passes.cpp
+  deferred_pipelines.cpp
   ui_overlay.cpp
   backend.cpp
   presenter.cpp)

@@ -292,67 +292,6 @@ GpuMesh Backend::Impl::upload_mesh(const geometry::MeshData& data) {
     return mesh;
 }
 
-void Backend::Impl::ensure_targets(VkExtent2D extent, bool deferred) {
-    const bool resized =
-        !targets.output || targets.extent.width != extent.width || targets.extent.height != extent.height;
-    if (!resized && (!deferred || targets.albedo)) return;
-    // The previous frame may still be drawing into the old targets: retire them with this frame.
-    FrameSlot& frame = frames[frame_index];
-    if (resized) {
-        for (Image* image : {&targets.output, &targets.hdr_color, &targets.depth, &targets.albedo, &targets.specular,
-                             &targets.normal, &targets.ldr_light, &targets.overdraw, &targets.ldr_color}) {
-            if (*image) frame.retired.retire(std::move(*image));
-        }
-        targets.extent = extent;
-        targets.output = Image(
-            *context, {kOutputFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                       VK_IMAGE_ASPECT_COLOR_BIT});
-        targets.hdr_color =
-            Image(*context, {kHdrColorFormat, extent, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                             VK_IMAGE_ASPECT_COLOR_BIT});
-        // Sampled through a depth-only view by the deferred light passes (world positions come
-        // from depth; there is no position target).
-        const bool sampled = deferred_unsupported.empty();
-        VkImageUsageFlags depth_usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-        if (sampled) depth_usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
-        targets.depth = Image(*context, {context->depth_stencil_format, extent, depth_usage,
-                                         VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, 1,
-                                         sampled ? VkImageAspectFlags(VK_IMAGE_ASPECT_DEPTH_BIT) : 0u});
-    }
-    if (!deferred) {
-        name_targets();
-        return;
-    }
-    const VkImageUsageFlags gbuffer_usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT;
-    targets.albedo = Image(*context, {kAlbedoFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.specular = Image(*context, {kSpecularFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.normal = Image(*context, {kNormalFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.ldr_light = Image(*context, {kLdrLightFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.overdraw = Image(*context, {kOverdrawFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    targets.ldr_color = Image(*context, {kOutputFormat, extent, gbuffer_usage, VK_IMAGE_ASPECT_COLOR_BIT});
-    name_targets();
-}
-
-void Backend::Impl::name_targets() const {
-    // What RenderDoc and the validation layer's messages call them.
-    const std::pair<const Image*, const char*> names[] = {
-        {&targets.output, "output (sRGB)"},
-        {&targets.hdr_color, "HDR colour / RT3 (HDR)"},
-        {&targets.depth, "depth + stencil"},
-        {&targets.albedo, "RT0 albedo, occlusion"},
-        {&targets.specular, "RT1 specular, smoothness"},
-        {&targets.normal, "RT2 normal"},
-        {&targets.ldr_light, "RT3 light buffer (LDR)"},
-        {&targets.overdraw, "light overdraw"},
-        {&targets.ldr_color, "LDR colour before FXAA"},
-        {&targets.msaa_color, "MSAA colour"},
-        {&targets.msaa_depth, "MSAA depth + stencil"},
-    };
-    for (const auto& [image, name] : names) {
-        if (*image) context->name(VK_OBJECT_TYPE_IMAGE, image->handle(), name);
-    }
-}
-
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
     // The shaders index objects with these: one bad index is an Error here, not a read past the buffer.
     std::uint32_t largest_instance = 0;
@@ -406,7 +345,11 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo instances{frame.instances.handle(), 0, VK_WHOLE_SIZE};
-    const VkDescriptorImageInfo hdr{linear_sampler, targets.hdr_color.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    // The post set reads the HDR scene colour; frames without one bind the dummy (never unwritten).
+    const bool has_hdr = frame_targets.hdr_color != kNoResource;
+    const VkDescriptorImageInfo hdr{linear_sampler,
+                                    has_hdr ? graph.image(frame_targets.hdr_color).view() : dummy_texture.view(),
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const auto write = [](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
                           const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -429,7 +372,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
     // The deferred sets are bound only by deferred frames, which write them.
-    if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame, plan.hdr);
+    if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame);
 }
 
 bool Backend::Impl::reload_changed_shaders() {
@@ -542,15 +485,7 @@ render::DeviceCaps Backend::device_caps() const {
     return caps;
 }
 
-std::uint64_t Backend::Impl::render_target_bytes() const {
-    const Targets& t = targets;
-    std::uint64_t bytes = 0;
-    for (const Image* image : {&t.output, &t.hdr_color, &t.depth, &t.albedo, &t.specular, &t.normal, &t.ldr_light,
-                               &t.overdraw, &t.ldr_color, &t.msaa_color, &t.msaa_depth}) {
-        bytes += image->bytes();
-    }
-    return bytes;
-}
+std::uint64_t Backend::Impl::render_target_bytes() const { return graph.pooled_bytes(); }
 
 GBufferInfo Backend::gbuffer_info(bool hdr) const {
     const VkFormat depth = impl_->context->depth_stencil_format;

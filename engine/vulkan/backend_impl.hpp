@@ -1,9 +1,10 @@
 #pragma once
 // Internal to engine/vulkan: the backend's state (Backend::Impl) and the draw recorder, shared by
-//   backend.cpp         setup, uploads, targets, descriptors, submit and present
-//   draw_recorder.cpp   binds (skipping repeats) and draws of one plan's DrawCommands
-//   forward_passes.cpp  the forward path, the forward phases of the deferred path, post
-//   deferred_passes.cpp G-buffer, light volumes, final decode, debug views
+//   backend.cpp              setup, uploads, descriptors, shader reload, the public calls
+//   presenter.cpp            a frame on the device: record (through the render graph), submit, present
+//   draw_recorder.cpp        binds (skipping repeats) and draws of one plan's DrawCommands
+//   deferred_pipelines.cpp   the deferred pipelines and the G-buffer input sets
+//   passes.hpp               the frame's graph passes and their recorders, one file a pass family
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/pipelines.hpp"
+#include "engine/vulkan/render_graph.hpp"
 #include "engine/vulkan/resources.hpp"
 #include "engine/vulkan/shader_compiler.hpp"
 #include "engine/vulkan/swapchain.hpp"
@@ -71,6 +73,8 @@ enum class DeferredShader : std::uint8_t {
     Final,             // LDR: decode the light buffer into the output
     Debug,             // a G-buffer target made visible
 };
+// The light pipelines' variant: the target they draw into.
+enum class LightTarget : std::uint32_t { LightBuffer = 0, Overdraw = 1 };
 
 struct FrameSlot {
     OwnedCommandPool pool;
@@ -90,7 +94,7 @@ struct FrameSlot {
     // [0] start, [1] end of the frame's commands, then a pair per timed pass (PassScope).
     OwnedQueryPool timestamps;
     bool timestamps_written = false;     // the last submit from this slot wrote them
-    std::vector<const char*> pass_names; // the timed passes of that submit, in order
+    std::vector<std::string> pass_names; // the timed passes of that submit, in order
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
     VkDescriptorSet post_set = VK_NULL_HANDLE; // the HDR scene colour, for the post pass
     VkDescriptorSet ldr_set = VK_NULL_HANDLE;  // the deferred LDR colour, for FXAA
@@ -102,21 +106,20 @@ struct FrameSlot {
     RetireQueue retired;
 };
 
-struct Targets {
-    VkExtent2D extent{};
-    Image output;    // kOutputFormat: what is presented, captured and written to PNG
-    Image hdr_color; // kHdrColorFormat: the scene colour when the camera is HDR (RT3 when deferred)
-    Image depth;     // depth + stencil; sampled (depth aspect) by the deferred light passes
-    // Deferred only: made on the first deferred frame at this size.
-    Image albedo;    // RT0
-    Image specular;  // RT1
-    Image normal;    // RT2
-    Image ldr_light; // RT3 in LDR
-    Image overdraw;  // the light-overdraw debug view's count
-    Image ldr_color; // with FXAA in LDR: the image before anti-aliasing
-    // Forward MSAA only: multisampled colour and depth, resolved into the scene colour.
-    Image msaa_color;
-    Image msaa_depth;
+// The frame's images: render graph resources, made and kept by the graph (kNoResource: not part
+// of this frame).
+struct FrameTargets {
+    ResourceId output = kNoResource;       // kOutputFormat: what is presented, captured and written to PNG
+    ResourceId hdr_color = kNoResource;    // kHdrColorFormat: the scene colour of an HDR camera (RT3 when deferred)
+    ResourceId depth = kNoResource;        // depth + stencil; sampled (depth aspect) by the deferred light passes
+    ResourceId albedo = kNoResource;       // RT0
+    ResourceId specular = kNoResource;     // RT1
+    ResourceId normal = kNoResource;       // RT2
+    ResourceId light_buffer = kNoResource; // RT3: hdr_color in HDR, kLdrLightFormat in LDR
+    ResourceId overdraw = kNoResource;     // the light-overdraw debug view's count
+    ResourceId ldr_color = kNoResource;    // with FXAA in LDR: the image before anti-aliasing
+    ResourceId msaa_color = kNoResource;   // forward MSAA: multisampled colour and depth, resolved
+    ResourceId msaa_depth = kNoResource;   //   into the scene colour
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
@@ -144,9 +147,6 @@ struct Backend::Impl {
     std::unique_ptr<Context> context;
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
-    // The frame being recorded's view settings, copied from its plan by render().
-    DebugView debug_view = DebugView::Shaded;
-    bool fxaa = false;
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
 
     OwnedDescriptorSetLayout scene_set_layout;
@@ -176,7 +176,10 @@ struct Backend::Impl {
     GpuMesh light_sphere;                   // render::kLightSphere
     GpuMesh light_pyramid;                  // render::kLightPyramid
     std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
-    Targets targets;
+    // Every image a frame draws into: declared per frame, made and kept (pooled) by the graph.
+    RenderGraph graph;
+    VkExtent2D output_extent{};         // of the frame being recorded
+    FrameTargets frame_targets;         // its images
     DrawCounters counters;              // of the frame being recorded
     FrameSlot* recording = nullptr;     // the slot whose commands record() is writing
     bool timing_pass = false;           // the open PassScope wrote a begin timestamp
@@ -198,17 +201,17 @@ struct Backend::Impl {
     void create_frame_slots();
     void check_deferred_support();
     GpuMesh upload_mesh(const geometry::MeshData& data);
-    void ensure_targets(VkExtent2D extent, bool deferred);
-    std::uint64_t render_target_bytes() const; // the device memory of `targets`
-    void name_targets() const;                 // debug-utils names on every target made
+    std::uint64_t render_target_bytes() const; // the device memory of the graph's images
+    // After the graph is realized, before recording: every binding of every set the frame binds.
     void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
                 std::optional<std::uint32_t> image);
     void read_timestamps(FrameSlot& frame); // after the slot's fence: its frame's GPU time
     // A pass of the frame: a debug-utils label around it (RenderDoc, validation messages) and, up to
-    // kMaxTimedPasses a frame, a timestamp pair (FrameResult::gpu_pass_ms). Use PassScope.
-    void begin_pass(VkCommandBuffer cmd, const char* name);
+    // kMaxTimedPasses a frame, a timestamp pair (FrameResult::gpu_pass_ms). The graph calls them
+    // around each pass it executes.
+    void begin_pass(VkCommandBuffer cmd, const std::string& name);
     void end_pass(VkCommandBuffer cmd);
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
     // Shader hot reload: polls the watcher and, when every changed shader compiled, rebuilds the
@@ -225,47 +228,20 @@ struct Backend::Impl {
                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     // The largest sample count the device renders colour and depth with that is <= requested.
     VkSampleCountFlagBits supported_samples(int requested) const;
-    void ensure_msaa_targets(VkFormat color_format, VkSampleCountFlagBits samples);
-    // The forward path: every scene pass into the scene colour, then (HDR) the post pass.
-    void record_forward(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
-    // Passes drawn with the forward pipelines in either path: forward base/add/opaque, transparent, sky.
-    void record_forward_pass(DrawRecorder& recorder, const render::PassPlan& pass, bool hdr,
-                             VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
-    // A full-screen pass from `source` (bound as `set`, post layout) into the 8-bit output: the HDR
-    // resolve, or FXAA. Leaves the output as a colour attachment, written.
-    void record_post(VkCommandBuffer cmd, VkPipeline pipeline, VkDescriptorSet set, const Image& source);
+
+    // post_passes.cpp
     VkPipeline fxaa_post(); // the FXAA pipeline (made on first use)
-    // A full-screen pass from the HDR scene colour (the post set) into the 8-bit output, no depth:
-    // the HDR resolve and FXAA differ only in their fragment shader.
+    // A full-screen pass from a sampled image (the post set) into the 8-bit output, no depth: the
+    // HDR resolve and FXAA differ only in their fragment shader.
     PipelineDesc output_pass_desc(const char* fragment_shader) const;
 
-    // deferred_passes.cpp
+    // deferred_pipelines.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
-    void write_deferred_descriptors(FrameSlot& frame, bool hdr);
-    void record_deferred(VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
-    void record_gbuffer(DrawRecorder& recorder);
-    void record_lights(DrawRecorder& recorder, const FrameSlot& frame);
-    void record_deferred_forward_phases(DrawRecorder& recorder, const FrameSlot& frame, const Image& ldr_target);
-    void record_debug_view(DrawRecorder& recorder, const FrameSlot& frame);
+    void write_deferred_descriptors(FrameSlot& frame);
 };
 
 // Records a plan's draws into one command buffer, skipping binds already bound: after sorting,
 // neighbouring draws often share a pipeline, a material's textures and a mesh.
-// Labels and times the commands recorded while it lives (Backend::Impl::begin_pass).
-class PassScope {
-public:
-    PassScope(Backend::Impl& backend, VkCommandBuffer cmd, const char* name) : backend_(backend), cmd_(cmd) {
-        backend_.begin_pass(cmd_, name);
-    }
-    ~PassScope() { backend_.end_pass(cmd_); }
-    PassScope(const PassScope&) = delete;
-    PassScope& operator=(const PassScope&) = delete;
-
-private:
-    Backend::Impl& backend_;
-    VkCommandBuffer cmd_;
-};
-
 class DrawRecorder {
 public:
     DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
@@ -295,14 +271,5 @@ private:
     render::MeshId mesh_ = render::kNoMesh;
     bool clockwise_ = false;
 };
-
-// A colour attachment of a dynamic rendering instance.
-VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear = {});
-// The depth/stencil attachment of a dynamic rendering instance (cleared to depth 1, stencil 0).
-VkRenderingAttachmentInfo depth_stencil_attachment(const Image& depth, VkImageLayout layout, VkAttachmentLoadOp load,
-                                                   VkAttachmentStoreOp store);
-// Begins dynamic rendering over the whole `extent` and sets the viewport and scissor to it.
-void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
-                     const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil);
 
 } // namespace engine::vulkan

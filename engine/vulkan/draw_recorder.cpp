@@ -135,42 +135,4 @@ void DrawRecorder::draw_fullscreen() {
     backend_.counters.add_draw(1, 3, 1);
 }
 
-VkRenderingAttachmentInfo color_attachment(VkImageView view, VkAttachmentLoadOp load, VkClearColorValue clear) {
-    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    info.imageView = view;
-    info.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    info.loadOp = load;
-    info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    info.clearValue.color = clear;
-    return info;
-}
-
-VkRenderingAttachmentInfo depth_stencil_attachment(const Image& depth, VkImageLayout layout, VkAttachmentLoadOp load,
-                                                   VkAttachmentStoreOp store) {
-    VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    info.imageView = depth.view();
-    info.imageLayout = layout;
-    info.loadOp = load;
-    info.storeOp = store;
-    info.clearValue.depthStencil = {1.0f, 0};
-    return info;
-}
-
-void begin_rendering(VkCommandBuffer cmd, VkExtent2D extent, std::span<const VkRenderingAttachmentInfo> colors,
-                     const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, extent};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = static_cast<std::uint32_t>(colors.size());
-    rendering.pColorAttachments = colors.data();
-    rendering.pDepthAttachment = depth;
-    rendering.pStencilAttachment = stencil;
-    vkCmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
-                              0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-}
-
 } // namespace engine::vulkan

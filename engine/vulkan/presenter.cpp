@@ -8,7 +8,7 @@
 #include <cstring>
 
 #include "engine/platform/window.hpp"
-#include "engine/vulkan/backend_impl.hpp"
+#include "engine/vulkan/passes.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
 namespace engine::vulkan {
@@ -83,8 +83,8 @@ void Backend::Impl::read_timestamps(FrameSlot& frame) {
     }
 }
 
-void Backend::Impl::begin_pass(VkCommandBuffer cmd, const char* name) {
-    context->begin_label(cmd, name);
+void Backend::Impl::begin_pass(VkCommandBuffer cmd, const std::string& name) {
+    context->begin_label(cmd, name.c_str());
     if (!recording || !recording->timestamps || recording->pass_names.size() >= kMaxTimedPasses) return;
     const auto query = static_cast<std::uint32_t>(2 + 2 * recording->pass_names.size());
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, recording->timestamps, query);
@@ -101,101 +101,49 @@ void Backend::Impl::end_pass(VkCommandBuffer cmd) {
     context->end_label(cmd);
 }
 
+namespace {
+
+// The graph's passes, labelled and timed like every pass of the frame.
+class PassTimer final : public PassObserver {
+public:
+    explicit PassTimer(Backend::Impl& backend) : backend_(backend) {}
+    void begin(VkCommandBuffer cmd, const std::string& name) override { backend_.begin_pass(cmd, name); }
+    void end(VkCommandBuffer cmd) override { backend_.end_pass(cmd); }
+
+private:
+    Backend::Impl& backend_;
+};
+
+} // namespace
+
 void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
                            std::optional<std::uint32_t> swapchain_image) {
+    // The frame as a graph: its images and passes, declared, ordered, with their barriers derived
+    // (render_graph.hpp); then the images are made (or reused) and the descriptor sets written, all
+    // before the command buffer binds any of them.
+    recording = &frame;
+    graph.begin_frame(output_extent);
+    PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
+    frame_targets = declare_frame(*this, graph, plan, request, swapchain_image, inputs).targets;
+    graph.compile();
+    graph.realize(*context, frame.retired);
+    write_descriptors(frame, plan);
+
     VkCommandBuffer cmd = frame.cmd;
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    const VkExtent2D extent = targets.extent;
-    const bool capture = request.capture;
-    recording = &frame;
     frame.pass_names.clear();
     if (frame.timestamps) {
         vkCmdResetQueryPool(cmd, frame.timestamps, 0, 2 + 2 * kMaxTimedPasses);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
     }
-    // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
-    // else after it, so screenshots show the scene alone.
-    const bool ui = request.draw_ui && this->ui;
-    const bool ui_before_copy = ui && (request.ui_in_capture || !capture);
-
-    // Both paths leave the output written, as a colour attachment.
-    if (plan.path == render::RenderingPath::Deferred) {
-        record_deferred(cmd, frame, plan);
-    } else {
-        record_forward(cmd, frame, plan);
-    }
-    if (ui_before_copy) {
-        // Loading the output reads what the scene passes wrote.
-        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        const PassScope scope(*this, cmd, "ui");
-        this->ui->record(cmd, targets.output, frame.retired);
-    }
-
-    transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                     VK_ACCESS_2_TRANSFER_READ_BIT);
-
-    if (capture) {
-        const PassScope scope(*this, cmd, "capture");
-        ensure_capacity(*context, frame.readback, VkDeviceSize(extent.width) * extent.height * 4,
-                        VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {extent.width, extent.height, 1};
-        vkCmdCopyImageToBuffer(cmd, targets.output.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                               frame.readback.handle(), 1, &region);
-        VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-        to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dependency.memoryBarrierCount = 1;
-        dependency.pMemoryBarriers = &to_host;
-        vkCmdPipelineBarrier2(cmd, &dependency);
-    }
-    if (ui && !ui_before_copy) {
-        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                         VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                         VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        {
-            const PassScope scope(*this, cmd, "ui");
-            this->ui->record(cmd, targets.output, frame.retired);
-        }
-        transition_image(cmd, targets.output.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    }
-
-    if (swapchain_image) {
-        const PassScope scope(*this, cmd, "present blit");
-        const VkImage target = swapchain->image(*swapchain_image);
-        // The acquire semaphore is waited at the blit stage, so the transition's source scope is that stage.
-        transition_image(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
-                         VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        const VkExtent2D dst = swapchain->extent();
-        VkImageBlit blit{};
-        blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        blit.srcOffsets[1] = {static_cast<std::int32_t>(extent.width), static_cast<std::int32_t>(extent.height), 1};
-        blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        blit.dstOffsets[1] = {static_cast<std::int32_t>(dst.width), static_cast<std::int32_t>(dst.height), 1};
-        vkCmdBlitImage(cmd, targets.output.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-        transition_image(cmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_NONE, 0);
-    }
+    DrawRecorder recorder(*this, cmd, frame, plan);
+    PassInputs in{*this, frame, plan, recorder};
+    inputs = &in;
+    PassTimer timer(*this);
+    graph.execute(cmd, timer);
     if (frame.timestamps) {
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, frame.timestamps, 1);
         frame.timestamps_written = true;
@@ -243,11 +191,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     if (deferred && !deferred_unsupported.empty()) {
         throw Error("backend: a deferred frame plan on a device that cannot run it: " + deferred_unsupported);
     }
-    debug_view = plan.debug_view;
-    fxaa = plan.fxaa;
-    ensure_targets(extent, deferred);
+    output_extent = extent;
     upload_plan_data(frame, plan);
-    write_descriptors(frame, plan);
     counters = {};
     record(frame, plan, request, image_index);
 

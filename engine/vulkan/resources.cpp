@@ -55,7 +55,8 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
     info.format = desc.format;
     info.extent = {desc.extent.width, desc.extent.height, 1};
     info.mipLevels = desc.mip_levels;
-    info.arrayLayers = 1;
+    info.arrayLayers = desc.layers;
+    if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
     info.samples = desc.samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = desc.usage;
@@ -74,15 +75,32 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
+                         : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                           : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, 1};
+    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
     if (desc.sampled_aspect != 0) {
         view_info.subresourceRange.aspectMask = desc.sampled_aspect;
         VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
     }
+    if (desc.layers > 1) {
+        view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+        layer_views_.resize(desc.layers, VK_NULL_HANDLE);
+        for (std::uint32_t layer = 0; layer < desc.layers; ++layer) {
+            view_info.subresourceRange.baseArrayLayer = layer;
+            VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &layer_views_[layer]));
+        }
+    }
     tally_ = LiveTally(context.live.images);
+}
+
+bool same_image(const ImageDesc& a, const ImageDesc& b) {
+    return a.format == b.format && a.extent.width == b.extent.width && a.extent.height == b.extent.height &&
+           a.usage == b.usage && a.aspect == b.aspect && a.mip_levels == b.mip_levels &&
+           a.sampled_aspect == b.sampled_aspect && a.samples == b.samples && a.layers == b.layers && a.cube == b.cube;
 }
 
 Image& Image::operator=(Image&& other) noexcept {
@@ -93,6 +111,8 @@ Image& Image::operator=(Image&& other) noexcept {
         memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
         sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
+        layer_views_ = std::move(other.layer_views_);
+        other.layer_views_.clear();
         desc_ = other.desc_;
         bytes_ = std::exchange(other.bytes_, 0);
         tally_ = std::move(other.tally_);
@@ -102,6 +122,8 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::reset() {
     if (!device_) return;
+    for (VkImageView layer : layer_views_) vkDestroyImageView(device_, layer, nullptr);
+    layer_views_.clear();
     if (sampled_view_) vkDestroyImageView(device_, sampled_view_, nullptr);
     if (view_) vkDestroyImageView(device_, view_, nullptr);
     if (image_) vkDestroyImage(device_, image_, nullptr);

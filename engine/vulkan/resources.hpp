@@ -44,7 +44,12 @@ struct ImageDesc {
     // be sampled through a view of one aspect).
     VkImageAspectFlags sampled_aspect = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // > 1: a multisampled attachment (forward MSAA)
+    // Array layers; `cube` (layers == 6) makes the whole-image view a cube map. With more than one
+    // layer, each layer also gets a 2D view of its own to render into (layer_view()).
+    std::uint32_t layers = 1;
+    bool cube = false;
 };
+bool same_image(const ImageDesc& a, const ImageDesc& b); // every field equal
 
 class Image {
 public:
@@ -57,6 +62,8 @@ public:
     VkImage handle() const { return image_; }
     VkImageView view() const { return view_; }
     VkImageView sampled_view() const { return sampled_view_ ? sampled_view_ : view_; }
+    // A 2D view of one layer (an attachment of a pass that draws one cascade or cube face).
+    VkImageView layer_view(std::uint32_t layer) const { return layer_views_.empty() ? view_ : layer_views_.at(layer); }
     const ImageDesc& desc() const { return desc_; }
     VkDeviceSize bytes() const { return bytes_; } // the device memory it holds; 0 when empty
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
@@ -68,6 +75,7 @@ private:
     VkDeviceMemory memory_ = VK_NULL_HANDLE;
     VkImageView view_ = VK_NULL_HANDLE;
     VkImageView sampled_view_ = VK_NULL_HANDLE;
+    std::vector<VkImageView> layer_views_;
     ImageDesc desc_{};
     VkDeviceSize bytes_ = 0;
     LiveTally tally_;

@@ -40,3 +40,8 @@ gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LAB
 add_executable(pipeline_cache_tests pipeline_cache_tests.cpp)
 target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan GTest::gtest_main)
 gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
+
+# The render graph's pass order and barrier derivation (plain data): no device.
+add_executable(render_graph_tests render_graph_test.cpp)
+target_link_libraries(render_graph_tests PRIVATE engine_vulkan engine_test_support Vulkan::Vulkan GTest::gtest_main)
+gtest_discover_tests(render_graph_tests DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,175 @@
+// The deferred path's pipelines (G-buffer, light volumes, the sky's reflection, final decode, debug
+// views), made on first use, and the descriptor sets through which its passes read the G-buffer.
+#include <array>
+
+#include "engine/vulkan/passes.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+// What deferred_light.frag writes (its OUTPUT specialization constant).
+enum LightOutput : std::uint32_t { kHdrRadiance = 0, kLdrEncoded = 1, kOverdrawCount = 2 };
+
+std::uint32_t deferred_key(DeferredShader shader, bool hdr, std::uint32_t variant) {
+    return static_cast<std::uint32_t>(shader) << 16 | variant << 1 | (hdr ? 1u : 0u);
+}
+
+VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std::uint32_t write_mask) {
+    VkStencilOpState state{};
+    state.failOp = VK_STENCIL_OP_KEEP;
+    state.passOp = VK_STENCIL_OP_KEEP;
+    state.depthFailOp = depth_fail;
+    state.compareOp = compare;
+    state.compareMask = 0xFF;
+    state.writeMask = write_mask;
+    state.reference = 0;
+    return state;
+}
+
+} // namespace
+
+VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant) {
+    const std::uint32_t key = deferred_key(shader, hdr, variant);
+    if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
+
+    const VkFormat light_buffer = hdr ? kHdrColorFormat : kLdrLightFormat;
+    const bool overdraw = variant == static_cast<std::uint32_t>(LightTarget::Overdraw);
+    PipelineDesc desc;
+    desc.layout = deferred_layout;
+    desc.depth_format = context->depth_stencil_format;
+    desc.stencil_format = context->depth_stencil_format;
+    desc.depth_write = false;
+    desc.color_formats = {overdraw ? kOverdrawFormat : light_buffer};
+    auto light_blend = [&, fragment_shader = shader == DeferredShader::SkyReflection ? "deferred_reflections.frag"
+                                                                                     : "deferred_light.frag"] {
+        desc.fragment_shader = fragment_shader;
+        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded};
+        desc.blend = true;
+        // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
+        desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
+        desc.dst_color = !overdraw && !hdr ? VK_BLEND_FACTOR_ZERO : VK_BLEND_FACTOR_ONE;
+    };
+    // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
+    // geometry inside unlit); clamping keeps them, at depth 1.
+    const bool clamp = context->depth_clamp;
+    switch (shader) {
+        case DeferredShader::GBuffer:
+            // The forward vertex shader and material sampling, so both paths see the same surface.
+            desc.layout = scene_layout;
+            desc.vertex_shader = "forward.vert";
+            desc.fragment_shader = "gbuffer.frag";
+            desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
+            desc.depth_write = true;
+            desc.depth_compare = VK_COMPARE_OP_LESS;
+            desc.fragment_constants = {hdr ? 0u : 1u};
+            break;
+        case DeferredShader::LightStencil:
+            // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the
+            // geometry adds one, a front face behind it takes one away; what is left is the number
+            // of volumes the geometry lies inside (front <= depth < back).
+            desc.vertex_shader = "deferred_light_volume.vert";
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+            desc.depth_clamp = clamp;
+            desc.color_write_mask = 0;
+            desc.stencil_test = true;
+            desc.stencil_front = stencil_state(VK_STENCIL_OP_DECREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
+            desc.stencil_back = stencil_state(VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
+            break;
+        case DeferredShader::LightDirectional:
+        case DeferredShader::SkyReflection:
+            // Full screen at the far plane: GREATER passes exactly where geometry was drawn. The
+            // sky's reflection is blended into RT3 like a light; it reads no light instance.
+            desc.vertex_shader =
+                shader == DeferredShader::SkyReflection ? "fullscreen.vert" : "deferred_light_fullscreen.vert";
+            desc.mesh_vertices = false;
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.depth_compare = VK_COMPARE_OP_GREATER;
+            light_blend();
+            break;
+        case DeferredShader::LightVolume:
+        case DeferredShader::LightVolumeMarked:
+            // Back faces at or behind the geometry; the marked variant also needs a stencil mark.
+            desc.vertex_shader = "deferred_light_volume.vert";
+            desc.cull = VK_CULL_MODE_FRONT_BIT;
+            desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+            desc.depth_clamp = clamp;
+            if (shader == DeferredShader::LightVolumeMarked) {
+                desc.stencil_test = true;
+                desc.stencil_front = desc.stencil_back = stencil_state(VK_STENCIL_OP_KEEP, VK_COMPARE_OP_NOT_EQUAL, 0);
+            }
+            light_blend();
+            break;
+        case DeferredShader::Final:
+            desc.vertex_shader = "fullscreen.vert";
+            desc.fragment_shader = "deferred_final.frag";
+            desc.mesh_vertices = false;
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.color_formats = {kOutputFormat};
+            desc.depth_compare = VK_COMPARE_OP_GREATER; // where geometry was drawn
+            break;
+        case DeferredShader::Debug:
+            desc.vertex_shader = "fullscreen.vert";
+            desc.fragment_shader = "deferred_debug.frag";
+            desc.mesh_vertices = false;
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.color_formats = {kOutputFormat};
+            desc.depth_format = VK_FORMAT_UNDEFINED;
+            desc.stencil_format = VK_FORMAT_UNDEFINED;
+            desc.depth_test = false;
+            desc.fragment_constants = {variant, hdr ? 0u : 1u};
+            break;
+    }
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    deferred_pipelines.emplace(key, &pipeline);
+    return pipeline.handle();
+}
+
+void Backend::Impl::write_deferred_descriptors(FrameSlot& frame) {
+    // One set per reader, each naming the layouts its images are in while it runs (the graph's:
+    // sampled_layout()); bindings a reader does not use, and images this frame does not have, get
+    // the dummy texture (never an image that is an attachment right then).
+    const VkDescriptorImageInfo dummy{nearest_sampler, dummy_texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const auto sampled = [&](ResourceId id, VkSampler sampler = VK_NULL_HANDLE) {
+        if (id == kNoResource) return dummy;
+        const Image& image = graph.image(id);
+        // A depth/stencil image is read through its depth-only view, while it is also the
+        // (read-only) depth attachment.
+        const VkSampler chosen = sampler != VK_NULL_HANDLE ? sampler : static_cast<VkSampler>(nearest_sampler);
+        return VkDescriptorImageInfo{chosen, image.sampled_view(), sampled_layout(image.desc().format)};
+    };
+    const FrameTargets& t = frame_targets;
+    const bool overdraw = t.overdraw != kNoResource;
+    using Inputs = std::array<VkDescriptorImageInfo, kDeferredInputCount>;
+    const std::array<Inputs, 3> inputs = {{
+        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), dummy, dummy},
+        {dummy, dummy, dummy, dummy, sampled(t.light_buffer), dummy},
+        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer),
+         overdraw ? sampled(t.overdraw) : dummy},
+    }};
+    const std::array<VkDescriptorSet, 3> sets = {frame.light_inputs, frame.final_inputs, frame.debug_inputs};
+    std::array<VkWriteDescriptorSet, 3 * kDeferredInputCount + 1> writes{};
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        for (std::uint32_t b = 0; b < kDeferredInputCount; ++b) {
+            VkWriteDescriptorSet& w = writes[s * kDeferredInputCount + b];
+            w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+            w.dstSet = sets[s];
+            w.dstBinding = b;
+            w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            w.pImageInfo = &inputs[s][b];
+        }
+    }
+    // FXAA filters between texels, hence the linear sampler.
+    const VkDescriptorImageInfo ldr = sampled(t.ldr_color, linear_sampler);
+    VkWriteDescriptorSet& write = writes.back();
+    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+    write.dstSet = frame.ldr_set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &ldr;
+    vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+} // namespace engine::vulkan

@@ -1,0 +1,283 @@
+// A frame as a render graph: the images it draws into and the passes that touch them, declared per
+// rendering path, then the UI, the capture copy and the present blit. The graph (render_graph.hpp)
+// orders them, makes the images and places every barrier; the callbacks only draw.
+#include <string>
+
+#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/ui_overlay.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
+
+[[noreturn]] void unexpected_pass(const render::PassPlan& pass, const char* path) {
+    throw Error("backend: the " + std::string(path) + " frame plan has a '" + std::string(render::pass_name(pass.id)) +
+                "' pass, which the " + path + " path does not execute");
+}
+
+void check_views(const render::FramePlan& plan) {
+    for (const render::PassPlan& pass : plan.passes) {
+        if (plan.views.at(pass.view).kind != render::ViewKind::Camera) {
+            // Depth views are planned (shadow casters per view) but have no target to draw into yet.
+            throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " draws view " +
+                        std::to_string(pass.view) + ", a depth view; the backend draws only the camera's passes");
+        }
+    }
+}
+
+void check_deferred_plan(const render::FramePlan& plan) {
+    for (const render::PassPlan& pass : plan.passes) {
+        switch (pass.id) {
+            case render::PassId::GBuffer:
+            case render::PassId::Reflections:
+            case render::PassId::LightStencil:
+            case render::PassId::Lights:
+            case render::PassId::Final:
+            case render::PassId::Skybox:
+            case render::PassId::ForwardOpaque:
+            case render::PassId::Transparent:
+            case render::PassId::Post:
+                break;
+            default:
+                unexpected_pass(pass, "deferred");
+        }
+    }
+    if (plan.hdr && !plan.find_pass(render::PassId::Post)) {
+        throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
+    }
+    if (!plan.hdr && !plan.find_pass(render::PassId::Final)) {
+        throw Error("backend: an LDR deferred frame plan needs a final pass to decode the light buffer");
+    }
+    // The light shader rebuilds positions along camera rays (deferred_light.frag), which needs a
+    // perspective projection: clip w = -view z. The frontend draws orthographic cameras forward.
+    const glm::mat4& projection = plan.camera().constants.projection;
+    if (projection[2][3] != -1.0f || projection[3][3] != 0.0f) {
+        throw Error(
+            "backend: a deferred frame plan needs a perspective projection (the camera view's projection "
+            "is not one; orthographic cameras take the forward path)");
+    }
+}
+
+// The deferred path, as Unity's built-in deferred shading runs it (engine/vulkan/README.md,
+// "Unity's deferred path: the facts we follow"):
+//   gbuffer          RT0..RT3 + depth/stencil, cleared
+//   lighting         the sky's reflection, stencil marks and lights into RT3, depth read-only
+//                    (and sampled for world positions), stencil writable
+//   forward phases   LDR: the final decode of RT3 into the output, then sky, forward opaque and
+//                    transparent objects; HDR: those straight into RT3 (the RGBA16F scene colour)
+//   post             HDR: the resolve into the output (with FXAA when on); LDR with FXAA: FXAA
+// A debug view replaces the last two with one full-screen pass showing a G-buffer target.
+void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, FrameTargets& t,
+                      PassInputs*& in) {
+    check_deferred_plan(plan);
+    const bool hdr = plan.hdr;
+    const bool overdraw = plan.debug_view == DebugView::LightOverdraw;
+    t.albedo = graph.create({"RT0 albedo, occlusion", kAlbedoFormat});
+    t.specular = graph.create({"RT1 specular, smoothness", kSpecularFormat});
+    t.normal = graph.create({"RT2 normal", kNormalFormat});
+    t.light_buffer = hdr ? t.hdr_color : graph.create({"RT3 light buffer (LDR)", kLdrLightFormat});
+
+    // RT3 starts as no light: 0, or exp2(-0) = 1 in LDR.
+    const VkClearColorValue no_light = hdr ? kBlack : VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}};
+    const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    graph.add_pass({"gbuffer",
+                    {color(t.albedo, clear), color(t.specular, clear), color(t.normal, clear),
+                     color(t.light_buffer, clear, no_light),
+                     depth_stencil(t.depth, Use::DepthStencilWrite, clear, VK_ATTACHMENT_STORE_OP_STORE, clear,
+                                   VK_ATTACHMENT_STORE_OP_STORE)}},
+                   [&in](PassContext&) { record_gbuffer(*in); });
+
+    // The lights read the surfaces and the depth (world positions) and test against the depth,
+    // read-only, while the stencil takes the volumes' marks. The light-overdraw view counts into a
+    // target of its own instead of RT3.
+    if (overdraw) t.overdraw = graph.create({"light overdraw", kOverdrawFormat});
+    graph.add_pass({"lighting",
+                    {sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.depth),
+                     depth_stencil(t.depth, Use::DepthReadStencilWrite, load, VK_ATTACHMENT_STORE_OP_NONE, load,
+                                   VK_ATTACHMENT_STORE_OP_DONT_CARE),
+                     overdraw ? color(t.overdraw, clear) : color(t.light_buffer, load)}},
+                   [&in, overdraw](PassContext& pass) {
+                       // The emission view shows RT3 before any light; reflections are not lights.
+                       if (in->plan.debug_view == DebugView::Emission) return;
+                       if (!overdraw) record_sky_reflection(*in);
+                       record_light_volumes(*in, pass.extent);
+                   });
+
+    if (plan.debug_view != DebugView::Shaded) {
+        std::vector<Access> reads = {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal),
+                                     sampled(t.light_buffer), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)};
+        if (overdraw) reads.push_back(sampled(t.overdraw));
+        graph.add_pass({"debug view", std::move(reads)}, [&in](PassContext&) { record_debug_view(*in); });
+        return;
+    }
+
+    // Without FXAA, LDR draws straight into the output; with it, into ldr_color first. The depth is
+    // writable again (forward opaque objects write it) and not needed after this pass.
+    if (plan.fxaa && !hdr) t.ldr_color = graph.create({"LDR colour before FXAA", kOutputFormat});
+    const ResourceId ldr_target = plan.fxaa ? t.ldr_color : t.output;
+    std::vector<Access> forward = {depth_stencil(t.depth, Use::DepthStencilWrite, load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                                                 VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE)};
+    if (hdr) {
+        forward.push_back(color(t.light_buffer, load));
+    } else {
+        forward.push_back(sampled(t.light_buffer)); // the final decode
+        forward.push_back(color(ldr_target, clear, kBlack));
+    }
+    graph.add_pass({"forward phases", std::move(forward)}, [&in](PassContext&) {
+        for (const render::PassPlan& pass : in->plan.passes) {
+            switch (pass.id) {
+                case render::PassId::Final:
+                    record_final(*in);
+                    break;
+                case render::PassId::Skybox:
+                case render::PassId::ForwardOpaque:
+                case render::PassId::Transparent:
+                    record_forward_pass(*in, pass);
+                    break;
+                default:
+                    break;
+            }
+        }
+    });
+
+    if (hdr || plan.fxaa) {
+        const ResourceId source = hdr ? t.hdr_color : t.ldr_color;
+        graph.add_pass({"post", {sampled(source), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                       [&in, &backend, hdr](PassContext& pass) {
+                           const VkPipeline pipeline = in->plan.fxaa ? backend.fxaa_post() : backend.post->handle();
+                           record_output_pass(backend, pass.cmd, pipeline, hdr ? in->frame.post_set : in->frame.ldr_set);
+                       });
+    }
+}
+
+// The forward path: every scene pass into the scene colour (the output in LDR, RGBA16F in HDR)
+// with depth/stencil, then in HDR the post pass. MSAA (forward only, per tier) draws into
+// multisampled colour and depth and resolves the colour as the pass ends; the device's nearest
+// count at or below the tier's is used (lavapipe offers 1 and 4).
+VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                                      FrameTargets& t, PassInputs*& in) {
+    const bool has_post = plan.find_pass(render::PassId::Post) != nullptr;
+    if (plan.hdr && !has_post) throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
+    for (const render::PassPlan& pass : plan.passes) {
+        switch (pass.id) {
+            case render::PassId::ForwardBase:
+            case render::PassId::ForwardAdd:
+            case render::PassId::ForwardOpaque:
+            case render::PassId::Transparent:
+            case render::PassId::Skybox:
+            case render::PassId::Post:
+                break;
+            default:
+                unexpected_pass(pass, "forward");
+        }
+    }
+    const ResourceId scene_color = plan.hdr ? t.hdr_color : t.output;
+    const VkFormat scene_format = plan.hdr ? kHdrColorFormat : kOutputFormat;
+    const VkSampleCountFlagBits samples = backend.supported_samples(plan.msaa_samples);
+    const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
+    Access target = color(scene_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack);
+    ResourceId depth = t.depth;
+    if (msaa) {
+        t.msaa_color = graph.create({.name = "MSAA colour", .format = scene_format, .samples = samples});
+        t.msaa_depth = graph.create(
+            {.name = "MSAA depth + stencil", .format = backend.context->depth_stencil_format, .samples = samples});
+        // Only the resolved image is kept.
+        target = color(t.msaa_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+        target.resolve = scene_color;
+        depth = t.msaa_depth;
+    }
+    const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    const VkAttachmentStoreOp dont_care = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    graph.add_pass({"forward", {target, depth_stencil(depth, Use::DepthStencilWrite, clear, dont_care, clear, dont_care)}},
+                   [&in, samples](PassContext&) {
+                       for (const render::PassPlan& pass : in->plan.passes) {
+                           if (pass.id != render::PassId::Post) record_forward_pass(*in, pass, samples);
+                       }
+                   });
+    // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
+    // built-in path shows an HDR camera without post-processing.
+    if (has_post) {
+        graph.add_pass({"post", {sampled(t.hdr_color), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                       [&in, &backend](PassContext& pass) {
+                           record_output_pass(backend, pass.cmd, backend.post->handle(), in->frame.post_set);
+                       });
+    }
+    return samples;
+}
+
+} // namespace
+
+FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                               const FrameRequest& request, std::optional<std::uint32_t> swapchain_image,
+                               PassInputs*& in) {
+    check_views(plan);
+    FrameDeclaration declaration;
+    FrameTargets& t = declaration.targets;
+    t.output = graph.create({"output (sRGB)", kOutputFormat});
+    t.depth = graph.create({"depth + stencil", backend.context->depth_stencil_format});
+    if (plan.hdr) t.hdr_color = graph.create({"HDR colour / RT3 (HDR)", kHdrColorFormat});
+    if (plan.path == render::RenderingPath::Deferred) {
+        declare_deferred(backend, graph, plan, t, in);
+    } else {
+        declaration.samples = declare_forward(backend, graph, plan, t, in);
+    }
+
+    // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
+    // else after it, so screenshots show the scene alone. It records a render pass of its own
+    // (imgui_impl_vulkan 1.86 has no dynamic rendering), loading what the scene passes drew.
+    const bool capture = request.capture;
+    const bool ui = request.draw_ui && backend.ui;
+    const bool ui_before_copy = ui && (request.ui_in_capture || !capture);
+    const ResourceId output = t.output;
+    const auto add_ui = [&] {
+        graph.add_pass({.name = "ui", .accesses = {color(output, VK_ATTACHMENT_LOAD_OP_LOAD)}, .renders = false},
+                       [&backend, &graph, output](PassContext& pass) {
+                           backend.ui->record(pass.cmd, graph.image(output), backend.recording->retired);
+                       });
+    };
+    if (ui_before_copy) add_ui();
+    if (capture) {
+        const VkExtent2D extent = backend.output_extent;
+        ensure_capacity(*backend.context, backend.recording->readback,
+                        VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        graph.add_pass(
+            {.name = "capture", .accesses = {transfer_src(output)}, .renders = false, .host_reads = true},
+            [&backend, &graph, output, extent](PassContext& pass) {
+                VkBufferImageCopy region{};
+                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                region.imageExtent = {extent.width, extent.height, 1};
+                vkCmdCopyImageToBuffer(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                       backend.recording->readback.handle(), 1, &region);
+            });
+    }
+    if (ui && !ui_before_copy) add_ui();
+
+    if (swapchain_image) {
+        // The acquire semaphore is waited at the blit stage: the swapchain image arrives there,
+        // undefined, and leaves ready to present.
+        const VkExtent2D dst = backend.swapchain->extent();
+        const ResourceId target =
+            graph.import("swapchain image", backend.swapchain->image(*swapchain_image), VK_FORMAT_B8G8R8A8_UNORM, dst,
+                         {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE},
+                         {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
+        graph.add_pass({.name = "present blit", .accesses = {transfer_src(output), transfer_dst(target)}, .renders = false},
+                       [&backend, &graph, output, target, dst](PassContext& pass) {
+                           const VkExtent2D src = backend.output_extent;
+                           VkImageBlit blit{};
+                           blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                           blit.srcOffsets[1] = {static_cast<std::int32_t>(src.width),
+                                                 static_cast<std::int32_t>(src.height), 1};
+                           blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                           blit.dstOffsets[1] = {static_cast<std::int32_t>(dst.width),
+                                                 static_cast<std::int32_t>(dst.height), 1};
+                           vkCmdBlitImage(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                          graph.handle(target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
+                                          VK_FILTER_LINEAR);
+                       });
+    }
+    return declaration;
+}
+
+} // namespace engine::vulkan

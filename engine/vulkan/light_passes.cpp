@@ -1,0 +1,75 @@
+// Deferred lights, per light-volume batch one instanced draw, into RT3 (or, for the light-overdraw
+// view, a count per pixel): directional lights full screen where geometry was drawn; point and
+// spot volumes either marked first in the stencil (z-fail counting) and shaded where marked, or
+// (crossing the near plane) shaded through their back faces.
+#include <string>
+
+#include "engine/vulkan/passes.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+// Light-volume instances carry their light's index in `material`; the shaders index the lights
+// with it, so a bad one is an Error here rather than a read past the buffer.
+void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& pass, const render::DrawCommand& draw) {
+    if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) return; // the recorder says so
+    for (std::uint32_t i = draw.first_instance; i < draw.first_instance + draw.instance_count; ++i) {
+        const std::uint32_t light = plan.objects[plan.instances[i]].material; // instances checked on upload
+        if (light >= plan.lights.size()) {
+            throw Error("backend: a light volume in pass " + std::string(render::pass_name(pass.id)) + " names light " +
+                        std::to_string(light) + " of " + std::to_string(plan.lights.size()));
+        }
+    }
+}
+
+} // namespace
+
+void record_light_volumes(PassInputs& in, VkExtent2D extent) {
+    const render::FramePlan& plan = in.plan;
+    DrawRecorder& recorder = in.recorder;
+    const bool hdr = plan.hdr;
+    const LightTarget target =
+        plan.debug_view == DebugView::LightOverdraw ? LightTarget::Overdraw : LightTarget::LightBuffer;
+    const auto variant = static_cast<std::uint32_t>(target);
+    recorder.bind_deferred_inputs(in.frame.light_inputs);
+    bool stencil_marked = false; // the stencil holds an earlier batch's marks
+    const render::PassPlan* previous = nullptr;
+    for (const render::PassPlan& pass : plan.passes) {
+        switch (pass.id) {
+            case render::PassId::LightStencil:
+                recorder.bind_view(pass.view);
+                if (stencil_marked) {
+                    // The previous batch's marks would let its pixels pass this batch's test.
+                    const VkClearAttachment clear{VK_IMAGE_ASPECT_STENCIL_BIT, 0, {.depthStencil = {1.0f, 0}}};
+                    const VkClearRect rect{{{0, 0}, extent}, 0, 1};
+                    vkCmdClearAttachments(recorder.cmd(), 1, &clear, 1, &rect);
+                }
+                recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::LightStencil, hdr, variant));
+                for (const render::DrawCommand& draw : pass.draws) {
+                    check_volume_lights(plan, pass, draw);
+                    recorder.draw(pass, draw);
+                }
+                stencil_marked = true;
+                break;
+            case render::PassId::Lights: {
+                recorder.bind_view(pass.view);
+                // A lights entry right after a stencil entry shades that batch's marked pixels.
+                const bool marked = previous && previous->id == render::PassId::LightStencil;
+                for (const render::DrawCommand& draw : pass.draws) {
+                    const DeferredShader shader = draw.mesh == render::kFullscreenTriangle ? DeferredShader::LightDirectional
+                                                  : marked ? DeferredShader::LightVolumeMarked
+                                                           : DeferredShader::LightVolume;
+                    recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant));
+                    check_volume_lights(plan, pass, draw);
+                    recorder.draw(pass, draw);
+                }
+                break;
+            }
+            default:
+                break;
+        }
+        previous = &pass;
+    }
+}
+
+} // namespace engine::vulkan

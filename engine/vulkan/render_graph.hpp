@@ -1,0 +1,245 @@
+#pragma once
+// The render graph: every pass of a frame declares the images it touches (the attachments it draws
+// into with their load and store ops, the images it samples, copies from or into) and records its
+// commands through one callback. From those declarations the graph
+//   1. orders the passes: a pass that reads an image runs after the pass that wrote it, even when it
+//      was declared first (a camera pass can be declared before the shadow pass it samples); passes
+//      with nothing between them keep their declaration order;
+//   2. derives every layout transition and barrier (synchronization2): per image layer it follows
+//      the layout and the last write and reads, and puts before each pass exactly the barriers its
+//      declarations need (a layout change, a read after a write, a write after a read or write);
+//   3. makes the images and reuses them: frame after frame from its pool, and within a frame an
+//      image whose resource is done is handed to a later resource of the same description.
+// Steps 1 and 2 (`compile`) are plain data, tested without a device (tests/vulkan/render_graph_test.cpp);
+// step 3 (`realize`) and the recording (`execute`) need one. Nothing else in a frame writes a barrier.
+//
+// Resources live for one frame (contents dropped: their first use must write them) unless marked
+// `persistent`, whose contents and layout the graph keeps from frame to frame. Imported images (the
+// swapchain's) come with the layout and stage they arrive in and must be left in.
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/vulkan/resources.hpp"
+
+namespace engine::vulkan {
+
+using ResourceId = std::uint32_t;
+inline constexpr ResourceId kNoResource = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kAllLayers = 0xFFFFFFFFu;
+
+enum class ImageShape : std::uint8_t { Image2D, Array2D, Cube };
+
+struct ResourceDesc {
+    std::string name; // also the image's debug-utils name
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    ImageShape shape = ImageShape::Image2D;
+    // Absolute extent, or (extent 0 x 0) the output's extent times `scale`.
+    VkExtent2D extent{};
+    float scale = 1.0f;
+    std::uint32_t layers = 1; // Array2D; a cube has 6
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    bool persistent = false; // kept across frames (contents and layout); otherwise one frame's
+};
+
+// How a pass uses an image.
+enum class Use : std::uint8_t {
+    ColorAttachment,       // drawn into (read too: loads and blending)
+    ResolveTarget,         // receives a multisampled colour attachment's resolve
+    DepthStencilWrite,     // depth (and stencil) attachment, writable
+    DepthReadStencilWrite, // depth attachment read-only (and may be sampled), stencil writable
+    DepthRead,             // depth/stencil attachment, read-only
+    Sampled,               // read by fragment shaders
+    TransferSrc,           // copied or blitted from
+    TransferDst,           // copied or blitted into
+};
+
+struct Access {
+    ResourceId resource = kNoResource;
+    Use use = Use::Sampled;
+    std::uint32_t first_layer = 0;
+    std::uint32_t layer_count = kAllLayers;
+    // Attachments: colour, or depth, then stencil.
+    VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
+    VkAttachmentLoadOp stencil_load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    VkAttachmentStoreOp stencil_store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    VkClearValue clear{}; // for CLEAR loads
+    ResourceId resolve = kNoResource; // ColorAttachment: the ResolveTarget it resolves into
+};
+
+// Declaring accesses, one call each.
+Access color(ResourceId resource, VkAttachmentLoadOp load, VkClearColorValue clear = {},
+             VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE);
+Access depth_stencil(ResourceId resource, Use use, VkAttachmentLoadOp load, VkAttachmentStoreOp store,
+                     VkAttachmentLoadOp stencil_load, VkAttachmentStoreOp stencil_store);
+Access sampled(ResourceId resource);
+Access transfer_src(ResourceId resource);
+Access transfer_dst(ResourceId resource);
+
+// What an image is in while a use runs.
+struct UseState {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+    bool writes = false;
+    bool reads_contents = false; // loads, samples, copies from: the contents must have been written
+};
+UseState use_state(const Access& access, VkFormat format);
+// The layout a shader samples an image of this format in: depth/stencil images are sampled (depth
+// aspect) in DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL, so a pass can also test against their
+// depth and write their stencil; everything else in SHADER_READ_ONLY_OPTIMAL.
+VkImageLayout sampled_layout(VkFormat format);
+bool has_stencil(VkFormat format);
+bool is_depth(VkFormat format);
+
+// One derived barrier, as plain data (the image is named by its resource).
+struct ImageBarrier {
+    ResourceId resource = kNoResource;
+    std::uint32_t first_layer = 0;
+    std::uint32_t layer_count = 1;
+    VkImageLayout old_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkImageLayout new_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 src_stages = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 src_access = VK_ACCESS_2_NONE;
+    VkPipelineStageFlags2 dst_stages = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
+    bool operator==(const ImageBarrier&) const = default;
+};
+
+// The state an imported image arrives in (e.g. the swapchain image: undefined, at the stage the
+// acquire semaphore is waited at) and must be left in (present).
+struct ImportedState {
+    VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+    VkPipelineStageFlags2 stages = VK_PIPELINE_STAGE_2_NONE;
+    VkAccessFlags2 access = VK_ACCESS_2_NONE;
+};
+
+// What a pass's callback gets.
+struct PassContext {
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    VkExtent2D extent{}; // of its attachments (the rendering area)
+};
+using RecordPass = std::function<void(PassContext&)>;
+
+struct PassDesc {
+    std::string name; // its debug-utils label and timing name
+    std::vector<Access> accesses;
+    // False: the graph begins no dynamic rendering instance; the callback records copies or a
+    // render pass of its own (the UI overlay). Barriers are derived all the same.
+    bool renders = true;
+    // The host reads what this pass's transfers wrote (a capture's readback) after the frame's fence.
+    bool host_reads = false;
+};
+
+// Labels, times, or otherwise wraps each executed pass (the backend's PassScope).
+class PassObserver {
+public:
+    virtual void begin(VkCommandBuffer cmd, const std::string& name) = 0;
+    virtual void end(VkCommandBuffer cmd) = 0;
+
+protected:
+    ~PassObserver() = default;
+};
+
+class RenderGraph {
+public:
+    // A new frame: forgets last frame's passes and resources, keeps the image pool and the
+    // persistent resources' contents.
+    void begin_frame(VkExtent2D output);
+
+    ResourceId create(const ResourceDesc& desc);
+    // An image the graph does not own, for this frame.
+    ResourceId import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent, ImportedState arrives,
+                      ImportedState leaves);
+    void add_pass(PassDesc desc, RecordPass record);
+
+    // Orders the passes and derives the barriers: plain data, no device. Throws engine::Error for a
+    // declaration that cannot be met (a frame resource read before anything wrote it, two layouts
+    // for one image in one pass, a dependency cycle, a bad resource or layer).
+    void compile();
+    // The compiled frame: passes in execution order, each with the barriers recorded before it.
+    struct CompiledPass {
+        std::uint32_t pass = 0; // index in declaration order
+        std::vector<ImageBarrier> barriers;
+    };
+    const std::vector<CompiledPass>& compiled() const { return compiled_; }
+    // Barriers after the last pass: imported images into the state they must leave in.
+    const std::vector<ImageBarrier>& final_barriers() const { return final_barriers_; }
+    const PassDesc& pass(std::uint32_t index) const { return passes_.at(index).desc; }
+    const ResourceDesc& resource(ResourceId id) const { return resources_.at(id).desc; }
+
+    // Makes or reuses an image for every created resource (after compile). Pool images whose size
+    // no longer fits the output are retired into `retired` (a frame in flight may still use them).
+    void realize(Context& context, RetireQueue& retired);
+    // The image behind a created resource (after realize), or the imported handle.
+    const Image& image(ResourceId id) const;
+    VkImage handle(ResourceId id) const;
+    // Records every pass: the observer's begin, the barriers, the rendering instance, the
+    // callback, its end.
+    void execute(VkCommandBuffer cmd, PassObserver& observer);
+
+    // The device memory of every pooled image (the report's render target bytes).
+    std::uint64_t pooled_bytes() const;
+    std::size_t pooled_images() const { return pool_.size(); }
+    // Drops the pool (device idle or retired by the caller): the next realize makes everything anew.
+    void release_images(RetireQueue& retired);
+
+private:
+    struct Resource {
+        ResourceDesc desc;
+        bool imported = false;
+        VkImage imported_image = VK_NULL_HANDLE;
+        VkExtent2D imported_extent{};
+        ImportedState arrives, leaves;
+        std::size_t pooled = SIZE_MAX; // index into pool_ after realize
+        VkImageUsageFlags usage = 0;   // of this frame's uses
+    };
+    struct Pass {
+        PassDesc desc;
+        RecordPass record;
+    };
+    // Per image layer: where it stands while the frame is compiled.
+    struct LayerState {
+        bool known = false; // false: nothing this frame yet
+        VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
+        VkPipelineStageFlags2 write_stages = VK_PIPELINE_STAGE_2_NONE; // of the last write
+        VkAccessFlags2 write_access = VK_ACCESS_2_NONE;
+        VkPipelineStageFlags2 read_stages = VK_PIPELINE_STAGE_2_NONE; // reads since then
+        VkPipelineStageFlags2 visible_stages = VK_PIPELINE_STAGE_2_NONE; // the last write is visible to
+        VkAccessFlags2 visible_access = VK_ACCESS_2_NONE;
+        bool written = false; // this frame (or, persistent, ever)
+    };
+    struct PooledImage {
+        Image image;
+        std::string persistent_name; // non-empty: this persistent resource's own image
+        bool output_relative = false;
+        VkExtent2D made_for{};         // the output extent it was made at (output-relative ones)
+        bool taken = false;            // by a resource of this frame
+        std::uint32_t free_after = 0;  // the last compiled position its current resource is used at
+        std::string named_as;          // its debug-utils name so far
+    };
+
+    std::uint32_t layer_count(const Resource& resource) const;
+    VkExtent2D extent_of(const Resource& resource) const;
+    ImageDesc image_desc(const Resource& resource) const;
+    std::vector<std::uint32_t> order_passes() const;
+    void add_barriers(std::uint32_t pass_index, std::vector<std::vector<LayerState>>& states,
+                      std::vector<ImageBarrier>& out) const;
+    LayerState first_state(const Resource& resource, std::uint32_t layer) const;
+    VkImageView attachment_view(ResourceId id, std::uint32_t layer) const;
+
+    VkExtent2D output_{};
+    std::vector<Resource> resources_;
+    std::vector<Pass> passes_;
+    std::vector<CompiledPass> compiled_;
+    std::vector<ImageBarrier> final_barriers_;
+    // Persistent resources' layer states at the end of the last compiled frame, by name.
+    std::vector<std::pair<std::string, std::vector<LayerState>>> persistent_states_;
+    std::vector<std::uint32_t> first_use_, last_use_; // per resource: compiled positions
+    std::vector<PooledImage> pool_;
+};
+
+} // namespace engine::vulkan

@@ -1,0 +1,257 @@
+// The render graph's ordering and barrier derivation are plain data: these tests declare frames
+// and check the transitions compile() derives, without a device.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "engine/vulkan/render_graph.hpp"
+#include "tests/support/expect_error.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+constexpr VkPipelineStageFlags2 kTests =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+constexpr VkPipelineStageFlags2 kColorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkPipelineStageFlags2 kFragment = VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT;
+constexpr VkAccessFlags2 kColorRW = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+constexpr VkAccessFlags2 kDepthRW =
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+constexpr VkAccessFlags2 kEverything = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
+constexpr VkFormat kDepth = VK_FORMAT_D24_UNORM_S8_UINT;
+constexpr VkAttachmentLoadOp kClear = VK_ATTACHMENT_LOAD_OP_CLEAR;
+constexpr VkAttachmentLoadOp kLoad = VK_ATTACHMENT_LOAD_OP_LOAD;
+constexpr VkAttachmentStoreOp kStore = VK_ATTACHMENT_STORE_OP_STORE;
+constexpr VkAttachmentStoreOp kDontCare = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+
+const auto kNothing = [](PassContext&) {};
+
+ImageBarrier barrier(ResourceId resource, VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stages,
+                     VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access,
+                     std::uint32_t first_layer = 0, std::uint32_t layer_count = 1) {
+    return {resource, first_layer, layer_count, from, to, src_stages, src_access, dst_stages, dst_access};
+}
+
+// What a frame's first use of an image it does not keep looks like: old contents dropped, after
+// everything before (the previous frame may still be using the image).
+ImageBarrier discard(ResourceId resource, VkImageLayout to, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+    return barrier(resource, VK_IMAGE_LAYOUT_UNDEFINED, to, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, kEverything,
+                   dst_stages, dst_access);
+}
+
+std::vector<std::string> pass_order(const RenderGraph& graph) {
+    std::vector<std::string> names;
+    for (const RenderGraph::CompiledPass& pass : graph.compiled()) names.push_back(graph.pass(pass.pass).name);
+    return names;
+}
+
+// G-buffer -> stencil + lights -> final, as the deferred path declares it (LDR).
+TEST(RenderGraph, DerivesTheDeferredFramesTransitions) {
+    RenderGraph graph;
+    graph.begin_frame({64, 32});
+    const ResourceId rt0 = graph.create({"RT0", VK_FORMAT_R8G8B8A8_SRGB});
+    const ResourceId rt3 = graph.create({"RT3", VK_FORMAT_A2B10G10R10_UNORM_PACK32});
+    const ResourceId depth = graph.create({"depth", kDepth});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"gbuffer",
+                    {color(rt0, kClear), color(rt3, kClear),
+                     depth_stencil(depth, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
+                   kNothing);
+    graph.add_pass({"lights",
+                    {sampled(rt0), sampled(depth),
+                     depth_stencil(depth, Use::DepthReadStencilWrite, kLoad, VK_ATTACHMENT_STORE_OP_NONE, kLoad,
+                                   kDontCare),
+                     color(rt3, kLoad)}},
+                   kNothing);
+    graph.add_pass({"final",
+                    {sampled(rt3), color(output, kClear),
+                     depth_stencil(depth, Use::DepthStencilWrite, kLoad, kDontCare, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                   kDontCare)}},
+                   kNothing);
+    graph.compile();
+    ASSERT_EQ(pass_order(graph), (std::vector<std::string>{"gbuffer", "lights", "final"}));
+    const auto& passes = graph.compiled();
+
+    const VkImageLayout color_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    const VkImageLayout depth_write = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkImageLayout depth_read = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL;
+    const VkImageLayout shader_read = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    EXPECT_EQ(passes[0].barriers, (std::vector<ImageBarrier>{
+                                      discard(rt0, color_layout, kColorStage, kColorRW),
+                                      discard(rt3, color_layout, kColorStage, kColorRW),
+                                      discard(depth, depth_write, kTests, kDepthRW),
+                                  }));
+    // The lights sample RT0 and the depth (in the read-only depth layout that also lets them
+    // test against it and write the stencil) and blend into RT3 after the G-buffer wrote it.
+    EXPECT_EQ(passes[1].barriers,
+              (std::vector<ImageBarrier>{
+                  barrier(rt0, color_layout, shader_read, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                          kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT),
+                  barrier(depth, depth_write, depth_read, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                          kFragment | kTests, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | kDepthRW),
+                  barrier(rt3, color_layout, color_layout, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                          kColorStage, kColorRW),
+              }));
+    // The final pass samples RT3, makes the depth writable again (after the lights' stencil writes
+    // and depth reads) and drops the output's old contents.
+    EXPECT_EQ(passes[2].barriers,
+              (std::vector<ImageBarrier>{
+                  barrier(rt3, color_layout, shader_read, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
+                          kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT),
+                  discard(output, color_layout, kColorStage, kColorRW),
+                  barrier(depth, depth_read, depth_write, kFragment | kTests,
+                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kTests, kDepthRW),
+              }));
+    EXPECT_TRUE(graph.final_barriers().empty());
+}
+
+TEST(RenderGraph, ASecondReadInTheSameLayoutNeedsNoBarrier) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId image = graph.create({"image", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId a = graph.create({"a", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId b = graph.create({"b", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"write", {color(image, kClear)}}, kNothing);
+    graph.add_pass({"read 1", {sampled(image), color(a, kClear)}}, kNothing);
+    graph.add_pass({"read 2", {sampled(image), color(b, kClear)}}, kNothing);
+    graph.compile();
+    const auto& passes = graph.compiled();
+    ASSERT_EQ(passes.size(), 3u);
+    const auto touches = [](const RenderGraph::CompiledPass& pass, ResourceId id) {
+        return std::any_of(pass.barriers.begin(), pass.barriers.end(),
+                           [&](const ImageBarrier& b) { return b.resource == id; });
+    };
+    EXPECT_TRUE(touches(passes[1], image));
+    EXPECT_FALSE(touches(passes[2], image)) << "already visible to fragment shaders, in the sampled layout";
+}
+
+TEST(RenderGraph, APassThatReadsWhatALaterDeclaredPassWritesRunsAfterIt) {
+    // The camera's pass is declared first and samples a shadow map declared after it.
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    const ResourceId shadow = graph.create({.name = "shadow map", .format = VK_FORMAT_D32_SFLOAT, .extent = {16, 16}});
+    graph.add_pass({"camera", {sampled(shadow), color(output, kClear)}}, kNothing);
+    graph.add_pass({"shadow", {depth_stencil(shadow, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
+                   kNothing);
+    graph.compile();
+    EXPECT_EQ(pass_order(graph), (std::vector<std::string>{"shadow", "camera"}));
+    // A depth-only image is sampled in SHADER_READ_ONLY_OPTIMAL.
+    const ImageBarrier expected = barrier(shadow, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests,
+                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment,
+                                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    const auto& camera = graph.compiled()[1].barriers;
+    EXPECT_NE(std::find(camera.begin(), camera.end(), expected), camera.end());
+}
+
+TEST(RenderGraph, LayersAreTrackedOneByOneAndMergedWhenTheyAgree) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId cascades = graph.create({.name = "cascades",
+                                              .format = VK_FORMAT_D32_SFLOAT,
+                                              .shape = ImageShape::Array2D,
+                                              .extent = {32, 32},
+                                              .layers = 4});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    for (std::uint32_t layer = 0; layer < 4; ++layer) {
+        Access access = depth_stencil(cascades, Use::DepthStencilWrite, kClear, kStore, kClear, kStore);
+        access.first_layer = layer;
+        access.layer_count = 1;
+        graph.add_pass({"cascade " + std::to_string(layer), {access}}, kNothing);
+    }
+    graph.add_pass({"camera", {sampled(cascades), color(output, kClear)}}, kNothing);
+    graph.compile();
+    const auto& passes = graph.compiled();
+    ASSERT_EQ(passes.size(), 5u);
+    for (std::uint32_t layer = 0; layer < 4; ++layer) {
+        ASSERT_EQ(passes[layer].barriers.size(), 1u);
+        EXPECT_EQ(passes[layer].barriers[0].first_layer, layer) << "a cascade's pass touches only its layer";
+        EXPECT_EQ(passes[layer].barriers[0].layer_count, 1u);
+    }
+    // The four layers arrive in the same state, so sampling them is one barrier over all four.
+    const auto& camera = passes[4].barriers;
+    EXPECT_EQ(camera[0], barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests,
+                                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment,
+                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 4));
+}
+
+TEST(RenderGraph, AFrameImageReadBeforeAnythingWroteItIsAClearError) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId image = graph.create({"light buffer", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"final", {sampled(image), color(output, kClear)}}, kNothing);
+    testing::expect_error_containing([&] { graph.compile(); },
+                                     "pass 'final' reads 'light buffer' before any pass wrote it this frame");
+}
+
+TEST(RenderGraph, ADependencyCycleIsAClearError) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId x = graph.create({"x", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId y = graph.create({"y", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"a", {sampled(x), color(y, kClear)}}, kNothing);
+    graph.add_pass({"b", {sampled(y), color(x, kClear)}}, kNothing);
+    testing::expect_error_containing([&] { graph.compile(); }, "cycle");
+}
+
+TEST(RenderGraph, TwoLayoutsForOneImageInOnePassIsAClearError) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId image = graph.create({"image", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"write", {color(image, kClear)}}, kNothing);
+    graph.add_pass({"feedback", {sampled(image), color(image, kLoad)}}, kNothing);
+    testing::expect_error_containing([&] { graph.compile(); }, "uses 'image' in two layouts at once");
+}
+
+TEST(RenderGraph, APersistentImageKeepsItsContentsAndLayoutIntoTheNextFrame) {
+    RenderGraph graph;
+    const ResourceDesc probe{.name = "probe", .format = VK_FORMAT_R16G16B16A16_SFLOAT, .extent = {16, 16},
+                             .persistent = true};
+    graph.begin_frame({8, 8});
+    ResourceId image = graph.create(probe);
+    graph.add_pass({"capture", {color(image, kClear)}}, kNothing);
+    graph.compile();
+    // The next frame only samples it: no error, and the barrier starts from where it was left.
+    graph.begin_frame({8, 8});
+    image = graph.create(probe);
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"shade", {sampled(image), color(output, kClear)}}, kNothing);
+    graph.compile();
+    const auto& barriers = graph.compiled()[0].barriers;
+    ASSERT_FALSE(barriers.empty());
+    EXPECT_EQ(barriers[0], barrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorStage,
+                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment,
+                                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
+}
+
+TEST(RenderGraph, AnImportedImageArrivesAndLeavesAsDeclared) {
+    // The swapchain image: undefined at the stage the acquire semaphore is waited at, presented after.
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    const ResourceId swapchain =
+        graph.import("swapchain", VK_NULL_HANDLE, VK_FORMAT_B8G8R8A8_SRGB, {8, 8},
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE},
+                     {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
+    graph.add_pass({"scene", {color(output, kClear)}}, kNothing);
+    graph.add_pass({.name = "blit", .accesses = {transfer_src(output), transfer_dst(swapchain)}, .renders = false},
+                   kNothing);
+    graph.compile();
+    const auto& blit = graph.compiled()[1].barriers;
+    ASSERT_EQ(blit.size(), 2u);
+    EXPECT_EQ(blit[1], barrier(swapchain, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                               VK_ACCESS_2_TRANSFER_WRITE_BIT));
+    ASSERT_EQ(graph.final_barriers().size(), 1u);
+    EXPECT_EQ(graph.final_barriers()[0],
+              barrier(swapchain, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
+                      VK_ACCESS_2_NONE));
+}
+
+} // namespace
+} // namespace engine::vulkan
