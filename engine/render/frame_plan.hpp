@@ -189,6 +189,7 @@ struct ViewPlan {
     bool orthographic = false;
     std::uint32_t size = 0;  // depth views: the map's width and height in texels; 0 for the camera
     std::uint32_t layer = 0; // depth views: the array layer (or cube face) it draws into
+    std::uint32_t map = 0;   // depth views: which depth map; views of one map share its image, a layer each
 };
 
 struct DrawCommand {

@@ -22,6 +22,7 @@ add_library(engine_vulkan
   reflection_pass.cpp
   light_passes.cpp
   forward_passes.cpp
+  depth_passes.cpp
   post_passes.cpp
   deferred_pipelines.cpp
   ui_overlay.cpp

@@ -171,6 +171,7 @@ struct Backend::Impl {
     std::unordered_map<std::uint32_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
+    std::array<Pipeline*, 2> depth_pipelines{};                      // depth views: opaque, cutout
 
     std::vector<GpuMesh> meshes;
     GpuMesh light_sphere;                   // render::kLightSphere
@@ -234,6 +235,9 @@ struct Backend::Impl {
     // A full-screen pass from a sampled image (the post set) into the 8-bit output, no depth: the
     // HDR resolve and FXAA differ only in their fragment shader.
     PipelineDesc output_pass_desc(const char* fragment_shader) const;
+
+    // depth_passes.cpp
+    VkPipeline depth_pipeline(bool cutout);
 
     // deferred_pipelines.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);

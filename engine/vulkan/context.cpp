@@ -229,6 +229,11 @@ Context::Context(const ContextOptions& options)
                     "' supports neither D24S8 nor D32S8 as a depth/stencil attachment");
     }
 
+    if (format_supports(VK_FORMAT_D32_SFLOAT,
+                        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
+        depth_map_format = VK_FORMAT_D32_SFLOAT;
+    }
+
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     pool_info.queueFamilyIndex = queue_family;

@@ -71,6 +71,9 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory_properties{};
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
+    // Depth maps of depth views (shadow casters): D32 where it renders and samples, else D16 (which
+    // every device must).
+    VkFormat depth_map_format = VK_FORMAT_D16_UNORM;
     bool depth_clamp = false; // the depthClamp feature is enabled
     VkCommandPool upload_pool = VK_NULL_HANDLE;
     LiveObjects live;

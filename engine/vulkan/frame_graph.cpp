@@ -1,6 +1,7 @@
 // A frame as a render graph: the images it draws into and the passes that touch them, declared per
 // rendering path, then the UI, the capture copy and the present blit. The graph (render_graph.hpp)
 // orders them, makes the images and places every barrier; the callbacks only draw.
+#include <algorithm>
 #include <string>
 
 #include "engine/vulkan/passes.hpp"
@@ -16,18 +17,71 @@ constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
                 "' pass, which the " + path + " path does not execute");
 }
 
-void check_views(const render::FramePlan& plan) {
+bool in_depth_view(const render::FramePlan& plan, const render::PassPlan& pass) {
+    return plan.views[pass.view].kind == render::ViewKind::Depth;
+}
+
+// Depth views (shadow cascades, spot maps, cube faces) draw their casters into their layer of a
+// depth map; views naming the same map share one image (a 2D array, one layer each). One graph
+// pass per view. Nothing samples the maps yet: the shadow passes that will read them declare so,
+// and the graph then orders them after these.
+void declare_depth_views(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, PassInputs*& in) {
+    struct Map {
+        std::uint32_t id, size, layers;
+        ResourceId resource;
+    };
+    std::vector<Map> maps;
+    std::vector<bool> drawn(plan.views.size(), false);
     for (const render::PassPlan& pass : plan.passes) {
-        if (plan.views.at(pass.view).kind != render::ViewKind::Camera) {
-            // Depth views are planned (shadow casters per view) but have no target to draw into yet.
-            throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " draws view " +
-                        std::to_string(pass.view) + ", a depth view; the backend draws only the camera's passes");
+        if (!in_depth_view(plan, pass)) continue;
+        if (pass.id != render::PassId::Shadows) {
+            throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " draws depth view " +
+                        std::to_string(pass.view) + "; depth views draw only shadow casters");
         }
+        drawn[pass.view] = true;
+    }
+    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
+        if (!drawn[v]) continue;
+        const render::ViewPlan& view = plan.views[v];
+        if (view.size == 0 || view.size > backend.context->properties.limits.maxImageDimension2D) {
+            throw Error("backend: depth view " + std::to_string(v) + " has a " + std::to_string(view.size) +
+                        " texel map (1 to " + std::to_string(backend.context->properties.limits.maxImageDimension2D) +
+                        ")");
+        }
+        auto found = std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
+        if (found == maps.end()) {
+            maps.push_back({view.map, view.size, view.layer + 1, kNoResource});
+        } else if (found->size != view.size) {
+            throw Error("backend: depth views of map " + std::to_string(view.map) + " have sizes " +
+                        std::to_string(found->size) + " and " + std::to_string(view.size));
+        } else {
+            found->layers = std::max(found->layers, view.layer + 1);
+        }
+    }
+    for (Map& map : maps) {
+        map.resource = graph.create({.name = "depth map " + std::to_string(map.id),
+                                     .format = backend.context->depth_map_format,
+                                     .shape = map.layers > 1 ? ImageShape::Array2D : ImageShape::Image2D,
+                                     .extent = {map.size, map.size},
+                                     .layers = map.layers});
+    }
+    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
+        if (!drawn[v]) continue;
+        const render::ViewPlan& view = plan.views[v];
+        const Map& map = *std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
+        Access target = depth_stencil(map.resource, Use::DepthStencilWrite, VK_ATTACHMENT_LOAD_OP_CLEAR,
+                                      VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                      VK_ATTACHMENT_STORE_OP_DONT_CARE);
+        target.first_layer = view.layer;
+        target.layer_count = 1;
+        graph.add_pass({"depth view " + std::to_string(v), {target}},
+                       [&in, v](PassContext&) { record_depth_view(*in, v); });
     }
 }
 
 void check_deferred_plan(const render::FramePlan& plan) {
     for (const render::PassPlan& pass : plan.passes) {
+        if (in_depth_view(plan, pass)) continue;
         switch (pass.id) {
             case render::PassId::GBuffer:
             case render::PassId::Reflections:
@@ -106,7 +160,8 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
                    });
 
     if (plan.debug_view != DebugView::Shaded) {
-        std::vector<Access> reads = {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal),
+        std::vector<Access> reads = {sampled(t.depth),        sampled(t.albedo),
+                                     sampled(t.specular),     sampled(t.normal),
                                      sampled(t.light_buffer), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)};
         if (overdraw) reads.push_back(sampled(t.overdraw));
         graph.add_pass({"debug view", std::move(reads)}, [&in](PassContext&) { record_debug_view(*in); });
@@ -117,8 +172,9 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     // writable again (forward opaque objects write it) and not needed after this pass.
     if (plan.fxaa && !hdr) t.ldr_color = graph.create({"LDR colour before FXAA", kOutputFormat});
     const ResourceId ldr_target = plan.fxaa ? t.ldr_color : t.output;
-    std::vector<Access> forward = {depth_stencil(t.depth, Use::DepthStencilWrite, load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
-                                                 VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE)};
+    std::vector<Access> forward = {depth_stencil(t.depth, Use::DepthStencilWrite, load,
+                                                 VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+                                                 VK_ATTACHMENT_STORE_OP_DONT_CARE)};
     if (hdr) {
         forward.push_back(color(t.light_buffer, load));
     } else {
@@ -147,7 +203,8 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
         graph.add_pass({"post", {sampled(source), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
                        [&in, &backend, hdr](PassContext& pass) {
                            const VkPipeline pipeline = in->plan.fxaa ? backend.fxaa_post() : backend.post->handle();
-                           record_output_pass(backend, pass.cmd, pipeline, hdr ? in->frame.post_set : in->frame.ldr_set);
+                           record_output_pass(backend, pass.cmd, pipeline,
+                                              hdr ? in->frame.post_set : in->frame.ldr_set);
                        });
     }
 }
@@ -161,6 +218,7 @@ VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph
     const bool has_post = plan.find_pass(render::PassId::Post) != nullptr;
     if (plan.hdr && !has_post) throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
     for (const render::PassPlan& pass : plan.passes) {
+        if (in_depth_view(plan, pass)) continue;
         switch (pass.id) {
             case render::PassId::ForwardBase:
             case render::PassId::ForwardAdd:
@@ -190,12 +248,15 @@ VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph
     }
     const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
     const VkAttachmentStoreOp dont_care = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    graph.add_pass({"forward", {target, depth_stencil(depth, Use::DepthStencilWrite, clear, dont_care, clear, dont_care)}},
-                   [&in, samples](PassContext&) {
-                       for (const render::PassPlan& pass : in->plan.passes) {
-                           if (pass.id != render::PassId::Post) record_forward_pass(*in, pass, samples);
-                       }
-                   });
+    graph.add_pass(
+        {"forward", {target, depth_stencil(depth, Use::DepthStencilWrite, clear, dont_care, clear, dont_care)}},
+        [&in, samples](PassContext&) {
+            for (const render::PassPlan& pass : in->plan.passes) {
+                if (pass.id != render::PassId::Post && !in_depth_view(in->plan, pass)) {
+                    record_forward_pass(*in, pass, samples);
+                }
+            }
+        });
     // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
     // built-in path shows an HDR camera without post-processing.
     if (has_post) {
@@ -212,7 +273,7 @@ VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph
 FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
                                const FrameRequest& request, std::optional<std::uint32_t> swapchain_image,
                                PassInputs*& in) {
-    check_views(plan);
+    declare_depth_views(backend, graph, plan, in);
     FrameDeclaration declaration;
     FrameTargets& t = declaration.targets;
     t.output = graph.create({"output (sRGB)", kOutputFormat});
@@ -240,17 +301,16 @@ FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const
     if (ui_before_copy) add_ui();
     if (capture) {
         const VkExtent2D extent = backend.output_extent;
-        ensure_capacity(*backend.context, backend.recording->readback,
-                        VkDeviceSize(extent.width) * extent.height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-        graph.add_pass(
-            {.name = "capture", .accesses = {transfer_src(output)}, .renders = false, .host_reads = true},
-            [&backend, &graph, output, extent](PassContext& pass) {
-                VkBufferImageCopy region{};
-                region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                region.imageExtent = {extent.width, extent.height, 1};
-                vkCmdCopyImageToBuffer(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                       backend.recording->readback.handle(), 1, &region);
-            });
+        ensure_capacity(*backend.context, backend.recording->readback, VkDeviceSize(extent.width) * extent.height * 4,
+                        VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        graph.add_pass({.name = "capture", .accesses = {transfer_src(output)}, .renders = false, .host_reads = true},
+                       [&backend, &graph, output, extent](PassContext& pass) {
+                           VkBufferImageCopy region{};
+                           region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                           region.imageExtent = {extent.width, extent.height, 1};
+                           vkCmdCopyImageToBuffer(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                                  backend.recording->readback.handle(), 1, &region);
+                       });
     }
     if (ui && !ui_before_copy) add_ui();
 
@@ -262,20 +322,18 @@ FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const
             graph.import("swapchain image", backend.swapchain->image(*swapchain_image), VK_FORMAT_B8G8R8A8_UNORM, dst,
                          {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE},
                          {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
-        graph.add_pass({.name = "present blit", .accesses = {transfer_src(output), transfer_dst(target)}, .renders = false},
-                       [&backend, &graph, output, target, dst](PassContext& pass) {
-                           const VkExtent2D src = backend.output_extent;
-                           VkImageBlit blit{};
-                           blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                           blit.srcOffsets[1] = {static_cast<std::int32_t>(src.width),
-                                                 static_cast<std::int32_t>(src.height), 1};
-                           blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-                           blit.dstOffsets[1] = {static_cast<std::int32_t>(dst.width),
-                                                 static_cast<std::int32_t>(dst.height), 1};
-                           vkCmdBlitImage(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                          graph.handle(target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
-                                          VK_FILTER_LINEAR);
-                       });
+        graph.add_pass(
+            {.name = "present blit", .accesses = {transfer_src(output), transfer_dst(target)}, .renders = false},
+            [&backend, &graph, output, target, dst](PassContext& pass) {
+                const VkExtent2D src = backend.output_extent;
+                VkImageBlit blit{};
+                blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                blit.srcOffsets[1] = {static_cast<std::int32_t>(src.width), static_cast<std::int32_t>(src.height), 1};
+                blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                blit.dstOffsets[1] = {static_cast<std::int32_t>(dst.width), static_cast<std::int32_t>(dst.height), 1};
+                vkCmdBlitImage(pass.cmd, graph.handle(output), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                               graph.handle(target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
+            });
     }
     return declaration;
 }

@@ -56,7 +56,8 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
                 // A lights entry right after a stencil entry shades that batch's marked pixels.
                 const bool marked = previous && previous->id == render::PassId::LightStencil;
                 for (const render::DrawCommand& draw : pass.draws) {
-                    const DeferredShader shader = draw.mesh == render::kFullscreenTriangle ? DeferredShader::LightDirectional
+                    const DeferredShader shader = draw.mesh == render::kFullscreenTriangle
+                                                      ? DeferredShader::LightDirectional
                                                   : marked ? DeferredShader::LightVolumeMarked
                                                            : DeferredShader::LightVolume;
                     recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant));

@@ -7,6 +7,7 @@
 //   gbuffer_pass.cpp     the G-buffer
 //   reflection_pass.cpp  the sky's reflection into RT3
 //   light_passes.cpp     light volumes: stencil marks and lights
+//   depth_passes.cpp     depth views (shadow casters into their depth map's layer)
 //   forward_passes.cpp   forward base / add / opaque / transparent draws and the sky (both paths), MSAA
 //   post_passes.cpp      LDR final decode, debug views, the HDR resolve and FXAA
 #include "engine/vulkan/backend_impl.hpp"
@@ -37,6 +38,9 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent);
 // transparent, sky) into the scene colour; `samples` is the attachments' sample count.
 void record_forward_pass(PassInputs& in, const render::PassPlan& pass,
                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+
+// depth_passes.cpp: a depth view's shadow casters, depth only (cutout materials alpha-tested).
+void record_depth_view(PassInputs& in, std::uint32_t view);
 
 // post_passes.cpp
 void record_final(PassInputs& in);      // LDR: decode RT3 into the output where geometry is

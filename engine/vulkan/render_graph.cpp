@@ -186,10 +186,10 @@ VkExtent2D RenderGraph::extent_of(const Resource& resource) const {
 namespace {
 
 // The layers an access touches, checked against the resource.
-std::pair<std::uint32_t, std::uint32_t> layer_range(const Access& access, std::uint32_t layers,
-                                                    const std::string& pass, const std::string& resource) {
-    const std::uint32_t count = access.layer_count == kAllLayers ? layers - std::min(layers, access.first_layer)
-                                                                 : access.layer_count;
+std::pair<std::uint32_t, std::uint32_t> layer_range(const Access& access, std::uint32_t layers, const std::string& pass,
+                                                    const std::string& resource) {
+    const std::uint32_t count =
+        access.layer_count == kAllLayers ? layers - std::min(layers, access.first_layer) : access.layer_count;
     if (count == 0 || access.first_layer + count > layers) {
         graph_error("pass '" + pass + "' uses layers " + std::to_string(access.first_layer) + ".." +
                     std::to_string(access.first_layer + count) + " of '" + resource + "', which has " +
@@ -478,7 +478,8 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
     // Pool images made for another output size are of no more use.
     for (std::size_t i = 0; i < pool_.size();) {
         PooledImage& pooled = pool_[i];
-        if (pooled.output_relative && (pooled.made_for.width != output_.width || pooled.made_for.height != output_.height)) {
+        if (pooled.output_relative &&
+            (pooled.made_for.width != output_.width || pooled.made_for.height != output_.height)) {
             retired.retire(std::move(pooled.image));
             pool_.erase(pool_.begin() + static_cast<std::ptrdiff_t>(i));
         } else {
@@ -498,8 +499,8 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
         // views reuses it instead of making it again.
         const VkFormat format = resource.desc.format;
         if (resource.desc.samples != VK_SAMPLE_COUNT_1_BIT) {
-            resource.usage = is_depth(format) ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT
-                                              : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+            resource.usage =
+                is_depth(format) ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
         } else if (is_depth(format)) {
             resource.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
             if (context.format_supports(format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
@@ -510,7 +511,8 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
                              VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
         }
         ImageDesc desc = image_desc(resource);
-        if (is_depth(format) && (desc.usage & VK_IMAGE_USAGE_SAMPLED_BIT)) desc.sampled_aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
+        if (is_depth(format) && (desc.usage & VK_IMAGE_USAGE_SAMPLED_BIT))
+            desc.sampled_aspect = VK_IMAGE_ASPECT_DEPTH_BIT;
         const bool persistent = resource.desc.persistent;
         std::size_t chosen = SIZE_MAX;
         for (std::size_t i = 0; i < pool_.size(); ++i) {
@@ -576,9 +578,9 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
         std::vector<VkImageMemoryBarrier2> vk;
         vk.reserve(barriers.size());
         for (const ImageBarrier& b : barriers) {
-            VkImageMemoryBarrier2 barrier = image_barrier(handle(b.resource), aspect_of(resources_[b.resource].desc.format),
-                                                          b.old_layout, b.new_layout, b.src_stages, b.src_access,
-                                                          b.dst_stages, b.dst_access);
+            VkImageMemoryBarrier2 barrier =
+                image_barrier(handle(b.resource), aspect_of(resources_[b.resource].desc.format), b.old_layout,
+                              b.new_layout, b.src_stages, b.src_access, b.dst_stages, b.dst_access);
             barrier.subresourceRange.baseArrayLayer = b.first_layer;
             barrier.subresourceRange.layerCount = b.layer_count;
             vk.push_back(barrier);

@@ -66,7 +66,7 @@ struct Access {
     VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
     VkAttachmentLoadOp stencil_load = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     VkAttachmentStoreOp stencil_store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    VkClearValue clear{}; // for CLEAR loads
+    VkClearValue clear{};             // for CLEAR loads
     ResourceId resolve = kNoResource; // ColorAttachment: the ResolveTarget it resolves into
 };
 
@@ -207,7 +207,7 @@ private:
         VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
         VkPipelineStageFlags2 write_stages = VK_PIPELINE_STAGE_2_NONE; // of the last write
         VkAccessFlags2 write_access = VK_ACCESS_2_NONE;
-        VkPipelineStageFlags2 read_stages = VK_PIPELINE_STAGE_2_NONE; // reads since then
+        VkPipelineStageFlags2 read_stages = VK_PIPELINE_STAGE_2_NONE;    // reads since then
         VkPipelineStageFlags2 visible_stages = VK_PIPELINE_STAGE_2_NONE; // the last write is visible to
         VkAccessFlags2 visible_access = VK_ACCESS_2_NONE;
         bool written = false; // this frame (or, persistent, ever)
@@ -216,10 +216,10 @@ private:
         Image image;
         std::string persistent_name; // non-empty: this persistent resource's own image
         bool output_relative = false;
-        VkExtent2D made_for{};         // the output extent it was made at (output-relative ones)
-        bool taken = false;            // by a resource of this frame
-        std::uint32_t free_after = 0;  // the last compiled position its current resource is used at
-        std::string named_as;          // its debug-utils name so far
+        VkExtent2D made_for{};        // the output extent it was made at (output-relative ones)
+        bool taken = false;           // by a resource of this frame
+        std::uint32_t free_after = 0; // the last compiled position its current resource is used at
+        std::string named_as;         // its debug-utils name so far
     };
 
     std::uint32_t layer_count(const Resource& resource) const;

@@ -170,6 +170,43 @@ TEST(Backend, CountsTrianglesVerticesPipelineBindsAndTargetMemory) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+// Depth views (what shadow cascades will be) draw their casters into their layer of a depth map,
+// before the camera's passes, with the image unchanged: the two views' passes come first, each
+// draws the cube's 12 triangles, and validation (synchronization included) stays silent.
+TEST(Backend, DepthViewsDrawTheirCastersIntoTheirMapLayerBeforeTheCamera) {
+    Backend backend(headless(32, 32));
+    upload_cube(backend);
+    for (const render::RenderingPath path : {render::RenderingPath::Deferred, render::RenderingPath::Forward}) {
+        render::FramePlan plan = lit_cube_plan(path, false);
+        const FrameResult camera_only = backend.render(plan, {.capture = true});
+        const RgbaImage camera_image = backend.captured();
+        for (std::uint32_t layer = 0; layer < 2; ++layer) {
+            render::ViewPlan view = plan.views[0];
+            view.kind = render::ViewKind::Depth;
+            view.size = 64;
+            view.layer = layer;
+            plan.views.push_back(view);
+            plan.passes.push_back({render::PassId::Shadows, {render::DrawCommand{0, 0, 0, 1, 1}}, 1 + layer});
+        }
+        const FrameResult with_views = backend.render(plan, {.capture = true});
+        EXPECT_EQ(with_views.triangles, camera_only.triangles + 2 * 12);
+        std::vector<std::string> names;
+        for (const PassTime& pass : with_views.gpu_pass_ms) names.push_back(pass.name);
+        ASSERT_GE(names.size(), 3u);
+        EXPECT_EQ(names[0], "depth view 1");
+        EXPECT_EQ(names[1], "depth view 2");
+        EXPECT_EQ(backend.captured().pixels, camera_image.pixels) << "the camera's image is the same";
+    }
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Forward, false);
+    render::ViewPlan view = plan.views[0];
+    view.kind = render::ViewKind::Depth; // size 0: no map to draw into
+    plan.views.push_back(view);
+    plan.passes.push_back({render::PassId::Shadows, {render::DrawCommand{0, 0, 0, 1, 1}}, 1});
+    testing::expect_error_containing([&] { backend.render(plan); }, "depth view 1 has a 0 texel map");
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 // Every backend pass is timed (a timestamp pair inside the frame's own pair): a captured frame
 // reports its passes in recording order, each within the frame's GPU time.
 TEST(Backend, TimesEachPassOfTheFrame) {

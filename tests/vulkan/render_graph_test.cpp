@@ -34,7 +34,8 @@ ImageBarrier barrier(ResourceId resource, VkImageLayout from, VkImageLayout to, 
 
 // What a frame's first use of an image it does not keep looks like: old contents dropped, after
 // everything before (the previous frame may still be using the image).
-ImageBarrier discard(ResourceId resource, VkImageLayout to, VkPipelineStageFlags2 dst_stages, VkAccessFlags2 dst_access) {
+ImageBarrier discard(ResourceId resource, VkImageLayout to, VkPipelineStageFlags2 dst_stages,
+                     VkAccessFlags2 dst_access) {
     return barrier(resource, VK_IMAGE_LAYOUT_UNDEFINED, to, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, kEverything,
                    dst_stages, dst_access);
 }
@@ -57,17 +58,17 @@ TEST(RenderGraph, DerivesTheDeferredFramesTransitions) {
                     {color(rt0, kClear), color(rt3, kClear),
                      depth_stencil(depth, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
                    kNothing);
-    graph.add_pass({"lights",
-                    {sampled(rt0), sampled(depth),
-                     depth_stencil(depth, Use::DepthReadStencilWrite, kLoad, VK_ATTACHMENT_STORE_OP_NONE, kLoad,
-                                   kDontCare),
-                     color(rt3, kLoad)}},
-                   kNothing);
-    graph.add_pass({"final",
-                    {sampled(rt3), color(output, kClear),
-                     depth_stencil(depth, Use::DepthStencilWrite, kLoad, kDontCare, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                   kDontCare)}},
-                   kNothing);
+    graph.add_pass(
+        {"lights",
+         {sampled(rt0), sampled(depth),
+          depth_stencil(depth, Use::DepthReadStencilWrite, kLoad, VK_ATTACHMENT_STORE_OP_NONE, kLoad, kDontCare),
+          color(rt3, kLoad)}},
+        kNothing);
+    graph.add_pass(
+        {"final",
+         {sampled(rt3), color(output, kClear),
+          depth_stencil(depth, Use::DepthStencilWrite, kLoad, kDontCare, VK_ATTACHMENT_LOAD_OP_DONT_CARE, kDontCare)}},
+        kNothing);
     graph.compile();
     ASSERT_EQ(pass_order(graph), (std::vector<std::string>{"gbuffer", "lights", "final"}));
     const auto& passes = graph.compiled();
@@ -137,10 +138,9 @@ TEST(RenderGraph, APassThatReadsWhatALaterDeclaredPassWritesRunsAfterIt) {
     graph.compile();
     EXPECT_EQ(pass_order(graph), (std::vector<std::string>{"shadow", "camera"}));
     // A depth-only image is sampled in SHADER_READ_ONLY_OPTIMAL.
-    const ImageBarrier expected = barrier(shadow, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests,
-                                          VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment,
-                                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    const ImageBarrier expected =
+        barrier(shadow, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     const auto& camera = graph.compiled()[1].barriers;
     EXPECT_NE(std::find(camera.begin(), camera.end(), expected), camera.end());
 }
@@ -171,10 +171,10 @@ TEST(RenderGraph, LayersAreTrackedOneByOneAndMergedWhenTheyAgree) {
     }
     // The four layers arrive in the same state, so sampling them is one barrier over all four.
     const auto& camera = passes[4].barriers;
-    EXPECT_EQ(camera[0], barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests,
-                                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment,
-                                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 4));
+    EXPECT_EQ(camera[0],
+              barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                      kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 4));
 }
 
 TEST(RenderGraph, AFrameImageReadBeforeAnythingWroteItIsAClearError) {
@@ -208,8 +208,8 @@ TEST(RenderGraph, TwoLayoutsForOneImageInOnePassIsAClearError) {
 
 TEST(RenderGraph, APersistentImageKeepsItsContentsAndLayoutIntoTheNextFrame) {
     RenderGraph graph;
-    const ResourceDesc probe{.name = "probe", .format = VK_FORMAT_R16G16B16A16_SFLOAT, .extent = {16, 16},
-                             .persistent = true};
+    const ResourceDesc probe{
+        .name = "probe", .format = VK_FORMAT_R16G16B16A16_SFLOAT, .extent = {16, 16}, .persistent = true};
     graph.begin_frame({8, 8});
     ResourceId image = graph.create(probe);
     graph.add_pass({"capture", {color(image, kClear)}}, kNothing);
@@ -222,10 +222,10 @@ TEST(RenderGraph, APersistentImageKeepsItsContentsAndLayoutIntoTheNextFrame) {
     graph.compile();
     const auto& barriers = graph.compiled()[0].barriers;
     ASSERT_FALSE(barriers.empty());
-    EXPECT_EQ(barriers[0], barrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorStage,
-                                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment,
-                                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
+    EXPECT_EQ(
+        barriers[0],
+        barrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorStage,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
 }
 
 TEST(RenderGraph, AnImportedImageArrivesAndLeavesAsDeclared) {
