@@ -385,7 +385,7 @@ void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, c
 
 void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                                      bool forward_lit, FramePlan& out) {
-    const std::span<const DrawItem> range = pass_range(items_, pass);
+    const std::span<const DrawItem> range = pass_range(items_, 0, pass);
     if (range.empty()) return;
     PassPlan& plan = add_pass(out, pass);
     BatchingInputs inputs{

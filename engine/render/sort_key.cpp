@@ -218,11 +218,16 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
     return digit_count;
 }
 
-std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, PassId pass) {
-    const auto by_pass = [](const DrawItem& item, PassId p) { return key_pass(item.key) < p; };
-    const auto first = std::lower_bound(sorted.begin(), sorted.end(), pass, by_pass);
+std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, std::uint32_t view, PassId pass) {
+    // The view and pass fields sit side by side at the key's top: compare them as one number.
+    namespace kl = key_layout;
+    const std::uint64_t wanted =
+        (kl::kView.encode(view) | kl::kPass.encode(static_cast<std::uint64_t>(pass))) >> kl::kPass.shift;
+    const auto top = [](const DrawItem& item) { return item.key >> kl::kPass.shift; };
+    const auto first = std::lower_bound(sorted.begin(), sorted.end(), wanted,
+                                        [&](const DrawItem& item, std::uint64_t w) { return top(item) < w; });
     const auto last =
-        std::partition_point(first, sorted.end(), [pass](const DrawItem& item) { return key_pass(item.key) == pass; });
+        std::partition_point(first, sorted.end(), [&](const DrawItem& item) { return top(item) == wanted; });
     return {first, last};
 }
 

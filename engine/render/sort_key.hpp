@@ -1,27 +1,31 @@
 #pragma once
-// Sort keys and draw items: every visible object of every pass becomes one 16-byte DrawItem whose
-// 64-bit key orders the frame. One radix sort of the keys puts the passes in execution order, each
-// pass's queues in order (opaque, cutout, transparent), and inside a queue the draws that can share
-// state (and be batched) next to each other: opaque front to back, transparent back to front.
+// Sort keys and draw items: every visible object of every pass of every view becomes one 16-byte
+// DrawItem whose 64-bit key orders the frame. One radix sort of the keys puts the views in order
+// (the camera, view 0, first; bgfx orders its views the same way), each view's passes in execution
+// order, each pass's queues in order (opaque, cutout, transparent), and inside a queue the draws
+// that can share state (and be batched) next to each other: opaque front to back, transparent back
+// to front.
 //
-// Key layout, most significant bit first. The top 7 bits are the same for every queue; below them
+// Key layout, most significant bit first. The top 11 bits are the same for every queue; below them
 // the layout depends on whether the queue sorts back to front (sorts_back_to_front()).
 //
 //  Opaque and cutout queues (state first, then depth front to back):
-//   63    60 59  57 56       49 48    45 44 43            28 27            12 11          0
-//  +--------+------+-----------+--------+--+----------------+----------------+-------------+
-//  |  pass  |queue |   light   |pipeline|mw|    material    |      mesh      | depth bucket|
-//  |   4    |  3   |     8     |   4    |1 |       16       |       16       |     12      |
-//  +--------+------+-----------+--------+--+----------------+----------------+-------------+
+//   63  59 58 55 54 53 52     45 44  41 40 39          26 25          12 11          0
+//  +------+-----+-----+---------+------+--+--------------+--------------+-------------+
+//  | view | pass|queue|  light  | pipe |mw|   material   |     mesh     | depth bucket|
+//  |  5   |  4  |  2  |    8    |  4   |1 |      14      |      14      |     12      |
+//  +------+-----+-----+---------+------+--+--------------+--------------+-------------+
 //
 //  Transparent queue (depth first, inverted: far draws sort first, so blending composes correctly):
-//   63    60 59  57 56                            33 32    29 28       21 20 19       8 7     0
-//  +--------+------+--------------------------------+--------+-----------+--+----------+-------+
-//  |  pass  |queue |   inverted depth bucket        |pipeline|   light   |mw| material | mesh  |
-//  |   4    |  3   |              24                |   4    |     8     |1 |    12    |   8   |
-//  +--------+------+--------------------------------+--------+-----------+--+----------+-------+
+//   63  59 58 55 54 53 52                    31 30  27 26     19 18 17      8 7      0
+//  +------+-----+-----+------------------------+------+---------+--+---------+--------+
+//  | view | pass|queue| inverted depth bucket  | pipe |  light  |mw| material|  mesh  |
+//  |  5   |  4  |  2  |           22           |  4   |    8    |1 |   10    |   8    |
+//  +------+-----+-----+------------------------+------+---------+--+---------+--------+
 //
-//  pass      correctness: PassId, in execution order.
+//  view      correctness: the FramePlan::views index (kMaxViews = 32 fit 5 bits), so every view's
+//            draws form one run; the camera is view 0.
+//  pass      correctness: PassId, in execution order inside a view.
 //  queue     correctness: RenderQueue; opaque < cutout < transparent (cutout after opaque so the
 //            cheaper, early-z friendly draws fill depth first, as Unity's Geometry < AlphaTest).
 //  depth     transparent: correctness (back to front); opaque: optimisation (front to back, less
@@ -38,9 +42,9 @@
 // Depth quantisation: a piecewise-linear log2 of t = view_depth / far_plane, read straight off the
 // float's exponent and top mantissa bits. It covers the 16 octaves t in [2^-16, 1) with
 // 2^(bits - 4) even steps per octave (opaque: 256 per octave, about 0.3% of the depth; transparent:
-// 2^20 per octave), so precision follows perspective's own distribution instead of wasting most
-// buckets on the far half. Depths at or below far / 65536 (and negative or NaN ones) share bucket 0;
-// depths at or beyond the far plane share the last bucket.
+// 2^18 per octave, about 4e-6 of it), so precision follows perspective's own distribution instead
+// of wasting most buckets on the far half. Depths at or below far / 65536 (and negative or NaN
+// ones) share bucket 0; depths at or beyond the far plane share the last bucket.
 #include <bit>
 #include <cstdint>
 #include <span>
@@ -89,24 +93,26 @@ constexpr bool sorts_back_to_front(RenderQueue queue) { return queue >= RenderQu
 
 namespace key_layout {
 
-inline constexpr KeyField kPass = make_key_field(60, 4);
-inline constexpr KeyField kQueue = make_key_field(57, 3);
+inline constexpr KeyField kView = make_key_field(59, 5);
+inline constexpr KeyField kPass = make_key_field(55, 4);
+inline constexpr KeyField kQueue = make_key_field(53, 2);
 
 namespace opaque {
-inline constexpr KeyField kLight = make_key_field(49, 8);
-inline constexpr KeyField kPipeline = make_key_field(45, 4);
-inline constexpr KeyField kWinding = make_key_field(44, 1);
-inline constexpr KeyField kMaterial = make_key_field(28, 16);
-inline constexpr KeyField kMesh = make_key_field(12, 16);
+inline constexpr KeyField kLight = make_key_field(45, 8);
+inline constexpr KeyField kPipeline = make_key_field(41, 4);
+inline constexpr KeyField kWinding = make_key_field(40, 1);
+inline constexpr KeyField kMaterial = make_key_field(26, 14);
+inline constexpr KeyField kMesh = make_key_field(12, 14);
 inline constexpr KeyField kDepth = make_key_field(0, 12);
 } // namespace opaque
 
 namespace transparent {
-inline constexpr KeyField kDepth = make_key_field(33, 24);
-inline constexpr KeyField kPipeline = make_key_field(29, 4);
-inline constexpr KeyField kLight = make_key_field(21, 8);
-inline constexpr KeyField kWinding = make_key_field(20, 1);
-inline constexpr KeyField kMaterial = make_key_field(8, 12);
+inline constexpr unsigned kDepthBits = 22;
+inline constexpr KeyField kDepth = make_key_field(31, kDepthBits);
+inline constexpr KeyField kPipeline = make_key_field(27, 4);
+inline constexpr KeyField kLight = make_key_field(19, 8);
+inline constexpr KeyField kWinding = make_key_field(18, 1);
+inline constexpr KeyField kMaterial = make_key_field(8, 10);
 inline constexpr KeyField kMesh = make_key_field(0, 8);
 } // namespace transparent
 
@@ -121,10 +127,11 @@ constexpr bool tiles_the_key(std::span<const KeyField> fields) {
 }
 
 inline constexpr KeyField kOpaqueFields[] = {
-    kPass,         kQueue,         opaque::kLight, opaque::kPipeline, opaque::kWinding, opaque::kMaterial,
+    kView,         kPass,          kQueue, opaque::kLight, opaque::kPipeline, opaque::kWinding, opaque::kMaterial,
     opaque::kMesh, opaque::kDepth,
 };
 inline constexpr KeyField kTransparentFields[] = {
+    kView,
     kPass,
     kQueue,
     transparent::kDepth,
@@ -137,10 +144,15 @@ inline constexpr KeyField kTransparentFields[] = {
 static_assert(tiles_the_key(kOpaqueFields), "opaque key fields overlap or leave bits unused");
 static_assert(tiles_the_key(kTransparentFields), "transparent key fields overlap or leave bits unused");
 // The correctness fields must hold every value they are given.
+static_assert(kMaxViews <= (kView.mask >> kView.shift) + 1, "kMaxViews does not fit the view field");
 static_assert(kPassCount <= (kPass.mask >> kPass.shift) + 1, "PassId does not fit the pass field");
-static_assert(static_cast<std::uint64_t>(RenderQueue::Transparent) <= kQueue.mask >> kQueue.shift);
-// Both layouts share the correctness fields on top, so pass and queue order never depend on the layout.
-static_assert(opaque::kLight.shift + 8 == kQueue.shift && transparent::kDepth.shift + 24 == kQueue.shift);
+static_assert(static_cast<std::uint64_t>(RenderQueue::Transparent) <= kQueue.mask >> kQueue.shift,
+              "RenderQueue does not fit the queue field");
+// Both layouts share the correctness fields on top, so view, pass and queue order never depend on
+// the layout.
+static_assert(kView.shift == kPass.shift + 4 && kPass.shift == kQueue.shift + 2);
+static_assert(opaque::kLight.shift + 8 == kQueue.shift &&
+              transparent::kDepth.shift + transparent::kDepthBits == kQueue.shift);
 
 inline constexpr unsigned kDepthOctaves = 16;                   // depth / far in [2^-16, 1)
 inline constexpr unsigned kDepthOctaveBits = 4;                 // log2(kDepthOctaves)
@@ -150,7 +162,7 @@ static_assert(1u << kDepthOctaveBits == kDepthOctaves);
 } // namespace key_layout
 
 // A depth quantised to `bits` bits (see the header comment): 0 nearest, 2^bits - 1 at or beyond the
-// far plane. far_plane must be positive; bits in [kDepthOctaveBits, 27].
+// far plane. far_plane must be positive; bits in [kDepthOctaveBits, 27] (the key uses 12 and 22).
 constexpr std::uint32_t quantize_depth(float view_depth, float far_plane, unsigned bits) {
     const float t = view_depth / far_plane;
     if (!(t > key_layout::kNearestDepthFraction)) return 0; // also NaN and negative depths
@@ -169,6 +181,7 @@ constexpr std::uint64_t light_slot(std::uint32_t light) {
 
 // What a draw's key is made of. Ids are the full ones; the key keeps the bits its layout has room for.
 struct SortKeyFields {
+    std::uint32_t view = 0; // FramePlan::views index, below kMaxViews (0: the camera)
     PassId pass = PassId::ForwardBase;
     RenderQueue queue = RenderQueue::Opaque; // decides the layout: Transparent sorts back to front
     std::uint8_t pipeline = 0;               // shader variant; for transparent, base < add
@@ -176,7 +189,7 @@ struct SortKeyFields {
     std::uint32_t light = kNoLight;          // the same light as the DrawItem's
     std::uint32_t material = 0;
     std::uint32_t mesh = 0;
-    float view_depth = 0.0f; // distance in front of the camera along its forward axis
+    float view_depth = 0.0f; // distance in front of the view along its forward axis
     float far_plane = 1000.0f;
 };
 
@@ -185,7 +198,7 @@ inline constexpr unsigned kOpaqueDepthBits = 12;
 
 // The bits of an opaque-layout key that vary object by object: winding, mesh and depth bucket
 // (quantize_depth(view_depth, far_plane, kOpaqueDepthBits)). Every other field comes from the
-// pass, queue, material, pipeline and light, so a caller building many keys can make those once
+// view, pass, queue, material, pipeline and light, so a caller building many keys can make those once
 // (make_sort_key with mesh 0, not mirrored, depth 0) and OR these in: make_sort_key(f) ==
 // make_sort_key(f without mirrored, mesh, depth) | opaque_object_key_bits(f.mirrored, f.mesh, bucket).
 constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh, std::uint32_t depth_bucket) {
@@ -195,12 +208,12 @@ constexpr std::uint64_t opaque_object_key_bits(bool mirrored, std::uint32_t mesh
 
 constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
     namespace kl = key_layout;
-    std::uint64_t key =
-        kl::kPass.encode(static_cast<std::uint64_t>(f.pass)) | kl::kQueue.encode(static_cast<std::uint64_t>(f.queue));
+    std::uint64_t key = kl::kView.encode(f.view) | kl::kPass.encode(static_cast<std::uint64_t>(f.pass)) |
+                        kl::kQueue.encode(static_cast<std::uint64_t>(f.queue));
     const std::uint64_t light = light_slot(f.light);
     if (sorts_back_to_front(f.queue)) {
         namespace t = kl::transparent;
-        constexpr unsigned depth_bits = 24;
+        constexpr unsigned depth_bits = t::kDepthBits;
         const std::uint32_t inverted =
             ((1u << depth_bits) - 1u) - quantize_depth(f.view_depth, f.far_plane, depth_bits);
         key |= t::kDepth.encode(inverted) | t::kPipeline.encode(f.pipeline) | t::kLight.encode(light) |
@@ -213,6 +226,9 @@ constexpr std::uint64_t make_sort_key(const SortKeyFields& f) {
     return key;
 }
 
+constexpr std::uint32_t key_view(std::uint64_t key) {
+    return static_cast<std::uint32_t>(key_layout::kView.decode(key));
+}
 constexpr PassId key_pass(std::uint64_t key) { return static_cast<PassId>(key_layout::kPass.decode(key)); }
 constexpr RenderQueue key_queue(std::uint64_t key) { return static_cast<RenderQueue>(key_layout::kQueue.decode(key)); }
 
@@ -249,7 +265,8 @@ struct SortScratch {
 // ran: 0 when already sorted, 1 for an insertion sort.
 unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch);
 
-// The run of `sorted` (sorted by key) that belongs to `pass`; empty when it has none.
-std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, PassId pass);
+// The run of `sorted` (sorted by key) that belongs to `pass` of view `view`; empty when it has none.
+// (A pass's draws of different views are different runs: the view is the key's top field.)
+std::span<const DrawItem> pass_range(std::span<const DrawItem> sorted, std::uint32_t view, PassId pass);
 
 } // namespace engine::render

@@ -57,9 +57,21 @@ TEST(SortKey, FieldMasksTileTheKeyWithoutOverlap) {
         EXPECT_EQ(covered, ~0ull);
         EXPECT_EQ(bits, 64);
     }
-    EXPECT_EQ(kl::kPass.shift, 60u);
+    // The common top: view 5 bits, pass 4, queue 2.
+    EXPECT_EQ(kl::kView.shift, 59u);
+    EXPECT_EQ(std::popcount(kl::kView.mask), 5);
+    EXPECT_EQ(kl::kPass.shift, 55u);
     EXPECT_EQ(std::popcount(kl::kPass.mask), 4);
-    EXPECT_EQ(std::popcount(kl::kQueue.mask), 3);
+    EXPECT_EQ(kl::kQueue.shift, 53u);
+    EXPECT_EQ(std::popcount(kl::kQueue.mask), 2);
+    // Opaque: light 8, pipeline 4, winding 1, material 14, mesh 14, depth 12.
+    EXPECT_EQ(std::popcount(kl::opaque::kMaterial.mask), 14);
+    EXPECT_EQ(std::popcount(kl::opaque::kMesh.mask), 14);
+    EXPECT_EQ(std::popcount(kl::opaque::kDepth.mask), 12);
+    // Transparent: inverted depth 22, pipeline 4, light 8, winding 1, material 10, mesh 8.
+    EXPECT_EQ(std::popcount(kl::transparent::kDepth.mask), 22);
+    EXPECT_EQ(std::popcount(kl::transparent::kMaterial.mask), 10);
+    EXPECT_EQ(std::popcount(kl::transparent::kMesh.mask), 8);
 }
 
 TEST(SortKey, FieldsDecodeWhatWasEncoded) {
@@ -71,7 +83,9 @@ TEST(SortKey, FieldsDecodeWhatWasEncoded) {
     f.light = 6;
     f.material = 1234;
     f.mesh = 4321;
+    f.view = 17;
     const std::uint64_t key = make_sort_key(f);
+    EXPECT_EQ(key_view(key), 17u);
     EXPECT_EQ(key_pass(key), PassId::ForwardAdd);
     EXPECT_EQ(key_queue(key), RenderQueue::Cutout);
     EXPECT_EQ(kl::opaque::kPipeline.decode(key), 5u);
@@ -84,9 +98,13 @@ TEST(SortKey, FieldsDecodeWhatWasEncoded) {
 
 TEST(SortKey, TruncatedFieldsNeverSpillIntoTheCorrectnessFields) {
     for (SortKeyFields f : {opaque_fields(), transparent_fields()}) {
-        const std::uint64_t key = make_sort_key(saturated(f));
-        EXPECT_EQ(key_pass(key), f.pass);
-        EXPECT_EQ(key_queue(key), f.queue);
+        for (const std::uint32_t view : {0u, 1u, 31u}) {
+            f.view = view;
+            const std::uint64_t key = make_sort_key(saturated(f));
+            EXPECT_EQ(key_view(key), view);
+            EXPECT_EQ(key_pass(key), f.pass);
+            EXPECT_EQ(key_queue(key), f.queue);
+        }
     }
     // Material and mesh ids beyond their bits keep their low bits and leave the neighbours alone.
     SortKeyFields f = opaque_fields();
@@ -107,6 +125,22 @@ TEST(SortKey, PassOrderDominatesEverything) {
         high.view_depth = 0.0f;
         high.material = high.mesh = 0;
         EXPECT_LT(make_sort_key(low), make_sort_key(high)) << "pass " << p;
+    }
+}
+
+// The view is the top field: every draw of view v sorts before every draw of view v + 1, whatever
+// the pass, queue and the rest.
+TEST(SortKey, ViewOrderDominatesEverything) {
+    for (std::uint32_t v = 0; v + 1 < kMaxViews; ++v) {
+        SortKeyFields low = saturated(transparent_fields());
+        low.pass = PassId::Post; // the last pass
+        low.view = v;
+        SortKeyFields high = opaque_fields();
+        high.pass = PassId::Shadows; // the first pass
+        high.view = v + 1;
+        high.view_depth = 0.0f;
+        high.material = high.mesh = 0;
+        EXPECT_LT(make_sort_key(low), make_sort_key(high)) << "view " << v;
     }
 }
 
@@ -218,6 +252,7 @@ TEST(SortKey, OpaqueObjectBitsCompleteTheMaterialsKey) {
         f.material = static_cast<std::uint32_t>(rng() % 70'000); // past the field too: truncated alike
         f.mesh = static_cast<std::uint32_t>(rng() % 70'000);
         f.mirrored = rng() % 2 == 0;
+        f.view = static_cast<std::uint32_t>(rng() % kMaxViews);
         f.view_depth = static_cast<float>(rng() % 200'000) * 0.01f - 100.0f;
         f.far_plane = 1.0f + static_cast<float>(rng() % 1000);
         SortKeyFields material_part = f;
@@ -242,6 +277,7 @@ TEST(SortKey, DepthQuantisationIsMonotonicLogarithmicAndClamped) {
     EXPECT_EQ(quantize_depth(far * 10.0f, far, 12), 4095u);
     EXPECT_EQ(quantize_depth(std::numeric_limits<float>::infinity(), far, 12), 4095u);
     EXPECT_EQ(quantize_depth(far, far, 24), (1u << 24) - 1u);
+    EXPECT_EQ(quantize_depth(far, far, kl::transparent::kDepthBits), (1u << 22) - 1u);
 
     std::uint32_t previous = 0;
     for (float d = 0.0f; d < 2.0f * far; d += 0.37f) {
@@ -256,6 +292,11 @@ TEST(SortKey, DepthQuantisationIsMonotonicLogarithmicAndClamped) {
     // ...so near the camera a 1% step still changes the bucket, where a linear 12-bit one would not.
     EXPECT_LT(quantize_depth(1.0f, far, 12), quantize_depth(1.01f, far, 12));
     static_assert(quantize_depth(500.0f, 1000.0f, 12) == 15u * 256u, "half the far plane: top octave");
+    // The transparent layout's 22 bits: 2^18 steps an octave, strictly monotonic over 0.01% steps.
+    EXPECT_EQ(quantize_depth(2.0f, far, 22) - quantize_depth(1.0f, far, 22), 1u << 18);
+    for (float d = 0.1f; d < far; d *= 1.0001f) {
+        ASSERT_LT(quantize_depth(d, far, 22), quantize_depth(d * 1.0001f, far, 22)) << d;
+    }
 }
 
 TEST(SortKey, DrawItemsCarryKeyIndexAndLight) {
@@ -276,13 +317,51 @@ TEST(SortKey, PassRangeFindsEachPassInASortedArray) {
         f.pass = passes[i];
         items.push_back(make_draw_item(f, i));
     }
-    const auto gbuffer = pass_range(items, PassId::GBuffer);
+    const auto gbuffer = pass_range(items, 0, PassId::GBuffer);
     ASSERT_EQ(gbuffer.size(), 2u);
     EXPECT_EQ(gbuffer[0].index, 1u);
-    EXPECT_EQ(pass_range(items, PassId::Shadows).size(), 1u);
-    EXPECT_EQ(pass_range(items, PassId::Transparent).front().index, 3u);
-    EXPECT_TRUE(pass_range(items, PassId::Lights).empty());
-    EXPECT_TRUE(pass_range({}, PassId::Lights).empty());
+    EXPECT_EQ(pass_range(items, 0, PassId::Shadows).size(), 1u);
+    EXPECT_EQ(pass_range(items, 0, PassId::Transparent).front().index, 3u);
+    EXPECT_TRUE(pass_range(items, 0, PassId::Lights).empty());
+    EXPECT_TRUE(pass_range(items, 1, PassId::GBuffer).empty());
+    EXPECT_TRUE(pass_range({}, 0, PassId::Lights).empty());
+}
+
+// A pass's range depends on the view: the same pass of different views are separate runs, in
+// view order, and a view's passes stay in pass order inside its run.
+TEST(SortKey, PassRangeIsPerView) {
+    std::vector<DrawItem> items;
+    std::uint32_t index = 0;
+    const auto add = [&](std::uint32_t view, PassId pass, RenderQueue queue) {
+        SortKeyFields f = opaque_fields();
+        f.view = view;
+        f.pass = pass;
+        f.queue = queue;
+        items.push_back(make_draw_item(f, index++));
+    };
+    add(3, PassId::Shadows, RenderQueue::Cutout);          // 0
+    add(0, PassId::Transparent, RenderQueue::Transparent); // 1
+    add(1, PassId::Shadows, RenderQueue::Opaque);          // 2
+    add(0, PassId::GBuffer, RenderQueue::Opaque);          // 3
+    add(3, PassId::Shadows, RenderQueue::Opaque);          // 4
+    add(1, PassId::Shadows, RenderQueue::Opaque);          // 5
+    add(0, PassId::Shadows, RenderQueue::Opaque);          // 6
+    SortScratch scratch;
+    radix_sort(items, scratch);
+    for (std::size_t i = 1; i < items.size(); ++i) EXPECT_LE(key_view(items[i - 1].key), key_view(items[i].key));
+    const auto indices = [](std::span<const DrawItem> range) {
+        std::vector<std::uint32_t> out;
+        for (const DrawItem& item : range) out.push_back(item.index);
+        return out;
+    };
+    EXPECT_EQ(indices(pass_range(items, 0, PassId::Shadows)), (std::vector<std::uint32_t>{6}));
+    EXPECT_EQ(indices(pass_range(items, 0, PassId::GBuffer)), (std::vector<std::uint32_t>{3}));
+    EXPECT_EQ(indices(pass_range(items, 0, PassId::Transparent)), (std::vector<std::uint32_t>{1}));
+    EXPECT_EQ(indices(pass_range(items, 1, PassId::Shadows)), (std::vector<std::uint32_t>{2, 5}));
+    EXPECT_TRUE(pass_range(items, 2, PassId::Shadows).empty());
+    EXPECT_EQ(indices(pass_range(items, 3, PassId::Shadows)), (std::vector<std::uint32_t>{4, 0})) << "opaque first";
+    EXPECT_TRUE(pass_range(items, 3, PassId::GBuffer).empty());
+    EXPECT_TRUE(pass_range(items, 31, PassId::Shadows).empty());
 }
 
 // ---- radix sort ----
@@ -444,7 +523,7 @@ TEST(RadixSort, SortsRealKeysIntoPassOrder) {
     radix_sort(items, scratch);
     expect_same_items(items, expected);
     std::size_t total = 0;
-    for (std::size_t p = 0; p < kPassCount; ++p) total += pass_range(items, static_cast<PassId>(p)).size();
+    for (std::size_t p = 0; p < kPassCount; ++p) total += pass_range(items, 0, static_cast<PassId>(p)).size();
     EXPECT_EQ(total, items.size());
 }
 
