@@ -118,14 +118,13 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
 #endif
 }
 
-// For CPUs with AVX2 and FMA the plane tests run eight boxes a lane group.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-[[gnu::target_clones("arch=x86-64-v3", "default")]]
-#endif
-std::size_t
-cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length, std::uint32_t first,
-                 std::uint32_t* out) noexcept {
-    ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
+namespace {
+
+// The plane test of cull_aabbs on a block of columns: inside[j] is -1 for a visible box j, 0 for a
+// culled one; returns whether every box is visible. Inlined into both functions below (and
+// built with their targets).
+[[gnu::always_inline]] inline bool test_box_columns(const CullPlanes& planes, const BoxColumns& boxes,
+                                                    std::int32_t* inside) noexcept {
     // The plane tests run across boxes, eight a vector (GCC's vector extension: one AVX register,
     // or two SSE ones), all six planes before the next eight so the result stays in a register.
     using Float8 = float __attribute__((vector_size(32)));
@@ -135,7 +134,6 @@ cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t 
     // the SSE build passes no 32-byte vector by value.)
     const auto load_to = [](Float8& v, const float* from) { std::memcpy(&v, from, sizeof v); };
     enum { kNx, kNy, kNz, kAx, kAy, kAz, kW2 };
-    std::int32_t inside[kCullBlock];
     Int8 all = Int8{} == Int8{}; // lanes stay true while every box so far in that lane is inside
     for (std::size_t j = 0; j < kCullBlock; j += 8) {
         Float8 cx, cy, cz, ex, ey, ez;
@@ -162,10 +160,24 @@ cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t 
         std::memcpy(inside + j, &in, sizeof in);
         all &= in;
     }
-    // A block wholly inside (the usual case in the middle of a view): its indices in one go.
     std::int32_t all_inside = -1;
     for (int lane = 0; lane < 8; ++lane) all_inside &= all[lane];
-    if (all_inside != 0) {
+    return all_inside != 0;
+}
+
+} // namespace
+
+// For CPUs with AVX2 and FMA the plane tests run eight boxes a lane group.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
+#endif
+std::size_t
+cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length, std::uint32_t first,
+                 std::uint32_t* out) noexcept {
+    ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
+    std::int32_t inside[kCullBlock];
+    // A block wholly inside (the usual case in the middle of a view): its indices in one go.
+    if (test_box_columns(planes, boxes, inside)) {
         for (std::size_t j = 0; j < length; ++j) out[j] = first + static_cast<std::uint32_t>(j);
         return length;
     }
@@ -177,6 +189,21 @@ cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t 
         count += static_cast<std::size_t>(inside[j] & 1);
     }
     return count;
+}
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
+#endif
+std::uint32_t
+cull_box_mask(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length) noexcept {
+    static_assert(kCullBlock == 32, "one bit a box in a 32-bit mask");
+    ENGINE_ASSERT(length <= kCullBlock, "a block holds at most kCullBlock boxes");
+    std::int32_t inside[kCullBlock];
+    const std::uint32_t boxes_in_block = length == kCullBlock ? ~0u : (1u << length) - 1u;
+    if (test_box_columns(planes, boxes, inside)) return boxes_in_block;
+    std::uint32_t mask = 0;
+    for (std::size_t j = 0; j < kCullBlock; ++j) mask |= static_cast<std::uint32_t>(inside[j] & 1) << j;
+    return mask & boxes_in_block;
 }
 
 std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,

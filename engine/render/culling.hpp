@@ -77,6 +77,10 @@ void to_box_columns(const scene::Bounds* box, std::size_t length, BoxColumns& ou
 std::size_t cull_box_columns(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length, std::uint32_t first,
                              std::uint32_t* out) noexcept;
 
+// The same test as a mask: bit j set when box j < length is visible (one bit a box: kCullBlock is 32).
+// For a receiver that tests one block against several views and wants sets it can combine.
+std::uint32_t cull_box_mask(const CullPlanes& planes, const BoxColumns& boxes, std::size_t length) noexcept;
+
 // Both, on at most kCullBlock boxes.
 std::size_t cull_block(const CullPlanes& planes, const scene::Bounds* box, std::size_t length, std::uint32_t first,
                        std::uint32_t* out) noexcept;

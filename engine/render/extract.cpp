@@ -117,11 +117,15 @@ struct RenderableColumns {
 }
 
 // Culls each block of renderables right after extraction wrote it, while its boxes are in L1, and
-// hands the visible ones on. Without planes it does nothing (plain extraction).
+// hands the visible ones on (every block, when the receiver asks for them all). Without planes it
+// does nothing (plain extraction).
 class BlockCuller {
 public:
     BlockCuller(const CullPlanes* planes, VisibleRenderables* visible, const scene::Bounds* bounds)
-        : planes_(planes), visible_(visible), bounds_(bounds) {}
+        : planes_(planes),
+          visible_(visible),
+          bounds_(bounds),
+          every_block_(visible != nullptr && visible->every_block()) {}
 
     // Renderables [first, last) are written; last - first <= kCullBlock.
     void cull(std::size_t first, std::size_t last) {
@@ -129,13 +133,18 @@ public:
         to_box_columns(bounds_ + first, last - first, columns_);
         const auto block = static_cast<std::uint32_t>(first);
         const std::size_t count = cull_box_columns(*planes_, columns_, last - first, block, indices_);
-        if (count > 0) visible_->add({indices_, count}, columns_, block);
+        if (every_block_) {
+            visible_->add_block({indices_, count}, columns_, block, static_cast<std::uint32_t>(last - first));
+        } else if (count > 0) {
+            visible_->add({indices_, count}, columns_, block);
+        }
     }
 
 private:
     const CullPlanes* planes_;
     VisibleRenderables* visible_;
     const scene::Bounds* bounds_;
+    bool every_block_;
     BoxColumns columns_;
     std::uint32_t indices_[kCullBlock];
 };

@@ -42,6 +42,18 @@ public:
     // j being renderable first + j. The block's columns and objects are written; later ones not yet.
     virtual void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) = 0;
 
+    // For receivers that test the boxes against views of their own too (a shadow caster outside
+    // the camera's frustum still casts into a light's view): when every_block() is true (asked
+    // once, before the first block), extraction calls add_block for every block instead of add,
+    // those with nothing visible included. `visible` is what add would get (maybe nothing);
+    // `length` the block's boxes (1 to kCullBlock; the columns past them repeat its last box).
+    virtual bool every_block() const { return false; }
+    virtual void add_block(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first,
+                           std::uint32_t length) {
+        (void)length;
+        if (!visible.empty()) add(visible, boxes, first);
+    }
+
 protected:
     ~VisibleRenderables() = default;
 };
@@ -49,7 +61,8 @@ protected:
 // extract_scene that also culls: every kCullBlock renderables it tests the world boxes it just
 // wrote against `planes` and hands the visible ones to `visible`, so culling and whatever the
 // receiver does per visible renderable read the columns from L1 instead of streaming them from
-// memory again in passes of their own. Same outputs as extract_scene.
+// memory again in passes of their own. Same outputs as extract_scene. `planes` are the camera's;
+// a receiver with views of its own culls every block against them itself (every_block()).
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,
                    const CullPlanes& planes, VisibleRenderables& visible);
 

@@ -2,6 +2,10 @@
 // The frame plan: the whole frame as plain data, built by the CPU frontend and executed by a backend.
 // Nothing in it points back into the ECS; meshes are MeshLibrary indices, materials and objects are
 // indices into the plan's own arrays. Tests and the frame report read it exactly as the backend does.
+//
+// A frame has one or more views of the same world (`views`): the camera is view 0; depth views
+// (shadow cascades, spot maps, point cube faces, asked for in PlanRequest::depth_views) follow it.
+// Each pass names the view it draws (`PassPlan::view`).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -17,7 +21,7 @@
 
 namespace engine::render {
 
-// In execution order. The names are the ones the frame report uses.
+// In execution order inside a view. The names are the ones the frame report uses.
 enum class PassId : std::uint8_t {
     Shadows,
     GBuffer,
@@ -142,6 +146,9 @@ struct FrameStats {
     std::uint32_t visible_probes = 0;
     std::uint32_t batches = 0;         // draws that cover more than one object
     std::uint32_t batched_objects = 0; // objects those draws cover
+    std::uint32_t views = 0;           // FramePlan::views: the camera and the depth views
+    // The depth views' draw items: one per shadow caster (opaque or cutout) and depth view that sees it.
+    std::uint32_t depth_view_items = 0;
 };
 
 // Per-view constants (std140 uniform block, shaders/frame.glsl's ViewBlock): set 0 binding 5, a
@@ -208,6 +215,8 @@ struct DrawCommand {
     std::uint32_t vertex_offset = 0;
 };
 
+// A pass of one view. A depth view has one: PassId::Shadows, its opaque and cutout objects' depth
+// (cutout draws name their material: the alpha test needs it).
 struct PassPlan {
     PassId id = PassId::ForwardBase;
     std::vector<DrawCommand> draws;
@@ -237,7 +246,15 @@ struct FramePlan {
     std::vector<ProbeGpu> probes;                   // the view's visible reflection probes
     std::vector<geometry::Vertex> batched_vertices; // dynamic batches, already in world space
     std::vector<std::uint32_t> batched_indices;
-    std::vector<PassPlan> passes; // in execution order, only the passes that run this frame
+    // Only the passes that run this frame, in the sort key's order: view 0's passes first (in
+    // execution order), then view 1's, and so on. That is not the order to run them in: the backend
+    // orders passes by what they read and write (a render graph), so a depth view's pass runs
+    // before any camera pass that samples its map.
+    std::vector<PassPlan> passes;
+    // Per renderable (the objects' first part, same index): bit v set when view v's frustum holds
+    // its box (bit 0 = the camera), culled renderables included (0 or depth-view bits only).
+    // Filled only when the frame has depth views; empty otherwise (the camera-only frame skips it).
+    std::vector<std::uint32_t> view_masks;
 
     std::size_t draw_call_count() const;
     // views[0]; a plan without views is an error (engine::Error), not a crash.

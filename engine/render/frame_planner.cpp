@@ -1,6 +1,8 @@
 #include "engine/render/frame_planner.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <string>
 
 #include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
@@ -26,9 +28,42 @@ LightGpu to_gpu(const LightSoa& lights, std::uint32_t i) {
     return gpu;
 }
 
-PassPlan& add_pass(FramePlan& plan, PassId id) {
-    plan.passes.push_back(PassPlan{id, {}, 0});
+PassPlan& add_pass(FramePlan& plan, PassId id, std::uint32_t view = 0) {
+    plan.passes.push_back(PassPlan{id, {}, view});
     return plan.passes.back();
+}
+
+// A depth view's constants: where it looks from (the view matrix's inverse translation) and its
+// matrices, as the backend binds them.
+ViewPlan depth_view_plan(const DepthViewRequest& request) {
+    ViewPlan plan;
+    plan.kind = ViewKind::Depth;
+    plan.constants.view = request.view;
+    plan.constants.projection = request.projection;
+    plan.constants.view_projection = request.projection * request.view;
+    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
+    plan.constants.eye_position = glm::vec4(glm::vec3(glm::inverse(request.view)[3]), 1.0f);
+    plan.near_plane = request.near_plane;
+    plan.far_plane = request.far_plane;
+    plan.orthographic = request.orthographic;
+    plan.size = request.size;
+    plan.layer = request.layer;
+    return plan;
+}
+
+// What the culling loop needs of depth view `view` (its FramePlan::views index). Its depth buckets
+// span near..far, not 0..far as the camera's: a cascade's near plane is often pulled far back
+// toward the light, so its casters would otherwise crowd into the few top buckets.
+DepthViewCull depth_view_cull(const ViewPlan& plan, std::uint32_t view) {
+    DepthViewCull cull;
+    cull.planes = cull_planes(frustum_from_view_projection(plan.constants.view_projection));
+    cull.key = key_layout::kView.encode(view) | key_layout::kPass.encode(static_cast<std::uint64_t>(PassId::Shadows));
+    const glm::mat4 to_world = glm::inverse(plan.constants.view);
+    const glm::vec3 forward = -glm::normalize(glm::vec3(to_world[2]));
+    const float scale = 1.0f / (plan.far_plane - plan.near_plane);
+    cull.depth_axis = forward * scale;
+    cull.depth_offset = glm::dot(glm::vec3(plan.constants.eye_position), cull.depth_axis) + plan.near_plane * scale;
+    return cull;
 }
 
 void add_fullscreen_pass(FramePlan& plan, PassId id) {
@@ -117,28 +152,46 @@ void depth_buckets(const BoxColumns& boxes, glm::vec3 axis, float offset, std::u
     }
 }
 
-// Classify's first step, run by extraction on each block of visible renderables as it culls them,
-// while their columns are still in L1: the G-buffer items for the objects the G-buffer draws, the
-// others listed for the forward passes. `items` grows as needed and is trimmed by the caller.
+// A material whose objects no depth view draws (Fade and Transparent: they cast no shadow). A real
+// key part never has every bit set: its depth bucket bits are 0.
+constexpr std::uint64_t kNoShadowKey = ~std::uint64_t{0};
+
+// The set bits of a block mask, lowest first: f(j) for each.
+template <typename F>
+[[gnu::always_inline]] inline void for_each_bit(std::uint32_t mask, F&& f) {
+    while (mask != 0) {
+        f(static_cast<std::uint32_t>(std::countr_zero(mask)));
+        mask &= mask - 1;
+    }
+}
+
+// Classify's first step, run by extraction on each block of renderables as it culls them, while
+// their columns are still in L1: the G-buffer items for the camera-visible objects the G-buffer
+// draws, the others listed for the forward passes; and, when the frame has depth views, every
+// block's boxes tested against each depth view's planes, the renderables' view masks and each
+// depth view's items for the casters it sees. `items` grows as needed and is trimmed by the caller.
 class VisibleClassifier final : public VisibleRenderables {
 public:
     VisibleClassifier(const ExtractedScene& scene, const std::vector<RenderQueue>& material_queue,
-                      const std::vector<std::uint64_t>& gbuffer_key, std::size_t mesh_count, const ViewInfo& view,
-                      std::vector<DrawItem>& items, std::vector<std::uint32_t>& forward_lit)
+                      const std::vector<std::uint64_t>& gbuffer_key, const std::vector<std::uint64_t>& shadow_key,
+                      std::span<const DepthViewCull> depth_views, std::size_t mesh_count, const ViewInfo& view,
+                      std::vector<DrawItem>& items, std::vector<std::uint32_t>& forward_lit,
+                      std::vector<std::uint32_t>& view_masks)
         : scene_(scene),
           material_queue_(material_queue),
           gbuffer_key_(gbuffer_key),
+          shadow_key_(shadow_key),
+          depth_views_(depth_views),
           mesh_count_(mesh_count),
           view_(view),
           items_(items),
-          forward_lit_(forward_lit) {}
+          forward_lit_(forward_lit),
+          view_masks_(view_masks) {}
 
     void add(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first) override {
         const RenderableSoa& renderables = scene_.renderables;
         // Room for the whole block, so the loop stores by index: only a growing scene resizes.
-        if (items_.size() < gbuffer_items + visible.size()) {
-            items_.resize(std::max(2 * items_.size(), gbuffer_items + visible.size()));
-        }
+        reserve_items(visible.size());
         DrawItem* const items = items_.data();
         // Made per block: extraction sizes the columns before the first block, after this was built.
         const BaseKeyInputs keys(renderables, material_queue_.data(), view_);
@@ -146,7 +199,7 @@ public:
         depth_buckets(boxes, keys.depth_axis, keys.depth_offset, depth_bucket);
         const std::uint64_t* const gbuffer_key = gbuffer_key_.data();
         const std::size_t material_count = gbuffer_key_.size();
-        std::size_t count = gbuffer_items;
+        std::size_t count = item_count;
         for (const std::uint32_t object : visible) {
             const std::uint32_t material = keys.material_of[object];
             const std::uint32_t mesh = keys.mesh_of[object];
@@ -164,21 +217,100 @@ public:
                 forward_lit_.push_back(object);
             }
         }
-        gbuffer_items = count;
+        item_count = count;
         visible_objects += visible.size();
     }
 
-    std::size_t visible_objects = 0;
-    std::size_t gbuffer_items = 0;
+    // Only with depth views: the camera-only frame keeps add() and skips the blocks it culled.
+    bool every_block() const override { return !depth_views_.empty(); }
+
+    void add_block(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first,
+                   std::uint32_t length) override {
+        if (!visible.empty()) add(visible, boxes, first);
+        // Which depth views see each box: one mask a view, a bit a box, from the columns in L1.
+        const std::size_t view_count = depth_views_.size();
+        std::uint32_t in_view[kMaxViews];
+        std::uint32_t seen = 0;
+        for (std::size_t v = 0; v < view_count; ++v) {
+            in_view[v] = cull_box_mask(depth_views_[v].planes, boxes, length);
+            seen |= in_view[v];
+        }
+        write_view_masks(visible, in_view, first, length);
+        if (seen == 0) return;
+
+        // What every view's key of a box shares (material part, winding, mesh), made once for the
+        // boxes some depth view sees, and which of them cast (opaque and cutout materials).
+        const RenderableSoa& renderables = scene_.renderables;
+        const std::uint32_t* const material_of = renderables.material.data();
+        const std::uint32_t* const mesh_of = renderables.mesh.data();
+        const std::uint8_t* const mirrored = renderables.mirrored.data();
+        const std::uint64_t* const shadow_key = shadow_key_.data();
+        const std::size_t material_count = shadow_key_.size();
+        std::uint64_t shared[kCullBlock];
+        std::uint32_t casters = 0;
+        for_each_bit(seen, [&](std::uint32_t j) {
+            const std::uint32_t object = first + j;
+            const std::uint32_t material = material_of[object];
+            const std::uint32_t mesh = mesh_of[object];
+            if (material >= material_count || mesh >= mesh_count_) {
+                throw_missing_ids(object, material_count, mesh_count_, renderables);
+            }
+            const std::uint64_t part = shadow_key[material];
+            shared[j] = part | opaque_object_key_bits(mirrored[object] != 0, mesh, 0);
+            casters |= static_cast<std::uint32_t>(part != kNoShadowKey) << j;
+        });
+
+        // Each view's items: its constant key part, the box's shared bits, its own depth bucket.
+        reserve_items(view_count * length);
+        DrawItem* const items = items_.data();
+        std::size_t count = item_count;
+        for (std::size_t v = 0; v < view_count; ++v) {
+            const std::uint32_t drawn = in_view[v] & casters;
+            if (drawn == 0) continue;
+            const DepthViewCull& view = depth_views_[v];
+            std::uint32_t depth_bucket[kCullBlock];
+            depth_buckets(boxes, view.depth_axis, view.depth_offset, depth_bucket);
+            for_each_bit(drawn, [&](std::uint32_t j) {
+                items[count++] = DrawItem{view.key | shared[j] | depth_bucket[j], first + j, kNoLight};
+            });
+        }
+        depth_view_items += count - item_count;
+        item_count = count;
+    }
+
+    std::size_t visible_objects = 0;  // in the camera
+    std::size_t item_count = 0;       // G-buffer and depth-view items written
+    std::size_t depth_view_items = 0; // of which the depth views'
 
 private:
+    void reserve_items(std::size_t more) {
+        if (items_.size() < item_count + more) items_.resize(std::max(2 * items_.size(), item_count + more));
+    }
+
+    // The block's view masks: bit 0 for the camera's visible boxes, bit 1 + v for depth view v's.
+    void write_view_masks(std::span<const std::uint32_t> visible, const std::uint32_t* in_view, std::uint32_t first,
+                          std::uint32_t length) {
+        // Extraction sizes the columns before the first block: the masks follow them.
+        if (view_masks_.size() < scene_.renderables.size()) view_masks_.resize(scene_.renderables.size());
+        std::uint32_t masks[kCullBlock] = {};
+        for (const std::uint32_t object : visible) masks[object - first] = 1u;
+        for (std::size_t v = 0; v < depth_views_.size(); ++v) {
+            const std::uint32_t bit = 1u << (v + 1);
+            for_each_bit(in_view[v], [&](std::uint32_t j) { masks[j] |= bit; });
+        }
+        std::copy_n(masks, length, view_masks_.data() + first);
+    }
+
     const ExtractedScene& scene_;
     const std::vector<RenderQueue>& material_queue_;
     const std::vector<std::uint64_t>& gbuffer_key_;
+    const std::vector<std::uint64_t>& shadow_key_;
+    std::span<const DepthViewCull> depth_views_;
     std::size_t mesh_count_;
     const ViewInfo& view_;
     std::vector<DrawItem>& items_;
     std::vector<std::uint32_t>& forward_lit_;
+    std::vector<std::uint32_t>& view_masks_;
 };
 
 } // namespace
@@ -206,13 +338,16 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     // Extract, cull, and classify the visible renderables that fill the G-buffer, in one pass over
     // the renderables: extraction culls each block of boxes it wrote and hands the visible ones to
     // the classifier while their columns are in L1.
+    // Depth views test the same blocks against their own planes and add their items to the same
+    // array, so the one sort below orders every view's draws.
     const ViewInfo view = extract_view(registry, request.camera, request.aspect);
     const Frustum frustum = frustum_from_view_projection(view.view_projection);
+    prepare_depth_views(request, out);
     prepare_classify(materials, request);
-    VisibleClassifier classifier(scene_, material_queue_, material_gbuffer_key_, meshes.size(), view, items_,
-                                 forward_lit_);
+    VisibleClassifier classifier(scene_, material_queue_, material_gbuffer_key_, material_shadow_key_, depth_views_,
+                                 meshes.size(), view, items_, forward_lit_, out.view_masks);
     extract_scene(registry, scene_, out.objects, cull_planes(frustum), classifier);
-    items_.resize(classifier.gbuffer_items);
+    items_.resize(classifier.item_count);
     const RenderableSoa& renderables = scene_.renderables;
     const LightSoa& lights = scene_.lights;
 
@@ -256,9 +391,15 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
     out.stats.visible_objects = static_cast<std::uint32_t>(classifier.visible_objects);
     out.stats.visible_lights = static_cast<std::uint32_t>(visible_lights_.size());
+    out.stats.views = static_cast<std::uint32_t>(out.views.size());
+    out.stats.depth_view_items = static_cast<std::uint32_t>(classifier.depth_view_items);
+    if (depth_views_.empty()) {
+        out.view_masks.clear();
+    } else {
+        out.view_masks.resize(renderables.size());
+    }
 
-    out.views.resize(1);
-    ViewPlan& camera = out.views.front();
+    ViewPlan& camera = out.views.front(); // the depth views after it are filled already
     camera.kind = ViewKind::Camera;
     camera.constants.view = view.view;
     camera.constants.projection = view.projection;
@@ -315,6 +456,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
     add_geometry_pass(PassId::Transparent, meshes, request, true, out);
     if (request.view.hdr) add_fullscreen_pass(out, PassId::Post); // HDR -> 8-bit output
+    // Then each depth view's pass, in view (key) order.
+    for (std::uint32_t v = 1; v < out.views.size(); ++v) add_depth_view_pass(v, meshes, request, out);
 
     for (const PassPlan& pass : out.passes) {
         for (const DrawCommand& draw : pass.draws) {
@@ -349,6 +492,60 @@ void FramePlanner::prepare_classify(const scene::MaterialTable& materials, const
                                                                .material = static_cast<std::uint32_t>(i)})
                                               : 0;
     }
+    // The depth views' part, for their views' opaque and cutout casters in either path, whether or
+    // not the material has a deferred pass (every material has a depth pass). Each keeps its own
+    // material, cutout because its alpha test needs it, opaque because then the key holds the
+    // objects' real ids: batching reads them from the keys and names each draw's true material as
+    // everywhere else, at the cost of one depth draw per material and mesh instead of per mesh.
+    material_shadow_key_.clear();
+    if (depth_views_.empty()) return;
+    material_shadow_key_.resize(table.size());
+    for (std::size_t i = 0; i < table.size(); ++i) {
+        material_shadow_key_[i] = material_queue_[i] == RenderQueue::Transparent
+                                      ? kNoShadowKey
+                                      : make_sort_key({.view = 0, // each view ORs in its own
+                                                       .pass = PassId::Shadows,
+                                                       .queue = material_queue_[i],
+                                                       .pipeline = kBasePipeline,
+                                                       .light = kNoLight,
+                                                       .material = static_cast<std::uint32_t>(i)});
+    }
+}
+
+void FramePlanner::prepare_depth_views(const PlanRequest& request, FramePlan& out) {
+    const std::size_t count = request.depth_views.size();
+    if (count > kMaxViews - 1) {
+        throw Error("frame plan", "the request has " + std::to_string(count) + " depth views, but at most " +
+                                      std::to_string(kMaxViews - 1) + " fit (kMaxViews = " + std::to_string(kMaxViews) +
+                                      " views, the camera included)");
+    }
+    out.views.resize(1 + count);
+    depth_views_.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const DepthViewRequest& depth = request.depth_views[i];
+        if (!(depth.far_plane > depth.near_plane)) {
+            throw Error("frame plan", "depth view " + std::to_string(i) + "'s far plane (" +
+                                          std::to_string(depth.far_plane) + ") is not beyond its near plane (" +
+                                          std::to_string(depth.near_plane) + ")");
+        }
+        out.views[1 + i] = depth_view_plan(depth);
+        depth_views_[i] = depth_view_cull(out.views[1 + i], static_cast<std::uint32_t>(1 + i));
+    }
+}
+
+void FramePlanner::add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes,
+                                       const PlanRequest& request, FramePlan& out) {
+    const std::span<const DrawItem> range = pass_range(items_, view, PassId::Shadows);
+    if (range.empty()) return;
+    PassPlan& plan = add_pass(out, PassId::Shadows, view);
+    // Depth only: no light limits (empty lights_affecting), no probes.
+    BatchingInputs inputs{scene_.renderables,
+                          meshes,
+                          attributes_per_vertex_,
+                          {},
+                          ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
+    BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
+    build_draws(range, inputs, request.batching, output);
 }
 
 void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,

@@ -1,7 +1,9 @@
 #pragma once
-// FramePlanner: ECS world -> FramePlan for one camera, the whole CPU frontend in order:
-//   extract -> cull -> classify (+ forward pixel lights) -> sort (one radix sort) -> batch
-//   -> light volumes -> reflection probes -> passes.
+// FramePlanner: ECS world -> FramePlan for one camera and the depth-only views planned with it
+// (shadow cascades, spot maps, cube faces), the whole CPU frontend in order:
+//   extract -> cull (every view, block by block) -> classify (+ forward pixel lights)
+//   -> sort (one radix sort, every view's items) -> batch -> light volumes -> reflection probes
+//   -> passes.
 // Read-only over the registry; the planner keeps its scratch arrays between frames, so a steady
 // scene plans without allocating. Nothing in the plan points back into the ECS.
 #include <cstdint>
@@ -35,21 +37,46 @@ struct Environment {
     float reflection_intensity = 1.0f;
 };
 
+// A depth-only view planned with the camera's (a shadow cascade, a spot light's map, a cube face):
+// it becomes a ViewPlan of kind Depth and one Shadows pass of the opaque and cutout objects in its
+// frustum, visible to the camera or not (casters outside the camera's view still cast).
+struct DepthViewRequest {
+    glm::mat4 view{1.0f};       // world -> view (looks down -Z)
+    glm::mat4 projection{1.0f}; // Vulkan clip, depth 0..1 (orthographic or perspective)
+    // For the view's depth sort (front to back along its forward axis): the depth buckets span
+    // near..far. far_plane must be beyond near_plane.
+    float near_plane = 0.1f, far_plane = 100.0f;
+    bool orthographic = false;
+    std::uint32_t size = 1024; // the square depth map's texels
+    std::uint32_t layer = 0;   // its array layer / cube face
+};
+
 struct PlanRequest {
     ecs::Entity camera;          // must have Camera and WorldTransform
     float aspect = 16.0f / 9.0f; // output width / height
     ViewSettings view;           // resolve_view_settings(quality, camera, overrides)
     BatchingSettings batching;   // instancing off = exactly Unity's dynamic batching
     Environment environment;
+    // At most kMaxViews - 1; depth_views[i] is FramePlan::views[1 + i]. More is an engine::Error.
+    std::vector<DepthViewRequest> depth_views;
 };
 
 struct BaseKeyInputs; // frame_planner.cpp
 
+// A depth view as the culling loop reads it, made once a frame from its DepthViewRequest.
+struct DepthViewCull {
+    CullPlanes planes;
+    std::uint64_t key = 0;      // its view and pass fields (PassId::Shadows)
+    glm::vec3 depth_axis{0.0f}; // forward / (far - near)
+    float depth_offset = 0.0f;  // dot(eye, depth_axis) + near / (far - near)
+};
+
 class FramePlanner {
 public:
-    // Throws engine::Error when the camera lacks its components or a visible renderable names a
-    // material the table or a mesh the library does not hold. WorldTransforms must be up to date
-    // (update_world_transforms).
+    // Throws engine::Error when the camera lacks its components, the request has more than
+    // kMaxViews - 1 depth views (or one whose far plane is not beyond its near plane), or a
+    // renderable visible in some view names a material the table or a mesh the library does not
+    // hold. WorldTransforms must be up to date (update_world_transforms).
     void plan(const ecs::Registry& registry, const scene::MaterialTable& materials, const geometry::MeshLibrary& meshes,
               const PlanRequest& request, FramePlan& out);
 
@@ -63,6 +90,9 @@ private:
                            bool forward_lit, FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
     void add_light_passes(const ViewInfo& view, FramePlan& out);
+    void prepare_depth_views(const PlanRequest& request, FramePlan& out);
+    void add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes, const PlanRequest& request,
+                             FramePlan& out);
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_lights_;
@@ -73,6 +103,8 @@ private:
     std::vector<std::uint8_t> attributes_per_vertex_; // per material
     std::vector<RenderQueue> material_queue_;         // per material
     std::vector<std::uint64_t> material_gbuffer_key_; // per material: its G-buffer keys' material part, 0 = none
+    std::vector<std::uint64_t> material_shadow_key_;  // per material: its depth-view keys' part, or kNoShadowKey
+    std::vector<DepthViewCull> depth_views_;          // views 1.. (empty: the camera only)
     std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;

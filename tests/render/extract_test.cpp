@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -187,6 +188,59 @@ TEST(Extract, CullingWhileExtractingFindsWhatCullAabbsFinds) {
         cull_aabbs(frustum, x.scene.renderables.world_bounds, expected);
         EXPECT_GT(expected.size(), 10u);
         EXPECT_LT(expected.size(), x.expected.size()) << "some culled";
+        EXPECT_EQ(visible.indices, expected);
+    }
+}
+
+// A receiver that asks for every block (as one testing views of its own does) gets each block once,
+// in order, with its length, the ones the camera culled entirely too, and the same visible sets.
+struct CollectEveryBlock final : VisibleRenderables {
+    std::vector<std::uint32_t> indices;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> blocks; // first, length
+    std::size_t empty_blocks = 0;
+    const ExtractedScene* scene = nullptr;
+    void add(std::span<const std::uint32_t>, const BoxColumns&, std::uint32_t) override {
+        ADD_FAILURE() << "add_block replaces add";
+    }
+    bool every_block() const override { return true; }
+    void add_block(std::span<const std::uint32_t> visible, const BoxColumns& boxes, std::uint32_t first,
+                   std::uint32_t length) override {
+        blocks.emplace_back(first, length);
+        empty_blocks += visible.empty() ? 1 : 0;
+        for (std::uint32_t j = 0; j < length; ++j) {
+            const scene::Bounds& box = scene->renderables.world_bounds[first + j];
+            if (box.is_empty()) continue;
+            EXPECT_EQ(boxes.cy[j], box.min.y + box.max.y);
+            EXPECT_EQ(boxes.ex[j], box.max.x - box.min.x);
+        }
+        for (const std::uint32_t i : visible) {
+            EXPECT_GE(i, first);
+            EXPECT_LT(i, first + length);
+            indices.push_back(i);
+        }
+    }
+};
+
+TEST(Extract, EveryBlockReceiversSeeTheBlocksTheCameraCulled) {
+    // A narrow view down -Z from z = 10 that sees few of the boxes (spread over +-50).
+    const glm::mat4 view_projection =
+        glm::perspective(glm::radians(10.0f), 1.0f, 0.1f, 60.0f) *
+        glm::lookAt(glm::vec3(0.0f, 0.0f, 10.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    const Frustum frustum = frustum_from_view_projection(view_projection);
+    for (const bool interleaved : {false, true}) {
+        SCOPED_TRACE(interleaved ? "view" : "dense arrays");
+        Extraction x(32 * 9 + 5, interleaved);
+        CollectEveryBlock visible;
+        visible.scene = &x.scene;
+        extract_scene(x.registry, x.scene, x.objects, cull_planes(frustum), visible);
+        ASSERT_EQ(visible.blocks.size(), 10u);
+        for (std::uint32_t b = 0; b < 10; ++b) {
+            EXPECT_EQ(visible.blocks[b].first, b * 32);
+            EXPECT_EQ(visible.blocks[b].second, b < 9 ? 32u : 5u);
+        }
+        EXPECT_GT(visible.empty_blocks, 0u) << "blocks the camera culled entirely are handed over too";
+        std::vector<std::uint32_t> expected;
+        cull_aabbs(frustum, x.scene.renderables.world_bounds, expected);
         EXPECT_EQ(visible.indices, expected);
     }
 }
