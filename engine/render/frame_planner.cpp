@@ -165,6 +165,20 @@ template <typename F>
     }
 }
 
+// The view mask bits of depth views 0..view_count-1 (bits 1..view_count) ORed into each box's word
+// of a block: a transpose of one mask a view (bit j = box j) into one word a box, written lane by
+// lane so it vectorises (eight boxes a vector with AVX2) instead of a store per set bit.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+[[gnu::target_clones("avx2", "default")]]
+#endif
+void add_view_bits(const std::uint32_t* in_view, std::size_t view_count, std::uint32_t* masks) {
+    for (std::size_t v = 0; v < view_count; ++v) {
+        const std::uint32_t bits = in_view[v];
+        const auto bit = static_cast<std::uint32_t>(v + 1);
+        for (std::uint32_t j = 0; j < kCullBlock; ++j) masks[j] |= ((bits >> j) & 1u) << bit;
+    }
+}
+
 // Classify's first step, run by extraction on each block of renderables as it culls them, while
 // their columns are still in L1: the G-buffer items for the camera-visible objects the G-buffer
 // draws, the others listed for the forward passes; and, when the frame has depth views, every
@@ -283,8 +297,10 @@ public:
     std::size_t depth_view_items = 0; // of which the depth views'
 
 private:
+    // Grows the array to exactly what the next stores need: resize fills only the new elements,
+    // and within the capacity (a steady scene's) it neither reallocates nor touches the rest.
     void reserve_items(std::size_t more) {
-        if (items_.size() < item_count + more) items_.resize(std::max(2 * items_.size(), item_count + more));
+        if (items_.size() < item_count + more) items_.resize(item_count + more);
     }
 
     // The block's view masks: bit 0 for the camera's visible boxes, bit 1 + v for depth view v's.
@@ -294,10 +310,7 @@ private:
         if (view_masks_.size() < scene_.renderables.size()) view_masks_.resize(scene_.renderables.size());
         std::uint32_t masks[kCullBlock] = {};
         for (const std::uint32_t object : visible) masks[object - first] = 1u;
-        for (std::size_t v = 0; v < depth_views_.size(); ++v) {
-            const std::uint32_t bit = 1u << (v + 1);
-            for_each_bit(in_view[v], [&](std::uint32_t j) { masks[j] |= bit; });
-        }
+        add_view_bits(in_view, depth_views_.size(), masks);
         std::copy_n(masks, length, view_masks_.data() + first);
     }
 

@@ -164,6 +164,10 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
             clear_histograms(guess.data(), 2, scratch.counts, counts);
             check = check_and_fill<2>(items.data(), n, guess.data(), counts.data());
             break;
+        case 3: // a frame with depth views: their view field is one more digit
+            clear_histograms(guess.data(), 3, scratch.counts, counts);
+            check = check_and_fill<3>(items.data(), n, guess.data(), counts.data());
+            break;
         default:
             guess_count = 0;
             check = check_and_fill<0>(items.data(), n, guess.data(), counts.data());
@@ -189,7 +193,10 @@ unsigned radix_sort(std::vector<DrawItem>& items, SortScratch& scratch) {
         fill_histograms(items.data(), n, digits.data(), digit_count, counts.data());
     }
 
-    // Only grows: clear() between frames keeps the capacity, so this allocates once.
+    // Only grows: clear() between frames keeps the capacity, so this allocates once. With room to
+    // spare: the caller gets this buffer back after an odd number of passes, and a frame's item
+    // count wobbles (its array may grow a little before the next sort) without reallocating.
+    if (scratch.items.capacity() < n) scratch.items.reserve(n + n / 8);
     if (scratch.items.size() < n) scratch.items.resize(n);
     DrawItem* source = items.data();
     DrawItem* target = scratch.items.data();
