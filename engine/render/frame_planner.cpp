@@ -48,6 +48,7 @@ ViewPlan depth_view_plan(const DepthViewRequest& request) {
     plan.orthographic = request.orthographic;
     plan.size = request.size;
     plan.layer = request.layer;
+    plan.map = request.map;
     return plan;
 }
 
@@ -424,6 +425,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     camera.orthographic = view.orthographic;
     camera.size = 0;
     camera.layer = 0;
+    camera.map = 0;
 
     FrameConstants& c = out.constants;
     c.ambient = glm::vec4(request.environment.ambient, 0.0f);

@@ -49,6 +49,7 @@ struct DepthViewRequest {
     bool orthographic = false;
     std::uint32_t size = 1024; // the square depth map's texels
     std::uint32_t layer = 0;   // its array layer / cube face
+    std::uint32_t map = 0;     // which depth map (a light's cascades share one, a layer each)
 };
 
 struct PlanRequest {
