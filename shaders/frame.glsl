@@ -21,7 +21,7 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 sky_zenith;
     vec4 sky_horizon;
     vec4 ground;
-    vec4 reflections; // x sky reflection intensity, y 1 = the G-buffer pass adds it (no deferred reflections)
+    vec4 reflections; // x sky reflection intensity (y: the G-buffer pass adds it; its pipeline variant reads that)
 } frame;
 
 struct ObjectData {

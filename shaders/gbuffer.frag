@@ -11,6 +11,11 @@
 
 // LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
 layout(constant_id = 0) const bool LDR_ENCODED = false;
+// Deferred reflections "no support": the G-buffer pass reflects the sky itself. A pipeline variant,
+// not a uniform branch: a uniform test kept its whole sky evaluation in lavapipe's compiled shader
+// (the driver folds uniform branches only while they sit in the first uniform block), which cost
+// the G-buffer pass 60% in the manylights scene.
+layout(constant_id = 1) const bool REFLECTIONS_HERE = false;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
@@ -31,7 +36,7 @@ void main() {
     vec3 light = ambient_and_emission(s, emission);
     // Deferred reflections "no support": the G-buffer pass reflects the sky itself, into the
     // emission it writes, as the forward base pass does.
-    if (frame.reflections.y > 0.5) {
+    if (REFLECTIONS_HERE) {
         light += environment_specular(s, normalize(view.eye_position.xyz - in_world_position));
     }
     out_albedo = vec4(s.diffuse, s.occlusion);

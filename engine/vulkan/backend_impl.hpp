@@ -64,7 +64,7 @@ enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
 
 // Deferred pipelines, likewise made on first use (deferred_passes.cpp).
 enum class DeferredShader : std::uint8_t {
-    GBuffer,           // forward.vert + gbuffer.frag into RT0..RT3
+    GBuffer,           // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
     LightStencil,      // volume, colour off: z-fail count of the geometry inside the volumes
     LightDirectional,  // full-screen, only where geometry was drawn
     LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)

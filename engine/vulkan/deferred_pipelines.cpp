@@ -61,7 +61,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
             desc.depth_write = true;
             desc.depth_compare = VK_COMPARE_OP_LESS;
-            desc.fragment_constants = {hdr ? 0u : 1u};
+            desc.fragment_constants = {hdr ? 0u : 1u, variant};
             break;
         case DeferredShader::LightStencil:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the

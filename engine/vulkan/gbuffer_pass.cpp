@@ -9,7 +9,10 @@ void record_gbuffer(PassInputs& in) {
     for (const render::PassPlan& pass : in.plan.passes) {
         if (pass.id != render::PassId::GBuffer) continue;
         in.recorder.bind_view(pass.view);
-        in.recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::GBuffer, in.plan.hdr));
+        // Deferred reflections "no support" (FrameConstants::reflections.y): the variant that
+        // reflects the sky into RT3 itself.
+        const std::uint32_t reflections_here = in.plan.constants.reflections.y > 0.5f ? 1u : 0u;
+        in.recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::GBuffer, in.plan.hdr, reflections_here));
         for (const render::DrawCommand& draw : pass.draws) {
             in.recorder.bind_material_textures(draw.material);
             in.recorder.draw(pass, draw);

@@ -413,7 +413,6 @@ void RenderGraph::compile() {
     std::vector<std::vector<LayerState>> states(resources_.size());
     for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(layer_count(resources_[id]));
     first_use_.assign(resources_.size(), UINT32_MAX);
-    last_use_.assign(resources_.size(), 0);
     for (std::uint32_t position = 0; position < order.size(); ++position) {
         CompiledPass compiled;
         compiled.pass = order[position];
@@ -422,7 +421,6 @@ void RenderGraph::compile() {
             for (const ResourceId id : {access.resource, access.resolve}) {
                 if (id == kNoResource) continue;
                 first_use_[id] = std::min(first_use_[id], position);
-                last_use_[id] = std::max(last_use_[id], position);
             }
         }
         compiled_.push_back(std::move(compiled));
@@ -519,7 +517,7 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
             PooledImage& pooled = pool_[i];
             if (!same_image(pooled.image.desc(), desc)) continue;
             if (persistent ? pooled.persistent_name != resource.desc.name : !pooled.persistent_name.empty()) continue;
-            if (pooled.taken && pooled.free_after >= first_use_[id]) continue;
+            if (pooled.taken) continue; // one resource an image a frame (see the header)
             chosen = i;
             break;
         }
@@ -545,7 +543,6 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
         }
         PooledImage& pooled = pool_[chosen];
         pooled.taken = true;
-        pooled.free_after = last_use_[id];
         resource.pooled = chosen;
         if (pooled.named_as != resource.desc.name) {
             context.name(VK_OBJECT_TYPE_IMAGE, pooled.image.handle(), resource.desc.name.c_str());

@@ -8,8 +8,10 @@
 //   2. derives every layout transition and barrier (synchronization2): per image layer it follows
 //      the layout and the last write and reads, and puts before each pass exactly the barriers its
 //      declarations need (a layout change, a read after a write, a write after a read or write);
-//   3. makes the images and reuses them: frame after frame from its pool, and within a frame an
-//      image whose resource is done is handed to a later resource of the same description.
+//   3. makes the images and reuses them frame after frame from its pool. It does not hand one
+//      image to two resources of a frame whose lifetimes are apart: measured on lavapipe, the LDR
+//      deferred output sharing RT0's image made the next frame's G-buffer pass 20% slower (demo
+//      scene, 1280x720: 28.6 ms against 23.5 ms), for 4 bytes a pixel saved.
 // Steps 1 and 2 (`compile`) are plain data, tested without a device (tests/vulkan/render_graph_test.cpp);
 // step 3 (`realize`) and the recording (`execute`) need one. Nothing else in a frame writes a barrier.
 //
@@ -216,10 +218,9 @@ private:
         Image image;
         std::string persistent_name; // non-empty: this persistent resource's own image
         bool output_relative = false;
-        VkExtent2D made_for{};        // the output extent it was made at (output-relative ones)
-        bool taken = false;           // by a resource of this frame
-        std::uint32_t free_after = 0; // the last compiled position its current resource is used at
-        std::string named_as;         // its debug-utils name so far
+        VkExtent2D made_for{}; // the output extent it was made at (output-relative ones)
+        bool taken = false;    // by a resource of this frame
+        std::string named_as;  // its debug-utils name so far
     };
 
     std::uint32_t layer_count(const Resource& resource) const;
@@ -238,7 +239,7 @@ private:
     std::vector<ImageBarrier> final_barriers_;
     // Persistent resources' layer states at the end of the last compiled frame, by name.
     std::vector<std::pair<std::string, std::vector<LayerState>>> persistent_states_;
-    std::vector<std::uint32_t> first_use_, last_use_; // per resource: compiled positions
+    std::vector<std::uint32_t> first_use_; // per resource: the compiled position it is first used at
     std::vector<PooledImage> pool_;
 };
 

@@ -156,16 +156,13 @@ TEST(Backend, CountsTrianglesVerticesPipelineBindsAndTargetMemory) {
     const FrameResult forward_hdr = backend.render(lit_cube_plan(render::RenderingPath::Forward, true));
     EXPECT_EQ(forward_hdr.triangles, 12u + 1u + 1u);
     EXPECT_EQ(forward_hdr.pipeline_binds, 3u);
-    // Deferred LDR: G-buffer (the cube), the directional light, the final pass and the skybox. The
-    // four G-buffer targets are 4 bytes a pixel each, but the render graph hands RT0's image to the
-    // output once the lights have read it (same format, lifetimes apart), and RT0 itself reuses the
-    // image the forward frames' output had: three new images.
+    // Deferred LDR: G-buffer (the cube), the directional light, the final pass and the skybox; the
+    // four G-buffer targets add 4 bytes a pixel each (the graph keeps the forward frames' images).
     const FrameResult deferred = backend.render(lit_cube_plan(render::RenderingPath::Deferred, false));
     EXPECT_EQ(deferred.triangles, 12u + 1u + 1u + 1u);
     EXPECT_EQ(deferred.vertices, 24u + 3u + 3u + 3u);
     EXPECT_EQ(deferred.pipeline_binds, 4u);
-    EXPECT_GE(deferred.render_target_bytes, forward_hdr.render_target_bytes + 3 * 32 * 32 * 4);
-    EXPECT_LT(deferred.render_target_bytes, forward_hdr.render_target_bytes + 4 * 32 * 32 * 4);
+    EXPECT_GE(deferred.render_target_bytes, forward_hdr.render_target_bytes + 4 * 32 * 32 * 4);
     backend.wait_idle();
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
