@@ -247,10 +247,10 @@ struct FramePlan {
     std::vector<ProbeGpu> probes;                   // the view's visible reflection probes
     std::vector<geometry::Vertex> batched_vertices; // dynamic batches, already in world space
     std::vector<std::uint32_t> batched_indices;
-    // Only the passes that run this frame, in the sort key's order: view 0's passes first (in
-    // execution order), then view 1's, and so on. That is not the order to run them in: the backend
-    // orders passes by what they read and write (a render graph), so a depth view's pass runs
-    // before any camera pass that samples its map.
+    // Only the passes that run this frame, in execution order: the depth views' (view 1, 2, ...),
+    // whose maps camera passes may sample, then the camera's. The backend's render graph orders
+    // what it runs by what each pass reads and writes, which keeps this order; the frame debugger
+    // numbers events in it.
     std::vector<PassPlan> passes;
     // Per renderable (the objects' first part, same index): bit v set when view v's frustum holds
     // its box (bit 0 = the camera), culled renderables included (0 or depth-view bits only).

@@ -455,7 +455,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     classify_forward_lit(materials, BaseKeyInputs(renderables, material_queue_.data(), view), request);
     radix_sort(items_, sort_scratch_);
 
-    // Passes in execution order.
+    // The camera's passes, then each depth view's (in view order): the camera's instances, objects
+    // and batches come first, the same whether or not depth views exist.
     const bool deferred = request.view.path == RenderingPath::Deferred;
     if (deferred) {
         add_geometry_pass(PassId::GBuffer, meshes, request, false, out);
@@ -471,8 +472,11 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     }
     add_geometry_pass(PassId::Transparent, meshes, request, true, out);
     if (request.view.hdr) add_fullscreen_pass(out, PassId::Post); // HDR -> 8-bit output
-    // Then each depth view's pass, in view (key) order.
+    const auto camera_passes = static_cast<std::ptrdiff_t>(out.passes.size());
     for (std::uint32_t v = 1; v < out.views.size(); ++v) add_depth_view_pass(v, meshes, request, out);
+    // Listed in execution order, though: the depth views' passes first (a camera pass may sample
+    // their maps), which is also the order the frame debugger numbers events in.
+    std::rotate(out.passes.begin(), out.passes.begin() + camera_passes, out.passes.end());
 
     for (const PassPlan& pass : out.passes) {
         for (const DrawCommand& draw : pass.draws) {

@@ -683,10 +683,4 @@ std::uint64_t RenderGraph::pooled_bytes() const {
     return bytes;
 }
 
-void RenderGraph::release_images(RetireQueue& retired) {
-    for (PooledImage& pooled : pool_) retired.retire(std::move(pooled.image));
-    pool_.clear();
-    persistent_states_.clear();
-}
-
 } // namespace engine::vulkan

@@ -185,9 +185,6 @@ public:
 
     // The device memory of every pooled image (the report's render target bytes).
     std::uint64_t pooled_bytes() const;
-    std::size_t pooled_images() const { return pool_.size(); }
-    // Drops the pool (device idle or retired by the caller): the next realize makes everything anew.
-    void release_images(RetireQueue& retired);
 
 private:
     struct Resource {

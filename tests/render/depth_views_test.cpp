@@ -370,7 +370,7 @@ TEST(DepthViews, ADepthViewDrawsFrontToBackAlongItsOwnAxis) {
 
 // Every view's items are one sorted array: the plan's passes (and so their instances) come view by
 // view, the camera's first; each pass names its view.
-TEST(DepthViews, PassesComeInViewOrderTheCamerasFirst) {
+TEST(DepthViews, PassesComeInExecutionOrderTheDepthViewsFirst) {
     World world;
     add_scene(world);
     world.add_light(scene::LightType::Directional, glm::vec3(0));
@@ -378,23 +378,37 @@ TEST(DepthViews, PassesComeInViewOrderTheCamerasFirst) {
     const FramePlan plan = world.plan({looking_down(glm::vec3(100, 0, 0), 8.0f), looking_down(glm::vec3(0), 8.0f),
                                        looking_down(glm::vec3(0, 0, 31), 5.0f)},
                                       RenderingPath::Deferred, {}, true);
-    std::uint32_t previous_view = 0;
-    std::uint32_t previous_first = 0;
+    // Depth views first, in view order, then the camera. The camera's instances come first in the
+    // instance array (the same as without depth views), then the depth views', each group's in
+    // pass order.
+    std::uint32_t previous_view = 1;
+    std::uint32_t camera_first = 0, depth_first = 0;
+    std::uint32_t camera_last = 0, depth_start = UINT32_MAX;
     std::size_t shadow_passes = 0;
+    bool camera_started = false;
     for (const PassPlan& pass : plan.passes) {
-        EXPECT_GE(pass.view, previous_view);
         EXPECT_EQ(pass.id == PassId::Shadows, pass.view != 0) << pass_name(pass.id);
+        if (pass.view == 0) {
+            camera_started = true;
+        } else {
+            EXPECT_FALSE(camera_started) << "depth view " << pass.view << " after a camera pass";
+            EXPECT_GE(pass.view, previous_view);
+            previous_view = pass.view;
+        }
         shadow_passes += pass.id == PassId::Shadows ? 1 : 0;
-        previous_view = pass.view;
+        std::uint32_t& previous_first = pass.view == 0 ? camera_first : depth_first;
         for (const DrawCommand& draw : pass.draws) {
             if (draw.mesh >= world.meshes.size() && draw.mesh != kDynamicBatch) continue; // full-screen, volumes
             EXPECT_GE(draw.first_instance, previous_first);
             previous_first = draw.first_instance;
+            if (pass.view == 0) camera_last = std::max(camera_last, draw.first_instance + draw.instance_count);
+            if (pass.view != 0) depth_start = std::min(depth_start, draw.first_instance);
         }
     }
+    EXPECT_LE(camera_last, depth_start) << "the camera's instances come before the depth views'";
     EXPECT_EQ(shadow_passes, 3u);
-    EXPECT_EQ(plan.passes.front().view, 0u);
-    EXPECT_EQ(plan.passes.back().view, 3u);
+    EXPECT_EQ(plan.passes.front().view, 1u);
+    EXPECT_EQ(plan.passes.back().view, 0u);
 }
 
 TEST(DepthViews, MoreThan31DepthViewsIsAClearError) {
