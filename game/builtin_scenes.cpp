@@ -127,6 +127,11 @@ public:
         return n;
     }
 
+    // A light node's shadows (Unity's per-light setting).
+    void light_shadows(std::uint32_t light_node, scene::ShadowMode mode) {
+        asset_.nodes[light_node].light->shadows = mode;
+    }
+
     std::uint32_t point_light(std::string name, const glm::vec3& position, const glm::vec3& color, float intensity,
                               float range, std::uint32_t parent = kNone) {
         scene::Light light;
@@ -244,8 +249,13 @@ assets::SceneAsset build_shadows(const BuiltinSceneOptions&) {
             }
         }
     }
-    b.directional_light("key light", glm::vec3(-0.3f, -1.0f, -0.5f), glm::vec3(1.0f, 0.95f, 0.85f), 1.0f);
-    b.directional_light("fill light", glm::vec3(0.6f, -0.7f, 0.4f), glm::vec3(0.45f, 0.55f, 0.75f), 0.6f);
+    // Both lights cast soft shadows, as in the tutorial.
+    b.light_shadows(
+        b.directional_light("key light", glm::vec3(-0.3f, -1.0f, -0.5f), glm::vec3(1.0f, 0.95f, 0.85f), 1.0f),
+        scene::ShadowMode::Soft);
+    b.light_shadows(
+        b.directional_light("fill light", glm::vec3(0.6f, -0.7f, 0.4f), glm::vec3(0.45f, 0.55f, 0.75f), 0.6f),
+        scene::ShadowMode::Soft);
     b.camera(glm::vec3(0.0f, 9.0f, 13.0f), glm::vec3(0.0f, 0.0f, 0.0f));
     return b.finish();
 }

@@ -319,6 +319,16 @@ private:
                 out["spot"] = {{"innerConeAngle", 0.0}, {"outerConeAngle", radians(light.spot_angle_degrees) * 0.5}};
                 break;
         }
+        // Our shadow extras (assets/README.md), defaults left out.
+        const scene::Light defaults;
+        if (light.shadows != defaults.shadows) out["extras"]["shadows"] = scene::shadow_mode_name(light.shadows);
+        if (light.shadow_strength != defaults.shadow_strength) {
+            out["extras"]["shadowStrength"] = number(light.shadow_strength);
+        }
+        if (light.shadow_bias != defaults.shadow_bias) out["extras"]["shadowBias"] = number(light.shadow_bias);
+        if (light.shadow_normal_bias != defaults.shadow_normal_bias) {
+            out["extras"]["shadowNormalBias"] = number(light.shadow_normal_bias);
+        }
         return out;
     }
 
@@ -381,6 +391,8 @@ private:
                 use_extension("KHR_lights_punctual");
             }
             if (node.probe) out["extras"]["reflectionProbe"] = probe_json(*node.probe);
+            if (!node.cast_shadows) out["extras"]["castShadows"] = false;
+            if (!node.receive_shadows) out["extras"]["receiveShadows"] = false;
             if (out.is_null()) out = Json::object();
             gltf_["nodes"].push_back(std::move(out));
         }

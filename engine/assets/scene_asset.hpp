@@ -52,6 +52,9 @@ struct NodeAsset {
     std::optional<scene::Light> light;           // KHR_lights_punctual
     std::optional<scene::Camera> camera;         // glTF camera
     std::optional<scene::ReflectionProbe> probe; // our extras (assets/README.md)
+    // The renderer's shadow switches for the node's meshes (extras.castShadows / receiveShadows).
+    bool cast_shadows = true;
+    bool receive_shadows = true;
 };
 
 // Scene-wide lighting from our extras (assets/README.md).

@@ -106,9 +106,11 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
         const std::uint32_t first = geometry.find_or_add(asset.meshes[m].data, static_cast<std::uint32_t>(m));
         mesh_of[m] = first == m ? meshes.add(asset.meshes[m].data) : mesh_of[first];
     }
-    auto attach_mesh = [&](ecs::Entity entity, std::uint32_t index) {
+    auto attach_mesh = [&](ecs::Entity entity, std::uint32_t index, const NodeAsset& node) {
         const MeshData& data = meshes.get(mesh_of[index]);
-        registry.emplace<scene::MeshRef>(entity, scene::MeshRef{mesh_of[index], {data.bounds_min, data.bounds_max}});
+        registry.emplace<scene::MeshRef>(
+            entity, scene::MeshRef{
+                        mesh_of[index], {data.bounds_min, data.bounds_max}, node.cast_shadows, node.receive_shadows});
         registry.emplace<scene::MaterialRef>(entity, scene::MaterialRef{material_for(asset.meshes[index].material)});
     };
 
@@ -122,14 +124,14 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
         registry.emplace<scene::Transform>(entity,
                                            scene::Transform{node.translation, node.rotation, node.scale, parent});
         if (node.meshes.size() == 1) {
-            attach_mesh(entity, node.meshes.front());
+            attach_mesh(entity, node.meshes.front(), node);
         } else {
             for (std::uint32_t mesh : node.meshes) {
                 const ecs::Entity part = registry.create();
                 scene::Transform transform;
                 transform.parent = entity;
                 registry.emplace<scene::Transform>(part, transform);
-                attach_mesh(part, mesh);
+                attach_mesh(part, mesh, node);
             }
         }
         if (node.light) registry.emplace<scene::Light>(entity, *node.light);

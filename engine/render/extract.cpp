@@ -55,6 +55,7 @@ struct RenderableColumns {
     std::uint32_t* mesh;
     std::uint32_t* material;
     std::uint8_t* mirrored;
+    std::uint8_t* shadows;
 };
 
 // One renderable: its GPU object, world box, ids and winding. The SSE path does the box on the
@@ -64,6 +65,8 @@ struct RenderableColumns {
                                                       const glm::mat4& m, const RenderableColumns& out, std::size_t n) {
     out.mesh[n] = mesh.mesh.id;
     out.material[n] = material;
+    out.shadows[n] = static_cast<std::uint8_t>((mesh.cast_shadows ? kCastsShadows : 0) |
+                                               (mesh.receive_shadows ? kReceivesShadows : 0));
 #if defined(__SSE2__)
     const float* f = &m[0][0];
     const __m128 c0 = _mm_loadu_ps(f);
@@ -182,8 +185,9 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mesh.resize(capacity);
     r.material.resize(capacity);
     r.mirrored.resize(capacity);
-    const RenderableColumns columns{objects.data(), r.world_bounds.data(), r.mesh.data(), r.material.data(),
-                                    r.mirrored.data()};
+    r.shadows.resize(capacity);
+    const RenderableColumns columns{objects.data(),    r.world_bounds.data(), r.mesh.data(),
+                                    r.material.data(), r.mirrored.data(),     r.shadows.data()};
     BlockCuller culler(planes, visible, r.world_bounds.data());
     std::size_t n = 0;
     // Fast path: when the renderables lead the material and world storages in the same order
@@ -228,12 +232,15 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mesh.resize(n);
     r.material.resize(n);
     r.mirrored.resize(n);
+    r.shadows.resize(n);
 
     out.lights.clear();
     registry.view<const scene::Light, const scene::WorldTransform>().each(
         [&](const scene::Light& light, const scene::WorldTransform& world) {
-            out.lights.push_back(light.type, scene::world_position(world.matrix), scene::light_direction(world.matrix),
-                                 light.color * light.intensity, light.range, light.spot_angle_degrees);
+            out.lights.push_back(
+                light.type, scene::world_position(world.matrix), scene::light_direction(world.matrix),
+                light.color * light.intensity, light.range, light.spot_angle_degrees,
+                LightShadow{light.shadows, light.shadow_strength, light.shadow_bias, light.shadow_normal_bias});
         });
 
     ProbeSoa& p = out.probes;

@@ -259,6 +259,7 @@ public:
         const std::uint32_t* const material_of = renderables.material.data();
         const std::uint32_t* const mesh_of = renderables.mesh.data();
         const std::uint8_t* const mirrored = renderables.mirrored.data();
+        const std::uint8_t* const shadows = renderables.shadows.data();
         const std::uint64_t* const shadow_key = shadow_key_.data();
         const std::size_t material_count = shadow_key_.size();
         std::uint64_t shared[kCullBlock];
@@ -272,7 +273,8 @@ public:
             }
             const std::uint64_t part = shadow_key[material];
             shared[j] = part | opaque_object_key_bits(mirrored[object] != 0, mesh, 0);
-            casters |= static_cast<std::uint32_t>(part != kNoShadowKey) << j;
+            // Opaque and cutout materials cast, unless the renderer's cast switch is off.
+            casters |= static_cast<std::uint32_t>(part != kNoShadowKey && (shadows[object] & kCastsShadows)) << j;
         });
 
         // Each view's items: its constant key part, the box's shared bits, its own depth bucket.

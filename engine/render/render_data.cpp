@@ -7,6 +7,7 @@ void RenderableSoa::clear() {
     mesh.clear();
     material.clear();
     mirrored.clear();
+    shadows.clear();
 }
 
 void RenderableSoa::reserve(std::size_t n) {
@@ -14,6 +15,7 @@ void RenderableSoa::reserve(std::size_t n) {
     mesh.reserve(n);
     material.reserve(n);
     mirrored.reserve(n);
+    shadows.reserve(n);
 }
 
 void LightSoa::clear() {
@@ -23,11 +25,13 @@ void LightSoa::clear() {
     color.clear();
     range.clear();
     spot_angle_degrees.clear();
+    shadow.clear();
 }
 
 void LightSoa::push_back(scene::LightType t, const glm::vec3& pos, const glm::vec3& dir, const glm::vec3& col, float r,
-                         float spot_angle) {
+                         float spot_angle, const LightShadow& shadows) {
     type.push_back(t);
+    shadow.push_back(shadows);
     position.push_back(pos);
     direction.push_back(dir);
     color.push_back(col);

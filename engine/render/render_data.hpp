@@ -29,11 +29,16 @@ struct ViewInfo {
 // matrices are not here: extraction writes them once, already in the GPU's form, as the frame's
 // ObjectGpu array (FramePlan::objects, index = renderable index), which draws then reference by
 // index instead of copying (see extract.hpp).
+// RenderableSoa::shadows bits.
+inline constexpr std::uint8_t kCastsShadows = 1;
+inline constexpr std::uint8_t kReceivesShadows = 2;
+
 struct RenderableSoa {
     std::vector<scene::Bounds> world_bounds; // 24 B, AABB in world space
     std::vector<std::uint32_t> mesh;         // 4 B, MeshLibrary index
     std::vector<std::uint32_t> material;     // 4 B, MaterialTable index
     std::vector<std::uint8_t> mirrored;      // 1 B, determinant < 0 (flips the winding)
+    std::vector<std::uint8_t> shadows;       // 1 B, kCastsShadows | kReceivesShadows (MeshRef's switches)
 
     std::size_t size() const { return mesh.size(); }
     void clear();
@@ -41,6 +46,14 @@ struct RenderableSoa {
 };
 
 // Lights. `color` already includes the intensity.
+// A light's shadow settings (scene::Light's), as the shadow views and their sampling read them.
+struct LightShadow {
+    scene::ShadowMode mode = scene::ShadowMode::None;
+    float strength = 1.0f;
+    float bias = 0.05f;
+    float normal_bias = 0.4f;
+};
+
 struct LightSoa {
     std::vector<scene::LightType> type;    // 1 B
     std::vector<glm::vec3> position;       // 12 B, world (point, spot)
@@ -48,11 +61,12 @@ struct LightSoa {
     std::vector<glm::vec3> color;          // 12 B, linear colour * intensity
     std::vector<float> range;              // 4 B (point, spot)
     std::vector<float> spot_angle_degrees; // 4 B, full cone angle (spot)
+    std::vector<LightShadow> shadow;       // 16 B, the light's shadow settings
 
     std::size_t size() const { return type.size(); }
     void clear();
     void push_back(scene::LightType t, const glm::vec3& pos, const glm::vec3& dir, const glm::vec3& col, float r,
-                   float spot_angle);
+                   float spot_angle, const LightShadow& shadows = {});
 };
 
 // Reflection probes. `box` is the probe's influence box (not grown by the blend distance).

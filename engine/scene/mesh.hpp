@@ -12,6 +12,10 @@ namespace engine::scene {
 struct MeshRef {
     MeshHandle mesh;
     Bounds local_bounds;
+    // Unity's renderer switches: whether the mesh casts shadows (is drawn into shadow maps) and
+    // whether shadows fall on it.
+    bool cast_shadows = true;
+    bool receive_shadows = true;
 };
 
 } // namespace engine::scene

@@ -68,6 +68,31 @@ TEST(GltfBadInput, NegativeEnvironmentIntensities) {
     }
 }
 
+TEST(GltfBadInput, BadShadowExtras) {
+    const auto with_light = [](const Json& extras) {
+        Json doc = triangle();
+        doc["extensionsUsed"] = {"KHR_lights_punctual"};
+        doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"extras", extras}}};
+        doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+        doc["scenes"][0]["nodes"].push_back(1);
+        return doc;
+    };
+    expect_refused(write_gltf_case("bad_shadow_mode", with_light({{"shadows", "blurry"}})),
+                   "KHR_lights_punctual light 0: extras.shadows must be \"none\", \"hard\" or \"soft\"");
+    expect_refused(write_gltf_case("bad_shadow_mode_type", with_light({{"shadows", 1}})), "extras.shadows must be");
+    expect_refused(write_gltf_case("bad_shadow_strength", with_light({{"shadowStrength", 1.5}})),
+                   "extras.shadowStrength must be a number in 0..1");
+    expect_refused(write_gltf_case("bad_shadow_bias", with_light({{"shadowBias", -1}})),
+                   "extras.shadowBias must be a number in 0..10");
+    expect_refused(write_gltf_case("bad_shadow_normal_bias", with_light({{"shadowNormalBias", "a lot"}})),
+                   "extras.shadowNormalBias must be a number in 0..10");
+    Json doc = triangle();
+    doc["nodes"][0]["extras"] = {{"castShadows", "yes"}};
+    expect_refused(write_gltf_case("bad_cast_shadows", doc), "node 0: extras.castShadows must be true or false");
+    doc["nodes"][0]["extras"] = {{"receiveShadows", 0}};
+    expect_refused(write_gltf_case("bad_receive_shadows", doc), "extras.receiveShadows must be true or false");
+}
+
 TEST(GltfBadInput, AccessorOffsetPastItsBufferView) {
     Json doc = triangle();
     doc["accessors"][0]["byteOffset"] = 4;

@@ -116,7 +116,10 @@ Json feature_document() {
     doc["extensions"]["KHR_lights_punctual"]["lights"] = {
         {{"type", "point"}, {"intensity", 4}},
         {{"type", "spot"}, {"range", 7}, {"spot", {{"outerConeAngle", 0.5}}}},
-        {{"type", "directional"}, {"color", {1, 0.9, 0.8}}, {"intensity", 3}},
+        {{"type", "directional"},
+         {"color", {1, 0.9, 0.8}},
+         {"intensity", 3},
+         {"extras", {{"shadows", "soft"}, {"shadowStrength", 0.75}, {"shadowBias", 0.1}, {"shadowNormalBias", 0.2}}}},
         {{"type", "area"}},
     };
     doc["cameras"] = {
@@ -126,7 +129,10 @@ Json feature_document() {
     auto light = [](int i) { return Json{{"KHR_lights_punctual", {{"light", i}}}}; };
     // The child (node 0) comes before its parent (node 1) in the file.
     doc["nodes"] = {
-        {{"name", "child"}, {"mesh", 0}, {"translation", {1, 2, 3}}},
+        {{"name", "child"},
+         {"mesh", 0},
+         {"translation", {1, 2, 3}},
+         {"extras", {{"castShadows", false}, {"receiveShadows", false}}}},
         {{"name", "root"},
          {"children", {0, 2, 3, 4, 5, 6, 7}},
          {"rotation", {0, 0.7071068, 0, 0.7071068}},
@@ -319,6 +325,15 @@ TEST_F(GltfFeatures, LightsFromKhrLightsPunctual) {
     EXPECT_EQ(nodes[4].light->type, scene::LightType::Directional);
     expect_vec(nodes[4].light->color, {1, 0.9f, 0.8f});
     EXPECT_FALSE(nodes[5].light) << "an unknown light type is left out";
+    // Shadows from our extras; a light without them keeps Unity's defaults (none, 1, 0.05, 0.4).
+    EXPECT_EQ(nodes[4].light->shadows, scene::ShadowMode::Soft);
+    EXPECT_FLOAT_EQ(nodes[4].light->shadow_strength, 0.75f);
+    EXPECT_FLOAT_EQ(nodes[4].light->shadow_bias, 0.1f);
+    EXPECT_FLOAT_EQ(nodes[4].light->shadow_normal_bias, 0.2f);
+    EXPECT_EQ(nodes[2].light->shadows, scene::ShadowMode::None);
+    EXPECT_FLOAT_EQ(nodes[2].light->shadow_strength, 1.0f);
+    EXPECT_FLOAT_EQ(nodes[2].light->shadow_bias, 0.05f);
+    EXPECT_FLOAT_EQ(nodes[2].light->shadow_normal_bias, 0.4f);
     EXPECT_TRUE(has_note("type 'area' is not directional, point or spot"));
 }
 
@@ -334,6 +349,14 @@ TEST_F(GltfFeatures, Cameras) {
     EXPECT_FLOAT_EQ(nodes[3].camera->far_plane, 20.0f);
     ASSERT_TRUE(nodes[4].camera);
     EXPECT_GT(nodes[4].camera->far_plane, 1000.0f - 1e-3f) << "an infinite far plane becomes a far one";
+}
+
+TEST_F(GltfFeatures, ShadowSwitchesFromMeshNodeExtras) {
+    const auto& nodes = scene().nodes;
+    EXPECT_FALSE(nodes[1].cast_shadows);
+    EXPECT_FALSE(nodes[1].receive_shadows);
+    EXPECT_TRUE(nodes[6].cast_shadows) << "both default to true";
+    EXPECT_TRUE(nodes[6].receive_shadows);
 }
 
 TEST_F(GltfFeatures, ReflectionProbeFromNodeExtras) {

@@ -308,6 +308,27 @@ TEST(DepthViews, ACubeOfSixFacesCoversEveryObjectWithinItsFarPlane) {
 
 // Depth views draw opaque and cutout objects (cutout with its material, for the alpha test), in
 // both paths and whether or not the material has a deferred pass; never fading or transparent ones.
+// Unity's renderer switch: a mesh whose cast switch is off is in the depth view's frustum (its mask
+// bit is set) but draws no depth there; the camera still draws it.
+TEST(DepthViews, AMeshThatCastsNoShadowIsNotDrawnIntoDepthViews) {
+    World world;
+    for (int i = 0; i < 6; ++i) {
+        const ecs::Entity e = world.add_object(glm::vec3(float(i) * 2.0f - 5.0f, 0.0f, 0.0f));
+        if (i % 2 == 1) world.registry.get<scene::MeshRef>(e).cast_shadows = false;
+    }
+    const FramePlan plan = world.plan({looking_down(glm::vec3(0.0f), 15.0f)}, RenderingPath::Deferred, kNoBatching);
+    EXPECT_EQ(with_mask_bit(plan, 1).size(), 6u) << "the frustum holds them all";
+    EXPECT_EQ(plan.stats.gbuffer_objects, 6u) << "the camera draws every one";
+    const PassPlan* pass = shadow_pass(plan, 1);
+    ASSERT_NE(pass, nullptr);
+    Indices casters;
+    for (const DrawCommand& draw : pass->draws) {
+        for (std::uint32_t i = 0; i < draw.instance_count; ++i) casters.insert(plan.instances[draw.first_instance + i]);
+    }
+    EXPECT_EQ(casters, renderables_where(plan, [](glm::vec3 p) { return int(std::lround(p.x + 5.0f)) % 4 == 0; }))
+        << "only the even ones (x = -5, -1, 3) cast";
+}
+
 TEST(DepthViews, TransparentObjectsNeverCastCutoutOnesDoWithTheirMaterial) {
     World world;
     scene::Material fade;

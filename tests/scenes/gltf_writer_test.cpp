@@ -110,12 +110,18 @@ SceneAsset everything_scene() {
         node.translation = glm::vec3(float(m) * 2.0f, 0.0f, 0.0f);
         node.meshes = {m};
         node.parent = m == 4 ? 1 : kNone;
+        node.cast_shadows = m != 2;    // a mesh that casts no shadow
+        node.receive_shadows = m != 3; // and one that receives none
         asset.nodes.push_back(node);
     }
     scene::Light sun;
     sun.type = scene::LightType::Directional;
     sun.color = glm::vec3(1.0f, 0.9f, 0.8f);
     sun.intensity = 1.5f;
+    sun.shadows = scene::ShadowMode::Soft;
+    sun.shadow_strength = 0.7f;
+    sun.shadow_bias = 0.1f;
+    sun.shadow_normal_bias = 0.25f;
     scene::Light bulb;
     bulb.range = 4.5f;
     bulb.intensity = 2.0f;
@@ -123,6 +129,7 @@ SceneAsset everything_scene() {
     spot.type = scene::LightType::Spot;
     spot.range = 12.0f;
     spot.spot_angle_degrees = 70.0f;
+    spot.shadows = scene::ShadowMode::Hard;
     for (const scene::Light& light : {sun, bulb, spot}) {
         NodeAsset node;
         node.translation = glm::vec3(0.0f, 3.0f, 1.0f);

@@ -27,6 +27,7 @@ struct Record {
     glm::mat4 world{1.0f};
     const geometry::MeshData* mesh = nullptr;
     scene::Bounds bounds;
+    bool cast_shadows = true, receive_shadows = true;
     const scene::Material* material = nullptr;
     const assets::TextureAsset* textures[4] = {};
     std::optional<scene::Light> light;
@@ -55,6 +56,8 @@ std::vector<Record> records(SceneWorld& world) {
             if (const auto* mesh = world.registry.try_get<scene::MeshRef>(entity)) {
                 r.mesh = &world.meshes.get(mesh->mesh);
                 r.bounds = mesh->local_bounds;
+                r.cast_shadows = mesh->cast_shadows;
+                r.receive_shadows = mesh->receive_shadows;
             }
             if (const auto* ref = world.registry.try_get<scene::MaterialRef>(entity)) {
                 r.material = &world.materials.get(ref->material);
@@ -105,7 +108,8 @@ bool same_light(const scene::Light& a, const scene::Light& b) {
     return a.type == b.type && near(a.color, b.color) && near(a.intensity, b.intensity) &&
            (a.type == scene::LightType::Directional || near(a.range, b.range)) &&
            (a.type != scene::LightType::Spot || near(a.spot_angle_degrees, b.spot_angle_degrees, kAngleTolerance)) &&
-           a.shadows == b.shadows;
+           a.shadows == b.shadows && near(a.shadow_strength, b.shadow_strength) && near(a.shadow_bias, b.shadow_bias) &&
+           near(a.shadow_normal_bias, b.shadow_normal_bias);
 }
 
 bool same_camera(const scene::Camera& a, const scene::Camera& b) {
@@ -134,6 +138,7 @@ bool same_record(const Record& a, const Record& b) {
         (!same_mesh(*a.mesh, *b.mesh) || !near(a.bounds.min, b.bounds.min) || !near(a.bounds.max, b.bounds.max)))
         return false;
     if (a.material && !same_material(*a.material, *b.material)) return false;
+    if (a.cast_shadows != b.cast_shadows || a.receive_shadows != b.receive_shadows) return false;
     for (int i = 0; i < 4; ++i) {
         if (!same_texture(a.textures[i], b.textures[i])) return false;
     }

@@ -88,6 +88,7 @@ void Reader::load_cameras_and_lights() {
             const double peak = source.intensity * std::max({light.color.r, light.color.g, light.color.b, 0.0f});
             light.range = static_cast<float>(std::clamp(std::sqrt(peak * 256.0), 0.1, 10000.0));
         }
+        read_light_shadows(source.extras, who + ": extras", light);
         lights_.push_back(light);
     }
 }
@@ -260,10 +261,37 @@ NodeAsset Reader::convert_node(int index) {
         }
         node.light = lights_[static_cast<std::size_t>(*light)];
     }
+    for (const auto& [name, flag] :
+         {std::pair{"castShadows", &node.cast_shadows}, {"receiveShadows", &node.receive_shadows}}) {
+        if (const tinygltf::Value* v = member(source.extras, name)) {
+            if (!v->IsBool()) fail(who + ": extras." + name + " must be true or false");
+            *flag = v->Get<bool>();
+        }
+    }
     if (const tinygltf::Value* probe = member(source.extras, "reflectionProbe")) {
         node.probe = read_probe(*probe, who + ": extras.reflectionProbe");
     }
     return node;
+}
+
+void Reader::read_light_shadows(const tinygltf::Value& extras, const std::string& who, scene::Light& light) const {
+    if (!extras.IsObject()) return;
+    if (const tinygltf::Value* v = member(extras, "shadows")) {
+        const std::optional<scene::ShadowMode> mode =
+            v->IsString() ? scene::shadow_mode_from_name(v->Get<std::string>()) : std::nullopt;
+        if (!mode) fail(who + ".shadows must be \"none\", \"hard\" or \"soft\"");
+        light.shadows = *mode;
+    }
+    const auto read = [&](const char* name, float& into, double low, double high, const char* range) {
+        if (const tinygltf::Value* v = member(extras, name)) {
+            const auto value = number(v);
+            if (!value || !(*value >= low && *value <= high)) fail(who + "." + name + " must be a number " + range);
+            into = static_cast<float>(*value);
+        }
+    };
+    read("shadowStrength", light.shadow_strength, 0.0, 1.0, "in 0..1");
+    read("shadowBias", light.shadow_bias, 0.0, 10.0, "in 0..10");
+    read("shadowNormalBias", light.shadow_normal_bias, 0.0, 10.0, "in 0..10");
 }
 
 scene::ReflectionProbe Reader::read_probe(const tinygltf::Value& value, const std::string& who) const {

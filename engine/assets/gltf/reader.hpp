@@ -347,6 +347,8 @@ private:
     NodeAsset convert_node(int index);
 
     scene::ReflectionProbe read_probe(const tinygltf::Value& value, const std::string& who) const;
+    // A KHR_lights_punctual light's extras.shadows, shadowStrength, shadowBias and shadowNormalBias.
+    void read_light_shadows(const tinygltf::Value& extras, const std::string& who, scene::Light& light) const;
 
     // ---- environment -----------------------------------------------------------------------------
 
