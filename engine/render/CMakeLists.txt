@@ -8,6 +8,7 @@ add_library(engine_render
   forward_lights.cpp
   quality_tiers.cpp
   culling.cpp
+  shadow_cascades.cpp
   light_volumes.cpp
   reflection_probes.cpp
   sort_key.cpp

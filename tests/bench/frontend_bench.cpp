@@ -137,8 +137,9 @@ std::vector<render::DepthViewRequest> shadow_cascades(const BenchWorld& world, f
             render::DepthViewRequest view;
             view.view = light_view;
             // Looking down -z: near and far are distances, -hi.z and -lo.z. Vulkan's y points down.
-            view.projection = glm::orthoRH_ZO(lo.x, hi.x, lo.y, hi.y, -hi.z, -lo.z);
-            view.projection[1][1] = -view.projection[1][1];
+            // (the whole y row: the offset flips with the scale)
+            view.projection = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f)) *
+                              glm::orthoRH_ZO(lo.x, hi.x, lo.y, hi.y, -hi.z, -lo.z);
             view.near_plane = -hi.z;
             view.far_plane = -lo.z;
             view.orthographic = true;
