@@ -210,6 +210,9 @@ struct DrawCommand {
     BreakReason break_reason = BreakReason::FirstInPass;
     std::uint32_t light = kNoLight; // forward add / light passes: index into FramePlan::lights
     bool mirrored = false;          // negative-determinant objects: their triangles wind clockwise
+    // Light volumes: the LightStencil pass marked this batch's pixels (the same draw there), so
+    // the Lights pass shades only where marked; false: shaded through back faces (or full screen).
+    bool stencil_marked = false;
     // kDynamicBatch only: the range in batched_indices, whose values are relative to vertex_offset.
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;

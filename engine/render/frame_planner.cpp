@@ -700,6 +700,7 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
         }
         // Volumes that don't cross the near plane first mark the pixels whose geometry lies inside
         // them, then shade only those; the others are shaded directly (back faces or full screen).
+        draw.stencil_marked = batch.stencil;
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }

@@ -25,8 +25,8 @@
 namespace engine::render {
 
 struct CascadeSettings {
-    float shadow_distance = 150.0f; // Unity's default: shadows reach this far from the camera
-    int cascades = 4;               // 1, 2 or 4
+    float shadow_distance = 150.0f;  // Unity's default: shadows reach this far from the camera
+    int cascades = 4;                // 1, 2 or 4
     std::uint32_t resolution = 2048; // each cascade's map, square
 };
 
@@ -35,7 +35,7 @@ struct CascadeSettings {
 std::span<const float> cascade_split_ratios(int cascades);
 
 struct ShadowCascade {
-    DepthViewRequest view;  // orthographic, looking along the light; size = resolution, layer = index
+    DepthViewRequest view;   // orthographic, looking along the light; size = resolution, layer = index
     float split_near = 0.0f; // the slice of the camera's view it covers: view depths split_near..split_far
     float split_far = 0.0f;
     glm::vec3 sphere_centre{0.0f}; // the slice's bounding sphere (world), texel-snapped

@@ -33,7 +33,6 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
     const auto variant = static_cast<std::uint32_t>(target);
     recorder.bind_deferred_inputs(in.frame.light_inputs);
     bool stencil_marked = false; // the stencil holds an earlier batch's marks
-    const render::PassPlan* previous = nullptr;
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {
             case render::PassId::LightStencil:
@@ -53,13 +52,12 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
                 break;
             case render::PassId::Lights: {
                 recorder.bind_view(pass.view);
-                // A lights entry right after a stencil entry shades that batch's marked pixels.
-                const bool marked = previous && previous->id == render::PassId::LightStencil;
                 for (const render::DrawCommand& draw : pass.draws) {
+                    // A batch the stencil pass marked shades only its marked pixels.
                     const DeferredShader shader = draw.mesh == render::kFullscreenTriangle
                                                       ? DeferredShader::LightDirectional
-                                                  : marked ? DeferredShader::LightVolumeMarked
-                                                           : DeferredShader::LightVolume;
+                                                  : draw.stencil_marked ? DeferredShader::LightVolumeMarked
+                                                                        : DeferredShader::LightVolume;
                     recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant));
                     check_volume_lights(plan, pass, draw);
                     recorder.draw(pass, draw);
@@ -69,7 +67,6 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
             default:
                 break;
         }
-        previous = &pass;
     }
 }
 

@@ -385,10 +385,12 @@ TEST_P(DeferredVolumeParity, SpotLightPyramidsLightLikeForward) {
     std::size_t stencilled = 0, unstencilled = 0;
     for (std::size_t i = 0; i < plan.passes.size(); ++i) {
         if (plan.passes[i].id != PassId::Lights) continue;
+        // The stencil pass right before marks the same draw's pixels.
         const bool marked = i > 0 && plan.passes[i - 1].id == PassId::LightStencil;
         for (const auto& draw : plan.passes[i].draws) {
             EXPECT_EQ(draw.mesh, engine::render::kLightPyramid);
-            (marked ? stencilled : unstencilled) += draw.instance_count;
+            EXPECT_EQ(draw.stencil_marked, marked) << "the draw says whether the stencil pass marked it";
+            (draw.stencil_marked ? stencilled : unstencilled) += draw.instance_count;
         }
     }
     EXPECT_EQ(stencilled, 2u);

@@ -68,7 +68,9 @@ TEST(ShadowCascades, EachCascadeHoldsItsSliceOfTheView) {
         EXPECT_EQ(c.view.layer, i);
         EXPECT_TRUE(c.view.orthographic);
         EXPECT_FLOAT_EQ(c.split_far, (i == 3 ? 1.0f : cascade_split_ratios(4)[i]) * 100.0f);
-        if (i > 0) EXPECT_FLOAT_EQ(c.split_near, cascades[i - 1].split_far) << "slices follow each other";
+        if (i > 0) {
+            EXPECT_FLOAT_EQ(c.split_near, cascades[i - 1].split_far) << "slices follow each other";
+        }
         // All eight corners of the slice land inside the cascade's map, depth included.
         for (const float d : {c.split_near, c.split_far}) {
             for (const float sx : {-1.0f, 1.0f}) {
@@ -104,7 +106,8 @@ TEST(ShadowCascades, MovingTheCameraMovesTheMapsInWholeTexels) {
     // moves: the texel grid is fixed in the light's space, so edges do not crawl.
     const CascadeSettings settings{.shadow_distance = 50.0f, .cascades = 2, .resolution = 512};
     const glm::vec3 point(1.234f, 0.5f, -7.89f);
-    const auto before = directional_cascades(camera_at(glm::vec3(0, 2, 0), glm::vec3(0, -0.2f, -1)), kSun, settings, {});
+    const auto before =
+        directional_cascades(camera_at(glm::vec3(0, 2, 0), glm::vec3(0, -0.2f, -1)), kSun, settings, {});
     for (const float step : {0.001f, 0.013f, 0.37f}) {
         const auto after =
             directional_cascades(camera_at(glm::vec3(step, 2, -step), glm::vec3(0, -0.2f, -1)), kSun, settings, {});
@@ -136,11 +139,10 @@ TEST(ShadowCascades, ViewsReachBackToCastersBetweenTheSliceAndTheLight) {
 
 TEST(ShadowCascades, BadSettingsAreClearErrors) {
     const ViewInfo camera = camera_at(glm::vec3(0.0f), glm::vec3(0, 0, -1));
-    testing::expect_error_containing(
-        [&] { (void)directional_cascades(camera, glm::vec3(0.0f), {}, {}); }, "the light has no direction");
-    testing::expect_error_containing(
-        [&] { (void)directional_cascades(camera, kSun, {.shadow_distance = 0.1f}, {}); },
-        "does not reach past the camera's near plane");
+    testing::expect_error_containing([&] { (void)directional_cascades(camera, glm::vec3(0.0f), {}, {}); },
+                                     "the light has no direction");
+    testing::expect_error_containing([&] { (void)directional_cascades(camera, kSun, {.shadow_distance = 0.1f}, {}); },
+                                     "does not reach past the camera's near plane");
     testing::expect_error_containing([&] { (void)directional_cascades(camera, kSun, {.resolution = 1023}, {}); },
                                      "must be even");
     ViewInfo ortho = camera;
