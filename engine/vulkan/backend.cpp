@@ -437,6 +437,7 @@ FrameResult Backend::render(const render::FramePlan& plan, const FrameRequest& r
 }
 
 const RgbaImage& Backend::captured() const { return impl_->captured; }
+const DepthMap& Backend::captured_depth() const { return impl_->captured_depth; }
 
 void Backend::set_output_size(std::uint32_t width, std::uint32_t height) {
     if (width == 0 || height == 0) throw Error("backend: output size must be at least 1x1");

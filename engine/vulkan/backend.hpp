@@ -74,6 +74,16 @@ struct FrameRequest {
     // enable_ui(). The UI goes to the window only, unless ui_in_capture puts it in the capture too.
     bool draw_ui = false;
     bool ui_in_capture = false;
+    // Also read back this depth view's layer of its depth map (the frame debugger's view of a shadow
+    // map; waits for the frame like `capture`). The plan must have that view, of kind Depth, drawn.
+    std::optional<std::uint32_t> capture_depth_view;
+};
+
+// A depth view's map as read back: depth 0 (near) .. 1 (far) per texel, rows top to bottom.
+struct DepthMap {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<float> depth;
 };
 
 // GPU time of one of a frame's passes (Backend::Impl::begin_pass names them: "gbuffer",
@@ -116,6 +126,7 @@ public:
 
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request = {});
     const RgbaImage& captured() const;
+    const DepthMap& captured_depth() const; // of FrameRequest::capture_depth_view
 
     // Headless only: the size of the offscreen output.
     void set_output_size(std::uint32_t width, std::uint32_t height);

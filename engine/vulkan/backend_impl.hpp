@@ -90,7 +90,8 @@ struct FrameSlot {
     Buffer lights;         // LightGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices
     Buffer batch_indices;
-    Buffer readback; // output pixels for a capture
+    Buffer readback;       // output pixels for a capture
+    Buffer depth_readback; // a depth view's map layer (FrameRequest::capture_depth_view)
     // [0] start, [1] end of the frame's commands, then a pair per timed pass (PassScope).
     OwnedQueryPool timestamps;
     bool timestamps_written = false;     // the last submit from this slot wrote them
@@ -188,6 +189,8 @@ struct Backend::Impl {
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
     RgbaImage captured;
+    DepthMap captured_depth;
+    VkExtent2D depth_capture_extent{}; // of the depth map layer the recorded frame reads back
     std::unique_ptr<UiOverlay> ui;
     std::uint32_t timestamp_bits = 0; // the queue family's timestampValidBits; 0 = no GPU timing
     std::optional<double> last_gpu_ms;

@@ -25,7 +25,9 @@ bool in_depth_view(const render::FramePlan& plan, const render::PassPlan& pass) 
 // depth map; views naming the same map share one image (a 2D array, one layer each). One graph
 // pass per view. Nothing samples the maps yet: the shadow passes that will read them declare so,
 // and the graph then orders them after these.
-void declare_depth_views(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, PassInputs*& in) {
+// Returns each view's depth map resource (kNoResource for views that draw none).
+std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                                            PassInputs*& in) {
     struct Map {
         std::uint32_t id, size, layers;
         ResourceId resource;
@@ -77,6 +79,41 @@ void declare_depth_views(Backend::Impl& backend, RenderGraph& graph, const rende
         graph.add_pass({"depth view " + std::to_string(v), {target}},
                        [&in, v](PassContext&) { record_depth_view(*in, v); });
     }
+    std::vector<ResourceId> map_of_view(plan.views.size(), kNoResource);
+    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
+        if (!drawn[v]) continue;
+        map_of_view[v] =
+            std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == plan.views[v].map; })->resource;
+    }
+    return map_of_view;
+}
+
+// The frame debugger's look at a shadow map: the view's layer copied to a host buffer.
+void declare_depth_capture(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                           const std::vector<ResourceId>& map_of_view, std::uint32_t view) {
+    if (view >= plan.views.size() || map_of_view[view] == kNoResource) {
+        throw Error("backend: FrameRequest::capture_depth_view names view " + std::to_string(view) +
+                    ", which is not a depth view this plan draws");
+    }
+    const ResourceId map = map_of_view[view];
+    const std::uint32_t layer = plan.views[view].layer;
+    const std::uint32_t size = plan.views[view].size;
+    const VkFormat format = backend.context->depth_map_format;
+    const VkDeviceSize texel_bytes = format == VK_FORMAT_D32_SFLOAT ? 4 : 2;
+    ensure_capacity(*backend.context, backend.recording->depth_readback, VkDeviceSize(size) * size * texel_bytes,
+                    VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    backend.depth_capture_extent = {size, size};
+    Access source = transfer_src(map);
+    source.first_layer = layer;
+    source.layer_count = 1;
+    graph.add_pass({.name = "capture depth view", .accesses = {source}, .renders = false, .host_reads = true},
+                   [&backend, &graph, map, layer, size](PassContext& pass) {
+                       VkBufferImageCopy region{};
+                       region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, layer, 1};
+                       region.imageExtent = {size, size, 1};
+                       vkCmdCopyImageToBuffer(pass.cmd, graph.handle(map), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                              backend.recording->depth_readback.handle(), 1, &region);
+                   });
 }
 
 void check_deferred_plan(const render::FramePlan& plan) {
@@ -273,7 +310,10 @@ VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph
 FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
                                const FrameRequest& request, std::optional<std::uint32_t> swapchain_image,
                                PassInputs*& in) {
-    declare_depth_views(backend, graph, plan, in);
+    const std::vector<ResourceId> map_of_view = declare_depth_views(backend, graph, plan, in);
+    backend.depth_capture_extent = {};
+    if (request.capture_depth_view)
+        declare_depth_capture(backend, graph, plan, map_of_view, *request.capture_depth_view);
     FrameDeclaration declaration;
     FrameTargets& t = declaration.targets;
     t.output = graph.create({"output (sRGB)", kOutputFormat});

@@ -253,6 +253,21 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         const auto* source = static_cast<const std::uint8_t*>(frame.readback.mapped());
         captured.pixels.assign(source, source + bytes);
     }
+    if (request.capture_depth_view && depth_capture_extent.width != 0) {
+        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
+        frame.in_flight = false;
+        read_timestamps(frame);
+        const std::size_t texels = std::size_t(depth_capture_extent.width) * depth_capture_extent.height;
+        captured_depth.width = depth_capture_extent.width;
+        captured_depth.height = depth_capture_extent.height;
+        captured_depth.depth.resize(texels);
+        if (context->depth_map_format == VK_FORMAT_D32_SFLOAT) {
+            std::memcpy(captured_depth.depth.data(), frame.depth_readback.mapped(), texels * sizeof(float));
+        } else {
+            const auto* unorm = static_cast<const std::uint16_t*>(frame.depth_readback.mapped());
+            for (std::size_t i = 0; i < texels; ++i) captured_depth.depth[i] = float(unorm[i]) / 65535.0f;
+        }
+    }
     frame_index = (frame_index + 1) % kFramesInFlight;
     result.gpu_ms = last_gpu_ms;
     result.gpu_pass_ms = last_pass_ms;

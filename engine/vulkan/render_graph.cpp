@@ -500,7 +500,8 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
             resource.usage =
                 is_depth(format) ? VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT : VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
         } else if (is_depth(format)) {
-            resource.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+            // Transfers too: the frame debugger reads depth maps back.
+            resource.usage = VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
             if (context.format_supports(format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
                 resource.usage |= VK_IMAGE_USAGE_SAMPLED_BIT;
             }

@@ -204,6 +204,54 @@ TEST(Backend, DepthViewsDrawTheirCastersIntoTheirMapLayerBeforeTheCamera) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
+// What a depth view draws, as geometry: an orthographic view from (0, 0, 5) down -Z over
+// [-4, 4] x [-4, 4] (8 units on 64 texels), near 1, far 9, of upload_cube()'s cube (2 units)
+// moved to (1, 0.5, 0). Its front face (z = 1, 4 units from the eye) lies at depth (4 - 1) / 8
+// and covers x 0..2, y -0.5..1.5: texel columns 32..47 and, the map's rows running top to bottom
+// (+y up), rows 20..35. Everything else keeps the clear depth 1. Read back through the frame
+// debugger's depth capture, in layer 1 of its map.
+TEST(Backend, ADepthViewsMapHoldsItsCastersDepthWhereTheyStand) {
+    Backend backend(headless(16, 16));
+    upload_cube(backend);
+    render::FramePlan plan = lit_cube_plan(render::RenderingPath::Forward, false);
+    render::ViewPlan view;
+    view.kind = render::ViewKind::Depth;
+    view.constants.view = glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0.0f), glm::vec3(0, 1, 0));
+    view.constants.projection =
+        glm::scale(glm::mat4(1.0f), glm::vec3(1, -1, 1)) * glm::orthoRH_ZO(-4.0f, 4.0f, -4.0f, 4.0f, 1.0f, 9.0f);
+    view.constants.view_projection = view.constants.projection * view.constants.view;
+    view.constants.inverse_view_projection = glm::inverse(view.constants.view_projection);
+    view.orthographic = true;
+    view.size = 64;
+    view.layer = 1;
+    plan.views.push_back(view);
+    add_instance(plan, render::make_object_gpu(glm::translate(glm::mat4(1.0f), glm::vec3(1.0f, 0.5f, 0.0f)), 0));
+    const auto moved = static_cast<std::uint32_t>(plan.instances.size() - 1);
+    plan.passes.insert(plan.passes.begin(), {render::PassId::Shadows, {render::DrawCommand{0, 0, moved, 1, 1}}, 1});
+    backend.render(plan, {.capture_depth_view = 1});
+    const DepthMap& map = backend.captured_depth();
+    ASSERT_EQ(map.width, 64u);
+    ASSERT_EQ(map.height, 64u);
+    std::size_t covered = 0;
+    for (std::uint32_t y = 0; y < 64; ++y) {
+        for (std::uint32_t x = 0; x < 64; ++x) {
+            const float depth = map.depth[y * 64 + x];
+            const bool inside = x >= 32 && x < 48 && y >= 20 && y < 36;
+            if (inside) {
+                EXPECT_NEAR(depth, 0.375f, 1e-4f) << "texel " << x << "," << y;
+                ++covered;
+            } else {
+                EXPECT_EQ(depth, 1.0f) << "texel " << x << "," << y;
+            }
+        }
+    }
+    EXPECT_EQ(covered, 16u * 16u);
+    testing::expect_error_containing([&] { backend.render(plan, {.capture_depth_view = 0}); },
+                                     "names view 0, which is not a depth view this plan draws");
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 // Every backend pass is timed (a timestamp pair inside the frame's own pair): a captured frame
 // reports its passes in recording order, each within the frame's GPU time.
 TEST(Backend, TimesEachPassOfTheFrame) {
