@@ -24,6 +24,7 @@
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
+#include "planner_world.hpp"
 
 namespace engine::render {
 namespace {
@@ -61,53 +62,12 @@ DepthViewRequest perspective(glm::vec3 eye, glm::vec3 direction, glm::vec3 up, f
     return depth_view(eye, eye + direction, up, camera);
 }
 
-// Cubes at known places; the camera at (0, 0, 10) looking down -Z (60 degrees, far 1000).
-struct World {
-    ecs::Registry registry;
-    scene::MaterialTable materials;
-    geometry::MeshLibrary meshes;
-    ecs::Entity camera;
-    scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
-    scene::MaterialHandle standard{materials.add(scene::Material{})};
-    std::vector<glm::vec3> positions; // per object added, in creation order
-
-    explicit World(bool camera_first = true) {
-        if (camera_first) add_camera();
-    }
-    void add_camera() {
-        camera = registry.create();
-        registry.emplace<scene::Transform>(camera, scene::Transform{glm::vec3(0, 0, 10)});
-        registry.emplace<scene::Camera>(camera, scene::Camera{});
-    }
-    ecs::Entity add_object(glm::vec3 position, scene::MaterialHandle material) {
-        const ecs::Entity e = registry.create();
-        registry.emplace<scene::Transform>(e, scene::Transform{position});
-        const geometry::MeshData& mesh = meshes.get(cube);
-        registry.emplace<scene::MeshRef>(e, scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
-        registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{material});
-        positions.push_back(position);
-        return e;
-    }
-    ecs::Entity add_object(glm::vec3 position) { return add_object(position, standard); }
-    void add_light(scene::LightType type, glm::vec3 position, float range = 5.0f) {
-        const ecs::Entity e = registry.create();
-        registry.emplace<scene::Transform>(
-            e, scene::Transform{position, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0))});
-        scene::Light light;
-        light.type = type;
-        light.range = range;
-        registry.emplace<scene::Light>(e, light);
-    }
+// The planner's test world, planned with depth views first in the arguments.
+struct World : PlannerWorld {
+    using PlannerWorld::PlannerWorld;
     FramePlan plan(std::vector<DepthViewRequest> depth_views, RenderingPath path = RenderingPath::Deferred,
                    BatchingSettings batching = {}, bool hdr = false) {
-        scene::update_world_transforms(registry);
-        PlanRequest request;
-        request.camera = camera;
-        request.view.path = path;
-        request.view.hdr = hdr;
-        request.batching = batching;
-        request.depth_views = std::move(depth_views);
-        return plan_frame(registry, materials, meshes, request);
+        return PlannerWorld::plan(path, hdr, batching, std::move(depth_views));
     }
 };
 

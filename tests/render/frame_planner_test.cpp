@@ -15,6 +15,7 @@
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
+#include "planner_world.hpp"
 
 namespace engine::render {
 namespace {
@@ -31,48 +32,7 @@ std::size_t draws_in(const FramePlan& plan, PassId id) {
     return n;
 }
 
-struct SmallWorld {
-    ecs::Registry registry;
-    scene::MaterialTable materials;
-    geometry::MeshLibrary meshes;
-    ecs::Entity camera;
-    scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
-    scene::MaterialHandle standard{materials.add(scene::Material{})};
-
-    SmallWorld() {
-        camera = registry.create();
-        registry.emplace<scene::Transform>(camera, scene::Transform{glm::vec3(0, 0, 10)});
-        registry.emplace<scene::Camera>(camera, scene::Camera{});
-    }
-    ecs::Entity add_object(glm::vec3 position, scene::MaterialHandle material) {
-        const ecs::Entity e = registry.create();
-        registry.emplace<scene::Transform>(e, scene::Transform{position});
-        const geometry::MeshData& mesh = meshes.get(cube);
-        registry.emplace<scene::MeshRef>(e, scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
-        registry.emplace<scene::MaterialRef>(e, scene::MaterialRef{material});
-        return e;
-    }
-    ecs::Entity add_object(glm::vec3 position) { return add_object(position, standard); }
-    ecs::Entity add_light(scene::LightType type, glm::vec3 position, float range = 5.0f) {
-        const ecs::Entity e = registry.create();
-        registry.emplace<scene::Transform>(
-            e, scene::Transform{position, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0))});
-        scene::Light light;
-        light.type = type;
-        light.range = range;
-        registry.emplace<scene::Light>(e, light);
-        return e;
-    }
-    FramePlan plan(RenderingPath path, bool hdr = false, BatchingSettings batching = {}) {
-        scene::update_world_transforms(registry);
-        PlanRequest request;
-        request.camera = camera;
-        request.view.path = path;
-        request.view.hdr = hdr;
-        request.batching = batching;
-        return plan_frame(registry, materials, meshes, request);
-    }
-};
+using SmallWorld = PlannerWorld;
 
 TEST(FramePlanner, ForwardPassesInOrder) {
     SmallWorld world;
