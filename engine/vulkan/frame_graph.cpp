@@ -250,8 +250,8 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
 // with depth/stencil, then in HDR the post pass. MSAA (forward only, per tier) draws into
 // multisampled colour and depth and resolves the colour as the pass ends; the device's nearest
 // count at or below the tier's is used (lavapipe offers 1 and 4).
-VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
-                                      FrameTargets& t, PassInputs*& in) {
+void declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, FrameTargets& t,
+                     PassInputs*& in) {
     const bool has_post = plan.find_pass(render::PassId::Post) != nullptr;
     if (plan.hdr && !has_post) throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
     for (const render::PassPlan& pass : plan.passes) {
@@ -302,27 +302,24 @@ VkSampleCountFlagBits declare_forward(Backend::Impl& backend, RenderGraph& graph
                            record_output_pass(backend, pass.cmd, backend.post->handle(), in->frame.post_set);
                        });
     }
-    return samples;
 }
 
 } // namespace
 
-FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
-                               const FrameRequest& request, std::optional<std::uint32_t> swapchain_image,
-                               PassInputs*& in) {
+FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image, PassInputs*& in) {
     const std::vector<ResourceId> map_of_view = declare_depth_views(backend, graph, plan, in);
     backend.depth_capture_extent = {};
     if (request.capture_depth_view)
         declare_depth_capture(backend, graph, plan, map_of_view, *request.capture_depth_view);
-    FrameDeclaration declaration;
-    FrameTargets& t = declaration.targets;
+    FrameTargets t;
     t.output = graph.create({"output (sRGB)", kOutputFormat});
     t.depth = graph.create({"depth + stencil", backend.context->depth_stencil_format});
     if (plan.hdr) t.hdr_color = graph.create({"HDR colour / RT3 (HDR)", kHdrColorFormat});
     if (plan.path == render::RenderingPath::Deferred) {
         declare_deferred(backend, graph, plan, t, in);
     } else {
-        declaration.samples = declare_forward(backend, graph, plan, t, in);
+        declare_forward(backend, graph, plan, t, in);
     }
 
     // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
@@ -375,7 +372,7 @@ FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const
                                graph.handle(target), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
             });
     }
-    return declaration;
+    return t;
 }
 
 } // namespace engine::vulkan

@@ -50,12 +50,8 @@ void record_output_pass(Backend::Impl& backend, VkCommandBuffer cmd, VkPipeline 
 
 // frame_graph.cpp: declares the frame's images and passes into `graph` (after begin_frame). The
 // passes' callbacks read `in`, whose recorder must exist by the time the graph executes.
-struct FrameDeclaration {
-    FrameTargets targets;
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // the forward scene pass's
-};
-FrameDeclaration declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
-                               const FrameRequest& request, std::optional<std::uint32_t> swapchain_image,
-                               PassInputs*& in);
+// Returns the frame's images.
+FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image, PassInputs*& in);
 
 } // namespace engine::vulkan

@@ -124,7 +124,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
     recording = &frame;
     graph.begin_frame(output_extent);
     PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
-    frame_targets = declare_frame(*this, graph, plan, request, swapchain_image, inputs).targets;
+    frame_targets = declare_frame(*this, graph, plan, request, swapchain_image, inputs);
     graph.compile();
     graph.realize(*context, frame.retired);
     write_descriptors(frame, plan);

@@ -25,14 +25,14 @@ VkImageAspectFlags aspect_of(VkFormat format) {
 
 bool loads(VkAttachmentLoadOp op) { return op == VK_ATTACHMENT_LOAD_OP_LOAD; }
 
+} // namespace
+
 // One layer of one resource as a pass uses it (its accesses to that layer merged).
-struct LayerUse {
+struct RenderGraph::LayerUse {
     ResourceId resource;
     std::uint32_t layer;
     UseState state;
 };
-
-} // namespace
 
 bool is_depth(VkFormat format) {
     switch (format) {
@@ -198,9 +198,12 @@ std::pair<std::uint32_t, std::uint32_t> layer_range(const Access& access, std::u
     return {access.first_layer, count};
 }
 
+} // namespace
+
 // The pass's accesses per (resource, layer), merged: a pass that tests against a depth image and
 // samples it uses it once, in one layout.
-std::vector<LayerUse> layer_uses(const PassDesc& pass, const std::vector<ResourceDesc>& descs) {
+std::vector<RenderGraph::LayerUse> RenderGraph::layer_uses(const PassDesc& pass,
+                                                           const std::vector<ResourceDesc>& descs) {
     std::vector<LayerUse> uses;
     const auto add = [&](ResourceId id, const Access& access) {
         const ResourceDesc& desc = descs[id];
@@ -234,18 +237,20 @@ std::vector<LayerUse> layer_uses(const PassDesc& pass, const std::vector<Resourc
     return uses;
 }
 
-} // namespace
-
-std::vector<std::uint32_t> RenderGraph::order_passes() const {
-    // Edges between passes from each resource's uses in declaration order: a read depends on the
-    // last write declared before it (or, with none, on the first write declared after it: a
-    // frame resource must be written before it is read), a write on the write and the reads before it.
+std::vector<std::vector<RenderGraph::LayerUse>> RenderGraph::pass_uses() const {
     std::vector<ResourceDesc> descs;
     descs.reserve(resources_.size());
     for (const Resource& r : resources_) descs.push_back(r.desc);
+    std::vector<std::vector<LayerUse>> uses(passes_.size());
+    for (std::size_t p = 0; p < passes_.size(); ++p) uses[p] = layer_uses(passes_[p].desc, descs);
+    return uses;
+}
+
+std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vector<LayerUse>>& uses) const {
+    // Edges between passes from each resource's uses in declaration order: a read depends on the
+    // last write declared before it (or, with none, on the first write declared after it: a
+    // frame resource must be written before it is read), a write on the write and the reads before it.
     const std::size_t n = passes_.size();
-    std::vector<std::vector<LayerUse>> uses(n);
-    for (std::size_t p = 0; p < n; ++p) uses[p] = layer_uses(passes_[p].desc, descs);
     std::vector<std::vector<bool>> after(n, std::vector<bool>(n, false)); // after[a][b]: b runs after a
     for (ResourceId id = 0; id < resources_.size(); ++id) {
         const bool frame_resource = !resources_[id].imported && !resources_[id].desc.persistent;
@@ -331,13 +336,9 @@ RenderGraph::LayerState RenderGraph::first_state(const Resource& resource, std::
     return state;
 }
 
-void RenderGraph::add_barriers(std::uint32_t pass_index, std::vector<std::vector<LayerState>>& states,
-                               std::vector<ImageBarrier>& out) const {
-    std::vector<ResourceDesc> descs;
-    descs.reserve(resources_.size());
-    for (const Resource& r : resources_) descs.push_back(r.desc);
-    const PassDesc& pass = passes_[pass_index].desc;
-    for (const LayerUse& use : layer_uses(pass, descs)) {
+void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
+                               std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const {
+    for (const LayerUse& use : uses) {
         const Resource& resource = resources_[use.resource];
         LayerState& state = states[use.resource][use.layer];
         if (!state.known) state = first_state(resource, use.layer);
@@ -409,14 +410,15 @@ void RenderGraph::add_barriers(std::uint32_t pass_index, std::vector<std::vector
 void RenderGraph::compile() {
     compiled_.clear();
     final_barriers_.clear();
-    const std::vector<std::uint32_t> order = order_passes();
+    const std::vector<std::vector<LayerUse>> uses = pass_uses();
+    const std::vector<std::uint32_t> order = order_passes(uses);
     std::vector<std::vector<LayerState>> states(resources_.size());
     for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(layer_count(resources_[id]));
     first_use_.assign(resources_.size(), UINT32_MAX);
     for (std::uint32_t position = 0; position < order.size(); ++position) {
         CompiledPass compiled;
         compiled.pass = order[position];
-        add_barriers(compiled.pass, states, compiled.barriers);
+        add_barriers(passes_[compiled.pass].desc, uses[compiled.pass], states, compiled.barriers);
         for (const Access& access : passes_[compiled.pass].desc.accesses) {
             for (const ResourceId id : {access.resource, access.resolve}) {
                 if (id == kNoResource) continue;

@@ -223,9 +223,13 @@ private:
     std::uint32_t layer_count(const Resource& resource) const;
     VkExtent2D extent_of(const Resource& resource) const;
     ImageDesc image_desc(const Resource& resource) const;
-    std::vector<std::uint32_t> order_passes() const;
-    void add_barriers(std::uint32_t pass_index, std::vector<std::vector<LayerState>>& states,
-                      std::vector<ImageBarrier>& out) const;
+    struct LayerUse; // one layer of one resource as a pass uses it (render_graph.cpp)
+    static std::vector<LayerUse> layer_uses(const PassDesc& pass, const std::vector<ResourceDesc>& descs);
+    // Each pass's uses, per (resource, layer), its accesses merged: made once per compile.
+    std::vector<std::vector<LayerUse>> pass_uses() const;
+    std::vector<std::uint32_t> order_passes(const std::vector<std::vector<LayerUse>>& uses) const;
+    void add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
+                      std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const;
     LayerState first_state(const Resource& resource, std::uint32_t layer) const;
     VkImageView attachment_view(ResourceId id, std::uint32_t layer) const;
 
