@@ -9,6 +9,7 @@ add_library(engine_render
   quality_tiers.cpp
   culling.cpp
   shadow_cascades.cpp
+  shadow_views.cpp
   light_volumes.cpp
   reflection_probes.cpp
   sort_key.cpp
