@@ -33,8 +33,8 @@ DepthViewRequest perspective_view(glm::vec3 eye, glm::vec3 forward, glm::vec3 up
 
 void check_light(glm::vec3 position, float range, std::uint32_t resolution, const char* kind) {
     if (!(range > 0.0f) || !std::isfinite(range)) {
-        throw Error("shadow views", std::string("a ") + kind + " light's range must be > 0 (got " +
-                                        std::to_string(range) + ")");
+        throw Error("shadow views",
+                    std::string("a ") + kind + " light's range must be > 0 (got " + std::to_string(range) + ")");
     }
     if (!std::isfinite(position.x) || !std::isfinite(position.y) || !std::isfinite(position.z)) {
         throw Error("shadow views", std::string("a ") + kind + " light's position is not finite");
@@ -51,8 +51,8 @@ DepthViewRequest spot_shadow_view(glm::vec3 position, glm::vec3 direction, float
     check_light(position, range, resolution, "spot");
     if (!(glm::length(direction) > 0.0f)) throw Error("shadow views", "a spot light has no direction");
     if (!(spot_angle_degrees >= 1.0f && spot_angle_degrees <= 179.0f)) {
-        throw Error("shadow views", "a spot light's angle must be 1..179 degrees (got " +
-                                        std::to_string(spot_angle_degrees) + ")");
+        throw Error("shadow views",
+                    "a spot light's angle must be 1..179 degrees (got " + std::to_string(spot_angle_degrees) + ")");
     }
     const glm::vec3 forward = glm::normalize(direction);
     const glm::vec3 up = std::abs(forward.y) > 0.99f ? glm::vec3(1.0f, 0.0f, 0.0f) : glm::vec3(0.0f, 1.0f, 0.0f);

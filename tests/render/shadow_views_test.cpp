@@ -82,12 +82,21 @@ TEST(ShadowViews, APointLightsSixFacesHoldItsRange) {
 }
 
 TEST(ShadowViews, BadLightsAreClearErrors) {
-    testing::expect_error_containing([] { (void)spot_shadow_view({}, {0, 0, 0}, 30.0f, 5.0f, 256); },
-                                     "a spot light has no direction");
-    testing::expect_error_containing([] { (void)spot_shadow_view({}, {0, -1, 0}, 180.0f, 5.0f, 256); },
-                                     "angle must be 1..179 degrees");
-    testing::expect_error_containing([] { (void)spot_shadow_view({}, {0, -1, 0}, 30.0f, 0.0f, 256); },
-                                     "a spot light's range must be > 0");
+    testing::expect_error_containing(
+        [] {
+            (void)spot_shadow_view({}, {0, 0, 0}, 30.0f, 5.0f, 256);
+        },
+        "a spot light has no direction");
+    testing::expect_error_containing(
+        [] {
+            (void)spot_shadow_view({}, {0, -1, 0}, 180.0f, 5.0f, 256);
+        },
+        "angle must be 1..179 degrees");
+    testing::expect_error_containing(
+        [] {
+            (void)spot_shadow_view({}, {0, -1, 0}, 30.0f, 0.0f, 256);
+        },
+        "a spot light's range must be > 0");
     testing::expect_error_containing([] { (void)point_shadow_views({}, -1.0f, 256); },
                                      "a point light's range must be > 0");
     testing::expect_error_containing([] { (void)point_shadow_views({}, 5.0f, 0); }, "shadow map has no texels");
