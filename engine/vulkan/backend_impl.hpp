@@ -92,7 +92,7 @@ struct FrameSlot {
     Buffer batch_indices;
     Buffer readback;       // output pixels for a capture
     Buffer depth_readback; // a depth view's map layer (FrameRequest::capture_depth_view)
-    // [0] start, [1] end of the frame's commands, then a pair per timed pass (PassScope).
+    // [0] start, [1] end of the frame's commands, then a pair per timed graph pass (begin_pass/end_pass).
     OwnedQueryPool timestamps;
     bool timestamps_written = false;     // the last submit from this slot wrote them
     std::vector<std::string> pass_names; // the timed passes of that submit, in order
@@ -184,7 +184,7 @@ struct Backend::Impl {
     FrameTargets frame_targets;         // its images
     DrawCounters counters;              // of the frame being recorded
     FrameSlot* recording = nullptr;     // the slot whose commands record() is writing
-    bool timing_pass = false;           // the open PassScope wrote a begin timestamp
+    bool timing_pass = false;           // the open pass (begin_pass) wrote a begin timestamp
     std::vector<PassTime> last_pass_ms; // per timed pass, of the latest finished frame
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;

@@ -136,7 +136,7 @@ struct PassDesc {
     bool host_reads = false;
 };
 
-// Labels, times, or otherwise wraps each executed pass (the backend's PassScope).
+// Labels, times, or otherwise wraps each executed pass (the backend's begin_pass / end_pass).
 class PassObserver {
 public:
     virtual void begin(VkCommandBuffer cmd, const std::string& name) = 0;
