@@ -40,6 +40,9 @@ DemoSettings settings_from(const DemoOptions& options) {
     s.hdr = options.hdr;
     s.msaa = options.msaa;
     s.pixel_lights = options.pixel_lights;
+    const auto shadows = engine::render::shadow_switch_from_name(options.shadows);
+    if (!shadows) throw engine::Error("demo options", "--shadows '" + options.shadows + "' is not scene, on or off");
+    s.shadows = *shadows;
     const std::optional<DebugView> view = engine::render::parse_debug_view(options.view);
     if (!view)
         throw engine::Error("--view " + options.view,
@@ -119,6 +122,12 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
                     "pixel light count " + std::to_string(action.value) + " is not 0..64");
             settings.pixel_lights = action.value;
             effect.summary = "pixel lights " + std::to_string(action.value);
+            break;
+        case ActionKind::SetShadows:
+            require(action.value >= 0 && action.value <= static_cast<int>(engine::render::ShadowSwitch::Off), what,
+                    "shadows value " + std::to_string(action.value));
+            settings.shadows = static_cast<engine::render::ShadowSwitch>(action.value);
+            effect.summary = "shadows " + std::string(engine::render::shadow_switch_name(settings.shadows));
             break;
         case ActionKind::SetLights:
             require(action.value >= 0 && action.value <= kMaxManyLights, what,
@@ -241,6 +250,7 @@ engine::render::ViewOverrides make_overrides(const DemoSettings& settings) {
     if (settings.path == PathChoice::Forward) overrides.path = RenderingPath::Forward;
     if (settings.path == PathChoice::Deferred) overrides.path = RenderingPath::Deferred;
     overrides.hdr = settings.hdr;
+    overrides.shadows = settings.shadows;
     return overrides;
 }
 

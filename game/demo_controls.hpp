@@ -27,6 +27,7 @@ struct DemoSettings {
     int pixel_lights = 0; // forward per-pixel lights
     engine::render::DebugView view = engine::render::DebugView::Shaded;
     bool fxaa = false;
+    engine::render::ShadowSwitch shadows = engine::render::ShadowSwitch::Scene;
     int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
     bool panel = true;    // the ImGui panel (window runs only)
 };
@@ -45,6 +46,7 @@ enum class ActionKind : std::uint8_t {
     SetView,           // value: DebugView
     SetMsaa,           // value: samples, 0 = the tier's
     SetPixelLights,    // value: count, 0 = the tier's
+    SetShadows,        // value: engine::render::ShadowSwitch
     SetLights,         // value: manylights' point lights
     SetScene,          // text: a built-in scene name or a file
     ToggleFxaa,

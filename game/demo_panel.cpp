@@ -95,6 +95,13 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
     if (ImGui::SliderInt("pixel lights (0: tier's)", &pixel_lights, 0, 16)) {
         out.push_back({ActionKind::SetPixelLights, pixel_lights});
     }
+    ImGui::TextUnformatted("shadows");
+    for (const auto choice :
+         {engine::render::ShadowSwitch::Scene, engine::render::ShadowSwitch::On, engine::render::ShadowSwitch::Off}) {
+        ImGui::SameLine();
+        radio(std::string(engine::render::shadow_switch_name(choice)).c_str(), s.shadows == choice, out,
+              {ActionKind::SetShadows, static_cast<int>(choice)});
+    }
     const std::string view_now(engine::render::debug_view_name(s.view));
     if (ImGui::BeginCombo("view (deferred)", view_now.c_str())) {
         for (int v = 0; v < engine::render::kSceneViewCount; ++v) {

@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
                                "light-overdraw", "rt0", "rt0-alpha", "rt1", "rt1-alpha", "rt2", "rt2-alpha", "rt3",
                                "rt3-alpha"}))
         ->capture_default_str();
+    app.add_option("--shadows", options.shadows, "Every light's shadows: as the scene says, soft, or none")
+        ->check(CLI::IsMember({"scene", "on", "off"}))
+        ->capture_default_str();
     std::string fxaa = "off";
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
         ->check(CLI::IsMember({"on", "off"}))

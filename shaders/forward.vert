@@ -14,19 +14,27 @@ layout(location = 1) out vec3 out_world_normal;
 layout(location = 2) out vec2 out_uv;
 layout(location = 3) flat out uint out_material;
 layout(location = 4) out vec4 out_world_tangent; // xyz tangent, w bitangent sign
+layout(location = 5) flat out uint out_receives_shadows;
 
 void main() {
     ObjectData object = instance_object(gl_InstanceIndex);
     vec4 world = vec4(object_to_world(object, in_position), 1.0);
-    out_world_position = world.xyz;
     mat3 normal_matrix = object_normal_matrix(object);
     out_world_normal = normal_matrix * in_normal;
+    // Shadow casters move in along their normals (Unity's normal bias; 0 for the camera), by a
+    // texel's size at their distance from the light.
+    if (view.depth_params.x != 0.0) {
+        float scale = view.depth_params.z > 0.0 ? distance(world.xyz, view.eye_position.xyz) : 1.0;
+        world.xyz -= normalize(out_world_normal) * (view.depth_params.x * scale);
+    }
+    out_world_position = world.xyz;
     // Tangents lie in the surface and follow the model matrix; a mirrored object flips the
     // bitangent (the cofactor's determinant sign tells which).
     mat3 linear = transpose(mat3(object.model_rows[0].xyz, object.model_rows[1].xyz, object.model_rows[2].xyz));
     float mirrored = dot(linear[0], cross(linear[1], linear[2])) < 0.0 ? -1.0 : 1.0;
     out_world_tangent = vec4(linear * in_tangent.xyz, in_tangent.w * mirrored);
     out_uv = in_uv;
-    out_material = object.material;
+    out_material = object_material(object);
+    out_receives_shadows = object_receives_shadows(object) ? 1u : 0u;
     gl_Position = view.view_projection * world;
 }

@@ -5,12 +5,14 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "forward_surface.glsl"
+#include "shadows.glsl"
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
 layout(location = 4) in vec4 in_world_tangent;
+layout(location = 5) flat in uint in_receives_shadows;
 
 layout(location = 0) out vec4 out_color;
 
@@ -23,6 +25,12 @@ void main() {
     vec3 to_light;
     vec3 radiance;
     punctual_light(light.position_range, light.direction_spot, light.color_type, in_world_position, to_light, radiance);
+    // Shadows as the deferred light pass has them; Fade and Transparent objects receive none.
+    if (light.shadow != NO_SHADOW && in_receives_shadows != 0u && material.mode < 2u) {
+        radiance *= light.color_type.w < 0.5 ? screen_shadow(light.screen_layer, ivec2(gl_FragCoord.xy))
+                                             : punctual_shadow(light.shadow, in_world_position, to_light,
+                                                               view.eye_position.xyz);
+    }
     vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     out_color = forward_output(material, brdf_direct(s, to_view, to_light, radiance), alpha);
 }

@@ -4,6 +4,7 @@
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "forward_surface.glsl"
+#include "shadows.glsl"
 #include "environment.glsl"
 
 layout(location = 0) in vec3 in_world_position;
@@ -11,6 +12,7 @@ layout(location = 1) in vec3 in_world_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
 layout(location = 4) in vec4 in_world_tangent;
+layout(location = 5) flat in uint in_receives_shadows;
 
 layout(location = 0) out vec4 out_color;
 
@@ -22,7 +24,12 @@ void main() {
     vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view);
     if (frame.main_light_direction.w > 0.0) {
-        color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb);
+        // The main light's screen-space shadow; Fade and Transparent objects receive none (Unity's rule).
+        float shadow = 1.0;
+        if (frame.main_light_shadow.x > 0.5 && in_receives_shadows != 0u && material.mode < 2u) {
+            shadow = screen_shadow(uint(frame.main_light_shadow.x) - 1u, ivec2(gl_FragCoord.xy));
+        }
+        color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb * shadow);
     }
     out_color = forward_output(material, color, alpha);
 }

@@ -11,6 +11,9 @@ layout(set = 0, binding = 5, std140) uniform ViewBlock {
     mat4 view_projection;
     mat4 inverse_view_projection;
     vec4 eye_position;
+    // Depth views: x normal offset of casters (world units, per unit of distance when z is 1),
+    // y 1 / range when the view stores distance (point light faces); 0 for the camera.
+    vec4 depth_params;
 } view;
 
 // What every view of the frame shares.
@@ -22,15 +25,19 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 sky_horizon;
     vec4 ground;
     vec4 reflections; // x sky reflection intensity (y: the G-buffer pass adds it; its pipeline variant reads that)
+    vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed)
 } frame;
 
 struct ObjectData {
     vec4 model_rows[3]; // the affine rows of the model matrix
-    uint material;
+    uint material;      // the material index; the top bit set: receives no shadows (object_material)
     uint probe0;
     uint probe1;
     float probe_weight;
 };
+
+uint object_material(ObjectData object) { return object.material & 0x7FFFFFFFu; }
+bool object_receives_shadows(ObjectData object) { return (object.material & 0x80000000u) == 0u; }
 
 vec3 object_to_world(ObjectData object, vec3 position) {
     vec4 p = vec4(position, 1.0);
@@ -71,7 +78,12 @@ struct LightData {
     vec4 position_range;   // xyz world position, w range
     vec4 direction_spot;   // xyz direction the light travels, w cos(half spot angle)
     vec4 color_type;       // rgb colour * intensity, w type: 0 directional, 1 point, 2 spot
+    uint shadow;           // index into shadows[] (shadows.glsl), or 0xFFFFFFFF
+    uint screen_layer;     // directional: its layer of the screen-space shadow texture
+    uint pad0;
+    uint pad1;
 };
+const uint NO_SHADOW = 0xFFFFFFFFu;
 layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData lights[]; };
 
 // Set 1 is the pass's own: the material textures (forward_surface.glsl) or the deferred inputs

@@ -22,10 +22,11 @@ layout(location = 1) in vec3 in_world_normal;
 layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
 layout(location = 4) in vec4 in_world_tangent;
+layout(location = 5) flat in uint in_receives_shadows;
 
 layout(location = 0) out vec4 out_albedo;   // RT0: diffuse colour, occlusion
 layout(location = 1) out vec4 out_specular; // RT1: specular colour, smoothness
-layout(location = 2) out vec4 out_normal;   // RT2: world normal * 0.5 + 0.5, 1
+layout(location = 2) out vec4 out_normal;   // RT2: world normal * 0.5 + 0.5, receives shadows (1 or 0)
 layout(location = 3) out vec4 out_light;    // RT3: ambient + emission
 
 void main() {
@@ -41,6 +42,6 @@ void main() {
     }
     out_albedo = vec4(s.diffuse, s.occlusion);
     out_specular = vec4(s.specular, s.smoothness);
-    out_normal = vec4(s.normal * 0.5 + 0.5, 1.0);
+    out_normal = vec4(s.normal * 0.5 + 0.5, float(in_receives_shadows));
     out_light = vec4(LDR_ENCODED ? ldr_light_encode(light) : light, 1.0);
 }

@@ -10,6 +10,7 @@ add_library(engine_render
   culling.cpp
   shadow_cascades.cpp
   shadow_views.cpp
+  shadow_plan.cpp
   light_volumes.cpp
   reflection_probes.cpp
   sort_key.cpp

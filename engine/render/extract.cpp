@@ -67,6 +67,8 @@ struct RenderableColumns {
     out.material[n] = material;
     out.shadows[n] = static_cast<std::uint8_t>((mesh.cast_shadows ? kCastsShadows : 0) |
                                                (mesh.receive_shadows ? kReceivesShadows : 0));
+    // The shaders read the receive switch from the object's material word (kObjectReceivesNoShadows).
+    const std::uint32_t object_material = mesh.receive_shadows ? material : material | kObjectReceivesNoShadows;
 #if defined(__SSE2__)
     const float* f = &m[0][0];
     const __m128 c0 = _mm_loadu_ps(f);
@@ -87,7 +89,7 @@ struct RenderableColumns {
     const __m128 hi = _mm_shuffle_ps(from_min_z, from_min_z, _MM_SHUFFLE(3, 3, 2, 1)); // max.x max.y max.z max.z
     // An empty local box (min > max on an axis) stays empty (culled), as scene::transform_bounds keeps it.
     if ((_mm_movemask_ps(_mm_cmplt_ps(hi, lo)) & 0x7) != 0) {
-        write_object_gpu<true>(&out.objects[n], m, material);
+        write_object_gpu<true>(&out.objects[n], m, object_material);
         out.bounds[n] = scene::Bounds::empty();
         return;
     }
@@ -110,10 +112,10 @@ struct RenderableColumns {
     float* bounds = &out.bounds[n].min.x;
     _mm_storeu_ps(bounds, box_min);
     _mm_storeu_ps(bounds + 3, box_max);
-    write_object_gpu<true>(&out.objects[n], m, material);
+    write_object_gpu<true>(&out.objects[n], m, object_material);
 #else
     out.mirrored[n] = is_mirrored(m) ? 1 : 0;
-    write_object_gpu(&out.objects[n], m, material);
+    write_object_gpu(&out.objects[n], m, object_material);
     // An empty local box stays empty (culled), as scene::transform_bounds keeps it.
     out.bounds[n] = mesh.local_bounds.is_empty() ? scene::Bounds::empty() : world_box(mesh.local_bounds, m);
 #endif
@@ -234,15 +236,6 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mirrored.resize(n);
     r.shadows.resize(n);
 
-    out.lights.clear();
-    registry.view<const scene::Light, const scene::WorldTransform>().each(
-        [&](const scene::Light& light, const scene::WorldTransform& world) {
-            out.lights.push_back(
-                light.type, scene::world_position(world.matrix), scene::light_direction(world.matrix),
-                light.color * light.intensity, light.range, light.spot_angle_degrees,
-                LightShadow{light.shadows, light.shadow_strength, light.shadow_bias, light.shadow_normal_bias});
-        });
-
     ProbeSoa& p = out.probes;
     p.clear();
     registry.view<const scene::ReflectionProbe, const scene::WorldTransform>().each(
@@ -256,8 +249,19 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
 
 } // namespace
 
+void extract_lights(const ecs::Registry& registry, LightSoa& out) {
+    out.clear();
+    registry.view<const scene::Light, const scene::WorldTransform>().each([&](const scene::Light& light,
+                                                                              const scene::WorldTransform& world) {
+        out.push_back(light.type, scene::world_position(world.matrix), scene::light_direction(world.matrix),
+                      light.color * light.intensity, light.range, light.spot_angle_degrees,
+                      LightShadow{light.shadows, light.shadow_strength, light.shadow_bias, light.shadow_normal_bias});
+    });
+}
+
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects) {
     extract(registry, out, objects, nullptr, nullptr);
+    extract_lights(registry, out.lights);
 }
 
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,

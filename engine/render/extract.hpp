@@ -58,9 +58,13 @@ protected:
     ~VisibleRenderables() = default;
 };
 
-// extract_scene that also culls: every kCullBlock renderables it tests the world boxes it just
-// wrote against `planes` and hands the visible ones to `visible`, so culling and whatever the
-// receiver does per visible renderable read the columns from L1 instead of streaming them from
+// The lights alone (extract_scene's `lights`): the planner extracts them before the renderables,
+// whose culling needs the shadowed lights' views.
+void extract_lights(const ecs::Registry& registry, LightSoa& out);
+
+// extract_scene that also culls, and leaves `out.lights` alone (extract_lights fills them): every kCullBlock
+// renderables it tests the world boxes it just wrote against `planes` and hands the visible ones to `visible`, so
+// culling and whatever the receiver does per visible renderable read the columns from L1 instead of streaming them from
 // memory again in passes of their own. Same outputs as extract_scene. `planes` are the camera's;
 // a receiver with views of its own culls every block against them itself (every_block()).
 void extract_scene(const ecs::Registry& registry, ExtractedScene& out, std::vector<ObjectGpu>& objects,

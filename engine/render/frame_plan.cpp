@@ -12,6 +12,10 @@ std::string_view pass_name(PassId pass) {
             return "shadows";
         case PassId::GBuffer:
             return "gbuffer";
+        case PassId::Depth:
+            return "depth";
+        case PassId::ScreenShadows:
+            return "screenShadows";
         case PassId::Reflections:
             return "reflections";
         case PassId::LightStencil:

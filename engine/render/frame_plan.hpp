@@ -25,6 +25,8 @@ namespace engine::render {
 enum class PassId : std::uint8_t {
     Shadows,
     GBuffer,
+    Depth,         // the camera's depth for screen-space shadows: forward objects (after the G-buffer in deferred)
+    ScreenShadows, // one full-screen draw per shadowed directional light: its shadow term per pixel
     Reflections,
     LightStencil,
     Lights,
@@ -92,6 +94,9 @@ glm::mat4 model_matrix(const ObjectGpu& object);
 // determinant's sign, i.e. the inverse-transpose up to a positive scale. Normalise after use.
 glm::mat3 normal_matrix(const ObjectGpu& object);
 inline constexpr std::uint32_t kNoObjectProbe = 0xFFFFFFFFu;
+// ObjectGpu::material's top bit: the object receives no shadows (MeshRef::receive_shadows false).
+// The rest is the material index (shaders/frame.glsl's object_material).
+inline constexpr std::uint32_t kObjectReceivesNoShadows = 0x80000000u;
 
 // Texture slots the shaders sample: the first two are the backend's defaults, a scene's texture i
 // is slot kFirstSceneTexture + i.
@@ -115,13 +120,42 @@ struct MaterialGpu {
 };
 static_assert(sizeof(MaterialGpu) == 64);
 
-// GPU-ready light (std430, 48 bytes), indexed by DrawCommand::light and by light volume instances.
+// GPU-ready light (std430, 64 bytes), indexed by DrawCommand::light and by light volume instances.
+inline constexpr std::uint32_t kNoShadow = 0xFFFFFFFFu;
 struct LightGpu {
-    glm::vec4 position_range; // xyz world position, w range
-    glm::vec4 direction_spot; // xyz direction the light travels, w cos(half spot angle)
-    glm::vec4 color_type;     // rgb colour * intensity, w type (0 directional, 1 point, 2 spot)
+    glm::vec4 position_range;               // xyz world position, w range
+    glm::vec4 direction_spot;               // xyz direction the light travels, w cos(half spot angle)
+    glm::vec4 color_type;                   // rgb colour * intensity, w type (0 directional, 1 point, 2 spot)
+    std::uint32_t shadow = kNoShadow;       // index into FramePlan::shadows
+    std::uint32_t screen_layer = kNoShadow; // directional: its layer of the screen-space shadow texture
+    std::uint32_t pad[2] = {};
 };
-static_assert(sizeof(LightGpu) == 48);
+static_assert(sizeof(LightGpu) == 64);
+
+// Which shadow map array a shadowed light's maps are layers of (shaders/shadows.glsl binds the
+// three as one descriptor array; each has its own resolution).
+enum class ShadowMapKind : std::uint8_t { Cascades, Spot, Point };
+inline constexpr std::size_t kShadowMapKinds = 3;
+// The depth map id (ViewPlan::map) of kind k's views is kShadowMapIds + k, clear of the ids that
+// PlanRequest::depth_views name themselves.
+inline constexpr std::uint32_t kShadowMapIds = 0x100;
+inline constexpr std::size_t kMaxCascades = 4;
+
+// GPU-ready shadow of one light (std430, 480 bytes), LightGpu::shadow indexes these. The maps are
+// layers of the ShadowMapKind's depth array: cascade i, the spot's one map, or the point light's
+// six cube faces (each face a layer, storing distance / range).
+struct ShadowGpu {
+    glm::mat4 world_to_map[6]; // world -> (map u, v in 0..1, depth); cascades i, spot [0], cube face f
+    glm::vec4 cascade_far;     // directional: the camera view depth where each cascade ends (a point uses
+                               // the first it is nearer than)
+    glm::vec4 cascade_texel;   // directional: each cascade's texel in world units; others: x per unit distance
+    glm::vec4 params;          // x strength, y ShadowMapKind, z first layer, w cascade count
+    glm::vec4 filter;          // x 1 / map size, y kernel (1 hard, 3 or 5 soft: the tent's texels), z bias
+                               // (texels toward the light), w blend band (fraction of a cascade's depths)
+    glm::vec4 fade;     // x, y: the fade's start and end (view depth; spot, point: distance); z 1 / range (point)
+    glm::vec4 position; // xyz the light's position (spot, point)
+};
+static_assert(sizeof(ShadowGpu) == 480);
 
 // GPU-ready reflection probe (std430, 32 bytes): the influence box (not grown) and how to blend.
 struct ProbeGpu {
@@ -149,6 +183,9 @@ struct FrameStats {
     std::uint32_t views = 0;           // FramePlan::views: the camera and the depth views
     // The depth views' draw items: one per shadow caster (opaque or cutout) and depth view that sees it.
     std::uint32_t depth_view_items = 0;
+    std::uint32_t shadowed_lights = 0; // FramePlan::shadows
+    // Visible lights whose shadows were asked for but did not fit the frame's views (kMaxViews).
+    std::uint32_t shadows_dropped = 0;
 };
 
 // Per-view constants (std140 uniform block, shaders/frame.glsl's ViewBlock): set 0 binding 5, a
@@ -159,8 +196,13 @@ struct ViewConstants {
     glm::mat4 view_projection;
     glm::mat4 inverse_view_projection;
     glm::vec4 eye_position; // xyz, w unused
+    // Depth views (shadow casters): x how far casters move in along their normals (world units; per
+    // unit of distance from the eye when z is 1: a perspective map's texels grow with distance),
+    // y 1 / range when the view stores distance (a point light's cube face; 0: depth), w the
+    // distance bias (world units). All 0 for the camera.
+    glm::vec4 depth_params;
 };
-static_assert(sizeof(ViewConstants) == 272);
+static_assert(sizeof(ViewConstants) == 288);
 
 // Per-frame constants every view shares (std140 uniform block, shaders/frame.glsl's FrameBlock).
 struct FrameConstants {
@@ -174,6 +216,7 @@ struct FrameConstants {
     // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
     // reflections pass does (or in the forward path, whose base pass always adds it).
     glm::vec4 reflections;
+    glm::vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed)
 };
 
 // What a view is for. The camera draws the shaded image; a depth view draws only depth (the
@@ -194,9 +237,10 @@ struct ViewPlan {
     float near_plane = 0.1f;
     float far_plane = 1000.0f;
     bool orthographic = false;
-    std::uint32_t size = 0;  // depth views: the map's width and height in texels; 0 for the camera
-    std::uint32_t layer = 0; // depth views: the array layer (or cube face) it draws into
-    std::uint32_t map = 0;   // depth views: which depth map; views of one map share its image, a layer each
+    std::uint32_t size = 0;       // depth views: the map's width and height in texels; 0 for the camera
+    std::uint32_t layer = 0;      // depth views: the array layer (or cube face) it draws into
+    std::uint32_t map = 0;        // depth views: which depth map; views of one map share its image, a layer each
+    bool stores_distance = false; // depth views: writes distance / range (point light faces), not depth
 };
 
 struct DrawCommand {
@@ -213,6 +257,8 @@ struct DrawCommand {
     // Light volumes: the LightStencil pass marked this batch's pixels (the same draw there), so
     // the Lights pass shades only where marked; false: shaded through back faces (or full screen).
     bool stencil_marked = false;
+    // Light volumes: the batch's one light casts shadows (shadowed lights are drawn one a batch).
+    bool shadowed = false;
     // kDynamicBatch only: the range in batched_indices, whose values are relative to vertex_offset.
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
@@ -246,8 +292,12 @@ struct FramePlan {
     std::vector<ObjectGpu> objects;
     std::vector<std::uint32_t> instances; // indices into objects, in draw order (see DrawCommand)
     std::vector<MaterialGpu> materials;
-    std::vector<LightGpu> lights;                   // the view's visible lights
-    std::vector<ProbeGpu> probes;                   // the view's visible reflection probes
+    std::vector<LightGpu> lights;   // the view's visible lights
+    std::vector<ProbeGpu> probes;   // the view's visible reflection probes
+    std::vector<ShadowGpu> shadows; // the shadowed lights' (LightGpu::shadow)
+    // Each ShadowMapKind's map size (texels, square) and layer count this frame (0: none).
+    std::array<std::uint32_t, kShadowMapKinds> shadow_map_size{};
+    std::array<std::uint32_t, kShadowMapKinds> shadow_map_layers{};
     std::vector<geometry::Vertex> batched_vertices; // dynamic batches, already in world space
     std::vector<std::uint32_t> batched_indices;
     // Only the passes that run this frame, in execution order: the depth views' (view 1, 2, ...),

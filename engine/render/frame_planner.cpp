@@ -10,6 +10,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/render/culling.hpp"
+#include "engine/render/shadow_plan.hpp"
 
 namespace engine::render {
 namespace {
@@ -49,6 +50,10 @@ ViewPlan depth_view_plan(const DepthViewRequest& request) {
     plan.size = request.size;
     plan.layer = request.layer;
     plan.map = request.map;
+    plan.stores_distance = request.stores_distance;
+    plan.constants.depth_params =
+        glm::vec4(request.normal_offset, request.stores_distance ? 1.0f / request.far_plane : 0.0f,
+                  request.offset_grows_with_distance ? 1.0f : 0.0f, 0.0f);
     return plan;
 }
 
@@ -358,6 +363,14 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     // array, so the one sort below orders every view's draws.
     const ViewInfo view = extract_view(registry, request.camera, request.aspect);
     const Frustum frustum = frustum_from_view_projection(view.view_projection);
+    // The lights first: the shadowed ones' views are culled with the camera's.
+    LightSoa& lights = scene_.lights;
+    extract_lights(registry, lights);
+    visible_lights_.clear();
+    cull_lights(frustum, lights, visible_lights_);
+    main_light_ = pick_main_light(lights, visible_lights_);
+    const std::size_t shadow_view_budget = kMaxViews - 1 - std::min(request.depth_views.size(), kMaxViews - 1);
+    plan_shadows(lights, visible_lights_, main_light_, view, request.view.shadows, shadow_view_budget, shadows_);
     prepare_depth_views(request, out);
     prepare_classify(materials, request);
     VisibleClassifier classifier(scene_, material_queue_, material_gbuffer_key_, material_shadow_key_, depth_views_,
@@ -365,7 +378,6 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     extract_scene(registry, scene_, out.objects, cull_planes(frustum), classifier);
     items_.resize(classifier.item_count);
     const RenderableSoa& renderables = scene_.renderables;
-    const LightSoa& lights = scene_.lights;
 
     out.path = request.view.path;
     out.hdr = request.view.hdr;
@@ -382,15 +394,17 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.batched_vertices.clear();
     out.batched_indices.clear();
     out.passes.clear();
-
-    visible_lights_.clear();
-    cull_lights(frustum, lights, visible_lights_);
+    out.shadows = shadows_.shadows;
+    out.shadow_map_size = shadows_.map_size;
+    out.shadow_map_layers = shadows_.map_layers;
 
     // Lights the frame uses, in visible order; draws and volumes refer to their slot.
     light_slot_.assign(lights.size(), kNoLight);
     for (const std::uint32_t light : visible_lights_) {
         light_slot_[light] = static_cast<std::uint32_t>(out.lights.size());
         out.lights.push_back(to_gpu(lights, light));
+        out.lights.back().shadow = shadows_.light_shadow[light];
+        out.lights.back().screen_layer = shadows_.screen_layer[light];
         switch (lights.type[light]) {
             case scene::LightType::Directional:
                 ++out.stats.directional_lights;
@@ -403,7 +417,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
                 break;
         }
     }
-    main_light_ = pick_main_light(lights, visible_lights_);
+    out.stats.shadowed_lights = static_cast<std::uint32_t>(shadows_.shadows.size());
+    out.stats.shadows_dropped = shadows_.dropped;
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
     out.stats.visible_objects = static_cast<std::uint32_t>(classifier.visible_objects);
     out.stats.visible_lights = static_cast<std::uint32_t>(visible_lights_.size());
@@ -428,6 +443,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     camera.size = 0;
     camera.layer = 0;
     camera.map = 0;
+    camera.stores_distance = false;
+    camera.constants.depth_params = glm::vec4(0.0f);
 
     FrameConstants& c = out.constants;
     c.ambient = glm::vec4(request.environment.ambient, 0.0f);
@@ -443,6 +460,10 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     if (main_light_ != kNoLight) {
         c.main_light_direction = glm::vec4(-glm::normalize(lights.direction[main_light_]), 1.0f);
         c.main_light_color = glm::vec4(lights.color[main_light_], 0.0f);
+    }
+    c.main_light_shadow = glm::vec4(0.0f);
+    if (main_light_ != kNoLight && shadows_.screen_layer[main_light_] != kNoShadow) {
+        c.main_light_shadow.x = static_cast<float>(shadows_.screen_layer[main_light_] + 1);
     }
 
     out.materials.reserve(materials.size());
@@ -462,18 +483,36 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     const bool deferred = request.view.path == RenderingPath::Deferred;
     if (deferred) {
         add_geometry_pass(PassId::GBuffer, meshes, request, false, out);
+        add_screen_shadow_passes(out);
         if (request.view.deferred_reflections == DeferredReflections::BuiltIn) add_reflection_passes(view, out);
         add_light_passes(view, out);
         if (!request.view.hdr) add_fullscreen_pass(out, PassId::Final); // decode the LDR light buffer
         add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
+        add_geometry_pass(PassId::Depth, meshes, request, false, out);
+        add_screen_shadow_passes(out);
         add_geometry_pass(PassId::ForwardBase, meshes, request, true, out);
         add_geometry_pass(PassId::ForwardAdd, meshes, request, true, out);
         add_fullscreen_pass(out, PassId::Skybox);
     }
     add_geometry_pass(PassId::Transparent, meshes, request, true, out);
     if (request.view.hdr) add_fullscreen_pass(out, PassId::Post); // HDR -> 8-bit output
+    if (deferred && shadows_.screen_layers > 0) {
+        // The forward-only opaque objects' depth, for the screen-space shadows, right after the
+        // G-buffer: their base draws exactly (the same geometry, batches included), so the forward
+        // opaque pass later meets depths equal to its own and draws over them (less or equal).
+        const PassPlan* forward_opaque = out.find_pass(PassId::ForwardOpaque);
+        if (forward_opaque) {
+            PassPlan depth{PassId::Depth, {}, 0};
+            for (const DrawCommand& draw : forward_opaque->draws) {
+                if (draw.light == kNoLight) depth.draws.push_back(draw);
+            }
+            const auto gbuffer = std::find_if(out.passes.begin(), out.passes.end(),
+                                              [](const PassPlan& p) { return p.id == PassId::GBuffer; });
+            out.passes.insert(gbuffer == out.passes.end() ? out.passes.begin() : gbuffer + 1, std::move(depth));
+        }
+    }
     const auto camera_passes = static_cast<std::ptrdiff_t>(out.passes.size());
     for (std::uint32_t v = 1; v < out.views.size(); ++v) add_depth_view_pass(v, meshes, request, out);
     // Listed in execution order, though: the depth views' passes first (a camera pass may sample
@@ -514,36 +553,41 @@ void FramePlanner::prepare_classify(const scene::MaterialTable& materials, const
                                               : 0;
     }
     // The depth views' part, for their views' opaque and cutout casters in either path, whether or
-    // not the material has a deferred pass (every material has a depth pass). Each keeps its own
-    // material, cutout because its alpha test needs it, opaque because then the key holds the
-    // objects' real ids: batching reads them from the keys and names each draw's true material as
-    // everywhere else, at the cost of one depth draw per material and mesh instead of per mesh.
+    // not the material has a deferred pass (every material has a depth pass). Cutout casters keep
+    // their own material: the alpha test needs it. Opaque ones all draw with the first opaque
+    // material, as Unity batches shadow casters of different materials whose caster pass reads
+    // nothing of them: their depth draws then merge across materials.
     material_shadow_key_.clear();
     if (depth_views_.empty()) return;
     material_shadow_key_.resize(table.size());
+    std::uint32_t shared_opaque = 0;
+    while (shared_opaque < table.size() && material_queue_[shared_opaque] != RenderQueue::Opaque) ++shared_opaque;
     for (std::size_t i = 0; i < table.size(); ++i) {
-        material_shadow_key_[i] = material_queue_[i] == RenderQueue::Transparent
-                                      ? kNoShadowKey
-                                      : make_sort_key({.view = 0, // each view ORs in its own
-                                                       .pass = PassId::Shadows,
-                                                       .queue = material_queue_[i],
-                                                       .pipeline = kBasePipeline,
-                                                       .light = kNoLight,
-                                                       .material = static_cast<std::uint32_t>(i)});
+        const bool opaque = material_queue_[i] == RenderQueue::Opaque;
+        material_shadow_key_[i] =
+            material_queue_[i] == RenderQueue::Transparent
+                ? kNoShadowKey
+                : make_sort_key({.view = 0, // each view ORs in its own
+                                 .pass = PassId::Shadows,
+                                 .queue = material_queue_[i],
+                                 .pipeline = kBasePipeline,
+                                 .light = kNoLight,
+                                 .material = opaque ? shared_opaque : static_cast<std::uint32_t>(i)});
     }
 }
 
 void FramePlanner::prepare_depth_views(const PlanRequest& request, FramePlan& out) {
-    const std::size_t count = request.depth_views.size();
-    if (count > kMaxViews - 1) {
-        throw Error("frame plan", "the request has " + std::to_string(count) + " depth views, but at most " +
+    const std::size_t requested = request.depth_views.size();
+    if (requested > kMaxViews - 1) {
+        throw Error("frame plan", "the request has " + std::to_string(requested) + " depth views, but at most " +
                                       std::to_string(kMaxViews - 1) + " fit (kMaxViews = " + std::to_string(kMaxViews) +
                                       " views, the camera included)");
     }
+    const std::size_t count = requested + shadows_.views.size();
     out.views.resize(1 + count);
     depth_views_.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
-        const DepthViewRequest& depth = request.depth_views[i];
+        const DepthViewRequest& depth = i < requested ? request.depth_views[i] : shadows_.views[i - requested];
         if (!(depth.far_plane > depth.near_plane)) {
             throw Error("frame plan", "depth view " + std::to_string(i) + "'s far plane (" +
                                           std::to_string(depth.far_plane) + ") is not beyond its near plane (" +
@@ -551,6 +595,31 @@ void FramePlanner::prepare_depth_views(const PlanRequest& request, FramePlan& ou
         }
         out.views[1 + i] = depth_view_plan(depth);
         depth_views_[i] = depth_view_cull(out.views[1 + i], static_cast<std::uint32_t>(1 + i));
+        // A tighter volume than the frustum, when the view has one (a cascade's slice, already open
+        // toward the light); otherwise clamped casters toward the light are kept by having the near
+        // plane test what the far plane does.
+        if (depth.cull_planes || depth.keep_casters_before_near) {
+            Frustum frustum = frustum_from_view_projection(out.views[1 + i].constants.view_projection);
+            if (depth.cull_planes) {
+                std::copy(depth.cull_planes->begin(), depth.cull_planes->end(), frustum.planes);
+            } else {
+                frustum.planes[Frustum::kNear] = frustum.planes[Frustum::kFar];
+            }
+            depth_views_[i].planes = cull_planes(frustum);
+        }
+    }
+}
+
+void FramePlanner::add_screen_shadow_passes(FramePlan& out) {
+    if (shadows_.screen_layers == 0) return;
+    // One full-screen draw per shadowed directional light, in screen layer order.
+    PassPlan& pass = add_pass(out, PassId::ScreenShadows);
+    pass.draws.resize(shadows_.screen_layers, DrawCommand{kFullscreenTriangle});
+    for (const std::uint32_t light : visible_lights_) {
+        const std::uint32_t layer = shadows_.screen_layer[light];
+        if (layer == kNoShadow) continue;
+        pass.draws[layer].light = light_slot_[light];
+        pass.draws[layer].break_reason = layer == 0 ? BreakReason::FirstInPass : BreakReason::DifferentLight;
     }
 }
 
@@ -591,6 +660,13 @@ void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, c
         const PassId add_pass = base_pass == PassId::ForwardBase ? PassId::ForwardAdd : base_pass;
         SortKeyFields fields = keys.fields(object, base_pass);
         items_.push_back(make_draw_item(fields, object));
+        // Forward: the depth pre-pass the screen-space shadows read (deferred copies its forward
+        // opaque draws instead, see plan()).
+        if (base_pass == PassId::ForwardBase && shadows_.screen_layers > 0) {
+            SortKeyFields depth = fields;
+            depth.pass = PassId::Depth;
+            items_.push_back(make_draw_item(depth, object));
+        }
         fields.pass = add_pass;
         fields.pipeline = kAddPipeline;
         for (std::uint32_t i = 0; i < forward_lights_.count[k]; ++i) {
@@ -681,7 +757,7 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
 }
 
 void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
-    build_light_volumes(scene_.lights, visible_lights_, view, volumes_);
+    build_light_volumes(scene_.lights, visible_lights_, view, volumes_, shadows_.light_shadow);
     out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
     bool first = true;
     for (const LightVolumeBatch& batch : volumes_.batches) {
@@ -701,6 +777,7 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
         // Volumes that don't cross the near plane first mark the pixels whose geometry lies inside
         // them, then shade only those; the others are shaded directly (back faces or full screen).
         draw.stencil_marked = batch.stencil;
+        draw.shadowed = batch.shadowed;
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }

@@ -14,12 +14,14 @@
 #include "engine/ecs/registry.hpp"
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/render/batching.hpp"
+#include "engine/render/depth_view.hpp"
 #include "engine/render/extract.hpp"
 #include "engine/render/forward_lights.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/render/quality_tiers.hpp"
 #include "engine/render/reflection_probes.hpp"
+#include "engine/render/shadow_plan.hpp"
 #include "engine/render/sort_key.hpp"
 #include "engine/scene/material.hpp"
 
@@ -37,21 +39,6 @@ struct Environment {
     float reflection_intensity = 1.0f;
 };
 
-// A depth-only view planned with the camera's (a shadow cascade, a spot light's map, a cube face):
-// it becomes a ViewPlan of kind Depth and one Shadows pass of the opaque and cutout objects in its
-// frustum, visible to the camera or not (casters outside the camera's view still cast).
-struct DepthViewRequest {
-    glm::mat4 view{1.0f};       // world -> view (looks down -Z)
-    glm::mat4 projection{1.0f}; // Vulkan clip, depth 0..1 (orthographic or perspective)
-    // For the view's depth sort (front to back along its forward axis): the depth buckets span
-    // near..far. far_plane must be beyond near_plane.
-    float near_plane = 0.1f, far_plane = 100.0f;
-    bool orthographic = false;
-    std::uint32_t size = 1024; // the square depth map's texels
-    std::uint32_t layer = 0;   // its array layer / cube face
-    std::uint32_t map = 0;     // which depth map (a light's cascades share one, a layer each)
-};
-
 struct PlanRequest {
     ecs::Entity camera;          // must have Camera and WorldTransform
     float aspect = 16.0f / 9.0f; // output width / height
@@ -59,6 +46,7 @@ struct PlanRequest {
     BatchingSettings batching;   // instancing off = exactly Unity's dynamic batching
     Environment environment;
     // At most kMaxViews - 1; depth_views[i] is FramePlan::views[1 + i]. More is an engine::Error.
+    // The shadowed lights' views (view.shadows) follow them, as many as still fit.
     std::vector<DepthViewRequest> depth_views;
 };
 
@@ -94,6 +82,7 @@ private:
     void prepare_depth_views(const PlanRequest& request, FramePlan& out);
     void add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                              FramePlan& out);
+    void add_screen_shadow_passes(FramePlan& out);
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_lights_;
@@ -106,6 +95,7 @@ private:
     std::vector<std::uint64_t> material_gbuffer_key_; // per material: its G-buffer keys' material part, 0 = none
     std::vector<std::uint64_t> material_shadow_key_;  // per material: its depth-view keys' part, or kNoShadowKey
     std::vector<DepthViewCull> depth_views_;          // views 1.. (empty: the camera only)
+    ShadowPlan shadows_;                              // the shadowed lights' views follow the request's
     std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;

@@ -110,14 +110,18 @@ glm::mat4 spot_light_volume_model(glm::vec3 position, glm::vec3 direction, float
 }
 
 void build_light_volumes(const LightSoa& lights, std::span<const std::uint32_t> visible, const ViewInfo& view,
-                         LightVolumeSet& out) {
+                         LightVolumeSet& out, std::span<const std::uint32_t> light_shadow) {
     const std::size_t n = visible.size();
     ENGINE_ASSERT(n <= std::numeric_limits<std::uint32_t>::max(), "light indices must fit in 32 bits");
     out.batches.clear();
     // The first half holds the volumes in light order, the second half receives them grouped (a
     // stable counting sort); the vector doubles as the scratch, so a warm set does not allocate.
     out.volumes.resize(2 * n);
-    std::array<std::uint32_t, kGroupCount> group_size{};
+    // Each group's unshadowed volumes, then its shadowed ones (slot 2 g + 1), which are a batch each.
+    std::array<std::uint32_t, 2 * kGroupCount> group_size{};
+    std::vector<std::uint8_t>& volume_shadowed = out.scratch;
+    volume_shadowed.assign(n, 0);
+    const auto slot_of = [&](std::size_t i) { return 2 * group_of(out.volumes[i]) + volume_shadowed[i]; };
     const SphereMeasure& sphere = light_sphere();
 
     for (std::size_t i = 0; i < n; ++i) {
@@ -151,23 +155,28 @@ void build_light_volumes(const LightSoa& lights, std::span<const std::uint32_t> 
             volume.model = glm::mat4{1.0f};
             volume.crosses_near_plane = false;
         }
-        ++group_size[group_of(volume)];
+        volume_shadowed[i] = index < light_shadow.size() && light_shadow[index] != kNoShadow ? 1 : 0;
+        ++group_size[slot_of(i)];
     }
 
-    std::array<std::uint32_t, kGroupCount> cursor{};
+    std::array<std::uint32_t, 2 * kGroupCount> cursor{};
     std::uint32_t first = 0;
-    for (std::uint32_t g = 0; g < kGroupCount; ++g) {
-        cursor[g] = first;
-        if (group_size[g] > 0) {
-            const bool stencil = g == kSphereStencil || g == kPyramidStencil;
-            out.batches.push_back(LightVolumeBatch{kind_of(g), stencil, first, group_size[g]});
+    for (std::uint32_t slot = 0; slot < 2 * kGroupCount; ++slot) {
+        cursor[slot] = first;
+        const auto g = static_cast<Group>(slot / 2);
+        const bool stencil = g == kSphereStencil || g == kPyramidStencil;
+        if (slot % 2 == 0) {
+            if (group_size[slot] > 0) {
+                out.batches.push_back(LightVolumeBatch{kind_of(g), stencil, first, group_size[slot], false});
+            }
+        } else {
+            for (std::uint32_t k = 0; k < group_size[slot]; ++k) {
+                out.batches.push_back(LightVolumeBatch{kind_of(g), stencil, first + k, 1, true});
+            }
         }
-        first += group_size[g];
+        first += group_size[slot];
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const LightVolume& volume = out.volumes[i];
-        out.volumes[n + cursor[group_of(volume)]++] = volume;
-    }
+    for (std::size_t i = 0; i < n; ++i) out.volumes[n + cursor[slot_of(i)]++] = out.volumes[i];
     std::copy(out.volumes.begin() + static_cast<std::ptrdiff_t>(n), out.volumes.end(), out.volumes.begin());
     out.volumes.resize(n);
 }

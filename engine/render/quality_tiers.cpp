@@ -13,6 +13,25 @@ void check_tier(int tier) {
 
 } // namespace
 
+std::string_view shadow_switch_name(ShadowSwitch s) {
+    switch (s) {
+        case ShadowSwitch::On:
+            return "on";
+        case ShadowSwitch::Off:
+            return "off";
+        case ShadowSwitch::Scene:
+            break;
+    }
+    return "scene";
+}
+
+std::optional<ShadowSwitch> shadow_switch_from_name(std::string_view name) {
+    for (const ShadowSwitch s : {ShadowSwitch::Scene, ShadowSwitch::On, ShadowSwitch::Off}) {
+        if (shadow_switch_name(s) == name) return s;
+    }
+    return std::nullopt;
+}
+
 TierSettings default_tier_settings(int tier) {
     check_tier(tier);
     TierSettings s;
@@ -27,6 +46,10 @@ TierSettings default_tier_settings(int tier) {
             s.cascaded_shadows = false;
             s.shadow_cascades = 1;
             s.shadow_resolution = 512;
+            s.shadows = ShadowQuality::HardOnly;
+            s.shadow_distance = 40.0f;
+            s.spot_shadow_resolution = 256;
+            s.point_shadow_resolution = 128;
             s.msaa_samples = 1;
             s.pixel_light_count = 2;
             break;
@@ -36,6 +59,10 @@ TierSettings default_tier_settings(int tier) {
             s.brdf = 2;
             s.shadow_cascades = 2;
             s.shadow_resolution = 1024;
+            s.shadow_distance = 70.0f;
+            s.spot_shadow_resolution = 512;
+            s.point_shadow_resolution = 256;
+            s.soft_shadow_kernel = 3;
             s.msaa_samples = 2;
             s.pixel_light_count = 4;
             break;
@@ -107,6 +134,18 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     v.probe_box_projection = tier.probe_box_projection;
     v.probe_blending = tier.probe_blending;
     v.brdf = tier.brdf;
+    ShadowSettings& shadows = v.shadows;
+    shadows.quality = tier.shadows;
+    shadows.lights = overrides.shadows;
+    shadows.distance = tier.shadow_distance;
+    shadows.cascades = tier.cascaded_shadows ? tier.shadow_cascades : 1;
+    // Tier sizes edited to nonsense are kept to what a map can be: 16 texels and even.
+    const auto map_size = [](int texels) { return static_cast<std::uint32_t>(std::max(16, texels) & ~1); };
+    shadows.directional_resolution = map_size(tier.shadow_resolution);
+    shadows.spot_resolution = map_size(tier.spot_shadow_resolution);
+    shadows.point_resolution = map_size(tier.point_shadow_resolution);
+    shadows.soft_kernel = tier.soft_shadow_kernel >= 5 ? 5 : 3;
+    shadows.depth_clamp = caps.depth_clamp;
     return v;
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "engine/render/frame_plan.hpp"
 #include "engine/scene/camera.hpp"
@@ -13,6 +14,33 @@
 namespace engine::render {
 
 enum class HdrFormat : std::uint8_t { Rgba16F, Rg11B10F };
+
+// Unity's quality setting "Shadows": none, hard only (soft lights are drawn hard), or both.
+enum class ShadowQuality : std::uint8_t { Disable, HardOnly, HardAndSoft };
+// Every light's shadows at once, for the tutorial's comparison (the demo's --shadows and panel):
+// as the scene says, soft for every light, or none.
+enum class ShadowSwitch : std::uint8_t { Scene, On, Off };
+std::string_view shadow_switch_name(ShadowSwitch s);
+std::optional<ShadowSwitch> shadow_switch_from_name(std::string_view name); // "scene", "on", "off"
+
+// The shadow settings a view renders with (the tier's, the device's depth clamp, the switch).
+struct ShadowSettings {
+    ShadowQuality quality = ShadowQuality::HardAndSoft;
+    ShadowSwitch lights = ShadowSwitch::Scene;
+    float distance = 150.0f; // shadows reach this far from the camera, fading over its last tenth
+    int cascades = 4;        // directional lights: 1, 2 or 4 (Unity's split ratios)
+    // Square map sizes per light kind (each cascade has a map of the directional size).
+    std::uint32_t directional_resolution = 2048;
+    std::uint32_t spot_resolution = 1024;
+    std::uint32_t point_resolution = 512; // each cube face
+    int soft_kernel = 5;                  // soft shadows: a tent filter of 3x3 or 5x5 texels
+    float cascade_blend = 0.1f;           // the band at a cascade's edge blended into the next (fraction of its radius)
+    // The device clamps depth instead of clipping (VkPhysicalDeviceFeatures::depthClamp): a
+    // cascade then draws casters between it and the light flattened onto its near plane, so its
+    // depth range needs to hold only its own slice. Without it the near plane is pulled back
+    // toward the light by the shadow distance instead.
+    bool depth_clamp = true;
+};
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };
 
 struct TierSettings {
@@ -23,9 +51,14 @@ struct TierSettings {
     int brdf = 1; // Standard shader quality: 1 = high (BRDF1), 3 = low (BRDF3)
     bool probe_box_projection = true;
     bool probe_blending = true;
-    bool cascaded_shadows = true;
+    bool cascaded_shadows = true; // false: one cascade whatever shadow_cascades says
     int shadow_cascades = 4;
-    int shadow_resolution = 2048;
+    int shadow_resolution = 2048; // the directional lights' cascades
+    ShadowQuality shadows = ShadowQuality::HardAndSoft;
+    float shadow_distance = 150.0f;
+    int spot_shadow_resolution = 1024;
+    int point_shadow_resolution = 512;
+    int soft_shadow_kernel = 5; // 3 or 5 texels
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
     int msaa_samples = 4;      // forward only: deferred has no per-sample G-buffer
     int pixel_light_count = 4; // forward: per-pixel lights per object, main light included
@@ -41,6 +74,7 @@ struct DeviceCaps {
     std::uint32_t max_color_attachments = 8;
     std::uint32_t max_msaa_samples = 8;
     bool backend_executes_deferred = true; // the backend can run the G-buffer and light passes
+    bool depth_clamp = true;               // see ShadowSettings::depth_clamp
 };
 
 // Discrete GPUs get tier 3, integrated and CPU devices tier 2, anything without 4 colour
@@ -69,6 +103,7 @@ private:
 struct ViewOverrides {
     std::optional<RenderingPath> path;
     std::optional<bool> hdr;
+    ShadowSwitch shadows = ShadowSwitch::Scene;
 };
 
 // The settings one camera renders with this frame.
@@ -85,6 +120,7 @@ struct ViewSettings {
     bool probe_box_projection = true;
     bool probe_blending = true;
     int brdf = 1;
+    ShadowSettings shadows;
     // Not tier settings: what the view shows (the scene view's draw mode) and its post AA.
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <glm/ext/matrix_clip_space.hpp>
@@ -83,8 +84,20 @@ std::vector<ShadowCascade> directional_cascades(const ViewInfo& camera, glm::vec
         }
     }
 
+    // The camera's axes, for the slices' corners (a point at view depth d lies within d tan_x and
+    // d tan_y of the axis).
+    const glm::mat4 camera_to_world = glm::inverse(camera.view);
+    const glm::vec3 right(camera_to_world[0]);
+    const glm::vec3 camera_up(camera_to_world[1]);
+    // A world plane dot(n, p) + w >= 0 from light-space row `row` of light_view: sign * l[row] >= -w.
+    const auto light_plane = [&](int row, float sign, float bound) {
+        const glm::vec3 axis(light_view[0][row], light_view[1][row], light_view[2][row]);
+        return glm::vec4(axis * sign, -sign * bound);
+    };
+
     std::vector<ShadowCascade> cascades;
     float split_near = camera.near_plane;
+    float previous_length = 0.0f;
     for (std::size_t i = 0; i < ratios.size(); ++i) {
         const float split_far = std::max(split_near, ratios[i] * shadow_distance);
         const auto [centre_depth, radius] = slice_sphere(split_near, split_far, k);
@@ -94,7 +107,7 @@ std::vector<ShadowCascade> directional_cascades(const ViewInfo& camera, glm::vec
         glm::vec3 light_centre(light_view * glm::vec4(centre, 1.0f));
         light_centre.x = std::round(light_centre.x / texel) * texel;
         light_centre.y = std::round(light_centre.y / texel) * texel;
-        const float top = std::max(light_centre.z + radius, casters_top);
+        const float top = std::max(light_centre.z + radius, casters_top) + settings.extra_reach;
         const float bottom = light_centre.z - radius;
 
         ShadowCascade cascade;
@@ -115,7 +128,36 @@ std::vector<ShadowCascade> directional_cascades(const ViewInfo& camera, glm::vec
         view.size = settings.resolution;
         view.layer = static_cast<std::uint32_t>(i);
         view.map = map;
+
+        // Culling: the light-space box of the slice's eight corners, from the band before it on.
+        const float cull_near = std::max(camera.near_plane, split_near - settings.blend * previous_length);
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        for (const float d : {cull_near, split_far}) {
+            for (const float sx : {-1.0f, 1.0f}) {
+                for (const float sy : {-1.0f, 1.0f}) {
+                    const glm::vec3 corner =
+                        camera.position + camera.forward * d + right * (sx * d * tan_x) + camera_up * (sy * d * tan_y);
+                    const glm::vec3 l(light_view * glm::vec4(corner, 1.0f));
+                    lo = glm::min(lo, l);
+                    hi = glm::max(hi, l);
+                }
+            }
+        }
+        // Toward the light nothing is culled (casters there shadow the slice). In the near plane's
+        // place, the slice's own near or far plane, whichever the light travels out of: a caster on
+        // its outside only moves farther out along the light, so its shadow cannot reach the slice.
+        const float eye_depth = glm::dot(camera.forward, camera.position);
+        const glm::vec4 slice_plane = glm::dot(camera.forward, travel) <= 0.0f
+                                          ? glm::vec4(camera.forward, -eye_depth - cull_near)
+                                          : glm::vec4(-camera.forward, eye_depth + split_far);
+        view.cull_planes = std::array<glm::vec4, 6>{light_plane(0, 1.0f, lo.x),
+                                                    light_plane(0, -1.0f, hi.x),
+                                                    light_plane(1, -1.0f, hi.y),
+                                                    light_plane(1, 1.0f, lo.y),
+                                                    slice_plane,
+                                                    light_plane(2, 1.0f, lo.z)};
         cascades.push_back(cascade);
+        previous_length = split_far - split_near;
         split_near = split_far;
     }
     return cascades;

@@ -18,7 +18,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "engine/render/frame_planner.hpp"
+#include "engine/render/depth_view.hpp"
 #include "engine/render/render_data.hpp"
 #include "engine/scene/bounds.hpp"
 
@@ -28,6 +28,11 @@ struct CascadeSettings {
     float shadow_distance = 150.0f;  // Unity's default: shadows reach this far from the camera
     int cascades = 4;                // 1, 2 or 4
     std::uint32_t resolution = 2048; // each cascade's map, square
+    // How much farther toward the light than the casters' bounds every view reaches (world units).
+    float extra_reach = 0.0f;
+    // The band at a cascade's far end blended into the next one (fraction of the cascade's depth
+    // range): the next cascade's casters are culled to a slice reaching back over it.
+    float blend = 0.1f;
 };
 
 // Unity's split ratios: where each cascade ends, as a fraction of the shadow distance. Two cascades
@@ -42,6 +47,10 @@ struct ShadowCascade {
     float sphere_radius = 0.0f;
     float texel_size = 0.0f; // world units per shadow-map texel
 };
+// view.cull_planes hold every caster whose shadow can fall on the camera view's depths
+// cull_near..split_far (cull_near reaches back over the previous cascade's blend band): the
+// slice's light-space box, open toward the light, and the one of the slice's near and far planes
+// that the light travels out of.
 
 // The cascades of one directional light travelling along `light_direction` (need not be unit
 // length; zero is an error), for the camera `camera` (perspective: orthographic cameras draw

@@ -8,7 +8,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/render/frame_planner.hpp"
+#include "engine/render/depth_view.hpp"
+#include "engine/render/render_data.hpp"
 
 namespace engine::render {
 

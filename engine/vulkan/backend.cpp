@@ -69,8 +69,11 @@ VkDescriptorSetLayout make_sampler_set_layout(VkDevice device, std::uint32_t bin
     return layout;
 }
 
-VkSampler make_sampler(VkDevice device, VkFilter filter) {
+// `compare`: a shadow sampler, lit (1) where the receiver's depth is at or before the map's.
+VkSampler make_sampler(VkDevice device, VkFilter filter, bool compare = false) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    info.compareEnable = compare ? VK_TRUE : VK_FALSE;
+    info.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
     info.magFilter = filter;
     info.minFilter = filter;
     info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
@@ -80,6 +83,32 @@ VkSampler make_sampler(VkDevice device, VkFilter filter) {
     VkSampler sampler = VK_NULL_HANDLE;
     VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
     return sampler;
+}
+
+// A 1x1 one-layer array image cleared to `value`, left in the layout frames sample it in.
+Image make_dummy_array(Context& context, VkFormat format, VkImageAspectFlags aspect, float value) {
+    Image image(context, {.format = format,
+                          .extent = {1, 1},
+                          .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                          .aspect = aspect,
+                          .array = true});
+    context.submit_and_wait([&](VkCommandBuffer cmd) {
+        transition_image(cmd, image.handle(), aspect, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        const VkImageSubresourceRange range{aspect, 0, 1, 0, 1};
+        if (aspect == VK_IMAGE_ASPECT_DEPTH_BIT) {
+            const VkClearDepthStencilValue clear{value, 0};
+            vkCmdClearDepthStencilImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
+        } else {
+            const VkClearColorValue clear{{value, value, value, value}};
+            vkCmdClearColorImage(cmd, image.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &clear, 1, &range);
+        }
+        transition_image(cmd, image.handle(), aspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    return image;
 }
 
 } // namespace
@@ -172,8 +201,9 @@ void Backend::Impl::create_layouts() {
     textures = std::make_unique<TextureTable>(*context);
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
     // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
-    // dynamic uniform: each view binds the set at its own offset).
-    const std::array<VkDescriptorSetLayoutBinding, 6> scene_bindings = {{
+    // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
+    // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows.
+    const std::array<VkDescriptorSetLayoutBinding, 9> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -181,6 +211,9 @@ void Backend::Impl::create_layouts() {
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
          nullptr},
+        {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     const VkDeviceSize alignment =
         std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);
@@ -215,8 +248,9 @@ void Backend::Impl::create_layouts() {
     const std::array<VkDescriptorPoolSize, 4> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, (2 + 3 * kDeferredInputCount) * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5 * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+         (2 + 3 * kDeferredInputCount + render::kShadowMapKinds + 1) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = kSetsPerFrame * kFramesInFlight;
@@ -228,6 +262,12 @@ void Backend::Impl::create_layouts() {
     // The deferred passes read their inputs texel for texel; nearest also suits the depth format,
     // which need not support linear filtering.
     nearest_sampler = {device, make_sampler(device, VK_FILTER_NEAREST)};
+    // Hard shadows' one tap is a 2x2 bilinear comparison where the depth map format filters.
+    const bool filters =
+        context->format_supports(context->depth_map_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+    shadow_sampler = {device, make_sampler(device, filters ? VK_FILTER_LINEAR : VK_FILTER_NEAREST, true)};
+    dummy_shadow_map = make_dummy_array(*context, context->depth_map_format, VK_IMAGE_ASPECT_DEPTH_BIT, 1.0f);
+    dummy_screen_shadows = make_dummy_array(*context, kScreenShadowFormat, VK_IMAGE_ASPECT_COLOR_BIT, 1.0f);
 
     dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM,
                                      {1, 1},
@@ -310,6 +350,13 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
                         std::to_string(pass.view) + " of " + std::to_string(plan.views.size()));
         }
     }
+    // The shaders index shadows and screen layers with these.
+    for (const render::LightGpu& light : plan.lights) {
+        if (light.shadow != render::kNoShadow && light.shadow >= plan.shadows.size()) {
+            throw Error("backend: a frame plan light names shadow " + std::to_string(light.shadow) + " of " +
+                        std::to_string(plan.shadows.size()));
+        }
+    }
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
     ensure_capacity(*context, frame.views, plan.views.size() * view_stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     for (std::size_t v = 0; v < plan.views.size(); ++v) {
@@ -320,18 +367,23 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     const VkDeviceSize instance_bytes = plan.instances.size() * sizeof(std::uint32_t);
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
     const VkDeviceSize light_bytes = plan.lights.size() * sizeof(render::LightGpu);
+    const VkDeviceSize shadow_bytes = plan.shadows.size() * sizeof(render::ShadowGpu);
     const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(geometry::Vertex);
     const VkDeviceSize index_bytes = plan.batched_indices.size() * sizeof(std::uint32_t);
     ensure_capacity(*context, frame.objects, object_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.instances, instance_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.materials, material_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.lights, light_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    // Never empty: the binding is written every frame.
+    ensure_capacity(*context, frame.shadows, std::max<VkDeviceSize>(shadow_bytes, sizeof(render::ShadowGpu)),
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_vertices, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_indices, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (object_bytes) std::memcpy(frame.objects.mapped(), plan.objects.data(), object_bytes);
     if (instance_bytes) std::memcpy(frame.instances.mapped(), plan.instances.data(), instance_bytes);
     if (material_bytes) std::memcpy(frame.materials.mapped(), plan.materials.data(), material_bytes);
     if (light_bytes) std::memcpy(frame.lights.mapped(), plan.lights.data(), light_bytes);
+    if (shadow_bytes) std::memcpy(frame.shadows.mapped(), plan.shadows.data(), shadow_bytes);
     if (vertex_bytes) std::memcpy(frame.batch_vertices.mapped(), plan.batched_vertices.data(), vertex_bytes);
     if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
@@ -361,7 +413,21 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
         w.pImageInfo = image;
         return w;
     };
-    const std::array<VkWriteDescriptorSet, 7> writes = {
+    const VkDescriptorBufferInfo shadows{frame.shadows.handle(), 0, VK_WHOLE_SIZE};
+    std::array<VkDescriptorImageInfo, render::kShadowMapKinds> maps{};
+    for (std::size_t k = 0; k < maps.size(); ++k) {
+        const ResourceId map = frame_targets.shadow_maps[k];
+        maps[k] = {shadow_sampler, map != kNoResource ? graph.image(map).view() : dummy_shadow_map.view(),
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    }
+    const ResourceId screen = frame_targets.screen_shadows;
+    const VkDescriptorImageInfo screen_shadows{
+        nearest_sampler, screen != kNoResource ? graph.image(screen).view() : dummy_screen_shadows.view(),
+        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet map_write =
+        write(frame.scene_set, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data());
+    map_write.descriptorCount = static_cast<std::uint32_t>(maps.size());
+    const std::array<VkWriteDescriptorSet, 10> writes = {
         write(frame.scene_set, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
         write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
@@ -369,10 +435,16 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
         write(frame.scene_set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &lights, nullptr),
         write(frame.scene_set, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &instances, nullptr),
         write(frame.post_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &hdr),
+        write(frame.scene_set, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &shadows, nullptr),
+        map_write,
+        write(frame.scene_set, 8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &screen_shadows),
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-    // The deferred sets are bound only by deferred frames, which write them.
-    if (plan.path == render::RenderingPath::Deferred) write_deferred_descriptors(frame);
+    // The deferred sets are bound only by deferred frames and the screen-space shadows, which read
+    // the depth through the light passes' set.
+    if (plan.path == render::RenderingPath::Deferred || frame_targets.screen_shadows != kNoResource) {
+        write_deferred_descriptors(frame);
+    }
 }
 
 bool Backend::Impl::reload_changed_shaders() {
@@ -471,6 +543,7 @@ render::DeviceCaps Backend::device_caps() const {
             break;
     }
     caps.max_color_attachments = props.limits.maxColorAttachments;
+    caps.depth_clamp = impl_->context->depth_clamp;
     const VkSampleCountFlags samples =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
     caps.max_msaa_samples = 1;

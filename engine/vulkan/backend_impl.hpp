@@ -70,11 +70,19 @@ enum class DeferredShader : std::uint8_t {
     LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)
     LightVolumeMarked, // volume back faces where the stencil pass marked geometry
     SkyReflection,     // full-screen, only where geometry was drawn: the sky's reflection into RT3
+    ScreenShadows,     // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
     Final,             // LDR: decode the light buffer into the output
     Debug,             // a G-buffer target made visible
 };
-// The light pipelines' variant: the target they draw into.
+// The light pipelines' variant: the target they draw into (bit 0), plus kShadowedLight when the
+// batch's one light casts shadows.
 enum class LightTarget : std::uint32_t { LightBuffer = 0, Overdraw = 1 };
+inline constexpr std::uint32_t kShadowedLight = 2;
+// Where a depth-only draw goes: the camera's depth (depth/stencil format), a spot light's map, a
+// cascade (depth clamped where the device can) or a point light's face (distance).
+enum class DepthTarget : std::uint8_t { Camera, Map, ClampedMap, DistanceMap };
+// The screen-space shadow texture: one shadow term per pixel and shadowed directional light.
+inline constexpr VkFormat kScreenShadowFormat = VK_FORMAT_R8_UNORM;
 
 struct FrameSlot {
     OwnedCommandPool pool;
@@ -88,6 +96,7 @@ struct FrameSlot {
     Buffer instances;      // uint32 per instance: index into objects (FramePlan::instances)
     Buffer materials;      // MaterialGpu[], host visible, grows
     Buffer lights;         // LightGpu[], host visible, grows
+    Buffer shadows;        // ShadowGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices
     Buffer batch_indices;
     Buffer readback;       // output pixels for a capture
@@ -121,6 +130,9 @@ struct FrameTargets {
     ResourceId ldr_color = kNoResource;    // with FXAA in LDR: the image before anti-aliasing
     ResourceId msaa_color = kNoResource;   // forward MSAA: multisampled colour and depth, resolved
     ResourceId msaa_depth = kNoResource;   //   into the scene colour
+    // Per render::ShadowMapKind: the depth array its views draw into and the lighting samples.
+    std::array<ResourceId, render::kShadowMapKinds> shadow_maps{kNoResource, kNoResource, kNoResource};
+    ResourceId screen_shadows = kNoResource; // kScreenShadowFormat array, a layer per shadowed directional light
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
@@ -163,6 +175,11 @@ struct Backend::Impl {
     OwnedSampler linear_sampler;
     OwnedSampler nearest_sampler;
     Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
+    // 1x1 one-layer arrays for the shadow bindings of a frame without them: a depth map at 1.0
+    // (lit) and a screen-space shadow texture at 1.
+    Image dummy_shadow_map;
+    Image dummy_screen_shadows;
+    OwnedSampler shadow_sampler; // comparison (less or equal), linear where the depth map format filters
 
     // Every pipeline, keyed by its description. The pass families remember, by their own small
     // keys, which cached pipeline they asked for (so a draw does not build a description); the
@@ -172,7 +189,7 @@ struct Backend::Impl {
     std::unordered_map<std::uint32_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
-    std::array<Pipeline*, 2> depth_pipelines{};                      // depth views: opaque, cutout
+    std::array<Pipeline*, 8> depth_pipelines{};                      // per DepthTarget: opaque, cutout
 
     std::vector<GpuMesh> meshes;
     GpuMesh light_sphere;                   // render::kLightSphere
@@ -240,7 +257,7 @@ struct Backend::Impl {
     PipelineDesc output_pass_desc(const char* fragment_shader) const;
 
     // depth_passes.cpp
-    VkPipeline depth_pipeline(bool cutout);
+    VkPipeline depth_pipeline(DepthTarget target, bool cutout);
 
     // deferred_pipelines.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);

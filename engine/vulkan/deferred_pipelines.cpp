@@ -33,7 +33,8 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
 
     const VkFormat light_buffer = hdr ? kHdrColorFormat : kLdrLightFormat;
-    const bool overdraw = variant == static_cast<std::uint32_t>(LightTarget::Overdraw);
+    const bool overdraw = (variant & 1u) == static_cast<std::uint32_t>(LightTarget::Overdraw);
+    const bool shadowed = (variant & kShadowedLight) != 0;
     PipelineDesc desc;
     desc.layout = deferred_layout;
     desc.depth_format = context->depth_stencil_format;
@@ -43,11 +44,23 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     auto light_blend = [&, fragment_shader = shader == DeferredShader::SkyReflection ? "deferred_reflections.frag"
                                                                                      : "deferred_light.frag"] {
         desc.fragment_shader = fragment_shader;
-        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded};
+        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadowed ? 1u : 0u};
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
         desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
         desc.dst_color = !overdraw && !hdr ? VK_BLEND_FACTOR_ZERO : VK_BLEND_FACTOR_ONE;
+    };
+    // A full-screen pass that reads its inputs as textures and tests no depth (debug views, the
+    // screen-space shadows).
+    const auto fullscreen_without_depth = [&desc](const char* fragment_shader, VkFormat format) {
+        desc.vertex_shader = "fullscreen.vert";
+        desc.fragment_shader = fragment_shader;
+        desc.mesh_vertices = false;
+        desc.cull = VK_CULL_MODE_NONE;
+        desc.color_formats = {format};
+        desc.depth_format = VK_FORMAT_UNDEFINED;
+        desc.stencil_format = VK_FORMAT_UNDEFINED;
+        desc.depth_test = false;
     };
     // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
     // geometry inside unlit); clamping keeps them, at depth 1.
@@ -100,6 +113,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             }
             light_blend();
             break;
+        case DeferredShader::ScreenShadows:
+            fullscreen_without_depth("screen_shadows.frag", kScreenShadowFormat);
+            break;
         case DeferredShader::Final:
             desc.vertex_shader = "fullscreen.vert";
             desc.fragment_shader = "deferred_final.frag";
@@ -109,14 +125,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.depth_compare = VK_COMPARE_OP_GREATER; // where geometry was drawn
             break;
         case DeferredShader::Debug:
-            desc.vertex_shader = "fullscreen.vert";
-            desc.fragment_shader = "deferred_debug.frag";
-            desc.mesh_vertices = false;
-            desc.cull = VK_CULL_MODE_NONE;
-            desc.color_formats = {kOutputFormat};
-            desc.depth_format = VK_FORMAT_UNDEFINED;
-            desc.stencil_format = VK_FORMAT_UNDEFINED;
-            desc.depth_test = false;
+            fullscreen_without_depth("deferred_debug.frag", kOutputFormat);
             desc.fragment_constants = {variant, hdr ? 0u : 1u};
             break;
     }

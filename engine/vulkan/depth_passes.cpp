@@ -1,39 +1,72 @@
-// Depth views: a shadow cascade, a spot light's map or a point light's cube face draws its casters'
-// depth into its layer of a depth map (declared in frame_graph.cpp). Opaque casters have no
-// fragment stage; cutout ones run the alpha test, so they cast the shape they show.
+// Depth-only draws: a depth view (a shadow cascade, a spot light's map or a point light's cube
+// face) draws its casters into its layer of a depth map (declared in frame_graph.cpp); the
+// camera's depth pass draws the forward objects' depth for the screen-space shadows. Opaque
+// casters have no fragment stage; cutout ones run the alpha test, so they cast the shape they
+// show; point light faces store distance (depth_caster.frag).
 #include "engine/vulkan/passes.hpp"
 
 namespace engine::vulkan {
+namespace {
 
-VkPipeline Backend::Impl::depth_pipeline(bool cutout) {
-    Pipeline*& memo = depth_pipelines[cutout ? 1 : 0];
+bool is_cutout(const render::FramePlan& plan, const render::DrawCommand& draw) {
+    if (draw.material >= plan.materials.size()) {
+        throw Error("backend: a depth draw uses material " + std::to_string(draw.material) + " of " +
+                    std::to_string(plan.materials.size()));
+    }
+    return plan.materials[draw.material].mode == 1; // scene::RenderingMode::Cutout
+}
+
+void record_depth_draws(PassInputs& in, const render::PassPlan& pass, DepthTarget target) {
+    in.recorder.bind_view(pass.view);
+    for (const render::DrawCommand& draw : pass.draws) {
+        const bool cutout = is_cutout(in.plan, draw);
+        in.recorder.bind_pipeline(in.backend.depth_pipeline(target, cutout));
+        // depth_caster.frag declares the material textures (set 1), read only by the alpha test.
+        if (cutout || target == DepthTarget::DistanceMap) in.recorder.bind_material_textures(draw.material);
+        in.recorder.draw(pass, draw);
+    }
+}
+
+} // namespace
+
+VkPipeline Backend::Impl::depth_pipeline(DepthTarget target, bool cutout) {
+    const std::size_t index = static_cast<std::size_t>(target) * 2 + (cutout ? 1 : 0);
+    Pipeline*& memo = depth_pipelines.at(index);
     if (!memo) {
+        const bool distance = target == DepthTarget::DistanceMap;
         PipelineDesc desc;
         desc.layout = scene_layout;
         desc.vertex_shader = "forward.vert";
-        desc.fragment_shader = cutout ? "depth_cutout.frag" : "";
-        desc.depth_format = context->depth_map_format;
+        desc.fragment_shader = cutout || distance ? "depth_caster.frag" : "";
+        desc.fragment_constants = {cutout ? 1u : 0u, distance ? 1u : 0u};
+        if (target == DepthTarget::Camera) {
+            desc.depth_format = context->depth_stencil_format;
+            desc.stencil_format = context->depth_stencil_format;
+        } else {
+            desc.depth_format = context->depth_map_format;
+        }
         desc.depth_compare = VK_COMPARE_OP_LESS;
+        // A cascade keeps the casters between it and the light, flattened onto its near plane.
+        desc.depth_clamp = target == DepthTarget::ClampedMap && context->depth_clamp;
         memo = &pipelines.get(*context, shaders, desc);
     }
     return memo->handle();
 }
 
 void record_depth_view(PassInputs& in, std::uint32_t view) {
+    const render::ViewPlan& plan = in.plan.views[view];
+    // Orthographic views are cascades (their casters toward the light are clamped); perspective
+    // ones spot maps, or point faces when they store distance.
+    const DepthTarget target = plan.stores_distance ? DepthTarget::DistanceMap
+                               : plan.orthographic  ? DepthTarget::ClampedMap
+                                                    : DepthTarget::Map;
     for (const render::PassPlan& pass : in.plan.passes) {
-        if (pass.view != view) continue;
-        in.recorder.bind_view(view);
-        for (const render::DrawCommand& draw : pass.draws) {
-            if (draw.material >= in.plan.materials.size()) {
-                throw Error("backend: a depth view's draw uses material " + std::to_string(draw.material) + " of " +
-                            std::to_string(in.plan.materials.size()));
-            }
-            const bool cutout = in.plan.materials[draw.material].mode == 1; // scene::RenderingMode::Cutout
-            in.recorder.bind_pipeline(in.backend.depth_pipeline(cutout));
-            if (cutout) in.recorder.bind_material_textures(draw.material);
-            in.recorder.draw(pass, draw);
-        }
+        if (pass.view == view) record_depth_draws(in, pass, target);
     }
+}
+
+void record_depth_pass(PassInputs& in, const render::PassPlan& pass) {
+    record_depth_draws(in, pass, DepthTarget::Camera);
 }
 
 } // namespace engine::vulkan

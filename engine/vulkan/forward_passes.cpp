@@ -34,6 +34,9 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
     desc.color_formats = {hdr ? kHdrColorFormat : kOutputFormat};
     desc.depth_format = context->depth_stencil_format;
     desc.stencil_format = context->depth_stencil_format;
+    // Unity's default ZTest, LEqual: the deferred path's forward-only objects meet the depths their
+    // own depth pass wrote (for the screen-space shadows) and still draw.
+    desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
     switch (shader) {
         case SceneShader::ForwardBase:
         case SceneShader::ForwardAdd:

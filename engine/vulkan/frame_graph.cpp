@@ -23,32 +23,30 @@ bool in_depth_view(const render::FramePlan& plan, const render::PassPlan& pass) 
 
 // Depth views (shadow cascades, spot maps, cube faces) draw their casters into their layer of a
 // depth map; views naming the same map share one image (a 2D array, one layer each). One graph
-// pass per view. Nothing samples the maps yet: the shadow passes that will read them declare so,
-// and the graph then orders them after these.
-// Returns each view's depth map resource (kNoResource for views that draw none).
+// pass per view, also for a view with nothing to draw: its layer is cleared, so the lighting never
+// samples last frame's depths. The shadow maps (ids kShadowMapIds + kind) are what the lighting
+// passes sample; declaring so orders them after these.
+// Returns each view's depth map resource (kNoResource for the camera) and the shadow maps.
 std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
-                                            PassInputs*& in) {
+                                            FrameTargets& t, PassInputs*& in) {
     struct Map {
         std::uint32_t id, size, layers;
         ResourceId resource;
     };
     std::vector<Map> maps;
-    std::vector<bool> drawn(plan.views.size(), false);
     for (const render::PassPlan& pass : plan.passes) {
-        if (!in_depth_view(plan, pass)) continue;
-        if (pass.id != render::PassId::Shadows) {
+        if (in_depth_view(plan, pass) && pass.id != render::PassId::Shadows) {
             throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " draws depth view " +
                         std::to_string(pass.view) + "; depth views draw only shadow casters");
         }
-        drawn[pass.view] = true;
     }
-    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
-        if (!drawn[v]) continue;
+    const std::uint32_t max_size = backend.context->properties.limits.maxImageDimension2D;
+    for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
         const render::ViewPlan& view = plan.views[v];
-        if (view.size == 0 || view.size > backend.context->properties.limits.maxImageDimension2D) {
+        if (view.kind != render::ViewKind::Depth) continue;
+        if (view.size == 0 || view.size > max_size) {
             throw Error("backend: depth view " + std::to_string(v) + " has a " + std::to_string(view.size) +
-                        " texel map (1 to " + std::to_string(backend.context->properties.limits.maxImageDimension2D) +
-                        ")");
+                        " texel map (1 to " + std::to_string(max_size) + ")");
         }
         auto found = std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
         if (found == maps.end()) {
@@ -61,17 +59,24 @@ std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph&
         }
     }
     for (Map& map : maps) {
-        map.resource = graph.create({.name = "depth map " + std::to_string(map.id),
+        // A shadow map is sampled as an array (shaders/shadows.glsl), however many layers it has.
+        const bool shadow_map =
+            map.id >= render::kShadowMapIds && map.id < render::kShadowMapIds + render::kShadowMapKinds;
+        map.resource = graph.create({.name = shadow_map ? "shadow map " + std::to_string(map.id - render::kShadowMapIds)
+                                                        : "depth map " + std::to_string(map.id),
                                      .format = backend.context->depth_map_format,
-                                     .shape = map.layers > 1 ? ImageShape::Array2D : ImageShape::Image2D,
+                                     .shape = map.layers > 1 || shadow_map ? ImageShape::Array2D : ImageShape::Image2D,
                                      .extent = {map.size, map.size},
                                      .layers = map.layers});
+        if (shadow_map) t.shadow_maps[map.id - render::kShadowMapIds] = map.resource;
     }
-    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
-        if (!drawn[v]) continue;
+    std::vector<ResourceId> map_of_view(plan.views.size(), kNoResource);
+    for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
         const render::ViewPlan& view = plan.views[v];
-        const Map& map = *std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
-        Access target = depth_stencil(map.resource, Use::DepthStencilWrite, VK_ATTACHMENT_LOAD_OP_CLEAR,
+        if (view.kind != render::ViewKind::Depth) continue;
+        map_of_view[v] =
+            std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; })->resource;
+        Access target = depth_stencil(map_of_view[v], Use::DepthStencilWrite, VK_ATTACHMENT_LOAD_OP_CLEAR,
                                       VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
                                       VK_ATTACHMENT_STORE_OP_DONT_CARE);
         target.first_layer = view.layer;
@@ -79,13 +84,67 @@ std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph&
         graph.add_pass({"depth view " + std::to_string(v), {target}},
                        [&in, v](PassContext&) { record_depth_view(*in, v); });
     }
-    std::vector<ResourceId> map_of_view(plan.views.size(), kNoResource);
-    for (std::uint32_t v = 0; v < plan.views.size(); ++v) {
-        if (!drawn[v]) continue;
-        map_of_view[v] =
-            std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == plan.views[v].map; })->resource;
-    }
     return map_of_view;
+}
+
+// What a pass that shades with shadows reads besides its own inputs: the shadow maps and the
+// screen-space shadow texture.
+void add_shadow_reads(const FrameTargets& t, std::vector<Access>& accesses) {
+    for (const ResourceId map : t.shadow_maps) {
+        if (map != kNoResource) accesses.push_back(sampled(map));
+    }
+    if (t.screen_shadows != kNoResource) accesses.push_back(sampled(t.screen_shadows));
+}
+
+// Screen-space shadows (the plan's ScreenShadows pass): per shadowed directional light, its shadow
+// term for every pixel from the camera's depth, into its layer of one R8 array. A graph pass per
+// layer, after the depth they read (the G-buffer's, plus the forward-only objects' depth pass;
+// the forward path's depth pre-pass) and before the passes that shade.
+void declare_screen_shadows(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, FrameTargets& t,
+                            PassInputs*& in) {
+    const render::PassPlan* pass = plan.find_pass(render::PassId::ScreenShadows);
+    if (!pass || pass->draws.empty()) return;
+    const auto layers = static_cast<std::uint32_t>(pass->draws.size());
+    t.screen_shadows = graph.create({.name = "screen-space shadows",
+                                     .format = kScreenShadowFormat,
+                                     .shape = ImageShape::Array2D,
+                                     .layers = layers});
+    for (std::uint32_t layer = 0; layer < layers; ++layer) {
+        std::vector<Access> accesses = {sampled(t.depth)};
+        for (const ResourceId map : t.shadow_maps) {
+            if (map != kNoResource) accesses.push_back(sampled(map));
+        }
+        Access target = color(t.screen_shadows, VK_ATTACHMENT_LOAD_OP_DONT_CARE);
+        target.first_layer = layer;
+        target.layer_count = 1;
+        accesses.push_back(target);
+        graph.add_pass({"screen shadows " + std::to_string(layer), std::move(accesses)},
+                       [&in, &backend, pass, layer](PassContext&) {
+                           DrawRecorder& recorder = in->recorder;
+                           recorder.bind_view(0);
+                           recorder.bind_pipeline(backend.deferred_pipeline(DeferredShader::ScreenShadows, false));
+                           recorder.bind_deferred_inputs(in->frame.light_inputs);
+                           recorder.draw(*pass, pass->draws[layer]);
+                       });
+    }
+}
+
+// The camera's depth before the screen-space shadows read it: the forward path's pre-pass of its
+// opaque and cutout objects (into the single-sampled depth, which the forward pass then clears),
+// or the deferred path's forward-only opaque objects after the G-buffer (kept: the forward opaque
+// pass draws them again where their depth equals).
+void declare_depth_pass(RenderGraph& graph, const render::FramePlan& plan, const FrameTargets& t, PassInputs*& in,
+                        bool keep_depth) {
+    if (!plan.find_pass(render::PassId::Depth)) return;
+    const VkAttachmentLoadOp load = keep_depth ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+    graph.add_pass({"depth",
+                    {depth_stencil(t.depth, Use::DepthStencilWrite, load, VK_ATTACHMENT_STORE_OP_STORE, load,
+                                   VK_ATTACHMENT_STORE_OP_STORE)}},
+                   [&in](PassContext&) {
+                       for (const render::PassPlan& pass : in->plan.passes) {
+                           if (pass.id == render::PassId::Depth) record_depth_pass(*in, pass);
+                       }
+                   });
 }
 
 // The frame debugger's look at a shadow map: the view's layer copied to a host buffer.
@@ -121,6 +180,8 @@ void check_deferred_plan(const render::FramePlan& plan) {
         if (in_depth_view(plan, pass)) continue;
         switch (pass.id) {
             case render::PassId::GBuffer:
+            case render::PassId::Depth:
+            case render::PassId::ScreenShadows:
             case render::PassId::Reflections:
             case render::PassId::LightStencil:
             case render::PassId::Lights:
@@ -179,22 +240,27 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
                      depth_stencil(t.depth, Use::DepthStencilWrite, clear, VK_ATTACHMENT_STORE_OP_STORE, clear,
                                    VK_ATTACHMENT_STORE_OP_STORE)}},
                    [&in](PassContext&) { record_gbuffer(*in); });
+    declare_depth_pass(graph, plan, t, in, true);
+    declare_screen_shadows(backend, graph, plan, t, in);
 
     // The lights read the surfaces and the depth (world positions) and test against the depth,
     // read-only, while the stencil takes the volumes' marks. The light-overdraw view counts into a
     // target of its own instead of RT3.
     if (overdraw) t.overdraw = graph.create({"light overdraw", kOverdrawFormat});
-    graph.add_pass({"lighting",
-                    {sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.depth),
-                     depth_stencil(t.depth, Use::DepthReadStencilWrite, load, VK_ATTACHMENT_STORE_OP_NONE, load,
-                                   VK_ATTACHMENT_STORE_OP_DONT_CARE),
-                     overdraw ? color(t.overdraw, clear) : color(t.light_buffer, load)}},
-                   [&in, overdraw](PassContext& pass) {
-                       // The emission view shows RT3 before any light; reflections are not lights.
-                       if (in->plan.debug_view == DebugView::Emission) return;
-                       if (!overdraw) record_sky_reflection(*in);
-                       record_light_volumes(*in, pass.extent);
-                   });
+    std::vector<Access> lighting = {sampled(t.albedo),
+                                    sampled(t.specular),
+                                    sampled(t.normal),
+                                    sampled(t.depth),
+                                    depth_stencil(t.depth, Use::DepthReadStencilWrite, load,
+                                                  VK_ATTACHMENT_STORE_OP_NONE, load, VK_ATTACHMENT_STORE_OP_DONT_CARE),
+                                    overdraw ? color(t.overdraw, clear) : color(t.light_buffer, load)};
+    add_shadow_reads(t, lighting);
+    graph.add_pass({"lighting", std::move(lighting)}, [&in, overdraw](PassContext& pass) {
+        // The emission view shows RT3 before any light; reflections are not lights.
+        if (in->plan.debug_view == DebugView::Emission) return;
+        if (!overdraw) record_sky_reflection(*in);
+        record_light_volumes(*in, pass.extent);
+    });
 
     if (plan.debug_view != DebugView::Shaded) {
         std::vector<Access> reads = {sampled(t.depth),        sampled(t.albedo),
@@ -212,6 +278,7 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     std::vector<Access> forward = {depth_stencil(t.depth, Use::DepthStencilWrite, load,
                                                  VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
                                                  VK_ATTACHMENT_STORE_OP_DONT_CARE)};
+    add_shadow_reads(t, forward);
     if (hdr) {
         forward.push_back(color(t.light_buffer, load));
     } else {
@@ -257,6 +324,8 @@ void declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::F
     for (const render::PassPlan& pass : plan.passes) {
         if (in_depth_view(plan, pass)) continue;
         switch (pass.id) {
+            case render::PassId::Depth:
+            case render::PassId::ScreenShadows:
             case render::PassId::ForwardBase:
             case render::PassId::ForwardAdd:
             case render::PassId::ForwardOpaque:
@@ -285,15 +354,23 @@ void declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::F
     }
     const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
     const VkAttachmentStoreOp dont_care = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    graph.add_pass(
-        {"forward", {target, depth_stencil(depth, Use::DepthStencilWrite, clear, dont_care, clear, dont_care)}},
-        [&in, samples](PassContext&) {
-            for (const render::PassPlan& pass : in->plan.passes) {
-                if (pass.id != render::PassId::Post && !in_depth_view(in->plan, pass)) {
-                    record_forward_pass(*in, pass, samples);
-                }
+    declare_depth_pass(graph, plan, t, in, false);
+    declare_screen_shadows(backend, graph, plan, t, in);
+    std::vector<Access> accesses = {target,
+                                    depth_stencil(depth, Use::DepthStencilWrite, clear, dont_care, clear, dont_care)};
+    add_shadow_reads(t, accesses);
+    graph.add_pass({"forward", std::move(accesses)}, [&in, samples](PassContext&) {
+        for (const render::PassPlan& pass : in->plan.passes) {
+            switch (pass.id) {
+                case render::PassId::Post:
+                case render::PassId::Depth:
+                case render::PassId::ScreenShadows:
+                    break;
+                default:
+                    if (!in_depth_view(in->plan, pass)) record_forward_pass(*in, pass, samples);
             }
-        });
+        }
+    });
     // Resolve the HDR colour into the 8-bit output. No tone mapping: values are clamped, as Unity's
     // built-in path shows an HDR camera without post-processing.
     if (has_post) {
@@ -308,11 +385,11 @@ void declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::F
 
 FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
                            const FrameRequest& request, std::optional<std::uint32_t> swapchain_image, PassInputs*& in) {
-    const std::vector<ResourceId> map_of_view = declare_depth_views(backend, graph, plan, in);
+    FrameTargets t;
+    const std::vector<ResourceId> map_of_view = declare_depth_views(backend, graph, plan, t, in);
     backend.depth_capture_extent = {};
     if (request.capture_depth_view)
         declare_depth_capture(backend, graph, plan, map_of_view, *request.capture_depth_view);
-    FrameTargets t;
     t.output = graph.create({"output (sRGB)", kOutputFormat});
     t.depth = graph.create({"depth + stencil", backend.context->depth_stencil_format});
     if (plan.hdr) t.hdr_color = graph.create({"HDR colour / RT3 (HDR)", kHdrColorFormat});

@@ -58,7 +58,10 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
                                                       ? DeferredShader::LightDirectional
                                                   : draw.stencil_marked ? DeferredShader::LightVolumeMarked
                                                                         : DeferredShader::LightVolume;
-                    recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant));
+                    // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
+                    const std::uint32_t shadows =
+                        draw.shadowed && target == LightTarget::LightBuffer ? kShadowedLight : 0;
+                    recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant | shadows));
                     check_volume_lights(plan, pass, draw);
                     recorder.draw(pass, draw);
                 }

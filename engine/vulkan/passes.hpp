@@ -39,8 +39,10 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent);
 void record_forward_pass(PassInputs& in, const render::PassPlan& pass,
                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
-// depth_passes.cpp: a depth view's shadow casters, depth only (cutout materials alpha-tested).
+// depth_passes.cpp: a depth view's shadow casters, depth only (cutout materials alpha-tested);
+// the camera's depth pass (PassId::Depth) for the screen-space shadows.
 void record_depth_view(PassInputs& in, std::uint32_t view);
+void record_depth_pass(PassInputs& in, const render::PassPlan& pass);
 
 // post_passes.cpp
 void record_final(PassInputs& in);      // LDR: decode RT3 into the output where geometry is

@@ -470,6 +470,7 @@ ImageDesc RenderGraph::image_desc(const Resource& resource) const {
     desc.samples = resource.desc.samples;
     desc.layers = resource.desc.layers;
     desc.cube = resource.desc.shape == ImageShape::Cube;
+    desc.array = resource.desc.shape == ImageShape::Array2D;
     desc.usage = resource.usage;
     return desc;
 }

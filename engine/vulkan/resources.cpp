@@ -75,9 +75,9 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
 
     VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     view_info.image = image_;
-    view_info.viewType = desc.cube         ? VK_IMAGE_VIEW_TYPE_CUBE
-                         : desc.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                           : VK_IMAGE_VIEW_TYPE_2D;
+    view_info.viewType = desc.cube                       ? VK_IMAGE_VIEW_TYPE_CUBE
+                         : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                                         : VK_IMAGE_VIEW_TYPE_2D;
     view_info.format = desc.format;
     view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
     VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
@@ -100,7 +100,8 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
 bool same_image(const ImageDesc& a, const ImageDesc& b) {
     return a.format == b.format && a.extent.width == b.extent.width && a.extent.height == b.extent.height &&
            a.usage == b.usage && a.aspect == b.aspect && a.mip_levels == b.mip_levels &&
-           a.sampled_aspect == b.sampled_aspect && a.samples == b.samples && a.layers == b.layers && a.cube == b.cube;
+           a.sampled_aspect == b.sampled_aspect && a.samples == b.samples && a.layers == b.layers && a.cube == b.cube &&
+           a.array == b.array;
 }
 
 Image& Image::operator=(Image&& other) noexcept {

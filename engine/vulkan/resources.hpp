@@ -48,6 +48,7 @@ struct ImageDesc {
     // layer, each layer also gets a 2D view of its own to render into (layer_view()).
     std::uint32_t layers = 1;
     bool cube = false;
+    bool array = false; // the whole-image view is a 2D array even with one layer (sampler2DArray reads it)
 };
 bool same_image(const ImageDesc& a, const ImageDesc& b); // every field equal
 

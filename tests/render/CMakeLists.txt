@@ -26,6 +26,12 @@ target_link_libraries(deferred_render_tests
   PRIVATE game_demo engine_vulkan engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
+# Shadows as geometry: where a caster's shadow must land, for each light kind, in both paths.
+add_executable(shadow_render_tests shadow_render_test.cpp)
+target_link_libraries(shadow_render_tests
+  PRIVATE engine_render engine_vulkan engine_scene engine_test_support GTest::gtest_main)
+gtest_discover_tests(shadow_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag"
                   "--ui;maybe" "--headless;--script;Z@3" "--headless;--script;F12@0;--screenshot-dir;/nonexistent/shots")

@@ -207,10 +207,13 @@ TEST(FrameDebugger, TheLastEventIsTheWholeFrameAndGBufferEventsShowWhatIsDrawnSo
     EXPECT_EQ(last.image.pixels, whole.image.pixels) << "the last event's image is the full frame";
     EXPECT_EQ(last.report["drawCalls"]["total"].get<int>(), events);
 
-    // The floor is the first G-buffer draw; the objects come one batch at a time after it.
+    // The shadow maps' draws come first (the scene's lights cast soft shadows); then the floor is
+    // the first G-buffer draw, and the objects come one batch at a time after it.
+    const int shadow_draws = whole.report["drawCalls"]["byPass"].value("shadows", 0);
+    EXPECT_GT(shadow_draws, 0);
     std::vector<std::size_t> faces;
     for (const int event : {1, gbuffer_draws / 2, gbuffer_draws - 1}) {
-        const DemoRun cut = shadows_until(event, "rt2");
+        const DemoRun cut = shadows_until(shadow_draws + event, "rt2");
         EXPECT_EQ(cut.validation_errors, 0u);
         EXPECT_EQ(cut.report["drawCalls"]["byPass"]["gbuffer"].get<int>(), event + 1);
         EXPECT_EQ(cut.report["drawCalls"]["byPass"]["lights"].get<int>(), 0) << "no light yet";

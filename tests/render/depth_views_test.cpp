@@ -289,7 +289,7 @@ TEST(DepthViews, AMeshThatCastsNoShadowIsNotDrawnIntoDepthViews) {
         << "only the even ones (x = -5, -1, 3) cast";
 }
 
-TEST(DepthViews, TransparentObjectsNeverCastCutoutOnesDoWithTheirMaterial) {
+TEST(DepthViews, TransparentObjectsNeverCastCutoutOnesDoWithTheirMaterialOpaqueOnesShareOne) {
     World world;
     scene::Material fade;
     fade.mode = scene::RenderingMode::Fade;
@@ -317,7 +317,10 @@ TEST(DepthViews, TransparentObjectsNeverCastCutoutOnesDoWithTheirMaterial) {
         for (const DrawCommand& draw : pass->draws) {
             const std::uint32_t object = plan.instances[draw.first_instance];
             casters.insert(object);
-            EXPECT_EQ(draw.material, plan.objects[object].material) << "each draw names its objects' material";
+            // Cutout casters keep their material (the alpha test); opaque ones all draw with the first
+            // opaque material, as Unity batches shadow casters whose caster pass reads no material.
+            const std::uint32_t own = plan.objects[object].material;
+            EXPECT_EQ(draw.material, own == cutout_material.id ? own : world.standard.id);
             EXPECT_NE(draw.material, fade_material.id);
             EXPECT_NE(draw.material, transparent_material.id);
             const bool is_cutout = draw.material == cutout_material.id;

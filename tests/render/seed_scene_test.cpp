@@ -1,5 +1,7 @@
-// The seed's Shadows scene (66 objects, 2 directional lights, ambient 0, no shadows) against the
-// tutorial's draw-call table, planned without a device.
+// The seed's Shadows scene (66 objects, 2 directional lights with soft shadows, ambient 0) against
+// the tutorial's draw-call table, with shadows and without (--shadows off), planned without a device.
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include "builtin_scenes.hpp"
@@ -14,13 +16,15 @@ namespace {
 
 using namespace engine::render;
 
-FramePlan plan_scene(SceneWorld& world, RenderingPath path, bool instancing) {
+// Tier 3's shadow settings (four cascades, 150 units); `shadows` Off is the tutorial's "no shadows" row.
+FramePlan plan_scene(SceneWorld& world, RenderingPath path, bool instancing, ShadowSwitch shadows = ShadowSwitch::Off) {
     engine::scene::update_world_transforms(world.registry);
     PlanRequest request;
     request.camera = world.camera;
     request.aspect = 16.0f / 9.0f;
     request.view.path = path;
     request.view.hdr = false;
+    request.view.shadows.lights = shadows;
     request.batching.instancing = instancing;
     request.environment = world.environment;
     return plan_frame(world.registry, world.materials, world.meshes, request);
@@ -100,6 +104,59 @@ TEST(ShadowsScene, DeferredDrawsDoNotGrowWithObjectsTimesLights) {
     EXPECT_LE(after.draw_call_count(), before + 4u); // stencil + shade, with and without stencil
     // Forward pays per object per light instead.
     EXPECT_GT(plan_scene(*world, RenderingPath::Forward, false).draw_call_count(), 133u + 40u);
+}
+
+TEST(ShadowsScene, WithShadowsForwardIsAtMostUnitys418Draws) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false, ShadowSwitch::Scene);
+    EXPECT_EQ(plan.stats.shadowed_lights, 2u);
+    EXPECT_EQ(plan.stats.views, 1u + 2u * 4u); // the camera and four cascades a light
+    EXPECT_LE(plan.draw_call_count(), 418u);
+    // What shadows add to the 133: the cascades' casters, the depth pre-pass, two screen-space passes.
+    EXPECT_EQ(draws_in(plan, PassId::ForwardBase), 66u);
+    EXPECT_EQ(draws_in(plan, PassId::ForwardAdd), 66u);
+    EXPECT_EQ(draws_in(plan, PassId::ScreenShadows), 2u);
+    EXPECT_GT(draws_in(plan, PassId::Depth), 0u);
+    EXPECT_GT(draws_in(plan, PassId::Shadows), 0u);
+    std::printf("forward with shadows: %zu draws (%zu shadow casters, %zu depth pre-pass)\n", plan.draw_call_count(),
+                draws_in(plan, PassId::Shadows), draws_in(plan, PassId::Depth));
+}
+
+TEST(ShadowsScene, WithShadowsDeferredIsAtMostUnitys291Draws) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, false, ShadowSwitch::Scene);
+    EXPECT_LE(plan.draw_call_count(), 291u);
+    // Each shadowed light is a draw of its own, reading its own screen-space shadows.
+    EXPECT_EQ(draws_in(plan, PassId::Lights), 2u);
+    EXPECT_EQ(draws_in(plan, PassId::ScreenShadows), 2u);
+    EXPECT_EQ(draws_in(plan, PassId::Depth), 0u); // no forward-only opaque objects
+    for (const DrawCommand& draw : plan.find_pass(PassId::Lights)->draws) EXPECT_TRUE(draw.shadowed);
+    std::printf("deferred with shadows: %zu draws (%zu shadow casters)\n", plan.draw_call_count(),
+                draws_in(plan, PassId::Shadows));
+    for (const PassPlan& pass : plan.passes) {
+        if (pass.id != PassId::Shadows) continue;
+        std::size_t objects = 0;
+        for (const DrawCommand& draw : pass.draws) objects += draw.batched_objects;
+        std::printf("  view %u: %zu draws, %zu casters\n", pass.view, pass.draws.size(), objects);
+    }
+}
+
+TEST(ShadowsScene, WithShadowsAndInstancingDeferredIsAtMost40Draws) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, true, ShadowSwitch::Scene);
+    EXPECT_LE(plan.draw_call_count(), 40u);
+    EXPECT_GT(draws_in(plan, PassId::Shadows), 0u);
+}
+
+TEST(ShadowsScene, TheSwitchTurnsEveryLightsShadowsOffAndOn) {
+    auto world = make_builtin_scene("shadows");
+    const FramePlan off = plan_scene(*world, RenderingPath::Deferred, false, ShadowSwitch::Off);
+    EXPECT_EQ(off.stats.shadowed_lights, 0u);
+    EXPECT_EQ(off.views.size(), 1u);
+    EXPECT_EQ(off.find_pass(PassId::ScreenShadows), nullptr);
+    const FramePlan on = plan_scene(*world, RenderingPath::Deferred, false, ShadowSwitch::On);
+    EXPECT_EQ(on.stats.shadowed_lights, 2u);
+    for (const ShadowGpu& shadow : on.shadows) EXPECT_GT(shadow.filter.y, 1.0f); // soft: a tent kernel
 }
 
 } // namespace

@@ -1,0 +1,50 @@
+#pragma once
+// Which visible lights cast shadows this frame, and what their shadows are made of: the depth
+// views that draw their maps (a directional light's cascades, a spot light's map, a point light's
+// six cube faces) and the ShadowGpu the lighting shaders sample them through (shaders/shadows.glsl).
+//
+// Plain data in and out, before the renderables are extracted: the views go into the planner's
+// fused cull (casters outside the camera's view still cast) like PlanRequest::depth_views.
+// Lights are taken main light first, then in visible order, while the frame's views last
+// (kMaxViews); a light that does not fit is counted in `dropped`, drawn unshadowed.
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "engine/render/depth_view.hpp"
+#include "engine/render/quality_tiers.hpp"
+#include "engine/render/render_data.hpp"
+
+namespace engine::render {
+
+// The most shadowed directional lights a frame has: each has a layer of the screen-space shadow
+// texture (and 1 to 4 cascades of the frame's views).
+inline constexpr std::uint32_t kMaxScreenShadowLayers = 4;
+
+struct ShadowPlan {
+    std::vector<DepthViewRequest> views;     // the maps' views, map after map, layer order within one
+    std::vector<ShadowGpu> shadows;          // FramePlan::shadows
+    std::vector<std::uint32_t> light_shadow; // per LightSoa light: its index in `shadows`, or kNoShadow
+    std::vector<std::uint32_t> screen_layer; // per LightSoa light: a directional light's screen layer, or kNoShadow
+    std::array<std::uint32_t, kShadowMapKinds> map_size{};   // per ShadowMapKind (0: no map)
+    std::array<std::uint32_t, kShadowMapKinds> map_layers{}; // per ShadowMapKind
+    std::uint32_t screen_layers = 0;                         // shadowed directional lights
+    std::uint32_t dropped = 0;
+};
+
+// A light's shadows after the frame's switch and the tier's quality: the switch's On makes every
+// light soft, Off none; HardOnly draws soft lights hard; Disable draws none.
+scene::ShadowMode effective_shadow_mode(scene::ShadowMode light, const ShadowSettings& settings);
+
+// Fills `out` (keeping its capacity) for the lights `visible` (indices into `lights`, the main
+// light among them or kNoLight), seen by `camera`, with at most `view_budget` depth views.
+// Directional shadows need a perspective camera (an orthographic one draws them unshadowed).
+// Throws engine::Error for settings no map can have (see directional_cascades).
+void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible, std::uint32_t main_light,
+                  const ViewInfo& camera, const ShadowSettings& settings, std::size_t view_budget, ShadowPlan& out);
+
+// World -> (u, v in 0..1, depth) of a depth view: the texture coordinates of its map.
+glm::mat4 world_to_map(const DepthViewRequest& view);
+
+} // namespace engine::render

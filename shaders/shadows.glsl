@@ -1,0 +1,131 @@
+// Shadow sampling, one include for both paths (the deferred light and screen-space shadow passes,
+// the forward base and additive passes), so forward and deferred shadows agree texel for texel.
+// Mirrors engine/render/frame_plan.hpp's ShadowGpu; the planner fills it (shadow_plan.cpp).
+//   directional  the cascade whose slice of the camera's view holds the point, blended into the
+//                next one over the slice's far band, faded out toward the shadow distance
+//   spot         its one perspective map
+//   point        the cube face the direction from the light leans on most, storing distance / range
+// Biases: casters moved in along their normals when drawn (forward.vert); here receivers move
+// toward the light by `bias` texels. Filtering: hard is one comparison tap (bilinear where the
+// depth format filters linearly); soft a tent over 3x3 texels (four taps half a texel off centre)
+// or 5x5 (nine taps a texel apart, weighted 1 2 1 each way).
+#ifndef SHADOWS_GLSL
+#define SHADOWS_GLSL
+
+struct ShadowData {
+    mat4 world_to_map[6];
+    vec4 cascade_far;        // the camera view depth where each cascade ends
+    vec4 cascade_texel;      // world texel per cascade; spot / point: x per unit distance
+    vec4 params;             // x strength, y map kind (0 cascades, 1 spot, 2 point), z first layer, w cascades
+    vec4 filter_params;      // x 1 / map size, y kernel (1, 3, 5), z bias (texels), w blend band
+    vec4 fade;               // x fade start, y fade end (distance from the camera), z 1 / range (point)
+    vec4 position;           // xyz light position
+};
+layout(set = 0, binding = 6, std430) readonly buffer ShadowBlock { ShadowData shadows[]; };
+// The depth arrays, one per map kind (ShadowMapKind), each with its own size.
+layout(set = 0, binding = 7) uniform sampler2DArrayShadow shadow_maps[3];
+// The screen-space shadow texture: one layer per shadowed directional light (LightData::screen_layer).
+layout(set = 0, binding = 8) uniform sampler2DArray screen_shadows;
+
+// Explicit zero gradients: the maps have one level, and the taps run in non-uniform control flow
+// (per cascade, per light), where implicit derivatives are undefined (lavapipe then returns lit).
+// Constant indices: indexing the array with a variable needs shaderSampledImageArrayDynamicIndexing.
+float shadow_tap(uint kind, vec2 uv, float layer, float depth) {
+    vec4 coord = vec4(uv, layer, depth);
+    if (kind == 0u) return textureGrad(shadow_maps[0], coord, vec2(0.0), vec2(0.0));
+    if (kind == 1u) return textureGrad(shadow_maps[1], coord, vec2(0.0), vec2(0.0));
+    return textureGrad(shadow_maps[2], coord, vec2(0.0), vec2(0.0));
+}
+
+// One map's comparison at uv (texel = 1 / map size), filtered by the kernel. Outside the map: lit.
+// The taps run whatever the position and the result is chosen after: lavapipe returned "lit" from
+// comparison taps in lanes that a branch on the position had split (LLVM 15).
+float shadow_filtered(uint kind, vec3 uv_depth, float layer, float texel, float kernel) {
+    vec2 uv = uv_depth.xy;
+    float depth = uv_depth.z;
+    bool outside = uv.x < 0.0 || uv.x > 1.0 || uv.y < 0.0 || uv.y > 1.0 || depth >= 1.0;
+    float shadow;
+    if (kernel < 2.0) {
+        shadow = shadow_tap(kind, uv, layer, depth);
+    } else if (kernel < 4.0) {
+        float h = 0.5 * texel;
+        shadow = 0.25 * (shadow_tap(kind, uv + vec2(-h, -h), layer, depth) + shadow_tap(kind, uv + vec2(h, -h), layer, depth) +
+                         shadow_tap(kind, uv + vec2(-h, h), layer, depth) + shadow_tap(kind, uv + vec2(h, h), layer, depth));
+    } else {
+        float sum = 0.0;
+        for (int y = -1; y <= 1; ++y) {
+            for (int x = -1; x <= 1; ++x) {
+                float weight = (x == 0 ? 2.0 : 1.0) * (y == 0 ? 2.0 : 1.0);
+                sum += weight * shadow_tap(kind, uv + vec2(x, y) * texel, layer, depth);
+            }
+        }
+        shadow = sum / 16.0;
+    }
+    return outside ? 1.0 : shadow;
+}
+
+// Shadows fade to none toward the shadow distance; strength mixes toward lit.
+float shadow_finish(ShadowData s, float shadow, vec3 world_position, vec3 eye) {
+    float fade = clamp((distance(world_position, eye) - s.fade.x) / max(s.fade.y - s.fade.x, 1e-4), 0.0, 1.0);
+    return mix(1.0, mix(shadow, 1.0, fade), s.params.x);
+}
+
+float cascade_shadow(ShadowData s, int cascade, vec3 world_position, vec3 to_light) {
+    vec3 p = world_position + to_light * (s.filter_params.z * s.cascade_texel[cascade]);
+    vec3 uv_depth = (s.world_to_map[cascade] * vec4(p, 1.0)).xyz; // orthographic: w = 1
+    return shadow_filtered(0u, uv_depth, s.params.z + float(cascade), s.filter_params.x, s.filter_params.y);
+}
+
+// A directional light's shadow at a world position (1 = lit), `to_light` its unit direction,
+// `view_depth` the position's depth along the camera's view.
+float directional_shadow(uint index, vec3 world_position, vec3 to_light, float view_depth) {
+    ShadowData s = shadows[index];
+    int count = int(s.params.w);
+    float slice_near = 0.0;
+    for (int c = 0; c < count; ++c) {
+        float slice_far = s.cascade_far[c];
+        if (view_depth >= slice_far) {
+            slice_near = slice_far;
+            continue;
+        }
+        float shadow = cascade_shadow(s, c, world_position, to_light);
+        // The far band blends into the next cascade, so the change of texel size does not show.
+        float band = s.filter_params.w * (slice_far - slice_near);
+        if (c + 1 < count && view_depth > slice_far - band) {
+            float toward_next = (view_depth - (slice_far - band)) / max(band, 1e-4);
+            shadow = mix(shadow, cascade_shadow(s, c + 1, world_position, to_light), toward_next);
+        }
+        float fade = clamp((view_depth - s.fade.x) / max(s.fade.y - s.fade.x, 1e-4), 0.0, 1.0);
+        return mix(1.0, mix(shadow, 1.0, fade), s.params.x);
+    }
+    return 1.0;
+}
+
+// A spot or point light's shadow at a world position (1 = lit), `to_light` the unit direction to it.
+float punctual_shadow(uint index, vec3 world_position, vec3 to_light, vec3 eye) {
+    ShadowData s = shadows[index];
+    float distance_to_light = distance(world_position, s.position.xyz);
+    vec3 p = world_position + to_light * (s.filter_params.z * s.cascade_texel.x * distance_to_light);
+    if (s.params.y < 1.5) { // spot
+        vec4 clip = s.world_to_map[0] * vec4(p, 1.0);
+        if (clip.w <= 0.0) return 1.0;
+        float shadow = shadow_filtered(1u, clip.xyz / clip.w, s.params.z, s.filter_params.x, s.filter_params.y);
+        return shadow_finish(s, shadow, world_position, eye);
+    }
+    // Point: the face the direction leans on most (Vulkan's order +X -X +Y -Y +Z -Z), compared
+    // by distance / range.
+    vec3 d = p - s.position.xyz;
+    vec3 a = abs(d);
+    int face = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0.0 ? 2 : 3) : (d.z >= 0.0 ? 4 : 5);
+    vec4 clip = s.world_to_map[face] * vec4(p, 1.0);
+    vec3 uv_depth = vec3(clip.xy / clip.w, length(d) * s.fade.z);
+    // Taps just past a face's edge stay on it (clamped): the faces' seams show no cracks of light.
+    uv_depth.xy = clamp(uv_depth.xy, vec2(0.0), vec2(1.0));
+    float shadow = shadow_filtered(2u, uv_depth, s.params.z + float(face), s.filter_params.x, s.filter_params.y);
+    return shadow_finish(s, shadow, world_position, eye);
+}
+
+// A directional light's shadow term where the screen-space pass made it for this pixel.
+float screen_shadow(uint layer, ivec2 pixel) { return texelFetch(screen_shadows, ivec3(pixel, int(layer)), 0).r; }
+
+#endif

@@ -1,0 +1,265 @@
+// Shadows on lavapipe with validation on, tested as geometry: a box floats over a ground plane
+// and every ground pixel the camera sees is classified by a ray toward the light (does it hit the
+// box?). Pixels whose whole 5x5 neighbourhood agrees (2 px from any shadow edge) must be dark or
+// lit as the rays say, for a directional, a spot and a point light, in both paths, at 400x400.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include "engine/assets/image_io.hpp"
+#include "engine/geometry/primitives.hpp"
+#include "engine/render/frame_planner.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/light.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
+#include "engine/vulkan/backend.hpp"
+#include "golden_image.hpp"
+#include "headless_runs.hpp"
+
+namespace {
+
+using engine::assets::RgbaImage;
+using engine::render::FramePlan;
+using engine::render::PassId;
+using engine::render::RenderingPath;
+using engine::scene::LightType;
+
+constexpr std::uint32_t kSize = 400;
+
+struct Box {
+    glm::vec3 min, max;
+};
+
+// Where a ray first meets a box (slab test), if it does at t > 0.
+std::optional<float> hit(const Box& box, glm::vec3 origin, glm::vec3 direction) {
+    float near = 0.0f, far = 1e30f;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (std::abs(direction[axis]) < 1e-9f) {
+            if (origin[axis] < box.min[axis] || origin[axis] > box.max[axis]) return std::nullopt;
+            continue;
+        }
+        float t0 = (box.min[axis] - origin[axis]) / direction[axis];
+        float t1 = (box.max[axis] - origin[axis]) / direction[axis];
+        if (t0 > t1) std::swap(t0, t1);
+        near = std::max(near, t0);
+        far = std::min(far, t1);
+        if (near > far) return std::nullopt;
+    }
+    return near > 1e-4f ? std::optional<float>(near) : std::nullopt;
+}
+
+// A 20 x 20 ground (top at y = 0) and a 1.2 unit box floating at `caster`, seen from above.
+struct ShadowWorld {
+    engine::ecs::Registry registry;
+    engine::geometry::MeshLibrary meshes;
+    engine::scene::MaterialTable materials;
+    engine::geometry::MeshHandle cube = meshes.add(engine::geometry::make_cube(1.0f));
+    engine::scene::MaterialHandle matte = materials.add([] {
+        engine::scene::Material m;
+        m.albedo = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+        m.smoothness = 0.0f;
+        return m;
+    }());
+    engine::ecs::Entity camera;
+    engine::ecs::Entity ground_entity, caster_entity;
+    Box caster;
+    LightType light_type = LightType::Directional;
+    glm::vec3 light_position{0.0f}, light_direction{0.0f, -1.0f, 0.0f};
+
+    ShadowWorld(glm::vec3 caster_centre, glm::vec3 eye, glm::vec3 look_at) {
+        camera = registry.create();
+        registry.emplace<engine::scene::Transform>(
+            camera,
+            engine::scene::Transform{eye, glm::quatLookAtRH(glm::normalize(look_at - eye), glm::vec3(0, 0, -1))});
+        engine::scene::Camera c;
+        c.near_plane = 0.3f;
+        c.far_plane = 60.0f;
+        c.fov_y_degrees = 60.0f;
+        registry.emplace<engine::scene::Camera>(camera, c);
+        ground_entity = add_box(glm::vec3(0.0f, -0.1f, 0.0f), glm::vec3(20.0f, 0.2f, 20.0f));
+        caster_entity = add_box(caster_centre, glm::vec3(1.2f));
+        caster = {caster_centre - glm::vec3(0.6f), caster_centre + glm::vec3(0.6f)};
+    }
+    engine::ecs::Entity add_box(glm::vec3 position, glm::vec3 scale) {
+        const engine::ecs::Entity e = registry.create();
+        registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{position, glm::quat(1.0f, 0.0f, 0.0f, 0.0f), scale});
+        const engine::geometry::MeshData& mesh = meshes.get(cube);
+        registry.emplace<engine::scene::MeshRef>(e, engine::scene::MeshRef{cube, {mesh.bounds_min, mesh.bounds_max}});
+        registry.emplace<engine::scene::MaterialRef>(e, engine::scene::MaterialRef{matte});
+        return e;
+    }
+    void add_light(LightType type, glm::vec3 position, glm::vec3 direction, engine::scene::ShadowMode mode) {
+        light_type = type;
+        light_position = position;
+        light_direction = glm::normalize(direction);
+        const engine::ecs::Entity e = registry.create();
+        const glm::vec3 up = std::abs(light_direction.y) > 0.99f ? glm::vec3(0, 0, 1) : glm::vec3(0, 1, 0);
+        registry.emplace<engine::scene::Transform>(
+            e, engine::scene::Transform{position, glm::quatLookAtRH(light_direction, up)});
+        engine::scene::Light light;
+        light.type = type;
+        light.range = 12.0f;
+        light.spot_angle_degrees = 100.0f;
+        light.intensity = type == LightType::Directional ? 1.0f : 6.0f;
+        light.shadows = mode;
+        registry.emplace<engine::scene::Light>(e, light);
+    }
+    FramePlan plan(RenderingPath path, bool hdr,
+                   engine::render::ShadowSwitch shadow_switch = engine::render::ShadowSwitch::Scene) {
+        engine::scene::update_world_transforms(registry);
+        engine::render::PlanRequest request;
+        request.camera = camera;
+        request.aspect = 1.0f;
+        request.view.path = path;
+        request.view.hdr = hdr;
+        request.view.pixel_light_count = 4;
+        engine::render::ShadowSettings& shadows = request.view.shadows;
+        shadows.lights = shadow_switch;
+        shadows.distance = 20.0f;
+        shadows.cascades = 2;
+        shadows.directional_resolution = 2048;
+        shadows.spot_resolution = 1024;
+        shadows.point_resolution = 1024;
+        request.environment.ambient = glm::vec3(0.02f);
+        request.environment.reflection_intensity = 0.0f;
+        return engine::render::plan_frame(registry, materials, meshes, request);
+    }
+    // The world point of the ground seen at pixel (x, y), if the ray meets the ground before 10 units out.
+    std::optional<glm::vec3> ground_at(const FramePlan& plan, std::uint32_t x, std::uint32_t y) const {
+        const glm::vec2 ndc((float(x) + 0.5f) / kSize * 2.0f - 1.0f, (float(y) + 0.5f) / kSize * 2.0f - 1.0f);
+        const glm::mat4& inverse = plan.camera().constants.inverse_view_projection;
+        const glm::vec4 a = inverse * glm::vec4(ndc, 0.0f, 1.0f);
+        const glm::vec4 b = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+        const glm::vec3 origin = glm::vec3(a) / a.w;
+        const glm::vec3 direction = glm::normalize(glm::vec3(b) / b.w - origin);
+        if (direction.y >= -1e-4f) return std::nullopt;
+        if (hit(caster, origin, direction)) return std::nullopt; // the box itself
+        const glm::vec3 ground = origin + direction * (-origin.y / direction.y);
+        if (std::abs(ground.x) > 9.0f || std::abs(ground.z) > 9.0f) return std::nullopt;
+        return ground;
+    }
+    // 0 lit, 1 shadowed, 2 not ground (or out of the light's reach).
+    int classify(const FramePlan& plan, std::uint32_t x, std::uint32_t y) const {
+        const std::optional<glm::vec3> ground = ground_at(plan, x, y);
+        if (!ground) return 2;
+        glm::vec3 to_light = -light_direction;
+        if (light_type != LightType::Directional) {
+            to_light = light_position - *ground;
+            const float distance = glm::length(to_light);
+            if (distance > 10.0f) return 2;
+            to_light /= distance;
+            if (light_type == LightType::Spot && glm::dot(-to_light, light_direction) < std::cos(glm::radians(40.0f))) {
+                return 2; // near the cone's edge or outside it
+            }
+        }
+        return hit(caster, *ground + to_light * 1e-3f, to_light) ? 1 : 0;
+    }
+};
+
+int brightness(const RgbaImage& image, std::uint32_t x, std::uint32_t y) {
+    const std::size_t i = (std::size_t(y) * image.width + x) * 4;
+    return std::max({image.pixels[i], image.pixels[i + 1], image.pixels[i + 2]});
+}
+
+struct Verdict {
+    std::size_t shadowed = 0, lit = 0, wrong = 0;
+};
+
+// Pixels 2 px or more from any class change must look like their class, judged against the same
+// frame without shadows: shadowed ones at most half as bright (only the faint ambient is left), lit
+// ones as bright within 3 levels (no acne, no light lost under the box's edges).
+Verdict check_shadow_geometry(const ShadowWorld& world, const FramePlan& plan, const RgbaImage& image,
+                              const RgbaImage& unshadowed, const std::string& name) {
+    std::vector<int> cls(std::size_t(kSize) * kSize);
+    for (std::uint32_t y = 0; y < kSize; ++y) {
+        for (std::uint32_t x = 0; x < kSize; ++x) cls[y * kSize + x] = world.classify(plan, x, y);
+    }
+    Verdict verdict;
+    RgbaImage marks = image;
+    for (std::uint32_t y = 2; y + 2 < kSize; ++y) {
+        for (std::uint32_t x = 2; x + 2 < kSize; ++x) {
+            const int c = cls[y * kSize + x];
+            if (c == 2) continue;
+            bool uniform = true;
+            for (int dy = -2; dy <= 2 && uniform; ++dy) {
+                for (int dx = -2; dx <= 2 && uniform; ++dx) uniform = cls[(y + dy) * kSize + (x + dx)] == c;
+            }
+            const int without = brightness(unshadowed, x, y);
+            if (!uniform || without < 80) continue; // too dim to tell light from shadow
+            const int b = brightness(image, x, y);
+            const bool right = c == 1 ? b * 2 < without : b + 3 >= without;
+            (c == 1 ? verdict.shadowed : verdict.lit) += 1;
+            if (!right) {
+                ++verdict.wrong;
+                const std::size_t i = (std::size_t(y) * kSize + x) * 4;
+                marks.pixels[i] = 255;
+                marks.pixels[i + 1] = 0;
+                marks.pixels[i + 2] = 255;
+            }
+        }
+    }
+    engine::assets::write_png(engine::testing::output_path(name + ".png"), image);
+    if (verdict.wrong > 0) engine::assets::write_png(engine::testing::output_path(name + "_wrong.png"), marks);
+    std::printf("%s: %zu shadowed, %zu lit pixels checked, %zu wrong\n", name.c_str(), verdict.shadowed, verdict.lit,
+                verdict.wrong);
+    return verdict;
+}
+
+RgbaImage render(engine::vulkan::Backend& backend, const FramePlan& plan) {
+    backend.render(plan, {.capture = true});
+    return backend.captured();
+}
+
+struct LightCase {
+    const char* name;
+    LightType type;
+    glm::vec3 position, direction;
+};
+
+const LightCase kLights[] = {
+    {"directional", LightType::Directional, glm::vec3(0.0f), glm::vec3(0.5f, -1.0f, 0.3f)},
+    {"spot", LightType::Spot, glm::vec3(-1.0f, 5.0f, 0.5f), glm::vec3(0.2f, -1.0f, -0.1f)},
+    {"point", LightType::Point, glm::vec3(-0.8f, 4.0f, 0.4f), glm::vec3(0.0f, -1.0f, 0.0f)},
+};
+
+class ShadowGeometry : public ::testing::TestWithParam<std::tuple<int, RenderingPath>> {};
+
+TEST_P(ShadowGeometry, ACastersShadowLandsWhereRaysPastItsEdgesMeetTheGround) {
+    const LightCase& light = kLights[std::get<0>(GetParam())];
+    const RenderingPath path = std::get<1>(GetParam());
+    ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+    world.add_light(light.type, light.position, light.direction, engine::scene::ShadowMode::Hard);
+    const FramePlan plan = world.plan(path, true);
+    ASSERT_EQ(plan.stats.shadowed_lights, 1u);
+    engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage image = render(backend, plan);
+    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
+    const Verdict verdict =
+        check_shadow_geometry(world, plan, image, unshadowed,
+                              std::string("shadow_geometry_") + light.name + "_" + std::string(path_name(path)));
+    EXPECT_GT(verdict.shadowed, 1000u) << "the shadow should cover a good patch of ground";
+    EXPECT_GT(verdict.lit, 10000u);
+    EXPECT_EQ(verdict.wrong, 0u);
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry,
+                         ::testing::Combine(::testing::Values(0, 1, 2),
+                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred)),
+                         [](const auto& info) {
+                             return std::string(kLights[std::get<0>(info.param)].name) + "_" +
+                                    std::string(path_name(std::get<1>(info.param)));
+                         });
+
+} // namespace
