@@ -247,6 +247,10 @@ private:
         return in_.meshes.all()[mesh];
     }
 
+    bool receives_shadows(std::uint32_t renderable) const {
+        return (in_.renderables.shadows[renderable] & kReceivesShadows) != 0;
+    }
+
     bool lit_by_several(std::uint32_t renderable) const {
         return !in_.lights_affecting.empty() && in_.lights_affecting[renderable] > 1;
     }
@@ -256,6 +260,10 @@ private:
         const bool single = open_.kind == OpenKind::Single;
         if (lit_by_several(renderable) || (single && lit_by_several(open_.renderable))) {
             return BreakReason::MultipleLights;
+        }
+        // The batch is one object to the shaders, which read the receive switch from it.
+        if (receives_shadows(renderable) != receives_shadows(open_.renderable)) {
+            return BreakReason::DifferentReceiveShadows;
         }
         const std::uint8_t attributes = attributes_of(key.material);
         const geometry::MeshData& mesh = mesh_of(renderable);
@@ -287,7 +295,8 @@ private:
         // The batch's one instance becomes an identity object of its own: the renderable's
         // object stays as it is for the other passes that draw it.
         out_.instances[draw.first_instance] = static_cast<std::uint32_t>(out_.objects.size());
-        write_object_gpu(&out_.objects.emplace_back(), glm::mat4(1.0f), open_.key.material);
+        const std::uint32_t receive_bit = receives_shadows(open_.renderable) ? 0u : kObjectReceivesNoShadows;
+        write_object_gpu(&out_.objects.emplace_back(), glm::mat4(1.0f), open_.key.material | receive_bit);
         append_to_batch(mesh, open_.renderable);
     }
 

@@ -66,6 +66,8 @@ std::string_view break_reason_name(BreakReason reason) {
             return "batching is turned off";
         case BreakReason::DifferentVolume:
             return "a different light volume kind or stencil use";
+        case BreakReason::DifferentReceiveShadows:
+            return "objects have different \"Receive Shadows\" settings";
     }
     return "unknown";
 }

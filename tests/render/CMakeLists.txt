@@ -12,7 +12,8 @@ add_executable(render_frontend_tests
   extract_test.cpp
   depth_views_test.cpp
   shadow_cascades_test.cpp
-  shadow_views_test.cpp)
+  shadow_views_test.cpp
+  shadow_plan_test.cpp)
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 

@@ -44,23 +44,26 @@ struct PlannerWorld {
         return e;
     }
     ecs::Entity add_object(glm::vec3 position) { return add_object(position, standard); }
-    ecs::Entity add_light(scene::LightType type, glm::vec3 position, float range = 5.0f) {
+    ecs::Entity add_light(scene::LightType type, glm::vec3 position, float range = 5.0f,
+                          scene::ShadowMode shadows = scene::ShadowMode::None) {
         const ecs::Entity e = registry.create();
         registry.emplace<scene::Transform>(
             e, scene::Transform{position, glm::angleAxis(glm::radians(-90.0f), glm::vec3(1, 0, 0))});
         scene::Light light;
         light.type = type;
         light.range = range;
+        light.shadows = shadows;
         registry.emplace<scene::Light>(e, light);
         return e;
     }
     FramePlan plan(RenderingPath path, bool hdr = false, BatchingSettings batching = {},
-                   std::vector<DepthViewRequest> depth_views = {}) {
+                   std::vector<DepthViewRequest> depth_views = {}, ShadowSettings shadows = {}) {
         scene::update_world_transforms(registry);
         PlanRequest request;
         request.camera = camera;
         request.view.path = path;
         request.view.hdr = hdr;
+        request.view.shadows = shadows;
         request.batching = batching;
         request.depth_views = std::move(depth_views);
         return plan_frame(registry, materials, meshes, request);

@@ -73,6 +73,7 @@ struct ShadowWorld {
     Box caster;
     LightType light_type = LightType::Directional;
     glm::vec3 light_position{0.0f}, light_direction{0.0f, -1.0f, 0.0f};
+    bool instancing = true; // off: Unity's dynamic batching merges the ground and the box
 
     ShadowWorld(glm::vec3 caster_centre, glm::vec3 eye, glm::vec3 look_at) {
         camera = registry.create();
@@ -122,6 +123,7 @@ struct ShadowWorld {
         request.view.path = path;
         request.view.hdr = hdr;
         request.view.pixel_light_count = 4;
+        request.batching.instancing = instancing;
         engine::render::ShadowSettings& shadows = request.view.shadows;
         shadows.lights = shadow_switch;
         shadows.distance = 20.0f;
@@ -259,6 +261,87 @@ INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry,
                                             ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred)),
                          [](const auto& info) {
                              return std::string(kLights[std::get<0>(info.param)].name) + "_" +
+                                    std::string(path_name(std::get<1>(info.param)));
+                         });
+
+// The camera looks down at ground beside the box, which stands outside its view: its shadow must
+// still fall on the visible ground (a depth view culls casters by its own volume, not the camera's).
+class ShadowsFromOutsideTheView : public ::testing::TestWithParam<RenderingPath> {};
+
+TEST_P(ShadowsFromOutsideTheView, ACasterTheCameraCannotSeeStillShadesTheGroundItSees) {
+    const RenderingPath path = GetParam();
+    ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(2.0f, 2.5f, 0.6f), glm::vec3(2.0f, 0.0f, 0.59f));
+    world.add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(0.5f, -1.0f, 0.3f),
+                    engine::scene::ShadowMode::Hard);
+    const FramePlan plan = world.plan(path, true);
+    ASSERT_EQ(plan.view_masks.size(), 2u);
+    const std::size_t box = plan.objects[0].model_rows[1].w > 1.0f ? 0 : 1; // the one floating at y = 1.5
+    EXPECT_EQ(plan.view_masks[box] & 1u, 0u) << "the box is outside the camera's frustum";
+    EXPECT_NE(plan.view_masks[box] >> 1, 0u) << "and inside a cascade's";
+    engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage image = render(backend, plan);
+    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
+    const Verdict verdict =
+        check_shadow_geometry(world, plan, image, unshadowed, "shadow_from_outside_" + std::string(path_name(path)));
+    EXPECT_GT(verdict.shadowed, 1000u);
+    EXPECT_EQ(verdict.wrong, 0u);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, ShadowsFromOutsideTheView,
+                         ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred),
+                         [](const auto& info) { return std::string(path_name(info.param)); });
+
+// A ground that receives no shadows, or a box that casts none: the ground looks as without shadows.
+// With instancing off, as Unity batches: the two boxes would be one dynamic batch, but not when one
+// receives shadows and the other does not.
+struct SwitchCase {
+    const char* name;
+    bool ground_receives, box_casts;
+};
+
+class ShadowSwitches : public ::testing::TestWithParam<std::tuple<SwitchCase, RenderingPath>> {};
+
+TEST_P(ShadowSwitches, TheGroundLooksAsWithoutShadows) {
+    const auto [c, path] = GetParam();
+    ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+    world.registry.get<engine::scene::MeshRef>(world.ground_entity).receive_shadows = c.ground_receives;
+    world.registry.get<engine::scene::MeshRef>(world.caster_entity).cast_shadows = c.box_casts;
+    world.instancing = false;
+    world.add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(0.5f, -1.0f, 0.3f),
+                    engine::scene::ShadowMode::Hard);
+    const FramePlan plan = world.plan(path, true);
+    const PassId scene_pass = path == RenderingPath::Deferred ? PassId::GBuffer : PassId::ForwardBase;
+    const std::size_t draws = plan.find_pass(scene_pass)->draws.size();
+    EXPECT_EQ(draws, c.ground_receives ? 1u : 2u) << "one dynamic batch unless the receive switches differ";
+    engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage image = render(backend, plan);
+    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
+    std::size_t where_shadow_would_be = 0, differ = 0;
+    for (std::uint32_t y = 0; y < kSize; ++y) {
+        for (std::uint32_t x = 0; x < kSize; ++x) {
+            const int cls = world.classify(plan, x, y);
+            if (cls == 2) continue; // the box itself may shadow its own faces
+            where_shadow_would_be += cls == 1;
+            differ += std::abs(brightness(image, x, y) - brightness(unshadowed, x, y)) > 3;
+        }
+    }
+    engine::assets::write_png(engine::testing::output_path(std::string("shadow_switch_") + c.name + "_" +
+                                                           std::string(path_name(path)) + ".png"),
+                              image);
+    EXPECT_GT(where_shadow_would_be, 1000u);
+    EXPECT_EQ(differ, 0u);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Switches, ShadowSwitches,
+                         ::testing::Combine(::testing::Values(SwitchCase{"ground_receives_none", false, true},
+                                                              SwitchCase{"box_casts_none", true, false}),
+                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred)),
+                         [](const auto& info) {
+                             return std::string(std::get<0>(info.param).name) + "_" +
                                     std::string(path_name(std::get<1>(info.param)));
                          });
 

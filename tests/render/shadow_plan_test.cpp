@@ -1,0 +1,174 @@
+// Which lights cast shadows and what the planner makes of them, without a device: the switch and
+// the tier's quality, each light kind's views and maps, the view budget, the passes shadows add
+// (screen-space shadows, the camera's depth pass) and the lights drawn one a batch.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "engine/render/shadow_plan.hpp"
+#include "planner_world.hpp"
+
+namespace engine::render {
+namespace {
+
+using scene::LightType;
+using scene::ShadowMode;
+
+std::size_t draws_in(const FramePlan& plan, PassId id) {
+    std::size_t n = 0;
+    for (const PassPlan& pass : plan.passes) n += pass.id == id ? pass.draws.size() : 0;
+    return n;
+}
+
+TEST(ShadowPlan, TheSwitchAndTheQualityDecideEachLightsShadows) {
+    ShadowSettings settings;
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::Soft, settings), ShadowMode::Soft);
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::None, settings), ShadowMode::None);
+    settings.lights = ShadowSwitch::On;
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::None, settings), ShadowMode::Soft);
+    settings.quality = ShadowQuality::HardOnly;
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::None, settings), ShadowMode::Hard);
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::Hard, settings), ShadowMode::Hard);
+    settings.quality = ShadowQuality::Disable;
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::Soft, settings), ShadowMode::None);
+    settings = {};
+    settings.lights = ShadowSwitch::Off;
+    EXPECT_EQ(effective_shadow_mode(ShadowMode::Hard, settings), ShadowMode::None);
+    EXPECT_EQ(shadow_switch_from_name("on"), ShadowSwitch::On);
+    EXPECT_EQ(shadow_switch_from_name("sometimes"), std::nullopt);
+}
+
+TEST(ShadowPlan, EachLightKindGetsItsViewsAndItsLayersOfItsKindsMap) {
+    PlannerWorld world;
+    world.add_object(glm::vec3(0.0f));
+    world.add_light(LightType::Directional, glm::vec3(0.0f), 5.0f, ShadowMode::Soft);
+    world.add_light(LightType::Spot, glm::vec3(0.0f, 3.0f, 0.0f), 8.0f, ShadowMode::Hard);
+    world.add_light(LightType::Point, glm::vec3(1.0f, 1.0f, 1.0f), 6.0f, ShadowMode::Hard);
+    world.add_light(LightType::Point, glm::vec3(-1.0f, 1.0f, 1.0f), 6.0f, ShadowMode::None);
+    ShadowSettings settings;
+    settings.cascades = 2;
+    const FramePlan plan = world.plan(RenderingPath::Deferred, false, {}, {}, settings);
+    ASSERT_EQ(plan.shadows.size(), 3u);
+    EXPECT_EQ(plan.stats.shadowed_lights, 3u);
+    EXPECT_EQ(plan.views.size(), 1u + 2u + 1u + 6u);
+    EXPECT_EQ(plan.shadow_map_layers, (std::array<std::uint32_t, 3>{2, 1, 6}));
+    EXPECT_EQ(plan.shadow_map_size, (std::array<std::uint32_t, 3>{2048, 1024, 512}));
+    std::size_t distance_views = 0;
+    for (std::size_t v = 1; v < plan.views.size(); ++v) {
+        const ViewPlan& view = plan.views[v];
+        EXPECT_EQ(view.kind, ViewKind::Depth);
+        EXPECT_GE(view.map, kShadowMapIds);
+        const auto kind = static_cast<ShadowMapKind>(view.map - kShadowMapIds);
+        EXPECT_EQ(view.orthographic, kind == ShadowMapKind::Cascades) << v;
+        EXPECT_EQ(view.stores_distance, kind == ShadowMapKind::Point) << v;
+        EXPECT_GT(view.constants.depth_params.x, 0.0f) << "casters move in by the normal bias";
+        distance_views += view.stores_distance;
+    }
+    EXPECT_EQ(distance_views, 6u);
+    // Lights name their shadows; the directional one has the one screen-space layer.
+    std::size_t shadowed = 0, screen = 0;
+    for (const LightGpu& light : plan.lights) {
+        shadowed += light.shadow != kNoShadow;
+        screen += light.screen_layer != kNoShadow;
+        if (light.color_type.w == 0.0f) EXPECT_EQ(light.screen_layer, 0u);
+    }
+    EXPECT_EQ(shadowed, 3u);
+    EXPECT_EQ(screen, 1u);
+    EXPECT_EQ(plan.constants.main_light_shadow.x, 1.0f) << "the main light reads screen layer 0";
+    // Soft: the tier's tent; hard: one tap.
+    const auto soft =
+        std::count_if(plan.shadows.begin(), plan.shadows.end(), [](const ShadowGpu& s) { return s.filter.y == 5.0f; });
+    EXPECT_EQ(soft, 1);
+}
+
+TEST(ShadowPlan, LightsThatDoNotFitTheViewsAreDrawnWithoutShadowsAndCounted) {
+    PlannerWorld world;
+    world.add_object(glm::vec3(0.0f));
+    for (int i = 0; i < 6; ++i)
+        world.add_light(LightType::Point, glm::vec3(float(i) - 2.5f, 0.0f, 1.0f), 4.0f, ShadowMode::Hard);
+    const FramePlan plan = world.plan(RenderingPath::Deferred);
+    EXPECT_EQ(plan.stats.shadowed_lights, 5u) << "5 x 6 faces fill the 31 depth views";
+    EXPECT_EQ(plan.stats.shadows_dropped, 1u);
+    EXPECT_EQ(plan.views.size(), 31u);
+}
+
+TEST(ShadowPlan, ShadowedLightsAreBatchesOfTheirOwnUnshadowedOnesStillShareOne) {
+    PlannerWorld world;
+    world.add_object(glm::vec3(0.0f));
+    world.add_light(LightType::Point, glm::vec3(0.5f, 0.0f, 1.0f), 3.0f, ShadowMode::Hard);
+    world.add_light(LightType::Point, glm::vec3(-0.5f, 0.0f, 1.0f), 3.0f, ShadowMode::Hard);
+    world.add_light(LightType::Point, glm::vec3(0.0f, 0.5f, 1.0f), 3.0f);
+    world.add_light(LightType::Point, glm::vec3(0.0f, -0.5f, 1.0f), 3.0f);
+    const FramePlan plan = world.plan(RenderingPath::Deferred);
+    std::size_t shadowed = 0, shared = 0;
+    for (const PassPlan& pass : plan.passes) {
+        if (pass.id != PassId::Lights) continue;
+        for (const DrawCommand& draw : pass.draws) {
+            if (draw.shadowed) {
+                ++shadowed;
+                EXPECT_EQ(draw.instance_count, 1u);
+                const std::uint32_t light = plan.objects[plan.instances[draw.first_instance]].material;
+                EXPECT_NE(plan.lights[light].shadow, kNoShadow);
+            } else {
+                shared += draw.instance_count;
+            }
+        }
+    }
+    EXPECT_EQ(shadowed, 2u);
+    EXPECT_EQ(shared, 2u);
+}
+
+// Screen-space shadows read the camera's depth, which needs every opaque object in it: the forward
+// path draws a depth pre-pass of its opaque and cutout objects, the deferred path a depth pass of
+// its forward-only opaque objects right after the G-buffer, their forward draws exactly.
+TEST(ShadowPlan, ADirectionalShadowAddsTheDepthItsScreenSpacePassReads) {
+    PlannerWorld world;
+    scene::Material forward_only;
+    forward_only.supports_deferred = false;
+    const scene::MaterialHandle forward_material = world.materials.add(forward_only);
+    scene::Material fade;
+    fade.mode = scene::RenderingMode::Fade;
+    const scene::MaterialHandle fade_material = world.materials.add(fade);
+    world.add_object(glm::vec3(-2.0f, 0.0f, 0.0f));
+    world.add_object(glm::vec3(0.0f), forward_material);
+    world.add_object(glm::vec3(2.0f, 0.0f, 0.0f), fade_material);
+    world.add_light(LightType::Directional, glm::vec3(0.0f), 5.0f, ShadowMode::Soft);
+
+    const FramePlan deferred = world.plan(RenderingPath::Deferred);
+    ASSERT_GE(deferred.passes.size(), 3u);
+    const auto gbuffer = std::find_if(deferred.passes.begin(), deferred.passes.end(),
+                                      [](const PassPlan& p) { return p.id == PassId::GBuffer; });
+    ASSERT_NE(gbuffer, deferred.passes.end());
+    ASSERT_EQ((gbuffer + 1)->id, PassId::Depth);
+    EXPECT_EQ((gbuffer + 2)->id, PassId::ScreenShadows);
+    const PassPlan* forward_opaque = deferred.find_pass(PassId::ForwardOpaque);
+    ASSERT_NE(forward_opaque, nullptr);
+    ASSERT_EQ((gbuffer + 1)->draws.size(), 1u);
+    EXPECT_EQ((gbuffer + 1)->draws[0].first_instance, forward_opaque->draws[0].first_instance);
+    EXPECT_EQ((gbuffer + 1)->draws[0].material, forward_material.id);
+
+    const FramePlan forward = world.plan(RenderingPath::Forward);
+    const PassPlan* depth = forward.find_pass(PassId::Depth);
+    ASSERT_NE(depth, nullptr);
+    std::size_t objects = 0;
+    for (const DrawCommand& draw : depth->draws) objects += draw.batched_objects;
+    EXPECT_EQ(objects, 2u) << "the opaque objects, not the fade one";
+    EXPECT_EQ(draws_in(forward, PassId::ScreenShadows), 1u);
+    const auto order = [&](PassId id) {
+        return std::find_if(forward.passes.begin(), forward.passes.end(),
+                            [&](const PassPlan& p) { return p.id == id; }) -
+               forward.passes.begin();
+    };
+    EXPECT_LT(order(PassId::Depth), order(PassId::ScreenShadows));
+    EXPECT_LT(order(PassId::ScreenShadows), order(PassId::ForwardBase));
+
+    // Without a shadowed directional light neither pass exists.
+    ShadowSettings off;
+    off.lights = ShadowSwitch::Off;
+    const FramePlan unshadowed = world.plan(RenderingPath::Forward, false, {}, {}, off);
+    EXPECT_EQ(unshadowed.find_pass(PassId::Depth), nullptr);
+    EXPECT_EQ(unshadowed.find_pass(PassId::ScreenShadows), nullptr);
+}
+
+} // namespace
+} // namespace engine::render
