@@ -56,6 +56,24 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["device"] = context.device;
     report["passes"] = passes;
     report["drawCalls"] = {{"total", plan.draw_call_count()}, {"byPass", by_pass}};
+    // The shadows pass split per light and cascade (or spot map, or cube face): one entry per
+    // depth view, in execution order.
+    nlohmann::json shadow_passes = nlohmann::json::array();
+    for (const engine::render::PassPlan& pass : plan.passes) {
+        if (pass.id != engine::render::PassId::Shadows) continue;
+        const engine::render::ViewPlan& view = plan.views.at(pass.view);
+        nlohmann::json entry = {{"view", pass.view}, {"draws", pass.draws.size()}, {"mapSize", view.size}};
+        if (view.light != engine::render::kNoLight && view.light < plan.lights.size()) {
+            const engine::render::LightGpu& light = plan.lights[view.light];
+            const engine::render::ShadowGpu& shadow = plan.shadows.at(light.shadow);
+            const auto index = static_cast<int>(view.layer) - static_cast<int>(shadow.params.z);
+            static constexpr const char* kKinds[] = {"cascade", "spot", "cubeFace"};
+            entry["light"] = view.light;
+            entry[kKinds[static_cast<int>(shadow.params.y)]] = index;
+        }
+        shadow_passes.push_back(std::move(entry));
+    }
+    report["drawCalls"]["shadowPasses"] = std::move(shadow_passes);
     report["msaaSamples"] = plan.msaa_samples;
     report["instancing"] = context.instancing;
     report["view"] = context.view;
@@ -77,7 +95,10 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
           {"directional", s.directional_lights},
           {"point", s.point_lights},
           {"spot", s.spot_lights},
-          {"volumeBatches", s.light_volume_batches}}},
+          {"volumeBatches", s.light_volume_batches},
+          {"shadowed", s.shadowed_lights},
+          {"shadowsDropped", s.shadows_dropped}}},
+        {"views", s.views},
         {"reflectionProbes", s.visible_probes},
         {"batches", s.batches},
         {"batchedObjects", s.batched_objects},
@@ -93,6 +114,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
             const FrameEvent e = describe_draw(pass, draw);
             events.push_back(
                 {{"pass", std::string(e.pass)},
+                 {"view", pass.view},
                  {"mesh", std::string(e.mesh)},
                  {"meshId", e.mesh_id},
                  {"material", e.material},

@@ -247,8 +247,10 @@ private:
         return in_.meshes.all()[mesh];
     }
 
+    // A RenderableSoa made without the shadows column (tests build them by hand) receives everywhere.
     bool receives_shadows(std::uint32_t renderable) const {
-        return (in_.renderables.shadows[renderable] & kReceivesShadows) != 0;
+        const std::vector<std::uint8_t>& shadows = in_.renderables.shadows;
+        return renderable >= shadows.size() || (shadows[renderable] & kReceivesShadows) != 0;
     }
 
     bool lit_by_several(std::uint32_t renderable) const {

@@ -242,6 +242,9 @@ struct ViewPlan {
     std::uint32_t layer = 0;      // depth views: the array layer (or cube face) it draws into
     std::uint32_t map = 0;        // depth views: which depth map; views of one map share its image, a layer each
     bool stores_distance = false; // depth views: writes distance / range (point light faces), not depth
+    // Shadow views: the light (FramePlan::lights index) whose cascade, map or cube face this is;
+    // kNoLight for the camera and for PlanRequest::depth_views.
+    std::uint32_t light = 0xFFFFFFFFu;
 };
 
 struct DrawCommand {

@@ -430,6 +430,11 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         out.view_masks.resize(renderables.size());
     }
 
+    // Each shadow view names its light's slot (the request's own depth views name none).
+    const std::size_t first_shadow_view = 1 + request.depth_views.size();
+    for (std::size_t v = 0; v < shadows_.views.size(); ++v) {
+        out.views[first_shadow_view + v].light = light_slot_[shadows_.view_light[v]];
+    }
     ViewPlan& camera = out.views.front(); // the depth views after it are filled already
     camera.kind = ViewKind::Camera;
     camera.constants.view = view.view;
@@ -444,6 +449,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     camera.layer = 0;
     camera.map = 0;
     camera.stores_distance = false;
+    camera.light = kNoLight;
     camera.constants.depth_params = glm::vec4(0.0f);
 
     FrameConstants& c = out.constants;

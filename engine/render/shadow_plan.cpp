@@ -66,6 +66,7 @@ glm::mat4 world_to_map(const DepthViewRequest& view) {
 void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible, std::uint32_t main_light,
                   const ViewInfo& camera, const ShadowSettings& settings, std::size_t view_budget, ShadowPlan& out) {
     out.views.clear();
+    out.view_light.clear();
     out.shadows.clear();
     out.light_shadow.assign(lights.size(), kNoShadow);
     out.screen_layer.assign(lights.size(), kNoShadow);
@@ -178,6 +179,7 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
                 }
             }
             out.map_layers[kind] += static_cast<std::uint32_t>(out.views.size() - first_view);
+            out.view_light.resize(out.views.size(), light);
             out.light_shadow[light] = static_cast<std::uint32_t>(out.shadows.size());
             out.shadows.push_back(gpu);
         }
