@@ -356,6 +356,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.vertices = last_result.vertices;
     context.set_pass_calls = last_result.pipeline_binds;
     context.render_target_bytes = last_result.render_target_bytes;
+    context.drawn_depth_views = last_result.drawn_depth_views;
     run.report = make_frame_report(plan, context);
     if (want_image) run.image = backend.captured();
 

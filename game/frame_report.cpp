@@ -56,13 +56,21 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["device"] = context.device;
     report["passes"] = passes;
     report["drawCalls"] = {{"total", plan.draw_call_count()}, {"byPass", by_pass}};
-    // The shadows pass split per light and cascade (or spot map, or cube face): one entry per
-    // depth view, in execution order.
+    // The shadow maps per light and cascade (or spot map, or cube face): one entry per depth view,
+    // with its draws, why it was (or was not) drawn this frame and whether the backend drew it.
     nlohmann::json shadow_passes = nlohmann::json::array();
-    for (const engine::render::PassPlan& pass : plan.passes) {
-        if (pass.id != engine::render::PassId::Shadows) continue;
-        const engine::render::ViewPlan& view = plan.views.at(pass.view);
-        nlohmann::json entry = {{"view", pass.view}, {"draws", pass.draws.size()}, {"mapSize", view.size}};
+    for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
+        const engine::render::ViewPlan& view = plan.views[v];
+        const auto pass = std::find_if(plan.passes.begin(), plan.passes.end(),
+                                       [&](const engine::render::PassPlan& p) { return p.view == v; });
+        const std::size_t draws = pass == plan.passes.end() ? 0 : pass->draws.size();
+        const bool drawn = std::find(context.drawn_depth_views.begin(), context.drawn_depth_views.end(), v) !=
+                           context.drawn_depth_views.end();
+        nlohmann::json entry = {{"view", v},
+                                {"draws", draws},
+                                {"mapSize", view.size},
+                                {"update", std::string(engine::render::map_update_name(view.update))},
+                                {"drawn", drawn}};
         if (view.light != engine::render::kNoLight && view.light < plan.lights.size()) {
             const engine::render::LightGpu& light = plan.lights[view.light];
             const engine::render::ShadowGpu& shadow = plan.shadows.at(light.shadow);

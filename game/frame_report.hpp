@@ -36,6 +36,7 @@ struct ReportContext {
     std::uint64_t vertices = 0;
     std::uint32_t set_pass_calls = 0; // pipeline binds
     std::uint64_t render_target_bytes = 0;
+    std::vector<std::uint32_t> drawn_depth_views;     // the depth views whose maps the backend drew
     nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
 };
 

@@ -13,8 +13,8 @@
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
 // for the light-overdraw view.
 layout(constant_id = 0) const uint OUTPUT = 0u;
-// The batch's one light casts shadows: directional lights read the screen-space shadow texture,
-// spot and point lights sample their maps. Unshadowed batches are built without any of it.
+// The batch's one light (draw.light_index) casts shadows: directional lights read the screen-space
+// shadow texture, spot and point lights sample their maps. Unshadowed batches are built without it.
 layout(constant_id = 1) const bool SHADOWED = false;
 
 layout(location = 0) out vec4 out_color;
@@ -31,10 +31,13 @@ void main() {
     vec3 radiance;
     punctual_light(light_position_range, light_direction_spot, light_color_type, world_position, to_light, radiance);
     vec3 to_view = normalize(view.eye_position.xyz - world_position);
+    // A shadowed light is a batch of its own, its index the draw's push constant: its shadow reads
+    // are the same for every fragment.
     if (SHADOWED && texelFetch(gbuffer_normal, pixel, 0).a > 0.5) { // RT2's alpha: receives shadows
-        radiance *= light_color_type.w < 0.5 ? screen_shadow(light_shadow_ids.y, pixel)
-                                              : punctual_shadow(light_shadow_ids.x, world_position, to_light,
-                                                                view.eye_position.xyz);
+        LightData light = lights[draw.light_index];
+        radiance *= light.color_type.w < 0.5
+                        ? screen_shadow(light.screen_layer, pixel)
+                        : punctual_shadow(light.shadow, world_position, to_light, view.eye_position.xyz);
     }
     vec3 color = brdf_direct(s, to_view, to_light, radiance);
     out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);

@@ -18,15 +18,12 @@ layout(location = 1) flat LIGHT_VARYING vec4 light_direction_spot;
 layout(location = 2) flat LIGHT_VARYING vec4 light_color_type;
 // World-space vector from the camera to the volume's surface (or the far plane) at this fragment.
 layout(location = 3) LIGHT_VARYING vec3 view_ray;
-// x: the light's shadow (shadows.glsl), y: its screen-space shadow layer (directional).
-layout(location = 4) flat LIGHT_VARYING uvec2 light_shadow_ids;
 
 #ifndef DEFERRED_LIGHT_FRAGMENT
 void write_light_varyings(LightData light, vec3 ray) {
     light_position_range = light.position_range;
     light_direction_spot = light.direction_spot;
     light_color_type = light.color_type;
-    light_shadow_ids = uvec2(light.shadow, light.screen_layer);
     view_ray = ray;
 }
 #endif

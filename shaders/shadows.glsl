@@ -64,65 +64,73 @@ float shadow_filtered(uint kind, vec3 uv_depth, float layer, float texel, float 
     return outside ? 1.0 : shadow;
 }
 
-// Shadows fade to none toward the shadow distance; strength mixes toward lit.
-float shadow_finish(ShadowData s, float shadow, vec3 world_position, vec3 eye) {
-    float fade = clamp((distance(world_position, eye) - s.fade.x) / max(s.fade.y - s.fade.x, 1e-4), 0.0, 1.0);
-    return mix(1.0, mix(shadow, 1.0, fade), s.params.x);
+// Each field is read where it is needed, not the whole ShadowData copied: on a CPU rasteriser a
+// buffer read per fragment is a gather per lane, and the six matrices are most of the struct.
+
+// Shadows fade to none toward the shadow distance (`distance_from_camera` along the fade's axis);
+// strength mixes toward lit.
+float shadow_finish(uint index, float shadow, float distance_from_camera) {
+    vec4 fade = shadows[index].fade;
+    float faded = clamp((distance_from_camera - fade.x) / max(fade.y - fade.x, 1e-4), 0.0, 1.0);
+    return mix(1.0, mix(shadow, 1.0, faded), shadows[index].params.x);
 }
 
-float cascade_shadow(ShadowData s, int cascade, vec3 world_position, vec3 to_light) {
-    vec3 p = world_position + to_light * (s.filter_params.z * s.cascade_texel[cascade]);
-    vec3 uv_depth = (s.world_to_map[cascade] * vec4(p, 1.0)).xyz; // orthographic: w = 1
-    return shadow_filtered(0u, uv_depth, s.params.z + float(cascade), s.filter_params.x, s.filter_params.y);
+float cascade_shadow(uint index, int cascade, vec3 world_position, vec3 to_light) {
+    vec4 filter_params = shadows[index].filter_params;
+    vec3 p = world_position + to_light * (filter_params.z * shadows[index].cascade_texel[cascade]);
+    vec3 uv_depth = (shadows[index].world_to_map[cascade] * vec4(p, 1.0)).xyz; // orthographic: w = 1
+    return shadow_filtered(0u, uv_depth, shadows[index].params.z + float(cascade), filter_params.x, filter_params.y);
 }
 
 // A directional light's shadow at a world position (1 = lit), `to_light` its unit direction,
 // `view_depth` the position's depth along the camera's view.
 float directional_shadow(uint index, vec3 world_position, vec3 to_light, float view_depth) {
-    ShadowData s = shadows[index];
-    int count = int(s.params.w);
+    int count = int(shadows[index].params.w);
+    vec4 cascade_far = shadows[index].cascade_far;
     float slice_near = 0.0;
     for (int c = 0; c < count; ++c) {
-        float slice_far = s.cascade_far[c];
+        float slice_far = cascade_far[c];
         if (view_depth >= slice_far) {
             slice_near = slice_far;
             continue;
         }
-        float shadow = cascade_shadow(s, c, world_position, to_light);
+        float shadow = cascade_shadow(index, c, world_position, to_light);
         // The far band blends into the next cascade, so the change of texel size does not show.
-        float band = s.filter_params.w * (slice_far - slice_near);
+        float band = shadows[index].filter_params.w * (slice_far - slice_near);
         if (c + 1 < count && view_depth > slice_far - band) {
             float toward_next = (view_depth - (slice_far - band)) / max(band, 1e-4);
-            shadow = mix(shadow, cascade_shadow(s, c + 1, world_position, to_light), toward_next);
+            shadow = mix(shadow, cascade_shadow(index, c + 1, world_position, to_light), toward_next);
         }
-        float fade = clamp((view_depth - s.fade.x) / max(s.fade.y - s.fade.x, 1e-4), 0.0, 1.0);
-        return mix(1.0, mix(shadow, 1.0, fade), s.params.x);
+        return shadow_finish(index, shadow, view_depth);
     }
     return 1.0;
 }
 
 // A spot or point light's shadow at a world position (1 = lit), `to_light` the unit direction to it.
 float punctual_shadow(uint index, vec3 world_position, vec3 to_light, vec3 eye) {
-    ShadowData s = shadows[index];
-    float distance_to_light = distance(world_position, s.position.xyz);
-    vec3 p = world_position + to_light * (s.filter_params.z * s.cascade_texel.x * distance_to_light);
-    if (s.params.y < 1.5) { // spot
-        vec4 clip = s.world_to_map[0] * vec4(p, 1.0);
+    vec3 light_position = shadows[index].position.xyz;
+    vec4 params = shadows[index].params;
+    vec4 filter_params = shadows[index].filter_params;
+    float distance_to_light = distance(world_position, light_position);
+    vec3 p = world_position + to_light * (filter_params.z * shadows[index].cascade_texel.x * distance_to_light);
+    float from_camera = distance(world_position, eye);
+    if (params.y < 1.5) { // spot
+        vec4 clip = shadows[index].world_to_map[0] * vec4(p, 1.0);
         if (clip.w <= 0.0) return 1.0;
-        float shadow = shadow_filtered(1u, clip.xyz / clip.w, s.params.z, s.filter_params.x, s.filter_params.y);
-        return shadow_finish(s, shadow, world_position, eye);
+        float shadow = shadow_filtered(1u, clip.xyz / clip.w, params.z, filter_params.x, filter_params.y);
+        return shadow_finish(index, shadow, from_camera);
     }
     // Point: the face the direction leans on most (Vulkan's order +X -X +Y -Y +Z -Z), compared
     // by distance / range.
-    vec3 d = p - s.position.xyz;
+    vec3 d = p - light_position;
     vec3 a = abs(d);
     int face = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0.0 ? 2 : 3) : (d.z >= 0.0 ? 4 : 5);
-    vec4 clip = s.world_to_map[face] * vec4(p, 1.0);
-    vec3 uv_depth = vec3(clip.xy / clip.w, length(d) * s.fade.z);
+    vec4 clip = shadows[index].world_to_map[face] * vec4(p, 1.0);
+    vec3 uv_depth = vec3(clip.xy / clip.w, length(d) * shadows[index].fade.z);
     // Taps just past a face's edge stay on it (clamped): the faces' seams show no cracks of light.
     uv_depth.xy = clamp(uv_depth.xy, vec2(0.0), vec2(1.0));
-    float shadow = shadow_filtered(2u, uv_depth, s.params.z + float(face), s.filter_params.x, s.filter_params.y);
-    return shadow_finish(s, shadow, world_position, eye);
+    float shadow = shadow_filtered(2u, uv_depth, params.z + float(face), filter_params.x, filter_params.y);
+    return shadow_finish(index, shadow, from_camera);
 }
 
 // A directional light's shadow term where the screen-space pass made it for this pixel.

@@ -106,8 +106,27 @@ glm::mat3 normal_matrix(const ObjectGpu& object) {
 
 std::size_t FramePlan::draw_call_count() const {
     std::size_t total = 0;
-    for (const PassPlan& pass : passes) total += pass.draws.size();
+    for (const PassPlan& pass : passes) {
+        if (pass.view < views.size() && views[pass.view].cached()) continue;
+        total += pass.draws.size();
+    }
     return total;
+}
+
+std::string_view map_update_name(MapUpdate update) {
+    switch (update) {
+        case MapUpdate::EveryFrame:
+            return "everyFrame";
+        case MapUpdate::First:
+            return "first";
+        case MapUpdate::LightChanged:
+            return "lightChanged";
+        case MapUpdate::CastersChanged:
+            return "castersChanged";
+        case MapUpdate::Unchanged:
+            return "unchanged";
+    }
+    return "unknown";
 }
 
 const ViewPlan& FramePlan::camera() const {

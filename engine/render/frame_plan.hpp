@@ -229,6 +229,18 @@ std::string_view view_kind_name(ViewKind kind);
 // view masks.
 inline constexpr std::size_t kMaxViews = 32;
 
+// Whether a shadow view's map layer is drawn this frame, and why (the report's shadow updates).
+// Spot and point maps are cached: drawn again only when their light or a caster in their view
+// changed. Cascades follow the camera and are drawn every frame.
+enum class MapUpdate : std::uint8_t {
+    EveryFrame,     // the camera, cascades and PlanRequest::depth_views
+    First,          // no earlier frame drew this light's map on this layer
+    LightChanged,   // the light moved, turned or changed its shadow settings
+    CastersChanged, // a caster in the view moved, appeared, left or changed
+    Unchanged,      // the layer holds this frame's map already: not drawn
+};
+std::string_view map_update_name(MapUpdate update);
+
 // One view of the world this frame: where it looks from and where it draws. The camera is view 0
 // and draws into the output's targets (output size); a depth view draws into layer `layer` of a
 // square depth map of `size` x `size` texels (a cube map's face f is layer f).
@@ -245,6 +257,10 @@ struct ViewPlan {
     // Shadow views: the light (FramePlan::lights index) whose cascade, map or cube face this is;
     // kNoLight for the camera and for PlanRequest::depth_views.
     std::uint32_t light = 0xFFFFFFFFu;
+    // Unchanged: the backend keeps the layer as an earlier frame drew it (its draws are in the plan
+    // and drawn only when the backend no longer holds it, e.g. on its first frame).
+    MapUpdate update = MapUpdate::EveryFrame;
+    bool cached() const { return update == MapUpdate::Unchanged; }
 };
 
 struct DrawCommand {
@@ -256,8 +272,9 @@ struct DrawCommand {
     std::uint32_t instance_count = 1;
     std::uint32_t batched_objects = 1; // objects this one draw covers (instances or a dynamic batch)
     BreakReason break_reason = BreakReason::FirstInPass;
-    std::uint32_t light = kNoLight; // forward add / light passes: index into FramePlan::lights
-    bool mirrored = false;          // negative-determinant objects: their triangles wind clockwise
+    // Forward add, screen-space shadows and shadowed light volumes: index into FramePlan::lights.
+    std::uint32_t light = kNoLight;
+    bool mirrored = false; // negative-determinant objects: their triangles wind clockwise
     // Light volumes: the LightStencil pass marked this batch's pixels (the same draw there), so
     // the Lights pass shades only where marked; false: shaded through back faces (or full screen).
     bool stencil_marked = false;
@@ -314,6 +331,7 @@ struct FramePlan {
     // Filled only when the frame has depth views; empty otherwise (the camera-only frame skips it).
     std::vector<std::uint32_t> view_masks;
 
+    // The draws recorded this frame: a cached shadow view's are not.
     std::size_t draw_call_count() const;
     // views[0]; a plan without views is an error (engine::Error), not a crash.
     const ViewPlan& camera() const;

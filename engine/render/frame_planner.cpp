@@ -632,7 +632,10 @@ void FramePlanner::add_screen_shadow_passes(FramePlan& out) {
 void FramePlanner::add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes,
                                        const PlanRequest& request, FramePlan& out) {
     const std::span<const DrawItem> range = pass_range(items_, view, PassId::Shadows);
-    if (range.empty()) return;
+    if (range.empty()) {
+        update_map_cache(view, nullptr, out);
+        return;
+    }
     PassPlan& plan = add_pass(out, PassId::Shadows, view);
     // Depth only: no light limits (empty lights_affecting), no probes.
     BatchingInputs inputs{scene_.renderables,
@@ -642,6 +645,61 @@ void FramePlanner::add_depth_view_pass(std::uint32_t view, const geometry::MeshL
                           ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
     BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
+    update_map_cache(view, &plan, out);
+}
+
+namespace {
+
+// FNV-1a over raw bytes: a change detector for the shadow map cache, not a lookup key.
+struct Fnv {
+    std::uint64_t hash = 1469598103934665603ull;
+    template <typename T>
+    void add(const T& value) {
+        const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+        for (std::size_t i = 0; i < sizeof(T); ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+    }
+};
+
+} // namespace
+
+void FramePlanner::update_map_cache(std::uint32_t view, const PassPlan* pass, FramePlan& out) {
+    ViewPlan& plan = out.views[view];
+    if (plan.light == kNoLight || plan.map < kShadowMapIds || plan.map >= kShadowMapIds + kShadowMapKinds) return;
+    const std::size_t kind = plan.map - kShadowMapIds;
+    if (static_cast<ShadowMapKind>(kind) == ShadowMapKind::Cascades) return; // they follow the camera
+    // The light's part: everything the view draws with (matrices, size, biases, what it stores).
+    Fnv light;
+    light.add(plan.constants.view_projection);
+    light.add(plan.constants.depth_params);
+    light.add(plan.size);
+    // The casters' part: each draw's state and every object it covers, as drawn.
+    Fnv casters;
+    if (pass) {
+        for (const DrawCommand& draw : pass->draws) {
+            casters.add(draw.mesh);
+            casters.add(draw.material);
+            casters.add(draw.instance_count);
+            casters.add(draw.mirrored);
+            for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
+                const ObjectGpu& object = out.objects[out.instances[draw.first_instance + i]];
+                casters.add(object.model_rows);
+                casters.add(object.material);
+            }
+            for (std::uint32_t i = 0; i < draw.index_count; ++i) {
+                const geometry::Vertex& vertex =
+                    out.batched_vertices[draw.vertex_offset + out.batched_indices[draw.first_index + i]];
+                casters.add(vertex.position);
+            }
+        }
+    }
+    std::vector<CachedLayer>& layers = cached_layers_[kind];
+    if (layers.size() <= plan.layer) layers.resize(plan.layer + 1);
+    CachedLayer& cached = layers[plan.layer];
+    plan.update = !cached.valid                    ? MapUpdate::First
+                  : cached.light != light.hash     ? MapUpdate::LightChanged
+                  : cached.casters != casters.hash ? MapUpdate::CastersChanged
+                                                   : MapUpdate::Unchanged;
+    cached = {light.hash, casters.hash, true};
 }
 
 void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,
@@ -784,6 +842,8 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
         // them, then shade only those; the others are shaded directly (back faces or full screen).
         draw.stencil_marked = batch.stencil;
         draw.shadowed = batch.shadowed;
+        // A shadowed batch has one light: the shaders read it (and its shadows) as the draw's light.
+        if (batch.shadowed) draw.light = light_slot_[volumes_.volumes[batch.first].light];
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }

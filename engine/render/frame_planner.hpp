@@ -96,7 +96,15 @@ private:
     std::vector<std::uint64_t> material_shadow_key_;  // per material: its depth-view keys' part, or kNoShadowKey
     std::vector<DepthViewCull> depth_views_;          // views 1.. (empty: the camera only)
     ShadowPlan shadows_;                              // the shadowed lights' views follow the request's
-    std::vector<ObjectProbes> object_probes_;         // per renderable (forward-lit ones are filled)
+    // Cached shadow maps: what last frame's spot and point views drew, per map kind and layer, so
+    // a view whose light and casters are unchanged is not drawn again.
+    struct CachedLayer {
+        std::uint64_t light = 0, casters = 0;
+        bool valid = false;
+    };
+    std::array<std::vector<CachedLayer>, kShadowMapKinds> cached_layers_;
+    void update_map_cache(std::uint32_t view, const PassPlan* pass, FramePlan& out);
+    std::vector<ObjectProbes> object_probes_; // per renderable (forward-lit ones are filled)
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;
     LightVolumeSet volumes_;

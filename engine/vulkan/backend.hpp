@@ -109,6 +109,9 @@ struct FrameResult {
     std::uint64_t render_target_bytes = 0;
     // Per pass, in recording order, of the same finished frame as gpu_ms; empty without timestamps.
     std::vector<PassTime> gpu_pass_ms;
+    // The depth views whose map layer this frame drew (FramePlan::views indices); a cached view
+    // (MapUpdate::Unchanged) is among them only when the backend no longer held its layer.
+    std::vector<std::uint32_t> drawn_depth_views;
 };
 
 class Backend {

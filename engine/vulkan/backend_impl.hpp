@@ -190,6 +190,17 @@ struct Backend::Impl {
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
     std::array<Pipeline*, 8> depth_pipelines{};                      // per DepthTarget: opaque, cutout
+    // The cached shadow maps (spot, point: persistent graph images): the size and layer count of
+    // last frame's image, and which of its layers hold a map. An image of another shape is a new
+    // one, and so is one that a frame went without (the pool may have let it go): they hold none.
+    struct HeldMap {
+        std::uint32_t size = 0, layer_count = 0;
+        std::uint64_t last_frame = 0;
+        std::vector<bool> layers;
+    };
+    std::uint64_t frames_declared = 0; // frames whose graph was declared, for HeldMap::last_frame
+    std::array<HeldMap, render::kShadowMapKinds> held_maps;
+    std::vector<std::uint32_t> drawn_depth_views; // of the frame being recorded (FrameResult's)
 
     std::vector<GpuMesh> meshes;
     GpuMesh light_sphere;                   // render::kLightSphere

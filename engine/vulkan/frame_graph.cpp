@@ -21,6 +21,23 @@ bool in_depth_view(const render::FramePlan& plan, const render::PassPlan& pass) 
     return plan.views[pass.view].kind == render::ViewKind::Depth;
 }
 
+// Whether a cached view's layer is kept from an earlier frame: its map kind's image has the same
+// shape as last frame's, was part of it, and the graph holds what was written into the layer.
+// Records that the layer will hold its map after this frame either way (kept or drawn).
+bool keeps_map_layer(Backend::Impl& backend, const RenderGraph& graph, const render::ViewPlan& view,
+                     const std::string& name, std::uint32_t layer_count) {
+    Backend::Impl::HeldMap& held = backend.held_maps.at(view.map - render::kShadowMapIds);
+    const bool continuous =
+        held.last_frame == backend.frames_declared || held.last_frame + 1 == backend.frames_declared;
+    if (held.size != view.size || held.layer_count != layer_count || !continuous) {
+        held = {view.size, layer_count, backend.frames_declared, std::vector<bool>(layer_count, false)};
+    }
+    held.last_frame = backend.frames_declared;
+    const bool kept = view.cached() && held.layers.at(view.layer) && graph.holds(name, view.layer);
+    held.layers[view.layer] = true;
+    return kept;
+}
+
 // Depth views (shadow cascades, spot maps, cube faces) draw their casters into their layer of a
 // depth map; views naming the same map share one image (a 2D array, one layer each). One graph
 // pass per view, also for a view with nothing to draw: its layer is cleared, so the lighting never
@@ -32,6 +49,8 @@ std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph&
     struct Map {
         std::uint32_t id, size, layers;
         ResourceId resource;
+        std::string name;
+        bool cached_kind = false; // spot and point maps: persistent, their views maybe cached
     };
     std::vector<Map> maps;
     for (const render::PassPlan& pass : plan.passes) {
@@ -50,7 +69,7 @@ std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph&
         }
         auto found = std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
         if (found == maps.end()) {
-            maps.push_back({view.map, view.size, view.layer + 1, kNoResource});
+            maps.push_back({view.map, view.size, view.layer + 1, kNoResource, {}, false});
         } else if (found->size != view.size) {
             throw Error("backend: depth views of map " + std::to_string(view.map) + " have sizes " +
                         std::to_string(found->size) + " and " + std::to_string(view.size));
@@ -62,27 +81,37 @@ std::vector<ResourceId> declare_depth_views(Backend::Impl& backend, RenderGraph&
         // A shadow map is sampled as an array (shaders/shadows.glsl), however many layers it has.
         const bool shadow_map =
             map.id >= render::kShadowMapIds && map.id < render::kShadowMapIds + render::kShadowMapKinds;
-        map.resource = graph.create({.name = shadow_map ? "shadow map " + std::to_string(map.id - render::kShadowMapIds)
-                                                        : "depth map " + std::to_string(map.id),
+        // Spot and point maps are kept from frame to frame: a cached view's layer is not redrawn.
+        map.cached_kind =
+            shadow_map && map.id - render::kShadowMapIds != static_cast<std::uint32_t>(render::ShadowMapKind::Cascades);
+        map.name = shadow_map ? "shadow map " + std::to_string(map.id - render::kShadowMapIds)
+                              : "depth map " + std::to_string(map.id);
+        map.resource = graph.create({.name = map.name,
                                      .format = backend.context->depth_map_format,
                                      .shape = map.layers > 1 || shadow_map ? ImageShape::Array2D : ImageShape::Image2D,
                                      .extent = {map.size, map.size},
-                                     .layers = map.layers});
+                                     .layers = map.layers,
+                                     .persistent = map.cached_kind});
         if (shadow_map) t.shadow_maps[map.id - render::kShadowMapIds] = map.resource;
     }
     std::vector<ResourceId> map_of_view(plan.views.size(), kNoResource);
     for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
         const render::ViewPlan& view = plan.views[v];
         if (view.kind != render::ViewKind::Depth) continue;
-        map_of_view[v] =
-            std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; })->resource;
-        Access target = depth_stencil(map_of_view[v], Use::DepthStencilWrite, VK_ATTACHMENT_LOAD_OP_CLEAR,
-                                      VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                      VK_ATTACHMENT_STORE_OP_DONT_CARE);
+        const Map& map = *std::find_if(maps.begin(), maps.end(), [&](const Map& m) { return m.id == view.map; });
+        map_of_view[v] = map.resource;
+        // A cached view whose layer the image still holds keeps it (loaded, nothing drawn); every
+        // other view clears its layer and draws.
+        const bool keep = map.cached_kind && keeps_map_layer(backend, graph, view, map.name, map.layers);
+        Access target = depth_stencil(
+            map.resource, Use::DepthStencilWrite, keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR,
+            VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE);
         target.first_layer = view.layer;
         target.layer_count = 1;
-        graph.add_pass({"depth view " + std::to_string(v), {target}},
-                       [&in, v](PassContext&) { record_depth_view(*in, v); });
+        if (!keep) backend.drawn_depth_views.push_back(v);
+        graph.add_pass({"depth view " + std::to_string(v), {target}}, [&in, v, keep](PassContext&) {
+            if (!keep) record_depth_view(*in, v);
+        });
     }
     return map_of_view;
 }

@@ -32,6 +32,11 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
         plan.debug_view == DebugView::LightOverdraw ? LightTarget::Overdraw : LightTarget::LightBuffer;
     const auto variant = static_cast<std::uint32_t>(target);
     recorder.bind_deferred_inputs(in.frame.light_inputs);
+    // deferred_light.frag declares the draw's light (read by shadowed batches, which set it): every
+    // other batch draws with 0 there, never an unset push constant.
+    const std::uint32_t no_light = 0;
+    vkCmdPushConstants(recorder.cmd(), in.backend.deferred_layout,
+                       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(no_light), &no_light);
     bool stencil_marked = false; // the stencil holds an earlier batch's marks
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {

@@ -124,6 +124,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
     recording = &frame;
     graph.begin_frame(output_extent);
     PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
+    ++frames_declared;
     frame_targets = declare_frame(*this, graph, plan, request, swapchain_image, inputs);
     graph.compile();
     graph.realize(*context, frame.retired);
@@ -194,6 +195,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     output_extent = extent;
     upload_plan_data(frame, plan);
     counters = {};
+    drawn_depth_views.clear();
     record(frame, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -271,6 +273,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame_index = (frame_index + 1) % kFramesInFlight;
     result.gpu_ms = last_gpu_ms;
     result.gpu_pass_ms = last_pass_ms;
+    result.drawn_depth_views = drawn_depth_views;
     return result;
 }
 

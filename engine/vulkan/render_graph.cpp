@@ -336,6 +336,13 @@ RenderGraph::LayerState RenderGraph::first_state(const Resource& resource, std::
     return state;
 }
 
+bool RenderGraph::holds(const std::string& name, std::uint32_t layer) const {
+    for (const auto& [held, layers] : persistent_states_) {
+        if (held == name) return layer < layers.size() && layers[layer].written;
+    }
+    return false;
+}
+
 void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
                                std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const {
     for (const LayerUse& use : uses) {

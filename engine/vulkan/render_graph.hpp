@@ -176,6 +176,8 @@ public:
     // Makes or reuses an image for every created resource (after compile). Pool images whose size
     // no longer fits the output are retired into `retired` (a frame in flight may still use them).
     void realize(Context& context, RetireQueue& retired);
+    // Whether the persistent resource `name`'s layer holds what an earlier frame wrote into it.
+    bool holds(const std::string& name, std::uint32_t layer) const;
     // The image behind a created resource (after realize), or the imported handle.
     const Image& image(ResourceId id) const;
     VkImage handle(ResourceId id) const;
