@@ -44,10 +44,11 @@ engine::vulkan::BackendOptions headless(std::uint32_t width, std::uint32_t heigh
     return headless_backend(width, height);
 }
 
-game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice path) {
+game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice path, const char* shadows = "scene") {
     game::DemoOptions options = engine::testing::headless_demo(scene, 2);
     options.hdr = hdr;
     options.path = path;
+    options.shadows = shadows;
     // Deferred lights every visible light per pixel; forward must too for the images to match.
     options.pixel_lights = 64;
     return options;
@@ -74,14 +75,15 @@ void write_for_review(const RgbaImage& image, const std::string& name) {
 struct ParityCase {
     const char* scene;
     bool hdr;
+    const char* shadows = "scene"; // --shadows: "on" gives every light soft shadows
 };
 
 class DeferredParity : public ::testing::TestWithParam<ParityCase> {};
 
 TEST_P(DeferredParity, MatchesTheForwardPath) {
     const ParityCase c = GetParam();
-    const game::DemoRun forward = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Forward));
-    const game::DemoRun deferred = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Deferred));
+    const game::DemoRun forward = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Forward, c.shadows));
+    const game::DemoRun deferred = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Deferred, c.shadows));
     EXPECT_EQ(forward.report["path"], "forward");
     ASSERT_EQ(deferred.report["path"], "deferred") << deferred.report.value("pathFallbackReason", "");
     EXPECT_EQ(deferred.validation_errors, 0u);
@@ -89,7 +91,8 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     engine::assets::RgbaImage difference;
     const auto comparison =
         engine::testing::compare_images(deferred.image, forward.image, c.hdr ? kHdrParity : kLdrParity, &difference);
-    const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
+    const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr") +
+                             (std::string(c.shadows) == "on" ? "_shadows" : "");
     if (!comparison.passed) {
         write_for_review(forward.image, name + "_forward");
         write_for_review(deferred.image, name + "_deferred");
@@ -99,14 +102,22 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scenes, DeferredParity,
-    ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true}, ParityCase{"shadows", false},
-                      ParityCase{"shadows", true}, ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
-                      ParityCase{"reflections", false}, ParityCase{"reflections", true}, ParityCase{"mixed", false},
-                      ParityCase{"mixed", true}, ParityCase{"manylights", false}, ParityCase{"manylights", true},
-                      ParityCase{"peer", false}, ParityCase{"peer", true}),
-    [](const auto& info) { return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr"); });
+INSTANTIATE_TEST_SUITE_P(Scenes, DeferredParity,
+                         ::testing::Values(ParityCase{"demo", false}, ParityCase{"demo", true},
+                                           ParityCase{"shadows", false}, ParityCase{"shadows", true},
+                                           ParityCase{"spotlights", false}, ParityCase{"spotlights", true},
+                                           ParityCase{"reflections", false}, ParityCase{"reflections", true},
+                                           ParityCase{"mixed", false}, ParityCase{"mixed", true},
+                                           ParityCase{"manylights", false}, ParityCase{"manylights", true},
+                                           ParityCase{"peer", false}, ParityCase{"peer", true},
+                                           // Every light shadowed: ten spot maps; a directional light's cascades and
+                                           // two point lights' cube faces.
+                                           ParityCase{"spotlights", false, "on"}, ParityCase{"spotlights", true, "on"},
+                                           ParityCase{"mixed", false, "on"}, ParityCase{"mixed", true, "on"}),
+                         [](const auto& info) {
+                             return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr") +
+                                    (std::string(info.param.shadows) == "on" ? "Shadows" : "");
+                         });
 
 // ---------------------------------------------------------------------------------------------
 // Goldens of the deferred demo scene.
@@ -135,18 +146,19 @@ struct SceneGoldenCase {
     const char* scene;
     game::PathChoice path;
     bool hdr;
+    const char* shadows = "scene";
 };
 
 std::string golden_name(const SceneGoldenCase& c) {
-    return std::string(c.scene) + (c.path == game::PathChoice::Deferred ? "_deferred" : "_forward") +
-           (c.hdr ? "_hdr" : "_ldr");
+    return std::string(c.scene) + (std::string(c.shadows) == "on" ? "_shadows" : "") +
+           (c.path == game::PathChoice::Deferred ? "_deferred" : "_forward") + (c.hdr ? "_hdr" : "_ldr");
 }
 
 class SceneGolden : public ::testing::TestWithParam<SceneGoldenCase> {};
 
 TEST_P(SceneGolden, MatchesGolden) {
     const SceneGoldenCase c = GetParam();
-    const game::DemoRun run = game::run_demo(demo_options(c.scene, c.hdr, c.path));
+    const game::DemoRun run = game::run_demo(demo_options(c.scene, c.hdr, c.path, c.shadows));
     EXPECT_EQ(run.validation_errors, 0u);
     EXPECT_GT(distinct_colours(run.image), 50u);
     const auto comparison = engine::testing::compare_with_golden(run.image, golden_name(c), kGolden);
@@ -158,6 +170,13 @@ std::vector<SceneGoldenCase> every_scene_case() {
     for (const char* scene : {"shadows", "spotlights", "reflections", "mixed", "transparent", "manylights", "peer"}) {
         for (const game::PathChoice path : {game::PathChoice::Forward, game::PathChoice::Deferred}) {
             for (const bool hdr : {false, true}) cases.push_back({scene, path, hdr});
+        }
+    }
+    // The Shadows scene casts its own; these two with every light's shadows on (spot maps; a
+    // directional light's cascades with two point lights' cube faces).
+    for (const char* scene : {"spotlights", "mixed"}) {
+        for (const game::PathChoice path : {game::PathChoice::Forward, game::PathChoice::Deferred}) {
+            for (const bool hdr : {false, true}) cases.push_back({scene, path, hdr, "on"});
         }
     }
     return cases;

@@ -225,5 +225,31 @@ TEST(FrameDebugger, TheLastEventIsTheWholeFrameAndGBufferEventsShowWhatIsDrawnSo
     EXPECT_EQ(last.validation_errors + whole.validation_errors, 0u);
 }
 
+// Cached shadow maps through the whole demo: the spotlights scene with every light's shadows on.
+// From the second frame on no spot map is drawn (the backend keeps them), and the picture is the
+// first frame's, which drew them all.
+TEST(ShadowMapCache, AStaticSpotSceneDrawsItsMapsOnceAndLooksTheSame) {
+    DemoOptions options = engine::testing::headless_demo("spotlights", 2);
+    options.path = PathChoice::Deferred;
+    options.shadows = "on";
+    options.frames = 1;
+    const DemoRun once = run_demo(options);
+    options.frames = 3;
+    const DemoRun thrice = run_demo(options);
+    const nlohmann::json& first = once.report["drawCalls"]["shadowPasses"];
+    const nlohmann::json& last = thrice.report["drawCalls"]["shadowPasses"];
+    ASSERT_EQ(first.size(), 10u) << "one map per spot light";
+    ASSERT_EQ(last.size(), 10u);
+    for (std::size_t i = 0; i < 10; ++i) {
+        EXPECT_EQ(first[i]["update"], "first");
+        EXPECT_TRUE(first[i]["drawn"].get<bool>());
+        EXPECT_EQ(last[i]["update"], "unchanged");
+        EXPECT_FALSE(last[i]["drawn"].get<bool>());
+    }
+    EXPECT_LT(thrice.report["drawCalls"]["total"].get<int>(), once.report["drawCalls"]["total"].get<int>());
+    EXPECT_EQ(thrice.image.pixels, once.image.pixels) << "the kept maps shadow as the drawn ones did";
+    EXPECT_EQ(once.validation_errors + thrice.validation_errors, 0u);
+}
+
 } // namespace
 } // namespace game

@@ -172,3 +172,82 @@ TEST(ShadowPlan, ADirectionalShadowAddsTheDepthItsScreenSpacePassReads) {
 
 } // namespace
 } // namespace engine::render
+
+namespace engine::render {
+namespace {
+
+// Spot lights over a row of boxes, planned frame after frame by one planner (which remembers).
+struct CachedSpots {
+    PlannerWorld world;
+    FramePlanner planner;
+    std::vector<ecs::Entity> boxes, spots;
+    CachedSpots() {
+        for (int i = 0; i < 3; ++i) {
+            const float x = float(i) * 6.0f - 6.0f;
+            boxes.push_back(world.add_object(glm::vec3(x, 0.0f, 0.0f)));
+            spots.push_back(world.add_light(LightType::Spot, glm::vec3(x, 3.0f, 0.0f), 6.0f, ShadowMode::Hard));
+        }
+        world.add_object(glm::vec3(0.0f, -1.5f, 0.0f)); // under the middle one
+    }
+    FramePlan plan() {
+        scene::update_world_transforms(world.registry);
+        PlanRequest request;
+        request.camera = world.camera;
+        request.view.path = RenderingPath::Deferred;
+        FramePlan out;
+        planner.plan(world.registry, world.materials, world.meshes, request, out);
+        return out;
+    }
+    static std::vector<MapUpdate> updates(const FramePlan& plan) {
+        std::vector<MapUpdate> out;
+        for (std::size_t v = 1; v < plan.views.size(); ++v) out.push_back(plan.views[v].update);
+        return out;
+    }
+};
+
+TEST(ShadowMapCache, AStaticSpotSceneDrawsNoSpotMapOnItsSecondFrame) {
+    CachedSpots scene;
+    const FramePlan first = scene.plan();
+    ASSERT_EQ(first.views.size(), 4u);
+    EXPECT_EQ(CachedSpots::updates(first), std::vector<MapUpdate>(3, MapUpdate::First));
+    const FramePlan second = scene.plan();
+    EXPECT_EQ(CachedSpots::updates(second), std::vector<MapUpdate>(3, MapUpdate::Unchanged));
+    // The cached views' draws stay in the plan (the backend draws them if it lost the maps) but
+    // are not the frame's draw calls.
+    std::size_t shadow_draws = 0;
+    for (const PassPlan& pass : second.passes) shadow_draws += pass.id == PassId::Shadows ? pass.draws.size() : 0;
+    EXPECT_GT(shadow_draws, 0u);
+    EXPECT_EQ(second.draw_call_count(), first.draw_call_count() - shadow_draws);
+}
+
+TEST(ShadowMapCache, MovingOneCasterRedrawsOnlyTheMapsWhoseViewHoldsIt) {
+    CachedSpots scene;
+    scene.plan();
+    scene.plan();
+    // The right-hand box moves a little, inside its own spot's view only.
+    scene.world.registry.get<scene::Transform>(scene.boxes[2]).position.y += 0.3f;
+    const FramePlan moved = scene.plan();
+    const std::vector<MapUpdate> updates = CachedSpots::updates(moved);
+    ASSERT_EQ(updates.size(), 3u);
+    std::size_t changed = 0;
+    for (std::size_t v = 1; v < moved.views.size(); ++v) {
+        const MapUpdate update = moved.views[v].update;
+        // The moved box is renderable 2 (creation order): its view mask says which views hold it.
+        const std::size_t box = std::find_if(moved.objects.begin(), moved.objects.begin() + 4,
+                                             [](const ObjectGpu& o) { return o.model_rows[1].w > 0.1f; }) -
+                                moved.objects.begin();
+        const bool holds = (moved.view_masks.at(box) >> v) & 1u;
+        EXPECT_EQ(update, holds ? MapUpdate::CastersChanged : MapUpdate::Unchanged) << "view " << v;
+        changed += update == MapUpdate::CastersChanged;
+    }
+    EXPECT_GE(changed, 1u);
+    EXPECT_LT(changed, 3u);
+    // Turning a light redraws its map for that reason.
+    scene.world.registry.get<scene::Transform>(scene.spots[0]).rotation =
+        glm::angleAxis(glm::radians(-80.0f), glm::vec3(1, 0, 0));
+    const std::vector<MapUpdate> turned = CachedSpots::updates(scene.plan());
+    EXPECT_EQ(std::count(turned.begin(), turned.end(), MapUpdate::LightChanged), 1);
+}
+
+} // namespace
+} // namespace engine::render
