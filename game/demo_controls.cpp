@@ -47,7 +47,7 @@ DemoSettings settings_from(const DemoOptions& options) {
     if (!view)
         throw engine::Error("--view " + options.view,
                             "not a view (shaded, albedo, specular, smoothness, "
-                            "normal, emission, depth, light-overdraw)");
+                            "normal, emission, depth, light-overdraw, shadow-cascades)");
     s.view = *view;
     s.fxaa = options.fxaa;
     if (options.until_event < -1) throw engine::Error("--until-event", "expected an event number (0 or more)");

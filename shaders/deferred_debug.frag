@@ -7,9 +7,11 @@
 #include "ldr_light_buffer.glsl"
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
+#include "shadows.glsl"
 
 // engine::render::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
-// 7 light overdraw, then 8..15 the raw targets for the frame debugger: RT0 rgb, RT0 a, ... RT3 a.
+// 7 light overdraw, 8 shadow cascades, then 9..16 the raw targets for the frame debugger: RT0 rgb,
+// RT0 a, ... RT3 a.
 layout(constant_id = 0) const uint VIEW = 1u;
 layout(constant_id = 1) const bool LDR_ENCODED = false;
 
@@ -51,15 +53,31 @@ void main() {
         }
     } else if (VIEW == 7u) {
         color = as_stored(heat(texelFetch(light_overdraw, pixel, 0).r));
-    } else if (VIEW >= 8u && VIEW <= 15u) {
+    } else if (VIEW == 8u) {
+        vec3 stored = texelFetch(light_buffer, pixel, 0).rgb;
+        color = LDR_ENCODED ? ldr_light_decode(stored) : stored;
+        if (depth < 1.0 && frame.main_light_shadow.x > 0.5) {
+            uint index = uint(frame.main_light_shadow.y);
+            float view_depth = -(view.view * vec4(world_position_at(gl_FragCoord.xy, depth), 1.0)).z;
+            const vec3 tints[4] = vec3[4](vec3(1.0, 0.35, 0.35), vec3(0.35, 1.0, 0.35), vec3(0.35, 0.35, 1.0),
+                                          vec3(1.0, 1.0, 0.35));
+            int count = int(shadows[index].params.w);
+            for (int c = 0; c < count; ++c) {
+                if (view_depth < shadows[index].cascade_far[c]) {
+                    color *= tints[c];
+                    break;
+                }
+            }
+        }
+    } else if (VIEW >= 9u && VIEW <= 16u) {
         // The stored values themselves (sRGB targets decode on read, so re-encode those).
-        uint target = (VIEW - 8u) / 2u;
+        uint target = (VIEW - 9u) / 2u;
         vec4 texel = target == 0u   ? texelFetch(gbuffer_albedo, pixel, 0)
                      : target == 1u ? texelFetch(gbuffer_specular, pixel, 0)
                      : target == 2u ? texelFetch(gbuffer_normal, pixel, 0)
                                     : texelFetch(light_buffer, pixel, 0);
         bool srgb_target = target <= 1u;
-        bool alpha = (VIEW - 8u) % 2u == 1u;
+        bool alpha = (VIEW - 9u) % 2u == 1u;
         // An sRGB target's alpha is linear, like every other stored value here.
         color = alpha ? as_stored(vec3(texel.a)) : (srgb_target ? texel.rgb : as_stored(texel.rgb));
     }

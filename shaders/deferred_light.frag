@@ -13,9 +13,10 @@
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
 // for the light-overdraw view.
 layout(constant_id = 0) const uint OUTPUT = 0u;
-// The batch's one light (draw.light_index) casts shadows: directional lights read the screen-space
-// shadow texture, spot and point lights sample their maps. Unshadowed batches are built without it.
-layout(constant_id = 1) const bool SHADOWED = false;
+// The batch's one light (draw.light_index) casts shadows: 1, a directional light, reads the
+// screen-space shadow texture; 2, a spot or point light, samples its maps; 0 reads neither. A
+// constant of the pipeline, not a branch on the light: lavapipe would run both sides.
+layout(constant_id = 1) const uint SHADOWS = 0u;
 
 layout(location = 0) out vec4 out_color;
 
@@ -26,18 +27,17 @@ void main() {
     }
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec3 world_position = world_position_along(view_ray, texelFetch(gbuffer_depth, pixel, 0).r);
-    Surface s = gbuffer_surface(pixel);
+    bool receives_shadows;
+    Surface s = gbuffer_surface(pixel, receives_shadows);
     vec3 to_light;
     vec3 radiance;
     punctual_light(light_position_range, light_direction_spot, light_color_type, world_position, to_light, radiance);
     vec3 to_view = normalize(view.eye_position.xyz - world_position);
     // A shadowed light is a batch of its own, its index the draw's push constant: its shadow reads
     // are the same for every fragment.
-    if (SHADOWED && texelFetch(gbuffer_normal, pixel, 0).a > 0.5) { // RT2's alpha: receives shadows
-        LightData light = lights[draw.light_index];
-        radiance *= light.color_type.w < 0.5
-                        ? screen_shadow(light.screen_layer, pixel)
-                        : punctual_shadow(light.shadow, world_position, to_light, view.eye_position.xyz);
+    if (SHADOWS == 1u && receives_shadows) radiance *= screen_shadow(lights[draw.light_index].screen_layer, pixel);
+    if (SHADOWS == 2u && receives_shadows) {
+        radiance *= punctual_shadow(lights[draw.light_index].shadow, world_position, to_light, view.eye_position.xyz);
     }
     vec3 color = brdf_direct(s, to_view, to_light, radiance);
     out_color = vec4(OUTPUT == 1u ? ldr_light_encode(color) : color, 1.0);

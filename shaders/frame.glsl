@@ -25,7 +25,7 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 sky_horizon;
     vec4 ground;
     vec4 reflections; // x sky reflection intensity (y: the G-buffer pass adds it; its pipeline variant reads that)
-    vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed)
+    vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y its shadow
 } frame;
 
 struct ObjectData {

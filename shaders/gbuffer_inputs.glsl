@@ -28,17 +28,25 @@ vec3 world_position_along(vec3 view_ray, float depth) {
     return view.eye_position.xyz + view_ray * (geometry_view_z / ray_view_z);
 }
 
-// The surface the G-buffer pass stored (lighting.glsl's Surface).
-Surface gbuffer_surface(ivec2 pixel) {
+// The surface the G-buffer pass stored (lighting.glsl's Surface), and whether it receives shadows
+// (RT2's alpha), from the same fetches.
+Surface gbuffer_surface(ivec2 pixel, out bool receives_shadows) {
     vec4 albedo = texelFetch(gbuffer_albedo, pixel, 0);
     vec4 specular = texelFetch(gbuffer_specular, pixel, 0);
+    vec4 normal = texelFetch(gbuffer_normal, pixel, 0);
     Surface s;
     s.diffuse = albedo.rgb;
     s.occlusion = albedo.a;
     s.specular = specular.rgb;
     s.smoothness = specular.a;
-    s.normal = normalize(texelFetch(gbuffer_normal, pixel, 0).rgb * 2.0 - 1.0);
+    s.normal = normalize(normal.rgb * 2.0 - 1.0);
+    receives_shadows = normal.a > 0.5;
     return s;
+}
+
+Surface gbuffer_surface(ivec2 pixel) {
+    bool receives_shadows;
+    return gbuffer_surface(pixel, receives_shadows);
 }
 
 #endif

@@ -6,7 +6,7 @@
 namespace engine::render {
 
 namespace {
-constexpr std::array<std::pair<DebugView, std::string_view>, 16> kDebugViewNames = {{
+constexpr std::array<std::pair<DebugView, std::string_view>, 17> kDebugViewNames = {{
     {DebugView::Shaded, "shaded"},
     {DebugView::Albedo, "albedo"},
     {DebugView::Specular, "specular"},
@@ -15,6 +15,7 @@ constexpr std::array<std::pair<DebugView, std::string_view>, 16> kDebugViewNames
     {DebugView::Emission, "emission"},
     {DebugView::Depth, "depth"},
     {DebugView::LightOverdraw, "light-overdraw"},
+    {DebugView::ShadowCascades, "shadow-cascades"},
     {DebugView::Rt0Rgb, "rt0"},
     {DebugView::Rt0Alpha, "rt0-alpha"},
     {DebugView::Rt1Rgb, "rt1"},

@@ -18,6 +18,9 @@ enum class DebugView : std::uint8_t {
     Emission,      // RT3 before the lights: emission + ambient (decoded in LDR)
     Depth,         // distance from the camera: near is bright, background black
     LightOverdraw, // how many lights shaded each pixel: black none, blue 1 ... red 8 or more
+    // The shaded image tinted by the main light's shadow cascade at each pixel: red, green, blue,
+    // yellow for cascades 1..4; untinted beyond the shadow distance or without a shadowed main light.
+    ShadowCascades,
     // One G-buffer target as stored, after the lights (the frame debugger's target view): RT0..RT3,
     // colour or alpha as grey. RT3 in LDR holds exp2(-light), so it looks inverted.
     Rt0Rgb,
@@ -29,12 +32,12 @@ enum class DebugView : std::uint8_t {
     Rt3Rgb,
     Rt3Alpha,
 };
-// The views V cycles through (Shaded .. LightOverdraw); the RT views follow them.
-inline constexpr int kSceneViewCount = 8;
+// The views V cycles through (Shaded .. ShadowCascades); the RT views follow them.
+inline constexpr int kSceneViewCount = 9;
 // The target view of RT `target` (0..3), colour or alpha.
 DebugView gbuffer_target_view(int target, bool alpha);
 // The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw,
-// then rt0, rt0-alpha, ... rt3-alpha.
+// shadow-cascades, then rt0, rt0-alpha, ... rt3-alpha.
 std::string_view debug_view_name(DebugView view);
 std::optional<DebugView> parse_debug_view(std::string_view name);
 

@@ -217,7 +217,8 @@ struct FrameConstants {
     // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
     // reflections pass does (or in the forward path, whose base pass always adds it).
     glm::vec4 reflections;
-    glm::vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed)
+    // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y: its FramePlan::shadows index.
+    glm::vec4 main_light_shadow;
 };
 
 // What a view is for. The camera draws the shaded image; a depth view draws only depth (the

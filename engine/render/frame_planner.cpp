@@ -470,6 +470,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     c.main_light_shadow = glm::vec4(0.0f);
     if (main_light_ != kNoLight && shadows_.screen_layer[main_light_] != kNoShadow) {
         c.main_light_shadow.x = static_cast<float>(shadows_.screen_layer[main_light_] + 1);
+        c.main_light_shadow.y = static_cast<float>(shadows_.light_shadow[main_light_]);
     }
 
     out.materials.reserve(materials.size());

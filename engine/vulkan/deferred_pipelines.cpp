@@ -44,7 +44,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     auto light_blend = [&, fragment_shader = shader == DeferredShader::SkyReflection ? "deferred_reflections.frag"
                                                                                      : "deferred_light.frag"] {
         desc.fragment_shader = fragment_shader;
-        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadowed ? 1u : 0u};
+        // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
+        const std::uint32_t shadows = !shadowed ? 0u : shader == DeferredShader::LightDirectional ? 1u : 2u;
+        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows};
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
         desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;

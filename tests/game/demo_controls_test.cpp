@@ -73,6 +73,7 @@ TEST(DemoControls, VCyclesTheSceneViewsAndWraps) {
     }
     EXPECT_EQ(seen.front(), DebugView::Albedo);
     EXPECT_EQ(seen[6], DebugView::LightOverdraw);
+    EXPECT_EQ(seen[7], DebugView::ShadowCascades);
     EXPECT_EQ(seen.back(), DebugView::Shaded);
     // From a frame-debugger target view, V starts the cycle again.
     apply(settings, {ActionKind::SetView, static_cast<int>(DebugView::Rt2Alpha)}, {});

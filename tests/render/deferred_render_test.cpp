@@ -185,6 +185,41 @@ std::vector<SceneGoldenCase> every_scene_case() {
 INSTANTIATE_TEST_SUITE_P(EveryScene, SceneGolden, ::testing::ValuesIn(every_scene_case()),
                          [](const auto& info) { return golden_name(info.param); });
 
+// The cascade view tints the shaded image by the main light's cascade: the Shadows scene at tier 3
+// (four cascades) shows the near floor in the first cascade's red and the objects in the second's
+// green, and the cascades change with distance (red below green on screen).
+TEST(DeferredDebugView, ShadowCascadesTintsEachCascade) {
+    game::DemoOptions options = demo_options("shadows", false, game::PathChoice::Deferred);
+    options.tier = 3;
+    options.view = "shadow-cascades";
+    options.width = 320;
+    options.height = 180;
+    const game::DemoRun run = game::run_demo(options);
+    EXPECT_EQ(run.validation_errors, 0u);
+    const RgbaImage& image = run.image;
+    std::size_t red = 0, green = 0;
+    double red_rows = 0.0, green_rows = 0.0;
+    for (std::uint32_t y = 0; y < image.height; ++y) {
+        for (std::uint32_t x = 0; x < image.width; ++x) {
+            const std::size_t i = (std::size_t(y) * image.width + x) * 4;
+            const int r = image.pixels[i], g = image.pixels[i + 1], b = image.pixels[i + 2];
+            if (r > 40 && r > g * 3 / 2 && r > b * 3 / 2) {
+                ++red;
+                red_rows += y;
+            }
+            if (g > 40 && g > r * 3 / 2 && g > b * 3 / 2) {
+                ++green;
+                green_rows += y;
+            }
+        }
+    }
+    write_for_review(image, "debug_view_shadow_cascades");
+    EXPECT_GT(red, 500u);
+    EXPECT_GT(green, 5000u);
+    EXPECT_GT(red_rows / double(red), green_rows / double(green))
+        << "the first cascade is the nearest, lowest on screen";
+}
+
 // ---------------------------------------------------------------------------------------------
 // Light volumes: a small world built here, planned by the frontend, rendered by the backend.
 
