@@ -25,6 +25,11 @@ FramePlan plan_until_event(const FramePlan& plan, std::size_t last_event) {
         pass.draws.resize(last_event + 1 - seen);
         const bool in_gbuffer = pass.id == PassId::GBuffer && cut.path == RenderingPath::Deferred;
         if (in_gbuffer && cut.debug_view == DebugView::Shaded) cut.debug_view = DebugView::Rt0Rgb;
+        // Inside a shadow map or the screen-space shadows: that map, as far as it got.
+        if (pass.id == PassId::Shadows) cut.shown_map = {ShownMap::Kind::DepthView, pass.view};
+        if (pass.id == PassId::ScreenShadows) {
+            cut.shown_map = {ShownMap::Kind::ScreenShadows, static_cast<std::uint32_t>(last_event - seen)};
+        }
         past = true;
     }
     return cut;

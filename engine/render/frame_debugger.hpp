@@ -13,7 +13,8 @@ namespace engine::render {
 // the light buffer or scene colour as far as it got). A cut inside the G-buffer pass shows the
 // albedo target as stored (RT0), which is what the G-buffer draws write, as Unity's frame debugger
 // shows the active render target, unless the plan already shows another view (a target the user
-// picked). An event at or past the last one gives the whole plan.
+// picked). A cut inside a shadow map's pass or the screen-space shadows shows that map layer
+// (FramePlan::shown_map). An event at or past the last one gives the whole plan.
 FramePlan plan_until_event(const FramePlan& plan, std::size_t last_event);
 
 } // namespace engine::render

@@ -295,6 +295,15 @@ struct PassPlan {
     std::uint32_t view = 0; // index into FramePlan::views: whose constants it binds, whose target it draws into
 };
 
+// A map the frame shows in place of the image (the frame debugger's cut inside a shadow pass, as
+// Unity's shows the render target being drawn): a depth view's map layer or a screen-space shadow
+// layer, as grey.
+struct ShownMap {
+    enum class Kind : std::uint8_t { None, DepthView, ScreenShadows };
+    Kind kind = Kind::None;
+    std::uint32_t index = 0; // the depth view (FramePlan::views), or the screen-space shadow layer
+};
+
 struct FramePlan {
     RenderingPath path = RenderingPath::Forward;
     bool hdr = false;
@@ -306,6 +315,7 @@ struct FramePlan {
     // and have MSAA instead.
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
+    ShownMap shown_map; // set by plan_until_event
     FrameStats stats;
     FrameConstants constants{};  // shared by every view
     std::vector<ViewPlan> views; // views[0] is the camera

@@ -250,7 +250,7 @@ void Backend::Impl::create_layouts() {
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5 * kFramesInFlight},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         (2 + 3 * kDeferredInputCount + render::kShadowMapKinds + 1) * kFramesInFlight},
+         (3 + 3 * kDeferredInputCount + render::kShadowMapKinds + 1) * kFramesInFlight},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = kSetsPerFrame * kFramesInFlight;
@@ -424,10 +424,16 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     const VkDescriptorImageInfo screen_shadows{
         nearest_sampler, screen != kNoResource ? graph.image(screen).view() : dummy_screen_shadows.view(),
         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    // The frame debugger's shown map layer, read as a plain 2D image (the dummy when none).
+    const ResourceId shown = frame_targets.shown_map;
+    const VkDescriptorImageInfo shown_map{
+        nearest_sampler,
+        shown != kNoResource ? graph.image(shown).layer_view(frame_targets.shown_layer) : dummy_texture.view(),
+        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet map_write =
         write(frame.scene_set, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data());
     map_write.descriptorCount = static_cast<std::uint32_t>(maps.size());
-    const std::array<VkWriteDescriptorSet, 10> writes = {
+    const std::array<VkWriteDescriptorSet, 11> writes = {
         write(frame.scene_set, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
         write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
@@ -438,6 +444,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
         write(frame.scene_set, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &shadows, nullptr),
         map_write,
         write(frame.scene_set, 8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &screen_shadows),
+        write(frame.shown_map_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &shown_map),
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
     // The deferred sets are bound only by deferred frames and the screen-space shadows, which read

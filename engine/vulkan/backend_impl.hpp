@@ -106,8 +106,9 @@ struct FrameSlot {
     bool timestamps_written = false;     // the last submit from this slot wrote them
     std::vector<std::string> pass_names; // the timed passes of that submit, in order
     VkDescriptorSet scene_set = VK_NULL_HANDLE;
-    VkDescriptorSet post_set = VK_NULL_HANDLE; // the HDR scene colour, for the post pass
-    VkDescriptorSet ldr_set = VK_NULL_HANDLE;  // the deferred LDR colour, for FXAA
+    VkDescriptorSet post_set = VK_NULL_HANDLE;      // the HDR scene colour, for the post pass
+    VkDescriptorSet ldr_set = VK_NULL_HANDLE;       // the deferred LDR colour, for FXAA
+    VkDescriptorSet shown_map_set = VK_NULL_HANDLE; // the frame debugger's shown map layer
     // Set 1 of the deferred layout, one per reader, so each declares the layouts its images are in
     // while it runs (see write_deferred_descriptors()).
     VkDescriptorSet light_inputs = VK_NULL_HANDLE; // depth + RT0..RT2, for the light passes
@@ -133,6 +134,9 @@ struct FrameTargets {
     // Per render::ShadowMapKind: the depth array its views draw into and the lighting samples.
     std::array<ResourceId, render::kShadowMapKinds> shadow_maps{kNoResource, kNoResource, kNoResource};
     ResourceId screen_shadows = kNoResource; // kScreenShadowFormat array, a layer per shadowed directional light
+    // The frame debugger's shown map (FramePlan::shown_map): its image and layer.
+    ResourceId shown_map = kNoResource;
+    std::uint32_t shown_layer = 0;
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
@@ -143,7 +147,7 @@ class UiOverlay;
 
 // Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA) and the
 // three deferred input sets.
-inline constexpr std::uint32_t kSetsPerFrame = 6;
+inline constexpr std::uint32_t kSetsPerFrame = 7;
 // How often render() looks at the watched shader files: often enough to feel immediate.
 inline constexpr std::chrono::milliseconds kShaderPollInterval{250};
 
@@ -189,6 +193,7 @@ struct Backend::Impl {
     std::unordered_map<std::uint32_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
+    Pipeline* show_map = nullptr;                                    // the frame debugger's shown map
     std::array<Pipeline*, 8> depth_pipelines{};                      // per DepthTarget: opaque, cutout
     // The cached shadow maps (spot, point: persistent graph images): the size and layer count of
     // last frame's image, and which of its layers hold a map. An image of another shape is a new
@@ -262,7 +267,8 @@ struct Backend::Impl {
     VkSampleCountFlagBits supported_samples(int requested) const;
 
     // post_passes.cpp
-    VkPipeline fxaa_post(); // the FXAA pipeline (made on first use)
+    VkPipeline fxaa_post();          // the FXAA pipeline (made on first use)
+    VkPipeline shown_map_pipeline(); // FramePlan::shown_map as grey (made on first use)
     // A full-screen pass from a sampled image (the post set) into the 8-bit output, no depth: the
     // HDR resolve and FXAA differ only in their fragment shader.
     PipelineDesc output_pass_desc(const char* fragment_shader) const;

@@ -204,6 +204,33 @@ void declare_depth_capture(Backend::Impl& backend, RenderGraph& graph, const ren
                    });
 }
 
+// FramePlan::shown_map: the depth view's map layer, or the screen-space shadow layer, drawn over
+// the output by a full-screen pass (show_map.frag: the stored value as grey).
+void declare_shown_map(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
+                       const std::vector<ResourceId>& map_of_view, FrameTargets& t, PassInputs*& in) {
+    const render::ShownMap& shown = plan.shown_map;
+    if (shown.kind == render::ShownMap::Kind::DepthView) {
+        if (shown.index >= map_of_view.size() || map_of_view[shown.index] == kNoResource) {
+            throw Error("backend: the plan shows depth view " + std::to_string(shown.index) +
+                        ", which it does not draw");
+        }
+        t.shown_map = map_of_view[shown.index];
+        t.shown_layer = plan.views[shown.index].layer;
+    } else {
+        if (t.screen_shadows == kNoResource)
+            throw Error("backend: the plan shows screen-space shadows it does not make");
+        t.shown_map = t.screen_shadows;
+        t.shown_layer = shown.index;
+    }
+    Access source = sampled(t.shown_map);
+    source.first_layer = t.shown_layer;
+    source.layer_count = 1;
+    graph.add_pass({"shown map", {source, color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                   [&in, &backend](PassContext& pass) {
+                       record_output_pass(backend, pass.cmd, backend.shown_map_pipeline(), in->frame.shown_map_set);
+                   });
+}
+
 void check_deferred_plan(const render::FramePlan& plan) {
     for (const render::PassPlan& pass : plan.passes) {
         if (in_depth_view(plan, pass)) continue;
@@ -427,6 +454,10 @@ FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const ren
     } else {
         declare_forward(backend, graph, plan, t, in);
     }
+
+    // The frame debugger's cut inside a shadow pass shows that map layer over the output, as grey.
+    if (plan.shown_map.kind != render::ShownMap::Kind::None)
+        declare_shown_map(backend, graph, plan, map_of_view, t, in);
 
     // The UI is drawn before the capture copy when it belongs in the capture (or there is none),
     // else after it, so screenshots show the scene alone. It records a render pass of its own

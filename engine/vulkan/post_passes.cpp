@@ -21,6 +21,11 @@ void record_debug_view(PassInputs& in) {
     in.recorder.draw_fullscreen();
 }
 
+VkPipeline Backend::Impl::shown_map_pipeline() {
+    if (!show_map) show_map = &pipelines.get(*context, shaders, output_pass_desc("show_map.frag"));
+    return show_map->handle();
+}
+
 VkPipeline Backend::Impl::fxaa_post() {
     if (!fxaa_pipeline) fxaa_pipeline = &pipelines.get(*context, shaders, output_pass_desc("fxaa.frag"));
     return fxaa_pipeline->handle();

@@ -41,9 +41,9 @@ void Backend::Impl::create_frame_slots() {
         VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, frame.image_acquired.replace(device)));
 
-        const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {scene_set_layout,    post_set_layout,
-                                                                          post_set_layout,     deferred_set_layout,
-                                                                          deferred_set_layout, deferred_set_layout};
+        const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {
+            scene_set_layout,    post_set_layout,     post_set_layout, deferred_set_layout,
+            deferred_set_layout, deferred_set_layout, post_set_layout};
         std::array<VkDescriptorSet, kSetsPerFrame> sets{};
         VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
         set_alloc.descriptorPool = descriptor_pool;
@@ -56,6 +56,7 @@ void Backend::Impl::create_frame_slots() {
         frame.light_inputs = sets[3];
         frame.final_inputs = sets[4];
         frame.debug_inputs = sets[5];
+        frame.shown_map_set = sets[6];
         frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
     }
 }

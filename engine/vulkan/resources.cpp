@@ -85,7 +85,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
         view_info.subresourceRange.aspectMask = desc.sampled_aspect;
         VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
     }
-    if (desc.layers > 1) {
+    if (desc.layers > 1 || desc.array) {
         view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
         view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
         layer_views_.resize(desc.layers, VK_NULL_HANDLE);

@@ -45,7 +45,8 @@ struct ImageDesc {
     VkImageAspectFlags sampled_aspect = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // > 1: a multisampled attachment (forward MSAA)
     // Array layers; `cube` (layers == 6) makes the whole-image view a cube map. With more than one
-    // layer, each layer also gets a 2D view of its own to render into (layer_view()).
+    // layer (or an array of one), each layer also gets a 2D view of its own to render into or
+    // sample alone (layer_view()).
     std::uint32_t layers = 1;
     bool cube = false;
     bool array = false; // the whole-image view is a 2D array even with one layer (sampler2DArray reads it)

@@ -225,6 +225,38 @@ TEST(FrameDebugger, TheLastEventIsTheWholeFrameAndGBufferEventsShowWhatIsDrawnSo
     EXPECT_EQ(last.validation_errors + whole.validation_errors, 0u);
 }
 
+// A cut inside a shadow map's pass shows that map, inside the screen-space shadows that texture:
+// grey images (the stored values), with both near and far depths / lit and shadowed pixels.
+TEST(FrameDebugger, ACutInAShadowPassShowsItsMap) {
+    DemoOptions whole_options = small_headless(false);
+    whole_options.scene = "shadows";
+    whole_options.path = PathChoice::Deferred;
+    whole_options.instancing = false; // as shadows_until plans it
+    const DemoRun whole = run_demo(whole_options);
+    int first_shadow = -1, first_screen = -1;
+    const nlohmann::json& events = whole.report["events"];
+    for (int i = 0; i < static_cast<int>(events.size()); ++i) {
+        if (first_shadow < 0 && events[i]["pass"] == "shadows") first_shadow = i;
+        if (first_screen < 0 && events[i]["pass"] == "screenShadows") first_screen = i;
+    }
+    ASSERT_GE(first_shadow, 0);
+    ASSERT_GT(first_screen, first_shadow);
+    for (const int event : {first_shadow, first_screen}) {
+        const DemoRun cut = shadows_until(event, "shaded");
+        EXPECT_EQ(cut.validation_errors, 0u);
+        int darkest = 255, brightest = 0;
+        bool grey = true;
+        for (std::size_t p = 0; p < cut.image.pixels.size(); p += 4) {
+            const int r = cut.image.pixels[p];
+            grey = grey && r == cut.image.pixels[p + 1] && r == cut.image.pixels[p + 2];
+            darkest = std::min(darkest, r);
+            brightest = std::max(brightest, r);
+        }
+        EXPECT_TRUE(grey) << "event " << event;
+        EXPECT_GT(brightest - darkest, 100) << "event " << event << ": a map with something in it";
+    }
+}
+
 // Cached shadow maps through the whole demo: the spotlights scene with every light's shadows on.
 // From the second frame on no spot map is drawn (the backend keeps them), and the picture is the
 // first frame's, which drew them all.
