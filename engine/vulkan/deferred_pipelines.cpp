@@ -35,6 +35,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     const VkFormat light_buffer = hdr ? kHdrColorFormat : kLdrLightFormat;
     const bool overdraw = (variant & 1u) == static_cast<std::uint32_t>(LightTarget::Overdraw);
     const bool shadowed = (variant & kShadowedLight) != 0;
+    const std::uint32_t kernel = shadow_kernel_of(variant); // 0 unless the shadows' filter is known
     PipelineDesc desc;
     desc.layout = deferred_layout;
     desc.depth_format = context->depth_stencil_format;
@@ -46,7 +47,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
         desc.fragment_shader = fragment_shader;
         // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
         const std::uint32_t shadows = !shadowed ? 0u : shader == DeferredShader::LightDirectional ? 1u : 2u;
-        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows};
+        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows, kernel};
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
         desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
@@ -117,6 +118,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             break;
         case DeferredShader::ScreenShadows:
             fullscreen_without_depth("screen_shadows.frag", kScreenShadowFormat);
+            desc.fragment_constants = {0u, 0u, kernel};
             break;
         case DeferredShader::Final:
             desc.vertex_shader = "fullscreen.vert";

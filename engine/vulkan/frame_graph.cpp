@@ -151,7 +151,13 @@ void declare_screen_shadows(Backend::Impl& backend, RenderGraph& graph, const re
                        [&in, &backend, pass, layer](PassContext&) {
                            DrawRecorder& recorder = in->recorder;
                            recorder.bind_view(0);
-                           recorder.bind_pipeline(backend.deferred_pipeline(DeferredShader::ScreenShadows, false));
+                           const render::DrawCommand& draw = pass->draws[layer];
+                           const float kernel = draw.light < in->plan.lights.size() &&
+                                                        in->plan.lights[draw.light].shadow < in->plan.shadows.size()
+                                                    ? in->plan.shadows[in->plan.lights[draw.light].shadow].filter.y
+                                                    : 0.0f;
+                           recorder.bind_pipeline(backend.deferred_pipeline(DeferredShader::ScreenShadows, false,
+                                                                            shadow_kernel_variant(kernel)));
                            recorder.bind_deferred_inputs(in->frame.light_inputs);
                            recorder.draw(*pass, pass->draws[layer]);
                        });

@@ -64,8 +64,12 @@ void record_light_volumes(PassInputs& in, VkExtent2D extent) {
                                                   : draw.stencil_marked ? DeferredShader::LightVolumeMarked
                                                                         : DeferredShader::LightVolume;
                     // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
-                    const std::uint32_t shadows =
-                        draw.shadowed && target == LightTarget::LightBuffer ? kShadowedLight : 0;
+                    std::uint32_t shadows = 0;
+                    if (draw.shadowed && target == LightTarget::LightBuffer && draw.light < plan.lights.size()) {
+                        const std::uint32_t shadow = plan.lights[draw.light].shadow;
+                        const float kernel = shadow < plan.shadows.size() ? plan.shadows[shadow].filter.y : 0.0f;
+                        shadows = kShadowedLight | shadow_kernel_variant(kernel);
+                    }
                     recorder.bind_pipeline(in.backend.deferred_pipeline(shader, hdr, variant | shadows));
                     check_volume_lights(plan, pass, draw);
                     recorder.draw(pass, draw);
