@@ -107,6 +107,26 @@ def collect(results_dir):
                             "width": report["width"], "height": report["height"]}
     results["scenes"] = scenes
 
+    # Shadows (issue 13): the Shadows scene with and without its shadows, both paths; and the
+    # static spot scene's depth-view GPU time on its first frame against its cached frames.
+    shadows = {}
+    for mode in ("scene", "off"):
+        for path in ("forward", "deferred"):
+            report_path = results_dir / f"shadows-{mode}-{path}.json"
+            if report_path.exists():
+                shadows[f"{path} {'with' if mode == 'scene' else 'without'}"] = frame_ms(report_path)[0]
+    results["shadows"] = shadows
+
+    def depth_view_ms(report_path):
+        if not report_path.exists():
+            return None
+        by_pass = read_json(report_path)["timings"]["byPass"]
+        return sum(ms for name, ms in by_pass.items() if name.startswith("depth view"))
+
+    first, cached = depth_view_ms(results_dir / "spot-cache-1.json"), depth_view_ms(results_dir / "spot-cache-10.json")
+    if first and cached is not None:
+        results["shadowCache"] = {"firstMs": first, "cachedMs": cached, "ratio": cached / first}
+
     other = {}
     ecs = google_benchmark(results_dir / "ecs_bench.json")
     for name in ("ViewEach", "PlainVectors"):
@@ -200,6 +220,18 @@ def markdown(results):
             lines.append(f"| {name}, {s['width']}x{s['height']}, headless | {s['ms']:.1f} ms | {s['cpuMs']:.3f} ms | "
                          f"{s['drawCalls']} |")
         lines.append("")
+    shadows = results.get("shadows", {})
+    if len(shadows) == 4:
+        lines += ["Shadows (the Shadows scene, 1280x720, LDR, tier 3: four 2048 cascades a light, soft 5x5):", "",
+                  "| | forward | deferred |", "|---|---|---|"]
+        for kind in ("with", "without"):
+            lines.append(f"| {kind} shadows | {shadows['forward ' + kind]:.1f} ms | {shadows['deferred ' + kind]:.1f} ms |")
+        lines += ["", f"Deferred with shadows is {shadows['deferred with'] / shadows['forward with']:.2f}x forward with "
+                      f"shadows and {shadows['deferred with'] / shadows['deferred without']:.2f}x deferred without.", ""]
+    if "shadowCache" in results:
+        c = results["shadowCache"]
+        lines += [f"Cached spot maps (spotlights, every light shadowed): the depth views take {c['firstMs']:.1f} ms "
+                  f"on the first frame and {c['cachedMs']:.2f} ms on a cached one ({100 * c['ratio']:.1f}%).", ""]
     if results["other"]:
         lines += ["| other | number |", "|---|---|"]
         lines += [f"| {name} | {value:.2f} |" for name, value in results["other"].items()]
