@@ -16,6 +16,10 @@ layout(location = 5) flat in uint in_receives_shadows;
 
 layout(location = 0) out vec4 out_color;
 
+// The light's shadows, a constant of the pipeline (a branch on the light would run both sides on
+// lavapipe): 0 none, 1 its screen-space shadow texture (directional), 2 its maps (spot, point).
+layout(constant_id = 1) const uint SHADOWS = 0u;
+
 void main() {
     MaterialData material = materials[in_material];
     float alpha;
@@ -26,10 +30,10 @@ void main() {
     vec3 radiance;
     punctual_light(light.position_range, light.direction_spot, light.color_type, in_world_position, to_light, radiance);
     // Shadows as the deferred light pass has them; Fade and Transparent objects receive none.
-    if (light.shadow != NO_SHADOW && in_receives_shadows != 0u && material.mode < 2u) {
-        radiance *= light.color_type.w < 0.5 ? screen_shadow(light.screen_layer, ivec2(gl_FragCoord.xy))
-                                             : punctual_shadow(light.shadow, in_world_position, to_light,
-                                                               view.eye_position.xyz);
+    bool receives = in_receives_shadows != 0u && material.mode < 2u;
+    if (SHADOWS == 1u && receives) radiance *= screen_shadow(light.screen_layer, ivec2(gl_FragCoord.xy));
+    if (SHADOWS == 2u && receives) {
+        radiance *= punctual_shadow(light.shadow, in_world_position, to_light, view.eye_position.xyz);
     }
     vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     out_color = forward_output(material, brdf_direct(s, to_view, to_light, radiance), alpha);

@@ -8,7 +8,7 @@
 // Biases: casters moved in along their normals when drawn (forward.vert); here receivers move
 // toward the light by `bias` texels. Filtering: hard is one comparison tap (bilinear where the
 // depth format filters linearly); soft a tent over 3x3 texels (four taps half a texel off centre)
-// or 5x5 (nine taps a texel apart, weighted 1 2 1 each way).
+// or 5x5 (nine bilinear taps a texel apart, weighted 1 2 1 each way, done as four gathers).
 #ifndef SHADOWS_GLSL
 #define SHADOWS_GLSL
 
@@ -37,6 +37,14 @@ float shadow_tap(uint kind, vec2 uv, float layer, float depth) {
     return textureGrad(shadow_maps[2], coord, vec2(0.0), vec2(0.0));
 }
 
+// The four comparisons of the 2x2 texels around `corner` (a point between texel centres).
+vec4 shadow_gather(uint kind, vec2 corner, float layer, float depth) {
+    vec3 coord = vec3(corner, layer);
+    if (kind == 0u) return textureGather(shadow_maps[0], coord, depth);
+    if (kind == 1u) return textureGather(shadow_maps[1], coord, depth);
+    return textureGather(shadow_maps[2], coord, depth);
+}
+
 // One map's comparison at uv (texel = 1 / map size), filtered by the kernel. Outside the map: lit.
 // The taps run whatever the position and the result is chosen after: lavapipe returned "lit" from
 // comparison taps in lanes that a branch on the position had split (LLVM 15).
@@ -57,14 +65,24 @@ float shadow_filtered(uint kind, vec3 uv_depth, float layer, float texel, float 
         shadow = 0.25 * (shadow_tap(kind, uv + vec2(-h, -h), layer, depth) + shadow_tap(kind, uv + vec2(h, -h), layer, depth) +
                          shadow_tap(kind, uv + vec2(-h, h), layer, depth) + shadow_tap(kind, uv + vec2(h, h), layer, depth));
     } else {
-        float sum = 0.0;
-        for (int y = -1; y <= 1; ++y) {
-            for (int x = -1; x <= 1; ++x) {
-                float weight = (x == 0 ? 2.0 : 1.0) * (y == 0 ? 2.0 : 1.0);
-                sum += weight * shadow_tap(kind, uv + vec2(x, y) * texel, layer, depth);
-            }
-        }
-        shadow = sum / 16.0;
+        // Nine bilinear taps a texel apart weighted 1 2 1 each way cover 4x4 texels with the
+        // separable weights (1 - f, 2 - f, 1 + f, f) / 4 (f: the bilinear fraction): the same
+        // result from four gathers of 2x2 comparisons each.
+        vec2 position = uv / texel - 0.5;
+        vec2 base = floor(position);
+        vec2 f = position - base;
+        vec4 wx = vec4(1.0 - f.x, 2.0 - f.x, 1.0 + f.x, f.x) * 0.25;
+        vec4 wy = vec4(1.0 - f.y, 2.0 - f.y, 1.0 + f.y, f.y) * 0.25;
+        // A gather at the corner between texels t and t + 1 returns them as (t, t+1 below), (t+1, t+1
+        // below), (t+1, t), (t, t): x y z w = lower-left, lower-right, upper-right, upper-left.
+        vec4 g00 = shadow_gather(kind, (base + vec2(0.0, 0.0)) * texel, layer, depth); // texels -1, 0
+        vec4 g10 = shadow_gather(kind, (base + vec2(2.0, 0.0)) * texel, layer, depth); // texels 1, 2
+        vec4 g01 = shadow_gather(kind, (base + vec2(0.0, 2.0)) * texel, layer, depth);
+        vec4 g11 = shadow_gather(kind, (base + vec2(2.0, 2.0)) * texel, layer, depth);
+        shadow = wy.x * (wx.x * g00.w + wx.y * g00.z + wx.z * g10.w + wx.w * g10.z) +
+                 wy.y * (wx.x * g00.x + wx.y * g00.y + wx.z * g10.x + wx.w * g10.y) +
+                 wy.z * (wx.x * g01.w + wx.y * g01.z + wx.z * g11.w + wx.w * g11.z) +
+                 wy.w * (wx.x * g01.x + wx.y * g01.y + wx.z * g11.x + wx.w * g11.y);
     }
     return outside ? 1.0 : shadow;
 }

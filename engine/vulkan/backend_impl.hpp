@@ -267,8 +267,10 @@ struct Backend::Impl {
     }
 
     // forward_passes.cpp
+    // `shadows`, for the forward add pass: its light's shadow kind (0 none, 1 screen-space, 2 maps)
+    // in bits 0..1 and its filter kernel (shadow_kernel_variant) in bits 2..4.
     VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
-                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0);
     // The largest sample count the device renders colour and depth with that is <= requested.
     VkSampleCountFlagBits supported_samples(int requested) const;
 

@@ -5,9 +5,19 @@
 namespace engine::vulkan {
 namespace {
 
-std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples) {
-    return static_cast<std::uint32_t>(samples) << 16 | static_cast<std::uint32_t>(shader) << 8 |
+std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
+                           std::uint32_t shadows) {
+    return shadows << 24 | static_cast<std::uint32_t>(samples) << 16 | static_cast<std::uint32_t>(shader) << 8 |
            static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
+}
+
+// What an additive draw's light shadows with: its kind and kernel (scene_pipeline's `shadows`).
+std::uint32_t add_shadows(const render::FramePlan& plan, const render::DrawCommand& draw) {
+    if (draw.light >= plan.lights.size()) return 0;
+    const render::LightGpu& light = plan.lights[draw.light];
+    if (light.shadow >= plan.shadows.size()) return 0;
+    const std::uint32_t kind = light.color_type.w == 0.0f ? 1u : 2u; // directional: the screen-space texture
+    return kind | shadow_kernel_variant(plan.shadows[light.shadow].filter.y);
 }
 
 SceneBlend blend_for_mode(std::uint32_t material_mode) {
@@ -23,9 +33,9 @@ SceneBlend blend_for_mode(std::uint32_t material_mode) {
 
 } // namespace
 
-VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
-                                         VkSampleCountFlagBits samples) {
-    const std::uint32_t key = pipeline_key(shader, blend, hdr, samples);
+VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
+                                         std::uint32_t shadows) {
+    const std::uint32_t key = pipeline_key(shader, blend, hdr, samples, shadows);
     if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second->handle();
 
     PipelineDesc desc;
@@ -42,6 +52,9 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
         case SceneShader::ForwardAdd:
             desc.vertex_shader = "forward.vert";
             desc.fragment_shader = shader == SceneShader::ForwardBase ? "forward_base.frag" : "forward_add.frag";
+            // forward_add.frag's SHADOWS and shadows.glsl's SHADOW_KERNEL, as the light needs.
+            if (shader == SceneShader::ForwardAdd)
+                desc.fragment_constants = {0u, shadows & 3u, shadow_kernel_of(shadows)};
             break;
         case SceneShader::Skybox:
             // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
@@ -101,7 +114,8 @@ void record_forward_pass(PassInputs& in, const render::PassPlan& pass, VkSampleC
                                      ? blend_for_mode(plan.materials[draw.material].mode)
                                      : SceneBlend::Opaque;
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
-        recorder.bind_pipeline(in.backend.scene_pipeline(shader, blend, hdr, samples));
+        const std::uint32_t shadows = shader == SceneShader::ForwardAdd ? add_shadows(plan, draw) : 0u;
+        recorder.bind_pipeline(in.backend.scene_pipeline(shader, blend, hdr, samples, shadows));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }
