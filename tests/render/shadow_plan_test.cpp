@@ -70,7 +70,9 @@ TEST(ShadowPlan, EachLightKindGetsItsViewsAndItsLayersOfItsKindsMap) {
     for (const LightGpu& light : plan.lights) {
         shadowed += light.shadow != kNoShadow;
         screen += light.screen_layer != kNoShadow;
-        if (light.color_type.w == 0.0f) EXPECT_EQ(light.screen_layer, 0u);
+        if (light.color_type.w == 0.0f) {
+            EXPECT_EQ(light.screen_layer, 0u);
+        }
     }
     EXPECT_EQ(shadowed, 3u);
     EXPECT_EQ(screen, 1u);
