@@ -30,14 +30,11 @@ struct DepthViewRequest {
     float normal_offset = 0.0f;
     bool offset_grows_with_distance = false;
     bool stores_distance = false;
-    // Casters toward the light from the near plane are kept (not culled): the backend clamps their
-    // depth to the near plane (a cascade on a device with depth clamp). cull_planes, when given,
-    // say themselves what is kept.
-    bool keep_casters_before_near = false;
-    // The volume its casters are culled against, when tighter than its frustum (world planes,
-    // inward, in Frustum's order: left, right, top, bottom, near, far). A cascade's: the light-space
-    // box of its slice of the camera's view, so casters whose shadow falls outside the slice are not
-    // drawn into it although its square map would hold them.
+    // The volume its casters are culled against instead of its frustum (world planes, inward, in
+    // Frustum's order: left, right, top, bottom, near, far). A cascade's: the light-space box of
+    // its slice of the camera's view, open toward the light (the backend clamps the depth of
+    // casters before the near plane), so casters whose shadow falls outside the slice are not
+    // drawn into it although its square map would hold them, and those toward the light are.
     std::optional<std::array<glm::vec4, 6>> cull_planes;
 };
 

@@ -602,16 +602,10 @@ void FramePlanner::prepare_depth_views(const PlanRequest& request, FramePlan& ou
         }
         out.views[1 + i] = depth_view_plan(depth);
         depth_views_[i] = depth_view_cull(out.views[1 + i], static_cast<std::uint32_t>(1 + i));
-        // A tighter volume than the frustum, when the view has one (a cascade's slice, already open
-        // toward the light); otherwise clamped casters toward the light are kept by having the near
-        // plane test what the far plane does.
-        if (depth.cull_planes || depth.keep_casters_before_near) {
-            Frustum frustum = frustum_from_view_projection(out.views[1 + i].constants.view_projection);
-            if (depth.cull_planes) {
-                std::copy(depth.cull_planes->begin(), depth.cull_planes->end(), frustum.planes);
-            } else {
-                frustum.planes[Frustum::kNear] = frustum.planes[Frustum::kFar];
-            }
+        // The view's own culling volume, when it has one (a cascade's slice, open toward the light).
+        if (depth.cull_planes) {
+            Frustum frustum{};
+            std::copy(depth.cull_planes->begin(), depth.cull_planes->end(), frustum.planes);
             depth_views_[i].planes = cull_planes(frustum);
         }
     }

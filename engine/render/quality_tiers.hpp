@@ -34,11 +34,12 @@ struct ShadowSettings {
     std::uint32_t spot_resolution = 1024;
     std::uint32_t point_resolution = 512; // each cube face
     int soft_kernel = 5;                  // soft shadows: a tent filter of 3x3 or 5x5 texels
-    float cascade_blend = 0.1f;           // the band at a cascade's edge blended into the next (fraction of its radius)
+    float cascade_blend = 0.1f; // the band at a cascade's far end blended into the next (fraction of its depths)
     // The device clamps depth instead of clipping (VkPhysicalDeviceFeatures::depthClamp): a
     // cascade then draws casters between it and the light flattened onto its near plane, so its
     // depth range needs to hold only its own slice. Without it the near plane is pulled back
-    // toward the light by the shadow distance instead.
+    // toward the light by the shadow distance instead (casters farther toward the light than that
+    // are clipped).
     bool depth_clamp = true;
 };
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };

@@ -76,7 +76,9 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
     out.dropped = 0;
 
     // Main light first, then the others in visible order; each map kind's layers in that order.
-    std::array<std::vector<std::uint32_t>, kShadowMapKinds> by_kind;
+    std::array<std::vector<std::uint32_t>, kShadowMapKinds>& by_kind = out.lights_by_kind;
+    for (std::vector<std::uint32_t>& lights_of_kind : by_kind) lights_of_kind.clear();
+    std::size_t views_taken = 0;
     const auto consider = [&](std::uint32_t light) {
         if (effective_shadow_mode(lights.shadow[light].mode, settings) == scene::ShadowMode::None) return;
         const scene::LightType type = lights.type[light];
@@ -86,19 +88,18 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
             return;
         }
         const std::uint32_t needed = views_needed(type, settings.cascades);
-        if (out.views.size() + needed > view_budget) {
+        if (views_taken + needed > view_budget) {
             ++out.dropped;
             return;
         }
         if (type == scene::LightType::Directional) out.screen_layer[light] = out.screen_layers++;
         by_kind[static_cast<std::size_t>(map_kind(type))].push_back(light);
-        out.views.resize(out.views.size() + needed); // only counted here; filled below
+        views_taken += needed;
     };
     if (main_light != kNoLight) consider(main_light);
     for (const std::uint32_t light : visible) {
         if (light != main_light) consider(light);
     }
-    out.views.clear();
 
     for (std::size_t kind = 0; kind < kShadowMapKinds; ++kind) {
         const auto map = kShadowMapIds + static_cast<std::uint32_t>(kind);
@@ -135,7 +136,6 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
                         DepthViewRequest view = cascades[i].view;
                         view.layer = first_layer + static_cast<std::uint32_t>(i);
                         view.normal_offset = normal_texels * cascades[i].texel_size;
-                        view.keep_casters_before_near = settings.depth_clamp;
                         gpu.world_to_map[i] = world_to_map(view);
                         gpu.cascade_far[static_cast<int>(i)] = cascades[i].split_far;
                         gpu.cascade_texel[static_cast<int>(i)] = cascades[i].texel_size;

@@ -32,6 +32,9 @@ struct ShadowPlan {
     std::array<std::uint32_t, kShadowMapKinds> map_layers{}; // per ShadowMapKind
     std::uint32_t screen_layers = 0;                         // shadowed directional lights
     std::uint32_t dropped = 0;
+    // plan_shadows' scratch (kept, so a steady scene plans without allocating): the shadowed
+    // lights of each map kind, in layer order.
+    std::array<std::vector<std::uint32_t>, kShadowMapKinds> lights_by_kind;
 };
 
 // A light's shadows after the frame's switch and the tier's quality: the switch's On makes every
