@@ -82,6 +82,14 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         shadow_passes.push_back(std::move(entry));
     }
     report["drawCalls"]["shadowPasses"] = std::move(shadow_passes);
+    // The shadow maps this frame: each kind's array (square texels, layers), absent when unused.
+    nlohmann::json shadow_maps = nlohmann::json::object();
+    static constexpr const char* kMapKinds[] = {"cascades", "spot", "point"};
+    for (std::size_t k = 0; k < engine::render::kShadowMapKinds; ++k) {
+        if (plan.shadow_map_layers[k] == 0) continue;
+        shadow_maps[kMapKinds[k]] = {{"size", plan.shadow_map_size[k]}, {"layers", plan.shadow_map_layers[k]}};
+    }
+    report["shadowMaps"] = std::move(shadow_maps);
     report["msaaSamples"] = plan.msaa_samples;
     report["instancing"] = context.instancing;
     report["view"] = context.view;

@@ -271,6 +271,8 @@ TEST(ShadowMapCache, AStaticSpotSceneDrawsItsMapsOnceAndLooksTheSame) {
     const nlohmann::json& first = once.report["drawCalls"]["shadowPasses"];
     const nlohmann::json& last = thrice.report["drawCalls"]["shadowPasses"];
     ASSERT_EQ(first.size(), 10u) << "one map per spot light";
+    EXPECT_EQ(once.report["shadowMaps"]["spot"]["layers"], 10) << "one spot array, a layer each";
+    EXPECT_FALSE(once.report["shadowMaps"].contains("cascades"));
     ASSERT_EQ(last.size(), 10u);
     for (std::size_t i = 0; i < 10; ++i) {
         EXPECT_EQ(first[i]["update"], "first");
