@@ -54,16 +54,11 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
         desc.dst_color = !overdraw && !hdr ? VK_BLEND_FACTOR_ZERO : VK_BLEND_FACTOR_ONE;
     };
     // A full-screen pass that reads its inputs as textures and tests no depth (debug views, the
-    // screen-space shadows).
-    const auto fullscreen_without_depth = [&desc](const char* fragment_shader, VkFormat format) {
-        desc.vertex_shader = "fullscreen.vert";
-        desc.fragment_shader = fragment_shader;
-        desc.mesh_vertices = false;
-        desc.cull = VK_CULL_MODE_NONE;
+    // screen-space shadows): the output passes' description, with the deferred inputs' layout.
+    const auto fullscreen_without_depth = [&](const char* fragment_shader, VkFormat format) {
+        desc = output_pass_desc(fragment_shader);
+        desc.layout = deferred_layout;
         desc.color_formats = {format};
-        desc.depth_format = VK_FORMAT_UNDEFINED;
-        desc.stencil_format = VK_FORMAT_UNDEFINED;
-        desc.depth_test = false;
     };
     // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
     // geometry inside unlit); clamping keeps them, at depth 1.
