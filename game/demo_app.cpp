@@ -23,6 +23,7 @@
 #include "engine/vulkan/backend.hpp"
 #include "fly_camera.hpp"
 #include "frame_report.hpp"
+#include "probe_updates.hpp"
 
 namespace game {
 namespace {
@@ -156,6 +157,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     request.batching.instancing = options.instancing;
     request.batching.dynamic_batching = options.dynamic_batching;
     engine::render::FramePlanner planner;
+    ProbeUpdater probe_updater;
     FlyCamera fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
 
     const int frame_count = options.frames > 0 ? options.frames : (headless ? 1 : INT_MAX);
@@ -203,6 +205,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                 upload_world(backend, *world);
                 fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
                 plan = {}; // it named the old world's meshes
+                probe_updater.reset();
             }
             screenshot_requested |= effect.screenshot;
             quit |= effect.quit;
@@ -266,6 +269,8 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             quality, world->registry.get<engine::scene::Camera>(world->camera), make_overrides(settings));
         request.view.debug_view = settings.view; // view settings the plan carries to the backend
         request.view.fxaa = settings.fxaa;
+        // Reflection probes first: the frame samples what they captured.
+        probe_updater.update(world->registry, world->materials, world->meshes, request, backend);
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
         // The frame debugger's cut: what is rendered (and reported) is the frame up to that event.
         if (settings.until_event >= 0) {

@@ -1,33 +1,70 @@
 #ifndef ENVIRONMENT_GLSL
 #define ENVIRONMENT_GLSL
-// The procedural sky (the skybox pass draws it) and its specular reflection on surfaces: Unity's
-// environment reflections with the skybox as their source, through BRDF1's indirect specular.
-// Used alike by the forward base pass, the G-buffer pass ("no support" deferred reflections) and
-// the deferred reflections pass, so both paths reflect the same sky. Needs frame.glsl and
-// lighting.glsl. Reflection probes are not captured yet: every probe reflects this sky.
+// Environment reflections (Unity's, through BRDF1's indirect specular) from prefiltered cube maps:
+// the sky's (slot 0) and each reflection probe's (FramePlan::probes names its slot), read at the
+// mip for the surface's roughness, box-projected where the probe and the tier ask for it. Used
+// alike by the forward base pass and the G-buffer pass under "no support" (an object's two probes,
+// blended by its weights) and by the deferred reflections pass (the sky, then one probe a box), so
+// every path reflects the same maps. Needs frame.glsl and lighting.glsl.
+#include "sky.glsl"
 
-// Zenith-to-horizon gradient above, the ground colour below (without the sun's disc, which the
-// direct light's specular already draws on surfaces).
+// Every map is a cube of one array (slot s: layers 6 s .. 6 s + 5), so any object may read any
+// map without indexing descriptors (which lavapipe cannot do by a run-time index).
+layout(set = 0, binding = 9) uniform samplerCubeArray environment_maps; // render::kEnvironmentMaps cubes
+
+struct ProbeData {
+    vec4 box_min_blend;      // xyz influence box min, w blend distance
+    vec4 box_max_projection; // xyz influence box max, w 1 = box projection
+    vec4 position_map;       // xyz capture position, w environment map slot (-1: none)
+};
+layout(set = 0, binding = 10, std430) readonly buffer ProbeBlock { ProbeData probes[]; };
+const uint NO_PROBE = 0xFFFFFFFFu;
+const uint SKY_MAP = 0u;
+
+// The procedural sky the skybox pass draws.
 vec3 sky_radiance(vec3 direction) {
-    float up = direction.y;
-    vec3 sky = mix(frame.sky_horizon.rgb, frame.sky_zenith.rgb, pow(clamp(up, 0.0, 1.0), 0.5));
-    return up >= 0.0 ? sky : mix(frame.sky_horizon.rgb, frame.ground.rgb, clamp(-up * 8.0, 0.0, 1.0));
+    return sky_gradient(direction, frame.sky_zenith.rgb, frame.sky_horizon.rgb, frame.ground.rgb);
 }
 
-// The sky seen in a rough mirror: the sharp sky blurred toward the hemisphere's mean by the
-// prefiltered-cubemap mip Unity picks for the roughness, r * (1.7 - 0.7 r) of the 6 mips.
-vec3 sky_reflection(vec3 direction, float perceptual_roughness) {
-    vec3 upper = mix(frame.sky_horizon.rgb, frame.sky_zenith.rgb, 0.6);
-    vec3 lower = mix(frame.sky_horizon.rgb, frame.ground.rgb, 0.8);
-    vec3 hemisphere = mix(lower, upper, clamp(direction.y * 0.5 + 0.5, 0.0, 1.0));
-    float blur = perceptual_roughness * (1.7 - 0.7 * perceptual_roughness);
-    return mix(sky_radiance(direction), hemisphere, clamp(blur, 0.0, 1.0));
+// Unity's mip for a perceptual roughness: r * (1.7 - 0.7 r) * 6 (probe_capture.hpp).
+float environment_mip(float perceptual_roughness) {
+    return perceptual_roughness * (1.7 - 0.7 * perceptual_roughness) * 6.0;
 }
 
-// BRDF1's indirect specular (Unity's UNITY_BRDF_PBS): the reflected sky, reduced for rough
-// surfaces, with Fresnel towards the grazing term; occluded like the ambient light.
-vec3 environment_specular(Surface s, vec3 to_view) {
-    if (frame.reflections.x <= 0.0) return vec3(0.0);
+vec3 sample_environment(uint map, vec3 direction, float mip) {
+    return textureLod(environment_maps, vec4(direction, float(map)), mip).rgb;
+}
+
+// Box projection (Unity's BoxProjectedCubemapDirection): the ray from `position` along
+// `direction` meets the box somewhere; the map is read toward that point as seen from where it
+// was captured, so nearby walls land where they are instead of at infinity.
+vec3 box_projected(vec3 direction, vec3 position, vec3 capture_position, vec3 box_min, vec3 box_max) {
+    vec3 d = normalize(direction);
+    vec3 to_max = (box_max - position) / d;
+    vec3 to_min = (box_min - position) / d;
+    vec3 exits = mix(to_min, to_max, greaterThan(d, vec3(0.0)));
+    float t = min(min(exits.x, exits.y), exits.z);
+    return position + d * t - capture_position;
+}
+
+// A probe's reflection along `direction` from `position`. `grow`: the blend distance grows the
+// box that is projected on (the deferred boxes); forward projects on the influence box. A probe
+// without a map (too many probes) reflects the sky.
+vec3 probe_reflection(uint probe, vec3 direction, vec3 position, float mip, bool grow) {
+    if (probe == NO_PROBE) return sample_environment(SKY_MAP, direction, mip);
+    float slot = probes[probe].position_map.w;
+    if (slot < 0.0) return sample_environment(SKY_MAP, direction, mip);
+    if (frame.reflections.z > 0.5 && probes[probe].box_max_projection.w > 0.5) {
+        float margin = grow ? max(probes[probe].box_min_blend.w, 0.0) : 0.0;
+        direction = box_projected(direction, position, probes[probe].position_map.xyz,
+                                  probes[probe].box_min_blend.xyz - margin, probes[probe].box_max_projection.xyz + margin);
+    }
+    return sample_environment(uint(slot), direction, mip);
+}
+
+// BRDF1's indirect specular (Unity's UNITY_BRDF_PBS) of the reflected radiance: reduced for rough
+// surfaces, with Fresnel towards the grazing term, occluded like the ambient light.
+vec3 indirect_specular(Surface s, vec3 to_view, vec3 radiance) {
     float perceptual_roughness = 1.0 - s.smoothness;
     float roughness = perceptual_roughness * perceptual_roughness;
     float surface_reduction = 1.0 / (roughness * roughness + 1.0);
@@ -36,8 +73,24 @@ vec3 environment_specular(Surface s, vec3 to_view) {
     float nv = clamp(dot(s.normal, to_view), 0.0, 1.0);
     float t = 1.0 - nv;
     vec3 fresnel = mix(s.specular, vec3(grazing), t * t * t * t * t);
-    vec3 reflected = sky_reflection(reflect(-to_view, s.normal), perceptual_roughness);
-    return reflected * frame.reflections.x * surface_reduction * fresnel * s.occlusion;
+    return radiance * frame.reflections.x * surface_reduction * fresnel * s.occlusion;
+}
+
+// The reflected radiance of one probe (or the sky: NO_PROBE) at a surface point.
+vec3 environment_radiance(Surface s, vec3 to_view, vec3 position, uint probe, bool grow) {
+    vec3 direction = reflect(-to_view, s.normal);
+    return probe_reflection(probe, direction, position, environment_mip(1.0 - s.smoothness), grow);
+}
+
+// Forward (and the G-buffer pass under "no support"): the object's two probes blended by its
+// weight (Unity's rule: the second only when the tier blends and the first has not all of it).
+vec3 environment_specular(Surface s, vec3 to_view, vec3 position, uint probe0, uint probe1, float weight0) {
+    if (frame.reflections.x <= 0.0) return vec3(0.0);
+    vec3 radiance = environment_radiance(s, to_view, position, probe0, false);
+    if (frame.reflections.w > 0.5 && weight0 < 0.99999) {
+        radiance = mix(environment_radiance(s, to_view, position, probe1, false), radiance, weight0);
+    }
+    return indirect_specular(s, to_view, radiance);
 }
 
 #endif

@@ -15,6 +15,10 @@ layout(location = 2) out vec2 out_uv;
 layout(location = 3) flat out uint out_material;
 layout(location = 4) out vec4 out_world_tangent; // xyz tangent, w bitangent sign
 layout(location = 5) flat out uint out_receives_shadows;
+// The object's reflection probes and the first one's weight (environment.glsl).
+layout(location = 6) flat out uint out_probe0;
+layout(location = 7) flat out uint out_probe1;
+layout(location = 8) flat out float out_probe_weight;
 
 void main() {
     ObjectData object = instance_object(gl_InstanceIndex);
@@ -36,5 +40,8 @@ void main() {
     out_uv = in_uv;
     out_material = object_material(object);
     out_receives_shadows = object_receives_shadows(object) ? 1u : 0u;
+    out_probe0 = object.probe0;
+    out_probe1 = object.probe1;
+    out_probe_weight = object.probe_weight;
     gl_Position = view.view_projection * world;
 }

@@ -1,6 +1,7 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Forward base pass: the main directional light, ambient, the sky's reflection and emission.
+// Forward base pass: the main directional light, ambient, the object's reflection probes (or the
+// sky's map) and emission.
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "forward_surface.glsl"
@@ -13,6 +14,9 @@ layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
 layout(location = 4) in vec4 in_world_tangent;
 layout(location = 5) flat in uint in_receives_shadows;
+layout(location = 6) flat in uint in_probe0;
+layout(location = 7) flat in uint in_probe1;
+layout(location = 8) flat in float in_probe_weight;
 
 layout(location = 0) out vec4 out_color;
 
@@ -22,7 +26,7 @@ void main() {
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
     vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
-    vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view);
+    vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view, in_world_position, in_probe0, in_probe1, in_probe_weight);
     if (frame.main_light_direction.w > 0.0) {
         // The main light's screen-space shadow; Fade and Transparent objects receive none (Unity's rule).
         float shadow = 1.0;

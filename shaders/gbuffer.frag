@@ -11,7 +11,8 @@
 
 // LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
 layout(constant_id = 0) const bool LDR_ENCODED = false;
-// Deferred reflections "no support": the G-buffer pass reflects the sky itself. A pipeline variant,
+// Deferred reflections "no support": the G-buffer pass reflects the object's probes itself, as the
+// forward base pass does. A pipeline variant,
 // not a uniform branch: a uniform test kept its whole sky evaluation in lavapipe's compiled shader
 // (the driver folds uniform branches only while they sit in the first uniform block), which cost
 // the G-buffer pass 60% in the manylights scene.
@@ -23,6 +24,9 @@ layout(location = 2) in vec2 in_uv;
 layout(location = 3) flat in uint in_material;
 layout(location = 4) in vec4 in_world_tangent;
 layout(location = 5) flat in uint in_receives_shadows;
+layout(location = 6) flat in uint in_probe0;
+layout(location = 7) flat in uint in_probe1;
+layout(location = 8) flat in float in_probe_weight;
 
 layout(location = 0) out vec4 out_albedo;   // RT0: diffuse colour, occlusion
 layout(location = 1) out vec4 out_specular; // RT1: specular colour, smoothness
@@ -35,10 +39,11 @@ void main() {
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);
     vec3 light = ambient_and_emission(s, emission);
-    // Deferred reflections "no support": the G-buffer pass reflects the sky itself, into the
-    // emission it writes, as the forward base pass does.
+    // Deferred reflections "no support": the G-buffer pass adds the object's probes' reflection
+    // to the emission it writes, as the forward base pass does.
     if (REFLECTIONS_HERE) {
-        light += environment_specular(s, normalize(view.eye_position.xyz - in_world_position));
+        light += environment_specular(s, normalize(view.eye_position.xyz - in_world_position), in_world_position,
+                                      in_probe0, in_probe1, in_probe_weight);
     }
     out_albedo = vec4(s.diffuse, s.occlusion);
     out_specular = vec4(s.specular, s.smoothness);

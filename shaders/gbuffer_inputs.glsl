@@ -10,6 +10,7 @@ layout(set = 1, binding = 2) uniform sampler2D gbuffer_specular; // RT1
 layout(set = 1, binding = 3) uniform sampler2D gbuffer_normal;   // RT2
 layout(set = 1, binding = 4) uniform sampler2D light_buffer;     // RT3
 layout(set = 1, binding = 5) uniform sampler2D light_overdraw;   // lights per pixel (a debug view)
+layout(set = 1, binding = 6) uniform sampler2D reflection_buffer; // the deferred reflections, before RT3
 
 // The world position of the geometry at a pixel, from its depth: no position target is stored.
 vec3 world_position_at(vec2 frag_coord, float depth) {

@@ -354,7 +354,11 @@ private:
                 {"centerOffset", vector(probe.center_offset)},
                 {"importance", probe.importance},
                 {"blendDistance", number(probe.blend_distance)},
-                {"boxProjection", probe.box_projection}};
+                {"boxProjection", probe.box_projection},
+                {"resolution", probe.resolution},
+                {"type", scene::probe_type_name(probe.type)},
+                {"refresh", scene::probe_refresh_name(probe.refresh)},
+                {"timeSlicing", scene::probe_time_slicing_name(probe.time_slicing)}};
     }
 
     void add_nodes() {

@@ -12,6 +12,7 @@ add_library(engine_render
   shadow_views.cpp
   shadow_plan.cpp
   light_volumes.cpp
+  probe_capture.cpp
   reflection_probes.cpp
   sort_key.cpp
   batching.cpp)

@@ -195,7 +195,7 @@ private:
             // and binary search, then only the lights (whose slot saturates) need a look each.
             const std::size_t same_state = end_of_equal_state(sorted, first);
             for (; j < same_state; ++j) {
-                if (sorted[j].light != key.light) return j;
+                if (sorted[j].light != key.light || !same_probes(sorted[first].index, sorted[j].index, false)) return j;
             }
         }
         for (; j < sorted.size(); ++j) {
@@ -203,9 +203,18 @@ private:
             const bool same = first_holds_ids && key_holds_ids(item)
                                   ? (item.key & kIds) == ids && item.light == key.light
                                   : key_of(item) == key;
-            if (!same) break;
+            if (!same || !same_probes(sorted[first].index, item.index, false)) break;
         }
         return j;
+    }
+
+    // Whether two renderables sample the same probes (and, for a dynamic batch, the same weights).
+    bool same_probes(std::uint32_t a, std::uint32_t b, bool weights) const {
+        if (in_.probes.empty()) return true;
+        const ObjectProbes& pa = in_.probes[a];
+        const ObjectProbes& pb = in_.probes[b];
+        return pa.count == pb.count && pa.probe[0] == pb.probe[0] && pa.probe[1] == pb.probe[1] &&
+               (!weights || pa.weight[0] == pb.weight[0]);
     }
 
     // The reasons that rule out any merge, whatever the technique.
@@ -267,6 +276,7 @@ private:
         if (receives_shadows(renderable) != receives_shadows(open_.renderable)) {
             return BreakReason::DifferentReceiveShadows;
         }
+        if (!same_probes(renderable, open_.renderable, true)) return BreakReason::DifferentReflectionProbes;
         const std::uint8_t attributes = attributes_of(key.material);
         const geometry::MeshData& mesh = mesh_of(renderable);
         if (!dynamically_batchable(mesh, attributes)) return BreakReason::TooManyVertices;

@@ -29,6 +29,7 @@
 
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/render/frame_plan.hpp"
+#include "engine/render/reflection_probes.hpp"
 #include "engine/render/render_data.hpp"
 #include "engine/render/sort_key.hpp"
 
@@ -56,6 +57,11 @@ struct BatchingInputs {
     // Per renderable: how many per-pixel lights light it (forward path). Empty = deferred, where no
     // light limit applies.
     std::span<const std::uint8_t> lights_affecting;
+    // Per renderable: the reflection probes it samples (forward, and the G-buffer under "no
+    // support"). Empty = none sampled. Objects of one draw must share them: the shaders index the
+    // probes' maps by the draw's (dynamically uniform) probe; a dynamic batch is one object, so
+    // its items share the weights too.
+    std::span<const ObjectProbes> probes;
     // True when the items' keys were made by make_sort_key from the renderables' own ids and every
     // mesh and material id fits the opaque layout's fields whole (ids_fit_opaque_key): batching
     // then reads opaque items' ids from the sorted keys instead of from the renderables by index,

@@ -236,7 +236,12 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mirrored.resize(n);
     r.shadows.resize(n);
 
-    ProbeSoa& p = out.probes;
+    extract_probes(registry, out.probes);
+}
+
+} // namespace
+
+void extract_probes(const ecs::Registry& registry, ProbeSoa& p) {
     p.clear();
     registry.view<const scene::ReflectionProbe, const scene::WorldTransform>().each(
         [&](const scene::ReflectionProbe& probe, const scene::WorldTransform& world) {
@@ -244,10 +249,14 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
             p.importance.push_back(probe.importance);
             p.blend_distance.push_back(probe.blend_distance);
             p.box_projection.push_back(probe.box_projection ? 1 : 0);
+            p.position.push_back(scene::world_position(world.matrix));
+            p.resolution.push_back(probe.resolution);
+            p.clip_planes.push_back({probe.near_plane, probe.far_plane});
+            p.type.push_back(probe.type);
+            p.refresh.push_back(probe.refresh);
+            p.time_slicing.push_back(probe.time_slicing);
         });
 }
-
-} // namespace
 
 void extract_lights(const ecs::Registry& registry, LightSoa& out) {
     out.clear();

@@ -61,6 +61,8 @@ protected:
 // The lights alone (extract_scene's `lights`): the planner extracts them before the renderables,
 // whose culling needs the shadowed lights' views.
 void extract_lights(const ecs::Registry& registry, LightSoa& out);
+// The reflection probes alone (extract_scene's `probes`): what the probe captures are scheduled from.
+void extract_probes(const ecs::Registry& registry, ProbeSoa& out);
 
 // extract_scene that also culls, and leaves `out.lights` alone (extract_lights fills them): every kCullBlock
 // renderables it tests the world boxes it just wrote against `planes` and hands the visible ones to `visible`, so

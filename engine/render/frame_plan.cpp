@@ -68,6 +68,8 @@ std::string_view break_reason_name(BreakReason reason) {
             return "a different light volume kind or stencil use";
         case BreakReason::DifferentReceiveShadows:
             return "objects have different \"Receive Shadows\" settings";
+        case BreakReason::DifferentReflectionProbes:
+            return "objects are affected by different reflection probes";
     }
     return "unknown";
 }

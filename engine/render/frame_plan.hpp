@@ -58,6 +58,7 @@ enum class BreakReason : std::uint8_t {
     BatchingDisabled,        // dynamic batching and instancing are both off
     DifferentVolume,         // light volumes: a different kind or stencil use
     DifferentReceiveShadows, // dynamic batching: one object receives shadows, the other does not
+    DifferentReflectionProbes, // forward: the objects sample different reflection probes (or weights, batching)
 };
 std::string_view break_reason_name(BreakReason reason);
 
@@ -158,12 +159,15 @@ struct ShadowGpu {
 };
 static_assert(sizeof(ShadowGpu) == 480);
 
-// GPU-ready reflection probe (std430, 32 bytes): the influence box (not grown) and how to blend.
+// GPU-ready reflection probe (std430, 48 bytes): the influence box (not grown), how to blend, and
+// where its cube map was captured. FramePlan::probes holds every probe of the scene in extraction
+// order, so ObjectGpu::probe and a deferred probe box's instance name the same entry.
 struct ProbeGpu {
     glm::vec4 box_min_blend;      // xyz box min, w blend distance
     glm::vec4 box_max_projection; // xyz box max, w 1 = box projection
+    glm::vec4 position_map;       // xyz the capture position (the cube's centre), w its environment map slot
 };
-static_assert(sizeof(ProbeGpu) == 32);
+static_assert(sizeof(ProbeGpu) == 48);
 
 // What the frontend saw and did this frame, for stats panels and tests.
 struct FrameStats {
@@ -213,9 +217,10 @@ struct FrameConstants {
     glm::vec4 sky_zenith;           // rgb
     glm::vec4 sky_horizon;          // rgb
     glm::vec4 ground;               // rgb
-    // x: the sky's reflection intensity (Environment::reflection_intensity); y: 1 when the G-buffer
+    // x: the reflection intensity (Environment::reflection_intensity); y: 1 when the G-buffer
     // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
-    // reflections pass does (or in the forward path, whose base pass always adds it).
+    // reflections pass does (or in the forward path, whose base pass always adds it); z: 1 when
+    // the tier box-projects probes; w: 1 when the tier blends probes.
     glm::vec4 reflections;
     // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y: its FramePlan::shadows index.
     glm::vec4 main_light_shadow;
@@ -325,7 +330,7 @@ struct FramePlan {
     std::vector<std::uint32_t> instances; // indices into objects, in draw order (see DrawCommand)
     std::vector<MaterialGpu> materials;
     std::vector<LightGpu> lights;   // the view's visible lights
-    std::vector<ProbeGpu> probes;   // the view's visible reflection probes
+    std::vector<ProbeGpu> probes;   // every reflection probe, in extraction order (none in a capture)
     std::vector<ShadowGpu> shadows; // the shadowed lights' (LightGpu::shadow)
     // Each ShadowMapKind's map size (texels, square) and layer count this frame (0: none).
     std::array<std::uint32_t, kShadowMapKinds> shadow_map_size{};

@@ -10,6 +10,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/render/culling.hpp"
+#include "engine/render/probe_capture.hpp"
 #include "engine/render/shadow_plan.hpp"
 
 namespace engine::render {
@@ -361,7 +362,10 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     // the classifier while their columns are in L1.
     // Depth views test the same blocks against their own planes and add their items to the same
     // array, so the one sort below orders every view's draws.
-    const ViewInfo view = extract_view(registry, request.camera, request.aspect);
+    capture_ = request.capture.has_value();
+    const ViewInfo view = capture_ ? cube_face_view(request.capture->position, request.capture->face,
+                                                    request.capture->near_plane, request.capture->far_plane)
+                                   : extract_view(registry, request.camera, request.aspect);
     const Frustum frustum = frustum_from_view_projection(view.view_projection);
     // The lights first: the shadowed ones' views are culled with the camera's.
     LightSoa& lights = scene_.lights;
@@ -417,6 +421,17 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
                 break;
         }
     }
+    // Every probe, in extraction order (what ObjectGpu::probe and the probe boxes index); a
+    // capture samples none.
+    if (!capture_) {
+        const ProbeSoa& probes = scene_.probes;
+        for (std::uint32_t p = 0; p < probes.size(); ++p) {
+            const std::uint32_t map = probe_map_slot(p);
+            out.probes.push_back({glm::vec4(probes.box[p].min, probes.blend_distance[p]),
+                                  glm::vec4(probes.box[p].max, probes.box_projection[p] ? 1.0f : 0.0f),
+                                  glm::vec4(probes.position[p], map == kNoProbeMap ? -1.0f : float(map))});
+        }
+    }
     out.stats.shadowed_lights = static_cast<std::uint32_t>(shadows_.shadows.size());
     out.stats.shadows_dropped = shadows_.dropped;
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
@@ -459,8 +474,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     c.ground = glm::vec4(request.environment.ground, 0.0f);
     const bool reflections_in_gbuffer = request.view.path == RenderingPath::Deferred &&
                                         request.view.deferred_reflections == DeferredReflections::NoSupport;
-    c.reflections =
-        glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f, 0.0f, 0.0f);
+    c.reflections = glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f,
+                              request.view.probe_box_projection ? 1.0f : 0.0f, request.view.probe_blending ? 1.0f : 0.0f);
     c.main_light_direction = glm::vec4(0.0f);
     c.main_light_color = glm::vec4(0.0f);
     if (main_light_ != kNoLight) {
@@ -637,6 +652,7 @@ void FramePlanner::add_depth_view_pass(std::uint32_t view, const geometry::MeshL
                           meshes,
                           attributes_per_vertex_,
                           {},
+                          {},
                           ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
     BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
@@ -711,7 +727,8 @@ void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, c
         const std::uint32_t object = forward_lit_[k];
         const RenderQueue queue = queue_for(table[renderables.material[object]].mode);
         lights_affecting_[object] = forward_lights_.per_pixel[k];
-        object_probes_[object] = select_object_probes(scene_.probes, renderables.world_bounds[object]);
+        object_probes_[object] = capture_ ? ObjectProbes{{kNoProbe, kNoProbe}, {0.0f, 0.0f}, 0}
+                                          : select_object_probes(scene_.probes, renderables.world_bounds[object]);
         const PassId base_pass = queue == RenderQueue::Transparent ? PassId::Transparent
                                  : deferred                        ? PassId::ForwardOpaque
                                                                    : PassId::ForwardBase;
@@ -741,9 +758,22 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
     const std::span<const DrawItem> range = pass_range(items_, 0, pass);
     if (range.empty()) return;
     PassPlan& plan = add_pass(out, pass);
+    // Forward lighting samples up to two probes per object, and so does the G-buffer pass under
+    // deferred reflections "no support": objects of a draw share theirs.
+    const bool gbuffer_probes =
+        pass == PassId::GBuffer && request.view.deferred_reflections == DeferredReflections::NoSupport;
+    const bool samples_probes = (forward_lit || gbuffer_probes) && !capture_ && scene_.probes.size() > 0;
+    if (gbuffer_probes && samples_probes) {
+        for (const DrawItem& item : range) {
+            object_probes_[item.index] = select_object_probes(scene_.probes, scene_.renderables.world_bounds[item.index]);
+        }
+    }
     BatchingInputs inputs{
-        scene_.renderables, meshes, attributes_per_vertex_,
+        scene_.renderables,
+        meshes,
+        attributes_per_vertex_,
         forward_lit ? std::span<const std::uint8_t>(lights_affecting_) : std::span<const std::uint8_t>(),
+        samples_probes ? std::span<const ObjectProbes>(object_probes_) : std::span<const ObjectProbes>(),
         ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
     BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
     build_draws(range, inputs, request.batching, output);
@@ -770,9 +800,9 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
         default:
             break;
     }
-    if (!forward_lit || scene_.probes.size() == 0) return;
-    // Forward lighting samples up to two probes per object: the batcher wrote the instances in item
-    // order, one per item (or one per dynamic batch, its own object), so walk both together.
+    if (!samples_probes) return;
+    // The batcher wrote the instances in item order, one per item (or one per dynamic batch, its
+    // own object, which takes its first item's probes), so walk both together.
     std::size_t item = 0;
     for (const DrawCommand& draw : plan.draws) {
         for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
@@ -800,15 +830,13 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
     }
     order_probes_for_deferred(probes, visible_probes_, probe_order_);
     for (const std::uint32_t p : probe_order_) {
+        if (probe_map_slot(p) == kNoProbeMap) continue; // no map: the sky drawn first stands
         const scene::Bounds grown = grown_box(probes, p);
-        ProbeGpu gpu{glm::vec4(probes.box[p].min, probes.blend_distance[p]),
-                     glm::vec4(probes.box[p].max, probes.box_projection[p] ? 1.0f : 0.0f)};
-        const auto slot = static_cast<std::uint32_t>(out.probes.size());
-        out.probes.push_back(gpu);
-        // The unit cube spans [-0.5, 0.5]: scale it to the grown box.
+        // The unit cube spans [-0.5, 0.5]: scale it to the grown box. Its instance's material
+        // names the probe (FramePlan::probes).
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), grown.center()), grown.max - grown.min);
         DrawCommand draw{kReflectionProbeBox};
-        draw.first_instance = add_volume_instance(out, model, slot);
+        draw.first_instance = add_volume_instance(out, model, p);
         draw.break_reason = BreakReason::DifferentVolume;
         pass.draws.push_back(draw);
     }
@@ -842,6 +870,19 @@ void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }
+}
+
+ViewSettings capture_view_settings(const ViewSettings& camera) {
+    ViewSettings capture = camera;
+    capture.requested_path = RenderingPath::Forward;
+    capture.path = RenderingPath::Forward;
+    capture.fallback_reason.clear();
+    capture.hdr = true;
+    capture.msaa_samples = 1;
+    capture.shadows.lights = ShadowSwitch::Off;
+    capture.debug_view = DebugView::Shaded;
+    capture.fxaa = false;
+    return capture;
 }
 
 FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,

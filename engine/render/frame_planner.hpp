@@ -7,6 +7,7 @@
 // Read-only over the registry; the planner keeps its scratch arrays between frames, so a steady
 // scene plans without allocating. Nothing in the plan points back into the ECS.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -48,7 +49,21 @@ struct PlanRequest {
     // At most kMaxViews - 1; depth_views[i] is FramePlan::views[1 + i]. More is an engine::Error.
     // The shadowed lights' views (view.shadows) follow them, as many as still fit.
     std::vector<DepthViewRequest> depth_views;
+    // A reflection probe's capture: the plan is of this cube face (probe_capture.hpp) instead of
+    // the camera (whose entity is then not read; set aspect 1), and objects reflect the sky, not
+    // the probes (the first bounce). Use capture_view_settings() for `view`.
+    struct Capture {
+        glm::vec3 position{0.0f};
+        std::uint32_t face = 0;
+        float near_plane = 0.3f;
+        float far_plane = 1000.0f;
+    };
+    std::optional<Capture> capture;
 };
+
+// A capture's view settings from the camera's: the tier's shading, drawn forward in HDR without
+// MSAA, shadows or a debug view (Unity renders realtime probes through the forward path).
+ViewSettings capture_view_settings(const ViewSettings& camera);
 
 struct BaseKeyInputs; // frame_planner.cpp
 
@@ -105,6 +120,7 @@ private:
     std::array<std::vector<CachedLayer>, kShadowMapKinds> cached_layers_;
     void update_map_cache(std::uint32_t view, const PassPlan* pass, FramePlan& out);
     std::vector<ObjectProbes> object_probes_; // per renderable (forward-lit ones are filled)
+    bool capture_ = false;                    // this plan is a probe's capture: no probes sampled
     std::vector<DrawItem> items_;
     SortScratch sort_scratch_;
     LightVolumeSet volumes_;

@@ -44,6 +44,12 @@ void ProbeSoa::clear() {
     importance.clear();
     blend_distance.clear();
     box_projection.clear();
+    position.clear();
+    resolution.clear();
+    clip_planes.clear();
+    type.clear();
+    refresh.clear();
+    time_slicing.clear();
 }
 
 } // namespace engine::render

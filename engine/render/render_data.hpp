@@ -6,10 +6,12 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/light.hpp"
+#include "engine/scene/reflection_probe.hpp"
 
 namespace engine::render {
 
@@ -75,6 +77,14 @@ struct ProbeSoa {
     std::vector<int> importance;              // 4 B
     std::vector<float> blend_distance;        // 4 B
     std::vector<std::uint8_t> box_projection; // 1 B
+    // Capture: the entity's world position (the cube's centre), its face size, near and far planes,
+    // and when it is captured (engine/render/probe_capture.hpp).
+    std::vector<glm::vec3> position;
+    std::vector<std::uint32_t> resolution;
+    std::vector<glm::vec2> clip_planes; // near, far
+    std::vector<scene::ProbeType> type;
+    std::vector<scene::ProbeRefresh> refresh;
+    std::vector<scene::ProbeTimeSlicing> time_slicing;
 
     std::size_t size() const { return box.size(); }
     void clear();

@@ -20,6 +20,7 @@ add_library(engine_vulkan
   frame_graph.cpp
   gbuffer_pass.cpp
   reflection_pass.cpp
+  probe_maps.cpp
   light_passes.cpp
   forward_passes.cpp
   depth_passes.cpp

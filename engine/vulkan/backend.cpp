@@ -15,6 +15,7 @@
 #include "engine/geometry/primitives.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/light_volumes.hpp"
+#include "engine/render/probe_capture.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/testing.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
@@ -153,6 +154,7 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
         create_layouts();
         create_pipelines();
         create_frame_slots();
+        create_environment_resources();
         // The light volumes' meshes are the backend's own: exactly the meshes the frontend's
         // volume scales were measured on (render/light_volumes.hpp).
         light_sphere =
@@ -176,6 +178,7 @@ void Backend::Impl::destroy() {
     // declaration (Backend::Impl), after this, with the context (the device) last of all.
     vkDeviceWaitIdle(context->device);
     ui.reset(); // ImGui's Vulkan backend keeps objects of its own: shut it down first
+    environment_array.release(context->device); // its views; the images free themselves
 }
 
 void Backend::Impl::check_deferred_support() {
@@ -202,8 +205,9 @@ void Backend::Impl::create_layouts() {
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
     // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
     // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
-    // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows.
-    const std::array<VkDescriptorSetLayoutBinding, 9> scene_bindings = {{
+    // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows, 9 = the
+    // environment maps (one cube array: the sky's, the probes'), 10 = the probes.
+    const std::array<VkDescriptorSetLayoutBinding, 11> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -214,6 +218,8 @@ void Backend::Impl::create_layouts() {
         {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     const VkDeviceSize alignment =
         std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);
@@ -244,16 +250,18 @@ void Backend::Impl::create_layouts() {
     layout_info.pSetLayouts = post_set_layout.address();
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, post_layout.replace(device)));
 
-    // Per frame slot: the scene set, two post-layout sets and three deferred input sets.
+    // Per frame slot (the frames' and the captures'): the scene set, the post-layout sets and three
+    // deferred input sets.
+    constexpr std::uint32_t slots = kFramesInFlight + 1;
     const std::array<VkDescriptorPoolSize, 4> sizes = {{
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, kFramesInFlight},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5 * kFramesInFlight},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
+        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
+        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7 * slots},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         (3 + 3 * kDeferredInputCount + render::kShadowMapKinds + 1) * kFramesInFlight},
+         (4 + 3 * kDeferredInputCount + render::kShadowMapKinds + 2) * slots},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = kSetsPerFrame * kFramesInFlight;
+    pool_info.maxSets = kSetsPerFrame * slots;
     pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
     pool_info.pPoolSizes = sizes.data();
     VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, descriptor_pool.replace(device)));
@@ -266,6 +274,13 @@ void Backend::Impl::create_layouts() {
     const bool filters =
         context->format_supports(context->depth_map_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
     shadow_sampler = {device, make_sampler(device, filters ? VK_FILTER_LINEAR : VK_FILTER_NEAREST, true)};
+    VkSamplerCreateInfo trilinear{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    trilinear.magFilter = VK_FILTER_LINEAR;
+    trilinear.minFilter = VK_FILTER_LINEAR;
+    trilinear.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+    trilinear.addressModeU = trilinear.addressModeV = trilinear.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    trilinear.maxLod = VK_LOD_CLAMP_NONE;
+    VK_CHECK(vkCreateSampler(device, &trilinear, nullptr, environment_sampler.replace(device)));
     dummy_shadow_map = make_dummy_array(*context, context->depth_map_format, VK_IMAGE_ASPECT_DEPTH_BIT, 1.0f);
     dummy_screen_shadows = make_dummy_array(*context, kScreenShadowFormat, VK_IMAGE_ASPECT_COLOR_BIT, 1.0f);
 
@@ -350,6 +365,13 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
                         std::to_string(pass.view) + " of " + std::to_string(plan.views.size()));
         }
     }
+    // The shaders index environment maps with the probes' slots.
+    for (const render::ProbeGpu& probe : plan.probes) {
+        if (probe.position_map.w >= float(render::kEnvironmentMaps)) {
+            throw Error("backend: a frame plan probe names environment map " + std::to_string(probe.position_map.w) +
+                        " of " + std::to_string(render::kEnvironmentMaps));
+        }
+    }
     // The shaders index shadows and screen layers with these.
     for (const render::LightGpu& light : plan.lights) {
         if (light.shadow != render::kNoShadow && light.shadow >= plan.shadows.size()) {
@@ -368,6 +390,7 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     const VkDeviceSize material_bytes = plan.materials.size() * sizeof(render::MaterialGpu);
     const VkDeviceSize light_bytes = plan.lights.size() * sizeof(render::LightGpu);
     const VkDeviceSize shadow_bytes = plan.shadows.size() * sizeof(render::ShadowGpu);
+    const VkDeviceSize probe_bytes = plan.probes.size() * sizeof(render::ProbeGpu);
     const VkDeviceSize vertex_bytes = plan.batched_vertices.size() * sizeof(geometry::Vertex);
     const VkDeviceSize index_bytes = plan.batched_indices.size() * sizeof(std::uint32_t);
     ensure_capacity(*context, frame.objects, object_bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
@@ -377,6 +400,8 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     // Never empty: the binding is written every frame.
     ensure_capacity(*context, frame.shadows, std::max<VkDeviceSize>(shadow_bytes, sizeof(render::ShadowGpu)),
                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    ensure_capacity(*context, frame.probes, std::max<VkDeviceSize>(probe_bytes, sizeof(render::ProbeGpu)),
+                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_vertices, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     ensure_capacity(*context, frame.batch_indices, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (object_bytes) std::memcpy(frame.objects.mapped(), plan.objects.data(), object_bytes);
@@ -384,11 +409,20 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     if (material_bytes) std::memcpy(frame.materials.mapped(), plan.materials.data(), material_bytes);
     if (light_bytes) std::memcpy(frame.lights.mapped(), plan.lights.data(), light_bytes);
     if (shadow_bytes) std::memcpy(frame.shadows.mapped(), plan.shadows.data(), shadow_bytes);
+    if (probe_bytes) {
+        // A probe whose map was never prefiltered shows the sky's.
+        auto* probes = static_cast<render::ProbeGpu*>(frame.probes.mapped());
+        for (std::size_t p = 0; p < plan.probes.size(); ++p) {
+            probes[p] = plan.probes[p];
+            const float slot = plan.probes[p].position_map.w;
+            probes[p].position_map.w = slot < 0.0f ? -1.0f : float(shown_environment_slot(std::uint32_t(slot)));
+        }
+    }
     if (vertex_bytes) std::memcpy(frame.batch_vertices.mapped(), plan.batched_vertices.data(), vertex_bytes);
     if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
 
-void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan& plan) {
+void Backend::Impl::write_descriptors(FrameSlot& frame, const RenderGraph& frame_graph, const render::FramePlan& plan) {
     // Every binding of every bound set is written each frame: lavapipe reads NULL from unwritten
     // bindings even when no shader uses them (engine/vulkan/README.md, "lavapipe").
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
@@ -400,7 +434,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     // The post set reads the HDR scene colour; frames without one bind the dummy (never unwritten).
     const bool has_hdr = frame_targets.hdr_color != kNoResource;
     const VkDescriptorImageInfo hdr{linear_sampler,
-                                    has_hdr ? graph.image(frame_targets.hdr_color).view() : dummy_texture.view(),
+                                    has_hdr ? frame_graph.image(frame_targets.hdr_color).view() : dummy_texture.view(),
                                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const auto write = [](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
                           const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
@@ -417,23 +451,30 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     std::array<VkDescriptorImageInfo, render::kShadowMapKinds> maps{};
     for (std::size_t k = 0; k < maps.size(); ++k) {
         const ResourceId map = frame_targets.shadow_maps[k];
-        maps[k] = {shadow_sampler, map != kNoResource ? graph.image(map).view() : dummy_shadow_map.view(),
+        maps[k] = {shadow_sampler, map != kNoResource ? frame_graph.image(map).view() : dummy_shadow_map.view(),
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     }
     const ResourceId screen = frame_targets.screen_shadows;
     const VkDescriptorImageInfo screen_shadows{
-        nearest_sampler, screen != kNoResource ? graph.image(screen).view() : dummy_screen_shadows.view(),
+        nearest_sampler, screen != kNoResource ? frame_graph.image(screen).view() : dummy_screen_shadows.view(),
         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     // The frame debugger's shown map layer, read as a plain 2D image (the dummy when none).
     const ResourceId shown = frame_targets.shown_map;
     const VkDescriptorImageInfo shown_map{
         nearest_sampler,
-        shown != kNoResource ? graph.image(shown).layer_view(frame_targets.shown_layer) : dummy_texture.view(),
+        shown != kNoResource ? frame_graph.image(shown).layer_view(frame_targets.shown_layer) : dummy_texture.view(),
         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet map_write =
         write(frame.scene_set, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data());
     map_write.descriptorCount = static_cast<std::uint32_t>(maps.size());
-    const std::array<VkWriteDescriptorSet, 11> writes = {
+    const VkDescriptorImageInfo environment{environment_sampler, environment_array.image.view(),
+                                            VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkWriteDescriptorSet environment_write =
+        write(frame.scene_set, 9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &environment);
+    const VkDescriptorBufferInfo probes{frame.probes.handle(), 0, VK_WHOLE_SIZE};
+    const std::array<VkWriteDescriptorSet, 13> writes = {
+        environment_write,
+        write(frame.scene_set, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &probes, nullptr),
         write(frame.scene_set, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
         write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
@@ -450,7 +491,7 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const render::FramePlan&
     // The deferred sets are bound only by deferred frames and the screen-space shadows, which read
     // the depth through the light passes' set.
     if (plan.path == render::RenderingPath::Deferred || frame_targets.screen_shadows != kNoResource) {
-        write_deferred_descriptors(frame);
+        write_deferred_descriptors(frame, frame_graph);
     }
 }
 

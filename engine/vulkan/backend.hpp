@@ -1,6 +1,7 @@
 #pragma once
 // The Vulkan backend's public face: it executes a render::FramePlan. No Vulkan types appear here,
 // so the frontend, the game and most tests compile without <vulkan/vulkan.h>.
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -86,6 +87,18 @@ struct DepthMap {
     std::vector<float> depth;
 };
 
+// An environment map's mip as read back (Backend::read_environment_map): six faces (+X, -X, +Y,
+// -Y, +Z, -Z), each size x size RGBA floats, rows top to bottom.
+struct CubeMapImage {
+    std::uint32_t size = 0;
+    std::array<std::vector<float>, 6> faces;
+    // The texel's colour (rgb) of face f at column x, row y.
+    std::array<float, 3> texel(std::uint32_t f, std::uint32_t x, std::uint32_t y) const {
+        const std::size_t i = (std::size_t(y) * size + x) * 4;
+        return {faces[f][i], faces[f][i + 1], faces[f][i + 2]};
+    }
+};
+
 // GPU time of one of a frame's passes (Backend::Impl::begin_pass names them: "gbuffer",
 // "lighting", "forward phases", "forward", "post", ...).
 struct PassTime {
@@ -130,6 +143,21 @@ public:
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request = {});
     const RgbaImage& captured() const;
     const DepthMap& captured_depth() const; // of FrameRequest::capture_depth_view
+
+    // Reflection probes (engine/render/probe_capture.hpp). A probe's environment map slot
+    // (render::probe_map_slot) is made at `resolution` on its first capture; capture_probe_face
+    // renders a capture plan (PlanRequest::capture, capture_view_settings) into one face, and
+    // prefilter_probe turns the faces captured so far into the GGX mip chain the frames sample.
+    // Both wait for the device. A slot never prefiltered shows the sky's map. The sky's map
+    // (slot 0) is made by render() from the plan's sky colours. Throws engine::Error for a bad
+    // slot, face or resolution, or a plan that is not a forward HDR capture.
+    void capture_probe_face(const render::FramePlan& face_plan, std::uint32_t slot, std::uint32_t face,
+                            std::uint32_t resolution);
+    void prefilter_probe(std::uint32_t slot);
+    bool environment_map_ready(std::uint32_t slot) const;
+    // One mip of a slot's prefiltered map, read back (the panel, the frame debugger, the tests).
+    CubeMapImage read_environment_map(std::uint32_t slot, std::uint32_t mip);
+    std::uint32_t environment_map_mips(std::uint32_t slot) const; // 0 when not made
 
     // Headless only: the size of the offscreen output.
     void set_output_size(std::uint32_t width, std::uint32_t height);

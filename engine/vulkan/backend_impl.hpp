@@ -15,6 +15,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/pipelines.hpp"
@@ -69,7 +71,9 @@ enum class DeferredShader : std::uint8_t {
     LightDirectional,  // full-screen, only where geometry was drawn
     LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)
     LightVolumeMarked, // volume back faces where the stencil pass marked geometry
-    SkyReflection,     // full-screen, only where geometry was drawn: the sky's reflection into RT3
+    SkyReflection,     // full-screen, only where geometry was drawn: the sky's reflection into the reflection buffer
+    ProbeReflection,   // a probe's box (back faces behind the geometry), blended over the reflection buffer
+    ReflectionsToLight, // full-screen, where geometry was drawn: the reflection buffer into RT3
     ScreenShadows,     // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
     Final,             // LDR: decode the light buffer into the output
     Debug,             // a G-buffer target made visible
@@ -103,6 +107,7 @@ struct FrameSlot {
     Buffer materials;      // MaterialGpu[], host visible, grows
     Buffer lights;         // LightGpu[], host visible, grows
     Buffer shadows;        // ShadowGpu[], host visible, grows
+    Buffer probes;         // ProbeGpu[], host visible, grows
     Buffer batch_vertices; // dynamic batches' world-space vertices
     Buffer batch_indices;
     Buffer readback;       // output pixels for a capture
@@ -135,6 +140,7 @@ struct FrameTargets {
     ResourceId light_buffer = kNoResource; // RT3: hdr_color in HDR, kLdrLightFormat in LDR
     ResourceId overdraw = kNoResource;     // the light-overdraw debug view's count
     ResourceId ldr_color = kNoResource;    // with FXAA in LDR: the image before anti-aliasing
+    ResourceId reflections = kNoResource;  // the deferred reflections (kHdrColorFormat) before they join RT3
     ResourceId msaa_color = kNoResource;   // forward MSAA: multisampled colour and depth, resolved
     ResourceId msaa_depth = kNoResource;   //   into the scene colour
     // Per render::ShadowMapKind: the depth array its views draw into and the lighting samples.
@@ -146,7 +152,33 @@ struct FrameTargets {
 };
 
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
-inline constexpr std::uint32_t kDeferredInputCount = 6;
+inline constexpr std::uint32_t kDeferredInputCount = 7;
+
+// The environment maps (render::kEnvironmentMaps: the sky's at slot 0, the probes' after it): per
+// slot a captured cube at the probe's resolution (the faces as rendered, with a full mip chain:
+// the prefilter's source), prefiltered into its cube of one cube map array that the shaders
+// sample, whose faces are as large as the largest capture (probe_maps.cpp).
+inline constexpr VkFormat kEnvironmentFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+struct EnvironmentMap {
+    std::uint32_t resolution = 0; // face size; 0: not made
+    Image captured;               // kEnvironmentFormat cube, full mip chain, SHADER_READ_ONLY between uses
+    bool ready = false;           // its cube of the array holds its prefiltered map
+};
+struct EnvironmentArray {
+    std::uint32_t resolution = 0; // face size of every cube
+    Image image;                  // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels
+    std::vector<VkImageView> targets; // a 2D view per (mip, layer), mip-major: the prefilter's attachments
+    void release(VkDevice device);
+};
+// What the environment map passes push per draw (shaders/cube_face.glsl's EnvironmentBlock).
+struct EnvironmentPushConstants {
+    float zenith[4], horizon[4], ground[4];
+    std::uint32_t face;
+    float roughness;
+    float source_size;
+    std::uint32_t samples;
+};
+static_assert(sizeof(EnvironmentPushConstants) == 64);
 
 class DrawRecorder;
 class UiOverlay;
@@ -230,6 +262,25 @@ struct Backend::Impl {
     RgbaImage captured;
     DepthMap captured_depth;
     VkExtent2D depth_capture_extent{}; // of the depth map layer the recorded frame reads back
+    // Reflection probes and the sky (probe_maps.cpp): the environment maps, and what captures use:
+    // a frame slot and a render graph of their own (a face's size, not the output's), waited on.
+    std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
+    EnvironmentArray environment_array;              // what the frames sample (set 0, binding 9)
+    OwnedSampler environment_sampler;                // trilinear, every mip
+    GpuMesh probe_box;                               // render::kReflectionProbeBox: the unit cube
+    OwnedDescriptorSetLayout environment_set_layout; // the prefilter's source cube
+    OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
+    OwnedDescriptorPool environment_pool;
+    VkDescriptorSet environment_source_set = VK_NULL_HANDLE;
+    Pipeline* sky_cube_pipeline = nullptr;  // made on first use
+    Pipeline* prefilter_pipeline = nullptr; // made on first use
+    glm::vec4 sky_map_colors[3] = {};       // the sky colours the sky's map was made from
+    FrameSlot capture_slot;
+    RenderGraph capture_graph;
+    struct ProbeFace {
+        std::uint32_t slot = 0, face = 0;
+    };
+    std::optional<ProbeFace> capturing_face; // set while a capture's graph is declared
     std::unique_ptr<UiOverlay> ui;
     std::uint32_t timestamp_bits = 0; // the queue family's timestampValidBits; 0 = no GPU timing
     std::optional<double> last_gpu_ms;
@@ -242,13 +293,14 @@ struct Backend::Impl {
     void create_layouts();
     void create_pipelines();
     void create_frame_slots();
+    void create_frame_slot(FrameSlot& frame);
     void check_deferred_support();
     GpuMesh upload_mesh(const geometry::MeshData& data);
     std::uint64_t render_target_bytes() const; // the device memory of the graph's images
     // After the graph is realized, before recording: every binding of every set the frame binds.
-    void write_descriptors(FrameSlot& frame, const render::FramePlan& plan);
+    void write_descriptors(FrameSlot& frame, const RenderGraph& frame_graph, const render::FramePlan& plan);
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
-    void record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
+    void record(FrameSlot& frame, RenderGraph& frame_graph, const render::FramePlan& plan, const FrameRequest& request,
                 std::optional<std::uint32_t> image);
     void read_timestamps(FrameSlot& frame); // after the slot's fence: its frame's GPU time
     // A pass of the frame: a debug-utils label around it (RenderDoc, validation messages) and, up to
@@ -286,7 +338,25 @@ struct Backend::Impl {
 
     // deferred_pipelines.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
-    void write_deferred_descriptors(FrameSlot& frame);
+    void write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph);
+
+    // probe_maps.cpp
+    void create_environment_resources();
+    // Slot `slot`'s images at `resolution` (made anew, the device idle, when the size changes).
+    EnvironmentMap& environment_map(std::uint32_t slot, std::uint32_t resolution);
+    // The sky's map (slot 0) from the plan's sky colours, made again when they change.
+    void update_sky_map(const render::FrameConstants& constants);
+    // Renders a capture plan (forward, HDR, a face's size) into face `face` of slot `slot`'s captured cube.
+    void capture_probe_face(const render::FramePlan& plan, std::uint32_t slot, std::uint32_t face,
+                            std::uint32_t resolution);
+    // The captured cube's mips, then its GGX mip chain into the filtered cube (waits for it).
+    void prefilter_environment_map(std::uint32_t slot);
+    CubeMapImage read_environment_map(std::uint32_t slot, std::uint32_t mip);
+    // The cube array at least `resolution` large (made anew, the device idle, when it grows:
+    // then every ready map is prefiltered into it again).
+    void ensure_environment_array(std::uint32_t resolution);
+    // The slot the shaders read for `slot`: itself when ready, else the sky's (0).
+    std::uint32_t shown_environment_slot(std::uint32_t slot) const;
 };
 
 // Records a plan's draws into one command buffer, skipping binds already bound: after sorting,

@@ -55,6 +55,8 @@ std::string missing_requirement(VkPhysicalDevice device) {
     vkGetPhysicalDeviceFeatures2(device, &features);
     if (!features13.dynamicRendering) return "dynamicRendering";
     if (!features13.synchronization2) return "synchronization2";
+    // The environment maps are one cube map array, a probe's map a cube of it (environment.glsl).
+    if (!features.features.imageCubeArray) return "imageCubeArray";
     return {};
 }
 
@@ -199,6 +201,7 @@ Context::Context(const ContextOptions& options)
     vkGetPhysicalDeviceFeatures(physical_device, &supported);
     depth_clamp = supported.depthClamp == VK_TRUE;
     features.features.depthClamp = depth_clamp ? VK_TRUE : VK_FALSE;
+    features.features.imageCubeArray = VK_TRUE;
 
     std::vector<const char*> device_extensions;
     if (surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);

@@ -42,8 +42,8 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     desc.stencil_format = context->depth_stencil_format;
     desc.depth_write = false;
     desc.color_formats = {overdraw ? kOverdrawFormat : light_buffer};
-    auto light_blend = [&, fragment_shader = shader == DeferredShader::SkyReflection ? "deferred_reflections.frag"
-                                                                                     : "deferred_light.frag"] {
+    auto light_blend = [&, fragment_shader = shader == DeferredShader::ReflectionsToLight ? "deferred_reflections.frag"
+                                                                                          : "deferred_light.frag"] {
         desc.fragment_shader = fragment_shader;
         // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
         const std::uint32_t shadows = !shadowed ? 0u : shader == DeferredShader::LightDirectional ? 1u : 2u;
@@ -88,15 +88,41 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.stencil_back = stencil_state(VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
             break;
         case DeferredShader::LightDirectional:
-        case DeferredShader::SkyReflection:
+        case DeferredShader::ReflectionsToLight:
             // Full screen at the far plane: GREATER passes exactly where geometry was drawn. The
-            // sky's reflection is blended into RT3 like a light; it reads no light instance.
+            // reflection buffer is blended into RT3 like a light; it reads no light instance.
             desc.vertex_shader =
-                shader == DeferredShader::SkyReflection ? "fullscreen.vert" : "deferred_light_fullscreen.vert";
+                shader == DeferredShader::ReflectionsToLight ? "fullscreen.vert" : "deferred_light_fullscreen.vert";
             desc.mesh_vertices = false;
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             light_blend();
+            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u};
+            break;
+        case DeferredShader::SkyReflection:
+            // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
+            desc.vertex_shader = "fullscreen.vert";
+            desc.fragment_shader = "deferred_reflections.frag";
+            desc.mesh_vertices = false;
+            desc.cull = VK_CULL_MODE_NONE;
+            desc.depth_compare = VK_COMPARE_OP_GREATER;
+            desc.color_formats = {kHdrColorFormat};
+            desc.fragment_constants = {0u, 0u};
+            break;
+        case DeferredShader::ProbeReflection:
+            // A probe's box, back faces at or behind the geometry (depth clamped past the far
+            // plane, as the light volumes): a camera inside the box still sees them. Blended over
+            // what the sky and earlier boxes wrote by the probe's weight (its alpha).
+            desc.vertex_shader = "probe_box.vert";
+            desc.fragment_shader = "deferred_reflections.frag";
+            desc.cull = VK_CULL_MODE_FRONT_BIT;
+            desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+            desc.depth_clamp = clamp;
+            desc.color_formats = {kHdrColorFormat};
+            desc.blend = true;
+            desc.src_color = VK_BLEND_FACTOR_SRC_ALPHA;
+            desc.dst_color = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            desc.fragment_constants = {0u, 1u};
             break;
         case DeferredShader::LightVolume:
         case DeferredShader::LightVolumeMarked:
@@ -133,14 +159,14 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     return pipeline.handle();
 }
 
-void Backend::Impl::write_deferred_descriptors(FrameSlot& frame) {
+void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph) {
     // One set per reader, each naming the layouts its images are in while it runs (the graph's:
     // sampled_layout()); bindings a reader does not use, and images this frame does not have, get
     // the dummy texture (never an image that is an attachment right then).
     const VkDescriptorImageInfo dummy{nearest_sampler, dummy_texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const auto sampled = [&](ResourceId id, VkSampler sampler = VK_NULL_HANDLE) {
         if (id == kNoResource) return dummy;
-        const Image& image = graph.image(id);
+        const Image& image = frame_graph.image(id);
         // A depth/stencil image is read through its depth-only view, while it is also the
         // (read-only) depth attachment.
         const VkSampler chosen = sampler != VK_NULL_HANDLE ? sampler : static_cast<VkSampler>(nearest_sampler);
@@ -149,11 +175,14 @@ void Backend::Impl::write_deferred_descriptors(FrameSlot& frame) {
     const FrameTargets& t = frame_targets;
     const bool overdraw = t.overdraw != kNoResource;
     using Inputs = std::array<VkDescriptorImageInfo, kDeferredInputCount>;
+    // The light passes' set also serves the reflections pass (the G-buffer, the depth); the final
+    // pass's set holds the reflection buffer for the composite that adds it to RT3 (while the
+    // lighting runs, RT3 is an attachment, but the composite reads only binding 6).
     const std::array<Inputs, 3> inputs = {{
-        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), dummy, dummy},
-        {dummy, dummy, dummy, dummy, sampled(t.light_buffer), dummy},
+        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), dummy, dummy, dummy},
+        {dummy, dummy, dummy, dummy, sampled(t.light_buffer), dummy, sampled(t.reflections)},
         {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer),
-         overdraw ? sampled(t.overdraw) : dummy},
+         overdraw ? sampled(t.overdraw) : dummy, dummy},
     }};
     const std::array<VkDescriptorSet, 3> sets = {frame.light_inputs, frame.final_inputs, frame.debug_inputs};
     std::array<VkWriteDescriptorSet, 3 * kDeferredInputCount + 1> writes{};

@@ -113,6 +113,8 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         mesh = &backend_.light_sphere;
     } else if (draw.mesh == render::kLightPyramid) {
         mesh = &backend_.light_pyramid;
+    } else if (draw.mesh == render::kReflectionProbeBox) {
+        mesh = &backend_.probe_box;
     } else if (draw.mesh < backend_.meshes.size()) {
         mesh = &backend_.meshes[draw.mesh];
     } else {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/render/probe_capture.hpp"
 #include "engine/vulkan/passes.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
@@ -237,6 +238,36 @@ void declare_shown_map(Backend::Impl& backend, RenderGraph& graph, const render:
                    });
 }
 
+// A probe capture's last pass: its HDR colour blitted into the face's layer (mip 0) of the
+// probe's captured cube, mirrored left to right (the face's camera is a normal one; a cube's
+// faces are seen from inside: render/probe_capture.hpp).
+void declare_probe_face_copy(Backend::Impl& backend, RenderGraph& graph, const FrameTargets& t,
+                             Backend::Impl::ProbeFace target) {
+    const EnvironmentMap& map = backend.environment_maps.at(target.slot);
+    const ImportedState rest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                             VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
+    const ResourceId cube = graph.import("probe " + std::to_string(target.slot) + " captured cube",
+                                         map.captured.handle(), kEnvironmentFormat, {map.resolution, map.resolution},
+                                         rest, rest, render::kCubeFaces);
+    Access face = transfer_dst(cube);
+    face.first_layer = target.face;
+    face.layer_count = 1;
+    const ResourceId source = t.hdr_color;
+    const auto size = static_cast<std::int32_t>(map.resolution);
+    graph.add_pass({.name = "probe face", .accesses = {transfer_src(source), face}, .renders = false},
+                   [&graph, source, cube, target, size](PassContext& pass) {
+                       VkImageBlit blit{};
+                       blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+                       blit.srcOffsets[0] = {size, 0, 0};
+                       blit.srcOffsets[1] = {0, size, 1};
+                       blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, target.face, 1};
+                       blit.dstOffsets[1] = {size, size, 1};
+                       vkCmdBlitImage(pass.cmd, graph.handle(source), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                                      graph.handle(cube), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
+                                      VK_FILTER_NEAREST);
+                   });
+}
+
 void check_deferred_plan(const render::FramePlan& plan) {
     for (const render::PassPlan& pass : plan.passes) {
         if (in_depth_view(plan, pass)) continue;
@@ -305,6 +336,21 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     declare_depth_pass(graph, plan, t, in, true);
     declare_screen_shadows(backend, graph, plan, t, in);
 
+    // Deferred reflections: the sky's map and the probes' boxes into a reflection buffer, from the
+    // surfaces and the depth (world positions; tested read-only: boxes draw behind the geometry).
+    // The lighting adds it to RT3 first. The emission and overdraw views show no reflections.
+    const bool reflections =
+        reflections_drawn(plan) && !overdraw && plan.debug_view != DebugView::Emission;
+    if (reflections) {
+        t.reflections = graph.create({"reflections", kHdrColorFormat});
+        graph.add_pass({"reflections",
+                        {sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.depth),
+                         depth_stencil(t.depth, Use::DepthReadStencilWrite, load, VK_ATTACHMENT_STORE_OP_NONE,
+                                       load, VK_ATTACHMENT_STORE_OP_NONE),
+                         color(t.reflections, clear, kBlack)}},
+                       [&in](PassContext&) { record_reflections(*in); });
+    }
+
     // The lights read the surfaces and the depth (world positions) and test against the depth,
     // read-only, while the stencil takes the volumes' marks. The light-overdraw view counts into a
     // target of its own instead of RT3.
@@ -317,10 +363,11 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
                                                   VK_ATTACHMENT_STORE_OP_NONE, load, VK_ATTACHMENT_STORE_OP_DONT_CARE),
                                     overdraw ? color(t.overdraw, clear) : color(t.light_buffer, load)};
     add_shadow_reads(t, lighting);
-    graph.add_pass({"lighting", std::move(lighting)}, [&in, overdraw](PassContext& pass) {
-        // The emission view shows RT3 before any light; reflections are not lights.
+    if (reflections) lighting.push_back(sampled(t.reflections));
+    graph.add_pass({"lighting", std::move(lighting)}, [&in, reflections](PassContext& pass) {
+        // The emission view shows RT3 before any light.
         if (in->plan.debug_view == DebugView::Emission) return;
-        if (!overdraw) record_sky_reflection(*in);
+        if (reflections) record_reflections_to_light(*in);
         record_light_volumes(*in, pass.extent);
     });
 
@@ -459,6 +506,10 @@ FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const ren
         declare_deferred(backend, graph, plan, t, in);
     } else {
         declare_forward(backend, graph, plan, t, in);
+    }
+    if (backend.capturing_face) {
+        declare_probe_face_copy(backend, graph, t, *backend.capturing_face);
+        return t; // a capture is not shown, read back or presented
     }
 
     // The frame debugger's cut inside a shadow pass shows that map layer over the output, as grey.

@@ -5,11 +5,12 @@
 //   frame_graph.cpp      the frame's declaration: its images and its passes, per path, then UI,
 //                        capture and present
 //   gbuffer_pass.cpp     the G-buffer
-//   reflection_pass.cpp  the sky's reflection into RT3
+//   reflection_pass.cpp  the deferred reflections: the sky's map and the probe boxes, then into RT3
 //   light_passes.cpp     light volumes: stencil marks and lights
 //   depth_passes.cpp     depth views (shadow casters into their depth map's layer)
 //   forward_passes.cpp   forward base / add / opaque / transparent draws and the sky (both paths), MSAA
 //   post_passes.cpp      LDR final decode, debug views, the HDR resolve and FXAA
+//   probe_maps.cpp       the environment maps: the sky's, probe captures and their prefilter
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/render_graph.hpp"
 
@@ -27,8 +28,11 @@ struct PassInputs {
 // gbuffer_pass.cpp: every G-buffer draw, opaque and cutout objects writing their surfaces.
 void record_gbuffer(PassInputs& in);
 
-// reflection_pass.cpp: the sky's reflection (the Reflections pass's full-screen draw) into RT3.
-void record_sky_reflection(PassInputs& in);
+// reflection_pass.cpp: the deferred reflections. Whether the plan draws them; the sky's map and
+// the probes' boxes into the reflection buffer; the buffer added to RT3 (the lighting's first draw).
+bool reflections_drawn(const render::FramePlan& plan);
+void record_reflections(PassInputs& in);
+void record_reflections_to_light(PassInputs& in);
 
 // light_passes.cpp: the plan's light stencil and light passes, in order, into RT3 (or the overdraw
 // count). `extent` is the rendering area (the stencil clears between batches cover it).

@@ -14,51 +14,54 @@
 namespace engine::vulkan {
 
 void Backend::Impl::create_frame_slots() {
-    VkDevice device = context->device;
     std::uint32_t family_count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, nullptr);
     std::vector<VkQueueFamilyProperties> families(family_count);
     vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, families.data());
     timestamp_bits = context->queue_family < family_count ? families[context->queue_family].timestampValidBits : 0;
-    for (FrameSlot& frame : frames) {
-        if (timestamp_bits > 0) {
-            VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-            query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-            query_info.queryCount = 2 + 2 * kMaxTimedPasses;
-            VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, frame.timestamps.replace(device)));
-        }
-        VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        pool_info.queueFamilyIndex = context->queue_family;
-        VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, frame.pool.replace(device)));
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = frame.pool;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &frame.cmd));
-        VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-        VK_CHECK(vkCreateFence(device, &fence_info, nullptr, frame.fence.replace(device)));
-        VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
-        VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, frame.image_acquired.replace(device)));
+    for (FrameSlot& frame : frames) create_frame_slot(frame);
+    create_frame_slot(capture_slot);
+}
 
-        const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {
-            scene_set_layout,    post_set_layout,     post_set_layout, deferred_set_layout,
-            deferred_set_layout, deferred_set_layout, post_set_layout};
-        std::array<VkDescriptorSet, kSetsPerFrame> sets{};
-        VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        set_alloc.descriptorPool = descriptor_pool;
-        set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
-        set_alloc.pSetLayouts = layouts.data();
-        VK_CHECK(vkAllocateDescriptorSets(device, &set_alloc, sets.data()));
-        frame.scene_set = sets[0];
-        frame.post_set = sets[1];
-        frame.ldr_set = sets[2];
-        frame.light_inputs = sets[3];
-        frame.final_inputs = sets[4];
-        frame.debug_inputs = sets[5];
-        frame.shown_map_set = sets[6];
-        frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
+void Backend::Impl::create_frame_slot(FrameSlot& frame) {
+    VkDevice device = context->device;
+    if (timestamp_bits > 0) {
+        VkQueryPoolCreateInfo query_info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        query_info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        query_info.queryCount = 2 + 2 * kMaxTimedPasses;
+        VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, frame.timestamps.replace(device)));
     }
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    pool_info.queueFamilyIndex = context->queue_family;
+    VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, frame.pool.replace(device)));
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = frame.pool;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VK_CHECK(vkAllocateCommandBuffers(device, &alloc, &frame.cmd));
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VK_CHECK(vkCreateFence(device, &fence_info, nullptr, frame.fence.replace(device)));
+    VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, frame.image_acquired.replace(device)));
+
+    const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {
+        scene_set_layout,    post_set_layout,     post_set_layout, deferred_set_layout,
+        deferred_set_layout, deferred_set_layout, post_set_layout};
+    std::array<VkDescriptorSet, kSetsPerFrame> sets{};
+    VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    set_alloc.descriptorPool = descriptor_pool;
+    set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
+    set_alloc.pSetLayouts = layouts.data();
+    VK_CHECK(vkAllocateDescriptorSets(device, &set_alloc, sets.data()));
+    frame.scene_set = sets[0];
+    frame.post_set = sets[1];
+    frame.ldr_set = sets[2];
+    frame.light_inputs = sets[3];
+    frame.final_inputs = sets[4];
+    frame.debug_inputs = sets[5];
+    frame.shown_map_set = sets[6];
+    frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 }
 
 void Backend::Impl::read_timestamps(FrameSlot& frame) {
@@ -117,19 +120,18 @@ private:
 
 } // namespace
 
-void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, const FrameRequest& request,
-                           std::optional<std::uint32_t> swapchain_image) {
+void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const render::FramePlan& plan,
+                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image) {
     // The frame as a graph: its images and passes, declared, ordered, with their barriers derived
     // (render_graph.hpp); then the images are made (or reused) and the descriptor sets written, all
     // before the command buffer binds any of them.
     recording = &frame;
-    graph.begin_frame(output_extent);
+    frame_graph.begin_frame(output_extent);
     PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
-    ++frames_declared;
-    frame_targets = declare_frame(*this, graph, plan, request, swapchain_image, inputs);
-    graph.compile();
-    graph.realize(*context, frame.retired);
-    write_descriptors(frame, plan);
+    frame_targets = declare_frame(*this, frame_graph, plan, request, swapchain_image, inputs);
+    frame_graph.compile();
+    frame_graph.realize(*context, frame.retired);
+    write_descriptors(frame, frame_graph, plan);
 
     VkCommandBuffer cmd = frame.cmd;
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -145,7 +147,7 @@ void Backend::Impl::record(FrameSlot& frame, const render::FramePlan& plan, cons
     PassInputs in{*this, frame, plan, recorder};
     inputs = &in;
     PassTimer timer(*this);
-    graph.execute(cmd, timer);
+    frame_graph.execute(cmd, timer);
     if (frame.timestamps) {
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, frame.timestamps, 1);
         frame.timestamps_written = true;
@@ -193,11 +195,13 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     if (deferred && !deferred_unsupported.empty()) {
         throw Error("backend: a deferred frame plan on a device that cannot run it: " + deferred_unsupported);
     }
+    update_sky_map(plan.constants); // before the frame's descriptors name it
     output_extent = extent;
     upload_plan_data(frame, plan);
     counters = {};
     drawn_depth_views.clear();
-    record(frame, plan, request, image_index);
+    ++frames_declared;
+    record(frame, graph, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmd_info.commandBuffer = frame.cmd;

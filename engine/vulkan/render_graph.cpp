@@ -148,11 +148,12 @@ ResourceId RenderGraph::create(const ResourceDesc& desc) {
 }
 
 ResourceId RenderGraph::import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent,
-                               ImportedState arrives, ImportedState leaves) {
+                               ImportedState arrives, ImportedState leaves, std::uint32_t layers) {
     Resource resource;
     resource.desc.name = name;
     resource.desc.format = format;
     resource.desc.extent = extent;
+    resource.desc.layers = layers;
     resource.imported = true;
     resource.imported_image = image;
     resource.imported_extent = extent;

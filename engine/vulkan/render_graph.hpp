@@ -155,7 +155,7 @@ public:
     ResourceId create(const ResourceDesc& desc);
     // An image the graph does not own, for this frame.
     ResourceId import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent, ImportedState arrives,
-                      ImportedState leaves);
+                      ImportedState leaves, std::uint32_t layers = 1);
     void add_pass(PassDesc desc, RecordPass record);
 
     // Orders the passes and derives the barriers: plain data, no device. Throws engine::Error for a

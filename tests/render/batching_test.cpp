@@ -593,7 +593,7 @@ TEST(Batching, IdsFromTheKeysGiveTheSameDrawsAsLookups) {
             for (const bool keys_hold_ids : {false, true}) {
                 s.clear_output();
                 BatchOutput out{s.draws, s.objects, s.instances, s.vertices, s.indices};
-                build_draws(s.items, {s.renderables, s.meshes, s.attributes, s.lights_affecting, keys_hold_ids},
+                build_draws(s.items, {s.renderables, s.meshes, s.attributes, s.lights_affecting, {}, keys_hold_ids},
                             {dynamic, instancing}, out);
                 draws[keys_hold_ids] = s.draws;
                 instances[keys_hold_ids] = s.instances;

@@ -323,6 +323,25 @@ scene::ReflectionProbe Reader::read_probe(const tinygltf::Value& value, const st
         if (!v->IsBool()) fail(who + ".boxProjection must be true or false");
         probe.box_projection = v->Get<bool>();
     }
+    if (const tinygltf::Value* v = member(value, "resolution")) {
+        const auto resolution = integer(v);
+        if (!resolution || *resolution < 0 || !scene::valid_probe_resolution(static_cast<std::uint32_t>(*resolution))) {
+            fail(who + ".resolution must be a power of two from " + std::to_string(scene::kMinProbeResolution) +
+                 " to " + std::to_string(scene::kMaxProbeResolution));
+        }
+        probe.resolution = static_cast<std::uint32_t>(*resolution);
+    }
+    const auto read_name = [&](const char* name, auto parse, auto& into, const char* choices) {
+        if (const tinygltf::Value* v = member(value, name)) {
+            const auto parsed = v->IsString() ? parse(v->Get<std::string>()) : std::nullopt;
+            if (!parsed) fail(who + "." + name + " must be " + choices);
+            into = *parsed;
+        }
+    };
+    read_name("type", scene::probe_type_from_name, probe.type, "\"baked\" or \"realtime\"");
+    read_name("refresh", scene::probe_refresh_from_name, probe.refresh, "\"onAwake\" or \"everyFrame\"");
+    read_name("timeSlicing", scene::probe_time_slicing_from_name, probe.time_slicing,
+              "\"allFacesAtOnce\", \"individualFaces\" or \"noTimeSlicing\"");
     return probe;
 }
 

@@ -1,0 +1,42 @@
+#include "probe_updates.hpp"
+
+#include <chrono>
+
+#include "engine/render/extract.hpp"
+
+namespace game {
+
+ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
+                                      const engine::scene::MaterialTable& materials,
+                                      const engine::geometry::MeshLibrary& meshes,
+                                      const engine::render::PlanRequest& frame, engine::vulkan::Backend& backend) {
+    namespace render = engine::render;
+    const auto started = std::chrono::steady_clock::now();
+    ProbeUpdateStats stats;
+    render::extract_probes(registry, probes_);
+    scheduler_.schedule(probes_, updates_);
+    for (const render::ProbeUpdate& update : updates_) {
+        const std::uint32_t slot = render::probe_map_slot(update.probe);
+        for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
+            if ((update.faces & (1u << face)) == 0) continue;
+            render::PlanRequest request = frame;
+            request.aspect = 1.0f;
+            request.depth_views.clear();
+            request.view = render::capture_view_settings(frame.view);
+            request.capture = render::PlanRequest::Capture{probes_.position[update.probe], face,
+                                                           probes_.clip_planes[update.probe].x,
+                                                           probes_.clip_planes[update.probe].y};
+            planner_.plan(registry, materials, meshes, request, plan_);
+            backend.capture_probe_face(plan_, slot, face, probes_.resolution[update.probe]);
+            ++stats.faces;
+        }
+        if (update.prefilter) {
+            backend.prefilter_probe(slot);
+            ++stats.prefilters;
+        }
+    }
+    stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
+    return stats;
+}
+
+} // namespace game
