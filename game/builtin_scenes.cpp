@@ -318,8 +318,16 @@ assets::SceneAsset build_spotlights(const BuiltinSceneOptions&) {
 // walls and a roof made of cubes, a mirrored sphere and a mirror floor (metallic 1, smoothness 1),
 // ambient 0, and three reflection probes: one inside the structure, one outside, and one between
 // them overlapping both, whose box (grown by its blend distance) also reaches the mirror floor.
-assets::SceneAsset build_reflections(const BuiltinSceneOptions&) {
-    SceneBuilder b("reflections");
+// The tutorial's states of its probes, each a scene of its own:
+enum class ReflectionsVariant {
+    Tutorial,    // blend distance 1 everywhere: in deferred the middle probe's grown box dominates
+    InsideSharp, // the inside probe's blend distance 0: its box stops at the structure's walls
+    MiddleShort, // and the middle probe's box shrunk in height, off the mirror floor
+    OneProbe,    // one box-projected probe around everything, blend distance 0: forward = deferred
+};
+
+assets::SceneAsset build_reflections_variant(ReflectionsVariant variant, const char* name) {
+    SceneBuilder b(name);
     b.ambient(glm::vec3(0.0f));
     const std::uint32_t ground_plane = b.shape(geometry::make_plane(30.0f));
     const std::uint32_t mirror_plane = b.shape(geometry::make_plane(7.0f));
@@ -356,22 +364,50 @@ assets::SceneAsset build_reflections(const BuiltinSceneOptions&) {
     b.renderable("green sphere 1", sphere, green, glm::vec3(3.5f, 0.7f, 7.5f), glm::vec3(1.4f));
     b.renderable("green sphere 2", sphere, green, glm::vec3(-2.5f, 0.5f, 12.5f), glm::vec3(1.0f));
 
-    scene::ReflectionProbe inside;
-    inside.box_size = glm::vec3(8.0f, 4.0f, 8.0f);
-    inside.center_offset = glm::vec3(0.0f, 2.0f, 0.0f);
-    inside.box_projection = true;
-    b.probe("probe inside", glm::vec3(0.0f), inside, structure); // world box z -5..3
-    scene::ReflectionProbe outside;
-    outside.box_size = glm::vec3(8.0f, 3.0f, 4.0f);
-    b.probe("probe outside", glm::vec3(0.0f, 1.5f, 9.0f), outside); // z 7..11
-    scene::ReflectionProbe between;
-    between.box_size = glm::vec3(5.0f, 3.0f, 6.0f);
-    b.probe("probe between", glm::vec3(0.0f, 1.5f, 5.0f), between); // z 2..8: overlaps both
+    if (variant == ReflectionsVariant::OneProbe) {
+        scene::ReflectionProbe all;
+        all.box_size = glm::vec3(40.0f, 20.0f, 40.0f);
+        all.center_offset = glm::vec3(0.0f, 8.0f, 0.0f);
+        all.blend_distance = 0.0f;
+        all.box_projection = true;
+        b.probe("probe around everything", glm::vec3(0.0f, 2.0f, 4.0f), all);
+    } else {
+        scene::ReflectionProbe inside;
+        inside.box_size = glm::vec3(8.0f, 4.0f, 8.0f);
+        inside.center_offset = glm::vec3(0.0f, 2.0f, 0.0f);
+        inside.box_projection = true;
+        if (variant != ReflectionsVariant::Tutorial) inside.blend_distance = 0.0f;
+        b.probe("probe inside", glm::vec3(0.0f), inside, structure); // world box z -5..3
+        scene::ReflectionProbe outside;
+        outside.box_size = glm::vec3(8.0f, 3.0f, 4.0f);
+        b.probe("probe outside", glm::vec3(0.0f, 1.5f, 9.0f), outside); // z 7..11
+        scene::ReflectionProbe between;
+        between.box_size = glm::vec3(5.0f, 3.0f, 6.0f);
+        glm::vec3 between_at(0.0f, 1.5f, 5.0f);
+        if (variant == ReflectionsVariant::MiddleShort) {
+            between.box_size.y = 1.0f; // y 2..3, grown 1..4: above the floor the others cover
+            between_at.y = 2.5f;
+        }
+        b.probe("probe between", between_at, between); // z 2..8: overlaps both
+    }
 
     b.directional_light("sun", glm::vec3(-0.4f, -1.0f, -0.5f), glm::vec3(1.0f, 0.96f, 0.9f), 1.0f);
     b.point_light("ceiling light", glm::vec3(0.0f, 3.2f, 0.0f), glm::vec3(1.0f, 0.85f, 0.65f), 1.5f, 7.0f, structure);
     b.camera(glm::vec3(2.5f, 1.8f, 12.0f), glm::vec3(0.0f, 1.2f, -1.0f)); // through the doorway
     return b.finish();
+}
+
+assets::SceneAsset build_reflections(const BuiltinSceneOptions&) {
+    return build_reflections_variant(ReflectionsVariant::Tutorial, "reflections");
+}
+assets::SceneAsset build_reflections_inside_sharp(const BuiltinSceneOptions&) {
+    return build_reflections_variant(ReflectionsVariant::InsideSharp, "reflections-inside-sharp");
+}
+assets::SceneAsset build_reflections_middle_short(const BuiltinSceneOptions&) {
+    return build_reflections_variant(ReflectionsVariant::MiddleShort, "reflections-middle-short");
+}
+assets::SceneAsset build_reflections_one_probe(const BuiltinSceneOptions&) {
+    return build_reflections_variant(ReflectionsVariant::OneProbe, "reflections-one-probe");
 }
 
 // The tutorial's "mixed" picture: spheres whose materials have a deferred pass beside spheres whose
@@ -606,6 +642,9 @@ constexpr BuiltinScene kBuiltinScenes[] = {
     {"transparent", &build_transparent, true},
     {"manylights", &build_manylights, true},
     {"peer", &build_peer, false},
+    {"reflections-inside-sharp", &build_reflections_inside_sharp, false},
+    {"reflections-middle-short", &build_reflections_middle_short, false},
+    {"reflections-one-probe", &build_reflections_one_probe, false},
 };
 
 const BuiltinScene& find_scene(const std::string& name) {

@@ -23,9 +23,9 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
             request.aspect = 1.0f;
             request.depth_views.clear();
             request.view = render::capture_view_settings(frame.view);
-            request.capture = render::PlanRequest::Capture{probes_.position[update.probe], face,
-                                                           probes_.clip_planes[update.probe].x,
-                                                           probes_.clip_planes[update.probe].y};
+            request.capture =
+                render::PlanRequest::Capture{probes_.position[update.probe], face, probes_.clip_planes[update.probe].x,
+                                             probes_.clip_planes[update.probe].y};
             planner_.plan(registry, materials, meshes, request, plan_);
             backend.capture_probe_face(plan_, slot, face, probes_.resolution[update.probe]);
             ++stats.faces;

@@ -47,17 +47,17 @@ std::string_view path_name(RenderingPath path);
 
 // Why a draw could not be merged with the one before it (frame-debugger style).
 enum class BreakReason : std::uint8_t {
-    FirstInPass,             // nothing before it to merge with
-    DifferentMaterial,       // objects have different materials
-    DifferentMesh,           // instancing needs the same mesh
-    DifferentLight,          // forward add: lit by a different light
-    MultipleLights,          // forward: objects lit by more than one light are not dynamically batched
-    TooManyVertices,         // mesh over the dynamic batching limits (300 vertices, 900 vertex attributes)
-    BatchFull,               // the dynamic batch reached its vertex limit
-    MirroredScale,           // different winding: a mirrored (negative determinant) transform
-    BatchingDisabled,        // dynamic batching and instancing are both off
-    DifferentVolume,         // light volumes: a different kind or stencil use
-    DifferentReceiveShadows, // dynamic batching: one object receives shadows, the other does not
+    FirstInPass,               // nothing before it to merge with
+    DifferentMaterial,         // objects have different materials
+    DifferentMesh,             // instancing needs the same mesh
+    DifferentLight,            // forward add: lit by a different light
+    MultipleLights,            // forward: objects lit by more than one light are not dynamically batched
+    TooManyVertices,           // mesh over the dynamic batching limits (300 vertices, 900 vertex attributes)
+    BatchFull,                 // the dynamic batch reached its vertex limit
+    MirroredScale,             // different winding: a mirrored (negative determinant) transform
+    BatchingDisabled,          // dynamic batching and instancing are both off
+    DifferentVolume,           // light volumes: a different kind or stencil use
+    DifferentReceiveShadows,   // dynamic batching: one object receives shadows, the other does not
     DifferentReflectionProbes, // forward: the objects sample different reflection probes (or weights, batching)
 };
 std::string_view break_reason_name(BreakReason reason);

@@ -474,8 +474,9 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     c.ground = glm::vec4(request.environment.ground, 0.0f);
     const bool reflections_in_gbuffer = request.view.path == RenderingPath::Deferred &&
                                         request.view.deferred_reflections == DeferredReflections::NoSupport;
-    c.reflections = glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f,
-                              request.view.probe_box_projection ? 1.0f : 0.0f, request.view.probe_blending ? 1.0f : 0.0f);
+    c.reflections =
+        glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f,
+                  request.view.probe_box_projection ? 1.0f : 0.0f, request.view.probe_blending ? 1.0f : 0.0f);
     c.main_light_direction = glm::vec4(0.0f);
     c.main_light_color = glm::vec4(0.0f);
     if (main_light_ != kNoLight) {
@@ -765,7 +766,8 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
     const bool samples_probes = (forward_lit || gbuffer_probes) && !capture_ && scene_.probes.size() > 0;
     if (gbuffer_probes && samples_probes) {
         for (const DrawItem& item : range) {
-            object_probes_[item.index] = select_object_probes(scene_.probes, scene_.renderables.world_bounds[item.index]);
+            object_probes_[item.index] =
+                select_object_probes(scene_.probes, scene_.renderables.world_bounds[item.index]);
         }
     }
     BatchingInputs inputs{

@@ -49,12 +49,18 @@ glm::vec3 cube_texel_direction(std::uint32_t face, float s, float t) noexcept {
     const float sc = 2.0f * s - 1.0f;
     const float tc = 2.0f * t - 1.0f;
     switch (face) {
-        case 0: return glm::vec3(1.0f, -tc, -sc);
-        case 1: return glm::vec3(-1.0f, -tc, sc);
-        case 2: return glm::vec3(sc, 1.0f, tc);
-        case 3: return glm::vec3(sc, -1.0f, -tc);
-        case 4: return glm::vec3(sc, -tc, 1.0f);
-        default: return glm::vec3(-sc, -tc, -1.0f);
+        case 0:
+            return glm::vec3(1.0f, -tc, -sc);
+        case 1:
+            return glm::vec3(-1.0f, -tc, sc);
+        case 2:
+            return glm::vec3(sc, 1.0f, tc);
+        case 3:
+            return glm::vec3(sc, -1.0f, -tc);
+        case 4:
+            return glm::vec3(sc, -tc, 1.0f);
+        default:
+            return glm::vec3(-sc, -tc, -1.0f);
     }
 }
 

@@ -73,8 +73,8 @@ private:
     struct State {
         bool captured = false;
         bool requested = false;
-        std::uint8_t next_face = 0;     // individual faces: the face this frame captures
-        bool faces_pending = false;     // all faces at once: captured, the prefilter is next
+        std::uint8_t next_face = 0; // individual faces: the face this frame captures
+        bool faces_pending = false; // all faces at once: captured, the prefilter is next
     };
     std::vector<State> states_;
 };

@@ -29,7 +29,8 @@ const char* name_of(const std::array<std::pair<Enum, const char*>, N>& names, En
 }
 
 template <class Enum, std::size_t N>
-std::optional<Enum> from_name(const std::array<std::pair<Enum, const char*>, N>& names, std::string_view name) noexcept {
+std::optional<Enum> from_name(const std::array<std::pair<Enum, const char*>, N>& names,
+                              std::string_view name) noexcept {
     for (const auto& [e, n] : names) {
         if (name == n) return e;
     }

@@ -66,17 +66,17 @@ enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
 
 // Deferred pipelines, likewise made on first use (deferred_passes.cpp).
 enum class DeferredShader : std::uint8_t {
-    GBuffer,           // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
-    LightStencil,      // volume, colour off: z-fail count of the geometry inside the volumes
-    LightDirectional,  // full-screen, only where geometry was drawn
-    LightVolume,       // volume back faces, no stencil (volumes that cross the near plane)
-    LightVolumeMarked, // volume back faces where the stencil pass marked geometry
-    SkyReflection,     // full-screen, only where geometry was drawn: the sky's reflection into the reflection buffer
-    ProbeReflection,   // a probe's box (back faces behind the geometry), blended over the reflection buffer
+    GBuffer,            // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
+    LightStencil,       // volume, colour off: z-fail count of the geometry inside the volumes
+    LightDirectional,   // full-screen, only where geometry was drawn
+    LightVolume,        // volume back faces, no stencil (volumes that cross the near plane)
+    LightVolumeMarked,  // volume back faces where the stencil pass marked geometry
+    SkyReflection,      // full-screen, only where geometry was drawn: the sky's reflection into the reflection buffer
+    ProbeReflection,    // a probe's box (back faces behind the geometry), blended over the reflection buffer
     ReflectionsToLight, // full-screen, where geometry was drawn: the reflection buffer into RT3
-    ScreenShadows,     // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
-    Final,             // LDR: decode the light buffer into the output
-    Debug,             // a G-buffer target made visible
+    ScreenShadows,      // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
+    Final,              // LDR: decode the light buffer into the output
+    Debug,              // a G-buffer target made visible
 };
 // The light pipelines' variant: the target they draw into (bit 0), plus kShadowedLight when the
 // batch's one light casts shadows.
@@ -165,8 +165,8 @@ struct EnvironmentMap {
     bool ready = false;           // its cube of the array holds its prefiltered map
 };
 struct EnvironmentArray {
-    std::uint32_t resolution = 0; // face size of every cube
-    Image image;                  // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels
+    std::uint32_t resolution = 0;     // face size of every cube
+    Image image;                      // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels
     std::vector<VkImageView> targets; // a 2D view per (mip, layer), mip-major: the prefilter's attachments
     void release(VkDevice device);
 };

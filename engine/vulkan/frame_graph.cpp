@@ -246,9 +246,9 @@ void declare_probe_face_copy(Backend::Impl& backend, RenderGraph& graph, const F
     const EnvironmentMap& map = backend.environment_maps.at(target.slot);
     const ImportedState rest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                              VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-    const ResourceId cube = graph.import("probe " + std::to_string(target.slot) + " captured cube",
-                                         map.captured.handle(), kEnvironmentFormat, {map.resolution, map.resolution},
-                                         rest, rest, render::kCubeFaces);
+    const ResourceId cube =
+        graph.import("probe " + std::to_string(target.slot) + " captured cube", map.captured.handle(),
+                     kEnvironmentFormat, {map.resolution, map.resolution}, rest, rest, render::kCubeFaces);
     Access face = transfer_dst(cube);
     face.first_layer = target.face;
     face.layer_count = 1;
@@ -339,14 +339,13 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     // Deferred reflections: the sky's map and the probes' boxes into a reflection buffer, from the
     // surfaces and the depth (world positions; tested read-only: boxes draw behind the geometry).
     // The lighting adds it to RT3 first. The emission and overdraw views show no reflections.
-    const bool reflections =
-        reflections_drawn(plan) && !overdraw && plan.debug_view != DebugView::Emission;
+    const bool reflections = reflections_drawn(plan) && !overdraw && plan.debug_view != DebugView::Emission;
     if (reflections) {
         t.reflections = graph.create({"reflections", kHdrColorFormat});
         graph.add_pass({"reflections",
                         {sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.depth),
-                         depth_stencil(t.depth, Use::DepthReadStencilWrite, load, VK_ATTACHMENT_STORE_OP_NONE,
-                                       load, VK_ATTACHMENT_STORE_OP_NONE),
+                         depth_stencil(t.depth, Use::DepthReadStencilWrite, load, VK_ATTACHMENT_STORE_OP_NONE, load,
+                                       VK_ATTACHMENT_STORE_OP_NONE),
                          color(t.reflections, clear, kBlack)}},
                        [&in](PassContext&) { record_reflections(*in); });
     }

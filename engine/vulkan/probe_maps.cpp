@@ -30,8 +30,8 @@ constexpr std::uint32_t kPrefilterSamples = 64;
 void mip_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t first_mip, std::uint32_t mip_count,
                  VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                  VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access, std::uint32_t first_layer = 0) {
-    VkImageMemoryBarrier2 barrier = image_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, from, to, src_stage, src_access,
-                                                  dst_stage, dst_access);
+    VkImageMemoryBarrier2 barrier =
+        image_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, from, to, src_stage, src_access, dst_stage, dst_access);
     barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, first_mip, mip_count, first_layer, render::kCubeFaces};
     VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
     dependency.imageMemoryBarrierCount = 1;
@@ -51,8 +51,8 @@ std::uint32_t full_mip_count(std::uint32_t resolution) {
 }
 
 // Draws one full-screen triangle into `target` (size x size) with the environment layout.
-void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, std::uint32_t size,
-               VkPipeline pipeline, const EnvironmentPushConstants& constants) {
+void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, std::uint32_t size, VkPipeline pipeline,
+               const EnvironmentPushConstants& constants) {
     VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     attachment.imageView = target;
     attachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -71,8 +71,7 @@ void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backend.environment_layout, 0, 1,
                             &backend.environment_source_set, 0, nullptr);
-    vkCmdPushConstants(cmd, backend.environment_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants),
-                       &constants);
+    vkCmdPushConstants(cmd, backend.environment_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
     vkCmdDraw(cmd, 3, 1, 0, 0);
     vkCmdEndRendering(cmd);
 }
@@ -221,7 +220,8 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     const glm::vec4 colors[3] = {constants.sky_zenith, constants.sky_horizon, constants.ground};
     EnvironmentMap& map = environment_map(render::kSkyMap, kSkyMapResolution);
     if (map.ready && std::equal(colors, colors + 3, sky_map_colors)) return;
-    if (!sky_cube_pipeline) sky_cube_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "sky_cube.frag"));
+    if (!sky_cube_pipeline)
+        sky_cube_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "sky_cube.frag"));
     EnvironmentPushConstants push{};
     std::memcpy(push.zenith, &colors[0], sizeof(push.zenith));
     std::memcpy(push.horizon, &colors[1], sizeof(push.horizon));
@@ -281,7 +281,8 @@ void Backend::Impl::capture_probe_face(const render::FramePlan& plan, std::uint3
 void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     check_slot(slot);
     EnvironmentMap& map = environment_maps[slot];
-    if (map.resolution == 0) throw Error("backend: environment map slot " + std::to_string(slot) + " was never captured");
+    if (map.resolution == 0)
+        throw Error("backend: environment map slot " + std::to_string(slot) + " was never captured");
     if (!prefilter_pipeline) {
         prefilter_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "prefilter.frag"));
     }
@@ -321,9 +322,8 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
                         VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
         }
-        mip_barrier(cmd, captured, source_mips - 1, 1,
-                    source_mips > 1 ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : kRest, kRest, kAnyStage, kAnyWrite,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+        mip_barrier(cmd, captured, source_mips - 1, 1, source_mips > 1 ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : kRest,
+                    kRest, kAnyStage, kAnyWrite, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
 
         // Mip 0 is the mirror: the captured faces as they are (scaled to the array's size).
@@ -391,8 +391,8 @@ CubeMapImage Backend::Impl::read_environment_map(std::uint32_t slot, std::uint32
         region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, first_layer, render::kCubeFaces};
         region.imageExtent = {size, size, 1};
         vkCmdCopyImageToBuffer(cmd, filtered, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
-        mip_barrier(cmd, filtered, mip, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_COPY_BIT,
-                    0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
+        mip_barrier(cmd, filtered, mip, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
         VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
         host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
         host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;

@@ -44,9 +44,9 @@ struct ImageDesc {
     // be sampled through a view of one aspect).
     VkImageAspectFlags sampled_aspect = 0;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // > 1: a multisampled attachment (forward MSAA)
-    // Array layers; `cube` (layers 6, or a multiple of 6) makes the whole-image view a cube map (array). With more than one
-    // layer (or an array of one), each layer also gets a 2D view of its own to render into or
-    // sample alone (layer_view()).
+    // Array layers; `cube` (layers 6, or a multiple of 6) makes the whole-image view a cube map (array). With more than
+    // one layer (or an array of one), each layer also gets a 2D view of its own to render into or sample alone
+    // (layer_view()).
     std::uint32_t layers = 1;
     bool cube = false;
     bool array = false; // the whole-image view is a 2D array even with one layer (sampler2DArray reads it)

@@ -33,6 +33,12 @@ target_link_libraries(shadow_render_tests
   PRIVATE engine_render engine_vulkan engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(shadow_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
+# Reflection probes as geometry: a box-projected mirror room, and the prefilter's mean.
+add_executable(probe_render_tests probe_render_test.cpp)
+target_link_libraries(probe_render_tests
+  PRIVATE engine_render engine_vulkan engine_scene engine_test_support GTest::gtest_main)
+gtest_discover_tests(probe_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag"
                   "--ui;maybe" "--headless;--script;Z@3" "--headless;--script;F12@0;--screenshot-dir;/nonexistent/shots")

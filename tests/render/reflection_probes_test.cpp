@@ -1,6 +1,7 @@
 // Reflection probes without a device: deferred draw order and falloff, per-object probe selection.
 #include <gtest/gtest.h>
 
+#include "engine/render/probe_capture.hpp"
 #include "engine/render/reflection_probes.hpp"
 
 namespace engine::render {
@@ -202,3 +203,101 @@ TEST(ReflectionProbe, BatchSelectionMatchesOneByOne) {
 
 } // namespace
 } // namespace engine::render
+
+// ---------------------------------------------------------------------------------------------
+// Capture scheduling (probe_capture.hpp): baked once, realtime by Unity's time slicing.
+
+namespace {
+
+engine::render::ProbeSoa probes_of(engine::scene::ProbeType type, engine::scene::ProbeRefresh refresh,
+                                   engine::scene::ProbeTimeSlicing slicing, std::size_t count = 1) {
+    engine::render::ProbeSoa probes;
+    for (std::size_t i = 0; i < count; ++i) {
+        probes.box.push_back({glm::vec3(-1.0f), glm::vec3(1.0f)});
+        probes.importance.push_back(1);
+        probes.blend_distance.push_back(1.0f);
+        probes.box_projection.push_back(0);
+        probes.position.push_back(glm::vec3(0.0f));
+        probes.resolution.push_back(128);
+        probes.clip_planes.push_back({0.3f, 100.0f});
+        probes.type.push_back(type);
+        probes.refresh.push_back(refresh);
+        probes.time_slicing.push_back(slicing);
+    }
+    return probes;
+}
+
+} // namespace
+
+TEST(ProbeScheduler, BakedProbesAreCapturedWholeOnceAndAgainOnDemand) {
+    using namespace engine::scene;
+    const engine::render::ProbeSoa probes =
+        probes_of(ProbeType::Baked, ProbeRefresh::OnAwake, ProbeTimeSlicing::IndividualFaces, 2);
+    engine::render::ProbeScheduler scheduler;
+    std::vector<engine::render::ProbeUpdate> updates;
+    scheduler.schedule(probes, updates);
+    ASSERT_EQ(updates.size(), 2u);
+    for (const auto& u : updates) {
+        EXPECT_EQ(u.faces, engine::render::kAllCubeFaces);
+        EXPECT_TRUE(u.prefilter);
+    }
+    scheduler.schedule(probes, updates);
+    EXPECT_TRUE(updates.empty());
+    scheduler.request_capture(1);
+    scheduler.schedule(probes, updates);
+    ASSERT_EQ(updates.size(), 1u);
+    EXPECT_EQ(updates[0].probe, 1u);
+    EXPECT_EQ(updates[0].faces, engine::render::kAllCubeFaces);
+    EXPECT_TRUE(scheduler.captured(1));
+}
+
+TEST(ProbeScheduler, IndividualFacesCaptureOneFaceAFramePrefilteringWithTheSixth) {
+    using namespace engine::scene;
+    const engine::render::ProbeSoa probes =
+        probes_of(ProbeType::Realtime, ProbeRefresh::EveryFrame, ProbeTimeSlicing::IndividualFaces);
+    engine::render::ProbeScheduler scheduler;
+    std::vector<engine::render::ProbeUpdate> updates;
+    for (int frame = 0; frame < 12; ++frame) {
+        scheduler.schedule(probes, updates);
+        ASSERT_EQ(updates.size(), 1u);
+        EXPECT_EQ(updates[0].faces, 1u << (frame % 6)) << "frame " << frame;
+        EXPECT_EQ(updates[0].prefilter, frame % 6 == 5) << "frame " << frame;
+        EXPECT_EQ(scheduler.captured(0), frame >= 5);
+    }
+}
+
+TEST(ProbeScheduler, AllFacesAtOnceAlternatesFacesAndPrefilterAndNoSlicingDoesBoth) {
+    using namespace engine::scene;
+    engine::render::ProbeScheduler scheduler;
+    std::vector<engine::render::ProbeUpdate> updates;
+    const auto at_once = probes_of(ProbeType::Realtime, ProbeRefresh::EveryFrame, ProbeTimeSlicing::AllFacesAtOnce);
+    for (int frame = 0; frame < 4; ++frame) {
+        scheduler.schedule(at_once, updates);
+        ASSERT_EQ(updates.size(), 1u);
+        EXPECT_EQ(updates[0].faces, frame % 2 == 0 ? engine::render::kAllCubeFaces : 0u);
+        EXPECT_EQ(updates[0].prefilter, frame % 2 == 1);
+    }
+    scheduler.reset();
+    const auto none = probes_of(ProbeType::Realtime, ProbeRefresh::EveryFrame, ProbeTimeSlicing::NoTimeSlicing);
+    for (int frame = 0; frame < 3; ++frame) {
+        scheduler.schedule(none, updates);
+        ASSERT_EQ(updates.size(), 1u);
+        EXPECT_EQ(updates[0].faces, engine::render::kAllCubeFaces);
+        EXPECT_TRUE(updates[0].prefilter);
+    }
+}
+
+TEST(ProbeCapture, CubeFaceViewsLookWhereTheirTexelsPoint) {
+    // The centre texel of each face is its axis; the face's camera looks along it.
+    for (std::uint32_t face = 0; face < engine::render::kCubeFaces; ++face) {
+        const glm::vec3 centre = engine::render::cube_texel_direction(face, 0.5f, 0.5f);
+        const engine::render::ViewInfo view = engine::render::cube_face_view(glm::vec3(1, 2, 3), face, 0.1f, 10.0f);
+        EXPECT_NEAR(glm::dot(glm::normalize(centre), view.forward), 1.0f, 1e-5f) << face;
+    }
+    EXPECT_NEAR(engine::render::probe_mip_for_roughness(1.0f), 6.0f, 1e-5f);
+    for (float mip : {0.0f, 1.0f, 3.5f, 6.0f}) {
+        EXPECT_NEAR(engine::render::probe_mip_for_roughness(engine::render::roughness_for_probe_mip(mip)), mip, 1e-4f);
+    }
+    EXPECT_EQ(engine::render::probe_mip_levels(128), 7u);
+    EXPECT_EQ(engine::render::probe_mip_levels(16), 5u);
+}

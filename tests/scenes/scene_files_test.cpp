@@ -125,7 +125,11 @@ TEST_P(StoredScene, MakeBuiltinSceneReadsTheFile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllStored, StoredScene, ::testing::ValuesIn(stored_scene_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string name = info.param;
+                             std::erase(name, '-');
+                             return name;
+                         });
 
 class BuiltinScene : public ::testing::TestWithParam<std::string> {};
 
@@ -147,13 +151,21 @@ TEST_P(BuiltinScene, MakesAWorldBothPathsCanPlan) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScene, ::testing::ValuesIn(builtin_scene_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string name = info.param;
+                             std::erase(name, '-');
+                             return name;
+                         });
 
 TEST(BuiltinScenes, NamesAreTheSeedsAndStoredOnesAllButPeer) {
-    const std::vector<std::string> expected = {"demo",  "shadows",     "spotlights", "reflections",
-                                               "mixed", "transparent", "manylights", "peer"};
+    const std::vector<std::string> seeds = {"demo",  "shadows",     "spotlights", "reflections",
+                                            "mixed", "transparent", "manylights", "peer"};
+    std::vector<std::string> expected = seeds;
+    for (const char* variant : {"reflections-inside-sharp", "reflections-middle-short", "reflections-one-probe"}) {
+        expected.push_back(variant);
+    }
     EXPECT_EQ(builtin_scene_names(), expected);
-    std::vector<std::string> stored = expected;
+    std::vector<std::string> stored = seeds;
     stored.pop_back();
     EXPECT_EQ(stored_scene_names(), stored);
 }
