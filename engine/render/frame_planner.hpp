@@ -34,9 +34,8 @@ struct Environment {
     glm::vec3 sky_zenith{0.25f, 0.45f, 0.85f};
     glm::vec3 sky_horizon{0.75f, 0.8f, 0.9f};
     glm::vec3 ground{0.3f, 0.28f, 0.25f};
-    // The sky's specular reflection on surfaces, Unity's environment reflections with the skybox as
-    // their source: 1 = as the sky, 0 = none. Reflection probes are not captured yet, so every
-    // probe reflects the sky too.
+    // Environment reflections (the sky's prefiltered map and the probes' captures) on surfaces:
+    // 1 = as captured, 0 = none.
     float reflection_intensity = 1.0f;
 };
 
