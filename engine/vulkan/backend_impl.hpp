@@ -342,6 +342,7 @@ struct Backend::Impl {
 
     // probe_maps.cpp
     void create_environment_resources();
+    void set_prefilter_source(VkImageView view); // the cube prefilter.frag reads (environment_source_set)
     // Slot `slot`'s images at `resolution` (made anew, the device idle, when the size changes).
     EnvironmentMap& environment_map(std::uint32_t slot, std::uint32_t resolution);
     // The sky's map (slot 0) from the plan's sky colours, made again when they change.

@@ -128,15 +128,19 @@ void Backend::Impl::create_environment_resources() {
     alloc.pSetLayouts = environment_set_layout.address();
     VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &environment_source_set));
     // The array exists from the start (the frames bind it before any map is made); until a
-    // prefilter writes the source set, it names the array (never an unwritten binding).
+    // prefilter names its source, the source set names the array (never an unwritten binding).
     ensure_environment_array(kSkyMapResolution);
-    const VkDescriptorImageInfo dummy{environment_sampler, environment_array.image.view(), kRest};
+    set_prefilter_source(environment_array.image.view());
+}
+
+void Backend::Impl::set_prefilter_source(VkImageView view) {
+    const VkDescriptorImageInfo source{environment_sampler, view, kRest};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = environment_source_set;
     write.descriptorCount = 1;
     write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &dummy;
-    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    write.pImageInfo = &source;
+    vkUpdateDescriptorSets(context->device, 1, &write, 0, nullptr);
 }
 
 EnvironmentMap& Backend::Impl::environment_map(std::uint32_t slot, std::uint32_t resolution) {
@@ -286,13 +290,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     if (!prefilter_pipeline) {
         prefilter_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "prefilter.frag"));
     }
-    const VkDescriptorImageInfo source{environment_sampler, map.captured.view(), kRest};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = environment_source_set;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &source;
-    vkUpdateDescriptorSets(context->device, 1, &write, 0, nullptr);
+    set_prefilter_source(map.captured.view());
 
     ensure_environment_array(map.resolution);
     const std::uint32_t source_mips = map.captured.desc().mip_levels;
@@ -393,15 +391,7 @@ CubeMapImage Backend::Impl::read_environment_map(std::uint32_t slot, std::uint32
         vkCmdCopyImageToBuffer(cmd, filtered, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
         mip_barrier(cmd, filtered, mip, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                     VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
-        VkMemoryBarrier2 host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-        host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-        host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-        host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-        host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-        VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-        dependency.memoryBarrierCount = 1;
-        dependency.pMemoryBarriers = &host;
-        vkCmdPipelineBarrier2(cmd, &dependency);
+        host_read_barrier(cmd);
     });
     CubeMapImage image;
     image.size = size;

@@ -673,17 +673,7 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
         } else {
             pass.record(context);
         }
-        if (pass.desc.host_reads) {
-            VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-            to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
-            to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-            to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-            to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-            VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-            dependency.memoryBarrierCount = 1;
-            dependency.pMemoryBarriers = &to_host;
-            vkCmdPipelineBarrier2(cmd, &dependency);
-        }
+        if (pass.desc.host_reads) host_read_barrier(cmd);
         observer.end(cmd);
     }
     record_barriers(final_barriers_);

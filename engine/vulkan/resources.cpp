@@ -166,6 +166,18 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
     vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
+void host_read_barrier(VkCommandBuffer cmd) {
+    VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    to_host.srcStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &to_host;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+}
+
 void ensure_capacity(Context& context, Buffer& buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
     const VkDeviceSize wanted = bytes < 256 ? 256 : bytes;
     if (buffer && buffer.size() >= wanted) return;

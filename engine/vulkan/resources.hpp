@@ -164,4 +164,7 @@ void transition_image(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags asp
                       VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                       VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access);
 
+// What the transfers before it wrote into buffers, made visible to the host (a readback).
+void host_read_barrier(VkCommandBuffer cmd);
+
 } // namespace engine::vulkan
