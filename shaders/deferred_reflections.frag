@@ -18,29 +18,37 @@ layout(constant_id = 0) const uint OUTPUT = 0u;
 layout(constant_id = 1) const uint STAGE = 0u;
 
 layout(location = 0) in vec2 in_ndc;
+// A box's probe, the same for all its fragments (probe_box.vert reads it once a vertex, not once a
+// pixel: a per-pixel read of the probes' buffer costs lavapipe a gather); the full-screen draws'
+// vertex shader (reflections_fullscreen.vert) writes the sky's.
+layout(location = 1) flat in vec4 in_box_min_blend;
+layout(location = 2) flat in vec4 in_box_max_projection;
+layout(location = 3) flat in vec4 in_position_map;
 layout(location = 0) out vec4 out_color;
 
-float probe_weight(uint probe, vec3 position) {
-    vec3 box_min = probes[probe].box_min_blend.xyz;
-    vec3 box_max = probes[probe].box_max_projection.xyz;
-    vec3 outside = max(max(box_min - position, position - box_max), vec3(0.0));
+float probe_weight(ProbeData probe, vec3 position) {
+    vec3 outside = max(max(probe.box_min_blend.xyz - position, position - probe.box_max_projection.xyz), vec3(0.0));
     float distance_outside = length(outside);
-    float blend = probes[probe].box_min_blend.w;
+    float blend = probe.box_min_blend.w;
     if (frame.reflections.w < 0.5 || blend <= 0.0) return distance_outside > 0.0 ? 0.0 : 1.0;
     return clamp(1.0 - distance_outside / blend, 0.0, 1.0);
 }
 
+// The sky and the boxes write the reflected radiance (the same BRDF factor applies to every probe,
+// so it is applied once, by the composite): they read only the depth, the normal and smoothness.
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec3 position = world_position_at(gl_FragCoord.xy, texelFetch(gbuffer_depth, pixel, 0).r);
+    vec3 to_view = normalize(view.eye_position.xyz - position);
     if (STAGE == 2u) {
-        vec3 reflected = texelFetch(reflection_buffer, pixel, 0).rgb;
+        vec3 factor = indirect_specular_factor(gbuffer_surface(pixel), to_view);
+        vec3 reflected = texelFetch(reflection_buffer, pixel, 0).rgb * factor;
         out_color = vec4(OUTPUT == 1u ? ldr_light_encode(reflected) : reflected, 1.0);
         return;
     }
-    vec3 position = world_position_at(gl_FragCoord.xy, texelFetch(gbuffer_depth, pixel, 0).r);
-    Surface s = gbuffer_surface(pixel);
-    vec3 to_view = normalize(view.eye_position.xyz - position);
-    uint probe = STAGE == 1u ? draw.light_index : NO_PROBE; // a box's probe: the draw's push constant
-    vec3 specular = indirect_specular(s, to_view, environment_radiance(s, to_view, position, probe, true));
-    out_color = vec4(specular, STAGE == 1u ? probe_weight(probe, position) : 1.0);
+    vec3 normal = normalize(texelFetch(gbuffer_normal, pixel, 0).rgb * 2.0 - 1.0);
+    float smoothness = texelFetch(gbuffer_specular, pixel, 0).a;
+    ProbeData probe = ProbeData(in_box_min_blend, in_box_max_projection, in_position_map);
+    vec3 radiance = environment_radiance(normal, smoothness, to_view, position, probe, true);
+    out_color = vec4(radiance, STAGE == 1u ? probe_weight(probe, position) : 1.0);
 }

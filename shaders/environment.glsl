@@ -7,18 +7,12 @@
 // blended by its weights) and by the deferred reflections pass (the sky, then one probe a box), so
 // every path reflects the same maps. Needs frame.glsl and lighting.glsl.
 #include "sky.glsl"
+#include "probes.glsl"
 
 // Every map is a cube of one array (slot s: layers 6 s .. 6 s + 5), so any object may read any
 // map without indexing descriptors (which lavapipe cannot do by a run-time index).
 layout(set = 0, binding = 9) uniform samplerCubeArray environment_maps; // render::kEnvironmentMaps cubes
 
-struct ProbeData {
-    vec4 box_min_blend;      // xyz influence box min, w blend distance
-    vec4 box_max_projection; // xyz influence box max, w 1 = box projection
-    vec4 position_map;       // xyz capture position, w environment map slot (-1: none)
-};
-layout(set = 0, binding = 10, std430) readonly buffer ProbeBlock { ProbeData probes[]; };
-const uint NO_PROBE = 0xFFFFFFFFu;
 const uint SKY_MAP = 0u;
 
 // The procedural sky the skybox pass draws.
@@ -49,22 +43,28 @@ vec3 box_projected(vec3 direction, vec3 position, vec3 capture_position, vec3 bo
 
 // A probe's reflection along `direction` from `position`. `grow`: the blend distance grows the
 // box that is projected on (the deferred boxes); forward projects on the influence box. A probe
-// without a map (too many probes) reflects the sky.
-vec3 probe_reflection(uint probe, vec3 direction, vec3 position, float mip, bool grow) {
-    if (probe == NO_PROBE) return sample_environment(SKY_MAP, direction, mip);
-    float slot = probes[probe].position_map.w;
-    if (slot < 0.0) return sample_environment(SKY_MAP, direction, mip);
-    if (frame.reflections.z > 0.5 && probes[probe].box_max_projection.w > 0.5) {
-        float margin = grow ? max(probes[probe].box_min_blend.w, 0.0) : 0.0;
-        direction = box_projected(direction, position, probes[probe].position_map.xyz,
-                                  probes[probe].box_min_blend.xyz - margin, probes[probe].box_max_projection.xyz + margin);
+// without a map (too many probes) reflects the sky. One texture read whatever the case: lavapipe
+// runs both sides of a branch, so a read on each side would cost two.
+vec3 probe_reflection(ProbeData probe, vec3 direction, vec3 position, float mip, bool grow) {
+    bool has_map = probe.position_map.w >= 0.0;
+    if (has_map && frame.reflections.z > 0.5 && probe.box_max_projection.w > 0.5) {
+        float margin = grow ? max(probe.box_min_blend.w, 0.0) : 0.0;
+        direction = box_projected(direction, position, probe.position_map.xyz, probe.box_min_blend.xyz - margin,
+                                  probe.box_max_projection.xyz + margin);
     }
-    return sample_environment(uint(slot), direction, mip);
+    return sample_environment(has_map ? uint(probe.position_map.w) : SKY_MAP, direction, mip);
 }
 
-// BRDF1's indirect specular (Unity's UNITY_BRDF_PBS) of the reflected radiance: reduced for rough
-// surfaces, with Fresnel towards the grazing term, occluded like the ambient light.
-vec3 indirect_specular(Surface s, vec3 to_view, vec3 radiance) {
+// The probe's data, or the sky as a probe without a map (NO_PROBE).
+ProbeData probe_data(uint probe) {
+    if (probe == NO_PROBE) return ProbeData(vec4(0.0), vec4(0.0), vec4(0.0, 0.0, 0.0, -1.0));
+    return probes[probe];
+}
+
+// BRDF1's indirect specular (Unity's UNITY_BRDF_PBS) as the factor on the reflected radiance:
+// reduced for rough surfaces, with Fresnel towards the grazing term, occluded like the ambient
+// light. The same for every probe, so the deferred path blends radiance and applies it once.
+vec3 indirect_specular_factor(Surface s, vec3 to_view) {
     float perceptual_roughness = 1.0 - s.smoothness;
     float roughness = perceptual_roughness * perceptual_roughness;
     float surface_reduction = 1.0 / (roughness * roughness + 1.0);
@@ -73,24 +73,26 @@ vec3 indirect_specular(Surface s, vec3 to_view, vec3 radiance) {
     float nv = clamp(dot(s.normal, to_view), 0.0, 1.0);
     float t = 1.0 - nv;
     vec3 fresnel = mix(s.specular, vec3(grazing), t * t * t * t * t);
-    return radiance * frame.reflections.x * surface_reduction * fresnel * s.occlusion;
+    return frame.reflections.x * surface_reduction * fresnel * s.occlusion;
 }
 
-// The reflected radiance of one probe (or the sky: NO_PROBE) at a surface point.
-vec3 environment_radiance(Surface s, vec3 to_view, vec3 position, uint probe, bool grow) {
-    vec3 direction = reflect(-to_view, s.normal);
-    return probe_reflection(probe, direction, position, environment_mip(1.0 - s.smoothness), grow);
+// The reflected radiance of one probe (or the sky) at a surface point of the given normal and
+// smoothness.
+vec3 environment_radiance(vec3 normal, float smoothness, vec3 to_view, vec3 position, ProbeData probe, bool grow) {
+    vec3 direction = reflect(-to_view, normal);
+    return probe_reflection(probe, direction, position, environment_mip(1.0 - smoothness), grow);
 }
 
 // Forward (and the G-buffer pass under "no support"): the object's two probes blended by its
 // weight (Unity's rule: the second only when the tier blends and the first has not all of it).
 vec3 environment_specular(Surface s, vec3 to_view, vec3 position, uint probe0, uint probe1, float weight0) {
     if (frame.reflections.x <= 0.0) return vec3(0.0);
-    vec3 radiance = environment_radiance(s, to_view, position, probe0, false);
+    vec3 radiance = environment_radiance(s.normal, s.smoothness, to_view, position, probe_data(probe0), false);
     if (frame.reflections.w > 0.5 && weight0 < 0.99999) {
-        radiance = mix(environment_radiance(s, to_view, position, probe1, false), radiance, weight0);
+        vec3 second = environment_radiance(s.normal, s.smoothness, to_view, position, probe_data(probe1), false);
+        radiance = mix(second, radiance, weight0);
     }
-    return indirect_specular(s, to_view, radiance);
+    return radiance * indirect_specular_factor(s, to_view);
 }
 
 #endif

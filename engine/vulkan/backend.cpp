@@ -206,7 +206,8 @@ void Backend::Impl::create_layouts() {
     // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
     // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
     // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows, 9 = the
-    // environment maps (one cube array: the sky's, the probes'), 10 = the probes.
+    // environment maps (one cube array: the sky's, the probes'), 10 = the probes (the deferred
+    // probe boxes' vertex shader reads its box's).
     const std::array<VkDescriptorSetLayoutBinding, 11> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -219,7 +220,7 @@ void Backend::Impl::create_layouts() {
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     const VkDeviceSize alignment =
         std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);

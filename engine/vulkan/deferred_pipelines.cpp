@@ -91,8 +91,8 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
         case DeferredShader::ReflectionsToLight:
             // Full screen at the far plane: GREATER passes exactly where geometry was drawn. The
             // reflection buffer is blended into RT3 like a light; it reads no light instance.
-            desc.vertex_shader =
-                shader == DeferredShader::ReflectionsToLight ? "fullscreen.vert" : "deferred_light_fullscreen.vert";
+            desc.vertex_shader = shader == DeferredShader::ReflectionsToLight ? "reflections_fullscreen.vert"
+                                                                              : "deferred_light_fullscreen.vert";
             desc.mesh_vertices = false;
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
@@ -101,7 +101,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             break;
         case DeferredShader::SkyReflection:
             // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
-            desc.vertex_shader = "fullscreen.vert";
+            desc.vertex_shader = "reflections_fullscreen.vert";
             desc.fragment_shader = "deferred_reflections.frag";
             desc.mesh_vertices = false;
             desc.cull = VK_CULL_MODE_NONE;
@@ -176,11 +176,12 @@ void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGra
     const bool overdraw = t.overdraw != kNoResource;
     using Inputs = std::array<VkDescriptorImageInfo, kDeferredInputCount>;
     // The light passes' set also serves the reflections pass (the G-buffer, the depth); the final
-    // pass's set holds the reflection buffer for the composite that adds it to RT3 (while the
-    // lighting runs, RT3 is an attachment, but the composite reads only binding 6).
+    // pass's set also holds the reflection buffer for the composite that adds it to RT3 (while the
+    // lighting runs, RT3 is an attachment, but the composite reads the G-buffer and binding 6 only).
     const std::array<Inputs, 3> inputs = {{
         {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), dummy, dummy, dummy},
-        {dummy, dummy, dummy, dummy, sampled(t.light_buffer), dummy, sampled(t.reflections)},
+        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer), dummy,
+         sampled(t.reflections)},
         {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer),
          overdraw ? sampled(t.overdraw) : dummy, dummy},
     }};
