@@ -207,6 +207,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                 plan = {}; // it named the old world's meshes
                 probe_updater.reset();
             }
+            if (effect.recapture_probe) probe_updater.request_capture(*effect.recapture_probe);
             screenshot_requested |= effect.screenshot;
             quit |= effect.quit;
             status = effect.summary;
@@ -270,7 +271,12 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         request.view.debug_view = settings.view; // view settings the plan carries to the backend
         request.view.fxaa = settings.fxaa;
         // Reflection probes first: the frame samples what they captured.
-        probe_updater.update(world->registry, world->materials, world->meshes, request, backend);
+        const ProbeUpdateStats probes =
+            probe_updater.update(world->registry, world->materials, world->meshes, request, backend);
+        if (probes.faces > 0 || probes.prefilters > 0) {
+            context.probe_updates.push_back(
+                {{"frame", frame}, {"faces", probes.faces}, {"prefilters", probes.prefilters}, {"ms", probes.ms}});
+        }
         planner.plan(world->registry, world->materials, world->meshes, request, plan);
         // The frame debugger's cut: what is rendered (and reported) is the frame up to that event.
         if (settings.until_event >= 0) {

@@ -151,6 +151,12 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             settings.until_event = action.value;
             effect.summary = action.value < 0 ? "whole frame" : "until event " + std::to_string(action.value);
             break;
+        case ActionKind::RecaptureProbes:
+            require(action.value >= -1, what, "a probe number below 0");
+            effect.recapture_probe = action.value;
+            effect.summary =
+                action.value < 0 ? "re-capture every probe" : "re-capture probe " + std::to_string(action.value);
+            break;
         case ActionKind::TogglePanel:
             settings.panel = !settings.panel;
             effect.summary = settings.panel ? "panel shown" : "panel hidden";
@@ -177,6 +183,8 @@ std::optional<Action> key_action(Key key) {
             return Action{ActionKind::SetTier, 3};
         case Key::F4:
             return Action{ActionKind::TogglePath};
+        case Key::F5:
+            return Action{ActionKind::RecaptureProbes, -1};
         case Key::H:
             return Action{ActionKind::ToggleHdr};
         case Key::R:
@@ -198,6 +206,7 @@ std::vector<KeyHelp> key_help() {
     return {
         {"F1 / F2 / F3", "graphics emulation: tier 1 / 2 / 3"},
         {"F4", "rendering path: forward <-> deferred"},
+        {"F5", "capture every reflection probe again"},
         {"H", "HDR on / off"},
         {"R", "deferred reflections: built-in <-> no support"},
         {"V", "cycle the view: shaded, albedo, specular, smoothness, normal, emission, depth, light overdraw"},

@@ -50,7 +50,8 @@ enum class ActionKind : std::uint8_t {
     SetLights,         // value: manylights' point lights
     SetScene,          // text: a built-in scene name or a file
     ToggleFxaa,
-    SetUntilEvent, // value: the last event to render, -1 = the whole frame
+    SetUntilEvent,   // value: the last event to render, -1 = the whole frame
+    RecaptureProbes, // value: the reflection probe (extraction order) to capture again, -1 = every one
     TogglePanel,
     Screenshot,
     Quit,
@@ -75,14 +76,15 @@ struct Effect {
     bool reload_scene = false; // scene or light count changed: open the world again
     bool screenshot = false;
     bool quit = false;
-    std::string summary; // e.g. "tier 1", "path deferred": for logs and the report's action list
+    std::optional<int> recapture_probe; // a probe to capture again (-1: every one): the caller's updater does it
+    std::string summary;                // e.g. "tier 1", "path deferred": for logs and the report's action list
 };
 
 // Throws engine::Error for a value out of range (tier 4, lights -1, ...), leaving `settings` as it was.
 Effect apply(DemoSettings& settings, const Action& action, const FrameState& now);
 
-// The demo's keys: F1-F3 tier, F4 path, H HDR, R reflections, V view, F12 screenshot, Tab panel,
-// Escape quit. Keys the fly camera uses (WASD QE, shift) map to nothing.
+// The demo's keys: F1-F3 tier, F4 path, F5 re-capture the probes, H HDR, R reflections, V view, F12 screenshot, Tab
+// panel, Escape quit. Keys the fly camera uses (WASD QE, shift) map to nothing.
 std::optional<Action> key_action(engine::platform::Key key);
 struct KeyHelp {
     std::string_view keys;

@@ -28,6 +28,23 @@ void radio(const char* label, bool active, std::vector<Action>& out, Action acti
     if (ImGui::RadioButton(label, active)) out.push_back(std::move(action));
 }
 
+// The frame's reflection probes (extraction order): each one's map slot, whether it has been
+// captured, and a button to capture it again (as F5 does for all of them).
+void probes_section(const PanelFrame& frame, std::vector<Action>& out) {
+    const std::vector<engine::render::ProbeGpu>& probes = frame.plan->probes;
+    if (probes.empty() || !ImGui::CollapsingHeader("reflection probes")) return;
+    if (ImGui::Button("capture all again")) out.push_back({ActionKind::RecaptureProbes, -1});
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+        const int slot = static_cast<int>(probes[p].position_map.w);
+        const bool ready = slot >= 0 && frame.backend->environment_map_ready(static_cast<std::uint32_t>(slot));
+        ImGui::PushID(static_cast<int>(p));
+        ImGui::Text("probe %zu: map %d, %s", p, slot, ready ? "captured" : "not captured (reflects the sky)");
+        ImGui::SameLine();
+        if (ImGui::Button("capture again")) out.push_back({ActionKind::RecaptureProbes, static_cast<int>(p)});
+        ImGui::PopID();
+    }
+}
+
 void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
     const DemoSettings& s = *frame.settings;
     const engine::render::FramePlan& plan = *frame.plan;
@@ -116,6 +133,7 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
     ImGui::Checkbox("frame debugger", &state.show_frame_debugger);
     if (!frame.status.empty()) ImGui::TextWrapped("%s", frame.status.c_str());
 
+    probes_section(frame, out);
     ImGui::Separator();
     shader_reload_section(*frame.backend);
     if (ImGui::CollapsingHeader("keys")) {

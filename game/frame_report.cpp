@@ -157,6 +157,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     for (const auto& [name, samples] : context.gpu_pass_ms) by_pass_ms[name] = median_after_first(samples);
     report["timings"]["byPass"] = std::move(by_pass_ms);
     report["actions"] = context.actions;
+    report["probeUpdates"] = context.probe_updates;
     return report;
 }
 

@@ -38,6 +38,9 @@ struct ReportContext {
     std::uint64_t render_target_bytes = 0;
     std::vector<std::uint32_t> drawn_depth_views;     // the depth views whose maps the backend drew
     nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
+    // The frames that captured or prefiltered reflection probes: frame, faces, prefilters and ms
+    // (wall time of both, the device's work waited for).
+    nlohmann::json probe_updates = nlohmann::json::array();
 };
 
 // One draw as the frame debugger and the report show it.

@@ -14,6 +14,10 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
     const auto started = std::chrono::steady_clock::now();
     ProbeUpdateStats stats;
     render::extract_probes(registry, probes_);
+    if (recapture_all_) {
+        for (std::uint32_t p = 0; p < probes_.size(); ++p) scheduler_.request_capture(p);
+        recapture_all_ = false;
+    }
     scheduler_.schedule(probes_, updates_);
     for (const render::ProbeUpdate& update : updates_) {
         const std::uint32_t slot = render::probe_map_slot(update.probe);
@@ -37,6 +41,14 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
     }
     stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
     return stats;
+}
+
+void ProbeUpdater::request_capture(int probe) {
+    if (probe < 0) {
+        recapture_all_ = true; // the probe count is known at the next update's extraction
+    } else {
+        scheduler_.request_capture(static_cast<std::uint32_t>(probe));
+    }
 }
 
 } // namespace game

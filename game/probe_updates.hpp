@@ -24,12 +24,14 @@ public:
     ProbeUpdateStats update(const engine::ecs::Registry& registry, const engine::scene::MaterialTable& materials,
                             const engine::geometry::MeshLibrary& meshes, const engine::render::PlanRequest& frame,
                             engine::vulkan::Backend& backend);
-    void request_capture(std::uint32_t probe) { scheduler_.request_capture(probe); }
+    // Capture the probe (extraction order) again, whole, on the next update; -1: every probe.
+    void request_capture(int probe);
     void reset() { scheduler_.reset(); }
     const std::vector<engine::render::ProbeUpdate>& last_updates() const { return updates_; }
 
 private:
     engine::render::ProbeScheduler scheduler_;
+    bool recapture_all_ = false;
     engine::render::ProbeSoa probes_;
     std::vector<engine::render::ProbeUpdate> updates_;
     engine::render::FramePlanner planner_;

@@ -126,6 +126,21 @@ TEST(DemoControls, ScreenshotQuitAndPanelKeys) {
     EXPECT_FALSE(key_action(Key::W).has_value()); // the fly camera's
 }
 
+TEST(DemoControls, F5AndThePanelAskForProbeCapturesAndChangeNoSetting) {
+    DemoSettings settings;
+    const Effect all = press(settings, Key::F5);
+    ASSERT_TRUE(all.recapture_probe.has_value());
+    EXPECT_EQ(*all.recapture_probe, -1);
+    EXPECT_FALSE(all.reload_scene);
+    EXPECT_EQ(apply(settings, {ActionKind::RecaptureProbes, 2}, {}).recapture_probe, 2);
+    EXPECT_FALSE(apply(settings, {ActionKind::SetTier, 1}, {}).recapture_probe.has_value());
+    engine::testing::expect_error_containing(
+        [&] {
+            apply(settings, {ActionKind::RecaptureProbes, -2}, {});
+        },
+        "probe number below 0");
+}
+
 TEST(DemoControls, ScriptParsesKeysAtFrames) {
     const std::vector<ScriptedKey> keys = parse_script("F1@5,F4@10,V@15,F12@29");
     ASSERT_EQ(keys.size(), 4u);

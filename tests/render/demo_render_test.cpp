@@ -285,5 +285,29 @@ TEST(ShadowMapCache, AStaticSpotSceneDrawsItsMapsOnceAndLooksTheSame) {
     EXPECT_EQ(once.validation_errors + thrice.validation_errors, 0u);
 }
 
+// Capture on demand through the demo: the Reflections scene's three baked probes are captured
+// whole on the first frame and never again, until F5 (the panel's "capture all again") asks for
+// them on frame 2: then all three again, six faces and a prefilter each, and the picture is the
+// same (the scene did not change).
+TEST(ProbeCapture, BakedProbesAreCapturedOnceAndAgainOnDemand) {
+    DemoOptions options = engine::testing::headless_demo("reflections", 4);
+    options.path = PathChoice::Deferred;
+    const DemoRun plain = run_demo(options);
+    options.script = "F5@2";
+    const DemoRun again = run_demo(options);
+    const nlohmann::json& first = plain.report["probeUpdates"];
+    ASSERT_EQ(first.size(), 1u) << first.dump();
+    EXPECT_EQ(first[0]["frame"], 0);
+    EXPECT_EQ(first[0]["faces"], 18);
+    EXPECT_EQ(first[0]["prefilters"], 3);
+    const nlohmann::json& updates = again.report["probeUpdates"];
+    ASSERT_EQ(updates.size(), 2u) << updates.dump();
+    EXPECT_EQ(updates[1]["frame"], 2);
+    EXPECT_EQ(updates[1]["faces"], 18);
+    EXPECT_EQ(updates[1]["prefilters"], 3);
+    EXPECT_EQ(again.image.pixels, plain.image.pixels);
+    EXPECT_EQ(plain.validation_errors + again.validation_errors, 0u);
+}
+
 } // namespace
 } // namespace game
