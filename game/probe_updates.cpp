@@ -11,7 +11,6 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
                                       const engine::geometry::MeshLibrary& meshes,
                                       const engine::render::PlanRequest& frame, engine::vulkan::Backend& backend) {
     namespace render = engine::render;
-    const auto started = std::chrono::steady_clock::now();
     ProbeUpdateStats stats;
     render::extract_probes(registry, probes_);
     if (recapture_all_) {
@@ -19,6 +18,10 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
         recapture_all_ = false;
     }
     scheduler_.schedule(probes_, updates_);
+    // A capture waits for the device, and so for the frames still in flight before it: waited for
+    // here, outside the captures' time, so that it is their own.
+    if (!updates_.empty()) backend.wait_idle();
+    const auto started = std::chrono::steady_clock::now();
     for (const render::ProbeUpdate& update : updates_) {
         const std::uint32_t slot = render::probe_map_slot(update.probe);
         for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {

@@ -16,7 +16,7 @@ namespace game {
 struct ProbeUpdateStats {
     std::uint32_t faces = 0;      // faces captured this frame
     std::uint32_t prefilters = 0; // maps prefiltered this frame
-    double ms = 0.0;              // wall time of both, the device's work included (it is waited for)
+    double ms = 0.0;              // wall time of both, their device work included (waited for), earlier frames' not
 };
 
 class ProbeUpdater {

@@ -127,6 +127,21 @@ def collect(results_dir):
     if first and cached is not None:
         results["shadowCache"] = {"firstMs": first, "cachedMs": cached, "ratio": cached / first}
 
+    # Reflection probes (issue 14): the reflections pass's share of the Reflections scene's deferred
+    # GPU frame (the screenshot's readback left out of the frame), and one probe's capture and
+    # prefilter on demand against a frame of the one-probe scene (both wall time).
+    if (results_dir / "reflections.json").exists():
+        by_pass = read_json(results_dir / "reflections.json")["timings"]["byPass"]
+        frame = sum(ms for name, ms in by_pass.items() if name != "capture")
+        results["reflections"] = {"passMs": by_pass.get("reflections", 0.0), "frameMs": frame,
+                                  "share": by_pass.get("reflections", 0.0) / frame}
+    if (results_dir / "probe-capture.json").exists():
+        ms, report = frame_ms(results_dir / "probe-capture.json")
+        on_demand = [u for u in report.get("probeUpdates", []) if u["frame"] > 0]
+        if on_demand:
+            results["probeCapture"] = {"captureMs": on_demand[0]["ms"], "frameMs": ms,
+                                       "ratio": on_demand[0]["ms"] / ms}
+
     other = {}
     ecs = google_benchmark(results_dir / "ecs_bench.json")
     for name in ("ViewEach", "PlainVectors"):
@@ -232,6 +247,15 @@ def markdown(results):
         c = results["shadowCache"]
         lines += [f"Cached spot maps (spotlights, every light shadowed): the depth views take {c['firstMs']:.1f} ms "
                   f"on the first frame and {c['cachedMs']:.2f} ms on a cached one ({100 * c['ratio']:.1f}%).", ""]
+    if "reflections" in results:
+        r = results["reflections"]
+        lines += [f"Deferred reflections (the Reflections scene, three probes, 1280x720): the reflections pass "
+                  f"takes {r['passMs']:.1f} ms of a {r['frameMs']:.1f} ms GPU frame ({100 * r['share']:.0f}%; "
+                  f"the composite into RT3 is part of the lighting pass).", ""]
+    if "probeCapture" in results:
+        c = results["probeCapture"]
+        lines += [f"Capturing and prefiltering one 128x128 probe takes {c['captureMs']:.1f} ms, "
+                  f"{c['ratio']:.2f}x a {c['frameMs']:.1f} ms deferred frame of the same scene at 1280x720.", ""]
     if results["other"]:
         lines += ["| other | number |", "|---|---|"]
         lines += [f"| {name} | {value:.2f} |" for name, value in results["other"].items()]
