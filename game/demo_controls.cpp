@@ -45,9 +45,10 @@ DemoSettings settings_from(const DemoOptions& options) {
     s.shadows = *shadows;
     const std::optional<DebugView> view = engine::render::parse_debug_view(options.view);
     if (!view)
-        throw engine::Error("--view " + options.view,
-                            "not a view (shaded, albedo, specular, smoothness, "
-                            "normal, emission, depth, light-overdraw, shadow-cascades)");
+        throw engine::Error(
+            "--view " + options.view,
+            "not a view (shaded, albedo, specular, smoothness, "
+            "normal, emission, depth, light-overdraw, shadow-cascades, probe-weights, rt0 .. rt3-alpha)");
     s.view = *view;
     s.fxaa = options.fxaa;
     if (options.until_event < -1) throw engine::Error("--until-event", "expected an event number (0 or more)");
@@ -209,7 +210,9 @@ std::vector<KeyHelp> key_help() {
         {"F5", "capture every reflection probe again"},
         {"H", "HDR on / off"},
         {"R", "deferred reflections: built-in <-> no support"},
-        {"V", "cycle the view: shaded, albedo, specular, smoothness, normal, emission, depth, light overdraw"},
+        {"V",
+         "cycle the view: shaded, albedo, specular, smoothness, normal, emission, depth, light overdraw, shadow "
+         "cascades, probe weights"},
         {"F12", "screenshot (PNG, without the panel)"},
         {"Tab", "show / hide the panel"},
         {"W A S D, Q E", "fly: forward, left, back, right; down, up"},

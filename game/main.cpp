@@ -88,8 +88,8 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--view", options.view, "Scene view mode (deferred: the G-buffer debug views)")
         ->check(CLI::IsMember({"shaded", "albedo", "specular", "smoothness", "normal", "emission", "depth",
-                               "light-overdraw", "shadow-cascades", "rt0", "rt0-alpha", "rt1", "rt1-alpha", "rt2",
-                               "rt2-alpha", "rt3", "rt3-alpha"}))
+                               "light-overdraw", "shadow-cascades", "probe-weights", "rt0", "rt0-alpha", "rt1",
+                               "rt1-alpha", "rt2", "rt2-alpha", "rt3", "rt3-alpha"}))
         ->capture_default_str();
     app.add_option("--shadows", options.shadows, "Every light's shadows: as the scene says, soft, or none")
         ->check(CLI::IsMember({"scene", "on", "off"}))

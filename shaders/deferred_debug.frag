@@ -10,8 +10,8 @@
 #include "shadows.glsl"
 
 // engine::render::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
-// 7 light overdraw, 8 shadow cascades, then 9..16 the raw targets for the frame debugger: RT0 rgb,
-// RT0 a, ... RT3 a.
+// 7 light overdraw, 8 shadow cascades, 9 probe weights, then 10..17 the raw targets for the frame
+// debugger: RT0 rgb, RT0 a, ... RT3 a.
 layout(constant_id = 0) const uint VIEW = 1u;
 layout(constant_id = 1) const bool LDR_ENCODED = false;
 
@@ -69,15 +69,18 @@ void main() {
                 }
             }
         }
-    } else if (VIEW >= 9u && VIEW <= 16u) {
+    } else if (VIEW == 9u) {
+        // The weighted probe colours as stored, so the PNG holds the weights themselves.
+        color = as_stored(texelFetch(reflection_buffer, pixel, 0).rgb);
+    } else if (VIEW >= 10u && VIEW <= 17u) {
         // The stored values themselves (sRGB targets decode on read, so re-encode those).
-        uint target = (VIEW - 9u) / 2u;
+        uint target = (VIEW - 10u) / 2u;
         vec4 texel = target == 0u   ? texelFetch(gbuffer_albedo, pixel, 0)
                      : target == 1u ? texelFetch(gbuffer_specular, pixel, 0)
                      : target == 2u ? texelFetch(gbuffer_normal, pixel, 0)
                                     : texelFetch(light_buffer, pixel, 0);
         bool srgb_target = target <= 1u;
-        bool alpha = (VIEW - 9u) % 2u == 1u;
+        bool alpha = (VIEW - 10u) % 2u == 1u;
         // An sRGB target's alpha is linear, like every other stored value here.
         color = alpha ? as_stored(vec3(texel.a)) : (srgb_target ? texel.rgb : as_stored(texel.rgb));
     }

@@ -16,6 +16,16 @@
 layout(constant_id = 0) const uint OUTPUT = 0u;
 // 0: the sky, full screen; 1: a probe's box; 2: the reflection buffer into RT3.
 layout(constant_id = 1) const uint STAGE = 0u;
+// The probe-weights view (render::DebugView::ProbeWeights): each box writes its probe's colour,
+// the sky black, so the buffer shows which probes weigh in where.
+layout(constant_id = 2) const bool WEIGHTS = false;
+
+// render::probe_weight_colour: red, green, blue, yellow, magenta, cyan, white, again.
+vec3 probe_weight_colour(uint probe) {
+    const uint colours[7] = uint[7](1u, 2u, 4u, 3u, 5u, 6u, 7u);
+    uint rgb = colours[probe % 7u];
+    return vec3(float(rgb & 1u), float((rgb >> 1u) & 1u), float((rgb >> 2u) & 1u));
+}
 
 layout(location = 0) in vec2 in_ndc;
 // A box's probe, the same for all its fragments (probe_box.vert reads it once a vertex, not once a
@@ -50,5 +60,6 @@ void main() {
     float smoothness = texelFetch(gbuffer_specular, pixel, 0).a;
     ProbeData probe = ProbeData(in_box_min_blend, in_box_max_projection, in_position_map);
     vec3 radiance = environment_radiance(normal, smoothness, to_view, position, probe, true);
+    if (WEIGHTS) radiance = STAGE == 1u ? probe_weight_colour(draw.light_index) : vec3(0.0);
     out_color = vec4(radiance, STAGE == 1u ? probe_weight(probe, position) : 1.0);
 }

@@ -6,7 +6,7 @@
 namespace engine::render {
 
 namespace {
-constexpr std::array<std::pair<DebugView, std::string_view>, 17> kDebugViewNames = {{
+constexpr std::array<std::pair<DebugView, std::string_view>, 18> kDebugViewNames = {{
     {DebugView::Shaded, "shaded"},
     {DebugView::Albedo, "albedo"},
     {DebugView::Specular, "specular"},
@@ -16,6 +16,7 @@ constexpr std::array<std::pair<DebugView, std::string_view>, 17> kDebugViewNames
     {DebugView::Depth, "depth"},
     {DebugView::LightOverdraw, "light-overdraw"},
     {DebugView::ShadowCascades, "shadow-cascades"},
+    {DebugView::ProbeWeights, "probe-weights"},
     {DebugView::Rt0Rgb, "rt0"},
     {DebugView::Rt0Alpha, "rt0-alpha"},
     {DebugView::Rt1Rgb, "rt1"},
@@ -37,6 +38,13 @@ std::string_view debug_view_name(DebugView view) {
         if (v == view) return name;
     }
     return "shaded";
+}
+
+glm::vec3 probe_weight_colour(std::uint32_t probe) {
+    // Red, green and blue as bits 0, 1 and 2: red, green, blue, yellow, magenta, cyan, white.
+    constexpr std::array<std::uint32_t, 7> kColours = {1, 2, 4, 3, 5, 6, 7};
+    const std::uint32_t rgb = kColours[probe % kColours.size()];
+    return glm::vec3(rgb & 1u ? 1.0f : 0.0f, rgb & 2u ? 1.0f : 0.0f, rgb & 4u ? 1.0f : 0.0f);
 }
 
 std::optional<DebugView> parse_debug_view(std::string_view name) {

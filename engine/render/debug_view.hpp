@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include <glm/vec3.hpp>
+
 namespace engine::render {
 
 // What a deferred frame shows (a view setting of the frame plan, like FXAA): the shaded image, or one G-buffer target
@@ -21,6 +23,10 @@ enum class DebugView : std::uint8_t {
     // The shaded image tinted by the main light's shadow cascade at each pixel: red, green, blue,
     // yellow for cascades 1..4; untinted beyond the shadow distance or without a shadowed main light.
     ShadowCascades,
+    // Which reflection probes shade each pixel, as the deferred reflections pass weighs them: each
+    // probe's colour (probe_weight_colour) times its weight over what was drawn before, black for
+    // the sky alone. Black everywhere when that pass does not run (forward, "no support").
+    ProbeWeights,
     // One G-buffer target as stored, after the lights (the frame debugger's target view): RT0..RT3,
     // colour or alpha as grey. RT3 in LDR holds exp2(-light), so it looks inverted.
     Rt0Rgb,
@@ -32,13 +38,16 @@ enum class DebugView : std::uint8_t {
     Rt3Rgb,
     Rt3Alpha,
 };
-// The views V cycles through (Shaded .. ShadowCascades); the RT views follow them.
-inline constexpr int kSceneViewCount = 9;
+// The views V cycles through (Shaded .. ProbeWeights); the RT views follow them.
+inline constexpr int kSceneViewCount = 10;
 // The target view of RT `target` (0..3), colour or alpha.
 DebugView gbuffer_target_view(int target, bool alpha);
 // The command-line names: shaded, albedo, specular, smoothness, normal, emission, depth, light-overdraw,
 // shadow-cascades, then rt0, rt0-alpha, ... rt3-alpha.
 std::string_view debug_view_name(DebugView view);
+// The probe-weights view's colour of probe `probe` (FramePlan::probes' order): red, green, blue,
+// yellow, magenta, cyan, white, then again (shaders/deferred_reflections.frag has the same).
+glm::vec3 probe_weight_colour(std::uint32_t probe);
 std::optional<DebugView> parse_debug_view(std::string_view name);
 
 } // namespace engine::render

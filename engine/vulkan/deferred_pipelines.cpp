@@ -97,7 +97,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             light_blend();
-            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u};
+            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u, 0u};
             break;
         case DeferredShader::SkyReflection:
             // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
@@ -107,7 +107,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             desc.color_formats = {kHdrColorFormat};
-            desc.fragment_constants = {0u, 0u};
+            desc.fragment_constants = {0u, 0u, variant}; // variant 1: the probe-weights view
             break;
         case DeferredShader::ProbeReflection:
             // A probe's box, back faces at or behind the geometry (depth clamped past the far
@@ -122,7 +122,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.blend = true;
             desc.src_color = VK_BLEND_FACTOR_SRC_ALPHA;
             desc.dst_color = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            desc.fragment_constants = {0u, 1u};
+            desc.fragment_constants = {0u, 1u, variant};
             break;
         case DeferredShader::LightVolume:
         case DeferredShader::LightVolumeMarked:
@@ -183,7 +183,7 @@ void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGra
         {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer), dummy,
          sampled(t.reflections)},
         {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer),
-         overdraw ? sampled(t.overdraw) : dummy, dummy},
+         overdraw ? sampled(t.overdraw) : dummy, sampled(t.reflections)},
     }};
     const std::array<VkDescriptorSet, 3> sets = {frame.light_inputs, frame.final_inputs, frame.debug_inputs};
     std::array<VkWriteDescriptorSet, 3 * kDeferredInputCount + 1> writes{};

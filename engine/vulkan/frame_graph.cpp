@@ -366,7 +366,7 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     graph.add_pass({"lighting", std::move(lighting)}, [&in, reflections](PassContext& pass) {
         // The emission view shows RT3 before any light.
         if (in->plan.debug_view == DebugView::Emission) return;
-        if (reflections) record_reflections_to_light(*in);
+        if (reflections && in->plan.debug_view != DebugView::ProbeWeights) record_reflections_to_light(*in);
         record_light_volumes(*in, pass.extent);
     });
 
@@ -375,6 +375,7 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
                                      sampled(t.specular),     sampled(t.normal),
                                      sampled(t.light_buffer), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)};
         if (overdraw) reads.push_back(sampled(t.overdraw));
+        if (reflections) reads.push_back(sampled(t.reflections)); // the probe-weights view
         graph.add_pass({"debug view", std::move(reads)}, [&in](PassContext&) { record_debug_view(*in); });
         return;
     }

@@ -23,9 +23,10 @@ void record_reflections(PassInputs& in) {
     const std::uint32_t no_probe = 0;
     vkCmdPushConstants(recorder.cmd(), in.backend.deferred_layout,
                        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(no_probe), &no_probe);
+    const std::uint32_t weights = in.plan.debug_view == render::DebugView::ProbeWeights ? 1u : 0u;
     for (const render::DrawCommand& draw : pass->draws) {
         if (draw.mesh == render::kFullscreenTriangle) {
-            recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::SkyReflection, in.plan.hdr));
+            recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::SkyReflection, in.plan.hdr, weights));
         } else {
             // The box's probe: its instance's material, the draw's push constant for the shader.
             if (draw.first_instance >= in.plan.instances.size()) {
@@ -37,7 +38,7 @@ void record_reflections(PassInputs& in) {
                 throw Error("backend: a reflection probe box names probe " + std::to_string(probe) + " of " +
                             std::to_string(in.plan.probes.size()));
             }
-            recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::ProbeReflection, in.plan.hdr));
+            recorder.bind_pipeline(in.backend.deferred_pipeline(DeferredShader::ProbeReflection, in.plan.hdr, weights));
             vkCmdPushConstants(recorder.cmd(), in.backend.deferred_layout,
                                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(probe), &probe);
         }
