@@ -5,17 +5,20 @@
 // a uniformly coloured map's colour at every mip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/image_io.hpp"
 #include "engine/geometry/primitives.hpp"
+#include "engine/render/debug_view.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/scene/camera.hpp"
@@ -289,6 +292,127 @@ TEST(Prefilter, AUniformlyColouredProbeKeepsItsMeanAtEveryMip) {
         }
     }
     EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+// The probe-weights view over a ground seen from above, where each probe's box lands is known:
+// a big probe, a small one inside it, and one alone with a blend distance of 2.
+struct WeightsGround {
+    engine::ecs::Registry registry;
+    engine::geometry::MeshLibrary meshes;
+    engine::scene::MaterialTable materials;
+    engine::ecs::Entity camera;
+
+    // `big_importance`: the big probe's importance (the small one's is 1).
+    explicit WeightsGround(int big_importance) {
+        camera = registry.create();
+        const glm::vec3 eye(-3.0f, 16.0f, 0.0f);
+        registry.emplace<engine::scene::Transform>(
+            camera, engine::scene::Transform{eye, glm::quatLookAtRH(glm::vec3(0, -1, 0), glm::vec3(0, 0, -1))});
+        engine::scene::Camera c;
+        c.near_plane = 0.5f;
+        c.far_plane = 40.0f;
+        c.fov_y_degrees = 70.0f;
+        registry.emplace<engine::scene::Camera>(camera, c);
+        const engine::geometry::MeshHandle plane = meshes.add(engine::geometry::make_plane(40.0f));
+        const engine::ecs::Entity ground = registry.create();
+        registry.emplace<engine::scene::Transform>(ground, engine::scene::Transform{glm::vec3(0.0f)});
+        const engine::geometry::MeshData& mesh = meshes.get(plane);
+        registry.emplace<engine::scene::MeshRef>(ground,
+                                                 engine::scene::MeshRef{plane, {mesh.bounds_min, mesh.bounds_max}});
+        registry.emplace<engine::scene::MaterialRef>(ground, engine::scene::MaterialRef{materials.add({})});
+        add_probe(glm::vec3(0.0f), glm::vec3(12.0f, 4.0f, 12.0f), 0.0f, big_importance); // probe 0: x, z -6..6
+        add_probe(glm::vec3(2.0f, 0.0f, 2.0f), glm::vec3(4.0f), 0.0f, 1);                // probe 1: x, z 0..4
+        add_probe(glm::vec3(-12.0f, 0.0f, 0.0f), glm::vec3(4.0f), 2.0f, 1);              // probe 2: x -14..-10
+        engine::scene::update_world_transforms(registry);
+    }
+    void add_probe(glm::vec3 centre, glm::vec3 size, float blend, int importance) {
+        const engine::ecs::Entity e = registry.create();
+        registry.emplace<engine::scene::Transform>(e, engine::scene::Transform{centre + glm::vec3(0.0f, 1.0f, 0.0f)});
+        engine::scene::ReflectionProbe p;
+        p.box_size = size;
+        p.center_offset = glm::vec3(0.0f, -1.0f, 0.0f);
+        p.blend_distance = blend;
+        p.importance = importance;
+        registry.emplace<engine::scene::ReflectionProbe>(e, p);
+    }
+};
+
+struct WeightsImage {
+    engine::assets::RgbaImage image;
+    glm::mat4 view_projection;
+    std::vector<engine::render::ProbeGpu> probes; // the plan's, whose order the colours follow
+    // The view's colour of the probe whose box is centred at `centre` (x, z).
+    glm::vec3 colour_of(glm::vec2 centre) const {
+        for (std::uint32_t p = 0; p < probes.size(); ++p) {
+            const glm::vec3 mid = (glm::vec3(probes[p].box_min_blend) + glm::vec3(probes[p].box_max_projection)) * 0.5f;
+            if (glm::distance(glm::vec2(mid.x, mid.z), centre) < 1e-3f) return engine::render::probe_weight_colour(p);
+        }
+        ADD_FAILURE() << "no probe centred at " << centre.x << ", " << centre.y;
+        return glm::vec3(-1.0f);
+    }
+    // The view's colour at a ground point, 0..1 (the view stores linear values as they are).
+    glm::vec3 at(glm::vec3 world) const {
+        const glm::vec4 clip = view_projection * glm::vec4(world, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        const auto x = static_cast<std::uint32_t>((ndc.x * 0.5f + 0.5f) * float(image.width));
+        const auto y = static_cast<std::uint32_t>((ndc.y * 0.5f + 0.5f) * float(image.height));
+        const std::uint8_t* px = &image.pixels[(std::size_t(y) * image.width + x) * 4];
+        return glm::vec3(px[0], px[1], px[2]) / 255.0f;
+    }
+};
+
+WeightsImage render_weights(const WeightsGround& scene) {
+    engine::vulkan::BackendOptions options;
+    options.width = 200;
+    options.height = 120;
+    options.device_preference = engine::testing::device_preference();
+    engine::vulkan::Backend backend(options);
+    backend.upload_meshes(scene.meshes);
+    engine::render::PlanRequest request;
+    request.camera = scene.camera;
+    request.aspect = 200.0f / 120.0f;
+    request.view.path = RenderingPath::Deferred;
+    request.view.debug_view = engine::render::DebugView::ProbeWeights;
+    const FramePlan plan = engine::render::plan_frame(scene.registry, scene.materials, scene.meshes, request);
+    EXPECT_EQ(plan.probes.size(), 3u);
+    backend.render(plan, {.capture = true});
+    EXPECT_EQ(backend.validation_errors(), 0u);
+    if (const char* dir = std::getenv("ENGINE_TEST_OUTPUT")) {
+        engine::assets::write_png(std::string(dir) + "/probe_weights.png", backend.captured());
+    }
+    return {backend.captured(), plan.camera().constants.view_projection, plan.probes};
+}
+
+void expect_colour(const WeightsImage& shot, glm::vec3 world, glm::vec3 expected, const char* what) {
+    const glm::vec3 got = shot.at(world);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], expected[c], 2.0f / 255.0f) << what << ", channel " << c;
+}
+
+// Unity's order: larger boxes first, so a smaller probe inside a larger one wins inside its box;
+// unless the larger one is more important, which then draws last and covers it.
+TEST(ProbeWeights, TheSmallerProbeWinsUnlessTheLargerIsMoreImportant) {
+    const glm::vec2 big(0.0f, 0.0f), small(2.0f, 2.0f);
+    const WeightsImage equal = render_weights(WeightsGround(1));
+    expect_colour(equal, glm::vec3(2.0f, 0.0f, 2.0f), equal.colour_of(small), "inside the small box");
+    expect_colour(equal, glm::vec3(-3.0f, 0.0f, -3.0f), equal.colour_of(big), "inside the big box only");
+    expect_colour(equal, glm::vec3(-8.0f, 0.0f, 5.0f), glm::vec3(0.0f), "outside every box: the sky's black");
+    const WeightsImage important = render_weights(WeightsGround(2));
+    expect_colour(important, glm::vec3(2.0f, 0.0f, 2.0f), important.colour_of(big), "the more important big box");
+    expect_colour(important, glm::vec3(-3.0f, 0.0f, -3.0f), important.colour_of(big), "inside the big box only");
+}
+
+// The blend distance: full weight inside the box, falling linearly to 0 over 2 units outside it
+// (over the sky's black, so the colour is the weight).
+TEST(ProbeWeights, AProbeFadesLinearlyOverItsBlendDistance) {
+    const WeightsImage shot = render_weights(WeightsGround(1));
+    const glm::vec3 colour = shot.colour_of(glm::vec2(-12.0f, 0.0f));
+    for (const float x : {-12.0f, -10.2f, -9.5f, -9.0f, -8.5f, -7.8f}) {
+        const float outside = std::max(0.0f, x - -10.0f);
+        const float weight = std::max(0.0f, 1.0f - outside / 2.0f);
+        const glm::vec3 got = shot.at(glm::vec3(x, 0.0f, 0.0f));
+        // A pixel covers about 0.15 units here: allow the weight's change across one.
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], colour[c] * weight, 0.05f) << "x = " << x << ", channel " << c;
+    }
 }
 
 } // namespace
