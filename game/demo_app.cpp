@@ -270,6 +270,8 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             quality, world->registry.get<engine::scene::Camera>(world->camera), make_overrides(settings));
         request.view.debug_view = settings.view; // view settings the plan carries to the backend
         request.view.fxaa = settings.fxaa;
+        request.view.shown_probe = settings.shown_probe;
+        request.view.shown_probe_mip = static_cast<std::uint32_t>(settings.shown_probe_mip);
         // Reflection probes first: the frame samples what they captured.
         const ProbeUpdateStats probes =
             probe_updater.update(world->registry, world->materials, world->meshes, request, backend);

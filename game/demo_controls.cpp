@@ -53,6 +53,8 @@ DemoSettings settings_from(const DemoOptions& options) {
     s.fxaa = options.fxaa;
     if (options.until_event < -1) throw engine::Error("--until-event", "expected an event number (0 or more)");
     s.until_event = options.until_event;
+    s.shown_probe = options.show_probe;
+    s.shown_probe_mip = options.probe_mip;
     return s;
 }
 
@@ -151,6 +153,16 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             require(action.value >= -1, what, "an event number below 0");
             settings.until_event = action.value;
             effect.summary = action.value < 0 ? "whole frame" : "until event " + std::to_string(action.value);
+            break;
+        case ActionKind::ShowProbe:
+            require(action.value >= -1, what, "a probe number below 0");
+            settings.shown_probe = action.value;
+            effect.summary = action.value < 0 ? "probe map hidden" : "show probe " + std::to_string(action.value);
+            break;
+        case ActionKind::SetProbeMip:
+            require(action.value >= 0 && action.value <= 6, what, "mip " + std::to_string(action.value) + " (0 to 6)");
+            settings.shown_probe_mip = action.value;
+            effect.summary = "probe mip " + std::to_string(action.value);
             break;
         case ActionKind::RecaptureProbes:
             require(action.value >= -1, what, "a probe number below 0");

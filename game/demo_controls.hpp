@@ -29,7 +29,9 @@ struct DemoSettings {
     bool fxaa = false;
     engine::render::ShadowSwitch shadows = engine::render::ShadowSwitch::Scene;
     int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
-    bool panel = true;    // the ImGui panel (window runs only)
+    int shown_probe = -1; // a reflection probe whose cube map is shown instead of the image; -1 = none
+    int shown_probe_mip = 0;
+    bool panel = true; // the ImGui panel (window runs only)
 };
 
 DemoSettings settings_from(const DemoOptions& options);
@@ -51,6 +53,8 @@ enum class ActionKind : std::uint8_t {
     SetScene,          // text: a built-in scene name or a file
     ToggleFxaa,
     SetUntilEvent,   // value: the last event to render, -1 = the whole frame
+    ShowProbe,       // value: the reflection probe whose cube map to show, -1 = the image
+    SetProbeMip,     // value: the shown map's mip, 0..6
     RecaptureProbes, // value: the reflection probe (extraction order) to capture again, -1 = every one
     TogglePanel,
     Screenshot,

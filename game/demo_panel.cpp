@@ -29,11 +29,19 @@ void radio(const char* label, bool active, std::vector<Action>& out, Action acti
 }
 
 // The frame's reflection probes (extraction order): each one's map slot, whether it has been
-// captured, and a button to capture it again (as F5 does for all of them).
+// captured, a button to capture it again (as F5 does for all of them), and one to show its cube
+// map as a cross in place of the image, at a chosen mip.
 void probes_section(const PanelFrame& frame, std::vector<Action>& out) {
     const std::vector<engine::render::ProbeGpu>& probes = frame.plan->probes;
     if (probes.empty() || !ImGui::CollapsingHeader("reflection probes")) return;
     if (ImGui::Button("capture all again")) out.push_back({ActionKind::RecaptureProbes, -1});
+    const int shown = frame.settings->shown_probe;
+    if (shown >= 0) {
+        ImGui::SameLine();
+        if (ImGui::Button("back to the image")) out.push_back({ActionKind::ShowProbe, -1});
+        int mip = frame.settings->shown_probe_mip;
+        if (ImGui::SliderInt("mip (0 mirror .. 6 roughest)", &mip, 0, 6)) out.push_back({ActionKind::SetProbeMip, mip});
+    }
     for (std::size_t p = 0; p < probes.size(); ++p) {
         const int slot = static_cast<int>(probes[p].position_map.w);
         const bool ready = slot >= 0 && frame.backend->environment_map_ready(static_cast<std::uint32_t>(slot));
@@ -41,6 +49,8 @@ void probes_section(const PanelFrame& frame, std::vector<Action>& out) {
         ImGui::Text("probe %zu: map %d, %s", p, slot, ready ? "captured" : "not captured (reflects the sky)");
         ImGui::SameLine();
         if (ImGui::Button("capture again")) out.push_back({ActionKind::RecaptureProbes, static_cast<int>(p)});
+        ImGui::SameLine();
+        radio("show", shown == static_cast<int>(p), out, {ActionKind::ShowProbe, static_cast<int>(p)});
         ImGui::PopID();
     }
 }
@@ -256,6 +266,17 @@ void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Acti
                 ImGui::Indent();
                 ImGui::Text("objects merged: %u", e.batched_objects);
                 if (e.light != engine::render::kNoLight) ImGui::Text("light %u", e.light);
+                // A deferred probe box: its probe is its instance's material (Unity's event
+                // shows the probe's cube map; here a button shows it in place of the image).
+                if (pass.id == engine::render::PassId::Reflections &&
+                    draw.mesh != engine::render::kFullscreenTriangle && draw.first_instance < plan.instances.size()) {
+                    const std::uint32_t probe = plan.objects[plan.instances[draw.first_instance]].material;
+                    ImGui::Text("reflection probe %u", probe);
+                    ImGui::SameLine();
+                    if (ImGui::SmallButton("show its cube map")) {
+                        out.push_back({ActionKind::ShowProbe, static_cast<int>(probe)});
+                    }
+                }
                 ImGui::Text("not batched with the previous: %.*s", static_cast<int>(e.break_reason.size()),
                             e.break_reason.data());
                 ImGui::Unindent();

@@ -101,6 +101,13 @@ int main(int argc, char** argv) {
     app.add_option("--until-event", options.until_event,
                    "Render the frame only up to this event (the report's events, from 0): the frame debugger")
         ->check(CLI::Range(0, 1 << 30));
+    app.add_option("--show-probe", options.show_probe,
+                   "Show reflection probe N's prefiltered cube map (the report's order, from 0) as a cross")
+        ->check(CLI::Range(0, 1 << 30));
+    app.add_option("--probe-mip", options.probe_mip,
+                   "The mip of the shown probe's map (0 the mirror .. 6 the roughest)")
+        ->check(CLI::Range(0, 6))
+        ->capture_default_str();
     app.add_option("--dynamic-batching", dynamic_batching, "Unity's dynamic batching of small meshes")
         ->check(CLI::IsMember({"on", "off"}))
         ->capture_default_str();

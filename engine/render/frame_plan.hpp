@@ -302,11 +302,12 @@ struct PassPlan {
 
 // A map the frame shows in place of the image (the frame debugger's cut inside a shadow pass, as
 // Unity's shows the render target being drawn): a depth view's map layer or a screen-space shadow
-// layer, as grey.
+// layer, as grey; or an environment map's mip as a cross of its six faces (ViewSettings::shown_probe).
 struct ShownMap {
-    enum class Kind : std::uint8_t { None, DepthView, ScreenShadows };
+    enum class Kind : std::uint8_t { None, DepthView, ScreenShadows, EnvironmentMap };
     Kind kind = Kind::None;
-    std::uint32_t index = 0; // the depth view (FramePlan::views), or the screen-space shadow layer
+    std::uint32_t index = 0; // the depth view (FramePlan::views), the screen-space shadow layer, or the map slot
+    std::uint32_t mip = 0;   // an environment map's
 };
 
 struct FramePlan {

@@ -432,6 +432,13 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
                                   glm::vec4(probes.position[p], map == kNoProbeMap ? -1.0f : float(map))});
         }
     }
+    // The probe shown in place of the image, when it exists and has a map (else the image).
+    out.shown_map = {};
+    const int shown = request.view.shown_probe;
+    if (shown >= 0 && static_cast<std::size_t>(shown) < out.probes.size() && out.probes[shown].position_map.w >= 0.0f) {
+        out.shown_map = {ShownMap::Kind::EnvironmentMap, static_cast<std::uint32_t>(out.probes[shown].position_map.w),
+                         std::min(request.view.shown_probe_mip, kProbeMipSteps)};
+    }
     out.stats.shadowed_lights = static_cast<std::uint32_t>(shadows_.shadows.size());
     out.stats.shadows_dropped = shadows_.dropped;
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());

@@ -125,6 +125,10 @@ struct ViewSettings {
     // Not tier settings: what the view shows (the scene view's draw mode) and its post AA.
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
+    // A reflection probe (FramePlan::probes' order) whose prefiltered cube map, at this mip, the
+    // frame shows as a cross in place of the image (the panel's look at a probe); -1: none.
+    int shown_probe = -1;
+    std::uint32_t shown_probe_mip = 0;
 };
 
 // Priority: overrides, then the camera's own path/HDR, then the tier. Deferred falls back to forward

@@ -459,12 +459,18 @@ void Backend::Impl::write_descriptors(FrameSlot& frame, const RenderGraph& frame
     const VkDescriptorImageInfo screen_shadows{
         nearest_sampler, screen != kNoResource ? frame_graph.image(screen).view() : dummy_screen_shadows.view(),
         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    // The frame debugger's shown map layer, read as a plain 2D image (the dummy when none).
+    // The frame debugger's shown map layer, read as a plain 2D image (the dummy when none); or the
+    // shown environment map's array, as the frames sample it.
     const ResourceId shown = frame_targets.shown_map;
-    const VkDescriptorImageInfo shown_map{
-        nearest_sampler,
-        shown != kNoResource ? frame_graph.image(shown).layer_view(frame_targets.shown_layer) : dummy_texture.view(),
-        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    const VkDescriptorImageInfo shown_map =
+        plan.shown_map.kind == render::ShownMap::Kind::EnvironmentMap
+            ? VkDescriptorImageInfo{environment_sampler, environment_array.image.view(),
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}
+            : VkDescriptorImageInfo{nearest_sampler,
+                                    shown != kNoResource
+                                        ? frame_graph.image(shown).layer_view(frame_targets.shown_layer)
+                                        : dummy_texture.view(),
+                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     VkWriteDescriptorSet map_write =
         write(frame.scene_set, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data());
     map_write.descriptorCount = static_cast<std::uint32_t>(maps.size());

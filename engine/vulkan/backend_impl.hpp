@@ -232,6 +232,7 @@ struct Backend::Impl {
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
     Pipeline* show_map = nullptr;                                    // the frame debugger's shown map
+    std::unordered_map<std::uint32_t, Pipeline*> shown_cubes;        // shown_cube_pipeline's, by slot << 8 | mip
     std::array<Pipeline*, 8> depth_pipelines{};                      // per DepthTarget: opaque, cutout
     // The cached shadow maps (spot, point: persistent graph images): the size and layer count of
     // last frame's image, and which of its layers hold a map. An image of another shape is a new
@@ -329,6 +330,8 @@ struct Backend::Impl {
     // post_passes.cpp
     VkPipeline fxaa_post();          // the FXAA pipeline (made on first use)
     VkPipeline shown_map_pipeline(); // FramePlan::shown_map as grey (made on first use)
+    // An environment map's mip as a cross (show_cube.frag), one pipeline a slot and mip, on first use.
+    VkPipeline shown_cube_pipeline(std::uint32_t slot, std::uint32_t mip);
     // A full-screen pass from a sampled image (the post set) into the 8-bit output, no depth: the
     // HDR resolve and FXAA differ only in their fragment shader.
     PipelineDesc output_pass_desc(const char* fragment_shader) const;

@@ -212,10 +212,24 @@ void declare_depth_capture(Backend::Impl& backend, RenderGraph& graph, const ren
 }
 
 // FramePlan::shown_map: the depth view's map layer, or the screen-space shadow layer, drawn over
-// the output by a full-screen pass (show_map.frag: the stored value as grey).
+// the output by a full-screen pass (show_map.frag: the stored value as grey); or an environment
+// map's mip as a cross of its faces (show_cube.frag).
 void declare_shown_map(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
                        const std::vector<ResourceId>& map_of_view, FrameTargets& t, PassInputs*& in) {
     const render::ShownMap& shown = plan.shown_map;
+    if (shown.kind == render::ShownMap::Kind::EnvironmentMap) {
+        // The maps are no graph resource: they rest sampled between the passes that make them.
+        if (shown.index >= render::kEnvironmentMaps) {
+            throw Error("backend: the plan shows environment map " + std::to_string(shown.index) + " of " +
+                        std::to_string(render::kEnvironmentMaps));
+        }
+        graph.add_pass({"shown environment map", {color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                       [&in, &backend, shown](PassContext& pass) {
+                           record_output_pass(backend, pass.cmd, backend.shown_cube_pipeline(shown.index, shown.mip),
+                                              in->frame.shown_map_set);
+                       });
+        return;
+    }
     if (shown.kind == render::ShownMap::Kind::DepthView) {
         if (shown.index >= map_of_view.size() || map_of_view[shown.index] == kNoResource) {
             throw Error("backend: the plan shows depth view " + std::to_string(shown.index) +

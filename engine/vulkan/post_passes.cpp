@@ -26,6 +26,16 @@ VkPipeline Backend::Impl::shown_map_pipeline() {
     return show_map->handle();
 }
 
+VkPipeline Backend::Impl::shown_cube_pipeline(std::uint32_t slot, std::uint32_t mip) {
+    const std::uint32_t key = slot << 8 | mip;
+    if (auto found = shown_cubes.find(key); found != shown_cubes.end()) return found->second->handle();
+    PipelineDesc desc = output_pass_desc("show_cube.frag");
+    desc.fragment_constants = {slot, mip};
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    shown_cubes.emplace(key, &pipeline);
+    return pipeline.handle();
+}
+
 VkPipeline Backend::Impl::fxaa_post() {
     if (!fxaa_pipeline) fxaa_pipeline = &pipelines.get(*context, shaders, output_pass_desc("fxaa.frag"));
     return fxaa_pipeline->handle();

@@ -141,6 +141,18 @@ TEST(DemoControls, F5AndThePanelAskForProbeCapturesAndChangeNoSetting) {
         "probe number below 0");
 }
 
+TEST(DemoControls, TheShownProbeAndItsMipAreSettingsWithRanges) {
+    DemoSettings settings;
+    apply(settings, {ActionKind::ShowProbe, 1}, {});
+    apply(settings, {ActionKind::SetProbeMip, 4}, {});
+    EXPECT_EQ(settings.shown_probe, 1);
+    EXPECT_EQ(settings.shown_probe_mip, 4);
+    apply(settings, {ActionKind::ShowProbe, -1}, {});
+    EXPECT_EQ(settings.shown_probe, -1);
+    engine::testing::expect_error_containing([&] { apply(settings, {ActionKind::SetProbeMip, 7}, {}); }, "mip 7");
+    EXPECT_EQ(settings.shown_probe_mip, 4);
+}
+
 TEST(DemoControls, ScriptParsesKeysAtFrames) {
     const std::vector<ScriptedKey> keys = parse_script("F1@5,F4@10,V@15,F12@29");
     ASSERT_EQ(keys.size(), 4u);

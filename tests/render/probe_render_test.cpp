@@ -249,6 +249,44 @@ INSTANTIATE_TEST_SUITE_P(Paths, MirrorRoomTest, ::testing::Values(RenderingPath:
                              return info.param == RenderingPath::Forward ? "Forward" : "Deferred";
                          });
 
+// The panel's look at a probe: its captured cube as a cross. In the mirror room each face of the
+// probe's mip 0 sees one wall, so each cell's centre shows that wall's emission: +X red, -X green,
+// +Y (the ceiling) blue, +Z yellow, -Z cyan.
+TEST(ShownProbe, TheCrossShowsEachFaceWhereItsWallIs) {
+    MirrorRoom room(true);
+    engine::vulkan::BackendOptions options;
+    options.width = 160;
+    options.height = 120; // cells of 40 x 40
+    options.device_preference = engine::testing::device_preference();
+    engine::vulkan::Backend backend(options);
+    backend.upload_meshes(room.meshes);
+    room.capture(backend, RenderingPath::Forward);
+    for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
+        engine::render::PlanRequest request = room.request(path);
+        request.view.shown_probe = 0;
+        request.view.shown_probe_mip = 0;
+        const FramePlan plan = engine::render::plan_frame(room.registry, room.materials, room.meshes, request);
+        ASSERT_EQ(plan.shown_map.kind, engine::render::ShownMap::Kind::EnvironmentMap);
+        backend.render(plan, {.capture = true});
+        const engine::assets::RgbaImage& image = backend.captured();
+        // Cell (column, row) of the 4 x 3 grid, and the wall its face sees.
+        const std::array<std::pair<glm::ivec2, int>, 5> cells = {
+            {{{2, 1}, 0}, {{0, 1}, 1}, {{1, 0}, 2}, {{1, 1}, 4}, {{3, 1}, 5}}};
+        for (const auto& [cell, wall] : cells) {
+            const std::uint32_t x = cell.x * 40 + 20, y = cell.y * 40 + 20;
+            EXPECT_EQ(nearest_wall(image, x, y), wall) << "cell " << cell.x << ", " << cell.y;
+        }
+        const std::uint8_t* corner = &image.pixels[(std::size_t(100) * image.width + 10) * 4];
+        EXPECT_EQ(corner[0] + corner[1] + corner[2], 0) << "outside the cross: black";
+    }
+    // Without a probe to show (an index past the last), the frame is the image again.
+    engine::render::PlanRequest request = room.request(RenderingPath::Forward);
+    request.view.shown_probe = 5;
+    EXPECT_EQ(engine::render::plan_frame(room.registry, room.materials, room.meshes, request).shown_map.kind,
+              engine::render::ShownMap::Kind::None);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
 // A probe that sees one colour everywhere (a world of nothing but a uniform sky) keeps that
 // colour at every mip of its prefiltered map: the convolution's weights are normalised.
 TEST(Prefilter, AUniformlyColouredProbeKeepsItsMeanAtEveryMip) {
