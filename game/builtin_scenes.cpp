@@ -180,6 +180,11 @@ public:
     }
 
     void ambient(const glm::vec3& color) { asset_.environment.ambient = color; }
+    // Unity's ambient source "Skybox": the ambient comes from the sky, times `intensity`.
+    void sky_ambient(float intensity) {
+        asset_.environment.ambient_from_sky = true;
+        asset_.environment.sky_ambient_intensity = intensity;
+    }
 
     assets::SceneAsset finish() { return std::move(asset_); }
 
@@ -328,7 +333,9 @@ enum class ReflectionsVariant {
 
 assets::SceneAsset build_reflections_variant(ReflectionsVariant variant, const char* name) {
     SceneBuilder b(name);
-    b.ambient(glm::vec3(0.0f));
+    // Unity's ambient source "Skybox", as the tutorial's scene has it; dimmed, as this sky is brighter
+    // than Unity's default, so the sun still models the shapes.
+    b.sky_ambient(0.3f);
     const std::uint32_t ground_plane = b.shape(geometry::make_plane(30.0f));
     const std::uint32_t mirror_plane = b.shape(geometry::make_plane(7.0f));
     const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
@@ -727,6 +734,8 @@ std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, const asse
     world->environment.sky_horizon = scene.environment.sky_horizon;
     world->environment.ground = scene.environment.ground;
     world->environment.reflection_intensity = scene.environment.reflection_intensity;
+    world->environment.ambient_from_sky = scene.environment.ambient_from_sky;
+    world->environment.sky_ambient_intensity = scene.environment.sky_ambient_intensity;
     if (world->camera.is_null()) add_framing_camera(*world);
     return world;
 }

@@ -41,7 +41,9 @@ Surface forward_surface(MaterialData material, vec3 world_normal, vec4 world_tan
 
 // The light a surface has before any direct light: ambient (occluded) and emission. The forward
 // base pass starts from it; the G-buffer pass writes it into the light buffer (RT3).
-vec3 ambient_and_emission(Surface s, vec3 emission) { return s.diffuse * frame.ambient.rgb * s.occlusion + emission; }
+vec3 ambient_and_emission(Surface s, vec3 emission) {
+    return s.diffuse * frame_ambient(s.normal) * s.occlusion + emission;
+}
 
 vec4 forward_output(MaterialData material, vec3 color, float alpha) {
     if (material.mode == MODE_FADE || material.mode == MODE_TRANSPARENT) return vec4(color, alpha);

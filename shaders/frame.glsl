@@ -18,7 +18,7 @@ layout(set = 0, binding = 5, std140) uniform ViewBlock {
 
 // What every view of the frame shares.
 layout(set = 0, binding = 0, std140) uniform FrameBlock {
-    vec4 ambient;
+    vec4 ambient_sh[9]; // render::AmbientSh, rgb (frame_ambient evaluates it)
     vec4 main_light_direction; // towards the light; w = 1 when there is a main light
     vec4 main_light_color;
     vec4 sky_zenith;
@@ -27,6 +27,18 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 reflections; // x sky reflection intensity (y: the G-buffer pass adds it; its pipeline variant reads that)
     vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y its shadow
 } frame;
+
+// The ambient light on a surface facing `n` (render::evaluate_ambient): a plain colour's SH has
+// its first term only, the sky's all nine.
+vec3 frame_ambient(vec3 n) {
+    vec3 sum = frame.ambient_sh[0].rgb * 0.282095 + frame.ambient_sh[1].rgb * (0.488603 * n.y) +
+               frame.ambient_sh[2].rgb * (0.488603 * n.z) + frame.ambient_sh[3].rgb * (0.488603 * n.x) +
+               frame.ambient_sh[4].rgb * (1.092548 * n.x * n.y) + frame.ambient_sh[5].rgb * (1.092548 * n.y * n.z) +
+               frame.ambient_sh[6].rgb * (0.315392 * (3.0 * n.z * n.z - 1.0)) +
+               frame.ambient_sh[7].rgb * (1.092548 * n.x * n.z) +
+               frame.ambient_sh[8].rgb * (0.546274 * (n.x * n.x - n.y * n.y));
+    return max(sum, vec3(0.0));
+}
 
 struct ObjectData {
     vec4 model_rows[3]; // the affine rows of the model matrix

@@ -406,8 +406,9 @@ private:
         const EnvironmentAsset& environment = scene_.environment;
         Json scene = {{"nodes", roots_},
                       {"extras",
-                       {{"ambient", vector(environment.ambient)},
-                        {"ambientIntensity", 1.0},
+                       {{"ambientSource", environment.ambient_from_sky ? "skybox" : "color"},
+                        {"ambient", vector(environment.ambient)},
+                        {"ambientIntensity", environment.ambient_from_sky ? environment.sky_ambient_intensity : 1.0f},
                         {"reflectionIntensity", environment.reflection_intensity},
                         {"sky",
                          {{"zenith", vector(environment.sky_zenith)},

@@ -64,6 +64,10 @@ struct EnvironmentAsset {
     glm::vec3 sky_horizon{0.75f, 0.8f, 0.9f};
     glm::vec3 ground{0.3f, 0.28f, 0.25f};
     float reflection_intensity = 1.0f; // the sky's reflection on surfaces (Unity: environment reflections)
+    // Unity's ambient source: "skybox" takes the ambient from the sky (times its intensity),
+    // "color" (false) is `ambient`.
+    bool ambient_from_sky = false;
+    float sky_ambient_intensity = 1.0f;
 };
 
 struct SceneAsset {

@@ -13,6 +13,7 @@ add_library(engine_render
   shadow_plan.cpp
   light_volumes.cpp
   probe_capture.cpp
+  sky_ambient.cpp
   reflection_probes.cpp
   sort_key.cpp
   batching.cpp)

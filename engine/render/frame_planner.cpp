@@ -475,7 +475,20 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     camera.constants.depth_params = glm::vec4(0.0f);
 
     FrameConstants& c = out.constants;
-    c.ambient = glm::vec4(request.environment.ambient, 0.0f);
+    const Environment& environment = request.environment;
+    if (!environment.ambient_from_sky) {
+        ambient_ = uniform_ambient_sh(environment.ambient);
+        ambient_sky_.reset();
+    } else if (const std::array<glm::vec3, 3> sky = {environment.sky_zenith, environment.sky_horizon,
+                                                     environment.ground};
+               !ambient_sky_ || ambient_sky_->first != sky ||
+               ambient_sky_->second != environment.sky_ambient_intensity) {
+        // Projected again only when the sky changes: 8192 directions.
+        ambient_ = sky_ambient_sh(sky[0], sky[1], sky[2], environment.sky_ambient_intensity);
+        ambient_sky_.emplace(sky, environment.sky_ambient_intensity);
+    }
+    for (std::size_t i = 0; i < kAmbientShCoefficients; ++i)
+        c.ambient_sh[i] = glm::vec4(ambient_.coefficients[i], 0.0f);
     c.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
     c.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);
     c.ground = glm::vec4(request.environment.ground, 0.0f);

@@ -6,8 +6,10 @@
 //   -> passes.
 // Read-only over the registry; the planner keeps its scratch arrays between frames, so a steady
 // scene plans without allocating. Nothing in the plan points back into the ECS.
+#include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -23,6 +25,7 @@
 #include "engine/render/quality_tiers.hpp"
 #include "engine/render/reflection_probes.hpp"
 #include "engine/render/shadow_plan.hpp"
+#include "engine/render/sky_ambient.hpp"
 #include "engine/render/sort_key.hpp"
 #include "engine/scene/material.hpp"
 
@@ -37,6 +40,10 @@ struct Environment {
     // Environment reflections (the sky's prefiltered map and the probes' captures) on surfaces:
     // 1 = as captured, 0 = none.
     float reflection_intensity = 1.0f;
+    // Unity's ambient source: "Skybox" (true) takes the ambient from the sky (spherical harmonics,
+    // times sky_ambient_intensity); "Color" (false) is `ambient` alike from every direction.
+    bool ambient_from_sky = false;
+    float sky_ambient_intensity = 1.0f;
 };
 
 struct PlanRequest {
@@ -110,6 +117,8 @@ private:
     std::vector<std::uint64_t> material_shadow_key_;  // per material: its depth-view keys' part, or kNoShadowKey
     std::vector<DepthViewCull> depth_views_;          // views 1.. (empty: the camera only)
     ShadowPlan shadows_;                              // the shadowed lights' views follow the request's
+    AmbientSh ambient_; // this frame's; the sky's projected again only when the sky changes
+    std::optional<std::pair<std::array<glm::vec3, 3>, float>> ambient_sky_; // the sky it was projected from
     // Cached shadow maps: what last frame's spot and point views drew, per map kind and layer, so
     // a view whose light and casters are unchanged is not drawn again.
     struct CachedLayer {

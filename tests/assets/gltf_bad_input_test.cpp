@@ -68,6 +68,15 @@ TEST(GltfBadInput, NegativeEnvironmentIntensities) {
     }
 }
 
+TEST(GltfBadInput, AnUnknownAmbientSource) {
+    for (const Json& source : {Json("sun"), Json(3)}) {
+        Json doc = triangle();
+        doc["scenes"][0]["extras"] = {{"ambientSource", source}};
+        expect_refused(write_gltf_case("ambient_source_" + source.dump(), doc),
+                       "scene 0 extras.ambientSource must be \"color\" or \"skybox\"");
+    }
+}
+
 TEST(GltfBadInput, BadShadowExtras) {
     const auto with_light = [](const Json& extras) {
         Json doc = triangle();

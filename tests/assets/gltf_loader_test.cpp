@@ -376,6 +376,7 @@ TEST_F(GltfFeatures, EnvironmentFromTheSceneOverridesTheAsset) {
     expect_vec(e.sky_horizon, {0.5f, 0.5f, 0.5f}); // from the asset's extras
     expect_vec(e.ground, assets::EnvironmentAsset{}.ground);
     EXPECT_FLOAT_EQ(e.reflection_intensity, 0.25f);
+    EXPECT_FALSE(e.ambient_from_sky) << "Unity's \"Color\" source unless the file says \"skybox\"";
 }
 
 } // namespace

@@ -5,6 +5,7 @@ add_executable(render_frontend_tests
   culling_test.cpp
   light_volumes_test.cpp
   reflection_probes_test.cpp
+  sky_ambient_test.cpp
   sort_key_test.cpp
   batching_test.cpp
   quality_tiers_test.cpp

@@ -21,6 +21,7 @@
 #include "engine/render/debug_view.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/probe_capture.hpp"
+#include "engine/render/sky_ambient.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -284,6 +285,83 @@ TEST(ShownProbe, TheCrossShowsEachFaceWhereItsWallIs) {
     request.view.shown_probe = 5;
     EXPECT_EQ(engine::render::plan_frame(room.registry, room.materials, room.meshes, request).shown_map.kind,
               engine::render::ShownMap::Kind::None);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+// Unity's ambient source "Skybox": a white diffuse sphere lit by nothing but the sky's ambient
+// shows, at every pixel, its albedo's diffuse part times the sky's harmonics at that pixel's
+// normal (found by intersecting the pixel's ray with the sphere): blue on top, the ground's brown
+// below. Both paths, HDR (so the output is the linear colour, clamped, then sRGB).
+TEST(SkyAmbient, ASkyLitSphereShowsTheSkysHarmonicsAtItsNormals) {
+    engine::ecs::Registry registry;
+    engine::geometry::MeshLibrary meshes;
+    engine::scene::MaterialTable materials;
+    const engine::ecs::Entity camera = registry.create();
+    const glm::vec3 eye(0.0f, 0.0f, 4.0f);
+    registry.emplace<engine::scene::Transform>(camera, engine::scene::Transform{eye});
+    engine::scene::Camera c;
+    c.fov_y_degrees = 40.0f;
+    registry.emplace<engine::scene::Camera>(camera, c);
+    const engine::geometry::MeshHandle sphere = meshes.add(engine::geometry::make_uv_sphere(1.0f, 64, 128));
+    const engine::ecs::Entity ball = registry.create();
+    registry.emplace<engine::scene::Transform>(ball, engine::scene::Transform{glm::vec3(0.0f)});
+    const engine::geometry::MeshData& mesh = meshes.get(sphere);
+    registry.emplace<engine::scene::MeshRef>(ball, engine::scene::MeshRef{sphere, {mesh.bounds_min, mesh.bounds_max}});
+    engine::scene::Material white;
+    white.albedo = glm::vec4(1.0f);
+    white.metallic = 0.0f;
+    white.smoothness = 0.0f;
+    registry.emplace<engine::scene::MaterialRef>(ball, engine::scene::MaterialRef{materials.add(white)});
+    engine::scene::update_world_transforms(registry);
+
+    engine::render::PlanRequest request;
+    request.camera = camera;
+    request.aspect = 1.0f;
+    request.view.hdr = true;
+    request.environment.sky_zenith = glm::vec3(0.1f, 0.3f, 0.9f);
+    request.environment.sky_horizon = glm::vec3(0.7f, 0.75f, 0.8f);
+    request.environment.ground = glm::vec3(0.4f, 0.25f, 0.1f);
+    request.environment.ambient = glm::vec3(1.0f, 0.0f, 1.0f); // not used: the source is the sky
+    request.environment.ambient_from_sky = true;
+    request.environment.reflection_intensity = 0.0f; // the ambient alone
+    const engine::render::AmbientSh sh = engine::render::sky_ambient_sh(
+        request.environment.sky_zenith, request.environment.sky_horizon, request.environment.ground, 1.0f);
+
+    engine::vulkan::BackendOptions options;
+    options.width = options.height = 96;
+    options.device_preference = engine::testing::device_preference();
+    engine::vulkan::Backend backend(options);
+    backend.upload_meshes(meshes);
+    for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
+        request.view.path = path;
+        const FramePlan plan = engine::render::plan_frame(registry, materials, meshes, request);
+        backend.render(plan, {.capture = true});
+        const engine::assets::RgbaImage& image = backend.captured();
+        const glm::mat4& inverse = plan.camera().constants.inverse_view_projection;
+        int checked = 0, worst = 0;
+        for (std::uint32_t y = 0; y < 96; ++y) {
+            for (std::uint32_t x = 0; x < 96; ++x) {
+                const glm::vec2 ndc((float(x) + 0.5f) / 96.0f * 2.0f - 1.0f, (float(y) + 0.5f) / 96.0f * 2.0f - 1.0f);
+                const glm::vec4 far = inverse * glm::vec4(ndc, 1.0f, 1.0f);
+                const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - eye);
+                // |eye + t d| = 1, away from the silhouette (where the mesh's facets differ most).
+                const float b = glm::dot(eye, d), disc = b * b - (glm::dot(eye, eye) - 1.0f);
+                if (disc < 0.15f) continue;
+                const glm::vec3 normal = glm::normalize(eye + d * (-b - std::sqrt(disc)));
+                const glm::vec3 linear = glm::clamp(0.96f * engine::render::evaluate_ambient(sh, normal), 0.0f, 1.0f);
+                const std::uint8_t* px = &image.pixels[(std::size_t(y) * 96 + x) * 4];
+                for (int ch = 0; ch < 3; ++ch) {
+                    const float v = linear[ch];
+                    const float srgb = v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+                    worst = std::max(worst, std::abs(int(std::lround(srgb * 255.0f)) - int(px[ch])));
+                }
+                ++checked;
+            }
+        }
+        EXPECT_GT(checked, 2000);
+        EXPECT_LE(worst, 3) << (path == RenderingPath::Forward ? "forward" : "deferred") << ": off by " << worst
+                            << "/255";
+    }
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 

@@ -175,6 +175,21 @@ TEST(GltfWriter, EverythingTheEngineKeepsSurvivesTheLoader) {
     game::testing::expect_same_world(*expected, *actual, path);
 }
 
+// Unity's ambient source "Skybox" and its intensity survive too (the colour stays as it was).
+TEST(GltfWriter, ASkyboxAmbientSurvivesTheLoader) {
+    SceneAsset asset = everything_scene();
+    asset.environment.ambient_from_sky = true;
+    asset.environment.sky_ambient_intensity = 1.5f;
+    const std::string path = (fresh_folder("skybox") / "skybox.gltf").string();
+    write_gltf(asset, path);
+    const SceneAsset loaded = load_gltf(path);
+    EXPECT_TRUE(loaded.environment.ambient_from_sky);
+    EXPECT_FLOAT_EQ(loaded.environment.sky_ambient_intensity, 1.5f);
+    std::unique_ptr<game::SceneWorld> expected = game::make_scene_world("skybox", asset);
+    std::unique_ptr<game::SceneWorld> actual = game::make_scene_world("skybox", loaded);
+    game::testing::expect_same_world(*expected, *actual, path);
+}
+
 TEST(GltfWriter, WritesTheGltfTheSpecAsksFor) {
     const std::filesystem::path folder = fresh_folder("spec");
     write_gltf(everything_scene(), (folder / "scene.gltf").string());

@@ -229,9 +229,10 @@ TEST(BuiltinScenes, SpotlightsHasTenSpotsAndMultiPartLamps) {
     EXPECT_EQ(parts, 4u);
 }
 
-TEST(BuiltinScenes, ReflectionsHasThreeProbesAMirrorAndNoAmbient) {
+TEST(BuiltinScenes, ReflectionsHasThreeProbesAMirrorAndTheSkysAmbient) {
     std::unique_ptr<SceneWorld> world = make_builtin_scene("reflections");
-    EXPECT_EQ(world->environment.ambient, glm::vec3(0.0f));
+    EXPECT_TRUE(world->environment.ambient_from_sky) << "Unity's ambient source \"Skybox\"";
+    EXPECT_FLOAT_EQ(world->environment.sky_ambient_intensity, 0.3f);
     ASSERT_EQ(world->registry.count<scene::ReflectionProbe>(), 3u);
     scene::update_world_transforms(world->registry);
     std::vector<scene::Bounds> boxes;

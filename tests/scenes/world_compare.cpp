@@ -198,6 +198,9 @@ void expect_same_world(SceneWorld& expected, SceneWorld& actual, const std::stri
     EXPECT_TRUE(near(actual.environment.ground, expected.environment.ground)) << "ground colour";
     EXPECT_NEAR(actual.environment.reflection_intensity, expected.environment.reflection_intensity, 1e-6f)
         << "reflection intensity";
+    EXPECT_EQ(actual.environment.ambient_from_sky, expected.environment.ambient_from_sky) << "ambient source";
+    EXPECT_NEAR(actual.environment.sky_ambient_intensity, expected.environment.sky_ambient_intensity, 1e-6f)
+        << "sky ambient intensity";
 
     const std::vector<Record> want = records(expected), got = records(actual);
     std::vector<bool> taken(got.size(), false);

@@ -9,6 +9,7 @@
 
 #include "engine/geometry/primitives.hpp"
 #include "engine/render/batching.hpp"
+#include "engine/render/sky_ambient.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "headless_runs.hpp"
@@ -54,6 +55,13 @@ inline void add_instance(render::FramePlan& plan, const render::ObjectGpu& objec
     plan.objects.push_back(object);
 }
 
+// A plain ambient colour, as the planner writes it (render::uniform_ambient_sh).
+inline void set_ambient(render::FramePlan& plan, const glm::vec3& colour) {
+    const render::AmbientSh sh = render::uniform_ambient_sh(colour);
+    for (std::size_t i = 0; i < sh.coefficients.size(); ++i)
+        plan.constants.ambient_sh[i] = glm::vec4(sh.coefficients[i], 0.0f);
+}
+
 // A sky-only frame: the smallest plan that touches the whole output.
 inline render::FramePlan sky_plan(bool hdr) {
     render::FramePlan plan;
@@ -76,7 +84,7 @@ inline render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
     plan.path = path;
     add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(0.8f, 0.1f, 0.1f, 1), glm::vec4(0), 0.0f, 0.6f, 0.5f, 0});
-    plan.constants.ambient = glm::vec4(0.2f);
+    set_ambient(plan, glm::vec3(0.2f));
     look_at_the_cube(plan);
     const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
     plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});

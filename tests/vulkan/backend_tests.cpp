@@ -81,7 +81,7 @@ TEST(Backend, DrawsUploadedMeshes) {
     render::FramePlan plan = sky_plan(false);
     add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     plan.materials.push_back({glm::vec4(1, 0, 0, 1), glm::vec4(0), 0.0f, 0.0f, 0.5f, 0});
-    plan.constants.ambient = glm::vec4(1.0f);
+    set_ambient(plan, glm::vec3(1.0f));
     // With no main light the colour is ambient times diffuse, whichever face survives culling.
     plan.views[0].constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
@@ -107,7 +107,7 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     render::MaterialGpu material{glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 0.0f, 0.0f, 0.5f, 0};
     material.albedo_texture = render::kFirstSceneTexture; // scene texture 0
     plan.materials.push_back(material);
-    plan.constants.ambient = glm::vec4(1.0f);
+    set_ambient(plan, glm::vec3(1.0f));
     plan.views[0].constants.view_projection = cube_in_the_middle();
     plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {render::DrawCommand{0, 0, 0, 1, 1}}});
     backend.render(plan, {.capture = true});

@@ -153,7 +153,9 @@ void print(const assets::SceneAsset& scene) {
                     meshes.c_str());
     }
     const assets::EnvironmentAsset& e = scene.environment;
-    std::printf("environment: ambient %s, sky zenith %s, horizon %s, ground %s\n", vec(e.ambient).c_str(),
+    const std::string ambient =
+        e.ambient_from_sky ? "from the sky x " + std::to_string(e.sky_ambient_intensity) : vec(e.ambient);
+    std::printf("environment: ambient %s, sky zenith %s, horizon %s, ground %s\n", ambient.c_str(),
                 vec(e.sky_zenith).c_str(), vec(e.sky_horizon).c_str(), vec(e.ground).c_str());
     std::printf("notes: %zu\n", scene.notes.size());
     for (const std::string& note : scene.notes) std::printf("  %s\n", note.c_str());

@@ -348,6 +348,11 @@ scene::ReflectionProbe Reader::read_probe(const tinygltf::Value& value, const st
 void Reader::apply_environment(const tinygltf::Value& extras, const std::string& who, glm::vec3& ambient,
                                float& intensity) {
     if (!extras.IsObject()) return;
+    if (const tinygltf::Value* v = member(extras, "ambientSource")) {
+        const std::string source = v->IsString() ? v->Get<std::string>() : std::string();
+        if (source != "color" && source != "skybox") fail(who + ".ambientSource must be \"color\" or \"skybox\"");
+        scene_.environment.ambient_from_sky = source == "skybox";
+    }
     if (const tinygltf::Value* v = member(extras, "ambient")) {
         const auto colour = vec3(v);
         if (!colour) fail(who + ".ambient must be 3 numbers");
@@ -386,7 +391,13 @@ void Reader::load_environment() {
         apply_environment(model_.scenes[static_cast<std::size_t>(scene_index)].extras,
                           "scene " + str(scene_index) + " extras", ambient, intensity);
     }
-    scene_.environment.ambient = ambient * intensity;
+    // The intensity scales the ambient's source: the colour, or the sky's ambient.
+    if (scene_.environment.ambient_from_sky) {
+        scene_.environment.ambient = ambient;
+        scene_.environment.sky_ambient_intensity = intensity;
+    } else {
+        scene_.environment.ambient = ambient * intensity;
+    }
 }
 
 } // namespace engine::assets::gltf
