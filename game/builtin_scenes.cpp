@@ -374,7 +374,9 @@ assets::SceneAsset build_reflections_variant(ReflectionsVariant variant, const c
     if (variant == ReflectionsVariant::OneProbe) {
         scene::ReflectionProbe all;
         all.box_size = glm::vec3(40.0f, 20.0f, 40.0f);
-        all.center_offset = glm::vec3(0.0f, 8.0f, 0.0f);
+        // Its bottom below the ground: a face on the ground would fight it for the depth test
+        // and leave pixels to the sky alone.
+        all.center_offset = glm::vec3(0.0f, 7.0f, 0.0f);
         all.blend_distance = 0.0f;
         all.box_projection = true;
         b.probe("probe around everything", glm::vec3(0.0f, 2.0f, 4.0f), all);

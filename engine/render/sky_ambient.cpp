@@ -25,9 +25,8 @@ std::array<float, kAmbientShCoefficients> sh_basis(const glm::vec3& n) {
 }
 
 // The cosine lobe's convolution over pi, by band (Ramamoorthi and Hanrahan's A_l / pi).
-constexpr std::array<float, kAmbientShCoefficients> kCosineOverPi = {1.0f,        2.0f / 3.0f, 2.0f / 3.0f,
-                                                                     2.0f / 3.0f, 0.25f,       0.25f,
-                                                                     0.25f,       0.25f,       0.25f};
+constexpr std::array<float, kAmbientShCoefficients> kCosineOverPi = {
+    1.0f, 2.0f / 3.0f, 2.0f / 3.0f, 2.0f / 3.0f, 0.25f, 0.25f, 0.25f, 0.25f, 0.25f};
 
 } // namespace
 
@@ -55,7 +54,8 @@ AmbientSh sky_ambient_sh(const glm::vec3& zenith, const glm::vec3& horizon, cons
         const float solid_angle = std::sin(theta) * (kPi / kRows) * (2.0f * kPi / kColumns);
         for (int column = 0; column < kColumns; ++column) {
             const float phi = (float(column) + 0.5f) / kColumns * 2.0f * kPi;
-            const glm::vec3 direction(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            const glm::vec3 direction(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                      std::sin(theta) * std::sin(phi));
             const glm::vec3 radiance = sky_radiance(direction, zenith, horizon, ground) * solid_angle;
             const std::array<float, kAmbientShCoefficients> basis = sh_basis(direction);
             for (std::size_t i = 0; i < kAmbientShCoefficients; ++i) sh.coefficients[i] += radiance * basis[i];

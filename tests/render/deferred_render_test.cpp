@@ -90,16 +90,9 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     EXPECT_GT(distinct_colours(deferred.image), 100u);
     engine::assets::RgbaImage difference;
     // The Reflections scene differs by design (its probes' grown boxes); with one box-projected
-    // probe and no blending both paths must agree, within a looser bound than the other scenes:
-    // 8/255 where mirrors reflect sharp edges (the G-buffer's 10-bit normals; not yet explained
-    // further).
-    const engine::testing::ImageTolerance reflection_parity{8, 0.001};
-    const bool one_probe = std::string(c.scene) == "reflections-one-probe";
-    const auto comparison = engine::testing::compare_images(deferred.image, forward.image,
-                                                            one_probe ? reflection_parity
-                                                            : c.hdr   ? kHdrParity
-                                                                      : kLdrParity,
-                                                            &difference);
+    // probe and no blending both paths must agree as the other scenes do.
+    const auto comparison =
+        engine::testing::compare_images(deferred.image, forward.image, c.hdr ? kHdrParity : kLdrParity, &difference);
     const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr") +
                              (std::string(c.shadows) == "on" ? "_shadows" : "");
     if (!comparison.passed) {

@@ -35,7 +35,8 @@ TEST(SkyAmbient, AUniformSkyGivesItsColourFromEveryDirection) {
     const glm::vec3 colour(0.6f, 0.3f, 0.15f);
     const AmbientSh sky = engine::render::sky_ambient_sh(colour, colour, colour, 1.0f);
     const AmbientSh plain = engine::render::uniform_ambient_sh(colour);
-    for (const glm::vec3 n : {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::normalize(glm::vec3(1, 1, -1))}) {
+    for (const glm::vec3 n :
+         {glm::vec3(0, 1, 0), glm::vec3(0, -1, 0), glm::vec3(1, 0, 0), glm::normalize(glm::vec3(1, 1, -1))}) {
         for (int c = 0; c < 3; ++c) {
             EXPECT_NEAR(evaluate_ambient(sky, n)[c], colour[c], 2e-3f);
             EXPECT_NEAR(evaluate_ambient(plain, n)[c], colour[c], 1e-6f);
