@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <set>
 
+#include "builtin_scenes.hpp"
 #include "demo_app.hpp"
+#include "engine/assets/gltf_writer.hpp"
 #include "golden_image.hpp"
 #include "headless_demo.hpp"
 
@@ -307,6 +309,35 @@ TEST(ProbeCapture, BakedProbesAreCapturedOnceAndAgainOnDemand) {
     EXPECT_EQ(updates[1]["prefilters"], 3);
     EXPECT_EQ(again.image.pixels, plain.image.pixels);
     EXPECT_EQ(plain.validation_errors + again.validation_errors, 0u);
+}
+
+// Unity's time slicing through the demo: a realtime, every-frame probe sliced by face (from a
+// scene file, as a user would set it) captures one face a frame and is prefiltered with every
+// sixth; until its first prefilter it reflects the sky.
+TEST(ProbeCapture, ARealtimeProbeSlicedByFaceCapturesOneFaceAFrame) {
+    engine::assets::SceneAsset asset = build_builtin_scene("reflections-one-probe");
+    int probes = 0;
+    for (engine::assets::NodeAsset& node : asset.nodes) {
+        if (!node.probe) continue;
+        node.probe->type = engine::scene::ProbeType::Realtime;
+        node.probe->refresh = engine::scene::ProbeRefresh::EveryFrame;
+        node.probe->time_slicing = engine::scene::ProbeTimeSlicing::IndividualFaces;
+        ++probes;
+    }
+    ASSERT_EQ(probes, 1);
+    const std::string path = engine::testing::output_path("realtime_probe.gltf");
+    engine::assets::write_gltf(asset, path);
+    DemoOptions options = engine::testing::headless_demo(path, 8);
+    options.path = PathChoice::Deferred;
+    const DemoRun run = run_demo(options);
+    const nlohmann::json& updates = run.report["probeUpdates"];
+    ASSERT_EQ(updates.size(), 8u) << updates.dump();
+    for (int frame = 0; frame < 8; ++frame) {
+        EXPECT_EQ(updates[frame]["frame"], frame);
+        EXPECT_EQ(updates[frame]["faces"], 1) << "frame " << frame;
+        EXPECT_EQ(updates[frame]["prefilters"], frame % 6 == 5 ? 1 : 0) << "frame " << frame;
+    }
+    EXPECT_EQ(run.validation_errors, 0u);
 }
 
 } // namespace
