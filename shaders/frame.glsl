@@ -18,7 +18,7 @@ layout(set = 0, binding = 5, std140) uniform ViewBlock {
 
 // What every view of the frame shares.
 layout(set = 0, binding = 0, std140) uniform FrameBlock {
-    vec4 ambient_sh[9]; // render::AmbientSh, rgb (frame_ambient evaluates it)
+    vec4 ambient_sh[7]; // render::pack_ambient_sh: Unity's SHAr/g/b, SHBr/g/b, SHC (frame_ambient)
     vec4 main_light_direction; // towards the light; w = 1 when there is a main light
     vec4 main_light_color;
     vec4 sky_zenith;
@@ -28,15 +28,15 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y its shadow
 } frame;
 
-// The ambient light on a surface facing `n` (render::evaluate_ambient): a plain colour's SH has
-// its first term only, the sky's all nine.
+// The ambient light on a surface facing `n` (render::evaluate_ambient), from the harmonics as Unity
+// packs them (render::pack_ambient_sh): a plain colour has the constant term only.
 vec3 frame_ambient(vec3 n) {
-    vec3 sum = frame.ambient_sh[0].rgb * 0.282095 + frame.ambient_sh[1].rgb * (0.488603 * n.y) +
-               frame.ambient_sh[2].rgb * (0.488603 * n.z) + frame.ambient_sh[3].rgb * (0.488603 * n.x) +
-               frame.ambient_sh[4].rgb * (1.092548 * n.x * n.y) + frame.ambient_sh[5].rgb * (1.092548 * n.y * n.z) +
-               frame.ambient_sh[6].rgb * (0.315392 * (3.0 * n.z * n.z - 1.0)) +
-               frame.ambient_sh[7].rgb * (1.092548 * n.x * n.z) +
-               frame.ambient_sh[8].rgb * (0.546274 * (n.x * n.x - n.y * n.y));
+    vec4 n1 = vec4(n, 1.0);
+    vec4 quadratic = n.xyzz * n.yzzx;
+    vec3 sum = vec3(dot(frame.ambient_sh[0], n1), dot(frame.ambient_sh[1], n1), dot(frame.ambient_sh[2], n1)) +
+               vec3(dot(frame.ambient_sh[3], quadratic), dot(frame.ambient_sh[4], quadratic),
+                    dot(frame.ambient_sh[5], quadratic)) +
+               frame.ambient_sh[6].rgb * (n.x * n.x - n.y * n.y);
     return max(sum, vec3(0.0));
 }
 

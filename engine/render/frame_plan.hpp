@@ -211,9 +211,9 @@ static_assert(sizeof(ViewConstants) == 288);
 
 // Per-frame constants every view shares (std140 uniform block, shaders/frame.glsl's FrameBlock).
 struct FrameConstants {
-    // The ambient light as spherical harmonics (render::AmbientSh: rgb, convolved; a plain colour
-    // is the first term alone): what a surface facing n receives before any light.
-    std::array<glm::vec4, 9> ambient_sh;
+    // The ambient light as spherical harmonics, packed as Unity packs them (render::pack_ambient_sh;
+    // a plain colour is the constant term alone): what a surface facing n receives before any light.
+    std::array<glm::vec4, 7> ambient_sh;
     glm::vec4 main_light_direction; // xyz direction *towards* the light, w = 1 when there is one
     glm::vec4 main_light_color;     // rgb colour times intensity
     glm::vec4 sky_zenith;           // rgb

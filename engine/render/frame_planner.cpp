@@ -487,8 +487,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         ambient_ = sky_ambient_sh(sky[0], sky[1], sky[2], environment.sky_ambient_intensity);
         ambient_sky_.emplace(sky, environment.sky_ambient_intensity);
     }
-    for (std::size_t i = 0; i < kAmbientShCoefficients; ++i)
-        c.ambient_sh[i] = glm::vec4(ambient_.coefficients[i], 0.0f);
+    c.ambient_sh = pack_ambient_sh(ambient_);
     c.sky_zenith = glm::vec4(request.environment.sky_zenith, 0.0f);
     c.sky_horizon = glm::vec4(request.environment.sky_horizon, 0.0f);
     c.ground = glm::vec4(request.environment.ground, 0.0f);

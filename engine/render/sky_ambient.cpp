@@ -72,4 +72,18 @@ glm::vec3 evaluate_ambient(const AmbientSh& sh, const glm::vec3& normal) {
     return glm::max(sum, glm::vec3(0.0f));
 }
 
+std::array<glm::vec4, 7> pack_ambient_sh(const AmbientSh& sh) {
+    const auto& c = sh.coefficients;
+    std::array<glm::vec4, 7> packed{};
+    for (int ch = 0; ch < 3; ++ch) {
+        // 0.315392 (3 z^2 - 1): its constant part joins the first band's, its z^2 part B's.
+        packed[ch] = glm::vec4(0.488603f * c[3][ch], 0.488603f * c[1][ch], 0.488603f * c[2][ch],
+                               0.282095f * c[0][ch] - 0.315392f * c[6][ch]);
+        packed[3 + ch] =
+            glm::vec4(1.092548f * c[4][ch], 1.092548f * c[5][ch], 0.946176f * c[6][ch], 1.092548f * c[7][ch]);
+        packed[6][ch] = 0.546274f * c[8][ch];
+    }
+    return packed;
+}
+
 } // namespace engine::render

@@ -9,6 +9,7 @@
 #include <array>
 
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 namespace engine::render {
 
@@ -31,5 +32,10 @@ AmbientSh sky_ambient_sh(const glm::vec3& zenith, const glm::vec3& horizon, cons
 
 // The ambient light on a surface facing `normal` (unit length).
 glm::vec3 evaluate_ambient(const AmbientSh& sh, const glm::vec3& normal);
+
+// The harmonics as the shaders read them, in Unity's layout (its unity_SHAr/g/b, SHBr/g/b, SHC):
+// per channel c, A_c . (n, 1) + B_c . (xy, yz, zz, zx), plus C_c (x^2 - y^2). The basis constants
+// are folded in, so the evaluation is seven dot products (shaders/frame.glsl's frame_ambient).
+std::array<glm::vec4, 7> pack_ambient_sh(const AmbientSh& sh);
 
 } // namespace engine::render

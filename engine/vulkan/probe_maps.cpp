@@ -24,7 +24,7 @@ namespace engine::vulkan {
 namespace {
 
 constexpr std::uint32_t kSkyMapResolution = 128;
-constexpr std::uint32_t kPrefilterSamples = 64;
+constexpr std::uint32_t kPrefilterSamples = 32;
 
 // A barrier on some mips of the six faces from `first_layer` on (a cube, or one of the array's).
 void mip_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t first_mip, std::uint32_t mip_count,

@@ -2,6 +2,8 @@
 // it stands for: the cosine-weighted sky over the hemisphere around the normal, divided by pi.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -66,6 +68,21 @@ TEST(SkyAmbient, TheIntensityScalesIt) {
     const AmbientSh half = engine::render::sky_ambient_sh(kZenith, kHorizon, kGround, 0.5f);
     const glm::vec3 n = glm::normalize(glm::vec3(0.3f, 0.8f, 0.2f));
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(evaluate_ambient(half, n)[c], 0.5f * evaluate_ambient(one, n)[c], 1e-5f);
+}
+
+// The shaders' packed form (Unity's SHA, SHB, SHC) gives what the nine coefficients give.
+TEST(SkyAmbient, ThePackedFormEvaluatesTheSame) {
+    const AmbientSh sh = engine::render::sky_ambient_sh(kZenith, kHorizon, kGround, 1.0f);
+    const std::array<glm::vec4, 7> packed = engine::render::pack_ambient_sh(sh);
+    for (const glm::vec3 n :
+         {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(1, -2, 3)), glm::normalize(glm::vec3(-1, 0.2f, -0.5f))}) {
+        const glm::vec4 n1(n, 1.0f), quadratic(n.x * n.y, n.y * n.z, n.z * n.z, n.z * n.x);
+        for (int c = 0; c < 3; ++c) {
+            const float value =
+                glm::dot(packed[c], n1) + glm::dot(packed[3 + c], quadratic) + packed[6][c] * (n.x * n.x - n.y * n.y);
+            EXPECT_NEAR(std::max(value, 0.0f), evaluate_ambient(sh, n)[c], 1e-5f);
+        }
+    }
 }
 
 } // namespace

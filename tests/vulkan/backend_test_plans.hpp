@@ -57,9 +57,7 @@ inline void add_instance(render::FramePlan& plan, const render::ObjectGpu& objec
 
 // A plain ambient colour, as the planner writes it (render::uniform_ambient_sh).
 inline void set_ambient(render::FramePlan& plan, const glm::vec3& colour) {
-    const render::AmbientSh sh = render::uniform_ambient_sh(colour);
-    for (std::size_t i = 0; i < sh.coefficients.size(); ++i)
-        plan.constants.ambient_sh[i] = glm::vec4(sh.coefficients[i], 0.0f);
+    plan.constants.ambient_sh = render::pack_ambient_sh(render::uniform_ambient_sh(colour));
 }
 
 // A sky-only frame: the smallest plan that touches the whole output.
