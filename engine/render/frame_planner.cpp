@@ -903,6 +903,7 @@ ViewSettings capture_view_settings(const ViewSettings& camera) {
     capture.shadows.lights = ShadowSwitch::Off;
     capture.debug_view = DebugView::Shaded;
     capture.fxaa = false;
+    capture.shown_probe = -1; // a capture shows its image
     return capture;
 }
 

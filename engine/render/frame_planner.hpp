@@ -68,7 +68,8 @@ struct PlanRequest {
 };
 
 // A capture's view settings from the camera's: the tier's shading, drawn forward in HDR without
-// MSAA, shadows or a debug view (Unity renders realtime probes through the forward path).
+// MSAA, shadows, a debug view or a shown probe map (Unity renders realtime probes through the
+// forward path).
 ViewSettings capture_view_settings(const ViewSettings& camera);
 
 struct BaseKeyInputs; // frame_planner.cpp
