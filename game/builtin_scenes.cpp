@@ -26,6 +26,7 @@
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
+#include "stand_in_textures.hpp"
 
 namespace game {
 namespace {
@@ -542,11 +543,19 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
     scene.source = "built-in scene peer (" + file + ")";
     scene.environment.ambient = glm::vec3(0.0f);   // the sample has only the six point lights
     scene.environment.reflection_intensity = 0.0f; // and no environment reflections
-    scene::Material grey;                          // the sample's textures are not shipped
-    grey.albedo = glm::vec4(0.6f, 0.6f, 0.6f, 1.0f);
-    grey.smoothness = 0.4f;
-    scene.materials.push_back(grey);
-    scene.materials.push_back(grey); // the floor's, so editing one leaves the other
+    // The sample samples a 2048x2048 colour and normal map on the models and 1024x1024 ones on the
+    // floor; its textures are not shipped, so stand-ins of those sizes are made here, at load.
+    scene.textures.push_back(make_panel_colour_map(2048, glm::vec3(0.6f, 0.58f, 0.55f), 16));
+    scene.textures.push_back(make_panel_normal_map(2048, 16));
+    scene.textures.push_back(make_panel_colour_map(1024, glm::vec3(0.55f, 0.5f, 0.45f), 8));
+    scene.textures.push_back(make_panel_normal_map(1024, 8));
+    for (std::uint32_t first_texture : {0u, 2u}) { // the models', then the floor's
+        scene::Material textured;
+        textured.smoothness = 0.4f;
+        textured.albedo_texture = scene::TextureHandle{first_texture};
+        textured.normal_map = scene::TextureHandle{first_texture + 1};
+        scene.materials.push_back(textured);
+    }
     for (assets::MeshAsset& mesh : armor.meshes) scene.meshes.push_back({std::move(mesh.data), 0});
 
     // Only the armor's mesh nodes and their ancestors: its empty "Sun" and "Camera" nodes carry

@@ -19,6 +19,11 @@ layout(location = 5) flat out uint out_receives_shadows;
 layout(location = 6) flat out uint out_probe0;
 layout(location = 7) flat out uint out_probe1;
 layout(location = 8) flat out float out_probe_weight;
+// The material's factors, read once per vertex: a per-fragment read of the material buffer is a
+// gather per lane on lavapipe (forward_surface.glsl's material_from_vertex rebuilds it).
+layout(location = 9) flat out vec4 out_material_albedo;
+layout(location = 10) flat out vec4 out_material_emission;
+layout(location = 11) flat out vec4 out_material_params; // metallic, smoothness, alpha cutoff, mode
 
 void main() {
     ObjectData object = instance_object(gl_InstanceIndex);
@@ -39,6 +44,10 @@ void main() {
     out_world_tangent = vec4(linear * in_tangent.xyz, in_tangent.w * mirrored);
     out_uv = in_uv;
     out_material = object_material(object);
+    MaterialData material = materials[out_material];
+    out_material_albedo = material.albedo;
+    out_material_emission = material.emission;
+    out_material_params = vec4(material.metallic, material.smoothness, material.alpha_cutoff, float(material.mode));
     out_receives_shadows = object_receives_shadows(object) ? 1u : 0u;
     out_probe0 = object.probe0;
     out_probe1 = object.probe1;

@@ -21,7 +21,7 @@ layout(location = 0) out vec4 out_color;
 layout(constant_id = 1) const uint SHADOWS = 0u;
 
 void main() {
-    MaterialData material = materials[in_material];
+    MaterialData material = material_from_vertex();
     float alpha;
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);

@@ -11,6 +11,26 @@ layout(set = 1, binding = 1) uniform sampler2D normal_map;
 layout(set = 1, binding = 2) uniform sampler2D occlusion_map;
 layout(set = 1, binding = 3) uniform sampler2D emission_map;
 
+// The draw's material as forward.vert read it (locations 9-11): the same for every vertex of an object.
+layout(location = 9) flat in vec4 in_material_albedo;
+layout(location = 10) flat in vec4 in_material_emission;
+layout(location = 11) flat in vec4 in_material_params;
+
+MaterialData material_from_vertex() {
+    MaterialData m;
+    m.albedo = in_material_albedo;
+    m.emission = in_material_emission;
+    m.metallic = in_material_params.x;
+    m.smoothness = in_material_params.y;
+    m.alpha_cutoff = in_material_params.z;
+    m.mode = uint(in_material_params.w);
+    m.albedo_texture = 0u; // texture slots are bound as set 1, not read here
+    m.normal_texture = 0u;
+    m.occlusion_texture = 0u;
+    m.emission_texture = 0u;
+    return m;
+}
+
 const uint MODE_OPAQUE = 0u;
 const uint MODE_CUTOUT = 1u;
 const uint MODE_FADE = 2u;

@@ -34,7 +34,7 @@ layout(location = 2) out vec4 out_normal;   // RT2: world normal * 0.5 + 0.5, re
 layout(location = 3) out vec4 out_light;    // RT3: ambient + emission
 
 void main() {
-    MaterialData material = materials[in_material];
+    MaterialData material = material_from_vertex();
     float alpha;
     vec3 emission;
     Surface s = forward_surface(material, in_world_normal, in_world_tangent, in_uv, alpha, emission);

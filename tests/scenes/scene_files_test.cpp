@@ -308,6 +308,39 @@ TEST(BuiltinScenes, PeerIsTheSampleWorkload) {
     EXPECT_TRUE(found);
 }
 
+// The peer samples a 2048x2048 colour and normal map on its models and 1024x1024 ones on its
+// floor: the scene's stand-ins match those sizes, with whole mip chains, and every material of
+// the scene samples both.
+TEST(BuiltinScenes, PeerSamplesTheSampleTextureSizes) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("peer");
+    const auto textures = world->textures.all();
+    ASSERT_EQ(textures.size(), 4u);
+    const std::uint32_t sizes[] = {2048, 2048, 1024, 1024};
+    for (std::size_t t = 0; t < textures.size(); ++t) {
+        SCOPED_TRACE(textures[t].name);
+        ASSERT_FALSE(textures[t].mips.empty());
+        EXPECT_EQ(textures[t].mips[0].width, sizes[t]);
+        EXPECT_EQ(textures[t].mips[0].height, sizes[t]);
+        EXPECT_EQ(textures[t].mips.size(), 12u - (sizes[t] == 1024 ? 1u : 0u)) << "a whole chain down to 1x1";
+        EXPECT_EQ(textures[t].srgb, t % 2 == 0) << "colour maps sRGB, normal maps linear";
+    }
+    // A normal map's texels are unit normals facing out of the surface (z > 0), not flat.
+    const assets::RgbaImage& normals = textures[1].mips[0];
+    std::size_t tilted = 0;
+    for (std::size_t i = 0; i < normals.pixels.size(); i += 4 * 97) {
+        const glm::vec3 n = glm::vec3(normals.pixels[i], normals.pixels[i + 1], normals.pixels[i + 2]) / 127.5f - 1.0f;
+        EXPECT_NEAR(glm::length(n), 1.0f, 0.02f);
+        EXPECT_GT(n.z, 0.0f);
+        if (n.z < 0.99f) ++tilted;
+    }
+    EXPECT_GT(tilted, 0u) << "the bevels and rivets tilt some normals";
+    ASSERT_EQ(world->materials.size(), 2u);
+    for (const scene::Material& material : world->materials.materials()) {
+        EXPECT_TRUE(material.albedo_texture.valid());
+        EXPECT_TRUE(material.normal_map.valid());
+    }
+}
+
 TEST(SceneFiles, OpenSceneTakesANameOrAFile) {
     const std::string file = builtin_scene_file("mixed");
     std::unique_ptr<SceneWorld> by_file = open_scene(file);
