@@ -528,6 +528,14 @@ assets::SceneAsset build_manylights(const BuiltinSceneOptions& options) {
     return b.finish();
 }
 
+// Nothing but the sky: a camera and the default environment, no objects or lights. What a frame
+// costs before anything is drawn (issue 15's empty-scene benchmark).
+assets::SceneAsset build_empty(const BuiltinSceneOptions&) {
+    SceneBuilder b("empty");
+    b.camera(glm::vec3(0.0f, 2.0f, 8.0f), glm::vec3(0.0f, 1.5f, 0.0f));
+    return b.finish();
+}
+
 std::string peer_model_file() { return engine::data_path("assets/models/armor/armor.gltf").string(); }
 
 // The peer's deferred sample (assets/models/armor/README.md describes its workload), converted to our axes. The
@@ -663,6 +671,7 @@ constexpr BuiltinScene kBuiltinScenes[] = {
     {"reflections-inside-sharp", &build_reflections_inside_sharp, false},
     {"reflections-middle-short", &build_reflections_middle_short, false},
     {"reflections-one-probe", &build_reflections_one_probe, false},
+    {"empty", &build_empty, false},
 };
 
 const BuiltinScene& find_scene(const std::string& name) {

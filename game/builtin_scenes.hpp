@@ -40,7 +40,8 @@ struct BuiltinSceneOptions {
 
 // Every built-in scene, in a fixed order: demo, shadows, spotlights, reflections, mixed,
 // transparent, manylights, peer, then the Reflections scene's probe variants (the tutorial's
-// fixes: reflections-inside-sharp, reflections-middle-short; and reflections-one-probe).
+// fixes: reflections-inside-sharp, reflections-middle-short; and reflections-one-probe), then
+// empty (the sky alone).
 std::vector<std::string> builtin_scene_names();
 // The built-in scenes stored as files under assets/scenes: all but peer (built in code around the
 // armor model of assets/models/armor, whose file the loader would refuse to reach from scenes/).

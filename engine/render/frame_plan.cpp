@@ -18,6 +18,8 @@ std::string_view pass_name(PassId pass) {
             return "screenShadows";
         case PassId::Reflections:
             return "reflections";
+        case PassId::LightTiles:
+            return "lightTiles";
         case PassId::LightStencil:
             return "lightStencil";
         case PassId::Lights:

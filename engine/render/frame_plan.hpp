@@ -28,6 +28,7 @@ enum class PassId : std::uint8_t {
     Depth,         // the camera's depth for screen-space shadows: forward objects (after the G-buffer in deferred)
     ScreenShadows, // one full-screen draw per shadowed directional light: its shadow term per pixel
     Reflections,
+    LightTiles, // tiled lighting: one compute dispatch bins the lights into screen tiles and shades
     LightStencil,
     Lights,
     Final,
@@ -76,6 +77,9 @@ inline constexpr MeshId kLightPyramid = 0xFFFFFFF3u;
 // The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
 inline constexpr MeshId kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
+// Tiled lighting (PassId::LightTiles): the screen is cut into square tiles of this many pixels a
+// side; each tile's lights are found from its depth bounds, 256 lights at a time.
+inline constexpr std::uint32_t kLightTileSize = 16;
 
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
 std::string_view mesh_label(MeshId mesh);
@@ -182,6 +186,7 @@ struct FrameStats {
     std::uint32_t point_lights = 0;
     std::uint32_t spot_lights = 0;
     std::uint32_t light_volume_batches = 0;
+    std::uint32_t tiled_lights = 0; // tiled lighting: the lights the LightTiles dispatch bins and shades
     std::uint32_t visible_probes = 0;
     std::uint32_t batches = 0;         // draws that cover more than one object
     std::uint32_t batched_objects = 0; // objects those draws cover

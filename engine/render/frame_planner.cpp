@@ -526,9 +526,16 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     if (deferred) {
         add_geometry_pass(PassId::GBuffer, meshes, request, false, out);
         add_screen_shadow_passes(out);
-        if (request.view.deferred_reflections == DeferredReflections::BuiltIn) add_reflection_passes(view, out);
-        add_light_passes(view, out);
-        if (!request.view.hdr) add_fullscreen_pass(out, PassId::Final); // decode the LDR light buffer
+        // Passes that can change nothing are left out: reflections, lights and the final decode
+        // touch only pixels the G-buffer pass drew, and reflections at intensity 0 add nothing.
+        const PassPlan* gbuffer = out.find_pass(PassId::GBuffer);
+        const bool surfaces = gbuffer && !gbuffer->draws.empty();
+        if (surfaces && request.view.deferred_reflections == DeferredReflections::BuiltIn &&
+            request.environment.reflection_intensity > 0.0f) {
+            add_reflection_passes(view, out);
+        }
+        if (surfaces) add_light_passes(view, request.view.lighting, out);
+        if (surfaces && !request.view.hdr) add_fullscreen_pass(out, PassId::Final); // decode the LDR light buffer
         add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
@@ -864,8 +871,29 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
     out.stats.visible_probes = static_cast<std::uint32_t>(probe_order_.size());
 }
 
-void FramePlanner::add_light_passes(const ViewInfo& view, FramePlan& out) {
-    build_light_volumes(scene_.lights, visible_lights_, view, volumes_, shadows_.light_shadow);
+void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out) {
+    std::span<const std::uint32_t> volume_lights = visible_lights_;
+    if (lighting == LightingMode::Tiled) {
+        // Every unshadowed visible light, directional ones included, in one dispatch: its
+        // instances name the lights (as a light volume's do); shadowed lights stay volumes.
+        DrawCommand tiles{kFullscreenTriangle};
+        tiles.first_instance = static_cast<std::uint32_t>(out.instances.size());
+        tiles.instance_count = 0;
+        volume_lights_.clear();
+        for (const std::uint32_t light : visible_lights_) {
+            if (light < shadows_.light_shadow.size() && shadows_.light_shadow[light] != kNoShadow) {
+                volume_lights_.push_back(light);
+            } else {
+                add_volume_instance(out, glm::mat4(1.0f), light_slot_[light]);
+                ++tiles.instance_count;
+            }
+        }
+        tiles.batched_objects = tiles.instance_count;
+        if (tiles.instance_count > 0) add_pass(out, PassId::LightTiles).draws.push_back(tiles);
+        out.stats.tiled_lights = tiles.instance_count;
+        volume_lights = volume_lights_;
+    }
+    build_light_volumes(scene_.lights, volume_lights, view, volumes_, shadows_.light_shadow);
     out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
     bool first = true;
     for (const LightVolumeBatch& batch : volumes_.batches) {

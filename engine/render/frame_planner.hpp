@@ -100,7 +100,7 @@ private:
     void add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                            bool forward_lit, FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
-    void add_light_passes(const ViewInfo& view, FramePlan& out);
+    void add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out);
     void prepare_depth_views(const PlanRequest& request, FramePlan& out);
     void add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                              FramePlan& out);
@@ -108,6 +108,7 @@ private:
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_lights_;
+    std::vector<std::uint32_t> volume_lights_;        // tiled lighting: the visible lights drawn as volumes (shadowed)
     std::vector<std::uint32_t> light_slot_;           // LightSoa index -> FramePlan::lights index
     std::vector<std::uint32_t> forward_lit_;          // visible objects lit by forward passes
     ObjectLightLists forward_lights_;                 // rows follow forward_lit_

@@ -79,6 +79,14 @@ TierSettings default_tier_settings(int tier) {
     return s;
 }
 
+std::string_view lighting_mode_name(LightingMode mode) { return mode == LightingMode::Tiled ? "tiled" : "volumes"; }
+
+std::optional<LightingMode> lighting_mode_from_name(std::string_view name) {
+    if (name == "volumes") return LightingMode::Volumes;
+    if (name == "tiled") return LightingMode::Tiled;
+    return std::nullopt;
+}
+
 int default_tier_for(const DeviceCaps& caps) {
     if (caps.max_color_attachments < 4) return 1;
     return caps.device_class == DeviceCaps::Class::Discrete ? 3 : 2;
@@ -131,6 +139,11 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
                          : 1;
     v.pixel_light_count = std::max(1, tier.pixel_light_count);
     v.deferred_reflections = tier.deferred_reflections;
+    v.lighting = overrides.lighting.value_or(tier.lighting);
+    if (v.lighting == LightingMode::Tiled && !caps.tiled_lighting) {
+        v.lighting = LightingMode::Volumes;
+        v.lighting_fallback_reason = "the device cannot write the light buffer from a compute shader (storage images)";
+    }
     v.probe_box_projection = tier.probe_box_projection;
     v.probe_blending = tier.probe_blending;
     v.brdf = tier.brdf;

@@ -43,6 +43,13 @@ struct ShadowSettings {
     bool depth_clamp = true;
 };
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };
+// How the deferred path shades its point, spot and directional lights: Unity's light volumes (a
+// mesh per light, stencil-marked), or beyond Unity, tiled: one compute pass bins the lights into
+// screen tiles by the tile's depth bounds and shades each pixel once with its tile's lights.
+// Shadowed lights stay volumes in both (each samples maps of its own).
+enum class LightingMode : std::uint8_t { Volumes, Tiled };
+std::string_view lighting_mode_name(LightingMode mode);
+std::optional<LightingMode> lighting_mode_from_name(std::string_view name); // "volumes", "tiled"
 
 struct TierSettings {
     int tier = 3;
@@ -61,6 +68,7 @@ struct TierSettings {
     int point_shadow_resolution = 512;
     int soft_shadow_kernel = 5; // 3 or 5 texels
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
+    LightingMode lighting = LightingMode::Volumes;
     int msaa_samples = 4;      // forward only: deferred has no per-sample G-buffer
     int pixel_light_count = 4; // forward: per-pixel lights per object, main light included
 };
@@ -76,6 +84,7 @@ struct DeviceCaps {
     std::uint32_t max_msaa_samples = 8;
     bool backend_executes_deferred = true; // the backend can run the G-buffer and light passes
     bool depth_clamp = true;               // see ShadowSettings::depth_clamp
+    bool tiled_lighting = true;            // the backend can run LightingMode::Tiled (storage light buffers)
 };
 
 // Discrete GPUs get tier 3, integrated and CPU devices tier 2, anything without 4 colour
@@ -105,6 +114,7 @@ struct ViewOverrides {
     std::optional<RenderingPath> path;
     std::optional<bool> hdr;
     ShadowSwitch shadows = ShadowSwitch::Scene;
+    std::optional<LightingMode> lighting;
 };
 
 // The settings one camera renders with this frame.
@@ -118,6 +128,8 @@ struct ViewSettings {
     int msaa_samples = 1;
     int pixel_light_count = 4;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
+    LightingMode lighting = LightingMode::Volumes;
+    std::string lighting_fallback_reason; // empty unless tiled lighting was asked for and cannot run
     bool probe_box_projection = true;
     bool probe_blending = true;
     int brdf = 1;

@@ -20,6 +20,18 @@ std::uint32_t add_shadows(const render::FramePlan& plan, const render::DrawComma
     return kind | shadow_kernel_variant(plan.shadows[light.shadow].filter.y);
 }
 
+// Whether the camera's passes before the sky drew nothing (an empty scene): its every pixel is sky.
+bool sky_alone(const render::FramePlan& plan) {
+    for (const render::PassPlan& pass : plan.passes) {
+        if (pass.view != 0) continue;
+        if (pass.id == render::PassId::Skybox) return true;
+        const bool writes_depth = pass.id == render::PassId::GBuffer || pass.id == render::PassId::Depth ||
+                                  pass.id == render::PassId::ForwardBase || pass.id == render::PassId::ForwardAdd;
+        if (writes_depth && !pass.draws.empty()) return false;
+    }
+    return true;
+}
+
 SceneBlend blend_for_mode(std::uint32_t material_mode) {
     switch (material_mode) {
         case 2:
@@ -58,12 +70,15 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
             break;
         case SceneShader::Skybox:
             // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
-            desc.vertex_shader = "fullscreen.vert";
+            desc.vertex_shader = "skybox.vert";
             desc.fragment_shader = "skybox.frag";
             desc.mesh_vertices = false;
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_write = false;
             desc.depth_compare = VK_COMPARE_OP_LESS_OR_EQUAL;
+            // `shadows` 1: nothing was drawn before the sky (sky_alone): no depth to test, and
+            // lavapipe's depth test alone costs 1.5 ms a 1280x720 frame.
+            desc.depth_test = shadows != 1u;
             break;
     }
     const bool additive = shader == SceneShader::ForwardAdd;
@@ -100,7 +115,8 @@ void record_forward_pass(PassInputs& in, const render::PassPlan& pass, VkSampleC
     DrawRecorder& recorder = in.recorder;
     recorder.bind_view(pass.view);
     if (pass.id == render::PassId::Skybox) {
-        recorder.bind_pipeline(in.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples));
+        recorder.bind_pipeline(in.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples,
+                                                         sky_alone(plan) ? 1u : 0u));
         for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
         return;
     }

@@ -305,8 +305,10 @@ void check_deferred_plan(const render::FramePlan& plan) {
     if (plan.hdr && !plan.find_pass(render::PassId::Post)) {
         throw Error("backend: an HDR frame plan needs a post pass to reach the 8-bit output");
     }
-    if (!plan.hdr && !plan.find_pass(render::PassId::Final)) {
-        throw Error("backend: an LDR deferred frame plan needs a final pass to decode the light buffer");
+    const render::PassPlan* gbuffer = plan.find_pass(render::PassId::GBuffer);
+    if (!plan.hdr && gbuffer && !gbuffer->draws.empty() && !plan.find_pass(render::PassId::Final)) {
+        throw Error(
+            "backend: an LDR deferred frame plan that draws a G-buffer needs a final pass to decode the light buffer");
     }
     // The light shader rebuilds positions along camera rays (deferred_light.frag), which needs a
     // perspective projection: clip w = -view z. The frontend draws orthographic cameras forward.

@@ -2,6 +2,7 @@
 // goes where, and that the plan carries everything the backend needs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/gtc/quaternion.hpp>
@@ -56,6 +57,63 @@ TEST(FramePlanner, DeferredPassesInOrderLdrAndHdr) {
     const FramePlan hdr = world.plan(RenderingPath::Deferred, true);
     EXPECT_EQ(draws_in(hdr, PassId::Final), 0u); // HDR: no encoding, no final pass
     EXPECT_EQ(hdr.passes.back().id, PassId::Post);
+}
+
+// Passes that cannot change a pixel are left out: reflections at intensity 0; with nothing in the
+// G-buffer, the reflections, lights and final decode (they touch only drawn pixels).
+TEST(FramePlanner, DeferredLeavesOutPassesThatChangeNothing) {
+    SmallWorld world;
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    world.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
+    EXPECT_EQ(pass_ids(world.plan(RenderingPath::Deferred)), (std::vector<PassId>{PassId::Skybox}));
+    EXPECT_EQ(pass_ids(world.plan(RenderingPath::Deferred, true)), (std::vector<PassId>{PassId::Skybox, PassId::Post}));
+    world.add_object(glm::vec3(1, 0, 0));
+    world.reflection_intensity = 0.0f;
+    EXPECT_EQ(pass_ids(world.plan(RenderingPath::Deferred)),
+              (std::vector<PassId>{PassId::GBuffer, PassId::Lights, PassId::LightStencil, PassId::Lights, PassId::Final,
+                                   PassId::Skybox}));
+}
+
+// Tiled lighting: every unshadowed visible light, directional ones too, is one instance of the
+// one LightTiles dispatch (naming its light as a volume's instance does); a shadowed light keeps
+// its volume batch; lights outside the view are in neither.
+TEST(FramePlanner, TiledLightingBinsTheUnshadowedLightsInOneDispatch) {
+    SmallWorld world;
+    world.add_object(glm::vec3(1, 0, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    world.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
+    world.add_light(scene::LightType::Point, glm::vec3(-1, 0, -2), 3.0f);
+    world.add_light(scene::LightType::Point, glm::vec3(0, 0, 100), 3.0f); // behind the camera
+    world.add_light(scene::LightType::Spot, glm::vec3(0, 3, 0), 8.0f, scene::ShadowMode::Hard);
+    world.lighting = LightingMode::Tiled;
+    const FramePlan plan = world.plan(RenderingPath::Deferred);
+    EXPECT_EQ(pass_ids(plan),
+              (std::vector<PassId>{PassId::Shadows, PassId::GBuffer, PassId::Reflections, PassId::LightTiles,
+                                   PassId::LightStencil, PassId::Lights, PassId::Final, PassId::Skybox}));
+    const PassPlan* tiles = plan.find_pass(PassId::LightTiles);
+    ASSERT_NE(tiles, nullptr);
+    ASSERT_EQ(tiles->draws.size(), 1u);
+    const DrawCommand& dispatch = tiles->draws[0];
+    EXPECT_EQ(dispatch.mesh, kFullscreenTriangle);
+    ASSERT_EQ(dispatch.instance_count, 3u);
+    EXPECT_EQ(plan.stats.tiled_lights, 3u);
+    std::vector<float> types;
+    for (std::uint32_t i = 0; i < dispatch.instance_count; ++i) {
+        const std::uint32_t light = plan.objects[plan.instances[dispatch.first_instance + i]].material;
+        ASSERT_LT(light, plan.lights.size());
+        EXPECT_EQ(plan.lights[light].shadow, kNoShadow);
+        types.push_back(plan.lights[light].color_type.w);
+    }
+    std::sort(types.begin(), types.end());
+    EXPECT_EQ(types, (std::vector<float>{0.0f, 1.0f, 1.0f})); // the directional and the two points
+    const PassPlan* lights = plan.find_pass(PassId::Lights);
+    ASSERT_NE(lights, nullptr);
+    ASSERT_EQ(lights->draws.size(), 1u);
+    EXPECT_TRUE(lights->draws[0].shadowed);
+    EXPECT_EQ(lights->draws[0].mesh, kLightPyramid);
+    // Volumes: the same lights as volume batches, no dispatch.
+    world.lighting = LightingMode::Volumes;
+    EXPECT_EQ(world.plan(RenderingPath::Deferred).find_pass(PassId::LightTiles), nullptr);
 }
 
 TEST(FramePlanner, MaterialsWithoutADeferredPassAndTransparentOnesAreDrawnForward) {

@@ -24,6 +24,8 @@ struct PlannerWorld {
     scene::MeshHandle cube{meshes.add(geometry::make_cube(1.0f))};
     scene::MaterialHandle standard{materials.add(scene::Material{})};
     std::vector<glm::vec3> positions; // per object added, in creation order
+    LightingMode lighting = LightingMode::Volumes;
+    float reflection_intensity = 1.0f;
 
     // `camera_first` false: call add_camera() later (the camera's entity after the objects').
     explicit PlannerWorld(bool camera_first = true) {
@@ -64,6 +66,8 @@ struct PlannerWorld {
         request.view.path = path;
         request.view.hdr = hdr;
         request.view.shadows = shadows;
+        request.view.lighting = lighting;
+        request.environment.reflection_intensity = reflection_intensity;
         request.batching = batching;
         request.depth_views = std::move(depth_views);
         return plan_frame(registry, materials, meshes, request);

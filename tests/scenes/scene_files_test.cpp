@@ -138,7 +138,8 @@ TEST_P(BuiltinScene, MakesAWorldBothPathsCanPlan) {
     EXPECT_EQ(world->name, GetParam());
     ASSERT_FALSE(world->camera.is_null());
     ASSERT_TRUE(world->registry.has<scene::Camera>(world->camera));
-    EXPECT_GT(world->registry.count<scene::MeshRef>(), 0u);
+    const bool empty = GetParam() == "empty"; // the sky alone
+    EXPECT_EQ(world->registry.count<scene::MeshRef>() == 0, empty);
     scene::update_world_transforms(world->registry);
     for (const render::RenderingPath path : {render::RenderingPath::Forward, render::RenderingPath::Deferred}) {
         render::PlanRequest request;
@@ -146,7 +147,14 @@ TEST_P(BuiltinScene, MakesAWorldBothPathsCanPlan) {
         request.view.path = path;
         request.environment = world->environment;
         const render::FramePlan plan = render::plan_frame(world->registry, world->materials, world->meshes, request);
-        EXPECT_GT(plan.stats.visible_objects, 0u) << render::path_name(path);
+        EXPECT_EQ(plan.stats.visible_objects == 0, empty) << render::path_name(path);
+        if (empty) {
+            // Only the sky (and in HDR the resolve): nothing else can change a pixel.
+            ASSERT_NE(plan.find_pass(render::PassId::Skybox), nullptr);
+            EXPECT_EQ(plan.find_pass(render::PassId::Reflections), nullptr);
+            EXPECT_EQ(plan.find_pass(render::PassId::Lights), nullptr);
+            EXPECT_EQ(plan.find_pass(render::PassId::Final), nullptr);
+        }
     }
 }
 
@@ -161,7 +169,8 @@ TEST(BuiltinScenes, NamesAreTheSeedsAndStoredOnesAllButPeer) {
     const std::vector<std::string> seeds = {"demo",  "shadows",     "spotlights", "reflections",
                                             "mixed", "transparent", "manylights", "peer"};
     std::vector<std::string> expected = seeds;
-    for (const char* variant : {"reflections-inside-sharp", "reflections-middle-short", "reflections-one-probe"}) {
+    for (const char* variant :
+         {"reflections-inside-sharp", "reflections-middle-short", "reflections-one-probe", "empty"}) {
         expected.push_back(variant);
     }
     EXPECT_EQ(builtin_scene_names(), expected);
