@@ -43,6 +43,12 @@ DemoSettings settings_from(const DemoOptions& options) {
     const auto shadows = engine::render::shadow_switch_from_name(options.shadows);
     if (!shadows) throw engine::Error("demo options", "--shadows '" + options.shadows + "' is not scene, on or off");
     s.shadows = *shadows;
+    if (options.lighting != "tier") {
+        s.lighting = engine::render::lighting_mode_from_name(options.lighting);
+        if (!s.lighting) {
+            throw engine::Error("demo options", "--lighting '" + options.lighting + "' is not volumes, tiled or tier");
+        }
+    }
     const std::optional<DebugView> view = engine::render::parse_debug_view(options.view);
     if (!view)
         throw engine::Error(
@@ -275,6 +281,7 @@ engine::render::ViewOverrides make_overrides(const DemoSettings& settings) {
     if (settings.path == PathChoice::Deferred) overrides.path = RenderingPath::Deferred;
     overrides.hdr = settings.hdr;
     overrides.shadows = settings.shadows;
+    overrides.lighting = settings.lighting;
     return overrides;
 }
 

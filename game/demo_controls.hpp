@@ -28,6 +28,7 @@ struct DemoSettings {
     engine::render::DebugView view = engine::render::DebugView::Shaded;
     bool fxaa = false;
     engine::render::ShadowSwitch shadows = engine::render::ShadowSwitch::Scene;
+    std::optional<engine::render::LightingMode> lighting; // nullopt: the tier's
     int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
     int shown_probe = -1; // a reflection probe whose cube map is shown instead of the image; -1 = none
     int shown_probe_mip = 0;

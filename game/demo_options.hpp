@@ -27,6 +27,7 @@ struct DemoOptions {
     std::string view = "shaded";   // --view: shaded or a G-buffer debug view (deferred frames)
     bool fxaa = false;             // --fxaa: FXAA post pass in the deferred path
     std::string shadows = "scene"; // --shadows: scene (as the file says), on (every light soft), off
+    std::string lighting = "tier"; // --lighting: the deferred lights as Unity's volumes, tiled, or the tier's
     int until_event = -1;          // --until-event N: render the frame up to its event N; -1 = all of it
     int show_probe = -1;           // --show-probe N: reflection probe N's cube map as a cross instead of the image
     int probe_mip = 0;             // --probe-mip M: which mip of it

@@ -50,6 +50,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["path"] = std::string(engine::render::path_name(plan.path));
     if (!plan.path_fallback_reason.empty()) report["pathFallbackReason"] = plan.path_fallback_reason;
     report["tier"] = context.tier;
+    report["lighting"] = std::string(engine::render::lighting_mode_name(plan.lighting));
     report["hdr"] = plan.hdr;
     report["width"] = context.width;
     report["height"] = context.height;

@@ -94,6 +94,10 @@ int main(int argc, char** argv) {
     app.add_option("--shadows", options.shadows, "Every light's shadows: as the scene says, soft, or none")
         ->check(CLI::IsMember({"scene", "on", "off"}))
         ->capture_default_str();
+    app.add_option("--lighting", options.lighting,
+                   "Deferred lights: Unity's light volumes, tiled (one compute pass), or the tier's setting")
+        ->check(CLI::IsMember({"volumes", "tiled", "tier"}))
+        ->capture_default_str();
     std::string fxaa = "off";
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
         ->check(CLI::IsMember({"on", "off"}))

@@ -101,7 +101,10 @@ layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData ligh
 // Set 1 is the pass's own: the material textures (forward_surface.glsl) or the deferred inputs
 // (gbuffer_inputs.glsl).
 
-// Per draw: which light an additive pass adds (DrawCommand::light).
+// Per draw: which light an additive pass adds (DrawCommand::light). A compute shader with push
+// constants of its own defines FRAME_OWN_PUSH_CONSTANTS first.
+#ifndef FRAME_OWN_PUSH_CONSTANTS
 layout(push_constant) uniform DrawBlock { uint light_index; } draw;
+#endif
 
 #endif

@@ -6,6 +6,8 @@
 
 namespace engine::render {
 
+std::string_view lighting_mode_name(LightingMode mode) { return mode == LightingMode::Tiled ? "tiled" : "volumes"; }
+
 std::string_view pass_name(PassId pass) {
     switch (pass) {
         case PassId::Shadows:

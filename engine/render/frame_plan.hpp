@@ -46,6 +46,13 @@ std::string_view pass_name(PassId pass);
 enum class RenderingPath : std::uint8_t { Forward, Deferred };
 std::string_view path_name(RenderingPath path);
 
+// How the deferred path shades its point, spot and directional lights: Unity's light volumes (a
+// mesh per light, stencil-marked), or beyond Unity, tiled: one compute pass (PassId::LightTiles)
+// bins the lights into screen tiles by the tile's depth bounds and shades each pixel once with
+// its tile's lights. Shadowed lights stay volumes in both (each samples maps of its own).
+enum class LightingMode : std::uint8_t { Volumes, Tiled };
+std::string_view lighting_mode_name(LightingMode mode); // "volumes", "tiled"
+
 // Why a draw could not be merged with the one before it (frame-debugger style).
 enum class BreakReason : std::uint8_t {
     FirstInPass,               // nothing before it to merge with
@@ -320,7 +327,8 @@ struct ShownMap {
 struct FramePlan {
     RenderingPath path = RenderingPath::Forward;
     bool hdr = false;
-    std::string path_fallback_reason; // empty unless the requested path could not be used
+    std::string path_fallback_reason;              // empty unless the requested path could not be used
+    LightingMode lighting = LightingMode::Volumes; // the deferred path's (ViewSettings::lighting)
     int tier = 3;
     int msaa_samples = 1;
     // The view's settings the backend honours: the deferred debug view and FXAA (the deferred

@@ -386,6 +386,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.path = request.view.path;
     out.hdr = request.view.hdr;
     out.path_fallback_reason = request.view.fallback_reason;
+    out.lighting = request.view.lighting;
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
     out.debug_view = request.view.debug_view;
@@ -872,28 +873,31 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
 }
 
 void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out) {
-    std::span<const std::uint32_t> volume_lights = visible_lights_;
+    build_light_volumes(scene_.lights, visible_lights_, view, volumes_, shadows_.light_shadow);
     if (lighting == LightingMode::Tiled) {
-        // Every unshadowed visible light, directional ones included, in one dispatch: its
-        // instances name the lights (as a light volume's do); shadowed lights stay volumes.
+        // Every unshadowed visible light, directional ones included, in one dispatch, in the
+        // volumes' batch order (so an LDR pixel multiplies its lights in the volumes' order): its
+        // instances name the lights as a light volume's do. Shadowed lights stay volumes.
         DrawCommand tiles{kFullscreenTriangle};
         tiles.first_instance = static_cast<std::uint32_t>(out.instances.size());
         tiles.instance_count = 0;
         volume_lights_.clear();
-        for (const std::uint32_t light : visible_lights_) {
-            if (light < shadows_.light_shadow.size() && shadows_.light_shadow[light] != kNoShadow) {
-                volume_lights_.push_back(light);
-            } else {
-                add_volume_instance(out, glm::mat4(1.0f), light_slot_[light]);
-                ++tiles.instance_count;
+        for (const LightVolumeBatch& batch : volumes_.batches) {
+            for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
+                const std::uint32_t light = volumes_.volumes[v].light;
+                if (batch.shadowed) {
+                    volume_lights_.push_back(light);
+                } else {
+                    add_volume_instance(out, glm::mat4(1.0f), light_slot_[light]);
+                    ++tiles.instance_count;
+                }
             }
         }
         tiles.batched_objects = tiles.instance_count;
         if (tiles.instance_count > 0) add_pass(out, PassId::LightTiles).draws.push_back(tiles);
         out.stats.tiled_lights = tiles.instance_count;
-        volume_lights = volume_lights_;
+        build_light_volumes(scene_.lights, volume_lights_, view, volumes_, shadows_.light_shadow);
     }
-    build_light_volumes(scene_.lights, volume_lights, view, volumes_, shadows_.light_shadow);
     out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
     bool first = true;
     for (const LightVolumeBatch& batch : volumes_.batches) {

@@ -79,8 +79,6 @@ TierSettings default_tier_settings(int tier) {
     return s;
 }
 
-std::string_view lighting_mode_name(LightingMode mode) { return mode == LightingMode::Tiled ? "tiled" : "volumes"; }
-
 std::optional<LightingMode> lighting_mode_from_name(std::string_view name) {
     if (name == "volumes") return LightingMode::Volumes;
     if (name == "tiled") return LightingMode::Tiled;

@@ -43,12 +43,6 @@ struct ShadowSettings {
     bool depth_clamp = true;
 };
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };
-// How the deferred path shades its point, spot and directional lights: Unity's light volumes (a
-// mesh per light, stencil-marked), or beyond Unity, tiled: one compute pass bins the lights into
-// screen tiles by the tile's depth bounds and shades each pixel once with its tile's lights.
-// Shadowed lights stay volumes in both (each samples maps of its own).
-enum class LightingMode : std::uint8_t { Volumes, Tiled };
-std::string_view lighting_mode_name(LightingMode mode);
 std::optional<LightingMode> lighting_mode_from_name(std::string_view name); // "volumes", "tiled"
 
 struct TierSettings {

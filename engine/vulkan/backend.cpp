@@ -197,6 +197,11 @@ void Backend::Impl::check_deferred_support() {
     } else if (!context->format_supports(context->depth_stencil_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
         deferred_unsupported = "the depth/stencil format cannot be sampled";
     }
+    // Tiled lighting loads and stores RT3 (and the overdraw count) in a compute shader.
+    tiled_lighting = true;
+    for (const VkFormat format : {kLdrLightFormat, kHdrColorFormat, kOverdrawFormat}) {
+        tiled_lighting = tiled_lighting && context->format_supports(format, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
+    }
 }
 
 void Backend::Impl::create_layouts() {
@@ -207,15 +212,16 @@ void Backend::Impl::create_layouts() {
     // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
     // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows, 9 = the
     // environment maps (one cube array: the sky's, the probes'), 10 = the probes (the deferred
-    // probe boxes' vertex shader reads its box's).
+    // probe boxes' vertex shader reads its box's). The tiled lighting's compute shader reads 0..5.
+    constexpr VkShaderStageFlags kSceneStages =
+        VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
     const std::array<VkDescriptorSetLayoutBinding, 11> scene_bindings = {{
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT,
-         nullptr},
+        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kSceneStages, nullptr},
+        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
+        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
+        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
+        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
+        {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, kSceneStages, nullptr},
         {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
         {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
@@ -245,6 +251,23 @@ void Backend::Impl::create_layouts() {
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, scene_layout.replace(device)));
     sets[1] = deferred_set_layout;
     VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, deferred_layout.replace(device)));
+
+    // Tiled lighting: set 0 the scene's, set 1 the G-buffer sampled and the light buffer to store into.
+    std::array<VkDescriptorSetLayoutBinding, kTiledSampledInputs + 1> tiled_bindings{};
+    for (std::uint32_t b = 0; b < kTiledSampledInputs; ++b) {
+        tiled_bindings[b] = {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    }
+    tiled_bindings[kTiledSampledInputs] = {kTiledTargetBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
+                                           VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo tiled_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    tiled_info.bindingCount = static_cast<std::uint32_t>(tiled_bindings.size());
+    tiled_info.pBindings = tiled_bindings.data();
+    VK_CHECK(vkCreateDescriptorSetLayout(device, &tiled_info, nullptr, tiled_set_layout.replace(device)));
+    const VkPushConstantRange tiled_constants{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(TiledPushConstants)};
+    sets[1] = tiled_set_layout;
+    layout_info.pPushConstantRanges = &tiled_constants;
+    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, tiled_layout.replace(device)));
+
     layout_info.pushConstantRangeCount = 0;
     layout_info.pPushConstantRanges = nullptr;
     layout_info.setLayoutCount = 1;
@@ -254,12 +277,13 @@ void Backend::Impl::create_layouts() {
     // Per frame slot (the frames' and the captures'): the scene set, the post-layout sets and three
     // deferred input sets.
     constexpr std::uint32_t slots = kFramesInFlight + 1;
-    const std::array<VkDescriptorPoolSize, 4> sizes = {{
+    const std::array<VkDescriptorPoolSize, 5> sizes = {{
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
         {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7 * slots},
         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         (4 + 3 * kDeferredInputCount + render::kShadowMapKinds + 2) * slots},
+         (4 + 3 * kDeferredInputCount + render::kShadowMapKinds + 2 + kTiledSampledInputs) * slots},
+        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slots},
     }};
     VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     pool_info.maxSets = kSetsPerFrame * slots;
@@ -599,6 +623,7 @@ render::DeviceCaps Backend::device_caps() const {
     }
     caps.max_color_attachments = props.limits.maxColorAttachments;
     caps.depth_clamp = impl_->context->depth_clamp;
+    caps.tiled_lighting = impl_->tiled_lighting && impl_->deferred_unsupported.empty();
     const VkSampleCountFlags samples =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
     caps.max_msaa_samples = 1;

@@ -125,6 +125,9 @@ struct FrameSlot {
     VkDescriptorSet light_inputs = VK_NULL_HANDLE; // depth + RT0..RT2, for the light passes
     VkDescriptorSet final_inputs = VK_NULL_HANDLE; // RT3, for the LDR final pass
     VkDescriptorSet debug_inputs = VK_NULL_HANDLE; // everything, for the debug views
+    // Set 1 of the tiled lighting's compute layout: depth + RT0..RT2 sampled, the light buffer
+    // (or the light-overdraw count) as a storage image. Written only in frames that run it.
+    VkDescriptorSet tiled_inputs = VK_NULL_HANDLE;
     RetireQueue retired;
 };
 
@@ -139,6 +142,7 @@ struct FrameTargets {
     ResourceId normal = kNoResource;       // RT2
     ResourceId light_buffer = kNoResource; // RT3: hdr_color in HDR, kLdrLightFormat in LDR
     ResourceId overdraw = kNoResource;     // the light-overdraw debug view's count
+    ResourceId tiled_target = kNoResource; // the tiled lighting's storage image: light_buffer or overdraw
     ResourceId ldr_color = kNoResource;    // with FXAA in LDR: the image before anti-aliasing
     ResourceId reflections = kNoResource;  // the deferred reflections (kHdrColorFormat) before they join RT3
     ResourceId msaa_color = kNoResource;   // forward MSAA: multisampled colour and depth, resolved
@@ -183,9 +187,18 @@ static_assert(sizeof(EnvironmentPushConstants) == 64);
 class DrawRecorder;
 class UiOverlay;
 
-// Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA) and the
-// three deferred input sets.
-inline constexpr std::uint32_t kSetsPerFrame = 7;
+// Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA), the
+// three deferred input sets, the shown map's and the tiled lighting's.
+inline constexpr std::uint32_t kSetsPerFrame = 8;
+// The tiled lighting's set 1 (tiled_lighting.glsl): bindings 0..3 as gbuffer_inputs.glsl's, then
+// the storage image at kTiledTargetBinding.
+inline constexpr std::uint32_t kTiledSampledInputs = 4;
+inline constexpr std::uint32_t kTiledTargetBinding = 7;
+// What the tiled lighting dispatch pushes (tiled_lighting.glsl's TileBlock).
+struct TiledPushConstants {
+    std::uint32_t first_instance; // the dispatch's lights: objects[instances[first_instance + i]].material
+    std::uint32_t light_count;
+};
 // How often render() looks at the watched shader files: often enough to feel immediate.
 inline constexpr std::chrono::milliseconds kShaderPollInterval{250};
 
@@ -203,6 +216,7 @@ struct Backend::Impl {
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
+    bool tiled_lighting = false;      // it can store into every light buffer format from compute (tiled lighting)
 
     OwnedDescriptorSetLayout scene_set_layout;
     OwnedDescriptorSetLayout post_set_layout;
@@ -210,6 +224,8 @@ struct Backend::Impl {
     OwnedPipelineLayout scene_layout;    // set 0 scene, set 1 material textures
     OwnedPipelineLayout deferred_layout; // set 0 scene, set 1 deferred inputs
     OwnedPipelineLayout post_layout;
+    OwnedDescriptorSetLayout tiled_set_layout;
+    OwnedPipelineLayout tiled_layout; // set 0 scene, set 1 tiled inputs, TiledPushConstants
     OwnedDescriptorPool descriptor_pool;
     // The distance between two views' constants in FrameSlot::views: sizeof(ViewConstants) rounded
     // up to the device's minUniformBufferOffsetAlignment.
@@ -341,6 +357,7 @@ struct Backend::Impl {
 
     // deferred_pipelines.cpp
     VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
+    VkPipeline tiled_pipeline(bool hdr, bool overdraw); // the tiled lighting's compute pipeline for RT3's format
     void write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph);
 
     // probe_maps.cpp

@@ -55,6 +55,9 @@ std::string missing_requirement(VkPhysicalDevice device) {
     vkGetPhysicalDeviceFeatures2(device, &features);
     if (!features13.dynamicRendering) return "dynamicRendering";
     if (!features13.synchronization2) return "synchronization2";
+    // Compute shaders built for SPIR-V 1.6 state their workgroup size as LocalSizeId (the tiled
+    // lighting); Vulkan 1.3 devices all support it.
+    if (!features13.maintenance4) return "maintenance4";
     // The environment maps are one cube map array, a probe's map a cube of it (environment.glsl).
     if (!features.features.imageCubeArray) return "imageCubeArray";
     return {};
@@ -195,6 +198,7 @@ Context::Context(const ContextOptions& options)
     VkPhysicalDeviceVulkan13Features features13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     features13.dynamicRendering = VK_TRUE;
     features13.synchronization2 = VK_TRUE;
+    features13.maintenance4 = VK_TRUE;
     VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features13};
     // Optional: depth clamp keeps light volumes whose back faces pass the far plane from being clipped.
     VkPhysicalDeviceFeatures supported{};

@@ -1,6 +1,7 @@
 // The deferred path's pipelines (G-buffer, light volumes, the sky's reflection, final decode, debug
 // views), made on first use, and the descriptor sets through which its passes read the G-buffer.
 #include <array>
+#include <string_view>
 
 #include "engine/vulkan/passes.hpp"
 
@@ -159,6 +160,20 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     return pipeline.handle();
 }
 
+VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
+    PipelineDesc desc;
+    desc.compute_shader = overdraw ? "tiled_lighting_overdraw.comp"
+                          : hdr    ? "tiled_lighting_hdr.comp"
+                                   : "tiled_lighting_ldr.comp";
+    desc.layout = tiled_layout;
+    // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
+    // device does, and the tiled shader rounds the same way: lavapipe (llvmpipe) rounds up, the
+    // others, as the spec recommends, to nearest.
+    const bool rounds_up = std::string_view(context->properties.deviceName).find("llvmpipe") != std::string_view::npos;
+    desc.fragment_constants = {rounds_up ? 1u : 0u};
+    return pipelines.get(*context, shaders, desc).handle();
+}
+
 void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph) {
     // One set per reader, each naming the layouts its images are in while it runs (the graph's:
     // sampled_layout()); bindings a reader does not use, and images this frame does not have, get
@@ -208,6 +223,27 @@ void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGra
     write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
     write.pImageInfo = &ldr;
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+
+    // The tiled lighting's set, in the frames that run it: the G-buffer sampled (in the compute
+    // pass's layouts, the same as the light passes'), RT3 or the overdraw count to store into.
+    if (t.tiled_target == kNoResource) return;
+    const std::array<VkDescriptorImageInfo, kTiledSampledInputs> tiled = {sampled(t.depth), sampled(t.albedo),
+                                                                          sampled(t.specular), sampled(t.normal)};
+    const VkDescriptorImageInfo target{VK_NULL_HANDLE, frame_graph.image(t.tiled_target).view(),
+                                       VK_IMAGE_LAYOUT_GENERAL};
+    std::array<VkWriteDescriptorSet, kTiledSampledInputs + 1> tiled_writes{};
+    for (std::uint32_t b = 0; b < tiled_writes.size(); ++b) {
+        VkWriteDescriptorSet& w = tiled_writes[b];
+        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+        w.dstSet = frame.tiled_inputs;
+        w.dstBinding = b < kTiledSampledInputs ? b : kTiledTargetBinding;
+        w.descriptorCount = 1;
+        w.descriptorType =
+            b < kTiledSampledInputs ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+        w.pImageInfo = b < kTiledSampledInputs ? &tiled[b] : &target;
+    }
+    vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(tiled_writes.size()), tiled_writes.data(), 0,
+                           nullptr);
 }
 
 } // namespace engine::vulkan

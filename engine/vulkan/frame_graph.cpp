@@ -290,6 +290,7 @@ void check_deferred_plan(const render::FramePlan& plan) {
             case render::PassId::Depth:
             case render::PassId::ScreenShadows:
             case render::PassId::Reflections:
+            case render::PassId::LightTiles:
             case render::PassId::LightStencil:
             case render::PassId::Lights:
             case render::PassId::Final:
@@ -366,17 +367,39 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
                        [&in](PassContext&) { record_reflections(*in); });
     }
 
-    // The lights read the surfaces and the depth (world positions) and test against the depth,
-    // read-only, while the stencil takes the volumes' marks. The light-overdraw view counts into a
-    // target of its own instead of RT3.
+    // The light-overdraw view counts into a target of its own instead of RT3.
     if (overdraw) t.overdraw = graph.create({"light overdraw", kOverdrawFormat});
+
+    // Tiled lighting: one compute dispatch bins the unshadowed lights into screen tiles and
+    // shades each pixel with its tile's, loading and storing RT3 (the overdraw view: it writes
+    // every pixel's count). The shadowed lights' volumes follow in the lighting pass.
+    const render::PassPlan* tiles = plan.find_pass(render::PassId::LightTiles);
+    const bool tiled = tiles && !tiles->draws.empty() && plan.debug_view != DebugView::Emission;
+    if (tiled) {
+        if (!backend.tiled_lighting) {
+            throw Error(
+                "backend: the plan has tiled lighting, which this device cannot run (no storage image "
+                "support for the light buffer formats)");
+        }
+        t.tiled_target = overdraw ? t.overdraw : t.light_buffer;
+        graph.add_pass(
+            {.name = "light tiles",
+             .accesses = {compute_sampled(t.depth), compute_sampled(t.albedo), compute_sampled(t.specular),
+                          compute_sampled(t.normal),
+                          overdraw ? storage_write(t.tiled_target) : storage(t.tiled_target)},
+             .renders = false},
+            [&in, &backend](PassContext& pass) { record_light_tiles(*in, pass.cmd, backend.output_extent); });
+    }
+
+    // The lights read the surfaces and the depth (world positions) and test against the depth,
+    // read-only, while the stencil takes the volumes' marks.
     std::vector<Access> lighting = {sampled(t.albedo),
                                     sampled(t.specular),
                                     sampled(t.normal),
                                     sampled(t.depth),
                                     depth_stencil(t.depth, Use::DepthReadStencilWrite, load,
                                                   VK_ATTACHMENT_STORE_OP_NONE, load, VK_ATTACHMENT_STORE_OP_DONT_CARE),
-                                    overdraw ? color(t.overdraw, clear) : color(t.light_buffer, load)};
+                                    overdraw ? color(t.overdraw, tiled ? load : clear) : color(t.light_buffer, load)};
     add_shadow_reads(t, lighting);
     if (reflections) lighting.push_back(sampled(t.reflections));
     graph.add_pass({"lighting", std::move(lighting)}, [&in, reflections](PassContext& pass) {

@@ -2,6 +2,7 @@
 // view, a count per pixel): directional lights full screen where geometry was drawn; point and
 // spot volumes either marked first in the stencil (z-fail counting) and shaded where marked, or
 // (crossing the near plane) shaded through their back faces.
+#include <array>
 #include <string>
 
 #include "engine/vulkan/passes.hpp"
@@ -23,6 +24,30 @@ void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& 
 }
 
 } // namespace
+
+void record_light_tiles(PassInputs& in, VkCommandBuffer cmd, VkExtent2D extent) {
+    const render::FramePlan& plan = in.plan;
+    const render::PassPlan* pass = plan.find_pass(render::PassId::LightTiles);
+    if (!pass) return;
+    const bool overdraw = plan.debug_view == DebugView::LightOverdraw;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, in.backend.tiled_pipeline(plan.hdr, overdraw));
+    const std::array<VkDescriptorSet, 2> sets = {in.frame.scene_set, in.frame.tiled_inputs};
+    const std::uint32_t camera_view = 0; // the camera's constants sit first in the views buffer
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, in.backend.tiled_layout, 0,
+                            static_cast<std::uint32_t>(sets.size()), sets.data(), 1, &camera_view);
+    const std::uint32_t tile = render::kLightTileSize;
+    for (const render::DrawCommand& draw : pass->draws) {
+        if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) {
+            throw Error("backend: the tiled lighting names instances " + std::to_string(draw.first_instance) + ".." +
+                        std::to_string(draw.first_instance + draw.instance_count) + " of " +
+                        std::to_string(plan.instances.size()));
+        }
+        check_volume_lights(plan, *pass, draw);
+        const TiledPushConstants constants{draw.first_instance, draw.instance_count};
+        vkCmdPushConstants(cmd, in.backend.tiled_layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
+        vkCmdDispatch(cmd, (extent.width + tile - 1) / tile, (extent.height + tile - 1) / tile, 1);
+    }
+}
 
 void record_light_volumes(PassInputs& in, VkExtent2D extent) {
     const render::FramePlan& plan = in.plan;

@@ -37,6 +37,9 @@ void record_reflections_to_light(PassInputs& in);
 // light_passes.cpp: the plan's light stencil and light passes, in order, into RT3 (or the overdraw
 // count). `extent` is the rendering area (the stencil clears between batches cover it).
 void record_light_volumes(PassInputs& in, VkExtent2D extent);
+// The tiled lighting's one dispatch (PassId::LightTiles): a workgroup per kLightTileSize tile of
+// `extent`, into RT3 (or the overdraw count), through FrameSlot::tiled_inputs.
+void record_light_tiles(PassInputs& in, VkCommandBuffer cmd, VkExtent2D extent);
 
 // forward_passes.cpp: one scene pass drawn with the forward pipelines (forward base/add/opaque,
 // transparent, sky) into the scene colour; `samples` is the attachments' sample count.

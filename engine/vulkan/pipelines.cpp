@@ -44,11 +44,53 @@ VkShaderModule create_shader_module(VkDevice device, const std::vector<std::uint
     return module;
 }
 
+std::vector<VkSpecializationMapEntry> constant_entries(const std::vector<std::uint32_t>& constants) {
+    std::vector<VkSpecializationMapEntry> entries;
+    for (std::uint32_t i = 0; i < constants.size(); ++i) {
+        entries.push_back({i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+    }
+    return entries;
+}
+
+VkSpecializationInfo specialization_of(const std::vector<std::uint32_t>& constants,
+                                       const std::vector<VkSpecializationMapEntry>& entries) {
+    VkSpecializationInfo specialization{};
+    specialization.mapEntryCount = static_cast<std::uint32_t>(entries.size());
+    specialization.pMapEntries = entries.data();
+    specialization.dataSize = constants.size() * sizeof(std::uint32_t);
+    specialization.pData = constants.data();
+    return specialization;
+}
+
+VkPipeline create_compute_pipeline(VkDevice device, ShaderStore& shaders, const PipelineDesc& desc) {
+    const VkShaderModule module = create_shader_module(device, shaders.code(desc.compute_shader));
+    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.fragment_constants);
+    const VkSpecializationInfo specialization = specialization_of(desc.fragment_constants, entries);
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    if (!entries.empty()) info.stage.pSpecializationInfo = &specialization;
+    info.layout = desc.layout;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult result = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(device, module, nullptr);
+    VK_CHECK(result);
+    return pipeline;
+}
+
 } // namespace
 
 Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& desc)
     : device_(context.device), desc_(desc) {
     VkDevice device = device_;
+    if (!desc.compute_shader.empty()) {
+        pipeline_ = create_compute_pipeline(device, shaders, desc);
+        context.name(VK_OBJECT_TYPE_PIPELINE, pipeline_, desc.compute_shader.c_str());
+        tally_ = LiveTally(context.live.pipelines);
+        return;
+    }
     // Both stages' code first: a missing file throws before any Vulkan object exists.
     const std::vector<std::uint32_t>& vertex_code = shaders.code(desc.vertex_shader);
     const std::vector<std::uint32_t>* fragment_code =
@@ -71,18 +113,9 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fragment;
     stages[1].pName = "main";
-    std::vector<VkSpecializationMapEntry> constant_entries;
-    for (std::uint32_t i = 0; i < desc.fragment_constants.size(); ++i) {
-        constant_entries.push_back({i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
-    }
-    VkSpecializationInfo specialization{};
-    if (!constant_entries.empty()) {
-        specialization.mapEntryCount = static_cast<std::uint32_t>(constant_entries.size());
-        specialization.pMapEntries = constant_entries.data();
-        specialization.dataSize = desc.fragment_constants.size() * sizeof(std::uint32_t);
-        specialization.pData = desc.fragment_constants.data();
-        stages[1].pSpecializationInfo = &specialization;
-    }
+    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.fragment_constants);
+    const VkSpecializationInfo specialization = specialization_of(desc.fragment_constants, entries);
+    if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
     // The one mesh vertex layout (geometry::Vertex): position, normal, uv, tangent.
     const VkVertexInputBindingDescription binding{0, sizeof(geometry::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -213,11 +246,12 @@ void mix_stencil(std::size_t& seed, const VkStencilOpState& s) {
 } // namespace
 
 bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b) {
-    return a.vertex_shader == b.vertex_shader && a.fragment_shader == b.fragment_shader && a.layout == b.layout &&
-           a.color_formats == b.color_formats && a.depth_format == b.depth_format &&
-           a.stencil_format == b.stencil_format && a.mesh_vertices == b.mesh_vertices && a.cull == b.cull &&
-           a.depth_test == b.depth_test && a.depth_write == b.depth_write && a.depth_compare == b.depth_compare &&
-           a.samples == b.samples && a.blend == b.blend && a.src_color == b.src_color && a.dst_color == b.dst_color &&
+    return a.compute_shader == b.compute_shader && a.vertex_shader == b.vertex_shader &&
+           a.fragment_shader == b.fragment_shader && a.layout == b.layout && a.color_formats == b.color_formats &&
+           a.depth_format == b.depth_format && a.stencil_format == b.stencil_format &&
+           a.mesh_vertices == b.mesh_vertices && a.cull == b.cull && a.depth_test == b.depth_test &&
+           a.depth_write == b.depth_write && a.depth_compare == b.depth_compare && a.samples == b.samples &&
+           a.blend == b.blend && a.src_color == b.src_color && a.dst_color == b.dst_color &&
            a.color_write_mask == b.color_write_mask && a.depth_clamp == b.depth_clamp &&
            a.stencil_test == b.stencil_test && same_stencil(a.stencil_front, b.stencil_front) &&
            same_stencil(a.stencil_back, b.stencil_back) && a.fragment_constants == b.fragment_constants;
@@ -225,6 +259,7 @@ bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b) {
 
 std::size_t hash_pipeline(const PipelineDesc& d) {
     std::size_t seed = std::hash<std::string>{}(d.vertex_shader);
+    mix(seed, std::hash<std::string>{}(d.compute_shader));
     mix(seed, std::hash<std::string>{}(d.fragment_shader));
     mix(seed, std::hash<VkPipelineLayout>{}(d.layout));
     for (const VkFormat format : d.color_formats) mix(seed, std::size_t(format));

@@ -1,5 +1,5 @@
 #pragma once
-// SPIR-V loading and graphics pipelines for dynamic rendering.
+// SPIR-V loading and the pipelines: graphics pipelines for dynamic rendering, and compute ones.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -32,6 +32,9 @@ private:
 };
 
 struct PipelineDesc {
+    // Non-empty: a compute pipeline of this shader (e.g. "tiled_lighting_ldr.comp"), its
+    // specialization constants `fragment_constants`; every graphics field below is ignored.
+    std::string compute_shader;
     std::string vertex_shader;   // file name without .spv, e.g. "forward.vert"
     std::string fragment_shader; // empty: no fragment stage (depth and stencil only)
     VkPipelineLayout layout = VK_NULL_HANDLE;
@@ -53,7 +56,7 @@ struct PipelineDesc {
     bool stencil_test = false;
     VkStencilOpState stencil_front{}; // reference and masks included
     VkStencilOpState stencil_back{};
-    // Fragment shader specialization constants: value i is constant_id i (32-bit each).
+    // Fragment (or compute) shader specialization constants: value i is constant_id i (32-bit each).
     std::vector<std::uint32_t> fragment_constants;
 };
 
@@ -73,7 +76,8 @@ public:
     VkPipeline handle() const { return pipeline_; }
     const PipelineDesc& desc() const { return desc_; }
     bool uses_shader(const std::string& name) const {
-        return pipeline_ && (desc_.vertex_shader == name || desc_.fragment_shader == name);
+        return pipeline_ &&
+               (desc_.vertex_shader == name || desc_.fragment_shader == name || desc_.compute_shader == name);
     }
     void reset();
 

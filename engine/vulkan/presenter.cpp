@@ -47,7 +47,7 @@ void Backend::Impl::create_frame_slot(FrameSlot& frame) {
 
     const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {
         scene_set_layout,    post_set_layout,     post_set_layout, deferred_set_layout,
-        deferred_set_layout, deferred_set_layout, post_set_layout};
+        deferred_set_layout, deferred_set_layout, post_set_layout, tiled_set_layout};
     std::array<VkDescriptorSet, kSetsPerFrame> sets{};
     VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     set_alloc.descriptorPool = descriptor_pool;
@@ -61,6 +61,7 @@ void Backend::Impl::create_frame_slot(FrameSlot& frame) {
     frame.final_inputs = sets[4];
     frame.debug_inputs = sets[5];
     frame.shown_map_set = sets[6];
+    frame.tiled_inputs = sets[7];
     frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 }
 

@@ -91,6 +91,9 @@ Access simple(ResourceId resource, Use use) {
 } // namespace
 
 Access sampled(ResourceId resource) { return simple(resource, Use::Sampled); }
+Access compute_sampled(ResourceId resource) { return simple(resource, Use::ComputeSampled); }
+Access storage(ResourceId resource) { return simple(resource, Use::Storage); }
+Access storage_write(ResourceId resource) { return simple(resource, Use::StorageWrite); }
 Access transfer_src(ResourceId resource) { return simple(resource, Use::TransferSrc); }
 Access transfer_dst(ResourceId resource) { return simple(resource, Use::TransferDst); }
 
@@ -116,6 +119,15 @@ UseState use_state(const Access& access, VkFormat format) {
         case Use::Sampled:
             return {sampled_layout(format), VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false, true};
+        case Use::ComputeSampled:
+            return {sampled_layout(format), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
+                    false, true};
+        case Use::Storage:
+            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, true, true};
+        case Use::StorageWrite:
+            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, true, false};
         case Use::TransferSrc:
             return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                     VK_ACCESS_2_TRANSFER_READ_BIT, false, true};
@@ -519,6 +531,10 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
         } else {
             resource.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                              VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+            // Compute shaders store into the formats that allow it (the tiled lighting's light buffer).
+            if (context.format_supports(format, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT)) {
+                resource.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
+            }
         }
         ImageDesc desc = image_desc(resource);
         if (is_depth(format) && (desc.usage & VK_IMAGE_USAGE_SAMPLED_BIT))

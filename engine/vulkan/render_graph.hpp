@@ -54,6 +54,9 @@ enum class Use : std::uint8_t {
     DepthReadStencilWrite, // depth attachment read-only (and may be sampled), stencil writable
     DepthRead,             // depth/stencil attachment, read-only
     Sampled,               // read by fragment shaders
+    ComputeSampled,        // read by compute shaders
+    Storage,               // loaded from and stored to by compute shaders (a storage image, GENERAL layout)
+    StorageWrite,          // stored to by compute shaders, every texel: what was there is not read
     TransferSrc,           // copied or blitted from
     TransferDst,           // copied or blitted into
 };
@@ -78,6 +81,9 @@ Access color(ResourceId resource, VkAttachmentLoadOp load, VkClearColorValue cle
 Access depth_stencil(ResourceId resource, Use use, VkAttachmentLoadOp load, VkAttachmentStoreOp store,
                      VkAttachmentLoadOp stencil_load, VkAttachmentStoreOp stencil_store);
 Access sampled(ResourceId resource);
+Access compute_sampled(ResourceId resource);
+Access storage(ResourceId resource);       // read and written: its contents must be there
+Access storage_write(ResourceId resource); // written whole
 Access transfer_src(ResourceId resource);
 Access transfer_dst(ResourceId resource);
 

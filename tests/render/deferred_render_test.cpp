@@ -302,13 +302,15 @@ struct VolumeWorld {
         light.type = engine::scene::LightType::Directional;
         registry.emplace<engine::scene::Light>(e, light);
     }
-    FramePlan plan(RenderingPath path, bool hdr, float aspect) {
+    FramePlan plan(RenderingPath path, bool hdr, float aspect,
+                   engine::render::LightingMode lighting = engine::render::LightingMode::Volumes) {
         engine::scene::update_world_transforms(registry);
         engine::render::PlanRequest request;
         request.camera = camera;
         request.aspect = aspect;
         request.view.path = path;
         request.view.hdr = hdr;
+        request.view.lighting = lighting;
         request.environment.ambient = glm::vec3(0.05f);
         return engine::render::plan_frame(registry, materials, meshes, request);
     }
@@ -394,6 +396,120 @@ TEST(DeferredLightVolumes, StencilShadesOnlyGeometryInsideTheVolumes) {
     EXPECT_EQ(brightest_channel(overdraw, pixel_of(plan, FloatingVolumes::kOccluder)), 0);
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
+
+// ---------------------------------------------------------------------------------------------
+// Tiled lighting (beyond Unity): the same lights binned into 16x16 screen tiles by one compute pass.
+
+// Tiled and volumes shade with the same BRDF in the same light order: HDR within 1/255 and LDR
+// within 2/255 on every pixel (the LDR shader rounds each light's product to the buffer's codes
+// as the blend does).
+constexpr engine::testing::ImageTolerance kTiledHdrParity{.max_channel_difference = 1, .max_fraction_off = 0.0};
+constexpr engine::testing::ImageTolerance kTiledLdrParity{.max_channel_difference = 2, .max_fraction_off = 0.0};
+
+// The light-overdraw view counts a tile's lights. A tile's lights are those whose range sphere
+// reaches the tile's frustum between its nearest and farthest geometry: the box inside both
+// spheres has both; the wall seen through the top of light A's sphere, 3.9 units behind the light
+// (range 1.5), has none, though the sphere covers it on screen (the depth bounds leave the light
+// out); nor does the wall far to the side. At 640x360, so a 16-pixel tile is small beside the
+// spheres.
+TEST(TiledLighting, ATilesLightsAreTheOnesReachingItsDepthRange) {
+    constexpr std::uint32_t width = 640, height = 360;
+    FloatingVolumes scene;
+    const FramePlan plan = scene.world.plan(RenderingPath::Deferred, true, float(width) / float(height),
+                                            engine::render::LightingMode::Tiled);
+    ASSERT_TRUE(has_pass(plan, PassId::LightTiles));
+    EXPECT_FALSE(has_pass(plan, PassId::LightStencil));
+    EXPECT_EQ(plan.find_pass(PassId::LightTiles)->draws.at(0).instance_count, 3u);
+    engine::vulkan::Backend backend(headless(width, height));
+    backend.upload_meshes(scene.world.meshes);
+    const RgbaImage overdraw = render(backend, with_view(plan, DebugView::LightOverdraw));
+    write_for_review(overdraw, "tiled_overdraw");
+    const auto red_at = [&](glm::vec3 world) {
+        const glm::vec4 clip = plan.camera().constants.view_projection * glm::vec4(world, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        const auto x = static_cast<std::size_t>((ndc.x * 0.5f + 0.5f) * width);
+        const auto y = static_cast<std::size_t>((ndc.y * 0.5f + 0.5f) * height);
+        const std::uint8_t* texel = &overdraw.pixels[(y * width + x) * 4];
+        return std::max({texel[0], texel[1], texel[2]});
+    };
+    EXPECT_GT(red_at(FloatingVolumes::kInside), 100) << "the box inside both spheres has lights";
+    const glm::vec3 camera = FloatingVolumes::kCamera;
+    const glm::vec3 through_sphere_top = FloatingVolumes::kLight + glm::vec3(-0.3f, 1.2f, 0.0f);
+    const glm::vec3 ray = through_sphere_top - camera;
+    EXPECT_EQ(red_at(camera + ray * ((-2.9f - camera.z) / ray.z)), 0) << "the wall 3.9 behind light A";
+    EXPECT_EQ(red_at(glm::vec3(-5.0f, 3.5f, -2.9f)), 0) << "the wall far to the side";
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+class TiledLightingParity : public ::testing::TestWithParam<bool> {};
+
+TEST_P(TiledLightingParity, TiledLightsAsTheVolumesDo) {
+    const bool hdr = GetParam();
+    FloatingVolumes scene;
+    scene.world.add_directional_light(glm::vec3(0.3f, -1.0f, -0.5f));
+    engine::vulkan::Backend backend(headless(kWidth, kHeight));
+    backend.upload_meshes(scene.world.meshes);
+    const float aspect = float(kWidth) / float(kHeight);
+    const RgbaImage volumes = render(backend, scene.world.plan(RenderingPath::Deferred, hdr, aspect));
+    const RgbaImage tiled =
+        render(backend, scene.world.plan(RenderingPath::Deferred, hdr, aspect, engine::render::LightingMode::Tiled));
+    write_for_review(tiled, std::string("tiled_") + (hdr ? "hdr" : "ldr"));
+    EXPECT_GT(distinct_colours(tiled), 50u);
+    const auto comparison =
+        engine::testing::compare_images(tiled, volumes, hdr ? kTiledHdrParity : kTiledLdrParity, nullptr);
+    std::printf("tiled vs volumes %s: %s\n", hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, TiledLightingParity, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
+// The same through the demo on its scenes (--lighting tiled against volumes); shadowed lights stay
+// volumes in the tiled frame (the shadows scene's directional light, spotlights with every light's
+// shadows on).
+struct TiledSceneCase {
+    const char* scene;
+    bool hdr;
+    const char* shadows = "scene";
+};
+
+class TiledSceneParity : public ::testing::TestWithParam<TiledSceneCase> {};
+
+TEST_P(TiledSceneParity, MatchesTheVolumes) {
+    const TiledSceneCase c = GetParam();
+    game::DemoOptions options = demo_options(c.scene, c.hdr, game::PathChoice::Deferred, c.shadows);
+    options.lighting = "volumes";
+    const game::DemoRun volumes = game::run_demo(options);
+    options.lighting = "tiled";
+    const game::DemoRun tiled = game::run_demo(options);
+    ASSERT_EQ(tiled.report["lighting"], "tiled");
+    EXPECT_EQ(volumes.report["lighting"], "volumes");
+    EXPECT_EQ(tiled.validation_errors, 0u);
+    engine::assets::RgbaImage difference;
+    const auto comparison = engine::testing::compare_images(tiled.image, volumes.image,
+                                                            c.hdr ? kTiledHdrParity : kTiledLdrParity, &difference);
+    const std::string name = std::string("tiled_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
+    if (!comparison.passed) {
+        write_for_review(volumes.image, name + "_volumes");
+        write_for_review(tiled.image, name + "_tiled");
+        write_for_review(difference, name + "_difference");
+    }
+    std::printf("tiled %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR", comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, TiledSceneParity,
+                         ::testing::Values(TiledSceneCase{"demo", false}, TiledSceneCase{"demo", true},
+                                           TiledSceneCase{"shadows", false}, TiledSceneCase{"shadows", true},
+                                           TiledSceneCase{"manylights", false}, TiledSceneCase{"manylights", true},
+                                           TiledSceneCase{"peer", false}, TiledSceneCase{"peer", true},
+                                           TiledSceneCase{"spotlights", false, "on"},
+                                           TiledSceneCase{"spotlights", true, "on"}),
+                         [](const auto& info) {
+                             return std::string(info.param.scene) + (info.param.hdr ? "Hdr" : "Ldr") +
+                                    (std::string(info.param.shadows) == "on" ? "Shadows" : "");
+                         });
 
 class DeferredVolumeParity : public ::testing::TestWithParam<bool> {};
 
