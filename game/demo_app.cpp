@@ -354,7 +354,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.tier = quality.active_tier();
     context.instancing = options.instancing;
     if (plan.path == engine::render::RenderingPath::Deferred) {
-        const engine::vulkan::GBufferInfo gbuffer = backend.gbuffer_info(plan.hdr);
+        const engine::vulkan::GBufferInfo gbuffer = backend.gbuffer_info(plan.hdr, plan.hdr_format);
         context.gbuffer_targets = gbuffer.targets;
         context.gbuffer_bits_per_pixel = gbuffer.bits_per_pixel;
     }

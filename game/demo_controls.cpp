@@ -49,6 +49,15 @@ DemoSettings settings_from(const DemoOptions& options) {
             throw engine::Error("demo options", "--lighting '" + options.lighting + "' is not volumes, tiled or tier");
         }
     }
+    if (options.brdf < 0 || options.brdf > 3) throw engine::Error("--brdf", "expected 1, 2, 3 or 0 (the tier's)");
+    s.brdf = options.brdf;
+    if (options.hdr_format != "tier") {
+        s.hdr_format = engine::render::hdr_format_from_name(options.hdr_format);
+        if (!s.hdr_format) {
+            throw engine::Error("demo options",
+                                "--hdr-format '" + options.hdr_format + "' is not rgba16f, r11g11b10f or tier");
+        }
+    }
     const std::optional<DebugView> view = engine::render::parse_debug_view(options.view);
     if (!view)
         throw engine::Error(
@@ -282,6 +291,8 @@ engine::render::ViewOverrides make_overrides(const DemoSettings& settings) {
     overrides.hdr = settings.hdr;
     overrides.shadows = settings.shadows;
     overrides.lighting = settings.lighting;
+    overrides.hdr_format = settings.hdr_format;
+    if (settings.brdf != 0) overrides.brdf = settings.brdf;
     return overrides;
 }
 

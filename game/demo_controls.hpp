@@ -29,6 +29,8 @@ struct DemoSettings {
     bool fxaa = false;
     engine::render::ShadowSwitch shadows = engine::render::ShadowSwitch::Scene;
     std::optional<engine::render::LightingMode> lighting; // nullopt: the tier's
+    std::optional<engine::render::HdrFormat> hdr_format;  // nullopt: the tier's
+    int brdf = 0;                                         // 1..3; 0 = the tier's
     int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
     int shown_probe = -1; // a reflection probe whose cube map is shown instead of the image; -1 = none
     int shown_probe_mip = 0;

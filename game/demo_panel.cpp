@@ -195,7 +195,7 @@ void stats_panel(const PanelFrame& frame) {
     ImGui::Text("lights %u: directional %u, point %u, spot %u (%u volume batches)", st.visible_lights,
                 st.directional_lights, st.point_lights, st.spot_lights, st.light_volume_batches);
     if (plan.path == RenderingPath::Deferred) {
-        const engine::vulkan::GBufferInfo gbuffer = frame.backend->gbuffer_info(plan.hdr);
+        const engine::vulkan::GBufferInfo gbuffer = frame.backend->gbuffer_info(plan.hdr, plan.hdr_format);
         const double bytes =
             double(gbuffer.bits_per_pixel) / 8.0 * frame.backend->output_width() * frame.backend->output_height();
         ImGui::Text("G-buffer: %d bits per pixel, %.1f MiB at %ux%u", gbuffer.bits_per_pixel, bytes / (1024.0 * 1024.0),

@@ -51,7 +51,9 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     if (!plan.path_fallback_reason.empty()) report["pathFallbackReason"] = plan.path_fallback_reason;
     report["tier"] = context.tier;
     report["lighting"] = std::string(engine::render::lighting_mode_name(plan.lighting));
+    report["brdf"] = plan.brdf;
     report["hdr"] = plan.hdr;
+    if (plan.hdr) report["hdrFormat"] = std::string(engine::render::hdr_format_name(plan.hdr_format));
     report["width"] = context.width;
     report["height"] = context.height;
     report["device"] = context.device;

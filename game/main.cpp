@@ -98,6 +98,12 @@ int main(int argc, char** argv) {
                    "Deferred lights: Unity's light volumes, tiled (one compute pass), or the tier's setting")
         ->check(CLI::IsMember({"volumes", "tiled", "tier"}))
         ->capture_default_str();
+    app.add_option("--brdf", options.brdf, "Standard shader BRDF 1 (high) to 3 (low); 0: the tier's")
+        ->check(CLI::Range(0, 3))
+        ->capture_default_str();
+    app.add_option("--hdr-format", options.hdr_format, "HDR colour and light buffer format, or the tier's setting")
+        ->check(CLI::IsMember({"rgba16f", "r11g11b10f", "tier"}))
+        ->capture_default_str();
     std::string fxaa = "off";
     app.add_option("--fxaa", fxaa, "FXAA post pass in the deferred path")
         ->check(CLI::IsMember({"on", "off"}))

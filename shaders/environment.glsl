@@ -67,12 +67,17 @@ ProbeData probe_data(uint probe) {
 vec3 indirect_specular_factor(Surface s, vec3 to_view) {
     float perceptual_roughness = 1.0 - s.smoothness;
     float roughness = perceptual_roughness * perceptual_roughness;
-    float surface_reduction = 1.0 / (roughness * roughness + 1.0);
     float reflectivity = max(max(s.specular.r, s.specular.g), s.specular.b);
     float grazing = clamp(s.smoothness + reflectivity, 0.0, 1.0);
     float nv = clamp(dot(s.normal, to_view), 0.0, 1.0);
     float t = 1.0 - nv;
-    vec3 fresnel = mix(s.specular, vec3(grazing), t * t * t * t * t);
+    // BRDF1: 1 / (r^2 + 1) and Fresnel to the fifth; BRDF2: Unity's polynomial reduction and
+    // FresnelLerpFast (to the fourth); BRDF3: no reduction, Fresnel to the fourth.
+    float surface_reduction = BRDF == 1   ? 1.0 / (roughness * roughness + 1.0)
+                              : BRDF == 2 ? 1.0 - roughness * perceptual_roughness * (0.6 - 0.08 * perceptual_roughness)
+                                          : 1.0;
+    float t4 = t * t * t * t;
+    vec3 fresnel = mix(s.specular, vec3(grazing), BRDF == 1 ? t4 * t : t4);
     return frame.reflections.x * surface_reduction * fresnel * s.occlusion;
 }
 

@@ -8,6 +8,11 @@
 const float PI = 3.14159265359;
 const vec3 DIELECTRIC_SPECULAR = vec3(0.04);
 
+// The Standard shader's quality (the tier's setting): 1 BRDF1 (GGX, Smith visibility), 2 BRDF2
+// (the mobile GGX approximation), 3 BRDF3 (normalized Phong on the reflection vector, no
+// Fresnel on direct light). A pipeline constant, the same id in every shader that lights.
+layout(constant_id = 3) const int BRDF = 1;
+
 struct Surface {
     vec3 diffuse;    // albedo * (1 - reflectivity)
     vec3 specular;   // specular colour
@@ -33,8 +38,40 @@ vec3 fresnel_schlick(vec3 f0, float cos_theta) {
     return f0 + (1.0 - f0) * t;
 }
 
+// Unity's BRDF2_Unity_PBS, direct part: GGX times a joint approximation of visibility and Fresnel
+// ("Optimizing PBR for Mobile", SIGGRAPH 2015), no Fresnel on the specular colour.
+vec3 brdf2_direct(Surface s, vec3 to_view, vec3 to_light, vec3 radiance) {
+    float perceptual_roughness = 1.0 - s.smoothness;
+    float roughness = perceptual_roughness * perceptual_roughness;
+    vec3 h = normalize(to_light + to_view);
+    float nl = clamp(dot(s.normal, to_light), 0.0, 1.0);
+    float nh = clamp(dot(s.normal, h), 0.0, 1.0);
+    float lh = clamp(dot(to_light, h), 0.0, 1.0);
+    float a2 = roughness * roughness;
+    float d = nh * nh * (a2 - 1.0) + 1.00001;
+    float specular_term = a2 / (max(0.1, lh * lh) * (roughness + 0.5) * (d * d) * 4.0);
+    if (dot(s.specular, s.specular) == 0.0) specular_term = 0.0;
+    return (s.diffuse + specular_term * s.specular) * radiance * nl;
+}
+
+// Unity's BRDF3_Unity_PBS, direct part: a modified normalized Blinn-Phong lobe around the
+// reflection vector, which Unity reads from a lookup (unity_NHxRoughness, range 16) at
+// ((r.l)^4, perceptual roughness); here its closed form, clamped to the same range.
+vec3 brdf3_direct(Surface s, vec3 to_view, vec3 to_light, vec3 radiance) {
+    float perceptual_roughness = 1.0 - s.smoothness;
+    float m = max(perceptual_roughness * perceptual_roughness, 1e-4);
+    float power = max(2.0 / (m * m) - 2.0, 1e-4); // RoughnessToSpecPower
+    float nl = clamp(dot(s.normal, to_light), 0.0, 1.0);
+    float rl = clamp(dot(reflect(-to_view, s.normal), to_light), 0.0, 1.0);
+    float specular = min(pow(rl, power) * (power + 2.0) * 0.5, 16.0);
+    return (s.diffuse + specular * s.specular) * radiance * nl;
+}
+
 // Direct light from one light: `to_light` is normalised, `radiance` is colour * intensity * attenuation.
+// BRDF1 (Unity's BRDF1_Unity_PBS), or the tier's cheaper BRDF2 / BRDF3.
 vec3 brdf_direct(Surface s, vec3 to_view, vec3 to_light, vec3 radiance) {
+    if (BRDF == 2) return brdf2_direct(s, to_view, to_light, radiance);
+    if (BRDF == 3) return brdf3_direct(s, to_view, to_light, radiance);
     float perceptual_roughness = 1.0 - s.smoothness;
     float roughness = max(perceptual_roughness * perceptual_roughness, 0.002);
     vec3 h = normalize(to_light + to_view);

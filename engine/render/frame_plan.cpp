@@ -8,6 +8,14 @@ namespace engine::render {
 
 std::string_view lighting_mode_name(LightingMode mode) { return mode == LightingMode::Tiled ? "tiled" : "volumes"; }
 
+std::string_view hdr_format_name(HdrFormat format) { return format == HdrFormat::Rg11B10F ? "r11g11b10f" : "rgba16f"; }
+
+std::optional<HdrFormat> hdr_format_from_name(std::string_view name) {
+    if (name == "rgba16f") return HdrFormat::Rgba16F;
+    if (name == "r11g11b10f") return HdrFormat::Rg11B10F;
+    return std::nullopt;
+}
+
 std::string_view pass_name(PassId pass) {
     switch (pass) {
         case PassId::Shadows:

@@ -8,6 +8,7 @@
 // Each pass names the view it draws (`PassPlan::view`).
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -51,6 +52,12 @@ std::string_view path_name(RenderingPath path);
 // bins the lights into screen tiles by the tile's depth bounds and shades each pixel once with
 // its tile's lights. Shadowed lights stay volumes in both (each samples maps of its own).
 enum class LightingMode : std::uint8_t { Volumes, Tiled };
+
+// An HDR camera's scene colour (and the deferred light buffer, RT3): Unity's tier setting "HDR
+// Mode", FP16 (RGBA16F, 64 bits) or R11G11B10 (unsigned floats, 32 bits, no alpha).
+enum class HdrFormat : std::uint8_t { Rgba16F, Rg11B10F };
+std::string_view hdr_format_name(HdrFormat format); // "rgba16f", "r11g11b10f"
+std::optional<HdrFormat> hdr_format_from_name(std::string_view name);
 std::string_view lighting_mode_name(LightingMode mode); // "volumes", "tiled"
 
 // Why a draw could not be merged with the one before it (frame-debugger style).
@@ -329,6 +336,8 @@ struct FramePlan {
     bool hdr = false;
     std::string path_fallback_reason;              // empty unless the requested path could not be used
     LightingMode lighting = LightingMode::Volumes; // the deferred path's (ViewSettings::lighting)
+    HdrFormat hdr_format = HdrFormat::Rgba16F;     // with `hdr`
+    int brdf = 1; // the Standard shader's BRDF, 1 (high) to 3 (low): the tier's (ViewSettings::brdf)
     int tier = 3;
     int msaa_samples = 1;
     // The view's settings the backend honours: the deferred debug view and FXAA (the deferred

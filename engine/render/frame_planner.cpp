@@ -387,6 +387,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.hdr = request.view.hdr;
     out.path_fallback_reason = request.view.fallback_reason;
     out.lighting = request.view.lighting;
+    out.brdf = request.view.brdf;
+    out.hdr_format = request.view.hdr_format;
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
     out.debug_view = request.view.debug_view;
@@ -931,6 +933,7 @@ ViewSettings capture_view_settings(const ViewSettings& camera) {
     capture.path = RenderingPath::Forward;
     capture.fallback_reason.clear();
     capture.hdr = true;
+    capture.hdr_format = HdrFormat::Rgba16F; // the environment maps' own format
     capture.msaa_samples = 1;
     capture.shadows.lights = ShadowSwitch::Off;
     capture.debug_view = DebugView::Shaded;

@@ -131,7 +131,8 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     // The camera's HDR flag is the base (Unity's Camera.allowHDR), the tier can switch it off, and
     // an explicit override wins over both.
     v.hdr = overrides.hdr.value_or(camera.hdr && tier.hdr);
-    v.hdr_format = tier.hdr_format;
+    v.hdr_format = overrides.hdr_format.value_or(tier.hdr_format);
+    if (v.hdr_format == HdrFormat::Rg11B10F && !caps.hdr_r11g11b10) v.hdr_format = HdrFormat::Rgba16F;
     v.msaa_samples = v.path == RenderingPath::Forward
                          ? std::clamp(tier.msaa_samples, 1, static_cast<int>(caps.max_msaa_samples))
                          : 1;
@@ -144,7 +145,10 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     }
     v.probe_box_projection = tier.probe_box_projection;
     v.probe_blending = tier.probe_blending;
-    v.brdf = tier.brdf;
+    v.brdf = overrides.brdf.value_or(tier.brdf);
+    if (v.brdf < 1 || v.brdf > 3) {
+        throw Error("BRDF " + std::to_string(v.brdf), "the Standard shader's BRDFs are 1, 2 and 3");
+    }
     ShadowSettings& shadows = v.shadows;
     shadows.quality = tier.shadows;
     shadows.lights = overrides.shadows;

@@ -13,8 +13,6 @@
 
 namespace engine::render {
 
-enum class HdrFormat : std::uint8_t { Rgba16F, Rg11B10F };
-
 // Unity's quality setting "Shadows": none, hard only (soft lights are drawn hard), or both.
 enum class ShadowQuality : std::uint8_t { Disable, HardOnly, HardAndSoft };
 // Every light's shadows at once, for the tutorial's comparison (the demo's --shadows and panel):
@@ -79,6 +77,7 @@ struct DeviceCaps {
     bool backend_executes_deferred = true; // the backend can run the G-buffer and light passes
     bool depth_clamp = true;               // see ShadowSettings::depth_clamp
     bool tiled_lighting = true;            // the backend can run LightingMode::Tiled (storage light buffers)
+    bool hdr_r11g11b10 = true;             // HdrFormat::Rg11B10F: a blendable B10G11R11 colour target
 };
 
 // Discrete GPUs get tier 3, integrated and CPU devices tier 2, anything without 4 colour
@@ -107,6 +106,8 @@ private:
 struct ViewOverrides {
     std::optional<RenderingPath> path;
     std::optional<bool> hdr;
+    std::optional<HdrFormat> hdr_format;
+    std::optional<int> brdf; // 1..3 (Standard shader quality); throws outside
     ShadowSwitch shadows = ShadowSwitch::Scene;
     std::optional<LightingMode> lighting;
 };

@@ -37,6 +37,8 @@ const char* format_name(VkFormat format) {
             return "A2B10G10R10_UNORM_PACK32";
         case VK_FORMAT_R16G16B16A16_SFLOAT:
             return "R16G16B16A16_SFLOAT";
+        case VK_FORMAT_B10G11R11_UFLOAT_PACK32:
+            return "B10G11R11_UFLOAT_PACK32";
         case VK_FORMAT_D24_UNORM_S8_UINT:
             return "D24_UNORM_S8_UINT";
         case VK_FORMAT_D32_SFLOAT_S8_UINT:
@@ -202,6 +204,9 @@ void Backend::Impl::check_deferred_support() {
     for (const VkFormat format : {kLdrLightFormat, kHdrColorFormat, kOverdrawFormat}) {
         tiled_lighting = tiled_lighting && context->format_supports(format, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
     }
+    compact_hdr = context->format_supports(kCompactHdrColorFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
+                                                                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
+                                                                       VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
 }
 
 void Backend::Impl::create_layouts() {
@@ -624,6 +629,7 @@ render::DeviceCaps Backend::device_caps() const {
     caps.max_color_attachments = props.limits.maxColorAttachments;
     caps.depth_clamp = impl_->context->depth_clamp;
     caps.tiled_lighting = impl_->tiled_lighting && impl_->deferred_unsupported.empty();
+    caps.hdr_r11g11b10 = impl_->compact_hdr;
     const VkSampleCountFlags samples =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
     caps.max_msaa_samples = 1;
@@ -641,10 +647,12 @@ render::DeviceCaps Backend::device_caps() const {
 
 std::uint64_t Backend::Impl::render_target_bytes() const { return graph.pooled_bytes(); }
 
-GBufferInfo Backend::gbuffer_info(bool hdr) const {
+GBufferInfo Backend::gbuffer_info(bool hdr, render::HdrFormat hdr_format) const {
     const VkFormat depth = impl_->context->depth_stencil_format;
-    const std::array<VkFormat, 5> formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat,
-                                             hdr ? kHdrColorFormat : kLdrLightFormat, depth};
+    const VkFormat light_buffer = !hdr                                        ? kLdrLightFormat
+                                  : hdr_format == render::HdrFormat::Rg11B10F ? kCompactHdrColorFormat
+                                                                              : kHdrColorFormat;
+    const std::array<VkFormat, 5> formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer, depth};
     GBufferInfo info;
     for (const VkFormat format : formats) {
         info.targets.emplace_back(format_name(format));

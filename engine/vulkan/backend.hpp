@@ -168,7 +168,7 @@ public:
     // What the device and this backend can do, for picking the default tier and path fallbacks.
     render::DeviceCaps device_caps() const;
     // The G-buffer a deferred frame with this HDR setting renders into (on this device).
-    GBufferInfo gbuffer_info(bool hdr) const;
+    GBufferInfo gbuffer_info(bool hdr, render::HdrFormat hdr_format = render::HdrFormat::Rgba16F) const;
     std::uint32_t validation_errors() const;
     bool validation_enabled() const;
     void wait_idle();

@@ -33,6 +33,8 @@ inline constexpr std::uint32_t kFramesInFlight = 2;
 // linear colour space does; the HDR scene colour is RGBA16F (Unity's ARGBHalf).
 inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
 inline constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// The tier's other HDR format (render::HdrFormat::Rg11B10F): 32 bits, no alpha.
+inline constexpr VkFormat kCompactHdrColorFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
 // The G-buffer, as Unity's built-in deferred path lays it out (engine/vulkan/README.md,
 // "Unity's deferred path: the facts we follow"). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
 // (kHdrColorFormat) in HDR, so HDR frames need no copy before the post pass.
@@ -217,6 +219,7 @@ struct Backend::Impl {
     VkExtent2D headless_extent{};
     std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
     bool tiled_lighting = false;      // it can store into every light buffer format from compute (tiled lighting)
+    bool compact_hdr = false;         // kCompactHdrColorFormat: blended, sampled and stored into (HdrFormat::Rg11B10F)
 
     OwnedDescriptorSetLayout scene_set_layout;
     OwnedDescriptorSetLayout post_set_layout;
@@ -243,8 +246,17 @@ struct Backend::Impl {
     // keys, which cached pipeline they asked for (so a draw does not build a description); the
     // pointers stay valid until the cache is cleared, reloads included.
     PipelineCache pipelines;
-    std::unordered_map<std::uint32_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
-    std::unordered_map<std::uint32_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
+    // The Standard shader BRDF (1..3) of the plan being recorded: every lit pipeline's constant 3
+    // (lighting.glsl's BRDF), so part of the lit pipelines' keys.
+    std::uint32_t brdf = 1;
+    // The HDR scene colour's format of the plan being recorded (kHdrColorFormat or
+    // kCompactHdrColorFormat): also part of the HDR pipelines' keys.
+    VkFormat hdr_format = kHdrColorFormat;
+    std::uint64_t format_key() const {
+        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34;
+    }
+    std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
+    std::unordered_map<std::uint64_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
     Pipeline* show_map = nullptr;                                    // the frame debugger's shown map

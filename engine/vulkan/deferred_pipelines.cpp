@@ -11,7 +11,7 @@ namespace {
 // What deferred_light.frag writes (its OUTPUT specialization constant).
 enum LightOutput : std::uint32_t { kHdrRadiance = 0, kLdrEncoded = 1, kOverdrawCount = 2 };
 
-std::uint32_t deferred_key(DeferredShader shader, bool hdr, std::uint32_t variant) {
+std::uint64_t deferred_key(DeferredShader shader, bool hdr, std::uint32_t variant) {
     return static_cast<std::uint32_t>(shader) << 16 | variant << 1 | (hdr ? 1u : 0u);
 }
 
@@ -30,10 +30,10 @@ VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std:
 } // namespace
 
 VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant) {
-    const std::uint32_t key = deferred_key(shader, hdr, variant);
+    const std::uint64_t key = deferred_key(shader, hdr, variant) | format_key();
     if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
 
-    const VkFormat light_buffer = hdr ? kHdrColorFormat : kLdrLightFormat;
+    const VkFormat light_buffer = hdr ? hdr_format : kLdrLightFormat;
     const bool overdraw = (variant & 1u) == static_cast<std::uint32_t>(LightTarget::Overdraw);
     const bool shadowed = (variant & kShadowedLight) != 0;
     const std::uint32_t kernel = shadow_kernel_of(variant); // 0 unless the shadows' filter is known
@@ -48,7 +48,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
         desc.fragment_shader = fragment_shader;
         // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
         const std::uint32_t shadows = !shadowed ? 0u : shader == DeferredShader::LightDirectional ? 1u : 2u;
-        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows, kernel};
+        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows, kernel, brdf};
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
         desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
@@ -73,7 +73,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
             desc.depth_write = true;
             desc.depth_compare = VK_COMPARE_OP_LESS;
-            desc.fragment_constants = {hdr ? 0u : 1u, variant};
+            desc.fragment_constants = {hdr ? 0u : 1u, variant, 0u, brdf};
             break;
         case DeferredShader::LightStencil:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the
@@ -98,7 +98,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             light_blend();
-            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u, 0u};
+            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u, 0u, brdf};
             break;
         case DeferredShader::SkyReflection:
             // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
@@ -162,15 +162,16 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
 
 VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
     PipelineDesc desc;
-    desc.compute_shader = overdraw ? "tiled_lighting_overdraw.comp"
-                          : hdr    ? "tiled_lighting_hdr.comp"
-                                   : "tiled_lighting_ldr.comp";
+    desc.compute_shader = overdraw                                      ? "tiled_lighting_overdraw.comp"
+                          : hdr && hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
+                          : hdr                                         ? "tiled_lighting_hdr.comp"
+                                                                        : "tiled_lighting_ldr.comp";
     desc.layout = tiled_layout;
     // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
     // device does, and the tiled shader rounds the same way: lavapipe (llvmpipe) rounds up, the
     // others, as the spec recommends, to nearest.
     const bool rounds_up = std::string_view(context->properties.deviceName).find("llvmpipe") != std::string_view::npos;
-    desc.fragment_constants = {rounds_up ? 1u : 0u};
+    desc.fragment_constants = {rounds_up ? 1u : 0u, 0u, 0u, brdf};
     return pipelines.get(*context, shaders, desc).handle();
 }
 

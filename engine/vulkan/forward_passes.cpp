@@ -5,7 +5,7 @@
 namespace engine::vulkan {
 namespace {
 
-std::uint32_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
+std::uint64_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
                            std::uint32_t shadows) {
     return shadows << 24 | static_cast<std::uint32_t>(samples) << 16 | static_cast<std::uint32_t>(shader) << 8 |
            static_cast<std::uint32_t>(blend) << 1 | (hdr ? 1u : 0u);
@@ -47,13 +47,13 @@ SceneBlend blend_for_mode(std::uint32_t material_mode) {
 
 VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
                                          std::uint32_t shadows) {
-    const std::uint32_t key = pipeline_key(shader, blend, hdr, samples, shadows);
+    const std::uint64_t key = pipeline_key(shader, blend, hdr, samples, shadows) | format_key();
     if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second->handle();
 
     PipelineDesc desc;
     desc.samples = samples;
     desc.layout = scene_layout;
-    desc.color_formats = {hdr ? kHdrColorFormat : kOutputFormat};
+    desc.color_formats = {hdr ? hdr_format : kOutputFormat};
     desc.depth_format = context->depth_stencil_format;
     desc.stencil_format = context->depth_stencil_format;
     // Unity's default ZTest, LEqual: the deferred path's forward-only objects meet the depths their
@@ -65,8 +65,8 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
             desc.vertex_shader = "forward.vert";
             desc.fragment_shader = shader == SceneShader::ForwardBase ? "forward_base.frag" : "forward_add.frag";
             // forward_add.frag's SHADOWS and shadows.glsl's SHADOW_KERNEL, as the light needs.
-            if (shader == SceneShader::ForwardAdd)
-                desc.fragment_constants = {0u, shadows & 3u, shadow_kernel_of(shadows)};
+            desc.fragment_constants = {0u, shader == SceneShader::ForwardAdd ? shadows & 3u : 0u,
+                                       shader == SceneShader::ForwardAdd ? shadow_kernel_of(shadows) : 0u, brdf};
             break;
         case SceneShader::Skybox:
             // The sky is drawn after opaque geometry, only where the depth buffer is still clear.

@@ -486,7 +486,7 @@ void declare_forward(Backend::Impl& backend, RenderGraph& graph, const render::F
         }
     }
     const ResourceId scene_color = plan.hdr ? t.hdr_color : t.output;
-    const VkFormat scene_format = plan.hdr ? kHdrColorFormat : kOutputFormat;
+    const VkFormat scene_format = plan.hdr ? backend.hdr_format : kOutputFormat;
     const VkSampleCountFlagBits samples = backend.supported_samples(plan.msaa_samples);
     const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
     Access target = color(scene_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack);
@@ -540,7 +540,7 @@ FrameTargets declare_frame(Backend::Impl& backend, RenderGraph& graph, const ren
         declare_depth_capture(backend, graph, plan, map_of_view, *request.capture_depth_view);
     t.output = graph.create({"output (sRGB)", kOutputFormat});
     t.depth = graph.create({"depth + stencil", backend.context->depth_stencil_format});
-    if (plan.hdr) t.hdr_color = graph.create({"HDR colour / RT3 (HDR)", kHdrColorFormat});
+    if (plan.hdr) t.hdr_color = graph.create({"HDR colour / RT3 (HDR)", backend.hdr_format});
     if (plan.path == render::RenderingPath::Deferred) {
         declare_deferred(backend, graph, plan, t, in);
     } else {

@@ -127,6 +127,18 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
     // (render_graph.hpp); then the images are made (or reused) and the descriptor sets written, all
     // before the command buffer binds any of them.
     recording = &frame;
+    if (plan.brdf < 1 || plan.brdf > 3) {
+        throw Error("backend: the frame plan asks for BRDF" + std::to_string(plan.brdf) + " (1, 2 or 3)");
+    }
+    brdf = static_cast<std::uint32_t>(plan.brdf);
+    hdr_format = kHdrColorFormat;
+    if (plan.hdr && plan.hdr_format == render::HdrFormat::Rg11B10F) {
+        if (!compact_hdr) {
+            throw Error("backend: the frame plan asks for an R11G11B10F HDR colour, which device '" +
+                        std::string(context->properties.deviceName) + "' cannot blend, sample and store");
+        }
+        hdr_format = kCompactHdrColorFormat;
+    }
     frame_graph.begin_frame(output_extent);
     PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
     frame_targets = declare_frame(*this, frame_graph, plan, request, swapchain_image, inputs);

@@ -141,6 +141,71 @@ INSTANTIATE_TEST_SUITE_P(LdrAndHdr, DeferredGolden, ::testing::Values(false, tru
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
 // ---------------------------------------------------------------------------------------------
+// Each quality tier's own image of the demo scene, through the tier's settings alone (graphics
+// emulation): tier 1 forward LDR with BRDF3, tier 2 deferred LDR with BRDF2, tier 3 deferred HDR
+// with BRDF1, and tier 3 with the compact R11G11B10F HDR format. Each has its golden, and no two
+// are the same image: the BRDF setting and the format change what is drawn.
+
+struct TierCase {
+    int tier;
+    const char* hdr_format;
+    const char* golden;
+};
+
+class TierGolden : public ::testing::TestWithParam<TierCase> {};
+
+game::DemoRun run_tier(const TierCase& c) {
+    game::DemoOptions options = engine::testing::headless_demo("demo", 2);
+    options.tier = c.tier;
+    options.hdr_format = c.hdr_format;
+    return game::run_demo(options);
+}
+
+TEST_P(TierGolden, TheTiersImageMatchesItsGolden) {
+    const TierCase c = GetParam();
+    const game::DemoRun run = run_tier(c);
+    EXPECT_EQ(run.validation_errors, 0u);
+    EXPECT_EQ(run.report["tier"], c.tier);
+    EXPECT_EQ(run.report["brdf"], 4 - c.tier) << "tier 1 BRDF3, tier 2 BRDF2, tier 3 BRDF1";
+    EXPECT_EQ(run.report["path"], c.tier == 1 ? "forward" : "deferred");
+    EXPECT_EQ(run.report["hdr"], c.tier == 3);
+    if (c.tier == 3) EXPECT_EQ(run.report["hdrFormat"], c.hdr_format == std::string("tier") ? "rgba16f" : c.hdr_format);
+    const auto comparison = engine::testing::compare_with_golden(run.image, c.golden, kGolden);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(DemoScene, TierGolden,
+                         ::testing::Values(TierCase{1, "tier", "tier1_demo"}, TierCase{2, "tier", "tier2_demo"},
+                                           TierCase{3, "tier", "tier3_demo"},
+                                           TierCase{3, "r11g11b10f", "tier3_r11g11b10f_demo"}),
+                         [](const auto& info) { return std::string(info.param.golden); });
+
+// The BRDFs differ where light is reflected: the same deferred LDR frame with BRDF1, 2 and 3 (the
+// tier's setting edited, as the editor's tier settings are) gives three different images that
+// agree where only the ambient light and the diffuse term count.
+TEST(TierBrdf, TheThreeBrdfsGiveDifferentHighlights) {
+    std::vector<RgbaImage> images;
+    for (const int brdf : {1, 2, 3}) {
+        game::DemoOptions options = engine::testing::headless_demo("demo", 2);
+        options.tier = 2;
+        options.brdf = brdf;
+        const game::DemoRun run = game::run_demo(options);
+        EXPECT_EQ(run.report["brdf"], brdf);
+        images.push_back(run.image);
+    }
+    for (std::size_t a = 0; a < images.size(); ++a) {
+        for (std::size_t b = a + 1; b < images.size(); ++b) {
+            const auto same = engine::testing::compare_images(images[a], images[b], kLdrParity, nullptr);
+            EXPECT_FALSE(same.passed) << "BRDF" << a + 1 << " and BRDF" << b + 1 << " gave the same image";
+            // Most pixels (the sky, matte surfaces) barely change.
+            const auto close = engine::testing::compare_images(
+                images[a], images[b], {.max_channel_difference = 24, .max_fraction_off = 0.2}, nullptr);
+            EXPECT_TRUE(close.passed) << close.message;
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Goldens of every other built-in scene, in both paths, LDR and HDR (the demo scene's are above
 // and in demo_render_test.cpp).
 

@@ -79,6 +79,33 @@ TEST(QualityTiers, HdrNeedsTheCameraAndTheTierUnlessOverridden) {
     EXPECT_FALSE(resolve_view_settings(quality, camera).hdr);
 }
 
+// The tier's BRDF, HDR format and lighting mode reach the view; overrides win; a device that
+// cannot run tiled lighting or blend R11G11B10F gets the volumes and RGBA16F, with the reason.
+TEST(QualityTiers, BrdfHdrFormatAndLightingFollowTheTierAndTheDevice) {
+    QualitySettings quality(DeviceCaps{.device_class = DeviceCaps::Class::Discrete});
+    const scene::Camera camera;
+    EXPECT_EQ(resolve_view_settings(quality, camera).brdf, 1);
+    quality.emulate(1);
+    EXPECT_EQ(resolve_view_settings(quality, camera).brdf, 3);
+    EXPECT_EQ(resolve_view_settings(quality, camera, {.brdf = 2}).brdf, 2);
+    EXPECT_THROW(resolve_view_settings(quality, camera, {.brdf = 4}), Error);
+    quality.tier(1).hdr_format = HdrFormat::Rg11B10F;
+    quality.tier(1).lighting = LightingMode::Tiled;
+    ViewSettings v = resolve_view_settings(quality, camera);
+    EXPECT_EQ(v.hdr_format, HdrFormat::Rg11B10F);
+    EXPECT_EQ(v.lighting, LightingMode::Tiled);
+    EXPECT_TRUE(v.lighting_fallback_reason.empty());
+    EXPECT_EQ(resolve_view_settings(quality, camera, {.lighting = LightingMode::Volumes}).lighting,
+              LightingMode::Volumes);
+
+    QualitySettings limited(DeviceCaps{.tiled_lighting = false, .hdr_r11g11b10 = false});
+    limited.tier(limited.active_tier()).hdr_format = HdrFormat::Rg11B10F;
+    v = resolve_view_settings(limited, camera, {.lighting = LightingMode::Tiled});
+    EXPECT_EQ(v.lighting, LightingMode::Volumes);
+    EXPECT_NE(v.lighting_fallback_reason.find("storage"), std::string::npos) << v.lighting_fallback_reason;
+    EXPECT_EQ(v.hdr_format, HdrFormat::Rgba16F);
+}
+
 TEST(QualityTiers, MsaaIsForwardOnly) {
     QualitySettings quality({.device_class = DeviceCaps::Class::Discrete});
     scene::Camera camera;
