@@ -5,8 +5,9 @@ tools/run-benchmarks wrote (Google Benchmark JSON and the demo's frame reports).
     bench_report.py RESULTS_DIR [--publish REPO_ROOT]
 
 Writes RESULTS_DIR/results.json, RESULTS_DIR/chart-lights.png (frame time against light count,
-forward and deferred) and RESULTS_DIR/chart-frontend.png (frontend ns per renderable against the
-renderable count, with the memcpy line). --publish also copies the charts to
+forward, deferred volumes and deferred tiled), RESULTS_DIR/chart-frontend.png (frontend ns per
+renderable against the renderable count, with the memcpy line) and RESULTS_DIR/chart-passes.png
+(per-pass GPU time of the demo, peer and manylights scenes, before issue 15 and after). --publish also copies the charts to
 assets/screenshots/ and rewrites README.md between its 'bench:begin' and 'bench:end' markers with
 tables made from results.json, so the README's numbers are this run's, never typed by hand.
 """
@@ -24,7 +25,9 @@ import matplotlib
 matplotlib.use("Agg")  # no display: files only
 import matplotlib.pyplot as plt  # noqa: E402
 
-LIGHT_COUNTS = (1, 8, 32, 128)
+LIGHT_COUNTS = (1, 8, 32, 128, 1024)
+LIGHT_MODES = {"forward": "forward", "deferred": "deferred, light volumes", "tiled": "deferred, tiled"}
+PASS_SCENES = ("demo", "peer", "manylights")
 FRONTEND_SERIES = {
     "FrontendDeferred": "deferred, instancing on",
     "FrontendDeferredUnity": "deferred, Unity batching",
@@ -78,9 +81,9 @@ def collect(results_dir):
         series[name] = {"label": label, "points": sorted(points, key=lambda p: p["renderables"])}
     results["frontend"] = series
 
-    lights = {"forward": [], "deferred": []}
+    lights = {mode: [] for mode in LIGHT_MODES}
     for count in LIGHT_COUNTS:
-        for path in ("forward", "deferred"):
+        for path in LIGHT_MODES:
             report_path = results_dir / f"manylights-{count}-{path}.json"
             if report_path.exists():
                 ms, report = frame_ms(report_path)
@@ -88,15 +91,49 @@ def collect(results_dir):
     results["manylights"] = lights
     # Per extra light: the least-squares slope over 1..32 lights, each path, and their ratio.
     slopes = {}
-    for path, points in lights.items():
-        xs = [p["lights"] for p in points if p["lights"] <= 32]
-        ys = [p["ms"] for p in points if p["lights"] <= 32]
-        if len(xs) >= 2:
-            mean_x, mean_y = sum(xs) / len(xs), sum(ys) / len(ys)
-            slopes[path] = sum((x - mean_x) * (y - mean_y) for x, y in zip(xs, ys)) / sum(
-                (x - mean_x) ** 2 for x in xs)
+    def slope(points, most):
+        xs = [p["lights"] for p in points if p["lights"] <= most]
+        ys = [p["ms"] for p in points if p["lights"] <= most]
+        if len(xs) < 2:
+            return None
+        mean_x, mean_y = sum(xs) / len(xs), sum(ys) / len(ys)
+        return sum((x - mean_x) * (y - mean_y) for x, y in zip(xs, ys)) / sum((x - mean_x) ** 2 for x in xs)
+
+    for path in ("forward", "deferred"):
+        if slope(lights[path], 32) is not None:
+            slopes[path] = slope(lights[path], 32)
     if len(slopes) == 2 and slopes["forward"] > 0:
         results["perLightMs"] = {**slopes, "ratio": slopes["deferred"] / slopes["forward"]}
+    # Issue 15: every mode's cost per added light over 1..128 lights (forward's last point), and
+    # tiled's 1024-light frame against its 1-light frame.
+    wide = {mode: slope(lights[mode], 128) for mode in LIGHT_MODES}
+    if all(v is not None for v in wide.values()) and wide["forward"] > 0:
+        tiled = {p["lights"]: p["ms"] for p in lights["tiled"]}
+        deferred = {p["lights"]: p["ms"] for p in lights["deferred"]}
+        forward = {p["lights"]: p["ms"] for p in lights["forward"]}
+        results["perLightMs128"] = {**wide, "tiledRatio": wide["tiled"] / wide["forward"],
+                                    "volumesRatio": wide["deferred"] / wide["forward"]}
+        if 1 in tiled and 1024 in tiled:
+            results["tiled1024"] = {"oneMs": tiled[1], "manyMs": tiled[1024], "ratio": tiled[1024] / tiled[1]}
+        if 32 in deferred and 32 in forward:
+            results["volumes32"] = {"deferredMs": deferred[32], "forwardMs": forward[32],
+                                    "ratio": deferred[32] / forward[32]}
+
+    # Issue 15: the same scenes before it (a commit built beside) and after, in the same run.
+    before_after = {}
+    for scene in ("peer", "empty", "demo", "manylights", "peer-window"):
+        entry = {}
+        for build in ("before", "after"):
+            report_path = results_dir / f"i15-{build}-{scene}.json"
+            if report_path.exists():
+                ms, report = frame_ms(report_path)
+                by_pass = {name: t for name, t in report["timings"].get("byPass", {}).items() if name != "capture"}
+                entry[build] = {"ms": ms, "gpuMs": report["timings"].get("gpuFrameMs"), "byPass": by_pass}
+        if "before" in entry and "after" in entry:
+            entry["ratio"] = entry["after"]["ms"] / entry["before"]["ms"]
+        if entry:
+            before_after[scene] = entry
+    results["issue15"] = before_after
 
     scenes = {}
     for name, file in (("demo, deferred LDR", "demo-hdr-off.json"), ("demo, deferred HDR", "demo-hdr-on.json"),
@@ -157,17 +194,46 @@ def collect(results_dir):
 
 def chart_lights(results, out):
     fig, ax = plt.subplots(figsize=(6.4, 3.6), dpi=100)
-    for path, style in (("forward", "o-"), ("deferred", "s-")):
-        points = results["manylights"][path]
+    for path, style in (("forward", "o-"), ("deferred", "s-"), ("tiled", "^-")):
+        points = results["manylights"].get(path, [])
         if points:
-            ax.plot([p["lights"] for p in points], [p["ms"] for p in points], style, label=path)
+            ax.plot([p["lights"] for p in points], [p["ms"] for p in points], style, label=LIGHT_MODES[path])
     ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
     ax.set_xticks(LIGHT_COUNTS, [str(c) for c in LIGHT_COUNTS])
     ax.set_xlabel("point lights (manylights, 1280x720, LDR)")
     ax.set_ylabel("frame time (ms)")
     ax.set_title("Frame time against light count")
     ax.grid(True, alpha=0.3)
     ax.legend()
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+
+
+def chart_passes(results, out):
+    """Per scene two stacked bars, before and after issue 15: each graph pass's GPU ms."""
+    rows = [(scene, build) for scene in PASS_SCENES for build in ("before", "after")
+            if build in results.get("issue15", {}).get(scene, {})]
+    fig, ax = plt.subplots(figsize=(8.4, 3.6), dpi=100)
+    if rows:
+        names = []
+        for scene, build in rows:
+            for name in results["issue15"][scene][build]["byPass"]:
+                if name not in names:
+                    names.append(name)
+        colours = plt.get_cmap("tab20")
+        for n, name in enumerate(names):
+            widths = [results["issue15"][scene][build]["byPass"].get(name, 0.0) for scene, build in rows]
+            lefts = [sum(results["issue15"][scene][build]["byPass"].get(m, 0.0) for m in names[:n])
+                     for scene, build in rows]
+            ax.barh(range(len(rows)), widths, left=lefts, color=colours(n % 20), label=name)
+        ax.set_yticks(range(len(rows)), [f"{scene} {build}" for scene, build in rows])
+        ax.invert_yaxis()
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    ax.set_xlabel("GPU ms per frame, by pass (deferred, 1280x720, headless, lavapipe)")
+    ax.set_title("Where the time goes, before issue 15 and after")
+    ax.grid(True, axis="x", alpha=0.3)
     fig.tight_layout()
     fig.savefig(out)
     plt.close(fig)
@@ -213,22 +279,59 @@ def markdown(results):
                           "the memcpy of the same component bytes."]
         lines += ["", "![frontend cost per renderable](assets/screenshots/chart-frontend.png)", ""]
     lights = results["manylights"]
-    if lights["forward"] or lights["deferred"]:
-        lines += ["Deferred against forward (`manylights`, 1280x720, LDR, forward lights every light per pixel):", "",
-                  "| point lights | forward | deferred | deferred / forward |", "|---|---|---|---|"]
+    if any(lights.values()):
+        lines += ["Deferred against forward (`manylights`, 1280x720, LDR, forward lights every light per pixel; "
+                  "forward up to 128 lights):", "",
+                  "| point lights | forward | deferred, volumes | deferred, tiled | volumes / forward |",
+                  "|---|---|---|---|---|"]
         by_count = {}
-        for path in ("forward", "deferred"):
+        for path in LIGHT_MODES:
             for p in lights[path]:
                 by_count.setdefault(p["lights"], {})[path] = p["ms"]
+
+        def cell(value):
+            return f"{value:.1f} ms" if value else "-"
+
         for count in sorted(by_count):
-            f, d = by_count[count].get("forward"), by_count[count].get("deferred")
+            f, d, t = (by_count[count].get(mode) for mode in LIGHT_MODES)
             ratio = f"{d / f:.2f}" if f and d else "-"
-            lines.append(f"| {count} | {f:.1f} ms | {d:.1f} ms | {ratio} |" if f and d else f"| {count} | - | - | - |")
+            lines.append(f"| {count} | {cell(f)} | {cell(d)} | {cell(t)} | {ratio} |")
         if "perLightMs" in results:
             per = results["perLightMs"]
             lines += ["", f"Per extra light (least squares over 1 to 32 lights): deferred {per['deferred']:.2f} ms, "
                           f"forward {per['forward']:.2f} ms: {per['ratio']:.3f}x."]
+        if "perLightMs128" in results:
+            per = results["perLightMs128"]
+            lines += ["", f"Per added light over 1 to 128 lights: forward {per['forward']:.2f} ms, volumes "
+                          f"{per['deferred']:.2f} ms ({per['volumesRatio']:.3f}x), tiled {per['tiled']:.2f} ms "
+                          f"({per['tiledRatio']:.3f}x forward's)."]
+        if "tiled1024" in results:
+            t = results["tiled1024"]
+            lines += [f"Tiled with 1024 lights: {t['manyMs']:.1f} ms, {t['ratio']:.2f}x its 1-light frame "
+                      f"({t['oneMs']:.1f} ms)."]
         lines += ["", "![frame time against light count](assets/screenshots/chart-lights.png)", ""]
+    issue15 = results.get("issue15", {})
+    if issue15:
+        lines += ["Before issue 15 (its first commit, built beside) and after, same run, 1280x720, deferred, "
+                  "validation off (frame: median wall time):", "", "| scene | before | after | after / before |",
+                  "|---|---|---|---|"]
+        for scene, entry in issue15.items():
+            if "ratio" in entry:
+                label = "peer, in a window (Xvfb)" if scene == "peer-window" else f"{scene}, headless"
+                lines.append(f"| {label} | {entry['before']['ms']:.1f} ms | {entry['after']['ms']:.1f} ms | "
+                             f"{entry['ratio']:.2f}x |")
+        lines += ["", "GPU ms per pass (the frames' median of each pass's timestamps):", "",
+                  "| scene | pass | before | after |", "|---|---|---|---|"]
+        for scene in PASS_SCENES:
+            entry = issue15.get(scene, {})
+            if "before" not in entry or "after" not in entry:
+                continue
+            names = list(dict.fromkeys([*entry["before"]["byPass"], *entry["after"]["byPass"]]))
+            for name in names:
+                b, a = entry["before"]["byPass"].get(name), entry["after"]["byPass"].get(name)
+                lines.append(f"| {scene} | {name} | {f'{b:.1f}' if b is not None else '-'} | "
+                             f"{f'{a:.1f}' if a is not None else '-'} |")
+        lines += ["", "![per-pass GPU time before and after](assets/screenshots/chart-passes.png)", ""]
     if results["scenes"]:
         lines += ["| scene | frame (median) | CPU plan + record | draw calls |", "|---|---|---|---|"]
         for name, s in results["scenes"].items():
@@ -265,7 +368,7 @@ def markdown(results):
 def publish(results_dir, root):
     shots = root / "assets" / "screenshots"
     shots.mkdir(parents=True, exist_ok=True)
-    for chart in ("chart-lights.png", "chart-frontend.png"):
+    for chart in ("chart-lights.png", "chart-frontend.png", "chart-passes.png"):
         shutil.copyfile(results_dir / chart, shots / chart)
     readme = root / "README.md"
     text = readme.read_text()
@@ -289,8 +392,9 @@ def main():
     (args.results_dir / "results.json").write_text(json.dumps(results, indent=2) + "\n")
     chart_lights(results, args.results_dir / "chart-lights.png")
     chart_frontend(results, args.results_dir / "chart-frontend.png")
+    chart_passes(results, args.results_dir / "chart-passes.png")
     (args.results_dir / "results.md").write_text(markdown(results))
-    print(f"bench_report: wrote {args.results_dir}/results.json, results.md, chart-lights.png, chart-frontend.png")
+    print(f"bench_report: wrote {args.results_dir}/results.json, results.md and the charts")
     if args.publish:
         publish(args.results_dir, args.publish)
 
