@@ -147,6 +147,29 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             settings.shadows = static_cast<engine::render::ShadowSwitch>(action.value);
             effect.summary = "shadows " + std::string(engine::render::shadow_switch_name(settings.shadows));
             break;
+        case ActionKind::SetLighting:
+            require(action.value >= -1 && action.value <= static_cast<int>(engine::render::LightingMode::Tiled), what,
+                    "lighting value " + std::to_string(action.value));
+            settings.lighting.reset();
+            if (action.value >= 0) settings.lighting = static_cast<engine::render::LightingMode>(action.value);
+            effect.summary =
+                "lighting " + (settings.lighting ? std::string(engine::render::lighting_mode_name(*settings.lighting))
+                                                 : std::string("the tier's"));
+            break;
+        case ActionKind::SetBrdf:
+            require(action.value >= 0 && action.value <= 3, what, "BRDF " + std::to_string(action.value));
+            settings.brdf = action.value;
+            effect.summary = action.value == 0 ? "BRDF the tier's" : "BRDF" + std::to_string(action.value);
+            break;
+        case ActionKind::SetHdrFormat:
+            require(action.value >= -1 && action.value <= static_cast<int>(engine::render::HdrFormat::Rg11B10F), what,
+                    "HDR format value " + std::to_string(action.value));
+            settings.hdr_format.reset();
+            if (action.value >= 0) settings.hdr_format = static_cast<engine::render::HdrFormat>(action.value);
+            effect.summary = "HDR format " + (settings.hdr_format
+                                                  ? std::string(engine::render::hdr_format_name(*settings.hdr_format))
+                                                  : std::string("the tier's"));
+            break;
         case ActionKind::SetLights:
             require(action.value >= 0 && action.value <= kMaxManyLights, what,
                     "light count " + std::to_string(action.value) + " is not 0.." + std::to_string(kMaxManyLights));

@@ -52,6 +52,9 @@ enum class ActionKind : std::uint8_t {
     SetMsaa,           // value: samples, 0 = the tier's
     SetPixelLights,    // value: count, 0 = the tier's
     SetShadows,        // value: engine::render::ShadowSwitch
+    SetLighting,       // value: -1 = the tier's, else engine::render::LightingMode (deferred lights)
+    SetBrdf,           // value: 1..3, 0 = the tier's (the Standard shader's BRDF)
+    SetHdrFormat,      // value: -1 = the tier's, else engine::render::HdrFormat
     SetLights,         // value: manylights' point lights
     SetScene,          // text: a built-in scene name or a file
     ToggleFxaa,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string_view>
+#include <utility>
 
 #include <imgui.h>
 
@@ -128,6 +129,24 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
         ImGui::SameLine();
         radio(std::string(engine::render::shadow_switch_name(choice)).c_str(), s.shadows == choice, out,
               {ActionKind::SetShadows, static_cast<int>(choice)});
+    }
+    ImGui::TextUnformatted("lights");
+    const int lighting_now = s.lighting ? static_cast<int>(*s.lighting) : -1;
+    for (const auto& [label, value] : {std::pair{"tier's", -1}, std::pair{"volumes", 0}, std::pair{"tiled", 1}}) {
+        ImGui::SameLine();
+        radio(label, lighting_now == value, out, {ActionKind::SetLighting, value});
+    }
+    ImGui::TextUnformatted("BRDF");
+    for (int brdf = 0; brdf <= 3; ++brdf) {
+        ImGui::SameLine();
+        const std::string label = brdf == 0 ? "tier's (" + std::to_string(plan.brdf) + ")" : std::to_string(brdf);
+        radio(label.c_str(), s.brdf == brdf, out, {ActionKind::SetBrdf, brdf});
+    }
+    ImGui::TextUnformatted("HDR format");
+    const int format_now = s.hdr_format ? static_cast<int>(*s.hdr_format) : -1;
+    for (const auto& [label, value] : {std::pair{"tier's", -1}, std::pair{"RGBA16F", 0}, std::pair{"R11G11B10F", 1}}) {
+        ImGui::SameLine();
+        radio(label, format_now == value, out, {ActionKind::SetHdrFormat, value});
     }
     const std::string view_now(engine::render::debug_view_name(s.view));
     if (ImGui::BeginCombo("view (deferred)", view_now.c_str())) {

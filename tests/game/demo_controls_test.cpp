@@ -94,6 +94,38 @@ TEST(DemoControls, PanelValuesReachTheActiveTier) {
               engine::render::default_tier_settings(1).msaa_samples);
 }
 
+// The panel's lighting mode, BRDF and HDR format reach the view as overrides, and "the tier's"
+// takes them back; out-of-range values are errors that change nothing.
+TEST(DemoControls, LightingBrdfAndHdrFormatAreOverridesWithRanges) {
+    DemoSettings settings;
+    apply(settings, {ActionKind::SetLighting, static_cast<int>(engine::render::LightingMode::Tiled)}, {});
+    apply(settings, {ActionKind::SetBrdf, 3}, {});
+    apply(settings, {ActionKind::SetHdrFormat, static_cast<int>(engine::render::HdrFormat::Rg11B10F)}, {});
+    engine::render::ViewOverrides overrides = make_overrides(settings);
+    EXPECT_EQ(overrides.lighting, engine::render::LightingMode::Tiled);
+    EXPECT_EQ(overrides.brdf, 3);
+    EXPECT_EQ(overrides.hdr_format, engine::render::HdrFormat::Rg11B10F);
+    apply(settings, {ActionKind::SetLighting, -1}, {});
+    apply(settings, {ActionKind::SetBrdf, 0}, {});
+    apply(settings, {ActionKind::SetHdrFormat, -1}, {});
+    overrides = make_overrides(settings);
+    EXPECT_FALSE(overrides.lighting.has_value());
+    EXPECT_FALSE(overrides.brdf.has_value());
+    EXPECT_FALSE(overrides.hdr_format.has_value());
+    engine::testing::expect_error_containing([&] { apply(settings, {ActionKind::SetBrdf, 4}, {}); }, "BRDF 4");
+    engine::testing::expect_error_containing(
+        [&] {
+            apply(settings, {ActionKind::SetLighting, 2}, {});
+        },
+        "lighting value 2");
+    engine::testing::expect_error_containing(
+        [&] {
+            apply(settings, {ActionKind::SetHdrFormat, 5}, {});
+        },
+        "HDR format value 5");
+    EXPECT_EQ(settings.brdf, 0);
+}
+
 TEST(DemoControls, SceneAndLightChangesAskForAReload) {
     DemoSettings settings;
     EXPECT_TRUE(apply(settings, {ActionKind::SetScene, 0, "manylights"}, {}).reload_scene);
