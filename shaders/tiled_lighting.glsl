@@ -14,9 +14,6 @@
 // OUTPUT: 0 HDR radiance (added), 1 LDR exp2(-radiance) (multiplied), 2 the light count (the
 // light-overdraw view: lights per tile).
 #define FRAME_OWN_PUSH_CONSTANTS
-
-
-
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
