@@ -321,6 +321,57 @@ void check_deferred_plan(const render::FramePlan& plan) {
     }
 }
 
+// The deferred frame after its lights: the forward phases (LDR: the final decode into the output,
+// then the sky, forward opaque and transparent objects; HDR: those into RT3), then the post pass
+// (HDR, or FXAA). `after_gbuffer` false: a frame that drew no G-buffer (an empty scene); the
+// phases clear the depth and the colour themselves and there is no light buffer to decode.
+void declare_forward_phases(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, FrameTargets& t,
+                            PassInputs*& in, bool after_gbuffer) {
+    const bool hdr = plan.hdr;
+    const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    const VkAttachmentLoadOp load = after_gbuffer ? VK_ATTACHMENT_LOAD_OP_LOAD : clear;
+    // Without FXAA, LDR draws straight into the output; with it, into ldr_color first. The depth is
+    // writable again (forward opaque objects write it) and not needed after this pass.
+    if (plan.fxaa && !hdr) t.ldr_color = graph.create({"LDR colour before FXAA", kOutputFormat});
+    const ResourceId ldr_target = plan.fxaa ? t.ldr_color : t.output;
+    std::vector<Access> forward = {
+        depth_stencil(t.depth, Use::DepthStencilWrite, load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+                      after_gbuffer ? VK_ATTACHMENT_LOAD_OP_DONT_CARE : clear, VK_ATTACHMENT_STORE_OP_DONT_CARE)};
+    add_shadow_reads(t, forward);
+    if (hdr) {
+        forward.push_back(color(t.light_buffer, load, kBlack));
+    } else {
+        if (after_gbuffer) forward.push_back(sampled(t.light_buffer)); // the final decode
+        forward.push_back(color(ldr_target, clear, kBlack));
+    }
+    graph.add_pass({"forward phases", std::move(forward)}, [&in](PassContext&) {
+        for (const render::PassPlan& pass : in->plan.passes) {
+            switch (pass.id) {
+                case render::PassId::Final:
+                    record_final(*in);
+                    break;
+                case render::PassId::Skybox:
+                case render::PassId::ForwardOpaque:
+                case render::PassId::Transparent:
+                    record_forward_pass(*in, pass);
+                    break;
+                default:
+                    break;
+            }
+        }
+    });
+
+    if (hdr || plan.fxaa) {
+        const ResourceId source = hdr ? t.hdr_color : t.ldr_color;
+        graph.add_pass({"post", {sampled(source), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                       [&in, &backend, hdr](PassContext& pass) {
+                           const VkPipeline pipeline = in->plan.fxaa ? backend.fxaa_post() : backend.post->handle();
+                           record_output_pass(backend, pass.cmd, pipeline,
+                                              hdr ? in->frame.post_set : in->frame.ldr_set);
+                       });
+    }
+}
+
 // The deferred path, as Unity's built-in deferred shading runs it (engine/vulkan/README.md,
 // "Unity's deferred path: the facts we follow"):
 //   gbuffer          RT0..RT3 + depth/stencil, cleared
@@ -335,6 +386,17 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
     check_deferred_plan(plan);
     const bool hdr = plan.hdr;
     const bool overdraw = plan.debug_view == DebugView::LightOverdraw;
+    // A shaded frame that draws no G-buffer (nothing deferred in view) has no surfaces to light:
+    // no G-buffer targets, no lighting, only the forward phases over a cleared depth (saves the
+    // four targets' clears, ~1 ms a 1280x720 frame on lavapipe).
+    const render::PassPlan* surfaces = plan.find_pass(render::PassId::GBuffer);
+    if ((!surfaces || surfaces->draws.empty()) && plan.debug_view == DebugView::Shaded &&
+        !plan.find_pass(render::PassId::Depth) && !plan.find_pass(render::PassId::ScreenShadows) &&
+        !plan.find_pass(render::PassId::Reflections) && !plan.find_pass(render::PassId::Final)) {
+        t.light_buffer = hdr ? t.hdr_color : kNoResource;
+        declare_forward_phases(backend, graph, plan, t, in, false);
+        return;
+    }
     t.albedo = graph.create({"RT0 albedo, occlusion", kAlbedoFormat});
     t.specular = graph.create({"RT1 specular, smoothness", kSpecularFormat});
     t.normal = graph.create({"RT2 normal", kNormalFormat});
@@ -419,46 +481,7 @@ void declare_deferred(Backend::Impl& backend, RenderGraph& graph, const render::
         return;
     }
 
-    // Without FXAA, LDR draws straight into the output; with it, into ldr_color first. The depth is
-    // writable again (forward opaque objects write it) and not needed after this pass.
-    if (plan.fxaa && !hdr) t.ldr_color = graph.create({"LDR colour before FXAA", kOutputFormat});
-    const ResourceId ldr_target = plan.fxaa ? t.ldr_color : t.output;
-    std::vector<Access> forward = {depth_stencil(t.depth, Use::DepthStencilWrite, load,
-                                                 VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-                                                 VK_ATTACHMENT_STORE_OP_DONT_CARE)};
-    add_shadow_reads(t, forward);
-    if (hdr) {
-        forward.push_back(color(t.light_buffer, load));
-    } else {
-        forward.push_back(sampled(t.light_buffer)); // the final decode
-        forward.push_back(color(ldr_target, clear, kBlack));
-    }
-    graph.add_pass({"forward phases", std::move(forward)}, [&in](PassContext&) {
-        for (const render::PassPlan& pass : in->plan.passes) {
-            switch (pass.id) {
-                case render::PassId::Final:
-                    record_final(*in);
-                    break;
-                case render::PassId::Skybox:
-                case render::PassId::ForwardOpaque:
-                case render::PassId::Transparent:
-                    record_forward_pass(*in, pass);
-                    break;
-                default:
-                    break;
-            }
-        }
-    });
-
-    if (hdr || plan.fxaa) {
-        const ResourceId source = hdr ? t.hdr_color : t.ldr_color;
-        graph.add_pass({"post", {sampled(source), color(t.output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
-                       [&in, &backend, hdr](PassContext& pass) {
-                           const VkPipeline pipeline = in->plan.fxaa ? backend.fxaa_post() : backend.post->handle();
-                           record_output_pass(backend, pass.cmd, pipeline,
-                                              hdr ? in->frame.post_set : in->frame.ldr_set);
-                       });
-    }
+    declare_forward_phases(backend, graph, plan, t, in, true);
 }
 
 // The forward path: every scene pass into the scene colour (the output in LDR, RGBA16F in HDR)

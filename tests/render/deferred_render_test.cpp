@@ -121,6 +121,27 @@ INSTANTIATE_TEST_SUITE_P(
         return scene + (info.param.hdr ? "Hdr" : "Ldr") + (std::string(info.param.shadows) == "on" ? "Shadows" : "");
     });
 
+// The empty scene (the sky alone): the deferred frame plans and draws only the sky (HDR: and the
+// resolve), no G-buffer targets or lighting, and shows the forward path's sky.
+class EmptyScene : public ::testing::TestWithParam<bool> {};
+
+TEST_P(EmptyScene, DeferredDrawsOnlyTheSkyAsForwardDoes) {
+    const bool hdr = GetParam();
+    const game::DemoRun deferred = game::run_demo(demo_options("empty", hdr, game::PathChoice::Deferred));
+    const game::DemoRun forward = game::run_demo(demo_options("empty", hdr, game::PathChoice::Forward));
+    ASSERT_EQ(deferred.report["path"], "deferred");
+    EXPECT_EQ(deferred.validation_errors, 0u);
+    const nlohmann::json expected = hdr ? nlohmann::json{"skybox", "post"} : nlohmann::json{"skybox"};
+    EXPECT_EQ(deferred.report["passes"], expected);
+    EXPECT_GT(distinct_colours(deferred.image), 10u) << "the sky's gradient";
+    const auto comparison = engine::testing::compare_images(
+        deferred.image, forward.image, {.max_channel_difference = 1, .max_fraction_off = 0.0}, nullptr);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(LdrAndHdr, EmptyScene, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
+
 // ---------------------------------------------------------------------------------------------
 // Goldens of the deferred demo scene.
 
