@@ -6,6 +6,10 @@
 #define FORWARD_SURFACE_GLSL
 
 // Set 1: the draw's material textures (white / flat normal when the material has none).
+// MATERIAL_MAPS (a pipeline constant, engine/vulkan material_maps): which of them the material
+// has; the others are the defaults' constants, not sampled (a software rasterizer pays a 1x1
+// texture's sample like any other).
+layout(constant_id = 4) const uint MATERIAL_MAPS = 15u; // bit 0 albedo, 1 normal, 2 occlusion, 3 emission
 layout(set = 1, binding = 0) uniform sampler2D albedo_map;
 layout(set = 1, binding = 1) uniform sampler2D normal_map;
 layout(set = 1, binding = 2) uniform sampler2D occlusion_map;
@@ -40,20 +44,20 @@ const uint MODE_TRANSPARENT = 3u;
 // and the normal map applied in the tangent frame.
 Surface forward_surface(MaterialData material, vec3 world_normal, vec4 world_tangent, vec2 uv, out float alpha,
                         out vec3 emission) {
-    vec4 albedo = material.albedo * texture(albedo_map, uv);
+    vec4 albedo = material.albedo * ((MATERIAL_MAPS & 1u) != 0u ? texture(albedo_map, uv) : vec4(1.0));
     alpha = albedo.a;
     if (material.mode == MODE_CUTOUT && alpha < material.alpha_cutoff) discard;
     vec3 n = normalize(world_normal);
     vec3 t = world_tangent.xyz - n * dot(n, world_tangent.xyz);
-    if (dot(t, t) > 1e-12) {
+    if ((MATERIAL_MAPS & 2u) != 0u && dot(t, t) > 1e-12) {
         t = normalize(t);
         vec3 b = cross(n, t) * (world_tangent.w < 0.0 ? -1.0 : 1.0);
         vec3 mapped = texture(normal_map, uv).xyz * 2.0 - 1.0;
         mapped.xy *= material.emission.a; // normal scale
         n = normalize(t * mapped.x + b * mapped.y + n * mapped.z);
     }
-    float occlusion = texture(occlusion_map, uv).r;
-    emission = material.emission.rgb * texture(emission_map, uv).rgb;
+    float occlusion = (MATERIAL_MAPS & 4u) != 0u ? texture(occlusion_map, uv).r : 1.0;
+    emission = material.emission.rgb * ((MATERIAL_MAPS & 8u) != 0u ? texture(emission_map, uv).rgb : vec3(1.0));
     Surface s = surface_from_metallic(albedo.rgb, material.metallic, material.smoothness, occlusion, n);
     if (material.mode == MODE_TRANSPARENT) s.diffuse *= alpha;
     return s;

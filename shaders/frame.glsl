@@ -30,7 +30,13 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
 
 // The ambient light on a surface facing `n` (render::evaluate_ambient), from the harmonics as Unity
 // packs them (render::pack_ambient_sh): a plain colour has the constant term only.
+// AMBIENT_HARMONICS false (a pipeline constant): the frame's ambient is a plain colour, its
+// constant term alone, and the seven dot products (about 8 ms of the peer's G-buffer pass on
+// lavapipe) are not evaluated.
+layout(constant_id = 5) const bool AMBIENT_HARMONICS = true;
+
 vec3 frame_ambient(vec3 n) {
+    if (!AMBIENT_HARMONICS) return max(vec3(frame.ambient_sh[0].w, frame.ambient_sh[1].w, frame.ambient_sh[2].w), 0.0);
     vec4 n1 = vec4(n, 1.0);
     vec4 quadratic = n.xyzz * n.yzzx;
     vec3 sum = vec3(dot(frame.ambient_sh[0], n1), dot(frame.ambient_sh[1], n1), dot(frame.ambient_sh[2], n1)) +

@@ -157,6 +157,11 @@ struct FrameTargets {
     std::uint32_t shown_layer = 0;
 };
 
+// forward_surface.glsl's MATERIAL_MAPS: the maps a material's draw samples (bit 0 albedo, 1
+// normal, 2 occlusion, 3 emission); a map left out is its default's constant.
+inline constexpr std::uint32_t kAllMaterialMaps = 0xF;
+std::uint32_t material_maps(const render::MaterialGpu& material);
+
 // What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
 inline constexpr std::uint32_t kDeferredInputCount = 7;
 
@@ -252,8 +257,11 @@ struct Backend::Impl {
     // The HDR scene colour's format of the plan being recorded (kHdrColorFormat or
     // kCompactHdrColorFormat): also part of the HDR pipelines' keys.
     VkFormat hdr_format = kHdrColorFormat;
+    // Whether the plan's ambient has more than its constant term (frame.glsl's AMBIENT_HARMONICS).
+    bool ambient_harmonics = true;
     std::uint64_t format_key() const {
-        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34;
+        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34 |
+               std::uint64_t(ambient_harmonics) << 35;
     }
     std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
     std::unordered_map<std::uint64_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
@@ -350,8 +358,11 @@ struct Backend::Impl {
     // forward_passes.cpp
     // `shadows`, for the forward add pass: its light's shadow kind (0 none, 1 screen-space, 2 maps)
     // in bits 0..1 and its filter kernel (shadow_kernel_variant) in bits 2..4.
+    // `maps`: which of the material's maps the shader samples (material_maps); the others are
+    // the defaults' constants (lavapipe would sample the 1x1 defaults at full cost).
     VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
-                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0);
+                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0,
+                              std::uint32_t maps = kAllMaterialMaps);
     // The largest sample count the device renders colour and depth with that is <= requested.
     VkSampleCountFlagBits supported_samples(int requested) const;
 

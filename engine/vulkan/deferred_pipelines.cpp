@@ -73,7 +73,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
             desc.depth_write = true;
             desc.depth_compare = VK_COMPARE_OP_LESS;
-            desc.fragment_constants = {hdr ? 0u : 1u, variant, 0u, brdf};
+            // variant: bit 0 reflections here ("no support"), bits 1-4 the material's maps.
+            desc.fragment_constants = {hdr ? 0u : 1u, variant & 1u, 0u,
+                                       brdf,          variant >> 1, ambient_harmonics ? 1u : 0u};
             break;
         case DeferredShader::LightStencil:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the

@@ -45,9 +45,17 @@ SceneBlend blend_for_mode(std::uint32_t material_mode) {
 
 } // namespace
 
+std::uint32_t material_maps(const render::MaterialGpu& material) {
+    return (material.albedo_texture != render::kWhiteTexture ? 1u : 0u) |
+           (material.normal_texture != render::kFlatNormalTexture ? 2u : 0u) |
+           (material.occlusion_texture != render::kWhiteTexture ? 4u : 0u) |
+           (material.emission_texture != render::kWhiteTexture ? 8u : 0u);
+}
+
 VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
-                                         std::uint32_t shadows) {
-    const std::uint64_t key = pipeline_key(shader, blend, hdr, samples, shadows) | format_key();
+                                         std::uint32_t shadows, std::uint32_t maps) {
+    const std::uint64_t key =
+        pipeline_key(shader, blend, hdr, samples, shadows) | format_key() | std::uint64_t(maps & 0xF) << 36;
     if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second->handle();
 
     PipelineDesc desc;
@@ -65,8 +73,12 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
             desc.vertex_shader = "forward.vert";
             desc.fragment_shader = shader == SceneShader::ForwardBase ? "forward_base.frag" : "forward_add.frag";
             // forward_add.frag's SHADOWS and shadows.glsl's SHADOW_KERNEL, as the light needs.
-            desc.fragment_constants = {0u, shader == SceneShader::ForwardAdd ? shadows & 3u : 0u,
-                                       shader == SceneShader::ForwardAdd ? shadow_kernel_of(shadows) : 0u, brdf};
+            desc.fragment_constants = {0u,
+                                       shader == SceneShader::ForwardAdd ? shadows & 3u : 0u,
+                                       shader == SceneShader::ForwardAdd ? shadow_kernel_of(shadows) : 0u,
+                                       brdf,
+                                       maps & 0xF,
+                                       ambient_harmonics ? 1u : 0u};
             break;
         case SceneShader::Skybox:
             // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
@@ -131,7 +143,8 @@ void record_forward_pass(PassInputs& in, const render::PassPlan& pass, VkSampleC
                                      : SceneBlend::Opaque;
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
         const std::uint32_t shadows = shader == SceneShader::ForwardAdd ? add_shadows(plan, draw) : 0u;
-        recorder.bind_pipeline(in.backend.scene_pipeline(shader, blend, hdr, samples, shadows));
+        recorder.bind_pipeline(in.backend.scene_pipeline(shader, blend, hdr, samples, shadows,
+                                                         material_maps(plan.materials[draw.material])));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }

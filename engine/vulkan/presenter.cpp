@@ -131,6 +131,12 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         throw Error("backend: the frame plan asks for BRDF" + std::to_string(plan.brdf) + " (1, 2 or 3)");
     }
     brdf = static_cast<std::uint32_t>(plan.brdf);
+    const auto& sh = plan.constants.ambient_sh;
+    ambient_harmonics = false;
+    for (std::size_t i = 0; i < sh.size(); ++i) {
+        const glm::vec4 varying = i < 3 ? glm::vec4(sh[i].x, sh[i].y, sh[i].z, 0.0f) : sh[i];
+        ambient_harmonics = ambient_harmonics || varying != glm::vec4(0.0f);
+    }
     hdr_format = kHdrColorFormat;
     if (plan.hdr && plan.hdr_format == render::HdrFormat::Rg11B10F) {
         if (!compact_hdr) {
