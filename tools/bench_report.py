@@ -120,15 +120,18 @@ def collect(results_dir):
                                     "ratio": deferred[32] / forward[32]}
 
     # Issue 15: the same scenes before it (a commit built beside) and after, in the same run.
+    # Three alternating rounds each (tools/run-benchmarks): the round with the median frame time.
     before_after = {}
     for scene in ("peer", "empty", "demo", "manylights", "peer-window"):
         entry = {}
         for build in ("before", "after"):
-            report_path = results_dir / f"i15-{build}-{scene}.json"
-            if report_path.exists():
-                ms, report = frame_ms(report_path)
+            rounds = sorted((frame_ms(path) for path in results_dir.glob(f"i15-{build}-{scene}-[0-9].json")),
+                            key=lambda r: r[0])
+            if rounds:
+                ms, report = rounds[len(rounds) // 2]
                 by_pass = {name: t for name, t in report["timings"].get("byPass", {}).items() if name != "capture"}
-                entry[build] = {"ms": ms, "gpuMs": report["timings"].get("gpuFrameMs"), "byPass": by_pass}
+                entry[build] = {"ms": ms, "gpuMs": report["timings"].get("gpuFrameMs"), "byPass": by_pass,
+                                "rounds": [r[0] for r in rounds]}
         if "before" in entry and "after" in entry:
             entry["ratio"] = entry["after"]["ms"] / entry["before"]["ms"]
         if entry:
@@ -313,13 +316,14 @@ def markdown(results):
     issue15 = results.get("issue15", {})
     if issue15:
         lines += ["Before issue 15 (its first commit, built beside) and after, same run, 1280x720, deferred, "
-                  "validation off (frame: median wall time):", "", "| scene | before | after | after / before |",
-                  "|---|---|---|---|"]
+                  "validation off (frame: median wall time; the median of three alternating rounds, all three "
+                  "in brackets):", "", "| scene | before | after | after / before |", "|---|---|---|---|"]
         for scene, entry in issue15.items():
             if "ratio" in entry:
                 label = "peer, in a window (Xvfb)" if scene == "peer-window" else f"{scene}, headless"
-                lines.append(f"| {label} | {entry['before']['ms']:.1f} ms | {entry['after']['ms']:.1f} ms | "
-                             f"{entry['ratio']:.2f}x |")
+                rounds = {b: ", ".join(f"{ms:.0f}" for ms in entry[b]["rounds"]) for b in ("before", "after")}
+                lines.append(f"| {label} | {entry['before']['ms']:.1f} ms ({rounds['before']}) | "
+                             f"{entry['after']['ms']:.1f} ms ({rounds['after']}) | {entry['ratio']:.2f}x |")
         lines += ["", "GPU ms per pass (the frames' median of each pass's timestamps):", "",
                   "| scene | pass | before | after |", "|---|---|---|---|"]
         for scene in PASS_SCENES:

@@ -883,22 +883,17 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         DrawCommand tiles{kFullscreenTriangle};
         tiles.first_instance = static_cast<std::uint32_t>(out.instances.size());
         tiles.instance_count = 0;
-        volume_lights_.clear();
         for (const LightVolumeBatch& batch : volumes_.batches) {
+            if (batch.shadowed) continue;
             for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
-                const std::uint32_t light = volumes_.volumes[v].light;
-                if (batch.shadowed) {
-                    volume_lights_.push_back(light);
-                } else {
-                    add_volume_instance(out, glm::mat4(1.0f), light_slot_[light]);
-                    ++tiles.instance_count;
-                }
+                add_volume_instance(out, glm::mat4(1.0f), light_slot_[volumes_.volumes[v].light]);
+                ++tiles.instance_count;
             }
         }
         tiles.batched_objects = tiles.instance_count;
         if (tiles.instance_count > 0) add_pass(out, PassId::LightTiles).draws.push_back(tiles);
         out.stats.tiled_lights = tiles.instance_count;
-        build_light_volumes(scene_.lights, volume_lights_, view, volumes_, shadows_.light_shadow);
+        std::erase_if(volumes_.batches, [](const LightVolumeBatch& batch) { return !batch.shadowed; });
     }
     out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
     bool first = true;

@@ -108,7 +108,6 @@ private:
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_lights_;
-    std::vector<std::uint32_t> volume_lights_;        // tiled lighting: the visible lights drawn as volumes (shadowed)
     std::vector<std::uint32_t> light_slot_;           // LightSoa index -> FramePlan::lights index
     std::vector<std::uint32_t> forward_lit_;          // visible objects lit by forward passes
     ObjectLightLists forward_lights_;                 // rows follow forward_lit_

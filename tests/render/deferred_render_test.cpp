@@ -66,6 +66,14 @@ void write_for_review(const RgbaImage& image, const std::string& name) {
     engine::assets::write_png(engine::testing::output_path(name + ".png"), image);
 }
 
+// A failed comparison's images, for review: both sides and their difference.
+void write_comparison_for_review(const std::string& name, const RgbaImage& a, const char* a_name, const RgbaImage& b,
+                                 const char* b_name, const RgbaImage& difference) {
+    write_for_review(a, name + "_" + a_name);
+    write_for_review(b, name + "_" + b_name);
+    write_for_review(difference, name + "_difference");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Parity: the demo's own scenes, forward and deferred, through the demo's run loop.
 
@@ -96,9 +104,7 @@ TEST_P(DeferredParity, MatchesTheForwardPath) {
     const std::string name = std::string("parity_") + c.scene + (c.hdr ? "_hdr" : "_ldr") +
                              (std::string(c.shadows) == "on" ? "_shadows" : "");
     if (!comparison.passed) {
-        write_for_review(forward.image, name + "_forward");
-        write_for_review(deferred.image, name + "_deferred");
-        write_for_review(difference, name + "_difference");
+        write_comparison_for_review(name, forward.image, "forward", deferred.image, "deferred", difference);
     }
     std::printf("parity %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR", comparison.message.c_str());
     EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
@@ -577,9 +583,7 @@ TEST_P(TiledSceneParity, MatchesTheVolumes) {
                                                             c.hdr ? kTiledHdrParity : kTiledLdrParity, &difference);
     const std::string name = std::string("tiled_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
     if (!comparison.passed) {
-        write_for_review(volumes.image, name + "_volumes");
-        write_for_review(tiled.image, name + "_tiled");
-        write_for_review(difference, name + "_difference");
+        write_comparison_for_review(name, volumes.image, "volumes", tiled.image, "tiled", difference);
     }
     std::printf("tiled %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR", comparison.message.c_str());
     EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
