@@ -196,7 +196,9 @@ TEST_P(TierGolden, TheTiersImageMatchesItsGolden) {
     EXPECT_EQ(run.report["brdf"], 4 - c.tier) << "tier 1 BRDF3, tier 2 BRDF2, tier 3 BRDF1";
     EXPECT_EQ(run.report["path"], c.tier == 1 ? "forward" : "deferred");
     EXPECT_EQ(run.report["hdr"], c.tier == 3);
-    if (c.tier == 3) EXPECT_EQ(run.report["hdrFormat"], c.hdr_format == std::string("tier") ? "rgba16f" : c.hdr_format);
+    if (c.tier == 3) {
+        EXPECT_EQ(run.report["hdrFormat"], c.hdr_format == std::string("tier") ? "rgba16f" : c.hdr_format);
+    }
     const auto comparison = engine::testing::compare_with_golden(run.image, c.golden, kGolden);
     EXPECT_TRUE(comparison.passed) << comparison.message;
 }
