@@ -295,6 +295,30 @@ std::vector<SceneGoldenCase> every_scene_case() {
 INSTANTIATE_TEST_SUITE_P(EveryScene, SceneGolden, ::testing::ValuesIn(every_scene_case()),
                          [](const auto& info) { return golden_name(info.param); });
 
+// Determinism (issue 16): two runs of every golden scene give bit-identical images and the same
+// frame-debugger events; the tiled lighting too (its bins are atomics, its order the plan's).
+class Determinism : public ::testing::TestWithParam<SceneGoldenCase> {};
+
+TEST_P(Determinism, TwoRunsGiveTheSameBitsAndEvents) {
+    const SceneGoldenCase c = GetParam();
+    game::DemoOptions options = demo_options(c.scene, c.hdr, c.path, c.shadows);
+    if (c.no_support) options.script = "R@0";
+    const game::DemoRun first = game::run_demo(options);
+    const game::DemoRun second = game::run_demo(options);
+    EXPECT_EQ(first.image.pixels, second.image.pixels) << "the two images differ";
+    EXPECT_EQ(first.report["events"], second.report["events"]);
+    if (c.path == game::PathChoice::Deferred) {
+        options.lighting = "tiled";
+        const game::DemoRun tiled_first = game::run_demo(options);
+        const game::DemoRun tiled_second = game::run_demo(options);
+        EXPECT_EQ(tiled_first.image.pixels, tiled_second.image.pixels) << "the two tiled images differ";
+        EXPECT_EQ(tiled_first.report["events"], tiled_second.report["events"]);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryGoldenScene, Determinism, ::testing::ValuesIn(every_scene_case()),
+                         [](const auto& info) { return golden_name(info.param); });
+
 // The cascade view tints the shaded image by the main light's cascade: the Shadows scene at tier 3
 // (four cascades) shows the near floor in the first cascade's red and the objects in the second's
 // green, and the cascades change with distance (red below green on screen).
