@@ -265,6 +265,7 @@ struct Backend::Impl {
     }
     std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
     std::unordered_map<std::uint64_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
+    std::unordered_map<std::uint64_t, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
     Pipeline* post = nullptr;                                        // HDR resolve
     Pipeline* fxaa_pipeline = nullptr;                               // made on first use
     Pipeline* show_map = nullptr;                                    // the frame debugger's shown map

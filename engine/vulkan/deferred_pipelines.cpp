@@ -163,6 +163,9 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
 }
 
 VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
+    // As the other families: remembered under a small key, so a frame builds no description.
+    const std::uint64_t key = format_key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u);
+    if (auto found = tiled_pipelines.find(key); found != tiled_pipelines.end()) return found->second->handle();
     PipelineDesc desc;
     desc.compute_shader = overdraw                                      ? "tiled_lighting_overdraw.comp"
                           : hdr && hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
@@ -174,7 +177,9 @@ VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
     // others, as the spec recommends, to nearest.
     const bool rounds_up = std::string_view(context->properties.deviceName).find("llvmpipe") != std::string_view::npos;
     desc.fragment_constants = {rounds_up ? 1u : 0u, 0u, 0u, brdf};
-    return pipelines.get(*context, shaders, desc).handle();
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    tiled_pipelines.emplace(key, &pipeline);
+    return pipeline.handle();
 }
 
 void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph) {

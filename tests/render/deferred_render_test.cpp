@@ -254,12 +254,18 @@ std::string golden_name(const SceneGoldenCase& c) {
            (c.hdr ? "_hdr" : "_ldr");
 }
 
+// The demo's options for a case (deferred reflections "no support": the R key on the first frame).
+game::DemoOptions scene_case_options(const SceneGoldenCase& c) {
+    game::DemoOptions options = demo_options(c.scene, c.hdr, c.path, c.shadows);
+    if (c.no_support) options.script = "R@0";
+    return options;
+}
+
 class SceneGolden : public ::testing::TestWithParam<SceneGoldenCase> {};
 
 TEST_P(SceneGolden, MatchesGolden) {
     const SceneGoldenCase c = GetParam();
-    game::DemoOptions options = demo_options(c.scene, c.hdr, c.path, c.shadows);
-    if (c.no_support) options.script = "R@0";
+    game::DemoOptions options = scene_case_options(c);
     const game::DemoRun run = game::run_demo(options);
     EXPECT_EQ(run.validation_errors, 0u);
     EXPECT_GT(distinct_colours(run.image), 50u);
@@ -301,8 +307,7 @@ class Determinism : public ::testing::TestWithParam<SceneGoldenCase> {};
 
 TEST_P(Determinism, TwoRunsGiveTheSameBitsAndEvents) {
     const SceneGoldenCase c = GetParam();
-    game::DemoOptions options = demo_options(c.scene, c.hdr, c.path, c.shadows);
-    if (c.no_support) options.script = "R@0";
+    game::DemoOptions options = scene_case_options(c);
     const game::DemoRun first = game::run_demo(options);
     const game::DemoRun second = game::run_demo(options);
     EXPECT_EQ(first.image.pixels, second.image.pixels) << "the two images differ";
