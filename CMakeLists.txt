@@ -17,6 +17,9 @@ option(ENGINE_BUILD_TOOLS "Build gltf-info and make-scenes (tools/)" ${PROJECT_I
 option(ENGINE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(ENGINE_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(ENGINE_WARNINGS_AS_ERRORS "Fail the build on a compiler warning (CI turns it on)" OFF)
+option(ENGINE_BUILD_DEVICE_TESTS "Build the tests that need a Vulkan device or a window (off: the CPU tests only)" ON)
+option(ENGINE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ENGINE_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 option(ENGINE_INSTALL "Generate the install rules and the deferred_engine package" ${PROJECT_IS_TOP_LEVEL})
 if(ENGINE_BUILD_TESTS AND NOT ENGINE_BUILD_GAME)
   message(FATAL_ERROR "ENGINE_BUILD_TESTS needs ENGINE_BUILD_GAME (the render tests drive the demo's code)")
@@ -49,6 +52,18 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers
                     -ffile-prefix-map=${PROJECT_SOURCE_DIR}/= -ffile-prefix-map=${CMAKE_BINARY_DIR}/=)
 if(ENGINE_WARNINGS_AS_ERRORS)
   add_compile_options(-Werror)
+endif()
+# Sanitizers on every target of the project (Debian's libraries stay uninstrumented: their calls
+# are checked from our side). Any report aborts the process, so a test passes only with none.
+if(ENGINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(ENGINE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT ENGINE_SANITIZE OR NOT ENGINE_BUILD_TESTS)
+    message(FATAL_ERROR "ENGINE_BUILD_FUZZERS needs clang, ENGINE_SANITIZE and ENGINE_BUILD_TESTS (the `fuzz` preset)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link) # coverage for libFuzzer; the targets link -fsanitize=fuzzer
 endif()
 
 # The run-time data folder (engine/core/data_paths.hpp): the build tree holds the same

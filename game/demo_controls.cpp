@@ -297,6 +297,23 @@ std::vector<ScriptedKey> parse_script(std::string_view script) {
     return keys;
 }
 
+std::optional<OutputSize> parse_size(std::string_view text) {
+    const std::size_t x = text.find('x');
+    if (x == std::string_view::npos) return std::nullopt;
+    const auto side = [](std::string_view digits) -> std::optional<std::uint32_t> {
+        std::uint32_t value = 0;
+        const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+        // from_chars takes no sign or space, so "+5" and " 5" are refused along with "5px".
+        if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+        if (value < 1 || value > kMaxOutputSide) return std::nullopt;
+        return value;
+    };
+    const std::optional<std::uint32_t> width = side(text.substr(0, x));
+    const std::optional<std::uint32_t> height = side(text.substr(x + 1));
+    if (!width || !height) return std::nullopt;
+    return OutputSize{*width, *height};
+}
+
 engine::render::QualitySettings make_quality(const DemoSettings& settings, const engine::render::DeviceCaps& caps) {
     engine::render::QualitySettings quality(caps);
     if (settings.tier != 0) quality.emulate(settings.tier);

@@ -111,6 +111,15 @@ struct ScriptedKey {
 };
 std::vector<ScriptedKey> parse_script(std::string_view script);
 
+// --size "WxH": each side a decimal number 1..kMaxOutputSide (Vulkan's guaranteed image size on
+// the devices we run on); nullopt for anything else.
+inline constexpr std::uint32_t kMaxOutputSide = 16384;
+struct OutputSize {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+};
+std::optional<OutputSize> parse_size(std::string_view text);
+
 // The quality settings and overrides a frame is planned with.
 engine::render::QualitySettings make_quality(const DemoSettings& settings, const engine::render::DeviceCaps& caps);
 engine::render::ViewOverrides make_overrides(const DemoSettings& settings);

@@ -1,7 +1,6 @@
 // The demo's command line. Bad flags get a clear message and exit code 2; a bad scene or device
 // gets an error naming it and exit code 2; validation errors make the run exit with code 1.
 #include <cstdio>
-#include <regex>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -14,15 +13,6 @@
 #include "engine/platform/window.hpp"
 
 namespace {
-
-bool parse_size(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
-    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-    std::smatch match;
-    if (!std::regex_match(text, match, pattern)) return false;
-    width = static_cast<std::uint32_t>(std::stoul(match[1]));
-    height = static_cast<std::uint32_t>(std::stoul(match[2]));
-    return width >= 1 && height >= 1 && width <= 16384 && height <= 16384;
-}
 
 // What --help ends with: the scenes, the keys, the exit codes and an example.
 std::string help_footer() {
@@ -132,9 +122,13 @@ int main(int argc, char** argv) {
 
     try {
         app.parse(argc, argv);
-        if (!parse_size(size, options.width, options.height)) {
-            throw CLI::ValidationError("--size", "expected WxH with each side 1..16384, got '" + size + "'");
+        const std::optional<game::OutputSize> output = game::parse_size(size);
+        if (!output) {
+            throw CLI::ValidationError("--size", "expected WxH with each side 1.." +
+                                                     std::to_string(game::kMaxOutputSide) + ", got '" + size + "'");
         }
+        options.width = output->width;
+        options.height = output->height;
     } catch (const CLI::ParseError& error) {
         const int code = app.exit(error);
         return code == 0 ? 0 : 2;

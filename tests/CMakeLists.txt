@@ -1,4 +1,6 @@
 # Unit tests mirror engine/; render tests run headless on lavapipe with validation on.
+# ENGINE_BUILD_DEVICE_TESTS off (the `fuzz` preset) builds only the tests that need neither a device
+# nor a window: the CPU tests, which that preset runs under the sanitizers.
 # Every gtest executable registers its tests with ctest (gtest_discover_tests, PRE_TEST discovery so
 # building does not need to run the binaries).
 set(ENGINE_TEST_OUTPUT_DIR ${CMAKE_BINARY_DIR}/test-output)
@@ -17,7 +19,10 @@ add_subdirectory(scenes)
 add_subdirectory(render)
 add_subdirectory(vulkan)
 add_subdirectory(game)
-add_subdirectory(install)
+add_subdirectory(fuzz)
+if(ENGINE_BUILD_DEVICE_TESTS)
+  add_subdirectory(install)
+endif()
 if(ENGINE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -13,6 +13,12 @@ set(ENGINE_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/mipmaps.cpp
   CACHE INTERNAL "The glTF loader's sources")
 add_library(engine_assets ${ENGINE_GLTF_SOURCES})
+# stb_image (compiled into image_io.cpp) copies zero bytes from a null pointer on a PNG's empty first
+# IDAT chunk: undefined by the letter of memcpy's contract, harmless in fact, and not ours to change.
+# The sanitizer build lets that one check pass in that one file (fuzz_image_decode found it).
+if(ENGINE_SANITIZE)
+  set_source_files_properties(image_io.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
+endif()
 target_link_libraries(engine_assets PUBLIC engine_core engine_geometry engine_scene glm::glm)
 
 # glTF: tinygltf is header-only here and compiled into gltf_loader.cpp alone. Debian's TinyGLTF

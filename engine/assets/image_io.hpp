@@ -19,7 +19,10 @@ struct RgbaImage {
 // small file cannot claim an image that would take gigabytes to hold.
 inline constexpr std::uint32_t kMaxImageDimension = 16384;
 inline constexpr std::uint64_t kMaxImageBytes = 256ull << 20; // decoded RGBA8
-
+// A JPEG decodes to at most this many pixels per byte of file: a real one needs a few bits per 8x8
+// block even for a flat colour (about 80 pixels a byte), and stb pads missing data with zeros, so a
+// few hundred bytes claiming 15624x4096 would otherwise cost seconds of decoding.
+inline constexpr std::uint64_t kMaxJpegPixelsPerByte = 4096;
 // Writes atomically (a temporary file renamed into place), so a failed write never leaves a
 // half-written file. Throws engine::Error naming the path and the problem.
 void write_png(const std::string& path, const RgbaImage& image);
@@ -28,8 +31,10 @@ void write_png(const std::string& path, const RgbaImage& image);
 RgbaImage read_png(const std::string& path);
 
 // Decodes a PNG or JPEG held in memory to RGBA8. `what` names the image in errors (e.g.
-// "Duck.gltf: image 0"); throws engine::Error when the data is not a PNG/JPEG stb can decode or
-// when its header claims more than kMaxImageDimension per side or kMaxImageBytes in all.
-RgbaImage decode_image(std::span<const std::uint8_t> bytes, const std::string& what);
+// "Duck.gltf: image 0"); throws engine::Error when the data is not a PNG/JPEG stb can decode, is
+// corrupt in a way stb does not check (see image_io.cpp), or when its header claims more than
+// kMaxImageDimension per side, `max_bytes` in all, or a JPEG more than kMaxJpegPixelsPerByte.
+RgbaImage decode_image(std::span<const std::uint8_t> bytes, const std::string& what,
+                       std::uint64_t max_bytes = kMaxImageBytes);
 
 } // namespace engine::assets

@@ -22,7 +22,7 @@ namespace {
 
 // The world AABB of a local AABB (Arvo's method, as scene::transform_bounds), written out on the
 // matrix columns so it inlines into the extraction loop: this runs once per renderable per frame.
-inline scene::Bounds world_box(const scene::Bounds& local, const glm::mat4& m) {
+[[maybe_unused]] inline scene::Bounds world_box(const scene::Bounds& local, const glm::mat4& m) {
     const glm::vec3 centre = (local.min + local.max) * 0.5f;
     const glm::vec3 half = (local.max - local.min) * 0.5f;
     const glm::vec3 c0(m[0]), c1(m[1]), c2(m[2]), c3(m[3]);
@@ -32,7 +32,7 @@ inline scene::Bounds world_box(const scene::Bounds& local, const glm::mat4& m) {
 }
 
 // The sign of det(mat3(m)) without forming the determinant's full expression twice.
-inline bool is_mirrored(const glm::mat4& m) {
+[[maybe_unused]] inline bool is_mirrored(const glm::mat4& m) {
     return glm::dot(glm::vec3(m[0]), glm::cross(glm::vec3(m[1]), glm::vec3(m[2]))) < 0.0f;
 }
 

@@ -6,6 +6,11 @@ add_library(engine_shader_compiler shader_compiler.cpp)
 target_link_libraries(engine_shader_compiler
   PUBLIC engine_core
   PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+# Debian builds glslang without RTTI, so UBSan's vptr check (which needs its classes' typeinfo)
+# cannot be compiled into the code that derives from them.
+if(ENGINE_SANITIZE)
+  target_compile_options(engine_shader_compiler PRIVATE -fno-sanitize=vptr)
+endif()
 
 # The only module that includes Vulkan headers.
 add_library(engine_vulkan

@@ -3,6 +3,10 @@ add_executable(game_tests demo_controls_test.cpp fly_camera_test.cpp)
 target_link_libraries(game_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
 gtest_discover_tests(game_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
 
+if(NOT ENGINE_BUILD_DEVICE_TESTS)
+  return()
+endif()
+
 # The demo in a window under Xvfb, driven by scripted key presses through the key handler.
 add_executable(demo_window_tests demo_window_test.cpp)
 target_link_libraries(demo_window_tests PRIVATE game_demo engine_test_support GTest::gtest_main)

@@ -202,6 +202,19 @@ TEST(DemoControls, BadScriptsNameTheEntry) {
     engine::testing::expect_error_containing([] { parse_script("F1@5,"); }, "entry ''");
 }
 
+TEST(DemoControls, SizeIsTwoSidesFromOneTo16384) {
+    const std::optional<OutputSize> size = parse_size("1280x720");
+    ASSERT_TRUE(size.has_value());
+    EXPECT_EQ(size->width, 1280u);
+    EXPECT_EQ(size->height, 720u);
+    EXPECT_TRUE(parse_size("1x1").has_value());
+    EXPECT_TRUE(parse_size("16384x16384").has_value());
+    for (const char* bad : {"", "x", "banana", "0x10", "10x0", "16385x10", "65536x65536", "99999999999x1", "-5x5",
+                            "+5x5", " 5x5", "5x5 ", "5X5", "5x5x5", "5.0x5"}) {
+        EXPECT_FALSE(parse_size(bad).has_value()) << "'" << bad << "'";
+    }
+}
+
 TEST(DemoControls, SettingsFromOptionsRejectAnUnknownView) {
     DemoOptions options;
     options.view = "rt2-alpha";

@@ -18,6 +18,15 @@ add_executable(render_frontend_tests
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 
+# The seed's scenes against the tutorial's draw-call table (frontend only, no device).
+add_executable(seed_scene_tests seed_scene_test.cpp)
+target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main)
+gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)
+
+if(NOT ENGINE_BUILD_DEVICE_TESTS)
+  return()
+endif()
+
 add_executable(demo_render_tests demo_render_test.cpp)
 target_link_libraries(demo_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
 gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
@@ -62,11 +71,6 @@ add_test(NAME demo_cli_output
                  "-DSCENES=demo;shadows;spotlights;reflections;mixed;transparent;manylights;peer"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_cli_output.cmake)
 set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
-
-# The seed's scenes against the tutorial's draw-call table (frontend only, no device).
-add_executable(seed_scene_tests seed_scene_test.cpp)
-target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main)
-gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)
 
 # The shared models rendered through the demo; Draco files against their originals.
 add_executable(model_render_tests model_render_test.cpp)

@@ -1,3 +1,25 @@
+# The glslang-library compiler and the shader folder watcher: CPU only, no device.
+add_executable(shader_compiler_tests shader_compiler_tests.cpp)
+target_link_libraries(shader_compiler_tests
+  PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main)
+target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
+add_dependencies(shader_compiler_tests engine_shaders)
+gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
+
+# The pipeline cache's key (equality and hash of PipelineDesc): no device.
+add_executable(pipeline_cache_tests pipeline_cache_tests.cpp)
+target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan GTest::gtest_main)
+gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
+
+# The render graph's pass order and barrier derivation (plain data): no device.
+add_executable(render_graph_tests render_graph_test.cpp)
+target_link_libraries(render_graph_tests PRIVATE engine_vulkan engine_test_support Vulkan::Vulkan GTest::gtest_main)
+gtest_discover_tests(render_graph_tests DISCOVERY_MODE PRE_TEST)
+
+if(NOT ENGINE_BUILD_DEVICE_TESTS)
+  return()
+endif()
+
 add_executable(vulkan_tests backend_tests.cpp)
 target_link_libraries(vulkan_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main)
 gtest_discover_tests(vulkan_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
@@ -17,14 +39,6 @@ add_test(NAME demo_window_30_frames
                  --screenshot ${ENGINE_TEST_OUTPUT_DIR}/demo_window.png)
 set_tests_properties(demo_window_30_frames PROPERTIES LABELS "render;window" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
-# The glslang-library compiler and the shader folder watcher: CPU only, no device.
-add_executable(shader_compiler_tests shader_compiler_tests.cpp)
-target_link_libraries(shader_compiler_tests
-  PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main)
-target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
-add_dependencies(shader_compiler_tests engine_shaders)
-gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
-
 # Shader hot reload on the device: edited, broken and included shaders in a copy of shaders/.
 add_executable(shader_reload_tests shader_reload_tests.cpp)
 target_link_libraries(shader_reload_tests PRIVATE engine_vulkan engine_test_support GTest::gtest_main)
@@ -35,13 +49,3 @@ add_executable(switching_leak_tests switching_leak_tests.cpp)
 target_link_libraries(switching_leak_tests
   PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
-
-# The pipeline cache's key (equality and hash of PipelineDesc): no device.
-add_executable(pipeline_cache_tests pipeline_cache_tests.cpp)
-target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan GTest::gtest_main)
-gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
-
-# The render graph's pass order and barrier derivation (plain data): no device.
-add_executable(render_graph_tests render_graph_test.cpp)
-target_link_libraries(render_graph_tests PRIVATE engine_vulkan engine_test_support Vulkan::Vulkan GTest::gtest_main)
-gtest_discover_tests(render_graph_tests DISCOVERY_MODE PRE_TEST)
