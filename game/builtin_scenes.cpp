@@ -14,6 +14,7 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "engine/assets/gltf_loader.hpp"
 #include "engine/assets/scene_instantiate.hpp"
@@ -701,7 +702,13 @@ void add_framing_camera(SceneWorld& world) {
     scene::Bounds bounds = scene::Bounds::empty();
     world.registry.view<const scene::MeshRef, const scene::WorldTransform>().each(
         [&](const scene::MeshRef& mesh, const scene::WorldTransform& transform) {
-            bounds = scene::merge_bounds(bounds, scene::transform_bounds(mesh.local_bounds, transform.matrix));
+            const scene::Bounds box = scene::transform_bounds(mesh.local_bounds, transform.matrix);
+            // A box at infinity (a scale of 1e30 twice over) cannot be framed; the renderer culls it.
+            const auto finite_vec = [](const glm::vec3& v) {
+                return !glm::any(glm::isnan(v)) && !glm::any(glm::isinf(v));
+            };
+            const bool finite = finite_vec(box.min) && finite_vec(box.max);
+            if (finite) bounds = scene::merge_bounds(bounds, box);
         });
     if (bounds.is_empty()) bounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
     const float radius = std::max(glm::length(bounds.half_extents()), 0.5f);
@@ -712,6 +719,9 @@ void add_framing_camera(SceneWorld& world) {
     camera.far_plane = (distance + radius) * 2.0f;
     const glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.4f, 1.0f));
     const glm::vec3 position = bounds.center() + direction * distance;
+    if (const std::optional<std::string> problem = scene::camera_problem(camera)) {
+        throw Error(world.name, "has no camera, and one that frames it cannot be made: " + *problem);
+    }
     world.camera = world.registry.create();
     world.registry.emplace<scene::Transform>(world.camera, scene::Transform{position, looking_along(-direction)});
     world.registry.emplace<scene::Camera>(world.camera, camera);

@@ -1,5 +1,6 @@
 // The demo's command line. Bad flags get a clear message and exit code 2; a bad scene or device
-// gets an error naming it and exit code 2; validation errors make the run exit with code 1.
+// gets an error naming it and exit code 2; a device that fails mid-run (lost, out of memory) exit
+// code 3; validation errors make the run exit with code 1.
 #include <cstdio>
 #include <string>
 
@@ -29,6 +30,8 @@ std::string help_footer() {
         "  0  the run finished with no Vulkan validation errors\n"
         "  1  the run had Vulkan validation errors\n"
         "  2  bad flags or bad input (the message on stderr names it)\n"
+        "  3  the Vulkan device failed: lost, or out of memory (the message names the call); the run\n"
+        "     stops there and writes no screenshot or report\n"
         "\nExample:\n"
         "  demo --scene manylights --lights 64 --path deferred --headless --frames 30 --report out.json";
     return text;
@@ -155,6 +158,10 @@ int main(int argc, char** argv) {
             return 1;
         }
         return 0;
+    } catch (const engine::DeviceFailure& failure) {
+        std::fprintf(stderr, "demo: the Vulkan device failed, stopping without writing any output: %s\n",
+                     failure.what());
+        return 3;
     } catch (const engine::Error& error) {
         std::fprintf(stderr, "demo: %s\n", error.what());
         return 2;

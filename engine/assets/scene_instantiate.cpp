@@ -66,6 +66,11 @@ void check_scene_asset(const SceneAsset& asset) {
             throw Error(where(asset, "node", n), "parent " + std::to_string(node.parent) +
                                                      " does not come before the node (parents come first)");
         }
+        if (node.camera) {
+            if (const std::optional<std::string> problem = scene::camera_problem(*node.camera)) {
+                throw Error(where(asset, "node", n), "its camera cannot render: " + *problem);
+            }
+        }
         for (std::uint32_t mesh : node.meshes) {
             if (mesh >= asset.meshes.size()) {
                 throw Error(where(asset, "node", n), "mesh " + std::to_string(mesh) + " out of range (" +

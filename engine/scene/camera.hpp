@@ -1,4 +1,6 @@
 #pragma once
+#include <optional>
+#include <string>
 
 // Camera: how an entity's view is projected. The camera looks down its local -Z axis with +Y up
 // (right-handed view space, as in glTF); its WorldTransform places it.
@@ -29,6 +31,12 @@ struct Camera {
     bool hdr = true;         // render to a floating-point target before tone mapping
     RenderingPathOverride path = RenderingPathOverride::UseTier;
 };
+
+// Why `camera` cannot be rendered, or nullopt: a field of view outside (0, 180) degrees, a near
+// plane that is not positive (perspective) or negative (orthographic), a far plane not beyond it,
+// a size that is not positive, anything not finite, or a projection that overflows. Scenes are
+// checked with it when they are made (assets::check_scene_asset), so projection_matrix may assert.
+[[nodiscard]] std::optional<std::string> camera_problem(const Camera& camera);
 
 // World -> view: the inverse of the camera's world matrix (which must be affine; keep cameras
 // unscaled, or the scale shows up in view space).

@@ -15,6 +15,7 @@ endif()
 # The only module that includes Vulkan headers.
 add_library(engine_vulkan
   vk_common.cpp
+  fault_injection.cpp
   context.cpp
   resources.cpp
   pipelines.cpp
@@ -38,6 +39,9 @@ target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
   PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_imgui_backends)
 add_dependencies(engine_vulkan engine_shaders)
+# The device-fault hook (testing.hpp) is built into every configuration but Release.
+set_source_files_properties(fault_injection.cpp PROPERTIES
+  COMPILE_DEFINITIONS "ENGINE_FAULT_INJECTION=$<IF:$<CONFIG:Release>,0,1>")
 
 # ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's copies (not vendored here). Only
 # ui_overlay.cpp includes their headers.

@@ -117,6 +117,7 @@ Image make_dummy_array(Context& context, VkFormat format, VkImageAspectFlags asp
 } // namespace
 
 Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
+    arm_device_fault_from_environment(); // test builds: ENGINE_INJECT_FAULT (testing.hpp)
     shader_dir = opts.shader_dir.empty() ? default_shader_dir() : opts.shader_dir;
     shaders = ShaderStore(shader_dir);
     headless_extent = {opts.width, opts.height};

@@ -294,12 +294,20 @@ void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
-    const VkResult submitted = vkQueueSubmit(queue, 1, &submit, fence);
+    const VkResult submitted = fault_or(FaultPoint::Submit, [&] { return vkQueueSubmit(queue, 1, &submit, fence); });
     const VkResult waited =
-        submitted == VK_SUCCESS ? vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX) : submitted;
+        submitted == VK_SUCCESS
+            ? fault_or(FaultPoint::FenceWait, [&] { return vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX); })
+            : submitted;
+    // A wait that failed may leave the work running: let it end before its buffer is freed.
+    if (waited != VK_SUCCESS) vkDeviceWaitIdle(device);
     vkDestroyFence(device, fence, nullptr);
     vkFreeCommandBuffers(device, upload_pool, 1, &cmd);
-    VK_CHECK(waited);
+    if (waited != VK_SUCCESS) {
+        throw_vulkan_error(waited,
+                           submitted == VK_SUCCESS ? "vkWaitForFences (an upload)" : "vkQueueSubmit (an upload)",
+                           __FILE__, __LINE__);
+    }
 }
 
 void Context::begin_label(VkCommandBuffer cmd, const char* name) const {

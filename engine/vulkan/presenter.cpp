@@ -178,7 +178,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     FrameSlot& frame = frames[frame_index];
     VkDevice device = context->device;
     if (frame.in_flight) {
-        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
+        VK_CHECK_FAULTABLE(FaultPoint::FenceWait,
+                           vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
     }
     read_timestamps(frame);
@@ -240,7 +241,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         submit.pSignalSemaphoreInfos = &signal_info;
     }
     VK_CHECK(vkResetFences(device, 1, frame.fence.address()));
-    VK_CHECK(vkQueueSubmit2(context->queue, 1, &submit, frame.fence));
+    VK_CHECK_FAULTABLE(FaultPoint::Submit, vkQueueSubmit2(context->queue, 1, &submit, frame.fence));
     frame.in_flight = true;
     FrameResult result;
     result.rendered = true;
@@ -260,17 +261,19 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         present.swapchainCount = 1;
         present.pSwapchains = &handle;
         present.pImageIndices = &*image_index;
-        const VkResult presented = vkQueuePresentKHR(context->queue, &present);
+        const VkResult presented =
+            fault_or(FaultPoint::Present, [&] { return vkQueuePresentKHR(context->queue, &present); });
         if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) {
             const platform::Extent size = options.window->framebuffer_size();
             if (size.width && size.height) swapchain->recreate({size.width, size.height});
-        } else {
-            VK_CHECK(presented);
+        } else if (presented != VK_SUCCESS) {
+            throw_vulkan_error(presented, "vkQueuePresentKHR", __FILE__, __LINE__);
         }
     }
 
     if (request.capture) {
-        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
+        VK_CHECK_FAULTABLE(FaultPoint::FenceWait,
+                           vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
         read_timestamps(frame);
         captured.width = extent.width;
@@ -280,7 +283,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         captured.pixels.assign(source, source + bytes);
     }
     if (request.capture_depth_view && depth_capture_extent.width != 0) {
-        VK_CHECK(vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
+        VK_CHECK_FAULTABLE(FaultPoint::FenceWait,
+                           vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
         read_timestamps(frame);
         const std::size_t texels = std::size_t(depth_capture_extent.width) * depth_capture_extent.height;

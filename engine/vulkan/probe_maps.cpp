@@ -276,8 +276,9 @@ void Backend::Impl::capture_probe_face(const render::FramePlan& plan, std::uint3
     submit.commandBufferInfoCount = 1;
     submit.pCommandBufferInfos = &cmd_info;
     VK_CHECK(vkResetFences(context->device, 1, frame.fence.address()));
-    VK_CHECK(vkQueueSubmit2(context->queue, 1, &submit, frame.fence));
-    VK_CHECK(vkWaitForFences(context->device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
+    VK_CHECK_FAULTABLE(FaultPoint::Submit, vkQueueSubmit2(context->queue, 1, &submit, frame.fence));
+    VK_CHECK_FAULTABLE(FaultPoint::FenceWait,
+                       vkWaitForFences(context->device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
     frame.timestamps_written = false; // the frames' timings are the frames' own
     frame.retired.release_all();
 }

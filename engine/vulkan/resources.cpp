@@ -4,24 +4,34 @@ namespace engine::vulkan {
 
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible)
     : device_(context.device), size_(size) {
-    VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    info.size = size;
-    info.usage = usage;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
+    // A failed call part-way (an allocation the device refuses) must not leak what was made.
+    try {
+        VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+        info.size = size;
+        info.usage = usage;
+        info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
 
-    VkMemoryRequirements requirements{};
-    vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = requirements.size;
-    alloc.memoryTypeIndex =
-        context.find_memory_type(requirements.memoryTypeBits, host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT |
-                                                                                 VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                                                           : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-    VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-    if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
-    tally_ = LiveTally(context.live.buffers);
+        VkMemoryRequirements requirements{};
+        vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
+        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        alloc.allocationSize = requirements.size;
+        alloc.memoryTypeIndex = context.find_memory_type(
+            requirements.memoryTypeBits,
+            host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+        VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
+        if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+        tally_ = LiveTally(context.live.buffers);
+    } catch (const DeviceFailure& failure) {
+        reset();
+        throw DeviceFailure(std::string(failure.what()) + " (allocating a buffer of " + std::to_string(size) +
+                            " bytes)");
+    } catch (...) {
+        reset();
+        throw;
+    }
 }
 
 Buffer& Buffer::operator=(Buffer&& other) noexcept {
@@ -50,51 +60,64 @@ void Buffer::reset() {
 }
 
 Image::Image(Context& context, const ImageDesc& desc) : device_(context.device), desc_(desc) {
-    VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
-    info.imageType = VK_IMAGE_TYPE_2D;
-    info.format = desc.format;
-    info.extent = {desc.extent.width, desc.extent.height, 1};
-    info.mipLevels = desc.mip_levels;
-    info.arrayLayers = desc.layers;
-    if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
-    info.samples = desc.samples;
-    info.tiling = VK_IMAGE_TILING_OPTIMAL;
-    info.usage = desc.usage;
-    info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
+    // A failed call part-way (an allocation the device refuses) must not leak what was made.
+    try {
+        VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+        info.imageType = VK_IMAGE_TYPE_2D;
+        info.format = desc.format;
+        info.extent = {desc.extent.width, desc.extent.height, 1};
+        info.mipLevels = desc.mip_levels;
+        info.arrayLayers = desc.layers;
+        if (desc.cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
+        info.samples = desc.samples;
+        info.tiling = VK_IMAGE_TILING_OPTIMAL;
+        info.usage = desc.usage;
+        info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+        info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
 
-    VkMemoryRequirements requirements{};
-    vkGetImageMemoryRequirements(device_, image_, &requirements);
-    VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-    alloc.allocationSize = requirements.size;
-    bytes_ = requirements.size;
-    alloc.memoryTypeIndex = context.find_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VK_CHECK(vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-    VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+        VkMemoryRequirements requirements{};
+        vkGetImageMemoryRequirements(device_, image_, &requirements);
+        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+        alloc.allocationSize = requirements.size;
+        bytes_ = requirements.size;
+        alloc.memoryTypeIndex =
+            context.find_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+        VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
 
-    VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view_info.image = image_;
-    view_info.viewType = desc.cube ? (desc.layers > 6 ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE)
-                         : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                                         : VK_IMAGE_VIEW_TYPE_2D;
-    view_info.format = desc.format;
-    view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
-    VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
-    if (desc.sampled_aspect != 0) {
-        view_info.subresourceRange.aspectMask = desc.sampled_aspect;
-        VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
-    }
-    if (desc.layers > 1 || desc.array) {
-        view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-        view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
-        layer_views_.resize(desc.layers, VK_NULL_HANDLE);
-        for (std::uint32_t layer = 0; layer < desc.layers; ++layer) {
-            view_info.subresourceRange.baseArrayLayer = layer;
-            VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &layer_views_[layer]));
+        VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        view_info.image = image_;
+        view_info.viewType = desc.cube ? (desc.layers > 6 ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE)
+                             : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                                             : VK_IMAGE_VIEW_TYPE_2D;
+        view_info.format = desc.format;
+        view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
+        VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));
+        if (desc.sampled_aspect != 0) {
+            view_info.subresourceRange.aspectMask = desc.sampled_aspect;
+            VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &sampled_view_));
         }
+        if (desc.layers > 1 || desc.array) {
+            view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+            view_info.subresourceRange = {desc.aspect, 0, 1, 0, 1};
+            layer_views_.resize(desc.layers, VK_NULL_HANDLE);
+            for (std::uint32_t layer = 0; layer < desc.layers; ++layer) {
+                view_info.subresourceRange.baseArrayLayer = layer;
+                VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &layer_views_[layer]));
+            }
+        }
+        tally_ = LiveTally(context.live.images);
+    } catch (const DeviceFailure& failure) {
+        reset();
+        throw DeviceFailure(std::string(failure.what()) + " (allocating a " + std::to_string(desc.extent.width) + "x" +
+                            std::to_string(desc.extent.height) + " image of " + std::to_string(desc.layers) +
+                            " layer(s), " + std::to_string(desc.mip_levels) + " mip(s), format " +
+                            std::to_string(static_cast<int>(desc.format)) + ")");
+    } catch (...) {
+        reset();
+        throw;
     }
-    tally_ = LiveTally(context.live.images);
 }
 
 bool same_image(const ImageDesc& a, const ImageDesc& b) {

@@ -3,6 +3,19 @@
 namespace engine::vulkan {
 class Backend;
 
+// Device faults on demand (test builds: every configuration but Release). After `calls_first`
+// more calls at `point` reach the driver, the next one returns `fault` instead (once), as a lost
+// device or a full heap would: queue submits, presents, fence waits, memory allocations. Returns
+// false, arming nothing, in a build without the hook.
+// The environment variable ENGINE_INJECT_FAULT=POINT:FAULT[:CALLS_FIRST] (POINT submit, present,
+// fence-wait or allocation; FAULT device-lost or out-of-device-memory) arms the same when a
+// Backend is created, so a test can make the demo's own process fail; a malformed value is an
+// engine::Error naming it.
+enum class FaultPoint : unsigned char { Submit, Present, FenceWait, Allocation };
+enum class DeviceFault : unsigned char { DeviceLost, OutOfDeviceMemory };
+bool inject_device_fault_for_test(FaultPoint point, DeviceFault fault, unsigned calls_first = 0);
+void arm_device_fault_from_environment(); // Backend's constructor calls it
+
 // Makes one deliberate, harmless API misuse that the validation layer reports as an error
 // (a sampler with anisotropy enabled although the feature was not), so a test can prove that
 // validation errors are counted and fail the run.

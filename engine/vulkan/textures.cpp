@@ -49,12 +49,18 @@ TextureTable::TextureTable(Context& context) : context_(context) {
     layout_info.bindingCount = kBindings;
     layout_info.pBindings = bindings.data();
     VK_CHECK(vkCreateDescriptorSetLayout(device, &layout_info, nullptr, &layout_));
-
-    add(solid_texture("white", 255, 255, 255, true));
-    add(solid_texture("flat normal", 128, 128, 255, false));
+    try {
+        add(solid_texture("white", 255, 255, 255, true));
+        add(solid_texture("flat normal", 128, 128, 255, false));
+    } catch (...) {
+        release(); // the destructor does not run for a constructor that throws
+        throw;
+    }
 }
 
-TextureTable::~TextureTable() {
+TextureTable::~TextureTable() { release(); }
+
+void TextureTable::release() {
     VkDevice device = context_.device;
     vkDeviceWaitIdle(device);
     images_.clear();

@@ -35,6 +35,7 @@ public:
     void release_scene_textures();
 
 private:
+    void release(); // everything the table made, as the destructor frees it
     void add(const assets::TextureAsset& texture);
     VkSampler sampler_for(const assets::TextureAsset& texture);
 

@@ -33,8 +33,13 @@ const char* result_name(VkResult result) {
 }
 
 void throw_vulkan_error(VkResult result, const char* call, const char* file, int line) {
-    throw Error(std::string("vulkan: ") + call + " returned " + result_name(result) + " at " + file + ":" +
-                std::to_string(line));
+    const std::string message = std::string("vulkan: ") + call + " returned " + result_name(result) + " at " + file +
+                                ":" + std::to_string(line);
+    if (result == VK_ERROR_DEVICE_LOST || result == VK_ERROR_OUT_OF_DEVICE_MEMORY ||
+        result == VK_ERROR_OUT_OF_HOST_MEMORY) {
+        throw DeviceFailure(message);
+    }
+    throw Error(message);
 }
 
 } // namespace engine::vulkan

@@ -46,6 +46,9 @@ void Reader::load_cameras_and_lights() {
         } else {
             fail(who + ": type " + in_quotes(source.type) + " is not perspective or orthographic");
         }
+        // Checked again in single precision: a znear of 1e-50 or a zfar a hair beyond it survives
+        // the checks above in double and is degenerate as a float.
+        if (const std::optional<std::string> problem = scene::camera_problem(camera)) fail(who + ": " + *problem);
         cameras_.push_back(camera);
     }
 
