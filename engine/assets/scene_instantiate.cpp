@@ -1,6 +1,11 @@
 #include "engine/assets/scene_instantiate.hpp"
 
+#include <cmath>
 #include <string>
+
+#include <glm/common.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "engine/assets/geometry_index.hpp"
 #include "engine/core/error.hpp"
@@ -65,6 +70,16 @@ void check_scene_asset(const SceneAsset& asset) {
         if (node.parent != kNone && node.parent >= n) {
             throw Error(where(asset, "node", n), "parent " + std::to_string(node.parent) +
                                                      " does not come before the node (parents come first)");
+        }
+        const auto finite = [](const auto& v) { return !glm::any(glm::isnan(v)) && !glm::any(glm::isinf(v)); };
+        if (!finite(node.translation) ||
+            !finite(glm::vec4(node.rotation.x, node.rotation.y, node.rotation.z, node.rotation.w)) ||
+            !finite(node.scale)) {
+            throw Error(where(asset, "node", n), "its translation, rotation and scale must be finite");
+        }
+        if (std::abs(glm::length(node.rotation) - 1.0f) > 1e-3f) {
+            throw Error(where(asset, "node", n), "its rotation is not a unit quaternion (length " +
+                                                     std::to_string(glm::length(node.rotation)) + ")");
         }
         if (node.camera) {
             if (const std::optional<std::string> problem = scene::camera_problem(*node.camera)) {

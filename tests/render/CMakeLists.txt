@@ -49,6 +49,13 @@ target_link_libraries(probe_render_tests
   PRIVATE engine_render engine_vulkan engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(probe_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
+# Hostile scenes (100,000 lights, no objects, overflowing, zero-scale and mirrored transforms,
+# degenerate cameras, a million triangles, a 16384-square texture, a 10,000-deep node chain): a
+# clean image or a clear error, never a crash or a hang.
+add_executable(hostile_scene_tests hostile_scene_test.cpp)
+target_link_libraries(hostile_scene_tests PRIVATE game_demo engine_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+gtest_discover_tests(hostile_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
+
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--size;65536x65536" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag"
                   "--ui;maybe" "--headless;--script;Z@3" "--headless;--script;F12@0;--screenshot-dir;/nonexistent/shots")

@@ -2,6 +2,10 @@
 // two scenes can share a world), and a bad asset is refused before anything is created.
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <utility>
+#include <vector>
+
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
@@ -162,6 +166,27 @@ TEST(InstantiateScene, RefusesABadAssetBeforeCreatingAnything) {
     SceneAsset not_triangles = sample_scene();
     not_triangles.meshes[0].data.indices.pop_back();
     expect_refused(not_triangles, "triangle list");
+    // Hostile transforms and cameras from code (a file cannot hold a NaN: the loader refuses it).
+    SceneAsset nan_translation = sample_scene();
+    nan_translation.nodes[1].translation.y = std::numeric_limits<float>::quiet_NaN();
+    expect_refused(nan_translation, "translation, rotation and scale must be finite");
+    SceneAsset infinite_scale = sample_scene();
+    infinite_scale.nodes[0].scale.x = std::numeric_limits<float>::infinity();
+    expect_refused(infinite_scale, "node 0");
+    SceneAsset zero_rotation = sample_scene();
+    zero_rotation.nodes[0].rotation = glm::quat(0.0f, 0.0f, 0.0f, 0.0f);
+    expect_refused(zero_rotation, "rotation is not a unit quaternion");
+    for (const auto& [change, problem] : std::vector<std::pair<void (*)(scene::Camera&), std::string>>{
+             {[](scene::Camera& c) { c.fov_y_degrees = 0.0f; }, "field of view 0.000000 degrees"},
+             {[](scene::Camera& c) { c.far_plane = c.near_plane; }, "must lie beyond its near plane"},
+             {[](scene::Camera& c) { c.near_plane = -1.0f; }, "near plane -1.000000 must be positive"},
+             {[](scene::Camera& c) { c.far_plane = std::numeric_limits<float>::infinity(); }, "must be finite"},
+             {[](scene::Camera& c) { c.fov_y_degrees = 1e-40f; }, "projection overflows"}}) {
+        SceneAsset bad_camera = sample_scene();
+        bad_camera.nodes[0].camera = scene::Camera{};
+        change(*bad_camera.nodes[0].camera);
+        expect_refused(bad_camera, problem);
+    }
 }
 
 } // namespace
