@@ -89,6 +89,10 @@ Window::Window(const std::string& title, Extent size) {
     glfwSetWindowUserPointer(window_, this);
     // These are installed before any UI library's: Dear ImGui's GLFW backend chains to them.
     glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { owner(w).resized_ = true; });
+    glfwSetWindowIconifyCallback(window_, [](GLFWwindow* w, int iconified) {
+        owner(w).minimised_ = iconified == GLFW_TRUE;
+        owner(w).resized_ = true;
+    });
     glfwSetKeyCallback(window_, [](GLFWwindow* w, int glfw_key, int, int action, int) {
         if (action == GLFW_REPEAT) return;
         for (const KeyInfo& info : kKeys) {
@@ -124,6 +128,7 @@ void Window::poll_events() { glfwPollEvents(); }
 void Window::wait_events() { glfwWaitEventsTimeout(0.1); }
 
 Extent Window::framebuffer_size() const {
+    if (minimised_) return {0, 0};
     int w = 0, h = 0;
     glfwGetFramebufferSize(window_, &w, &h);
     return {static_cast<std::uint32_t>(w < 0 ? 0 : w), static_cast<std::uint32_t>(h < 0 ? 0 : h)};
@@ -131,6 +136,17 @@ Extent Window::framebuffer_size() const {
 
 void Window::set_size(Extent size) {
     glfwSetWindowSize(window_, static_cast<int>(size.width), static_cast<int>(size.height));
+}
+
+void Window::minimise() {
+    minimised_ = true; // at once: without a window manager (Xvfb) no iconify event ever comes
+    glfwIconifyWindow(window_);
+}
+
+void Window::restore() {
+    minimised_ = false;
+    resized_ = true;
+    glfwRestoreWindow(window_);
 }
 
 bool Window::take_resized() {

@@ -77,8 +77,12 @@ public:
     void request_close();
     void poll_events();
     void wait_events(); // blocks; used while minimised (0x0) so a hidden window costs nothing
+    // 0x0 while the window is minimised, on every platform (GLFW says so on Windows only): a
+    // minimised window has nothing to draw into, and the renderer skips its frames.
     Extent framebuffer_size() const;
     void set_size(Extent size); // asks the window system; the framebuffer follows on a later event
+    void minimise();            // iconifies; framebuffer_size() is 0x0 until restore()
+    void restore();             // back from minimised (marks the window resized)
 
     // Set by GLFW's framebuffer-size callback; cleared by the reader.
     bool take_resized();
@@ -89,6 +93,7 @@ public:
 private:
     GLFWwindow* window_ = nullptr;
     bool resized_ = false;
+    bool minimised_ = false; // by minimise() or the window manager (GLFW's iconify callback)
     InputFrame input_;
     bool have_cursor_ = false;
     double cursor_x_ = 0.0, cursor_y_ = 0.0;

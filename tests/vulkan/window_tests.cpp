@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include <imgui.h>
@@ -51,6 +52,68 @@ TEST(WindowBackend, PresentsAndSurvivesResizes) {
     EXPECT_NEAR(backend.captured().pixels[0], 188, 2); // sRGB of linear 0.5
     backend.wait_idle();
     EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+// A hundred resizes in a row, each asked for and drawn at once (the X server applies them later,
+// so the swapchain is recreated almost every frame, at times for a size that is already stale):
+// down to 1x1, thin slivers, twice minimised to 0x0 and back. No frame may fail, nothing may be reported, the objects the backend
+// holds are the same before and after, and the last frame, at a settled size, is correct.
+TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
+    ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
+    platform::Window window("resize storm", {160, 90});
+    BackendOptions options;
+    options.window = &window;
+    options.vsync = false;
+    Backend backend(options);
+    for (int i = 0; i < 3; ++i) backend.render(sky_plan());
+    backend.render(sky_plan(), {.capture = true}); // the readback buffer is made on the first capture
+    backend.wait_idle();
+    const BackendStats before = backend.stats();
+
+    std::uint32_t seed = 12345; // a fixed sequence of sizes, the same every run
+    const auto next = [&seed](std::uint32_t range) {
+        seed = seed * 1664525u + 1013904223u;
+        return 1 + (seed >> 8) % range;
+    };
+    int skipped = 0;
+    for (int i = 0; i < 100; ++i) {
+        if (i == 30 || i == 70) {
+            window.minimise();
+            EXPECT_EQ(window.framebuffer_size().width, 0u);
+            EXPECT_FALSE(backend.render(sky_plan()).rendered) << "a minimised window draws nothing";
+            window.poll_events();
+            window.restore();
+        }
+        platform::Extent size{next(320), next(240)};
+        if (i == 10) size = {1, 1};
+        if (i == 20) size = {1, 200};
+        if (i == 40) size = {300, 1};
+        window.set_size(size);
+        window.poll_events();
+        skipped += backend.render(sky_plan()).rendered ? 0 : 1;
+    }
+    const platform::Extent last{96, 200};
+    window.set_size(last);
+    for (int tries = 0; tries < 400 && window.framebuffer_size().width != last.width; ++tries) {
+        window.poll_events();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    ASSERT_EQ(window.framebuffer_size().width, last.width);
+    for (int i = 0; i < 3; ++i) backend.render(sky_plan());
+    backend.render(sky_plan(), {.capture = true});
+    EXPECT_EQ(backend.captured().width, last.width);
+    EXPECT_EQ(backend.captured().height, last.height);
+    EXPECT_NEAR(backend.captured().pixels[0], 188, 2); // sRGB of linear 0.5
+    const std::size_t far_corner = backend.captured().pixels.size() - 4;
+    EXPECT_NEAR(backend.captured().pixels[far_corner], 188, 2);
+    backend.wait_idle();
+    const BackendStats after = backend.stats();
+    EXPECT_EQ(after.buffers, before.buffers);
+    EXPECT_EQ(after.images, before.images);
+    EXPECT_EQ(after.pipelines, before.pipelines);
+    EXPECT_EQ(after.descriptor_sets, before.descriptor_sets);
+    EXPECT_EQ(backend.validation_errors(), 0u);
+    std::printf("resize storm: 100 resizes, %d frames skipped (out-of-date swapchain or minimised)\n", skipped);
 }
 
 // The ImGui overlay across a resize: its framebuffer follows the new output, the UI stays out of
