@@ -9,6 +9,8 @@
 #include <memory>
 #include <optional>
 
+#include <unistd.h> // sysconf
+
 #include <imgui.h>
 
 #include "builtin_scenes.hpp"
@@ -29,6 +31,16 @@ namespace game {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// The process's resident memory (Linux's /proc/self/statm), 0 where it cannot be read.
+std::uint64_t resident_memory_kib() {
+    std::FILE* statm = std::fopen("/proc/self/statm", "r");
+    if (!statm) return 0;
+    unsigned long long pages = 0, resident = 0;
+    const int read = std::fscanf(statm, "%llu %llu", &pages, &resident);
+    std::fclose(statm);
+    return read == 2 ? resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE)) / 1024 : 0;
+}
 
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -337,6 +349,16 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         context.cpu_frame_ms.push_back(last_cpu_ms);
         context.frame_ms.push_back(last_frame_ms);
         frame_times.push(static_cast<float>(last_frame_ms));
+        if (options.resource_sample_every > 0 && (frame + 1) % options.resource_sample_every == 0) {
+            const engine::vulkan::BackendStats held = backend.stats();
+            context.resources.push_back({{"frame", frame + 1},
+                                         {"residentKiB", resident_memory_kib()},
+                                         {"buffers", held.buffers},
+                                         {"images", held.images},
+                                         {"pipelines", held.pipelines},
+                                         {"descriptorSets", held.descriptor_sets},
+                                         {"retired", held.retired}});
+        }
         if (headless && !last && Clock::now() - last_progress >= std::chrono::seconds(1)) {
             last_progress = Clock::now();
             std::fprintf(stderr, "demo: frame %d of %d, %.1f ms/frame\n", frame + 1, frame_count,

@@ -41,6 +41,9 @@ struct DemoOptions {
     std::string screenshot_dir = "."; // where F12 writes demo-<scene>-<frame>.png
     bool ui = true;                   // the ImGui panel in a window (never headless)
     bool ui_in_screenshot = false;    // draw the panel into screenshots (F12 and --screenshot) too
+    // Every this many frames (0: never), the report's "resources" gets the process's resident memory
+    // and the backend's live objects (the long-run bench reads them).
+    int resource_sample_every = 0;
 };
 
 } // namespace game

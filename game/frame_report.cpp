@@ -161,6 +161,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["timings"]["byPass"] = std::move(by_pass_ms);
     report["actions"] = context.actions;
     report["probeUpdates"] = context.probe_updates;
+    if (!context.resources.empty()) report["resources"] = context.resources;
     return report;
 }
 

@@ -41,6 +41,7 @@ struct ReportContext {
     // The frames that captured or prefiltered reflection probes: frame, faces, prefilters and ms
     // (wall time of both, the device's work waited for).
     nlohmann::json probe_updates = nlohmann::json::array();
+    nlohmann::json resources = nlohmann::json::array(); // DemoOptions::resource_sample_every's samples
 };
 
 // One draw as the frame debugger and the report show it.

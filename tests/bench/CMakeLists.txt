@@ -12,3 +12,8 @@ target_link_libraries(sort_bench PRIVATE engine_render benchmark::benchmark)
 # frontend_bench: the whole CPU frontend at 1k/10k/100k renderables with 64 lights, next to a memcpy.
 add_executable(frontend_bench frontend_bench.cpp)
 target_link_libraries(frontend_bench PRIVATE engine_render benchmark::benchmark)
+
+# long_run: 10,000 frames of the demo with scripted switching; resident memory and live Vulkan
+# objects sampled every 100 frames (tools/run-benchmarks runs it; README "Reliability").
+add_executable(long_run long_run.cpp)
+target_link_libraries(long_run PRIVATE game_demo nlohmann_json::nlohmann_json)

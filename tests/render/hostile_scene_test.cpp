@@ -26,9 +26,15 @@ using nlohmann::json;
 
 // A glTF file with one buffer (a .bin beside it) built up mesh by mesh and node by node.
 struct GltfFile {
-    json doc = {{"asset", {{"version", "2.0"}}}, {"scene", 0}, {"scenes", json::array({{{"nodes", json::array()}}})},
-                {"nodes", json::array()}, {"meshes", json::array()}, {"accessors", json::array()},
-                {"bufferViews", json::array()}, {"buffers", json::array()}, {"materials", json::array()}};
+    json doc = {{"asset", {{"version", "2.0"}}},
+                {"scene", 0},
+                {"scenes", json::array({{{"nodes", json::array()}}})},
+                {"nodes", json::array()},
+                {"meshes", json::array()},
+                {"accessors", json::array()},
+                {"bufferViews", json::array()},
+                {"buffers", json::array()},
+                {"materials", json::array()}};
     std::vector<std::uint8_t> bin;
 
     int view(const void* data, std::size_t bytes) {
@@ -61,8 +67,8 @@ struct GltfFile {
         return static_cast<int>(doc["meshes"].size() - 1);
     }
     int quad(float half) {
-        return mesh({-half, 0, -half, half, 0, -half, half, 0, half, -half, 0, half}, {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0},
-                    {0, 2, 1, 0, 3, 2});
+        return mesh({-half, 0, -half, half, 0, -half, half, 0, half, -half, 0, half},
+                    {0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0}, {0, 2, 1, 0, 3, 2});
     }
     int node(json fields, bool root = true) {
         doc["nodes"].push_back(fields);
@@ -164,17 +170,19 @@ TEST(HostileScenes, AHundredThousandPointLightsRenderInBothPaths) {
     }
     file.doc["extensionsUsed"] = {"KHR_lights_punctual"};
     file.doc["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
-    file.camera_looking_down({{"type", "perspective"}, {"perspective", {{"yfov", 1.2}, {"znear", 0.1}, {"zfar", 100}}}});
+    file.camera_looking_down(
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.2}, {"znear", 0.1}, {"zfar", 100}}}});
     expect_clean_image(file.write("100k-lights"));
 }
 
 TEST(HostileScenes, ZeroScaleAndMirroredNodesRenderInBothPaths) {
     GltfFile file;
     const int quad = file.quad(1.0f);
-    file.node({{"mesh", quad}, {"scale", {0, 0, 0}}, {"translation", {2.5, 0, 0}}}); // nothing to draw
+    file.node({{"mesh", quad}, {"scale", {0, 0, 0}}, {"translation", {2.5, 0, 0}}});  // nothing to draw
     file.node({{"mesh", quad}, {"scale", {1, 0, 1}}, {"translation", {-2.5, 0, 0}}}); // flat in y: still a quad
-    file.node({{"mesh", quad}, {"scale", {-1, 1, 1}}});                             // mirrored, at the centre
-    file.camera_looking_down({{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
+    file.node({{"mesh", quad}, {"scale", {-1, 1, 1}}});                               // mirrored, at the centre
+    file.camera_looking_down(
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
     const std::string path = file.write("zero-scale-mirrored");
     expect_clean_image(path);
     // The mirrored quad's winding is flipped back for culling, so it faces the camera like the
@@ -196,10 +204,12 @@ TEST(HostileScenes, TransformsThatOverflowToInfinityAreCulledNotDrawn) {
     const int ground = file.quad(5.0f);
     file.node({{"mesh", ground}});
     // 1e30 twice over: finite in the file, infinite once composed in single precision.
-    const int outer = file.node({{"scale", {1e30, 1e30, 1e30}}, {"children", {static_cast<int>(file.doc["nodes"].size()) + 1}}});
+    const int outer =
+        file.node({{"scale", {1e30, 1e30, 1e30}}, {"children", {static_cast<int>(file.doc["nodes"].size()) + 1}}});
     (void)outer;
     file.node({{"mesh", ground}, {"scale", {1e30, 1e30, 1e30}}}, false);
-    file.camera_looking_down({{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
+    file.camera_looking_down(
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
     expect_clean_image(file.write("overflowing-transforms"));
 }
 
@@ -210,11 +220,14 @@ TEST(HostileScenes, DegenerateCamerasAreRefusedWithTheReason) {
         const char* problem;
     };
     const Case cases[] = {
-        {"zero-fov", {{"type", "perspective"}, {"perspective", {{"yfov", 0.0}, {"znear", 0.1}, {"zfar", 100}}}},
+        {"zero-fov",
+         {{"type", "perspective"}, {"perspective", {{"yfov", 0.0}, {"znear", 0.1}, {"zfar", 100}}}},
          "yfov 0 is not a positive angle"},
-        {"near-equals-far", {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 5.0}, {"zfar", 5.0}}}},
+        {"near-equals-far",
+         {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 5.0}, {"zfar", 5.0}}}},
          "is not greater than znear"},
-        {"negative-near", {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", -1.0}, {"zfar", 10}}}},
+        {"negative-near",
+         {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", -1.0}, {"zfar", 10}}}},
          "znear -1 is not positive"},
         {"near-far-equal-as-floats",
          {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 1.0}, {"zfar", 1.00000001}}}},
@@ -253,7 +266,8 @@ TEST(HostileScenes, AMillionTriangleMeshRendersInBothPaths) {
     ASSERT_GE(indices.size() / 3, 1'000'000u);
     GltfFile file;
     file.node({{"mesh", file.mesh(positions, normals, indices)}});
-    file.camera_looking_down({{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
+    file.camera_looking_down(
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
     const std::string path = file.write("million-triangles");
     expect_clean_image(path);
     const Outcome outcome = render(path, "forward");
@@ -263,9 +277,9 @@ TEST(HostileScenes, AMillionTriangleMeshRendersInBothPaths) {
 
 TEST(HostileScenes, A16384SquareTextureIsRefusedBeforeItIsDecoded) {
     // A PNG whose header says 16384 x 16384 RGBA (1 GiB decoded): refused from the header alone.
-    const std::uint8_t png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R',
-                                0, 0, 0x40, 0, 0, 0, 0x40, 0, 8, 6, 0, 0, 0, 0xE5, 0x1C, 0x9C, 0x5E,
-                                0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    const std::uint8_t png[] = {0x89, 'P',  'N',  'G',  '\r', '\n', 0x1A, '\n', 0,   0,   0,   13,   'I',  'H',  'D',
+                                'R',  0,    0,    0x40, 0,    0,    0,    0x40, 0,   8,   6,   0,    0,    0,    0xE5,
+                                0x1C, 0x9C, 0x5E, 0,    0,    0,    0,    'I',  'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
     GltfFile file;
     const int image_view = file.view(png, sizeof png);
     file.doc["images"] = json::array({{{"bufferView", image_view}, {"mimeType", "image/png"}}});
@@ -287,7 +301,8 @@ TEST(HostileScenes, ANodeChainTenThousandDeepRendersInBothPaths) {
         if (i + 1 == kDepth) node["mesh"] = ground;
         file.node(node, i == 0);
     }
-    file.camera_looking_down({{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
+    file.camera_looking_down(
+        {{"type", "perspective"}, {"perspective", {{"yfov", 1.0}, {"znear", 0.1}, {"zfar", 100}}}});
     expect_clean_image(file.write("chain-10000-deep"));
 }
 

@@ -56,8 +56,8 @@ TEST(WindowBackend, PresentsAndSurvivesResizes) {
 
 // A hundred resizes in a row, each asked for and drawn at once (the X server applies them later,
 // so the swapchain is recreated almost every frame, at times for a size that is already stale):
-// down to 1x1, thin slivers, twice minimised to 0x0 and back. No frame may fail, nothing may be reported, the objects the backend
-// holds are the same before and after, and the last frame, at a settled size, is correct.
+// down to 1x1, thin slivers, twice minimised to 0x0 and back. No frame may fail, nothing may be reported, the objects
+// the backend holds are the same before and after, and the last frame, at a settled size, is correct.
 TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
     ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
     platform::Window window("resize storm", {160, 90});
