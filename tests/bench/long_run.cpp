@@ -107,11 +107,13 @@ int main(int argc, char** argv) {
                               {"switches", report.at("actions").size()},
                               {"resources", samples}};
     std::ofstream(report_path) << summary.dump(2) << "\n";
-    std::printf("long run: %d frames in %.0f s, %zu switches, resident %.1f MiB after warm-up -> %.1f MiB at the end (spread %.2f%% over %zu "
-                "samples), objects %s (buffers %lld, images %lld, pipelines %lld, descriptor sets %lld); %s\n",
-                frames, seconds, report.at("actions").size(), first / 1024.0, last / 1024.0, spread * 100.0, steady.size(),
-                objects_constant ? "constant" : "CHANGED", steady.front()->at("buffers").get<long long>(),
-                steady.front()->at("images").get<long long>(), steady.front()->at("pipelines").get<long long>(),
-                steady.front()->at("descriptorSets").get<long long>(), report_path.c_str());
+    std::printf(
+        "long run: %d frames in %.0f s, %zu switches, resident %.1f MiB after warm-up -> %.1f MiB at the end (spread "
+        "%.2f%% over %zu "
+        "samples), objects %s (buffers %lld, images %lld, pipelines %lld, descriptor sets %lld); %s\n",
+        frames, seconds, report.at("actions").size(), first / 1024.0, last / 1024.0, spread * 100.0, steady.size(),
+        objects_constant ? "constant" : "CHANGED", steady.front()->at("buffers").get<long long>(),
+        steady.front()->at("images").get<long long>(), steady.front()->at("pipelines").get<long long>(),
+        steady.front()->at("descriptorSets").get<long long>(), report_path.c_str());
     return memory_flat && objects_constant ? 0 : 1;
 }

@@ -2,7 +2,9 @@
 // rendering and readback, resizing, and that validation errors are really counted.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdlib>
+#include <memory>
 
 #include <glm/matrix.hpp>
 
@@ -24,6 +26,36 @@ TEST(Backend, ValidationErrorsAreCountedSoTheyCanFailARun) {
     EXPECT_EQ(backend.validation_errors(), 0u);
     provoke_validation_error_for_test(backend);
     EXPECT_EQ(backend.validation_errors(), 1u);
+}
+
+// The fault hook (testing.hpp) in-process: a lost device on a frame's submit, then a full heap on
+// an upload's allocation, each an engine::DeviceFailure naming the call; the backend goes on to
+// render once the fault is spent, and tears down with nothing left alive.
+TEST(Backend, InjectedDeviceFaultsAreDeviceFailuresAndLeakNothing) {
+    auto errors = std::make_shared<std::atomic<std::uint32_t>>(0);
+    BackendOptions options = headless(16, 16);
+    options.validation_error_count = errors;
+    {
+        Backend backend(options);
+        backend.render(sky_plan(false));
+        ASSERT_TRUE(inject_device_fault_for_test(FaultPoint::Submit, DeviceFault::DeviceLost));
+        engine::testing::expect_error_containing([&] { backend.render(sky_plan(false)); },
+                                                 "vkQueueSubmit2(context->queue, 1, &submit, frame.fence) returned "
+                                                 "VK_ERROR_DEVICE_LOST");
+        EXPECT_THROW(
+            {
+                ASSERT_TRUE(inject_device_fault_for_test(FaultPoint::Allocation, DeviceFault::OutOfDeviceMemory));
+                backend.upload_meshes([] {
+                    geometry::MeshLibrary library;
+                    library.add(geometry::make_cube(1.0f));
+                    return library;
+                }());
+            },
+            DeviceFailure);
+        backend.render(sky_plan(false), {.capture = true}); // the faults are spent: frames go on
+        EXPECT_NEAR(backend.captured().pixels[0], 124, 2);
+    }
+    EXPECT_EQ(errors->load(), 0u) << "an object was left alive at teardown, or a call was misused";
 }
 
 // ctest runs every render test with synchronization validation on (tests/CMakeLists.txt); a
