@@ -28,8 +28,11 @@ constexpr bool kHookBuilt = ENGINE_FAULT_INJECTION != 0;
 bool inject_device_fault_for_test(FaultPoint point, DeviceFault fault, unsigned calls_first) {
     if (!kHookBuilt) return false;
     const std::lock_guard lock(armed_mutex);
-    armed = ArmedFault{point, fault == DeviceFault::DeviceLost ? VK_ERROR_DEVICE_LOST : VK_ERROR_OUT_OF_DEVICE_MEMORY,
-                       calls_first};
+    const VkResult result = fault == DeviceFault::DeviceLost           ? VK_ERROR_DEVICE_LOST
+                            : fault == DeviceFault::OutOfDeviceMemory  ? VK_ERROR_OUT_OF_DEVICE_MEMORY
+                            : fault == DeviceFault::SwapchainOutOfDate ? VK_ERROR_OUT_OF_DATE_KHR
+                                                                       : VK_SUBOPTIMAL_KHR;
+    armed = ArmedFault{point, result, calls_first};
     return true;
 }
 
@@ -63,11 +66,14 @@ void arm_device_fault_from_environment() {
     if (point_name == "present") point = FaultPoint::Present;
     if (point_name == "fence-wait") point = FaultPoint::FenceWait;
     if (point_name == "allocation") point = FaultPoint::Allocation;
-    if (!point) throw Error(where, "the point must be submit, present, fence-wait or allocation");
+    if (point_name == "acquire") point = FaultPoint::Acquire;
+    if (!point) throw Error(where, "the point must be submit, present, fence-wait, allocation or acquire");
     std::optional<DeviceFault> fault;
     if (fault_name == "device-lost") fault = DeviceFault::DeviceLost;
     if (fault_name == "out-of-device-memory") fault = DeviceFault::OutOfDeviceMemory;
-    if (!fault) throw Error(where, "the fault must be device-lost or out-of-device-memory");
+    if (fault_name == "out-of-date") fault = DeviceFault::SwapchainOutOfDate;
+    if (fault_name == "suboptimal") fault = DeviceFault::SwapchainSuboptimal;
+    if (!fault) throw Error(where, "the fault must be device-lost, out-of-device-memory, out-of-date or suboptimal");
     unsigned calls_first = 0;
     if (second != std::string_view::npos) {
         const std::string digits(text.substr(second + 1));

@@ -200,8 +200,10 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
             swapchain->recreate({size.width, size.height});
         }
         std::uint32_t index = 0;
-        const VkResult acquired = vkAcquireNextImageKHR(device, swapchain->handle(), UINT64_MAX, frame.image_acquired,
-                                                        VK_NULL_HANDLE, &index);
+        const VkResult acquired = fault_or(FaultPoint::Acquire, [&] {
+            return vkAcquireNextImageKHR(device, swapchain->handle(), UINT64_MAX, frame.image_acquired, VK_NULL_HANDLE,
+                                         &index);
+        });
         if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
             swapchain->recreate({size.width, size.height});
             return {}; // the semaphore was not signalled; try again next frame

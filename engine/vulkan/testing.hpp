@@ -8,11 +8,15 @@ class Backend;
 // device or a full heap would: queue submits, presents, fence waits, memory allocations. Returns
 // false, arming nothing, in a build without the hook.
 // The environment variable ENGINE_INJECT_FAULT=POINT:FAULT[:CALLS_FIRST] (POINT submit, present,
-// fence-wait or allocation; FAULT device-lost or out-of-device-memory) arms the same when a
+// fence-wait, allocation or acquire; FAULT device-lost, out-of-device-memory, out-of-date or
+// suboptimal) arms the same when a
 // Backend is created, so a test can make the demo's own process fail; a malformed value is an
 // engine::Error naming it.
-enum class FaultPoint : unsigned char { Submit, Present, FenceWait, Allocation };
-enum class DeviceFault : unsigned char { DeviceLost, OutOfDeviceMemory };
+// SwapchainOutOfDate and SwapchainSuboptimal are what a window system answers while it resizes:
+// not failures, the backend recreates its swapchain and goes on. At Acquire an out-of-date answer
+// stands in for the call; otherwise those two are put in place of a call that succeeded.
+enum class FaultPoint : unsigned char { Submit, Present, FenceWait, Allocation, Acquire };
+enum class DeviceFault : unsigned char { DeviceLost, OutOfDeviceMemory, SwapchainOutOfDate, SwapchainSuboptimal };
 bool inject_device_fault_for_test(FaultPoint point, DeviceFault fault, unsigned calls_first = 0);
 void arm_device_fault_from_environment(); // Backend's constructor calls it
 

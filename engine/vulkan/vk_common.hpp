@@ -21,7 +21,14 @@ VkResult take_injected_fault(FaultPoint point); // VK_SUCCESS when none is due
 template <class Call>
 VkResult fault_or(FaultPoint point, Call&& call) {
     const VkResult injected = take_injected_fault(point);
-    return injected != VK_SUCCESS ? injected : call();
+    if (injected == VK_SUCCESS) return call();
+    // A swapchain's answers (testing.hpp): the call happens, so its semaphores are signalled and
+    // waited as the driver would; only an acquire that is out of date acquires nothing.
+    const bool call_anyway =
+        injected == VK_SUBOPTIMAL_KHR || (injected == VK_ERROR_OUT_OF_DATE_KHR && point != FaultPoint::Acquire);
+    if (!call_anyway) return injected;
+    const VkResult real = call();
+    return real == VK_SUCCESS ? injected : real;
 }
 
 } // namespace engine::vulkan

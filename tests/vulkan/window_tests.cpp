@@ -10,6 +10,7 @@
 
 #include "engine/platform/window.hpp"
 #include "engine/vulkan/backend.hpp"
+#include "engine/vulkan/testing.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -56,7 +57,8 @@ TEST(WindowBackend, PresentsAndSurvivesResizes) {
 
 // A hundred resizes in a row, each asked for and drawn at once (the X server applies them later,
 // so the swapchain is recreated almost every frame, at times for a size that is already stale):
-// down to 1x1, thin slivers, twice minimised to 0x0 and back. No frame may fail, nothing may be reported, the objects
+// down to 1x1, thin slivers, twice minimised to 0x0 and back, and acquires and presents answered
+// out of date or suboptimal. No frame may fail, nothing may be reported, the objects
 // the backend holds are the same before and after, and the last frame, at a settled size, is correct.
 TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
     ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
@@ -65,8 +67,8 @@ TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
     options.window = &window;
     options.vsync = false;
     Backend backend(options);
-    for (int i = 0; i < 3; ++i) backend.render(sky_plan());
-    backend.render(sky_plan(), {.capture = true}); // the readback buffer is made on the first capture
+    // Each frame slot makes its readback buffer on its first capture: capture in every slot first.
+    for (int i = 0; i < 4; ++i) backend.render(sky_plan(), {.capture = true});
     backend.wait_idle();
     const BackendStats before = backend.stats();
 
@@ -85,6 +87,12 @@ TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
             window.restore();
         }
         platform::Extent size{next(320), next(240)};
+        // What a window system answers mid-resize, injected (testing.hpp): the backend recreates
+        // its swapchain or skips the frame, and goes on.
+        if (i == 50) inject_device_fault_for_test(FaultPoint::Acquire, DeviceFault::SwapchainOutOfDate);
+        if (i == 55) inject_device_fault_for_test(FaultPoint::Acquire, DeviceFault::SwapchainSuboptimal);
+        if (i == 60) inject_device_fault_for_test(FaultPoint::Present, DeviceFault::SwapchainOutOfDate);
+        if (i == 65) inject_device_fault_for_test(FaultPoint::Present, DeviceFault::SwapchainSuboptimal);
         if (i == 10) size = {1, 1};
         if (i == 20) size = {1, 200};
         if (i == 40) size = {300, 1};
