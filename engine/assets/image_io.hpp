@@ -21,8 +21,8 @@ inline constexpr std::uint32_t kMaxImageDimension = 16384;
 inline constexpr std::uint64_t kMaxImageBytes = 256ull << 20; // decoded RGBA8
 // A JPEG decodes to at most this many pixels per byte of file: a real one needs a few bits per 8x8
 // block even for a flat colour (about 80 pixels a byte), and stb pads missing data with zeros, so a
-// few hundred bytes claiming 15624x4096 would otherwise cost seconds of decoding.
-inline constexpr std::uint64_t kMaxJpegPixelsPerByte = 4096;
+// few hundred bytes claiming 15624x4096 (or 11581x206, progressive) would otherwise cost seconds.
+inline constexpr std::uint64_t kMaxJpegPixelsPerByte = 1024;
 // Writes atomically (a temporary file renamed into place), so a failed write never leaves a
 // half-written file. Throws engine::Error naming the path and the problem.
 void write_png(const std::string& path, const RgbaImage& image);

@@ -122,9 +122,10 @@ void scene_instantiate(Input input) {
 
 void image_decode(Input input) {
     try {
-        // 32 MiB decoded at most (the engine takes 256): a large image is slow to decode under the
-        // sanitizers without being a finding; a small file that claims one is still refused.
-        const assets::RgbaImage image = assets::decode_image(input, "fuzz image", 32u << 20);
+        // 4 MiB decoded at most (a megapixel; the engine takes 256 MiB): a large image takes
+        // seconds to decode under the sanitizers without being a finding, and a small file that
+        // claims one is still refused.
+        const assets::RgbaImage image = assets::decode_image(input, "fuzz image", 4u << 20);
         (void)assets::build_mips(image, true);
     } catch (const Error&) {
     }
