@@ -1,5 +1,6 @@
 // The device-fault hook of engine/vulkan/testing.hpp: one armed fault for the whole process (a test
 // arms it, then drives one backend), consumed by the first call at its point that is due.
+#include <atomic>
 #include <cstdlib>
 #include <mutex>
 #include <optional>
@@ -20,6 +21,7 @@ struct ArmedFault {
 
 std::mutex armed_mutex;
 std::optional<ArmedFault> armed;
+std::atomic<bool> any_armed{false}; // the per-call check without the lock
 
 constexpr bool kHookBuilt = ENGINE_FAULT_INJECTION != 0;
 
@@ -33,11 +35,12 @@ bool inject_device_fault_for_test(FaultPoint point, DeviceFault fault, unsigned 
                             : fault == DeviceFault::SwapchainOutOfDate ? VK_ERROR_OUT_OF_DATE_KHR
                                                                        : VK_SUBOPTIMAL_KHR;
     armed = ArmedFault{point, result, calls_first};
+    any_armed.store(true, std::memory_order_release);
     return true;
 }
 
 VkResult take_injected_fault(FaultPoint point) {
-    if (!kHookBuilt) return VK_SUCCESS;
+    if (!kHookBuilt || !any_armed.load(std::memory_order_acquire)) return VK_SUCCESS;
     const std::lock_guard lock(armed_mutex);
     if (!armed || armed->point != point) return VK_SUCCESS;
     if (armed->calls_first > 0) {
@@ -46,6 +49,7 @@ VkResult take_injected_fault(FaultPoint point) {
     }
     const VkResult result = armed->result;
     armed.reset();
+    any_armed.store(false, std::memory_order_release);
     return result;
 }
 

@@ -1,6 +1,21 @@
 #include "engine/vulkan/resources.hpp"
 
+#include <string>
+
 namespace engine::vulkan {
+
+namespace {
+
+// Rethrows the exception in flight; a DeviceFailure gets `what` (the object being made) added.
+[[noreturn]] void rethrow_naming(const std::string& what) {
+    try {
+        throw;
+    } catch (const DeviceFailure& failure) {
+        throw DeviceFailure(std::string(failure.what()) + " (" + what + ")");
+    }
+}
+
+} // namespace
 
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible)
     : device_(context.device), size_(size) {
@@ -24,13 +39,9 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bo
         VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
         if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
         tally_ = LiveTally(context.live.buffers);
-    } catch (const DeviceFailure& failure) {
-        reset();
-        throw DeviceFailure(std::string(failure.what()) + " (allocating a buffer of " + std::to_string(size) +
-                            " bytes)");
     } catch (...) {
         reset();
-        throw;
+        rethrow_naming("allocating a buffer of " + std::to_string(size) + " bytes");
     }
 }
 
@@ -108,15 +119,11 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
             }
         }
         tally_ = LiveTally(context.live.images);
-    } catch (const DeviceFailure& failure) {
-        reset();
-        throw DeviceFailure(std::string(failure.what()) + " (allocating a " + std::to_string(desc.extent.width) + "x" +
-                            std::to_string(desc.extent.height) + " image of " + std::to_string(desc.layers) +
-                            " layer(s), " + std::to_string(desc.mip_levels) + " mip(s), format " +
-                            std::to_string(static_cast<int>(desc.format)) + ")");
     } catch (...) {
         reset();
-        throw;
+        rethrow_naming("allocating a " + std::to_string(desc.extent.width) + "x" + std::to_string(desc.extent.height) +
+                       " image of " + std::to_string(desc.layers) + " layer(s), " + std::to_string(desc.mip_levels) +
+                       " mip(s), VkFormat " + std::to_string(static_cast<int>(desc.format)));
     }
 }
 

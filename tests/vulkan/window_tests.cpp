@@ -24,6 +24,14 @@ render::FramePlan sky_plan() {
     return plan;
 }
 
+// The X server applies a size asynchronously: pump events until the framebuffer follows.
+void wait_for_size(platform::Window& window, platform::Extent size) {
+    for (int tries = 0; tries < 400 && window.framebuffer_size().width != size.width; ++tries) {
+        window.poll_events();
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+}
+
 TEST(WindowBackend, PresentsAndSurvivesResizes) {
     ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
     platform::Window window("window test", {160, 90});
@@ -36,11 +44,7 @@ TEST(WindowBackend, PresentsAndSurvivesResizes) {
 
     for (const platform::Extent size : {platform::Extent{240, 130}, platform::Extent{96, 200}}) {
         window.set_size(size);
-        // The X server applies the size asynchronously: pump events until the framebuffer follows.
-        for (int tries = 0; tries < 200 && window.framebuffer_size().width != size.width; ++tries) {
-            window.poll_events();
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }
+        wait_for_size(window, size);
         ASSERT_EQ(window.framebuffer_size().width, size.width);
         int rendered = 0;
         for (int i = 0; i < 4; ++i) rendered += backend.render(sky_plan()).rendered ? 1 : 0;
@@ -102,10 +106,7 @@ TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
     }
     const platform::Extent last{96, 200};
     window.set_size(last);
-    for (int tries = 0; tries < 400 && window.framebuffer_size().width != last.width; ++tries) {
-        window.poll_events();
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    wait_for_size(window, last);
     ASSERT_EQ(window.framebuffer_size().width, last.width);
     for (int i = 0; i < 3; ++i) backend.render(sky_plan());
     backend.render(sky_plan(), {.capture = true});
@@ -154,10 +155,7 @@ TEST(WindowBackend, UiOverlaySurvivesResizesAndStaysOutOfCaptures) {
         EXPECT_NEAR(without.pixels[0], 188, 2);               // and not in the other: sky only
 
         window.set_size({240, 130});
-        for (int tries = 0; tries < 200 && window.framebuffer_size().width != 240; ++tries) {
-            window.poll_events();
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        }
+        wait_for_size(window, {240, 130});
         int rendered = 0;
         for (int i = 0; i < 4; ++i) rendered += frame(true).rendered ? 1 : 0;
         EXPECT_GE(rendered, 3);
