@@ -24,6 +24,14 @@ render::FramePlan sky_plan() {
     return plan;
 }
 
+// A backend presenting to `window`, without vsync so the tests do not wait on the display.
+BackendOptions windowed(platform::Window& window) {
+    BackendOptions options;
+    options.window = &window;
+    options.vsync = false;
+    return options;
+}
+
 // The X server applies a size asynchronously: pump events until the framebuffer follows.
 void wait_for_size(platform::Window& window, platform::Extent size) {
     for (int tries = 0; tries < 400 && window.framebuffer_size().width != size.width; ++tries) {
@@ -35,10 +43,7 @@ void wait_for_size(platform::Window& window, platform::Extent size) {
 TEST(WindowBackend, PresentsAndSurvivesResizes) {
     ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
     platform::Window window("window test", {160, 90});
-    BackendOptions options;
-    options.window = &window;
-    options.vsync = false;
-    Backend backend(options);
+    Backend backend(windowed(window));
     for (int i = 0; i < 3; ++i) EXPECT_TRUE(backend.render(sky_plan()).rendered);
     EXPECT_EQ(backend.output_width(), 160u);
 
@@ -67,10 +72,7 @@ TEST(WindowBackend, PresentsAndSurvivesResizes) {
 TEST(WindowBackend, SurvivesAStormOfAHundredResizes) {
     ASSERT_TRUE(platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
     platform::Window window("resize storm", {160, 90});
-    BackendOptions options;
-    options.window = &window;
-    options.vsync = false;
-    Backend backend(options);
+    Backend backend(windowed(window));
     // Each frame slot makes its readback buffer on its first capture: capture in every slot first.
     for (int i = 0; i < 4; ++i) backend.render(sky_plan(), {.capture = true});
     backend.wait_idle();
@@ -133,10 +135,7 @@ TEST(WindowBackend, UiOverlaySurvivesResizesAndStaysOutOfCaptures) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     {
-        BackendOptions options;
-        options.window = &window;
-        options.vsync = false;
-        Backend backend(options);
+        Backend backend(windowed(window));
         backend.enable_ui();
         const auto frame = [&](bool ui_in_capture) {
             backend.begin_ui_frame();
