@@ -22,14 +22,29 @@ add_library(engine_vulkan
   swapchain.cpp
   textures.cpp
   render_graph.cpp
+  render_graph_access.cpp
+  render_graph_bindings.cpp
+  descriptors.cpp
   draw_recorder.cpp
-  frame_graph.cpp
-  gbuffer_pass.cpp
-  reflection_pass.cpp
+  frame_features.cpp
+  features/shadow_maps.cpp
+  features/scene_targets.cpp
+  features/camera_depth.cpp
+  features/screen_shadows.cpp
+  features/forward_shading.cpp
+  features/gbuffer.cpp
+  features/deferred_reflections.cpp
+  features/tiled_lighting.cpp
+  features/deferred_lighting.cpp
+  features/debug_view.cpp
+  features/forward_phases.cpp
+  features/post.cpp
+  features/shown_map.cpp
+  features/probe_face.cpp
+  features/frame_output.cpp
   probe_maps.cpp
-  light_passes.cpp
-  forward_passes.cpp
-  depth_passes.cpp
+  forward_drawing.cpp
+  depth_drawing.cpp
   post_passes.cpp
   deferred_pipelines.cpp
   ui_overlay.cpp

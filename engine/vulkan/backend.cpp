@@ -17,6 +17,7 @@
 #include "engine/render/light_volumes.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/vulkan/backend_impl.hpp"
+#include "engine/vulkan/frame_features.hpp"
 #include "engine/vulkan/testing.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
@@ -237,65 +238,17 @@ void Backend::Impl::create_layouts() {
     const VkDeviceSize alignment =
         std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);
     view_stride = (sizeof(render::ViewConstants) + alignment - 1) / alignment * alignment;
-    VkDescriptorSetLayoutCreateInfo scene_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    scene_info.bindingCount = static_cast<std::uint32_t>(scene_bindings.size());
-    scene_info.pBindings = scene_bindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &scene_info, nullptr, scene_set_layout.replace(device)));
-    post_set_layout = {device, make_sampler_set_layout(device, 1)};                       // the HDR scene colour
-    deferred_set_layout = {device, make_sampler_set_layout(device, kDeferredInputCount)}; // gbuffer_inputs.glsl
-
-    // One push constant per draw: the light an additive pass adds (DrawCommand::light). The
-    // deferred layout has the same range, so the two stay compatible for set 0 (one bind serves both).
-    const VkPushConstantRange draw_constants{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                                             sizeof(std::uint32_t)};
-    std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, textures->layout()};
-    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = static_cast<std::uint32_t>(sets.size());
-    layout_info.pSetLayouts = sets.data();
-    layout_info.pushConstantRangeCount = 1;
-    layout_info.pPushConstantRanges = &draw_constants;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, scene_layout.replace(device)));
-    sets[1] = deferred_set_layout;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, deferred_layout.replace(device)));
-
-    // Tiled lighting: set 0 the scene's, set 1 the G-buffer sampled and the light buffer to store into.
-    std::array<VkDescriptorSetLayoutBinding, kTiledSampledInputs + 1> tiled_bindings{};
-    for (std::uint32_t b = 0; b < kTiledSampledInputs; ++b) {
-        tiled_bindings[b] = {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    layouts = std::make_unique<DescriptorLayouts>(device);
+    std::vector<SetBinding> scene;
+    for (const VkDescriptorSetLayoutBinding& b : scene_bindings) {
+        scene.push_back({b.binding, b.descriptorType, b.descriptorCount, b.stageFlags});
     }
-    tiled_bindings[kTiledSampledInputs] = {kTiledTargetBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1,
-                                           VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo tiled_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    tiled_info.bindingCount = static_cast<std::uint32_t>(tiled_bindings.size());
-    tiled_info.pBindings = tiled_bindings.data();
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &tiled_info, nullptr, tiled_set_layout.replace(device)));
-    const VkPushConstantRange tiled_constants{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(TiledPushConstants)};
-    sets[1] = tiled_set_layout;
-    layout_info.pPushConstantRanges = &tiled_constants;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, tiled_layout.replace(device)));
-
-    layout_info.pushConstantRangeCount = 0;
-    layout_info.pPushConstantRanges = nullptr;
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = post_set_layout.address();
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, post_layout.replace(device)));
-
-    // Per frame slot (the frames' and the captures'): the scene set, the post-layout sets and three
-    // deferred input sets.
-    constexpr std::uint32_t slots = kFramesInFlight + 1;
-    const std::array<VkDescriptorPoolSize, 5> sizes = {{
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, slots},
-        {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, slots},
-        {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7 * slots},
-        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
-         (4 + 3 * kDeferredInputCount + render::kShadowMapKinds + 2 + kTiledSampledInputs) * slots},
-        {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, slots},
-    }};
-    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = kSetsPerFrame * slots;
-    pool_info.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
-    pool_info.pPoolSizes = sizes.data();
-    VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, descriptor_pool.replace(device)));
+    scene_set_layout = layouts->set_layout(scene);
+    // The forward pipelines' layout: set 0 the scene, set 1 a material's textures, and the draw's
+    // one push constant (the light an additive pass adds). Every pass's layout has the same set 0
+    // and range (frame_features.cpp), so one bind of set 0 serves them all.
+    const std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, textures->layout()};
+    scene_layout = layouts->pipeline_layout(sets, kDrawPushConstants);
 
     linear_sampler = {device, make_sampler(device, VK_FILTER_LINEAR)};
     // The deferred passes read their inputs texel for texel; nearest also suits the depth format,
@@ -340,20 +293,22 @@ void Backend::Impl::create_pipelines() {
         scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
         scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
     }
-    post = &pipelines.get(*context, shaders, output_pass_desc("post.frag"));
+    // The HDR resolve, for the layout its pass declares (features/post.cpp: set 0 binding 0).
+    const SetBinding source{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT};
+    const VkDescriptorSetLayout post_set = layouts->set_layout({&source, 1});
+    output_pipeline("post.frag", layouts->pipeline_layout({&post_set, 1}, kDrawPushConstants));
 }
 
-PipelineDesc Backend::Impl::output_pass_desc(const char* fragment_shader) const {
-    PipelineDesc desc;
-    desc.vertex_shader = "fullscreen.vert";
-    desc.fragment_shader = fragment_shader;
-    desc.layout = post_layout;
-    desc.color_formats = {kOutputFormat};
-    desc.mesh_vertices = false;
-    desc.cull = VK_CULL_MODE_NONE;
-    desc.depth_test = false;
-    desc.depth_write = false;
-    return desc;
+BindingDefaults Backend::Impl::binding_defaults() const {
+    BindingDefaults defaults;
+    defaults.samplers[static_cast<std::size_t>(Filter::Nearest)] = nearest_sampler;
+    defaults.samplers[static_cast<std::size_t>(Filter::Linear)] = linear_sampler;
+    defaults.samplers[static_cast<std::size_t>(Filter::ShadowCompare)] = shadow_sampler;
+    defaults.samplers[static_cast<std::size_t>(Filter::Trilinear)] = environment_sampler;
+    defaults.dummies[static_cast<std::size_t>(Dummy::Texture2D)] = dummy_texture.view();
+    defaults.dummies[static_cast<std::size_t>(Dummy::Array2D)] = dummy_screen_shadows.view();
+    defaults.dummies[static_cast<std::size_t>(Dummy::DepthArray)] = dummy_shadow_map.view();
+    return defaults;
 }
 
 GpuMesh Backend::Impl::upload_mesh(const geometry::MeshData& data) {
@@ -453,83 +408,57 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
 
-void Backend::Impl::write_descriptors(FrameSlot& frame, const RenderGraph& frame_graph, const render::FramePlan& plan) {
-    // Every binding of every bound set is written each frame: lavapipe reads NULL from unwritten
-    // bindings even when no shader uses them (engine/vulkan/README.md, "lavapipe").
+void Backend::Impl::write_scene_set(FrameSlot& frame, const RenderGraph& frame_graph, const Blackboard& published) {
+    // Every binding is written each frame: lavapipe reads NULL from unwritten bindings even when
+    // no shader uses them (engine/vulkan/README.md, "lavapipe").
+    frame.scene_set = frame.descriptors.allocate(scene_set_layout);
     const VkDescriptorBufferInfo constants{frame.constants.handle(), 0, sizeof(render::FrameConstants)};
     const VkDescriptorBufferInfo views{frame.views.handle(), 0, sizeof(render::ViewConstants)};
     const VkDescriptorBufferInfo objects{frame.objects.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo materials{frame.materials.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo lights{frame.lights.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo instances{frame.instances.handle(), 0, VK_WHOLE_SIZE};
-    // The post set reads the HDR scene colour; frames without one bind the dummy (never unwritten).
-    const bool has_hdr = frame_targets.hdr_color != kNoResource;
-    const VkDescriptorImageInfo hdr{linear_sampler,
-                                    has_hdr ? frame_graph.image(frame_targets.hdr_color).view() : dummy_texture.view(),
-                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const auto write = [](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
-                          const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
+    const VkDescriptorBufferInfo shadows{frame.shadows.handle(), 0, VK_WHOLE_SIZE};
+    const VkDescriptorBufferInfo probes{frame.probes.handle(), 0, VK_WHOLE_SIZE};
+    const auto write = [&](std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
+                           const VkDescriptorImageInfo* image, std::uint32_t count = 1) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = set;
+        w.dstSet = frame.scene_set;
         w.dstBinding = binding;
-        w.descriptorCount = 1;
+        w.descriptorCount = count;
         w.descriptorType = type;
         w.pBufferInfo = buffer;
         w.pImageInfo = image;
         return w;
     };
-    const VkDescriptorBufferInfo shadows{frame.shadows.handle(), 0, VK_WHOLE_SIZE};
+    // The shadow maps and screen-space shadows the features published (their passes declared
+    // the reads), the dummies (lit) where the frame has none.
     std::array<VkDescriptorImageInfo, render::kShadowMapKinds> maps{};
-    for (std::size_t k = 0; k < maps.size(); ++k) {
-        const ResourceId map = frame_targets.shadow_maps[k];
+    for (std::uint32_t k = 0; k < maps.size(); ++k) {
+        const ResourceId map = published.find(board::shadow_map(k));
         maps[k] = {shadow_sampler, map != kNoResource ? frame_graph.image(map).view() : dummy_shadow_map.view(),
                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     }
-    const ResourceId screen = frame_targets.screen_shadows;
+    const ResourceId screen = published.find(board::kScreenShadows);
     const VkDescriptorImageInfo screen_shadows{
         nearest_sampler, screen != kNoResource ? frame_graph.image(screen).view() : dummy_screen_shadows.view(),
         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    // The frame debugger's shown map layer, read as a plain 2D image (the dummy when none); or the
-    // shown environment map's array, as the frames sample it.
-    const ResourceId shown = frame_targets.shown_map;
-    const VkDescriptorImageInfo shown_map =
-        plan.shown_map.kind == render::ShownMap::Kind::EnvironmentMap
-            ? VkDescriptorImageInfo{environment_sampler, environment_array.image.view(),
-                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}
-            : VkDescriptorImageInfo{nearest_sampler,
-                                    shown != kNoResource
-                                        ? frame_graph.image(shown).layer_view(frame_targets.shown_layer)
-                                        : dummy_texture.view(),
-                                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet map_write =
-        write(frame.scene_set, 7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data());
-    map_write.descriptorCount = static_cast<std::uint32_t>(maps.size());
     const VkDescriptorImageInfo environment{environment_sampler, environment_array.image.view(),
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const VkWriteDescriptorSet environment_write =
-        write(frame.scene_set, 9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &environment);
-    const VkDescriptorBufferInfo probes{frame.probes.handle(), 0, VK_WHOLE_SIZE};
-    const std::array<VkWriteDescriptorSet, 13> writes = {
-        environment_write,
-        write(frame.scene_set, 10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &probes, nullptr),
-        write(frame.scene_set, 5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
-        write(frame.scene_set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
-        write(frame.scene_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
-        write(frame.scene_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),
-        write(frame.scene_set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &lights, nullptr),
-        write(frame.scene_set, 4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &instances, nullptr),
-        write(frame.post_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &hdr),
-        write(frame.scene_set, 6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &shadows, nullptr),
-        map_write,
-        write(frame.scene_set, 8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &screen_shadows),
-        write(frame.shown_map_set, 0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &shown_map),
+    const std::array<VkWriteDescriptorSet, 11> writes = {
+        write(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
+        write(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
+        write(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),
+        write(3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &lights, nullptr),
+        write(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &instances, nullptr),
+        write(5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
+        write(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &shadows, nullptr),
+        write(7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data(), render::kShadowMapKinds),
+        write(8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &screen_shadows),
+        write(9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &environment),
+        write(10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &probes, nullptr),
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-    // The deferred sets are bound only by deferred frames and the screen-space shadows, which read
-    // the depth through the light passes' set.
-    if (plan.path == render::RenderingPath::Deferred || frame_targets.screen_shadows != kNoResource) {
-        write_deferred_descriptors(frame, frame_graph);
-    }
 }
 
 bool Backend::Impl::reload_changed_shaders() {
@@ -705,7 +634,10 @@ BackendStats Backend::stats() const {
     stats.buffers = s.context->live.buffers.load();
     stats.images = s.context->live.images.load();
     stats.pipelines = s.context->live.pipelines.load();
-    stats.descriptor_sets = kSetsPerFrame * kFramesInFlight + static_cast<std::uint32_t>(s.textures->set_count());
+    // The frames' sets are a frame's own (reset with its slot): their pools are what lasts.
+    std::uint32_t pools = 0;
+    for (const FrameSlot& frame : s.frames) pools += static_cast<std::uint32_t>(frame.descriptors.pool_count());
+    stats.descriptor_sets = pools + static_cast<std::uint32_t>(s.textures->set_count());
     for (const FrameSlot& frame : s.frames) stats.retired += static_cast<std::uint32_t>(frame.retired.size());
     return stats;
 }

@@ -62,7 +62,7 @@ struct BackendStats {
     std::int64_t buffers = 0;          // live Buffer objects (frame data, meshes, readback, staging)
     std::int64_t images = 0;           // live Image objects (targets, textures, retired ones not yet freed)
     std::int64_t pipelines = 0;        // live pipelines, retired ones included
-    std::uint32_t descriptor_sets = 0; // frame sets plus the material texture sets
+    std::uint32_t descriptor_sets = 0; // the frames' descriptor pools plus the material texture sets
     std::uint32_t retired = 0;         // objects waiting in the frame slots' retire queues
 };
 

@@ -1,13 +1,14 @@
 #pragma once
 // Internal to engine/vulkan: the backend's state (Backend::Impl) and the draw recorder, shared by
-//   backend.cpp              setup, uploads, descriptors, shader reload, the public calls
-//   presenter.cpp            a frame on the device: record (through the render graph), submit, present
+//   backend.cpp              setup, uploads, the scene set, shader reload, the public calls
+//   presenter.cpp            a frame on the device: record (its features through the render graph), submit, present
 //   draw_recorder.cpp        binds (skipping repeats) and draws of one plan's DrawCommands
-//   deferred_pipelines.cpp   the deferred pipelines and the G-buffer input sets
-//   passes.hpp               the frame's graph passes and their recorders, one file a pass family
+//   deferred_pipelines.cpp   the deferred pipelines
+//   frame_features.hpp       a frame as features, one file each under features/
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -19,6 +20,7 @@
 
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/context.hpp"
+#include "engine/vulkan/descriptors.hpp"
 #include "engine/vulkan/pipelines.hpp"
 #include "engine/vulkan/render_graph.hpp"
 #include "engine/vulkan/resources.hpp"
@@ -118,52 +120,17 @@ struct FrameSlot {
     OwnedQueryPool timestamps;
     bool timestamps_written = false;     // the last submit from this slot wrote them
     std::vector<std::string> pass_names; // the timed passes of that submit, in order
-    VkDescriptorSet scene_set = VK_NULL_HANDLE;
-    VkDescriptorSet post_set = VK_NULL_HANDLE;      // the HDR scene colour, for the post pass
-    VkDescriptorSet ldr_set = VK_NULL_HANDLE;       // the deferred LDR colour, for FXAA
-    VkDescriptorSet shown_map_set = VK_NULL_HANDLE; // the frame debugger's shown map layer
-    // Set 1 of the deferred layout, one per reader, so each declares the layouts its images are in
-    // while it runs (see write_deferred_descriptors()).
-    VkDescriptorSet light_inputs = VK_NULL_HANDLE; // depth + RT0..RT2, for the light passes
-    VkDescriptorSet final_inputs = VK_NULL_HANDLE; // RT3, for the LDR final pass
-    VkDescriptorSet debug_inputs = VK_NULL_HANDLE; // everything, for the debug views
-    // Set 1 of the tiled lighting's compute layout: depth + RT0..RT2 sampled, the light buffer
-    // (or the light-overdraw count) as a storage image. Written only in frames that run it.
-    VkDescriptorSet tiled_inputs = VK_NULL_HANDLE;
+    // This frame's descriptor sets (the scene set and every pass's inputs), reset when the slot's
+    // fence has passed.
+    DescriptorAllocator descriptors;
+    VkDescriptorSet scene_set = VK_NULL_HANDLE; // set 0 of every scene pass, written each frame
     RetireQueue retired;
-};
-
-// The frame's images: render graph resources, made and kept by the graph (kNoResource: not part
-// of this frame).
-struct FrameTargets {
-    ResourceId output = kNoResource;       // kOutputFormat: what is presented, captured and written to PNG
-    ResourceId hdr_color = kNoResource;    // kHdrColorFormat: the scene colour of an HDR camera (RT3 when deferred)
-    ResourceId depth = kNoResource;        // depth + stencil; sampled (depth aspect) by the deferred light passes
-    ResourceId albedo = kNoResource;       // RT0
-    ResourceId specular = kNoResource;     // RT1
-    ResourceId normal = kNoResource;       // RT2
-    ResourceId light_buffer = kNoResource; // RT3: hdr_color in HDR, kLdrLightFormat in LDR
-    ResourceId overdraw = kNoResource;     // the light-overdraw debug view's count
-    ResourceId tiled_target = kNoResource; // the tiled lighting's storage image: light_buffer or overdraw
-    ResourceId ldr_color = kNoResource;    // with FXAA in LDR: the image before anti-aliasing
-    ResourceId reflections = kNoResource;  // the deferred reflections (kHdrColorFormat) before they join RT3
-    ResourceId msaa_color = kNoResource;   // forward MSAA: multisampled colour and depth, resolved
-    ResourceId msaa_depth = kNoResource;   //   into the scene colour
-    // Per render::ShadowMapKind: the depth array its views draw into and the lighting samples.
-    std::array<ResourceId, render::kShadowMapKinds> shadow_maps{kNoResource, kNoResource, kNoResource};
-    ResourceId screen_shadows = kNoResource; // kScreenShadowFormat array, a layer per shadowed directional light
-    // The frame debugger's shown map (FramePlan::shown_map): its image and layer.
-    ResourceId shown_map = kNoResource;
-    std::uint32_t shown_layer = 0;
 };
 
 // forward_surface.glsl's MATERIAL_MAPS: the maps a material's draw samples (bit 0 albedo, 1
 // normal, 2 occlusion, 3 emission); a map left out is its default's constant.
 inline constexpr std::uint32_t kAllMaterialMaps = 0xF;
 std::uint32_t material_maps(const render::MaterialGpu& material);
-
-// What the deferred passes' shaders may read, in gbuffer_inputs.glsl's binding order.
-inline constexpr std::uint32_t kDeferredInputCount = 7;
 
 // The environment maps (render::kEnvironmentMaps: the sky's at slot 0, the probes' after it): per
 // slot a captured cube at the probe's resolution (the faces as rendered, with a full mip chain:
@@ -194,18 +161,19 @@ static_assert(sizeof(EnvironmentPushConstants) == 64);
 class DrawRecorder;
 class UiOverlay;
 
-// Descriptor sets per frame slot: scene, post (HDR colour), post (LDR colour for FXAA), the
-// three deferred input sets, the shown map's and the tiled lighting's.
-inline constexpr std::uint32_t kSetsPerFrame = 8;
 // The tiled lighting's set 1 (tiled_lighting.glsl): bindings 0..3 as gbuffer_inputs.glsl's, then
 // the storage image at kTiledTargetBinding.
-inline constexpr std::uint32_t kTiledSampledInputs = 4;
 inline constexpr std::uint32_t kTiledTargetBinding = 7;
 // What the tiled lighting dispatch pushes (tiled_lighting.glsl's TileBlock).
 struct TiledPushConstants {
     std::uint32_t first_instance; // the dispatch's lights: objects[instances[first_instance + i]].material
     std::uint32_t light_count;
 };
+// Every graphics pipeline's one push constant: the draw's light (DrawCommand::light) or probe.
+// One range for all, so every pass's layout is compatible with the scene's for set 0.
+inline constexpr VkPushConstantRange kDrawPushConstants{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                                                        sizeof(std::uint32_t)};
+inline constexpr VkPushConstantRange kComputePushConstants{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(TiledPushConstants)};
 // How often render() looks at the watched shader files: often enough to feel immediate.
 inline constexpr std::chrono::milliseconds kShaderPollInterval{250};
 
@@ -226,21 +194,17 @@ struct Backend::Impl {
     bool tiled_lighting = false;      // it can store into every light buffer format from compute (tiled lighting)
     bool compact_hdr = false;         // kCompactHdrColorFormat: blended, sampled and stored into (HdrFormat::Rg11B10F)
 
-    OwnedDescriptorSetLayout scene_set_layout;
-    OwnedDescriptorSetLayout post_set_layout;
-    OwnedDescriptorSetLayout deferred_set_layout;
-    OwnedPipelineLayout scene_layout;    // set 0 scene, set 1 material textures
-    OwnedPipelineLayout deferred_layout; // set 0 scene, set 1 deferred inputs
-    OwnedPipelineLayout post_layout;
-    OwnedDescriptorSetLayout tiled_set_layout;
-    OwnedPipelineLayout tiled_layout; // set 0 scene, set 1 tiled inputs, TiledPushConstants
-    OwnedDescriptorPool descriptor_pool;
+    // Every set and pipeline layout: the scene set's, the material textures', and the ones the
+    // render graph derives from the passes' declarations.
+    std::unique_ptr<DescriptorLayouts> layouts;
+    VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
+    VkPipelineLayout scene_layout = VK_NULL_HANDLE; // set 0 scene, set 1 material textures: a pass that binds no set
     // The distance between two views' constants in FrameSlot::views: sizeof(ViewConstants) rounded
     // up to the device's minUniformBufferOffsetAlignment.
     VkDeviceSize view_stride = 0;
     OwnedSampler linear_sampler;
     OwnedSampler nearest_sampler;
-    Image dummy_texture; // 1x1, written into the deferred bindings a pass does not read
+    Image dummy_texture; // 1x1, bound where a pass's binding has no image this frame
     // 1x1 one-layer arrays for the shadow bindings of a frame without them: a depth map at 1.0
     // (lit) and a screen-space shadow texture at 1.
     Image dummy_shadow_map;
@@ -263,14 +227,13 @@ struct Backend::Impl {
         return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34 |
                std::uint64_t(ambient_harmonics) << 35;
     }
-    std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;    // see scene_pipeline()
-    std::unordered_map<std::uint64_t, Pipeline*> deferred_pipelines; // see deferred_pipeline()
-    std::unordered_map<std::uint64_t, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
-    Pipeline* post = nullptr;                                        // HDR resolve
-    Pipeline* fxaa_pipeline = nullptr;                               // made on first use
-    Pipeline* show_map = nullptr;                                    // the frame debugger's shown map
-    std::unordered_map<std::uint32_t, Pipeline*> shown_cubes;        // shown_cube_pipeline's, by slot << 8 | mip
-    std::array<Pipeline*, 8> depth_pipelines{};                      // per DepthTarget: opaque, cutout
+    std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;                       // see scene_pipeline()
+    std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> deferred_pipelines; // see deferred_pipeline()
+    std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
+    // output_pipeline's and shown_cube_pipeline's, by fragment shader (or slot and mip) and layout.
+    std::map<std::pair<std::string, VkPipelineLayout>, Pipeline*> output_pipelines;
+    std::map<std::pair<std::uint32_t, VkPipelineLayout>, Pipeline*> shown_cubes;
+    std::array<Pipeline*, 8> depth_pipelines{}; // per DepthTarget: opaque, cutout
     // The cached shadow maps (spot, point: persistent graph images): the size and layer count of
     // last frame's image, and which of its layers hold a map. An image of another shape is a new
     // one, and so is one that a frame went without (the pool may have let it go): they hold none.
@@ -290,7 +253,6 @@ struct Backend::Impl {
     // Every image a frame draws into: declared per frame, made and kept (pooled) by the graph.
     RenderGraph graph;
     VkExtent2D output_extent{};         // of the frame being recorded
-    FrameTargets frame_targets;         // its images
     DrawCounters counters;              // of the frame being recorded
     FrameSlot* recording = nullptr;     // the slot whose commands record() is writing
     bool timing_pass = false;           // the open pass (begin_pass) wrote a begin timestamp
@@ -335,8 +297,10 @@ struct Backend::Impl {
     void check_deferred_support();
     GpuMesh upload_mesh(const geometry::MeshData& data);
     std::uint64_t render_target_bytes() const; // the device memory of the graph's images
-    // After the graph is realized, before recording: every binding of every set the frame binds.
-    void write_descriptors(FrameSlot& frame, const RenderGraph& frame_graph, const render::FramePlan& plan);
+    // After the graph is realized, before recording: the frame's scene set (set 0: its buffers, the
+    // shadow maps and screen-space shadows the features published, the environment maps).
+    void write_scene_set(FrameSlot& frame, const RenderGraph& frame_graph, const class Blackboard& published);
+    BindingDefaults binding_defaults() const; // the samplers and dummies the graph binds
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     void record(FrameSlot& frame, RenderGraph& frame_graph, const render::FramePlan& plan, const FrameRequest& request,
                 std::optional<std::uint32_t> image);
@@ -368,21 +332,21 @@ struct Backend::Impl {
     VkSampleCountFlagBits supported_samples(int requested) const;
 
     // post_passes.cpp
-    VkPipeline fxaa_post();          // the FXAA pipeline (made on first use)
-    VkPipeline shown_map_pipeline(); // FramePlan::shown_map as grey (made on first use)
+    // A full-screen pass from a sampled image (the pass's set 0) into the 8-bit output, no depth:
+    // the HDR resolve, FXAA and the shown map differ only in their fragment shader (made on first use).
+    VkPipeline output_pipeline(const char* fragment_shader, VkPipelineLayout layout);
     // An environment map's mip as a cross (show_cube.frag), one pipeline a slot and mip, on first use.
-    VkPipeline shown_cube_pipeline(std::uint32_t slot, std::uint32_t mip);
-    // A full-screen pass from a sampled image (the post set) into the 8-bit output, no depth: the
-    // HDR resolve and FXAA differ only in their fragment shader.
-    PipelineDesc output_pass_desc(const char* fragment_shader) const;
+    VkPipeline shown_cube_pipeline(std::uint32_t slot, std::uint32_t mip, VkPipelineLayout layout);
+    PipelineDesc output_pass_desc(const char* fragment_shader, VkPipelineLayout layout) const;
 
     // depth_passes.cpp
     VkPipeline depth_pipeline(DepthTarget target, bool cutout);
 
     // deferred_pipelines.cpp
-    VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant = 0);
-    VkPipeline tiled_pipeline(bool hdr, bool overdraw); // the tiled lighting's compute pipeline for RT3's format
-    void write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph);
+    // `layout`: the pass's (its declarations' sets); part of the pipeline's key.
+    VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant, VkPipelineLayout layout);
+    // The tiled lighting's compute pipeline for RT3's format.
+    VkPipeline tiled_pipeline(bool hdr, bool overdraw, VkPipelineLayout layout);
 
     // probe_maps.cpp
     void create_environment_resources();
@@ -412,12 +376,17 @@ public:
 
     VkCommandBuffer cmd() const { return cmd_; }
     const render::FramePlan& plan() const { return plan_; }
+    // A pass begins: its pipeline layout, bind point and the sets the graph wrote for it (bound
+    // now, after set 0 the scene's at the current view when `scene_set`).
+    void begin_pass(VkPipelineLayout layout, VkPipelineBindPoint point,
+                    const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set);
     void bind_pipeline(VkPipeline pipeline);
-    void bind_scene_set(); // set 0 at the current view's offset; after a pipeline with another layout for set 0 (post)
     // The view whose constants the next draws read (PassPlan::view): set 0 again at its offset.
     void bind_view(std::uint32_t view);
-    void bind_material_textures(std::uint32_t material); // set 1 of the scene layout
-    void bind_deferred_inputs(VkDescriptorSet set);      // set 1 of the deferred layout
+    void bind_material_textures(std::uint32_t material); // set 1: the material's textures
+    void bind_pass_sets();                               // the pass's own set 1 again, after material textures
+    // Something else bound pipelines and sets (the UI overlay): nothing is skipped as bound.
+    void forget_bindings();
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
     // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
@@ -425,10 +394,15 @@ public:
     void draw_fullscreen();
 
 private:
+    void bind_scene_set();
     Backend::Impl& backend_;
     VkCommandBuffer cmd_;
     const FrameSlot& frame_;
     const render::FramePlan& plan_;
+    VkPipelineLayout layout_ = VK_NULL_HANDLE;
+    VkPipelineBindPoint point_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    std::array<VkDescriptorSet, kMaxPassSets> pass_sets_{};
+    bool scene_set_ = true;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet set1_ = VK_NULL_HANDLE;
     std::uint32_t view_ = 0;

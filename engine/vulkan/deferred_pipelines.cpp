@@ -1,9 +1,10 @@
 // The deferred path's pipelines (G-buffer, light volumes, the sky's reflection, final decode, debug
-// views), made on first use, and the descriptor sets through which its passes read the G-buffer.
+// views, the screen-space shadows, the tiled lighting), made on first use for the layout of the
+// pass that asks (features/*.cpp).
 #include <array>
 #include <string_view>
 
-#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/backend_impl.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -29,8 +30,9 @@ VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std:
 
 } // namespace
 
-VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant) {
-    const std::uint64_t key = deferred_key(shader, hdr, variant) | format_key();
+VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant,
+                                            VkPipelineLayout layout) {
+    const std::pair key{deferred_key(shader, hdr, variant) | format_key(), layout};
     if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
 
     const VkFormat light_buffer = hdr ? hdr_format : kLdrLightFormat;
@@ -38,7 +40,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     const bool shadowed = (variant & kShadowedLight) != 0;
     const std::uint32_t kernel = shadow_kernel_of(variant); // 0 unless the shadows' filter is known
     PipelineDesc desc;
-    desc.layout = deferred_layout;
+    desc.layout = layout;
     desc.depth_format = context->depth_stencil_format;
     desc.stencil_format = context->depth_stencil_format;
     desc.depth_write = false;
@@ -57,8 +59,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     // A full-screen pass that reads its inputs as textures and tests no depth (debug views, the
     // screen-space shadows): the output passes' description, with the deferred inputs' layout.
     const auto fullscreen_without_depth = [&](const char* fragment_shader, VkFormat format) {
-        desc = output_pass_desc(fragment_shader);
-        desc.layout = deferred_layout;
+        desc = output_pass_desc(fragment_shader, layout);
         desc.color_formats = {format};
     };
     // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
@@ -67,7 +68,6 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     switch (shader) {
         case DeferredShader::GBuffer:
             // The forward vertex shader and material sampling, so both paths see the same surface.
-            desc.layout = scene_layout;
             desc.vertex_shader = "forward.vert";
             desc.fragment_shader = "gbuffer.frag";
             desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
@@ -162,16 +162,16 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     return pipeline.handle();
 }
 
-VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
+VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw, VkPipelineLayout layout) {
     // As the other families: remembered under a small key, so a frame builds no description.
-    const std::uint64_t key = format_key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u);
+    const std::pair key{format_key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u), layout};
     if (auto found = tiled_pipelines.find(key); found != tiled_pipelines.end()) return found->second->handle();
     PipelineDesc desc;
     desc.compute_shader = overdraw                                      ? "tiled_lighting_overdraw.comp"
                           : hdr && hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
                           : hdr                                         ? "tiled_lighting_hdr.comp"
                                                                         : "tiled_lighting_ldr.comp";
-    desc.layout = tiled_layout;
+    desc.layout = layout;
     // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
     // device does, and the tiled shader rounds the same way: lavapipe (llvmpipe) rounds up, the
     // others, as the spec recommends, to nearest.
@@ -180,78 +180,6 @@ VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw) {
     Pipeline& pipeline = pipelines.get(*context, shaders, desc);
     tiled_pipelines.emplace(key, &pipeline);
     return pipeline.handle();
-}
-
-void Backend::Impl::write_deferred_descriptors(FrameSlot& frame, const RenderGraph& frame_graph) {
-    // One set per reader, each naming the layouts its images are in while it runs (the graph's:
-    // sampled_layout()); bindings a reader does not use, and images this frame does not have, get
-    // the dummy texture (never an image that is an attachment right then).
-    const VkDescriptorImageInfo dummy{nearest_sampler, dummy_texture.view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const auto sampled = [&](ResourceId id, VkSampler sampler = VK_NULL_HANDLE) {
-        if (id == kNoResource) return dummy;
-        const Image& image = frame_graph.image(id);
-        // A depth/stencil image is read through its depth-only view, while it is also the
-        // (read-only) depth attachment.
-        const VkSampler chosen = sampler != VK_NULL_HANDLE ? sampler : static_cast<VkSampler>(nearest_sampler);
-        return VkDescriptorImageInfo{chosen, image.sampled_view(), sampled_layout(image.desc().format)};
-    };
-    const FrameTargets& t = frame_targets;
-    const bool overdraw = t.overdraw != kNoResource;
-    using Inputs = std::array<VkDescriptorImageInfo, kDeferredInputCount>;
-    // The light passes' set also serves the reflections pass (the G-buffer, the depth); the final
-    // pass's set also holds the reflection buffer for the composite that adds it to RT3 (while the
-    // lighting runs, RT3 is an attachment, but the composite reads the G-buffer and binding 6 only).
-    const std::array<Inputs, 3> inputs = {{
-        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), dummy, dummy, dummy},
-        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer), dummy,
-         sampled(t.reflections)},
-        {sampled(t.depth), sampled(t.albedo), sampled(t.specular), sampled(t.normal), sampled(t.light_buffer),
-         overdraw ? sampled(t.overdraw) : dummy, sampled(t.reflections)},
-    }};
-    const std::array<VkDescriptorSet, 3> sets = {frame.light_inputs, frame.final_inputs, frame.debug_inputs};
-    std::array<VkWriteDescriptorSet, 3 * kDeferredInputCount + 1> writes{};
-    for (std::size_t s = 0; s < sets.size(); ++s) {
-        for (std::uint32_t b = 0; b < kDeferredInputCount; ++b) {
-            VkWriteDescriptorSet& w = writes[s * kDeferredInputCount + b];
-            w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-            w.dstSet = sets[s];
-            w.dstBinding = b;
-            w.descriptorCount = 1;
-            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-            w.pImageInfo = &inputs[s][b];
-        }
-    }
-    // FXAA filters between texels, hence the linear sampler.
-    const VkDescriptorImageInfo ldr = sampled(t.ldr_color, linear_sampler);
-    VkWriteDescriptorSet& write = writes.back();
-    write.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-    write.dstSet = frame.ldr_set;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &ldr;
-    vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-
-    // The tiled lighting's set, in the frames that run it: the G-buffer sampled (in the compute
-    // pass's layouts, the same as the light passes'), RT3 or the overdraw count to store into.
-    if (t.tiled_target == kNoResource) return;
-    const std::array<VkDescriptorImageInfo, kTiledSampledInputs> tiled = {sampled(t.depth), sampled(t.albedo),
-                                                                          sampled(t.specular), sampled(t.normal)};
-    const VkDescriptorImageInfo target{VK_NULL_HANDLE, frame_graph.image(t.tiled_target).view(),
-                                       VK_IMAGE_LAYOUT_GENERAL};
-    std::array<VkWriteDescriptorSet, kTiledSampledInputs + 1> tiled_writes{};
-    for (std::uint32_t b = 0; b < tiled_writes.size(); ++b) {
-        VkWriteDescriptorSet& w = tiled_writes[b];
-        w.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
-        w.dstSet = frame.tiled_inputs;
-        w.dstBinding = b < kTiledSampledInputs ? b : kTiledTargetBinding;
-        w.descriptorCount = 1;
-        w.descriptorType =
-            b < kTiledSampledInputs ? VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER : VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        w.pImageInfo = b < kTiledSampledInputs ? &tiled[b] : &target;
-    }
-    vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(tiled_writes.size()), tiled_writes.data(), 0,
-                           nullptr);
 }
 
 } // namespace engine::vulkan

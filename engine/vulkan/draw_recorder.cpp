@@ -11,7 +11,21 @@ DrawRecorder::DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const Fr
     // Every pipeline takes its front face from dynamic state: set it once, then only when a
     // mirrored object changes it.
     vkCmdSetFrontFace(cmd_, VK_FRONT_FACE_COUNTER_CLOCKWISE);
-    bind_scene_set();
+}
+
+void DrawRecorder::begin_pass(VkPipelineLayout layout, VkPipelineBindPoint point,
+                              const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set) {
+    layout_ = layout;
+    point_ = point;
+    pass_sets_ = sets;
+    scene_set_ = scene_set;
+    // Every pass's layout has the scene's set 0 and push constant range (or a set 0 of its own):
+    // binding set 0 keeps the sets after it.
+    if (scene_set_) bind_scene_set();
+    for (std::uint32_t s = scene_set_ ? 1 : 0; s < kMaxPassSets; ++s) {
+        if (sets[s] != VK_NULL_HANDLE) vkCmdBindDescriptorSets(cmd_, point_, layout_, s, 1, &sets[s], 0, nullptr);
+    }
+    set1_ = sets[1];
 }
 
 void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
@@ -21,13 +35,22 @@ void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
     ++backend_.counters.pipeline_binds;
 }
 
-void DrawRecorder::bind_scene_set() {
-    // The scene and deferred layouts share set 0 and the push constant range, so this one bind
-    // serves both; binding it again disturbs set 1. Its one dynamic offset picks the view's constants.
-    const auto offset = static_cast<std::uint32_t>(view_ * backend_.view_stride);
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 0, 1, &frame_.scene_set, 1,
-                            &offset);
+void DrawRecorder::forget_bindings() {
+    pipeline_ = VK_NULL_HANDLE;
     set1_ = VK_NULL_HANDLE;
+    mesh_ = render::kNoMesh;
+}
+
+void DrawRecorder::bind_scene_set() {
+    // Its one dynamic offset picks the view's constants.
+    const auto offset = static_cast<std::uint32_t>(view_ * backend_.view_stride);
+    vkCmdBindDescriptorSets(cmd_, point_, layout_, 0, 1, &frame_.scene_set, 1, &offset);
+}
+
+void DrawRecorder::bind_pass_sets() {
+    if (pass_sets_[1] == VK_NULL_HANDLE || set1_ == pass_sets_[1]) return;
+    vkCmdBindDescriptorSets(cmd_, point_, layout_, 1, 1, &pass_sets_[1], 0, nullptr);
+    set1_ = pass_sets_[1];
 }
 
 void DrawRecorder::bind_view(std::uint32_t view) {
@@ -36,6 +59,7 @@ void DrawRecorder::bind_view(std::uint32_t view) {
         throw Error("backend: a pass names view " + std::to_string(view) + " of " + std::to_string(plan_.views.size()));
     }
     view_ = view;
+    if (!scene_set_) throw Error("backend: a pass that binds its own set 0 names view " + std::to_string(view));
     bind_scene_set();
 }
 
@@ -48,13 +72,10 @@ void DrawRecorder::bind_material_textures(std::uint32_t material) {
     const VkDescriptorSet set =
         backend_.textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
     if (set == set1_) return;
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.scene_layout, 1, 1, &set, 0, nullptr);
-    set1_ = set;
-}
-
-void DrawRecorder::bind_deferred_inputs(VkDescriptorSet set) {
-    if (set == set1_) return;
-    vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, backend_.deferred_layout, 1, 1, &set, 0, nullptr);
+    // The scene layout's set 1 is the material textures; a pass whose own set 1 is something else
+    // (the LDR decode before the forward draws) binds them through it, compatible for sets 0 and 1.
+    const VkPipelineLayout layout = pass_sets_[1] == VK_NULL_HANDLE ? layout_ : backend_.scene_layout;
+    vkCmdBindDescriptorSets(cmd_, point_, layout, 1, 1, &set, 0, nullptr);
     set1_ = set;
 }
 

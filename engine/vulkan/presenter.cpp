@@ -1,14 +1,14 @@
 // The presenter: a frame's life on the device. Frame slots (command buffer, fence, per-frame
 // buffers, timestamp queries), recording the frame's commands around the passes (the pass scopes'
 // labels and timestamps, the UI overlay, the capture copy, the blit to the swapchain image), then
-// acquire, submit, present and capture in render(). The passes themselves are in
-// deferred_passes.cpp and forward_passes.cpp.
+// acquire, submit, present and capture in render(). The passes themselves are the features'
+// (frame_features.hpp, features/).
 #include <array>
 #include <chrono>
 #include <cstring>
 
 #include "engine/platform/window.hpp"
-#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/frame_features.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
 namespace engine::vulkan {
@@ -45,23 +45,7 @@ void Backend::Impl::create_frame_slot(FrameSlot& frame) {
     VkSemaphoreCreateInfo semaphore_info{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     VK_CHECK(vkCreateSemaphore(device, &semaphore_info, nullptr, frame.image_acquired.replace(device)));
 
-    const std::array<VkDescriptorSetLayout, kSetsPerFrame> layouts = {
-        scene_set_layout,    post_set_layout,     post_set_layout, deferred_set_layout,
-        deferred_set_layout, deferred_set_layout, post_set_layout, tiled_set_layout};
-    std::array<VkDescriptorSet, kSetsPerFrame> sets{};
-    VkDescriptorSetAllocateInfo set_alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    set_alloc.descriptorPool = descriptor_pool;
-    set_alloc.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
-    set_alloc.pSetLayouts = layouts.data();
-    VK_CHECK(vkAllocateDescriptorSets(device, &set_alloc, sets.data()));
-    frame.scene_set = sets[0];
-    frame.post_set = sets[1];
-    frame.ldr_set = sets[2];
-    frame.light_inputs = sets[3];
-    frame.final_inputs = sets[4];
-    frame.debug_inputs = sets[5];
-    frame.shown_map_set = sets[6];
-    frame.tiled_inputs = sets[7];
+    frame.descriptors = DescriptorAllocator(device);
     frame.constants = Buffer(*context, sizeof(render::FrameConstants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, true);
 }
 
@@ -146,11 +130,13 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         hdr_format = kCompactHdrColorFormat;
     }
     frame_graph.begin_frame(output_extent);
-    PassInputs* inputs = nullptr; // the passes' callbacks read it once the recorder exists
-    frame_targets = declare_frame(*this, frame_graph, plan, request, swapchain_image, inputs);
+    FrameBuilder builder(*this, frame_graph, plan, request, swapchain_image);
+    declare_frame(builder);
     frame_graph.compile();
     frame_graph.realize(*context, frame.retired);
-    write_descriptors(frame, frame_graph, plan);
+    frame.descriptors.reset(); // the slot's fence has passed: its last frame's sets are free
+    frame_graph.bind(context->device, *layouts, frame.descriptors, binding_defaults());
+    write_scene_set(frame, frame_graph, builder.board());
 
     VkCommandBuffer cmd = frame.cmd;
     VK_CHECK(vkResetCommandBuffer(cmd, 0));
@@ -163,8 +149,7 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
     }
     DrawRecorder recorder(*this, cmd, frame, plan);
-    PassInputs in{*this, frame, plan, recorder};
-    inputs = &in;
+    builder.set_recorder(&recorder);
     PassTimer timer(*this);
     frame_graph.execute(cmd, timer);
     if (frame.timestamps) {

@@ -18,7 +18,7 @@
 #include "engine/geometry/primitives.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/scene/reflection_probe.hpp"
-#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/backend_impl.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -77,8 +77,7 @@ void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, 
 }
 
 PipelineDesc environment_pass_desc(Backend::Impl& backend, const char* fragment_shader) {
-    PipelineDesc desc = backend.output_pass_desc(fragment_shader);
-    desc.layout = backend.environment_layout;
+    PipelineDesc desc = backend.output_pass_desc(fragment_shader, backend.environment_layout);
     desc.color_formats = {kEnvironmentFormat};
     return desc;
 }

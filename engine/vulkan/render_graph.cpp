@@ -7,10 +7,6 @@
 namespace engine::vulkan {
 namespace {
 
-constexpr VkPipelineStageFlags2 kFragmentTests =
-    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-constexpr VkAccessFlags2 kDepthStencilAccess =
-    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
 constexpr VkAccessFlags2 kWriteAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
                                         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
                                         VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
@@ -23,126 +19,16 @@ VkImageAspectFlags aspect_of(VkFormat format) {
     return has_stencil(format) ? VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT : VK_IMAGE_ASPECT_DEPTH_BIT;
 }
 
-bool loads(VkAttachmentLoadOp op) { return op == VK_ATTACHMENT_LOAD_OP_LOAD; }
-
 } // namespace
-
-// One layer of one resource as a pass uses it (its accesses to that layer merged).
-struct RenderGraph::LayerUse {
-    ResourceId resource;
-    std::uint32_t layer;
-    UseState state;
-};
-
-bool is_depth(VkFormat format) {
-    switch (format) {
-        case VK_FORMAT_D16_UNORM:
-        case VK_FORMAT_X8_D24_UNORM_PACK32:
-        case VK_FORMAT_D32_SFLOAT:
-        case VK_FORMAT_D16_UNORM_S8_UINT:
-        case VK_FORMAT_D24_UNORM_S8_UINT:
-        case VK_FORMAT_D32_SFLOAT_S8_UINT:
-            return true;
-        default:
-            return false;
-    }
-}
-
-bool has_stencil(VkFormat format) {
-    return format == VK_FORMAT_D16_UNORM_S8_UINT || format == VK_FORMAT_D24_UNORM_S8_UINT ||
-           format == VK_FORMAT_D32_SFLOAT_S8_UINT || format == VK_FORMAT_S8_UINT;
-}
-
-VkImageLayout sampled_layout(VkFormat format) {
-    return has_stencil(format) ? VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL
-                               : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-}
-
-Access color(ResourceId resource, VkAttachmentLoadOp load, VkClearColorValue clear, VkAttachmentStoreOp store) {
-    Access access;
-    access.resource = resource;
-    access.use = Use::ColorAttachment;
-    access.load = load;
-    access.store = store;
-    access.clear.color = clear;
-    return access;
-}
-
-Access depth_stencil(ResourceId resource, Use use, VkAttachmentLoadOp load, VkAttachmentStoreOp store,
-                     VkAttachmentLoadOp stencil_load, VkAttachmentStoreOp stencil_store) {
-    Access access;
-    access.resource = resource;
-    access.use = use;
-    access.load = load;
-    access.store = store;
-    access.stencil_load = stencil_load;
-    access.stencil_store = stencil_store;
-    access.clear.depthStencil = {1.0f, 0};
-    return access;
-}
-
-namespace {
-Access simple(ResourceId resource, Use use) {
-    Access access;
-    access.resource = resource;
-    access.use = use;
-    return access;
-}
-} // namespace
-
-Access sampled(ResourceId resource) { return simple(resource, Use::Sampled); }
-Access compute_sampled(ResourceId resource) { return simple(resource, Use::ComputeSampled); }
-Access storage(ResourceId resource) { return simple(resource, Use::Storage); }
-Access storage_write(ResourceId resource) { return simple(resource, Use::StorageWrite); }
-Access transfer_src(ResourceId resource) { return simple(resource, Use::TransferSrc); }
-Access transfer_dst(ResourceId resource) { return simple(resource, Use::TransferDst); }
-
-UseState use_state(const Access& access, VkFormat format) {
-    switch (access.use) {
-        case Use::ColorAttachment:
-            // Read as well as written: blending and loads read what is there.
-            return {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, true,
-                    loads(access.load)};
-        case Use::ResolveTarget:
-            return {VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, true, false};
-        case Use::DepthStencilWrite:
-            return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, kFragmentTests, kDepthStencilAccess, true,
-                    loads(access.load) || loads(access.stencil_load)};
-        case Use::DepthReadStencilWrite:
-            return {VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL, kFragmentTests, kDepthStencilAccess,
-                    true, true};
-        case Use::DepthRead:
-            return {VK_IMAGE_LAYOUT_DEPTH_STENCIL_READ_ONLY_OPTIMAL, kFragmentTests,
-                    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, false, true};
-        case Use::Sampled:
-            return {sampled_layout(format), VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, false, true};
-        case Use::ComputeSampled:
-            return {sampled_layout(format), VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT,
-                    false, true};
-        case Use::Storage:
-            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, true, true};
-        case Use::StorageWrite:
-            return {VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, true, false};
-        case Use::TransferSrc:
-            return {VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_READ_BIT, false, true};
-        case Use::TransferDst:
-            return {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT, true, false};
-    }
-    return {};
-}
 
 void RenderGraph::begin_frame(VkExtent2D output) {
     output_ = output;
     resources_.clear();
     passes_.clear();
     compiled_.clear();
+    culled_.clear();
+    pass_sets_.clear();
+    pass_set_layouts_.clear();
     final_barriers_.clear();
     for (PooledImage& pooled : pool_) pooled.taken = false;
 }
@@ -177,6 +63,8 @@ ResourceId RenderGraph::import(const std::string& name, VkImage image, VkFormat 
 
 void RenderGraph::add_pass(PassDesc desc, RecordPass record) {
     for (const Access& access : desc.accesses) {
+        // A binding may stand for an image the frame does not have (a dummy) or the graph does not track.
+        if (access.resource == kNoResource && access.set != kNoSet) continue;
         if (access.resource >= resources_.size() ||
             (access.resolve != kNoResource && access.resolve >= resources_.size())) {
             graph_error("pass '" + desc.name + "' names a resource the graph does not hold");
@@ -239,6 +127,7 @@ std::vector<RenderGraph::LayerUse> RenderGraph::layer_uses(const PassDesc& pass,
         }
     };
     for (const Access& access : pass.accesses) {
+        if (access.resource == kNoResource) continue; // a dummy or external binding: nothing to order
         add(access.resource, access);
         if (access.resolve != kNoResource) {
             Access resolve;
@@ -429,9 +318,11 @@ void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<LayerUse>
 
 void RenderGraph::compile() {
     compiled_.clear();
+    pass_sets_.clear();
+    pass_set_layouts_.clear();
     final_barriers_.clear();
     const std::vector<std::vector<LayerUse>> uses = pass_uses();
-    const std::vector<std::uint32_t> order = order_passes(uses);
+    const std::vector<std::uint32_t> order = cull(order_passes(uses), uses);
     std::vector<std::vector<LayerState>> states(resources_.size());
     for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(layer_count(resources_[id]));
     first_use_.assign(resources_.size(), UINT32_MAX);
@@ -439,6 +330,7 @@ void RenderGraph::compile() {
         CompiledPass compiled;
         compiled.pass = order[position];
         add_barriers(passes_[compiled.pass].desc, uses[compiled.pass], states, compiled.barriers);
+        compiled.sets = set_layouts(passes_[compiled.pass].desc);
         for (const Access& access : passes_[compiled.pass].desc.accesses) {
             for (const ResourceId id : {access.resource, access.resolve}) {
                 if (id == kNoResource) continue;
@@ -616,11 +508,18 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
         vkCmdPipelineBarrier2(cmd, &dependency);
     };
 
-    for (const CompiledPass& compiled : compiled_) {
+    for (std::size_t c = 0; c < compiled_.size(); ++c) {
+        const CompiledPass& compiled = compiled_[c];
         Pass& pass = passes_[compiled.pass];
         observer.begin(cmd, pass.desc.name);
         record_barriers(compiled.barriers);
         PassContext context{cmd, output_};
+        if (c < pass_sets_.size()) {
+            context.sets = pass_sets_[c];
+            context.set_layouts = pass_set_layouts_[c];
+        } else if (!compiled.sets.empty()) {
+            graph_error("pass '" + pass.desc.name + "' binds images but the graph was not bound before execute");
+        }
         if (pass.desc.renders) {
             std::vector<VkRenderingAttachmentInfo> colors;
             VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -628,6 +527,7 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
             bool has_depth = false, has_stencil_aspect = false;
             std::optional<VkExtent2D> area;
             for (const Access& access : pass.desc.accesses) {
+                if (access.resource == kNoResource) continue; // a bound dummy or external image
                 const Resource& resource = resources_[access.resource];
                 const UseState state = use_state(access, resource.desc.format);
                 const auto attachment = [&](VkAttachmentLoadOp load, VkAttachmentStoreOp store) {

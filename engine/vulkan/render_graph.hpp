@@ -12,12 +12,20 @@
 //      image to two resources of a frame whose lifetimes are apart: measured on lavapipe, the LDR
 //      deferred output sharing RT0's image made the next frame's G-buffer pass 20% slower (demo
 //      scene, 1280x720: 28.6 ms against 23.5 ms), for 4 bytes a pixel saved.
-// Steps 1 and 2 (`compile`) are plain data, tested without a device (tests/vulkan/render_graph_test.cpp);
-// step 3 (`realize`) and the recording (`execute`) need one. Nothing else in a frame writes a barrier.
+//   4. culls the passes whose outputs nobody reads: a pass runs only when something that must
+//      outlive the frame depends on it (a resource marked `keep`, a persistent or imported image it
+//      writes, a read back to the host);
+//   5. binds the shaders' inputs: an access that names a set and binding is written into that
+//      pass's descriptor set, whose layout is derived from the pass's declarations (`bind`, after
+//      `realize`; render_graph_bindings.cpp). Nothing counts descriptors by hand.
+// Steps 1, 2, 4 and the layouts of 5 (`compile`) are plain data, tested without a device
+// (tests/vulkan/render_graph_test.cpp); realizing, binding and recording (`execute`) need one.
+// Nothing else in a frame writes a barrier or a descriptor of a pass's inputs.
 //
 // Resources live for one frame (contents dropped: their first use must write them) unless marked
 // `persistent`, whose contents and layout the graph keeps from frame to frame. Imported images (the
 // swapchain's) come with the layout and stage they arrive in and must be left in.
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -61,8 +69,18 @@ enum class Use : std::uint8_t {
     TransferDst,           // copied or blitted into
 };
 
+// How a bound image is sampled: the backend's samplers (BindingDefaults).
+enum class Filter : std::uint8_t { Nearest, Linear, ShadowCompare, Trilinear };
+inline constexpr std::size_t kFilters = 4;
+// An image bound where there is no resource this frame: a 1x1 of the right kind (BindingDefaults).
+enum class Dummy : std::uint8_t { Texture2D, Array2D, DepthArray };
+inline constexpr std::size_t kDummies = 3;
+inline constexpr std::uint32_t kNoSet = 0xFFFFFFFFu;
+// The most descriptor sets one pass's pipelines use (set 0 .. kMaxPassSets - 1).
+inline constexpr std::uint32_t kMaxPassSets = 4;
+
 struct Access {
-    ResourceId resource = kNoResource;
+    ResourceId resource = kNoResource; // kNoResource: a bound dummy or external image (below)
     Use use = Use::Sampled;
     std::uint32_t first_layer = 0;
     std::uint32_t layer_count = kAllLayers;
@@ -73,6 +91,33 @@ struct Access {
     VkAttachmentStoreOp stencil_store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     VkClearValue clear{};             // for CLEAR loads
     ResourceId resolve = kNoResource; // ColorAttachment: the ResolveTarget it resolves into
+    // Shader reads and writes (Sampled, ComputeSampled, Storage, StorageWrite) may name where the
+    // shader finds the image: the graph writes it there (at(); see bind()).
+    std::uint32_t set = kNoSet;
+    std::uint32_t binding = 0;
+    std::uint32_t array_element = 0; // a descriptor array's element (the shadow maps' three kinds)
+    Filter filter = Filter::Nearest;
+    bool layer_view = false;               // bind first_layer as a 2D image, not the whole array
+    Dummy dummy = Dummy::Texture2D;        // what is bound when `resource` is kNoResource and no external view
+    VkImageView external = VK_NULL_HANDLE; // an image the graph does not track (rests sampled)
+
+    // Where the shader reads it (set, binding), and how.
+    Access& at(std::uint32_t set_index, std::uint32_t binding_index, Filter sampler = Filter::Nearest) {
+        set = set_index;
+        binding = binding_index;
+        filter = sampler;
+        return *this;
+    }
+    Access& element(std::uint32_t index) {
+        array_element = index;
+        return *this;
+    }
+    Access& layer(std::uint32_t index) { // one layer, bound as a 2D image
+        first_layer = index;
+        layer_count = 1;
+        layer_view = true;
+        return *this;
+    }
 };
 
 // Declaring accesses, one call each.
@@ -86,6 +131,12 @@ Access storage(ResourceId resource);       // read and written: its contents mus
 Access storage_write(ResourceId resource); // written whole
 Access transfer_src(ResourceId resource);
 Access transfer_dst(ResourceId resource);
+// A binding whose image may be absent this frame: `resource`, or the dummy when kNoResource
+// (fragment shaders; compute: set `use` to ComputeSampled).
+Access sampled_or(ResourceId resource, Dummy dummy);
+// A binding to an image outside the graph, at rest in SHADER_READ_ONLY_OPTIMAL (the environment
+// maps): no barrier is derived for it.
+Access sampled_external(VkImageView view);
 
 // What an image is in while a use runs.
 struct UseState {
@@ -125,10 +176,28 @@ struct ImportedState {
     VkAccessFlags2 access = VK_ACCESS_2_NONE;
 };
 
+// One binding of a derived descriptor set layout (plain data: tests compare them).
+struct SetBinding {
+    std::uint32_t binding = 0;
+    VkDescriptorType type = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    std::uint32_t count = 1;
+    VkShaderStageFlags stages = 0;
+    bool operator==(const SetBinding&) const = default;
+};
+// A pass's descriptor set `set`, as its declarations make it.
+struct SetLayoutDesc {
+    std::uint32_t set = 0;
+    std::vector<SetBinding> bindings; // by binding number
+    bool operator==(const SetLayoutDesc&) const = default;
+};
+
 // What a pass's callback gets.
 struct PassContext {
     VkCommandBuffer cmd = VK_NULL_HANDLE;
     VkExtent2D extent{}; // of its attachments (the rendering area)
+    // The sets the graph wrote for this pass's bindings, by set number (VK_NULL_HANDLE: none).
+    std::array<VkDescriptorSet, kMaxPassSets> sets{};
+    std::array<VkDescriptorSetLayout, kMaxPassSets> set_layouts{};
 };
 using RecordPass = std::function<void(PassContext&)>;
 
@@ -140,7 +209,17 @@ struct PassDesc {
     bool renders = true;
     // The host reads what this pass's transfers wrote (a capture's readback) after the frame's fence.
     bool host_reads = false;
+    // Runs even when nothing reads what it writes (work outside the graph's view). Rarely right.
+    bool side_effects = false;
 };
+
+// What bind() writes where a binding has no resource: the backend's samplers and 1x1 images.
+struct BindingDefaults {
+    std::array<VkSampler, kFilters> samplers{};
+    std::array<VkImageView, kDummies> dummies{};
+};
+class DescriptorLayouts;   // descriptors.hpp: set layouts made once per description
+class DescriptorAllocator; // descriptors.hpp: a frame's sets, from pools it grows
 
 // Labels, times, or otherwise wraps each executed pass (the backend's begin_pass / end_pass).
 class PassObserver {
@@ -159,6 +238,9 @@ public:
     void begin_frame(VkExtent2D output);
 
     ResourceId create(const ResourceDesc& desc);
+    // What `resource` holds at the end of the frame is wanted after it (the output): the passes
+    // that make it are not culled.
+    void keep(ResourceId resource);
     // An image the graph does not own, for this frame.
     ResourceId import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent, ImportedState arrives,
                       ImportedState leaves, std::uint32_t layers = 1);
@@ -172,16 +254,23 @@ public:
     struct CompiledPass {
         std::uint32_t pass = 0; // index in declaration order
         std::vector<ImageBarrier> barriers;
+        std::vector<SetLayoutDesc> sets; // its bindings' descriptor sets, by set number
     };
     const std::vector<CompiledPass>& compiled() const { return compiled_; }
     // Barriers after the last pass: imported images into the state they must leave in.
     const std::vector<ImageBarrier>& final_barriers() const { return final_barriers_; }
     const PassDesc& pass(std::uint32_t index) const { return passes_.at(index).desc; }
+    // The declared passes compile() left out: nothing kept reads what they write (names, declaration order).
+    const std::vector<std::string>& culled() const { return culled_; }
     const ResourceDesc& resource(ResourceId id) const { return resources_.at(id).desc; }
 
     // Makes or reuses an image for every created resource (after compile). Pool images whose size
     // no longer fits the output are retired into `retired` (a frame in flight may still use them).
     void realize(Context& context, RetireQueue& retired);
+    // After realize: makes (or finds) each compiled pass's set layouts, allocates its sets and writes
+    // every binding: the resources' images in the layouts their passes use, dummies where absent.
+    void bind(VkDevice device, DescriptorLayouts& layouts, DescriptorAllocator& allocator,
+              const BindingDefaults& defaults);
     // Whether the persistent resource `name`'s layer holds what an earlier frame wrote into it.
     bool holds(const std::string& name, std::uint32_t layer) const;
     // The image behind a created resource (after realize), or the imported handle.
@@ -203,6 +292,7 @@ private:
         ImportedState arrives, leaves;
         std::size_t pooled = SIZE_MAX; // index into pool_ after realize
         VkImageUsageFlags usage = 0;   // of this frame's uses
+        bool kept = false;             // keep(): wanted after the frame
     };
     struct Pass {
         PassDesc desc;
@@ -231,11 +321,20 @@ private:
     std::uint32_t layer_count(const Resource& resource) const;
     VkExtent2D extent_of(const Resource& resource) const;
     ImageDesc image_desc(const Resource& resource) const;
-    struct LayerUse; // one layer of one resource as a pass uses it (render_graph.cpp)
+    // One layer of one resource as a pass uses it (its accesses to that layer merged).
+    struct LayerUse {
+        ResourceId resource;
+        std::uint32_t layer;
+        UseState state;
+    };
     static std::vector<LayerUse> layer_uses(const PassDesc& pass, const std::vector<ResourceDesc>& descs);
     // Each pass's uses, per (resource, layer), its accesses merged: made once per compile.
     std::vector<std::vector<LayerUse>> pass_uses() const;
     std::vector<std::uint32_t> order_passes(const std::vector<std::vector<LayerUse>>& uses) const;
+    // The ordered passes less those nothing kept depends on (render_graph_bindings.cpp).
+    std::vector<std::uint32_t> cull(const std::vector<std::uint32_t>& order,
+                                    const std::vector<std::vector<LayerUse>>& uses);
+    static std::vector<SetLayoutDesc> set_layouts(const PassDesc& pass);
     void add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
                       std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const;
     LayerState first_state(const Resource& resource, std::uint32_t layer) const;
@@ -245,6 +344,9 @@ private:
     std::vector<Resource> resources_;
     std::vector<Pass> passes_;
     std::vector<CompiledPass> compiled_;
+    std::vector<std::string> culled_;
+    std::vector<std::array<VkDescriptorSet, kMaxPassSets>> pass_sets_; // per compiled pass, after bind
+    std::vector<std::array<VkDescriptorSetLayout, kMaxPassSets>> pass_set_layouts_;
     std::vector<ImageBarrier> final_barriers_;
     // Persistent resources' layer states at the end of the last compiled frame, by name.
     std::vector<std::pair<std::string, std::vector<LayerState>>> persistent_states_;

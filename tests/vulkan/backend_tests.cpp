@@ -199,9 +199,10 @@ TEST(Backend, CountsTrianglesVerticesPipelineBindsAndTargetMemory) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
-// Depth views (what shadow cascades will be) draw their casters into their layer of a depth map,
-// before the camera's passes, with the image unchanged: the two views' passes come first, each
-// draws the cube's 12 triangles, and validation (synchronization included) stays silent.
+// Depth views (what shadow cascades are) draw their casters into their layer of a depth map,
+// before the camera's passes, with the image unchanged: a view whose layer something reads (here
+// the frame debugger's read-back) runs first and draws the cube's 12 triangles, and validation
+// (synchronization included) stays silent. A view whose layer nothing reads is culled by the graph.
 TEST(Backend, DepthViewsDrawTheirCastersIntoTheirMapLayerBeforeTheCamera) {
     Backend backend(headless(32, 32));
     upload_cube(backend);
@@ -217,14 +218,18 @@ TEST(Backend, DepthViewsDrawTheirCastersIntoTheirMapLayerBeforeTheCamera) {
             plan.views.push_back(view);
             plan.passes.push_back({render::PassId::Shadows, {render::DrawCommand{0, 0, 0, 1, 1}}, 1 + layer});
         }
-        const FrameResult with_views = backend.render(plan, {.capture = true});
-        EXPECT_EQ(with_views.triangles, camera_only.triangles + 2 * 12);
-        std::vector<std::string> names;
-        for (const PassTime& pass : with_views.gpu_pass_ms) names.push_back(pass.name);
-        ASSERT_GE(names.size(), 3u);
-        EXPECT_EQ(names[0], "depth view 1");
-        EXPECT_EQ(names[1], "depth view 2");
-        EXPECT_EQ(backend.captured().pixels, camera_image.pixels) << "the camera's image is the same";
+        for (const std::uint32_t read : {1u, 2u}) {
+            const FrameResult with_views = backend.render(plan, {.capture = true, .capture_depth_view = read});
+            EXPECT_EQ(with_views.triangles, camera_only.triangles + 12) << "only the view whose layer is read";
+            std::vector<std::string> names;
+            for (const PassTime& pass : with_views.gpu_pass_ms) names.push_back(pass.name);
+            ASSERT_GE(names.size(), 3u);
+            EXPECT_EQ(names[0], "depth view " + std::to_string(read));
+            EXPECT_EQ(std::count(names.begin(), names.end(), "depth view " + std::to_string(3 - read)), 0);
+            EXPECT_EQ(backend.captured().pixels, camera_image.pixels) << "the camera's image is the same";
+        }
+        const FrameResult unread = backend.render(plan, {.capture = true});
+        EXPECT_EQ(unread.triangles, camera_only.triangles) << "no pass reads the depth map: its views are culled";
     }
     render::FramePlan plan = lit_cube_plan(render::RenderingPath::Forward, false);
     render::ViewPlan view = plan.views[0];

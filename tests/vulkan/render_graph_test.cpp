@@ -69,6 +69,7 @@ TEST(RenderGraph, DerivesTheDeferredFramesTransitions) {
          {sampled(rt3), color(output, kClear),
           depth_stencil(depth, Use::DepthStencilWrite, kLoad, kDontCare, VK_ATTACHMENT_LOAD_OP_DONT_CARE, kDontCare)}},
         kNothing);
+    graph.keep(output);
     graph.compile();
     ASSERT_EQ(pass_order(graph), (std::vector<std::string>{"gbuffer", "lights", "final"}));
     const auto& passes = graph.compiled();
@@ -115,6 +116,8 @@ TEST(RenderGraph, ASecondReadInTheSameLayoutNeedsNoBarrier) {
     graph.add_pass({"write", {color(image, kClear)}}, kNothing);
     graph.add_pass({"read 1", {sampled(image), color(a, kClear)}}, kNothing);
     graph.add_pass({"read 2", {sampled(image), color(b, kClear)}}, kNothing);
+    graph.keep(a);
+    graph.keep(b);
     graph.compile();
     const auto& passes = graph.compiled();
     ASSERT_EQ(passes.size(), 3u);
@@ -135,6 +138,7 @@ TEST(RenderGraph, APassThatReadsWhatALaterDeclaredPassWritesRunsAfterIt) {
     graph.add_pass({"camera", {sampled(shadow), color(output, kClear)}}, kNothing);
     graph.add_pass({"shadow", {depth_stencil(shadow, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
                    kNothing);
+    graph.keep(output);
     graph.compile();
     EXPECT_EQ(pass_order(graph), (std::vector<std::string>{"shadow", "camera"}));
     // A depth-only image is sampled in SHADER_READ_ONLY_OPTIMAL.
@@ -161,6 +165,7 @@ TEST(RenderGraph, LayersAreTrackedOneByOneAndMergedWhenTheyAgree) {
         graph.add_pass({"cascade " + std::to_string(layer), {access}}, kNothing);
     }
     graph.add_pass({"camera", {sampled(cascades), color(output, kClear)}}, kNothing);
+    graph.keep(output);
     graph.compile();
     const auto& passes = graph.compiled();
     ASSERT_EQ(passes.size(), 5u);
@@ -183,6 +188,7 @@ TEST(RenderGraph, AFrameImageReadBeforeAnythingWroteItIsAClearError) {
     const ResourceId image = graph.create({"light buffer", VK_FORMAT_R8G8B8A8_UNORM});
     const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
     graph.add_pass({"final", {sampled(image), color(output, kClear)}}, kNothing);
+    graph.keep(output);
     testing::expect_error_containing([&] { graph.compile(); },
                                      "pass 'final' reads 'light buffer' before any pass wrote it this frame");
 }
@@ -194,6 +200,7 @@ TEST(RenderGraph, ADependencyCycleIsAClearError) {
     const ResourceId y = graph.create({"y", VK_FORMAT_R8G8B8A8_UNORM});
     graph.add_pass({"a", {sampled(x), color(y, kClear)}}, kNothing);
     graph.add_pass({"b", {sampled(y), color(x, kClear)}}, kNothing);
+    graph.keep(x);
     testing::expect_error_containing([&] { graph.compile(); }, "cycle");
 }
 
@@ -203,6 +210,7 @@ TEST(RenderGraph, TwoLayoutsForOneImageInOnePassIsAClearError) {
     const ResourceId image = graph.create({"image", VK_FORMAT_R8G8B8A8_UNORM});
     graph.add_pass({"write", {color(image, kClear)}}, kNothing);
     graph.add_pass({"feedback", {sampled(image), color(image, kLoad)}}, kNothing);
+    graph.keep(image);
     testing::expect_error_containing([&] { graph.compile(); }, "uses 'image' in two layouts at once");
 }
 
@@ -219,6 +227,7 @@ TEST(RenderGraph, APersistentImageKeepsItsContentsAndLayoutIntoTheNextFrame) {
     image = graph.create(probe);
     const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
     graph.add_pass({"shade", {sampled(image), color(output, kClear)}}, kNothing);
+    graph.keep(output);
     graph.compile();
     const auto& barriers = graph.compiled()[0].barriers;
     ASSERT_FALSE(barriers.empty());
@@ -251,6 +260,113 @@ TEST(RenderGraph, AnImportedImageArrivesAndLeavesAsDeclared) {
               barrier(swapchain, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR,
                       VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE,
                       VK_ACCESS_2_NONE));
+}
+
+TEST(RenderGraph, CullsThePassesWhoseOutputsNobodyReads) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId surfaces = graph.create({"surfaces", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId occlusion = graph.create({"occlusion", VK_FORMAT_R8_UNORM});
+    const ResourceId blurred = graph.create({"blurred occlusion", VK_FORMAT_R8_UNORM});
+    const ResourceId overwritten = graph.create({"overwritten", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"surfaces", {color(surfaces, kClear)}}, kNothing);
+    // A chain nobody at the end reads: both links go.
+    graph.add_pass({"occlusion", {sampled(surfaces), color(occlusion, kClear)}}, kNothing);
+    graph.add_pass({"blur", {sampled(occlusion), color(blurred, kClear)}}, kNothing);
+    // Written, then written whole again before anything reads it: the first write goes.
+    graph.add_pass({"first write", {color(overwritten, kClear)}}, kNothing);
+    graph.add_pass({"second write", {color(overwritten, kClear)}}, kNothing);
+    graph.add_pass({"final", {sampled(surfaces), sampled(overwritten), color(output, kClear)}}, kNothing);
+    graph.keep(output);
+    graph.compile();
+    EXPECT_EQ(pass_order(graph), (std::vector<std::string>{"surfaces", "second write", "final"}));
+    EXPECT_EQ(graph.culled(), (std::vector<std::string>{"occlusion", "blur", "first write"}));
+    // Nothing is kept: nothing runs.
+    graph.begin_frame({8, 8});
+    const ResourceId lonely = graph.create({"lonely", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"unread", {color(lonely, kClear)}}, kNothing);
+    graph.compile();
+    EXPECT_TRUE(graph.compiled().empty());
+    EXPECT_EQ(graph.culled(), (std::vector<std::string>{"unread"}));
+}
+
+TEST(RenderGraph, KeepsReadbacksPersistentWritesAndWhatTheyRead) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId depth = graph.create({"depth", kDepth});
+    const ResourceId map =
+        graph.create({.name = "spot map", .format = VK_FORMAT_D32_SFLOAT, .extent = {16, 16}, .persistent = true});
+    const ResourceId copied = graph.create({"copied", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"depth", {depth_stencil(depth, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}}, kNothing);
+    graph.add_pass({"cached map", {depth_stencil(map, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
+                   kNothing);
+    graph.add_pass({"copy source", {sampled(depth), color(copied, kClear)}}, kNothing);
+    graph.add_pass({.name = "readback", .accesses = {transfer_src(copied)}, .renders = false, .host_reads = true},
+                   kNothing);
+    graph.compile();
+    EXPECT_EQ(pass_order(graph), (std::vector<std::string>{"depth", "cached map", "copy source", "readback"}));
+    EXPECT_TRUE(graph.culled().empty());
+}
+
+TEST(RenderGraph, DerivesEachPassesDescriptorSetsFromItsBindings) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId depth = graph.create({"depth", kDepth});
+    const ResourceId albedo = graph.create({"albedo", VK_FORMAT_R8G8B8A8_SRGB});
+    const ResourceId light = graph.create({"light", VK_FORMAT_R16G16B16A16_SFLOAT});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"surfaces",
+                    {color(albedo, kClear), color(light, kClear),
+                     depth_stencil(depth, Use::DepthStencilWrite, kClear, kStore, kClear, kStore)}},
+                   kNothing);
+    // Compute: two sampled inputs, a storage image, a binding left to its dummy.
+    graph.add_pass({.name = "tiles",
+                    .accesses = {compute_sampled(depth).at(1, 0), compute_sampled(albedo).at(1, 1),
+                                 sampled_or(kNoResource, Dummy::Texture2D).at(1, 2), storage(light).at(1, 7)},
+                    .renders = false},
+                   kNothing);
+    // Fragment: set 0 of its own, a three-element array with one real image and two dummies.
+    graph.add_pass({"resolve",
+                    {sampled(light).at(0, 0, Filter::Linear), sampled(depth).at(2, 4),
+                     sampled_or(kNoResource, Dummy::DepthArray).at(2, 4).element(1),
+                     sampled_or(kNoResource, Dummy::DepthArray).at(2, 4).element(2), color(output, kClear)}},
+                   kNothing);
+    graph.keep(output);
+    graph.compile();
+    ASSERT_EQ(pass_order(graph), (std::vector<std::string>{"surfaces", "tiles", "resolve"}));
+    const auto& passes = graph.compiled();
+    EXPECT_TRUE(passes[0].sets.empty());
+    constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    // The dummy binding is sampled from a fragment shader: it was declared as such.
+    EXPECT_EQ(passes[1].sets,
+              (std::vector<SetLayoutDesc>{{1,
+                                           {{0, kSampler, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+                                            {1, kSampler, 1, VK_SHADER_STAGE_COMPUTE_BIT},
+                                            {2, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                            {7, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT}}}}));
+    EXPECT_EQ(passes[2].sets, (std::vector<SetLayoutDesc>{{0, {{0, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}},
+                                                          {2, {{4, kSampler, 3, VK_SHADER_STAGE_FRAGMENT_BIT}}}}));
+    // The bindings order the passes as any access does: the storage image waits for the G-buffer.
+    const auto& tiles = passes[1].barriers;
+    EXPECT_TRUE(std::any_of(tiles.begin(), tiles.end(), [&](const ImageBarrier& b) {
+        return b.resource == light && b.new_layout == VK_IMAGE_LAYOUT_GENERAL;
+    }));
+}
+
+TEST(RenderGraph, TwoKindsOfImageAtOneBindingIsAClearError) {
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId image = graph.create({"image", VK_FORMAT_R8G8B8A8_UNORM});
+    const ResourceId other = graph.create({"other", VK_FORMAT_R8G8B8A8_UNORM});
+    graph.add_pass({"write", {color(image, kClear)}}, kNothing);
+    graph.add_pass({.name = "mixed",
+                    .accesses = {compute_sampled(image).at(1, 3), storage_write(other).at(1, 3)},
+                    .renders = false,
+                    .host_reads = true},
+                   kNothing);
+    testing::expect_error_containing([&] { graph.compile(); },
+                                     "pass 'mixed' binds two kinds of image at set 1, binding 3");
 }
 
 } // namespace

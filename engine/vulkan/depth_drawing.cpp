@@ -1,9 +1,9 @@
 // Depth-only draws: a depth view (a shadow cascade, a spot light's map or a point light's cube
-// face) draws its casters into its layer of a depth map (declared in frame_graph.cpp); the
-// camera's depth pass draws the forward objects' depth for the screen-space shadows. Opaque
+// face) draws its casters into its layer of a depth map (features/shadow_maps.cpp); the
+// camera's depth pass (features/camera_depth.cpp) draws the forward objects' depth for the screen-space shadows. Opaque
 // casters have no fragment stage; cutout ones run the alpha test, so they cast the shape they
 // show; point light faces store distance (depth_caster.frag).
-#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/scene_drawing.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -16,18 +16,18 @@ bool is_cutout(const render::FramePlan& plan, const render::DrawCommand& draw) {
     return plan.materials[draw.material].mode == 1; // scene::RenderingMode::Cutout
 }
 
-void record_depth_draws(PassInputs& in, const render::PassPlan& pass, DepthTarget target) {
-    in.recorder.bind_view(pass.view);
+} // namespace
+
+void record_depth_draws(PassRecording& rec, const render::PassPlan& pass, DepthTarget target) {
+    rec.draws.bind_view(pass.view);
     for (const render::DrawCommand& draw : pass.draws) {
-        const bool cutout = is_cutout(in.plan, draw);
-        in.recorder.bind_pipeline(in.backend.depth_pipeline(target, cutout));
+        const bool cutout = is_cutout(rec.plan, draw);
+        rec.draws.bind_pipeline(rec.backend.depth_pipeline(target, cutout));
         // depth_caster.frag declares the material textures (set 1), read only by the alpha test.
-        if (cutout || target == DepthTarget::DistanceMap) in.recorder.bind_material_textures(draw.material);
-        in.recorder.draw(pass, draw);
+        if (cutout || target == DepthTarget::DistanceMap) rec.draws.bind_material_textures(draw.material);
+        rec.draws.draw(pass, draw);
     }
 }
-
-} // namespace
 
 VkPipeline Backend::Impl::depth_pipeline(DepthTarget target, bool cutout) {
     const std::size_t index = static_cast<std::size_t>(target) * 2 + (cutout ? 1 : 0);
@@ -51,22 +51,6 @@ VkPipeline Backend::Impl::depth_pipeline(DepthTarget target, bool cutout) {
         memo = &pipelines.get(*context, shaders, desc);
     }
     return memo->handle();
-}
-
-void record_depth_view(PassInputs& in, std::uint32_t view) {
-    const render::ViewPlan& plan = in.plan.views[view];
-    // Orthographic views are cascades (their casters toward the light are clamped); perspective
-    // ones spot maps, or point faces when they store distance.
-    const DepthTarget target = plan.stores_distance ? DepthTarget::DistanceMap
-                               : plan.orthographic  ? DepthTarget::ClampedMap
-                                                    : DepthTarget::Map;
-    for (const render::PassPlan& pass : in.plan.passes) {
-        if (pass.view == view) record_depth_draws(in, pass, target);
-    }
-}
-
-void record_depth_pass(PassInputs& in, const render::PassPlan& pass) {
-    record_depth_draws(in, pass, DepthTarget::Camera);
 }
 
 } // namespace engine::vulkan

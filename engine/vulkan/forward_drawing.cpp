@@ -1,6 +1,6 @@
 // The forward pipelines and their draws: forward base and additive passes, the sky, and the forward
 // phases the deferred path shares (forward-only opaque objects, transparency).
-#include "engine/vulkan/passes.hpp"
+#include "engine/vulkan/scene_drawing.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -13,11 +13,10 @@ std::uint64_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSam
 
 // What an additive draw's light shadows with: its kind and kernel (scene_pipeline's `shadows`).
 std::uint32_t add_shadows(const render::FramePlan& plan, const render::DrawCommand& draw) {
-    if (draw.light >= plan.lights.size()) return 0;
-    const render::LightGpu& light = plan.lights[draw.light];
-    if (light.shadow >= plan.shadows.size()) return 0;
-    const std::uint32_t kind = light.color_type.w == 0.0f ? 1u : 2u; // directional: the screen-space texture
-    return kind | shadow_kernel_variant(plan.shadows[light.shadow].filter.y);
+    const std::uint32_t kernel = light_shadow_kernel(plan, draw.light);
+    if (kernel == 0) return 0;
+    const std::uint32_t kind = is_directional(plan, draw.light) ? 1u : 2u; // directional: the screen-space texture
+    return kind | shadow_kernel_variant(kernel);
 }
 
 // Whether the camera's passes before the sky drew nothing (an empty scene): its every pixel is sky.
@@ -121,13 +120,13 @@ VkSampleCountFlagBits Backend::Impl::supported_samples(int requested) const {
     return VK_SAMPLE_COUNT_1_BIT;
 }
 
-void record_forward_pass(PassInputs& in, const render::PassPlan& pass, VkSampleCountFlagBits samples) {
-    const render::FramePlan& plan = in.plan;
+void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSampleCountFlagBits samples) {
+    const render::FramePlan& plan = rec.plan;
     const bool hdr = plan.hdr;
-    DrawRecorder& recorder = in.recorder;
+    DrawRecorder& recorder = rec.draws;
     recorder.bind_view(pass.view);
     if (pass.id == render::PassId::Skybox) {
-        recorder.bind_pipeline(in.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples,
+        recorder.bind_pipeline(rec.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples,
                                                          sky_alone(plan) ? 1u : 0u));
         for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
         return;
@@ -143,11 +142,27 @@ void record_forward_pass(PassInputs& in, const render::PassPlan& pass, VkSampleC
                                      : SceneBlend::Opaque;
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
         const std::uint32_t shadows = shader == SceneShader::ForwardAdd ? add_shadows(plan, draw) : 0u;
-        recorder.bind_pipeline(in.backend.scene_pipeline(shader, blend, hdr, samples, shadows,
+        recorder.bind_pipeline(rec.backend.scene_pipeline(shader, blend, hdr, samples, shadows,
                                                          material_maps(plan.materials[draw.material])));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }
+}
+
+std::uint32_t light_shadow_kernel(const render::FramePlan& plan, std::uint32_t light) {
+    if (light >= plan.lights.size()) return 0;
+    const std::uint32_t shadow = plan.lights[light].shadow;
+    if (shadow >= plan.shadows.size()) return 0;
+    return static_cast<std::uint32_t>(plan.shadows[shadow].filter.y + 0.5f);
+}
+
+bool is_directional(const render::FramePlan& plan, std::uint32_t light) {
+    return light < plan.lights.size() && plan.lights[light].color_type.w == 0.0f;
+}
+
+void record_output_pass(PassRecording& rec, VkPipeline pipeline) {
+    rec.draws.bind_pipeline(pipeline);
+    rec.draws.draw_fullscreen();
 }
 
 } // namespace engine::vulkan

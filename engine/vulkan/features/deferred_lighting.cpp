@@ -1,0 +1,122 @@
+// Deferred lighting (Unity's light pass): per light-volume batch one instanced draw into RT3 (or,
+// for the light-overdraw view, a count per pixel): directional lights full screen where geometry
+// was drawn; point and spot volumes either marked first in the stencil (z-fail counting) and
+// shaded where marked, or (crossing the near plane) shaded through their back faces. The lights
+// read the surfaces and the depth (world positions) and test against the depth, read-only, while
+// the stencil takes the volumes' marks. The pass's first draw adds the deferred reflections.
+#include "engine/vulkan/features/features.hpp"
+#include "engine/vulkan/scene_drawing.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+// Light-volume instances carry their light's index in `material`; the shaders index the lights
+// with it, so a bad one is an Error here rather than a read past the buffer.
+void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& pass, const render::DrawCommand& draw) {
+    if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) return; // the recorder says so
+    for (std::uint32_t i = draw.first_instance; i < draw.first_instance + draw.instance_count; ++i) {
+        const std::uint32_t light = plan.objects[plan.instances[i]].material; // instances checked on upload
+        if (light >= plan.lights.size()) {
+            throw Error("backend: a light volume in pass " + std::string(render::pass_name(pass.id)) + " names light " +
+                        std::to_string(light) + " of " + std::to_string(plan.lights.size()));
+        }
+    }
+}
+
+// The reflection buffer into RT3, like a light (exp2 in LDR).
+void record_reflections_to_light(PassRecording& rec) {
+    rec.draws.bind_view(0);
+    const std::uint32_t no_probe = 0;
+    vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_probe), &no_probe);
+    rec.draws.bind_pipeline(rec.backend.deferred_pipeline(DeferredShader::ReflectionsToLight, rec.plan.hdr,
+                                                          static_cast<std::uint32_t>(LightTarget::LightBuffer),
+                                                          rec.layout));
+    rec.draws.draw_fullscreen();
+}
+
+void record_light_volumes(PassRecording& rec) {
+    const render::FramePlan& plan = rec.plan;
+    DrawRecorder& recorder = rec.draws;
+    const bool hdr = plan.hdr;
+    const LightTarget target =
+        plan.debug_view == render::DebugView::LightOverdraw ? LightTarget::Overdraw : LightTarget::LightBuffer;
+    const auto variant = static_cast<std::uint32_t>(target);
+    // deferred_light.frag declares the draw's light (read by shadowed batches, which set it): every
+    // other batch draws with 0 there, never an unset push constant.
+    const std::uint32_t no_light = 0;
+    vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_light), &no_light);
+    bool stencil_marked = false; // the stencil holds an earlier batch's marks
+    for (const render::PassPlan& pass : plan.passes) {
+        switch (pass.id) {
+            case render::PassId::LightStencil:
+                recorder.bind_view(pass.view);
+                if (stencil_marked) {
+                    // The previous batch's marks would let its pixels pass this batch's test.
+                    const VkClearAttachment clear{VK_IMAGE_ASPECT_STENCIL_BIT, 0, {.depthStencil = {1.0f, 0}}};
+                    const VkClearRect rect{{{0, 0}, rec.extent}, 0, 1};
+                    vkCmdClearAttachments(rec.cmd, 1, &clear, 1, &rect);
+                }
+                recorder.bind_pipeline(
+                    rec.backend.deferred_pipeline(DeferredShader::LightStencil, hdr, variant, rec.layout));
+                for (const render::DrawCommand& draw : pass.draws) {
+                    check_volume_lights(plan, pass, draw);
+                    recorder.draw(pass, draw);
+                }
+                stencil_marked = true;
+                break;
+            case render::PassId::Lights: {
+                recorder.bind_view(pass.view);
+                for (const render::DrawCommand& draw : pass.draws) {
+                    // A batch the stencil pass marked shades only its marked pixels.
+                    const DeferredShader shader = draw.mesh == render::kFullscreenTriangle
+                                                      ? DeferredShader::LightDirectional
+                                                  : draw.stencil_marked ? DeferredShader::LightVolumeMarked
+                                                                        : DeferredShader::LightVolume;
+                    // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
+                    std::uint32_t shadows = 0;
+                    if (draw.shadowed && target == LightTarget::LightBuffer) {
+                        shadows = kShadowedLight | shadow_kernel_variant(light_shadow_kernel(plan, draw.light));
+                    }
+                    recorder.bind_pipeline(rec.backend.deferred_pipeline(shader, hdr, variant | shadows, rec.layout));
+                    check_volume_lights(plan, pass, draw);
+                    recorder.draw(pass, draw);
+                }
+                break;
+            }
+            default:
+                break;
+        }
+    }
+}
+
+} // namespace
+
+void add_deferred_lighting(FrameBuilder& frame) {
+    const render::FramePlan& plan = frame.plan();
+    const Blackboard& published = frame.board();
+    if (!published.has(board::kAlbedo)) return;
+    const bool overdraw = plan.debug_view == render::DebugView::LightOverdraw;
+    // The tiled lighting's dispatch, when it ran, wrote the overdraw count first.
+    const render::PassPlan* tiles = plan.find_pass(render::PassId::LightTiles);
+    const bool tiled = tiles && !tiles->draws.empty() && plan.debug_view != render::DebugView::Emission;
+    const bool reflections = published.has(board::kReflections);
+    const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    std::vector<Access> accesses;
+    add_gbuffer_inputs(published,
+                       {GBufferInput::Depth, GBufferInput::Albedo, GBufferInput::Specular, GBufferInput::Normal,
+                        GBufferInput::Reflections},
+                       accesses);
+    accesses.push_back(depth_stencil(published.get(board::kDepth), Use::DepthReadStencilWrite, load,
+                                     VK_ATTACHMENT_STORE_OP_NONE, load, VK_ATTACHMENT_STORE_OP_DONT_CARE));
+    accesses.push_back(overdraw ? color(published.get(board::kOverdraw), tiled ? load : VK_ATTACHMENT_LOAD_OP_CLEAR)
+                                : color(published.get(board::kLightBuffer), load));
+    add_shadow_reads(published, accesses);
+    frame.add_pass({"lighting", std::move(accesses)}, [reflections](PassRecording& rec) {
+        // The emission view shows RT3 before any light.
+        if (rec.plan.debug_view == render::DebugView::Emission) return;
+        if (reflections && rec.plan.debug_view != render::DebugView::ProbeWeights) record_reflections_to_light(rec);
+        record_light_volumes(rec);
+    });
+}
+
+} // namespace engine::vulkan

@@ -1,0 +1,35 @@
+#pragma once
+// The built-in features' entry points, one file each (frame_features.hpp says what a feature is;
+// frame_features.cpp lists them per path, in pass order).
+#include "engine/vulkan/frame_features.hpp"
+
+namespace engine::vulkan {
+
+// Both paths.
+void add_shadow_maps(FrameBuilder& frame);    // shadow_maps.cpp: the depth views, one pass each
+void add_scene_targets(FrameBuilder& frame);  // scene_targets.cpp: the output, depth and HDR colour
+void add_camera_depth(FrameBuilder& frame);   // camera_depth.cpp: the camera's depth for screen-space shadows
+void add_screen_shadows(FrameBuilder& frame); // screen_shadows.cpp
+void add_post(FrameBuilder& frame);           // post.cpp: the HDR resolve, FXAA
+// Forward.
+void add_forward_shading(FrameBuilder& frame); // forward_shading.cpp: every forward scene pass, MSAA
+// Deferred.
+void add_gbuffer(FrameBuilder& frame);              // gbuffer.cpp
+void add_deferred_reflections(FrameBuilder& frame); // deferred_reflections.cpp
+void add_tiled_lighting(FrameBuilder& frame);       // tiled_lighting.cpp
+void add_deferred_lighting(FrameBuilder& frame);    // deferred_lighting.cpp: light volumes into RT3
+void add_debug_view(FrameBuilder& frame);           // debug_view.cpp: a G-buffer target made visible
+void add_forward_phases(FrameBuilder& frame);       // forward_phases.cpp: final decode, sky, forward, transparent
+// Every frame's end.
+void add_shown_map(FrameBuilder& frame);       // shown_map.cpp: the frame debugger's map or cube
+void add_probe_face_copy(FrameBuilder& frame); // probe_face.cpp: a capture's colour into its cube face
+void add_frame_output(FrameBuilder& frame);    // frame_output.cpp: UI, capture copy, present blit
+
+// The plan's passes must be ones its path runs (an Error naming the pass otherwise).
+void check_path_passes(const render::FramePlan& plan);
+
+// What a pass that shades with shadows also reads (for ordering and barriers; the scene set
+// binds them): the shadow maps and the screen-space shadows this frame has.
+void add_shadow_reads(const Blackboard& board, std::vector<Access>& accesses);
+
+} // namespace engine::vulkan

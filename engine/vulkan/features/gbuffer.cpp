@@ -1,0 +1,76 @@
+// The G-buffer (Unity's deferred geometry pass): opaque and cutout objects with a deferred pass
+// write their surface into RT0 (diffuse, occlusion), RT1 (specular, smoothness) and RT2 (normal),
+// and their emission + ambient into RT3, the light buffer (exp2(-c) in LDR; the HDR scene colour
+// in HDR), with forward.vert and the forward passes' material sampling, so both paths see the
+// same surface. Publishes "gbuffer.albedo", ".specular", ".normal" and "light buffer" (and the
+// light-overdraw view's count target). A shaded frame with nothing in its G-buffer declares none
+// of it: the forward phases clear the depth and colour themselves.
+#include "engine/vulkan/features/features.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+bool draws_gbuffer(const render::FramePlan& plan) {
+    const render::PassPlan* surfaces = plan.find_pass(render::PassId::GBuffer);
+    return (surfaces && !surfaces->draws.empty()) || plan.debug_view != render::DebugView::Shaded ||
+           plan.find_pass(render::PassId::Depth) || plan.find_pass(render::PassId::ScreenShadows) ||
+           plan.find_pass(render::PassId::Reflections) || plan.find_pass(render::PassId::Final);
+}
+
+void record_gbuffer(PassRecording& rec) {
+    // Deferred reflections "no support": the variant that reflects the sky into RT3 itself.
+    const std::uint32_t reflections_here = rec.plan.constants.reflections.y > 0.5f ? 1u : 0u;
+    for (const render::PassPlan& pass : rec.plan.passes) {
+        if (pass.id != render::PassId::GBuffer) continue;
+        rec.draws.bind_view(pass.view);
+        for (const render::DrawCommand& draw : pass.draws) {
+            if (draw.material >= rec.plan.materials.size()) {
+                throw Error("backend: a G-buffer draw uses material " + std::to_string(draw.material) + " of " +
+                            std::to_string(rec.plan.materials.size()));
+            }
+            // The variant that samples only the maps the material has (repeats are not rebound).
+            const std::uint32_t maps = material_maps(rec.plan.materials[draw.material]);
+            rec.draws.bind_pipeline(rec.backend.deferred_pipeline(DeferredShader::GBuffer, rec.plan.hdr,
+                                                                  reflections_here | maps << 1, rec.layout));
+            rec.draws.bind_material_textures(draw.material);
+            rec.draws.draw(pass, draw);
+        }
+    }
+}
+
+} // namespace
+
+void add_gbuffer(FrameBuilder& frame) {
+    const render::FramePlan& plan = frame.plan();
+    if (!draws_gbuffer(plan)) {
+        if (plan.hdr) frame.board().put(std::string(board::kLightBuffer), frame.board().get(board::kHdrColor));
+        return;
+    }
+    const ResourceId albedo = frame.create({"RT0 albedo, occlusion", kAlbedoFormat}, std::string(board::kAlbedo));
+    const ResourceId specular =
+        frame.create({"RT1 specular, smoothness", kSpecularFormat}, std::string(board::kSpecular));
+    const ResourceId normal = frame.create({"RT2 normal", kNormalFormat}, std::string(board::kNormal));
+    ResourceId light_buffer = kNoResource;
+    if (plan.hdr) {
+        light_buffer = frame.board().get(board::kHdrColor);
+        frame.board().put(std::string(board::kLightBuffer), light_buffer);
+    } else {
+        light_buffer = frame.create({"RT3 light buffer (LDR)", kLdrLightFormat}, std::string(board::kLightBuffer));
+    }
+    // The light-overdraw view counts the lights per pixel into a target of its own instead of RT3.
+    if (plan.debug_view == render::DebugView::LightOverdraw) {
+        frame.create({"light overdraw", kOverdrawFormat}, std::string(board::kOverdraw));
+    }
+    // RT3 starts as no light: 0, or exp2(-0) = 1 in LDR.
+    const VkClearColorValue no_light =
+        plan.hdr ? VkClearColorValue{{0.0f, 0.0f, 0.0f, 1.0f}} : VkClearColorValue{{1.0f, 1.0f, 1.0f, 1.0f}};
+    const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    frame.add_pass(
+        {"gbuffer",
+         {color(albedo, clear), color(specular, clear), color(normal, clear), color(light_buffer, clear, no_light),
+          depth_stencil(frame.board().get(board::kDepth), Use::DepthStencilWrite, clear, VK_ATTACHMENT_STORE_OP_STORE,
+                        clear, VK_ATTACHMENT_STORE_OP_STORE)}},
+        record_gbuffer);
+}
+
+} // namespace engine::vulkan
