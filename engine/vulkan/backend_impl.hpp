@@ -21,6 +21,7 @@
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/descriptors.hpp"
+#include "engine/vulkan/frame_setup.hpp"
 #include "engine/vulkan/pipelines.hpp"
 #include "engine/vulkan/render_graph.hpp"
 #include "engine/vulkan/resources.hpp"
@@ -234,17 +235,10 @@ struct Backend::Impl {
     std::map<std::pair<std::string, VkPipelineLayout>, Pipeline*> output_pipelines;
     std::map<std::pair<std::uint32_t, VkPipelineLayout>, Pipeline*> shown_cubes;
     std::array<Pipeline*, 8> depth_pipelines{}; // per DepthTarget: opaque, cutout
-    // The cached shadow maps (spot, point: persistent graph images): the size and layer count of
-    // last frame's image, and which of its layers hold a map. An image of another shape is a new
-    // one, and so is one that a frame went without (the pool may have let it go): they hold none.
-    struct HeldMap {
-        std::uint32_t size = 0, layer_count = 0;
-        std::uint64_t last_frame = 0;
-        std::vector<bool> layers;
-    };
-    std::uint64_t frames_declared = 0; // frames whose graph was declared, for HeldMap::last_frame
-    std::array<HeldMap, render::kShadowMapKinds> held_maps;
-    std::vector<std::uint32_t> drawn_depth_views; // of the frame being recorded (FrameResult's)
+    // What declaring a frame keeps from frame to frame (the cached shadow maps' layers) and
+    // found out for the frame being recorded (frame_features.hpp).
+    FrameHistory history;
+    FrameDeclared declared;
 
     std::vector<GpuMesh> meshes;
     GpuMesh light_sphere;                   // render::kLightSphere
@@ -261,7 +255,6 @@ struct Backend::Impl {
     std::uint32_t frame_index = 0;
     RgbaImage captured;
     DepthMap captured_depth;
-    VkExtent2D depth_capture_extent{}; // of the depth map layer the recorded frame reads back
     // Reflection probes and the sky (probe_maps.cpp): the environment maps, and what captures use:
     // a frame slot and a render graph of their own (a face's size, not the output's), waited on.
     std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
@@ -277,10 +270,7 @@ struct Backend::Impl {
     glm::vec4 sky_map_colors[3] = {};       // the sky colours the sky's map was made from
     FrameSlot capture_slot;
     RenderGraph capture_graph;
-    struct ProbeFace {
-        std::uint32_t slot = 0, face = 0;
-    };
-    std::optional<ProbeFace> capturing_face; // set while a capture's graph is declared
+    std::optional<FrameSetup::ProbeFace> capturing_face; // set while a capture's graph is declared
     std::unique_ptr<UiOverlay> ui;
     std::uint32_t timestamp_bits = 0; // the queue family's timestampValidBits; 0 = no GPU timing
     std::optional<double> last_gpu_ms;

@@ -127,7 +127,7 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
     recorder.bind_view(pass.view);
     if (pass.id == render::PassId::Skybox) {
         recorder.bind_pipeline(rec.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples,
-                                                         sky_alone(plan) ? 1u : 0u));
+                                                          sky_alone(plan) ? 1u : 0u));
         for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
         return;
     }
@@ -143,7 +143,7 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
         const std::uint32_t shadows = shader == SceneShader::ForwardAdd ? add_shadows(plan, draw) : 0u;
         recorder.bind_pipeline(rec.backend.scene_pipeline(shader, blend, hdr, samples, shadows,
-                                                         material_maps(plan.materials[draw.material])));
+                                                          material_maps(plan.materials[draw.material])));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }

@@ -37,9 +37,9 @@ std::string shadow_map(std::uint32_t kind) { return "shadow map " + std::to_stri
 std::string depth_view_map(std::uint32_t view) { return "depth view " + std::to_string(view) + " map"; }
 } // namespace board
 
-FrameBuilder::FrameBuilder(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan,
-                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image)
-    : backend_(backend), graph_(graph), plan_(plan), request_(request), swapchain_image_(swapchain_image) {}
+FrameBuilder::FrameBuilder(const FrameSetup& setup, FrameHistory& history, RenderGraph& graph,
+                           const render::FramePlan& plan, const FrameRequest& request)
+    : setup_(setup), history_(history), graph_(graph), plan_(plan), request_(request) {}
 
 ResourceId FrameBuilder::create(const ResourceDesc& desc, std::string name) {
     const ResourceId id = graph_.create(desc);
@@ -62,9 +62,12 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
     const bool binds = compute || desc.renders; // transfers and the UI's own render pass bind nothing of ours
     const std::string name = desc.name;
     graph_.add_pass(std::move(desc), [this, record = std::move(record), compute, binds, name](PassContext& context) {
-        if (!recorder_) throw Error("frame", "pass '" + name + "' records before the frame's recorder exists");
+        if (!recorder_ || !backend_) {
+            throw Error("frame", "pass '" + name + "' records before the frame's recorder exists");
+        }
+        Backend::Impl& backend = *backend_;
         if (!binds) {
-            PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend_, VK_NULL_HANDLE, graph_};
+            PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, VK_NULL_HANDLE, graph_};
             record(recording);
             return;
         }
@@ -79,18 +82,18 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
         for (std::uint32_t s = 0; s < count; ++s) {
             layouts[s] = context.set_layouts[s];
             if (layouts[s] != VK_NULL_HANDLE) continue;
-            if (s == 0) layouts[s] = backend_.scene_set_layout;
-            if (s == 1) layouts[s] = backend_.textures->layout();
+            if (s == 0) layouts[s] = backend.scene_set_layout;
+            if (s == 1) layouts[s] = backend.textures->layout();
             if (layouts[s] == VK_NULL_HANDLE) {
                 throw Error("frame", "pass '" + name + "' binds set " + std::to_string(count - 1) + " but not set " +
                                          std::to_string(s));
             }
         }
         const VkPushConstantRange push = compute ? kComputePushConstants : kDrawPushConstants;
-        const VkPipelineLayout layout = backend_.layouts->pipeline_layout({layouts.data(), count}, push);
+        const VkPipelineLayout layout = backend.layouts->pipeline_layout({layouts.data(), count}, push);
         recorder_->begin_pass(layout, compute ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_GRAPHICS,
                               context.sets, !own_set0);
-        PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend_, layout, graph_};
+        PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, layout, graph_};
         record(recording);
     });
 }

@@ -8,6 +8,7 @@
 //
 // Adding a feature: a file under features/ with `void add_<name>(FrameBuilder&)`, its shaders,
 // and one line in a path's list. See engine/vulkan/README.md, "Features".
+#include <array>
 #include <functional>
 #include <optional>
 #include <span>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "engine/vulkan/backend_impl.hpp"
+#include "engine/vulkan/frame_setup.hpp"
 #include "engine/vulkan/render_graph.hpp"
 
 namespace engine::vulkan {
@@ -52,15 +54,16 @@ using RecordFn = std::function<void(PassRecording&)>;
 
 class FrameBuilder {
 public:
-    FrameBuilder(Backend::Impl& backend, RenderGraph& graph, const render::FramePlan& plan, const FrameRequest& request,
-                 std::optional<std::uint32_t> swapchain_image);
+    FrameBuilder(const FrameSetup& setup, FrameHistory& history, RenderGraph& graph, const render::FramePlan& plan,
+                 const FrameRequest& request);
 
-    Backend::Impl& backend() { return backend_; }
+    const FrameSetup& setup() const { return setup_; }
+    FrameHistory& history() { return history_; }
+    FrameDeclared& declared() { return declared_; }
     RenderGraph& graph() { return graph_; }
     Blackboard& board() { return board_; }
     const render::FramePlan& plan() const { return plan_; }
     const FrameRequest& request() const { return request_; }
-    std::optional<std::uint32_t> swapchain_image() const { return swapchain_image_; }
     bool hdr() const { return plan_.hdr; }
 
     // A frame image, published under `desc.name`'s board name `name` when given.
@@ -68,16 +71,21 @@ public:
     // A pass of the frame. A pass with a compute use records at the compute bind point.
     void add_pass(PassDesc desc, RecordFn record);
 
-    // Set by the presenter once the command buffer records (the passes' callbacks draw through it).
-    void set_recorder(DrawRecorder* recorder) { recorder_ = recorder; }
+    // Set by the presenter once the command buffer records: the passes' callbacks draw through them.
+    void set_recording(Backend::Impl* backend, DrawRecorder* recorder) {
+        backend_ = backend;
+        recorder_ = recorder;
+    }
 
 private:
-    Backend::Impl& backend_;
+    const FrameSetup& setup_;
+    FrameHistory& history_;
+    FrameDeclared declared_;
     RenderGraph& graph_;
     const render::FramePlan& plan_;
     const FrameRequest& request_;
-    std::optional<std::uint32_t> swapchain_image_;
     Blackboard board_;
+    Backend::Impl* backend_ = nullptr;
     DrawRecorder* recorder_ = nullptr;
 };
 

@@ -130,8 +130,21 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         hdr_format = kCompactHdrColorFormat;
     }
     frame_graph.begin_frame(output_extent);
-    FrameBuilder builder(*this, frame_graph, plan, request, swapchain_image);
+    FrameSetup setup;
+    setup.output = output_extent;
+    setup.depth_stencil_format = context->depth_stencil_format;
+    setup.depth_map_format = context->depth_map_format;
+    setup.hdr_format = hdr_format;
+    setup.max_image_size = context->properties.limits.maxImageDimension2D;
+    setup.msaa_samples = supported_samples(plan.msaa_samples);
+    setup.tiled_lighting = tiled_lighting;
+    setup.ui = request.draw_ui && ui;
+    if (swapchain_image) setup.swapchain = {swapchain->image(*swapchain_image), swapchain->extent()};
+    setup.probe_face = capturing_face;
+    setup.environment_maps = environment_array.image.view();
+    FrameBuilder builder(setup, history, frame_graph, plan, request);
     declare_frame(builder);
+    declared = builder.declared();
     frame_graph.compile();
     frame_graph.realize(*context, frame.retired);
     frame.descriptors.reset(); // the slot's fence has passed: its last frame's sets are free
@@ -149,7 +162,7 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
     }
     DrawRecorder recorder(*this, cmd, frame, plan);
-    builder.set_recorder(&recorder);
+    builder.set_recording(this, &recorder);
     PassTimer timer(*this);
     frame_graph.execute(cmd, timer);
     if (frame.timestamps) {
@@ -206,8 +219,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     output_extent = extent;
     upload_plan_data(frame, plan);
     counters = {};
-    drawn_depth_views.clear();
-    ++frames_declared;
+    ++history.frames_declared;
     record(frame, graph, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -269,6 +281,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         const auto* source = static_cast<const std::uint8_t*>(frame.readback.mapped());
         captured.pixels.assign(source, source + bytes);
     }
+    const VkExtent2D depth_capture_extent = declared.depth_capture_extent;
     if (request.capture_depth_view && depth_capture_extent.width != 0) {
         VK_CHECK_FAULTABLE(FaultPoint::FenceWait,
                            vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
@@ -288,7 +301,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame_index = (frame_index + 1) % kFramesInFlight;
     result.gpu_ms = last_gpu_ms;
     result.gpu_pass_ms = last_pass_ms;
-    result.drawn_depth_views = drawn_depth_views;
+    result.drawn_depth_views = declared.drawn_depth_views;
     return result;
 }
 

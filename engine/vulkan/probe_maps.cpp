@@ -258,7 +258,7 @@ void Backend::Impl::capture_probe_face(const render::FramePlan& plan, std::uint3
     FrameSlot& frame = capture_slot;
     const VkExtent2D frame_extent = output_extent;
     output_extent = {resolution, resolution};
-    capturing_face = ProbeFace{slot, face};
+    capturing_face = FrameSetup::ProbeFace{slot, face, environment_maps.at(slot).captured.handle(), resolution};
     try {
         upload_plan_data(frame, plan);
         record(frame, capture_graph, plan, {}, std::nullopt);

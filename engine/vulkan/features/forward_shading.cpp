@@ -10,18 +10,17 @@ namespace engine::vulkan {
 
 void add_forward_shading(FrameBuilder& frame) {
     const render::FramePlan& plan = frame.plan();
-    Backend::Impl& backend = frame.backend();
     const Blackboard& published = frame.board();
     const ResourceId scene_color = published.get(plan.hdr ? board::kHdrColor : board::kOutput);
-    const VkFormat scene_format = plan.hdr ? backend.hdr_format : kOutputFormat;
-    const VkSampleCountFlagBits samples = backend.supported_samples(plan.msaa_samples);
+    const VkFormat scene_format = plan.hdr ? frame.setup().hdr_format : kOutputFormat;
+    const VkSampleCountFlagBits samples = frame.setup().msaa_samples;
     constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
     Access target = color(scene_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack);
     ResourceId depth = published.get(board::kDepth);
     if (samples != VK_SAMPLE_COUNT_1_BIT) {
         const ResourceId msaa_color = frame.create({.name = "MSAA colour", .format = scene_format, .samples = samples});
         depth = frame.create(
-            {.name = "MSAA depth + stencil", .format = backend.context->depth_stencil_format, .samples = samples});
+            {.name = "MSAA depth + stencil", .format = frame.setup().depth_stencil_format, .samples = samples});
         // Only the resolved image is kept.
         target = color(msaa_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack, VK_ATTACHMENT_STORE_OP_DONT_CARE);
         target.resolve = scene_color;

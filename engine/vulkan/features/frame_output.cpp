@@ -4,17 +4,16 @@
 // the scene alone. It records a render pass of its own (imgui_impl_vulkan 1.86 has no dynamic
 // rendering), loading what the scene passes drew.
 #include "engine/vulkan/features/features.hpp"
-#include "engine/vulkan/swapchain.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
 namespace engine::vulkan {
 
 void add_frame_output(FrameBuilder& frame) {
-    Backend::Impl& backend = frame.backend();
-    if (backend.capturing_face) return;
+    const FrameSetup& setup = frame.setup();
+    if (setup.probe_face) return;
     const FrameRequest& request = frame.request();
     const bool capture = request.capture;
-    const bool ui = request.draw_ui && backend.ui;
+    const bool ui = setup.ui;
     const bool ui_before_copy = ui && (request.ui_in_capture || !capture);
     const ResourceId output = frame.board().get(board::kOutput);
     const auto add_ui = [&] {
@@ -26,33 +25,33 @@ void add_frame_output(FrameBuilder& frame) {
     };
     if (ui_before_copy) add_ui();
     if (capture) {
-        const VkExtent2D extent = backend.output_extent;
-        ensure_capacity(*backend.context, backend.recording->readback, VkDeviceSize(extent.width) * extent.height * 4,
-                        VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+        const VkExtent2D extent = setup.output;
         frame.add_pass({.name = "capture", .accesses = {transfer_src(output)}, .renders = false, .host_reads = true},
                        [output, extent](PassRecording& pass) {
+                           Buffer& readback = pass.backend.recording->readback;
+                           ensure_capacity(*pass.backend.context, readback,
+                                           VkDeviceSize(extent.width) * extent.height * 4,
+                                           VK_BUFFER_USAGE_TRANSFER_DST_BIT);
                            VkBufferImageCopy region{};
                            region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
                            region.imageExtent = {extent.width, extent.height, 1};
                            vkCmdCopyImageToBuffer(pass.cmd, pass.graph.handle(output),
-                                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                                  pass.backend.recording->readback.handle(), 1, &region);
+                                                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
                        });
     }
     if (ui && !ui_before_copy) add_ui();
 
-    if (const std::optional<std::uint32_t> image = frame.swapchain_image()) {
+    if (setup.swapchain) {
         // The acquire semaphore is waited at the blit stage: the swapchain image arrives there,
         // undefined, and leaves ready to present.
-        const VkExtent2D dst = backend.swapchain->extent();
+        const VkExtent2D dst = setup.swapchain->extent;
         const ResourceId target =
-            frame.graph().import("swapchain image", backend.swapchain->image(*image), VK_FORMAT_B8G8R8A8_UNORM, dst,
+            frame.graph().import("swapchain image", setup.swapchain->image, VK_FORMAT_B8G8R8A8_UNORM, dst,
                                  {VK_IMAGE_LAYOUT_UNDEFINED, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_NONE},
                                  {VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE});
         frame.add_pass(
             {.name = "present blit", .accesses = {transfer_src(output), transfer_dst(target)}, .renders = false},
-            [output, target, dst](PassRecording& pass) {
-                const VkExtent2D src = pass.backend.output_extent;
+            [output, target, src = setup.output, dst](PassRecording& pass) {
                 VkImageBlit blit{};
                 blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
                 blit.srcOffsets[1] = {static_cast<std::int32_t>(src.width), static_cast<std::int32_t>(src.height), 1};

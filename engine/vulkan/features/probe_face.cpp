@@ -8,20 +8,18 @@
 namespace engine::vulkan {
 
 void add_probe_face_copy(FrameBuilder& frame) {
-    Backend::Impl& backend = frame.backend();
-    if (!backend.capturing_face) return;
-    const Backend::Impl::ProbeFace target = *backend.capturing_face;
-    const EnvironmentMap& map = backend.environment_maps.at(target.slot);
+    if (!frame.setup().probe_face) return;
+    const FrameSetup::ProbeFace target = *frame.setup().probe_face;
     const ImportedState rest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
                              VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
     const ResourceId cube =
-        frame.graph().import("probe " + std::to_string(target.slot) + " captured cube", map.captured.handle(),
-                             kEnvironmentFormat, {map.resolution, map.resolution}, rest, rest, render::kCubeFaces);
+        frame.graph().import("probe " + std::to_string(target.slot) + " captured cube", target.cube, kEnvironmentFormat,
+                             {target.resolution, target.resolution}, rest, rest, render::kCubeFaces);
     Access face = transfer_dst(cube);
     face.first_layer = target.face;
     face.layer_count = 1;
     const ResourceId source = frame.board().get(board::kHdrColor);
-    const auto size = static_cast<std::int32_t>(map.resolution);
+    const auto size = static_cast<std::int32_t>(target.resolution);
     frame.add_pass({.name = "probe face", .accesses = {transfer_src(source), face}, .renders = false},
                    [source, cube, target, size](PassRecording& pass) {
                        VkImageBlit blit{};

@@ -8,9 +8,8 @@ namespace engine::vulkan {
 void add_scene_targets(FrameBuilder& frame) {
     const ResourceId output = frame.create({"output (sRGB)", kOutputFormat}, std::string(board::kOutput));
     frame.graph().keep(output);
-    frame.create({"depth + stencil", frame.backend().context->depth_stencil_format}, std::string(board::kDepth));
-    if (frame.hdr())
-        frame.create({"HDR colour / RT3 (HDR)", frame.backend().hdr_format}, std::string(board::kHdrColor));
+    frame.create({"depth + stencil", frame.setup().depth_stencil_format}, std::string(board::kDepth));
+    if (frame.hdr()) frame.create({"HDR colour / RT3 (HDR)", frame.setup().hdr_format}, std::string(board::kHdrColor));
 }
 
 } // namespace engine::vulkan

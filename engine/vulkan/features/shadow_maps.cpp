@@ -23,23 +23,23 @@ struct ViewMap {
 // Whether a cached view's layer is kept from an earlier frame: its map kind's image has the same
 // shape as last frame's, was part of it, and the graph holds what was written into the layer.
 // Records that the layer will hold its map after this frame either way (kept or drawn).
-bool keeps_map_layer(Backend::Impl& backend, const RenderGraph& graph, const render::ViewPlan& view,
+bool keeps_map_layer(FrameHistory& history, const RenderGraph& graph, const render::ViewPlan& view,
                      const std::string& name, std::uint32_t layer_count) {
-    Backend::Impl::HeldMap& held = backend.held_maps.at(view.map - render::kShadowMapIds);
-    const bool continuous =
-        held.last_frame == backend.frames_declared || held.last_frame + 1 == backend.frames_declared;
+    FrameHistory::HeldMap& held = history.held_maps.at(view.map - render::kShadowMapIds);
+    const std::uint64_t now = history.frames_declared;
+    const bool continuous = held.last_frame == now || held.last_frame + 1 == now;
     if (held.size != view.size || held.layer_count != layer_count || !continuous) {
-        held = {view.size, layer_count, backend.frames_declared, std::vector<bool>(layer_count, false)};
+        held = {view.size, layer_count, now, std::vector<bool>(layer_count, false)};
     }
-    held.last_frame = backend.frames_declared;
+    held.last_frame = now;
     const bool kept = view.cached() && held.layers.at(view.layer) && graph.holds(name, view.layer);
     held.layers[view.layer] = true;
     return kept;
 }
 
-std::vector<ViewMap> depth_maps(Backend::Impl& backend, const render::FramePlan& plan) {
+std::vector<ViewMap> depth_maps(const FrameSetup& setup, const render::FramePlan& plan) {
     std::vector<ViewMap> maps;
-    const std::uint32_t max_size = backend.context->properties.limits.maxImageDimension2D;
+    const std::uint32_t max_size = setup.max_image_size;
     for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
         const render::ViewPlan& view = plan.views[v];
         if (view.kind != render::ViewKind::Depth) continue;
@@ -62,7 +62,6 @@ std::vector<ViewMap> depth_maps(Backend::Impl& backend, const render::FramePlan&
 
 // The frame debugger's look at a shadow map: the view's layer copied to a host buffer.
 void add_depth_capture(FrameBuilder& frame, std::uint32_t view) {
-    Backend::Impl& backend = frame.backend();
     const render::FramePlan& plan = frame.plan();
     const ResourceId map = view < plan.views.size() ? frame.board().find(board::depth_view_map(view)) : kNoResource;
     if (map == kNoResource) {
@@ -71,21 +70,21 @@ void add_depth_capture(FrameBuilder& frame, std::uint32_t view) {
     }
     const std::uint32_t layer = plan.views[view].layer;
     const std::uint32_t size = plan.views[view].size;
-    const VkFormat format = backend.context->depth_map_format;
-    const VkDeviceSize texel_bytes = format == VK_FORMAT_D32_SFLOAT ? 4 : 2;
-    ensure_capacity(*backend.context, backend.recording->depth_readback, VkDeviceSize(size) * size * texel_bytes,
-                    VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-    backend.depth_capture_extent = {size, size};
+    const VkDeviceSize texel_bytes = frame.setup().depth_map_format == VK_FORMAT_D32_SFLOAT ? 4 : 2;
+    frame.declared().depth_capture_extent = {size, size};
     Access source = transfer_src(map);
     source.first_layer = layer;
     source.layer_count = 1;
     frame.add_pass({.name = "capture depth view", .accesses = {source}, .renders = false, .host_reads = true},
-                   [map, layer, size](PassRecording& pass) {
+                   [map, layer, size, texel_bytes](PassRecording& pass) {
+                       Buffer& readback = pass.backend.recording->depth_readback;
+                       ensure_capacity(*pass.backend.context, readback, VkDeviceSize(size) * size * texel_bytes,
+                                       VK_BUFFER_USAGE_TRANSFER_DST_BIT);
                        VkBufferImageCopy region{};
                        region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, layer, 1};
                        region.imageExtent = {size, size, 1};
                        vkCmdCopyImageToBuffer(pass.cmd, pass.graph.handle(map), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-                                              pass.backend.recording->depth_readback.handle(), 1, &region);
+                                              readback.handle(), 1, &region);
                    });
 }
 
@@ -104,10 +103,8 @@ void record_depth_view(PassRecording& rec, std::uint32_t view) {
 } // namespace
 
 void add_shadow_maps(FrameBuilder& frame) {
-    Backend::Impl& backend = frame.backend();
     const render::FramePlan& plan = frame.plan();
-    backend.depth_capture_extent = {};
-    std::vector<ViewMap> maps = depth_maps(backend, plan);
+    std::vector<ViewMap> maps = depth_maps(frame.setup(), plan);
     for (ViewMap& map : maps) {
         // A shadow map is sampled as an array (shaders/shadows.glsl), however many layers it has.
         const bool shadow_map =
@@ -117,7 +114,7 @@ void add_shadow_maps(FrameBuilder& frame) {
         map.name =
             shadow_map ? board::shadow_map(map.id - render::kShadowMapIds) : "depth map " + std::to_string(map.id);
         map.resource = frame.create({.name = map.name,
-                                     .format = backend.context->depth_map_format,
+                                     .format = frame.setup().depth_map_format,
                                      .shape = map.layers > 1 || shadow_map ? ImageShape::Array2D : ImageShape::Image2D,
                                      .extent = {map.size, map.size},
                                      .layers = map.layers,
@@ -130,13 +127,14 @@ void add_shadow_maps(FrameBuilder& frame) {
         const ViewMap& map =
             *std::find_if(maps.begin(), maps.end(), [&](const ViewMap& m) { return m.id == view.map; });
         frame.board().put(board::depth_view_map(v), map.resource);
-        const bool keep = map.cached_kind && keeps_map_layer(backend, frame.graph(), view, map.name, map.layers);
+        const bool keep =
+            map.cached_kind && keeps_map_layer(frame.history(), frame.graph(), view, map.name, map.layers);
         Access target = depth_stencil(
             map.resource, Use::DepthStencilWrite, keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR,
             VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE);
         target.first_layer = view.layer;
         target.layer_count = 1;
-        if (!keep) backend.drawn_depth_views.push_back(v);
+        if (!keep) frame.declared().drawn_depth_views.push_back(v);
         frame.add_pass({"depth view " + std::to_string(v), {target}}, [v, keep](PassRecording& rec) {
             if (!keep) record_depth_view(rec, v);
         });

@@ -9,8 +9,7 @@
 namespace engine::vulkan {
 
 void add_shown_map(FrameBuilder& frame) {
-    Backend::Impl& backend = frame.backend();
-    if (backend.capturing_face) return;
+    if (frame.setup().probe_face) return;
     const render::FramePlan& plan = frame.plan();
     const render::ShownMap& shown = plan.shown_map;
     if (shown.kind == render::ShownMap::Kind::None) return;
@@ -21,7 +20,7 @@ void add_shown_map(FrameBuilder& frame) {
                         std::to_string(render::kEnvironmentMaps));
         }
         frame.add_pass({"shown environment map",
-                        {sampled_external(backend.environment_array.image.view()).at(0, 0, Filter::Trilinear),
+                        {sampled_external(frame.setup().environment_maps).at(0, 0, Filter::Trilinear),
                          color(output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
                        [shown](PassRecording& rec) {
                            record_output_pass(rec, rec.backend.shown_cube_pipeline(shown.index, shown.mip, rec.layout));

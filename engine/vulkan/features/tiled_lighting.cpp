@@ -34,7 +34,7 @@ void add_tiled_lighting(FrameBuilder& frame) {
     const render::PassPlan* pass = plan.find_pass(render::PassId::LightTiles);
     if (!pass || pass->draws.empty() || plan.debug_view == render::DebugView::Emission) return;
     if (!frame.board().has(board::kAlbedo)) return;
-    if (!frame.backend().tiled_lighting) {
+    if (!frame.setup().tiled_lighting) {
         throw Error(
             "backend: the plan has tiled lighting, which this device cannot run (no storage image support for the "
             "light buffer formats)");

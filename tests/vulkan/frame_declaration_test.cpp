@@ -1,0 +1,216 @@
+// A frame's graph as data, without a device: the features declare a plan's passes (FrameSetup
+// stands in for the device), the graph orders, culls and derives their barriers and descriptor
+// set layouts, and these tests read what came out, per path.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "engine/vulkan/frame_features.hpp"
+#include "tests/render/planner_world.hpp"
+
+namespace engine::vulkan {
+namespace {
+
+using render::PassId;
+using render::RenderingPath;
+
+struct DeclaredFrame {
+    RenderGraph graph;
+    FrameHistory history;
+    FrameRequest request;
+    FrameDeclared declared;
+
+    void declare(const render::FramePlan& plan, const FrameSetup& setup = {}) {
+        graph.begin_frame(setup.output);
+        FrameBuilder builder(setup, history, graph, plan, request);
+        declare_frame(builder);
+        graph.compile();
+        declared = builder.declared();
+    }
+    std::vector<std::string> passes() const {
+        std::vector<std::string> names;
+        for (const RenderGraph::CompiledPass& pass : graph.compiled()) names.push_back(graph.pass(pass.pass).name);
+        return names;
+    }
+    const RenderGraph::CompiledPass& compiled(const std::string& name) const {
+        for (const RenderGraph::CompiledPass& pass : graph.compiled()) {
+            if (graph.pass(pass.pass).name == name) return pass;
+        }
+        throw Error("test", "no compiled pass '" + name + "'");
+    }
+    // The resources a pass samples (fragment or compute), by name.
+    std::vector<std::string> sampled(const std::string& name) const {
+        std::vector<std::string> names;
+        for (const Access& access : graph.pass(compiled(name).pass).accesses) {
+            if ((access.use == Use::Sampled || access.use == Use::ComputeSampled) && access.resource != kNoResource) {
+                names.push_back(graph.resource(access.resource).name);
+            }
+        }
+        return names;
+    }
+    // The barrier before `pass` that moves `resource` into `layout`, if any.
+    const ImageBarrier* barrier_into(const std::string& pass, const std::string& resource, VkImageLayout layout) const {
+        for (const ImageBarrier& b : compiled(pass).barriers) {
+            if (graph.resource(b.resource).name == resource && b.new_layout == layout) return &b;
+        }
+        return nullptr;
+    }
+};
+
+// A floor-like row of cubes under a shadowed directional light and a point light, two cascades.
+render::PlannerWorld lit_world() {
+    render::PlannerWorld world;
+    for (int i = -2; i <= 2; ++i) world.add_object(glm::vec3(float(i), 0.0f, 0.0f));
+    world.add_light(scene::LightType::Directional, glm::vec3(0, 5, 0), 5.0f, scene::ShadowMode::Soft);
+    world.add_light(scene::LightType::Point, glm::vec3(0, 0, 1), 3.0f);
+    return world;
+}
+
+render::ShadowSettings two_cascades() {
+    render::ShadowSettings shadows;
+    shadows.cascades = 2;
+    return shadows;
+}
+
+constexpr VkImageLayout kShaderRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+constexpr VkImageLayout kDepthRead = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL;
+constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+
+TEST(FrameDeclaration, TheDeferredFrameIsUnitysPassOrderWithEveryReadAfterItsWrite) {
+    render::PlannerWorld world = lit_world();
+    DeclaredFrame frame;
+    frame.declare(world.plan(RenderingPath::Deferred, false, {}, {}, two_cascades()));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"depth view 1", "depth view 2", "gbuffer", "screen shadows 0",
+                                                        "reflections", "lighting", "forward phases"}));
+    EXPECT_TRUE(frame.graph.culled().empty());
+    EXPECT_EQ(frame.declared.drawn_depth_views, (std::vector<std::uint32_t>{1, 2}));
+    // The lights read the surfaces, the depth (world positions) and the reflections, and the
+    // cascades through the screen-space shadows.
+    const std::vector<std::string> lighting = frame.sampled("lighting");
+    for (const char* input : {"depth + stencil", "RT0 albedo, occlusion", "RT1 specular, smoothness", "RT2 normal",
+                              "reflections", "screen-space shadows"}) {
+        EXPECT_NE(std::find(lighting.begin(), lighting.end(), input), lighting.end()) << input;
+    }
+    // Derived barriers: the G-buffer's targets become sampled for the lights (the reflections
+    // pass already made RT0..RT2 readable), the depth read-only with the stencil writable.
+    EXPECT_NE(frame.barrier_into("reflections", "RT0 albedo, occlusion", kShaderRead), nullptr);
+    EXPECT_NE(frame.barrier_into("screen shadows 0", "depth + stencil", kDepthRead), nullptr);
+    EXPECT_NE(frame.barrier_into("lighting", "reflections", kShaderRead), nullptr);
+    EXPECT_NE(frame.barrier_into("forward phases", "RT3 light buffer (LDR)", kShaderRead), nullptr)
+        << "the LDR decode samples RT3 once the lights are done";
+    // Every deferred pass that reads the G-buffer binds set 1 as gbuffer_inputs.glsl lays it
+    // out: seven samplers, dummies where it reads nothing.
+    const SetLayoutDesc gbuffer_inputs{1,
+                                       {{0, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {1, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {2, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {3, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {4, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {5, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+                                        {6, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}};
+    for (const char* pass : {"screen shadows 0", "reflections", "lighting", "forward phases"}) {
+        EXPECT_EQ(frame.compiled(pass).sets, (std::vector<SetLayoutDesc>{gbuffer_inputs})) << pass;
+    }
+    EXPECT_TRUE(frame.compiled("gbuffer").sets.empty()) << "the G-buffer pass binds only the scene and textures";
+}
+
+TEST(FrameDeclaration, TheForwardFrameDrawsItsDepthBeforeTheScreenShadowsAndHdrEndsInPost) {
+    render::PlannerWorld world = lit_world();
+    DeclaredFrame frame;
+    frame.declare(world.plan(RenderingPath::Forward, true, {}, {}, two_cascades()));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"depth view 1", "depth view 2", "depth", "screen shadows 0",
+                                                        "forward", "post"}));
+    EXPECT_NE(frame.barrier_into("post", "HDR colour / RT3 (HDR)", kShaderRead), nullptr);
+    EXPECT_EQ(frame.compiled("post").sets,
+              (std::vector<SetLayoutDesc>{{0, {{0, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}}}))
+        << "the output passes bind their source as set 0";
+    // MSAA on a device that has it: the scene draws multisampled and resolves into the HDR colour.
+    FrameSetup msaa;
+    msaa.msaa_samples = VK_SAMPLE_COUNT_4_BIT;
+    frame.declare(world.plan(RenderingPath::Forward, true, {}, {}, two_cascades()), msaa);
+    const auto& accesses = frame.graph.pass(frame.compiled("forward").pass).accesses;
+    EXPECT_TRUE(std::any_of(accesses.begin(), accesses.end(), [&](const Access& a) {
+        return a.use == Use::ColorAttachment && frame.graph.resource(a.resource).name == "MSAA colour" &&
+               frame.graph.resource(a.resolve).name == "HDR colour / RT3 (HDR)";
+    }));
+}
+
+TEST(FrameDeclaration, AnEmptyDeferredFrameDeclaresNoGBuffer) {
+    render::PlannerWorld world;
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    DeclaredFrame frame;
+    frame.declare(world.plan(RenderingPath::Deferred));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"forward phases"}));
+    frame.declare(world.plan(RenderingPath::Deferred, true));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"forward phases", "post"}));
+}
+
+TEST(FrameDeclaration, TiledLightingIsAComputePassThatStoresIntoTheLightBuffer) {
+    render::PlannerWorld world = lit_world();
+    world.lighting = render::LightingMode::Tiled;
+    DeclaredFrame frame;
+    frame.declare(world.plan(RenderingPath::Deferred, true));
+    const std::vector<std::string> order = frame.passes();
+    const auto at = [&](const char* name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
+    ASSERT_NE(at("light tiles"), std::ptrdiff_t(order.size()));
+    EXPECT_LT(at("gbuffer"), at("light tiles"));
+    EXPECT_LT(at("light tiles"), at("lighting")) << "the shadowed lights' volumes blend over the tiles' result";
+    const ImageBarrier* storage = frame.barrier_into("light tiles", "HDR colour / RT3 (HDR)", VK_IMAGE_LAYOUT_GENERAL);
+    ASSERT_NE(storage, nullptr);
+    EXPECT_EQ(storage->src_stages, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT) << "after the G-buffer wrote it";
+    const std::vector<SetLayoutDesc>& sets = frame.compiled("light tiles").sets;
+    ASSERT_EQ(sets.size(), 1u);
+    EXPECT_EQ(sets[0].bindings.back(),
+              (SetBinding{kTiledTargetBinding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, VK_SHADER_STAGE_COMPUTE_BIT}));
+    // A device without storage support for the light buffer formats cannot run the plan.
+    FrameSetup no_storage;
+    no_storage.tiled_lighting = false;
+    EXPECT_THROW(frame.declare(world.plan(RenderingPath::Deferred, true), no_storage), Error);
+}
+
+TEST(FrameDeclaration, ADepthViewNobodyReadsIsCulledAndTheFrameDebuggersReadBackKeepsIt) {
+    render::PlannerWorld world = lit_world();
+    render::DepthViewRequest view;
+    view.view = glm::lookAt(glm::vec3(0, 10, 0), glm::vec3(0), glm::vec3(0, 0, -1));
+    view.projection = glm::ortho(-5.0f, 5.0f, -5.0f, 5.0f, 0.1f, 20.0f);
+    view.near_plane = 0.1f;
+    view.far_plane = 20.0f;
+    view.orthographic = true;
+    view.size = 64;
+    DeclaredFrame frame;
+    const render::FramePlan plan = world.plan(RenderingPath::Forward, false, {}, {view});
+    frame.declare(plan);
+    EXPECT_EQ(frame.graph.culled(), (std::vector<std::string>{"depth view 1"}));
+    frame.request.capture_depth_view = 1;
+    frame.declare(plan);
+    EXPECT_TRUE(frame.graph.culled().empty());
+    const std::vector<std::string> order = frame.passes();
+    const auto at = [&](const char* name) { return std::find(order.begin(), order.end(), name) - order.begin(); };
+    EXPECT_EQ(at("depth view 1"), 0);
+    EXPECT_LT(at("capture depth view"), std::ptrdiff_t(order.size()));
+    EXPECT_EQ(frame.declared.depth_capture_extent.width, 64u);
+}
+
+TEST(FrameDeclaration, PresentingAndCapturingEndTheFrame) {
+    render::PlannerWorld world = lit_world();
+    DeclaredFrame frame;
+    frame.request.capture = true;
+    FrameSetup window;
+    window.ui = true;
+    window.swapchain = FrameSetup::Swapchain{VK_NULL_HANDLE, {8, 8}};
+    frame.declare(world.plan(RenderingPath::Forward), window);
+    const std::vector<std::string> order = frame.passes();
+    ASSERT_GE(order.size(), 3u);
+    EXPECT_EQ(std::vector<std::string>(order.end() - 3, order.end()),
+              (std::vector<std::string>{"capture", "ui", "present blit"}))
+        << "screenshots show the scene without the panel";
+    ASSERT_EQ(frame.graph.final_barriers().size(), 1u);
+    EXPECT_EQ(frame.graph.final_barriers()[0].new_layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+}
+
+} // namespace
+} // namespace engine::vulkan
