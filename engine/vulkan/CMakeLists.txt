@@ -17,6 +17,7 @@ add_library(engine_vulkan
   vk_common.cpp
   fault_injection.cpp
   context.cpp
+  device_caps.cpp
   resources.cpp
   pipelines.cpp
   swapchain.cpp

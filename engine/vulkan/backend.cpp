@@ -154,7 +154,7 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
     }
 
     try {
-        check_deferred_support();
+        caps = probe_device_caps(*context, context->depth_stencil_format);
         create_layouts();
         create_pipelines();
         create_frame_slots();
@@ -183,32 +183,6 @@ void Backend::Impl::destroy() {
     vkDeviceWaitIdle(context->device);
     ui.reset();                                 // ImGui's Vulkan backend keeps objects of its own: shut it down first
     environment_array.release(context->device); // its views; the images free themselves
-}
-
-void Backend::Impl::check_deferred_support() {
-    // Unity falls back to forward where multiple render targets are missing; so do we, with the
-    // reason, for each thing the deferred passes rely on.
-    const VkFormatFeatureFlags target = VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT;
-    const VkFormatFeatureFlags blended = target | VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT;
-    if (context->properties.limits.maxColorAttachments < 4) {
-        deferred_unsupported = "fewer than 4 colour attachments";
-    } else if (!context->format_supports(kAlbedoFormat, target)) {
-        deferred_unsupported = "no RGBA8 sRGB G-buffer target";
-    } else if (!context->format_supports(kNormalFormat, blended)) {
-        deferred_unsupported = "no A2B10G10R10 G-buffer target with blending";
-    } else if (!context->format_supports(kOverdrawFormat, blended)) {
-        deferred_unsupported = "no R16F target with blending";
-    } else if (!context->format_supports(context->depth_stencil_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
-        deferred_unsupported = "the depth/stencil format cannot be sampled";
-    }
-    // Tiled lighting loads and stores RT3 (and the overdraw count) in a compute shader.
-    tiled_lighting = true;
-    for (const VkFormat format : {kLdrLightFormat, kHdrColorFormat, kOverdrawFormat}) {
-        tiled_lighting = tiled_lighting && context->format_supports(format, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
-    }
-    compact_hdr = context->format_supports(kCompactHdrColorFormat, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BLEND_BIT |
-                                                                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT |
-                                                                       VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT);
 }
 
 void Backend::Impl::create_layouts() {
@@ -558,8 +532,8 @@ render::DeviceCaps Backend::device_caps() const {
     }
     caps.max_color_attachments = props.limits.maxColorAttachments;
     caps.depth_clamp = impl_->context->depth_clamp;
-    caps.tiled_lighting = impl_->tiled_lighting && impl_->deferred_unsupported.empty();
-    caps.hdr_r11g11b10 = impl_->compact_hdr;
+    caps.tiled_lighting = impl_->caps.tiled_lighting && impl_->caps.deferred_unsupported.empty();
+    caps.hdr_r11g11b10 = impl_->caps.compact_hdr;
     const VkSampleCountFlags samples =
         props.limits.framebufferColorSampleCounts & props.limits.framebufferDepthSampleCounts;
     caps.max_msaa_samples = 1;
@@ -571,7 +545,7 @@ render::DeviceCaps Backend::device_caps() const {
     }
     // Deferred needs the G-buffer formats as blendable/sampled attachments and a sampled depth;
     // without them deferred plans fall back to forward, and the report says so.
-    caps.backend_executes_deferred = impl_->deferred_unsupported.empty();
+    caps.backend_executes_deferred = impl_->caps.deferred_unsupported.empty();
     return caps;
 }
 

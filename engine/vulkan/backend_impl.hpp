@@ -21,6 +21,7 @@
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/descriptors.hpp"
+#include "engine/vulkan/device_caps.hpp"
 #include "engine/vulkan/frame_setup.hpp"
 #include "engine/vulkan/pipelines.hpp"
 #include "engine/vulkan/render_graph.hpp"
@@ -191,9 +192,7 @@ struct Backend::Impl {
     std::unique_ptr<Context> context;
     std::unique_ptr<Swapchain> swapchain;
     VkExtent2D headless_extent{};
-    std::string deferred_unsupported; // why this device cannot run the deferred passes; empty = it can
-    bool tiled_lighting = false;      // it can store into every light buffer format from compute (tiled lighting)
-    bool compact_hdr = false;         // kCompactHdrColorFormat: blended, sampled and stored into (HdrFormat::Rg11B10F)
+    DeviceCaps caps; // what the device can run and its quirks (device_caps.hpp)
 
     // Every set and pipeline layout: the scene set's, the material textures', and the ones the
     // render graph derives from the passes' declarations.
@@ -284,7 +283,6 @@ struct Backend::Impl {
     void create_pipelines();
     void create_frame_slots();
     void create_frame_slot(FrameSlot& frame);
-    void check_deferred_support();
     GpuMesh upload_mesh(const geometry::MeshData& data);
     std::uint64_t render_target_bytes() const; // the device memory of the graph's images
     // After the graph is realized, before recording: the frame's scene set (set 0: its buffers, the
@@ -318,8 +316,6 @@ struct Backend::Impl {
     VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0,
                               std::uint32_t maps = kAllMaterialMaps);
-    // The largest sample count the device renders colour and depth with that is <= requested.
-    VkSampleCountFlagBits supported_samples(int requested) const;
 
     // post_passes.cpp
     // A full-screen pass from a sampled image (the pass's set 0) into the 8-bit output, no depth:

@@ -173,10 +173,8 @@ VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw, VkPipelineLayo
                                                                         : "tiled_lighting_ldr.comp";
     desc.layout = layout;
     // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
-    // device does, and the tiled shader rounds the same way: lavapipe (llvmpipe) rounds up, the
-    // others, as the spec recommends, to nearest.
-    const bool rounds_up = std::string_view(context->properties.deviceName).find("llvmpipe") != std::string_view::npos;
-    desc.fragment_constants = {rounds_up ? 1u : 0u, 0u, 0u, brdf};
+    // device does, and the tiled shader rounds the same way (DeviceQuirks::blend_rounds_up).
+    desc.fragment_constants = {caps.quirks.blend_rounds_up ? 1u : 0u, 0u, 0u, brdf};
     Pipeline& pipeline = pipelines.get(*context, shaders, desc);
     tiled_pipelines.emplace(key, &pipeline);
     return pipeline.handle();

@@ -109,17 +109,6 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
     return pipeline.handle();
 }
 
-VkSampleCountFlagBits Backend::Impl::supported_samples(int requested) const {
-    const VkPhysicalDeviceLimits& limits = context->properties.limits;
-    const VkSampleCountFlags counts = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts &
-                                      limits.framebufferStencilSampleCounts;
-    for (int s = 64; s > 1; s /= 2) {
-        if (s <= requested && (counts & static_cast<VkSampleCountFlags>(s)))
-            return static_cast<VkSampleCountFlagBits>(s);
-    }
-    return VK_SAMPLE_COUNT_1_BIT;
-}
-
 void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSampleCountFlagBits samples) {
     const render::FramePlan& plan = rec.plan;
     const bool hdr = plan.hdr;

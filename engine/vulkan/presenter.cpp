@@ -123,7 +123,7 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
     }
     hdr_format = kHdrColorFormat;
     if (plan.hdr && plan.hdr_format == render::HdrFormat::Rg11B10F) {
-        if (!compact_hdr) {
+        if (!caps.compact_hdr) {
             throw Error("backend: the frame plan asks for an R11G11B10F HDR colour, which device '" +
                         std::string(context->properties.deviceName) + "' cannot blend, sample and store");
         }
@@ -136,8 +136,8 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
     setup.depth_map_format = context->depth_map_format;
     setup.hdr_format = hdr_format;
     setup.max_image_size = context->properties.limits.maxImageDimension2D;
-    setup.msaa_samples = supported_samples(plan.msaa_samples);
-    setup.tiled_lighting = tiled_lighting;
+    setup.msaa_samples = caps.nearest_samples(plan.msaa_samples);
+    setup.tiled_lighting = caps.tiled_lighting;
     setup.ui = request.draw_ui && ui;
     if (swapchain_image) setup.swapchain = {swapchain->image(*swapchain_image), swapchain->extent()};
     setup.probe_face = capturing_face;
@@ -212,8 +212,8 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     }
 
     const bool deferred = plan.path == render::RenderingPath::Deferred;
-    if (deferred && !deferred_unsupported.empty()) {
-        throw Error("backend: a deferred frame plan on a device that cannot run it: " + deferred_unsupported);
+    if (deferred && !caps.deferred_unsupported.empty()) {
+        throw Error("backend: a deferred frame plan on a device that cannot run it: " + caps.deferred_unsupported);
     }
     update_sky_map(plan.constants); // before the frame's descriptors name it
     output_extent = extent;

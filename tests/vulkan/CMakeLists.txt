@@ -12,7 +12,7 @@ target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan 
 gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
 
 # The render graph's pass order and barrier derivation (plain data): no device.
-add_executable(render_graph_tests render_graph_test.cpp frame_declaration_test.cpp)
+add_executable(render_graph_tests render_graph_test.cpp frame_declaration_test.cpp device_quirks_test.cpp)
 target_link_libraries(render_graph_tests PRIVATE engine_vulkan engine_test_support Vulkan::Vulkan GTest::gtest_main)
 gtest_discover_tests(render_graph_tests DISCOVERY_MODE PRE_TEST)
 
