@@ -1,5 +1,6 @@
 add_library(engine_render
   frame_plan.cpp
+  gpu_layouts.cpp
   debug_view.cpp
   frame_debugger.cpp
   frame_planner.cpp
