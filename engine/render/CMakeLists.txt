@@ -4,6 +4,8 @@ add_library(engine_render
   debug_view.cpp
   frame_debugger.cpp
   frame_planner.cpp
+  planner_lighting.cpp
+  planner_depth_views.cpp
   render_data.cpp
   extract.cpp
   forward_lights.cpp

@@ -52,6 +52,18 @@ std::string_view pass_name(PassId pass) {
     return "unknown";
 }
 
+std::string_view light_kind_name(LightKind kind) {
+    switch (kind) {
+        case LightKind::Directional:
+            return "directional";
+        case LightKind::Point:
+            return "point";
+        case LightKind::Spot:
+            return "spot";
+    }
+    return "unknown";
+}
+
 std::string_view path_name(RenderingPath path) { return path == RenderingPath::Deferred ? "deferred" : "forward"; }
 
 std::string_view break_reason_name(BreakReason reason) {

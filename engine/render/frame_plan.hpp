@@ -91,12 +91,26 @@ inline constexpr MeshId kLightPyramid = 0xFFFFFFF3u;
 // The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
 inline constexpr MeshId kReflectionProbeBox = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kNoProbe = 0xFFFFFFFFu; // no FramePlan::probes entry
 // Tiled lighting (PassId::LightTiles): the screen is cut into square tiles of this many pixels a
 // side; each tile's lights are found from its depth bounds, 256 lights at a time.
 inline constexpr std::uint32_t kLightTileSize = 16;
 
 // "mesh" for library meshes, or the name of a built-in draw (full-screen, light sphere, ...).
 std::string_view mesh_label(MeshId mesh);
+
+// A light's kind as the CPU knows it (LightGpu::color_type.w holds the same number for the shaders).
+enum class LightKind : std::uint8_t { Directional, Point, Spot };
+std::string_view light_kind_name(LightKind kind); // "directional", "point", "spot"
+
+// What the planner decided about FramePlan::lights[i], kept beside its GPU record as light_info[i],
+// so a backend picks its pipelines from plain fields instead of decoding the shaders' floats.
+struct LightInfo {
+    LightKind kind = LightKind::Directional;
+    // The shadow filter's width in texels: 0 unshadowed (LightGpu::shadow is kNoShadow), 1 hard,
+    // 3 or 5 soft (the tent; ShadowGpu::filter.y holds the same for the shaders).
+    std::uint32_t shadow_kernel = 0;
+};
 
 // Which shadow map array a shadowed light's maps are layers of (shaders/shadows.glsl binds the
 // three as one descriptor array; each has its own resolution).
@@ -196,6 +210,14 @@ struct DrawCommand {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
     std::uint32_t vertex_offset = 0;
+    // Light volume and tiled-lighting draws (PassId::LightStencil, Lights, LightTiles): instance i
+    // shades FramePlan::lights[FramePlan::volume_lights[first_volume_light + i]]. The shaders read
+    // the same index from the instance's ObjectGpu::material. A marked batch's LightStencil and
+    // Lights draws are one draw, so they name the same range.
+    std::uint32_t first_volume_light = 0;
+    // A deferred reflection probe box (kReflectionProbeBox): its probe, a FramePlan::probes index
+    // (the shaders read the same from its instance's ObjectGpu::material); kNoProbe for other draws.
+    std::uint32_t probe = kNoProbe;
 };
 
 // A pass of one view. A depth view has one: PassId::Shadows, its opaque and cutout objects' depth
@@ -230,6 +252,10 @@ struct FramePlan {
     // and have MSAA instead.
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
+    // Deferred reflections "no support": the G-buffer pass adds each object's reflection itself
+    // instead of a reflections pass (FrameConstants::reflections.y holds the same for the
+    // shaders). Always false in the forward path, whose base pass adds it.
+    bool reflections_in_gbuffer = false;
     ShownMap shown_map; // set by plan_until_event
     FrameStats stats;
     FrameConstants constants{};  // shared by every view
@@ -239,7 +265,11 @@ struct FramePlan {
     std::vector<ObjectGpu> objects;
     std::vector<std::uint32_t> instances; // indices into objects, in draw order (see DrawCommand)
     std::vector<MaterialGpu> materials;
-    std::vector<LightGpu> lights;   // the view's visible lights
+    std::vector<LightGpu> lights;      // the view's visible lights
+    std::vector<LightInfo> light_info; // one per light, same index: its kind and shadow filter
+    // The lights the light volume and tiled-lighting draws shade, in instance order
+    // (DrawCommand::first_volume_light).
+    std::vector<std::uint32_t> volume_lights;
     std::vector<ProbeGpu> probes;   // every reflection probe, in extraction order (none in a capture)
     std::vector<ShadowGpu> shadows; // the shadowed lights' (LightGpu::shadow)
     // Each ShadowMapKind's map size (texels, square) and layer count this frame (0: none).

@@ -10,6 +10,7 @@
 
 #include "engine/core/error.hpp"
 #include "engine/render/culling.hpp"
+#include "engine/render/planner_passes.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/render/shadow_plan.hpp"
 
@@ -20,70 +21,6 @@ namespace {
 // additive draws (1) at equal depth.
 constexpr std::uint8_t kBasePipeline = 0;
 constexpr std::uint8_t kAddPipeline = 1;
-
-LightGpu to_gpu(const LightSoa& lights, std::uint32_t i) {
-    LightGpu gpu{};
-    gpu.position_range = glm::vec4(lights.position[i], lights.range[i]);
-    const float half_angle = glm::radians(std::clamp(lights.spot_angle_degrees[i], 1.0f, 179.0f) * 0.5f);
-    gpu.direction_spot = glm::vec4(glm::normalize(lights.direction[i]), std::cos(half_angle));
-    gpu.color_type = glm::vec4(lights.color[i], static_cast<float>(lights.type[i]));
-    return gpu;
-}
-
-PassPlan& add_pass(FramePlan& plan, PassId id, std::uint32_t view = 0) {
-    plan.passes.push_back(PassPlan{id, {}, view});
-    return plan.passes.back();
-}
-
-// A depth view's constants: where it looks from (the view matrix's inverse translation) and its
-// matrices, as the backend binds them.
-ViewPlan depth_view_plan(const DepthViewRequest& request) {
-    ViewPlan plan;
-    plan.kind = ViewKind::Depth;
-    plan.constants.view = request.view;
-    plan.constants.projection = request.projection;
-    plan.constants.view_projection = request.projection * request.view;
-    plan.constants.inverse_view_projection = glm::inverse(plan.constants.view_projection);
-    plan.constants.eye_position = glm::vec4(glm::vec3(glm::inverse(request.view)[3]), 1.0f);
-    plan.near_plane = request.near_plane;
-    plan.far_plane = request.far_plane;
-    plan.orthographic = request.orthographic;
-    plan.size = request.size;
-    plan.layer = request.layer;
-    plan.map = request.map;
-    plan.stores_distance = request.stores_distance;
-    plan.constants.depth_params =
-        glm::vec4(request.normal_offset, request.stores_distance ? 1.0f / request.far_plane : 0.0f,
-                  request.offset_grows_with_distance ? 1.0f : 0.0f, 0.0f);
-    return plan;
-}
-
-// What the culling loop needs of depth view `view` (its FramePlan::views index). Its depth buckets
-// span near..far, not 0..far as the camera's: a cascade's near plane is often pulled far back
-// toward the light, so its casters would otherwise crowd into the few top buckets.
-DepthViewCull depth_view_cull(const ViewPlan& plan, std::uint32_t view) {
-    DepthViewCull cull;
-    cull.planes = cull_planes(frustum_from_view_projection(plan.constants.view_projection));
-    cull.key = key_layout::kView.encode(view) | key_layout::kPass.encode(static_cast<std::uint64_t>(PassId::Shadows));
-    const glm::mat4 to_world = glm::inverse(plan.constants.view);
-    const glm::vec3 forward = -glm::normalize(glm::vec3(to_world[2]));
-    const float scale = 1.0f / (plan.far_plane - plan.near_plane);
-    cull.depth_axis = forward * scale;
-    cull.depth_offset = glm::dot(glm::vec3(plan.constants.eye_position), cull.depth_axis) + plan.near_plane * scale;
-    return cull;
-}
-
-void add_fullscreen_pass(FramePlan& plan, PassId id) {
-    add_pass(plan, id).draws.push_back(DrawCommand{kFullscreenTriangle});
-}
-
-// An instance of a full-screen or volume draw: the model places the unit mesh; `material` carries
-// the light (or probe) index the shader reads. Returns the instance's index.
-std::uint32_t add_volume_instance(FramePlan& plan, const glm::mat4& model, std::uint32_t payload) {
-    plan.instances.push_back(static_cast<std::uint32_t>(plan.objects.size()));
-    plan.objects.push_back(make_object_gpu(model, payload));
-    return static_cast<std::uint32_t>(plan.instances.size() - 1);
-}
 
 // A visible renderable naming a material the table, or a mesh the library, does not hold.
 [[noreturn]] void throw_missing_ids(std::uint32_t object, std::size_t material_count, std::size_t mesh_count,
@@ -397,6 +334,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.instances.clear();
     out.materials.clear();
     out.lights.clear();
+    out.light_info.clear();
+    out.volume_lights.clear();
     out.probes.clear();
     out.batched_vertices.clear();
     out.batched_indices.clear();
@@ -405,43 +344,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.shadow_map_size = shadows_.map_size;
     out.shadow_map_layers = shadows_.map_layers;
 
-    // Lights the frame uses, in visible order; draws and volumes refer to their slot.
-    light_slot_.assign(lights.size(), kNoLight);
-    for (const std::uint32_t light : visible_lights_) {
-        light_slot_[light] = static_cast<std::uint32_t>(out.lights.size());
-        out.lights.push_back(to_gpu(lights, light));
-        out.lights.back().shadow = shadows_.light_shadow[light];
-        out.lights.back().screen_layer = shadows_.screen_layer[light];
-        switch (lights.type[light]) {
-            case scene::LightType::Directional:
-                ++out.stats.directional_lights;
-                break;
-            case scene::LightType::Point:
-                ++out.stats.point_lights;
-                break;
-            case scene::LightType::Spot:
-                ++out.stats.spot_lights;
-                break;
-        }
-    }
-    // Every probe, in extraction order (what ObjectGpu::probe and the probe boxes index); a
-    // capture samples none.
-    if (!capture_) {
-        const ProbeSoa& probes = scene_.probes;
-        for (std::uint32_t p = 0; p < probes.size(); ++p) {
-            const std::uint32_t map = probe_map_slot(p);
-            out.probes.push_back({glm::vec4(probes.box[p].min, probes.blend_distance[p]),
-                                  glm::vec4(probes.box[p].max, probes.box_projection[p] ? 1.0f : 0.0f),
-                                  glm::vec4(probes.position[p], map == kNoProbeMap ? -1.0f : float(map))});
-        }
-    }
-    // The probe shown in place of the image, when it exists and has a map (else the image).
-    out.shown_map = {};
-    const int shown = request.view.shown_probe;
-    if (shown >= 0 && static_cast<std::size_t>(shown) < out.probes.size() && out.probes[shown].position_map.w >= 0.0f) {
-        out.shown_map = {ShownMap::Kind::EnvironmentMap, static_cast<std::uint32_t>(out.probes[shown].position_map.w),
-                         std::min(request.view.shown_probe_mip, kProbeMipSteps)};
-    }
+    write_lights_and_probes(request.view, out);
     out.stats.shadowed_lights = static_cast<std::uint32_t>(shadows_.shadows.size());
     out.stats.shadows_dropped = shadows_.dropped;
     out.stats.renderables = static_cast<std::uint32_t>(renderables.size());
@@ -496,6 +399,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     c.ground = glm::vec4(request.environment.ground, 0.0f);
     const bool reflections_in_gbuffer = request.view.path == RenderingPath::Deferred &&
                                         request.view.deferred_reflections == DeferredReflections::NoSupport;
+    out.reflections_in_gbuffer = reflections_in_gbuffer; // the CPU's copy of c.reflections.y
     c.reflections =
         glm::vec4(request.environment.reflection_intensity, reflections_in_gbuffer ? 1.0f : 0.0f,
                   request.view.probe_box_projection ? 1.0f : 0.0f, request.view.probe_blending ? 1.0f : 0.0f);
@@ -628,121 +532,6 @@ void FramePlanner::prepare_classify(const scene::MaterialTable& materials, const
     }
 }
 
-void FramePlanner::prepare_depth_views(const PlanRequest& request, FramePlan& out) {
-    const std::size_t requested = request.depth_views.size();
-    if (requested > kMaxViews - 1) {
-        throw Error("frame plan", "the request has " + std::to_string(requested) + " depth views, but at most " +
-                                      std::to_string(kMaxViews - 1) + " fit (kMaxViews = " + std::to_string(kMaxViews) +
-                                      " views, the camera included)");
-    }
-    const std::size_t count = requested + shadows_.views.size();
-    out.views.resize(1 + count);
-    depth_views_.resize(count);
-    for (std::size_t i = 0; i < count; ++i) {
-        const DepthViewRequest& depth = i < requested ? request.depth_views[i] : shadows_.views[i - requested];
-        if (!(depth.far_plane > depth.near_plane)) {
-            throw Error("frame plan", "depth view " + std::to_string(i) + "'s far plane (" +
-                                          std::to_string(depth.far_plane) + ") is not beyond its near plane (" +
-                                          std::to_string(depth.near_plane) + ")");
-        }
-        out.views[1 + i] = depth_view_plan(depth);
-        depth_views_[i] = depth_view_cull(out.views[1 + i], static_cast<std::uint32_t>(1 + i));
-        // The view's own culling volume, when it has one (a cascade's slice, open toward the light).
-        if (depth.cull_planes) {
-            Frustum frustum{};
-            std::copy(depth.cull_planes->begin(), depth.cull_planes->end(), frustum.planes);
-            depth_views_[i].planes = cull_planes(frustum);
-        }
-    }
-}
-
-void FramePlanner::add_screen_shadow_passes(FramePlan& out) {
-    if (shadows_.screen_layers == 0) return;
-    // One full-screen draw per shadowed directional light, in screen layer order.
-    PassPlan& pass = add_pass(out, PassId::ScreenShadows);
-    pass.draws.resize(shadows_.screen_layers, DrawCommand{kFullscreenTriangle});
-    for (const std::uint32_t light : visible_lights_) {
-        const std::uint32_t layer = shadows_.screen_layer[light];
-        if (layer == kNoShadow) continue;
-        pass.draws[layer].light = light_slot_[light];
-        pass.draws[layer].break_reason = layer == 0 ? BreakReason::FirstInPass : BreakReason::DifferentLight;
-    }
-}
-
-void FramePlanner::add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes,
-                                       const PlanRequest& request, FramePlan& out) {
-    const std::span<const DrawItem> range = pass_range(items_, view, PassId::Shadows);
-    if (range.empty()) {
-        update_map_cache(view, nullptr, out);
-        return;
-    }
-    PassPlan& plan = add_pass(out, PassId::Shadows, view);
-    // Depth only: no light limits (empty lights_affecting), no probes.
-    BatchingInputs inputs{scene_.renderables,
-                          meshes,
-                          attributes_per_vertex_,
-                          {},
-                          {},
-                          ids_fit_opaque_key(meshes.size(), attributes_per_vertex_.size())};
-    BatchOutput output{plan.draws, out.objects, out.instances, out.batched_vertices, out.batched_indices};
-    build_draws(range, inputs, request.batching, output);
-    update_map_cache(view, &plan, out);
-}
-
-namespace {
-
-// FNV-1a over raw bytes: a change detector for the shadow map cache, not a lookup key.
-struct Fnv {
-    std::uint64_t hash = 1469598103934665603ull;
-    template <typename T>
-    void add(const T& value) {
-        const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
-        for (std::size_t i = 0; i < sizeof(T); ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
-    }
-};
-
-} // namespace
-
-void FramePlanner::update_map_cache(std::uint32_t view, const PassPlan* pass, FramePlan& out) {
-    ViewPlan& plan = out.views[view];
-    if (plan.light == kNoLight || plan.map < kShadowMapIds || plan.map >= kShadowMapIds + kShadowMapKinds) return;
-    const std::size_t kind = plan.map - kShadowMapIds;
-    if (static_cast<ShadowMapKind>(kind) == ShadowMapKind::Cascades) return; // they follow the camera
-    // The light's part: everything the view draws with (matrices, size, biases, what it stores).
-    Fnv light;
-    light.add(plan.constants.view_projection);
-    light.add(plan.constants.depth_params);
-    light.add(plan.size);
-    // The casters' part: each draw's state and every object it covers, as drawn.
-    Fnv casters;
-    if (pass) {
-        for (const DrawCommand& draw : pass->draws) {
-            casters.add(draw.mesh);
-            casters.add(draw.material);
-            casters.add(draw.instance_count);
-            casters.add(draw.mirrored);
-            for (std::uint32_t i = 0; i < draw.instance_count; ++i) {
-                const ObjectGpu& object = out.objects[out.instances[draw.first_instance + i]];
-                casters.add(object.model_rows);
-                casters.add(object.material);
-            }
-            for (std::uint32_t i = 0; i < draw.index_count; ++i) {
-                const geometry::Vertex& vertex =
-                    out.batched_vertices[draw.vertex_offset + out.batched_indices[draw.first_index + i]];
-                casters.add(vertex.position);
-            }
-        }
-    }
-    std::vector<CachedLayer>& layers = cached_layers_[kind];
-    if (layers.size() <= plan.layer) layers.resize(plan.layer + 1);
-    CachedLayer& cached = layers[plan.layer];
-    plan.update = !cached.valid                    ? MapUpdate::First
-                  : cached.light != light.hash     ? MapUpdate::LightChanged
-                  : cached.casters != casters.hash ? MapUpdate::CastersChanged
-                                                   : MapUpdate::Unchanged;
-    cached = {light.hash, casters.hash, true};
-}
-
 void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, const BaseKeyInputs& keys,
                                         const PlanRequest& request) {
     const RenderableSoa& renderables = scene_.renderables;
@@ -844,81 +633,6 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
             object.probe_weight = probes.count > 0 ? probes.weight[0] : 1.0f;
         }
         item += draw.batched_objects;
-    }
-}
-
-void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
-    // The sky's reflection first over everything, then each visible probe's grown box, larger
-    // volumes first, more important ones later (they win).
-    PassPlan& pass = add_pass(out, PassId::Reflections);
-    pass.draws.push_back(DrawCommand{kFullscreenTriangle});
-    const ProbeSoa& probes = scene_.probes;
-    const Frustum frustum = frustum_from_view_projection(view.view_projection);
-    visible_probes_.clear();
-    for (std::uint32_t p = 0; p < probes.size(); ++p) {
-        const scene::Bounds grown = grown_box(probes, p);
-        if (sphere_visible(frustum, grown.center(), glm::length(grown.half_extents()))) visible_probes_.push_back(p);
-    }
-    order_probes_for_deferred(probes, visible_probes_, probe_order_);
-    for (const std::uint32_t p : probe_order_) {
-        if (probe_map_slot(p) == kNoProbeMap) continue; // no map: the sky drawn first stands
-        const scene::Bounds grown = grown_box(probes, p);
-        // The unit cube spans [-0.5, 0.5]: scale it to the grown box. Its instance's material
-        // names the probe (FramePlan::probes).
-        const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), grown.center()), grown.max - grown.min);
-        DrawCommand draw{kReflectionProbeBox};
-        draw.first_instance = add_volume_instance(out, model, p);
-        draw.break_reason = BreakReason::DifferentVolume;
-        pass.draws.push_back(draw);
-    }
-    out.stats.visible_probes = static_cast<std::uint32_t>(probe_order_.size());
-}
-
-void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out) {
-    build_light_volumes(scene_.lights, visible_lights_, view, volumes_, shadows_.light_shadow);
-    if (lighting == LightingMode::Tiled) {
-        // Every unshadowed visible light, directional ones included, in one dispatch, in the
-        // volumes' batch order (so an LDR pixel multiplies its lights in the volumes' order): its
-        // instances name the lights as a light volume's do. Shadowed lights stay volumes.
-        DrawCommand tiles{kFullscreenTriangle};
-        tiles.first_instance = static_cast<std::uint32_t>(out.instances.size());
-        tiles.instance_count = 0;
-        for (const LightVolumeBatch& batch : volumes_.batches) {
-            if (batch.shadowed) continue;
-            for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
-                add_volume_instance(out, glm::mat4(1.0f), light_slot_[volumes_.volumes[v].light]);
-                ++tiles.instance_count;
-            }
-        }
-        tiles.batched_objects = tiles.instance_count;
-        if (tiles.instance_count > 0) add_pass(out, PassId::LightTiles).draws.push_back(tiles);
-        out.stats.tiled_lights = tiles.instance_count;
-        std::erase_if(volumes_.batches, [](const LightVolumeBatch& batch) { return !batch.shadowed; });
-    }
-    out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
-    bool first = true;
-    for (const LightVolumeBatch& batch : volumes_.batches) {
-        DrawCommand draw;
-        draw.mesh = batch.kind == LightVolumeKind::FullScreen ? kFullscreenTriangle
-                    : batch.kind == LightVolumeKind::Sphere   ? kLightSphere
-                                                              : kLightPyramid;
-        draw.first_instance = static_cast<std::uint32_t>(out.instances.size());
-        draw.instance_count = batch.count;
-        draw.batched_objects = batch.count;
-        draw.break_reason = first ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
-        first = false;
-        for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
-            const LightVolume& volume = volumes_.volumes[v];
-            add_volume_instance(out, volume.model, light_slot_[volume.light]);
-        }
-        // Volumes that don't cross the near plane first mark the pixels whose geometry lies inside
-        // them, then shade only those; the others are shaded directly (back faces or full screen).
-        draw.stencil_marked = batch.stencil;
-        draw.shadowed = batch.shadowed;
-        // A shadowed batch has one light: the shaders read it (and its shadows) as the draw's light.
-        if (batch.shadowed) draw.light = light_slot_[volumes_.volumes[batch.first].light];
-        if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
-        add_pass(out, PassId::Lights).draws.push_back(draw);
     }
 }
 

@@ -99,12 +99,15 @@ private:
                               const PlanRequest& request);
     void add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                            bool forward_lit, FramePlan& out);
+    // planner_lighting.cpp: the lights (with their LightInfo) and probes, the passes that shade.
+    void write_lights_and_probes(const ViewSettings& view, FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
     void add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out);
+    void add_screen_shadow_passes(FramePlan& out);
+    // planner_depth_views.cpp: the depth views, their Shadows passes and the shadow map cache.
     void prepare_depth_views(const PlanRequest& request, FramePlan& out);
     void add_depth_view_pass(std::uint32_t view, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                              FramePlan& out);
-    void add_screen_shadow_passes(FramePlan& out);
 
     ExtractedScene scene_;
     std::vector<std::uint32_t> visible_lights_;

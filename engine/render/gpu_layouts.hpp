@@ -3,6 +3,10 @@
 // GLSL block (std430 storage buffers, std140 uniform blocks), and the backend copies the plan's
 // arrays into its buffers as they are. Change a struct and its GLSL block together; the
 // static_asserts hold the sizes the shaders assume.
+//
+// What the planner decided is not read back out of these packed numbers: the plan carries it in
+// plain fields of its own beside them (frame_plan.hpp: FramePlan::light_info,
+// reflections_in_gbuffer, volume_lights, DrawCommand::probe), filled where the GPU data is written.
 #include <array>
 #include <cstdint>
 
@@ -59,7 +63,8 @@ struct MaterialGpu {
 static_assert(sizeof(MaterialGpu) == 64);
 
 // GPU-ready light (std430, 64 bytes): shaders/frame.glsl's LightData, the array of its LightBlock
-// (set 0, binding 3). Indexed by DrawCommand::light and by light volume instances.
+// (set 0, binding 3). Indexed by DrawCommand::light and by light volume instances. The CPU's
+// record of the same light (its kind, its shadow filter) is FramePlan::light_info, same index.
 inline constexpr std::uint32_t kNoShadow = 0xFFFFFFFFu;
 struct LightGpu {
     glm::vec4 position_range;               // xyz world position, w range
@@ -127,9 +132,10 @@ struct FrameConstants {
     glm::vec4 sky_horizon;          // rgb
     glm::vec4 ground;               // rgb
     // x: the reflection intensity (Environment::reflection_intensity); y: 1 when the G-buffer
-    // pass adds the reflection itself (deferred reflections "no support"), 0 when the deferred
-    // reflections pass does (or in the forward path, whose base pass always adds it); z: 1 when
-    // the tier box-projects probes; w: 1 when the tier blends probes.
+    // pass adds the reflection itself (deferred reflections "no support"; the CPU's copy is
+    // FramePlan::reflections_in_gbuffer), 0 when the deferred reflections pass does (or in the
+    // forward path, whose base pass always adds it); z: 1 when the tier box-projects probes; w: 1
+    // when the tier blends probes.
     glm::vec4 reflections;
     // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y: its FramePlan::shadows index.
     glm::vec4 main_light_shadow;

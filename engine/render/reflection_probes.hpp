@@ -12,12 +12,11 @@
 
 #include <glm/vec3.hpp>
 
+#include "engine/render/frame_plan.hpp" // kNoProbe
 #include "engine/render/render_data.hpp"
 #include "engine/scene/bounds.hpp"
 
 namespace engine::render {
-
-inline constexpr std::uint32_t kNoProbe = 0xFFFFFFFFu;
 
 // Deferred draw order for the probes in `visible` (indices into `probes`), written to `order`
 // (replaced): lower importance first, then larger box volume first, then lower index, so small

@@ -68,6 +68,7 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
     out.views.clear();
     out.view_light.clear();
     out.shadows.clear();
+    out.kernel.clear();
     out.light_shadow.assign(lights.size(), kNoShadow);
     out.screen_layer.assign(lights.size(), kNoShadow);
     out.map_size = {settings.directional_resolution, settings.spot_resolution, settings.point_resolution};
@@ -108,6 +109,7 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
             const LightShadow& shadow = lights.shadow[light];
             const bool soft = effective_shadow_mode(shadow.mode, settings) == scene::ShadowMode::Soft;
             const float kernel = soft ? static_cast<float>(settings.soft_kernel) : 1.0f;
+            const std::uint32_t kernel_texels = soft ? static_cast<std::uint32_t>(settings.soft_kernel) : 1u;
             // Casters shrink by kNormalBiasTexels texels per unit of normal bias; a wider filter
             // reaches farther across a slope, so receivers move by its half width too.
             const float normal_texels = shadow.normal_bias * kNormalBiasTexelsPerUnit;
@@ -182,6 +184,7 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
             out.view_light.resize(out.views.size(), light);
             out.light_shadow[light] = static_cast<std::uint32_t>(out.shadows.size());
             out.shadows.push_back(gpu);
+            out.kernel.push_back(kernel_texels);
         }
     }
     for (std::size_t kind = 0; kind < kShadowMapKinds; ++kind) {

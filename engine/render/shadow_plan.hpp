@@ -26,6 +26,7 @@ struct ShadowPlan {
     std::vector<DepthViewRequest> views;     // the maps' views, map after map, layer order within one
     std::vector<std::uint32_t> view_light;   // per view: the LightSoa light whose shadow it draws
     std::vector<ShadowGpu> shadows;          // FramePlan::shadows
+    std::vector<std::uint32_t> kernel;       // per shadow: its filter's width in texels (1, 3, 5; LightInfo)
     std::vector<std::uint32_t> light_shadow; // per LightSoa light: its index in `shadows`, or kNoShadow
     std::vector<std::uint32_t> screen_layer; // per LightSoa light: a directional light's screen layer, or kNoShadow
     std::array<std::uint32_t, kShadowMapKinds> map_size{};   // per ShadowMapKind (0: no map)

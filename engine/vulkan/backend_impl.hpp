@@ -66,7 +66,7 @@ struct DrawCounters {
 enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
 enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
 
-// Deferred pipelines, likewise made on first use (deferred_passes.cpp).
+// Deferred pipelines, likewise made on first use (deferred_pipelines.cpp).
 enum class DeferredShader : std::uint8_t {
     GBuffer,            // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
     LightStencil,       // volume, colour off: z-fail count of the geometry inside the volumes
@@ -419,7 +419,8 @@ public:
     void bind_material_textures(std::uint32_t material); // set 1 of the scene layout
     void bind_deferred_inputs(VkDescriptorSet set);      // set 1 of the deferred layout
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
-    // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
+    // instanced from draw.first_instance (its firstInstance); checks the plan's indices first (an
+    // Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
     // The full-screen triangle of a pass that reads no object (final, skybox, debug view).
     void draw_fullscreen();

@@ -1,8 +1,9 @@
 // The presenter: a frame's life on the device. Frame slots (command buffer, fence, per-frame
 // buffers, timestamp queries), recording the frame's commands around the passes (the pass scopes'
 // labels and timestamps, the UI overlay, the capture copy, the blit to the swapchain image), then
-// acquire, submit, present and capture in render(). The passes themselves are in
-// deferred_passes.cpp and forward_passes.cpp.
+// acquire, submit, present and capture in render(). The frame's render graph is declared in
+// frame_graph.cpp; the passes record in gbuffer_pass.cpp, light_passes.cpp, reflection_pass.cpp,
+// depth_passes.cpp, forward_passes.cpp and post_passes.cpp.
 #include <array>
 #include <chrono>
 #include <cstring>

@@ -1,6 +1,7 @@
 # Frontend tests run without a device; demo render tests go through the demo's own code headless.
 add_executable(render_frontend_tests
   frame_planner_test.cpp
+  plan_semantics_test.cpp
   frame_debugger_test.cpp
   culling_test.cpp
   light_volumes_test.cpp

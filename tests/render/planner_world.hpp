@@ -26,6 +26,7 @@ struct PlannerWorld {
     std::vector<glm::vec3> positions; // per object added, in creation order
     LightingMode lighting = LightingMode::Volumes;
     float reflection_intensity = 1.0f;
+    DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
 
     // `camera_first` false: call add_camera() later (the camera's entity after the objects').
     explicit PlannerWorld(bool camera_first = true) {
@@ -67,6 +68,7 @@ struct PlannerWorld {
         request.view.hdr = hdr;
         request.view.shadows = shadows;
         request.view.lighting = lighting;
+        request.view.deferred_reflections = deferred_reflections;
         request.environment.reflection_intensity = reflection_intensity;
         request.batching = batching;
         request.depth_views = std::move(depth_views);
