@@ -19,7 +19,8 @@ add_library(engine_render
   sky_ambient.cpp
   reflection_probes.cpp
   sort_key.cpp
-  batching.cpp)
+  batching.cpp
+  validate_plan.cpp)
 # Meshes come from engine_geometry alone: the frontend never links the file loaders (tinygltf,
 # Draco, JSON).
 target_link_libraries(engine_render PUBLIC engine_geometry engine_scene engine_ecs glm::glm)

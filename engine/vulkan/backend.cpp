@@ -16,6 +16,7 @@
 #include "engine/platform/window.hpp"
 #include "engine/render/light_volumes.hpp"
 #include "engine/render/probe_capture.hpp"
+#include "engine/render/validate_plan.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/testing.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
@@ -379,37 +380,12 @@ GpuMesh Backend::Impl::upload_mesh(const geometry::MeshData& data) {
 }
 
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
-    // The shaders index objects with these: one bad index is an Error here, not a read past the buffer.
-    std::uint32_t largest_instance = 0;
-    for (const std::uint32_t object : plan.instances) largest_instance = std::max(largest_instance, object);
-    if (!plan.instances.empty() && largest_instance >= plan.objects.size()) {
-        throw Error("backend: a frame plan instance names object " + std::to_string(largest_instance) + " of " +
-                    std::to_string(plan.objects.size()));
-    }
-    if (plan.views.empty() || plan.views.size() > render::kMaxViews) {
-        throw Error("backend: a frame plan has " + std::to_string(plan.views.size()) + " views (1 to " +
-                    std::to_string(render::kMaxViews) + ": views[0] is the camera)");
-    }
-    for (const render::PassPlan& pass : plan.passes) {
-        if (pass.view >= plan.views.size()) {
-            throw Error("backend: pass " + std::string(render::pass_name(pass.id)) + " names view " +
-                        std::to_string(pass.view) + " of " + std::to_string(plan.views.size()));
-        }
-    }
-    // The shaders index environment maps with the probes' slots.
-    for (const render::ProbeGpu& probe : plan.probes) {
-        if (probe.position_map.w >= float(render::kEnvironmentMaps)) {
-            throw Error("backend: a frame plan probe names environment map " + std::to_string(probe.position_map.w) +
-                        " of " + std::to_string(render::kEnvironmentMaps));
-        }
-    }
-    // The shaders index shadows and screen layers with these.
-    for (const render::LightGpu& light : plan.lights) {
-        if (light.shadow != render::kNoShadow && light.shadow >= plan.shadows.size()) {
-            throw Error("backend: a frame plan light names shadow " + std::to_string(light.shadow) + " of " +
-                        std::to_string(plan.shadows.size()));
-        }
-    }
+    // The shaders and the recording follow the plan's indices: one bad index is an Error here
+    // (render/validate_plan.hpp), not a read past a buffer.
+    const VkPhysicalDeviceLimits& limits = context->properties.limits;
+    render::validate_plan(plan, {.meshes = static_cast<std::uint32_t>(meshes.size()),
+                                 .max_image_size = limits.maxImageDimension2D,
+                                 .max_image_layers = limits.maxImageArrayLayers});
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
     ensure_capacity(*context, frame.views, plan.views.size() * view_stride, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     for (std::size_t v = 0; v < plan.views.size(); ++v) {

@@ -14,6 +14,7 @@
 #include "engine/core/error.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/quality_tiers.hpp"
+#include "engine/render/validate_plan.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/shader_compiler.hpp"
@@ -81,23 +82,37 @@ assets::GltfLimits fuzz_limits() {
     return limits;
 }
 
+// Plans the scene in both paths, volumes and tiled, with every light's shadows on. A scene the
+// planner refuses (an engine::Error) is the input's fault; a plan it makes that validate_plan
+// refuses is the planner's, so that Error is not caught: it ends the run as a finding.
 void plan_both_paths(game::SceneWorld& world) {
-    scene::update_world_transforms(world.registry);
     const render::QualitySettings quality{render::DeviceCaps{}};
     render::FramePlanner planner;
     render::FramePlan plan;
+    const render::PlanLimits limits{.meshes = static_cast<std::uint32_t>(world.meshes.size())};
+    try {
+        scene::update_world_transforms(world.registry);
+    } catch (const Error&) {
+        return;
+    }
     for (const render::RenderingPath path : {render::RenderingPath::Deferred, render::RenderingPath::Forward}) {
-        render::ViewOverrides overrides;
-        overrides.path = path;
-        overrides.shadows = render::ShadowSwitch::On;
-        render::PlanRequest request;
-        request.camera = world.camera;
-        request.environment = world.environment;
-        request.view =
-            render::resolve_view_settings(quality, world.registry.get<scene::Camera>(world.camera), overrides);
-        planner.plan(world.registry, world.materials, world.meshes, request, plan);
-        request.view.lighting = render::LightingMode::Tiled;
-        planner.plan(world.registry, world.materials, world.meshes, request, plan);
+        for (const render::LightingMode lighting : {render::LightingMode::Volumes, render::LightingMode::Tiled}) {
+            try {
+                render::ViewOverrides overrides;
+                overrides.path = path;
+                overrides.shadows = render::ShadowSwitch::On;
+                render::PlanRequest request;
+                request.camera = world.camera;
+                request.environment = world.environment;
+                request.view =
+                    render::resolve_view_settings(quality, world.registry.get<scene::Camera>(world.camera), overrides);
+                request.view.lighting = lighting;
+                planner.plan(world.registry, world.materials, world.meshes, request, plan);
+            } catch (const Error&) {
+                return;
+            }
+            render::validate_plan(plan, limits);
+        }
     }
 }
 
@@ -112,12 +127,14 @@ void gltf_loader(Input input) {
 }
 
 void scene_instantiate(Input input) {
+    std::unique_ptr<game::SceneWorld> world;
     try {
         const assets::SceneAsset asset = assets::load_gltf(write_gltf_input(input).string(), fuzz_limits());
-        const std::unique_ptr<game::SceneWorld> world = game::make_scene_world("fuzz", asset);
-        plan_both_paths(*world);
+        world = game::make_scene_world("fuzz", asset);
     } catch (const Error&) {
+        return;
     }
+    plan_both_paths(*world);
 }
 
 void image_decode(Input input) {

@@ -15,7 +15,8 @@ using Input = std::span<const std::uint8_t>;
 // glTF or GLB (by its magic) -> load_gltf, with ceilings low enough for a fuzzing process.
 void gltf_loader(Input input);
 // glTF -> load_gltf -> instantiate into a world -> plan a deferred and a forward frame with
-// shadows and probes on: everything a loaded scene reaches before the device.
+// shadows and probes on (light volumes and tiled): everything a loaded scene reaches before the
+// device. Each plan must pass render::validate_plan: a refusal is not caught (a finding).
 void scene_instantiate(Input input);
 // PNG or JPEG bytes -> decode_image (stb), then a mip chain of what it decoded.
 void image_decode(Input input);

@@ -19,6 +19,12 @@ add_executable(render_frontend_tests
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 
+# validate_plan (frontend only, no device): every plan of the built-in scenes passes, each bad
+# index is refused by name.
+add_executable(validate_plan_tests validate_plan_test.cpp)
+target_link_libraries(validate_plan_tests PRIVATE game_scenes engine_render GTest::gtest_main)
+gtest_discover_tests(validate_plan_tests DISCOVERY_MODE PRE_TEST)
+
 # The seed's scenes against the tutorial's draw-call table (frontend only, no device).
 add_executable(seed_scene_tests seed_scene_test.cpp)
 target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main)

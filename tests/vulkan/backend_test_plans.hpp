@@ -86,6 +86,7 @@ inline render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
     look_at_the_cube(plan);
     const glm::vec3 travel = glm::normalize(glm::vec3(0.3f, 0.4f, 1.0f));
     plan.lights.push_back({glm::vec4(0.0f), glm::vec4(travel, 1.0f), glm::vec4(0.9f, 0.9f, 0.8f, 0.0f)});
+    plan.light_info.push_back({render::LightKind::Directional, 0}); // unshadowed
     const render::DrawCommand cube{0, 0, 0, 1, 1};
     if (path == render::RenderingPath::Forward) {
         plan.constants.main_light_direction = glm::vec4(-travel, 1.0f);
@@ -93,9 +94,12 @@ inline render::FramePlan lit_cube_plan(render::RenderingPath path, bool hdr) {
         plan.passes.insert(plan.passes.begin(), {render::PassId::ForwardBase, {cube}});
         return plan;
     }
-    // The light's instance: model unused, `material` = its index in plan.lights.
+    // The light's instance: model unused, `material` = its index in plan.lights (for the shaders;
+    // volume_lights says the same for the CPU).
     add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
+    plan.volume_lights.push_back(0);
     render::DrawCommand light{render::kFullscreenTriangle, 0, 1, 1, 1};
+    light.first_volume_light = 0;
     std::vector<render::PassPlan> deferred = {{render::PassId::GBuffer, {cube}}, {render::PassId::Lights, {light}}};
     if (!hdr) deferred.push_back({render::PassId::Final, {render::DrawCommand{render::kFullscreenTriangle}}});
     plan.passes.insert(plan.passes.begin(), deferred.begin(), deferred.end());

@@ -389,6 +389,7 @@ TEST(Backend, SkyReflectionIsTheSameInEveryPathAndMode) {
             plan.constants.main_light_color = glm::vec4(0.0f);
             plan.materials[0].albedo = glm::vec4(0.9f, 0.9f, 0.9f, 1.0f);
             plan.constants.reflections = glm::vec4(intensity, in_gbuffer ? 1.0f : 0.0f, 0.0f, 0.0f);
+            plan.reflections_in_gbuffer = in_gbuffer;
             if (path == render::RenderingPath::Deferred && !in_gbuffer) {
                 plan.passes.insert(plan.passes.begin() + 1,
                                    {render::PassId::Reflections, {render::DrawCommand{render::kFullscreenTriangle}}});
