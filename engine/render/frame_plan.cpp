@@ -1,7 +1,5 @@
 #include "engine/render/frame_plan.hpp"
 
-#include <glm/geometric.hpp>
-
 #include "engine/core/error.hpp"
 
 namespace engine::render {
@@ -54,6 +52,18 @@ std::string_view pass_name(PassId pass) {
     return "unknown";
 }
 
+std::string_view light_kind_name(LightKind kind) {
+    switch (kind) {
+        case LightKind::Directional:
+            return "directional";
+        case LightKind::Point:
+            return "point";
+        case LightKind::Spot:
+            return "spot";
+    }
+    return "unknown";
+}
+
 std::string_view path_name(RenderingPath path) { return path == RenderingPath::Deferred ? "deferred" : "forward"; }
 
 std::string_view break_reason_name(BreakReason reason) {
@@ -101,21 +111,6 @@ std::string_view mesh_label(MeshId mesh) {
         default:
             return "mesh";
     }
-}
-
-glm::mat4 model_matrix(const ObjectGpu& object) {
-    glm::mat4 m(1.0f);
-    for (int row = 0; row < 3; ++row) {
-        for (int column = 0; column < 4; ++column) m[column][row] = object.model_rows[row][column];
-    }
-    return m;
-}
-
-glm::mat3 normal_matrix(const ObjectGpu& object) {
-    const glm::mat4 m = model_matrix(object);
-    const glm::vec3 a0(m[0]), a1(m[1]), a2(m[2]);
-    const glm::mat3 cofactor(glm::cross(a1, a2), glm::cross(a2, a0), glm::cross(a0, a1));
-    return glm::dot(a0, cofactor[0]) < 0.0f ? -cofactor : cofactor;
 }
 
 std::size_t FramePlan::draw_call_count() const {

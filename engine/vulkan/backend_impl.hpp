@@ -70,7 +70,7 @@ struct DrawCounters {
 enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
 enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
 
-// Deferred pipelines, likewise made on first use (deferred_passes.cpp).
+// Deferred pipelines, likewise made on first use (deferred_pipelines.cpp).
 enum class DeferredShader : std::uint8_t {
     GBuffer,            // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
     LightStencil,       // volume, colour off: z-fail count of the geometry inside the volumes
@@ -308,7 +308,7 @@ struct Backend::Impl {
         pipelines.for_each(visit);
     }
 
-    // forward_passes.cpp
+    // forward_drawing.cpp
     // `shadows`, for the forward add pass: its light's shadow kind (0 none, 1 screen-space, 2 maps)
     // in bits 0..1 and its filter kernel (shadow_kernel_variant) in bits 2..4.
     // `maps`: which of the material's maps the shader samples (material_maps); the others are
@@ -374,7 +374,8 @@ public:
     // Something else bound pipelines and sets (the UI overlay): nothing is skipped as bound.
     void forget_bindings();
     // One DrawCommand: a library mesh, a dynamic batch, a light volume or the full-screen triangle,
-    // instanced from draw.first_object; checks the plan's indices first (an Error, not a crash).
+    // instanced from draw.first_instance (its firstInstance); checks the plan's indices first (an
+    // Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
     // The full-screen triangle of a pass that reads no object (final, skybox, debug view).
     void draw_fullscreen();

@@ -1,6 +1,7 @@
 # Frontend tests run without a device; demo render tests go through the demo's own code headless.
 add_executable(render_frontend_tests
   frame_planner_test.cpp
+  plan_semantics_test.cpp
   frame_debugger_test.cpp
   culling_test.cpp
   light_volumes_test.cpp
@@ -17,6 +18,12 @@ add_executable(render_frontend_tests
   shadow_plan_test.cpp)
 target_link_libraries(render_frontend_tests PRIVATE engine_render GTest::gtest_main)
 gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
+
+# validate_plan (frontend only, no device): every plan of the built-in scenes passes, each bad
+# index is refused by name.
+add_executable(validate_plan_tests validate_plan_test.cpp)
+target_link_libraries(validate_plan_tests PRIVATE game_scenes engine_render GTest::gtest_main)
+gtest_discover_tests(validate_plan_tests DISCOVERY_MODE PRE_TEST)
 
 # The seed's scenes against the tutorial's draw-call table (frontend only, no device).
 add_executable(seed_scene_tests seed_scene_test.cpp)
