@@ -9,10 +9,6 @@ namespace engine::vulkan {
 namespace {
 
 bool is_cutout(const render::FramePlan& plan, const render::DrawCommand& draw) {
-    if (draw.material >= plan.materials.size()) {
-        throw Error("backend: a depth draw uses material " + std::to_string(draw.material) + " of " +
-                    std::to_string(plan.materials.size()));
-    }
     return plan.materials[draw.material].mode == 1; // scene::RenderingMode::Cutout
 }
 

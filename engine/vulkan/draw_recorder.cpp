@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/core/assert.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 
 namespace engine::vulkan {
@@ -55,19 +56,14 @@ void DrawRecorder::bind_pass_sets() {
 
 void DrawRecorder::bind_view(std::uint32_t view) {
     if (view == view_) return;
-    if (view >= plan_.views.size()) {
-        throw Error("backend: a pass names view " + std::to_string(view) + " of " + std::to_string(plan_.views.size()));
-    }
+    ENGINE_ASSERT(view < plan_.views.size(), "validate_plan checks every pass's view");
     view_ = view;
     if (!scene_set_) throw Error("backend: a pass that binds its own set 0 names view " + std::to_string(view));
     bind_scene_set();
 }
 
 void DrawRecorder::bind_material_textures(std::uint32_t material) {
-    if (material >= plan_.materials.size()) {
-        throw Error("backend: a draw uses material " + std::to_string(material) + " of " +
-                    std::to_string(plan_.materials.size()));
-    }
+    ENGINE_ASSERT(material < plan_.materials.size(), "validate_plan checks every draw's material");
     const render::MaterialGpu& m = plan_.materials[material];
     const VkDescriptorSet set =
         backend_.textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
@@ -79,26 +75,21 @@ void DrawRecorder::bind_material_textures(std::uint32_t material) {
     set1_ = set;
 }
 
+// The plan's indices were checked once for the frame (render::validate_plan, before upload): the
+// asserts here restate what that guarantees.
 void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand& draw) {
-    const std::string pass_name(render::pass_name(pass.id));
     // Full-screen passes (final, skybox, post, the sky's reflection) read no object; directional
     // lights are full-screen triangles that do.
-    const bool reads_objects = draw.mesh != render::kFullscreenTriangle || pass.id == render::PassId::Lights;
-    if (reads_objects && std::size_t(draw.first_instance) + draw.instance_count > plan_.instances.size()) {
-        throw Error("backend: a draw in pass " + pass_name + " reads instances past the plan's " +
-                    std::to_string(plan_.instances.size()));
-    }
+    ENGINE_ASSERT((draw.mesh == render::kFullscreenTriangle && pass.id != render::PassId::Lights) ||
+                      std::size_t(draw.first_instance) + draw.instance_count <= plan_.instances.size(),
+                  "validate_plan checks every draw's instances");
     if (draw.mirrored != clockwise_) {
         vkCmdSetFrontFace(cmd_, draw.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
         clockwise_ = draw.mirrored;
     }
     if (draw.light != render::kNoLight) {
-        if (draw.light >= plan_.lights.size()) {
-            throw Error("backend: a draw in pass " + pass_name + " uses light " + std::to_string(draw.light) + " of " +
-                        std::to_string(plan_.lights.size()));
-        }
-        vkCmdPushConstants(cmd_, backend_.scene_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(std::uint32_t), &draw.light);
+        ENGINE_ASSERT(draw.light < plan_.lights.size(), "validate_plan checks every draw's light");
+        vkCmdPushConstants(cmd_, layout_, kDrawPushConstants.stageFlags, 0, sizeof(std::uint32_t), &draw.light);
     }
 
     if (draw.mesh == render::kFullscreenTriangle) {
@@ -107,10 +98,8 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         return;
     }
     if (draw.mesh == render::kDynamicBatch) {
-        if (std::size_t(draw.first_index) + draw.index_count > plan_.batched_indices.size()) {
-            throw Error("backend: a dynamic batch in pass " + pass_name + " reads indices past the plan's " +
-                        std::to_string(plan_.batched_indices.size()));
-        }
+        ENGINE_ASSERT(std::size_t(draw.first_index) + draw.index_count <= plan_.batched_indices.size(),
+                      "validate_plan checks every dynamic batch's indices");
         if (mesh_ != render::kDynamicBatch) {
             const VkDeviceSize offset = 0;
             const VkBuffer vertex_buffer = frame_.batch_vertices.handle();
@@ -136,11 +125,9 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         mesh = &backend_.light_pyramid;
     } else if (draw.mesh == render::kReflectionProbeBox) {
         mesh = &backend_.probe_box;
-    } else if (draw.mesh < backend_.meshes.size()) {
-        mesh = &backend_.meshes[draw.mesh];
     } else {
-        throw Error("backend: draw in pass " + pass_name + " uses mesh " + std::to_string(draw.mesh) + " but only " +
-                    std::to_string(backend_.meshes.size()) + " are uploaded");
+        ENGINE_ASSERT(draw.mesh < backend_.meshes.size(), "validate_plan checks every mesh is uploaded");
+        mesh = &backend_.meshes[draw.mesh];
     }
     if (draw.mesh != mesh_) {
         const VkDeviceSize offset = 0;

@@ -13,10 +13,11 @@ std::uint64_t pipeline_key(SceneShader shader, SceneBlend blend, bool hdr, VkSam
 
 // What an additive draw's light shadows with: its kind and kernel (scene_pipeline's `shadows`).
 std::uint32_t add_shadows(const render::FramePlan& plan, const render::DrawCommand& draw) {
-    const std::uint32_t kernel = light_shadow_kernel(plan, draw.light);
-    if (kernel == 0) return 0;
-    const std::uint32_t kind = is_directional(plan, draw.light) ? 1u : 2u; // directional: the screen-space texture
-    return kind | shadow_kernel_variant(kernel);
+    const render::LightInfo& light = plan.light_info[draw.light];
+    if (light.shadow_kernel == 0) return 0;
+    // A directional light reads the screen-space texture, the others their maps.
+    const std::uint32_t kind = light.kind == render::LightKind::Directional ? 1u : 2u;
+    return kind | shadow_kernel_variant(light.shadow_kernel);
 }
 
 // Whether the camera's passes before the sky drew nothing (an empty scene): its every pixel is sky.
@@ -121,10 +122,6 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
         return;
     }
     for (const render::DrawCommand& draw : pass.draws) {
-        if (draw.material >= plan.materials.size()) {
-            throw Error("backend: a draw uses material " + std::to_string(draw.material) + " of " +
-                        std::to_string(plan.materials.size()));
-        }
         // Opaque passes ignore the material's blend mode; the transparent pass uses it.
         const SceneBlend blend = pass.id == render::PassId::Transparent
                                      ? blend_for_mode(plan.materials[draw.material].mode)
@@ -136,17 +133,6 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);
     }
-}
-
-std::uint32_t light_shadow_kernel(const render::FramePlan& plan, std::uint32_t light) {
-    if (light >= plan.lights.size()) return 0;
-    const std::uint32_t shadow = plan.lights[light].shadow;
-    if (shadow >= plan.shadows.size()) return 0;
-    return static_cast<std::uint32_t>(plan.shadows[shadow].filter.y + 0.5f);
-}
-
-bool is_directional(const render::FramePlan& plan, std::uint32_t light) {
-    return light < plan.lights.size() && plan.lights[light].color_type.w == 0.0f;
 }
 
 void record_output_pass(PassRecording& rec, VkPipeline pipeline) {

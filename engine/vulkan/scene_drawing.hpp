@@ -16,11 +16,6 @@ void record_depth_draws(PassRecording& rec, const render::PassPlan& pass, DepthT
 void record_forward_draws(PassRecording& rec, const render::PassPlan& pass,
                           VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
 
-// What the plan says of a light (FramePlan::light_info): its shadow filter kernel (1, 3 or 5
-// texels; 0 unshadowed) and whether it is directional.
-std::uint32_t light_shadow_kernel(const render::FramePlan& plan, std::uint32_t light);
-bool is_directional(const render::FramePlan& plan, std::uint32_t light);
-
 // A full-screen pass into the output from the pass's own set 0 (the HDR resolve, FXAA, shown maps).
 void record_output_pass(PassRecording& rec, VkPipeline pipeline);
 

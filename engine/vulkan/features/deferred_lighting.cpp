@@ -10,19 +10,6 @@
 namespace engine::vulkan {
 namespace {
 
-// Light-volume instances carry their light's index in `material`; the shaders index the lights
-// with it, so a bad one is an Error here rather than a read past the buffer.
-void check_volume_lights(const render::FramePlan& plan, const render::PassPlan& pass, const render::DrawCommand& draw) {
-    if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) return; // the recorder says so
-    for (std::uint32_t i = draw.first_instance; i < draw.first_instance + draw.instance_count; ++i) {
-        const std::uint32_t light = plan.objects[plan.instances[i]].material; // instances checked on upload
-        if (light >= plan.lights.size()) {
-            throw Error("backend: a light volume in pass " + std::string(render::pass_name(pass.id)) + " names light " +
-                        std::to_string(light) + " of " + std::to_string(plan.lights.size()));
-        }
-    }
-}
-
 // The reflection buffer into RT3, like a light (exp2 in LDR).
 void record_reflections_to_light(PassRecording& rec) {
     rec.draws.bind_view(0);
@@ -58,10 +45,7 @@ void record_light_volumes(PassRecording& rec) {
                 }
                 recorder.bind_pipeline(
                     rec.backend.deferred_pipeline(DeferredShader::LightStencil, hdr, variant, rec.layout));
-                for (const render::DrawCommand& draw : pass.draws) {
-                    check_volume_lights(plan, pass, draw);
-                    recorder.draw(pass, draw);
-                }
+                for (const render::DrawCommand& draw : pass.draws) recorder.draw(pass, draw);
                 stencil_marked = true;
                 break;
             case render::PassId::Lights: {
@@ -75,10 +59,9 @@ void record_light_volumes(PassRecording& rec) {
                     // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
                     std::uint32_t shadows = 0;
                     if (draw.shadowed && target == LightTarget::LightBuffer) {
-                        shadows = kShadowedLight | shadow_kernel_variant(light_shadow_kernel(plan, draw.light));
+                        shadows = kShadowedLight | shadow_kernel_variant(plan.light_info[draw.light].shadow_kernel);
                     }
                     recorder.bind_pipeline(rec.backend.deferred_pipeline(shader, hdr, variant | shadows, rec.layout));
-                    check_volume_lights(plan, pass, draw);
                     recorder.draw(pass, draw);
                 }
                 break;

@@ -22,16 +22,8 @@ void record_reflections(PassRecording& rec, const render::PassPlan& pass) {
             recorder.bind_pipeline(
                 rec.backend.deferred_pipeline(DeferredShader::SkyReflection, rec.plan.hdr, weights, rec.layout));
         } else {
-            // The box's probe: its instance's material, the draw's push constant for the shader.
-            if (draw.first_instance >= rec.plan.instances.size()) {
-                throw Error("backend: a reflection probe box names instance " + std::to_string(draw.first_instance) +
-                            " of " + std::to_string(rec.plan.instances.size()));
-            }
-            const std::uint32_t probe = rec.plan.objects[rec.plan.instances[draw.first_instance]].material;
-            if (probe >= rec.plan.probes.size()) {
-                throw Error("backend: a reflection probe box names probe " + std::to_string(probe) + " of " +
-                            std::to_string(rec.plan.probes.size()));
-            }
+            // The box's probe (validate_plan: it exists), the draw's push constant for the shader.
+            const std::uint32_t probe = draw.probe;
             recorder.bind_pipeline(
                 rec.backend.deferred_pipeline(DeferredShader::ProbeReflection, rec.plan.hdr, weights, rec.layout));
             vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(probe), &probe);

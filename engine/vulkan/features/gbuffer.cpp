@@ -19,15 +19,11 @@ bool draws_gbuffer(const render::FramePlan& plan) {
 
 void record_gbuffer(PassRecording& rec) {
     // Deferred reflections "no support": the variant that reflects the sky into RT3 itself.
-    const std::uint32_t reflections_here = rec.plan.constants.reflections.y > 0.5f ? 1u : 0u;
+    const std::uint32_t reflections_here = rec.plan.reflections_in_gbuffer ? 1u : 0u;
     for (const render::PassPlan& pass : rec.plan.passes) {
         if (pass.id != render::PassId::GBuffer) continue;
         rec.draws.bind_view(pass.view);
         for (const render::DrawCommand& draw : pass.draws) {
-            if (draw.material >= rec.plan.materials.size()) {
-                throw Error("backend: a G-buffer draw uses material " + std::to_string(draw.material) + " of " +
-                            std::to_string(rec.plan.materials.size()));
-            }
             // The variant that samples only the maps the material has (repeats are not rebound).
             const std::uint32_t maps = material_maps(rec.plan.materials[draw.material]);
             rec.draws.bind_pipeline(rec.backend.deferred_pipeline(DeferredShader::GBuffer, rec.plan.hdr,

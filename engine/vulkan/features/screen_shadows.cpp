@@ -27,7 +27,7 @@ void add_screen_shadows(FrameBuilder& frame) {
                        [pass, layer](PassRecording& rec) {
                            rec.draws.bind_view(0);
                            const render::DrawCommand& draw = pass->draws[layer];
-                           const std::uint32_t kernel = light_shadow_kernel(rec.plan, draw.light);
+                           const std::uint32_t kernel = rec.plan.light_info[draw.light].shadow_kernel;
                            rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
                                DeferredShader::ScreenShadows, false, shadow_kernel_variant(kernel), rec.layout));
                            rec.draws.draw(*pass, draw);

@@ -16,11 +16,6 @@ void record_light_tiles(PassRecording& rec, const render::PassPlan& pass) {
     const std::uint32_t tile = render::kLightTileSize;
     const VkExtent2D extent = rec.backend.output_extent;
     for (const render::DrawCommand& draw : pass.draws) {
-        if (std::size_t(draw.first_instance) + draw.instance_count > plan.instances.size()) {
-            throw Error("backend: the tiled lighting names instances " + std::to_string(draw.first_instance) + ".." +
-                        std::to_string(draw.first_instance + draw.instance_count) + " of " +
-                        std::to_string(plan.instances.size()));
-        }
         const TiledPushConstants constants{draw.first_instance, draw.instance_count};
         vkCmdPushConstants(rec.cmd, rec.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
         vkCmdDispatch(rec.cmd, (extent.width + tile - 1) / tile, (extent.height + tile - 1) / tile, 1);
