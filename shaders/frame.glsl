@@ -1,4 +1,4 @@
-// Set 0, shared by every scene pass. Mirrors engine/render/frame_plan.hpp (ViewConstants,
+// Set 0, shared by every scene pass. Mirrors engine/render/gpu_layouts.hpp (ViewConstants,
 // FrameConstants, ObjectGpu, MaterialGpu): change both together.
 #ifndef FRAME_GLSL
 #define FRAME_GLSL

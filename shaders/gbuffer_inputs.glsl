@@ -1,5 +1,6 @@
-// Set 1 of the deferred light, final and debug passes: what the G-buffer pass left. The backend
-// writes every binding (deferred_passes.cpp); a pass that does not read one gets a 1x1 dummy.
+// Set 1 of the deferred passes: what the G-buffer pass left. The render graph writes every
+// binding each pass declares (engine/vulkan/frame_features.cpp, add_gbuffer_inputs); a binding a
+// pass does not read gets a 1x1 dummy.
 // Everything is read texel for texel at the fragment's own pixel.
 #ifndef GBUFFER_INPUTS_GLSL
 #define GBUFFER_INPUTS_GLSL

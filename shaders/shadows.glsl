@@ -1,6 +1,6 @@
 // Shadow sampling, one include for both paths (the deferred light and screen-space shadow passes,
 // the forward base and additive passes), so forward and deferred shadows agree texel for texel.
-// Mirrors engine/render/frame_plan.hpp's ShadowGpu; the planner fills it (shadow_plan.cpp).
+// Mirrors engine/render/gpu_layouts.hpp's ShadowGpu; the planner fills it (shadow_plan.cpp).
 //   directional  the cascade whose slice of the camera's view holds the point, blended into the
 //                next one over the slice's far band, faded out toward the shadow distance
 //   spot         its one perspective map
