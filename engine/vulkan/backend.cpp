@@ -61,19 +61,6 @@ int format_bits(VkFormat format) {
     }
 }
 
-VkDescriptorSetLayout make_sampler_set_layout(VkDevice device, std::uint32_t bindings) {
-    std::vector<VkDescriptorSetLayoutBinding> list(bindings);
-    for (std::uint32_t b = 0; b < bindings; ++b) {
-        list[b] = {b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    }
-    VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    info.bindingCount = bindings;
-    info.pBindings = list.data();
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-    return layout;
-}
-
 // `compare`: a shadow sampler, lit (1) where the receiver's depth is at or before the map's.
 VkSampler make_sampler(VkDevice device, VkFilter filter, bool compare = false) {
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -265,8 +252,8 @@ void Backend::Impl::create_pipelines() {
     // The scene pipelines every frame needs are made up front, so the first frame's time is not
     // spent compiling them; the rest (the deferred ones included) appear on first use.
     for (const bool hdr : {false, true}) {
-        scene_pipeline(SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
-        scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr);
+        scene_pipeline({}, SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
+        scene_pipeline({}, SceneShader::Skybox, SceneBlend::Opaque, hdr);
     }
     // The HDR resolve, for the layout its pass declares (features/post.cpp: set 0 binding 0).
     const SetBinding source{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT};

@@ -129,6 +129,28 @@ struct FrameSlot {
     RetireQueue retired;
 };
 
+// What the lit pipelines of one recorded plan are made for, besides their pass's layout: the
+// Standard shader's BRDF (1..3, lighting.glsl's BRDF), the HDR scene colour's format, and whether
+// the ambient has more than its constant term (frame.glsl's AMBIENT_HARMONICS). Part of their keys.
+struct PipelineFormat {
+    std::uint32_t brdf = 1;
+    VkFormat hdr_format = kHdrColorFormat;
+    bool ambient_harmonics = true;
+    std::uint64_t key() const {
+        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34 |
+               std::uint64_t(ambient_harmonics) << 35;
+    }
+};
+
+// One frame (or probe capture) while it records: its slot, what its pipelines are made for, its
+// output's size and what its command buffer drew. An argument of the recording, not backend state.
+struct FrameRecording {
+    FrameSlot& slot;
+    PipelineFormat format;
+    VkExtent2D output{};
+    DrawCounters counters;
+};
+
 // forward_surface.glsl's MATERIAL_MAPS: the maps a material's draw samples (bit 0 albedo, 1
 // normal, 2 occlusion, 3 emission); a map left out is its default's constant.
 inline constexpr std::uint32_t kAllMaterialMaps = 0xF;
@@ -215,18 +237,6 @@ struct Backend::Impl {
     // keys, which cached pipeline they asked for (so a draw does not build a description); the
     // pointers stay valid until the cache is cleared, reloads included.
     PipelineCache pipelines;
-    // The Standard shader BRDF (1..3) of the plan being recorded: every lit pipeline's constant 3
-    // (lighting.glsl's BRDF), so part of the lit pipelines' keys.
-    std::uint32_t brdf = 1;
-    // The HDR scene colour's format of the plan being recorded (kHdrColorFormat or
-    // kCompactHdrColorFormat): also part of the HDR pipelines' keys.
-    VkFormat hdr_format = kHdrColorFormat;
-    // Whether the plan's ambient has more than its constant term (frame.glsl's AMBIENT_HARMONICS).
-    bool ambient_harmonics = true;
-    std::uint64_t format_key() const {
-        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34 |
-               std::uint64_t(ambient_harmonics) << 35;
-    }
     std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;                       // see scene_pipeline()
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
@@ -245,10 +255,6 @@ struct Backend::Impl {
     std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
     // Every image a frame draws into: declared per frame, made and kept (pooled) by the graph.
     RenderGraph graph;
-    VkExtent2D output_extent{};         // of the frame being recorded
-    DrawCounters counters;              // of the frame being recorded
-    FrameSlot* recording = nullptr;     // the slot whose commands record() is writing
-    bool timing_pass = false;           // the open pass (begin_pass) wrote a begin timestamp
     std::vector<PassTime> last_pass_ms; // per timed pass, of the latest finished frame
     std::array<FrameSlot, kFramesInFlight> frames;
     std::uint32_t frame_index = 0;
@@ -290,14 +296,11 @@ struct Backend::Impl {
     void write_scene_set(FrameSlot& frame, const RenderGraph& frame_graph, const class Blackboard& published);
     BindingDefaults binding_defaults() const; // the samplers and dummies the graph binds
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
-    void record(FrameSlot& frame, RenderGraph& frame_graph, const render::FramePlan& plan, const FrameRequest& request,
-                std::optional<std::uint32_t> image);
+    // What `plan`'s pipelines are made for on this device (an Error for a BRDF or HDR format it cannot have).
+    PipelineFormat pipeline_format(const render::FramePlan& plan) const;
+    void record(FrameRecording& frame, RenderGraph& frame_graph, const render::FramePlan& plan,
+                const FrameRequest& request, std::optional<std::uint32_t> image);
     void read_timestamps(FrameSlot& frame); // after the slot's fence: its frame's GPU time
-    // A pass of the frame: a debug-utils label around it (RenderDoc, validation messages) and, up to
-    // kMaxTimedPasses a frame, a timestamp pair (FrameResult::gpu_pass_ms). The graph calls them
-    // around each pass it executes.
-    void begin_pass(VkCommandBuffer cmd, const std::string& name);
-    void end_pass(VkCommandBuffer cmd);
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request);
     // Shader hot reload: polls the watcher and, when every changed shader compiled, rebuilds the
     // pipelines that use them and swaps them in. True when something was swapped.
@@ -313,7 +316,7 @@ struct Backend::Impl {
     // in bits 0..1 and its filter kernel (shadow_kernel_variant) in bits 2..4.
     // `maps`: which of the material's maps the shader samples (material_maps); the others are
     // the defaults' constants (lavapipe would sample the 1x1 defaults at full cost).
-    VkPipeline scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr,
+    VkPipeline scene_pipeline(const PipelineFormat& format, SceneShader shader, SceneBlend blend, bool hdr,
                               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0,
                               std::uint32_t maps = kAllMaterialMaps);
 
@@ -330,9 +333,10 @@ struct Backend::Impl {
 
     // deferred_pipelines.cpp
     // `layout`: the pass's (its declarations' sets); part of the pipeline's key.
-    VkPipeline deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant, VkPipelineLayout layout);
+    VkPipeline deferred_pipeline(const PipelineFormat& format, DeferredShader shader, bool hdr, std::uint32_t variant,
+                                 VkPipelineLayout layout);
     // The tiled lighting's compute pipeline for RT3's format.
-    VkPipeline tiled_pipeline(bool hdr, bool overdraw, VkPipelineLayout layout);
+    VkPipeline tiled_pipeline(const PipelineFormat& format, bool hdr, bool overdraw, VkPipelineLayout layout);
 
     // probe_maps.cpp
     void create_environment_resources();
@@ -358,7 +362,7 @@ struct Backend::Impl {
 // neighbouring draws often share a pipeline, a material's textures and a mesh.
 class DrawRecorder {
 public:
-    DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame, const render::FramePlan& plan);
+    DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, FrameRecording& frame, const render::FramePlan& plan);
 
     VkCommandBuffer cmd() const { return cmd_; }
     const render::FramePlan& plan() const { return plan_; }
@@ -384,7 +388,7 @@ private:
     void bind_scene_set();
     Backend::Impl& backend_;
     VkCommandBuffer cmd_;
-    const FrameSlot& frame_;
+    FrameRecording& frame_;
     const render::FramePlan& plan_;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipelineBindPoint point_ = VK_PIPELINE_BIND_POINT_GRAPHICS;

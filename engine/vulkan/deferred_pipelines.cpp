@@ -30,12 +30,13 @@ VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std:
 
 } // namespace
 
-VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std::uint32_t variant,
-                                            VkPipelineLayout layout) {
-    const std::pair key{deferred_key(shader, hdr, variant) | format_key(), layout};
+VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, DeferredShader shader, bool hdr,
+                                            std::uint32_t variant, VkPipelineLayout layout) {
+    const std::pair key{deferred_key(shader, hdr, variant) | format.key(), layout};
     if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
 
-    const VkFormat light_buffer = hdr ? hdr_format : kLdrLightFormat;
+    const VkFormat light_buffer = hdr ? format.hdr_format : kLdrLightFormat;
+    const std::uint32_t brdf = format.brdf;
     const bool overdraw = (variant & 1u) == static_cast<std::uint32_t>(LightTarget::Overdraw);
     const bool shadowed = (variant & kShadowedLight) != 0;
     const std::uint32_t kernel = shadow_kernel_of(variant); // 0 unless the shadows' filter is known
@@ -75,7 +76,7 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
             desc.depth_compare = VK_COMPARE_OP_LESS;
             // variant: bit 0 reflections here ("no support"), bits 1-4 the material's maps.
             desc.fragment_constants = {hdr ? 0u : 1u, variant & 1u, 0u,
-                                       brdf,          variant >> 1, ambient_harmonics ? 1u : 0u};
+                                       brdf,          variant >> 1, format.ambient_harmonics ? 1u : 0u};
             break;
         case DeferredShader::LightStencil:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the
@@ -162,19 +163,20 @@ VkPipeline Backend::Impl::deferred_pipeline(DeferredShader shader, bool hdr, std
     return pipeline.handle();
 }
 
-VkPipeline Backend::Impl::tiled_pipeline(bool hdr, bool overdraw, VkPipelineLayout layout) {
+VkPipeline Backend::Impl::tiled_pipeline(const PipelineFormat& format, bool hdr, bool overdraw,
+                                         VkPipelineLayout layout) {
     // As the other families: remembered under a small key, so a frame builds no description.
-    const std::pair key{format_key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u), layout};
+    const std::pair key{format.key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u), layout};
     if (auto found = tiled_pipelines.find(key); found != tiled_pipelines.end()) return found->second->handle();
     PipelineDesc desc;
-    desc.compute_shader = overdraw                                      ? "tiled_lighting_overdraw.comp"
-                          : hdr && hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
-                          : hdr                                         ? "tiled_lighting_hdr.comp"
-                                                                        : "tiled_lighting_ldr.comp";
+    desc.compute_shader = overdraw                                             ? "tiled_lighting_overdraw.comp"
+                          : hdr && format.hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
+                          : hdr                                                ? "tiled_lighting_hdr.comp"
+                                                                               : "tiled_lighting_ldr.comp";
     desc.layout = layout;
     // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
     // device does, and the tiled shader rounds the same way (DeviceQuirks::blend_rounds_up).
-    desc.fragment_constants = {caps.quirks.blend_rounds_up ? 1u : 0u, 0u, 0u, brdf};
+    desc.fragment_constants = {caps.quirks.blend_rounds_up ? 1u : 0u, 0u, 0u, format.brdf};
     Pipeline& pipeline = pipelines.get(*context, shaders, desc);
     tiled_pipelines.emplace(key, &pipeline);
     return pipeline.handle();

@@ -6,7 +6,7 @@
 
 namespace engine::vulkan {
 
-DrawRecorder::DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, const FrameSlot& frame,
+DrawRecorder::DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, FrameRecording& frame,
                            const render::FramePlan& plan)
     : backend_(backend), cmd_(cmd), frame_(frame), plan_(plan) {
     // Every pipeline takes its front face from dynamic state: set it once, then only when a
@@ -33,7 +33,7 @@ void DrawRecorder::bind_pipeline(VkPipeline pipeline) {
     if (pipeline == pipeline_) return;
     vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     pipeline_ = pipeline;
-    ++backend_.counters.pipeline_binds;
+    ++frame_.counters.pipeline_binds;
 }
 
 void DrawRecorder::forget_bindings() {
@@ -45,7 +45,7 @@ void DrawRecorder::forget_bindings() {
 void DrawRecorder::bind_scene_set() {
     // Its one dynamic offset picks the view's constants.
     const auto offset = static_cast<std::uint32_t>(view_ * backend_.view_stride);
-    vkCmdBindDescriptorSets(cmd_, point_, layout_, 0, 1, &frame_.scene_set, 1, &offset);
+    vkCmdBindDescriptorSets(cmd_, point_, layout_, 0, 1, &frame_.slot.scene_set, 1, &offset);
 }
 
 void DrawRecorder::bind_pass_sets() {
@@ -94,7 +94,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
 
     if (draw.mesh == render::kFullscreenTriangle) {
         vkCmdDraw(cmd_, 3, draw.instance_count, 0, draw.first_instance);
-        backend_.counters.add_draw(1, 3, draw.instance_count);
+        frame_.counters.add_draw(1, 3, draw.instance_count);
         return;
     }
     if (draw.mesh == render::kDynamicBatch) {
@@ -102,9 +102,9 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
                       "validate_plan checks every dynamic batch's indices");
         if (mesh_ != render::kDynamicBatch) {
             const VkDeviceSize offset = 0;
-            const VkBuffer vertex_buffer = frame_.batch_vertices.handle();
+            const VkBuffer vertex_buffer = frame_.slot.batch_vertices.handle();
             vkCmdBindVertexBuffers(cmd_, 0, 1, &vertex_buffer, &offset);
-            vkCmdBindIndexBuffer(cmd_, frame_.batch_indices.handle(), 0, VK_INDEX_TYPE_UINT32);
+            vkCmdBindIndexBuffer(cmd_, frame_.slot.batch_indices.handle(), 0, VK_INDEX_TYPE_UINT32);
             mesh_ = render::kDynamicBatch;
         }
         vkCmdDrawIndexed(cmd_, draw.index_count, draw.instance_count, draw.first_index,
@@ -114,7 +114,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         for (std::uint32_t i = 0; i < draw.index_count; ++i) {
             vertex_count = std::max(vertex_count, plan_.batched_indices[draw.first_index + i] + 1);
         }
-        backend_.counters.add_draw(draw.index_count / 3, vertex_count, draw.instance_count);
+        frame_.counters.add_draw(draw.index_count / 3, vertex_count, draw.instance_count);
         return;
     }
 
@@ -137,12 +137,12 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         mesh_ = draw.mesh;
     }
     vkCmdDrawIndexed(cmd_, mesh->index_count, draw.instance_count, 0, 0, draw.first_instance);
-    backend_.counters.add_draw(mesh->index_count / 3, mesh->vertex_count, draw.instance_count);
+    frame_.counters.add_draw(mesh->index_count / 3, mesh->vertex_count, draw.instance_count);
 }
 
 void DrawRecorder::draw_fullscreen() {
     vkCmdDraw(cmd_, 3, 1, 0, 0);
-    backend_.counters.add_draw(1, 3, 1);
+    frame_.counters.add_draw(1, 3, 1);
 }
 
 } // namespace engine::vulkan

@@ -52,16 +52,16 @@ std::uint32_t material_maps(const render::MaterialGpu& material) {
            (material.emission_texture != render::kWhiteTexture ? 8u : 0u);
 }
 
-VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, bool hdr, VkSampleCountFlagBits samples,
-                                         std::uint32_t shadows, std::uint32_t maps) {
+VkPipeline Backend::Impl::scene_pipeline(const PipelineFormat& format, SceneShader shader, SceneBlend blend, bool hdr,
+                                         VkSampleCountFlagBits samples, std::uint32_t shadows, std::uint32_t maps) {
     const std::uint64_t key =
-        pipeline_key(shader, blend, hdr, samples, shadows) | format_key() | std::uint64_t(maps & 0xF) << 36;
+        pipeline_key(shader, blend, hdr, samples, shadows) | format.key() | std::uint64_t(maps & 0xF) << 36;
     if (auto found = scene_pipelines.find(key); found != scene_pipelines.end()) return found->second->handle();
 
     PipelineDesc desc;
     desc.samples = samples;
     desc.layout = scene_layout;
-    desc.color_formats = {hdr ? hdr_format : kOutputFormat};
+    desc.color_formats = {hdr ? format.hdr_format : kOutputFormat};
     desc.depth_format = context->depth_stencil_format;
     desc.stencil_format = context->depth_stencil_format;
     // Unity's default ZTest, LEqual: the deferred path's forward-only objects meet the depths their
@@ -76,9 +76,9 @@ VkPipeline Backend::Impl::scene_pipeline(SceneShader shader, SceneBlend blend, b
             desc.fragment_constants = {0u,
                                        shader == SceneShader::ForwardAdd ? shadows & 3u : 0u,
                                        shader == SceneShader::ForwardAdd ? shadow_kernel_of(shadows) : 0u,
-                                       brdf,
+                                       format.brdf,
                                        maps & 0xF,
-                                       ambient_harmonics ? 1u : 0u};
+                                       format.ambient_harmonics ? 1u : 0u};
             break;
         case SceneShader::Skybox:
             // The sky is drawn after opaque geometry, only where the depth buffer is still clear.
@@ -116,8 +116,8 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
     DrawRecorder& recorder = rec.draws;
     recorder.bind_view(pass.view);
     if (pass.id == render::PassId::Skybox) {
-        recorder.bind_pipeline(rec.backend.scene_pipeline(SceneShader::Skybox, SceneBlend::Opaque, hdr, samples,
-                                                          sky_alone(plan) ? 1u : 0u));
+        recorder.bind_pipeline(rec.backend.scene_pipeline(rec.frame.format, SceneShader::Skybox, SceneBlend::Opaque,
+                                                          hdr, samples, sky_alone(plan) ? 1u : 0u));
         for (std::size_t i = 0; i < pass.draws.size(); ++i) recorder.draw_fullscreen();
         return;
     }
@@ -128,7 +128,7 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
                                      : SceneBlend::Opaque;
         const SceneShader shader = draw.light == render::kNoLight ? SceneShader::ForwardBase : SceneShader::ForwardAdd;
         const std::uint32_t shadows = shader == SceneShader::ForwardAdd ? add_shadows(plan, draw) : 0u;
-        recorder.bind_pipeline(rec.backend.scene_pipeline(shader, blend, hdr, samples, shadows,
+        recorder.bind_pipeline(rec.backend.scene_pipeline(rec.frame.format, shader, blend, hdr, samples, shadows,
                                                           material_maps(plan.materials[draw.material])));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);

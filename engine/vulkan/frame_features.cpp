@@ -62,12 +62,13 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
     const bool binds = compute || desc.renders; // transfers and the UI's own render pass bind nothing of ours
     const std::string name = desc.name;
     graph_.add_pass(std::move(desc), [this, record = std::move(record), compute, binds, name](PassContext& context) {
-        if (!recorder_ || !backend_) {
+        if (!recorder_ || !backend_ || !frame_) {
             throw Error("frame", "pass '" + name + "' records before the frame's recorder exists");
         }
         Backend::Impl& backend = *backend_;
         if (!binds) {
-            PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, VK_NULL_HANDLE, graph_};
+            PassRecording recording{context.cmd, context.extent, plan_,          *recorder_,
+                                    backend,     *frame_,        VK_NULL_HANDLE, graph_};
             record(recording);
             return;
         }
@@ -93,7 +94,7 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
         const VkPipelineLayout layout = backend.layouts->pipeline_layout({layouts.data(), count}, push);
         recorder_->begin_pass(layout, compute ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_GRAPHICS,
                               context.sets, !own_set0);
-        PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, layout, graph_};
+        PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, *frame_, layout, graph_};
         record(recording);
     });
 }

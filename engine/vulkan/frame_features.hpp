@@ -47,6 +47,7 @@ struct PassRecording {
     const render::FramePlan& plan;
     DrawRecorder& draws;
     Backend::Impl& backend;
+    FrameRecording& frame; // its slot (buffers), what its pipelines are made for, its output size
     VkPipelineLayout layout = VK_NULL_HANDLE;
     const RenderGraph& graph;
 };
@@ -72,8 +73,9 @@ public:
     void add_pass(PassDesc desc, RecordFn record);
 
     // Set by the presenter once the command buffer records: the passes' callbacks draw through them.
-    void set_recording(Backend::Impl* backend, DrawRecorder* recorder) {
+    void set_recording(Backend::Impl* backend, FrameRecording* frame, DrawRecorder* recorder) {
         backend_ = backend;
+        frame_ = frame;
         recorder_ = recorder;
     }
 
@@ -86,6 +88,7 @@ private:
     const FrameRequest& request_;
     Blackboard board_;
     Backend::Impl* backend_ = nullptr;
+    FrameRecording* frame_ = nullptr;
     DrawRecorder* recorder_ = nullptr;
 };
 

@@ -72,69 +72,73 @@ void Backend::Impl::read_timestamps(FrameSlot& frame) {
     }
 }
 
-void Backend::Impl::begin_pass(VkCommandBuffer cmd, const std::string& name) {
-    context->begin_label(cmd, name.c_str());
-    if (!recording || !recording->timestamps || recording->pass_names.size() >= kMaxTimedPasses) return;
-    const auto query = static_cast<std::uint32_t>(2 + 2 * recording->pass_names.size());
-    vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, recording->timestamps, query);
-    recording->pass_names.push_back(name);
-    timing_pass = true;
-}
-
-void Backend::Impl::end_pass(VkCommandBuffer cmd) {
-    if (timing_pass) {
-        const auto query = static_cast<std::uint32_t>(1 + 2 * recording->pass_names.size());
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, recording->timestamps, query);
-        timing_pass = false;
-    }
-    context->end_label(cmd);
-}
-
 namespace {
 
-// The graph's passes, labelled and timed like every pass of the frame.
+// Each graph pass of a frame gets a debug-utils label around it (RenderDoc, validation messages)
+// and, up to kMaxTimedPasses a frame, a timestamp pair (FrameResult::gpu_pass_ms), written into
+// the recording frame slot's queries.
 class PassTimer final : public PassObserver {
 public:
-    explicit PassTimer(Backend::Impl& backend) : backend_(backend) {}
-    void begin(VkCommandBuffer cmd, const std::string& name) override { backend_.begin_pass(cmd, name); }
-    void end(VkCommandBuffer cmd) override { backend_.end_pass(cmd); }
+    PassTimer(Context& context, FrameSlot& slot) : context_(context), slot_(slot) {}
+    void begin(VkCommandBuffer cmd, const std::string& name) override {
+        context_.begin_label(cmd, name.c_str());
+        if (!slot_.timestamps || slot_.pass_names.size() >= kMaxTimedPasses) return;
+        const auto query = static_cast<std::uint32_t>(2 + 2 * slot_.pass_names.size());
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot_.timestamps, query);
+        slot_.pass_names.push_back(name);
+        timing_ = true;
+    }
+    void end(VkCommandBuffer cmd) override {
+        if (timing_) {
+            const auto query = static_cast<std::uint32_t>(1 + 2 * slot_.pass_names.size());
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot_.timestamps, query);
+            timing_ = false;
+        }
+        context_.end_label(cmd);
+    }
 
 private:
-    Backend::Impl& backend_;
+    Context& context_;
+    FrameSlot& slot_;
+    bool timing_ = false; // the open pass wrote a begin timestamp
 };
 
 } // namespace
 
-void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const render::FramePlan& plan,
-                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image) {
-    // The frame as a graph: its images and passes, declared, ordered, with their barriers derived
-    // (render_graph.hpp); then the images are made (or reused) and the descriptor sets written, all
-    // before the command buffer binds any of them.
-    recording = &frame;
+PipelineFormat Backend::Impl::pipeline_format(const render::FramePlan& plan) const {
     if (plan.brdf < 1 || plan.brdf > 3) {
         throw Error("backend: the frame plan asks for BRDF" + std::to_string(plan.brdf) + " (1, 2 or 3)");
     }
-    brdf = static_cast<std::uint32_t>(plan.brdf);
+    PipelineFormat format;
+    format.brdf = static_cast<std::uint32_t>(plan.brdf);
     const auto& sh = plan.constants.ambient_sh;
-    ambient_harmonics = false;
+    format.ambient_harmonics = false;
     for (std::size_t i = 0; i < sh.size(); ++i) {
         const glm::vec4 varying = i < 3 ? glm::vec4(sh[i].x, sh[i].y, sh[i].z, 0.0f) : sh[i];
-        ambient_harmonics = ambient_harmonics || varying != glm::vec4(0.0f);
+        format.ambient_harmonics = format.ambient_harmonics || varying != glm::vec4(0.0f);
     }
-    hdr_format = kHdrColorFormat;
     if (plan.hdr && plan.hdr_format == render::HdrFormat::Rg11B10F) {
         if (!caps.compact_hdr) {
             throw Error("backend: the frame plan asks for an R11G11B10F HDR colour, which device '" +
                         std::string(context->properties.deviceName) + "' cannot blend, sample and store");
         }
-        hdr_format = kCompactHdrColorFormat;
+        format.hdr_format = kCompactHdrColorFormat;
     }
-    frame_graph.begin_frame(output_extent);
+    return format;
+}
+
+void Backend::Impl::record(FrameRecording& recording, RenderGraph& frame_graph, const render::FramePlan& plan,
+                           const FrameRequest& request, std::optional<std::uint32_t> swapchain_image) {
+    // The frame as a graph: its images and passes, declared, ordered, with their barriers derived
+    // (render_graph.hpp); then the images are made (or reused) and the descriptor sets written, all
+    // before the command buffer binds any of them.
+    FrameSlot& frame = recording.slot;
+    frame_graph.begin_frame(recording.output);
     FrameSetup setup;
-    setup.output = output_extent;
+    setup.output = recording.output;
     setup.depth_stencil_format = context->depth_stencil_format;
     setup.depth_map_format = context->depth_map_format;
-    setup.hdr_format = hdr_format;
+    setup.hdr_format = recording.format.hdr_format;
     setup.max_image_size = context->properties.limits.maxImageDimension2D;
     setup.msaa_samples = caps.nearest_samples(plan.msaa_samples);
     setup.tiled_lighting = caps.tiled_lighting;
@@ -161,9 +165,9 @@ void Backend::Impl::record(FrameSlot& frame, RenderGraph& frame_graph, const ren
         vkCmdResetQueryPool(cmd, frame.timestamps, 0, 2 + 2 * kMaxTimedPasses);
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, frame.timestamps, 0);
     }
-    DrawRecorder recorder(*this, cmd, frame, plan);
-    builder.set_recording(this, &recorder);
-    PassTimer timer(*this);
+    DrawRecorder recorder(*this, cmd, recording, plan);
+    builder.set_recording(this, &recording, &recorder);
+    PassTimer timer(*context, frame);
     frame_graph.execute(cmd, timer);
     if (frame.timestamps) {
         vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, frame.timestamps, 1);
@@ -216,11 +220,10 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         throw Error("backend: a deferred frame plan on a device that cannot run it: " + caps.deferred_unsupported);
     }
     update_sky_map(plan.constants); // before the frame's descriptors name it
-    output_extent = extent;
     upload_plan_data(frame, plan);
-    counters = {};
     ++history.frames_declared;
-    record(frame, graph, plan, request, image_index);
+    FrameRecording recording{frame, pipeline_format(plan), extent};
+    record(recording, graph, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmd_info.commandBuffer = frame.cmd;
@@ -244,9 +247,9 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     frame.in_flight = true;
     FrameResult result;
     result.rendered = true;
-    result.triangles = counters.triangles;
-    result.vertices = counters.vertices;
-    result.pipeline_binds = counters.pipeline_binds;
+    result.triangles = recording.counters.triangles;
+    result.vertices = recording.counters.vertices;
+    result.pipeline_binds = recording.counters.pipeline_binds;
     result.render_target_bytes = render_target_bytes();
     result.cpu_record_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();

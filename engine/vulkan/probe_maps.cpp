@@ -256,19 +256,16 @@ void Backend::Impl::capture_probe_face(const render::FramePlan& plan, std::uint3
     environment_map(slot, resolution);
     update_sky_map(plan.constants); // what the capture's surfaces reflect
     FrameSlot& frame = capture_slot;
-    const VkExtent2D frame_extent = output_extent;
-    output_extent = {resolution, resolution};
     capturing_face = FrameSetup::ProbeFace{slot, face, environment_maps.at(slot).captured.handle(), resolution};
     try {
         upload_plan_data(frame, plan);
-        record(frame, capture_graph, plan, {}, std::nullopt);
+        FrameRecording recording{frame, pipeline_format(plan), {resolution, resolution}};
+        record(recording, capture_graph, plan, {}, std::nullopt);
     } catch (...) {
         capturing_face.reset();
-        output_extent = frame_extent;
         throw;
     }
     capturing_face.reset();
-    output_extent = frame_extent;
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cmd_info.commandBuffer = frame.cmd;
     VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};

@@ -15,9 +15,9 @@ void record_reflections_to_light(PassRecording& rec) {
     rec.draws.bind_view(0);
     const std::uint32_t no_probe = 0;
     vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_probe), &no_probe);
-    rec.draws.bind_pipeline(rec.backend.deferred_pipeline(DeferredShader::ReflectionsToLight, rec.plan.hdr,
-                                                          static_cast<std::uint32_t>(LightTarget::LightBuffer),
-                                                          rec.layout));
+    rec.draws.bind_pipeline(
+        rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::ReflectionsToLight, rec.plan.hdr,
+                                      static_cast<std::uint32_t>(LightTarget::LightBuffer), rec.layout));
     rec.draws.draw_fullscreen();
 }
 
@@ -43,8 +43,8 @@ void record_light_volumes(PassRecording& rec) {
                     const VkClearRect rect{{{0, 0}, rec.extent}, 0, 1};
                     vkCmdClearAttachments(rec.cmd, 1, &clear, 1, &rect);
                 }
-                recorder.bind_pipeline(
-                    rec.backend.deferred_pipeline(DeferredShader::LightStencil, hdr, variant, rec.layout));
+                recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::LightStencil,
+                                                                     hdr, variant, rec.layout));
                 for (const render::DrawCommand& draw : pass.draws) recorder.draw(pass, draw);
                 stencil_marked = true;
                 break;
@@ -61,7 +61,8 @@ void record_light_volumes(PassRecording& rec) {
                     if (draw.shadowed && target == LightTarget::LightBuffer) {
                         shadows = kShadowedLight | shadow_kernel_variant(plan.light_info[draw.light].shadow_kernel);
                     }
-                    recorder.bind_pipeline(rec.backend.deferred_pipeline(shader, hdr, variant | shadows, rec.layout));
+                    recorder.bind_pipeline(
+                        rec.backend.deferred_pipeline(rec.frame.format, shader, hdr, variant | shadows, rec.layout));
                     recorder.draw(pass, draw);
                 }
                 break;

@@ -19,13 +19,13 @@ void record_reflections(PassRecording& rec, const render::PassPlan& pass) {
     const std::uint32_t weights = rec.plan.debug_view == render::DebugView::ProbeWeights ? 1u : 0u;
     for (const render::DrawCommand& draw : pass.draws) {
         if (draw.mesh == render::kFullscreenTriangle) {
-            recorder.bind_pipeline(
-                rec.backend.deferred_pipeline(DeferredShader::SkyReflection, rec.plan.hdr, weights, rec.layout));
+            recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::SkyReflection,
+                                                                 rec.plan.hdr, weights, rec.layout));
         } else {
             // The box's probe (validate_plan: it exists), the draw's push constant for the shader.
             const std::uint32_t probe = draw.probe;
-            recorder.bind_pipeline(
-                rec.backend.deferred_pipeline(DeferredShader::ProbeReflection, rec.plan.hdr, weights, rec.layout));
+            recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::ProbeReflection,
+                                                                 rec.plan.hdr, weights, rec.layout));
             vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(probe), &probe);
         }
         recorder.draw(pass, draw);

@@ -19,7 +19,7 @@ void add_frame_output(FrameBuilder& frame) {
     const auto add_ui = [&] {
         frame.add_pass({.name = "ui", .accesses = {color(output, VK_ATTACHMENT_LOAD_OP_LOAD)}, .renders = false},
                        [output](PassRecording& pass) {
-                           pass.backend.ui->record(pass.cmd, pass.graph.image(output), pass.backend.recording->retired);
+                           pass.backend.ui->record(pass.cmd, pass.graph.image(output), pass.frame.slot.retired);
                            pass.draws.forget_bindings(); // ImGui bound pipelines and sets of its own
                        });
     };
@@ -28,7 +28,7 @@ void add_frame_output(FrameBuilder& frame) {
         const VkExtent2D extent = setup.output;
         frame.add_pass({.name = "capture", .accesses = {transfer_src(output)}, .renders = false, .host_reads = true},
                        [output, extent](PassRecording& pass) {
-                           Buffer& readback = pass.backend.recording->readback;
+                           Buffer& readback = pass.frame.slot.readback;
                            ensure_capacity(*pass.backend.context, readback,
                                            VkDeviceSize(extent.width) * extent.height * 4,
                                            VK_BUFFER_USAGE_TRANSFER_DST_BIT);

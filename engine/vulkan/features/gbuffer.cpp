@@ -26,8 +26,8 @@ void record_gbuffer(PassRecording& rec) {
         for (const render::DrawCommand& draw : pass.draws) {
             // The variant that samples only the maps the material has (repeats are not rebound).
             const std::uint32_t maps = material_maps(rec.plan.materials[draw.material]);
-            rec.draws.bind_pipeline(rec.backend.deferred_pipeline(DeferredShader::GBuffer, rec.plan.hdr,
-                                                                  reflections_here | maps << 1, rec.layout));
+            rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
+                rec.frame.format, DeferredShader::GBuffer, rec.plan.hdr, reflections_here | maps << 1, rec.layout));
             rec.draws.bind_material_textures(draw.material);
             rec.draws.draw(pass, draw);
         }

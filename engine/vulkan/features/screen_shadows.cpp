@@ -23,15 +23,15 @@ void add_screen_shadows(FrameBuilder& frame) {
         output.first_layer = layer;
         output.layer_count = 1;
         accesses.push_back(output);
-        frame.add_pass({"screen shadows " + std::to_string(layer), std::move(accesses)},
-                       [pass, layer](PassRecording& rec) {
-                           rec.draws.bind_view(0);
-                           const render::DrawCommand& draw = pass->draws[layer];
-                           const std::uint32_t kernel = rec.plan.light_info[draw.light].shadow_kernel;
-                           rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
-                               DeferredShader::ScreenShadows, false, shadow_kernel_variant(kernel), rec.layout));
-                           rec.draws.draw(*pass, draw);
-                       });
+        frame.add_pass(
+            {"screen shadows " + std::to_string(layer), std::move(accesses)}, [pass, layer](PassRecording& rec) {
+                rec.draws.bind_view(0);
+                const render::DrawCommand& draw = pass->draws[layer];
+                const std::uint32_t kernel = rec.plan.light_info[draw.light].shadow_kernel;
+                rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
+                    rec.frame.format, DeferredShader::ScreenShadows, false, shadow_kernel_variant(kernel), rec.layout));
+                rec.draws.draw(*pass, draw);
+            });
     }
     frame.board().put(std::string(board::kScreenShadows), target);
 }

@@ -77,7 +77,7 @@ void add_depth_capture(FrameBuilder& frame, std::uint32_t view) {
     source.layer_count = 1;
     frame.add_pass({.name = "capture depth view", .accesses = {source}, .renders = false, .host_reads = true},
                    [map, layer, size, texel_bytes](PassRecording& pass) {
-                       Buffer& readback = pass.backend.recording->depth_readback;
+                       Buffer& readback = pass.frame.slot.depth_readback;
                        ensure_capacity(*pass.backend.context, readback, VkDeviceSize(size) * size * texel_bytes,
                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT);
                        VkBufferImageCopy region{};

@@ -12,9 +12,9 @@ void record_light_tiles(PassRecording& rec, const render::PassPlan& pass) {
     const render::FramePlan& plan = rec.plan;
     const bool overdraw = plan.debug_view == render::DebugView::LightOverdraw;
     vkCmdBindPipeline(rec.cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      rec.backend.tiled_pipeline(plan.hdr, overdraw, rec.layout));
+                      rec.backend.tiled_pipeline(rec.frame.format, plan.hdr, overdraw, rec.layout));
     const std::uint32_t tile = render::kLightTileSize;
-    const VkExtent2D extent = rec.backend.output_extent;
+    const VkExtent2D extent = rec.frame.output;
     for (const render::DrawCommand& draw : pass.draws) {
         const TiledPushConstants constants{draw.first_instance, draw.instance_count};
         vkCmdPushConstants(rec.cmd, rec.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(constants), &constants);
