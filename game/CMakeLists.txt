@@ -8,7 +8,6 @@ target_link_libraries(game_scenes PUBLIC engine_render engine_scene engine_asset
 # the code the demo runs; main.cpp only parses flags.
 add_library(game_demo
   demo_app.cpp
-  probe_updates.cpp
   demo_controls.cpp
   demo_panel.cpp
   fly_camera.cpp

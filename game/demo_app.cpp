@@ -23,9 +23,9 @@
 #include "engine/scene/camera.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
+#include "engine/vulkan/probe_renderer.hpp"
 #include "fly_camera.hpp"
 #include "frame_report.hpp"
-#include "probe_updates.hpp"
 
 namespace game {
 namespace {
@@ -169,7 +169,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     request.batching.instancing = options.instancing;
     request.batching.dynamic_batching = options.dynamic_batching;
     engine::render::FramePlanner planner;
-    ProbeUpdater probe_updater;
+    engine::vulkan::ProbeRenderer probe_updater;
     FlyCamera fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
 
     const int frame_count = options.frames > 0 ? options.frames : (headless ? 1 : INT_MAX);
@@ -285,7 +285,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         request.view.shown_probe = settings.shown_probe;
         request.view.shown_probe_mip = static_cast<std::uint32_t>(settings.shown_probe_mip);
         // Reflection probes first: the frame samples what they captured.
-        const ProbeUpdateStats probes =
+        const engine::vulkan::ProbeUpdateStats probes =
             probe_updater.update(world->registry, world->materials, world->meshes, request, backend);
         if (probes.faces > 0 || probes.prefilters > 0) {
             context.probe_updates.push_back(

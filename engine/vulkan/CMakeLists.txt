@@ -44,6 +44,7 @@ add_library(engine_vulkan
   features/probe_face.cpp
   features/frame_output.cpp
   probe_maps.cpp
+  probe_renderer.cpp
   forward_drawing.cpp
   depth_drawing.cpp
   post_passes.cpp

@@ -1,16 +1,14 @@
-#include "probe_updates.hpp"
+#include "engine/vulkan/probe_renderer.hpp"
 
 #include <chrono>
 
 #include "engine/render/extract.hpp"
 
-namespace game {
+namespace engine::vulkan {
 
-ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
-                                      const engine::scene::MaterialTable& materials,
-                                      const engine::geometry::MeshLibrary& meshes,
-                                      const engine::render::PlanRequest& frame, engine::vulkan::Backend& backend) {
-    namespace render = engine::render;
+ProbeUpdateStats ProbeRenderer::update(const ecs::Registry& registry, const scene::MaterialTable& materials,
+                                       const geometry::MeshLibrary& meshes, const render::PlanRequest& frame,
+                                       Backend& backend) {
     ProbeUpdateStats stats;
     render::extract_probes(registry, probes_);
     if (recapture_all_) {
@@ -46,7 +44,7 @@ ProbeUpdateStats ProbeUpdater::update(const engine::ecs::Registry& registry,
     return stats;
 }
 
-void ProbeUpdater::request_capture(int probe) {
+void ProbeRenderer::request_capture(int probe) {
     if (probe < 0) {
         recapture_all_ = true; // the probe count is known at the next update's extraction
     } else {
@@ -54,4 +52,4 @@ void ProbeUpdater::request_capture(int probe) {
     }
 }
 
-} // namespace game
+} // namespace engine::vulkan
