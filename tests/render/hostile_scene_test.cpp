@@ -4,6 +4,7 @@
 // timeout). The files are written here with nlohmann::json, so each case says exactly what is in it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -149,14 +150,45 @@ double share_not_like_corner(const engine::assets::RgbaImage& image) {
     return double(differ) / double(image.width * image.height);
 }
 
+// The sky and nothing else: one draw (the sky), no edge along any row (neighbouring pixels differ
+// by a few codes at most, where an object's silhouette would jump; down a column the sky meets
+// its ground at the horizon), the zenith's colour at the top unlike the ground's at the bottom,
+// and the same image in both paths.
 TEST(HostileScenes, NoObjectsAtAllIsTheSkyAlone) {
     GltfFile file;
     const std::string path = file.write("no-objects");
+    std::vector<engine::assets::RgbaImage> images;
     for (const char* rendering_path : {"forward", "deferred"}) {
+        SCOPED_TRACE(rendering_path);
         const Outcome outcome = render(path, rendering_path);
         ASSERT_TRUE(outcome.rendered) << outcome.error;
         EXPECT_EQ(outcome.run.validation_errors, 0u);
+        EXPECT_EQ(outcome.run.report["drawCalls"]["total"], 1) << outcome.run.report["drawCalls"].dump();
+        const engine::assets::RgbaImage& image = outcome.run.image;
+        ASSERT_EQ(image.width, 160u);
+        const auto at = [&](std::uint32_t x, std::uint32_t y, int c) {
+            return int(image.pixels[(y * image.width + x) * 4 + c]);
+        };
+        int steepest = 0;
+        for (std::uint32_t y = 0; y < image.height; ++y) {
+            for (std::uint32_t x = 0; x + 1 < image.width; ++x) {
+                for (int c = 0; c < 3; ++c) steepest = std::max(steepest, std::abs(at(x + 1, y, c) - at(x, y, c)));
+            }
+        }
+        EXPECT_LE(steepest, 3) << "an edge: something but the sky was drawn";
+        int top_to_bottom = 0;
+        for (int c = 0; c < 3; ++c) {
+            top_to_bottom = std::max(top_to_bottom, std::abs(at(80, 0, c) - at(80, image.height - 1, c)));
+        }
+        EXPECT_GT(top_to_bottom, 10) << "the zenith's colour above, the ground's below";
+        EXPECT_GT(at(80, 0, 2), at(80, 0, 0)) << "the zenith is blue";
+        engine::assets::write_png(engine::testing::output_path(std::string("no-objects-") + rendering_path + ".png"),
+                                  image);
+        images.push_back(image);
     }
+    const auto comparison =
+        engine::testing::compare_images(images[1], images[0], {.max_channel_difference = 1}, nullptr);
+    EXPECT_TRUE(comparison.passed) << comparison.message;
 }
 
 TEST(HostileScenes, AHundredThousandPointLightsRenderInBothPaths) {

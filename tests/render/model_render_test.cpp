@@ -2,10 +2,19 @@
 // Draco-compressed files render like their originals, up to quantisation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <set>
 
+#include <glm/glm.hpp>
+
+#include "builtin_scenes.hpp"
 #include "demo_app.hpp"
+#include "engine/scene/bounds.hpp"
+#include "engine/scene/camera.hpp"
+#include "engine/scene/mesh.hpp"
+#include "engine/scene/transform.hpp"
+#include "engine/scene/transform_system.hpp"
 #include "golden_image.hpp"
 #include "headless_demo.hpp"
 
@@ -34,6 +43,83 @@ TEST_P(ModelRender, RendersWithoutValidationErrors) {
     ASSERT_EQ(run.image.width, 160u);
     EXPECT_GT(run.report["stats"]["visibleObjects"].get<int>(), 0);
     EXPECT_GT(distinct_colours(run.image), 20u) << "the image looks blank";
+}
+
+struct PixelRect {
+    int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1; // inclusive; empty while x1 < x0
+    void add(int x, int y) {
+        x0 = std::min(x0, x);
+        y0 = std::min(y0, y);
+        x1 = std::max(x1, x);
+        y1 = std::max(y1, y);
+    }
+    int width() const { return x1 - x0 + 1; }
+    int height() const { return y1 - y0 + 1; }
+};
+
+// Where the model's world box lands on the screen, from the world the demo loads (its camera, or
+// the framing one it makes): the rectangle around its eight projected corners, in pixels.
+PixelRect projected_box(const std::string& relative, std::uint32_t width, std::uint32_t height) {
+    const std::unique_ptr<SceneWorld> world = open_scene(engine::testing::model_path(relative));
+    engine::scene::update_world_transforms(world->registry);
+    engine::scene::Bounds bounds = engine::scene::Bounds::empty();
+    world->registry.view<const engine::scene::MeshRef, const engine::scene::WorldTransform>().each(
+        [&](const engine::scene::MeshRef& mesh, const engine::scene::WorldTransform& transform) {
+            bounds = engine::scene::merge_bounds(bounds,
+                                                 engine::scene::transform_bounds(mesh.local_bounds, transform.matrix));
+        });
+    const glm::mat4 camera_world = world->registry.get<engine::scene::WorldTransform>(world->camera).matrix;
+    const glm::mat4 view_projection =
+        engine::scene::projection_matrix(world->registry.get<engine::scene::Camera>(world->camera),
+                                         float(width) / float(height)) *
+        engine::scene::view_matrix(camera_world);
+    PixelRect rect;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 p((corner & 1) ? bounds.max.x : bounds.min.x, (corner & 2) ? bounds.max.y : bounds.min.y,
+                          (corner & 4) ? bounds.max.z : bounds.min.z);
+        const glm::vec4 clip = view_projection * glm::vec4(p, 1.0f);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w; // Vulkan: y down
+        rect.add(int(std::floor((ndc.x * 0.5f + 0.5f) * float(width))),
+                 int(std::floor((ndc.y * 0.5f + 0.5f) * float(height))));
+    }
+    return rect;
+}
+
+// The model lands where its box projects: the deferred normal view tells geometry from nothing
+// exactly (RT2 is cleared to black; a stored unit normal n * 0.5 + 0.5 sums to at least 0.63),
+// and the pixels it covers lie within the rectangle of the box's projected corners (a pixel of
+// slack) and fill a good part of it (a fox seen from above fills a third of its box's height).
+TEST_P(ModelRender, LandsWhereItsBoxProjects) {
+    DemoOptions options = engine::testing::headless_demo(engine::testing::model_path(GetParam()));
+    options.path = PathChoice::Deferred;
+    options.view = "normal";
+    const DemoRun run = run_demo(options);
+    ASSERT_EQ(run.validation_errors, 0u);
+    const engine::assets::RgbaImage& image = run.image;
+    const PixelRect box = projected_box(GetParam(), image.width, image.height);
+    ASSERT_GT(box.width(), 0);
+    const auto drawn = [&](int x, int y) {
+        const std::size_t i = (std::size_t(y) * image.width + std::size_t(x)) * 4;
+        return image.pixels[i] != 0 || image.pixels[i + 1] != 0 || image.pixels[i + 2] != 0;
+    };
+    PixelRect covered;
+    std::size_t pixels = 0;
+    for (std::uint32_t y = 0; y < image.height; ++y) {
+        for (std::uint32_t x = 0; x < image.width; ++x) {
+            if (!drawn(int(x), int(y))) continue;
+            covered.add(int(x), int(y));
+            ++pixels;
+        }
+    }
+    ASSERT_GT(pixels, 0u) << "nothing drawn";
+    EXPECT_GE(covered.x0, std::max(box.x0, 0) - 1);
+    EXPECT_GE(covered.y0, std::max(box.y0, 0) - 1);
+    EXPECT_LE(covered.x1, std::min(box.x1, int(image.width) - 1) + 1);
+    EXPECT_LE(covered.y1, std::min(box.y1, int(image.height) - 1) + 1);
+    const int visible_width = std::min(box.x1, int(image.width) - 1) - std::max(box.x0, 0) + 1;
+    const int visible_height = std::min(box.y1, int(image.height) - 1) - std::max(box.y0, 0) + 1;
+    EXPECT_GE(covered.width(), visible_width / 4) << "the model fills little of its box's width";
+    EXPECT_GE(covered.height(), visible_height / 4) << "the model fills little of its box's height";
 }
 
 INSTANTIATE_TEST_SUITE_P(
