@@ -7,6 +7,7 @@ add_library(engine_render
   extract.cpp
   forward_lights.cpp
   quality_tiers.cpp
+  feature_settings.cpp
   culling.cpp
   shadow_cascades.cpp
   shadow_views.cpp

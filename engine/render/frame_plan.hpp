@@ -19,6 +19,7 @@
 
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/render/debug_view.hpp"
+#include "engine/render/feature_settings.hpp"
 
 namespace engine::render {
 
@@ -345,6 +346,9 @@ struct FramePlan {
     // and have MSAA instead.
     DebugView debug_view = DebugView::Shaded;
     bool fxaa = false;
+    // Every feature's declared settings, resolved for this view (ViewSettings::settings): a
+    // feature reads its own, e.g. plan.settings.get_float("ssao.radius").
+    SettingValues settings;
     ShownMap shown_map; // set by plan_until_event
     FrameStats stats;
     FrameConstants constants{};  // shared by every view

@@ -393,6 +393,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.msaa_samples = request.view.msaa_samples;
     out.debug_view = request.view.debug_view;
     out.fxaa = request.view.fxaa;
+    out.settings = request.view.settings; // the features' declared settings, resolved
     out.stats = FrameStats{};
     out.instances.clear();
     out.materials.clear();
@@ -920,21 +921,6 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }
-}
-
-ViewSettings capture_view_settings(const ViewSettings& camera) {
-    ViewSettings capture = camera;
-    capture.requested_path = RenderingPath::Forward;
-    capture.path = RenderingPath::Forward;
-    capture.fallback_reason.clear();
-    capture.hdr = true;
-    capture.hdr_format = HdrFormat::Rgba16F; // the environment maps' own format
-    capture.msaa_samples = 1;
-    capture.shadows.lights = ShadowSwitch::Off;
-    capture.debug_view = DebugView::Shaded;
-    capture.fxaa = false;
-    capture.shown_probe = -1; // a capture shows its image
-    return capture;
 }
 
 FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,

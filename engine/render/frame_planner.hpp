@@ -57,7 +57,7 @@ struct PlanRequest {
     std::vector<DepthViewRequest> depth_views;
     // A reflection probe's capture: the plan is of this cube face (probe_capture.hpp) instead of
     // the camera (whose entity is then not read; set aspect 1), and objects reflect the sky, not
-    // the probes (the first bounce). Use capture_view_settings() for `view`.
+    // the probes (the first bounce). Use capture_view_settings() (quality_tiers.hpp) for `view`.
     struct Capture {
         glm::vec3 position{0.0f};
         std::uint32_t face = 0;
@@ -66,11 +66,6 @@ struct PlanRequest {
     };
     std::optional<Capture> capture;
 };
-
-// A capture's view settings from the camera's: the tier's shading, drawn forward in HDR without
-// MSAA, shadows, a debug view or a shown probe map (Unity renders realtime probes through the
-// forward path).
-ViewSettings capture_view_settings(const ViewSettings& camera);
 
 struct BaseKeyInputs; // frame_planner.cpp
 

@@ -106,7 +106,7 @@ TierSettings& QualitySettings::tier(int tier) {
 }
 
 ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::Camera& camera,
-                                   const ViewOverrides& overrides) {
+                                   const ViewOverrides& overrides, std::span<const SettingDecl> settings) {
     const TierSettings& tier = quality.active();
     const DeviceCaps& caps = quality.caps();
     ViewSettings v;
@@ -161,7 +161,23 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     shadows.point_resolution = map_size(tier.point_shadow_resolution);
     shadows.soft_kernel = tier.soft_shadow_kernel >= 5 ? 5 : 3;
     shadows.depth_clamp = caps.depth_clamp;
+    v.settings = resolve_settings(settings, tier.tier, overrides.settings);
     return v;
+}
+
+ViewSettings capture_view_settings(const ViewSettings& camera) {
+    ViewSettings capture = camera;
+    capture.requested_path = RenderingPath::Forward;
+    capture.path = RenderingPath::Forward;
+    capture.fallback_reason.clear();
+    capture.hdr = true;
+    capture.hdr_format = HdrFormat::Rgba16F; // the environment maps' own format
+    capture.msaa_samples = 1;
+    capture.shadows.lights = ShadowSwitch::Off;
+    capture.debug_view = DebugView::Shaded;
+    capture.fxaa = false;
+    capture.shown_probe = -1; // a capture shows its image
+    return capture;
 }
 
 } // namespace engine::render

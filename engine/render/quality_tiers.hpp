@@ -5,9 +5,11 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include "engine/render/feature_settings.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/scene/camera.hpp"
 
@@ -110,6 +112,9 @@ struct ViewOverrides {
     std::optional<int> brdf; // 1..3 (Standard shader quality); throws outside
     ShadowSwitch shadows = ShadowSwitch::Scene;
     std::optional<LightingMode> lighting;
+    // Features' declared settings set by the user (--set NAME=VALUE, the panel); the others keep
+    // their tier's default (feature_settings.hpp).
+    SettingValues settings;
 };
 
 // The settings one camera renders with this frame.
@@ -136,12 +141,22 @@ struct ViewSettings {
     // frame shows as a cross in place of the image (the panel's look at a probe); -1: none.
     int shown_probe = -1;
     std::uint32_t shown_probe_mip = 0;
+    // Every declared feature setting, resolved: the override, else the tier's default
+    // (FramePlan::settings, where the features read them).
+    SettingValues settings;
 };
 
 // Priority: overrides, then the camera's own path/HDR, then the tier. Deferred falls back to forward
 // when the device has fewer than 4 colour attachments, the camera is orthographic, or the backend
-// cannot run the deferred passes; `fallback_reason` says which.
+// cannot run the deferred passes; `fallback_reason` says which. `settings` are the features'
+// declarations (vulkan::declared_settings()) that `overrides.settings` is resolved against: an
+// override of a setting they do not declare, or a bad value, is an engine::Error.
 ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::Camera& camera,
-                                   const ViewOverrides& overrides = {});
+                                   const ViewOverrides& overrides = {}, std::span<const SettingDecl> settings = {});
+
+// A capture's view settings from the camera's: the tier's shading, drawn forward in HDR without
+// MSAA, shadows, a debug view or a shown probe map (Unity renders realtime probes through the
+// forward path). The feature settings stay the camera's.
+ViewSettings capture_view_settings(const ViewSettings& camera);
 
 } // namespace engine::render

@@ -9,6 +9,7 @@ add_executable(render_frontend_tests
   sort_key_test.cpp
   batching_test.cpp
   quality_tiers_test.cpp
+  feature_settings_test.cpp
   forward_lights_test.cpp
   extract_test.cpp
   depth_views_test.cpp
