@@ -14,6 +14,7 @@
 #include "engine/assets/image_io.hpp"
 #include "engine/assets/scene_asset.hpp"
 #include "engine/geometry/mesh_data.hpp"
+#include "engine/render/feature_settings.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/render/quality_tiers.hpp"
 
@@ -68,6 +69,12 @@ struct BackendStats {
 
 // The GLSL sources of the build's shaders (<repository>/shaders), for watch_shaders().
 std::string default_shader_source_dir();
+
+// Every setting the frame's features declare (engine/vulkan/frame_features.hpp, Feature::settings),
+// each once, in the paths' list order: what render::resolve_view_settings resolves per tier into
+// FramePlan::settings, and what the demo's --set, panel and report list. Empty until a feature
+// declares one.
+std::span<const render::SettingDecl> declared_settings();
 
 struct FrameRequest {
     bool capture = false; // read the output back after this frame (waits for it to finish)

@@ -142,6 +142,31 @@ std::span<const Feature> forward_features() { return kForward; }
 std::span<const Feature> deferred_features() { return kDeferred; }
 std::span<const Feature> frame_end_features() { return kFrameEnd; }
 
+std::vector<render::SettingDecl> collect_settings(std::initializer_list<std::span<const Feature>> lists) {
+    std::vector<render::SettingDecl> settings;
+    for (const std::span<const Feature> list : lists) {
+        for (const Feature& feature : list) {
+            for (const render::SettingDecl& decl : feature.settings) {
+                const render::SettingDecl* seen = render::find_setting(settings, decl.name);
+                if (!seen) {
+                    settings.push_back(decl);
+                } else if (!(*seen == decl)) {
+                    throw Error("feature " + std::string(feature.name),
+                                "declares setting '" + decl.name + "' unlike the feature before it that declares it");
+                }
+            }
+        }
+    }
+    render::check_setting_decls(settings);
+    return settings;
+}
+
+std::span<const render::SettingDecl> declared_settings() {
+    static const std::vector<render::SettingDecl> settings =
+        collect_settings({forward_features(), deferred_features(), frame_end_features()});
+    return settings;
+}
+
 namespace {
 
 [[noreturn]] void unexpected_pass(const render::PassPlan& pass, const char* path) {

@@ -7,9 +7,11 @@
 // orders, culls, binds and places every barrier (render_graph.hpp).
 //
 // Adding a feature: a file under features/ with `void add_<name>(FrameBuilder&)`, its shaders,
-// and one line in a path's list. See engine/vulkan/README.md, "Features".
+// and one line in a path's list; its settings, if any, declared beside it (Feature::settings).
+// See engine/vulkan/README.md, "Features".
 #include <array>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 #include <span>
 #include <string>
@@ -17,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/render/feature_settings.hpp"
 #include "engine/vulkan/backend_impl.hpp"
 #include "engine/vulkan/frame_setup.hpp"
 #include "engine/vulkan/render_graph.hpp"
@@ -94,6 +97,10 @@ using FeatureEntry = void (*)(FrameBuilder&);
 struct Feature {
     std::string_view name;
     FeatureEntry add;
+    // The settings it reads from the plan (FramePlan::settings: "ssao.radius", ...), declared once
+    // here with their types, ranges and tier defaults: the planner resolves them, and the demo's
+    // --set, panel and report list them with no code of their own (declared_settings()).
+    std::span<const render::SettingDecl> settings = {};
 };
 // The frame of each path, in pass order, then what every frame ends with (the shown map, the
 // probe face copy, UI, capture, present).
@@ -102,6 +109,10 @@ std::span<const Feature> deferred_features();
 std::span<const Feature> frame_end_features();
 // Declares the whole frame for `builder`'s plan.
 void declare_frame(FrameBuilder& builder);
+// Every setting the lists' features declare, each once (a feature in two lists declares it once),
+// in list order. An Error when two features declare one name differently, or for a declaration
+// render::check_setting_decls refuses. declared_settings() (backend.hpp) is the paths' lists'.
+std::vector<render::SettingDecl> collect_settings(std::initializer_list<std::span<const Feature>> lists);
 
 // The G-buffer inputs of a deferred pass (set 1, gbuffer_inputs.glsl's bindings): the named
 // images it reads, the dummy in every other binding (a pass may not sample its own attachments).

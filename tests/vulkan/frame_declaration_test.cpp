@@ -212,5 +212,43 @@ TEST(FrameDeclaration, PresentingAndCapturingEndTheFrame) {
     EXPECT_EQ(frame.graph.final_barriers()[0].new_layout, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
 }
 
+// Settings declared with the features: each once in list order (a feature in two paths' lists
+// declares its settings once), two different declarations of one name an error. The built-in
+// features' list is what declared_settings() returns, and it resolves.
+void add_nothing(FrameBuilder&) {}
+const std::array kSsaoSettings = {
+    render::SettingDecl{"ssao.enabled", render::SettingType::Bool, 0, 1, {0, 1, 1}, "on or off"},
+    render::SettingDecl{"ssao.radius", render::SettingType::Float, 0.05, 5, {0.3, 0.5, 0.5}, "metres"},
+};
+const std::array kDecalSettings = {
+    render::SettingDecl{"decals.enabled", render::SettingType::Bool, 0, 1, {1, 1, 1}, ""},
+};
+// As a path's list is written: a constexpr array of features naming their declarations.
+constexpr std::array kTestForward = {Feature{"ssao", add_nothing, kSsaoSettings}, Feature{"post", add_nothing}};
+constexpr std::array kTestDeferred = {Feature{"decals", add_nothing, kDecalSettings},
+                                      Feature{"ssao", add_nothing, kSsaoSettings}};
+
+TEST(FrameDeclaration, FeaturesDeclareTheirSettingsOnce) {
+    const std::vector<render::SettingDecl> settings = collect_settings({kTestForward, kTestDeferred});
+    std::vector<std::string> names;
+    for (const render::SettingDecl& decl : settings) names.push_back(decl.name);
+    EXPECT_EQ(names, (std::vector<std::string>{"ssao.enabled", "ssao.radius", "decals.enabled"}));
+    EXPECT_TRUE(collect_settings({}).empty());
+
+    std::array<render::SettingDecl, 1> other = {kSsaoSettings[1]};
+    other[0].max = 10;
+    const std::array clash = {Feature{"other ssao", add_nothing, other}};
+    EXPECT_THROW(collect_settings({kTestForward, clash}), Error);
+    std::array<render::SettingDecl, 1> bad = {kSsaoSettings[1]};
+    bad[0].name = "radius";
+    const std::array unnamed = {Feature{"bad", add_nothing, bad}};
+    EXPECT_THROW(collect_settings({unnamed}), Error);
+
+    const std::span<const render::SettingDecl> declared = declared_settings();
+    EXPECT_EQ(std::vector<render::SettingDecl>(declared.begin(), declared.end()),
+              collect_settings({forward_features(), deferred_features(), frame_end_features()}));
+    EXPECT_EQ(render::resolve_settings(declared, 2, {}).size(), declared.size());
+}
+
 } // namespace
 } // namespace engine::vulkan
