@@ -278,8 +278,9 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         request.camera = world->camera;
         request.environment = world->environment;
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
-        request.view = engine::render::resolve_view_settings(
-            quality, world->registry.get<engine::scene::Camera>(world->camera), make_overrides(settings));
+        request.view =
+            engine::render::resolve_view_settings(quality, world->registry.get<engine::scene::Camera>(world->camera),
+                                                  make_overrides(settings), settings.setting_decls);
         request.view.debug_view = settings.view; // view settings the plan carries to the backend
         request.view.fxaa = settings.fxaa;
         request.view.shown_probe = settings.shown_probe;
@@ -392,6 +393,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.set_pass_calls = last_result.pipeline_binds;
     context.render_target_bytes = last_result.render_target_bytes;
     context.drawn_depth_views = last_result.drawn_depth_views;
+    context.setting_decls = settings.setting_decls;
     run.report = make_frame_report(plan, context);
     if (want_image) run.image = backend.captured();
 

@@ -1,6 +1,7 @@
 #include "demo_controls.hpp"
 
 #include <charconv>
+#include <span>
 
 #include "builtin_scenes.hpp"
 #include "engine/core/error.hpp"
@@ -70,6 +71,15 @@ DemoSettings settings_from(const DemoOptions& options) {
     s.until_event = options.until_event;
     s.shown_probe = options.show_probe;
     s.shown_probe_mip = options.probe_mip;
+    if (options.setting_decls) {
+        s.setting_decls = *options.setting_decls;
+    } else {
+        const std::span<const engine::render::SettingDecl> declared = engine::vulkan::declared_settings();
+        s.setting_decls.assign(declared.begin(), declared.end());
+    }
+    // Checked now, as --set is (main.cpp): a bad one is the run's error, not a frame's.
+    engine::render::resolve_settings(s.setting_decls, 1, options.settings);
+    s.feature_settings = options.settings;
     return s;
 }
 
@@ -208,6 +218,27 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             effect.summary =
                 action.value < 0 ? "re-capture every probe" : "re-capture probe " + std::to_string(action.value);
             break;
+        case ActionKind::SetSetting: {
+            const engine::render::SettingDecl* decl = engine::render::find_setting(settings.setting_decls, action.text);
+            require(decl != nullptr, what, "no feature declares a setting '" + action.text + "'");
+            const std::string value = engine::render::format_setting_value(*decl, action.number);
+            const std::string problem = engine::render::setting_value_problem(*decl, action.number);
+            require(problem.empty(), what, "setting " + decl->name + "=" + value + ": " + problem);
+            settings.feature_settings.set(decl->name, action.number);
+            effect.summary = "setting " + decl->name + "=" + value;
+            break;
+        }
+        case ActionKind::ResetSetting:
+            if (action.text.empty()) {
+                settings.feature_settings.clear();
+                effect.summary = "every setting the tier's";
+            } else {
+                require(engine::render::find_setting(settings.setting_decls, action.text) != nullptr, what,
+                        "no feature declares a setting '" + action.text + "'");
+                settings.feature_settings.erase(action.text);
+                effect.summary = "setting " + action.text + " the tier's";
+            }
+            break;
         case ActionKind::TogglePanel:
             settings.panel = !settings.panel;
             effect.summary = settings.panel ? "panel shown" : "panel hidden";
@@ -333,6 +364,7 @@ engine::render::ViewOverrides make_overrides(const DemoSettings& settings) {
     overrides.lighting = settings.lighting;
     overrides.hdr_format = settings.hdr_format;
     if (settings.brdf != 0) overrides.brdf = settings.brdf;
+    overrides.settings = settings.feature_settings;
     return overrides;
 }
 

@@ -35,6 +35,10 @@ struct DemoSettings {
     int shown_probe = -1; // a reflection probe whose cube map is shown instead of the image; -1 = none
     int shown_probe_mip = 0;
     bool panel = true; // the ImGui panel (window runs only)
+    // The features' declared settings (DemoOptions::setting_decls) and the ones the user set
+    // (--set, the panel); the others are their tier's default.
+    std::vector<engine::render::SettingDecl> setting_decls;
+    engine::render::SettingValues feature_settings;
 };
 
 DemoSettings settings_from(const DemoOptions& options);
@@ -62,6 +66,8 @@ enum class ActionKind : std::uint8_t {
     ShowProbe,       // value: the reflection probe whose cube map to show, -1 = the image
     SetProbeMip,     // value: the shown map's mip, 0..6
     RecaptureProbes, // value: the reflection probe (extraction order) to capture again, -1 = every one
+    SetSetting,      // text: a declared feature setting, number: its value (bools 0 / 1)
+    ResetSetting,    // text: a feature setting back to its tier's default; empty: every one
     TogglePanel,
     Screenshot,
     Quit,
@@ -71,6 +77,7 @@ struct Action {
     ActionKind kind = ActionKind::Quit;
     int value = 0;
     std::string text;
+    double number = 0.0; // SetSetting's value
 };
 
 // What the last frame actually used, for the toggles (the tier may have chosen the path, a fallback

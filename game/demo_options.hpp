@@ -3,6 +3,9 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "engine/render/feature_settings.hpp"
 
 namespace game {
 
@@ -33,6 +36,12 @@ struct DemoOptions {
     int until_event = -1;            // --until-event N: render the frame up to its event N; -1 = all of it
     int show_probe = -1;             // --show-probe N: reflection probe N's cube map as a cross instead of the image
     int probe_mip = 0;               // --probe-mip M: which mip of it
+    // --set NAME=VALUE: the features' declared settings the user chose (the others keep their
+    // tier's default), and the declarations they are checked against and the panel and report
+    // list: nullopt for the backend's features' (engine::vulkan::declared_settings()); tests hand
+    // in their own.
+    engine::render::SettingValues settings;
+    std::optional<std::vector<engine::render::SettingDecl>> setting_decls;
     bool validation = true;
     bool vsync = true;
     std::string device; // substring of the device name; empty = best

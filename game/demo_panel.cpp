@@ -1,6 +1,7 @@
 #include "demo_panel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string_view>
 #include <utility>
@@ -55,6 +56,64 @@ void probes_section(const PanelFrame& frame, std::vector<Action>& out) {
         ImGui::PopID();
     }
 }
+
+} // namespace
+
+double shown_setting_value(const PanelFrame& frame, const engine::render::SettingDecl& decl) {
+    const std::optional<double> resolved = frame.plan ? frame.plan->settings.find(decl.name) : std::nullopt;
+    if (resolved) return *resolved;
+    const std::optional<double> chosen = frame.settings->feature_settings.find(decl.name);
+    return chosen ? *chosen : decl.default_for(std::clamp(frame.active_tier, 1, 3));
+}
+
+Action setting_action(const engine::render::SettingDecl& decl, double edited) {
+    double value = std::clamp(edited, decl.min, decl.max);
+    if (decl.type != engine::render::SettingType::Float) value = std::round(value);
+    Action action{ActionKind::SetSetting, 0, decl.name};
+    action.number = value;
+    return action;
+}
+
+void feature_settings_section(const PanelFrame& frame, std::vector<Action>& out) {
+    using engine::render::SettingType;
+    const std::vector<engine::render::SettingDecl>& decls = frame.settings->setting_decls;
+    if (decls.empty() || !ImGui::CollapsingHeader("Feature settings")) return;
+    for (const engine::render::SettingDecl& decl : decls) {
+        ImGui::PushID(decl.name.c_str());
+        const double now = shown_setting_value(frame, decl);
+        switch (decl.type) {
+            case SettingType::Bool: {
+                bool on = now != 0.0;
+                if (ImGui::Checkbox(decl.name.c_str(), &on)) out.push_back(setting_action(decl, on ? 1.0 : 0.0));
+                break;
+            }
+            case SettingType::Int: {
+                int value = static_cast<int>(std::lround(now));
+                if (ImGui::SliderInt(decl.name.c_str(), &value, static_cast<int>(decl.min),
+                                     static_cast<int>(decl.max))) {
+                    out.push_back(setting_action(decl, value));
+                }
+                break;
+            }
+            case SettingType::Float: {
+                float value = static_cast<float>(now);
+                if (ImGui::SliderFloat(decl.name.c_str(), &value, static_cast<float>(decl.min),
+                                       static_cast<float>(decl.max))) {
+                    out.push_back(setting_action(decl, value));
+                }
+                break;
+            }
+        }
+        if (!decl.description.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", decl.description.c_str());
+        if (frame.settings->feature_settings.has(decl.name)) {
+            ImGui::SameLine();
+            if (ImGui::SmallButton("tier's")) out.push_back({ActionKind::ResetSetting, 0, decl.name});
+        }
+        ImGui::PopID();
+    }
+}
+
+namespace {
 
 void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
     const DemoSettings& s = *frame.settings;
@@ -163,6 +222,7 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
     if (!frame.status.empty()) ImGui::TextWrapped("%s", frame.status.c_str());
 
     probes_section(frame, out);
+    feature_settings_section(frame, out);
     ImGui::Separator();
     shader_reload_section(*frame.backend);
     if (ImGui::CollapsingHeader("keys")) {

@@ -54,4 +54,13 @@ struct PanelState {
 
 std::vector<Action> draw_panels(const PanelFrame& frame, PanelState& state);
 
+// The Demo panel's "Feature settings" section (inside an ImGui window): every declared setting
+// (DemoSettings::setting_decls) as a checkbox (bool) or a slider over its range (int, float), its
+// description as the tooltip, and a "tier's" button where the user set it. No code per feature.
+void feature_settings_section(const PanelFrame& frame, std::vector<Action>& out);
+// What the section shows for `decl` (the frame's resolved value, else the tier's default), and
+// the Action an edit to `edited` makes (clamped to the range: a float slider can step past it).
+double shown_setting_value(const PanelFrame& frame, const engine::render::SettingDecl& decl);
+Action setting_action(const engine::render::SettingDecl& decl, double edited);
+
 } // namespace game

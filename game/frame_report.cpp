@@ -1,6 +1,7 @@
 #include "frame_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace game {
 
@@ -36,6 +37,23 @@ std::vector<std::pair<std::string_view, int>> draw_calls_by_pass(const engine::r
         }
     }
     return counts;
+}
+
+nlohmann::json settings_report(const engine::render::SettingValues& values,
+                               std::span<const engine::render::SettingDecl> decls) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const engine::render::SettingValues::Entry& entry : values) {
+        const engine::render::SettingDecl* decl = engine::render::find_setting(decls, entry.name);
+        const engine::render::SettingType type = decl ? decl->type : engine::render::SettingType::Float;
+        if (type == engine::render::SettingType::Bool) {
+            out[entry.name] = entry.value != 0.0;
+        } else if (type == engine::render::SettingType::Int) {
+            out[entry.name] = static_cast<long long>(std::llround(entry.value));
+        } else {
+            out[entry.name] = entry.value;
+        }
+    }
+    return out;
 }
 
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context) {
@@ -94,6 +112,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     }
     report["shadowMaps"] = std::move(shadow_maps);
     report["msaaSamples"] = plan.msaa_samples;
+    report["settings"] = settings_report(plan.settings, context.setting_decls);
     report["instancing"] = context.instancing;
     report["view"] = context.view;
     if (context.until_event >= 0) report["untilEvent"] = context.until_event;

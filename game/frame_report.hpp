@@ -1,6 +1,7 @@
 #pragma once
 // The frame report (--report): what was drawn, how, on which device, and how long it took.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -8,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/render/feature_settings.hpp"
 #include "engine/render/frame_plan.hpp"
 
 namespace game {
@@ -42,6 +44,8 @@ struct ReportContext {
     // (wall time of both, the device's work waited for).
     nlohmann::json probe_updates = nlohmann::json::array();
     nlohmann::json resources = nlohmann::json::array(); // DemoOptions::resource_sample_every's samples
+    // The declarations of the plan's feature settings, for their types (report "settings").
+    std::vector<engine::render::SettingDecl> setting_decls;
 };
 
 // One draw as the frame debugger and the report show it.
@@ -69,6 +73,11 @@ double median_after_first(const std::vector<double>& samples);
 // 2: timings.gpuFrameMs is a number or null; stats.triangles, vertices, setPassCalls and
 //    renderTargetBytes; timings.byPass (GPU ms per backend pass, median after the first frame).
 inline constexpr int kReportSchemaVersion = 2;
+
+// The frame's resolved feature settings (FramePlan::settings) as {name: value}: bools as true /
+// false, ints as integers, floats as numbers (a value without a declaration as a number).
+nlohmann::json settings_report(const engine::render::SettingValues& values,
+                               std::span<const engine::render::SettingDecl> decls);
 
 nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const ReportContext& context);
 

@@ -2,7 +2,9 @@
 // gets an error naming it and exit code 2; a device that fails mid-run (lost, out of memory) exit
 // code 3; validation errors make the run exit with code 1.
 #include <cstdio>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -12,14 +14,21 @@
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
+#include "engine/render/feature_settings.hpp"
+#include "engine/vulkan/backend.hpp"
 
 namespace {
 
-// What --help ends with: the scenes, the keys, the exit codes and an example.
-std::string help_footer() {
+// What --help ends with: the scenes, the features' settings, the keys, the exit codes and an example.
+std::string help_footer(std::span<const engine::render::SettingDecl> settings) {
     std::string text = "\nScenes (--scene):\n ";
     for (const std::string& name : game::builtin_scene_names()) text += " " + name;
-    text += "\n  or any .gltf / .glb file\n\nKeys (in a window):\n";
+    text +=
+        "\n  or any .gltf / .glb file\n\nFeature settings (--set NAME=VALUE; type, range, tier 1 / 2 / 3 defaults):\n";
+    for (const engine::render::SettingDecl& decl : settings)
+        text += "  " + engine::render::describe_setting(decl) + "\n";
+    if (settings.empty()) text += "  none: no feature declares a setting yet\n";
+    text += "\nKeys (in a window):\n";
     for (const game::KeyHelp& help : game::key_help()) {
         text += "  " + std::string(help.keys) + ": " + std::string(help.what) + "\n";
     }
@@ -41,8 +50,9 @@ std::string help_footer() {
 
 int main(int argc, char** argv) {
     game::DemoOptions options;
+    const std::span<const engine::render::SettingDecl> declared = engine::vulkan::declared_settings();
     CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};
-    app.footer(help_footer());
+    app.footer(help_footer(declared));
     app.set_version_flag("--version", "demo (deferred_engine) " + std::string(engine::version()));
     // Validation is on by default in development builds and off in Release (timing) builds.
     std::string path = "use-tier", hdr = "tier", size = "1280x720", vsync = "on", instancing = "on",
@@ -122,6 +132,12 @@ int main(int argc, char** argv) {
     app.add_option("--script", options.script,
                    "Key presses injected at frames, e.g. \"F1@5,F4@10,V@15,F12@29\" (same handler as the keys)");
     app.add_option("--screenshot-dir", options.screenshot_dir, "Where F12 writes its PNGs")->capture_default_str();
+    std::vector<std::string> assignments;
+    app.add_option("--set", assignments,
+                   "A feature's setting, NAME=VALUE (repeatable; the settings are listed below; the others keep "
+                   "their tier's default)")
+        ->type_name("NAME=VALUE")
+        ->allow_extra_args(false);
 
     try {
         app.parse(argc, argv);
@@ -132,6 +148,15 @@ int main(int argc, char** argv) {
         }
         options.width = output->width;
         options.height = output->height;
+        for (const std::string& assignment : assignments) {
+            try {
+                const engine::render::SettingAssignment set =
+                    engine::render::parse_setting_assignment(assignment, declared);
+                options.settings.set(set.name, set.value);
+            } catch (const engine::Error& error) {
+                throw CLI::ValidationError(error.what());
+            }
+        }
     } catch (const CLI::ParseError& error) {
         const int code = app.exit(error);
         return code == 0 ? 0 : 2;

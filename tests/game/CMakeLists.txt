@@ -1,6 +1,7 @@
-# game_tests: the demo's controls and fly camera, plain C++ without a device.
-add_executable(game_tests demo_controls_test.cpp fly_camera_test.cpp)
-target_link_libraries(game_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+# game_tests: the demo's controls, feature settings (ImGui without a renderer) and fly camera, plain
+# C++ without a device.
+add_executable(game_tests demo_controls_test.cpp demo_feature_settings_test.cpp fly_camera_test.cpp)
+target_link_libraries(game_tests PRIVATE game_demo engine_test_support imgui_lib GTest::gtest_main)
 gtest_discover_tests(game_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
 
 if(NOT ENGINE_BUILD_DEVICE_TESTS)

@@ -59,7 +59,7 @@ gtest_discover_tests(hostile_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABE
 
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.
 foreach(bad_flags "--size;banana" "--size;65536x65536" "--path;sideways" "--tier;7" "--frames;0" "--scene;no-such-scene;--headless" "--no-such-flag"
-                  "--ui;maybe" "--headless;--script;Z@3" "--headless;--script;F12@0;--screenshot-dir;/nonexistent/shots")
+                  "--ui;maybe" "--set;no.such=1" "--set;missing-equals" "--headless;--script;Z@3" "--headless;--script;F12@0;--screenshot-dir;/nonexistent/shots")
   string(REPLACE ";" "_" test_suffix "${bad_flags}")
   string(REGEX REPLACE "[^A-Za-z0-9_]" "" test_suffix "${test_suffix}")
   add_test(NAME demo_cli_rejects${test_suffix}

@@ -1,5 +1,5 @@
 # What the demo prints and writes, as a user sees it (-DDEMO=... -DOUT_DIR=... -DSCENES="a;b;..."):
-#  - --help ends with the scene names, the keys, the exit codes and an example;
+#  - --help ends with the scene names, the feature settings, the keys, the exit codes and an example;
 #  - a default run (no flags, no display) prints its one result line and nothing else, and writes demo.png;
 #  - a long headless run prints "frame i of N" progress lines to stderr, at most one a second;
 #  - the report's fields have the types the README gives (schemaVersion, gpuFrameMs number or null, ...).
@@ -21,7 +21,7 @@ file(MAKE_DIRECTORY ${work})
 
 # --help
 demo_run(DIR ${work} ARGS --help)
-foreach(expected "Scenes (--scene):" "Keys (in a window):" "F12: screenshot" "Exit codes:" "  2  bad flags" "Example:"
+foreach(expected "Scenes (--scene):" "Feature settings (--set NAME=VALUE" "Keys (in a window):" "F12: screenshot" "Exit codes:" "  2  bad flags" "Example:"
                  ${SCENES})
   string(FIND "${out}" "${expected}" at)
   if(at EQUAL -1)
@@ -89,6 +89,7 @@ expect_type(BOOLEAN hdr)
 expect_type(ARRAY events)
 expect_type(OBJECT drawCalls byPass)
 expect_type(OBJECT timings byPass)
+expect_type(OBJECT settings) # the declared feature settings, {} while no feature declares one
 string(JSON gbuffer_ms ERROR_VARIABLE no_gbuffer GET "${report}" timings byPass gbuffer)
 string(JSON gpu_type TYPE "${report}" timings gpuFrameMs)
 if(gpu_type STREQUAL "NUMBER" AND no_gbuffer)
