@@ -18,6 +18,7 @@
 
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/render/debug_view.hpp"
+#include "engine/render/feature_settings.hpp"
 #include "engine/render/gpu_layouts.hpp"
 
 namespace engine::render {
@@ -256,6 +257,9 @@ struct FramePlan {
     // instead of a reflections pass (FrameConstants::reflections.y holds the same for the
     // shaders). Always false in the forward path, whose base pass adds it.
     bool reflections_in_gbuffer = false;
+    // Every feature's declared settings, resolved for this view (ViewSettings::settings): a
+    // feature reads its own, e.g. plan.settings.get_float("ssao.radius").
+    SettingValues settings;
     ShownMap shown_map; // set by plan_until_event
     FrameStats stats;
     FrameConstants constants{};  // shared by every view
