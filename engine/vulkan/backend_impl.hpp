@@ -8,11 +8,14 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
+#include <tuple>
 #include <unordered_map>
 #include <vector>
 
@@ -240,6 +243,8 @@ struct Backend::Impl {
     std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;                       // see scene_pipeline()
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
+    // feature_pipeline's: by the feature's family name, its key and the pass's layout.
+    std::map<std::tuple<std::string, std::uint64_t, VkPipelineLayout>, Pipeline*, std::less<>> feature_pipelines;
     // output_pipeline's and shown_cube_pipeline's, by fragment shader (or slot and mip) and layout.
     std::map<std::pair<std::string, VkPipelineLayout>, Pipeline*> output_pipelines;
     std::map<std::pair<std::uint32_t, VkPipelineLayout>, Pipeline*> shown_cubes;
@@ -321,6 +326,12 @@ struct Backend::Impl {
                               std::uint32_t maps = kAllMaterialMaps);
 
     // post_passes.cpp
+    // A feature's own pipeline (features/*.cpp), made once per (family, key, layout) by `describe`,
+    // which fills a description whose layout is already the pass's. `family` names the feature
+    // ("ssao"); `key` is its variant (its settings, the plan's formats): a feature adds a
+    // pipeline without a family of its own here.
+    VkPipeline feature_pipeline(std::string_view family, std::uint64_t key, VkPipelineLayout layout,
+                                const std::function<void(PipelineDesc&)>& describe);
     // A full-screen pass from a sampled image (the pass's set 0) into the 8-bit output, no depth:
     // the HDR resolve, FXAA and the shown map differ only in their fragment shader (made on first use).
     VkPipeline output_pipeline(const char* fragment_shader, VkPipelineLayout layout);

@@ -53,6 +53,13 @@ struct PassRecording {
     FrameRecording& frame; // its slot (buffers), what its pipelines are made for, its output size
     VkPipelineLayout layout = VK_NULL_HANDLE;
     const RenderGraph& graph;
+
+    // The feature's pipeline `family`/`key` for this pass's layout, described by `describe` the
+    // first time (Backend::Impl::feature_pipeline).
+    VkPipeline pipeline(std::string_view family, std::uint64_t key,
+                        const std::function<void(PipelineDesc&)>& describe) const {
+        return backend.feature_pipeline(family, key, layout, describe);
+    }
 };
 using RecordFn = std::function<void(PassRecording&)>;
 

@@ -159,16 +159,27 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
     depth.front = desc.stencil_front;
     depth.back = desc.stencil_back;
 
+    if (!desc.attachment_blends.empty() && desc.attachment_blends.size() != desc.color_formats.size()) {
+        throw Error("pipeline " + desc.vertex_shader + " + " + desc.fragment_shader + ": " +
+                    std::to_string(desc.attachment_blends.size()) + " attachment blends for " +
+                    std::to_string(desc.color_formats.size()) + " colour attachments");
+    }
     std::vector<VkPipelineColorBlendAttachmentState> blends(desc.color_formats.size());
-    for (VkPipelineColorBlendAttachmentState& b : blends) {
-        b.blendEnable = desc.blend ? VK_TRUE : VK_FALSE;
-        b.srcColorBlendFactor = desc.src_color;
-        b.dstColorBlendFactor = desc.dst_color;
+    for (std::size_t i = 0; i < blends.size(); ++i) {
+        const AttachmentBlend a =
+            desc.attachment_blends.empty()
+                ? AttachmentBlend{desc.blend,          desc.src_color,       desc.dst_color,
+                                  VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ZERO, desc.color_write_mask}
+                : desc.attachment_blends[i];
+        VkPipelineColorBlendAttachmentState& b = blends[i];
+        b.blendEnable = a.blend ? VK_TRUE : VK_FALSE;
+        b.srcColorBlendFactor = a.src_color;
+        b.dstColorBlendFactor = a.dst_color;
         b.colorBlendOp = VK_BLEND_OP_ADD;
-        b.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-        b.dstAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+        b.srcAlphaBlendFactor = a.src_alpha;
+        b.dstAlphaBlendFactor = a.dst_alpha;
         b.alphaBlendOp = VK_BLEND_OP_ADD;
-        b.colorWriteMask = desc.color_write_mask;
+        b.colorWriteMask = a.write_mask;
     }
     VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     blend.attachmentCount = static_cast<std::uint32_t>(blends.size());
@@ -252,9 +263,10 @@ bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b) {
            a.mesh_vertices == b.mesh_vertices && a.cull == b.cull && a.depth_test == b.depth_test &&
            a.depth_write == b.depth_write && a.depth_compare == b.depth_compare && a.samples == b.samples &&
            a.blend == b.blend && a.src_color == b.src_color && a.dst_color == b.dst_color &&
-           a.color_write_mask == b.color_write_mask && a.depth_clamp == b.depth_clamp &&
-           a.stencil_test == b.stencil_test && same_stencil(a.stencil_front, b.stencil_front) &&
-           same_stencil(a.stencil_back, b.stencil_back) && a.fragment_constants == b.fragment_constants;
+           a.color_write_mask == b.color_write_mask && a.attachment_blends == b.attachment_blends &&
+           a.depth_clamp == b.depth_clamp && a.stencil_test == b.stencil_test &&
+           same_stencil(a.stencil_front, b.stencil_front) && same_stencil(a.stencil_back, b.stencil_back) &&
+           a.fragment_constants == b.fragment_constants;
 }
 
 std::size_t hash_pipeline(const PipelineDesc& d) {
@@ -269,6 +281,12 @@ std::size_t hash_pipeline(const PipelineDesc& d) {
           std::size_t(d.blend), std::size_t(d.src_color), std::size_t(d.dst_color), std::size_t(d.color_write_mask),
           std::size_t(d.depth_clamp), std::size_t(d.stencil_test)}) {
         mix(seed, v);
+    }
+    for (const AttachmentBlend& a : d.attachment_blends) {
+        for (const std::size_t v : {std::size_t(a.blend), std::size_t(a.src_color), std::size_t(a.dst_color),
+                                    std::size_t(a.src_alpha), std::size_t(a.dst_alpha), std::size_t(a.write_mask)}) {
+            mix(seed, v);
+        }
     }
     mix_stencil(seed, d.stencil_front);
     mix_stencil(seed, d.stencil_back);

@@ -31,6 +31,20 @@ private:
     std::unordered_map<std::string, std::vector<std::uint32_t>> code_;
 };
 
+// One colour attachment's blend and write mask, where a pipeline's attachments differ (a decal
+// blends its albedo into RT0's colour and keeps the occlusion in its alpha; ambient occlusion
+// multiplies RT0's alpha alone).
+struct AttachmentBlend {
+    bool blend = false;
+    VkBlendFactor src_color = VK_BLEND_FACTOR_ONE;
+    VkBlendFactor dst_color = VK_BLEND_FACTOR_ZERO;
+    VkBlendFactor src_alpha = VK_BLEND_FACTOR_ONE;
+    VkBlendFactor dst_alpha = VK_BLEND_FACTOR_ZERO;
+    VkColorComponentFlags write_mask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    bool operator==(const AttachmentBlend&) const = default;
+};
+
 struct PipelineDesc {
     // Non-empty: a compute pipeline of this shader (e.g. "tiled_lighting_ldr.comp"), its
     // specialization constants `fragment_constants`; every graphics field below is ignored.
@@ -52,6 +66,9 @@ struct PipelineDesc {
     VkBlendFactor dst_color = VK_BLEND_FACTOR_ZERO;
     VkColorComponentFlags color_write_mask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    // Non-empty: one per colour attachment, in place of blend, src_color, dst_color and
+    // color_write_mask (which then apply to every attachment, alpha written as is).
+    std::vector<AttachmentBlend> attachment_blends;
     bool depth_clamp = false; // needs the depthClamp feature (Context::depth_clamp)
     bool stencil_test = false;
     VkStencilOpState stencil_front{}; // reference and masks included

@@ -1,5 +1,6 @@
 // The output pipelines: full-screen passes from a sampled image (the pass's set 0) into the 8-bit
-// output, no depth: the HDR resolve, FXAA, the frame debugger's shown map and shown cube map.
+// output, no depth: the HDR resolve, FXAA, the frame debugger's shown map and shown cube map. And
+// the features' own pipelines (feature_pipeline), kept by family, key and layout.
 #include "engine/vulkan/backend_impl.hpp"
 
 namespace engine::vulkan {
@@ -15,6 +16,19 @@ PipelineDesc Backend::Impl::output_pass_desc(const char* fragment_shader, VkPipe
     desc.depth_test = false;
     desc.depth_write = false;
     return desc;
+}
+
+VkPipeline Backend::Impl::feature_pipeline(std::string_view family, std::uint64_t key, VkPipelineLayout layout,
+                                           const std::function<void(PipelineDesc&)>& describe) {
+    const auto found = feature_pipelines.find(std::tuple(family, key, layout));
+    if (found != feature_pipelines.end()) return found->second->handle();
+    PipelineDesc desc;
+    desc.layout = layout;
+    describe(desc);
+    desc.layout = layout; // the pass's, whatever `describe` did
+    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
+    feature_pipelines.emplace(std::tuple(std::string(family), key, layout), &pipeline);
+    return pipeline.handle();
 }
 
 VkPipeline Backend::Impl::output_pipeline(const char* fragment_shader, VkPipelineLayout layout) {

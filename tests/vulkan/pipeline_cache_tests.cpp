@@ -35,7 +35,7 @@ TEST(PipelineCacheKey, EqualDescriptionsAreOnePipelineWithOneHash) {
 // field of PipelineDesc changes its size: the static_assert below then asks for its line here
 // (the size is libstdc++'s, Debian's).
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(PipelineDesc) == 256, "PipelineDesc changed: vary the new field in the test below");
+static_assert(sizeof(PipelineDesc) == 288, "PipelineDesc changed: vary the new field in the test below");
 #endif
 
 TEST(PipelineCacheKey, AnyFieldThatDiffersMakesAnotherPipeline) {
@@ -59,6 +59,14 @@ TEST(PipelineCacheKey, AnyFieldThatDiffersMakesAnotherPipeline) {
         {"src_color", [](PipelineDesc& d) { d.src_color = VK_BLEND_FACTOR_DST_COLOR; }},
         {"dst_color", [](PipelineDesc& d) { d.dst_color = VK_BLEND_FACTOR_ONE; }},
         {"color_write_mask", [](PipelineDesc& d) { d.color_write_mask = 0; }},
+        {"attachment_blends", [](PipelineDesc& d) { d.attachment_blends = {AttachmentBlend{}}; }},
+        {"attachment_blends.blend", [](PipelineDesc& d) { d.attachment_blends = {AttachmentBlend{.blend = true}}; }},
+        {"attachment_blends.src_alpha",
+         [](PipelineDesc& d) { d.attachment_blends = {AttachmentBlend{.src_alpha = VK_BLEND_FACTOR_ZERO}}; }},
+        {"attachment_blends.dst_alpha",
+         [](PipelineDesc& d) { d.attachment_blends = {AttachmentBlend{.dst_alpha = VK_BLEND_FACTOR_SRC_ALPHA}}; }},
+        {"attachment_blends.write_mask",
+         [](PipelineDesc& d) { d.attachment_blends = {AttachmentBlend{.write_mask = VK_COLOR_COMPONENT_A_BIT}}; }},
         {"depth_clamp", [](PipelineDesc& d) { d.depth_clamp = true; }},
         {"stencil_test", [](PipelineDesc& d) { d.stencil_test = false; }},
         {"stencil_front.failOp", [](PipelineDesc& d) { d.stencil_front.failOp = VK_STENCIL_OP_ZERO; }},
