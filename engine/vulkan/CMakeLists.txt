@@ -12,7 +12,9 @@ if(ENGINE_SANITIZE)
   target_compile_options(engine_shader_compiler PRIVATE -fno-sanitize=vptr)
 endif()
 
-# The only module that includes Vulkan headers.
+# The only module that includes Vulkan headers. A feature is one file under features/ (found here
+# by the glob: adding one needs no line in this file; frame_features.cpp lists them in pass order).
+file(GLOB ENGINE_FEATURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/features/*.cpp)
 add_library(engine_vulkan
   vk_common.cpp
   fault_injection.cpp
@@ -28,21 +30,7 @@ add_library(engine_vulkan
   descriptors.cpp
   draw_recorder.cpp
   frame_features.cpp
-  features/shadow_maps.cpp
-  features/scene_targets.cpp
-  features/camera_depth.cpp
-  features/screen_shadows.cpp
-  features/forward_shading.cpp
-  features/gbuffer.cpp
-  features/deferred_reflections.cpp
-  features/tiled_lighting.cpp
-  features/deferred_lighting.cpp
-  features/debug_view.cpp
-  features/forward_phases.cpp
-  features/post.cpp
-  features/shown_map.cpp
-  features/probe_face.cpp
-  features/frame_output.cpp
+  ${ENGINE_FEATURE_SOURCES}
   probe_maps.cpp
   probe_renderer.cpp
   forward_drawing.cpp

@@ -244,7 +244,7 @@ struct Backend::Impl {
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> deferred_pipelines; // see deferred_pipeline()
     std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
     // feature_pipeline's: by the feature's family name, its key and the pass's layout.
-    std::map<std::tuple<std::string, std::uint64_t, VkPipelineLayout>, Pipeline*, std::less<>> feature_pipelines;
+    std::map<std::tuple<std::string, std::uint64_t, VkPipelineLayout>, Pipeline*> feature_pipelines;
     // output_pipeline's and shown_cube_pipeline's, by fragment shader (or slot and mip) and layout.
     std::map<std::pair<std::string, VkPipelineLayout>, Pipeline*> output_pipelines;
     std::map<std::pair<std::uint32_t, VkPipelineLayout>, Pipeline*> shown_cubes;

@@ -205,6 +205,8 @@ Context::Context(const ContextOptions& options)
     vkGetPhysicalDeviceFeatures(physical_device, &supported);
     depth_clamp = supported.depthClamp == VK_TRUE;
     features.features.depthClamp = depth_clamp ? VK_TRUE : VK_FALSE;
+    independent_blend = supported.independentBlend == VK_TRUE;
+    features.features.independentBlend = independent_blend ? VK_TRUE : VK_FALSE;
     features.features.imageCubeArray = VK_TRUE;
 
     std::vector<const char*> device_extensions;

@@ -75,6 +75,9 @@ public:
     // every device must).
     VkFormat depth_map_format = VK_FORMAT_D16_UNORM;
     bool depth_clamp = false; // the depthClamp feature is enabled
+    // The independentBlend feature is enabled: attachments of one pipeline may blend differently
+    // (PipelineDesc::attachment_blends; without it they must all be alike).
+    bool independent_blend = false;
     VkCommandPool upload_pool = VK_NULL_HANDLE;
     LiveObjects live;
 

@@ -1,5 +1,6 @@
 #include "engine/vulkan/pipelines.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <fstream>
@@ -163,6 +164,12 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
         throw Error("pipeline " + desc.vertex_shader + " + " + desc.fragment_shader + ": " +
                     std::to_string(desc.attachment_blends.size()) + " attachment blends for " +
                     std::to_string(desc.color_formats.size()) + " colour attachments");
+    }
+    const bool differ = std::any_of(desc.attachment_blends.begin(), desc.attachment_blends.end(),
+                                    [&](const AttachmentBlend& a) { return !(a == desc.attachment_blends.front()); });
+    if (differ && !context.independent_blend) {
+        throw Error("pipeline " + desc.vertex_shader + " + " + desc.fragment_shader +
+                    ": its attachments blend differently, and the device has no independentBlend");
     }
     std::vector<VkPipelineColorBlendAttachmentState> blends(desc.color_formats.size());
     for (std::size_t i = 0; i < blends.size(); ++i) {

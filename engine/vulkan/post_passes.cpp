@@ -20,14 +20,15 @@ PipelineDesc Backend::Impl::output_pass_desc(const char* fragment_shader, VkPipe
 
 VkPipeline Backend::Impl::feature_pipeline(std::string_view family, std::uint64_t key, VkPipelineLayout layout,
                                            const std::function<void(PipelineDesc&)>& describe) {
-    const auto found = feature_pipelines.find(std::tuple(family, key, layout));
+    std::tuple<std::string, std::uint64_t, VkPipelineLayout> name{family, key, layout};
+    const auto found = feature_pipelines.find(name);
     if (found != feature_pipelines.end()) return found->second->handle();
     PipelineDesc desc;
     desc.layout = layout;
     describe(desc);
     desc.layout = layout; // the pass's, whatever `describe` did
     Pipeline& pipeline = pipelines.get(*context, shaders, desc);
-    feature_pipelines.emplace(std::tuple(std::string(family), key, layout), &pipeline);
+    feature_pipelines.emplace(std::move(name), &pipeline);
     return pipeline.handle();
 }
 
