@@ -114,9 +114,13 @@ void add_gbuffer_inputs(const Blackboard& published, std::initializer_list<GBuff
 namespace {
 
 constexpr std::array kForward = {
-    Feature{"shadow maps", add_shadow_maps},         Feature{"scene targets", add_scene_targets},
-    Feature{"camera depth", add_camera_depth},       Feature{"screen-space shadows", add_screen_shadows},
-    Feature{"forward shading", add_forward_shading}, Feature{"post", add_post},
+    Feature{"shadow maps", add_shadow_maps},
+    Feature{"scene targets", add_scene_targets},
+    Feature{"camera depth", add_camera_depth},
+    Feature{"screen-space shadows", add_screen_shadows},
+    Feature{"forward shading", add_forward_shading},
+    Feature{"ambient occlusion", add_ambient_occlusion, kAmbientOcclusionSettings},
+    Feature{"post", add_post},
 };
 constexpr std::array kDeferred = {
     Feature{"shadow maps", add_shadow_maps},
@@ -124,6 +128,7 @@ constexpr std::array kDeferred = {
     Feature{"g-buffer", add_gbuffer},
     Feature{"camera depth", add_camera_depth},
     Feature{"screen-space shadows", add_screen_shadows},
+    Feature{"ambient occlusion", add_ambient_occlusion, kAmbientOcclusionSettings},
     Feature{"deferred reflections", add_deferred_reflections},
     Feature{"tiled lighting", add_tiled_lighting},
     Feature{"deferred lighting", add_deferred_lighting},

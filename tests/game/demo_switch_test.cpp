@@ -65,22 +65,23 @@ TEST(DemoSwitch, TargetViewsShowEachGBufferTarget) {
 }
 
 TEST(DemoSwitch, FeatureSettingsReachThePlanAndTheReport) {
-    // A declaration list of the demo's own (the backend's features declare none yet): a --set
-    // value and a panel action at frame 1 reach the last frame's plan, the rest is the tier's.
+    // A declaration list of the demo's own, names no feature reads (the backend's ambient
+    // occlusion reads its ssao.* ones): a --set value and a panel action at frame 1 reach the last
+    // frame's plan, the rest is the tier's.
     DemoOptions options = headless("demo", 2);
     options.tier = 2;
     options.setting_decls = std::vector<engine::render::SettingDecl>{
-        {"ssao.enabled", engine::render::SettingType::Bool, 0, 1, {0, 1, 1}, ""},
-        {"ssao.radius", engine::render::SettingType::Float, 0.05, 5, {0.3, 0.5, 0.5}, ""},
-        {"ssao.samples", engine::render::SettingType::Int, 4, 64, {8, 16, 32}, ""},
+        {"example.enabled", engine::render::SettingType::Bool, 0, 1, {0, 1, 1}, ""},
+        {"example.radius", engine::render::SettingType::Float, 0.05, 5, {0.3, 0.5, 0.5}, ""},
+        {"example.samples", engine::render::SettingType::Int, 4, 64, {8, 16, 32}, ""},
     };
-    options.settings.set("ssao.radius", 1.25);
-    Action samples{ActionKind::SetSetting, 0, "ssao.samples"};
+    options.settings.set("example.radius", 1.25);
+    Action samples{ActionKind::SetSetting, 0, "example.samples"};
     samples.number = 40;
     const DemoRun run = run_demo(options, {{1, samples}});
     EXPECT_EQ(run.validation_errors, 0u);
     const nlohmann::json& settings = run.report["settings"];
-    EXPECT_EQ(settings, nlohmann::json({{"ssao.enabled", true}, {"ssao.radius", 1.25}, {"ssao.samples", 40}}));
+    EXPECT_EQ(settings, nlohmann::json({{"example.enabled", true}, {"example.radius", 1.25}, {"example.samples", 40}}));
     const nlohmann::json& actions = run.report["actions"];
     ASSERT_EQ(actions.size(), 1u);
     EXPECT_EQ(actions[0]["action"], "setting ssao.samples=40");

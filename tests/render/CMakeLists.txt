@@ -110,6 +110,10 @@ add_test(NAME demo_cli_output
 set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 # The shared models rendered through the demo; Draco files against their originals.
+add_executable(ambient_occlusion_tests ambient_occlusion_test.cpp)
+target_link_libraries(ambient_occlusion_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+gtest_discover_tests(ambient_occlusion_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
 add_executable(model_render_tests model_render_test.cpp)
 target_link_libraries(model_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
 gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

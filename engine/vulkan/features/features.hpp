@@ -20,6 +20,9 @@ void add_tiled_lighting(FrameBuilder& frame);       // tiled_lighting.cpp
 void add_deferred_lighting(FrameBuilder& frame);    // deferred_lighting.cpp: light volumes into RT3
 void add_debug_view(FrameBuilder& frame);           // debug_view.cpp: a G-buffer target made visible
 void add_forward_phases(FrameBuilder& frame);       // forward_phases.cpp: final decode, sky, forward, transparent
+// Both paths, beyond Unity's built-in path.
+void add_ambient_occlusion(FrameBuilder& frame); // ambient_occlusion.cpp: SSAO (ssao.*)
+extern const std::array<render::SettingDecl, 5> kAmbientOcclusionSettings;
 // Every frame's end.
 void add_shown_map(FrameBuilder& frame);       // shown_map.cpp: the frame debugger's map or cube
 void add_probe_face_copy(FrameBuilder& frame); // probe_face.cpp: a capture's colour into its cube face
