@@ -84,7 +84,7 @@ TEST(DemoSwitch, FeatureSettingsReachThePlanAndTheReport) {
     EXPECT_EQ(settings, nlohmann::json({{"example.enabled", true}, {"example.radius", 1.25}, {"example.samples", 40}}));
     const nlohmann::json& actions = run.report["actions"];
     ASSERT_EQ(actions.size(), 1u);
-    EXPECT_EQ(actions[0]["action"], "setting ssao.samples=40");
+    EXPECT_EQ(actions[0]["action"], "setting example.samples=40");
 }
 
 } // namespace

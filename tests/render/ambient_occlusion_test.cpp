@@ -123,7 +123,7 @@ int channel(const engine::assets::RgbaImage& image, glm::ivec2 p, int c) {
 
 TEST(AmbientOcclusion, DarkensTheFloorAtABoxsBaseAndNotFarAway) {
     const FloorPoints points = floor_points();
-    for (const auto [path, half] : {std::pair{PathChoice::Deferred, true}, std::pair{PathChoice::Forward, true},
+    for (const auto& [path, half] : {std::pair{PathChoice::Deferred, true}, std::pair{PathChoice::Forward, true},
                                     std::pair{PathChoice::Deferred, false}}) {
         SCOPED_TRACE(std::string(path == PathChoice::Deferred ? "deferred" : "forward") + (half ? ", half" : ", full"));
         const DemoRun plain = render(path, false);
