@@ -14,19 +14,17 @@
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <glm/vector_relational.hpp>
 
 #include "engine/assets/gltf_loader.hpp"
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
-#include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/framing_camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
-#include "engine/scene/transform_system.hpp"
 #include "stand_in_textures.hpp"
 
 namespace game {
@@ -696,37 +694,6 @@ bool is_gltf_path(const std::string& text) {
     return extension == ".gltf" || extension == ".glb";
 }
 
-// A camera for a file that has none: in front of and above everything drawn, seeing all of it.
-void add_framing_camera(SceneWorld& world) {
-    scene::update_world_transforms(world.registry);
-    scene::Bounds bounds = scene::Bounds::empty();
-    world.registry.view<const scene::MeshRef, const scene::WorldTransform>().each(
-        [&](const scene::MeshRef& mesh, const scene::WorldTransform& transform) {
-            const scene::Bounds box = scene::transform_bounds(mesh.local_bounds, transform.matrix);
-            // A box at infinity (a scale of 1e30 twice over) cannot be framed; the renderer culls it.
-            const auto finite_vec = [](const glm::vec3& v) {
-                return !glm::any(glm::isnan(v)) && !glm::any(glm::isinf(v));
-            };
-            const bool finite = finite_vec(box.min) && finite_vec(box.max);
-            if (finite) bounds = scene::merge_bounds(bounds, box);
-        });
-    if (bounds.is_empty()) bounds = {glm::vec3(-1.0f), glm::vec3(1.0f)};
-    const float radius = std::max(glm::length(bounds.half_extents()), 0.5f);
-    scene::Camera camera;
-    camera.fov_y_degrees = 60.0f;
-    const float distance = radius / std::sin(glm::radians(camera.fov_y_degrees * 0.5f));
-    camera.near_plane = distance * 0.01f;
-    camera.far_plane = (distance + radius) * 2.0f;
-    const glm::vec3 direction = glm::normalize(glm::vec3(0.0f, 0.4f, 1.0f));
-    const glm::vec3 position = bounds.center() + direction * distance;
-    if (const std::optional<std::string> problem = scene::camera_problem(camera)) {
-        throw Error(world.name, "has no camera, and one that frames it cannot be made: " + *problem);
-    }
-    world.camera = world.registry.create();
-    world.registry.emplace<scene::Transform>(world.camera, scene::Transform{position, looking_along(-direction)});
-    world.registry.emplace<scene::Camera>(world.camera, camera);
-}
-
 } // namespace
 
 std::vector<std::string> builtin_scene_names() {
@@ -766,7 +733,8 @@ std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, const asse
     world->environment.reflection_intensity = scene.environment.reflection_intensity;
     world->environment.ambient_from_sky = scene.environment.ambient_from_sky;
     world->environment.sky_ambient_intensity = scene.environment.sky_ambient_intensity;
-    if (world->camera.is_null()) add_framing_camera(*world);
+    // A file without a camera gets one that frames everything it draws.
+    if (world->camera.is_null()) world->camera = scene::add_framing_camera(world->registry, world->name);
     return world;
 }
 

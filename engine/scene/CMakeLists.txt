@@ -3,6 +3,7 @@
 add_library(engine_scene STATIC
   bounds.cpp
   camera.cpp
+  framing_camera.cpp
   light.cpp
   material.cpp
   reflection_probe.cpp
