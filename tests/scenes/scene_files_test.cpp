@@ -20,6 +20,7 @@
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
+#include "test_scenes.hpp"
 #include "world_compare.hpp"
 
 namespace game {
@@ -347,6 +348,48 @@ TEST(BuiltinScenes, PeerSamplesTheSampleTextureSizes) {
     for (const scene::Material& material : world->materials.materials()) {
         EXPECT_TRUE(material.albedo_texture.valid());
         EXPECT_TRUE(material.normal_map.valid());
+    }
+}
+
+// The engine's render tests link no game library: they read the stored files and make the other
+// built-in scenes themselves (tests/support/test_scenes.hpp). Each of those is the game's scene,
+// entity by entity, its textures' every mip level included, so the engine's goldens of them are
+// the demo's pictures.
+class TestMadeScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(TestMadeScene, IsTheGamesScene) {
+    const std::string name = GetParam();
+    const assets::SceneAsset from_game = build_builtin_scene(name);
+    const assets::SceneAsset from_tests = engine::testing::scene_asset(name);
+    std::unique_ptr<SceneWorld> expected = make_scene_world(name, from_game);
+    std::unique_ptr<SceneWorld> actual = make_scene_world(name, from_tests);
+    expect_same_world(*expected, *actual, "tests/support/test_scenes.cpp's " + name + " against the game's");
+    ASSERT_EQ(from_tests.textures.size(), from_game.textures.size());
+    for (std::size_t t = 0; t < from_game.textures.size(); ++t) {
+        SCOPED_TRACE(from_game.textures[t].name);
+        EXPECT_EQ(from_tests.textures[t].srgb, from_game.textures[t].srgb);
+        ASSERT_EQ(from_tests.textures[t].mips.size(), from_game.textures[t].mips.size());
+        for (std::size_t m = 0; m < from_game.textures[t].mips.size(); ++m) {
+            EXPECT_TRUE(from_tests.textures[t].mips[m].pixels == from_game.textures[t].mips[m].pixels) << "mip " << m;
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(NotStored, TestMadeScene,
+                         ::testing::Values("peer", "reflections-inside-sharp", "reflections-middle-short",
+                                           "reflections-one-probe", "empty"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                             std::string name = info.param;
+                             std::erase(name, '-');
+                             return name;
+                         });
+
+TEST(TestMadeScenes, KnowEveryBuiltInSceneAndTheStoredOnes) {
+    EXPECT_EQ(engine::testing::builtin_scene_names(), builtin_scene_names());
+    EXPECT_EQ(engine::testing::stored_scene_names(), stored_scene_names());
+    for (const std::string& name : stored_scene_names()) {
+        EXPECT_TRUE(std::filesystem::equivalent(engine::testing::stored_scene_file(name), builtin_scene_file(name)))
+            << name;
     }
 }
 
