@@ -41,7 +41,7 @@ gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS
 # The deferred path against the forward path, its light-volume stencil, debug views and goldens.
 add_executable(deferred_render_tests deferred_render_test.cpp)
 target_link_libraries(deferred_render_tests
-  PRIVATE game_demo engine_vulkan engine_scene engine_test_support GTest::gtest_main)
+  PRIVATE engine_render_harness engine_vulkan engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # Shadows as geometry: where a caster's shadow must land, for each light kind, in both paths.

@@ -1,17 +1,22 @@
 // The deferred path on lavapipe with validation on: the same image as the forward path (parity),
-// the light-volume stencil culling, the debug views and goldens of the demo scene.
+// the light-volume stencil culling, the debug views and goldens of the demo scene. The built-in
+// scenes are rendered through the engine's render harness (tests/support/render_harness.hpp), as
+// the demo's run loop renders them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "demo_app.hpp"
 #include "engine/geometry/primitives.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/light_volumes.hpp"
@@ -22,7 +27,8 @@
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "golden_image.hpp"
-#include "headless_demo.hpp"
+#include "headless_runs.hpp"
+#include "render_harness.hpp"
 
 namespace {
 
@@ -31,6 +37,8 @@ using engine::render::DebugView;
 using engine::render::FramePlan;
 using engine::render::PassId;
 using engine::render::RenderingPath;
+using engine::testing::RenderRun;
+using engine::testing::RenderSettings;
 
 // The issue's parity bar: forward and deferred differ by at most 2/255 (HDR) or 4/255 (LDR, whose
 // light buffer is exp2-encoded in 10 bits) on at least 99.9% of the pixels.
@@ -44,14 +52,26 @@ engine::vulkan::BackendOptions headless(std::uint32_t width, std::uint32_t heigh
     return headless_backend(width, height);
 }
 
-game::DemoOptions demo_options(const char* scene, bool hdr, game::PathChoice path, const char* shadows = "scene") {
-    game::DemoOptions options = engine::testing::headless_demo(scene, 2);
-    options.hdr = hdr;
-    options.path = path;
-    options.shadows = shadows;
+engine::render::ShadowSwitch shadow_switch(const char* name) {
+    const std::optional<engine::render::ShadowSwitch> shadows = engine::render::shadow_switch_from_name(name);
+    if (!shadows) throw std::invalid_argument(std::string("not a shadow switch: ") + name);
+    return *shadows;
+}
+
+// Two frames at 160x90 (the demo's --frames 2), a path, HDR on or off, the shadow switch.
+RenderSettings scene_settings(bool hdr, RenderingPath path, const char* shadows = "scene") {
+    RenderSettings settings;
+    settings.frames = 2;
+    settings.hdr = hdr;
+    settings.path = path;
+    settings.shadows = shadow_switch(shadows);
     // Deferred lights every visible light per pixel; forward must too for the images to match.
-    options.pixel_lights = 64;
-    return options;
+    settings.pixel_lights = 64;
+    return settings;
+}
+
+RenderRun render(const char* scene, const RenderSettings& settings) {
+    return engine::testing::render_scene(scene, settings);
 }
 
 std::size_t distinct_colours(const RgbaImage& image) {
@@ -75,7 +95,7 @@ void write_comparison_for_review(const std::string& name, const RgbaImage& a, co
 }
 
 // ---------------------------------------------------------------------------------------------
-// Parity: the demo's own scenes, forward and deferred, through the demo's run loop.
+// Parity: the built-in scenes, forward and deferred, rendered as the demo's run loop renders them.
 
 // Every scene, the 30+ light ones included, is held to the issue's bounds: the LDR light buffer
 // rounds each light's exp2(-light) to its nearest 10-bit code itself (shaders/ldr_light_buffer.glsl),
@@ -90,10 +110,10 @@ class DeferredParity : public ::testing::TestWithParam<ParityCase> {};
 
 TEST_P(DeferredParity, MatchesTheForwardPath) {
     const ParityCase c = GetParam();
-    const game::DemoRun forward = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Forward, c.shadows));
-    const game::DemoRun deferred = game::run_demo(demo_options(c.scene, c.hdr, game::PathChoice::Deferred, c.shadows));
-    EXPECT_EQ(forward.report["path"], "forward");
-    ASSERT_EQ(deferred.report["path"], "deferred") << deferred.report.value("pathFallbackReason", "");
+    const RenderRun forward = render(c.scene, scene_settings(c.hdr, RenderingPath::Forward, c.shadows));
+    const RenderRun deferred = render(c.scene, scene_settings(c.hdr, RenderingPath::Deferred, c.shadows));
+    EXPECT_EQ(forward.plan.path, RenderingPath::Forward);
+    ASSERT_EQ(deferred.plan.path, RenderingPath::Deferred) << deferred.plan.path_fallback_reason;
     EXPECT_EQ(deferred.validation_errors, 0u);
     EXPECT_GT(distinct_colours(deferred.image), 100u);
     engine::assets::RgbaImage difference;
@@ -133,12 +153,13 @@ class EmptyScene : public ::testing::TestWithParam<bool> {};
 
 TEST_P(EmptyScene, DeferredDrawsOnlyTheSkyAsForwardDoes) {
     const bool hdr = GetParam();
-    const game::DemoRun deferred = game::run_demo(demo_options("empty", hdr, game::PathChoice::Deferred));
-    const game::DemoRun forward = game::run_demo(demo_options("empty", hdr, game::PathChoice::Forward));
-    ASSERT_EQ(deferred.report["path"], "deferred");
+    const RenderRun deferred = render("empty", scene_settings(hdr, RenderingPath::Deferred));
+    const RenderRun forward = render("empty", scene_settings(hdr, RenderingPath::Forward));
+    ASSERT_EQ(deferred.plan.path, RenderingPath::Deferred);
     EXPECT_EQ(deferred.validation_errors, 0u);
-    const nlohmann::json expected = hdr ? nlohmann::json{"skybox", "post"} : nlohmann::json{"skybox"};
-    EXPECT_EQ(deferred.report["passes"], expected);
+    const std::vector<PassId> expected =
+        hdr ? std::vector<PassId>{PassId::Skybox, PassId::Post} : std::vector<PassId>{PassId::Skybox};
+    EXPECT_EQ(engine::testing::pass_ids(deferred.plan), expected);
     EXPECT_GT(distinct_colours(deferred.image), 10u) << "the sky's gradient";
     const auto comparison = engine::testing::compare_images(
         deferred.image, forward.image, {.max_channel_difference = 1, .max_fraction_off = 0.0}, nullptr);
@@ -155,8 +176,8 @@ class DeferredGolden : public ::testing::TestWithParam<bool> {};
 
 TEST_P(DeferredGolden, DemoSceneMatchesGolden) {
     const bool hdr = GetParam();
-    const game::DemoRun run = game::run_demo(demo_options("demo", hdr, game::PathChoice::Deferred));
-    ASSERT_EQ(run.report["path"], "deferred");
+    const RenderRun run = render("demo", scene_settings(hdr, RenderingPath::Deferred));
+    ASSERT_EQ(run.plan.path, RenderingPath::Deferred);
     EXPECT_EQ(run.validation_errors, 0u);
     EXPECT_GT(distinct_colours(run.image), 200u);
     const auto comparison =
@@ -181,23 +202,25 @@ struct TierCase {
 
 class TierGolden : public ::testing::TestWithParam<TierCase> {};
 
-game::DemoRun run_tier(const TierCase& c) {
-    game::DemoOptions options = engine::testing::headless_demo("demo", 2);
-    options.tier = c.tier;
-    options.hdr_format = c.hdr_format;
-    return game::run_demo(options);
+RenderRun run_tier(const TierCase& c) {
+    RenderSettings settings;
+    settings.frames = 2;
+    settings.tier = c.tier;
+    if (c.hdr_format != std::string("tier")) settings.hdr_format = engine::render::hdr_format_from_name(c.hdr_format);
+    return render("demo", settings);
 }
 
 TEST_P(TierGolden, TheTiersImageMatchesItsGolden) {
     const TierCase c = GetParam();
-    const game::DemoRun run = run_tier(c);
+    const RenderRun run = run_tier(c);
     EXPECT_EQ(run.validation_errors, 0u);
-    EXPECT_EQ(run.report["tier"], c.tier);
-    EXPECT_EQ(run.report["brdf"], 4 - c.tier) << "tier 1 BRDF3, tier 2 BRDF2, tier 3 BRDF1";
-    EXPECT_EQ(run.report["path"], c.tier == 1 ? "forward" : "deferred");
-    EXPECT_EQ(run.report["hdr"], c.tier == 3);
+    EXPECT_EQ(run.tier, c.tier);
+    EXPECT_EQ(run.plan.brdf, 4 - c.tier) << "tier 1 BRDF3, tier 2 BRDF2, tier 3 BRDF1";
+    EXPECT_EQ(run.plan.path, c.tier == 1 ? RenderingPath::Forward : RenderingPath::Deferred);
+    EXPECT_EQ(run.plan.hdr, c.tier == 3);
     if (c.tier == 3) {
-        EXPECT_EQ(run.report["hdrFormat"], c.hdr_format == std::string("tier") ? "rgba16f" : c.hdr_format);
+        EXPECT_EQ(engine::render::hdr_format_name(run.plan.hdr_format),
+                  c.hdr_format == std::string("tier") ? "rgba16f" : c.hdr_format);
     }
     const auto comparison = engine::testing::compare_with_golden(run.image, c.golden, kGolden);
     EXPECT_TRUE(comparison.passed) << comparison.message;
@@ -215,11 +238,12 @@ INSTANTIATE_TEST_SUITE_P(DemoScene, TierGolden,
 TEST(TierBrdf, TheThreeBrdfsGiveDifferentHighlights) {
     std::vector<RgbaImage> images;
     for (const int brdf : {1, 2, 3}) {
-        game::DemoOptions options = engine::testing::headless_demo("demo", 2);
-        options.tier = 2;
-        options.brdf = brdf;
-        const game::DemoRun run = game::run_demo(options);
-        EXPECT_EQ(run.report["brdf"], brdf);
+        RenderSettings settings;
+        settings.frames = 2;
+        settings.tier = 2;
+        settings.brdf = brdf;
+        const RenderRun run = render("demo", settings);
+        EXPECT_EQ(run.plan.brdf, brdf);
         images.push_back(run.image);
     }
     for (std::size_t a = 0; a < images.size(); ++a) {
@@ -240,33 +264,32 @@ TEST(TierBrdf, TheThreeBrdfsGiveDifferentHighlights) {
 
 struct SceneGoldenCase {
     const char* scene;
-    game::PathChoice path;
+    RenderingPath path;
     bool hdr;
     const char* shadows = "scene";
-    bool no_support = false; // deferred reflections "no support" (the R key on the first frame)
+    bool no_support = false; // deferred reflections "no support" (the demo's R key on the first frame)
 };
 
 std::string golden_name(const SceneGoldenCase& c) {
     std::string name = c.scene;
     for (char& ch : name) ch = ch == '-' ? '_' : ch;
     return name + (std::string(c.shadows) == "on" ? "_shadows" : "") +
-           (c.path == game::PathChoice::Deferred ? "_deferred" : "_forward") + (c.no_support ? "_nosupport" : "") +
+           (c.path == RenderingPath::Deferred ? "_deferred" : "_forward") + (c.no_support ? "_nosupport" : "") +
            (c.hdr ? "_hdr" : "_ldr");
 }
 
-// The demo's options for a case (deferred reflections "no support": the R key on the first frame).
-game::DemoOptions scene_case_options(const SceneGoldenCase& c) {
-    game::DemoOptions options = demo_options(c.scene, c.hdr, c.path, c.shadows);
-    if (c.no_support) options.script = "R@0";
-    return options;
+// A case's settings (deferred reflections "no support": the tier's setting, from the first frame).
+RenderSettings scene_case_settings(const SceneGoldenCase& c) {
+    RenderSettings settings = scene_settings(c.hdr, c.path, c.shadows);
+    if (c.no_support) settings.reflections = engine::render::DeferredReflections::NoSupport;
+    return settings;
 }
 
 class SceneGolden : public ::testing::TestWithParam<SceneGoldenCase> {};
 
 TEST_P(SceneGolden, MatchesGolden) {
     const SceneGoldenCase c = GetParam();
-    game::DemoOptions options = scene_case_options(c);
-    const game::DemoRun run = game::run_demo(options);
+    const RenderRun run = render(c.scene, scene_case_settings(c));
     EXPECT_EQ(run.validation_errors, 0u);
     EXPECT_GT(distinct_colours(run.image), 50u);
     const auto comparison = engine::testing::compare_with_golden(run.image, golden_name(c), kGolden);
@@ -276,24 +299,24 @@ TEST_P(SceneGolden, MatchesGolden) {
 std::vector<SceneGoldenCase> every_scene_case() {
     std::vector<SceneGoldenCase> cases;
     for (const char* scene : {"shadows", "spotlights", "reflections", "mixed", "transparent", "manylights", "peer"}) {
-        for (const game::PathChoice path : {game::PathChoice::Forward, game::PathChoice::Deferred}) {
+        for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
             for (const bool hdr : {false, true}) cases.push_back({scene, path, hdr});
         }
     }
     // The Shadows scene casts its own; these two with every light's shadows on (spot maps; a
     // directional light's cascades with two point lights' cube faces).
     for (const char* scene : {"spotlights", "mixed"}) {
-        for (const game::PathChoice path : {game::PathChoice::Forward, game::PathChoice::Deferred}) {
+        for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
             for (const bool hdr : {false, true}) cases.push_back({scene, path, hdr, "on"});
         }
     }
     // The Reflections scene's probe states (the tutorial's), and deferred reflections "no
     // support", where the G-buffer pass blends each object's probes as the forward base pass does.
-    cases.push_back({"reflections", game::PathChoice::Deferred, false, "scene", true});
+    cases.push_back({"reflections", RenderingPath::Deferred, false, "scene", true});
     for (const char* scene : {"reflections-inside-sharp", "reflections-middle-short"}) {
-        cases.push_back({scene, game::PathChoice::Forward, false});
-        cases.push_back({scene, game::PathChoice::Deferred, false});
-        cases.push_back({scene, game::PathChoice::Deferred, false, "scene", true});
+        cases.push_back({scene, RenderingPath::Forward, false});
+        cases.push_back({scene, RenderingPath::Deferred, false});
+        cases.push_back({scene, RenderingPath::Deferred, false, "scene", true});
     }
     return cases;
 }
@@ -307,17 +330,17 @@ class Determinism : public ::testing::TestWithParam<SceneGoldenCase> {};
 
 TEST_P(Determinism, TwoRunsGiveTheSameBitsAndEvents) {
     const SceneGoldenCase c = GetParam();
-    game::DemoOptions options = scene_case_options(c);
-    const game::DemoRun first = game::run_demo(options);
-    const game::DemoRun second = game::run_demo(options);
+    RenderSettings settings = scene_case_settings(c);
+    const RenderRun first = render(c.scene, settings);
+    const RenderRun second = render(c.scene, settings);
     EXPECT_EQ(first.image.pixels, second.image.pixels) << "the two images differ";
-    EXPECT_EQ(first.report["events"], second.report["events"]);
-    if (c.path == game::PathChoice::Deferred) {
-        options.lighting = "tiled";
-        const game::DemoRun tiled_first = game::run_demo(options);
-        const game::DemoRun tiled_second = game::run_demo(options);
+    EXPECT_EQ(engine::testing::frame_events(first.plan), engine::testing::frame_events(second.plan));
+    if (c.path == RenderingPath::Deferred) {
+        settings.lighting = engine::render::LightingMode::Tiled;
+        const RenderRun tiled_first = render(c.scene, settings);
+        const RenderRun tiled_second = render(c.scene, settings);
         EXPECT_EQ(tiled_first.image.pixels, tiled_second.image.pixels) << "the two tiled images differ";
-        EXPECT_EQ(tiled_first.report["events"], tiled_second.report["events"]);
+        EXPECT_EQ(engine::testing::frame_events(tiled_first.plan), engine::testing::frame_events(tiled_second.plan));
     }
 }
 
@@ -328,12 +351,12 @@ INSTANTIATE_TEST_SUITE_P(EveryGoldenScene, Determinism, ::testing::ValuesIn(ever
 // (four cascades) shows the near floor in the first cascade's red and the objects in the second's
 // green, and the cascades change with distance (red below green on screen).
 TEST(DeferredDebugView, ShadowCascadesTintsEachCascade) {
-    game::DemoOptions options = demo_options("shadows", false, game::PathChoice::Deferred);
-    options.tier = 3;
-    options.view = "shadow-cascades";
-    options.width = 320;
-    options.height = 180;
-    const game::DemoRun run = game::run_demo(options);
+    RenderSettings settings = scene_settings(false, RenderingPath::Deferred);
+    settings.tier = 3;
+    settings.view = DebugView::ShadowCascades;
+    settings.width = 320;
+    settings.height = 180;
+    const RenderRun run = render("shadows", settings);
     EXPECT_EQ(run.validation_errors, 0u);
     const RgbaImage& image = run.image;
     std::size_t red = 0, green = 0;
@@ -588,7 +611,7 @@ TEST_P(TiledLightingParity, TiledLightsAsTheVolumesDo) {
 INSTANTIATE_TEST_SUITE_P(LdrAndHdr, TiledLightingParity, ::testing::Values(false, true),
                          [](const auto& info) { return info.param ? "Hdr" : "Ldr"; });
 
-// The same through the demo on its scenes (--lighting tiled against volumes); shadowed lights stay
+// The same on the built-in scenes (--lighting tiled against volumes); shadowed lights stay
 // volumes in the tiled frame (the shadows scene's directional light, spotlights with every light's
 // shadows on).
 struct TiledSceneCase {
@@ -601,13 +624,13 @@ class TiledSceneParity : public ::testing::TestWithParam<TiledSceneCase> {};
 
 TEST_P(TiledSceneParity, MatchesTheVolumes) {
     const TiledSceneCase c = GetParam();
-    game::DemoOptions options = demo_options(c.scene, c.hdr, game::PathChoice::Deferred, c.shadows);
-    options.lighting = "volumes";
-    const game::DemoRun volumes = game::run_demo(options);
-    options.lighting = "tiled";
-    const game::DemoRun tiled = game::run_demo(options);
-    ASSERT_EQ(tiled.report["lighting"], "tiled");
-    EXPECT_EQ(volumes.report["lighting"], "volumes");
+    RenderSettings settings = scene_settings(c.hdr, RenderingPath::Deferred, c.shadows);
+    settings.lighting = engine::render::LightingMode::Volumes;
+    const RenderRun volumes = render(c.scene, settings);
+    settings.lighting = engine::render::LightingMode::Tiled;
+    const RenderRun tiled = render(c.scene, settings);
+    ASSERT_EQ(tiled.plan.lighting, engine::render::LightingMode::Tiled);
+    EXPECT_EQ(volumes.plan.lighting, engine::render::LightingMode::Volumes);
     EXPECT_EQ(tiled.validation_errors, 0u);
     engine::assets::RgbaImage difference;
     const auto comparison = engine::testing::compare_images(tiled.image, volumes.image,
