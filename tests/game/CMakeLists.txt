@@ -18,3 +18,9 @@ set_tests_properties(demo_window_tests PROPERTIES LABELS "render;window" ENVIRON
 add_executable(demo_switch_tests demo_switch_test.cpp)
 target_link_libraries(demo_switch_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
 gtest_discover_tests(demo_switch_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
+# The demo's frame report (the fields tools read, draw counts per pass) and its frame debugger
+# (--until-event) through its own run loop.
+add_executable(demo_report_tests demo_report_test.cpp)
+target_link_libraries(demo_report_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+gtest_discover_tests(demo_report_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

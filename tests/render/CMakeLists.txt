@@ -34,8 +34,10 @@ if(NOT ENGINE_BUILD_DEVICE_TESTS)
   return()
 endif()
 
+# The demo scene's forward goldens, batching and MSAA against the plain image, cached shadow maps and
+# probe captures over frames.
 add_executable(demo_render_tests demo_render_test.cpp)
-target_link_libraries(demo_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+target_link_libraries(demo_render_tests PRIVATE engine_render_harness engine_test_support GTest::gtest_main)
 gtest_discover_tests(demo_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # The deferred path against the forward path, its light-volume stencil, debug views and goldens.
