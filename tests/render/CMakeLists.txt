@@ -62,7 +62,7 @@ gtest_discover_tests(probe_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABEL
 # degenerate cameras, a million triangles, a 16384-square texture, a 10,000-deep node chain): a
 # clean image or a clear error, never a crash or a hang.
 add_executable(hostile_scene_tests hostile_scene_test.cpp)
-target_link_libraries(hostile_scene_tests PRIVATE game_demo engine_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(hostile_scene_tests PRIVATE engine_render_harness engine_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 gtest_discover_tests(hostile_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 # The demo binary itself: a bad flag is a clear message and exit code 2, never a crash.

@@ -1,7 +1,8 @@
-// Hostile scenes through the demo's own code, headless on lavapipe with validation on, in both
-// paths: each must give a clean image (no validation error, every pixel the sky or lit geometry)
-// or a clear engine::Error that names the file and the problem. Never a crash or a hang (ctest's
-// timeout). The files are written here with nlohmann::json, so each case says exactly what is in it.
+// Hostile scenes loaded and rendered as the demo does (the engine's render harness,
+// tests/support/render_harness.hpp), headless on lavapipe with validation on, in both paths: each must give a clean
+// image (no validation error, every pixel the sky or lit geometry) or a clear engine::Error that names the file and the
+// problem. Never a crash or a hang (ctest's timeout). The files are written here with nlohmann::json, so each case says
+// exactly what is in it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,12 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "demo_app.hpp"
 #include "engine/core/error.hpp"
 #include "golden_image.hpp"
-#include "headless_demo.hpp"
+#include "render_harness.hpp"
 
-namespace game {
 namespace {
 
 namespace fs = std::filesystem;
@@ -100,15 +99,17 @@ struct GltfFile {
 struct Outcome {
     bool rendered = false;
     std::string error; // engine::Error's message when refused
-    DemoRun run;
+    engine::testing::RenderRun run;
 };
 
+// One frame at 160x90 of the file, loaded as the demo loads a scene file.
 Outcome render(const std::string& file, const char* path) {
-    DemoOptions options = engine::testing::headless_demo(file);
-    options.path = std::string(path) == "deferred" ? PathChoice::Deferred : PathChoice::Forward;
+    engine::testing::RenderSettings settings;
+    settings.path = std::string(path) == "deferred" ? engine::render::RenderingPath::Deferred
+                                                    : engine::render::RenderingPath::Forward;
     Outcome outcome;
     try {
-        outcome.run = run_demo(options);
+        outcome.run = engine::testing::render_scene(file, settings);
         outcome.rendered = true;
     } catch (const engine::Error& error) {
         outcome.error = error.what();
@@ -163,7 +164,7 @@ TEST(HostileScenes, NoObjectsAtAllIsTheSkyAlone) {
         const Outcome outcome = render(path, rendering_path);
         ASSERT_TRUE(outcome.rendered) << outcome.error;
         EXPECT_EQ(outcome.run.validation_errors, 0u);
-        EXPECT_EQ(outcome.run.report["drawCalls"]["total"], 1) << outcome.run.report["drawCalls"].dump();
+        EXPECT_EQ(outcome.run.plan.draw_call_count(), 1u);
         const engine::assets::RgbaImage& image = outcome.run.image;
         ASSERT_EQ(image.width, 160u);
         const auto at = [&](std::uint32_t x, std::uint32_t y, int c) {
@@ -339,4 +340,3 @@ TEST(HostileScenes, ANodeChainTenThousandDeepRendersInBothPaths) {
 }
 
 } // namespace
-} // namespace game
