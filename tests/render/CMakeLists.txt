@@ -110,7 +110,7 @@ add_test(NAME demo_cli_output
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_cli_output.cmake)
 set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 
-# The shared models rendered through the demo; Draco files against their originals.
+# The shared models rendered as the demo renders a scene file; Draco files against their originals.
 add_executable(model_render_tests model_render_test.cpp)
-target_link_libraries(model_render_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+target_link_libraries(model_render_tests PRIVATE engine_render_harness engine_test_support GTest::gtest_main)
 gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

@@ -1,5 +1,7 @@
-// Every model under tests/data/models renders headless (validation on, 0 errors, not blank), and the
-// Draco-compressed files render like their originals, up to quantisation.
+// Every model under tests/data/models renders headless (validation on, 0 errors, not blank), loaded
+// and rendered as the demo does a scene file (the engine's render harness,
+// tests/support/render_harness.hpp), and the Draco-compressed files render like their originals,
+// up to quantisation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,23 +10,25 @@
 
 #include <glm/glm.hpp>
 
-#include "builtin_scenes.hpp"
-#include "demo_app.hpp"
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "golden_image.hpp"
-#include "headless_demo.hpp"
+#include "render_harness.hpp"
 
-namespace game {
 namespace {
 
-DemoRun render_model(const std::string& relative) {
-    DemoOptions options = engine::testing::headless_demo(engine::testing::model_path(relative));
-    options.path = PathChoice::Forward;
-    return run_demo(options);
+using engine::render::RenderingPath;
+using engine::testing::RenderRun;
+using engine::testing::RenderSettings;
+
+// One forward frame at 160x90.
+RenderRun render_model(const std::string& relative) {
+    RenderSettings settings;
+    settings.path = RenderingPath::Forward;
+    return engine::testing::render_scene(engine::testing::model_path(relative), settings);
 }
 
 std::size_t distinct_colours(const engine::assets::RgbaImage& image) {
@@ -38,10 +42,10 @@ std::size_t distinct_colours(const engine::assets::RgbaImage& image) {
 class ModelRender : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ModelRender, RendersWithoutValidationErrors) {
-    const DemoRun run = render_model(GetParam());
+    const RenderRun run = render_model(GetParam());
     EXPECT_EQ(run.validation_errors, 0u);
     ASSERT_EQ(run.image.width, 160u);
-    EXPECT_GT(run.report["stats"]["visibleObjects"].get<int>(), 0);
+    EXPECT_GT(run.plan.stats.visible_objects, 0u);
     EXPECT_GT(distinct_colours(run.image), 20u) << "the image looks blank";
 }
 
@@ -57,10 +61,11 @@ struct PixelRect {
     int height() const { return y1 - y0 + 1; }
 };
 
-// Where the model's world box lands on the screen, from the world the demo loads (its camera, or
-// the framing one it makes): the rectangle around its eight projected corners, in pixels.
+// Where the model's world box lands on the screen, from the world the file loads as (its camera, or
+// the framing one made for it): the rectangle around its eight projected corners, in pixels.
 PixelRect projected_box(const std::string& relative, std::uint32_t width, std::uint32_t height) {
-    const std::unique_ptr<SceneWorld> world = open_scene(engine::testing::model_path(relative));
+    const std::unique_ptr<engine::testing::TestScene> world =
+        engine::testing::load_test_scene(engine::testing::model_path(relative));
     engine::scene::update_world_transforms(world->registry);
     engine::scene::Bounds bounds = engine::scene::Bounds::empty();
     world->registry.view<const engine::scene::MeshRef, const engine::scene::WorldTransform>().each(
@@ -90,10 +95,10 @@ PixelRect projected_box(const std::string& relative, std::uint32_t width, std::u
 // and the pixels it covers lie within the rectangle of the box's projected corners (a pixel of
 // slack) and fill a good part of it (a fox seen from above fills a third of its box's height).
 TEST_P(ModelRender, LandsWhereItsBoxProjects) {
-    DemoOptions options = engine::testing::headless_demo(engine::testing::model_path(GetParam()));
-    options.path = PathChoice::Deferred;
-    options.view = "normal";
-    const DemoRun run = run_demo(options);
+    RenderSettings settings;
+    settings.path = RenderingPath::Deferred;
+    settings.view = engine::render::DebugView::Normal;
+    const RenderRun run = engine::testing::render_scene(engine::testing::model_path(GetParam()), settings);
     ASSERT_EQ(run.validation_errors, 0u);
     const engine::assets::RgbaImage& image = run.image;
     const PixelRect box = projected_box(GetParam(), image.width, image.height);
@@ -143,18 +148,17 @@ INSTANTIATE_TEST_SUITE_P(
 constexpr engine::testing::ImageTolerance kQuantisation{.max_channel_difference = 12, .max_fraction_off = 0.02};
 
 TEST(DracoRender, DuckMatchesItsOriginal) {
-    const DemoRun original = render_model("Duck/glTF/Duck.gltf");
-    const DemoRun draco = render_model("draco-compressed/Duck_Draco.glb");
+    const RenderRun original = render_model("Duck/glTF/Duck.gltf");
+    const RenderRun draco = render_model("draco-compressed/Duck_Draco.glb");
     const auto comparison = engine::testing::compare_images(draco.image, original.image, kQuantisation, nullptr);
     EXPECT_TRUE(comparison.passed) << comparison.message;
 }
 
 TEST(DracoRender, BoxMatchesItsOriginal) {
-    const DemoRun original = render_model("Box/glTF_Binary/Box.glb");
-    const DemoRun draco = render_model("Box/glTF_Binary/Box_Draco.glb");
+    const RenderRun original = render_model("Box/glTF_Binary/Box.glb");
+    const RenderRun draco = render_model("Box/glTF_Binary/Box_Draco.glb");
     const auto comparison = engine::testing::compare_images(draco.image, original.image, kQuantisation, nullptr);
     EXPECT_TRUE(comparison.passed) << comparison.message;
 }
 
 } // namespace
-} // namespace game
