@@ -27,7 +27,7 @@ gtest_discover_tests(validate_plan_tests DISCOVERY_MODE PRE_TEST)
 
 # The seed's scenes against the tutorial's draw-call table (frontend only, no device).
 add_executable(seed_scene_tests seed_scene_test.cpp)
-target_link_libraries(seed_scene_tests PRIVATE game_demo GTest::gtest_main)
+target_link_libraries(seed_scene_tests PRIVATE engine_test_scenes engine_render GTest::gtest_main)
 gtest_discover_tests(seed_scene_tests DISCOVERY_MODE PRE_TEST)
 
 if(NOT ENGINE_BUILD_DEVICE_TESTS)

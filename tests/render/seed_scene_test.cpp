@@ -1,23 +1,24 @@
 // The seed's Shadows scene (66 objects, 2 directional lights with soft shadows, ambient 0) against
 // the tutorial's draw-call table, with shadows and without (--shadows off), planned without a device.
+// The scene is its stored file, assets/scenes/shadows.gltf (tests/support/test_scenes.hpp).
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "builtin_scenes.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
+#include "test_scenes.hpp"
 
-namespace game {
 namespace {
 
 using namespace engine::render;
 
 // Tier 3's shadow settings (four cascades, 150 units); `shadows` Off is the tutorial's "no shadows" row.
-FramePlan plan_scene(SceneWorld& world, RenderingPath path, bool instancing, ShadowSwitch shadows = ShadowSwitch::Off) {
+FramePlan plan_scene(engine::testing::TestScene& world, RenderingPath path, bool instancing,
+                     ShadowSwitch shadows = ShadowSwitch::Off) {
     engine::scene::update_world_transforms(world.registry);
     PlanRequest request;
     request.camera = world.camera;
@@ -37,7 +38,7 @@ std::size_t draws_in(const FramePlan& plan, PassId id) {
 }
 
 TEST(ShadowsScene, AllSixtySixObjectsAreVisible) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false);
     EXPECT_EQ(plan.stats.renderables, 66u);
     EXPECT_EQ(plan.stats.visible_objects, 66u);
@@ -45,7 +46,7 @@ TEST(ShadowsScene, AllSixtySixObjectsAreVisible) {
 }
 
 TEST(ShadowsScene, ForwardWithoutInstancingIs133DrawCalls) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false);
     // 66 objects x 2 lights + the skybox; two lights leave forward with no dynamic batching.
     EXPECT_EQ(draws_in(plan, PassId::ForwardBase), 66u);
@@ -60,7 +61,7 @@ TEST(ShadowsScene, ForwardWithoutInstancingIs133DrawCalls) {
 }
 
 TEST(ShadowsScene, DeferredIsAtMostUnitysFiftyFive) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, false);
     EXPECT_LE(plan.draw_call_count(), 55u);
     // Both directional lights in one instanced full-screen draw; one final pass; one sky.
@@ -77,7 +78,7 @@ TEST(ShadowsScene, DeferredIsAtMostUnitysFiftyFive) {
 }
 
 TEST(ShadowsScene, InstancingDrawsFewerInBothPaths) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     for (const RenderingPath path : {RenderingPath::Forward, RenderingPath::Deferred}) {
         const std::size_t without = plan_scene(*world, path, false).draw_call_count();
         const std::size_t with = plan_scene(*world, path, true).draw_call_count();
@@ -87,7 +88,7 @@ TEST(ShadowsScene, InstancingDrawsFewerInBothPaths) {
 }
 
 TEST(ShadowsScene, DeferredDrawsDoNotGrowWithObjectsTimesLights) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const std::size_t before = plan_scene(*world, RenderingPath::Deferred, false).draw_call_count();
     // 40 more point lights among the objects: at most two more draws per light batch kind.
     for (int i = 0; i < 40; ++i) {
@@ -107,7 +108,7 @@ TEST(ShadowsScene, DeferredDrawsDoNotGrowWithObjectsTimesLights) {
 }
 
 TEST(ShadowsScene, WithShadowsForwardIsAtMostUnitys418Draws) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Forward, false, ShadowSwitch::Scene);
     EXPECT_EQ(plan.stats.shadowed_lights, 2u);
     EXPECT_EQ(plan.stats.views, 1u + 2u * 4u); // the camera and four cascades a light
@@ -123,7 +124,7 @@ TEST(ShadowsScene, WithShadowsForwardIsAtMostUnitys418Draws) {
 }
 
 TEST(ShadowsScene, WithShadowsDeferredIsAtMostUnitys291Draws) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, false, ShadowSwitch::Scene);
     EXPECT_LE(plan.draw_call_count(), 291u);
     // Each shadowed light is a draw of its own, reading its own screen-space shadows.
@@ -142,14 +143,14 @@ TEST(ShadowsScene, WithShadowsDeferredIsAtMostUnitys291Draws) {
 }
 
 TEST(ShadowsScene, WithShadowsAndInstancingDeferredIsAtMost40Draws) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan plan = plan_scene(*world, RenderingPath::Deferred, true, ShadowSwitch::Scene);
     EXPECT_LE(plan.draw_call_count(), 40u);
     EXPECT_GT(draws_in(plan, PassId::Shadows), 0u);
 }
 
 TEST(ShadowsScene, TheSwitchTurnsEveryLightsShadowsOffAndOn) {
-    auto world = make_builtin_scene("shadows");
+    auto world = engine::testing::open_test_scene("shadows");
     const FramePlan off = plan_scene(*world, RenderingPath::Deferred, false, ShadowSwitch::Off);
     EXPECT_EQ(off.stats.shadowed_lights, 0u);
     EXPECT_EQ(off.views.size(), 1u);
@@ -160,4 +161,3 @@ TEST(ShadowsScene, TheSwitchTurnsEveryLightsShadowsOffAndOn) {
 }
 
 } // namespace
-} // namespace game
