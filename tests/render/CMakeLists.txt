@@ -22,7 +22,7 @@ gtest_discover_tests(render_frontend_tests DISCOVERY_MODE PRE_TEST)
 # validate_plan (frontend only, no device): every plan of the built-in scenes passes, each bad
 # index is refused by name.
 add_executable(validate_plan_tests validate_plan_test.cpp)
-target_link_libraries(validate_plan_tests PRIVATE game_scenes engine_render GTest::gtest_main)
+target_link_libraries(validate_plan_tests PRIVATE engine_test_scenes engine_render GTest::gtest_main)
 gtest_discover_tests(validate_plan_tests DISCOVERY_MODE PRE_TEST)
 
 # The seed's scenes against the tutorial's draw-call table (frontend only, no device).

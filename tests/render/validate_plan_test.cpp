@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "builtin_scenes.hpp"
 #include "engine/render/frame_debugger.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/probe_capture.hpp"
@@ -21,6 +20,7 @@
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "planner_world.hpp"
+#include "test_scenes.hpp"
 #include "tests/support/expect_error.hpp"
 
 namespace engine::render {
@@ -36,13 +36,14 @@ std::size_t event_count(const FramePlan& plan) {
     return events;
 }
 
-// Every built-in scene as the demo plans it, in every combination of settings that changes what
+// Every built-in scene (tests/support/test_scenes.hpp: the stored files and the scenes the game
+// makes in code, made here) as the demo plans it, in every combination of settings that changes what
 // the plan holds. validate_plan must not refuse any of them.
 TEST(ValidatePlan, EveryPlanOfTheBuiltInScenesPasses) {
     std::size_t plans = 0;
-    for (const std::string& name : game::builtin_scene_names()) {
+    for (const std::string& name : testing::builtin_scene_names()) {
         SCOPED_TRACE(name);
-        const std::unique_ptr<game::SceneWorld> world = game::make_builtin_scene(name);
+        const std::unique_ptr<testing::TestScene> world = testing::open_test_scene(name);
         scene::update_world_transforms(world->registry);
         const PlanLimits limits = limits_for(world->meshes);
         FramePlanner planner;
@@ -96,7 +97,7 @@ TEST(ValidatePlan, EveryPlanOfTheBuiltInScenesPasses) {
 TEST(ValidatePlan, EveryFrameDebuggerCutPasses) {
     for (const char* name : {"shadows", "spotlights", "reflections"}) {
         SCOPED_TRACE(name);
-        const std::unique_ptr<game::SceneWorld> world = game::make_builtin_scene(name);
+        const std::unique_ptr<testing::TestScene> world = testing::open_test_scene(name);
         scene::update_world_transforms(world->registry);
         for (const RenderingPath path : {RenderingPath::Deferred, RenderingPath::Forward}) {
             QualitySettings quality{DeviceCaps{}};
