@@ -47,5 +47,5 @@ gtest_discover_tests(shader_reload_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABE
 # Every settings switch back and forth 100 times: nothing grows, nothing is left at teardown.
 add_executable(switching_leak_tests switching_leak_tests.cpp)
 target_link_libraries(switching_leak_tests
-  PRIVATE engine_vulkan game_scenes engine_scene engine_test_support GTest::gtest_main)
+  PRIVATE engine_vulkan engine_test_scenes engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(switching_leak_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

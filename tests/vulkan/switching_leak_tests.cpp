@@ -14,12 +14,12 @@
 #include <vector>
 
 #include "backend_test_plans.hpp"
-#include "builtin_scenes.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/render/quality_tiers.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/testing.hpp"
+#include "test_scenes.hpp"
 
 namespace engine::vulkan {
 namespace {
@@ -138,12 +138,13 @@ std::string describe(const BackendStats& s) {
            std::to_string(s.retired) + " retired";
 }
 
-// The mixed scene (deferred and forward-only materials, a directional and two point lights)
+// The mixed scene (deferred and forward-only materials, a directional and two point lights; its
+// stored file, tests/support/test_scenes.hpp)
 // planned by the frontend with the given settings applied, as the demo would apply them.
 class SwitchingScene {
 public:
     explicit SwitchingScene(Backend& backend)
-        : world_(game::make_builtin_scene("mixed")), quality_(backend.device_caps()) {
+        : world_(engine::testing::open_test_scene("mixed")), quality_(backend.device_caps()) {
         backend.upload_meshes(world_->meshes);
         backend.upload_textures(world_->textures.all());
         scene::update_world_transforms(world_->registry);
@@ -167,7 +168,7 @@ public:
     }
 
 private:
-    std::unique_ptr<game::SceneWorld> world_;
+    std::unique_ptr<engine::testing::TestScene> world_;
     render::QualitySettings quality_;
     render::PlanRequest request_;
     render::FramePlanner planner_;
