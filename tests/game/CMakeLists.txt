@@ -69,3 +69,9 @@ add_test(NAME demo_cli_output
                  "-DSCENES=demo;shadows;spotlights;reflections;mixed;transparent;manylights;peer"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_cli_output.cmake)
 set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
+
+# The engine's render harness (tests/support), with which the engine's render tests render the
+# built-in scenes, against the demo's run loop: the same pixels and frame-debugger events.
+add_executable(harness_parity_tests harness_parity_test.cpp)
+target_link_libraries(harness_parity_tests PRIVATE game_demo engine_render_harness engine_test_support GTest::gtest_main)
+gtest_discover_tests(harness_parity_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
