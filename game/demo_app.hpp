@@ -1,6 +1,7 @@
 #pragma once
 // The demo's run loop: build the scene, plan each frame on the CPU, execute it on Vulkan, then
-// write the screenshot and the frame report. Used by main.cpp and by the render tests alike.
+// write the screenshot and the frame report. Used by main.cpp and by the demo's tests
+// (tests/game; tests/support/render_harness.hpp renders as this loop does, for the engine's tests).
 #include <cstdint>
 #include <vector>
 

@@ -1,4 +1,5 @@
-# Frontend tests run without a device; demo render tests go through the demo's own code headless.
+# Frontend tests run without a device; the render tests render through the engine's render harness
+# (tests/support/render_harness.hpp) and link no game library (tests/README.md).
 add_executable(render_frontend_tests
   frame_planner_test.cpp
   plan_semantics_test.cpp
