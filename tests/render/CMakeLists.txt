@@ -68,7 +68,7 @@ target_link_libraries(hostile_scene_tests PRIVATE engine_render_harness engine_t
 gtest_discover_tests(hostile_scene_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 
 add_executable(ambient_occlusion_tests ambient_occlusion_test.cpp)
-target_link_libraries(ambient_occlusion_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+target_link_libraries(ambient_occlusion_tests PRIVATE engine_render_harness engine_test_support GTest::gtest_main)
 gtest_discover_tests(ambient_occlusion_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
 
 # The shared models rendered as the demo renders a scene file; Draco files against their originals.

@@ -12,17 +12,15 @@
 
 #include <glm/glm.hpp>
 
-#include "builtin_scenes.hpp"
-#include "demo_app.hpp"
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "golden_image.hpp"
-#include "headless_demo.hpp"
+#include "render_harness.hpp"
 
-namespace game {
+namespace engine::testing {
 namespace {
 
 constexpr std::uint32_t kWidth = 320, kHeight = 180;
@@ -40,7 +38,7 @@ glm::ivec2 project(const glm::mat4& view_projection, glm::vec3 p) {
 }
 
 FloorPoints floor_points() {
-    const std::unique_ptr<SceneWorld> world = open_scene("demo");
+    const std::unique_ptr<TestScene> world = open_test_scene("demo");
     engine::scene::update_world_transforms(world->registry);
     std::vector<engine::scene::Bounds> boxes;
     world->registry.view<const engine::scene::MeshRef, const engine::scene::WorldTransform>().each(
@@ -104,17 +102,17 @@ FloorPoints floor_points() {
     return {project(view_projection, near), project(view_projection, far)};
 }
 
-DemoRun render(PathChoice path, bool occlusion, bool half_resolution = true) {
-    DemoOptions options = engine::testing::headless_demo("demo");
-    options.width = kWidth;
-    options.height = kHeight;
-    options.path = path;
+RenderRun render(render::RenderingPath path, bool occlusion, bool half_resolution = true) {
+    RenderSettings settings;
+    settings.width = kWidth;
+    settings.height = kHeight;
+    settings.path = path;
     if (occlusion) {
-        options.settings.set("ssao.enabled", 1.0);
-        options.settings.set("ssao.intensity", 2.0); // the ambient is a small part of a lit floor: make it plain
-        options.settings.set("ssao.half_resolution", half_resolution ? 1.0 : 0.0);
+        settings.settings.set("ssao.enabled", 1.0);
+        settings.settings.set("ssao.intensity", 2.0); // the ambient is a small part of a lit floor: make it plain
+        settings.settings.set("ssao.half_resolution", half_resolution ? 1.0 : 0.0);
     }
-    return run_demo(options);
+    return render_scene("demo", settings);
 }
 
 int channel(const engine::assets::RgbaImage& image, glm::ivec2 p, int c) {
@@ -123,14 +121,17 @@ int channel(const engine::assets::RgbaImage& image, glm::ivec2 p, int c) {
 
 TEST(AmbientOcclusion, DarkensTheFloorAtABoxsBaseAndNotFarAway) {
     const FloorPoints points = floor_points();
-    for (const auto& [path, half] : {std::pair{PathChoice::Deferred, true}, std::pair{PathChoice::Forward, true},
-                                    std::pair{PathChoice::Deferred, false}}) {
-        SCOPED_TRACE(std::string(path == PathChoice::Deferred ? "deferred" : "forward") + (half ? ", half" : ", full"));
-        const DemoRun plain = render(path, false);
-        const DemoRun occluded = render(path, true, half);
+    for (const auto& [path, half] :
+         {std::pair{render::RenderingPath::Deferred, true}, std::pair{render::RenderingPath::Forward, true},
+          std::pair{render::RenderingPath::Deferred, false}}) {
+        SCOPED_TRACE(std::string(path == render::RenderingPath::Deferred ? "deferred" : "forward") +
+                     (half ? ", half" : ", full"));
+        const RenderRun plain = render(path, false);
+        const RenderRun occluded = render(path, true, half);
         ASSERT_EQ(plain.validation_errors, 0u);
         ASSERT_EQ(occluded.validation_errors, 0u);
-        EXPECT_EQ(occluded.report["settings"]["ssao.enabled"], true);
+        EXPECT_TRUE(occluded.plan.settings.get_bool("ssao.enabled"));
+        EXPECT_FALSE(plain.plan.settings.get_bool("ssao.enabled")) << "off unless asked for";
         int darker = 0;
         for (int c = 0; c < 3; ++c) {
             darker = std::max(darker,
@@ -149,10 +150,10 @@ TEST(AmbientOcclusion, DarkensTheFloorAtABoxsBaseAndNotFarAway) {
         EXPECT_EQ(lighter, 0u);
         engine::assets::write_png(
             engine::testing::output_path(std::string("ssao-") +
-                                         (path == PathChoice::Deferred ? "deferred" : "forward") + ".png"),
+                                         (path == render::RenderingPath::Deferred ? "deferred" : "forward") + ".png"),
             occluded.image);
     }
 }
 
 } // namespace
-} // namespace game
+} // namespace engine::testing

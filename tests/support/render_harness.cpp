@@ -32,6 +32,7 @@ render::ViewOverrides make_overrides(const RenderSettings& settings) {
     overrides.lighting = settings.lighting;
     overrides.hdr_format = settings.hdr_format;
     if (settings.brdf != 0) overrides.brdf = settings.brdf;
+    overrides.settings = settings.settings;
     return overrides;
 }
 
@@ -61,7 +62,7 @@ RenderRun render_scene(TestScene& scene, const RenderSettings& settings) {
         request.environment = scene.environment;
         request.aspect = static_cast<float>(backend.output_width()) / static_cast<float>(backend.output_height());
         request.view = render::resolve_view_settings(quality, scene.registry.get<scene::Camera>(scene.camera),
-                                                     make_overrides(settings));
+                                                     make_overrides(settings), vulkan::declared_settings());
         request.view.debug_view = settings.view;
         request.view.fxaa = settings.fxaa;
         request.view.shown_probe = settings.shown_probe;

@@ -45,6 +45,9 @@ struct RenderSettings {
     bool dynamic_batching = true;
     // Frames (0-based) at whose start every reflection probe is captured again (the demo's F5).
     std::vector<int> recapture_probes_at;
+    // --set NAME=VALUE: the features' declared settings (vulkan::declared_settings()) overridden;
+    // the others are the tier's, as the demo resolves them.
+    render::SettingValues settings;
 };
 
 // A frame that captured or prefiltered reflection probes (the demo report's "probeUpdates").
