@@ -637,7 +637,6 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
     }
 }
 
-
 FramePlan plan_frame(const ecs::Registry& registry, const scene::MaterialTable& materials,
                      const geometry::MeshLibrary& meshes, const PlanRequest& request) {
     FramePlanner planner;
