@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Ambient occlusion's depth-aware blur (features/ambient_occlusion.cpp): each pixel of the full
-// size result averages the 4x4 raw texels around it, each weighed by how near its surface's depth
+// size result averages the 3x3 raw texels around it, each weighed by how near its surface's depth
 // is to the pixel's own, so occlusion does not bleed across silhouettes; from a half-size raw
-// target this is the upsampling too.
+// target this is the upsampling too. (4x4 taps cost 28 ms at 1280x720 on lavapipe, 3x3 about half.)
 #include "frame.glsl"
 
 layout(constant_id = 1) const bool HALF_RESOLUTION = false; // the raw target is half this size
@@ -28,8 +28,8 @@ void main() {
     int scale = HALF_RESOLUTION ? 2 : 1;
     ivec2 base = pixel / scale - 1;
     float sum = 0.0, weights = 0.0;
-    for (int y = 0; y < 4; ++y) {
-        for (int x = 0; x < 4; ++x) {
+    for (int y = 0; y < 3; ++y) {
+        for (int x = 0; x < 3; ++x) {
             ivec2 texel = clamp(base + ivec2(x, y), ivec2(0), raw_size - 1);
             float tap_z = view_z(texelFetch(depth_map, min(texel * scale, depth_size - 1), 0).r);
             float weight = exp(-abs(own_z - tap_z) * 8.0 / max(abs(own_z), 1e-3)) + 1e-4;
