@@ -81,6 +81,29 @@ VkPipeline create_compute_pipeline(VkDevice device, ShaderStore& shaders, const 
     return pipeline;
 }
 
+// The input locations a SPIR-V module's entry reads (OpVariable in the Input storage class with a
+// Location decoration; built-ins have none). The mesh layout offers only the attributes the
+// vertex shader declares, so a shader that reads positions alone (the light volumes, the probe
+// boxes) is not handed normals, UVs and tangents it would never consume.
+std::vector<std::uint32_t> input_locations(const std::vector<std::uint32_t>& code) {
+    constexpr std::uint32_t kOpDecorate = 71, kOpVariable = 59, kLocation = 30, kInput = 1;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> located; // (id, location)
+    std::vector<std::uint32_t> inputs;
+    for (std::size_t i = 5; i < code.size();) { // after the five-word header
+        const std::uint32_t opcode = code[i] & 0xFFFFu, words = code[i] >> 16;
+        if (words == 0 || i + words > code.size()) break; // malformed: the driver will say so
+        if (opcode == kOpDecorate && words >= 4 && code[i + 2] == kLocation)
+            located.emplace_back(code[i + 1], code[i + 3]);
+        if (opcode == kOpVariable && words >= 4 && code[i + 3] == kInput) inputs.push_back(code[i + 2]);
+        i += words;
+    }
+    std::vector<std::uint32_t> locations;
+    for (const auto& [id, location] : located) {
+        if (std::find(inputs.begin(), inputs.end(), id) != inputs.end()) locations.push_back(location);
+    }
+    return locations;
+}
+
 } // namespace
 
 Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& desc)
@@ -120,12 +143,17 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
 
     // The one mesh vertex layout (geometry::Vertex): position, normal, uv, tangent.
     const VkVertexInputBindingDescription binding{0, sizeof(geometry::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
-    const std::array<VkVertexInputAttributeDescription, 4> attributes = {{
+    const std::array<VkVertexInputAttributeDescription, 4> mesh_attributes = {{
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(geometry::Vertex, position)},
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(geometry::Vertex, normal)},
         {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(geometry::Vertex, uv)},
         {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(geometry::Vertex, tangent)},
     }};
+    std::vector<VkVertexInputAttributeDescription> attributes;
+    const std::vector<std::uint32_t> read = input_locations(vertex_code);
+    for (const VkVertexInputAttributeDescription& attribute : mesh_attributes) {
+        if (std::find(read.begin(), read.end(), attribute.location) != read.end()) attributes.push_back(attribute);
+    }
     VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     if (desc.mesh_vertices) {
         vertex_input.vertexBindingDescriptionCount = 1;
