@@ -1,6 +1,6 @@
 # The built-in scenes on their own (code, and the files under assets/scenes): tools/make_scenes and
 # the scene tests use them without Vulkan. The files are found through engine/core/data_paths.hpp.
-add_library(game_scenes builtin_scenes.cpp stand_in_textures.cpp)
+add_library(game_scenes builtin_scenes.cpp)
 target_include_directories(game_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(game_scenes PUBLIC engine_render engine_scene engine_assets)
 

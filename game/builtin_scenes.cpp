@@ -16,6 +16,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/gltf_loader.hpp"
+#include "engine/assets/panel_textures.hpp"
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
@@ -25,7 +26,6 @@
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/transform.hpp"
-#include "stand_in_textures.hpp"
 
 namespace game {
 namespace {
@@ -552,10 +552,10 @@ assets::SceneAsset build_peer(const BuiltinSceneOptions&) {
     scene.environment.reflection_intensity = 0.0f; // and no environment reflections
     // The sample samples a 2048x2048 colour and normal map on the models and 1024x1024 ones on the
     // floor; its textures are not shipped, so stand-ins of those sizes are made here, at load.
-    scene.textures.push_back(make_panel_colour_map(2048, glm::vec3(0.6f, 0.58f, 0.55f), 16));
-    scene.textures.push_back(make_panel_normal_map(2048, 16));
-    scene.textures.push_back(make_panel_colour_map(1024, glm::vec3(0.55f, 0.5f, 0.45f), 8));
-    scene.textures.push_back(make_panel_normal_map(1024, 8));
+    scene.textures.push_back(assets::make_panel_colour_map(2048, glm::vec3(0.6f, 0.58f, 0.55f), 16));
+    scene.textures.push_back(assets::make_panel_normal_map(2048, 16));
+    scene.textures.push_back(assets::make_panel_colour_map(1024, glm::vec3(0.55f, 0.5f, 0.45f), 8));
+    scene.textures.push_back(assets::make_panel_normal_map(1024, 8));
     for (std::uint32_t first_texture : {0u, 2u}) { // the models', then the floor's
         scene::Material textured;
         textured.smoothness = 0.4f;

@@ -12,7 +12,8 @@ set(ENGINE_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/image_io.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mipmaps.cpp
   CACHE INTERNAL "The glTF loader's sources")
-add_library(engine_assets ${ENGINE_GLTF_SOURCES})
+# And the procedural stand-in textures (panel_textures: colour and normal maps a scene makes at load).
+add_library(engine_assets ${ENGINE_GLTF_SOURCES} panel_textures.cpp)
 # Two faults of stb_image (compiled into image_io.cpp) that fuzz_image_decode found and that no check
 # before stb can prevent, both undefined by the letter and harmless in fact, and not ours to change:
 # it copies zero bytes from a null pointer on a PNG's empty first IDAT chunk, and on a corrupt JPEG

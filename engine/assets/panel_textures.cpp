@@ -1,4 +1,4 @@
-#include "stand_in_textures.hpp"
+#include "engine/assets/panel_textures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,11 +8,8 @@
 
 #include "engine/assets/mipmaps.hpp"
 
-namespace game {
+namespace engine::assets {
 namespace {
-
-using engine::assets::RgbaImage;
-using engine::assets::TextureAsset;
 
 // A panel pattern's height at (u, v) in 0..1 (repeating): flat panels with bevelled seams and a
 // rivet near each corner. Its gradient, by finite differences, makes the normal map.
@@ -94,4 +91,4 @@ TextureAsset make_panel_normal_map(std::uint32_t size, std::uint32_t panels) {
     return finish("stand-in normal map " + std::to_string(size), std::move(image), false);
 }
 
-} // namespace game
+} // namespace engine::assets
