@@ -93,9 +93,8 @@ enum class LightTarget : std::uint32_t { LightBuffer = 0, Overdraw = 1 };
 inline constexpr std::uint32_t kShadowedLight = 2;
 // Shadowed lights and the screen-space shadows also carry their filter kernel (1, 3 or 5 texels)
 // in bits 2..4 of the variant, so the shader is built for it (shadows.glsl's SHADOW_KERNEL).
-constexpr std::uint32_t shadow_kernel_variant(float kernel) {
-    return (static_cast<std::uint32_t>(kernel + 0.5f) & 7u) << 2;
-}
+// `kernel`: render::LightInfo::shadow_kernel.
+constexpr std::uint32_t shadow_kernel_variant(std::uint32_t kernel) { return (kernel & 7u) << 2; }
 constexpr std::uint32_t shadow_kernel_of(std::uint32_t variant) { return (variant >> 2) & 7u; }
 // Where a depth-only draw goes: the camera's depth (depth/stencil format), a spot light's map, a
 // cascade (depth clamped where the device can) or a point light's face (distance).
