@@ -3,6 +3,7 @@
 add_library(engine_scene STATIC
   bounds.cpp
   camera.cpp
+  decal.cpp
   framing_camera.cpp
   light.cpp
   material.cpp

@@ -16,6 +16,8 @@ struct MeshRef {
     // whether shadows fall on it.
     bool cast_shadows = true;
     bool receive_shadows = true;
+    // Whether decals (decal.hpp) paint the mesh's surface (Unity HDRP's "receive decals").
+    bool receive_decals = true;
 };
 
 } // namespace engine::scene
