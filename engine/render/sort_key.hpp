@@ -6,22 +6,22 @@
 // that can share state (and be batched) next to each other: opaque front to back, transparent back
 // to front.
 //
-// Key layout, most significant bit first. The top 11 bits are the same for every queue; below them
+// Key layout, most significant bit first. The top 12 bits are the same for every queue; below them
 // the layout depends on whether the queue sorts back to front (sorts_back_to_front()).
 //
 //  Opaque and cutout queues (state first, then depth front to back):
-//   63  59 58 55 54 53 52     45 44  41 40 39          26 25          12 11          0
-//  +------+-----+-----+---------+------+--+--------------+--------------+-------------+
-//  | view | pass|queue|  light  | pipe |mw|   material   |     mesh     | depth bucket|
-//  |  5   |  4  |  2  |    8    |  4   |1 |      14      |      14      |     12      |
-//  +------+-----+-----+---------+------+--+--------------+--------------+-------------+
+//   63  59 58  54 53 52 51     44 43  40 39 38          26 25          12 11          0
+//  +------+------+-----+---------+------+--+-------------+--------------+-------------+
+//  | view | pass |queue|  light  | pipe |mw|   material  |     mesh     | depth bucket|
+//  |  5   |  5   |  2  |    8    |  4   |1 |      13     |      14      |     12      |
+//  +------+------+-----+---------+------+--+-------------+--------------+-------------+
 //
 //  Transparent queue (depth first, inverted: far draws sort first, so blending composes correctly):
-//   63  59 58 55 54 53 52                    31 30  27 26     19 18 17      8 7      0
-//  +------+-----+-----+------------------------+------+---------+--+---------+--------+
-//  | view | pass|queue| inverted depth bucket  | pipe |  light  |mw| material|  mesh  |
-//  |  5   |  4  |  2  |           22           |  4   |    8    |1 |   10    |   8    |
-//  +------+-----+-----+------------------------+------+---------+--+---------+--------+
+//   63  59 58  54 53 52 51                   30 29  26 25     18 17 16      8 7      0
+//  +------+------+-----+------------------------+------+---------+--+---------+--------+
+//  | view | pass |queue| inverted depth bucket  | pipe |  light  |mw| material|  mesh  |
+//  |  5   |  5   |  2  |           22           |  4   |    8    |1 |    9    |   8    |
+//  +------+------+-----+------------------------+------+---------+--+---------+--------+
 //
 //  view      correctness: the FramePlan::views index (kMaxViews = 32 fit 5 bits), so every view's
 //            draws form one run; the camera is view 0.
@@ -94,25 +94,25 @@ constexpr bool sorts_back_to_front(RenderQueue queue) { return queue >= RenderQu
 namespace key_layout {
 
 inline constexpr KeyField kView = make_key_field(59, 5);
-inline constexpr KeyField kPass = make_key_field(55, 4);
-inline constexpr KeyField kQueue = make_key_field(53, 2);
+inline constexpr KeyField kPass = make_key_field(54, 5);
+inline constexpr KeyField kQueue = make_key_field(52, 2);
 
 namespace opaque {
-inline constexpr KeyField kLight = make_key_field(45, 8);
-inline constexpr KeyField kPipeline = make_key_field(41, 4);
-inline constexpr KeyField kWinding = make_key_field(40, 1);
-inline constexpr KeyField kMaterial = make_key_field(26, 14);
+inline constexpr KeyField kLight = make_key_field(44, 8);
+inline constexpr KeyField kPipeline = make_key_field(40, 4);
+inline constexpr KeyField kWinding = make_key_field(39, 1);
+inline constexpr KeyField kMaterial = make_key_field(26, 13);
 inline constexpr KeyField kMesh = make_key_field(12, 14);
 inline constexpr KeyField kDepth = make_key_field(0, 12);
 } // namespace opaque
 
 namespace transparent {
 inline constexpr unsigned kDepthBits = 22;
-inline constexpr KeyField kDepth = make_key_field(31, kDepthBits);
-inline constexpr KeyField kPipeline = make_key_field(27, 4);
-inline constexpr KeyField kLight = make_key_field(19, 8);
-inline constexpr KeyField kWinding = make_key_field(18, 1);
-inline constexpr KeyField kMaterial = make_key_field(8, 10);
+inline constexpr KeyField kDepth = make_key_field(30, kDepthBits);
+inline constexpr KeyField kPipeline = make_key_field(26, 4);
+inline constexpr KeyField kLight = make_key_field(18, 8);
+inline constexpr KeyField kWinding = make_key_field(17, 1);
+inline constexpr KeyField kMaterial = make_key_field(8, 9);
 inline constexpr KeyField kMesh = make_key_field(0, 8);
 } // namespace transparent
 
@@ -150,7 +150,7 @@ static_assert(static_cast<std::uint64_t>(RenderQueue::Transparent) <= kQueue.mas
               "RenderQueue does not fit the queue field");
 // Both layouts share the correctness fields on top, so view, pass and queue order never depend on
 // the layout.
-static_assert(kView.shift == kPass.shift + 4 && kPass.shift == kQueue.shift + 2);
+static_assert(kView.shift == kPass.shift + 5 && kPass.shift == kQueue.shift + 2);
 static_assert(opaque::kLight.shift + 8 == kQueue.shift &&
               transparent::kDepth.shift + transparent::kDepthBits == kQueue.shift);
 

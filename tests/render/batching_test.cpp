@@ -548,14 +548,14 @@ TEST(Batching, ObjectsCarryTheModelAndNormalsFollowTheInverseTranspose) {
 namespace engine::render {
 namespace {
 
-// The opaque key holds mesh and material ids of 14 bits whole: batching reads them from the keys
-// only when every id of the frame fits.
-TEST(Batching, IdsFitTheOpaqueKeyUpTo14Bits) {
+// The opaque key holds mesh ids of 14 bits and material ids of 13 whole: batching reads them from
+// the keys only when every id of the frame fits.
+TEST(Batching, IdsFitTheOpaqueKeyUpTo14And13Bits) {
     EXPECT_TRUE(ids_fit_opaque_key(0, 0));
-    EXPECT_TRUE(ids_fit_opaque_key(16384, 16384));
+    EXPECT_TRUE(ids_fit_opaque_key(16384, 8192));
     EXPECT_FALSE(ids_fit_opaque_key(16385, 1));
-    EXPECT_FALSE(ids_fit_opaque_key(1, 16385));
-    static_assert(ids_fit_opaque_key(1u << 14, 1u << 14) && !ids_fit_opaque_key(1u << 16, 1));
+    EXPECT_FALSE(ids_fit_opaque_key(1, 8193));
+    static_assert(ids_fit_opaque_key(1u << 14, 1u << 13) && !ids_fit_opaque_key(1u << 16, 1));
 }
 
 // Batching that reads the ids from the keys (and finds instanced runs by comparing key bits) must

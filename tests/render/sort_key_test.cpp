@@ -57,20 +57,20 @@ TEST(SortKey, FieldMasksTileTheKeyWithoutOverlap) {
         EXPECT_EQ(covered, ~0ull);
         EXPECT_EQ(bits, 64);
     }
-    // The common top: view 5 bits, pass 4, queue 2.
+    // The common top: view 5 bits, pass 5, queue 2.
     EXPECT_EQ(kl::kView.shift, 59u);
     EXPECT_EQ(std::popcount(kl::kView.mask), 5);
-    EXPECT_EQ(kl::kPass.shift, 55u);
-    EXPECT_EQ(std::popcount(kl::kPass.mask), 4);
-    EXPECT_EQ(kl::kQueue.shift, 53u);
+    EXPECT_EQ(kl::kPass.shift, 54u);
+    EXPECT_EQ(std::popcount(kl::kPass.mask), 5);
+    EXPECT_EQ(kl::kQueue.shift, 52u);
     EXPECT_EQ(std::popcount(kl::kQueue.mask), 2);
-    // Opaque: light 8, pipeline 4, winding 1, material 14, mesh 14, depth 12.
-    EXPECT_EQ(std::popcount(kl::opaque::kMaterial.mask), 14);
+    // Opaque: light 8, pipeline 4, winding 1, material 13, mesh 14, depth 12.
+    EXPECT_EQ(std::popcount(kl::opaque::kMaterial.mask), 13);
     EXPECT_EQ(std::popcount(kl::opaque::kMesh.mask), 14);
     EXPECT_EQ(std::popcount(kl::opaque::kDepth.mask), 12);
-    // Transparent: inverted depth 22, pipeline 4, light 8, winding 1, material 10, mesh 8.
+    // Transparent: inverted depth 22, pipeline 4, light 8, winding 1, material 9, mesh 8.
     EXPECT_EQ(std::popcount(kl::transparent::kDepth.mask), 22);
-    EXPECT_EQ(std::popcount(kl::transparent::kMaterial.mask), 10);
+    EXPECT_EQ(std::popcount(kl::transparent::kMaterial.mask), 9);
     EXPECT_EQ(std::popcount(kl::transparent::kMesh.mask), 8);
 }
 
@@ -111,7 +111,7 @@ TEST(SortKey, TruncatedFieldsNeverSpillIntoTheCorrectnessFields) {
     f.material = 0x12345;
     f.mesh = 0x10002;
     const std::uint64_t key = make_sort_key(f);
-    EXPECT_EQ(kl::opaque::kMaterial.decode(key), 0x2345u);
+    EXPECT_EQ(kl::opaque::kMaterial.decode(key), 0x0345u);
     EXPECT_EQ(kl::opaque::kMesh.decode(key), 0x0002u);
     EXPECT_EQ(kl::opaque::kWinding.decode(key), 0u);
 }
