@@ -67,6 +67,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["scene"] = context.scene;
     report["path"] = std::string(engine::render::path_name(plan.path));
     if (!plan.path_fallback_reason.empty()) report["pathFallbackReason"] = plan.path_fallback_reason;
+    if (!plan.decals_not_drawn.empty()) report["decalsNotDrawn"] = plan.decals_not_drawn;
     report["tier"] = context.tier;
     report["lighting"] = std::string(engine::render::lighting_mode_name(plan.lighting));
     report["brdf"] = plan.brdf;
@@ -138,6 +139,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
           {"shadowsDropped", s.shadows_dropped}}},
         {"views", s.views},
         {"reflectionProbes", s.visible_probes},
+        {"decals", {{"inScene", s.decals}, {"drawn", s.visible_decals}}},
         {"batches", s.batches},
         {"batchedObjects", s.batched_objects},
         {"triangles", context.triangles},

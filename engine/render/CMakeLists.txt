@@ -5,6 +5,7 @@ add_library(engine_render
   frame_debugger.cpp
   frame_planner.cpp
   planner_lighting.cpp
+  planner_decals.cpp
   planner_depth_views.cpp
   render_data.cpp
   extract.cpp

@@ -256,10 +256,10 @@ private:
         return in_.meshes.all()[mesh];
     }
 
-    // A RenderableSoa made without the shadows column (tests build them by hand) receives everywhere.
+    // A RenderableSoa made without the switches column (tests build them by hand) receives everywhere.
     bool receives_shadows(std::uint32_t renderable) const {
-        const std::vector<std::uint8_t>& shadows = in_.renderables.shadows;
-        return renderable >= shadows.size() || (shadows[renderable] & kReceivesShadows) != 0;
+        const std::vector<std::uint8_t>& switches = in_.renderables.switches;
+        return renderable >= switches.size() || (switches[renderable] & kReceivesShadows) != 0;
     }
 
     bool lit_by_several(std::uint32_t renderable) const {

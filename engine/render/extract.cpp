@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/render/object_writer.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/scene/mesh.hpp"
@@ -55,7 +56,7 @@ struct RenderableColumns {
     std::uint32_t* mesh;
     std::uint32_t* material;
     std::uint8_t* mirrored;
-    std::uint8_t* shadows;
+    std::uint8_t* switches;
 };
 
 // One renderable: its GPU object, world box, ids and winding. The SSE path does the box on the
@@ -65,8 +66,9 @@ struct RenderableColumns {
                                                       const glm::mat4& m, const RenderableColumns& out, std::size_t n) {
     out.mesh[n] = mesh.mesh.id;
     out.material[n] = material;
-    out.shadows[n] = static_cast<std::uint8_t>((mesh.cast_shadows ? kCastsShadows : 0) |
-                                               (mesh.receive_shadows ? kReceivesShadows : 0));
+    out.switches[n] = static_cast<std::uint8_t>((mesh.cast_shadows ? kCastsShadows : 0) |
+                                                (mesh.receive_shadows ? kReceivesShadows : 0) |
+                                                (mesh.receive_decals ? kReceivesDecals : 0));
     // The shaders read the receive switch from the object's material word (kObjectReceivesNoShadows).
     const std::uint32_t object_material = mesh.receive_shadows ? material : material | kObjectReceivesNoShadows;
 #if defined(__SSE2__)
@@ -187,9 +189,9 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mesh.resize(capacity);
     r.material.resize(capacity);
     r.mirrored.resize(capacity);
-    r.shadows.resize(capacity);
+    r.switches.resize(capacity);
     const RenderableColumns columns{objects.data(),    r.world_bounds.data(), r.mesh.data(),
-                                    r.material.data(), r.mirrored.data(),     r.shadows.data()};
+                                    r.material.data(), r.mirrored.data(),     r.switches.data()};
     BlockCuller culler(planes, visible, r.world_bounds.data());
     std::size_t n = 0;
     // Fast path: when the renderables lead the material and world storages in the same order
@@ -234,9 +236,10 @@ void extract(const ecs::Registry& registry, ExtractedScene& out, std::vector<Obj
     r.mesh.resize(n);
     r.material.resize(n);
     r.mirrored.resize(n);
-    r.shadows.resize(n);
+    r.switches.resize(n);
 
     extract_probes(registry, out.probes);
+    extract_decals(registry, out.decals);
 }
 
 } // namespace
@@ -255,6 +258,21 @@ void extract_probes(const ecs::Registry& registry, ProbeSoa& p) {
             p.type.push_back(probe.type);
             p.refresh.push_back(probe.refresh);
             p.time_slicing.push_back(probe.time_slicing);
+        });
+}
+
+void extract_decals(const ecs::Registry& registry, DecalSoa& d) {
+    d.clear();
+    const auto slot = [](scene::TextureHandle texture, std::uint32_t none) {
+        return texture.valid() ? kFirstSceneTexture + texture.id : none;
+    };
+    registry.view<const scene::Decal, const scene::WorldTransform>().each(
+        [&](const scene::Decal& decal, const scene::WorldTransform& world) {
+            d.world.push_back(world.matrix);
+            d.color.push_back(decal.color * glm::vec4(1.0f, 1.0f, 1.0f, decal.opacity));
+            d.albedo_map.push_back(slot(decal.albedo_texture, kWhiteTexture));
+            d.normal_map.push_back(slot(decal.normal_map, kNoDecalNormalMap));
+            d.angle_fade.push_back(decal.angle_fade);
         });
 }
 

@@ -18,6 +18,7 @@ struct ExtractedScene {
     RenderableSoa renderables;
     LightSoa lights;
     ProbeSoa probes;
+    DecalSoa decals;
     // Whether the MeshRef, MaterialRef and WorldTransform storages lined up, for the storage order
     // versions it was decided at (ecs::SparseSet::order_version): a steady scene decides it once.
     struct StorageOrder {
@@ -63,6 +64,8 @@ protected:
 void extract_lights(const ecs::Registry& registry, LightSoa& out);
 // The reflection probes alone (extract_scene's `probes`): what the probe captures are scheduled from.
 void extract_probes(const ecs::Registry& registry, ProbeSoa& out);
+// The decals alone (extract_scene's `decals`).
+void extract_decals(const ecs::Registry& registry, DecalSoa& out);
 
 // extract_scene that also culls, and leaves `out.lights` alone (extract_lights fills them): every kCullBlock
 // renderables it tests the world boxes it just wrote against `planes` and hands the visible ones to `visible`, so

@@ -23,7 +23,9 @@ FramePlan plan_until_event(const FramePlan& plan, std::size_t last_event) {
         }
         // The event is this pass's draw (last_event - seen): keep the draws up to it.
         pass.draws.resize(last_event + 1 - seen);
-        const bool in_gbuffer = pass.id == PassId::GBuffer && cut.path == RenderingPath::Deferred;
+        const bool in_gbuffer =
+            (pass.id == PassId::GBuffer || pass.id == PassId::Decals || pass.id == PassId::GBufferNoDecals) &&
+            cut.path == RenderingPath::Deferred;
         if (in_gbuffer && cut.debug_view == DebugView::Shaded) cut.debug_view = DebugView::Rt0Rgb;
         // Inside a shadow map or the screen-space shadows: that map, as far as it got.
         if (pass.id == PassId::Shadows) cut.shown_map = {ShownMap::Kind::DepthView, pass.view};

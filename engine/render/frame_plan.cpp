@@ -20,6 +20,10 @@ std::string_view pass_name(PassId pass) {
             return "shadows";
         case PassId::GBuffer:
             return "gbuffer";
+        case PassId::Decals:
+            return "decals";
+        case PassId::GBufferNoDecals:
+            return "gbufferNoDecals";
         case PassId::Depth:
             return "depth";
         case PassId::ScreenShadows:
@@ -106,8 +110,8 @@ std::string_view mesh_label(MeshId mesh) {
             return "light sphere";
         case kLightPyramid:
             return "light pyramid";
-        case kReflectionProbeBox:
-            return "reflection probe box";
+        case kUnitCube:
+            return "unit cube";
         default:
             return "mesh";
     }

@@ -27,6 +27,12 @@ namespace engine::render {
 enum class PassId : std::uint8_t {
     Shadows,
     GBuffer,
+    // Deferred decals: one box draw per visible decal, blended into the G-buffer's albedo and
+    // normals (after the surfaces that receive decals, before any lighting).
+    Decals,
+    // The G-buffer's objects that receive no decals (MeshRef::receive_decals false), drawn after
+    // the decals so they cover what the decals painted behind them. Only in a frame with decals.
+    GBufferNoDecals,
     Depth,         // the camera's depth for screen-space shadows: forward objects (after the G-buffer in deferred)
     ScreenShadows, // one full-screen draw per shadowed directional light: its shadow term per pixel
     Reflections,
@@ -89,10 +95,12 @@ inline constexpr MeshId kDynamicBatch = 0xFFFFFFF1u;
 // kLightSphereSubdivisions) and make_spot_pyramid(), whose scales light_volumes.hpp derives.
 inline constexpr MeshId kLightSphere = 0xFFFFFFF2u;
 inline constexpr MeshId kLightPyramid = 0xFFFFFFF3u;
-// The unit cube a deferred reflection probe is drawn as (scaled to its grown box).
-inline constexpr MeshId kReflectionProbeBox = 0xFFFFFFF4u;
+// The unit cube (-0.5..0.5) scaled by its instance's object: a deferred reflection probe's grown
+// box, or a decal's box.
+inline constexpr MeshId kUnitCube = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kNoProbe = 0xFFFFFFFFu; // no FramePlan::probes entry
+inline constexpr std::uint32_t kNoDecal = 0xFFFFFFFFu; // no FramePlan::decals entry
 // Tiled lighting (PassId::LightTiles): the screen is cut into square tiles of this many pixels a
 // side; each tile's lights are found from its depth bounds, 256 lights at a time.
 inline constexpr std::uint32_t kLightTileSize = 16;
@@ -111,6 +119,16 @@ struct LightInfo {
     // The shadow filter's width in texels: 0 unshadowed (LightGpu::shadow is kNoShadow), 1 hard,
     // 3 or 5 soft (the tent; ShadowGpu::filter.y holds the same for the shaders).
     std::uint32_t shadow_kernel = 0;
+};
+
+// What the planner decided about a decal the Decals pass draws (FramePlan::decals), beside its
+// box (the draw's instance: the decal's world matrix) and its material (the draw's: colour times
+// opacity, the albedo and normal maps' slots).
+struct DecalInfo {
+    // scene::Decal::angle_fade (degrees): full strength up to x, none from y.
+    float angle_fade_start = 180.0f;
+    float angle_fade_end = 180.0f;
+    bool normal_map = false; // it changes the normals (else only the albedo)
 };
 
 // Which shadow map array a shadowed light's maps are layers of (shaders/shadows.glsl binds the
@@ -145,6 +163,8 @@ struct FrameStats {
     std::uint32_t shadowed_lights = 0; // FramePlan::shadows
     // Visible lights whose shadows were asked for but did not fit the frame's views (kMaxViews).
     std::uint32_t shadows_dropped = 0;
+    std::uint32_t decals = 0;         // the scene's decals (scene::Decal)
+    std::uint32_t visible_decals = 0; // drawn this frame (PassId::Decals)
 };
 
 // What a view is for. The camera draws the shaded image; a depth view draws only depth (the
@@ -216,9 +236,11 @@ struct DrawCommand {
     // the same index from the instance's ObjectGpu::material. A marked batch's LightStencil and
     // Lights draws are one draw, so they name the same range.
     std::uint32_t first_volume_light = 0;
-    // A deferred reflection probe box (kReflectionProbeBox): its probe, a FramePlan::probes index
+    // A deferred reflection probe box (kUnitCube): its probe, a FramePlan::probes index
     // (the shaders read the same from its instance's ObjectGpu::material); kNoProbe for other draws.
     std::uint32_t probe = kNoProbe;
+    // A decal's box (PassId::Decals, kUnitCube): its FramePlan::decals entry; kNoDecal for other draws.
+    std::uint32_t decal = kNoDecal;
 };
 
 // A pass of one view. A depth view has one: PassId::Shadows, its opaque and cutout objects' depth
@@ -274,7 +296,11 @@ struct FramePlan {
     // The lights the light volume and tiled-lighting draws shade, in instance order
     // (DrawCommand::first_volume_light).
     std::vector<std::uint32_t> volume_lights;
-    std::vector<ProbeGpu> probes;   // every reflection probe, in extraction order (none in a capture)
+    std::vector<ProbeGpu> probes;  // every reflection probe, in extraction order (none in a capture)
+    std::vector<DecalInfo> decals; // the drawn decals, in draw order (DrawCommand::decal)
+    // Why the scene's decals are not drawn this frame ("the forward path draws no decals", ...),
+    // empty when they are or when the scene has none.
+    std::string decals_not_drawn;
     std::vector<ShadowGpu> shadows; // the shadowed lights' (LightGpu::shadow)
     // Each ShadowMapKind's map size (texels, square) and layer count this frame (0: none).
     std::array<std::uint32_t, kShadowMapKinds> shadow_map_size{};

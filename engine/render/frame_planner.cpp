@@ -202,7 +202,7 @@ public:
         const std::uint32_t* const material_of = renderables.material.data();
         const std::uint32_t* const mesh_of = renderables.mesh.data();
         const std::uint8_t* const mirrored = renderables.mirrored.data();
-        const std::uint8_t* const shadows = renderables.shadows.data();
+        const std::uint8_t* const switches = renderables.switches.data();
         const std::uint64_t* const shadow_key = shadow_key_.data();
         const std::size_t material_count = shadow_key_.size();
         std::uint64_t shared[kCullBlock];
@@ -217,7 +217,7 @@ public:
             const std::uint64_t part = shadow_key[material];
             shared[j] = part | opaque_object_key_bits(mirrored[object] != 0, mesh, 0);
             // Opaque and cutout materials cast, unless the renderer's cast switch is off.
-            casters |= static_cast<std::uint32_t>(part != kNoShadowKey && (shadows[object] & kCastsShadows)) << j;
+            casters |= static_cast<std::uint32_t>(part != kNoShadowKey && (switches[object] & kCastsShadows)) << j;
         });
 
         // Each view's items: its constant key part, the box's shared bits, its own depth bucket.
@@ -338,6 +338,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.light_info.clear();
     out.volume_lights.clear();
     out.probes.clear();
+    out.decals.clear();
+    out.decals_not_drawn.clear();
     out.batched_vertices.clear();
     out.batched_indices.clear();
     out.passes.clear();
@@ -432,7 +434,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     // and batches come first, the same whether or not depth views exist.
     const bool deferred = request.view.path == RenderingPath::Deferred;
     if (deferred) {
-        add_geometry_pass(PassId::GBuffer, meshes, request, false, out);
+        add_gbuffer_passes(view, meshes, request, out); // planner_decals.cpp: with the decals between
         add_screen_shadow_passes(out);
         // Passes that can change nothing are left out: reflections, lights and the final decode
         // touch only pixels the G-buffer pass drew, and reflections at intensity 0 add nothing.
@@ -447,6 +449,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
+        out.stats.decals = static_cast<std::uint32_t>(scene_.decals.size());
+        out.decals_not_drawn = decals_not_drawn(request);
         add_geometry_pass(PassId::Depth, meshes, request, false, out);
         add_screen_shadow_passes(out);
         add_geometry_pass(PassId::ForwardBase, meshes, request, true, out);
@@ -465,9 +469,11 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
             for (const DrawCommand& draw : forward_opaque->draws) {
                 if (draw.light == kNoLight) depth.draws.push_back(draw);
             }
-            const auto gbuffer = std::find_if(out.passes.begin(), out.passes.end(),
-                                              [](const PassPlan& p) { return p.id == PassId::GBuffer; });
-            out.passes.insert(gbuffer == out.passes.end() ? out.passes.begin() : gbuffer + 1, std::move(depth));
+            // After the G-buffer's passes (the decals and the objects drawn after them included).
+            const auto gbuffer = std::find_if(out.passes.rbegin(), out.passes.rend(), [](const PassPlan& p) {
+                return p.id == PassId::GBuffer || p.id == PassId::Decals || p.id == PassId::GBufferNoDecals;
+            });
+            out.passes.insert(gbuffer == out.passes.rend() ? out.passes.begin() : gbuffer.base(), std::move(depth));
         }
     }
     const auto camera_passes = static_cast<std::ptrdiff_t>(out.passes.size());
@@ -575,13 +581,17 @@ void FramePlanner::classify_forward_lit(const scene::MaterialTable& materials, c
 
 void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                                      bool forward_lit, FramePlan& out) {
-    const std::span<const DrawItem> range = pass_range(items_, 0, pass);
+    add_geometry_pass(pass, pass_range(items_, 0, pass), meshes, request, forward_lit, out);
+}
+
+void FramePlanner::add_geometry_pass(PassId pass, std::span<const DrawItem> range, const geometry::MeshLibrary& meshes,
+                                     const PlanRequest& request, bool forward_lit, FramePlan& out) {
     if (range.empty()) return;
+    const bool gbuffer = pass == PassId::GBuffer || pass == PassId::GBufferNoDecals;
     PassPlan& plan = add_pass(out, pass);
     // Forward lighting samples up to two probes per object, and so does the G-buffer pass under
     // deferred reflections "no support": objects of a draw share theirs.
-    const bool gbuffer_probes =
-        pass == PassId::GBuffer && request.view.deferred_reflections == DeferredReflections::NoSupport;
+    const bool gbuffer_probes = gbuffer && request.view.deferred_reflections == DeferredReflections::NoSupport;
     const bool samples_probes = (forward_lit || gbuffer_probes) && !capture_ && scene_.probes.size() > 0;
     if (gbuffer_probes && samples_probes) {
         for (const DrawItem& item : range) {
@@ -607,6 +617,7 @@ void FramePlanner::add_geometry_pass(PassId pass, const geometry::MeshLibrary& m
     }
     switch (pass) {
         case PassId::GBuffer:
+        case PassId::GBufferNoDecals:
             out.stats.gbuffer_objects += objects;
             break;
         case PassId::ForwardBase:

@@ -94,6 +94,14 @@ private:
                               const PlanRequest& request);
     void add_geometry_pass(PassId pass, const geometry::MeshLibrary& meshes, const PlanRequest& request,
                            bool forward_lit, FramePlan& out);
+    // The same for the items `range` (a part of the pass's sorted items).
+    void add_geometry_pass(PassId pass, std::span<const DrawItem> range, const geometry::MeshLibrary& meshes,
+                           const PlanRequest& request, bool forward_lit, FramePlan& out);
+    // planner_decals.cpp: the G-buffer, split around the decals when the frame draws some, and
+    // why the scene's decals are not drawn (empty when they are or there are none).
+    void add_gbuffer_passes(const ViewInfo& view, const geometry::MeshLibrary& meshes, const PlanRequest& request,
+                            FramePlan& out);
+    std::string decals_not_drawn(const PlanRequest& request) const;
     // planner_lighting.cpp: the lights (with their LightInfo) and probes, the passes that shade.
     void write_lights_and_probes(const ViewSettings& view, FramePlan& out);
     void add_reflection_passes(const ViewInfo& view, FramePlan& out);
@@ -133,6 +141,7 @@ private:
     LightVolumeSet volumes_;
     std::vector<std::uint32_t> visible_probes_;
     std::vector<std::uint32_t> probe_order_;
+    std::vector<std::uint32_t> visible_decals_; // DecalSoa indices, in draw order
     std::uint32_t main_light_ = kNoLight;
 };
 

@@ -125,7 +125,7 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
         // The unit cube spans [-0.5, 0.5]: scale it to the grown box. The draw names its probe
         // (FramePlan::probes), and so does its instance's material, for the shaders.
         const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), grown.center()), grown.max - grown.min);
-        DrawCommand draw{kReflectionProbeBox};
+        DrawCommand draw{kUnitCube};
         draw.first_instance = add_volume_instance(out, model, p);
         draw.probe = p;
         draw.break_reason = BreakReason::DifferentVolume;

@@ -7,7 +7,7 @@ void RenderableSoa::clear() {
     mesh.clear();
     material.clear();
     mirrored.clear();
-    shadows.clear();
+    switches.clear();
 }
 
 void RenderableSoa::reserve(std::size_t n) {
@@ -15,7 +15,7 @@ void RenderableSoa::reserve(std::size_t n) {
     mesh.reserve(n);
     material.reserve(n);
     mirrored.reserve(n);
-    shadows.reserve(n);
+    switches.reserve(n);
 }
 
 void LightSoa::clear() {
@@ -50,6 +50,14 @@ void ProbeSoa::clear() {
     type.clear();
     refresh.clear();
     time_slicing.clear();
+}
+
+void DecalSoa::clear() {
+    world.clear();
+    color.clear();
+    albedo_map.clear();
+    normal_map.clear();
+    angle_fade.clear();
 }
 
 } // namespace engine::render

@@ -31,16 +31,17 @@ struct ViewInfo {
 // matrices are not here: extraction writes them once, already in the GPU's form, as the frame's
 // ObjectGpu array (FramePlan::objects, index = renderable index), which draws then reference by
 // index instead of copying (see extract.hpp).
-// RenderableSoa::shadows bits.
+// RenderableSoa::switches bits: MeshRef's renderer switches.
 inline constexpr std::uint8_t kCastsShadows = 1;
 inline constexpr std::uint8_t kReceivesShadows = 2;
+inline constexpr std::uint8_t kReceivesDecals = 4;
 
 struct RenderableSoa {
     std::vector<scene::Bounds> world_bounds; // 24 B, AABB in world space
     std::vector<std::uint32_t> mesh;         // 4 B, MeshLibrary index
     std::vector<std::uint32_t> material;     // 4 B, MaterialTable index
     std::vector<std::uint8_t> mirrored;      // 1 B, determinant < 0 (flips the winding)
-    std::vector<std::uint8_t> shadows;       // 1 B, kCastsShadows | kReceivesShadows (MeshRef's switches)
+    std::vector<std::uint8_t> switches;      // 1 B, kCastsShadows | kReceivesShadows | kReceivesDecals
 
     std::size_t size() const { return mesh.size(); }
     void clear();
@@ -89,5 +90,19 @@ struct ProbeSoa {
     std::size_t size() const { return box.size(); }
     void clear();
 };
+
+// Decals (scene::Decal + WorldTransform), in extraction order: the order they are drawn in, so a
+// later decal paints over an earlier one.
+struct DecalSoa {
+    std::vector<glm::mat4> world;          // 64 B, the box: the unit cube under this matrix
+    std::vector<glm::vec4> color;          // 16 B, linear RGBA times opacity (alpha)
+    std::vector<std::uint32_t> albedo_map; // 4 B, a texture slot (kFirstSceneTexture + id, kWhiteTexture)
+    std::vector<std::uint32_t> normal_map; // 4 B, a texture slot, or kNoDecalNormalMap
+    std::vector<glm::vec2> angle_fade;     // 8 B, degrees (scene::Decal::angle_fade)
+
+    std::size_t size() const { return world.size(); }
+    void clear();
+};
+inline constexpr std::uint32_t kNoDecalNormalMap = 0xFFFFFFFFu;
 
 } // namespace engine::render

@@ -23,7 +23,7 @@ std::string number(float value) {
 
 bool is_builtin_mesh(MeshId mesh) {
     return mesh == kFullscreenTriangle || mesh == kDynamicBatch || mesh == kLightSphere || mesh == kLightPyramid ||
-           mesh == kReflectionProbeBox;
+           mesh == kUnitCube;
 }
 
 // The passes whose draws the backend records with a material (their pipelines and textures come
@@ -32,6 +32,8 @@ bool reads_materials(PassId pass) {
     switch (pass) {
         case PassId::Shadows:
         case PassId::GBuffer:
+        case PassId::Decals: // a decal's material: its colour and maps
+        case PassId::GBufferNoDecals:
         case PassId::Depth:
         case PassId::ForwardBase:
         case PassId::ForwardAdd:
@@ -231,7 +233,8 @@ public:
             }
         }
         if (shades_lights(pass.id)) check_volume_lights(draw);
-        if (draw.mesh == kReflectionProbeBox) check_probe_box(draw);
+        if (draw.mesh == kUnitCube && pass.id == PassId::Reflections) check_probe_box(draw);
+        if (pass.id == PassId::Decals) check_decal(draw);
     }
 
 private:
@@ -321,6 +324,17 @@ private:
         if (plan_.lights[light].shadow == kNoShadow) {
             fail(where() + ": a shadowed light volume of light " + to_string(light) + ", which has no shadow");
         }
+    }
+
+    void check_decal(const DrawCommand& draw) const {
+        if (draw.mesh != kUnitCube)
+            fail(where() + ": a decal is drawn as the unit cube, not " + std::string(mesh_label(draw.mesh)));
+        if (draw.decal == kNoDecal || draw.decal >= plan_.decals.size()) {
+            fail(where() + ": a decal box names decal " +
+                 (draw.decal == kNoDecal ? std::string("none") : to_string(draw.decal)) + " of " +
+                 to_string(plan_.decals.size()) + " (DrawCommand::decal)");
+        }
+        if (draw.instance_count == 0) fail(where() + ": a decal box draws no instance");
     }
 
     void check_probe_box(const DrawCommand& draw) const {

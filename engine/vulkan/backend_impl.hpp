@@ -269,7 +269,7 @@ struct Backend::Impl {
     std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
     EnvironmentArray environment_array;              // what the frames sample (set 0, binding 9)
     OwnedSampler environment_sampler;                // trilinear, every mip
-    GpuMesh probe_box;                               // render::kReflectionProbeBox: the unit cube
+    GpuMesh probe_box;                               // render::kUnitCube: the unit cube
     OwnedDescriptorSetLayout environment_set_layout; // the prefilter's source cube
     OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
     OwnedDescriptorPool environment_pool;

@@ -123,7 +123,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         mesh = &backend_.light_sphere;
     } else if (draw.mesh == render::kLightPyramid) {
         mesh = &backend_.light_pyramid;
-    } else if (draw.mesh == render::kReflectionProbeBox) {
+    } else if (draw.mesh == render::kUnitCube) {
         mesh = &backend_.probe_box;
     } else {
         ENGINE_ASSERT(draw.mesh < backend_.meshes.size(), "validate_plan checks every mesh is uploaded");

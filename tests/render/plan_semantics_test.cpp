@@ -140,7 +140,7 @@ TEST(PlanSemantics, ProbeBoxesNameTheirProbe) {
     std::vector<float> sizes;
     for (std::size_t d = 1; d < reflections->draws.size(); ++d) {
         const DrawCommand& box = reflections->draws[d];
-        EXPECT_EQ(box.mesh, kReflectionProbeBox);
+        EXPECT_EQ(box.mesh, kUnitCube);
         ASSERT_LT(box.probe, plan.probes.size());
         EXPECT_EQ(box.probe, plan.objects[plan.instances[box.first_instance]].material);
         const ProbeGpu& probe = plan.probes[box.probe];

@@ -17,6 +17,7 @@
 #include "engine/render/quality_tiers.hpp"
 #include "engine/render/validate_plan.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "planner_world.hpp"
@@ -145,6 +146,9 @@ struct Fixture {
             probe.box_size = glm::vec3(size);
             world.registry.emplace<scene::ReflectionProbe>(e, probe);
         }
+        const ecs::Entity decal = world.registry.create();
+        world.registry.emplace<scene::Transform>(decal, scene::Transform{glm::vec3(0), {}, glm::vec3(3.0f)});
+        world.registry.emplace<scene::Decal>(decal);
         const BatchingSettings dynamic{.dynamic_batching = true, .instancing = false};
         deferred = world.plan(RenderingPath::Deferred, false, dynamic);
         forward = world.plan(RenderingPath::Forward, false, dynamic);
@@ -201,7 +205,7 @@ ObjectGpu& object_of(FramePlan& plan, const DrawCommand& draw, std::uint32_t ins
 bool is_shadowed(const DrawCommand& draw) { return draw.shadowed; }
 bool is_shadowed_spot(const DrawCommand& draw) { return draw.shadowed && draw.mesh == kLightPyramid; }
 bool is_unshadowed_volume(const DrawCommand& draw) { return !draw.shadowed && draw.mesh == kLightSphere; }
-bool is_probe_box(const DrawCommand& draw) { return draw.mesh == kReflectionProbeBox; }
+bool is_probe_box(const DrawCommand& draw) { return draw.mesh == kUnitCube; }
 bool is_batch(const DrawCommand& draw) { return draw.mesh == kDynamicBatch; }
 bool has_light(const DrawCommand& draw) { return draw.light != kNoLight; }
 
@@ -264,7 +268,7 @@ const BadPlan kBadPlans[] = {
     {"NoMesh", Base::Deferred, [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::GBuffer).mesh = kNoMesh; },
      "mesh 4294967295"},
     {"GBufferMaterialPastTheTable", Base::Deferred,
-     [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::GBuffer).material = 9; }, "material 9 of 1"},
+     [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::GBuffer).material = 9; }, "material 9 of 2"},
     {"ShadowCasterMaterialPastTheTable", Base::Deferred,
      [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::Shadows).material = 9; }, "pass shadows"},
     {"InstancesPastTheArray", Base::Forward,
@@ -276,7 +280,7 @@ const BadPlan kBadPlans[] = {
      [](FramePlan& p, PlanLimits&) {
          object_of(p, first_draw(p, PassId::GBuffer)).material = 5 | kObjectReceivesNoShadows;
      },
-     "has material 5 of 1"},
+     "has material 5 of 2"},
     {"ObjectProbePastTheProbes", Base::Forward,
      [](FramePlan& p, PlanLimits&) { object_of(p, first_draw(p, PassId::ForwardBase)).probe[1] = 2; },
      "samples probe 2 of 2"},
@@ -350,6 +354,16 @@ const BadPlan kBadPlans[] = {
          object.material = 1 - object.material;
      },
      "but the draw names probe"},
+    // Decal boxes (DrawCommand::decal).
+    {"DecalPastTheDecals", Base::Deferred, [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::Decals).decal = 4; },
+     "names decal 4 of 1"},
+    {"DecalWithoutADecal", Base::Deferred,
+     [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::Decals).decal = kNoDecal; }, "names decal none of 1"},
+    {"DecalNotACube", Base::Deferred,
+     [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::Decals).mesh = kLightSphere; },
+     "a decal is drawn as the unit cube, not light sphere"},
+    {"DecalMaterialPastTheMaterials", Base::Deferred,
+     [](FramePlan& p, PlanLimits&) { first_draw(p, PassId::Decals).material = 99; }, "material 99 of"},
     // Lights and their CPU records (FramePlan::light_info).
     {"LightInfoMissing", Base::Forward, [](FramePlan& p, PlanLimits&) { p.light_info.pop_back(); },
      "light_info has 4 entries for 5 lights"},
@@ -425,6 +439,7 @@ TEST(ValidatePlan, TheFixturePlansHoldEveryKindOfDraw) {
     EXPECT_EQ(f.deferred.lights.size(), 5u);
     EXPECT_EQ(f.deferred.shadows.size(), 2u);
     EXPECT_GT(f.deferred.batched_indices.size(), 0u);
+    EXPECT_EQ(f.deferred.decals.size(), 1u);
 }
 
 } // namespace
