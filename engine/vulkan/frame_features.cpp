@@ -126,6 +126,8 @@ constexpr std::array kDeferred = {
     Feature{"shadow maps", add_shadow_maps},
     Feature{"scene targets", add_scene_targets},
     Feature{"g-buffer", add_gbuffer},
+    Feature{"decals", add_decals, kDecalSettings},
+    Feature{"g-buffer (no decals)", add_gbuffer_no_decals},
     Feature{"camera depth", add_camera_depth},
     Feature{"screen-space shadows", add_screen_shadows},
     Feature{"ambient occlusion", add_ambient_occlusion, kAmbientOcclusionSettings},
@@ -205,6 +207,8 @@ void check_path_passes(const render::FramePlan& plan) {
                 if (deferred) unexpected_pass(pass, "deferred");
                 break;
             case render::PassId::GBuffer:
+            case render::PassId::Decals:
+            case render::PassId::GBufferNoDecals:
             case render::PassId::Reflections:
             case render::PassId::LightTiles:
             case render::PassId::LightStencil:

@@ -75,3 +75,7 @@ gtest_discover_tests(ambient_occlusion_tests DISCOVERY_MODE PRE_TEST PROPERTIES 
 add_executable(model_render_tests model_render_test.cpp)
 target_link_libraries(model_render_tests PRIVATE engine_render_harness engine_test_support GTest::gtest_main)
 gtest_discover_tests(model_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
+add_executable(decals_tests decals_test.cpp)
+target_link_libraries(decals_tests PRIVATE engine_render_harness engine_test_support GTest::gtest_main)
+gtest_discover_tests(decals_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")

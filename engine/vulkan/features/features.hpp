@@ -14,7 +14,10 @@ void add_post(FrameBuilder& frame);           // post.cpp: the HDR resolve, FXAA
 // Forward.
 void add_forward_shading(FrameBuilder& frame); // forward_shading.cpp: every forward scene pass, MSAA
 // Deferred.
-void add_gbuffer(FrameBuilder& frame);              // gbuffer.cpp
+void add_gbuffer(FrameBuilder& frame); // gbuffer.cpp
+void add_decals(FrameBuilder& frame);  // decals.cpp: deferred decals (decals.*)
+extern const std::array<render::SettingDecl, 1> kDecalSettings;
+void add_gbuffer_no_decals(FrameBuilder& frame);    // gbuffer.cpp: the objects that receive no decals, after them
 void add_deferred_reflections(FrameBuilder& frame); // deferred_reflections.cpp
 void add_tiled_lighting(FrameBuilder& frame);       // tiled_lighting.cpp
 void add_deferred_lighting(FrameBuilder& frame);    // deferred_lighting.cpp: light volumes into RT3

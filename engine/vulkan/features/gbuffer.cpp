@@ -4,7 +4,8 @@
 // in HDR), with forward.vert and the forward passes' material sampling, so both paths see the
 // same surface. Publishes "gbuffer.albedo", ".specular", ".normal" and "light buffer" (and the
 // light-overdraw view's count target). A shaded frame with nothing in its G-buffer declares none
-// of it: the forward phases clear the depth and colour themselves.
+// of it: the forward phases clear the depth and colour themselves. In a frame with decals, the
+// objects that receive none are drawn by a second pass after them (add_gbuffer_no_decals).
 #include "engine/vulkan/features/features.hpp"
 
 namespace engine::vulkan {
@@ -17,11 +18,12 @@ bool draws_gbuffer(const render::FramePlan& plan) {
            plan.find_pass(render::PassId::Reflections) || plan.find_pass(render::PassId::Final);
 }
 
-void record_gbuffer(PassRecording& rec) {
+// The plan's `id` passes (GBuffer, or GBufferNoDecals): each object's surface.
+void record_gbuffer(PassRecording& rec, render::PassId id) {
     // Deferred reflections "no support": the variant that reflects the sky into RT3 itself.
     const std::uint32_t reflections_here = rec.plan.reflections_in_gbuffer ? 1u : 0u;
     for (const render::PassPlan& pass : rec.plan.passes) {
-        if (pass.id != render::PassId::GBuffer) continue;
+        if (pass.id != id) continue;
         rec.draws.bind_view(pass.view);
         for (const render::DrawCommand& draw : pass.draws) {
             // The variant that samples only the maps the material has (repeats are not rebound).
@@ -66,7 +68,19 @@ void add_gbuffer(FrameBuilder& frame) {
          {color(albedo, clear), color(specular, clear), color(normal, clear), color(light_buffer, clear, no_light),
           depth_stencil(frame.board().get(board::kDepth), Use::DepthStencilWrite, clear, VK_ATTACHMENT_STORE_OP_STORE,
                         clear, VK_ATTACHMENT_STORE_OP_STORE)}},
-        record_gbuffer);
+        [](PassRecording& rec) { record_gbuffer(rec, render::PassId::GBuffer); });
+}
+
+void add_gbuffer_no_decals(FrameBuilder& frame) {
+    const Blackboard& board = frame.board();
+    if (!frame.plan().find_pass(render::PassId::GBufferNoDecals) || !board.has(board::kAlbedo)) return;
+    const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    const VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
+    frame.add_pass({"gbuffer (no decals)",
+                    {color(board.get(board::kAlbedo), load), color(board.get(board::kSpecular), load),
+                     color(board.get(board::kNormal), load), color(board.get(board::kLightBuffer), load),
+                     depth_stencil(board.get(board::kDepth), Use::DepthStencilWrite, load, store, load, store)}},
+                   [](PassRecording& rec) { record_gbuffer(rec, render::PassId::GBufferNoDecals); });
 }
 
 } // namespace engine::vulkan
