@@ -48,12 +48,12 @@ void FramePlanner::add_gbuffer_passes(const ViewInfo& view, const geometry::Mesh
     // The receivers first: the decals project onto the depth they leave.
     const auto first = items_.begin() + (sorted.data() - items_.data());
     const auto receivers_end =
-        visible_decals_.empty() ? first + static_cast<std::ptrdiff_t>(sorted.size())
-                                : std::stable_partition(first, first + static_cast<std::ptrdiff_t>(sorted.size()),
-                                                        [&](const DrawItem& item) {
-                                                            return (scene_.renderables.switches[item.index] &
-                                                                    kReceivesDecals) != 0;
-                                                        });
+        visible_decals_.empty()
+            ? first + static_cast<std::ptrdiff_t>(sorted.size())
+            : std::stable_partition(first, first + static_cast<std::ptrdiff_t>(sorted.size()),
+                                    [&](const DrawItem& item) {
+                                        return (scene_.renderables.switches[item.index] & kReceivesDecals) != 0;
+                                    });
     const std::span<const DrawItem> receivers(sorted.data(), static_cast<std::size_t>(receivers_end - first));
     const std::span<const DrawItem> others = sorted.subspan(receivers.size());
     add_geometry_pass(PassId::GBuffer, receivers, meshes, request, false, out);

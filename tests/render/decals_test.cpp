@@ -74,7 +74,8 @@ Layout layout_of(TestScene& world) {
             const glm::vec2 px = to_pixel(l.view_projection, p);
             if (px.x < 60 || px.y < 40 || px.x > kWidth - 60.0f || px.y > kHeight - 40.0f) continue;
             float nearest = std::numeric_limits<float>::max();
-            for (const scene::Bounds& b : l.others) nearest = std::min(nearest, glm::length(p - glm::clamp(p, b.min, b.max)));
+            for (const scene::Bounds& b : l.others)
+                nearest = std::min(nearest, glm::length(p - glm::clamp(p, b.min, b.max)));
             if (nearest > 1.5f && px.y > lowest) {
                 lowest = px.y;
                 l.open = p;
@@ -318,8 +319,7 @@ TEST(Decals, TheForwardPathDrawsNoneAndSaysWhy) {
     const RenderRun forward = render(*world, render::RenderingPath::Forward, true);
     ASSERT_EQ(forward.validation_errors, 0u);
     EXPECT_EQ(draws_in(forward.plan, render::PassId::Decals), 0u);
-    EXPECT_NE(forward.plan.decals_not_drawn.find("forward path"), std::string::npos)
-        << forward.plan.decals_not_drawn;
+    EXPECT_NE(forward.plan.decals_not_drawn.find("forward path"), std::string::npos) << forward.plan.decals_not_drawn;
     EXPECT_EQ(forward.plan.stats.decals, 1u);
     EXPECT_EQ(forward.plan.stats.visible_decals, 0u);
 }

@@ -9,6 +9,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "engine/scene/decal.hpp"
+#include "engine/scene/mesh.hpp"
 #include "engine/vulkan/frame_features.hpp"
 #include "tests/render/planner_world.hpp"
 
@@ -147,6 +149,33 @@ TEST(FrameDeclaration, AnEmptyDeferredFrameDeclaresNoGBuffer) {
     EXPECT_EQ(frame.passes(), (std::vector<std::string>{"forward phases"}));
     frame.declare(world.plan(RenderingPath::Deferred, true));
     EXPECT_EQ(frame.passes(), (std::vector<std::string>{"forward phases", "post"}));
+}
+
+TEST(FrameDeclaration, DecalsDrawBetweenTheObjectsThatReceiveThemAndTheRest) {
+    render::PlannerWorld world;
+    for (int i = -2; i <= 2; ++i) world.add_object(glm::vec3(float(i), 0.0f, 0.0f));
+    world.add_light(scene::LightType::Directional, glm::vec3(0, 5, 0));
+    const ecs::Entity decal = world.registry.create();
+    world.registry.emplace<scene::Transform>(decal, scene::Transform{glm::vec3(0), {}, glm::vec3(3.0f)});
+    world.registry.emplace<scene::Decal>(decal);
+    DeclaredFrame frame;
+    frame.declare(world.plan(RenderingPath::Deferred));
+    EXPECT_EQ(frame.passes(),
+              (std::vector<std::string>{"gbuffer", "decals", "reflections", "lighting", "forward phases"}));
+    // The decals read the depth (set 2; set 1 is the decal's maps) and blend into RT0, RT2, RT3.
+    EXPECT_EQ(frame.sampled("decals"), (std::vector<std::string>{"depth + stencil"}));
+    EXPECT_EQ(frame.compiled("decals").sets,
+              (std::vector<SetLayoutDesc>{{2, {{0, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}}}));
+    EXPECT_NE(frame.barrier_into("decals", "depth + stencil", kDepthRead), nullptr);
+
+    // An object that receives none is drawn after them; the forward path draws none at all.
+    const ecs::Entity keeps = world.add_object(glm::vec3(0.0f, 0.0f, 0.5f));
+    world.registry.get<scene::MeshRef>(keeps).receive_decals = false;
+    frame.declare(world.plan(RenderingPath::Deferred));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"gbuffer", "decals", "gbuffer (no decals)", "reflections",
+                                                        "lighting", "forward phases"}));
+    frame.declare(world.plan(RenderingPath::Forward));
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"forward"}));
 }
 
 TEST(FrameDeclaration, TiledLightingIsAComputePassThatStoresIntoTheLightBuffer) {

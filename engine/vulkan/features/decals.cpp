@@ -49,8 +49,8 @@ void record_decals(PassRecording& rec, const render::PassPlan& pass, VkFormat de
     for (const render::DrawCommand& draw : pass.draws) {
         const render::DecalInfo& decal = rec.plan.decals[draw.decal]; // validate_plan: it exists
         const bool normal_map = decal.normal_map;
-        const std::uint64_t key = std::uint64_t(light_format) << 3 | (harmonics ? 4u : 0u) | (ldr ? 2u : 0u) |
-                                  (normal_map ? 1u : 0u);
+        const std::uint64_t key =
+            std::uint64_t(light_format) << 3 | (harmonics ? 4u : 0u) | (ldr ? 2u : 0u) | (normal_map ? 1u : 0u);
         rec.draws.bind_pipeline(rec.pipeline("decals", key, [&](PipelineDesc& d) {
             d.vertex_shader = "decal.vert";
             d.fragment_shader = "decal.frag";
