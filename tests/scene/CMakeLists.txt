@@ -1,9 +1,11 @@
-# scene_tests: unit tests for engine/scene (components, world transforms, bounds, camera matrices).
+# scene_tests: unit tests for engine/scene (components, world transforms, bounds, camera matrices,
+# decal checks).
 include(GoogleTest)
 
 add_executable(scene_tests
   bounds_test.cpp
   camera_test.cpp
+  decal_test.cpp
   light_and_probe_test.cpp
   material_test.cpp
   transform_system_test.cpp
