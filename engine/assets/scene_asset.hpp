@@ -14,6 +14,7 @@
 #include "engine/assets/image_io.hpp"
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/material.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -52,9 +53,14 @@ struct NodeAsset {
     std::optional<scene::Light> light;           // KHR_lights_punctual
     std::optional<scene::Camera> camera;         // glTF camera
     std::optional<scene::ReflectionProbe> probe; // our extras (assets/README.md)
-    // The renderer's shadow switches for the node's meshes (extras.castShadows / receiveShadows).
+    // A deferred decal projected from the node's unit box (our extras.decal); its texture handles
+    // index SceneAsset::textures, as scene::Material's do.
+    std::optional<scene::Decal> decal;
+    // The renderer's switches for the node's meshes (extras.castShadows / receiveShadows /
+    // receiveDecals).
     bool cast_shadows = true;
     bool receive_shadows = true;
+    bool receive_decals = true;
 };
 
 // Scene-wide lighting from our extras (assets/README.md).

@@ -6,6 +6,7 @@ add_executable(assets_tests
   mipmaps_test.cpp
   gltf_bad_input_test.cpp
   gltf_corpus_test.cpp
+  gltf_decal_test.cpp
   gltf_loader_test.cpp
   gltf_models_test.cpp)
 target_link_libraries(assets_tests PRIVATE engine_assets engine_test_support nlohmann_json::nlohmann_json

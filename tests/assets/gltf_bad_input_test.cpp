@@ -102,6 +102,50 @@ TEST(GltfBadInput, BadShadowExtras) {
     expect_refused(write_gltf_case("bad_receive_shadows", doc), "extras.receiveShadows must be true or false");
 }
 
+TEST(GltfBadInput, BadDecalExtras) {
+    // Node 1 holds the decal; the file has one texture.
+    const auto with_decal = [](const Json& decal) {
+        Json doc = triangle();
+        doc["textures"] = {{{"source", 0}}};
+        doc["images"] = {{{"uri", "unused.png"}}};
+        doc["nodes"].push_back({{"extras", {{"decal", decal}}}});
+        doc["scenes"][0]["nodes"].push_back(1);
+        return doc;
+    };
+    const Json white = {1, 1, 1, 1};
+    expect_refused(write_gltf_case("decal_opacity", with_decal({{"color", white}, {"opacity", 2}})),
+                   "node 1: extras.decal: opacity must be within 0..1");
+    expect_refused(write_gltf_case("decal_opacity_type", with_decal({{"color", white}, {"opacity", "half"}})),
+                   "node 1: extras.decal.opacity must be a number in 0..1");
+    expect_refused(write_gltf_case("decal_angle_fade", with_decal({{"color", white}, {"angleFade", {90, 10}}})),
+                   "node 1: extras.decal: angleFade must be [start, end] in degrees with 0 <= start <= end <= 180");
+    expect_refused(write_gltf_case("decal_angle_fade_past", with_decal({{"color", white}, {"angleFade", {0, 200}}})),
+                   "node 1: extras.decal: angleFade must be");
+    expect_refused(write_gltf_case("decal_angle_fade_type", with_decal({{"color", white}, {"angleFade", {10}}})),
+                   "node 1: extras.decal.angleFade must be 2 numbers ([start, end] in degrees)");
+    expect_refused(write_gltf_case("decal_texture", with_decal({{"color", white}, {"texture", 1}})),
+                   "node 1: extras.decal.texture: texture 1 does not exist");
+    expect_refused(write_gltf_case("decal_normal_texture", with_decal({{"color", white}, {"normalTexture", 7}})),
+                   "node 1: extras.decal.normalTexture: texture 7 does not exist");
+    expect_refused(write_gltf_case("decal_texture_negative", with_decal({{"color", white}, {"texture", -1}})),
+                   "node 1: extras.decal.texture must be a texture index (an integer >= 0)");
+    expect_refused(write_gltf_case("decal_texture_type", with_decal({{"color", white}, {"normalTexture", 0.5}})),
+                   "node 1: extras.decal.normalTexture must be a texture index");
+    int case_number = 0;
+    for (const Json& color : {Json{1, 1, 1}, Json{1, 1, 1, 1, 1}, Json{1, "1", 1, 1}, Json("white"), Json(1)}) {
+        expect_refused(write_gltf_case("decal_color_" + std::to_string(case_number++), with_decal({{"color", color}})),
+                       "node 1: extras.decal.color must be 4 numbers (linear RGBA)");
+    }
+    expect_refused(write_gltf_case("decal_color_negative", with_decal({{"color", {1, -1, 1, 1}}})),
+                   "node 1: extras.decal: color must be four finite values of at least 0");
+    expect_refused(write_gltf_case("decal_no_color", with_decal({{"opacity", 0.5}})),
+                   "node 1: extras.decal.color is missing");
+    expect_refused(write_gltf_case("decal_not_an_object", with_decal(true)), "node 1: extras.decal is not an object");
+    Json doc = triangle();
+    doc["nodes"][0]["extras"] = {{"receiveDecals", "no"}};
+    expect_refused(write_gltf_case("bad_receive_decals", doc), "node 0: extras.receiveDecals must be true or false");
+}
+
 TEST(GltfBadInput, AccessorOffsetPastItsBufferView) {
     Json doc = triangle();
     doc["accessors"][0]["byteOffset"] = 4;

@@ -132,7 +132,7 @@ Json feature_document() {
         {{"name", "child"},
          {"mesh", 0},
          {"translation", {1, 2, 3}},
-         {"extras", {{"castShadows", false}, {"receiveShadows", false}}}},
+         {"extras", {{"castShadows", false}, {"receiveShadows", false}, {"receiveDecals", false}}}},
         {{"name", "root"},
          {"children", {0, 2, 3, 4, 5, 6, 7}},
          {"rotation", {0, 0.7071068, 0, 0.7071068}},
@@ -351,12 +351,14 @@ TEST_F(GltfFeatures, Cameras) {
     EXPECT_GT(nodes[4].camera->far_plane, 1000.0f - 1e-3f) << "an infinite far plane becomes a far one";
 }
 
-TEST_F(GltfFeatures, ShadowSwitchesFromMeshNodeExtras) {
+TEST_F(GltfFeatures, ShadowAndDecalSwitchesFromMeshNodeExtras) {
     const auto& nodes = scene().nodes;
     EXPECT_FALSE(nodes[1].cast_shadows);
     EXPECT_FALSE(nodes[1].receive_shadows);
-    EXPECT_TRUE(nodes[6].cast_shadows) << "both default to true";
+    EXPECT_FALSE(nodes[1].receive_decals);
+    EXPECT_TRUE(nodes[6].cast_shadows) << "all default to true";
     EXPECT_TRUE(nodes[6].receive_shadows);
+    EXPECT_TRUE(nodes[6].receive_decals);
 }
 
 TEST_F(GltfFeatures, ReflectionProbeFromNodeExtras) {

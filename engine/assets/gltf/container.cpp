@@ -10,6 +10,7 @@ SceneAsset Reader::read() {
     check_required_extensions();
     buffers_.resize(buffers_json_.size());
     load_cameras_and_lights();
+    read_decals(); // before the materials, which make the textures decals use too
     load_materials();
     load_meshes();
     load_nodes();

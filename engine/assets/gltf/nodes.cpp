@@ -264,8 +264,9 @@ NodeAsset Reader::convert_node(int index) {
         }
         node.light = lights_[static_cast<std::size_t>(*light)];
     }
-    for (const auto& [name, flag] :
-         {std::pair{"castShadows", &node.cast_shadows}, {"receiveShadows", &node.receive_shadows}}) {
+    for (const auto& [name, flag] : {std::pair{"castShadows", &node.cast_shadows},
+                                     {"receiveShadows", &node.receive_shadows},
+                                     {"receiveDecals", &node.receive_decals}}) {
         if (const tinygltf::Value* v = member(source.extras, name)) {
             if (!v->IsBool()) fail(who + ": extras." + name + " must be true or false");
             *flag = v->Get<bool>();
@@ -274,7 +275,64 @@ NodeAsset Reader::convert_node(int index) {
     if (const tinygltf::Value* probe = member(source.extras, "reflectionProbe")) {
         node.probe = read_probe(*probe, who + ": extras.reflectionProbe");
     }
+    if (const std::optional<DecalSource>& source_decal = decals_[static_cast<std::size_t>(index)]) {
+        scene::Decal decal = source_decal->decal;
+        decal.albedo_texture = texture_handle(source_decal->texture, true);
+        decal.normal_map = texture_handle(source_decal->normal_texture, false);
+        node.decal = decal;
+    }
     return node;
+}
+
+void Reader::read_decals() {
+    // Every node's, as every material is read whether or not the scene draws it.
+    decals_.assign(model_.nodes.size(), std::nullopt);
+    for (std::size_t i = 0; i < model_.nodes.size(); ++i) {
+        if (const tinygltf::Value* decal = member(model_.nodes[i].extras, "decal")) {
+            decals_[i] = read_decal(*decal, "node " + str(std::uint64_t{i}) + ": extras.decal");
+        }
+    }
+}
+
+int Reader::decal_texture(const tinygltf::Value& decal, const char* key, bool srgb, const std::string& who) {
+    const tinygltf::Value* v = member(decal, key);
+    if (!v) return -1;
+    const auto index = integer(v);
+    if (!index || *index < 0) fail(who + "." + key + " must be a texture index (an integer >= 0)");
+    // The same slot check as a material's: the index in range, the texture made in this colour space.
+    use_texture(static_cast<int>(*index), 0, {}, srgb, who + "." + key);
+    return static_cast<int>(*index);
+}
+
+DecalSource Reader::read_decal(const tinygltf::Value& value, const std::string& who) {
+    if (!value.IsObject()) fail(who + " is not an object");
+    DecalSource out;
+    // Linear RGBA, as a material's baseColorFactor.
+    const tinygltf::Value* color = member(value, "color");
+    if (!color) fail(who + ".color is missing (4 numbers, linear RGBA)");
+    if (!color->IsArray() || color->ArrayLen() != 4) fail(who + ".color must be 4 numbers (linear RGBA)");
+    for (int c = 0; c < 4; ++c) {
+        const auto component = number(&color->Get(c));
+        if (!component) fail(who + ".color must be 4 numbers (linear RGBA)");
+        out.decal.color[c] = static_cast<float>(*component);
+    }
+    // The albedo is colour data (sRGB), the normal map is not (linear): as a material's slots.
+    out.texture = decal_texture(value, "texture", true, who);
+    out.normal_texture = decal_texture(value, "normalTexture", false, who);
+    if (const tinygltf::Value* v = member(value, "opacity")) {
+        const auto opacity = number(v);
+        if (!opacity) fail(who + ".opacity must be a number in 0..1");
+        out.decal.opacity = static_cast<float>(*opacity);
+    }
+    if (const tinygltf::Value* v = member(value, "angleFade")) {
+        const auto start = v->IsArray() && v->ArrayLen() == 2 ? number(&v->Get(0)) : std::nullopt;
+        const auto end = v->IsArray() && v->ArrayLen() == 2 ? number(&v->Get(1)) : std::nullopt;
+        if (!start || !end) fail(who + ".angleFade must be 2 numbers ([start, end] in degrees)");
+        out.decal.angle_fade = glm::vec2(static_cast<float>(*start), static_cast<float>(*end));
+    }
+    // The values' ranges are scene::Decal's own.
+    if (const std::optional<std::string> problem = scene::decal_problem(out.decal)) fail(who + ": " + *problem);
+    return out;
 }
 
 void Reader::read_light_shadows(const tinygltf::Value& extras, const std::string& who, scene::Light& light) const {

@@ -2,8 +2,8 @@
 // The glTF reader's internals, shared by its files (engine/assets/gltf/*.cpp); not part of the
 // engine's interface (load_gltf in engine/assets/gltf_loader.hpp is). One Reader reads one
 // file: container and document (container.cpp), buffers and accessors (accessors.cpp), meshes and
-// Draco (meshes.cpp), textures and materials (materials.cpp), cameras, lights, nodes, probes and
-// the environment (nodes.cpp); the free helpers are in helpers.cpp.
+// Draco (meshes.cpp), textures and materials (materials.cpp), cameras, lights, nodes, probes, decals
+// and the environment (nodes.cpp); the free helpers are in helpers.cpp.
 
 #include <algorithm>
 #include <array>
@@ -212,6 +212,13 @@ struct Streams {
     bool indexed = false;
 };
 
+// A node's extras.decal before its textures exist: the decal, and the glTF textures it names (-1: none).
+struct DecalSource {
+    scene::Decal decal;
+    int texture = -1;
+    int normal_texture = -1;
+};
+
 class Reader {
 public:
     Reader(const std::string& path, const GltfLimits& limits) : path_(path), limits_(limits) {}
@@ -347,6 +354,16 @@ private:
     NodeAsset convert_node(int index);
 
     scene::ReflectionProbe read_probe(const tinygltf::Value& value, const std::string& who) const;
+
+    // Every node's extras.decal, read and checked before the materials make the textures, so that
+    // the textures a decal uses are made with theirs (its albedo sRGB, its normal map linear).
+    void read_decals();
+
+    DecalSource read_decal(const tinygltf::Value& value, const std::string& who);
+
+    // A decal's texture slot (extras.decal.texture / normalTexture): a glTF texture index, -1 when absent.
+    int decal_texture(const tinygltf::Value& decal, const char* key, bool srgb, const std::string& who);
+
     // A KHR_lights_punctual light's extras.shadows, shadowStrength, shadowBias and shadowNormalBias.
     void read_light_shadows(const tinygltf::Value& extras, const std::string& who, scene::Light& light) const;
 
@@ -372,7 +389,8 @@ private:
     std::vector<scene::Camera> cameras_;
     std::vector<std::optional<scene::Light>> lights_;               // empty where the type is unknown
     std::vector<std::vector<std::uint32_t>> mesh_primitives_;       // glTF mesh -> its MeshAssets
-    std::set<std::pair<int, bool>> texture_uses_;                   // (glTF texture, sRGB) the materials use
+    std::vector<std::optional<DecalSource>> decals_;                // glTF node -> its extras.decal
+    std::set<std::pair<int, bool>> texture_uses_;                   // (glTF texture, sRGB) materials, decals use
     std::map<std::pair<int, bool>, scene::TextureHandle> textures_; // (glTF texture, sRGB) -> TextureAsset
     std::map<std::tuple<int, int, bool>, scene::TextureHandle> shared_textures_; // (image, sampler, sRGB)
     std::map<int, RgbaImage> images_; // decoded once, shared by both colour spaces
