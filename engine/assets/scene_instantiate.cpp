@@ -10,6 +10,7 @@
 #include "engine/assets/geometry_index.hpp"
 #include "engine/core/error.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -86,6 +87,18 @@ void check_scene_asset(const SceneAsset& asset) {
                 throw Error(where(asset, "node", n), "its camera cannot render: " + *problem);
             }
         }
+        if (node.decal) {
+            for (const scene::TextureHandle texture : {node.decal->albedo_texture, node.decal->normal_map}) {
+                if (texture.valid() && texture.id >= asset.textures.size()) {
+                    throw Error(where(asset, "node", n), "decal texture " + std::to_string(texture.id) +
+                                                             " out of range (" + std::to_string(asset.textures.size()) +
+                                                             " textures)");
+                }
+            }
+            if (const std::optional<std::string> problem = scene::decal_problem(*node.decal)) {
+                throw Error(where(asset, "node", n), "its decal cannot be drawn: " + *problem);
+            }
+        }
         for (std::uint32_t mesh : node.meshes) {
             if (mesh >= asset.meshes.size()) {
                 throw Error(where(asset, "node", n), "mesh " + std::to_string(mesh) + " out of range (" +
@@ -128,9 +141,11 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
     }
     auto attach_mesh = [&](ecs::Entity entity, std::uint32_t index, const NodeAsset& node) {
         const MeshData& data = meshes.get(mesh_of[index]);
-        registry.emplace<scene::MeshRef>(
-            entity, scene::MeshRef{
-                        mesh_of[index], {data.bounds_min, data.bounds_max}, node.cast_shadows, node.receive_shadows});
+        registry.emplace<scene::MeshRef>(entity, scene::MeshRef{mesh_of[index],
+                                                                {data.bounds_min, data.bounds_max},
+                                                                node.cast_shadows,
+                                                                node.receive_shadows,
+                                                                node.receive_decals});
         registry.emplace<scene::MaterialRef>(entity, scene::MaterialRef{material_for(asset.meshes[index].material)});
     };
 
@@ -156,6 +171,12 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
         }
         if (node.light) registry.emplace<scene::Light>(entity, *node.light);
         if (node.probe) registry.emplace<scene::ReflectionProbe>(entity, *node.probe);
+        if (node.decal) {
+            scene::Decal decal = *node.decal;
+            decal.albedo_texture = rebase(decal.albedo_texture, texture_base);
+            decal.normal_map = rebase(decal.normal_map, texture_base);
+            registry.emplace<scene::Decal>(entity, decal);
+        }
         if (node.camera) {
             registry.emplace<scene::Camera>(entity, *node.camera);
             if (result.camera.is_null()) result.camera = entity;

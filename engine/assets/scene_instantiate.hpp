@@ -2,14 +2,14 @@
 // instantiate_scene: SceneAsset (plain data from a file or from code) -> entities in a registry.
 //
 //   node i               -> entity nodes[i]: Transform (TRS, parent = the parent node's entity),
-//                           plus Light / Camera / ReflectionProbe when the node has them
+//                           plus Light / Camera / ReflectionProbe / Decal when the node has them
 //   a node with one mesh -> MeshRef + MaterialRef on the node's entity itself
 //   a node with several  -> one child entity per mesh (identity Transform, parent = the node's entity)
 //
 // The asset's tables are appended to the caller's: meshes to the MeshLibrary (MeshAssets with
 // identical geometry share one entry), materials to the MaterialTable (a mesh without a material
-// gets one default Material, added once per call), textures to the TextureLibrary (material
-// texture handles are rebased onto it). Several scenes can therefore be instantiated into one
+// gets one default Material, added once per call), textures to the TextureLibrary (material and
+// decal texture handles are rebased onto it). Several scenes can therefore be instantiated into one
 // world. The asset is checked first: on a bad index nothing has been created.
 #include <vector>
 
@@ -28,7 +28,8 @@ struct InstantiatedScene {
 };
 
 // Checks what instantiate_scene and write_gltf rely on: every index in range (materials, meshes,
-// textures, triangle indices into their mesh's vertices), triangle lists, parents before children.
+// textures, triangle indices into their mesh's vertices), triangle lists, parents before children,
+// cameras that can render and decals whose values scene::decal_problem accepts.
 // Throws engine::Error naming asset.source and the node, mesh or material.
 void check_scene_asset(const SceneAsset& asset);
 

@@ -15,6 +15,7 @@
 #include "engine/core/error.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -59,7 +60,9 @@ void compare_mixed_with_a_change(const char* change) {
         if (what == "light" && node.light) node.light->intensity += 0.01f;
         if (what == "camera" && node.camera) node.camera->far_plane += 1.0f;
         if (what == "transform" && !node.meshes.empty()) node.translation.y += 0.001f;
+        if (what == "receive decals" && !node.meshes.empty()) node.receive_decals = false;
     }
+    if (what == "decal") changed.nodes[1].decal = scene::Decal{};
     if (what == "material") changed.materials[3].supports_deferred = !changed.materials[3].supports_deferred;
     if (what == "mesh") changed.meshes[1].data.vertices[7].uv.x += 0.01f;
     if (what == "ambient") changed.environment.ambient.g += 0.01f;
@@ -88,7 +91,7 @@ bool any_contains(const std::vector<std::string>& messages, const std::string& f
 
 TEST(WorldComparison, CatchesAChangeInAnyComponent) {
     EXPECT_TRUE(failures_for("nothing").empty());
-    for (const char* change : {"light", "camera", "transform", "material", "mesh"}) {
+    for (const char* change : {"light", "camera", "transform", "material", "mesh", "receive decals", "decal"}) {
         EXPECT_TRUE(any_contains(failures_for(change), "no entity matches")) << change;
     }
     EXPECT_TRUE(any_contains(failures_for("ambient"), "ambient"));

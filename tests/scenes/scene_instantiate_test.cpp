@@ -10,6 +10,7 @@
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -134,6 +135,48 @@ TEST(InstantiateScene, AppendsToTablesThatAlreadyHoldAScene) {
     EXPECT_EQ(world.registry.get<scene::MeshRef>(second.nodes[0]).mesh.id, 2u);
 }
 
+// A decal node: its Decal on the node's entity, its textures rebased as a material's are; and the
+// receive-decals switch on every MeshRef of a node, its parts' included.
+TEST(InstantiateScene, DecalsAndTheReceiveDecalsSwitchArrive) {
+    SceneAsset asset = sample_scene();
+    asset.textures.push_back(tiny_texture(128));
+    asset.nodes[0].receive_decals = false;
+    NodeAsset stamp;
+    stamp.name = "stamp";
+    stamp.translation = glm::vec3(0, 0.5f, 0);
+    stamp.scale = glm::vec3(2, 1, 2);
+    stamp.decal = scene::Decal{};
+    stamp.decal->color = glm::vec4(0.5f, 0.25f, 1.0f, 0.75f);
+    stamp.decal->albedo_texture = scene::TextureHandle{0};
+    stamp.decal->normal_map = scene::TextureHandle{1};
+    stamp.decal->opacity = 0.5f;
+    stamp.decal->angle_fade = glm::vec2(30.0f, 60.0f);
+    asset.nodes.push_back(stamp);
+
+    World world;
+    world.add(sample_scene()); // two textures and entities already in the world
+    const InstantiatedScene scene = world.add(asset);
+    ASSERT_EQ(world.textures.size(), 3u);
+    const ecs::Entity entity = scene.nodes.back();
+    ASSERT_TRUE(world.registry.has<scene::Decal>(entity));
+    EXPECT_EQ(world.registry.count<scene::Decal>(), 1u);
+    const scene::Decal& decal = world.registry.get<scene::Decal>(entity);
+    EXPECT_EQ(decal.color, stamp.decal->color);
+    EXPECT_EQ(decal.opacity, 0.5f);
+    EXPECT_EQ(decal.angle_fade, glm::vec2(30.0f, 60.0f));
+    EXPECT_EQ(decal.albedo_texture.id, 1u) << "rebased past the first scene's texture";
+    EXPECT_EQ(decal.normal_map.id, 2u);
+    EXPECT_EQ(world.textures.get(decal.normal_map).mips[0].pixels[0], 128u);
+    EXPECT_FALSE(world.registry.has<scene::MeshRef>(entity)) << "a decal draws no mesh of its own";
+    EXPECT_EQ(world.registry.get<scene::Transform>(entity).scale, glm::vec3(2, 1, 2)) << "its box";
+
+    EXPECT_FALSE(world.registry.get<scene::MeshRef>(scene.nodes[0]).receive_decals);
+    std::size_t receiving = 0;
+    world.registry.view<const scene::MeshRef>().each(
+        [&](const scene::MeshRef& mesh) { receiving += mesh.receive_decals; });
+    EXPECT_EQ(receiving, 5u) << "the first scene's three meshes and the second's child parts: the default";
+}
+
 TEST(InstantiateScene, RefusesABadAssetBeforeCreatingAnything) {
     const auto expect_refused = [](SceneAsset asset, const std::string& fragment) {
         World world;
@@ -160,6 +203,14 @@ TEST(InstantiateScene, RefusesABadAssetBeforeCreatingAnything) {
     SceneAsset bad_texture = sample_scene();
     bad_texture.materials[0].normal_map = scene::TextureHandle{2};
     expect_refused(bad_texture, "texture 2");
+    SceneAsset bad_decal_texture = sample_scene();
+    bad_decal_texture.nodes[2].decal = scene::Decal{};
+    bad_decal_texture.nodes[2].decal->normal_map = scene::TextureHandle{5};
+    expect_refused(bad_decal_texture, "node 2: decal texture 5 out of range (1 textures)");
+    SceneAsset bad_decal = sample_scene();
+    bad_decal.nodes[2].decal = scene::Decal{};
+    bad_decal.nodes[2].decal->opacity = 2.0f;
+    expect_refused(bad_decal, "its decal cannot be drawn: opacity must be within 0..1");
     SceneAsset bad_index = sample_scene();
     bad_index.meshes[0].data.indices[4] = 1000;
     expect_refused(bad_index, "vertex index 1000");

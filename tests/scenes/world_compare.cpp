@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
 #include "engine/scene/reflection_probe.hpp"
@@ -27,12 +28,14 @@ struct Record {
     glm::mat4 world{1.0f};
     const geometry::MeshData* mesh = nullptr;
     scene::Bounds bounds;
-    bool cast_shadows = true, receive_shadows = true;
+    bool cast_shadows = true, receive_shadows = true, receive_decals = true;
     const scene::Material* material = nullptr;
     const assets::TextureAsset* textures[4] = {};
     std::optional<scene::Light> light;
     std::optional<scene::Camera> camera;
     std::optional<scene::ReflectionProbe> probe;
+    std::optional<scene::Decal> decal;
+    const assets::TextureAsset* decal_textures[2] = {}; // albedo, normal map
     bool main_camera = false;
 };
 
@@ -58,6 +61,7 @@ std::vector<Record> records(SceneWorld& world) {
                 r.bounds = mesh->local_bounds;
                 r.cast_shadows = mesh->cast_shadows;
                 r.receive_shadows = mesh->receive_shadows;
+                r.receive_decals = mesh->receive_decals;
             }
             if (const auto* ref = world.registry.try_get<scene::MaterialRef>(entity)) {
                 r.material = &world.materials.get(ref->material);
@@ -68,6 +72,13 @@ std::vector<Record> records(SceneWorld& world) {
             if (const auto* light = world.registry.try_get<scene::Light>(entity)) r.light = *light;
             if (const auto* camera = world.registry.try_get<scene::Camera>(entity)) r.camera = *camera;
             if (const auto* probe = world.registry.try_get<scene::ReflectionProbe>(entity)) r.probe = *probe;
+            if (const auto* decal = world.registry.try_get<scene::Decal>(entity)) {
+                r.decal = *decal;
+                const scene::TextureHandle slots[2] = {decal->albedo_texture, decal->normal_map};
+                for (int i = 0; i < 2; ++i) {
+                    r.decal_textures[i] = slots[i].valid() ? &world.textures.get(slots[i]) : nullptr;
+                }
+            }
             r.main_camera = entity == world.camera;
             out.push_back(r);
         });
@@ -124,6 +135,11 @@ bool same_probe(const scene::ReflectionProbe& a, const scene::ReflectionProbe& b
            near(a.blend_distance, b.blend_distance) && a.box_projection == b.box_projection;
 }
 
+// The values; the textures are compared by the record (same_texture).
+bool same_decal(const scene::Decal& a, const scene::Decal& b) {
+    return near(a.color, b.color) && near(a.opacity, b.opacity) && near(a.angle_fade, b.angle_fade, kAngleTolerance);
+}
+
 template <class T, class Same>
 bool same_optional(const std::optional<T>& a, const std::optional<T>& b, Same same) {
     return a.has_value() == b.has_value() && (!a || same(*a, *b));
@@ -138,12 +154,18 @@ bool same_record(const Record& a, const Record& b) {
         (!same_mesh(*a.mesh, *b.mesh) || !near(a.bounds.min, b.bounds.min) || !near(a.bounds.max, b.bounds.max)))
         return false;
     if (a.material && !same_material(*a.material, *b.material)) return false;
-    if (a.cast_shadows != b.cast_shadows || a.receive_shadows != b.receive_shadows) return false;
+    if (a.cast_shadows != b.cast_shadows || a.receive_shadows != b.receive_shadows ||
+        a.receive_decals != b.receive_decals)
+        return false;
     for (int i = 0; i < 4; ++i) {
         if (!same_texture(a.textures[i], b.textures[i])) return false;
     }
+    for (int i = 0; i < 2; ++i) {
+        if (!same_texture(a.decal_textures[i], b.decal_textures[i])) return false;
+    }
     return same_optional(a.light, b.light, same_light) && same_optional(a.camera, b.camera, same_camera) &&
-           same_optional(a.probe, b.probe, same_probe) && a.main_camera == b.main_camera;
+           same_optional(a.probe, b.probe, same_probe) && same_optional(a.decal, b.decal, same_decal) &&
+           a.main_camera == b.main_camera;
 }
 
 std::string describe(const Record& r) {
@@ -162,6 +184,13 @@ std::string describe(const Record& r) {
     if (r.light)
         out << ", light type " << int(r.light->type) << " intensity " << r.light->intensity << " range "
             << r.light->range;
+    if (r.mesh && !r.receive_decals) out << ", receives no decals";
+    if (r.decal) {
+        const glm::vec4& c = r.decal->color;
+        out << ", decal color (" << c.r << ", " << c.g << ", " << c.b << ", " << c.a << ") opacity " << r.decal->opacity
+            << " angle fade " << r.decal->angle_fade.x << ".." << r.decal->angle_fade.y
+            << (r.decal_textures[0] ? " textured" : "") << (r.decal_textures[1] ? " normal-mapped" : "");
+    }
     if (r.camera) out << ", camera fov " << r.camera->fov_y_degrees << (r.main_camera ? " (the scene's)" : "");
     if (r.probe)
         out << ", probe box (" << r.probe->box_size.x << ", " << r.probe->box_size.y << ", " << r.probe->box_size.z
@@ -178,6 +207,7 @@ WorldCounts count(const SceneWorld& world) {
     c.lights = world.registry.count<scene::Light>();
     c.cameras = world.registry.count<scene::Camera>();
     c.probes = world.registry.count<scene::ReflectionProbe>();
+    c.decals = world.registry.count<scene::Decal>();
     return c;
 }
 
@@ -189,6 +219,7 @@ void expect_same_world(SceneWorld& expected, SceneWorld& actual, const std::stri
     EXPECT_EQ(a.lights, e.lights) << "lights";
     EXPECT_EQ(a.cameras, e.cameras) << "cameras";
     EXPECT_EQ(a.probes, e.probes) << "reflection probes";
+    EXPECT_EQ(a.decals, e.decals) << "decals";
     EXPECT_EQ(actual.meshes.size(), expected.meshes.size()) << "meshes in the library";
     EXPECT_EQ(actual.materials.size(), expected.materials.size()) << "materials in the table";
     EXPECT_EQ(actual.textures.size(), expected.textures.size()) << "textures in the library";
