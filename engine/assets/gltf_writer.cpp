@@ -361,6 +361,17 @@ private:
                 {"timeSlicing", scene::probe_time_slicing_name(probe.time_slicing)}};
     }
 
+    // Our decal extras (assets/README.md): the colour always, the rest where it differs from the default.
+    Json decal_json(const scene::Decal& decal) const {
+        const scene::Decal defaults;
+        Json out = {{"color", vector(decal.color)}};
+        if (decal.albedo_texture.valid()) out["texture"] = decal.albedo_texture.id;
+        if (decal.normal_map.valid()) out["normalTexture"] = decal.normal_map.id;
+        if (decal.opacity != defaults.opacity) out["opacity"] = number(decal.opacity);
+        if (decal.angle_fade != defaults.angle_fade) out["angleFade"] = vector(decal.angle_fade);
+        return out;
+    }
+
     void add_nodes() {
         std::vector<std::vector<std::uint32_t>> children(scene_.nodes.size());
         for (std::size_t n = 0; n < scene_.nodes.size(); ++n) {
@@ -397,6 +408,8 @@ private:
             if (node.probe) out["extras"]["reflectionProbe"] = probe_json(*node.probe);
             if (!node.cast_shadows) out["extras"]["castShadows"] = false;
             if (!node.receive_shadows) out["extras"]["receiveShadows"] = false;
+            if (!node.receive_decals) out["extras"]["receiveDecals"] = false;
+            if (node.decal) out["extras"]["decal"] = decal_json(*node.decal);
             if (out.is_null()) out = Json::object();
             gltf_["nodes"].push_back(std::move(out));
         }

@@ -50,7 +50,9 @@ TextureAsset checker(std::uint32_t size) {
 }
 
 // Everything the writer maps: textures in every slot, all four modes, bright emission, a forward-only
-// material, a node with two meshes under a rotated parent, every light type, both camera kinds.
+// material, a node with two meshes under a rotated parent, every light type, both camera kinds,
+// a decal with every field and one with its colour alone, meshes that cast, receive no shadows
+// or receive no decals.
 SceneAsset everything_scene() {
     SceneAsset asset;
     asset.source = "everything";
@@ -112,6 +114,7 @@ SceneAsset everything_scene() {
         node.parent = m == 4 ? 1 : kNone;
         node.cast_shadows = m != 2;    // a mesh that casts no shadow
         node.receive_shadows = m != 3; // and one that receives none
+        node.receive_decals = m != 4;  // and one that no decal paints
         asset.nodes.push_back(node);
     }
     scene::Light sun;
@@ -158,6 +161,23 @@ SceneAsset everything_scene() {
     ortho.camera->orthographic = true;
     ortho.camera->ortho_size = 7.5f;
     asset.nodes.push_back(ortho);
+    NodeAsset stamp;
+    stamp.name = "stamp";
+    stamp.translation = glm::vec3(-1.0f, 0.0f, 2.0f);
+    stamp.rotation = glm::angleAxis(glm::radians(40.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    stamp.scale = glm::vec3(2.0f, 0.5f, 1.5f);
+    stamp.decal = scene::Decal{};
+    stamp.decal->color = glm::vec4(0.9f, 0.5f, 0.1f, 0.8f);
+    stamp.decal->albedo_texture = scene::TextureHandle{0};
+    stamp.decal->normal_map = scene::TextureHandle{1};
+    stamp.decal->opacity = 0.6f;
+    stamp.decal->angle_fade = glm::vec2(45.0f, 80.0f);
+    asset.nodes.push_back(stamp);
+    NodeAsset paint;
+    paint.name = "paint";
+    paint.decal = scene::Decal{};
+    paint.decal->color = glm::vec4(0.1f, 0.2f, 0.3f, 1.0f);
+    asset.nodes.push_back(paint);
     asset.environment.ambient = glm::vec3(0.1f, 0.2f, 0.3f);
     asset.environment.sky_zenith = glm::vec3(0.1f, 0.3f, 0.9f);
     asset.environment.sky_horizon = glm::vec3(0.8f, 0.7f, 0.6f);
@@ -248,7 +268,7 @@ TEST(GltfWriter, WritesTheGltfTheSpecAsksFor) {
     EXPECT_NEAR(lights[2]["spot"]["outerConeAngle"].get<double>(), 35.0 * 3.14159265358979 / 180.0, 1e-6);
 
     const auto& nodes = gltf["nodes"];
-    ASSERT_EQ(nodes.size(), 11u);
+    ASSERT_EQ(nodes.size(), 13u);
     EXPECT_EQ(nodes[0]["children"], nlohmann::json::array({1}));
     EXPECT_EQ(nodes[1]["children"], nlohmann::json::array({4}));
     EXPECT_EQ(nodes[0]["scale"], nlohmann::json::array({1.0, 2.0, 1.0}));
@@ -258,11 +278,21 @@ TEST(GltfWriter, WritesTheGltfTheSpecAsksFor) {
     EXPECT_EQ(nodes[8]["extras"]["reflectionProbe"]["boxSize"], nlohmann::json::array({6.0, 3.0, 5.0}));
     EXPECT_EQ(nodes[8]["extras"]["reflectionProbe"]["importance"], 3);
     EXPECT_EQ(nodes[8]["extras"]["reflectionProbe"]["boxProjection"], true);
+    EXPECT_EQ(nodes[2]["extras"], nlohmann::json({{"castShadows", false}}));
+    EXPECT_EQ(nodes[3]["extras"], nlohmann::json({{"receiveShadows", false}}));
+    EXPECT_EQ(nodes[4]["extras"], nlohmann::json({{"receiveDecals", false}}));
+    EXPECT_EQ(nodes[11]["extras"]["decal"], nlohmann::json({{"color", {0.9, 0.5, 0.1, 0.8}},
+                                                            {"texture", 0},
+                                                            {"normalTexture", 1},
+                                                            {"opacity", 0.6},
+                                                            {"angleFade", {45.0, 80.0}}}));
+    EXPECT_EQ(nodes[12]["extras"], nlohmann::json({{"decal", {{"color", {0.1, 0.2, 0.3, 1.0}}}}}))
+        << "the defaults are left out";
     EXPECT_EQ(gltf["cameras"][0]["type"], "perspective");
     EXPECT_EQ(gltf["cameras"][1]["orthographic"]["ymag"], 7.5);
 
     const auto& scene = gltf["scenes"][0];
-    EXPECT_EQ(scene["nodes"], nlohmann::json::array({0, 2, 3, 5, 6, 7, 8, 9, 10}));
+    EXPECT_EQ(scene["nodes"], nlohmann::json::array({0, 2, 3, 5, 6, 7, 8, 9, 10, 11, 12}));
     EXPECT_EQ(scene["extras"]["ambient"], nlohmann::json::array({0.1, 0.2, 0.3}));
     EXPECT_EQ(scene["extras"]["ambientIntensity"], 1.0);
     EXPECT_EQ(scene["extras"]["reflectionIntensity"], 0.5);
