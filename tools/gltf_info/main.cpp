@@ -107,11 +107,12 @@ void print(const assets::SceneAsset& scene) {
                     wrap_name(t.wrap_v), filter_name(t.mag_filter), filter_name(t.min_filter),
                     t.mipmaps ? " mipmapped" : "");
     }
-    std::size_t lights = 0, cameras = 0, probes = 0;
+    std::size_t lights = 0, cameras = 0, probes = 0, decals = 0;
     for (const assets::NodeAsset& node : scene.nodes) {
         lights += node.light.has_value();
         cameras += node.camera.has_value();
         probes += node.probe.has_value();
+        decals += node.decal.has_value();
     }
     std::printf("lights: %zu\n", lights);
     for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
@@ -140,6 +141,14 @@ void print(const assets::SceneAsset& scene) {
             std::printf("  node %zu: box %s, offset %s, importance %d, blend %g%s\n", i, vec(p->box_size).c_str(),
                         vec(p->center_offset).c_str(), p->importance, p->blend_distance,
                         p->box_projection ? ", box projection" : "");
+        }
+    }
+    std::printf("decals: %zu\n", decals);
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+        if (const auto& d = scene.nodes[i].decal) {
+            std::printf("  node %zu: color %s, texture %s, normal map %s, opacity %g, angle fade %g..%g deg\n", i,
+                        vec(d->color).c_str(), texture(d->albedo_texture).c_str(), texture(d->normal_map).c_str(),
+                        d->opacity, d->angle_fade.x, d->angle_fade.y);
         }
     }
     std::printf("nodes: %zu\n", scene.nodes.size());
