@@ -16,12 +16,14 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "engine/assets/gltf_loader.hpp"
+#include "engine/assets/mipmaps.hpp"
 #include "engine/assets/panel_textures.hpp"
 #include "engine/assets/scene_instantiate.hpp"
 #include "engine/core/data_paths.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/decal.hpp"
 #include "engine/scene/framing_camera.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
@@ -171,6 +173,23 @@ public:
         c.hdr = true;
         return camera(position, looking_along(target - position), c);
     }
+
+    scene::TextureHandle texture(assets::TextureAsset texture) {
+        asset_.textures.push_back(std::move(texture));
+        return scene::TextureHandle{static_cast<std::uint32_t>(asset_.textures.size() - 1)};
+    }
+
+    // A decal projected down the node's unit box: `size` is the box's extent (x and z the picture,
+    // y how far above and below `position` it reaches).
+    std::uint32_t decal(std::string name, const glm::vec3& position, const glm::vec3& size, const scene::Decal& decal,
+                        const glm::quat& rotation = kIdentity) {
+        const std::uint32_t n = node(std::move(name), position, rotation, size);
+        asset_.nodes[n].decal = decal;
+        return n;
+    }
+
+    // Whether decals paint the node's meshes (MeshRef::receive_decals).
+    void receive_decals(std::uint32_t node, bool receive) { asset_.nodes[node].receive_decals = receive; }
 
     std::uint32_t probe(std::string name, const glm::vec3& position, const scene::ReflectionProbe& probe,
                         std::uint32_t parent = kNone) {
@@ -527,6 +546,140 @@ assets::SceneAsset build_manylights(const BuiltinSceneOptions& options) {
     return b.finish();
 }
 
+// The decals scene's pictures, made here (the stored file keeps them as PNGs beside it). Only
+// +, -, *, / and sqrt, which round the same with every compiler, so the committed file matches
+// the code wherever the tests run.
+constexpr std::uint32_t kDecalPictureSize = 64;
+
+std::uint8_t unorm8(float value) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+// A decal's texture with the settings a decal wants: clamped at its edges, mipmapped.
+assets::TextureAsset decal_texture(std::string name, assets::RgbaImage image, bool srgb) {
+    assets::TextureAsset texture;
+    texture.name = std::move(name);
+    texture.srgb = srgb;
+    texture.wrap_u = assets::TextureWrap::ClampToEdge;
+    texture.wrap_v = assets::TextureWrap::ClampToEdge;
+    texture.mips = assets::build_mips(std::move(image), srgb);
+    return texture;
+}
+
+// White where `inside(u, v)` (u, v in 0..1 across the picture), transparent elsewhere: alpha is
+// the share of 4 x 4 samples inside each texel, so the edges are smooth.
+template <class Inside>
+assets::TextureAsset decal_stencil(std::string name, Inside inside) {
+    constexpr std::uint32_t n = kDecalPictureSize;
+    assets::RgbaImage image{n, n, {}};
+    for (std::uint32_t y = 0; y < n; ++y) {
+        for (std::uint32_t x = 0; x < n; ++x) {
+            int hits = 0;
+            for (int sy = 0; sy < 4; ++sy) {
+                for (int sx = 0; sx < 4; ++sx) {
+                    const float u = (float(x) + (float(sx) + 0.5f) / 4.0f) / float(n);
+                    const float v = (float(y) + (float(sy) + 0.5f) / 4.0f) / float(n);
+                    hits += inside(u, v) ? 1 : 0;
+                }
+            }
+            // White even where transparent, so filtering draws no dark fringe.
+            image.pixels.insert(image.pixels.end(), {255, 255, 255, unorm8(float(hits) / 16.0f)});
+        }
+    }
+    return decal_texture(std::move(name), std::move(image), true);
+}
+
+// A ring with a dot in its middle.
+assets::TextureAsset make_ring_picture() {
+    return decal_stencil("decal ring", [](float u, float v) {
+        const float r = std::sqrt((u - 0.5f) * (u - 0.5f) + (v - 0.5f) * (v - 0.5f));
+        return (r > 0.3f && r < 0.44f) || r < 0.1f;
+    });
+}
+
+// An arrow pointing along +u: a shaft and a triangular head.
+assets::TextureAsset make_arrow_picture() {
+    return decal_stencil("decal arrow", [](float u, float v) {
+        const float off = std::abs(v - 0.5f);
+        const bool shaft = u > 0.08f && u < 0.62f && off < 0.1f;
+        const bool head = u >= 0.55f && u < 0.94f && off < 0.3f * (0.94f - u) / 0.39f;
+        return shaft || head;
+    });
+}
+
+// A tangent-space normal map (linear, z up): a disc of round bumps on a flat surround.
+assets::TextureAsset make_bumps_normal_map() {
+    constexpr std::uint32_t n = kDecalPictureSize;
+    // Height at (u, v): 5 x 5 domes, each a hemisphere's cap, inside a circle of radius 0.45.
+    const auto height = [](float u, float v) {
+        const float du = u - 0.5f, dv = v - 0.5f;
+        if (du * du + dv * dv > 0.45f * 0.45f) return 0.0f;
+        const float cell_u = u * 5.0f - std::floor(u * 5.0f) - 0.5f;
+        const float cell_v = v * 5.0f - std::floor(v * 5.0f) - 0.5f;
+        const float d2 = (cell_u * cell_u + cell_v * cell_v) / (0.4f * 0.4f);
+        return d2 < 1.0f ? 0.05f * std::sqrt(1.0f - d2) : 0.0f;
+    };
+    assets::RgbaImage image{n, n, {}};
+    const float step = 1.0f / float(n);
+    for (std::uint32_t y = 0; y < n; ++y) {
+        for (std::uint32_t x = 0; x < n; ++x) {
+            const float u = (float(x) + 0.5f) * step, v = (float(y) + 0.5f) * step;
+            const float dx = (height(u + step, v) - height(u - step, v)) / (2.0f * step);
+            const float dy = (height(u, v + step) - height(u, v - step)) / (2.0f * step);
+            const float length = std::sqrt(dx * dx + dy * dy + 1.0f);
+            const glm::vec3 normal(-dx / length, -dy / length, 1.0f / length);
+            image.pixels.insert(image.pixels.end(), {unorm8(normal.x * 0.5f + 0.5f), unorm8(normal.y * 0.5f + 0.5f),
+                                                     unorm8(normal.z * 0.5f + 0.5f), 255});
+        }
+    }
+    return decal_texture("decal bumps", std::move(image), false);
+}
+
+// Deferred decals (engine/scene/decal.hpp) on a lit floor: a plain coloured one, a ring (an albedo
+// picture with alpha), a disc of bumps (a normal map, fading on steep surfaces), and an arrow whose
+// box also holds two boxes: one receives decals and wears the arrow's shaft, the other
+// (receive_decals false) keeps its own surface.
+assets::SceneAsset build_decals(const BuiltinSceneOptions&) {
+    SceneBuilder b("decals");
+    b.ambient(glm::vec3(0.15f, 0.17f, 0.2f));
+    const std::uint32_t plane = b.shape(geometry::make_plane(12.0f));
+    const std::uint32_t cube = b.shape(geometry::make_cube(1.0f));
+    const std::uint32_t floor = b.material(glm::vec3(0.55f), 0.0f, 0.2f);
+    const std::uint32_t box = b.material(glm::vec3(0.8f, 0.78f, 0.74f), 0.0f, 0.4f);
+    const scene::TextureHandle ring = b.texture(make_ring_picture());
+    const scene::TextureHandle arrow = b.texture(make_arrow_picture());
+    const scene::TextureHandle bumps = b.texture(make_bumps_normal_map());
+
+    b.renderable("floor", plane, floor, glm::vec3(0.0f));
+    b.renderable("box receiving decals", cube, box, glm::vec3(-1.0f, 0.4f, 2.0f), glm::vec3(0.8f));
+    b.receive_decals(b.renderable("box without decals", cube, box, glm::vec3(1.0f, 0.4f, 2.0f), glm::vec3(0.8f)),
+                     false);
+
+    scene::Decal paint;
+    paint.color = glm::vec4(0.85f, 0.2f, 0.1f, 1.0f);
+    b.decal("paint decal", glm::vec3(-3.5f, 0.0f, -1.5f), glm::vec3(2.0f, 0.6f, 1.2f), paint, yaw(25.0f));
+    scene::Decal ring_decal;
+    ring_decal.color = glm::vec4(1.0f, 0.75f, 0.1f, 1.0f);
+    ring_decal.albedo_texture = ring;
+    b.decal("ring decal", glm::vec3(0.0f, 0.0f, -1.5f), glm::vec3(2.2f, 0.6f, 2.2f), ring_decal);
+    scene::Decal bumps_decal;
+    bumps_decal.color = glm::vec4(0.35f, 0.45f, 0.6f, 1.0f);
+    bumps_decal.normal_map = bumps;
+    bumps_decal.angle_fade = glm::vec2(60.0f, 85.0f);
+    b.decal("bumps decal", glm::vec3(3.5f, 0.0f, -1.5f), glm::vec3(2.2f, 0.6f, 2.2f), bumps_decal);
+    scene::Decal arrow_decal;
+    arrow_decal.color = glm::vec4(0.1f, 0.6f, 0.9f, 1.0f);
+    arrow_decal.albedo_texture = arrow;
+    arrow_decal.opacity = 0.9f;
+    // x -2.5..2.5, y -1.2..1.2, z 1..3: the floor and both boxes.
+    b.decal("arrow decal", glm::vec3(0.0f, 0.0f, 2.0f), glm::vec3(5.0f, 2.4f, 2.0f), arrow_decal);
+
+    b.light_shadows(b.directional_light("sun", glm::vec3(-0.4f, -1.0f, -0.5f), glm::vec3(1.0f, 0.96f, 0.88f), 1.0f),
+                    scene::ShadowMode::Soft);
+    b.camera(glm::vec3(0.0f, 5.5f, 7.5f), glm::vec3(0.0f, 0.0f, 0.3f));
+    return b.finish();
+}
+
 // Nothing but the sky: a camera and the default environment, no objects or lights. What a frame
 // costs before anything is drawn (issue 15's empty-scene benchmark).
 assets::SceneAsset build_empty(const BuiltinSceneOptions&) {
@@ -666,6 +819,7 @@ constexpr BuiltinScene kBuiltinScenes[] = {
     {"mixed", &build_mixed, true},
     {"transparent", &build_transparent, true},
     {"manylights", &build_manylights, true},
+    {"decals", &build_decals, true},
     {"peer", &build_peer, false},
     {"reflections-inside-sharp", &build_reflections_inside_sharp, false},
     {"reflections-middle-short", &build_reflections_middle_short, false},

@@ -39,7 +39,7 @@ struct BuiltinSceneOptions {
 };
 
 // Every built-in scene, in a fixed order: demo, shadows, spotlights, reflections, mixed,
-// transparent, manylights, peer, then the Reflections scene's probe variants (the tutorial's
+// transparent, manylights, decals, peer, then the Reflections scene's probe variants (the tutorial's
 // fixes: reflections-inside-sharp, reflections-middle-short; and reflections-one-probe), then
 // empty (the sky alone).
 std::vector<std::string> builtin_scene_names();

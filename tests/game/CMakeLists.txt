@@ -67,7 +67,7 @@ set_tests_properties(demo_cli_headless_screenshot_and_report PROPERTIES LABELS "
 # --help, a default run's output, the progress lines and the report's types.
 add_test(NAME demo_cli_output
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
-                 "-DSCENES=demo;shadows;spotlights;reflections;mixed;transparent;manylights;peer"
+                 "-DSCENES=demo;shadows;spotlights;reflections;mixed;transparent;manylights;decals;peer"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_cli_output.cmake)
 set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 

@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
+
+#include <glm/matrix.hpp>
 
 #include "builtin_scenes.hpp"
 #include "engine/assets/gltf_loader.hpp"
@@ -170,8 +173,8 @@ INSTANTIATE_TEST_SUITE_P(All, BuiltinScene, ::testing::ValuesIn(builtin_scene_na
                          });
 
 TEST(BuiltinScenes, NamesAreTheSeedsAndStoredOnesAllButPeer) {
-    const std::vector<std::string> seeds = {"demo",  "shadows",     "spotlights", "reflections",
-                                            "mixed", "transparent", "manylights", "peer"};
+    const std::vector<std::string> seeds = {"demo",        "shadows",    "spotlights", "reflections", "mixed",
+                                            "transparent", "manylights", "decals",     "peer"};
     std::vector<std::string> expected = seeds;
     for (const char* variant :
          {"reflections-inside-sharp", "reflections-middle-short", "reflections-one-probe", "empty"}) {
@@ -288,6 +291,72 @@ TEST(BuiltinScenes, TransparentUsesAllFourModes) {
     const std::set<scene::RenderingMode> all = {scene::RenderingMode::Opaque, scene::RenderingMode::Cutout,
                                                 scene::RenderingMode::Fade, scene::RenderingMode::Transparent};
     EXPECT_EQ(modes_used(*world), all);
+}
+
+// Decals of every kind on a lit floor, and inside one decal's box a box that receives decals
+// beside one that does not.
+TEST(BuiltinScenes, DecalsHasEveryKindOfDecalAndABoxThatReceivesNone) {
+    std::unique_ptr<SceneWorld> world = make_builtin_scene("decals");
+    scene::update_world_transforms(world->registry);
+    std::size_t plain = 0, pictures = 0, normal_mapped = 0;
+    std::vector<glm::mat4> boxes;
+    world->registry.view<const scene::Decal, const scene::WorldTransform>().each(
+        [&](const scene::Decal& decal, const scene::WorldTransform& w) {
+            EXPECT_FALSE(scene::decal_problem(decal));
+            boxes.push_back(w.matrix);
+            if (!decal.albedo_texture.valid() && !decal.normal_map.valid()) ++plain;
+            if (decal.albedo_texture.valid()) {
+                const assets::TextureAsset& picture = world->textures.get(decal.albedo_texture);
+                EXPECT_TRUE(picture.srgb) << picture.name;
+                bool transparent = false, opaque = false;
+                for (std::size_t i = 3; i < picture.mips[0].pixels.size(); i += 4) {
+                    transparent |= picture.mips[0].pixels[i] == 0;
+                    opaque |= picture.mips[0].pixels[i] == 255;
+                }
+                EXPECT_TRUE(transparent && opaque) << picture.name << ": a picture with alpha";
+                ++pictures;
+            }
+            if (decal.normal_map.valid()) {
+                EXPECT_FALSE(world->textures.get(decal.normal_map).srgb);
+                ++normal_mapped;
+            }
+        });
+    EXPECT_GE(plain, 1u);
+    EXPECT_GE(pictures, 2u);
+    EXPECT_GE(normal_mapped, 1u);
+    // Which decal boxes hold a mesh's world bounds whole.
+    const auto boxes_holding = [&](const scene::MeshRef& mesh, const glm::mat4& world_matrix) {
+        std::size_t holding = 0;
+        for (const glm::mat4& box : boxes) {
+            const glm::mat4 to_box = glm::inverse(box) * world_matrix;
+            bool inside = true;
+            for (int corner = 0; corner < 8; ++corner) {
+                const glm::vec3 p((corner & 1) ? mesh.local_bounds.max.x : mesh.local_bounds.min.x,
+                                  (corner & 2) ? mesh.local_bounds.max.y : mesh.local_bounds.min.y,
+                                  (corner & 4) ? mesh.local_bounds.max.z : mesh.local_bounds.min.z);
+                const glm::vec3 q = glm::vec3(to_box * glm::vec4(p, 1.0f));
+                inside &= std::abs(q.x) <= 0.5f && std::abs(q.y) <= 0.5f && std::abs(q.z) <= 0.5f;
+            }
+            holding += inside;
+        }
+        return holding;
+    };
+    std::size_t receiving_inside = 0, refusing_inside = 0, refusing = 0;
+    world->registry.view<const scene::MeshRef, const scene::WorldTransform>().each(
+        [&](const scene::MeshRef& mesh, const scene::WorldTransform& w) {
+            const bool inside = boxes_holding(mesh, w.matrix) > 0;
+            refusing += !mesh.receive_decals;
+            (mesh.receive_decals ? receiving_inside : refusing_inside) += inside;
+        });
+    EXPECT_EQ(refusing, 1u);
+    EXPECT_EQ(refusing_inside, 1u) << "the box that receives no decals stands inside a decal's box";
+    EXPECT_GE(receiving_inside, 1u) << "and so does one that receives them";
+    EXPECT_EQ(world->registry.count<scene::MeshRef>(), 3u);
+    std::size_t shadowed_suns = 0;
+    world->registry.view<const scene::Light>().each([&](const scene::Light& light) {
+        shadowed_suns += light.type == scene::LightType::Directional && light.shadows != scene::ShadowMode::None;
+    });
+    EXPECT_EQ(shadowed_suns, 1u);
 }
 
 TEST(BuiltinScenes, PeerIsTheSampleWorkload) {

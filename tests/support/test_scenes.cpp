@@ -144,7 +144,7 @@ std::unique_ptr<TestScene> load_test_scene(const std::string& path) {
 }
 
 std::vector<std::string> stored_scene_names() {
-    return {"demo", "shadows", "spotlights", "reflections", "mixed", "transparent", "manylights"};
+    return {"demo", "shadows", "spotlights", "reflections", "mixed", "transparent", "manylights", "decals"};
 }
 
 std::string stored_scene_file(const std::string& name) { return source_path("assets/scenes/" + name + ".gltf"); }

@@ -43,7 +43,7 @@ std::unique_ptr<TestScene> make_test_scene(const std::string& name, const assets
 std::unique_ptr<TestScene> load_test_scene(const std::string& path);
 
 // The demo's built-in scenes that are stored as files: demo, shadows, spotlights, reflections,
-// mixed, transparent, manylights (32 lights).
+// mixed, transparent, manylights (32 lights), decals.
 std::vector<std::string> stored_scene_names();
 // assets/scenes/NAME.gltf in the source tree.
 std::string stored_scene_file(const std::string& name);
