@@ -433,6 +433,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     // The camera's passes, then each depth view's (in view order): the camera's instances, objects
     // and batches come first, the same whether or not depth views exist.
     const bool deferred = request.view.path == RenderingPath::Deferred;
+    out.stats.decals = static_cast<std::uint32_t>(scene_.decals.size());
+    out.decals_not_drawn = decals_not_drawn(request); // the forward path's reason included
     if (deferred) {
         add_gbuffer_passes(view, meshes, request, out); // planner_decals.cpp: with the decals between
         add_screen_shadow_passes(out);
@@ -449,8 +451,6 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
-        out.stats.decals = static_cast<std::uint32_t>(scene_.decals.size());
-        out.decals_not_drawn = decals_not_drawn(request);
         add_geometry_pass(PassId::Depth, meshes, request, false, out);
         add_screen_shadow_passes(out);
         add_geometry_pass(PassId::ForwardBase, meshes, request, true, out);

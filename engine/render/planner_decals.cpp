@@ -34,8 +34,6 @@ std::string FramePlanner::decals_not_drawn(const PlanRequest& request) const {
 
 void FramePlanner::add_gbuffer_passes(const ViewInfo& view, const geometry::MeshLibrary& meshes,
                                       const PlanRequest& request, FramePlan& out) {
-    out.stats.decals = static_cast<std::uint32_t>(scene_.decals.size());
-    out.decals_not_drawn = decals_not_drawn(request);
     const std::span<const DrawItem> sorted = pass_range(items_, 0, PassId::GBuffer);
     visible_decals_.clear();
     if (out.decals_not_drawn.empty()) {
@@ -71,7 +69,6 @@ void FramePlanner::add_gbuffer_passes(const ViewInfo& view, const geometry::Mesh
         MaterialGpu material{};
         material.albedo = decals.color[d];
         material.emission = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f); // the normal map's scale
-        material.smoothness = 0.0f;
         material.albedo_texture = decals.albedo_map[d];
         const bool normal_map = decals.normal_map[d] != kNoDecalNormalMap;
         material.normal_texture = normal_map ? decals.normal_map[d] : kFlatNormalTexture;

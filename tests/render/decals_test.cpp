@@ -157,12 +157,18 @@ RenderRun render(TestScene& world, render::RenderingPath path, bool decals,
 constexpr glm::vec3 kRedDecalSize{2.0f, 1.0f, 1.4f};
 constexpr float kRedDecalYaw = 30.0f;
 
-TEST(Decals, LandOnTheFloorInsideTheirProjectedBoxAndNowhereElse) {
-    const std::unique_ptr<TestScene> world = open_test_scene("demo");
-    const Layout l = layout_of(*world);
+// The demo scene with one plain red decal in open floor.
+std::unique_ptr<TestScene> demo_with_red_decal() {
+    std::unique_ptr<TestScene> world = open_test_scene("demo");
     scene::Decal red;
     red.color = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
-    add_decal(*world, l.open, kRedDecalYaw, kRedDecalSize, red);
+    add_decal(*world, layout_of(*world).open, kRedDecalYaw, kRedDecalSize, red);
+    return world;
+}
+
+TEST(Decals, LandOnTheFloorInsideTheirProjectedBoxAndNowhereElse) {
+    const std::unique_ptr<TestScene> world = demo_with_red_decal();
+    const Layout l = layout_of(*world);
     const RenderRun plain = render(*world, render::RenderingPath::Deferred, false);
     const RenderRun painted = render(*world, render::RenderingPath::Deferred, true);
     ASSERT_EQ(plain.validation_errors, 0u);
@@ -311,11 +317,7 @@ TEST(Decals, AnObjectThatReceivesNoneKeepsItsSurface) {
 }
 
 TEST(Decals, TheForwardPathDrawsNoneAndSaysWhy) {
-    const std::unique_ptr<TestScene> world = open_test_scene("demo");
-    const Layout l = layout_of(*world);
-    scene::Decal red;
-    red.color = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
-    add_decal(*world, l.open, kRedDecalYaw, kRedDecalSize, red);
+    const std::unique_ptr<TestScene> world = demo_with_red_decal();
     const RenderRun forward = render(*world, render::RenderingPath::Forward, true);
     ASSERT_EQ(forward.validation_errors, 0u);
     EXPECT_EQ(draws_in(forward.plan, render::PassId::Decals), 0u);
