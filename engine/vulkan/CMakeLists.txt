@@ -39,6 +39,7 @@ add_library(engine_vulkan
   deferred_pipelines.cpp
   ui_overlay.cpp
   backend.cpp
+  gpu_scene.cpp
   presenter.cpp)
 target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets

@@ -12,9 +12,7 @@
 #include <GLFW/glfw3.h>
 
 #include "engine/core/data_paths.hpp"
-#include "engine/geometry/primitives.hpp"
 #include "engine/platform/window.hpp"
-#include "engine/render/light_volumes.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/render/validate_plan.hpp"
 #include "engine/vulkan/backend_impl.hpp"
@@ -147,11 +145,6 @@ Backend::Impl::Impl(const BackendOptions& opts) : options(opts) {
         create_pipelines();
         create_frame_slots();
         create_environment_resources();
-        // The light volumes' meshes are the backend's own: exactly the meshes the frontend's
-        // volume scales were measured on (render/light_volumes.hpp).
-        light_sphere =
-            upload_mesh(geometry::make_icosphere(render::kLightSphereRadius, render::kLightSphereSubdivisions));
-        light_pyramid = upload_mesh(geometry::make_spot_pyramid());
         if (opts.window) {
             const platform::Extent size = opts.window->framebuffer_size();
             swapchain = std::make_unique<Swapchain>(*context, VkExtent2D{size.width, size.height}, opts.vsync);
@@ -175,7 +168,7 @@ void Backend::Impl::destroy() {
 
 void Backend::Impl::create_layouts() {
     VkDevice device = context->device;
-    textures = std::make_unique<TextureTable>(*context);
+    gpu_scene = std::make_unique<GpuScene>(*context);
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
     // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
     // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
@@ -209,7 +202,7 @@ void Backend::Impl::create_layouts() {
     // The forward pipelines' layout: set 0 the scene, set 1 a material's textures, and the draw's
     // one push constant (the light an additive pass adds). Every pass's layout has the same set 0
     // and range (frame_features.cpp), so one bind of set 0 serves them all.
-    const std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, textures->layout()};
+    const std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, gpu_scene->material_layout()};
     scene_layout = layouts->pipeline_layout(sets, kDrawPushConstants);
 
     linear_sampler = {device, make_sampler(device, VK_FILTER_LINEAR)};
@@ -273,33 +266,11 @@ BindingDefaults Backend::Impl::binding_defaults() const {
     return defaults;
 }
 
-GpuMesh Backend::Impl::upload_mesh(const geometry::MeshData& data) {
-    const VkDeviceSize vertex_bytes = data.vertices.size() * sizeof(geometry::Vertex);
-    const VkDeviceSize index_bytes = data.indices.size() * sizeof(std::uint32_t);
-    Buffer staging(*context, vertex_bytes + index_bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
-    std::memcpy(staging.mapped(), data.vertices.data(), vertex_bytes);
-    std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + vertex_bytes, data.indices.data(), index_bytes);
-    GpuMesh mesh;
-    mesh.vertices =
-        Buffer(*context, vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-    mesh.indices =
-        Buffer(*context, index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, false);
-    mesh.index_count = static_cast<std::uint32_t>(data.indices.size());
-    mesh.vertex_count = static_cast<std::uint32_t>(data.vertices.size());
-    context->submit_and_wait([&](VkCommandBuffer cmd) {
-        const VkBufferCopy vertex_copy{0, 0, vertex_bytes};
-        vkCmdCopyBuffer(cmd, staging.handle(), mesh.vertices.handle(), 1, &vertex_copy);
-        const VkBufferCopy index_copy{vertex_bytes, 0, index_bytes};
-        vkCmdCopyBuffer(cmd, staging.handle(), mesh.indices.handle(), 1, &index_copy);
-    });
-    return mesh;
-}
-
 void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& plan) {
     // The shaders and the recording follow the plan's indices: one bad index is an Error here
     // (render/validate_plan.hpp), not a read past a buffer.
     const VkPhysicalDeviceLimits& limits = context->properties.limits;
-    render::validate_plan(plan, {.meshes = static_cast<std::uint32_t>(meshes.size()),
+    render::validate_plan(plan, {.meshes = gpu_scene->mesh_count(),
                                  .max_image_size = limits.maxImageDimension2D,
                                  .max_image_layers = limits.maxImageArrayLayers});
     std::memcpy(frame.constants.mapped(), &plan.constants, sizeof(render::FrameConstants));
@@ -442,18 +413,9 @@ bool Backend::Impl::reload_changed_shaders() {
 Backend::Backend(const BackendOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Backend::~Backend() = default;
 
-void Backend::upload_meshes(const geometry::MeshLibrary& library) {
-    Impl& s = *impl_;
-    for (std::size_t i = s.meshes.size(); i < library.size(); ++i) {
-        const geometry::MeshData& data = library.get(geometry::MeshHandle{static_cast<std::uint32_t>(i)});
-        if (data.vertices.empty() || data.indices.empty()) {
-            throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name + "') has no vertices or indices");
-        }
-        s.meshes.push_back(s.upload_mesh(data));
-    }
-}
+void Backend::upload_meshes(const geometry::MeshLibrary& library) { impl_->gpu_scene->upload_meshes(library); }
 
-void Backend::upload_textures(std::span<const assets::TextureAsset> list) { impl_->textures->upload(list); }
+void Backend::upload_textures(std::span<const assets::TextureAsset> list) { impl_->gpu_scene->upload_textures(list); }
 
 FrameResult Backend::render(const render::FramePlan& plan, const FrameRequest& request) {
     return impl_->render(plan, request);
@@ -530,8 +492,7 @@ GBufferInfo Backend::gbuffer_info(bool hdr, render::HdrFormat hdr_format) const 
 
 void Backend::release_scene() {
     wait_idle();
-    impl_->meshes.clear();
-    impl_->textures->release_scene_textures();
+    impl_->gpu_scene->release_scene();
 }
 
 bool Backend::gpu_timestamps() const { return impl_->timestamp_bits > 0; }
@@ -574,7 +535,7 @@ BackendStats Backend::stats() const {
     // The frames' sets are a frame's own (reset with its slot): their pools are what lasts.
     std::uint32_t pools = 0;
     for (const FrameSlot& frame : s.frames) pools += static_cast<std::uint32_t>(frame.descriptors.pool_count());
-    stats.descriptor_sets = pools + static_cast<std::uint32_t>(s.textures->set_count());
+    stats.descriptor_sets = pools + static_cast<std::uint32_t>(s.gpu_scene->textures().set_count());
     for (const FrameSlot& frame : s.frames) stats.retired += static_cast<std::uint32_t>(frame.retired.size());
     return stats;
 }

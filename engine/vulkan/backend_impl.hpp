@@ -26,12 +26,12 @@
 #include "engine/vulkan/descriptors.hpp"
 #include "engine/vulkan/device_caps.hpp"
 #include "engine/vulkan/frame_setup.hpp"
+#include "engine/vulkan/gpu_scene.hpp"
 #include "engine/vulkan/pipelines.hpp"
 #include "engine/vulkan/render_graph.hpp"
 #include "engine/vulkan/resources.hpp"
 #include "engine/vulkan/shader_compiler.hpp"
 #include "engine/vulkan/swapchain.hpp"
-#include "engine/vulkan/textures.hpp"
 
 namespace engine::vulkan {
 
@@ -50,13 +50,6 @@ inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;            
 inline constexpr VkFormat kNormalFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;   // RT2: normal * 0.5 + 0.5
 inline constexpr VkFormat kLdrLightFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32; // RT3 LDR: exp2(-light)
 inline constexpr VkFormat kOverdrawFormat = VK_FORMAT_R16_SFLOAT;               // light-overdraw view: lights per pixel
-
-struct GpuMesh {
-    Buffer vertices;
-    Buffer indices;
-    std::uint32_t index_count = 0;
-    std::uint32_t vertex_count = 0;
-};
 
 // What a frame's command buffer draws, counted as it is recorded (the Stats panel and the report).
 struct DrawCounters {
@@ -253,10 +246,7 @@ struct Backend::Impl {
     FrameHistory history;
     FrameDeclared declared;
 
-    std::vector<GpuMesh> meshes;
-    GpuMesh light_sphere;                   // render::kLightSphere
-    GpuMesh light_pyramid;                  // render::kLightPyramid
-    std::unique_ptr<TextureTable> textures; // set 1 of the scene pipelines
+    std::unique_ptr<GpuScene> gpu_scene; // meshes, textures, the materials' texture sets (set 1 of the scene pipelines)
     // Every image a frame draws into: declared per frame, made and kept (pooled) by the graph.
     RenderGraph graph;
     std::vector<PassTime> last_pass_ms; // per timed pass, of the latest finished frame
@@ -269,7 +259,6 @@ struct Backend::Impl {
     std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
     EnvironmentArray environment_array;              // what the frames sample (set 0, binding 9)
     OwnedSampler environment_sampler;                // trilinear, every mip
-    GpuMesh probe_box;                               // render::kUnitCube: the unit cube
     OwnedDescriptorSetLayout environment_set_layout; // the prefilter's source cube
     OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
     OwnedDescriptorPool environment_pool;
@@ -293,7 +282,6 @@ struct Backend::Impl {
     void create_pipelines();
     void create_frame_slots();
     void create_frame_slot(FrameSlot& frame);
-    GpuMesh upload_mesh(const geometry::MeshData& data);
     std::uint64_t render_target_bytes() const; // the device memory of the graph's images
     // After the graph is realized, before recording: the frame's scene set (set 0: its buffers, the
     // shadow maps and screen-space shadows the features published, the environment maps).

@@ -65,8 +65,7 @@ void DrawRecorder::bind_view(std::uint32_t view) {
 void DrawRecorder::bind_material_textures(std::uint32_t material) {
     ENGINE_ASSERT(material < plan_.materials.size(), "validate_plan checks every draw's material");
     const render::MaterialGpu& m = plan_.materials[material];
-    const VkDescriptorSet set =
-        backend_.textures->set_for(m.albedo_texture, m.normal_texture, m.occlusion_texture, m.emission_texture);
+    const VkDescriptorSet set = backend_.gpu_scene->material_textures(m);
     if (set == set1_) return;
     // The scene layout's set 1 is the material textures; a pass whose own set 1 is something else
     // (the LDR decode before the forward draws) binds them through it, compatible for sets 0 and 1.
@@ -118,17 +117,7 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
         return;
     }
 
-    const GpuMesh* mesh = nullptr;
-    if (draw.mesh == render::kLightSphere) {
-        mesh = &backend_.light_sphere;
-    } else if (draw.mesh == render::kLightPyramid) {
-        mesh = &backend_.light_pyramid;
-    } else if (draw.mesh == render::kUnitCube) {
-        mesh = &backend_.probe_box;
-    } else {
-        ENGINE_ASSERT(draw.mesh < backend_.meshes.size(), "validate_plan checks every mesh is uploaded");
-        mesh = &backend_.meshes[draw.mesh];
-    }
+    const GpuMesh* mesh = &backend_.gpu_scene->mesh(draw.mesh);
     if (draw.mesh != mesh_) {
         const VkDeviceSize offset = 0;
         const VkBuffer vertex_buffer = mesh->vertices.handle();

@@ -84,7 +84,7 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
             layouts[s] = context.set_layouts[s];
             if (layouts[s] != VK_NULL_HANDLE) continue;
             if (s == 0) layouts[s] = backend.scene_set_layout;
-            if (s == 1) layouts[s] = backend.textures->layout();
+            if (s == 1) layouts[s] = backend.gpu_scene->material_layout();
             if (layouts[s] == VK_NULL_HANDLE) {
                 throw Error("frame", "pass '" + name + "' binds set " + std::to_string(count - 1) + " but not set " +
                                          std::to_string(s));

@@ -15,7 +15,6 @@
 
 #include <glm/gtc/packing.hpp>
 
-#include "engine/geometry/primitives.hpp"
 #include "engine/render/probe_capture.hpp"
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/vulkan/backend_impl.hpp"
@@ -100,7 +99,6 @@ void EnvironmentArray::release(VkDevice device) {
 
 void Backend::Impl::create_environment_resources() {
     VkDevice device = context->device;
-    probe_box = upload_mesh(geometry::make_cube(1.0f));
 
     const VkDescriptorSetLayoutBinding source{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                               VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
