@@ -11,7 +11,7 @@
 
 // Every map is a cube of one array (slot s: layers 6 s .. 6 s + 5), so any object may read any
 // map without indexing descriptors (which lavapipe cannot do by a run-time index).
-layout(set = 0, binding = 9) uniform samplerCubeArray environment_maps; // render::kEnvironmentMaps cubes
+layout(set = 0, binding = 7) uniform samplerCubeArray environment_maps; // render::kEnvironmentMaps cubes
 
 const uint SKY_MAP = 0u;
 

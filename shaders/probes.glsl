@@ -7,7 +7,7 @@ struct ProbeData {
     vec4 box_max_projection; // xyz influence box max, w 1 = box projection
     vec4 position_map;       // xyz capture position, w environment map slot (-1: none)
 };
-layout(set = 0, binding = 10, std430) readonly buffer ProbeBlock { ProbeData probes[]; };
+layout(set = 0, binding = 8, std430) readonly buffer ProbeBlock { ProbeData probes[]; };
 const uint NO_PROBE = 0xFFFFFFFFu;
 
 #endif

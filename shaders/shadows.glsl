@@ -22,10 +22,12 @@ struct ShadowData {
     vec4 position;           // xyz light position
 };
 layout(set = 0, binding = 6, std430) readonly buffer ShadowBlock { ShadowData shadows[]; };
-// The depth arrays, one per map kind (ShadowMapKind), each with its own size.
-layout(set = 0, binding = 7) uniform sampler2DArrayShadow shadow_maps[3];
-// The screen-space shadow texture: one layer per shadowed directional light (LightData::screen_layer).
-layout(set = 0, binding = 8) uniform sampler2DArray screen_shadows;
+// The shading passes' set 2, which the render graph binds from their declarations
+// (engine/vulkan/features/shadow_maps.cpp, add_shadow_reads): the depth arrays, one per map kind
+// (ShadowMapKind), each with its own size, and the screen-space shadow texture, one layer per
+// shadowed directional light (LightData::screen_layer). Dummies (lit) where the frame has none.
+layout(set = 2, binding = 0) uniform sampler2DArrayShadow shadow_maps[3];
+layout(set = 2, binding = 1) uniform sampler2DArray screen_shadows;
 
 // Explicit zero gradients: the maps have one level, and the taps run in non-uniform control flow
 // (per cascade, per light), where implicit derivatives are undefined (lavapipe then returns lit).

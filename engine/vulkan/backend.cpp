@@ -172,12 +172,13 @@ void Backend::Impl::create_layouts() {
     // Scene set: 0 = FrameConstants (uniform), 1 = objects, 2 = materials, 3 = lights, 4 = instances
     // (storage; a draw's instance i is objects[instances[firstInstance + i]]), 5 = ViewConstants (a
     // dynamic uniform: each view binds the set at its own offset), 6 = shadows (storage), 7 = the
-    // shadow maps (one comparison sampler per ShadowMapKind), 8 = the screen-space shadows, 9 = the
-    // environment maps (one cube array: the sky's, the probes'), 10 = the probes (the deferred
-    // probe boxes' vertex shader reads its box's). The tiled lighting's compute shader reads 0..5.
+    // environment maps (one cube array: the sky's, the probes'; outside the render graph), 8 = the
+    // probes (the deferred probe boxes' vertex shader reads its box's). The tiled lighting's
+    // compute shader reads 0..5. The images the graph makes (the shadow maps among them) are bound
+    // by the graph in the passes' own sets, never here.
     constexpr VkShaderStageFlags kSceneStages =
         VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-    const std::array<VkDescriptorSetLayoutBinding, 11> scene_bindings = {{
+    const std::array<VkDescriptorSetLayoutBinding, 9> scene_bindings = {{
         {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, kSceneStages, nullptr},
         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
         {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
@@ -185,10 +186,8 @@ void Backend::Impl::create_layouts() {
         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kSceneStages, nullptr},
         {5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, kSceneStages, nullptr},
         {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+        {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
     }};
     const VkDeviceSize alignment =
         std::max<VkDeviceSize>(1, context->properties.limits.minUniformBufferOffsetAlignment);
@@ -199,10 +198,18 @@ void Backend::Impl::create_layouts() {
         scene.push_back({b.binding, b.descriptorType, b.descriptorCount, b.stageFlags});
     }
     scene_set_layout = layouts->set_layout(scene);
-    // The forward pipelines' layout: set 0 the scene, set 1 a material's textures, and the draw's
-    // one push constant (the light an additive pass adds). Every pass's layout has the same set 0
-    // and range (frame_features.cpp), so one bind of set 0 serves them all.
-    const std::array<VkDescriptorSetLayout, 2> sets = {scene_set_layout, gpu_scene->material_layout()};
+    // The forward pipelines' layout: set 0 the scene, set 1 a material's textures, set 2 the
+    // shadows (exactly the set layout the graph derives from add_shadow_reads), and the draw's one
+    // push constant (the light an additive pass adds). Every pass's layout has the same set 0 and
+    // range (frame_features.cpp), so one bind of set 0 serves them all.
+    const std::array<SetBinding, 2> shadow_bindings = {{
+        {kShadowMapsBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, render::kShadowMapKinds,
+         VK_SHADER_STAGE_FRAGMENT_BIT},
+        {kScreenShadowsBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
+    }};
+    shadow_set_layout = layouts->set_layout(shadow_bindings);
+    const std::array<VkDescriptorSetLayout, 3> sets = {scene_set_layout, gpu_scene->material_layout(),
+                                                       shadow_set_layout};
     scene_layout = layouts->pipeline_layout(sets, kDrawPushConstants);
 
     linear_sampler = {device, make_sampler(device, VK_FILTER_LINEAR)};
@@ -316,7 +323,7 @@ void Backend::Impl::upload_plan_data(FrameSlot& frame, const render::FramePlan& 
     if (index_bytes) std::memcpy(frame.batch_indices.mapped(), plan.batched_indices.data(), index_bytes);
 }
 
-void Backend::Impl::write_scene_set(FrameSlot& frame, const RenderGraph& frame_graph, const Blackboard& published) {
+void Backend::Impl::write_scene_set(FrameSlot& frame) {
     // Every binding is written each frame: lavapipe reads NULL from unwritten bindings even when
     // no shader uses them (engine/vulkan/README.md, "lavapipe").
     frame.scene_set = frame.descriptors.allocate(scene_set_layout);
@@ -329,31 +336,19 @@ void Backend::Impl::write_scene_set(FrameSlot& frame, const RenderGraph& frame_g
     const VkDescriptorBufferInfo shadows{frame.shadows.handle(), 0, VK_WHOLE_SIZE};
     const VkDescriptorBufferInfo probes{frame.probes.handle(), 0, VK_WHOLE_SIZE};
     const auto write = [&](std::uint32_t binding, VkDescriptorType type, const VkDescriptorBufferInfo* buffer,
-                           const VkDescriptorImageInfo* image, std::uint32_t count = 1) {
+                           const VkDescriptorImageInfo* image) {
         VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         w.dstSet = frame.scene_set;
         w.dstBinding = binding;
-        w.descriptorCount = count;
+        w.descriptorCount = 1;
         w.descriptorType = type;
         w.pBufferInfo = buffer;
         w.pImageInfo = image;
         return w;
     };
-    // The shadow maps and screen-space shadows the features published (their passes declared
-    // the reads), the dummies (lit) where the frame has none.
-    std::array<VkDescriptorImageInfo, render::kShadowMapKinds> maps{};
-    for (std::uint32_t k = 0; k < maps.size(); ++k) {
-        const ResourceId map = published.find(board::shadow_map(k));
-        maps[k] = {shadow_sampler, map != kNoResource ? frame_graph.image(map).view() : dummy_shadow_map.view(),
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    }
-    const ResourceId screen = published.find(board::kScreenShadows);
-    const VkDescriptorImageInfo screen_shadows{
-        nearest_sampler, screen != kNoResource ? frame_graph.image(screen).view() : dummy_screen_shadows.view(),
-        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
     const VkDescriptorImageInfo environment{environment_sampler, environment_array.image.view(),
                                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    const std::array<VkWriteDescriptorSet, 11> writes = {
+    const std::array<VkWriteDescriptorSet, 9> writes = {
         write(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &constants, nullptr),
         write(1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &objects, nullptr),
         write(2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &materials, nullptr),
@@ -361,10 +356,8 @@ void Backend::Impl::write_scene_set(FrameSlot& frame, const RenderGraph& frame_g
         write(4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &instances, nullptr),
         write(5, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, &views, nullptr),
         write(6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &shadows, nullptr),
-        write(7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, maps.data(), render::kShadowMapKinds),
-        write(8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &screen_shadows),
-        write(9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &environment),
-        write(10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &probes, nullptr),
+        write(7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &environment),
+        write(8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &probes, nullptr),
     };
     vkUpdateDescriptorSets(context->device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }

@@ -94,6 +94,12 @@ constexpr std::uint32_t shadow_kernel_of(std::uint32_t variant) { return (varian
 enum class DepthTarget : std::uint8_t { Camera, Map, ClampedMap, DistanceMap };
 // The screen-space shadow texture: one shadow term per pixel and shadowed directional light.
 inline constexpr VkFormat kScreenShadowFormat = VK_FORMAT_R8_UNORM;
+// Where the shading passes' shaders find the shadows (shadows.glsl): set 2, bound by the render
+// graph from each pass's declarations (add_shadow_reads). The forward pipelines' layout holds it
+// (Backend::Impl::scene_layout), so a forward pass's derived layout is that very layout.
+inline constexpr std::uint32_t kShadowSet = 2;
+inline constexpr std::uint32_t kShadowMapsBinding = 0;    // render::kShadowMapKinds comparison samplers
+inline constexpr std::uint32_t kScreenShadowsBinding = 1; // the screen-space shadows' array
 
 struct FrameSlot {
     OwnedCommandPool pool;
@@ -215,7 +221,9 @@ struct Backend::Impl {
     // render graph derives from the passes' declarations.
     std::unique_ptr<DescriptorLayouts> layouts;
     VkDescriptorSetLayout scene_set_layout = VK_NULL_HANDLE;
-    VkPipelineLayout scene_layout = VK_NULL_HANDLE; // set 0 scene, set 1 material textures: a pass that binds no set
+    VkDescriptorSetLayout shadow_set_layout = VK_NULL_HANDLE; // kShadowSet, as add_shadow_reads declares it
+    // Set 0 scene, set 1 material textures, set 2 the shadows: the forward pipelines' layout.
+    VkPipelineLayout scene_layout = VK_NULL_HANDLE;
     // The distance between two views' constants in FrameSlot::views: sizeof(ViewConstants) rounded
     // up to the device's minUniformBufferOffsetAlignment.
     VkDeviceSize view_stride = 0;
@@ -257,7 +265,7 @@ struct Backend::Impl {
     // Reflection probes and the sky (probe_maps.cpp): the environment maps, and what captures use:
     // a frame slot and a render graph of their own (a face's size, not the output's), waited on.
     std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
-    EnvironmentArray environment_array;              // what the frames sample (set 0, binding 9)
+    EnvironmentArray environment_array;              // what the frames sample (set 0, binding 7)
     OwnedSampler environment_sampler;                // trilinear, every mip
     OwnedDescriptorSetLayout environment_set_layout; // the prefilter's source cube
     OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
@@ -283,9 +291,8 @@ struct Backend::Impl {
     void create_frame_slots();
     void create_frame_slot(FrameSlot& frame);
     std::uint64_t render_target_bytes() const; // the device memory of the graph's images
-    // After the graph is realized, before recording: the frame's scene set (set 0: its buffers, the
-    // shadow maps and screen-space shadows the features published, the environment maps).
-    void write_scene_set(FrameSlot& frame, const RenderGraph& frame_graph, const class Blackboard& published);
+    // Before recording: the frame's scene set (set 0: its buffers and the environment maps).
+    void write_scene_set(FrameSlot& frame);
     BindingDefaults binding_defaults() const; // the samplers and dummies the graph binds
     void upload_plan_data(FrameSlot& frame, const render::FramePlan& plan);
     // What `plan`'s pipelines are made for on this device (an Error for a BRDF or HDR format it cannot have).
@@ -365,9 +372,10 @@ public:
     VkCommandBuffer cmd() const { return cmd_; }
     const render::FramePlan& plan() const { return plan_; }
     // A pass begins: its pipeline layout, bind point and the sets the graph wrote for it (bound
-    // now, after set 0 the scene's at the current view when `scene_set`).
+    // now, after set 0 the scene's at the current view when `scene_set`). `shadows_at_set2`: its
+    // set 2 is the shadows' (kShadowSet, the forward pipelines' too).
     void begin_pass(VkPipelineLayout layout, VkPipelineBindPoint point,
-                    const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set);
+                    const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set, bool shadows_at_set2);
     void bind_pipeline(VkPipeline pipeline);
     // The view whose constants the next draws read (PassPlan::view): set 0 again at its offset.
     void bind_view(std::uint32_t view);
@@ -392,6 +400,7 @@ private:
     VkPipelineBindPoint point_ = VK_PIPELINE_BIND_POINT_GRAPHICS;
     std::array<VkDescriptorSet, kMaxPassSets> pass_sets_{};
     bool scene_set_ = true;
+    bool shadows_at_set2_ = false;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkDescriptorSet set1_ = VK_NULL_HANDLE;
     std::uint32_t view_ = 0;

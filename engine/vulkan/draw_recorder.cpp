@@ -15,11 +15,13 @@ DrawRecorder::DrawRecorder(Backend::Impl& backend, VkCommandBuffer cmd, FrameRec
 }
 
 void DrawRecorder::begin_pass(VkPipelineLayout layout, VkPipelineBindPoint point,
-                              const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set) {
+                              const std::array<VkDescriptorSet, kMaxPassSets>& sets, bool scene_set,
+                              bool shadows_at_set2) {
     layout_ = layout;
     point_ = point;
     pass_sets_ = sets;
     scene_set_ = scene_set;
+    shadows_at_set2_ = shadows_at_set2 && sets[kShadowSet] != VK_NULL_HANDLE;
     // Every pass's layout has the scene's set 0 and push constant range (or a set 0 of its own):
     // binding set 0 keeps the sets after it.
     if (scene_set_) bind_scene_set();
@@ -50,7 +52,8 @@ void DrawRecorder::bind_scene_set() {
 
 void DrawRecorder::bind_pass_sets() {
     if (pass_sets_[1] == VK_NULL_HANDLE || set1_ == pass_sets_[1]) return;
-    vkCmdBindDescriptorSets(cmd_, point_, layout_, 1, 1, &pass_sets_[1], 0, nullptr);
+    // The sets after set 1 as well: bound through the scene layout since (bind_material_textures).
+    vkCmdBindDescriptorSets(cmd_, point_, layout_, 1, shadows_at_set2_ ? 2 : 1, &pass_sets_[1], 0, nullptr);
     set1_ = pass_sets_[1];
 }
 
@@ -67,10 +70,17 @@ void DrawRecorder::bind_material_textures(std::uint32_t material) {
     const render::MaterialGpu& m = plan_.materials[material];
     const VkDescriptorSet set = backend_.gpu_scene->material_textures(m);
     if (set == set1_) return;
-    // The scene layout's set 1 is the material textures; a pass whose own set 1 is something else
-    // (the LDR decode before the forward draws) binds them through it, compatible for sets 0 and 1.
-    const VkPipelineLayout layout = pass_sets_[1] == VK_NULL_HANDLE ? layout_ : backend_.scene_layout;
-    vkCmdBindDescriptorSets(cmd_, point_, layout, 1, 1, &set, 0, nullptr);
+    if (pass_sets_[1] == VK_NULL_HANDLE) {
+        vkCmdBindDescriptorSets(cmd_, point_, layout_, 1, 1, &set, 0, nullptr);
+    } else {
+        // The scene layout's set 1 is the material textures; a pass whose own set 1 is something
+        // else (the LDR decode before the forward draws) binds them through it, compatible for sets
+        // 0 and 1. That disturbs the pass's set 2 (bound through a layout whose set 1 differs), so
+        // the shadows, the scene layout's set 2 too, are bound again with them.
+        const std::array<VkDescriptorSet, 2> sets = {set, pass_sets_[kShadowSet]};
+        vkCmdBindDescriptorSets(cmd_, point_, backend_.scene_layout, 1, shadows_at_set2_ ? 2 : 1, sets.data(), 0,
+                                nullptr);
+    }
     set1_ = set;
 }
 

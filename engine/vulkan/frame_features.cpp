@@ -93,7 +93,7 @@ void FrameBuilder::add_pass(PassDesc desc, RecordFn record) {
         const VkPushConstantRange push = compute ? kComputePushConstants : kDrawPushConstants;
         const VkPipelineLayout layout = backend.layouts->pipeline_layout({layouts.data(), count}, push);
         recorder_->begin_pass(layout, compute ? VK_PIPELINE_BIND_POINT_COMPUTE : VK_PIPELINE_BIND_POINT_GRAPHICS,
-                              context.sets, !own_set0);
+                              context.sets, !own_set0, context.set_layouts[kShadowSet] == backend.shadow_set_layout);
         PassRecording recording{context.cmd, context.extent, plan_, *recorder_, backend, *frame_, layout, graph_};
         record(recording);
     });

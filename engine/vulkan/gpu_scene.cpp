@@ -31,12 +31,15 @@ void GpuScene::release_scene() {
 
 const GpuMesh& GpuScene::mesh(render::MeshId id) const {
     switch (id) {
-    case render::kLightSphere: return light_sphere_;
-    case render::kLightPyramid: return light_pyramid_;
-    case render::kUnitCube: return unit_cube_;
-    default:
-        ENGINE_ASSERT(id < meshes_.size(), "validate_plan checks every mesh is uploaded");
-        return meshes_[id];
+        case render::kLightSphere:
+            return light_sphere_;
+        case render::kLightPyramid:
+            return light_pyramid_;
+        case render::kUnitCube:
+            return unit_cube_;
+        default:
+            ENGINE_ASSERT(id < meshes_.size(), "validate_plan checks every mesh is uploaded");
+            return meshes_[id];
     }
 }
 

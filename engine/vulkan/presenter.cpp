@@ -153,7 +153,7 @@ void Backend::Impl::record(FrameRecording& recording, RenderGraph& frame_graph, 
     frame_graph.realize(*context, frame.retired);
     frame.descriptors.reset(); // the slot's fence has passed: its last frame's sets are free
     frame_graph.bind(context->device, *layouts, frame.descriptors, binding_defaults());
-    write_scene_set(frame, frame_graph, builder.board());
+    write_scene_set(frame);
 
     VkCommandBuffer cmd = frame.cmd;
     VK_CHECK(vkResetCommandBuffer(cmd, 0));

@@ -82,6 +82,14 @@ constexpr VkImageLayout kShaderRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
 constexpr VkImageLayout kDepthRead = VK_IMAGE_LAYOUT_DEPTH_READ_ONLY_STENCIL_ATTACHMENT_OPTIMAL;
 constexpr VkDescriptorType kSampler = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
 
+// The shadows' set as shadows.glsl lays it out: a comparison sampler per map kind, then the
+// screen-space shadows. The graph writes it; the scene set holds no image the graph makes.
+SetLayoutDesc shadow_set() {
+    return {kShadowSet,
+            {{kShadowMapsBinding, kSampler, render::kShadowMapKinds, VK_SHADER_STAGE_FRAGMENT_BIT},
+             {kScreenShadowsBinding, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}};
+}
+
 TEST(FrameDeclaration, TheDeferredFrameIsUnitysPassOrderWithEveryReadAfterItsWrite) {
     render::PlannerWorld world = lit_world();
     DeclaredFrame frame;
@@ -114,9 +122,13 @@ TEST(FrameDeclaration, TheDeferredFrameIsUnitysPassOrderWithEveryReadAfterItsWri
                                         {4, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
                                         {5, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT},
                                         {6, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}};
-    for (const char* pass : {"screen shadows 0", "reflections", "lighting", "forward phases"}) {
-        EXPECT_EQ(frame.compiled(pass).sets, (std::vector<SetLayoutDesc>{gbuffer_inputs})) << pass;
+    // The passes that shade with shadows (and the screen-space shadows, which read the cascades)
+    // bind them at set 2 (shadow_set()).
+    const SetLayoutDesc shadows = shadow_set();
+    for (const char* pass : {"screen shadows 0", "lighting", "forward phases"}) {
+        EXPECT_EQ(frame.compiled(pass).sets, (std::vector<SetLayoutDesc>{gbuffer_inputs, shadows})) << pass;
     }
+    EXPECT_EQ(frame.compiled("reflections").sets, (std::vector<SetLayoutDesc>{gbuffer_inputs}));
     EXPECT_TRUE(frame.compiled("gbuffer").sets.empty()) << "the G-buffer pass binds only the scene and textures";
 }
 
@@ -130,6 +142,16 @@ TEST(FrameDeclaration, TheForwardFrameDrawsItsDepthBeforeTheScreenShadowsAndHdrE
     EXPECT_EQ(frame.compiled("post").sets,
               (std::vector<SetLayoutDesc>{{0, {{0, kSampler, 1, VK_SHADER_STAGE_FRAGMENT_BIT}}}}))
         << "the output passes bind their source as set 0";
+    // The forward pass binds the shadows it shades with: the cascades' map (the directional
+    // light's kind) and the screen-space shadows, where the shaders read them.
+    EXPECT_EQ(frame.compiled("forward").sets, (std::vector<SetLayoutDesc>{shadow_set()}));
+    std::vector<std::string> bound_shadows;
+    for (const Access& a : frame.graph.pass(frame.compiled("forward").pass).accesses) {
+        if (a.set == kShadowSet && a.resource != kNoResource)
+            bound_shadows.push_back(frame.graph.resource(a.resource).name);
+    }
+    EXPECT_EQ(bound_shadows.size(), 2u);
+    EXPECT_NE(std::find(bound_shadows.begin(), bound_shadows.end(), "screen-space shadows"), bound_shadows.end());
     // MSAA on a device that has it: the scene draws multisampled and resolves into the HDR colour.
     FrameSetup msaa;
     msaa.msaa_samples = VK_SAMPLE_COUNT_4_BIT;

@@ -34,8 +34,8 @@ void add_frame_output(FrameBuilder& frame);    // frame_output.cpp: UI, capture 
 // The plan's passes must be ones its path runs (an Error naming the pass otherwise).
 void check_path_passes(const render::FramePlan& plan);
 
-// What a pass that shades with shadows also reads (for ordering and barriers; the scene set
-// binds them): the shadow maps and the screen-space shadows this frame has.
+// The shadow maps and screen-space shadows that `board` holds, sampled at set 2 (shadows.glsl),
+// dummies (lit) for those the frame has not: every pass whose shaders shade lights declares them.
 void add_shadow_reads(const Blackboard& board, std::vector<Access>& accesses);
 
 } // namespace engine::vulkan

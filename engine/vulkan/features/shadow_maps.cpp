@@ -145,10 +145,11 @@ void add_shadow_maps(FrameBuilder& frame) {
 void add_shadow_reads(const Blackboard& published, std::vector<Access>& accesses) {
     for (std::uint32_t kind = 0; kind < render::kShadowMapKinds; ++kind) {
         const ResourceId map = published.find(board::shadow_map(kind));
-        if (map != kNoResource) accesses.push_back(sampled(map));
+        accesses.push_back(
+            sampled_or(map, Dummy::DepthArray).at(kShadowSet, kShadowMapsBinding, Filter::ShadowCompare).element(kind));
     }
     const ResourceId screen = published.find(board::kScreenShadows);
-    if (screen != kNoResource) accesses.push_back(sampled(screen));
+    accesses.push_back(sampled_or(screen, Dummy::Array2D).at(kShadowSet, kScreenShadowsBinding));
 }
 
 } // namespace engine::vulkan
