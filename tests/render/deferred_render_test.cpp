@@ -318,6 +318,9 @@ std::vector<SceneGoldenCase> every_scene_case() {
         cases.push_back({scene, RenderingPath::Deferred, false});
         cases.push_back({scene, RenderingPath::Deferred, false, "scene", true});
     }
+    // The decals scene: deferred decals in both LDR and HDR, and forward, which draws none.
+    for (const bool hdr : {false, true}) cases.push_back({"decals", RenderingPath::Deferred, hdr});
+    cases.push_back({"decals", RenderingPath::Forward, false});
     return cases;
 }
 
