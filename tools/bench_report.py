@@ -65,6 +65,22 @@ def frame_ms(report_path):
     return report["timings"]["frameMsMedian"], report
 
 
+def before_after_paths(results_dir, name):
+    """tools/before-after's reports: per scene and path, each build's median round and the ratio."""
+    found = {}
+    for path in sorted(results_dir.glob(f"{name}-*-*-*-[0-9].json")):
+        match = re.fullmatch(rf"{name}-(before|after)-(.+)-(forward|deferred)-[0-9]\.json", path.name)
+        if match:
+            found.setdefault(f"{match[2]}, {match[3]}", {}).setdefault(match[1], []).append(frame_ms(path)[0])
+    table = {}
+    for case, builds in found.items():
+        entry = {build: {"ms": sorted(rounds)[len(rounds) // 2], "rounds": rounds} for build, rounds in builds.items()}
+        if "before" in entry and "after" in entry:
+            entry["ratio"] = entry["after"]["ms"] / entry["before"]["ms"]
+        table[case] = entry
+    return table
+
+
 def collect(results_dir):
     results = {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
@@ -137,6 +153,7 @@ def collect(results_dir):
         if entry:
             before_after[scene] = entry
     results["issue15"] = before_after
+    results["issue25"] = before_after_paths(results_dir, "i25")
 
     scenes = {}
     for name, file in (("demo, deferred LDR", "demo-hdr-off.json"), ("demo, deferred HDR", "demo-hdr-on.json"),
@@ -336,6 +353,16 @@ def markdown(results):
                 lines.append(f"| {scene} | {name} | {f'{b:.1f}' if b is not None else '-'} | "
                              f"{f'{a:.1f}' if a is not None else '-'} |")
         lines += ["", "![per-pass GPU time before and after](assets/screenshots/chart-passes.png)", ""]
+    issue25 = {case: entry for case, entry in results.get("issue25", {}).items() if "ratio" in entry}
+    if issue25:
+        lines += ["Before issue 25 (f6134c9, built beside) and after, same run, 1280x720, LDR, validation off "
+                  "(frame: median wall time; the median of three alternating rounds, all three in brackets):", "",
+                  "| scene, path | before | after | after / before |", "|---|---|---|---|"]
+        for case, entry in issue25.items():
+            rounds = {b: ", ".join(f"{ms:.0f}" for ms in entry[b]["rounds"]) for b in ("before", "after")}
+            lines.append(f"| {case} | {entry['before']['ms']:.1f} ms ({rounds['before']}) | "
+                         f"{entry['after']['ms']:.1f} ms ({rounds['after']}) | {entry['ratio']:.2f}x |")
+        lines.append("")
     if results["scenes"]:
         lines += ["| scene | frame (median) | CPU plan + record | draw calls |", "|---|---|---|---|"]
         for name, s in results["scenes"].items():
