@@ -26,6 +26,7 @@ add_library(engine_vulkan
   textures.cpp
   render_graph.cpp
   render_graph_access.cpp
+  render_graph_barriers.cpp
   render_graph_bindings.cpp
   descriptors.cpp
   draw_recorder.cpp

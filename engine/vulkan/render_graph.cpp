@@ -7,16 +7,23 @@
 namespace engine::vulkan {
 namespace {
 
-constexpr VkAccessFlags2 kWriteAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-                                        VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                                        VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_WRITE_BIT |
-                                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-
 [[noreturn]] void graph_error(const std::string& message) { throw Error("render graph", message); }
 
 VkImageAspectFlags aspect_of(VkFormat format) {
     if (!is_depth(format)) return VK_IMAGE_ASPECT_COLOR_BIT;
     return has_stencil(format) ? VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT : VK_IMAGE_ASPECT_DEPTH_BIT;
+}
+
+// The mips of a full chain from `size` down to 1.
+std::uint32_t full_mip_levels(std::uint32_t size) {
+    std::uint32_t levels = 1;
+    while (size >> levels) ++levels;
+    return levels;
+}
+
+void check_counts(const ResourceDesc& desc) {
+    if (desc.layers == 0) graph_error("resource '" + desc.name + "' has no layers");
+    if (desc.mip_levels == 0) graph_error("resource '" + desc.name + "' has no mips");
 }
 
 } // namespace
@@ -38,7 +45,7 @@ ResourceId RenderGraph::create(const ResourceDesc& desc) {
     if (desc.shape == ImageShape::Cube && desc.layers != 6) {
         graph_error("cube resource '" + desc.name + "' has " + std::to_string(desc.layers) + " layers, not 6");
     }
-    if (desc.layers == 0) graph_error("resource '" + desc.name + "' has no layers");
+    check_counts(desc);
     Resource resource;
     resource.desc = desc;
     resources_.push_back(std::move(resource));
@@ -46,12 +53,15 @@ ResourceId RenderGraph::create(const ResourceDesc& desc) {
 }
 
 ResourceId RenderGraph::import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent,
-                               ImportedState arrives, ImportedState leaves, std::uint32_t layers) {
+                               ImportedState arrives, ImportedState leaves, std::uint32_t layers,
+                               std::uint32_t mip_levels) {
     Resource resource;
     resource.desc.name = name;
     resource.desc.format = format;
     resource.desc.extent = extent;
     resource.desc.layers = layers;
+    resource.desc.mip_levels = mip_levels;
+    check_counts(resource.desc);
     resource.imported = true;
     resource.imported_image = image;
     resource.imported_extent = extent;
@@ -59,6 +69,20 @@ ResourceId RenderGraph::import(const std::string& name, VkImage image, VkFormat 
     resource.leaves = leaves;
     resources_.push_back(std::move(resource));
     return static_cast<ResourceId>(resources_.size() - 1);
+}
+
+ResourceId RenderGraph::import(const std::string& name, const Image& image, ImportedState arrives,
+                               ImportedState leaves) {
+    const ImageDesc& desc = image.desc();
+    const ResourceId id =
+        import(name, image.handle(), desc.format, desc.extent, arrives, leaves, desc.layers, desc.mip_levels);
+    Resource& resource = resources_[id];
+    resource.desc.shape = desc.cube                       ? ImageShape::Cube
+                          : desc.array || desc.layers > 1 ? ImageShape::Array2D
+                                                          : ImageShape::Image2D;
+    resource.desc.samples = desc.samples;
+    resource.imported_views = &image;
+    return id;
 }
 
 void RenderGraph::add_pass(PassDesc desc, RecordPass record) {
@@ -73,8 +97,6 @@ void RenderGraph::add_pass(PassDesc desc, RecordPass record) {
     passes_.push_back(Pass{std::move(desc), std::move(record)});
 }
 
-std::uint32_t RenderGraph::layer_count(const Resource& resource) const { return resource.desc.layers; }
-
 VkExtent2D RenderGraph::extent_of(const Resource& resource) const {
     if (resource.imported) return resource.imported_extent;
     if (resource.desc.extent.width != 0 && resource.desc.extent.height != 0) return resource.desc.extent;
@@ -84,71 +106,7 @@ VkExtent2D RenderGraph::extent_of(const Resource& resource) const {
     return {scaled(output_.width), scaled(output_.height)};
 }
 
-namespace {
-
-// The layers an access touches, checked against the resource.
-std::pair<std::uint32_t, std::uint32_t> layer_range(const Access& access, std::uint32_t layers, const std::string& pass,
-                                                    const std::string& resource) {
-    const std::uint32_t count =
-        access.layer_count == kAllLayers ? layers - std::min(layers, access.first_layer) : access.layer_count;
-    if (count == 0 || access.first_layer + count > layers) {
-        graph_error("pass '" + pass + "' uses layers " + std::to_string(access.first_layer) + ".." +
-                    std::to_string(access.first_layer + count) + " of '" + resource + "', which has " +
-                    std::to_string(layers));
-    }
-    return {access.first_layer, count};
-}
-
-} // namespace
-
-// The pass's accesses per (resource, layer), merged: a pass that tests against a depth image and
-// samples it uses it once, in one layout.
-std::vector<RenderGraph::LayerUse> RenderGraph::layer_uses(const PassDesc& pass,
-                                                           const std::vector<ResourceDesc>& descs) {
-    std::vector<LayerUse> uses;
-    const auto add = [&](ResourceId id, const Access& access) {
-        const ResourceDesc& desc = descs[id];
-        const UseState state = use_state(access, desc.format);
-        const auto [first, count] = layer_range(access, desc.layers, pass.name, desc.name);
-        for (std::uint32_t layer = first; layer < first + count; ++layer) {
-            auto found = std::find_if(uses.begin(), uses.end(),
-                                      [&](const LayerUse& u) { return u.resource == id && u.layer == layer; });
-            if (found == uses.end()) {
-                uses.push_back({id, layer, state});
-                continue;
-            }
-            if (found->state.layout != state.layout) {
-                graph_error("pass '" + pass.name + "' uses '" + desc.name + "' in two layouts at once");
-            }
-            found->state.stages |= state.stages;
-            found->state.access |= state.access;
-            found->state.writes = found->state.writes || state.writes;
-            found->state.reads_contents = found->state.reads_contents || state.reads_contents;
-        }
-    };
-    for (const Access& access : pass.accesses) {
-        if (access.resource == kNoResource) continue; // a dummy or external binding: nothing to order
-        add(access.resource, access);
-        if (access.resolve != kNoResource) {
-            Access resolve;
-            resolve.resource = access.resolve;
-            resolve.use = Use::ResolveTarget;
-            add(access.resolve, resolve);
-        }
-    }
-    return uses;
-}
-
-std::vector<std::vector<RenderGraph::LayerUse>> RenderGraph::pass_uses() const {
-    std::vector<ResourceDesc> descs;
-    descs.reserve(resources_.size());
-    for (const Resource& r : resources_) descs.push_back(r.desc);
-    std::vector<std::vector<LayerUse>> uses(passes_.size());
-    for (std::size_t p = 0; p < passes_.size(); ++p) uses[p] = layer_uses(passes_[p].desc, descs);
-    return uses;
-}
-
-std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vector<LayerUse>>& uses) const {
+std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vector<SubresourceUse>>& uses) const {
     // Edges between passes from each resource's uses in declaration order: a read depends on the
     // last write declared before it (or, with none, on the first write declared after it: a
     // frame resource must be written before it is read), a write on the write and the reads before it.
@@ -160,7 +118,7 @@ std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vect
         std::vector<std::uint32_t> readers;
         for (std::uint32_t p = 0; p < n; ++p) {
             bool reads = false, writes = false;
-            for (const LayerUse& u : uses[p]) {
+            for (const SubresourceUse& u : uses[p]) {
                 if (u.resource != id) continue;
                 reads = reads || u.state.reads_contents || !u.state.writes;
                 writes = writes || u.state.writes;
@@ -168,7 +126,7 @@ std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vect
             if (!reads && !writes) continue;
             if (reads && !last_writer && frame_resource) {
                 for (std::uint32_t w = p + 1; w < n; ++w) {
-                    const bool w_writes = std::any_of(uses[w].begin(), uses[w].end(), [&](const LayerUse& u) {
+                    const bool w_writes = std::any_of(uses[w].begin(), uses[w].end(), [&](const SubresourceUse& u) {
                         return u.resource == id && u.state.writes;
                     });
                     if (w_writes) {
@@ -214,117 +172,24 @@ std::vector<std::uint32_t> RenderGraph::order_passes(const std::vector<std::vect
     return order;
 }
 
-RenderGraph::LayerState RenderGraph::first_state(const Resource& resource, std::uint32_t layer) const {
-    LayerState state;
-    state.known = true;
-    if (resource.imported) {
-        state.layout = resource.arrives.layout;
-        state.write_stages = resource.arrives.stages;
-        state.write_access = resource.arrives.access;
-        state.written = true;
-        return state;
-    }
-    if (resource.desc.persistent) {
-        for (const auto& [name, layers] : persistent_states_) {
-            if (name == resource.desc.name && layer < layers.size()) return layers[layer];
-        }
-    }
-    // Nothing this frame yet: the previous frame (or another resource sharing the image) may still
-    // be using it, so the first barrier waits for everything before it.
-    state.layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    state.write_stages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    state.write_access = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
-    state.written = false;
-    return state;
-}
-
-bool RenderGraph::holds(const std::string& name, std::uint32_t layer) const {
-    for (const auto& [held, layers] : persistent_states_) {
-        if (held == name) return layer < layers.size() && layers[layer].written;
-    }
-    return false;
-}
-
-void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
-                               std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const {
-    for (const LayerUse& use : uses) {
-        const Resource& resource = resources_[use.resource];
-        LayerState& state = states[use.resource][use.layer];
-        if (!state.known) state = first_state(resource, use.layer);
-        const UseState& u = use.state;
-        if (u.reads_contents && !state.written) {
-            graph_error("pass '" + pass.name + "' reads '" + resource.desc.name +
-                        "' before any pass wrote it this frame");
-        }
-        const bool first_touch = !state.written && state.layout == VK_IMAGE_LAYOUT_UNDEFINED;
-        bool needed = false;
-        if (state.layout != u.layout || first_touch) {
-            needed = true; // a layout transition (or the first use of a dropped image)
-        } else if (u.writes) {
-            needed = state.write_stages != 0 || state.read_stages != 0; // write after write or read
-        } else {
-            // A read: the last write must be visible to this stage and access.
-            needed = state.write_stages != 0 &&
-                     ((u.stages & ~state.visible_stages) != 0 || (u.access & ~state.visible_access) != 0);
-        }
-        if (needed) {
-            ImageBarrier barrier;
-            barrier.resource = use.resource;
-            barrier.first_layer = use.layer;
-            barrier.layer_count = 1;
-            // Contents nobody reads are dropped: the old layout may be left undefined.
-            barrier.old_layout = u.reads_contents ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED;
-            barrier.new_layout = u.layout;
-            barrier.src_stages = state.write_stages | state.read_stages;
-            // Only writes need making available; the first barrier of a frame covers whatever the
-            // image was used for before.
-            barrier.src_access = first_touch ? state.write_access : (state.write_access & kWriteAccess);
-            barrier.dst_stages = u.stages;
-            barrier.dst_access = u.access;
-            if (barrier.src_stages == 0) barrier.src_stages = VK_PIPELINE_STAGE_2_NONE;
-            // Merge with the barrier of the layer before, when it is the same one.
-            if (!out.empty()) {
-                ImageBarrier& last = out.back();
-                ImageBarrier extended = last;
-                extended.layer_count = barrier.layer_count;
-                extended.first_layer = barrier.first_layer;
-                if (extended == barrier && last.first_layer + last.layer_count == barrier.first_layer) {
-                    ++last.layer_count;
-                    needed = false;
-                }
-            }
-            if (needed) out.push_back(barrier);
-            if (state.layout != u.layout || u.writes || first_touch) {
-                state.visible_stages = u.stages;
-                state.visible_access = u.access;
-            } else {
-                state.visible_stages |= u.stages;
-                state.visible_access |= u.access;
-            }
-        }
-        state.layout = u.layout;
-        if (u.writes) {
-            state.write_stages = u.stages;
-            state.write_access = u.access & kWriteAccess;
-            state.read_stages = VK_PIPELINE_STAGE_2_NONE;
-            state.visible_stages = VK_PIPELINE_STAGE_2_NONE;
-            state.visible_access = VK_ACCESS_2_NONE;
-            state.written = true;
-        } else {
-            state.read_stages |= u.stages;
-        }
-    }
-}
-
 void RenderGraph::compile() {
     compiled_.clear();
     pass_sets_.clear();
     pass_set_layouts_.clear();
     final_barriers_.clear();
-    const std::vector<std::vector<LayerUse>> uses = pass_uses();
+    for (const Resource& resource : resources_) {
+        // Output-relative sizes are known only now.
+        const VkExtent2D extent = extent_of(resource);
+        if (resource.desc.mip_levels > full_mip_levels(std::max(extent.width, extent.height))) {
+            graph_error("resource '" + resource.desc.name + "' has " + std::to_string(resource.desc.mip_levels) +
+                        " mips, more than a " + std::to_string(extent.width) + "x" + std::to_string(extent.height) +
+                        " image has");
+        }
+    }
+    const std::vector<std::vector<SubresourceUse>> uses = pass_uses();
     const std::vector<std::uint32_t> order = cull(order_passes(uses), uses);
-    std::vector<std::vector<LayerState>> states(resources_.size());
-    for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(layer_count(resources_[id]));
+    std::vector<std::vector<SubresourceState>> states(resources_.size());
+    for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(subresource_count(resources_[id].desc));
     first_use_.assign(resources_.size(), UINT32_MAX);
     for (std::uint32_t position = 0; position < order.size(); ++position) {
         CompiledPass compiled;
@@ -339,39 +204,7 @@ void RenderGraph::compile() {
         }
         compiled_.push_back(std::move(compiled));
     }
-    // Imported images leave as they must; persistent ones remember where they stand.
-    for (ResourceId id = 0; id < resources_.size(); ++id) {
-        const Resource& resource = resources_[id];
-        if (resource.imported) {
-            for (std::uint32_t layer = 0; layer < states[id].size(); ++layer) {
-                LayerState state = states[id][layer];
-                if (!state.known) state = first_state(resource, layer);
-                if (state.layout == resource.leaves.layout) continue;
-                ImageBarrier barrier;
-                barrier.resource = id;
-                barrier.first_layer = layer;
-                barrier.old_layout = state.layout;
-                barrier.new_layout = resource.leaves.layout;
-                barrier.src_stages = state.write_stages | state.read_stages;
-                barrier.src_access = state.write_access & kWriteAccess;
-                barrier.dst_stages = resource.leaves.stages;
-                barrier.dst_access = resource.leaves.access;
-                final_barriers_.push_back(barrier);
-            }
-        } else if (resource.desc.persistent) {
-            auto found = std::find_if(persistent_states_.begin(), persistent_states_.end(),
-                                      [&](const auto& entry) { return entry.first == resource.desc.name; });
-            std::vector<LayerState> end = states[id];
-            for (std::uint32_t layer = 0; layer < end.size(); ++layer) {
-                if (!end[layer].known) end[layer] = first_state(resource, layer);
-            }
-            if (found == persistent_states_.end()) {
-                persistent_states_.emplace_back(resource.desc.name, std::move(end));
-            } else {
-                found->second = std::move(end);
-            }
-        }
-    }
+    finish_states(states);
 }
 
 ImageDesc RenderGraph::image_desc(const Resource& resource) const {
@@ -381,6 +214,7 @@ ImageDesc RenderGraph::image_desc(const Resource& resource) const {
     desc.aspect = aspect_of(desc.format);
     desc.samples = resource.desc.samples;
     desc.layers = resource.desc.layers;
+    desc.mip_levels = resource.desc.mip_levels;
     desc.cube = resource.desc.shape == ImageShape::Cube;
     desc.array = resource.desc.shape == ImageShape::Array2D;
     desc.usage = resource.usage;
@@ -473,8 +307,10 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
 
 const Image& RenderGraph::image(ResourceId id) const {
     const Resource& resource = resources_.at(id);
+    if (resource.imported_views) return *resource.imported_views;
     if (resource.imported || resource.pooled >= pool_.size()) {
-        graph_error("resource '" + resource.desc.name + "' has no image of the graph's (imported, or not used)");
+        graph_error("resource '" + resource.desc.name +
+                    "' has no image of the graph's (imported without its views, or not used)");
     }
     return pool_[resource.pooled].image;
 }
@@ -484,9 +320,8 @@ VkImage RenderGraph::handle(ResourceId id) const {
     return resource.imported ? resource.imported_image : image(id).handle();
 }
 
-VkImageView RenderGraph::attachment_view(ResourceId id, std::uint32_t layer) const {
-    const Image& target = image(id);
-    return target.desc().layers > 1 ? target.layer_view(layer) : target.view();
+VkImageView RenderGraph::attachment_view(ResourceId id, std::uint32_t mip, std::uint32_t layer) const {
+    return image(id).attachment_view(mip, layer);
 }
 
 void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
@@ -498,6 +333,8 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
             VkImageMemoryBarrier2 barrier =
                 image_barrier(handle(b.resource), aspect_of(resources_[b.resource].desc.format), b.old_layout,
                               b.new_layout, b.src_stages, b.src_access, b.dst_stages, b.dst_access);
+            barrier.subresourceRange.baseMipLevel = b.first_mip;
+            barrier.subresourceRange.levelCount = b.mip_count;
             barrier.subresourceRange.baseArrayLayer = b.first_layer;
             barrier.subresourceRange.layerCount = b.layer_count;
             vk.push_back(barrier);
@@ -532,7 +369,7 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
                 const UseState state = use_state(access, resource.desc.format);
                 const auto attachment = [&](VkAttachmentLoadOp load, VkAttachmentStoreOp store) {
                     VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-                    info.imageView = attachment_view(access.resource, access.first_layer);
+                    info.imageView = attachment_view(access.resource, access.first_mip, access.first_layer);
                     info.imageLayout = state.layout;
                     info.loadOp = load;
                     info.storeOp = store;
@@ -544,7 +381,7 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
                         VkRenderingAttachmentInfo info = attachment(access.load, access.store);
                         if (access.resolve != kNoResource) {
                             info.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-                            info.resolveImageView = attachment_view(access.resolve, 0);
+                            info.resolveImageView = attachment_view(access.resolve, 0, 0);
                             info.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
                         }
                         colors.push_back(info);
@@ -563,7 +400,9 @@ void RenderGraph::execute(VkCommandBuffer cmd, PassObserver& observer) {
                     default:
                         continue; // not an attachment
                 }
-                const VkExtent2D extent = image(access.resource).desc().extent;
+                const VkExtent2D full = image(access.resource).desc().extent;
+                const VkExtent2D extent{std::max(full.width >> access.first_mip, 1u),
+                                        std::max(full.height >> access.first_mip, 1u)};
                 if (area && (area->width != extent.width || area->height != extent.height)) {
                     graph_error("pass '" + pass.desc.name + "' has attachments of different sizes");
                 }

@@ -5,9 +5,10 @@
 //   1. orders the passes: a pass that reads an image runs after the pass that wrote it, even when it
 //      was declared first (a camera pass can be declared before the shadow pass it samples); passes
 //      with nothing between them keep their declaration order;
-//   2. derives every layout transition and barrier (synchronization2): per image layer it follows
-//      the layout and the last write and reads, and puts before each pass exactly the barriers its
-//      declarations need (a layout change, a read after a write, a write after a read or write);
+//   2. derives every layout transition and barrier (synchronization2): per subresource (each mip
+//      of each layer) it follows the layout and the last write and reads, and puts before each pass
+//      exactly the barriers its declarations need (a layout change, a read after a write, a write
+//      after a read or write), neighbouring subresources that agree merged into one barrier;
 //   3. makes the images and reuses them frame after frame from its pool. It does not hand one
 //      image to two resources of a frame whose lifetimes are apart: measured on lavapipe, the LDR
 //      deferred output sharing RT0's image made the next frame's G-buffer pass 20% slower (demo
@@ -24,7 +25,8 @@
 //
 // Resources live for one frame (contents dropped: their first use must write them) unless marked
 // `persistent`, whose contents and layout the graph keeps from frame to frame. Imported images (the
-// swapchain's) come with the layout and stage they arrive in and must be left in.
+// swapchain's, a probe's captured cube) come with the layout and stage they arrive in and must be
+// left in, every mip and layer.
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -39,6 +41,7 @@ namespace engine::vulkan {
 using ResourceId = std::uint32_t;
 inline constexpr ResourceId kNoResource = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kAllLayers = 0xFFFFFFFFu;
+inline constexpr std::uint32_t kAllMips = 0xFFFFFFFFu;
 
 enum class ImageShape : std::uint8_t { Image2D, Array2D, Cube };
 
@@ -50,6 +53,8 @@ struct ResourceDesc {
     VkExtent2D extent{};
     float scale = 1.0f;
     std::uint32_t layers = 1; // Array2D; a cube has 6
+    // A mip chain (at most down to 1x1): passes make its levels (blits, draws into one mip).
+    std::uint32_t mip_levels = 1;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool persistent = false; // kept across frames (contents and layout); otherwise one frame's
 };
@@ -84,6 +89,10 @@ struct Access {
     Use use = Use::Sampled;
     std::uint32_t first_layer = 0;
     std::uint32_t layer_count = kAllLayers;
+    // The mips it touches. An attachment is one mip (drawn through a view of first_mip,
+    // first_layer); a binding sees every mip (its view is the whole image's).
+    std::uint32_t first_mip = 0;
+    std::uint32_t mip_count = kAllMips;
     // Attachments: colour, or depth, then stencil.
     VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
     VkAttachmentStoreOp store = VK_ATTACHMENT_STORE_OP_STORE;
@@ -116,6 +125,17 @@ struct Access {
         first_layer = index;
         layer_count = 1;
         layer_view = true;
+        return *this;
+    }
+    // The layers it touches (an attachment is drawn into `first`), not bound alone.
+    Access& layers(std::uint32_t first, std::uint32_t count = 1) {
+        first_layer = first;
+        layer_count = count;
+        return *this;
+    }
+    Access& mips(std::uint32_t first, std::uint32_t count = 1) {
+        first_mip = first;
+        mip_count = count;
         return *this;
     }
 };
@@ -165,6 +185,8 @@ struct ImageBarrier {
     VkAccessFlags2 src_access = VK_ACCESS_2_NONE;
     VkPipelineStageFlags2 dst_stages = VK_PIPELINE_STAGE_2_NONE;
     VkAccessFlags2 dst_access = VK_ACCESS_2_NONE;
+    std::uint32_t first_mip = 0;
+    std::uint32_t mip_count = 1;
     bool operator==(const ImageBarrier&) const = default;
 };
 
@@ -241,14 +263,18 @@ public:
     // What `resource` holds at the end of the frame is wanted after it (the output): the passes
     // that make it are not culled.
     void keep(ResourceId resource);
-    // An image the graph does not own, for this frame.
+    // An image the graph does not own, for this frame: a bare handle has no views, so passes may
+    // only copy from or into it (the swapchain's).
     ResourceId import(const std::string& name, VkImage image, VkFormat format, VkExtent2D extent, ImportedState arrives,
-                      ImportedState leaves, std::uint32_t layers = 1);
+                      ImportedState leaves, std::uint32_t layers = 1, std::uint32_t mip_levels = 1);
+    // An engine image the graph does not own, with its views (it must outlive execute): passes may
+    // also bind it and draw into any of its mips and layers (Image::attachment_view).
+    ResourceId import(const std::string& name, const Image& image, ImportedState arrives, ImportedState leaves);
     void add_pass(PassDesc desc, RecordPass record);
 
     // Orders the passes and derives the barriers: plain data, no device. Throws engine::Error for a
     // declaration that cannot be met (a frame resource read before anything wrote it, two layouts
-    // for one image in one pass, a dependency cycle, a bad resource or layer).
+    // for one image in one pass, a dependency cycle, a bad resource, layer or mip).
     void compile();
     // The compiled frame: passes in execution order, each with the barriers recorded before it.
     struct CompiledPass {
@@ -271,9 +297,10 @@ public:
     // every binding: the resources' images in the layouts their passes use, dummies where absent.
     void bind(VkDevice device, DescriptorLayouts& layouts, DescriptorAllocator& allocator,
               const BindingDefaults& defaults);
-    // Whether the persistent resource `name`'s layer holds what an earlier frame wrote into it.
+    // Whether the persistent resource `name`'s layer (its mip 0) holds what an earlier frame wrote into it.
     bool holds(const std::string& name, std::uint32_t layer) const;
-    // The image behind a created resource (after realize), or the imported handle.
+    // The image behind a created resource (after realize) or an image imported with its views;
+    // handle(): also a bare imported handle.
     const Image& image(ResourceId id) const;
     VkImage handle(ResourceId id) const;
     // Records every pass: the observer's begin, the barriers, the rendering instance, the
@@ -288,6 +315,7 @@ private:
         ResourceDesc desc;
         bool imported = false;
         VkImage imported_image = VK_NULL_HANDLE;
+        const Image* imported_views = nullptr; // import(name, image, ...): the image whose views passes use
         VkExtent2D imported_extent{};
         ImportedState arrives, leaves;
         std::size_t pooled = SIZE_MAX; // index into pool_ after realize
@@ -298,8 +326,8 @@ private:
         PassDesc desc;
         RecordPass record;
     };
-    // Per image layer: where it stands while the frame is compiled.
-    struct LayerState {
+    // Per subresource (a mip of a layer): where it stands while the frame is compiled.
+    struct SubresourceState {
         bool known = false; // false: nothing this frame yet
         VkImageLayout layout = VK_IMAGE_LAYOUT_UNDEFINED;
         VkPipelineStageFlags2 write_stages = VK_PIPELINE_STAGE_2_NONE; // of the last write
@@ -318,27 +346,34 @@ private:
         std::string named_as;  // its debug-utils name so far
     };
 
-    std::uint32_t layer_count(const Resource& resource) const;
+    // Subresources are numbered mip-major: mip * layers + layer (mip 0's are the layers).
+    static std::uint32_t subresource_count(const ResourceDesc& desc) { return desc.layers * desc.mip_levels; }
     VkExtent2D extent_of(const Resource& resource) const;
     ImageDesc image_desc(const Resource& resource) const;
-    // One layer of one resource as a pass uses it (its accesses to that layer merged).
-    struct LayerUse {
+    // One subresource of one resource as a pass uses it (its accesses to that mip and layer merged).
+    struct SubresourceUse {
         ResourceId resource;
+        std::uint32_t mip;
         std::uint32_t layer;
         UseState state;
+        std::uint32_t index(const ResourceDesc& desc) const { return mip * desc.layers + layer; }
     };
-    static std::vector<LayerUse> layer_uses(const PassDesc& pass, const std::vector<ResourceDesc>& descs);
-    // Each pass's uses, per (resource, layer), its accesses merged: made once per compile.
-    std::vector<std::vector<LayerUse>> pass_uses() const;
-    std::vector<std::uint32_t> order_passes(const std::vector<std::vector<LayerUse>>& uses) const;
-    // The ordered passes less those nothing kept depends on (render_graph_bindings.cpp).
+    // The rest of the graph, split out: render_graph_barriers.cpp derives the barriers,
+    // render_graph_bindings.cpp culls and binds.
+    static std::vector<SubresourceUse> subresource_uses(const PassDesc& pass, const std::vector<ResourceDesc>& descs);
+    // Each pass's uses, per (resource, mip, layer), its accesses merged: made once per compile.
+    std::vector<std::vector<SubresourceUse>> pass_uses() const;
+    std::vector<std::uint32_t> order_passes(const std::vector<std::vector<SubresourceUse>>& uses) const;
+    // The ordered passes less those nothing kept depends on.
     std::vector<std::uint32_t> cull(const std::vector<std::uint32_t>& order,
-                                    const std::vector<std::vector<LayerUse>>& uses);
+                                    const std::vector<std::vector<SubresourceUse>>& uses);
     static std::vector<SetLayoutDesc> set_layouts(const PassDesc& pass);
-    void add_barriers(const PassDesc& pass, const std::vector<LayerUse>& uses,
-                      std::vector<std::vector<LayerState>>& states, std::vector<ImageBarrier>& out) const;
-    LayerState first_state(const Resource& resource, std::uint32_t layer) const;
-    VkImageView attachment_view(ResourceId id, std::uint32_t layer) const;
+    void add_barriers(const PassDesc& pass, const std::vector<SubresourceUse>& uses,
+                      std::vector<std::vector<SubresourceState>>& states, std::vector<ImageBarrier>& out) const;
+    // After the last pass: imported images into the state they leave in, persistent ones remembered.
+    void finish_states(std::vector<std::vector<SubresourceState>>& states);
+    SubresourceState first_state(const Resource& resource, std::uint32_t subresource) const;
+    VkImageView attachment_view(ResourceId id, std::uint32_t mip, std::uint32_t layer) const;
 
     VkExtent2D output_{};
     std::vector<Resource> resources_;
@@ -348,8 +383,8 @@ private:
     std::vector<std::array<VkDescriptorSet, kMaxPassSets>> pass_sets_; // per compiled pass, after bind
     std::vector<std::array<VkDescriptorSetLayout, kMaxPassSets>> pass_set_layouts_;
     std::vector<ImageBarrier> final_barriers_;
-    // Persistent resources' layer states at the end of the last compiled frame, by name.
-    std::vector<std::pair<std::string, std::vector<LayerState>>> persistent_states_;
+    // Persistent resources' subresource states at the end of the last compiled frame, by name.
+    std::vector<std::pair<std::string, std::vector<SubresourceState>>> persistent_states_;
     std::vector<std::uint32_t> first_use_; // per resource: the compiled position it is first used at
     std::vector<PooledImage> pool_;
 };

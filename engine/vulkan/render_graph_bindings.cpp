@@ -77,27 +77,30 @@ std::vector<SetLayoutDesc> RenderGraph::set_layouts(const PassDesc& pass) {
 }
 
 std::vector<std::uint32_t> RenderGraph::cull(const std::vector<std::uint32_t>& order,
-                                             const std::vector<std::vector<LayerUse>>& uses) {
+                                             const std::vector<std::vector<SubresourceUse>>& uses) {
     // Backwards through the ordered passes: a pass is needed when it has effects of its own or
-    // writes a layer that something needed after it reads (or that is kept, persistent or
-    // imported); a needed pass's reads are then needed. A write that does not read what was
-    // there ends the need for earlier writers of that layer.
+    // writes a subresource (a mip of a layer) that something needed after it reads (or that is
+    // kept, persistent or imported); a needed pass's reads are then needed. A write that does not
+    // read what was there ends the need for earlier writers of that subresource.
     std::vector<std::vector<bool>> wanted(resources_.size());
     for (ResourceId id = 0; id < resources_.size(); ++id) {
         const Resource& r = resources_[id];
-        wanted[id].assign(r.desc.layers, r.kept || r.imported || r.desc.persistent);
+        wanted[id].assign(subresource_count(r.desc), r.kept || r.imported || r.desc.persistent);
     }
+    const auto want = [&](const SubresourceUse& u) -> std::vector<bool>::reference {
+        return wanted[u.resource][u.index(resources_[u.resource].desc)];
+    };
     std::vector<bool> needed(passes_.size(), false);
     for (auto position = order.rbegin(); position != order.rend(); ++position) {
         const std::uint32_t p = *position;
         const PassDesc& desc = passes_[p].desc;
         bool need = desc.host_reads || desc.side_effects;
-        for (const LayerUse& u : uses[p]) need = need || (u.state.writes && wanted[u.resource][u.layer]);
+        for (const SubresourceUse& u : uses[p]) need = need || (u.state.writes && want(u));
         if (!need) continue;
         needed[p] = true;
-        for (const LayerUse& u : uses[p]) {
+        for (const SubresourceUse& u : uses[p]) {
             const bool reads = u.state.reads_contents || !u.state.writes;
-            wanted[u.resource][u.layer] = reads; // written whole: what was there before is not wanted
+            want(u) = reads; // written whole: what was there before is not wanted
         }
     }
     std::vector<std::uint32_t> kept;
@@ -138,8 +141,9 @@ void RenderGraph::bind(VkDevice device, DescriptorLayouts& layouts, DescriptorAl
             info.sampler = storage ? VK_NULL_HANDLE : defaults.samplers[static_cast<std::size_t>(access.filter)];
             if (access.resource != kNoResource) {
                 const Resource& resource = resources_[access.resource];
-                if (resource.imported) {
-                    graph_error("pass '" + desc.name + "' binds imported image '" + resource.desc.name + "'");
+                if (resource.imported && !resource.imported_views) {
+                    graph_error("pass '" + desc.name + "' binds imported image '" + resource.desc.name +
+                                "', imported without its views");
                 }
                 const Image& target = image(access.resource);
                 info.imageView = access.layer_view ? target.layer_view(access.first_layer) : target.sampled_view();

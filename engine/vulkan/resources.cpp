@@ -118,6 +118,18 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
                 VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &layer_views_[layer]));
             }
         }
+        constexpr VkImageUsageFlags kAttachment =
+            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+        if (desc.mip_levels > 1 && (desc.usage & kAttachment) != 0) {
+            view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+            mip_views_.resize(std::size_t(desc.mip_levels) * desc.layers, VK_NULL_HANDLE);
+            for (std::uint32_t mip = 0; mip < desc.mip_levels; ++mip) {
+                for (std::uint32_t layer = 0; layer < desc.layers; ++layer) {
+                    view_info.subresourceRange = {desc.aspect, mip, 1, layer, 1};
+                    VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &mip_views_[mip * desc.layers + layer]));
+                }
+            }
+        }
         tally_ = LiveTally(context.live.images);
     } catch (...) {
         reset();
@@ -125,6 +137,16 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
                        " image of " + std::to_string(desc.layers) + " layer(s), " + std::to_string(desc.mip_levels) +
                        " mip(s), VkFormat " + std::to_string(static_cast<int>(desc.format)));
     }
+}
+
+VkImageView Image::attachment_view(std::uint32_t mip, std::uint32_t layer) const {
+    if (mip >= desc_.mip_levels || layer >= desc_.layers || (mip > 0 && mip_views_.empty())) {
+        throw Error("image: no view of mip " + std::to_string(mip) + ", layer " + std::to_string(layer) + " (it has " +
+                    std::to_string(desc_.mip_levels) + " mip(s), " + std::to_string(desc_.layers) + " layer(s)" +
+                    (mip_views_.empty() ? ", views of mip 0 only)" : ")"));
+    }
+    if (!mip_views_.empty()) return mip_views_[mip * desc_.layers + layer];
+    return desc_.layers > 1 ? layer_views_[layer] : view_;
 }
 
 bool same_image(const ImageDesc& a, const ImageDesc& b) {
@@ -144,6 +166,8 @@ Image& Image::operator=(Image&& other) noexcept {
         sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
         layer_views_ = std::move(other.layer_views_);
         other.layer_views_.clear();
+        mip_views_ = std::move(other.mip_views_);
+        other.mip_views_.clear();
         desc_ = other.desc_;
         bytes_ = std::exchange(other.bytes_, 0);
         tally_ = std::move(other.tally_);
@@ -155,6 +179,8 @@ void Image::reset() {
     if (!device_) return;
     for (VkImageView layer : layer_views_) vkDestroyImageView(device_, layer, nullptr);
     layer_views_.clear();
+    for (VkImageView mip : mip_views_) vkDestroyImageView(device_, mip, nullptr);
+    mip_views_.clear();
     if (sampled_view_) vkDestroyImageView(device_, sampled_view_, nullptr);
     if (view_) vkDestroyImageView(device_, view_, nullptr);
     if (image_) vkDestroyImage(device_, image_, nullptr);

@@ -46,7 +46,8 @@ struct ImageDesc {
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT; // > 1: a multisampled attachment (forward MSAA)
     // Array layers; `cube` (layers 6, or a multiple of 6) makes the whole-image view a cube map (array). With more than
     // one layer (or an array of one), each layer also gets a 2D view of its own to render into or sample alone
-    // (layer_view()).
+    // (layer_view()). An attachment with a mip chain (the environment cubes) gets a 2D view of each
+    // mip of each layer too (attachment_view()).
     std::uint32_t layers = 1;
     bool cube = false;
     bool array = false; // the whole-image view is a 2D array even with one layer (sampler2DArray reads it)
@@ -66,6 +67,9 @@ public:
     VkImageView sampled_view() const { return sampled_view_ ? sampled_view_ : view_; }
     // A 2D view of one layer (an attachment of a pass that draws one cascade or cube face).
     VkImageView layer_view(std::uint32_t layer) const { return layer_views_.empty() ? view_ : layer_views_.at(layer); }
+    // A 2D view of one mip of one layer to draw into (mip 0 of a single-layer image without a mip
+    // chain: view()). An Error for a subresource the image has no view of.
+    VkImageView attachment_view(std::uint32_t mip, std::uint32_t layer) const;
     const ImageDesc& desc() const { return desc_; }
     VkDeviceSize bytes() const { return bytes_; } // the device memory it holds; 0 when empty
     explicit operator bool() const { return image_ != VK_NULL_HANDLE; }
@@ -78,6 +82,7 @@ private:
     VkImageView view_ = VK_NULL_HANDLE;
     VkImageView sampled_view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> layer_views_;
+    std::vector<VkImageView> mip_views_; // attachments with a mip chain: per (mip, layer), mip-major
     ImageDesc desc_{};
     VkDeviceSize bytes_ = 0;
     LiveTally tally_;

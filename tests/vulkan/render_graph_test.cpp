@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "engine/vulkan/render_graph.hpp"
 #include "tests/support/expect_error.hpp"
@@ -38,6 +39,13 @@ ImageBarrier discard(ResourceId resource, VkImageLayout to, VkPipelineStageFlags
                      VkAccessFlags2 dst_access) {
     return barrier(resource, VK_IMAGE_LAYOUT_UNDEFINED, to, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, kEverything,
                    dst_stages, dst_access);
+}
+
+// The same barrier on mips first .. first + count - 1.
+ImageBarrier on_mips(ImageBarrier barrier, std::uint32_t first, std::uint32_t count = 1) {
+    barrier.first_mip = first;
+    barrier.mip_count = count;
+    return barrier;
 }
 
 std::vector<std::string> pass_order(const RenderGraph& graph) {
@@ -180,6 +188,160 @@ TEST(RenderGraph, LayersAreTrackedOneByOneAndMergedWhenTheyAgree) {
               barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
                       VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                       kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 4));
+}
+
+TEST(RenderGraph, AMipChainBuiltByBlitsMovesEachMipOnItsOwn) {
+    // Mip 0 drawn, each level below blitted from the one above (TransferSrc, TransferDst), then
+    // the whole chain sampled.
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ResourceId chain =
+        graph.create({.name = "chain", .format = VK_FORMAT_R16G16B16A16_SFLOAT, .extent = {16, 16}, .mip_levels = 4});
+    const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+    graph.add_pass({"base", {color(chain, kClear).mips(0)}}, kNothing);
+    for (std::uint32_t level = 1; level < 4; ++level) {
+        graph.add_pass({.name = "mip " + std::to_string(level),
+                        .accesses = {transfer_src(chain).mips(level - 1), transfer_dst(chain).mips(level)},
+                        .renders = false},
+                       kNothing);
+    }
+    graph.add_pass({"sample", {sampled(chain), color(output, kClear)}}, kNothing);
+    graph.keep(output);
+    graph.compile();
+    ASSERT_EQ(pass_order(graph), (std::vector<std::string>{"base", "mip 1", "mip 2", "mip 3", "sample"}));
+    const auto& passes = graph.compiled();
+    constexpr VkPipelineStageFlags2 kTransfer = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT;
+    constexpr VkImageLayout kSrc = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    constexpr VkImageLayout kDst = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    constexpr VkImageLayout kShaderRead = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    EXPECT_EQ(passes[0].barriers,
+              (std::vector<ImageBarrier>{
+                  on_mips(discard(chain, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorRW), 0)}));
+    // Each blit reads the level above after what wrote it, and drops the old contents of the level it writes.
+    EXPECT_EQ(passes[1].barriers,
+              (std::vector<ImageBarrier>{
+                  on_mips(barrier(chain, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kSrc, kColorStage,
+                                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kTransfer, VK_ACCESS_2_TRANSFER_READ_BIT),
+                          0),
+                  on_mips(discard(chain, kDst, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 1),
+              }));
+    for (std::uint32_t level = 2; level < 4; ++level) {
+        EXPECT_EQ(passes[level].barriers,
+                  (std::vector<ImageBarrier>{
+                      on_mips(barrier(chain, kDst, kSrc, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT, kTransfer,
+                                      VK_ACCESS_2_TRANSFER_READ_BIT),
+                              level - 1),
+                      on_mips(discard(chain, kDst, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), level),
+                  }))
+            << "mip " << level;
+    }
+    // Sampled whole: mip 0 (drawn, then blitted from), mips 1 and 2 (blitted into and from: one
+    // barrier) and mip 3 (only blitted into) come from three states.
+    const auto to_sampled = [&](VkImageLayout from, VkPipelineStageFlags2 src, VkAccessFlags2 written) {
+        return barrier(chain, from, kShaderRead, src, written, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    };
+    EXPECT_EQ(passes[4].barriers,
+              (std::vector<ImageBarrier>{
+                  on_mips(to_sampled(kSrc, kColorStage | kTransfer, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT), 0),
+                  on_mips(to_sampled(kSrc, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 1, 2),
+                  on_mips(to_sampled(kDst, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 3),
+                  discard(output, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorRW),
+              }));
+    EXPECT_TRUE(graph.final_barriers().empty());
+}
+
+// The environment cubes' rest: sampled by fragment shaders.
+constexpr ImportedState kSampledRest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
+                                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+
+TEST(RenderGraph, ADrawIntoOneMipOfOneLayerOfAnImportedCubeArrayMovesOnlyThatSubresource) {
+    RenderGraph graph;
+    graph.begin_frame({32, 32});
+    const ResourceId cubes = graph.import("cubes", VK_NULL_HANDLE, VK_FORMAT_R16G16B16A16_SFLOAT, {32, 32},
+                                          kSampledRest, kSampledRest, 12, 4);
+    graph.add_pass({"face", {color(cubes, VK_ATTACHMENT_LOAD_OP_DONT_CARE).mips(2).layers(7)}}, kNothing);
+    graph.compile();
+    ASSERT_EQ(graph.compiled().size(), 1u) << "an imported image's writes are wanted";
+    // After the fragment shaders that sampled it; nothing to make available (they only read).
+    EXPECT_EQ(graph.compiled()[0].barriers,
+              (std::vector<ImageBarrier>{
+                  on_mips(barrier(cubes, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kFragment,
+                                  VK_ACCESS_2_NONE, kColorStage, kColorRW, 7, 1),
+                          2)}));
+    EXPECT_EQ(graph.final_barriers(),
+              (std::vector<ImageBarrier>{on_mips(
+                  barrier(cubes, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                          kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 7, 1),
+                  2)}));
+}
+
+TEST(RenderGraph, AnImportedImageLeavesInItsStateEveryMip) {
+    // A cube arriving from an upload's copies: the pass blits into mip 0; every mip leaves sampled,
+    // the untouched ones (1 and 2, all six faces) in one barrier from where they arrived.
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    const ImportedState uploaded{VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                                 VK_ACCESS_2_TRANSFER_WRITE_BIT};
+    const ResourceId cube =
+        graph.import("cube", VK_NULL_HANDLE, VK_FORMAT_R16G16B16A16_SFLOAT, {16, 16}, uploaded, kSampledRest, 6, 3);
+    graph.add_pass({.name = "blit", .accesses = {transfer_dst(cube).mips(0)}, .renders = false}, kNothing);
+    graph.compile();
+    constexpr VkImageLayout kDst = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    EXPECT_EQ(
+        graph.compiled()[0].barriers,
+        (std::vector<ImageBarrier>{on_mips(
+            barrier(cube, VK_IMAGE_LAYOUT_UNDEFINED, kDst, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, 0, 6),
+            0)}));
+    const auto leave = [&](VkPipelineStageFlags2 src) {
+        return barrier(cube, kDst, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, src, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 6);
+    };
+    EXPECT_EQ(graph.final_barriers(),
+              (std::vector<ImageBarrier>{on_mips(leave(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT), 0),
+                                         on_mips(leave(VK_PIPELINE_STAGE_2_COPY_BIT), 1, 2)}));
+}
+
+TEST(RenderGraph, MipsOutsideTheChainAreClearErrors) {
+    const auto declare = [](const std::function<void(RenderGraph&, ResourceId)>& passes) {
+        RenderGraph graph;
+        graph.begin_frame({8, 8});
+        const ResourceId chain = graph.create(
+            {.name = "chain", .format = VK_FORMAT_R16G16B16A16_SFLOAT, .extent = {16, 16}, .mip_levels = 3});
+        passes(graph, chain);
+        graph.keep(chain);
+        graph.compile();
+    };
+    testing::expect_error_containing(
+        [&] {
+            declare([](RenderGraph& graph, ResourceId chain) {
+                graph.add_pass({.name = "blit", .accesses = {transfer_dst(chain).mips(2, 2)}, .renders = false},
+                               kNothing);
+            });
+        },
+        "pass 'blit' uses mips 2..4 of 'chain', which has 3");
+    testing::expect_error_containing(
+        [&] {
+            declare([](RenderGraph& graph, ResourceId chain) {
+                graph.add_pass({"draw", {color(chain, kClear)}}, kNothing);
+            });
+        },
+        "pass 'draw' draws into mips 0..3 of 'chain' at once (an attachment is one mip)");
+    testing::expect_error_containing(
+        [&] {
+            declare([](RenderGraph& graph, ResourceId chain) {
+                graph.add_pass({"base", {color(chain, kClear).mips(0)}}, kNothing);
+                const ResourceId output = graph.create({"output", VK_FORMAT_R8G8B8A8_SRGB});
+                graph.add_pass({"read", {sampled(chain).mips(0).at(0, 0), color(output, kClear)}}, kNothing);
+                graph.keep(output);
+            });
+        },
+        "pass 'read' binds mips 0..1 of 'chain', which has 3 (a binding sees every mip)");
+    RenderGraph graph;
+    graph.begin_frame({8, 8});
+    graph.create({.name = "too deep", .format = VK_FORMAT_R8G8B8A8_UNORM, .extent = {16, 8}, .mip_levels = 6});
+    testing::expect_error_containing([&] { graph.compile(); }, "'too deep' has 6 mips, more than a 16x8 image has");
 }
 
 TEST(RenderGraph, AFrameImageReadBeforeAnythingWroteItIsAClearError) {
