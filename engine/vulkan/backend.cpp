@@ -169,8 +169,7 @@ void Backend::Impl::destroy() {
     // Nothing may be in use when the members free themselves: they do so in reverse order of
     // declaration (Backend::Impl), after this, with the context (the device) last of all.
     vkDeviceWaitIdle(context->device);
-    ui.reset();                                 // ImGui's Vulkan backend keeps objects of its own: shut it down first
-    environment_array.release(context->device); // its views; the images free themselves
+    ui.reset(); // ImGui's Vulkan backend keeps objects of its own: shut it down first
 }
 
 void Backend::Impl::create_layouts() {

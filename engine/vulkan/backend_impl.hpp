@@ -163,16 +163,23 @@ std::uint32_t material_maps(const render::MaterialGpu& material);
 // the prefilter's source), prefiltered into its cube of one cube map array that the shaders
 // sample, whose faces are as large as the largest capture (probe_maps.cpp).
 inline constexpr VkFormat kEnvironmentFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// Where both kinds of cube rest between the graphs that write them (the sky's draws, a probe's
+// face, the prefilter: each imports them so and leaves them so, every mip): sampled by fragment
+// shaders, the frames' (set 0, binding 9; the shown map) and the prefilter's. No compute shader
+// reads them. Their one-time creation commands leave them so too.
+inline constexpr ImportedState kEnvironmentRest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
 struct EnvironmentMap {
     std::uint32_t resolution = 0; // face size; 0: not made
     Image captured;               // kEnvironmentFormat cube, full mip chain, SHADER_READ_ONLY between uses
     bool ready = false;           // its cube of the array holds its prefiltered map
 };
 struct EnvironmentArray {
-    std::uint32_t resolution = 0;     // face size of every cube
-    Image image;                      // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels
-    std::vector<VkImageView> targets; // a 2D view per (mip, layer), mip-major: the prefilter's attachments
-    void release(VkDevice device);
+    std::uint32_t resolution = 0; // face size of every cube
+    // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels; its views of
+    // each (mip, layer) are the prefilter's attachments (Image::attachment_view).
+    Image image;
 };
 // What the environment map passes push per draw (shaders/cube_face.glsl's EnvironmentBlock).
 struct EnvironmentPushConstants {
@@ -265,20 +272,21 @@ struct Backend::Impl {
     RgbaImage captured;
     DepthMap captured_depth;
     // Reflection probes and the sky (probe_maps.cpp): the environment maps, and what captures use:
-    // a frame slot and a render graph of their own (a face's size, not the output's), waited on.
+    // a frame slot and a render graph of their own (a face's size, not the output's), waited on;
+    // the sky's draws, the prefilter and read-backs are a graph of their own too (imported images only).
     std::array<EnvironmentMap, 16> environment_maps; // render::kEnvironmentMaps
     EnvironmentArray environment_array;              // what the frames sample (set 0, binding 9)
     OwnedSampler environment_sampler;                // trilinear, every mip
     GpuMesh probe_box;                               // render::kUnitCube: the unit cube
-    OwnedDescriptorSetLayout environment_set_layout; // the prefilter's source cube
-    OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
-    OwnedDescriptorPool environment_pool;
-    VkDescriptorSet environment_source_set = VK_NULL_HANDLE;
+    // Set 0 the prefilter's source cube (bound by environment_graph), and EnvironmentPushConstants.
+    VkPipelineLayout environment_layout = VK_NULL_HANDLE;
     Pipeline* sky_cube_pipeline = nullptr;  // made on first use
     Pipeline* prefilter_pipeline = nullptr; // made on first use
     glm::vec4 sky_map_colors[3] = {};       // the sky colours the sky's map was made from
     FrameSlot capture_slot;
     RenderGraph capture_graph;
+    RenderGraph environment_graph;
+    DescriptorAllocator environment_descriptors;         // environment_graph's sets, free again once it was waited for
     std::optional<FrameSetup::ProbeFace> capturing_face; // set while a capture's graph is declared
     std::unique_ptr<UiOverlay> ui;
     std::uint32_t timestamp_bits = 0; // the queue family's timestampValidBits; 0 = no GPU timing
@@ -350,7 +358,8 @@ struct Backend::Impl {
 
     // probe_maps.cpp
     void create_environment_resources();
-    void set_prefilter_source(VkImageView view); // the cube prefilter.frag reads (environment_source_set)
+    // Compiles, binds and runs environment_graph as it was declared, under `label`; waits for it.
+    void run_environment_graph(const char* label);
     // Slot `slot`'s images at `resolution` (made anew, the device idle, when the size changes).
     EnvironmentMap& environment_map(std::uint32_t slot, std::uint32_t resolution);
     // The sky's map (slot 0) from the plan's sky colours, made again when they change.

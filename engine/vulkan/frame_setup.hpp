@@ -30,8 +30,9 @@ struct FrameSetup {
     std::optional<Swapchain> swapchain; // the frame is presented into this image
     struct ProbeFace {
         std::uint32_t slot = 0, face = 0;
-        VkImage cube = VK_NULL_HANDLE; // the probe's captured cube (at rest sampled)
+        VkImage cube = VK_NULL_HANDLE; // the probe's captured cube (at rest: kEnvironmentRest)
         std::uint32_t resolution = 0;
+        std::uint32_t mips = 1; // the cube's (the capture writes mip 0; the prefilter the rest)
     };
     std::optional<ProbeFace> probe_face;           // a probe capture: the frame ends in this face
     VkImageView environment_maps = VK_NULL_HANDLE; // the cube array the frames sample

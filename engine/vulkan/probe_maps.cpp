@@ -8,8 +8,11 @@
 //   - The prefilter makes the captured cube's mip chain (blits), copies mip 0 (the mirror) into
 //     the slot's cube of the environment array and convolves every other mip with GGX for its
 //     roughness (prefilter.frag). The array's faces are as large as the largest capture.
-// Captures and prefilters are submitted on the frames' queue and waited for; their barriers are
-// written here (the graph tracks layers, not mips). Both cubes rest in SHADER_READ_ONLY_OPTIMAL.
+// The sky's draws, the prefilter and read-backs are each a small render graph (environment_graph)
+// whose passes declare the mips and layers they touch: the graph derives their barriers, as a
+// frame's, and binds the prefilter's source. Both cubes are imported at rest (kEnvironmentRest)
+// and left so. All of them are submitted on the frames' queue and waited for; no barrier is
+// written here but the one-time transitions of a new cube.
 #include <algorithm>
 #include <cstring>
 
@@ -25,24 +28,8 @@ namespace {
 
 constexpr std::uint32_t kSkyMapResolution = 128;
 constexpr std::uint32_t kPrefilterSamples = 32;
-
-// A barrier on some mips of the six faces from `first_layer` on (a cube, or one of the array's).
-void mip_barrier(VkCommandBuffer cmd, VkImage image, std::uint32_t first_mip, std::uint32_t mip_count,
-                 VkImageLayout from, VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
-                 VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access, std::uint32_t first_layer = 0) {
-    VkImageMemoryBarrier2 barrier =
-        image_barrier(image, VK_IMAGE_ASPECT_COLOR_BIT, from, to, src_stage, src_access, dst_stage, dst_access);
-    barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, first_mip, mip_count, first_layer, render::kCubeFaces};
-    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dependency.imageMemoryBarrierCount = 1;
-    dependency.pImageMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dependency);
-}
-
-// Whatever touched the image before (a frame sampling it, a capture's blit, a draw into it).
-constexpr VkPipelineStageFlags2 kAnyStage = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-constexpr VkAccessFlags2 kAnyWrite = VK_ACCESS_2_MEMORY_WRITE_BIT;
-constexpr VkImageLayout kRest = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+// The prefilter's source cube (prefilter.frag's set 0, binding 0), as its passes' binding declares it.
+constexpr SetBinding kSourceBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT};
 
 std::uint32_t full_mip_count(std::uint32_t resolution) {
     std::uint32_t levels = 1;
@@ -50,30 +37,56 @@ std::uint32_t full_mip_count(std::uint32_t resolution) {
     return levels;
 }
 
-// Draws one full-screen triangle into `target` (size x size) with the environment layout.
-void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, std::uint32_t size, VkPipeline pipeline,
+// The environment graphs' passes get a debug-utils label each; they are no frame's, so no timings.
+class PassLabels final : public PassObserver {
+public:
+    explicit PassLabels(const Context& context) : context_(context) {}
+    void begin(VkCommandBuffer cmd, const std::string& name) override { context_.begin_label(cmd, name.c_str()); }
+    void end(VkCommandBuffer cmd) override { context_.end_label(cmd); }
+
+private:
+    const Context& context_;
+};
+
+// A face drawn whole: one mip of one layer, what was there dropped.
+Access face_target(ResourceId cube, std::uint32_t mip, std::uint32_t layer) {
+    return color(cube, VK_ATTACHMENT_LOAD_OP_DONT_CARE).mips(mip).layers(layer);
+}
+
+// One full-screen triangle into the pass's face (the graph began the rendering instance and set
+// the viewport), with the environment layout: the pass's set 0 where it binds one (the prefilter's source).
+void draw_face(const Backend::Impl& backend, const PassContext& pass, VkPipeline pipeline,
                const EnvironmentPushConstants& constants) {
-    VkRenderingAttachmentInfo attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    attachment.imageView = target;
-    attachment.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    attachment.loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    rendering.renderArea = {{0, 0}, {size, size}};
-    rendering.layerCount = 1;
-    rendering.colorAttachmentCount = 1;
-    rendering.pColorAttachments = &attachment;
-    vkCmdBeginRendering(cmd, &rendering);
-    const VkViewport viewport{0.0f, 0.0f, float(size), float(size), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, {size, size}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backend.environment_layout, 0, 1,
-                            &backend.environment_source_set, 0, nullptr);
-    vkCmdPushConstants(cmd, backend.environment_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants), &constants);
-    vkCmdDraw(cmd, 3, 1, 0, 0);
-    vkCmdEndRendering(cmd);
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    if (pass.sets[0] != VK_NULL_HANDLE) {
+        vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, backend.environment_layout, 0, 1,
+                                &pass.sets[0], 0, nullptr);
+    }
+    vkCmdPushConstants(pass.cmd, backend.environment_layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(constants),
+                       &constants);
+    vkCmdDraw(pass.cmd, 3, 1, 0, 0);
+}
+
+// One mip of a cube's six faces (of an array's cube from `first_layer`).
+struct CubeMip {
+    VkImage image = VK_NULL_HANDLE;
+    std::uint32_t mip = 0;
+    std::uint32_t first_layer = 0;
+    std::int32_t base_size = 0; // mip 0's: a mip's is halved per level, at least 1
+    VkOffset3D extent() const {
+        const std::int32_t size = std::max(base_size >> mip, 1);
+        return {size, size, 1};
+    }
+};
+// Blits the faces whole, filtered (the mip chain's downsampling, the mirror's scaling).
+void blit_faces(VkCommandBuffer cmd, const CubeMip& src, const CubeMip& dst) {
+    VkImageBlit blit{};
+    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, src.mip, src.first_layer, render::kCubeFaces};
+    blit.srcOffsets[1] = src.extent();
+    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, dst.mip, dst.first_layer, render::kCubeFaces};
+    blit.dstOffsets[1] = dst.extent();
+    vkCmdBlitImage(cmd, src.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst.image,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
 }
 
 PipelineDesc environment_pass_desc(Backend::Impl& backend, const char* fragment_shader) {
@@ -91,55 +104,31 @@ void check_slot(std::uint32_t slot) {
 
 } // namespace
 
-void EnvironmentArray::release(VkDevice device) {
-    for (VkImageView view : targets) vkDestroyImageView(device, view, nullptr);
-    targets.clear();
-    image.reset();
-    resolution = 0;
-}
-
 void Backend::Impl::create_environment_resources() {
-    VkDevice device = context->device;
     probe_box = upload_mesh(geometry::make_cube(1.0f));
-
-    const VkDescriptorSetLayoutBinding source{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                              VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    set_info.bindingCount = 1;
-    set_info.pBindings = &source;
-    VK_CHECK(vkCreateDescriptorSetLayout(device, &set_info, nullptr, environment_set_layout.replace(device)));
-    const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(EnvironmentPushConstants)};
-    VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layout_info.setLayoutCount = 1;
-    layout_info.pSetLayouts = environment_set_layout.address();
-    layout_info.pushConstantRangeCount = 1;
-    layout_info.pPushConstantRanges = &push;
-    VK_CHECK(vkCreatePipelineLayout(device, &layout_info, nullptr, environment_layout.replace(device)));
-    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-    VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pool_info.maxSets = 1;
-    pool_info.poolSizeCount = 1;
-    pool_info.pPoolSizes = &size;
-    VK_CHECK(vkCreateDescriptorPool(device, &pool_info, nullptr, environment_pool.replace(device)));
-    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = environment_pool;
-    alloc.descriptorSetCount = 1;
-    alloc.pSetLayouts = environment_set_layout.address();
-    VK_CHECK(vkAllocateDescriptorSets(device, &alloc, &environment_source_set));
-    // The array exists from the start (the frames bind it before any map is made); until a
-    // prefilter names its source, the source set names the array (never an unwritten binding).
+    // The set layout is the one the prefilter passes' binding derives (the same handle), so the
+    // sets the graph writes fit the pipelines' layout.
+    const VkDescriptorSetLayout source = layouts->set_layout({&kSourceBinding, 1});
+    environment_layout =
+        layouts->pipeline_layout({&source, 1}, {VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(EnvironmentPushConstants)});
+    environment_descriptors = DescriptorAllocator(context->device);
+    // The array exists from the start: the frames bind it before any map is made.
     ensure_environment_array(kSkyMapResolution);
-    set_prefilter_source(environment_array.image.view());
 }
 
-void Backend::Impl::set_prefilter_source(VkImageView view) {
-    const VkDescriptorImageInfo source{environment_sampler, view, kRest};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = environment_source_set;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &source;
-    vkUpdateDescriptorSets(context->device, 1, &write, 0, nullptr);
+void Backend::Impl::run_environment_graph(const char* label) {
+    RenderGraph& graph = environment_graph;
+    graph.compile();
+    RetireQueue retired; // the graph makes no image (all are imported): nothing to retire
+    graph.realize(*context, retired);
+    environment_descriptors.reset(); // the last environment graph was waited for
+    graph.bind(context->device, *layouts, environment_descriptors, binding_defaults());
+    PassLabels labels(*context);
+    context->submit_and_wait([&](VkCommandBuffer cmd) {
+        context->begin_label(cmd, label);
+        graph.execute(cmd, labels);
+        context->end_label(cmd);
+    });
 }
 
 EnvironmentMap& Backend::Impl::environment_map(std::uint32_t slot, std::uint32_t resolution) {
@@ -162,9 +151,9 @@ EnvironmentMap& Backend::Impl::environment_map(std::uint32_t slot, std::uint32_t
                                     .layers = render::kCubeFaces,
                                     .cube = true});
     context->submit_and_wait([&](VkCommandBuffer cmd) {
-        transition_image(cmd, map.captured.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, kRest,
-                         VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        transition_image(cmd, map.captured.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         kEnvironmentRest.layout, VK_PIPELINE_STAGE_2_NONE, 0, kEnvironmentRest.stages,
+                         kEnvironmentRest.access);
     });
     map.resolution = resolution;
     return map;
@@ -173,7 +162,7 @@ EnvironmentMap& Backend::Impl::environment_map(std::uint32_t slot, std::uint32_t
 void Backend::Impl::ensure_environment_array(std::uint32_t resolution) {
     if (environment_array.resolution >= resolution) return;
     VK_CHECK(vkDeviceWaitIdle(context->device)); // frames in flight may sample the old array
-    environment_array.release(context->device);
+    environment_array = EnvironmentArray{};
     const std::uint32_t mips = render::probe_mip_levels(resolution);
     const std::uint32_t layers = render::kEnvironmentMaps * render::kCubeFaces;
     environment_array.image =
@@ -184,18 +173,6 @@ void Backend::Impl::ensure_environment_array(std::uint32_t resolution) {
                          .mip_levels = mips,
                          .layers = layers,
                          .cube = true});
-    VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-    view_info.image = environment_array.image.handle();
-    view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
-    view_info.format = kEnvironmentFormat;
-    for (std::uint32_t mip = 0; mip < mips; ++mip) {
-        for (std::uint32_t layer = 0; layer < layers; ++layer) {
-            view_info.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 1, layer, 1};
-            VkImageView view = VK_NULL_HANDLE;
-            VK_CHECK(vkCreateImageView(context->device, &view_info, nullptr, &view));
-            environment_array.targets.push_back(view);
-        }
-    }
     // Black until a map is prefiltered into a cube.
     context->submit_and_wait([&](VkCommandBuffer cmd) {
         const VkImage image = environment_array.image.handle();
@@ -205,9 +182,9 @@ void Backend::Impl::ensure_environment_array(std::uint32_t resolution) {
         const VkClearColorValue black{{0.0f, 0.0f, 0.0f, 1.0f}};
         const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, mips, 0, layers};
         vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &black, 1, &range);
-        transition_image(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kRest,
-                         VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        transition_image(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         kEnvironmentRest.layout, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         kEnvironmentRest.stages, kEnvironmentRest.access);
     });
     environment_array.resolution = resolution;
     for (std::uint32_t slot = 0; slot < render::kEnvironmentMaps; ++slot) {
@@ -229,19 +206,16 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     std::memcpy(push.zenith, &colors[0], sizeof(push.zenith));
     std::memcpy(push.horizon, &colors[1], sizeof(push.horizon));
     std::memcpy(push.ground, &colors[2], sizeof(push.ground));
-    context->submit_and_wait([&](VkCommandBuffer cmd) {
-        context->begin_label(cmd, "sky environment map");
-        mip_barrier(cmd, map.captured.handle(), 0, 1, kRest, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAnyStage, 0,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-        for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
-            push.face = face;
-            draw_face(*this, cmd, map.captured.layer_view(face), map.resolution, sky_cube_pipeline->handle(), push);
-        }
-        mip_barrier(cmd, map.captured.handle(), 0, 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kRest,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        context->end_label(cmd);
-    });
+    RenderGraph& graph = environment_graph;
+    graph.begin_frame({map.resolution, map.resolution});
+    const ResourceId cube = graph.import("sky captured cube", map.captured, kEnvironmentRest, kEnvironmentRest);
+    const VkPipeline pipeline = sky_cube_pipeline->handle();
+    for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
+        push.face = face;
+        graph.add_pass({"sky face " + std::to_string(face), {face_target(cube, 0, face)}},
+                       [this, pipeline, push](PassContext& pass) { draw_face(*this, pass, pipeline, push); });
+    }
+    run_environment_graph("sky environment map");
     std::copy(colors, colors + 3, sky_map_colors);
     prefilter_environment_map(render::kSkyMap);
 }
@@ -253,10 +227,10 @@ void Backend::Impl::capture_probe_face(const render::FramePlan& plan, std::uint3
     if (plan.path != render::RenderingPath::Forward || !plan.hdr) {
         throw Error("backend: a probe capture plan must be forward and HDR (render::capture_view_settings)");
     }
-    environment_map(slot, resolution);
+    const Image& cube = environment_map(slot, resolution).captured;
     update_sky_map(plan.constants); // what the capture's surfaces reflect
     FrameSlot& frame = capture_slot;
-    capturing_face = FrameSetup::ProbeFace{slot, face, environment_maps.at(slot).captured.handle(), resolution};
+    capturing_face = FrameSetup::ProbeFace{slot, face, cube.handle(), resolution, cube.desc().mip_levels};
     try {
         upload_plan_data(frame, plan);
         FrameRecording recording{frame, pipeline_format(plan), {resolution, resolution}};
@@ -287,82 +261,56 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     if (!prefilter_pipeline) {
         prefilter_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "prefilter.frag"));
     }
-    set_prefilter_source(map.captured.view());
-
+    // Before this map's graph is declared: a larger array prefilters every ready map into it again
+    // (each a graph of its own, run to the end).
     ensure_environment_array(map.resolution);
     const std::uint32_t source_mips = map.captured.desc().mip_levels;
     const std::uint32_t mips = environment_array.image.desc().mip_levels;
-    const std::uint32_t target_size = environment_array.resolution;
     const std::uint32_t first_layer = slot * render::kCubeFaces;
     const auto size = static_cast<std::int32_t>(map.resolution);
-    context->submit_and_wait([&](VkCommandBuffer cmd) {
-        context->begin_label(cmd, "prefilter environment map");
-        // The source's mip chain, each level blitted from the one above: the filtered samples read it.
-        const VkImage captured = map.captured.handle();
-        for (std::uint32_t level = 1; level < source_mips; ++level) {
-            // Level 0 rests; the levels below it arrive from the blit that just wrote them.
-            mip_barrier(cmd, captured, level - 1, 1, level == 1 ? kRest : VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAnyStage, kAnyWrite, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                        VK_ACCESS_2_TRANSFER_READ_BIT);
-            mip_barrier(cmd, captured, level, 1, kRest, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAnyStage, 0,
-                        VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-            VkImageBlit blit{};
-            blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, render::kCubeFaces};
-            blit.srcOffsets[1] = {std::max(size >> (level - 1), 1), std::max(size >> (level - 1), 1), 1};
-            blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, render::kCubeFaces};
-            blit.dstOffsets[1] = {std::max(size >> level, 1), std::max(size >> level, 1), 1};
-            vkCmdBlitImage(cmd, captured, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, captured,
-                           VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
-            mip_barrier(cmd, captured, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest,
-                        VK_PIPELINE_STAGE_2_BLIT_BIT, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                        VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        }
-        mip_barrier(cmd, captured, source_mips - 1, 1, source_mips > 1 ? VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL : kRest,
-                    kRest, kAnyStage, kAnyWrite, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+    const auto target_size = static_cast<std::int32_t>(environment_array.resolution);
+    const VkImage captured = map.captured.handle();
+    const VkImage filtered = environment_array.image.handle();
 
-        // Mip 0 is the mirror: the captured faces as they are (scaled to the array's size).
-        const VkImage filtered = environment_array.image.handle();
-        mip_barrier(cmd, captured, 0, 1, kRest, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAnyStage, kAnyWrite,
-                    VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-        mip_barrier(cmd, filtered, 0, 1, kRest, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kAnyStage, 0,
-                    VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, first_layer);
-        VkImageBlit copy{};
-        copy.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, render::kCubeFaces};
-        copy.srcOffsets[1] = {size, size, 1};
-        copy.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, first_layer, render::kCubeFaces};
-        copy.dstOffsets[1] = {static_cast<std::int32_t>(target_size), static_cast<std::int32_t>(target_size), 1};
-        vkCmdBlitImage(cmd, captured, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, filtered,
-                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy, VK_FILTER_LINEAR);
-        mip_barrier(cmd, captured, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-        mip_barrier(cmd, filtered, 0, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                    VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
-
-        // The other mips: GGX of the source for the mip's roughness.
-        if (mips > 1) {
-            mip_barrier(cmd, filtered, 1, mips - 1, kRest, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAnyStage, 0,
-                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                        first_layer);
-            EnvironmentPushConstants push{};
-            push.source_size = float(map.resolution);
-            push.samples = kPrefilterSamples;
-            const std::uint32_t layers = render::kEnvironmentMaps * render::kCubeFaces;
-            for (std::uint32_t mip = 1; mip < mips; ++mip) {
-                push.roughness = render::roughness_for_probe_mip(float(mip));
-                for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
-                    push.face = face;
-                    draw_face(*this, cmd, environment_array.targets[mip * layers + first_layer + face],
-                              std::max(target_size >> mip, 1u), prefilter_pipeline->handle(), push);
-                }
-            }
-            mip_barrier(cmd, filtered, 1, mips - 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kRest,
-                        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
+    RenderGraph& graph = environment_graph;
+    graph.begin_frame({environment_array.resolution, environment_array.resolution});
+    const ResourceId source = graph.import("environment map " + std::to_string(slot) + " captured cube", map.captured,
+                                           kEnvironmentRest, kEnvironmentRest);
+    const ResourceId array =
+        graph.import("environment maps", environment_array.image, kEnvironmentRest, kEnvironmentRest);
+    // The source's mip chain, each level blitted from the one above: the filtered samples read it.
+    for (std::uint32_t level = 1; level < source_mips; ++level) {
+        graph.add_pass({.name = "source mip " + std::to_string(level),
+                        .accesses = {transfer_src(source).mips(level - 1), transfer_dst(source).mips(level)},
+                        .renders = false},
+                       [=](PassContext& pass) {
+                           blit_faces(pass.cmd, {captured, level - 1, 0, size}, {captured, level, 0, size});
+                       });
+    }
+    // Mip 0 is the mirror: the captured faces as they are (scaled to the array's size).
+    graph.add_pass({.name = "mirror",
+                    .accesses = {transfer_src(source).mips(0),
+                                 transfer_dst(array).mips(0).layers(first_layer, render::kCubeFaces)},
+                    .renders = false},
+                   [=](PassContext& pass) {
+                       blit_faces(pass.cmd, {captured, 0, 0, size}, {filtered, 0, first_layer, target_size});
+                   });
+    // The other mips: GGX of the source for the mip's roughness, a face a pass.
+    EnvironmentPushConstants push{};
+    push.source_size = float(map.resolution);
+    push.samples = kPrefilterSamples;
+    const VkPipeline pipeline = prefilter_pipeline->handle();
+    for (std::uint32_t mip = 1; mip < mips; ++mip) {
+        push.roughness = render::roughness_for_probe_mip(float(mip));
+        for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
+            push.face = face;
+            graph.add_pass({"prefilter mip " + std::to_string(mip) + " face " + std::to_string(face),
+                            {face_target(array, mip, first_layer + face),
+                             sampled(source).at(0, kSourceBinding.binding, Filter::Trilinear)}},
+                           [this, pipeline, push](PassContext& pass) { draw_face(*this, pass, pipeline, push); });
         }
-        context->end_label(cmd);
-    });
+    }
+    run_environment_graph("prefilter environment map");
     map.ready = true;
 }
 
@@ -378,18 +326,24 @@ CubeMapImage Backend::Impl::read_environment_map(std::uint32_t slot, std::uint32
     const std::uint32_t first_layer = slot * render::kCubeFaces;
     const VkDeviceSize face_bytes = VkDeviceSize(size) * size * 8; // RGBA16F
     Buffer readback(*context, face_bytes * render::kCubeFaces, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
-    context->submit_and_wait([&](VkCommandBuffer cmd) {
-        const VkImage filtered = environment_array.image.handle();
-        mip_barrier(cmd, filtered, mip, 1, kRest, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kAnyStage, kAnyWrite,
-                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT, first_layer);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, first_layer, render::kCubeFaces};
-        region.imageExtent = {size, size, 1};
-        vkCmdCopyImageToBuffer(cmd, filtered, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
-        mip_barrier(cmd, filtered, mip, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kRest, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
-                    VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, first_layer);
-        host_read_barrier(cmd);
-    });
+    RenderGraph& graph = environment_graph;
+    graph.begin_frame({size, size});
+    const ResourceId array =
+        graph.import("environment maps", environment_array.image, kEnvironmentRest, kEnvironmentRest);
+    const VkImage filtered = environment_array.image.handle();
+    const VkBuffer target = readback.handle();
+    graph.add_pass({.name = "read environment map",
+                    .accesses = {transfer_src(array).mips(mip).layers(first_layer, render::kCubeFaces)},
+                    .renders = false,
+                    .host_reads = true},
+                   [=](PassContext& pass) {
+                       VkBufferImageCopy region{};
+                       region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, first_layer, render::kCubeFaces};
+                       region.imageExtent = {size, size, 1};
+                       vkCmdCopyImageToBuffer(pass.cmd, filtered, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, 1,
+                                              &region);
+                   });
+    run_environment_graph("read environment map");
     CubeMapImage image;
     image.size = size;
     const auto* halves = static_cast<const std::uint16_t*>(readback.mapped());

@@ -21,11 +21,12 @@
 //      `realize`; render_graph_bindings.cpp). Nothing counts descriptors by hand.
 // Steps 1, 2, 4 and the layouts of 5 (`compile`) are plain data, tested without a device
 // (tests/vulkan/render_graph_test.cpp); realizing, binding and recording (`execute`) need one.
-// Nothing else in a frame writes a barrier or a descriptor of a pass's inputs.
+// Nothing else in a frame writes a barrier or a descriptor of a pass's inputs; the environment
+// maps' sky draws, prefilter and read-back are small graphs of their own (probe_maps.cpp).
 //
 // Resources live for one frame (contents dropped: their first use must write them) unless marked
 // `persistent`, whose contents and layout the graph keeps from frame to frame. Imported images (the
-// swapchain's, a probe's captured cube) come with the layout and stage they arrive in and must be
+// swapchain's, the environment cubes) come with the layout and stage they arrive in and must be
 // left in, every mip and layer.
 #include <array>
 #include <cstdint>

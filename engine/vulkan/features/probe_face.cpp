@@ -1,7 +1,8 @@
 // A reflection probe capture's last pass: its HDR colour blitted into the face's layer (mip 0) of
 // the probe's captured cube, mirrored left to right (the face's camera is a normal one; a cube's
 // faces are seen from inside: render/probe_capture.hpp). A capture is not shown, read back or
-// presented.
+// presented. The cube is imported at rest with every mip, so only that face's mip 0 moves (the
+// prefilter makes the other mips from it).
 #include "engine/render/probe_capture.hpp"
 #include "engine/vulkan/features/features.hpp"
 
@@ -10,14 +11,10 @@ namespace engine::vulkan {
 void add_probe_face_copy(FrameBuilder& frame) {
     if (!frame.setup().probe_face) return;
     const FrameSetup::ProbeFace target = *frame.setup().probe_face;
-    const ImportedState rest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                             VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT};
-    const ResourceId cube =
-        frame.graph().import("probe " + std::to_string(target.slot) + " captured cube", target.cube, kEnvironmentFormat,
-                             {target.resolution, target.resolution}, rest, rest, render::kCubeFaces);
-    Access face = transfer_dst(cube);
-    face.first_layer = target.face;
-    face.layer_count = 1;
+    const ResourceId cube = frame.graph().import("probe " + std::to_string(target.slot) + " captured cube", target.cube,
+                                                 kEnvironmentFormat, {target.resolution, target.resolution},
+                                                 kEnvironmentRest, kEnvironmentRest, render::kCubeFaces, target.mips);
+    const Access face = transfer_dst(cube).mips(0).layers(target.face);
     const ResourceId source = frame.board().get(board::kHdrColor);
     const auto size = static_cast<std::int32_t>(target.resolution);
     frame.add_pass({.name = "probe face", .accesses = {transfer_src(source), face}, .renders = false},
