@@ -58,28 +58,40 @@ std::optional<fs::path> inside(const fs::path& root, const fs::path& path) {
     return relative;
 }
 
-// Resolves #include "name" next to the including file, confined to the shader folder. Failures go
-// back to glslang as an empty header name plus the reason, which it reports at the #include line.
+// Resolves #include "name" next to the including file, confined to the shader folder, then in the
+// include folders, as glslangValidator's -I folders. Failures go back to glslang as an empty header
+// name plus the reason, which it reports at the #include line.
 class FolderIncluder final : public glslang::TShader::Includer {
 public:
-    explicit FolderIncluder(fs::path root) : root_(std::move(root)) {}
+    FolderIncluder(fs::path root, std::vector<fs::path> include_dirs)
+        : root_(std::move(root)), include_dirs_(std::move(include_dirs)) {}
 
     IncludeResult* includeLocal(const char* header, const char* includer, std::size_t) override {
         const fs::path requested(header);
         if (requested.is_absolute()) return fail_local(header, "absolute include paths are not allowed");
         const fs::path from = fs::path(includer ? includer : "").parent_path();
         const std::optional<fs::path> relative = inside(root_, root_ / from / requested);
+        std::error_code error;
+        if (relative && fs::exists(root_ / *relative, error)) {
+            std::optional<std::string> content = read_file(root_ / *relative);
+            if (!content)
+                return fail_local(header, "cannot read '" + relative->generic_string() + "' in " + root_.string());
+            includes_.insert(relative->generic_string());
+            return result(relative->generic_string(), std::move(*content));
+        }
+        // Named by its whole path: it is no file of the shader folder (and a message shows where it is).
+        for (const fs::path& dir : include_dirs_) {
+            const std::optional<fs::path> in_dir = inside(dir, dir / requested);
+            if (!in_dir || !fs::exists(dir / *in_dir, error)) continue;
+            std::optional<std::string> content = read_file(dir / *in_dir);
+            if (!content) return fail_local(header, "cannot read '" + (dir / *in_dir).string() + "'");
+            return result((dir / *in_dir).generic_string(), std::move(*content));
+        }
         if (!relative) {
             return fail_local(header,
                               "'" + requested.generic_string() + "' is outside the shader folder " + root_.string());
         }
-        std::optional<std::string> content = read_file(root_ / *relative);
-        if (!content)
-            return fail_local(header, "cannot read '" + relative->generic_string() + "' in " + root_.string());
-        const std::string name = relative->generic_string();
-        includes_.insert(name);
-        auto& stored = contents_.emplace_back(std::make_unique<std::string>(std::move(*content)));
-        return new IncludeResult(name, stored->data(), stored->size(), nullptr);
+        return fail_local(header, "cannot read '" + relative->generic_string() + "' in " + root_.string());
     }
     // glslang asks here for <name> includes, and again for "name" ones that includeLocal refused
     // (the second answer is the one it reports, so it repeats the first). No system folders exist.
@@ -94,6 +106,10 @@ public:
     std::set<std::string> take_includes() { return std::move(includes_); }
 
 private:
+    IncludeResult* result(const std::string& name, std::string content) {
+        auto& stored = contents_.emplace_back(std::make_unique<std::string>(std::move(content)));
+        return new IncludeResult(name, stored->data(), stored->size(), nullptr);
+    }
     IncludeResult* fail_local(const std::string& header, std::string reason) {
         local_failures_[header] = reason;
         return fail(std::move(reason));
@@ -104,6 +120,7 @@ private:
     }
 
     fs::path root_;
+    std::vector<fs::path> include_dirs_;
     std::set<std::string> includes_;
     std::map<std::string, std::string> local_failures_;  // header -> why includeLocal refused it
     std::vector<std::unique_ptr<std::string>> contents_; // alive until the compile is done
@@ -113,7 +130,8 @@ private:
 
 bool is_shader_stage_file(const std::string& file_name) { return stage_of(file_name).has_value(); }
 
-CompiledShader compile_shader_file(const fs::path& source_dir, const std::string& file_name) {
+CompiledShader compile_shader_file(const fs::path& source_dir, const std::string& file_name,
+                                   const std::vector<fs::path>& include_dirs) {
     const std::string where = "shader " + file_name;
     const std::optional<EShLanguage> stage = stage_of(file_name);
     if (!stage) throw Error(where, "not a shader stage (expected .vert, .frag or .comp)");
@@ -137,7 +155,12 @@ CompiledShader compile_shader_file(const fs::path& source_dir, const std::string
     shader.setEnvClient(glslang::EShClientVulkan, glslang::EShTargetVulkan_1_3);
     shader.setEnvTarget(glslang::EShTargetSpv, glslang::EShTargetSpv_1_6);
     const auto messages = static_cast<EShMessages>(EShMsgSpvRules | EShMsgVulkanRules);
-    FolderIncluder includer(root);
+    std::vector<fs::path> dirs;
+    for (const fs::path& dir : include_dirs) {
+        const fs::path resolved = fs::weakly_canonical(dir, error);
+        if (!error) dirs.push_back(resolved);
+    }
+    FolderIncluder includer(root, std::move(dirs));
     if (!shader.parse(GetDefaultResources(), 100, false, messages, includer)) {
         throw Error(where, trimmed(shader.getInfoLog()));
     }
@@ -153,7 +176,8 @@ CompiledShader compile_shader_file(const fs::path& source_dir, const std::string
     return compiled;
 }
 
-ShaderWatcher::ShaderWatcher(fs::path source_dir) : source_dir_(std::move(source_dir)) {
+ShaderWatcher::ShaderWatcher(fs::path source_dir, std::vector<fs::path> include_dirs)
+    : source_dir_(std::move(source_dir)), include_dirs_(std::move(include_dirs)) {
     std::error_code error;
     if (!fs::is_directory(source_dir_, error)) {
         throw Error("watch shaders " + source_dir_.string(), "not a folder");
@@ -214,7 +238,7 @@ std::optional<ShaderWatcher::Update> ShaderWatcher::poll() {
         const bool maybe_affected = header_changed && known == includes_.end();
         if (!affected && !maybe_affected) continue;
         try {
-            CompiledShader compiled = compile_shader_file(source_dir_, stage);
+            CompiledShader compiled = compile_shader_file(source_dir_, stage, include_dirs_);
             includes_[stage] = compiled.includes;
             if (affected || includes_a_change(compiled.includes)) {
                 pending_.insert(stage);

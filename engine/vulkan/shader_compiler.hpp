@@ -1,6 +1,6 @@
 #pragma once
 // GLSL -> SPIR-V at run time with the glslang library (Debian's glslang-dev), the same way the build
-// runs glslangValidator (-V --target-env vulkan1.3 -I<shaders>), and the watcher that shader hot
+// runs glslangValidator (-V --target-env vulkan1.3 -I<shaders> -I<generated>), and the watcher that shader hot
 // reload polls. Neither Vulkan nor glslang headers appear here: glslang stays in shader_compiler.cpp,
 // so this library (engine_shader_compiler) and its tests need no device.
 #include <cstdint>
@@ -15,14 +15,20 @@ namespace engine::vulkan {
 
 struct CompiledShader {
     std::vector<std::uint32_t> spirv;
-    std::set<std::string> includes; // every file it included, directly or not, relative to the folder
+    // Every file of the shader folder it included, directly or not, relative to the folder (the
+    // include folders' headers are not listed: the build writes them, no one edits them).
+    std::set<std::string> includes;
 };
 
 // Compiles `<source_dir>/<file_name>`; the stage follows the extension (.vert, .frag, .comp).
 // #include "x.glsl" resolves next to the including file and must stay inside source_dir (absolute
-// paths, `..` out of it and links pointing outside are refused). Throws engine::Error starting
-// with "shader <file_name>: " followed by glslang's own log (file names and lines) on any failure.
-CompiledShader compile_shader_file(const std::filesystem::path& source_dir, const std::string& file_name);
+// paths, `..` out of it and links pointing outside are refused); a header not found there is looked
+// for in `include_dirs`, in order, and must stay inside the one it is found in (the build's
+// generated headers: specialization_constants.h, default_shader_include_dir()). Throws
+// engine::Error starting with "shader <file_name>: " followed by glslang's own log (file names and
+// lines) on any failure.
+CompiledShader compile_shader_file(const std::filesystem::path& source_dir, const std::string& file_name,
+                                   const std::vector<std::filesystem::path>& include_dirs = {});
 
 // True for the files the build compiles (a shader stage): .vert, .frag, .comp.
 bool is_shader_stage_file(const std::string& file_name);
@@ -34,8 +40,9 @@ bool is_shader_stage_file(const std::string& file_name);
 class ShaderWatcher {
 public:
     // Takes the first snapshot; nothing is compiled until a file changes. Throws engine::Error
-    // when `source_dir` is not a folder.
-    explicit ShaderWatcher(std::filesystem::path source_dir);
+    // when `source_dir` is not a folder. `include_dirs`: compile_shader_file's, not watched (their
+    // headers change with a build, which rebuilds the program that reads their ids too).
+    explicit ShaderWatcher(std::filesystem::path source_dir, std::vector<std::filesystem::path> include_dirs = {});
 
     struct Update {
         std::map<std::string, std::vector<std::uint32_t>> shaders; // stage file name -> SPIR-V; empty on error
@@ -59,6 +66,7 @@ private:
     std::map<std::string, FileStamp> snapshot() const;
 
     std::filesystem::path source_dir_;
+    std::vector<std::filesystem::path> include_dirs_;
     std::map<std::string, FileStamp> stamps_;
     std::map<std::string, std::set<std::string>> includes_; // stage -> includes of its last good compile
     std::set<std::string> pending_;                         // stages changed but not swapped in yet

@@ -89,6 +89,30 @@ TEST(ShaderCompiler, ResolvesNestedIncludesNextToTheIncludingFile) {
     EXPECT_EQ(shader.includes, (std::set<std::string>{"lib/inner.glsl", "lib/outer.glsl"}));
 }
 
+// The build's -I folders (the generated specialization_constants.h): after the shader folder, in
+// order, confined to the folder each header is found in, and not among the shader's includes.
+TEST(ShaderCompiler, LooksInTheIncludeFoldersForWhatTheShaderFolderLacks) {
+    ScratchFolder outer;
+    outer.write("shaders/main.frag", including("generated.h", "vec4(VALUE)"));
+    outer.write("shaders/own.frag", including("own.h", "vec4(VALUE)"));
+    outer.write("shaders/own.h", "#define VALUE 0.5\n");
+    outer.write("first/generated.h", "#define VALUE 0.25\n");
+    outer.write("second/generated.h", "#define VALUE not_compiled\n");
+    outer.write("second/own.h", "#define VALUE not_compiled\n");
+    outer.write("secret.h", "#define VALUE 1.0\n");
+    outer.write("shaders/escape.frag", including("../secret.h", "vec4(VALUE)"));
+    const fs::path shaders = outer.path() / "shaders";
+    const std::vector<fs::path> dirs = {outer.path() / "first", outer.path() / "second"};
+    const CompiledShader shader = compile_shader_file(shaders, "main.frag", dirs);
+    EXPECT_EQ(shader.spirv.at(0), kSpirvMagic);
+    EXPECT_TRUE(shader.includes.empty()) << "only the shader folder's files are its includes";
+    EXPECT_EQ(compile_shader_file(shaders, "own.frag", dirs).includes, std::set<std::string>{"own.h"})
+        << "the shader folder comes first";
+    expect_error_containing([&] { compile_shader_file(shaders, "main.frag"); }, "cannot read 'generated.h'");
+    expect_error_containing([&] { compile_shader_file(shaders, "escape.frag", {outer.path() / "first"}); },
+                            "'../secret.h' is outside the shader folder");
+}
+
 TEST(ShaderCompiler, RefusesIncludesOutsideTheShaderFolder) {
     ScratchFolder outer;
     outer.write("secret.glsl", "float secret() { return 1.0; }\n");
