@@ -10,10 +10,11 @@
 #include "frame.glsl"
 #include "ldr_light_buffer.glsl"
 
-layout(constant_id = 0) const bool NORMAL_MAP = false;
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_NORMAL_MAP) const bool NORMAL_MAP = false;
 // LDR: RT3 holds exp2(-light). Blending in that domain is exact where the coverage is 0 or 1
 // (most of an opaque decal) and keeps between the two elsewhere.
-layout(constant_id = 1) const bool LDR_ENCODED = false;
+layout(constant_id = SPEC_LDR_ENCODED) const bool LDR_ENCODED = false;
 
 layout(set = 1, binding = 0) uniform sampler2D albedo_map; // the decal's material's maps
 layout(set = 1, binding = 1) uniform sampler2D normal_map;

@@ -9,11 +9,12 @@
 #include "gbuffer_inputs.glsl"
 #include "shadows.glsl"
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // engine::render::DebugView: 1 albedo, 2 specular, 3 smoothness, 4 normal, 5 emission, 6 depth,
 // 7 light overdraw, 8 shadow cascades, 9 probe weights, then 10..17 the raw targets for the frame
 // debugger: RT0 rgb, RT0 a, ... RT3 a.
-layout(constant_id = 0) const uint VIEW = 1u;
-layout(constant_id = 1) const bool LDR_ENCODED = false;
+layout(constant_id = SPEC_VIEW) const uint VIEW = 1u;
+layout(constant_id = SPEC_LDR_ENCODED) const bool LDR_ENCODED = false;
 
 // fullscreen.vert's output, unread here but declared so the interfaces match (no validation
 // performance warning about a vertex output nothing consumes).

@@ -10,13 +10,14 @@
 #define DEFERRED_LIGHT_FRAGMENT
 #include "deferred_light_varyings.glsl"
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)), 2: a count of 1 (added)
 // for the light-overdraw view.
-layout(constant_id = 0) const uint OUTPUT = 0u;
+layout(constant_id = SPEC_OUTPUT) const uint OUTPUT = 0u;
 // The batch's one light (draw.light_index) casts shadows: 1, a directional light, reads the
 // screen-space shadow texture; 2, a spot or point light, samples its maps; 0 reads neither. A
 // constant of the pipeline, not a branch on the light: lavapipe would run both sides.
-layout(constant_id = 1) const uint SHADOWS = 0u;
+layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
 
 layout(location = 0) out vec4 out_color;
 

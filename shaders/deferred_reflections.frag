@@ -12,13 +12,14 @@
 #include "ldr_light_buffer.glsl"
 #include "environment.glsl"
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // 0: HDR radiance (added), 1: LDR exp2(-radiance) (multiplied into exp2(-sum)); the composite only.
-layout(constant_id = 0) const uint OUTPUT = 0u;
+layout(constant_id = SPEC_OUTPUT) const uint OUTPUT = 0u;
 // 0: the sky, full screen; 1: a probe's box; 2: the reflection buffer into RT3.
-layout(constant_id = 1) const uint STAGE = 0u;
+layout(constant_id = SPEC_STAGE) const uint STAGE = 0u;
 // The probe-weights view (render::DebugView::ProbeWeights): each box writes its probe's colour,
 // the sky black, so the buffer shows which probes weigh in where.
-layout(constant_id = 2) const bool WEIGHTS = false;
+layout(constant_id = SPEC_WEIGHTS) const bool WEIGHTS = false;
 
 // render::probe_weight_colour: red, green, blue, yellow, magenta, cyan, white, again.
 vec3 probe_weight_colour(uint probe) {

@@ -7,8 +7,9 @@
 // draw with no fragment stage.
 #include "frame.glsl"
 
-layout(constant_id = 0) const bool CUTOUT = false;
-layout(constant_id = 1) const bool STORES_DISTANCE = false;
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_CUTOUT) const bool CUTOUT = false;
+layout(constant_id = SPEC_STORES_DISTANCE) const bool STORES_DISTANCE = false;
 
 layout(set = 1, binding = 0) uniform sampler2D albedo_map;
 

@@ -16,9 +16,10 @@ layout(location = 5) flat in uint in_receives_shadows;
 
 layout(location = 0) out vec4 out_color;
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // The light's shadows, a constant of the pipeline (a branch on the light would run both sides on
 // lavapipe): 0 none, 1 its screen-space shadow texture (directional), 2 its maps (spot, point).
-layout(constant_id = 1) const uint SHADOWS = 0u;
+layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
 
 void main() {
     MaterialData material = material_from_vertex();

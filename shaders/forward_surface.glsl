@@ -5,11 +5,12 @@
 #ifndef FORWARD_SURFACE_GLSL
 #define FORWARD_SURFACE_GLSL
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // Set 1: the draw's material textures (white / flat normal when the material has none).
 // MATERIAL_MAPS (a pipeline constant, engine/vulkan material_maps): which of them the material
 // has; the others are the defaults' constants, not sampled (a software rasterizer pays a 1x1
 // texture's sample like any other).
-layout(constant_id = 4) const uint MATERIAL_MAPS = 15u; // bit 0 albedo, 1 normal, 2 occlusion, 3 emission
+layout(constant_id = SPEC_MATERIAL_MAPS) const uint MATERIAL_MAPS = 15u; // bit 0 albedo, 1 normal, 2 occlusion, 3 emission
 layout(set = 1, binding = 0) uniform sampler2D albedo_map;
 layout(set = 1, binding = 1) uniform sampler2D normal_map;
 layout(set = 1, binding = 2) uniform sampler2D occlusion_map;

@@ -28,12 +28,13 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y its shadow
 } frame;
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // The ambient light on a surface facing `n` (render::evaluate_ambient), from the harmonics as Unity
 // packs them (render::pack_ambient_sh): a plain colour has the constant term only.
 // AMBIENT_HARMONICS false (a pipeline constant): the frame's ambient is a plain colour, its
 // constant term alone, and the seven dot products (about 8 ms of the peer's G-buffer pass on
 // lavapipe) are not evaluated.
-layout(constant_id = 5) const bool AMBIENT_HARMONICS = true;
+layout(constant_id = SPEC_AMBIENT_HARMONICS) const bool AMBIENT_HARMONICS = true;
 
 vec3 frame_ambient(vec3 n) {
     if (!AMBIENT_HARMONICS) return max(vec3(frame.ambient_sh[0].w, frame.ambient_sh[1].w, frame.ambient_sh[2].w), 0.0);

@@ -9,14 +9,15 @@
 #include "ldr_light_buffer.glsl"
 #include "environment.glsl"
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // LDR: the light buffer holds exp2(-light), so the light passes can multiply into an 8/10-bit target.
-layout(constant_id = 0) const bool LDR_ENCODED = false;
+layout(constant_id = SPEC_LDR_ENCODED) const bool LDR_ENCODED = false;
 // Deferred reflections "no support": the G-buffer pass reflects the object's probes itself, as the
 // forward base pass does. A pipeline variant,
 // not a uniform branch: a uniform test kept its whole sky evaluation in lavapipe's compiled shader
 // (the driver folds uniform branches only while they sit in the first uniform block), which cost
 // the G-buffer pass 60% in the manylights scene.
-layout(constant_id = 1) const bool REFLECTIONS_HERE = false;
+layout(constant_id = SPEC_REFLECTIONS_HERE) const bool REFLECTIONS_HERE = false;
 
 layout(location = 0) in vec3 in_world_position;
 layout(location = 1) in vec3 in_world_normal;

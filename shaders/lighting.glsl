@@ -8,10 +8,11 @@
 const float PI = 3.14159265359;
 const vec3 DIELECTRIC_SPECULAR = vec3(0.04);
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // The Standard shader's quality (the tier's setting): 1 BRDF1 (GGX, Smith visibility), 2 BRDF2
 // (the mobile GGX approximation), 3 BRDF3 (normalized Phong on the reflection vector, no
 // Fresnel on direct light). A pipeline constant, the same id in every shader that lights.
-layout(constant_id = 3) const int BRDF = 1;
+layout(constant_id = SPEC_BRDF) const int BRDF = 1;
 
 struct Surface {
     vec3 diffuse;    // albedo * (1 - reflectivity)

@@ -45,12 +45,14 @@ vec4 shadow_gather(uint kind, vec2 corner, float layer, float depth) {
     return textureGather(shadow_maps[2], coord, depth);
 }
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+// The filter kernel when the pipeline knows it (1, 3 or 5; 0: the shadow's own, read at run time):
+// lavapipe runs every kernel's taps when it must choose at run time.
+layout(constant_id = SPEC_SHADOW_KERNEL) const uint SHADOW_KERNEL = 0u;
+
 // One map's comparison at uv (texel = 1 / map size), filtered by the kernel. Outside the map: lit.
 // The taps run whatever the position and the result is chosen after: lavapipe returned "lit" from
 // comparison taps in lanes that a branch on the position had split (LLVM 15).
-// The filter kernel when the pipeline knows it (1, 3 or 5; 0: the shadow's own, read at run time):
-// lavapipe runs every kernel's taps when it must choose at run time.
-layout(constant_id = 2) const uint SHADOW_KERNEL = 0u;
 
 float shadow_filtered(uint kind, vec3 uv_depth, float layer, float texel, float kernel) {
     if (SHADOW_KERNEL != 0u) kernel = float(SHADOW_KERNEL);

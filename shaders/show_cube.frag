@@ -1,11 +1,13 @@
 #version 460
+#extension GL_GOOGLE_include_directive : require
 // A look at one environment map (a reflection probe's or the sky's, one mip of its prefiltered
 // cube): its six faces unfolded as a cross, seen from inside the cube, in a 4 x 3 grid of square
 // cells; black around it. Rows: +Y above +Z; -X, +Z, +X, -Z across the middle; -Y below +Z.
 layout(set = 0, binding = 0) uniform samplerCubeArray environment_maps;
 
-layout(constant_id = 0) const uint SLOT = 0u; // the map's cube in the array
-layout(constant_id = 1) const uint MIP = 0u;
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_SLOT) const uint SLOT = 0u; // the map's cube in the array
+layout(constant_id = SPEC_MIP) const uint MIP = 0u;
 
 layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;

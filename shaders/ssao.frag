@@ -11,8 +11,9 @@
 #include "lighting.glsl"
 #include "gbuffer_inputs.glsl"
 
-layout(constant_id = 0) const uint SAMPLES = 12u;
-layout(constant_id = 1) const bool HALF_RESOLUTION = false; // this target is half the depth's size
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_SAMPLES) const uint SAMPLES = 12u;
+layout(constant_id = SPEC_HALF_RESOLUTION) const bool HALF_RESOLUTION = false; // this target is half the depth's size
 
 layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out float out_ao;

@@ -6,7 +6,8 @@
 // target this is the upsampling too. (4x4 taps cost 28 ms at 1280x720 on lavapipe, 3x3 about half.)
 #include "frame.glsl"
 
-layout(constant_id = 1) const bool HALF_RESOLUTION = false; // the raw target is half this size
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_HALF_RESOLUTION) const bool HALF_RESOLUTION = false; // the raw target is half this size
 
 layout(set = 1, binding = 0) uniform sampler2D depth_map;
 layout(set = 1, binding = 7) uniform sampler2D raw_ao;

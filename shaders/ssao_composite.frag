@@ -10,7 +10,8 @@
 #include "gbuffer_inputs.glsl"
 #include "ldr_light_buffer.glsl"
 
-layout(constant_id = 0) const uint MODE = 0u;
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_MODE) const uint MODE = 0u;
 
 layout(set = 1, binding = 7) uniform sampler2D ambient_occlusion;
 layout(location = 0) in vec2 in_ndc;

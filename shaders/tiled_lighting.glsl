@@ -20,7 +20,8 @@
 #include "ldr_light_buffer.glsl"
 
 layout(local_size_x = 16, local_size_y = 16, local_size_z = 1) in;
-layout(constant_id = 0) const bool BLEND_ROUNDS_UP = false;
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+layout(constant_id = SPEC_BLEND_ROUNDS_UP) const bool BLEND_ROUNDS_UP = false;
 
 layout(set = 1, binding = 7, LIGHT_TARGET_FORMAT) uniform image2D light_target;
 

@@ -7,6 +7,7 @@
 //
 //   <data>/shaders/NAME.spv   compiled SPIR-V
 //   <data>/glsl/NAME          GLSL sources (watched for hot reload)
+//   <data>/glsl_generated/NAME  the headers the build generated for them (specialization_constants.h)
 //   <data>/assets/...         built-in scenes and models
 //
 // $ENGINE_DATA_DIR overrides the search (it names the folder that holds shaders/, glsl/, assets/).

@@ -22,6 +22,7 @@ add_library(engine_vulkan
   device_caps.cpp
   resources.cpp
   pipelines.cpp
+  pipeline_library.cpp
   swapchain.cpp
   textures.cpp
   render_graph.cpp
@@ -35,7 +36,6 @@ add_library(engine_vulkan
   probe_renderer.cpp
   forward_drawing.cpp
   depth_drawing.cpp
-  post_passes.cpp
   deferred_pipelines.cpp
   ui_overlay.cpp
   backend.cpp
@@ -44,6 +44,9 @@ target_link_libraries(engine_vulkan
   PUBLIC engine_render engine_assets
   PRIVATE engine_shader_compiler engine_platform Vulkan::Vulkan glfw engine_imgui_backends)
 add_dependencies(engine_vulkan engine_shaders)
+# specialization_constants.h (spec_constants.hpp), generated with the shaders: from the build's
+# folder here; an install puts it beside spec_constants.hpp, where its quoted #include finds it first.
+target_include_directories(engine_vulkan PUBLIC $<BUILD_INTERFACE:${ENGINE_SHADER_INCLUDE_DIR}>)
 # The device-fault hook (testing.hpp) is built into every configuration but Release.
 set_source_files_properties(fault_injection.cpp PROPERTIES
   COMPILE_DEFINITIONS "ENGINE_FAULT_INJECTION=$<IF:$<CONFIG:Release>,0,1>")

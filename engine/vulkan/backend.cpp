@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <utility>
 
@@ -249,16 +250,23 @@ void Backend::Impl::create_layouts() {
 }
 
 void Backend::Impl::create_pipelines() {
+    pipelines.attach(*context, shaders,
+                     {.depth_stencil_format = context->depth_stencil_format,
+                      .depth_map_format = context->depth_map_format,
+                      .depth_clamp = context->depth_clamp,
+                      .blend_rounds_up = caps.quirks.blend_rounds_up,
+                      .scene_layout = scene_layout});
     // The scene pipelines every frame needs are made up front, so the first frame's time is not
     // spent compiling them; the rest (the deferred ones included) appear on first use.
     for (const bool hdr : {false, true}) {
-        scene_pipeline({}, SceneShader::ForwardBase, SceneBlend::Opaque, hdr);
-        scene_pipeline({}, SceneShader::Skybox, SceneBlend::Opaque, hdr);
+        pipelines.scene({.shader = SceneShader::ForwardBase, .hdr = hdr});
+        pipelines.scene({.shader = SceneShader::Skybox, .hdr = hdr});
     }
     // The HDR resolve, for the layout its pass declares (features/post.cpp: set 0 binding 0).
     const SetBinding source{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT};
     const VkDescriptorSetLayout post_set = layouts->set_layout({&source, 1});
-    output_pipeline("post.frag", layouts->pipeline_layout({&post_set, 1}, kDrawPushConstants));
+    pipelines.output(
+        {.shader = OutputShader::Post, .layout = layouts->pipeline_layout({&post_set, 1}, kDrawPushConstants)});
 }
 
 BindingDefaults Backend::Impl::binding_defaults() const {
@@ -554,9 +562,11 @@ bool Backend::validation_enabled() const { return impl_->context->validation_ena
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 
 std::string default_shader_source_dir() { return engine::data_path("glsl").string(); }
+std::string default_shader_include_dir() { return engine::data_path("glsl_generated").string(); }
 
 void Backend::watch_shaders(const std::string& source_dir) {
-    impl_->shader_watcher = std::make_unique<ShaderWatcher>(source_dir);
+    impl_->shader_watcher =
+        std::make_unique<ShaderWatcher>(source_dir, std::vector<std::filesystem::path>{default_shader_include_dir()});
     impl_->next_shader_poll = std::chrono::steady_clock::now() + kShaderPollInterval;
     impl_->reload_status.error.clear();
 }

@@ -69,6 +69,9 @@ struct BackendStats {
 
 // The GLSL sources of the build's shaders (<repository>/shaders), for watch_shaders().
 std::string default_shader_source_dir();
+// The headers the build generated for the shaders (<data>/glsl_generated: specialization_constants.h),
+// where watch_shaders() finds what the sources include from outside their folder.
+std::string default_shader_include_dir();
 
 // Every setting the frame's features declare (engine/vulkan/frame_features.hpp, Feature::settings),
 // each once, in the paths' list order: what render::resolve_view_settings resolves per tier into
@@ -199,7 +202,8 @@ public:
     // if all compile, their pipelines are rebuilt and swapped in before that frame records (the
     // old ones are retired, never destroyed while a frame in flight uses them). If any fails,
     // nothing is swapped: the last good pipelines stay and status().error holds glslang's message.
-    // Throws engine::Error when `source_dir` is not a folder.
+    // A header not in `source_dir` is taken from default_shader_include_dir(), the one this
+    // program was built with. Throws engine::Error when `source_dir` is not a folder.
     void watch_shaders(const std::string& source_dir);
     // Polls now instead of waiting for render()'s next poll; true when shaders were swapped.
     bool poll_shader_changes();

@@ -3,20 +3,15 @@
 //   backend.cpp              setup, uploads, the scene set, shader reload, the public calls
 //   presenter.cpp            a frame on the device: record (its features through the render graph), submit, present
 //   draw_recorder.cpp        binds (skipping repeats) and draws of one plan's DrawCommands
-//   deferred_pipelines.cpp   the deferred pipelines
+//   pipeline_library.hpp     the pipelines, by typed keys (Impl::pipelines)
 //   frame_features.hpp       a frame as features, one file each under features/
 #include <array>
 #include <chrono>
 #include <cstdint>
-#include <functional>
-#include <map>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
-#include <string_view>
-#include <tuple>
-#include <unordered_map>
 #include <vector>
 
 #include <glm/vec4.hpp>
@@ -25,8 +20,9 @@
 #include "engine/vulkan/context.hpp"
 #include "engine/vulkan/descriptors.hpp"
 #include "engine/vulkan/device_caps.hpp"
+#include "engine/vulkan/formats.hpp"
 #include "engine/vulkan/frame_setup.hpp"
-#include "engine/vulkan/pipelines.hpp"
+#include "engine/vulkan/pipeline_library.hpp"
 #include "engine/vulkan/render_graph.hpp"
 #include "engine/vulkan/resources.hpp"
 #include "engine/vulkan/shader_compiler.hpp"
@@ -36,20 +32,6 @@
 namespace engine::vulkan {
 
 inline constexpr std::uint32_t kFramesInFlight = 2;
-// The output is sRGB so shaders write linear colour and the hardware encodes it, as Unity's
-// linear colour space does; the HDR scene colour is RGBA16F (Unity's ARGBHalf).
-inline constexpr VkFormat kOutputFormat = VK_FORMAT_R8G8B8A8_SRGB;
-inline constexpr VkFormat kHdrColorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
-// The tier's other HDR format (render::HdrFormat::Rg11B10F): 32 bits, no alpha.
-inline constexpr VkFormat kCompactHdrColorFormat = VK_FORMAT_B10G11R11_UFLOAT_PACK32;
-// The G-buffer, as Unity's built-in deferred path lays it out (engine/vulkan/README.md,
-// "Unity's deferred path: the facts we follow"). RT3 is the light buffer: kLdrLightFormat in LDR, the HDR scene colour
-// (kHdrColorFormat) in HDR, so HDR frames need no copy before the post pass.
-inline constexpr VkFormat kAlbedoFormat = VK_FORMAT_R8G8B8A8_SRGB;              // RT0: diffuse, occlusion
-inline constexpr VkFormat kSpecularFormat = VK_FORMAT_R8G8B8A8_SRGB;            // RT1: specular, smoothness
-inline constexpr VkFormat kNormalFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32;   // RT2: normal * 0.5 + 0.5
-inline constexpr VkFormat kLdrLightFormat = VK_FORMAT_A2B10G10R10_UNORM_PACK32; // RT3 LDR: exp2(-light)
-inline constexpr VkFormat kOverdrawFormat = VK_FORMAT_R16_SFLOAT;               // light-overdraw view: lights per pixel
 
 struct GpuMesh {
     Buffer vertices;
@@ -68,39 +50,6 @@ struct DrawCounters {
         vertices += vertex_count * instances;
     }
 };
-
-// Scene pipelines are created on first use, keyed by shader, blend and colour format.
-enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
-enum class SceneBlend : std::uint8_t { Opaque, Fade, Premultiplied };
-
-// Deferred pipelines, likewise made on first use (deferred_pipelines.cpp).
-enum class DeferredShader : std::uint8_t {
-    GBuffer,            // forward.vert + gbuffer.frag into RT0..RT3; variant 1: it adds the sky's reflection
-    LightStencil,       // volume, colour off: z-fail count of the geometry inside the volumes
-    LightDirectional,   // full-screen, only where geometry was drawn
-    LightVolume,        // volume back faces, no stencil (volumes that cross the near plane)
-    LightVolumeMarked,  // volume back faces where the stencil pass marked geometry
-    SkyReflection,      // full-screen, only where geometry was drawn: the sky's reflection into the reflection buffer
-    ProbeReflection,    // a probe's box (back faces behind the geometry), blended over the reflection buffer
-    ReflectionsToLight, // full-screen, where geometry was drawn: the reflection buffer into RT3
-    ScreenShadows,      // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
-    Final,              // LDR: decode the light buffer into the output
-    Debug,              // a G-buffer target made visible
-};
-// The light pipelines' variant: the target they draw into (bit 0), plus kShadowedLight when the
-// batch's one light casts shadows.
-enum class LightTarget : std::uint32_t { LightBuffer = 0, Overdraw = 1 };
-inline constexpr std::uint32_t kShadowedLight = 2;
-// Shadowed lights and the screen-space shadows also carry their filter kernel (1, 3 or 5 texels)
-// in bits 2..4 of the variant, so the shader is built for it (shadows.glsl's SHADOW_KERNEL).
-// `kernel`: render::LightInfo::shadow_kernel.
-constexpr std::uint32_t shadow_kernel_variant(std::uint32_t kernel) { return (kernel & 7u) << 2; }
-constexpr std::uint32_t shadow_kernel_of(std::uint32_t variant) { return (variant >> 2) & 7u; }
-// Where a depth-only draw goes: the camera's depth (depth/stencil format), a spot light's map, a
-// cascade (depth clamped where the device can) or a point light's face (distance).
-enum class DepthTarget : std::uint8_t { Camera, Map, ClampedMap, DistanceMap };
-// The screen-space shadow texture: one shadow term per pixel and shadowed directional light.
-inline constexpr VkFormat kScreenShadowFormat = VK_FORMAT_R8_UNORM;
 
 struct FrameSlot {
     OwnedCommandPool pool;
@@ -131,19 +80,6 @@ struct FrameSlot {
     RetireQueue retired;
 };
 
-// What the lit pipelines of one recorded plan are made for, besides their pass's layout: the
-// Standard shader's BRDF (1..3, lighting.glsl's BRDF), the HDR scene colour's format, and whether
-// the ambient has more than its constant term (frame.glsl's AMBIENT_HARMONICS). Part of their keys.
-struct PipelineFormat {
-    std::uint32_t brdf = 1;
-    VkFormat hdr_format = kHdrColorFormat;
-    bool ambient_harmonics = true;
-    std::uint64_t key() const {
-        return std::uint64_t(brdf) << 32 | std::uint64_t(hdr_format == kCompactHdrColorFormat) << 34 |
-               std::uint64_t(ambient_harmonics) << 35;
-    }
-};
-
 // One frame (or probe capture) while it records: its slot, what its pipelines are made for, its
 // output's size and what its command buffer drew. An argument of the recording, not backend state.
 struct FrameRecording {
@@ -153,16 +89,13 @@ struct FrameRecording {
     DrawCounters counters;
 };
 
-// forward_surface.glsl's MATERIAL_MAPS: the maps a material's draw samples (bit 0 albedo, 1
-// normal, 2 occlusion, 3 emission); a map left out is its default's constant.
-inline constexpr std::uint32_t kAllMaterialMaps = 0xF;
+// ScenePipelineKey::maps of a material's draw: the maps it has (forward_drawing.cpp).
 std::uint32_t material_maps(const render::MaterialGpu& material);
 
 // The environment maps (render::kEnvironmentMaps: the sky's at slot 0, the probes' after it): per
 // slot a captured cube at the probe's resolution (the faces as rendered, with a full mip chain:
 // the prefilter's source), prefiltered into its cube of one cube map array that the shaders
-// sample, whose faces are as large as the largest capture (probe_maps.cpp).
-inline constexpr VkFormat kEnvironmentFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+// sample, whose faces are as large as the largest capture (probe_maps.cpp); kEnvironmentFormat.
 struct EnvironmentMap {
     std::uint32_t resolution = 0; // face size; 0: not made
     Image captured;               // kEnvironmentFormat cube, full mip chain, SHADER_READ_ONLY between uses
@@ -235,19 +168,9 @@ struct Backend::Impl {
     Image dummy_screen_shadows;
     OwnedSampler shadow_sampler; // comparison (less or equal), linear where the depth map format filters
 
-    // Every pipeline, keyed by its description. The pass families remember, by their own small
-    // keys, which cached pipeline they asked for (so a draw does not build a description); the
-    // pointers stay valid until the cache is cleared, reloads included.
-    PipelineCache pipelines;
-    std::unordered_map<std::uint64_t, Pipeline*> scene_pipelines;                       // see scene_pipeline()
-    std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> deferred_pipelines; // see deferred_pipeline()
-    std::map<std::pair<std::uint64_t, VkPipelineLayout>, Pipeline*> tiled_pipelines;    // see tiled_pipeline()
-    // feature_pipeline's: by the feature's family name, its key and the pass's layout.
-    std::map<std::tuple<std::string, std::uint64_t, VkPipelineLayout>, Pipeline*> feature_pipelines;
-    // output_pipeline's and shown_cube_pipeline's, by fragment shader (or slot and mip) and layout.
-    std::map<std::pair<std::string, VkPipelineLayout>, Pipeline*> output_pipelines;
-    std::map<std::pair<std::uint32_t, VkPipelineLayout>, Pipeline*> shown_cubes;
-    std::array<Pipeline*, 8> depth_pipelines{}; // per DepthTarget: opaque, cutout
+    // Every pipeline, handed out by typed keys per family (pipeline_library.hpp): pipelines.scene({...}),
+    // .deferred, .depth, .tiled, .output, .environment, and a feature's own through .feature.
+    PipelineLibrary pipelines;
     // What declaring a frame keeps from frame to frame (the cached shadow maps' layers) and
     // found out for the frame being recorded (frame_features.hpp).
     FrameHistory history;
@@ -274,9 +197,7 @@ struct Backend::Impl {
     OwnedPipelineLayout environment_layout;          // that set and EnvironmentPushConstants
     OwnedDescriptorPool environment_pool;
     VkDescriptorSet environment_source_set = VK_NULL_HANDLE;
-    Pipeline* sky_cube_pipeline = nullptr;  // made on first use
-    Pipeline* prefilter_pipeline = nullptr; // made on first use
-    glm::vec4 sky_map_colors[3] = {};       // the sky colours the sky's map was made from
+    glm::vec4 sky_map_colors[3] = {}; // the sky colours the sky's map was made from
     FrameSlot capture_slot;
     RenderGraph capture_graph;
     std::optional<FrameSetup::ProbeFace> capturing_face; // set while a capture's graph is declared
@@ -314,39 +235,6 @@ struct Backend::Impl {
     void for_each_pipeline(Visit&& visit) {
         pipelines.for_each(visit);
     }
-
-    // forward_drawing.cpp
-    // `shadows`, for the forward add pass: its light's shadow kind (0 none, 1 screen-space, 2 maps)
-    // in bits 0..1 and its filter kernel (shadow_kernel_variant) in bits 2..4.
-    // `maps`: which of the material's maps the shader samples (material_maps); the others are
-    // the defaults' constants (lavapipe would sample the 1x1 defaults at full cost).
-    VkPipeline scene_pipeline(const PipelineFormat& format, SceneShader shader, SceneBlend blend, bool hdr,
-                              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, std::uint32_t shadows = 0,
-                              std::uint32_t maps = kAllMaterialMaps);
-
-    // post_passes.cpp
-    // A feature's own pipeline (features/*.cpp), made once per (family, key, layout) by `describe`,
-    // which fills a description whose layout is already the pass's. `family` names the feature
-    // ("ssao"); `key` is its variant (its settings, the plan's formats): a feature adds a
-    // pipeline without a family of its own here.
-    VkPipeline feature_pipeline(std::string_view family, std::uint64_t key, VkPipelineLayout layout,
-                                const std::function<void(PipelineDesc&)>& describe);
-    // A full-screen pass from a sampled image (the pass's set 0) into the 8-bit output, no depth:
-    // the HDR resolve, FXAA and the shown map differ only in their fragment shader (made on first use).
-    VkPipeline output_pipeline(const char* fragment_shader, VkPipelineLayout layout);
-    // An environment map's mip as a cross (show_cube.frag), one pipeline a slot and mip, on first use.
-    VkPipeline shown_cube_pipeline(std::uint32_t slot, std::uint32_t mip, VkPipelineLayout layout);
-    PipelineDesc output_pass_desc(const char* fragment_shader, VkPipelineLayout layout) const;
-
-    // depth_passes.cpp
-    VkPipeline depth_pipeline(DepthTarget target, bool cutout);
-
-    // deferred_pipelines.cpp
-    // `layout`: the pass's (its declarations' sets); part of the pipeline's key.
-    VkPipeline deferred_pipeline(const PipelineFormat& format, DeferredShader shader, bool hdr, std::uint32_t variant,
-                                 VkPipelineLayout layout);
-    // The tiled lighting's compute pipeline for RT3's format.
-    VkPipeline tiled_pipeline(const PipelineFormat& format, bool hdr, bool overdraw, VkPipelineLayout layout);
 
     // probe_maps.cpp
     void create_environment_resources();

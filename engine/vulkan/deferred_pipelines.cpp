@@ -1,20 +1,13 @@
 // The deferred path's pipelines (G-buffer, light volumes, the sky's reflection, final decode, debug
-// views, the screen-space shadows, the tiled lighting), made on first use for the layout of the
-// pass that asks (features/*.cpp).
-#include <array>
-#include <string_view>
-
-#include "engine/vulkan/backend_impl.hpp"
+// views, the screen-space shadows) as descriptions of their keys (pipeline_library.hpp), made on
+// first use for the layout of the pass that asks (features/*.cpp).
+#include "engine/vulkan/pipeline_library.hpp"
 
 namespace engine::vulkan {
 namespace {
 
 // What deferred_light.frag writes (its OUTPUT specialization constant).
 enum LightOutput : std::uint32_t { kHdrRadiance = 0, kLdrEncoded = 1, kOverdrawCount = 2 };
-
-std::uint64_t deferred_key(DeferredShader shader, bool hdr, std::uint32_t variant) {
-    return static_cast<std::uint32_t>(shader) << 16 | variant << 1 | (hdr ? 1u : 0u);
-}
 
 VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std::uint32_t write_mask) {
     VkStencilOpState state{};
@@ -30,28 +23,33 @@ VkStencilOpState stencil_state(VkStencilOp depth_fail, VkCompareOp compare, std:
 
 } // namespace
 
-VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, DeferredShader shader, bool hdr,
-                                            std::uint32_t variant, VkPipelineLayout layout) {
-    const std::pair key{deferred_key(shader, hdr, variant) | format.key(), layout};
-    if (auto found = deferred_pipelines.find(key); found != deferred_pipelines.end()) return found->second->handle();
-
-    const VkFormat light_buffer = hdr ? format.hdr_format : kLdrLightFormat;
-    const std::uint32_t brdf = format.brdf;
-    const bool overdraw = (variant & 1u) == static_cast<std::uint32_t>(LightTarget::Overdraw);
-    const bool shadowed = (variant & kShadowedLight) != 0;
-    const std::uint32_t kernel = shadow_kernel_of(variant); // 0 unless the shadows' filter is known
+PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& device) {
+    const DeferredShader shader = key.shader;
+    const bool hdr = key.hdr;
+    const VkPipelineLayout layout = key.layout;
+    const VkFormat light_buffer = hdr ? key.format.hdr_format : kLdrLightFormat;
+    const std::uint32_t brdf = key.format.brdf;
+    const bool overdraw = key.target == LightTarget::Overdraw;
+    const std::uint32_t kernel = key.kernel; // 0 unless the shadows' filter is known
     PipelineDesc desc;
     desc.layout = layout;
-    desc.depth_format = context->depth_stencil_format;
-    desc.stencil_format = context->depth_stencil_format;
+    desc.depth_format = device.depth_stencil_format;
+    desc.stencil_format = device.depth_stencil_format;
     desc.depth_write = false;
     desc.color_formats = {overdraw ? kOverdrawFormat : light_buffer};
     auto light_blend = [&, fragment_shader = shader == DeferredShader::ReflectionsToLight ? "deferred_reflections.frag"
                                                                                           : "deferred_light.frag"] {
         desc.fragment_shader = fragment_shader;
         // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
-        const std::uint32_t shadows = !shadowed ? 0u : shader == DeferredShader::LightDirectional ? 1u : 2u;
-        desc.fragment_constants = {overdraw ? kOverdrawCount : hdr ? kHdrRadiance : kLdrEncoded, shadows, kernel, brdf};
+        const LightShadows shadows = !key.shadowed                                ? LightShadows::None
+                                     : shader == DeferredShader::LightDirectional ? LightShadows::ScreenSpace
+                                                                                  : LightShadows::Maps;
+        desc.constants.set(SpecConstant::OUTPUT, overdraw ? kOverdrawCount
+                                                 : hdr    ? kHdrRadiance
+                                                          : kLdrEncoded)
+            .set(SpecConstant::SHADOWS, static_cast<std::uint32_t>(shadows))
+            .set(SpecConstant::SHADOW_KERNEL, kernel)
+            .set(SpecConstant::BRDF, brdf);
         desc.blend = true;
         // LDR: RT3 holds exp2(-sum) and each light multiplies in exp2(-light); HDR adds.
         desc.src_color = !overdraw && !hdr ? VK_BLEND_FACTOR_DST_COLOR : VK_BLEND_FACTOR_ONE;
@@ -60,12 +58,12 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
     // A full-screen pass that reads its inputs as textures and tests no depth (debug views, the
     // screen-space shadows): the output passes' description, with the deferred inputs' layout.
     const auto fullscreen_without_depth = [&](const char* fragment_shader, VkFormat format) {
-        desc = output_pass_desc(fragment_shader, layout);
+        desc = fullscreen_output_desc(fragment_shader, layout);
         desc.color_formats = {format};
     };
     // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
     // geometry inside unlit); clamping keeps them, at depth 1.
-    const bool clamp = context->depth_clamp;
+    const bool clamp = device.depth_clamp;
     switch (shader) {
         case DeferredShader::GBuffer:
             // The forward vertex shader and material sampling, so both paths see the same surface.
@@ -74,9 +72,11 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             desc.color_formats = {kAlbedoFormat, kSpecularFormat, kNormalFormat, light_buffer};
             desc.depth_write = true;
             desc.depth_compare = VK_COMPARE_OP_LESS;
-            // variant: bit 0 reflections here ("no support"), bits 1-4 the material's maps.
-            desc.fragment_constants = {hdr ? 0u : 1u, variant & 1u, 0u,
-                                       brdf,          variant >> 1, format.ambient_harmonics ? 1u : 0u};
+            desc.constants.set(SpecConstant::LDR_ENCODED, !hdr)
+                .set(SpecConstant::REFLECTIONS_HERE, key.reflections_here)
+                .set(SpecConstant::BRDF, brdf)
+                .set(SpecConstant::MATERIAL_MAPS, key.maps & kAllMaterialMaps)
+                .set(SpecConstant::AMBIENT_HARMONICS, key.format.ambient_harmonics);
             break;
         case DeferredShader::LightStencil:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the
@@ -101,7 +101,13 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             light_blend();
-            if (shader == DeferredShader::ReflectionsToLight) desc.fragment_constants = {hdr ? 0u : 1u, 2u, 0u, brdf};
+            if (shader == DeferredShader::ReflectionsToLight) {
+                desc.constants = SpecConstants{}
+                                     .set(SpecConstant::OUTPUT, hdr ? kHdrRadiance : kLdrEncoded)
+                                     .set(SpecConstant::STAGE, 2u)
+                                     .set(SpecConstant::WEIGHTS, false)
+                                     .set(SpecConstant::BRDF, brdf);
+            }
             break;
         case DeferredShader::SkyReflection:
             // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
@@ -111,7 +117,9 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             desc.cull = VK_CULL_MODE_NONE;
             desc.depth_compare = VK_COMPARE_OP_GREATER;
             desc.color_formats = {kHdrColorFormat};
-            desc.fragment_constants = {0u, 0u, variant}; // variant 1: the probe-weights view
+            desc.constants.set(SpecConstant::OUTPUT, kHdrRadiance)
+                .set(SpecConstant::STAGE, 0u)
+                .set(SpecConstant::WEIGHTS, key.probe_weights);
             break;
         case DeferredShader::ProbeReflection:
             // A probe's box, back faces at or behind the geometry (depth clamped past the far
@@ -126,7 +134,9 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             desc.blend = true;
             desc.src_color = VK_BLEND_FACTOR_SRC_ALPHA;
             desc.dst_color = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-            desc.fragment_constants = {0u, 1u, variant};
+            desc.constants.set(SpecConstant::OUTPUT, kHdrRadiance)
+                .set(SpecConstant::STAGE, 1u)
+                .set(SpecConstant::WEIGHTS, key.probe_weights);
             break;
         case DeferredShader::LightVolume:
         case DeferredShader::LightVolumeMarked:
@@ -143,7 +153,7 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             break;
         case DeferredShader::ScreenShadows:
             fullscreen_without_depth("screen_shadows.frag", kScreenShadowFormat);
-            desc.fragment_constants = {0u, 0u, kernel};
+            desc.constants.set(SpecConstant::SHADOW_KERNEL, kernel);
             break;
         case DeferredShader::Final:
             desc.vertex_shader = "fullscreen.vert";
@@ -155,31 +165,10 @@ VkPipeline Backend::Impl::deferred_pipeline(const PipelineFormat& format, Deferr
             break;
         case DeferredShader::Debug:
             fullscreen_without_depth("deferred_debug.frag", kOutputFormat);
-            desc.fragment_constants = {variant, hdr ? 0u : 1u};
+            desc.constants.set(SpecConstant::VIEW, key.view).set(SpecConstant::LDR_ENCODED, !hdr);
             break;
     }
-    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
-    deferred_pipelines.emplace(key, &pipeline);
-    return pipeline.handle();
-}
-
-VkPipeline Backend::Impl::tiled_pipeline(const PipelineFormat& format, bool hdr, bool overdraw,
-                                         VkPipelineLayout layout) {
-    // As the other families: remembered under a small key, so a frame builds no description.
-    const std::pair key{format.key() | (overdraw ? 2u : 0u) | (hdr ? 1u : 0u), layout};
-    if (auto found = tiled_pipelines.find(key); found != tiled_pipelines.end()) return found->second->handle();
-    PipelineDesc desc;
-    desc.compute_shader = overdraw                                             ? "tiled_lighting_overdraw.comp"
-                          : hdr && format.hdr_format == kCompactHdrColorFormat ? "tiled_lighting_hdr_compact.comp"
-                          : hdr                                                ? "tiled_lighting_hdr.comp"
-                                                                               : "tiled_lighting_ldr.comp";
-    desc.layout = layout;
-    // LDR: the light volumes' blend rounds each light's product to the buffer's codes as the
-    // device does, and the tiled shader rounds the same way (DeviceQuirks::blend_rounds_up).
-    desc.fragment_constants = {caps.quirks.blend_rounds_up ? 1u : 0u, 0u, 0u, format.brdf};
-    Pipeline& pipeline = pipelines.get(*context, shaders, desc);
-    tiled_pipelines.emplace(key, &pipeline);
-    return pipeline.handle();
+    return desc;
 }
 
 } // namespace engine::vulkan

@@ -18,35 +18,11 @@ void record_depth_draws(PassRecording& rec, const render::PassPlan& pass, DepthT
     rec.draws.bind_view(pass.view);
     for (const render::DrawCommand& draw : pass.draws) {
         const bool cutout = is_cutout(rec.plan, draw);
-        rec.draws.bind_pipeline(rec.backend.depth_pipeline(target, cutout));
+        rec.draws.bind_pipeline(rec.backend.pipelines.depth({target, cutout}));
         // depth_caster.frag declares the material textures (set 1), read only by the alpha test.
         if (cutout || target == DepthTarget::DistanceMap) rec.draws.bind_material_textures(draw.material);
         rec.draws.draw(pass, draw);
     }
-}
-
-VkPipeline Backend::Impl::depth_pipeline(DepthTarget target, bool cutout) {
-    const std::size_t index = static_cast<std::size_t>(target) * 2 + (cutout ? 1 : 0);
-    Pipeline*& memo = depth_pipelines.at(index);
-    if (!memo) {
-        const bool distance = target == DepthTarget::DistanceMap;
-        PipelineDesc desc;
-        desc.layout = scene_layout;
-        desc.vertex_shader = "forward.vert";
-        desc.fragment_shader = cutout || distance ? "depth_caster.frag" : "";
-        desc.fragment_constants = {cutout ? 1u : 0u, distance ? 1u : 0u};
-        if (target == DepthTarget::Camera) {
-            desc.depth_format = context->depth_stencil_format;
-            desc.stencil_format = context->depth_stencil_format;
-        } else {
-            desc.depth_format = context->depth_map_format;
-        }
-        desc.depth_compare = VK_COMPARE_OP_LESS;
-        // A cascade keeps the casters between it and the light, flattened onto its near plane.
-        desc.depth_clamp = target == DepthTarget::ClampedMap && context->depth_clamp;
-        memo = &pipelines.get(*context, shaders, desc);
-    }
-    return memo->handle();
 }
 
 } // namespace engine::vulkan

@@ -54,11 +54,12 @@ struct PassRecording {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     const RenderGraph& graph;
 
-    // The feature's pipeline `family`/`key` for this pass's layout, described by `describe` the
-    // first time (Backend::Impl::feature_pipeline).
-    VkPipeline pipeline(std::string_view family, std::uint64_t key,
-                        const std::function<void(PipelineDesc&)>& describe) const {
-        return backend.feature_pipeline(family, key, layout, describe);
+    // The feature's pipeline for `key` (a struct of its own: its type is the family) and this
+    // pass's layout, described by `describe(PipelineDesc&)` the first time
+    // (PipelineLibrary::feature). A template, so a lookup neither builds nor allocates anything.
+    template <class Key, class Describe>
+    VkPipeline pipeline(const Key& key, Describe&& describe) const {
+        return backend.pipelines.feature(key, layout, std::forward<Describe>(describe));
     }
 };
 using RecordFn = std::function<void(PassRecording&)>;

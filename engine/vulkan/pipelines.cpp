@@ -45,28 +45,32 @@ VkShaderModule create_shader_module(VkDevice device, const std::vector<std::uint
     return module;
 }
 
-std::vector<VkSpecializationMapEntry> constant_entries(const std::vector<std::uint32_t>& constants) {
+// A map entry for each constant set, under its own id: the data is the whole values() array, so a
+// constant's offset is its id's.
+std::vector<VkSpecializationMapEntry> constant_entries(const SpecConstants& constants) {
     std::vector<VkSpecializationMapEntry> entries;
-    for (std::uint32_t i = 0; i < constants.size(); ++i) {
-        entries.push_back({i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+    for (std::uint32_t id = 0; id < kSpecConstantCount; ++id) {
+        if (constants.set_mask() >> id & 1u) {
+            entries.push_back({id, id * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+        }
     }
     return entries;
 }
 
-VkSpecializationInfo specialization_of(const std::vector<std::uint32_t>& constants,
+VkSpecializationInfo specialization_of(const SpecConstants& constants,
                                        const std::vector<VkSpecializationMapEntry>& entries) {
     VkSpecializationInfo specialization{};
     specialization.mapEntryCount = static_cast<std::uint32_t>(entries.size());
     specialization.pMapEntries = entries.data();
-    specialization.dataSize = constants.size() * sizeof(std::uint32_t);
-    specialization.pData = constants.data();
+    specialization.dataSize = sizeof(constants.values());
+    specialization.pData = constants.values().data();
     return specialization;
 }
 
 VkPipeline create_compute_pipeline(VkDevice device, ShaderStore& shaders, const PipelineDesc& desc) {
     const VkShaderModule module = create_shader_module(device, shaders.code(desc.compute_shader));
-    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.fragment_constants);
-    const VkSpecializationInfo specialization = specialization_of(desc.fragment_constants, entries);
+    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.constants);
+    const VkSpecializationInfo specialization = specialization_of(desc.constants, entries);
     VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -137,8 +141,8 @@ Pipeline::Pipeline(Context& context, ShaderStore& shaders, const PipelineDesc& d
     stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
     stages[1].module = fragment;
     stages[1].pName = "main";
-    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.fragment_constants);
-    const VkSpecializationInfo specialization = specialization_of(desc.fragment_constants, entries);
+    const std::vector<VkSpecializationMapEntry> entries = constant_entries(desc.constants);
+    const VkSpecializationInfo specialization = specialization_of(desc.constants, entries);
     if (!entries.empty()) stages[1].pSpecializationInfo = &specialization;
 
     // The one mesh vertex layout (geometry::Vertex): position, normal, uv, tangent.
@@ -301,7 +305,7 @@ bool same_pipeline(const PipelineDesc& a, const PipelineDesc& b) {
            a.color_write_mask == b.color_write_mask && a.attachment_blends == b.attachment_blends &&
            a.depth_clamp == b.depth_clamp && a.stencil_test == b.stencil_test &&
            same_stencil(a.stencil_front, b.stencil_front) && same_stencil(a.stencil_back, b.stencil_back) &&
-           a.fragment_constants == b.fragment_constants;
+           a.constants == b.constants;
 }
 
 std::size_t hash_pipeline(const PipelineDesc& d) {
@@ -325,7 +329,8 @@ std::size_t hash_pipeline(const PipelineDesc& d) {
     }
     mix_stencil(seed, d.stencil_front);
     mix_stencil(seed, d.stencil_back);
-    for (const std::uint32_t c : d.fragment_constants) mix(seed, c);
+    mix(seed, std::size_t(d.constants.set_mask()));
+    for (const std::uint32_t c : d.constants.values()) mix(seed, c);
     return seed;
 }
 

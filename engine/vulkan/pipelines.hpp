@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "engine/vulkan/context.hpp"
+#include "engine/vulkan/spec_constants.hpp"
 
 namespace engine::vulkan {
 
@@ -46,8 +47,8 @@ struct AttachmentBlend {
 };
 
 struct PipelineDesc {
-    // Non-empty: a compute pipeline of this shader (e.g. "tiled_lighting_ldr.comp"), its
-    // specialization constants `fragment_constants`; every graphics field below is ignored.
+    // Non-empty: a compute pipeline of this shader (e.g. "tiled_lighting_ldr.comp"), specialized
+    // with `constants`; every graphics field below is ignored.
     std::string compute_shader;
     std::string vertex_shader;   // file name without .spv, e.g. "forward.vert"
     std::string fragment_shader; // empty: no fragment stage (depth and stencil only)
@@ -73,8 +74,9 @@ struct PipelineDesc {
     bool stencil_test = false;
     VkStencilOpState stencil_front{}; // reference and masks included
     VkStencilOpState stencil_back{};
-    // Fragment (or compute) shader specialization constants: value i is constant_id i (32-bit each).
-    std::vector<std::uint32_t> fragment_constants;
+    // The fragment (or compute) shader's specialization constants, set by name:
+    // desc.constants.set(SpecConstant::BRDF, 2). The vertex stage keeps its defaults.
+    SpecConstants constants;
 };
 
 // Equal descriptions make the same pipeline (every field, the stencil states and constants too).

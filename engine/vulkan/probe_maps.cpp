@@ -76,12 +76,6 @@ void draw_face(Backend::Impl& backend, VkCommandBuffer cmd, VkImageView target, 
     vkCmdEndRendering(cmd);
 }
 
-PipelineDesc environment_pass_desc(Backend::Impl& backend, const char* fragment_shader) {
-    PipelineDesc desc = backend.output_pass_desc(fragment_shader, backend.environment_layout);
-    desc.color_formats = {kEnvironmentFormat};
-    return desc;
-}
-
 void check_slot(std::uint32_t slot) {
     if (slot >= render::kEnvironmentMaps) {
         throw Error("backend: environment map slot " + std::to_string(slot) + " (0 to " +
@@ -223,8 +217,7 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     const glm::vec4 colors[3] = {constants.sky_zenith, constants.sky_horizon, constants.ground};
     EnvironmentMap& map = environment_map(render::kSkyMap, kSkyMapResolution);
     if (map.ready && std::equal(colors, colors + 3, sky_map_colors)) return;
-    if (!sky_cube_pipeline)
-        sky_cube_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "sky_cube.frag"));
+    const VkPipeline sky_cube = pipelines.environment({EnvironmentShader::SkyCube, environment_layout});
     EnvironmentPushConstants push{};
     std::memcpy(push.zenith, &colors[0], sizeof(push.zenith));
     std::memcpy(push.horizon, &colors[1], sizeof(push.horizon));
@@ -235,7 +228,7 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
         for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
             push.face = face;
-            draw_face(*this, cmd, map.captured.layer_view(face), map.resolution, sky_cube_pipeline->handle(), push);
+            draw_face(*this, cmd, map.captured.layer_view(face), map.resolution, sky_cube, push);
         }
         mip_barrier(cmd, map.captured.handle(), 0, 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kRest,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
@@ -284,9 +277,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     EnvironmentMap& map = environment_maps[slot];
     if (map.resolution == 0)
         throw Error("backend: environment map slot " + std::to_string(slot) + " was never captured");
-    if (!prefilter_pipeline) {
-        prefilter_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "prefilter.frag"));
-    }
+    const VkPipeline prefilter = pipelines.environment({EnvironmentShader::Prefilter, environment_layout});
     set_prefilter_source(map.captured.view());
 
     ensure_environment_array(map.resolution);
@@ -354,7 +345,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
                 for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
                     push.face = face;
                     draw_face(*this, cmd, environment_array.targets[mip * layers + first_layer + face],
-                              std::max(target_size >> mip, 1u), prefilter_pipeline->handle(), push);
+                              std::max(target_size >> mip, 1u), prefilter, push);
                 }
             }
             mip_barrier(cmd, filtered, 1, mips - 1, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kRest,

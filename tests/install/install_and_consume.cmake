@@ -23,7 +23,9 @@ set(prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 
 foreach(path bin/demo bin/gltf-info include/engine/core/data_paths.hpp include/engine/vulkan/backend.hpp
+             include/engine/vulkan/specialization_constants.h
              share/deferred_engine/shaders/forward_base.frag.spv share/deferred_engine/glsl/lighting.glsl
+             share/deferred_engine/glsl_generated/specialization_constants.h
              share/deferred_engine/assets/scenes/demo.gltf share/deferred_engine/assets/models/armor/armor.gltf
              lib/cmake/deferred_engine/deferred_engine-config.cmake)
   if(NOT EXISTS ${prefix}/${path})

@@ -2,13 +2,16 @@
 add_executable(shader_compiler_tests shader_compiler_tests.cpp)
 target_link_libraries(shader_compiler_tests
   PRIVATE engine_shader_compiler engine_test_support GTest::gtest_main)
-target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
+target_compile_definitions(shader_compiler_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}"
+                                                     ENGINE_SHADER_INCLUDE_DIR="${ENGINE_SHADER_INCLUDE_DIR}")
 add_dependencies(shader_compiler_tests engine_shaders)
 gtest_discover_tests(shader_compiler_tests DISCOVERY_MODE PRE_TEST)
 
-# The pipeline cache's key (equality and hash of PipelineDesc): no device.
-add_executable(pipeline_cache_tests pipeline_cache_tests.cpp)
+# The pipeline cache's key (equality and hash of PipelineDesc), the built shaders' constant ids
+# against the list's, and the pipeline library's typed keys: no device.
+add_executable(pipeline_cache_tests pipeline_cache_tests.cpp pipeline_library_tests.cpp)
 target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan GTest::gtest_main)
+target_compile_definitions(pipeline_cache_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
 gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
 
 # The render graph's pass order and barrier derivation (plain data): no device.

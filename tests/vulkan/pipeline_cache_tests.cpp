@@ -4,7 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <set>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -22,7 +27,7 @@ PipelineDesc light_volume() {
     desc.cull = VK_CULL_MODE_FRONT_BIT;
     desc.stencil_test = true;
     desc.stencil_front.compareOp = VK_COMPARE_OP_NOT_EQUAL;
-    desc.fragment_constants = {1u};
+    desc.constants.set(SpecConstant::OUTPUT, 1u);
     return desc;
 }
 
@@ -35,7 +40,7 @@ TEST(PipelineCacheKey, EqualDescriptionsAreOnePipelineWithOneHash) {
 // field of PipelineDesc changes its size: the static_assert below then asks for its line here
 // (the size is libstdc++'s, Debian's).
 #if defined(__GLIBCXX__) && defined(__x86_64__)
-static_assert(sizeof(PipelineDesc) == 288, "PipelineDesc changed: vary the new field in the test below");
+static_assert(sizeof(PipelineDesc) == 352, "PipelineDesc changed: vary the new field in the test below");
 #endif
 
 TEST(PipelineCacheKey, AnyFieldThatDiffersMakesAnotherPipeline) {
@@ -85,8 +90,12 @@ TEST(PipelineCacheKey, AnyFieldThatDiffersMakesAnotherPipeline) {
         {"stencil_back.compareMask", [](PipelineDesc& d) { d.stencil_back.compareMask = 0x0F; }},
         {"stencil_back.writeMask", [](PipelineDesc& d) { d.stencil_back.writeMask = 0xF0; }},
         {"stencil_back.reference", [](PipelineDesc& d) { d.stencil_back.reference = 2; }},
-        {"fragment_constants value", [](PipelineDesc& d) { d.fragment_constants = {2u}; }},
-        {"fragment_constants count", [](PipelineDesc& d) { d.fragment_constants.push_back(0u); }},
+        {"constants value", [](PipelineDesc& d) { d.constants.set(SpecConstant::OUTPUT, 2u); }},
+        // A constant set to its default is still set: the key does not know the shader's defaults.
+        {"constants another set", [](PipelineDesc& d) { d.constants.set(SpecConstant::SHADOWS, 0u); }},
+        {"constants another set, non-zero", [](PipelineDesc& d) { d.constants.set(SpecConstant::SHADOWS, 1u); }},
+        {"constants the value under another name",
+         [](PipelineDesc& d) { d.constants = SpecConstants{}.set(SpecConstant::STAGE, 1u); }},
     };
     const PipelineDesc base = light_volume();
     std::set<std::size_t> hashes = {hash_pipeline(base)};
@@ -99,6 +108,63 @@ TEST(PipelineCacheKey, AnyFieldThatDiffersMakesAnotherPipeline) {
         hashes.insert(hash_pipeline(variant));
     }
     EXPECT_EQ(hashes.size(), changes.size() + 1) << "two changed fields hash alike";
+}
+
+// Each constant a built shader declares (OpDecorate SpecId, named by OpName), by name.
+std::map<std::string, std::uint32_t> declared_constants(const std::filesystem::path& spv) {
+    std::ifstream file(spv, std::ios::binary | std::ios::ate);
+    std::vector<std::uint32_t> words(static_cast<std::size_t>(file.tellg()) / 4);
+    file.seekg(0);
+    file.read(reinterpret_cast<char*>(words.data()), static_cast<std::streamsize>(words.size() * 4));
+    constexpr std::uint32_t kOpName = 5, kOpDecorate = 71, kSpecId = 1;
+    std::map<std::uint32_t, std::string> names;
+    std::map<std::uint32_t, std::uint32_t> ids; // result id -> SpecId
+    for (std::size_t i = 5; i < words.size();) {
+        const std::uint32_t opcode = words[i] & 0xFFFFu, count = words[i] >> 16;
+        if (count == 0 || i + count > words.size()) break;
+        if (opcode == kOpName && count > 2) {
+            std::string name(reinterpret_cast<const char*>(&words[i + 2]), (count - 2) * 4);
+            names[words[i + 1]] = name.substr(0, name.find('\0'));
+        }
+        if (opcode == kOpDecorate && count >= 4 && words[i + 2] == kSpecId) ids[words[i + 1]] = words[i + 3];
+        i += count;
+    }
+    std::map<std::string, std::uint32_t> declared;
+    for (const auto& [result, id] : ids) declared[names[result]] = id;
+    return declared;
+}
+
+// A shader that declared a constant under a bare number (or a name the list lacks) would take a
+// value meant for another: every built shader's constants carry the list's id for their name.
+TEST(SpecConstants, EveryShaderDeclaresItsConstantsUnderTheListsIds) {
+    std::map<std::string, std::uint32_t> listed;
+    for (std::uint32_t id = 0; id < kSpecConstantCount; ++id) {
+        listed[std::string(spec_constant_name(static_cast<SpecConstant>(id)))] = id;
+    }
+    ASSERT_EQ(listed.size(), kSpecConstantCount);
+    std::set<std::string> seen;
+    for (const auto& entry : std::filesystem::directory_iterator(ENGINE_SHADER_OUTPUT_DIR)) {
+        if (entry.path().extension() != ".spv") continue;
+        for (const auto& [name, id] : declared_constants(entry.path())) {
+            ASSERT_TRUE(listed.contains(name)) << entry.path().filename() << " declares " << name << ", not listed";
+            EXPECT_EQ(id, listed[name]) << entry.path().filename() << "'s " << name;
+            seen.insert(name);
+        }
+    }
+    EXPECT_EQ(seen.size(), listed.size()) << "a listed constant no shader declares";
+}
+
+TEST(SpecConstants, AreSetByNameAndKeepTheirValues) {
+    SpecConstants constants;
+    EXPECT_TRUE(constants.empty());
+    EXPECT_EQ(constants.get(SpecConstant::BRDF), std::nullopt);
+    constants.set(SpecConstant::BRDF, 3u).set(SpecConstant::CUTOUT, true);
+    EXPECT_EQ(constants.get(SpecConstant::BRDF), 3u);
+    EXPECT_EQ(constants.get(SpecConstant::CUTOUT), 1u);
+    EXPECT_EQ(constants.get(SpecConstant::SHADOWS), std::nullopt);
+    EXPECT_EQ(constants.set_mask(), (std::uint64_t(1) << SPEC_BRDF) | (std::uint64_t(1) << SPEC_CUTOUT));
+    EXPECT_EQ(constants.values()[SPEC_BRDF], 3u);
+    EXPECT_EQ(spec_constant_name(SpecConstant::SHADOW_KERNEL), "SHADOW_KERNEL");
 }
 
 } // namespace

@@ -55,7 +55,7 @@ TEST(ShaderCompiler, GivesTheBuildsSpirvForEveryProjectShader) {
     for (const auto& entry : fs::directory_iterator(sources)) {
         const std::string name = entry.path().filename().string();
         if (!is_shader_stage_file(name)) continue;
-        const CompiledShader shader = compile_shader_file(sources, name);
+        const CompiledShader shader = compile_shader_file(sources, name, {ENGINE_SHADER_INCLUDE_DIR});
         EXPECT_EQ(shader.spirv, read_spirv(fs::path(ENGINE_SHADER_OUTPUT_DIR) / (name + ".spv"))) << name;
         ++compared;
     }

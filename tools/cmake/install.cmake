@@ -32,6 +32,10 @@ install(DIRECTORY ${ENGINE_SHADER_OUTPUT_DIR}/ DESTINATION ${ENGINE_INSTALL_DATA
         FILES_MATCHING PATTERN "*.spv")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/shaders/ DESTINATION ${ENGINE_INSTALL_DATADIR}/glsl
         FILES_MATCHING PATTERN "*.vert" PATTERN "*.frag" PATTERN "*.comp" PATTERN "*.glsl")
+# The header the build generated from shaders/specialization_constants.txt: beside the GLSL for hot
+# reload (default_shader_include_dir()), and beside engine/vulkan/spec_constants.hpp, which includes it.
+install(FILES ${ENGINE_SPEC_CONSTANTS_HEADER} DESTINATION ${ENGINE_INSTALL_DATADIR}/glsl_generated)
+install(FILES ${ENGINE_SPEC_CONSTANTS_HEADER} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/engine/vulkan)
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/assets/scenes ${PROJECT_SOURCE_DIR}/assets/models
         DESTINATION ${ENGINE_INSTALL_DATADIR}/assets)
 install(FILES ${PROJECT_SOURCE_DIR}/assets/README.md ${PROJECT_SOURCE_DIR}/LICENSE

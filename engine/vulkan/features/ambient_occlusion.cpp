@@ -41,6 +41,18 @@ namespace {
 constexpr VkFormat kOcclusionFormat = VK_FORMAT_R8_UNORM;
 constexpr std::uint32_t kOcclusionBinding = 7; // set 1: the blur's raw input, the composite's result
 
+// The feature's pipelines, its family in the pipeline library: a pass's, by what it is made for.
+struct SsaoPipeline {
+    enum class Pass : std::uint8_t { DepthNormals, Occlusion, Blur, Apply, Composite };
+    Pass pass = Pass::DepthNormals;
+    std::uint32_t samples = 0; // Occlusion: SAMPLES
+    bool half = false;         // Occlusion, Blur: HALF_RESOLUTION
+    // DepthNormals: the depth's; Apply: the scene colour's; Composite: the light buffer's.
+    VkFormat format = VK_FORMAT_UNDEFINED;
+    bool hdr = false; // Composite
+    auto operator<=>(const SsaoPipeline&) const = default;
+};
+
 struct Settings {
     bool enabled = false;
     float radius = 0.5f, intensity = 1.0f;
@@ -107,7 +119,8 @@ void add_depth_normals(FrameBuilder& frame, ResourceId depth, ResourceId normals
                      depth_stencil(depth, Use::DepthStencilWrite, clear, VK_ATTACHMENT_STORE_OP_STORE, clear,
                                    VK_ATTACHMENT_STORE_OP_DONT_CARE)}},
                    [depth_format](PassRecording& rec) {
-                       rec.draws.bind_pipeline(rec.pipeline("ssao", 0, [&](PipelineDesc& d) {
+                       const SsaoPipeline key{.pass = SsaoPipeline::Pass::DepthNormals, .format = depth_format};
+                       rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
                            d.vertex_shader = "forward.vert";
                            d.fragment_shader = "ssao_normals.frag";
                            d.color_formats = {kNormalFormat};
@@ -151,26 +164,26 @@ void add_ambient_occlusion(FrameBuilder& frame) {
           sampled_or(kNoResource, Dummy::Texture2D).at(1, 4), sampled_or(kNoResource, Dummy::Texture2D).at(1, 5),
           sampled_or(kNoResource, Dummy::Texture2D).at(1, 6), color(raw, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
         [s, push](PassRecording& rec) {
-            const std::uint64_t key = 1ull << 32 | std::uint64_t(s.samples) << 1 | (s.half ? 1u : 0u);
-            rec.draws.bind_pipeline(rec.pipeline("ssao", key, [&](PipelineDesc& d) {
+            const SsaoPipeline key{.pass = SsaoPipeline::Pass::Occlusion, .samples = s.samples, .half = s.half};
+            rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
                 d = fullscreen("ssao.frag", {kOcclusionFormat});
-                d.fragment_constants = {s.samples, s.half ? 1u : 0u};
+                d.constants.set(SpecConstant::SAMPLES, s.samples).set(SpecConstant::HALF_RESOLUTION, s.half);
             }));
             vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(push), &push);
             rec.draws.draw_fullscreen();
         });
     const ResourceId occlusion = frame.create({"ambient occlusion", kOcclusionFormat}, "ambient occlusion");
-    frame.add_pass(
-        {"ssao blur",
-         {sampled(depth).at(1, 0), sampled(raw).at(1, kOcclusionBinding),
-          color(occlusion, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
-        [s](PassRecording& rec) {
-            rec.draws.bind_pipeline(rec.pipeline("ssao", 2ull << 32 | (s.half ? 1u : 0u), [&](PipelineDesc& d) {
-                d = fullscreen("ssao_blur.frag", {kOcclusionFormat});
-                d.fragment_constants = {0u, s.half ? 1u : 0u};
-            }));
-            rec.draws.draw_fullscreen();
-        });
+    frame.add_pass({"ssao blur",
+                    {sampled(depth).at(1, 0), sampled(raw).at(1, kOcclusionBinding),
+                     color(occlusion, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                   [s](PassRecording& rec) {
+                       const SsaoPipeline key{.pass = SsaoPipeline::Pass::Blur, .half = s.half};
+                       rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
+                           d = fullscreen("ssao_blur.frag", {kOcclusionFormat});
+                           d.constants.set(SpecConstant::HALF_RESOLUTION, s.half);
+                       }));
+                       rec.draws.draw_fullscreen();
+                   });
 
     const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
     if (!deferred) {
@@ -178,7 +191,8 @@ void add_ambient_occlusion(FrameBuilder& frame) {
         const VkFormat format = plan.hdr ? frame.setup().hdr_format : kOutputFormat;
         frame.add_pass({"ssao apply", {sampled(occlusion).at(1, kOcclusionBinding), color(scene, load)}},
                        [format](PassRecording& rec) {
-                           rec.draws.bind_pipeline(rec.pipeline("ssao", 3ull << 32 | format, [&](PipelineDesc& d) {
+                           const SsaoPipeline key{.pass = SsaoPipeline::Pass::Apply, .format = format};
+                           rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
                                d = fullscreen("ssao_apply.frag", {format});
                                d.attachment_blends = {multiply(kRgb)};
                            }));
@@ -204,13 +218,13 @@ void add_ambient_occlusion(FrameBuilder& frame) {
     const VkFormat light_format = plan.hdr ? frame.setup().hdr_format : kLdrLightFormat;
     const bool hdr = plan.hdr;
     frame.add_pass({"ssao composite", std::move(accesses)}, [hdr, light_format](PassRecording& rec) {
-        rec.draws.bind_pipeline(
-            rec.pipeline("ssao", 4ull << 32 | std::uint64_t(light_format) << 1 | (hdr ? 1u : 0u), [&](PipelineDesc& d) {
-                d = fullscreen("ssao_composite.frag", {kAlbedoFormat, light_format});
-                d.fragment_constants = {hdr ? 0u : 1u};
-                // RT3: multiplied in HDR, written anew (exp2 domain) in LDR.
-                d.attachment_blends = {multiply(VK_COLOR_COMPONENT_A_BIT), hdr ? multiply(kRgb) : AttachmentBlend{}};
-            }));
+        const SsaoPipeline key{.pass = SsaoPipeline::Pass::Composite, .format = light_format, .hdr = hdr};
+        rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
+            d = fullscreen("ssao_composite.frag", {kAlbedoFormat, light_format});
+            d.constants.set(SpecConstant::MODE, hdr ? 0u : 1u);
+            // RT3: multiplied in HDR, written anew (exp2 domain) in LDR.
+            d.attachment_blends = {multiply(VK_COLOR_COMPONENT_A_BIT), hdr ? multiply(kRgb) : AttachmentBlend{}};
+        }));
         rec.draws.draw_fullscreen();
     });
 }

@@ -17,9 +17,12 @@ void add_debug_view(FrameBuilder& frame) {
                        accesses);
     accesses.push_back(color(frame.board().get(board::kOutput), VK_ATTACHMENT_LOAD_OP_DONT_CARE));
     frame.add_pass({"debug view", std::move(accesses)}, [](PassRecording& rec) {
-        rec.draws.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::Debug, rec.plan.hdr,
-                                                              static_cast<std::uint32_t>(rec.plan.debug_view),
-                                                              rec.layout));
+        rec.draws.bind_pipeline(
+            rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                            .shader = DeferredShader::Debug,
+                                            .hdr = rec.plan.hdr,
+                                            .layout = rec.layout,
+                                            .view = static_cast<std::uint32_t>(rec.plan.debug_view)}));
         rec.draws.draw_fullscreen();
     });
 }

@@ -34,6 +34,16 @@ constexpr AttachmentBlend kOver{.blend = true,
                                 .dst_alpha = VK_BLEND_FACTOR_ONE,
                                 .write_mask = kRgb};
 
+// The decals' pipelines, their family in the pipeline library.
+struct DecalPipeline {
+    VkFormat depth_format = VK_FORMAT_UNDEFINED;
+    VkFormat light_format = VK_FORMAT_UNDEFINED; // RT3's
+    bool ambient_harmonics = false;              // the plan's (PipelineFormat)
+    bool ldr = false;                            // LDR_ENCODED
+    bool normal_map = false;                     // NORMAL_MAP: blended over RT2's normal too
+    auto operator<=>(const DecalPipeline&) const = default;
+};
+
 // decal.frag's push constant: the angle fade's start and end in 1/256 degrees, 16 bits each.
 std::uint32_t packed_angle_fade(const render::DecalInfo& decal) {
     const auto fixed = [](float degrees) {
@@ -49,9 +59,8 @@ void record_decals(PassRecording& rec, const render::PassPlan& pass, VkFormat de
     for (const render::DrawCommand& draw : pass.draws) {
         const render::DecalInfo& decal = rec.plan.decals[draw.decal]; // validate_plan: it exists
         const bool normal_map = decal.normal_map;
-        const std::uint64_t key =
-            std::uint64_t(light_format) << 3 | (harmonics ? 4u : 0u) | (ldr ? 2u : 0u) | (normal_map ? 1u : 0u);
-        rec.draws.bind_pipeline(rec.pipeline("decals", key, [&](PipelineDesc& d) {
+        const DecalPipeline key{depth_format, light_format, harmonics, ldr, normal_map};
+        rec.draws.bind_pipeline(rec.pipeline(key, [&](PipelineDesc& d) {
             d.vertex_shader = "decal.vert";
             d.fragment_shader = "decal.frag";
             d.color_formats = {kAlbedoFormat, kNormalFormat, light_format};
@@ -62,8 +71,9 @@ void record_decals(PassRecording& rec, const render::PassPlan& pass, VkFormat de
             d.depth_clamp = rec.backend.context->depth_clamp;
             // Without a normal map the normals are left alone.
             d.attachment_blends = {kOver, normal_map ? kOver : AttachmentBlend{.write_mask = 0}, kOver};
-            // frame.glsl's AMBIENT_HARMONICS is constant 5.
-            d.fragment_constants = {normal_map ? 1u : 0u, ldr ? 1u : 0u, 0u, 0u, 0u, harmonics ? 1u : 0u};
+            d.constants.set(SpecConstant::NORMAL_MAP, normal_map)
+                .set(SpecConstant::LDR_ENCODED, ldr)
+                .set(SpecConstant::AMBIENT_HARMONICS, harmonics);
         }));
         rec.draws.bind_material_textures(draw.material);
         const std::uint32_t fade = packed_angle_fade(decal);

@@ -15,9 +15,11 @@ void record_reflections_to_light(PassRecording& rec) {
     rec.draws.bind_view(0);
     const std::uint32_t no_probe = 0;
     vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_probe), &no_probe);
-    rec.draws.bind_pipeline(
-        rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::ReflectionsToLight, rec.plan.hdr,
-                                      static_cast<std::uint32_t>(LightTarget::LightBuffer), rec.layout));
+    rec.draws.bind_pipeline(rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                                            .shader = DeferredShader::ReflectionsToLight,
+                                                            .hdr = rec.plan.hdr,
+                                                            .layout = rec.layout,
+                                                            .target = LightTarget::LightBuffer}));
     rec.draws.draw_fullscreen();
 }
 
@@ -27,7 +29,7 @@ void record_light_volumes(PassRecording& rec) {
     const bool hdr = plan.hdr;
     const LightTarget target =
         plan.debug_view == render::DebugView::LightOverdraw ? LightTarget::Overdraw : LightTarget::LightBuffer;
-    const auto variant = static_cast<std::uint32_t>(target);
+    const DeferredPipelineKey lights{.format = rec.frame.format, .hdr = hdr, .layout = rec.layout, .target = target};
     // deferred_light.frag declares the draw's light (read by shadowed batches, which set it): every
     // other batch draws with 0 there, never an unset push constant.
     const std::uint32_t no_light = 0;
@@ -35,7 +37,7 @@ void record_light_volumes(PassRecording& rec) {
     bool stencil_marked = false; // the stencil holds an earlier batch's marks
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {
-            case render::PassId::LightStencil:
+            case render::PassId::LightStencil: {
                 recorder.bind_view(pass.view);
                 if (stencil_marked) {
                     // The previous batch's marks would let its pixels pass this batch's test.
@@ -43,26 +45,27 @@ void record_light_volumes(PassRecording& rec) {
                     const VkClearRect rect{{{0, 0}, rec.extent}, 0, 1};
                     vkCmdClearAttachments(rec.cmd, 1, &clear, 1, &rect);
                 }
-                recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::LightStencil,
-                                                                     hdr, variant, rec.layout));
+                DeferredPipelineKey stencil = lights;
+                stencil.shader = DeferredShader::LightStencil;
+                recorder.bind_pipeline(rec.backend.pipelines.deferred(stencil));
                 for (const render::DrawCommand& draw : pass.draws) recorder.draw(pass, draw);
                 stencil_marked = true;
                 break;
+            }
             case render::PassId::Lights: {
                 recorder.bind_view(pass.view);
                 for (const render::DrawCommand& draw : pass.draws) {
                     // A batch the stencil pass marked shades only its marked pixels.
-                    const DeferredShader shader = draw.mesh == render::kFullscreenTriangle
-                                                      ? DeferredShader::LightDirectional
-                                                  : draw.stencil_marked ? DeferredShader::LightVolumeMarked
-                                                                        : DeferredShader::LightVolume;
+                    DeferredPipelineKey key = lights;
+                    key.shader = draw.mesh == render::kFullscreenTriangle ? DeferredShader::LightDirectional
+                                 : draw.stencil_marked                    ? DeferredShader::LightVolumeMarked
+                                                                          : DeferredShader::LightVolume;
                     // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
-                    std::uint32_t shadows = 0;
                     if (draw.shadowed && target == LightTarget::LightBuffer) {
-                        shadows = kShadowedLight | shadow_kernel_variant(plan.light_info[draw.light].shadow_kernel);
+                        key.shadowed = true;
+                        key.kernel = plan.light_info[draw.light].shadow_kernel;
                     }
-                    recorder.bind_pipeline(
-                        rec.backend.deferred_pipeline(rec.frame.format, shader, hdr, variant | shadows, rec.layout));
+                    recorder.bind_pipeline(rec.backend.pipelines.deferred(key));
                     recorder.draw(pass, draw);
                 }
                 break;

@@ -16,16 +16,22 @@ void record_reflections(PassRecording& rec, const render::PassPlan& pass) {
     // The shader declares the draw's probe (read by the boxes, which set it): never unset.
     const std::uint32_t no_probe = 0;
     vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_probe), &no_probe);
-    const std::uint32_t weights = rec.plan.debug_view == render::DebugView::ProbeWeights ? 1u : 0u;
+    const bool weights = rec.plan.debug_view == render::DebugView::ProbeWeights;
     for (const render::DrawCommand& draw : pass.draws) {
         if (draw.mesh == render::kFullscreenTriangle) {
-            recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::SkyReflection,
-                                                                 rec.plan.hdr, weights, rec.layout));
+            recorder.bind_pipeline(rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                                                   .shader = DeferredShader::SkyReflection,
+                                                                   .hdr = rec.plan.hdr,
+                                                                   .layout = rec.layout,
+                                                                   .probe_weights = weights}));
         } else {
             // The box's probe (validate_plan: it exists), the draw's push constant for the shader.
             const std::uint32_t probe = draw.probe;
-            recorder.bind_pipeline(rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::ProbeReflection,
-                                                                 rec.plan.hdr, weights, rec.layout));
+            recorder.bind_pipeline(rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                                                   .shader = DeferredShader::ProbeReflection,
+                                                                   .hdr = rec.plan.hdr,
+                                                                   .layout = rec.layout,
+                                                                   .probe_weights = weights}));
             vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(probe), &probe);
         }
         recorder.draw(pass, draw);

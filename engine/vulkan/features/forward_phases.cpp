@@ -13,8 +13,8 @@ namespace {
 void record_final(PassRecording& rec, const render::PassPlan& pass) {
     rec.draws.bind_view(pass.view);
     rec.draws.bind_pass_sets(); // the light buffer (a forward draw before it may have bound textures)
-    rec.draws.bind_pipeline(
-        rec.backend.deferred_pipeline(rec.frame.format, DeferredShader::Final, false, 0, rec.layout));
+    rec.draws.bind_pipeline(rec.backend.pipelines.deferred(
+        {.format = rec.frame.format, .shader = DeferredShader::Final, .hdr = false, .layout = rec.layout}));
     for (std::size_t i = 0; i < pass.draws.size(); ++i) rec.draws.draw_fullscreen();
 }
 

@@ -21,15 +21,19 @@ bool draws_gbuffer(const render::FramePlan& plan) {
 // The plan's `id` passes (GBuffer, or GBufferNoDecals): each object's surface.
 void record_gbuffer(PassRecording& rec, render::PassId id) {
     // Deferred reflections "no support": the variant that reflects the sky into RT3 itself.
-    const std::uint32_t reflections_here = rec.plan.reflections_in_gbuffer ? 1u : 0u;
+    const bool reflections_here = rec.plan.reflections_in_gbuffer;
     for (const render::PassPlan& pass : rec.plan.passes) {
         if (pass.id != id) continue;
         rec.draws.bind_view(pass.view);
         for (const render::DrawCommand& draw : pass.draws) {
             // The variant that samples only the maps the material has (repeats are not rebound).
-            const std::uint32_t maps = material_maps(rec.plan.materials[draw.material]);
-            rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
-                rec.frame.format, DeferredShader::GBuffer, rec.plan.hdr, reflections_here | maps << 1, rec.layout));
+            rec.draws.bind_pipeline(
+                rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                                .shader = DeferredShader::GBuffer,
+                                                .hdr = rec.plan.hdr,
+                                                .layout = rec.layout,
+                                                .reflections_here = reflections_here,
+                                                .maps = material_maps(rec.plan.materials[draw.material])}));
             rec.draws.bind_material_textures(draw.material);
             rec.draws.draw(pass, draw);
         }

@@ -25,8 +25,9 @@ void add_post(FrameBuilder& frame) {
                     {sampled(source).at(0, 0, Filter::Linear),
                      color(published.get(board::kOutput), VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
                    [fxaa](PassRecording& rec) {
-                       record_output_pass(rec,
-                                          rec.backend.output_pipeline(fxaa ? "fxaa.frag" : "post.frag", rec.layout));
+                       record_output_pass(
+                           rec, rec.backend.pipelines.output(
+                                    {.shader = fxaa ? OutputShader::Fxaa : OutputShader::Post, .layout = rec.layout}));
                    });
 }
 

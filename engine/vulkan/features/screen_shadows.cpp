@@ -28,8 +28,11 @@ void add_screen_shadows(FrameBuilder& frame) {
                 rec.draws.bind_view(0);
                 const render::DrawCommand& draw = pass->draws[layer];
                 const std::uint32_t kernel = rec.plan.light_info[draw.light].shadow_kernel;
-                rec.draws.bind_pipeline(rec.backend.deferred_pipeline(
-                    rec.frame.format, DeferredShader::ScreenShadows, false, shadow_kernel_variant(kernel), rec.layout));
+                rec.draws.bind_pipeline(rec.backend.pipelines.deferred({.format = rec.frame.format,
+                                                                        .shader = DeferredShader::ScreenShadows,
+                                                                        .hdr = false,
+                                                                        .layout = rec.layout,
+                                                                        .kernel = kernel}));
                 rec.draws.draw(*pass, draw);
             });
     }

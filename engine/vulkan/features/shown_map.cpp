@@ -23,7 +23,10 @@ void add_shown_map(FrameBuilder& frame) {
                         {sampled_external(frame.setup().environment_maps).at(0, 0, Filter::Trilinear),
                          color(output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
                        [shown](PassRecording& rec) {
-                           record_output_pass(rec, rec.backend.shown_cube_pipeline(shown.index, shown.mip, rec.layout));
+                           record_output_pass(rec, rec.backend.pipelines.output({.shader = OutputShader::ShownCube,
+                                                                                 .slot = shown.index,
+                                                                                 .mip = shown.mip,
+                                                                                 .layout = rec.layout}));
                        });
         return;
     }
@@ -41,9 +44,11 @@ void add_shown_map(FrameBuilder& frame) {
         if (map == kNoResource) throw Error("backend: the plan shows screen-space shadows it does not make");
         layer = shown.index;
     }
-    frame.add_pass(
-        {"shown map", {sampled(map).layer(layer).at(0, 0), color(output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
-        [](PassRecording& rec) { record_output_pass(rec, rec.backend.output_pipeline("show_map.frag", rec.layout)); });
+    frame.add_pass({"shown map", {sampled(map).layer(layer).at(0, 0), color(output, VK_ATTACHMENT_LOAD_OP_DONT_CARE)}},
+                   [](PassRecording& rec) {
+                       record_output_pass(
+                           rec, rec.backend.pipelines.output({.shader = OutputShader::ShownMap, .layout = rec.layout}));
+                   });
 }
 
 } // namespace engine::vulkan

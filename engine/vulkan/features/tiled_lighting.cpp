@@ -12,7 +12,11 @@ void record_light_tiles(PassRecording& rec, const render::PassPlan& pass) {
     const render::FramePlan& plan = rec.plan;
     const bool overdraw = plan.debug_view == render::DebugView::LightOverdraw;
     vkCmdBindPipeline(rec.cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                      rec.backend.tiled_pipeline(rec.frame.format, plan.hdr, overdraw, rec.layout));
+                      rec.backend.pipelines.tiled({.brdf = rec.frame.format.brdf,
+                                                   .hdr_format = rec.frame.format.hdr_format,
+                                                   .hdr = plan.hdr,
+                                                   .overdraw = overdraw,
+                                                   .layout = rec.layout}));
     const std::uint32_t tile = render::kLightTileSize;
     const VkExtent2D extent = rec.frame.output;
     for (const render::DrawCommand& draw : pass.draws) {
