@@ -88,12 +88,6 @@ void blit_faces(VkCommandBuffer cmd, const CubeMip& src, const CubeMip& dst) {
                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit, VK_FILTER_LINEAR);
 }
 
-PipelineDesc environment_pass_desc(Backend::Impl& backend, const char* fragment_shader) {
-    PipelineDesc desc = backend.output_pass_desc(fragment_shader, backend.environment_layout);
-    desc.color_formats = {kEnvironmentFormat};
-    return desc;
-}
-
 void check_slot(std::uint32_t slot) {
     if (slot >= render::kEnvironmentMaps) {
         throw Error("backend: environment map slot " + std::to_string(slot) + " (0 to " +
@@ -198,8 +192,7 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     const glm::vec4 colors[3] = {constants.sky_zenith, constants.sky_horizon, constants.ground};
     EnvironmentMap& map = environment_map(render::kSkyMap, kSkyMapResolution);
     if (map.ready && std::equal(colors, colors + 3, sky_map_colors)) return;
-    if (!sky_cube_pipeline)
-        sky_cube_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "sky_cube.frag"));
+    const VkPipeline sky_cube = pipelines.environment({EnvironmentShader::SkyCube, environment_layout});
     EnvironmentPushConstants push{};
     std::memcpy(push.zenith, &colors[0], sizeof(push.zenith));
     std::memcpy(push.horizon, &colors[1], sizeof(push.horizon));
@@ -207,11 +200,10 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     RenderGraph& graph = environment_graph;
     graph.begin_frame({map.resolution, map.resolution});
     const ResourceId cube = graph.import("sky captured cube", map.captured, kEnvironmentRest, kEnvironmentRest);
-    const VkPipeline pipeline = sky_cube_pipeline->handle();
     for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
         push.face = face;
         graph.add_pass({"sky face " + std::to_string(face), {face_target(cube, 0, face)}},
-                       [this, pipeline, push](PassContext& pass) { draw_face(*this, pass, pipeline, push); });
+                       [this, sky_cube, push](PassContext& pass) { draw_face(*this, pass, sky_cube, push); });
     }
     run_environment_graph("sky environment map");
     std::copy(colors, colors + 3, sky_map_colors);
@@ -256,9 +248,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     EnvironmentMap& map = environment_maps[slot];
     if (map.resolution == 0)
         throw Error("backend: environment map slot " + std::to_string(slot) + " was never captured");
-    if (!prefilter_pipeline) {
-        prefilter_pipeline = &pipelines.get(*context, shaders, environment_pass_desc(*this, "prefilter.frag"));
-    }
+    const VkPipeline prefilter = pipelines.environment({EnvironmentShader::Prefilter, environment_layout});
     // Before this map's graph is declared: a larger array prefilters every ready map into it again
     // (each a graph of its own, run to the end).
     ensure_environment_array(map.resolution);
@@ -297,7 +287,6 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     EnvironmentPushConstants push{};
     push.source_size = float(map.resolution);
     push.samples = kPrefilterSamples;
-    const VkPipeline pipeline = prefilter_pipeline->handle();
     for (std::uint32_t mip = 1; mip < mips; ++mip) {
         push.roughness = render::roughness_for_probe_mip(float(mip));
         for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {
@@ -305,7 +294,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
             graph.add_pass({"prefilter mip " + std::to_string(mip) + " face " + std::to_string(face),
                             {face_target(array, mip, first_layer + face),
                              sampled(source).at(0, kSourceBinding.binding, Filter::Trilinear)}},
-                           [this, pipeline, push](PassContext& pass) { draw_face(*this, pass, pipeline, push); });
+                           [this, prefilter, push](PassContext& pass) { draw_face(*this, pass, prefilter, push); });
         }
     }
     run_environment_graph("prefilter environment map");
