@@ -71,14 +71,30 @@ def before_after_paths(results_dir, name):
     for path in sorted(results_dir.glob(f"{name}-*-*-*-[0-9].json")):
         match = re.fullmatch(rf"{name}-(before|after)-(.+)-(forward|deferred)-[0-9]\.json", path.name)
         if match:
-            found.setdefault(f"{match[2]}, {match[3]}", {}).setdefault(match[1], []).append(frame_ms(path)[0])
+            ms, report = frame_ms(path)
+            by_pass = {n: t for n, t in report["timings"].get("byPass", {}).items() if n != "capture"}
+            found.setdefault(f"{match[2]}, {match[3]}", {}).setdefault(match[1], []).append((ms, by_pass))
     table = {}
     for case, builds in found.items():
-        entry = {build: {"ms": sorted(rounds)[len(rounds) // 2], "rounds": rounds} for build, rounds in builds.items()}
+        entry = {}
+        for build, rounds in builds.items():
+            ms, by_pass = sorted(rounds, key=lambda r: r[0])[len(rounds) // 2]
+            entry[build] = {"ms": ms, "byPass": by_pass, "rounds": [r[0] for r in rounds]}
         if "before" in entry and "after" in entry:
             entry["ratio"] = entry["after"]["ms"] / entry["before"]["ms"]
         table[case] = entry
     return table
+
+
+def yardstick(results_dir):
+    """The floor passes' GPU ms (tools/run-benchmarks' yardstick-PASS-ROUND.json): each pass's
+    median over the rounds. F is 'yardstick: fill'."""
+    times = {}
+    for path in sorted(results_dir.glob("yardstick-[0-9]-[0-9].json")):
+        for name, ms in read_json(path)["timings"].get("byPass", {}).items():
+            if name.startswith("yardstick: "):
+                times.setdefault(name[len("yardstick: "):], []).append(ms)
+    return {name: sorted(v)[len(v) // 2] for name, v in times.items()}
 
 
 def collect(results_dir):
@@ -154,6 +170,7 @@ def collect(results_dir):
             before_after[scene] = entry
     results["issue15"] = before_after
     results["issue25"] = before_after_paths(results_dir, "i25")
+    results["yardstick"] = yardstick(results_dir)
 
     scenes = {}
     for name, file in (("demo, deferred LDR", "demo-hdr-off.json"), ("demo, deferred HDR", "demo-hdr-on.json"),
@@ -362,6 +379,22 @@ def markdown(results):
             rounds = {b: ", ".join(f"{ms:.0f}" for ms in entry[b]["rounds"]) for b in ("before", "after")}
             lines.append(f"| {case} | {entry['before']['ms']:.1f} ms ({rounds['before']}) | "
                          f"{entry['after']['ms']:.1f} ms ({rounds['after']}) | {entry['ratio']:.2f}x |")
+        lines.append("")
+    floor = results.get("yardstick", {})
+    if floor.get("fill"):
+        f = floor["fill"]
+        lines += [f"The yardstick, 1280x720 (GPU ms; F = a constant-colour full-screen pass into one RGBA8 target): "
+                  f"F = {f:.2f} ms, a blended one {floor.get('blend', 0):.2f} ms ({floor.get('blend', 0) / f:.1f} F), "
+                  f"a constant G-buffer fill (RT0..RT3) {floor.get('gbuffer fill', 0):.2f} ms "
+                  f"({floor.get('gbuffer fill', 0) / f:.1f} F).", "",
+                  "Each scene's passes in F (the median round of the issue 25 'after' runs above):", "",
+                  "| scene, path | pass | GPU ms | in F |", "|---|---|---|---|"]
+        for case, entry in results.get("issue25", {}).items():
+            after = entry.get("after")
+            if not after:
+                continue
+            for name, ms in after["byPass"].items():
+                lines.append(f"| {case} | {name} | {ms:.1f} | {ms / f:.1f} |")
         lines.append("")
     if results["scenes"]:
         lines += ["| scene | frame (median) | CPU plan + record | draw calls |", "|---|---|---|---|"]

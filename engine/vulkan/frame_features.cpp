@@ -139,6 +139,7 @@ constexpr std::array kDeferred = {
     Feature{"post", add_post},
 };
 constexpr std::array kFrameEnd = {
+    Feature{"yardstick", add_yardstick, kYardstickSettings},
     Feature{"shown map", add_shown_map},
     Feature{"probe face", add_probe_face_copy},
     Feature{"frame output", add_frame_output},

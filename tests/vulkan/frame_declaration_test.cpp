@@ -301,5 +301,32 @@ TEST(FrameDeclaration, FeaturesDeclareTheirSettingsOnce) {
     EXPECT_EQ(render::resolve_settings(declared, 2, {}).size(), declared.size());
 }
 
+TEST(FrameDeclaration, TheYardstickRunsItsFloorPassesUnculledOnlyWhenAsked) {
+    render::PlannerWorld world = lit_world();
+    render::FramePlan plan = world.plan(RenderingPath::Deferred);
+    DeclaredFrame frame;
+    frame.declare(plan);
+    const std::vector<std::string> plain = frame.passes();
+    for (const std::string& pass : plain) EXPECT_EQ(pass.rfind("yardstick", 0), std::string::npos) << pass;
+    // Nothing reads their targets, yet they run (kept), after the frame's own passes; the blended
+    // one loads what the fill wrote.
+    plan.settings.set("yardstick.pass", 2);
+    frame.declare(plan);
+    std::vector<std::string> expected = plain;
+    expected.insert(expected.end(), {"yardstick: fill", "yardstick: blend"});
+    EXPECT_EQ(frame.passes(), expected);
+    EXPECT_TRUE(frame.graph.culled().empty());
+    const auto& blend = frame.graph.pass(frame.compiled("yardstick: blend").pass).accesses;
+    ASSERT_EQ(blend.size(), 1u);
+    EXPECT_EQ(blend[0].load, VK_ATTACHMENT_LOAD_OP_LOAD);
+    // The G-buffer fill draws into four targets of the G-buffer's formats.
+    plan.settings.set("yardstick.pass", 3);
+    frame.declare(plan);
+    const auto& fill = frame.graph.pass(frame.compiled("yardstick: gbuffer fill").pass).accesses;
+    std::vector<VkFormat> formats;
+    for (const Access& a : fill) formats.push_back(frame.graph.resource(a.resource).format);
+    EXPECT_EQ(formats, (std::vector<VkFormat>{kAlbedoFormat, kSpecularFormat, kNormalFormat, kLdrLightFormat}));
+}
+
 } // namespace
 } // namespace engine::vulkan

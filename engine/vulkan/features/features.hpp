@@ -26,6 +26,8 @@ void add_forward_phases(FrameBuilder& frame);       // forward_phases.cpp: final
 // Both paths, beyond Unity's built-in path.
 void add_ambient_occlusion(FrameBuilder& frame); // ambient_occlusion.cpp: SSAO (ssao.*)
 extern const std::array<render::SettingDecl, 5> kAmbientOcclusionSettings;
+void add_yardstick(FrameBuilder& frame); // yardstick.cpp: the bench's floor passes (yardstick.pass)
+extern const std::array<render::SettingDecl, 1> kYardstickSettings;
 // Every frame's end.
 void add_shown_map(FrameBuilder& frame);       // shown_map.cpp: the frame debugger's map or cube
 void add_probe_face_copy(FrameBuilder& frame); // probe_face.cpp: a capture's colour into its cube face
