@@ -13,7 +13,11 @@
 namespace engine::vulkan {
 
 const std::array<render::SettingDecl, 1> kYardstickSettings = {{
-    {"yardstick.pass", render::SettingType::Int, 0, 3, {0, 0, 0},
+    {"yardstick.pass",
+     render::SettingType::Int,
+     0,
+     3,
+     {0, 0, 0},
      "bench floor passes: 1 fill (F), 2 fill + blended fill, 3 G-buffer fill"},
 }};
 
@@ -60,10 +64,9 @@ void add_yardstick(FrameBuilder& frame) {
     const VkAttachmentLoadOp dont_care = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     if (pass == 3) {
         std::vector<Access> targets;
-        for (const auto& [label, format] : {std::pair{"yardstick RT0", kAlbedoFormat},
-                                            std::pair{"yardstick RT1", kSpecularFormat},
-                                            std::pair{"yardstick RT2", kNormalFormat},
-                                            std::pair{"yardstick RT3", kLdrLightFormat}}) {
+        for (const auto& [label, format] :
+             {std::pair{"yardstick RT0", kAlbedoFormat}, std::pair{"yardstick RT1", kSpecularFormat},
+              std::pair{"yardstick RT2", kNormalFormat}, std::pair{"yardstick RT3", kLdrLightFormat}}) {
             targets.push_back(color(frame.create({label, format}), dont_care));
         }
         add_yardstick_pass(frame, "yardstick: gbuffer fill", Yardstick::GBufferFill, std::move(targets));
@@ -72,8 +75,7 @@ void add_yardstick(FrameBuilder& frame) {
     const ResourceId target = frame.create({"yardstick colour", VK_FORMAT_R8G8B8A8_UNORM});
     add_yardstick_pass(frame, "yardstick: fill", Yardstick::Fill, {color(target, dont_care)});
     if (pass == 2) {
-        add_yardstick_pass(frame, "yardstick: blend", Yardstick::Blend,
-                           {color(target, VK_ATTACHMENT_LOAD_OP_LOAD)});
+        add_yardstick_pass(frame, "yardstick: blend", Yardstick::Blend, {color(target, VK_ATTACHMENT_LOAD_OP_LOAD)});
     }
 }
 
