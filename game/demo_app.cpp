@@ -314,6 +314,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             shown.frame_ms = last_frame_ms;
             shown.gpu_ms = gpu_ms;
             shown.last = &last_result;
+            shown.resident_bytes = resident_memory_kib() * 1024;
             shown.frame_ms_history = frame_times.oldest_first();
             shown.status = status;
             shown.scene_names = scene_names;
@@ -392,6 +393,10 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.vertices = last_result.vertices;
     context.set_pass_calls = last_result.pipeline_binds;
     context.render_target_bytes = last_result.render_target_bytes;
+    context.resident_bytes = resident_memory_kib() * 1024;
+    const engine::vulkan::BackendStats held = backend.stats();
+    context.device_bytes = held.device_bytes;
+    context.device_allocations = held.device_allocations;
     context.drawn_depth_views = last_result.drawn_depth_views;
     context.setting_decls = settings.setting_decls;
     run.report = make_frame_report(plan, context);

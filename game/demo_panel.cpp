@@ -259,6 +259,12 @@ void stats_panel(const PanelFrame& frame) {
                     static_cast<unsigned long long>(frame.last->triangles),
                     static_cast<unsigned long long>(frame.last->vertices), frame.last->pipeline_binds);
         ImGui::Text("render targets: %.1f MiB", double(frame.last->render_target_bytes) / (1024.0 * 1024.0));
+        if (frame.backend) {
+            const engine::vulkan::BackendStats held = frame.backend->stats();
+            ImGui::Text("memory: resident %.1f MiB, device %.1f MiB in %lld allocations",
+                        double(frame.resident_bytes) / (1024.0 * 1024.0), double(held.device_bytes) / (1024.0 * 1024.0),
+                        static_cast<long long>(held.device_allocations));
+        }
         for (const engine::vulkan::PassTime& pass : frame.last->gpu_pass_ms) {
             ImGui::BulletText("GPU %s: %.3f ms", pass.name.c_str(), pass.ms);
         }

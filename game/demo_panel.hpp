@@ -37,6 +37,7 @@ struct PanelFrame {
     double frame_ms = 0.0;                             // wall time
     std::optional<double> gpu_ms;                      // timestamp queries; empty = n/a
     const engine::vulkan::FrameResult* last = nullptr; // the last rendered frame's counters
+    std::uint64_t resident_bytes = 0;                  // the process's resident memory (0: unknown)
     std::span<const float> frame_ms_history;           // the latest frames' wall times, oldest first
     std::string status;                                // the last action's summary or error
     std::span<const std::string> scene_names;          // built-in scenes the picker lists

@@ -147,6 +147,9 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         {"setPassCalls", context.set_pass_calls},
         {"renderTargetBytes", context.render_target_bytes},
     };
+    report["memory"] = {{"residentBytes", context.resident_bytes},
+                        {"deviceBytes", context.device_bytes},
+                        {"deviceAllocations", context.device_allocations}};
     // Frame-debugger style: one event per draw, in execution order.
     nlohmann::json events = nlohmann::json::array();
     for (const engine::render::PassPlan& pass : plan.passes) {

@@ -38,6 +38,11 @@ struct ReportContext {
     std::uint64_t vertices = 0;
     std::uint32_t set_pass_calls = 0; // pipeline binds
     std::uint64_t render_target_bytes = 0;
+    // After the last frame: the process's resident memory (0: unknown) and the backend's device
+    // memory (BackendStats::device_bytes, device_allocations).
+    std::uint64_t resident_bytes = 0;
+    std::int64_t device_bytes = 0;
+    std::int64_t device_allocations = 0;
     std::vector<std::uint32_t> drawn_depth_views;     // the depth views whose maps the backend drew
     nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
     // The frames that captured or prefiltered reflection probes: frame, faces, prefilters and ms

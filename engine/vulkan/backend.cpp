@@ -534,6 +534,8 @@ BackendStats Backend::stats() const {
     stats.buffers = s.context->live.buffers.load();
     stats.images = s.context->live.images.load();
     stats.pipelines = s.context->live.pipelines.load();
+    stats.device_allocations = s.context->live.device_allocations.load();
+    stats.device_bytes = s.context->live.device_bytes.load();
     // The frames' sets are a frame's own (reset with its slot): their pools are what lasts.
     std::uint32_t pools = 0;
     for (const FrameSlot& frame : s.frames) pools += static_cast<std::uint32_t>(frame.descriptors.pool_count());

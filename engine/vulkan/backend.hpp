@@ -60,9 +60,13 @@ struct ShaderReloadStatus {
 // What the backend holds right now, for leak checks: the same after the 10th and the 100th round
 // of the same settings switches, or a cache grows on every switch.
 struct BackendStats {
-    std::int64_t buffers = 0;          // live Buffer objects (frame data, meshes, readback, staging)
-    std::int64_t images = 0;           // live Image objects (targets, textures, retired ones not yet freed)
-    std::int64_t pipelines = 0;        // live pipelines, retired ones included
+    std::int64_t buffers = 0;   // live Buffer objects (frame data, meshes, readback, staging)
+    std::int64_t images = 0;    // live Image objects (targets, textures, retired ones not yet freed)
+    std::int64_t pipelines = 0; // live pipelines, retired ones included
+    // The device memory the backend's buffers and images hold: VkDeviceMemory objects and bytes
+    // (Dear ImGui's own font and buffers not counted).
+    std::int64_t device_allocations = 0;
+    std::int64_t device_bytes = 0;
     std::uint32_t descriptor_sets = 0; // the frames' descriptor pools plus the material texture sets
     std::uint32_t retired = 0;         // objects waiting in the frame slots' retire queues
 };

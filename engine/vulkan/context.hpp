@@ -30,29 +30,53 @@ struct LiveObjects {
     std::atomic<std::int64_t> buffers{0};
     std::atomic<std::int64_t> images{0};
     std::atomic<std::int64_t> pipelines{0};
+    // The VkDeviceMemory objects the buffers and images hold (one each today) and their bytes.
+    std::atomic<std::int64_t> device_allocations{0};
+    std::atomic<std::int64_t> device_bytes{0};
 };
 
 // One object's share of a LiveObjects count: counted while held, moved with its owner.
 class LiveTally {
 public:
     LiveTally() = default;
-    explicit LiveTally(std::atomic<std::int64_t>& count) : count_(&count) { ++count; }
+    // `amount`: what this object adds (1 an object; its bytes for a memory tally).
+    explicit LiveTally(std::atomic<std::int64_t>& count, std::int64_t amount = 1) : count_(&count), amount_(amount) {
+        count += amount;
+    }
     ~LiveTally() { release(); }
-    LiveTally(LiveTally&& other) noexcept : count_(std::exchange(other.count_, nullptr)) {}
+    LiveTally(LiveTally&& other) noexcept
+        : count_(std::exchange(other.count_, nullptr)), amount_(std::exchange(other.amount_, 0)) {}
     LiveTally& operator=(LiveTally&& other) noexcept {
         if (this != &other) {
             release();
             count_ = std::exchange(other.count_, nullptr);
+            amount_ = std::exchange(other.amount_, 0);
         }
         return *this;
     }
     void release() {
-        if (count_) --*count_;
+        if (count_) *count_ -= amount_;
         count_ = nullptr;
+        amount_ = 0;
     }
 
 private:
     std::atomic<std::int64_t>* count_ = nullptr;
+    std::int64_t amount_ = 0;
+};
+
+// One VkDeviceMemory's share of LiveObjects' device_allocations and device_bytes (the report's
+// memory.deviceAllocations, memory.deviceBytes): held by the Buffer or Image that allocated it.
+struct MemoryTally {
+    MemoryTally() = default;
+    MemoryTally(LiveObjects& live, VkDeviceSize size)
+        : allocation(live.device_allocations), bytes(live.device_bytes, static_cast<std::int64_t>(size)) {}
+    void release() {
+        allocation.release();
+        bytes.release();
+    }
+    LiveTally allocation;
+    LiveTally bytes;
 };
 
 class Context {

@@ -36,6 +36,7 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bo
             host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                          : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+        memory_tally_ = MemoryTally(context.live, alloc.allocationSize);
         VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
         if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
         tally_ = LiveTally(context.live.buffers);
@@ -54,6 +55,7 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
         tally_ = std::move(other.tally_);
+        memory_tally_ = std::move(other.memory_tally_);
     }
     return *this;
 }
@@ -68,6 +70,7 @@ void Buffer::reset() {
     size_ = 0;
     device_ = VK_NULL_HANDLE;
     tally_.release();
+    memory_tally_.release();
 }
 
 Image::Image(Context& context, const ImageDesc& desc) : device_(context.device), desc_(desc) {
@@ -95,6 +98,7 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
         alloc.memoryTypeIndex =
             context.find_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
+        memory_tally_ = MemoryTally(context.live, alloc.allocationSize);
         VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
 
         VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -171,6 +175,7 @@ Image& Image::operator=(Image&& other) noexcept {
         desc_ = other.desc_;
         bytes_ = std::exchange(other.bytes_, 0);
         tally_ = std::move(other.tally_);
+        memory_tally_ = std::move(other.memory_tally_);
     }
     return *this;
 }
@@ -192,6 +197,7 @@ void Image::reset() {
     device_ = VK_NULL_HANDLE;
     bytes_ = 0;
     tally_.release();
+    memory_tally_.release();
 }
 
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,

@@ -32,6 +32,7 @@ private:
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
     LiveTally tally_;
+    MemoryTally memory_tally_;
 };
 
 struct ImageDesc {
@@ -86,6 +87,7 @@ private:
     ImageDesc desc_{};
     VkDeviceSize bytes_ = 0;
     LiveTally tally_;
+    MemoryTally memory_tally_;
 };
 
 // Owns one handle a device made and destroys it with `Destroy` when it goes (or is replaced), so

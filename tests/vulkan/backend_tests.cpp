@@ -153,6 +153,25 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     EXPECT_THROW(backend.render(plan), Error);
 }
 
+TEST(Backend, CountsTheDeviceMemoryItsBuffersAndImagesHold) {
+    Backend backend(headless(16, 16));
+    const BackendStats start = backend.stats();
+    EXPECT_GT(start.device_allocations, 0); // frame buffers, dummies, the backend's own meshes
+    EXPECT_GT(start.device_bytes, 0);
+    // A 256x256 RGBA8 texture (mips as given: one) holds at least its 256 KiB, in one allocation.
+    assets::TextureAsset big;
+    big.name = "big";
+    big.mips.push_back(assets::RgbaImage{256, 256, std::vector<std::uint8_t>(256 * 256 * 4, 128)});
+    backend.upload_textures(std::vector<assets::TextureAsset>{big});
+    const BackendStats uploaded = backend.stats();
+    EXPECT_EQ(uploaded.device_allocations, start.device_allocations + 1) << "the staging buffer is gone again";
+    EXPECT_GE(uploaded.device_bytes - start.device_bytes, 256 * 256 * 4);
+    // Releasing the scene gives it all back.
+    backend.release_scene();
+    EXPECT_EQ(backend.stats().device_allocations, start.device_allocations);
+    EXPECT_EQ(backend.stats().device_bytes, start.device_bytes);
+}
+
 TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {
     Backend backend(headless(32, 32));
     ASSERT_TRUE(backend.device_caps().backend_executes_deferred);
