@@ -50,6 +50,13 @@ DemoSettings settings_from(const DemoOptions& options) {
             throw engine::Error("demo options", "--lighting '" + options.lighting + "' is not volumes, tiled or tier");
         }
     }
+    if (options.deferred_passes != "tier") {
+        s.deferred_passes = engine::render::deferred_passes_from_name(options.deferred_passes);
+        if (!s.deferred_passes) {
+            throw engine::Error("demo options",
+                                "--deferred-passes '" + options.deferred_passes + "' is not unity, fused or tier");
+        }
+    }
     if (options.brdf < 0 || options.brdf > 3) throw engine::Error("--brdf", "expected 1, 2, 3 or 0 (the tier's)");
     s.brdf = options.brdf;
     if (options.hdr_format != "tier") {
@@ -165,6 +172,16 @@ Effect apply(DemoSettings& settings, const Action& action, const FrameState& now
             effect.summary =
                 "lighting " + (settings.lighting ? std::string(engine::render::lighting_mode_name(*settings.lighting))
                                                  : std::string("the tier's"));
+            break;
+        case ActionKind::SetDeferredPasses:
+            require(action.value >= -1 && action.value <= static_cast<int>(engine::render::DeferredPasses::Fused), what,
+                    "deferred passes value " + std::to_string(action.value));
+            settings.deferred_passes.reset();
+            if (action.value >= 0) settings.deferred_passes = static_cast<engine::render::DeferredPasses>(action.value);
+            effect.summary =
+                "deferred passes " + (settings.deferred_passes
+                                          ? std::string(engine::render::deferred_passes_name(*settings.deferred_passes))
+                                          : std::string("the tier's"));
             break;
         case ActionKind::SetBrdf:
             require(action.value >= 0 && action.value <= 3, what, "BRDF " + std::to_string(action.value));
@@ -362,6 +379,7 @@ engine::render::ViewOverrides make_overrides(const DemoSettings& settings) {
     overrides.hdr = settings.hdr;
     overrides.shadows = settings.shadows;
     overrides.lighting = settings.lighting;
+    overrides.deferred_passes = settings.deferred_passes;
     overrides.hdr_format = settings.hdr_format;
     if (settings.brdf != 0) overrides.brdf = settings.brdf;
     overrides.settings = settings.feature_settings;

@@ -28,9 +28,10 @@ struct DemoSettings {
     engine::render::DebugView view = engine::render::DebugView::Shaded;
     bool fxaa = false;
     engine::render::ShadowSwitch shadows = engine::render::ShadowSwitch::Scene;
-    std::optional<engine::render::LightingMode> lighting; // nullopt: the tier's
-    std::optional<engine::render::HdrFormat> hdr_format;  // nullopt: the tier's
-    int brdf = 0;                                         // 1..3; 0 = the tier's
+    std::optional<engine::render::LightingMode> lighting;          // nullopt: the tier's
+    std::optional<engine::render::DeferredPasses> deferred_passes; // nullopt: the tier's
+    std::optional<engine::render::HdrFormat> hdr_format;           // nullopt: the tier's
+    int brdf = 0;                                                  // 1..3; 0 = the tier's
     int until_event = -1; // the frame debugger: render up to this event (0-based); -1 = the whole frame
     int shown_probe = -1; // a reflection probe whose cube map is shown instead of the image; -1 = none
     int shown_probe_mip = 0;
@@ -57,6 +58,7 @@ enum class ActionKind : std::uint8_t {
     SetPixelLights,    // value: count, 0 = the tier's
     SetShadows,        // value: engine::render::ShadowSwitch
     SetLighting,       // value: -1 = the tier's, else engine::render::LightingMode (deferred lights)
+    SetDeferredPasses, // value: -1 = the tier's, else engine::render::DeferredPasses
     SetBrdf,           // value: 1..3, 0 = the tier's (the Standard shader's BRDF)
     SetHdrFormat,      // value: -1 = the tier's, else engine::render::HdrFormat
     SetLights,         // value: manylights' point lights

@@ -195,6 +195,12 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
         ImGui::SameLine();
         radio(label, lighting_now == value, out, {ActionKind::SetLighting, value});
     }
+    ImGui::TextUnformatted("deferred passes");
+    const int passes_now = s.deferred_passes ? static_cast<int>(*s.deferred_passes) : -1;
+    for (const auto& [label, value] : {std::pair{"tier's", -1}, std::pair{"unity", 0}, std::pair{"fused", 1}}) {
+        ImGui::SameLine();
+        radio(label, passes_now == value, out, {ActionKind::SetDeferredPasses, value});
+    }
     ImGui::TextUnformatted("BRDF");
     for (int brdf = 0; brdf <= 3; ++brdf) {
         ImGui::SameLine();

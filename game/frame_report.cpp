@@ -70,6 +70,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     if (!plan.decals_not_drawn.empty()) report["decalsNotDrawn"] = plan.decals_not_drawn;
     report["tier"] = context.tier;
     report["lighting"] = std::string(engine::render::lighting_mode_name(plan.lighting));
+    report["deferredPasses"] = std::string(engine::render::deferred_passes_name(plan.deferred_passes));
     report["brdf"] = plan.brdf;
     report["hdr"] = plan.hdr;
     if (plan.hdr) report["hdrFormat"] = std::string(engine::render::hdr_format_name(plan.hdr_format));

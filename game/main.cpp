@@ -101,6 +101,10 @@ int main(int argc, char** argv) {
                    "Deferred lights: Unity's light volumes, tiled (one compute pass), or the tier's setting")
         ->check(CLI::IsMember({"volumes", "tiled", "tier"}))
         ->capture_default_str();
+    app.add_option("--deferred-passes", options.deferred_passes,
+                   "Deferred full-screen work: Unity's passes, fused into one composite, or the tier's setting")
+        ->check(CLI::IsMember({"unity", "fused", "tier"}))
+        ->capture_default_str();
     app.add_option("--brdf", options.brdf, "Standard shader BRDF 1 (high) to 3 (low); 0: the tier's")
         ->check(CLI::Range(0, 3))
         ->capture_default_str();

@@ -6,6 +6,16 @@ namespace engine::render {
 
 std::string_view lighting_mode_name(LightingMode mode) { return mode == LightingMode::Tiled ? "tiled" : "volumes"; }
 
+std::string_view deferred_passes_name(DeferredPasses passes) {
+    return passes == DeferredPasses::Fused ? "fused" : "unity";
+}
+
+std::optional<DeferredPasses> deferred_passes_from_name(std::string_view name) {
+    if (name == "unity") return DeferredPasses::Unity;
+    if (name == "fused") return DeferredPasses::Fused;
+    return std::nullopt;
+}
+
 std::string_view hdr_format_name(HdrFormat format) { return format == HdrFormat::Rg11B10F ? "r11g11b10f" : "rgba16f"; }
 
 std::optional<HdrFormat> hdr_format_from_name(std::string_view name) {

@@ -60,6 +60,17 @@ std::string_view path_name(RenderingPath path);
 // its tile's lights. Shadowed lights stay volumes in both (each samples maps of its own).
 enum class LightingMode : std::uint8_t { Volumes, Tiled };
 
+// How the deferred path lays out its full-screen work. Unity: Unity's passes as they are (the
+// sky's reflection into the reflection buffer, that buffer into RT3, each directional light into
+// RT3, the LDR decode into the output: four full-screen draws besides the G-buffer's). Fused
+// (beyond Unity, issue 26): one composite draw where geometry was drawn reads the G-buffer once
+// and adds the sky's reflection (under the probe boxes' buffer), the first directional light
+// and, in LDR, the decoded light buffer; the probe boxes alone fill the reflection buffer.
+// The draw-call counts of Unity's table are measured in Unity's layout.
+enum class DeferredPasses : std::uint8_t { Unity, Fused };
+std::string_view deferred_passes_name(DeferredPasses passes);                   // "unity", "fused"
+std::optional<DeferredPasses> deferred_passes_from_name(std::string_view name); // nullopt for others
+
 // An HDR camera's scene colour (and the deferred light buffer, RT3): Unity's tier setting "HDR
 // Mode", FP16 (RGBA16F, 64 bits) or R11G11B10 (unsigned floats, 32 bits, no alpha).
 enum class HdrFormat : std::uint8_t { Rgba16F, Rg11B10F };
@@ -266,7 +277,12 @@ struct FramePlan {
     bool hdr = false;
     std::string path_fallback_reason;              // empty unless the requested path could not be used
     LightingMode lighting = LightingMode::Volumes; // the deferred path's (ViewSettings::lighting)
-    HdrFormat hdr_format = HdrFormat::Rgba16F;     // with `hdr`
+    // The deferred path's layout this frame: the view's, except that debug views use Unity's
+    // (they show its intermediate buffers). In Fused, an LDR frame's Final draw is the composite
+    // and carries the light it adds (kNoLight: none), and it draws the sky (no Skybox pass); an
+    // HDR frame's first Lights draw, when full screen, is the composite.
+    DeferredPasses deferred_passes = DeferredPasses::Unity;
+    HdrFormat hdr_format = HdrFormat::Rgba16F; // with `hdr`
     int brdf = 1; // the Standard shader's BRDF, 1 (high) to 3 (low): the tier's (ViewSettings::brdf)
     int tier = 3;
     int msaa_samples = 1;

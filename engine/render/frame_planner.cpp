@@ -324,6 +324,9 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.hdr = request.view.hdr;
     out.path_fallback_reason = request.view.fallback_reason;
     out.lighting = request.view.lighting;
+    const bool deferred_path = request.view.path == RenderingPath::Deferred;
+    out.deferred_passes = deferred_path && request.view.debug_view == DebugView::Shaded ? request.view.deferred_passes
+                                                                                        : DeferredPasses::Unity;
     out.brdf = request.view.brdf;
     out.hdr_format = request.view.hdr_format;
     out.tier = request.view.tier;
@@ -442,13 +445,18 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         // touch only pixels the G-buffer pass drew, and reflections at intensity 0 add nothing.
         const PassPlan* gbuffer = out.find_pass(PassId::GBuffer);
         const bool surfaces = gbuffer && !gbuffer->draws.empty();
+        const bool fused = out.deferred_passes == DeferredPasses::Fused;
         if (surfaces && request.view.deferred_reflections == DeferredReflections::BuiltIn &&
             request.environment.reflection_intensity > 0.0f) {
-            add_reflection_passes(view, out);
+            add_reflection_passes(view, fused, out);
         }
-        if (surfaces) add_light_passes(view, request.view.lighting, out);
-        if (surfaces && !request.view.hdr) add_fullscreen_pass(out, PassId::Final); // decode the LDR light buffer
-        add_fullscreen_pass(out, PassId::Skybox);
+        // LDR: decode the light buffer; fused, the composite, with the light it takes from the lights.
+        DrawCommand final_draw{kFullscreenTriangle};
+        if (surfaces)
+            add_light_passes(view, request.view.lighting, fused && !request.view.hdr ? &final_draw : nullptr, out);
+        if (surfaces && !request.view.hdr) add_pass(out, PassId::Final).draws.push_back(final_draw);
+        // Fused LDR: the composite draws the sky too, where no geometry was.
+        if (!(fused && surfaces && !request.view.hdr)) add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
         add_geometry_pass(PassId::Depth, meshes, request, false, out);

@@ -104,8 +104,11 @@ private:
     std::string decals_not_drawn(const PlanRequest& request) const;
     // planner_lighting.cpp: the lights (with their LightInfo) and probes, the passes that shade.
     void write_lights_and_probes(const ViewSettings& view, FramePlan& out);
-    void add_reflection_passes(const ViewInfo& view, FramePlan& out);
-    void add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out);
+    // Fused (DeferredPasses): no sky draw (the composite reflects the sky), and no pass without boxes.
+    void add_reflection_passes(const ViewInfo& view, bool fused, FramePlan& out);
+    // With `composite`, the first full-screen batch of one light is the composite's light: its draw
+    // goes there (light named), not into the Lights pass.
+    void add_light_passes(const ViewInfo& view, LightingMode lighting, DrawCommand* composite, FramePlan& out);
     void add_screen_shadow_passes(FramePlan& out);
     // planner_depth_views.cpp: the depth views, their Shadows passes and the shadow map cache.
     void prepare_depth_views(const PlanRequest& request, FramePlan& out);

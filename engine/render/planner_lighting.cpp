@@ -106,11 +106,11 @@ void FramePlanner::add_screen_shadow_passes(FramePlan& out) {
     }
 }
 
-void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
+void FramePlanner::add_reflection_passes(const ViewInfo& view, bool fused, FramePlan& out) {
     // The sky's reflection first over everything, then each visible probe's grown box, larger
-    // volumes first, more important ones later (they win).
+    // volumes first, more important ones later (they win). Fused, the boxes alone.
     PassPlan& pass = add_pass(out, PassId::Reflections);
-    pass.draws.push_back(DrawCommand{kFullscreenTriangle});
+    if (!fused) pass.draws.push_back(DrawCommand{kFullscreenTriangle});
     const ProbeSoa& probes = scene_.probes;
     const Frustum frustum = frustum_from_view_projection(view.view_projection);
     visible_probes_.clear();
@@ -132,9 +132,11 @@ void FramePlanner::add_reflection_passes(const ViewInfo& view, FramePlan& out) {
         pass.draws.push_back(draw);
     }
     out.stats.visible_probes = static_cast<std::uint32_t>(probe_order_.size());
+    if (pass.draws.empty()) out.passes.pop_back(); // fused, no box: the composite reflects the sky alone
 }
 
-void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting, FramePlan& out) {
+void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting, DrawCommand* composite,
+                                    FramePlan& out) {
     build_light_volumes(scene_.lights, visible_lights_, view, volumes_, shadows_.light_shadow);
     if (lighting == LightingMode::Tiled) {
         // Every unshadowed visible light, directional ones included, in one dispatch, in the
@@ -158,6 +160,7 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
     }
     out.stats.light_volume_batches = static_cast<std::uint32_t>(volumes_.batches.size());
     bool first = true;
+    bool composite_has_light = false;
     for (const LightVolumeBatch& batch : volumes_.batches) {
         DrawCommand draw;
         draw.mesh = batch.kind == LightVolumeKind::FullScreen ? kFullscreenTriangle
@@ -167,8 +170,11 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         draw.first_volume_light = static_cast<std::uint32_t>(out.volume_lights.size());
         draw.instance_count = batch.count;
         draw.batched_objects = batch.count;
-        draw.break_reason = first ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
-        first = false;
+        // The composite shades one light a pixel: a batch of one directional light.
+        const bool to_composite =
+            composite && !composite_has_light && batch.kind == LightVolumeKind::FullScreen && batch.count == 1;
+        draw.break_reason = first || to_composite ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
+        first = first && to_composite;
         for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
             const LightVolume& volume = volumes_.volumes[v];
             add_light_instance(out, volume.model, light_slot_[volume.light]);
@@ -179,6 +185,12 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         draw.shadowed = batch.shadowed;
         // A shadowed batch has one light: the shaders read it (and its shadows) as the draw's light.
         if (batch.shadowed) draw.light = light_slot_[volumes_.volumes[batch.first].light];
+        if (to_composite) {
+            draw.light = light_slot_[volumes_.volumes[batch.first].light]; // the composite reads it by index
+            *composite = draw;
+            composite_has_light = true;
+            continue;
+        }
         if (batch.stencil) add_pass(out, PassId::LightStencil).draws.push_back(draw);
         add_pass(out, PassId::Lights).draws.push_back(draw);
     }

@@ -52,6 +52,7 @@ TierSettings default_tier_settings(int tier) {
             s.point_shadow_resolution = 128;
             s.msaa_samples = 1;
             s.pixel_light_count = 2;
+            s.deferred_passes = DeferredPasses::Fused;
             break;
         case 2: // mid: deferred in LDR (the logarithmic light buffer), two cascades
             s.path = RenderingPath::Deferred;
@@ -65,6 +66,7 @@ TierSettings default_tier_settings(int tier) {
             s.soft_shadow_kernel = 3;
             s.msaa_samples = 2;
             s.pixel_light_count = 4;
+            s.deferred_passes = DeferredPasses::Fused;
             break;
         default: // high end: deferred in HDR, BRDF1, four cascades
             s.path = RenderingPath::Deferred;
@@ -143,6 +145,7 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
         v.lighting = LightingMode::Volumes;
         v.lighting_fallback_reason = "the device cannot write the light buffer from a compute shader (storage images)";
     }
+    v.deferred_passes = overrides.deferred_passes.value_or(tier.deferred_passes);
     v.probe_box_projection = tier.probe_box_projection;
     v.probe_blending = tier.probe_blending;
     v.brdf = overrides.brdf.value_or(tier.brdf);

@@ -63,6 +63,8 @@ struct TierSettings {
     int soft_shadow_kernel = 5; // 3 or 5 texels
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
     LightingMode lighting = LightingMode::Volumes;
+    // Unity's layout at tier 3, the fused composite below it (frame_plan.hpp, DeferredPasses).
+    DeferredPasses deferred_passes = DeferredPasses::Unity;
     int msaa_samples = 4;      // forward only: deferred has no per-sample G-buffer
     int pixel_light_count = 4; // forward: per-pixel lights per object, main light included
 };
@@ -112,6 +114,7 @@ struct ViewOverrides {
     std::optional<int> brdf; // 1..3 (Standard shader quality); throws outside
     ShadowSwitch shadows = ShadowSwitch::Scene;
     std::optional<LightingMode> lighting;
+    std::optional<DeferredPasses> deferred_passes;
     // Features' declared settings set by the user (--set NAME=VALUE, the panel); the others keep
     // their tier's default (feature_settings.hpp).
     SettingValues settings;
@@ -130,6 +133,7 @@ struct ViewSettings {
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
     LightingMode lighting = LightingMode::Volumes;
     std::string lighting_fallback_reason; // empty unless tiled lighting was asked for and cannot run
+    DeferredPasses deferred_passes = DeferredPasses::Unity;
     bool probe_box_projection = true;
     bool probe_blending = true;
     int brdf = 1;

@@ -61,6 +61,14 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
         desc = fullscreen_output_desc(fragment_shader, layout);
         desc.color_formats = {format};
     };
+    // A full-screen triangle at the far plane: GREATER passes exactly where geometry was drawn.
+    const auto where_drawn = [&](const char* vertex_shader, const char* fragment_shader) {
+        desc.vertex_shader = vertex_shader;
+        desc.fragment_shader = fragment_shader;
+        desc.mesh_vertices = false;
+        desc.cull = VK_CULL_MODE_NONE;
+        desc.depth_compare = VK_COMPARE_OP_GREATER;
+    };
     // Volumes whose back faces pass the far plane would lose them to clipping (and leave the
     // geometry inside unlit); clamping keeps them, at depth 1.
     const bool clamp = device.depth_clamp;
@@ -111,11 +119,7 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             break;
         case DeferredShader::SkyReflection:
             // The sky's map over every pixel where geometry was drawn, into the reflection buffer.
-            desc.vertex_shader = "reflections_fullscreen.vert";
-            desc.fragment_shader = "deferred_reflections.frag";
-            desc.mesh_vertices = false;
-            desc.cull = VK_CULL_MODE_NONE;
-            desc.depth_compare = VK_COMPARE_OP_GREATER;
+            where_drawn("reflections_fullscreen.vert", "deferred_reflections.frag");
             desc.color_formats = {kHdrColorFormat};
             desc.constants.set(SpecConstant::OUTPUT, kHdrRadiance)
                 .set(SpecConstant::STAGE, 0u)
@@ -131,9 +135,13 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
             desc.depth_clamp = clamp;
             desc.color_formats = {kHdrColorFormat};
-            desc.blend = true;
-            desc.src_color = VK_BLEND_FACTOR_SRC_ALPHA;
-            desc.dst_color = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+            // The alpha gathers what the boxes cover, 1 - prod(1 - weight): the composite reflects
+            // the sky in the rest (Unity's layout draws the sky first, at alpha 1, and reads no alpha).
+            desc.attachment_blends = {{.blend = true,
+                                       .src_color = VK_BLEND_FACTOR_SRC_ALPHA,
+                                       .dst_color = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA,
+                                       .src_alpha = VK_BLEND_FACTOR_ONE,
+                                       .dst_alpha = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA}};
             desc.constants.set(SpecConstant::OUTPUT, kHdrRadiance)
                 .set(SpecConstant::STAGE, 1u)
                 .set(SpecConstant::WEIGHTS, key.probe_weights);
@@ -156,12 +164,28 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             desc.constants.set(SpecConstant::SHADOW_KERNEL, kernel);
             break;
         case DeferredShader::Final:
-            desc.vertex_shader = "fullscreen.vert";
-            desc.fragment_shader = "deferred_final.frag";
-            desc.mesh_vertices = false;
-            desc.cull = VK_CULL_MODE_NONE;
+            where_drawn("fullscreen.vert", "deferred_final.frag");
             desc.color_formats = {kOutputFormat};
-            desc.depth_compare = VK_COMPARE_OP_GREATER; // where geometry was drawn
+            break;
+        case DeferredShader::Composite:
+            // HDR: full screen where geometry was drawn (in the light pass), added to RT3 like a
+            // light. LDR: every pixel of the output (its own pass, no depth attachment: it reads
+            // the depth and draws the sky where nothing was drawn), RT3 decoded.
+            where_drawn("deferred_composite.vert", "deferred_composite.frag");
+            if (!hdr) {
+                desc.depth_test = false;
+                desc.depth_format = desc.stencil_format = VK_FORMAT_UNDEFINED;
+            }
+            desc.color_formats = {hdr ? light_buffer : kOutputFormat};
+            desc.blend = hdr;
+            desc.dst_color = hdr ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ZERO;
+            desc.constants.set(SpecConstant::OUTPUT, hdr ? kHdrRadiance : kLdrEncoded)
+                .set(SpecConstant::STAGE, static_cast<std::uint32_t>(key.reflections))
+                .set(SpecConstant::MAIN_LIGHT, key.main_light)
+                .set(SpecConstant::SHADOWS,
+                     static_cast<std::uint32_t>(key.shadowed ? LightShadows::ScreenSpace : LightShadows::None))
+                .set(SpecConstant::SHADOW_KERNEL, kernel)
+                .set(SpecConstant::BRDF, brdf);
             break;
         case DeferredShader::Debug:
             fullscreen_without_depth("deferred_debug.frag", kOutputFormat);

@@ -74,6 +74,7 @@ public:
     FrameDeclared& declared() { return declared_; }
     RenderGraph& graph() { return graph_; }
     Blackboard& board() { return board_; }
+    const Blackboard& board() const { return board_; }
     const render::FramePlan& plan() const { return plan_; }
     const FrameRequest& request() const { return request_; }
     bool hdr() const { return plan_.hdr; }

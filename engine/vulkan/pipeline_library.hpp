@@ -72,11 +72,15 @@ enum class DeferredShader : std::uint8_t {
     ReflectionsToLight, // full-screen, where geometry was drawn: the reflection buffer into RT3
     ScreenShadows,      // full-screen: a directional light's shadow term from the depth (screen_shadows.frag)
     Final,              // LDR: decode the light buffer into the output
+    Composite,          // DeferredPasses::Fused: reflections, a directional light (and in LDR the decode) in one draw
     Debug,              // a G-buffer target made visible
 };
 // Where the light pipelines (and the stencil pass before them) draw: RT3, or the light-overdraw
 // view's count target.
 enum class LightTarget : std::uint8_t { LightBuffer, Overdraw };
+// What the composite (DeferredShader::Composite) reflects: nothing (no reflections, or the G-buffer
+// pass reflected them), the sky's map alone, or the probe boxes' reflection buffer over the sky's.
+enum class CompositeReflections : std::uint8_t { None, Sky, BoxesOverSky };
 struct DeferredPipelineKey {
     PipelineFormat format;
     DeferredShader shader = DeferredShader::GBuffer;
@@ -89,6 +93,8 @@ struct DeferredPipelineKey {
     std::uint32_t maps = kAllMaterialMaps;         // GBuffer: MATERIAL_MAPS
     bool probe_weights = false;                    // SkyReflection, ProbeReflection: the probe-weights view
     std::uint32_t view = 0;                        // Debug: the render::DebugView shown
+    CompositeReflections reflections = CompositeReflections::None; // Composite: what it reflects
+    bool main_light = false;                                       // Composite: it adds the draw's light
     bool operator==(const DeferredPipelineKey&) const = default;
 };
 

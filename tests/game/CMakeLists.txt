@@ -37,12 +37,12 @@ foreach(bad_flags "--size;banana" "--size;65536x65536" "--path;sideways" "--tier
 endforeach()
 
 # Device faults (engine/vulkan/testing.hpp) in the demo's own process: every fifth allocation up to
-# the first frame's targets (the 50s are the frame-size ones), submits and fence waits of uploads
+# the first frame's targets (39-44 are the frame-size ones at tier 2, 54 the last), submits and fence waits of uploads
 # and of frames, a present in a window. Each must be exit code 3 with the VkResult named, no
 # validation error, nothing written.
 set(demo_fault_args --frames 8 --size 160x90 --scene demo)
 foreach(set_of_faults
-    "allocations=allocation:out-of-device-memory:0,allocation:out-of-device-memory:5,allocation:out-of-device-memory:10,allocation:out-of-device-memory:15,allocation:out-of-device-memory:20,allocation:out-of-device-memory:25,allocation:out-of-device-memory:30,allocation:out-of-device-memory:35,allocation:out-of-device-memory:40,allocation:out-of-device-memory:45,allocation:out-of-device-memory:50,allocation:out-of-device-memory:55"
+    "allocations=allocation:out-of-device-memory:0,allocation:out-of-device-memory:5,allocation:out-of-device-memory:10,allocation:out-of-device-memory:15,allocation:out-of-device-memory:20,allocation:out-of-device-memory:25,allocation:out-of-device-memory:30,allocation:out-of-device-memory:35,allocation:out-of-device-memory:40,allocation:out-of-device-memory:45,allocation:out-of-device-memory:42,allocation:out-of-device-memory:50,allocation:out-of-device-memory:54"
     "submits=submit:device-lost:0,submit:device-lost:6,submit:device-lost:12,submit:device-lost:16,submit:device-lost:19,submit:out-of-device-memory:17"
     "fence_waits=fence-wait:device-lost:0,fence-wait:device-lost:8,fence-wait:device-lost:14,fence-wait:device-lost:18")
   string(REGEX REPLACE "=.*" "" name "${set_of_faults}")

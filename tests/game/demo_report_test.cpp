@@ -55,14 +55,28 @@ TEST(DemoReport, TheDefaultTierRendersDeferred) {
     EXPECT_EQ(r["path"], "deferred");
     EXPECT_FALSE(r.contains("pathFallbackReason")) << r.value("pathFallbackReason", "");
     EXPECT_EQ(r["validationErrors"], 0);
-    // The same 7 batches fill the G-buffer; one reflection draw (the sky, no probes), one
-    // directional light, the LDR final pass and the sky.
+    // Tier 2 fuses the deferred full-screen work: the same 7 batches fill the G-buffer, then one
+    // composite (the final pass's draw) reflects the sky, adds the directional light, decodes
+    // RT3 and draws the sky.
+    EXPECT_EQ(r["deferredPasses"], "fused");
     EXPECT_EQ(r["drawCalls"]["byPass"]["gbuffer"], 7);
-    EXPECT_EQ(r["drawCalls"]["byPass"]["reflections"], 1);
-    EXPECT_EQ(r["drawCalls"]["byPass"]["lights"], 1);
     EXPECT_EQ(r["drawCalls"]["byPass"]["final"], 1);
-    EXPECT_EQ(r["drawCalls"]["byPass"]["skybox"], 1);
-    EXPECT_EQ(r["drawCalls"]["total"], 11);
+    EXPECT_FALSE(r["drawCalls"]["byPass"].contains("reflections"));
+    EXPECT_FALSE(r["drawCalls"]["byPass"].contains("lights"));
+    EXPECT_FALSE(r["drawCalls"]["byPass"].contains("skybox"));
+    EXPECT_EQ(r["drawCalls"]["total"], 8);
+    // Unity's layout, as the seed's draw-call table counts it: one reflection draw (the sky, no
+    // probes), one directional light, the LDR final pass and the sky.
+    options.deferred_passes = "unity";
+    const nlohmann::json unity = run_demo(options).report;
+    options.deferred_passes = "tier";
+    EXPECT_EQ(unity["deferredPasses"], "unity");
+    EXPECT_EQ(unity["drawCalls"]["byPass"]["gbuffer"], 7);
+    EXPECT_EQ(unity["drawCalls"]["byPass"]["reflections"], 1);
+    EXPECT_EQ(unity["drawCalls"]["byPass"]["lights"], 1);
+    EXPECT_EQ(unity["drawCalls"]["byPass"]["final"], 1);
+    EXPECT_EQ(unity["drawCalls"]["byPass"]["skybox"], 1);
+    EXPECT_EQ(unity["drawCalls"]["total"], 11);
     // The G-buffer as the report states it: four colour targets + depth/stencil, 160 bits in LDR.
     ASSERT_TRUE(r.contains("gbuffer"));
     EXPECT_EQ(r["gbuffer"]["targets"].size(), 5u);
@@ -86,7 +100,10 @@ TEST(DemoReport, HdrCountsThePostPass) {
     EXPECT_EQ(deferred.report["path"], "deferred");
     EXPECT_EQ(deferred.report["drawCalls"]["byPass"]["post"], 1);
     EXPECT_FALSE(deferred.report["drawCalls"]["byPass"].contains("final")); // HDR: no encoding to decode
-    EXPECT_EQ(deferred.report["drawCalls"]["total"], 11);
+    // Fused (tier 2): the sky's reflection is the composite's, which is the light's draw.
+    EXPECT_EQ(deferred.report["drawCalls"]["total"], 10);
+    options.deferred_passes = "unity";
+    EXPECT_EQ(run_demo(options).report["drawCalls"]["total"], 11);
 }
 
 // The frame debugger's "render up to event" on the tutorial's Shadows scene (Unity's batching, so

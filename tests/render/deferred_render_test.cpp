@@ -147,6 +147,53 @@ INSTANTIATE_TEST_SUITE_P(
         return scene + (info.param.hdr ? "Hdr" : "Ldr") + (std::string(info.param.shadows) == "on" ? "Shadows" : "");
     });
 
+// The fused layout (render::DeferredPasses::Fused, tiers 1-2) against Unity's: the same terms from
+// the same functions, so the images agree but for the LDR light buffer's rounding, which Unity's
+// layout applies to each full-screen term (up to three 10-bit roundings of exp2(-light) fewer:
+// at most 2/255 apart here) and the order in which HDR's half floats add. Scenes with probe boxes (the
+// buffer's alpha then keeps their cover), shadowed directional lights and many lights.
+struct LayoutCase {
+    const char* scene;
+    bool hdr;
+    const char* shadows = "scene";
+};
+
+class FusedLayout : public ::testing::TestWithParam<LayoutCase> {};
+
+TEST_P(FusedLayout, MatchesUnitysLayout) {
+    const LayoutCase c = GetParam();
+    RenderSettings settings = scene_settings(c.hdr, RenderingPath::Deferred, c.shadows);
+    settings.deferred_passes = engine::render::DeferredPasses::Unity;
+    const RenderRun unity = render(c.scene, settings);
+    settings.deferred_passes = engine::render::DeferredPasses::Fused;
+    const RenderRun fused = render(c.scene, settings);
+    ASSERT_EQ(fused.plan.path, RenderingPath::Deferred);
+    EXPECT_EQ(unity.plan.deferred_passes, engine::render::DeferredPasses::Unity);
+    EXPECT_EQ(fused.plan.deferred_passes, engine::render::DeferredPasses::Fused);
+    EXPECT_EQ(fused.validation_errors, 0u);
+    // Fewer draws: the sky's reflection, a directional light and (LDR) the sky are the composite's.
+    EXPECT_LT(fused.plan.draw_call_count(), unity.plan.draw_call_count());
+    constexpr engine::testing::ImageTolerance kLayouts{.max_channel_difference = 2, .max_fraction_off = 0.001};
+    engine::assets::RgbaImage difference;
+    const auto comparison = engine::testing::compare_images(fused.image, unity.image, kLayouts, &difference);
+    const std::string name = std::string("layouts_") + c.scene + (c.hdr ? "_hdr" : "_ldr");
+    if (!comparison.passed) write_comparison_for_review(name, unity.image, "unity", fused.image, "fused", difference);
+    std::printf("fused against Unity's layout, %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR",
+                comparison.message.c_str());
+    EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, FusedLayout,
+                         ::testing::Values(LayoutCase{"demo", false}, LayoutCase{"demo", true},
+                                           LayoutCase{"reflections", false}, LayoutCase{"reflections", true},
+                                           LayoutCase{"shadows", false}, LayoutCase{"shadows", true},
+                                           LayoutCase{"mixed", false, "on"}, LayoutCase{"manylights", false},
+                                           LayoutCase{"transparent", false}, LayoutCase{"peer", false}),
+                         [](const auto& info) {
+                             std::string scene = info.param.scene;
+                             return scene + (info.param.hdr ? "Hdr" : "Ldr");
+                         });
+
 // The empty scene (the sky alone): the deferred frame plans and draws only the sky (HDR: and the
 // resolve), no G-buffer targets or lighting, and shows the forward path's sky.
 class EmptyScene : public ::testing::TestWithParam<bool> {};

@@ -59,6 +59,44 @@ TEST(FramePlanner, DeferredPassesInOrderLdrAndHdr) {
     EXPECT_EQ(hdr.passes.back().id, PassId::Post);
 }
 
+// The fused layout: no sky draw in the reflections (no pass without boxes), the directional light
+// of a batch of one is the LDR composite's (the final pass's draw, naming its light), the sky is
+// the composite's too. HDR keeps the light in the lights (the backend draws it as the composite),
+// and so do debug views, which show Unity's buffers.
+TEST(FramePlanner, FusedLayoutGivesTheCompositeTheSkyAndTheDirectionalLight) {
+    SmallWorld world;
+    world.add_object(glm::vec3(1, 0, 0));
+    world.add_light(scene::LightType::Directional, glm::vec3(0));
+    world.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
+    world.deferred_passes = DeferredPasses::Fused;
+    const FramePlan ldr = world.plan(RenderingPath::Deferred);
+    EXPECT_EQ(ldr.deferred_passes, DeferredPasses::Fused);
+    EXPECT_EQ(pass_ids(ldr),
+              (std::vector<PassId>{PassId::GBuffer, PassId::LightStencil, PassId::Lights, PassId::Final}));
+    const PassPlan* final_pass = ldr.find_pass(PassId::Final);
+    ASSERT_EQ(final_pass->draws.size(), 1u);
+    const DrawCommand& composite = final_pass->draws[0];
+    ASSERT_NE(composite.light, kNoLight);
+    EXPECT_EQ(ldr.light_info[composite.light].kind, LightKind::Directional);
+    EXPECT_EQ(ldr.volume_lights[composite.first_volume_light], composite.light);
+    EXPECT_EQ(draws_in(ldr, PassId::Lights), 1u); // the point light alone
+    EXPECT_EQ(ldr.find_pass(PassId::Lights)->draws[0].mesh, kLightSphere);
+    const FramePlan hdr = world.plan(RenderingPath::Deferred, true);
+    EXPECT_EQ(pass_ids(hdr), (std::vector<PassId>{PassId::GBuffer, PassId::Lights, PassId::LightStencil, PassId::Lights,
+                                                  PassId::Skybox, PassId::Post}));
+    // Without a directional light the composite names none.
+    SmallWorld points;
+    points.add_object(glm::vec3(1, 0, 0));
+    points.add_light(scene::LightType::Point, glm::vec3(1, 0, -2), 3.0f);
+    points.deferred_passes = DeferredPasses::Fused;
+    const FramePlan no_directional = points.plan(RenderingPath::Deferred);
+    ASSERT_NE(no_directional.find_pass(PassId::Final), nullptr);
+    EXPECT_EQ(no_directional.find_pass(PassId::Final)->draws[0].light, kNoLight);
+    // A debug view: Unity's layout.
+    world.debug_view = DebugView::LightOverdraw;
+    EXPECT_EQ(world.plan(RenderingPath::Deferred).deferred_passes, DeferredPasses::Unity);
+}
+
 // Passes that cannot change a pixel are left out: reflections at intensity 0; with nothing in the
 // G-buffer, the reflections, lights and final decode (they touch only drawn pixels).
 TEST(FramePlanner, DeferredLeavesOutPassesThatChangeNothing) {

@@ -25,6 +25,8 @@ struct PlannerWorld {
     scene::MaterialHandle standard{materials.add(scene::Material{})};
     std::vector<glm::vec3> positions; // per object added, in creation order
     LightingMode lighting = LightingMode::Volumes;
+    DeferredPasses deferred_passes = DeferredPasses::Unity;
+    DebugView debug_view = DebugView::Shaded;
     float reflection_intensity = 1.0f;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
 
@@ -68,6 +70,8 @@ struct PlannerWorld {
         request.view.hdr = hdr;
         request.view.shadows = shadows;
         request.view.lighting = lighting;
+        request.view.deferred_passes = deferred_passes;
+        request.view.debug_view = debug_view;
         request.view.deferred_reflections = deferred_reflections;
         request.environment.reflection_intensity = reflection_intensity;
         request.batching = batching;

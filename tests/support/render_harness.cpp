@@ -30,6 +30,7 @@ render::ViewOverrides make_overrides(const RenderSettings& settings) {
     overrides.hdr = settings.hdr;
     overrides.shadows = settings.shadows;
     overrides.lighting = settings.lighting;
+    overrides.deferred_passes = settings.deferred_passes;
     overrides.hdr_format = settings.hdr_format;
     if (settings.brdf != 0) overrides.brdf = settings.brdf;
     overrides.settings = settings.settings;

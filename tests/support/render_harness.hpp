@@ -36,6 +36,7 @@ struct RenderSettings {
     std::optional<render::DeferredReflections> reflections; // the demo's R key: the tier's setting changed
     render::ShadowSwitch shadows = render::ShadowSwitch::Scene;
     std::optional<render::LightingMode> lighting;
+    std::optional<render::DeferredPasses> deferred_passes; // --deferred-passes; nullopt: the tier's
     render::DebugView view = render::DebugView::Shaded;
     bool fxaa = false;
     int until_event = -1; // the frame debugger's cut: the frame up to this event; -1 = all of it

@@ -88,6 +88,7 @@ TEST(PipelineLibraryKeys, DeferredKeysDistinguishEveryField) {
     const DeferredPipelineKey gbuffer{.layout = layout};
     const DeferredPipelineKey sky{.shader = DeferredShader::SkyReflection, .layout = layout};
     const DeferredPipelineKey debug{.shader = DeferredShader::Debug, .layout = layout, .view = 1};
+    const DeferredPipelineKey composite{.shader = DeferredShader::Composite, .layout = layout};
     const auto with = [](DeferredPipelineKey key, auto change) {
         change(key);
         return key;
@@ -111,6 +112,9 @@ TEST(PipelineLibraryKeys, DeferredKeysDistinguishEveryField) {
         {"maps", gbuffer, with(gbuffer, [](auto& k) { k.maps = 2; })},
         {"probe_weights", sky, with(sky, [](auto& k) { k.probe_weights = true; })},
         {"view", debug, with(debug, [](auto& k) { k.view = 4; })},
+        {"reflections", composite,
+         with(composite, [](auto& k) { k.reflections = CompositeReflections::BoxesOverSky; })},
+        {"main_light", composite, with(composite, [](auto& k) { k.main_light = true; })},
     });
 }
 

@@ -191,8 +191,12 @@ TEST(Switching, EverySwitchBackAndForth100TimesLeaksNoVulkanObjects) {
         const render::FramePlan& plan = scene.plan(*backend, settings);
         EXPECT_EQ(plan.path, settings.expected_path) << settings.name;
         EXPECT_EQ(plan.hdr, settings.expected_hdr) << settings.name;
+        // Fused (DeferredPasses), the reflections pass draws the probe boxes alone, so it exists only with boxes.
+        const bool boxes_or_sky =
+            plan.deferred_passes == render::DeferredPasses::Unity || plan.stats.visible_probes > 0;
         EXPECT_EQ(plan.find_pass(render::PassId::Reflections) != nullptr,
-                  plan.path == RenderingPath::Deferred && settings.reflections == DeferredReflections::BuiltIn)
+                  plan.path == RenderingPath::Deferred && settings.reflections == DeferredReflections::BuiltIn &&
+                      boxes_or_sky)
             << settings.name;
         backend->render(plan, {.capture = true});
         first_round.push_back(backend->captured());

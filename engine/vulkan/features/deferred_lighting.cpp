@@ -4,6 +4,9 @@
 // shaded where marked, or (crossing the near plane) shaded through their back faces. The lights
 // read the surfaces and the depth (world positions) and test against the depth, read-only, while
 // the stencil takes the volumes' marks. The pass's first draw adds the deferred reflections.
+// The fused layout (render::DeferredPasses::Fused): in LDR the composite is the final pass's
+// draw (forward_phases.cpp) and this pass draws the other lights, or is not added when there are
+// none; in HDR the composite is this pass's first draw, with the first directional light of one.
 #include "engine/vulkan/features/features.hpp"
 #include "engine/vulkan/scene_drawing.hpp"
 
@@ -23,7 +26,18 @@ void record_reflections_to_light(PassRecording& rec) {
     rec.draws.draw_fullscreen();
 }
 
-void record_light_volumes(PassRecording& rec) {
+// HDR fused: the Lights draw the composite takes, a full-screen batch of one light; or null.
+const render::DrawCommand* composite_light(const render::FramePlan& plan) {
+    for (const render::PassPlan& pass : plan.passes) {
+        if (pass.id != render::PassId::Lights) continue;
+        for (const render::DrawCommand& draw : pass.draws) {
+            if (draw.mesh == render::kFullscreenTriangle && draw.instance_count == 1) return &draw;
+        }
+    }
+    return nullptr;
+}
+
+void record_light_volumes(PassRecording& rec, const render::DrawCommand* skipped) {
     const render::FramePlan& plan = rec.plan;
     DrawRecorder& recorder = rec.draws;
     const bool hdr = plan.hdr;
@@ -55,6 +69,7 @@ void record_light_volumes(PassRecording& rec) {
             case render::PassId::Lights: {
                 recorder.bind_view(pass.view);
                 for (const render::DrawCommand& draw : pass.draws) {
+                    if (&draw == skipped) continue; // the composite drew it
                     // A batch the stencil pass marked shades only its marked pixels.
                     DeferredPipelineKey key = lights;
                     key.shader = draw.mesh == render::kFullscreenTriangle ? DeferredShader::LightDirectional
@@ -78,15 +93,69 @@ void record_light_volumes(PassRecording& rec) {
 
 } // namespace
 
-void add_deferred_lighting(FrameBuilder& frame) {
+CompositeReflections composite_reflections(const FrameBuilder& frame) {
+    const render::FramePlan& plan = frame.plan();
+    if (frame.board().has(board::kReflections)) return CompositeReflections::BoxesOverSky;
+    const bool reflects = plan.constants.reflections.x > 0.0f && !plan.reflections_in_gbuffer;
+    return reflects ? CompositeReflections::Sky : CompositeReflections::None;
+}
+
+void record_composite(PassRecording& rec, const render::DrawCommand& draw, CompositeReflections reflections) {
+    const bool light = draw.light != render::kNoLight;
+    rec.draws.bind_pipeline(rec.backend.pipelines.deferred(
+        {.format = rec.frame.format,
+         .shader = DeferredShader::Composite,
+         .hdr = rec.plan.hdr,
+         .layout = rec.layout,
+         .shadowed = light && draw.shadowed,
+         .kernel = light && draw.shadowed ? rec.plan.light_info[draw.light].shadow_kernel : 0u,
+         .reflections = reflections,
+         .main_light = light}));
+    vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(draw.light), &draw.light);
+    rec.draws.draw_fullscreen();
+}
+
+namespace {
+
+// Fused LDR: the composite in a pass of its own (the final pass's draw) over every pixel of the
+// output (or FXAA's LDR colour): the lit surfaces, and the sky where nothing was drawn. The
+// forward phases then load it, when they have objects to draw. Its own pass because it samples
+// the depth, which the forward phases write.
+void add_composite_pass(FrameBuilder& frame) {
+    const render::FramePlan& plan = frame.plan();
+    Blackboard& published = frame.board();
+    const ResourceId target =
+        plan.fxaa ? frame.create({"LDR colour before FXAA", kOutputFormat}, std::string(board::kLdrColor))
+                  : published.get(board::kOutput);
+    std::vector<Access> accesses;
+    add_gbuffer_inputs(published,
+                       {GBufferInput::Depth, GBufferInput::Albedo, GBufferInput::Specular, GBufferInput::Normal,
+                        GBufferInput::LightBuffer, GBufferInput::Reflections},
+                       accesses);
+    accesses.push_back(color(target, VK_ATTACHMENT_LOAD_OP_DONT_CARE));
+    add_shadow_reads(published, accesses);
+    const CompositeReflections reflections = composite_reflections(frame);
+    frame.add_pass({"composite", std::move(accesses)}, [reflections](PassRecording& rec) {
+        const render::PassPlan* final_pass = rec.plan.find_pass(render::PassId::Final);
+        if (!final_pass) return;
+        rec.draws.bind_view(final_pass->view);
+        for (const render::DrawCommand& draw : final_pass->draws) record_composite(rec, draw, reflections);
+    });
+}
+
+void add_light_pass(FrameBuilder& frame) {
     const render::FramePlan& plan = frame.plan();
     const Blackboard& published = frame.board();
-    if (!published.has(board::kAlbedo)) return;
     const bool overdraw = plan.debug_view == render::DebugView::LightOverdraw;
     // The tiled lighting's dispatch, when it ran, wrote the overdraw count first.
     const render::PassPlan* tiles = plan.find_pass(render::PassId::LightTiles);
     const bool tiled = tiles && !tiles->draws.empty() && plan.debug_view != render::DebugView::Emission;
     const bool reflections = published.has(board::kReflections);
+    const bool fused = plan.deferred_passes == render::DeferredPasses::Fused;
+    const bool lights = plan.find_pass(render::PassId::Lights) || plan.find_pass(render::PassId::LightStencil);
+    // Fused LDR: the composite (its own pass) reflects; a frame without other lights needs no pass.
+    if (fused && !plan.hdr && !lights) return;
+    const CompositeReflections composite = composite_reflections(frame);
     const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
     std::vector<Access> accesses;
     add_gbuffer_inputs(published,
@@ -98,12 +167,37 @@ void add_deferred_lighting(FrameBuilder& frame) {
     accesses.push_back(overdraw ? color(published.get(board::kOverdraw), tiled ? load : VK_ATTACHMENT_LOAD_OP_CLEAR)
                                 : color(published.get(board::kLightBuffer), load));
     add_shadow_reads(published, accesses);
-    frame.add_pass({"lighting", std::move(accesses)}, [reflections](PassRecording& rec) {
+    frame.add_pass({"lighting", std::move(accesses)}, [reflections, fused, composite](PassRecording& rec) {
         // The emission view shows RT3 before any light.
         if (rec.plan.debug_view == render::DebugView::Emission) return;
-        if (reflections && rec.plan.debug_view != render::DebugView::ProbeWeights) record_reflections_to_light(rec);
-        record_light_volumes(rec);
+        const render::DrawCommand* skipped = nullptr;
+        if (fused && rec.plan.hdr) {
+            // The composite: the reflections with the first directional light (if any), added.
+            skipped = composite_light(rec.plan);
+            render::DrawCommand draw{render::kFullscreenTriangle};
+            if (skipped) {
+                draw = *skipped;
+                draw.light = rec.plan.volume_lights[skipped->first_volume_light]; // the composite reads it by index
+            }
+            if (skipped || composite != CompositeReflections::None) {
+                rec.draws.bind_view(0);
+                record_composite(rec, draw, composite);
+            }
+        } else if (!fused && reflections && rec.plan.debug_view != render::DebugView::ProbeWeights) {
+            record_reflections_to_light(rec);
+        }
+        record_light_volumes(rec, skipped);
     });
+}
+
+} // namespace
+
+void add_deferred_lighting(FrameBuilder& frame) {
+    const render::FramePlan& plan = frame.plan();
+    if (!frame.board().has(board::kAlbedo)) return;
+    add_light_pass(frame);
+    const bool fused_ldr = plan.deferred_passes == render::DeferredPasses::Fused && !plan.hdr;
+    if (fused_ldr && plan.find_pass(render::PassId::Final)) add_composite_pass(frame);
 }
 
 } // namespace engine::vulkan

@@ -46,7 +46,9 @@ void add_deferred_reflections(FrameBuilder& frame) {
     if (!pass || plan.constants.reflections.x <= 0.0f || !frame.board().has(board::kAlbedo)) return;
     if (plan.debug_view == render::DebugView::LightOverdraw || plan.debug_view == render::DebugView::Emission) return;
     const Blackboard& published = frame.board();
-    constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
+    // Fused, the alpha gathers the boxes' cover from none (the sky fills the rest in the composite).
+    const bool fused = plan.deferred_passes == render::DeferredPasses::Fused;
+    const VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, fused ? 0.0f : 1.0f}};
     const ResourceId reflections = frame.create({"reflections", kHdrColorFormat}, std::string(board::kReflections));
     std::vector<Access> accesses;
     add_gbuffer_inputs(

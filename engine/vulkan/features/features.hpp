@@ -23,6 +23,10 @@ void add_tiled_lighting(FrameBuilder& frame);       // tiled_lighting.cpp
 void add_deferred_lighting(FrameBuilder& frame);    // deferred_lighting.cpp: light volumes into RT3
 void add_debug_view(FrameBuilder& frame);           // debug_view.cpp: a G-buffer target made visible
 void add_forward_phases(FrameBuilder& frame);       // forward_phases.cpp: final decode, sky, forward, transparent
+// The fused layout's composite (render::DeferredPasses::Fused; deferred_lighting.cpp): what it
+// reflects, from what the frame published, and its draw (the draw names its light or none).
+CompositeReflections composite_reflections(const FrameBuilder& frame);
+void record_composite(PassRecording& rec, const render::DrawCommand& draw, CompositeReflections reflections);
 // Both paths, beyond Unity's built-in path.
 void add_ambient_occlusion(FrameBuilder& frame); // ambient_occlusion.cpp: SSAO (ssao.*)
 extern const std::array<render::SettingDecl, 5> kAmbientOcclusionSettings;

@@ -1,5 +1,6 @@
 // The deferred frame after its lights, as Unity's deferred path ends: in LDR the final decode of
-// the light buffer (-log2, where geometry was drawn) into the output, then the sky, the
+// the light buffer (-log2, where geometry was drawn) into the output (fused: the composite pass
+// did it, and this pass loads the output), then the sky, the
 // forward-only opaque objects and the transparent ones, lit by the forward shaders over the
 // G-buffer's depth; in HDR those straight into RT3 (the scene colour). With FXAA in LDR they draw
 // into "ldr colour" for the post pass. A frame that drew no G-buffer (an empty scene) clears the
@@ -32,8 +33,20 @@ void add_forward_phases(FrameBuilder& frame) {
     // Without FXAA, LDR draws straight into the output; with it, into the LDR colour first. The
     // depth is writable again (forward opaque objects write it) and not needed after this pass.
     ResourceId ldr_target = published.get(board::kOutput);
-    if (plan.fxaa && !hdr)
-        ldr_target = frame.create({"LDR colour before FXAA", kOutputFormat}, std::string(board::kLdrColor));
+    // Fused, the composite drew the lit surfaces and the sky into the LDR target first
+    // (deferred_lighting.cpp): this pass is left with the forward objects, if any.
+    const bool composited = after_gbuffer && !hdr && plan.deferred_passes == render::DeferredPasses::Fused &&
+                            plan.find_pass(render::PassId::Final);
+    const auto draws_in = [&plan](render::PassId id) {
+        const render::PassPlan* pass = plan.find_pass(id);
+        return pass && !pass->draws.empty();
+    };
+    if (composited && !draws_in(render::PassId::ForwardOpaque) && !draws_in(render::PassId::Transparent)) return;
+    if (plan.fxaa && !hdr) {
+        ldr_target = composited
+                         ? published.get(board::kLdrColor)
+                         : frame.create({"LDR colour before FXAA", kOutputFormat}, std::string(board::kLdrColor));
+    }
     std::vector<Access> accesses = {
         depth_stencil(published.get(board::kDepth), Use::DepthStencilWrite, load, VK_ATTACHMENT_STORE_OP_DONT_CARE,
                       after_gbuffer ? VK_ATTACHMENT_LOAD_OP_DONT_CARE : clear, VK_ATTACHMENT_STORE_OP_DONT_CARE)};
@@ -41,14 +54,14 @@ void add_forward_phases(FrameBuilder& frame) {
     if (hdr) {
         accesses.push_back(color(published.get(board::kLightBuffer), load, kBlack));
     } else {
-        if (after_gbuffer) add_gbuffer_inputs(published, {GBufferInput::LightBuffer}, accesses); // the final decode
-        accesses.push_back(color(ldr_target, clear, kBlack));
+        if (after_gbuffer && !composited) add_gbuffer_inputs(published, {GBufferInput::LightBuffer}, accesses);
+        accesses.push_back(color(ldr_target, composited ? VK_ATTACHMENT_LOAD_OP_LOAD : clear, kBlack));
     }
     frame.add_pass({"forward phases", std::move(accesses)}, [](PassRecording& rec) {
         for (const render::PassPlan& pass : rec.plan.passes) {
             switch (pass.id) {
-                case render::PassId::Final:
-                    record_final(rec, pass);
+                case render::PassId::Final: // fused: the composite's draw, recorded in its pass
+                    if (rec.plan.deferred_passes == render::DeferredPasses::Unity) record_final(rec, pass);
                     break;
                 case render::PassId::Skybox:
                 case render::PassId::ForwardOpaque:
