@@ -112,6 +112,8 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         shadow_maps[kMapKinds[k]] = {{"size", plan.shadow_map_size[k]}, {"layers", plan.shadow_map_layers[k]}};
     }
     report["shadowMaps"] = std::move(shadow_maps);
+    // The tier's "screen space shadows": false, the lighting passes sample the cascades themselves.
+    report["screenSpaceShadows"] = plan.screen_space_shadows;
     report["msaaSamples"] = plan.msaa_samples;
     report["settings"] = settings_report(plan.settings, context.setting_decls);
     report["instancing"] = context.instancing;

@@ -57,7 +57,7 @@ void main() {
     } else if (VIEW == 8u) {
         vec3 stored = texelFetch(light_buffer, pixel, 0).rgb;
         color = LDR_ENCODED ? ldr_light_decode(stored) : stored;
-        if (depth < 1.0 && frame.main_light_shadow.x > 0.5) {
+        if (depth < 1.0 && frame.main_light_shadow.z > 0.5) { // shadowed, with or without the screen-space pass
             uint index = uint(frame.main_light_shadow.y);
             float view_depth = -(view.view * vec4(world_position_at(gl_FragCoord.xy, depth), 1.0)).z;
             const vec3 tints[4] = vec3[4](vec3(1.0, 0.35, 0.35), vec3(0.35, 1.0, 0.35), vec3(0.35, 0.35, 1.0),

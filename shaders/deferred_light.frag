@@ -15,8 +15,9 @@
 // for the light-overdraw view.
 layout(constant_id = SPEC_OUTPUT) const uint OUTPUT = 0u;
 // The batch's one light (draw.light_index) casts shadows: 1, a directional light, reads the
-// screen-space shadow texture; 2, a spot or point light, samples its maps; 0 reads neither. A
-// constant of the pipeline, not a branch on the light: lavapipe would run both sides.
+// screen-space shadow texture; 2, a spot or point light, samples its maps; 3, a directional light
+// without the screen-space pass, samples its cascades here; 0 reads none. A constant of the
+// pipeline, not a branch on the light: lavapipe would run both sides.
 layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
 
 layout(location = 0) out vec4 out_color;
@@ -37,6 +38,9 @@ void main() {
     // A shadowed light is a batch of its own, its index the draw's push constant: its shadow reads
     // are the same for every fragment.
     if (SHADOWS == 1u && receives_shadows) radiance *= screen_shadow(lights[draw.light_index].screen_layer, pixel);
+    if (SHADOWS == 3u && receives_shadows) {
+        radiance *= directional_shadow_seen(lights[draw.light_index].shadow, world_position, to_light);
+    }
     if (SHADOWS == 2u && receives_shadows) {
         radiance *= punctual_shadow(lights[draw.light_index].shadow, world_position, to_light, view.eye_position.xyz);
     }

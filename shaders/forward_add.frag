@@ -18,7 +18,8 @@ layout(location = 0) out vec4 out_color;
 
 #include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
 // The light's shadows, a constant of the pipeline (a branch on the light would run both sides on
-// lavapipe): 0 none, 1 its screen-space shadow texture (directional), 2 its maps (spot, point).
+// lavapipe): 0 none, 1 its screen-space shadow texture (directional), 2 its maps (spot, point),
+// 3 its cascades sampled here (directional, no screen-space pass).
 layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
 
 void main() {
@@ -33,6 +34,9 @@ void main() {
     // Shadows as the deferred light pass has them; Fade and Transparent objects receive none.
     bool receives = in_receives_shadows != 0u && material.mode < 2u;
     if (SHADOWS == 1u && receives) radiance *= screen_shadow(light.screen_layer, ivec2(gl_FragCoord.xy));
+    if (SHADOWS == 3u && receives) {
+        radiance *= directional_shadow_seen(light.shadow, in_world_position, to_light);
+    }
     if (SHADOWS == 2u && receives) {
         radiance *= punctual_shadow(light.shadow, in_world_position, to_light, view.eye_position.xyz);
     }

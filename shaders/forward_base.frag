@@ -20,6 +20,12 @@ layout(location = 8) flat in float in_probe_weight;
 
 layout(location = 0) out vec4 out_color;
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+// 3: the main light casts shadows and the tier has no screen-space pass: its cascades are sampled
+// here (a constant of the pipeline: lavapipe would run the taps of a branch not taken). Otherwise
+// the main light's screen-space layer is read where the frame has one (main_light_shadow.x).
+layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
+
 void main() {
     MaterialData material = material_from_vertex();
     float alpha;
@@ -28,12 +34,18 @@ void main() {
     vec3 to_view = normalize(view.eye_position.xyz - in_world_position);
     vec3 color = ambient_and_emission(s, emission) + environment_specular(s, to_view, in_world_position, in_probe0, in_probe1, in_probe_weight);
     if (frame.main_light_direction.w > 0.0) {
-        // The main light's screen-space shadow; Fade and Transparent objects receive none (Unity's rule).
+        // The main light's shadow; Fade and Transparent objects receive none (Unity's rule).
         float shadow = 1.0;
-        if (frame.main_light_shadow.x > 0.5 && in_receives_shadows != 0u && material.mode < 2u) {
+        vec3 to_light = normalize(frame.main_light_direction.xyz);
+        bool receives = in_receives_shadows != 0u && material.mode < 2u;
+        if (SHADOWS == 3u) {
+            if (receives) {
+                shadow = directional_shadow_seen(uint(frame.main_light_shadow.y), in_world_position, to_light);
+            }
+        } else if (frame.main_light_shadow.x > 0.5 && receives) {
             shadow = screen_shadow(uint(frame.main_light_shadow.x) - 1u, ivec2(gl_FragCoord.xy));
         }
-        color += brdf_direct(s, to_view, normalize(frame.main_light_direction.xyz), frame.main_light_color.rgb * shadow);
+        color += brdf_direct(s, to_view, to_light, frame.main_light_color.rgb * shadow);
     }
     out_color = forward_output(material, color, alpha);
 }

@@ -25,7 +25,7 @@ layout(set = 0, binding = 0, std140) uniform FrameBlock {
     vec4 sky_horizon;
     vec4 ground;
     vec4 reflections; // x sky reflection intensity (y: the G-buffer pass adds it; its pipeline variant reads that)
-    vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y its shadow
+    vec4 main_light_shadow; // x: the main light's screen-space shadow layer + 1 (0: none), y its shadow, z 1 shadowed
 } frame;
 
 #include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt

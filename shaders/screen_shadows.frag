@@ -22,6 +22,5 @@ void main() {
     LightData light = lights[draw.light_index];
     vec3 world_position = world_position_at(gl_FragCoord.xy, depth);
     vec3 to_light = -normalize(light.direction_spot.xyz);
-    float view_depth = -(view.view * vec4(world_position, 1.0)).z;
-    out_shadow = vec4(directional_shadow(light.shadow, world_position, to_light, view_depth));
+    out_shadow = vec4(directional_shadow_seen(light.shadow, world_position, to_light));
 }

@@ -1,5 +1,7 @@
 // Shadow sampling, one include for both paths (the deferred light and screen-space shadow passes,
-// the forward base and additive passes), so forward and deferred shadows agree texel for texel.
+// the forward base and additive passes), so forward and deferred shadows agree texel for texel,
+// and the screen-space pass and the passes that sample the cascades themselves agree too.
+// Include it after frame.glsl (the camera's view).
 // Mirrors engine/render/gpu_layouts.hpp's ShadowGpu; the planner fills it (shadow_plan.cpp).
 //   directional  the cascade whose slice of the camera's view holds the point, blended into the
 //                next one over the slice's far band, faded out toward the shadow distance
@@ -131,6 +133,14 @@ float directional_shadow(uint index, vec3 world_position, vec3 to_light, float v
         return shadow_finish(index, shadow, view_depth);
     }
     return 1.0;
+}
+
+// The same at a point the camera (frame.glsl's view) sees, at its depth along the view: what the
+// screen-space pass stores per pixel, and what the shading passes sample themselves where the
+// tier has no screen-space pass (FramePlan::screen_space_shadows).
+float directional_shadow_seen(uint index, vec3 world_position, vec3 to_light) {
+    float view_depth = -(view.view * vec4(world_position, 1.0)).z;
+    return directional_shadow(index, world_position, to_light, view_depth);
 }
 
 // A spot or point light's shadow at a world position (1 = lit), `to_light` the unit direction to it.

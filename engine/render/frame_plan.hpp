@@ -33,7 +33,9 @@ enum class PassId : std::uint8_t {
     // The G-buffer's objects that receive no decals (MeshRef::receive_decals false), drawn after
     // the decals so they cover what the decals painted behind them. Only in a frame with decals.
     GBufferNoDecals,
-    Depth,         // the camera's depth for screen-space shadows: forward objects (after the G-buffer in deferred)
+    // The camera's depth for screen-space shadows: forward objects (after the G-buffer in
+    // deferred). Like ScreenShadows, only in plans with screen_space_shadows.
+    Depth,
     ScreenShadows, // one full-screen draw per shadowed directional light: its shadow term per pixel
     Reflections,
     LightTiles, // tiled lighting: one compute dispatch bins the lights into screen tiles and shades
@@ -270,6 +272,13 @@ struct FramePlan {
     int brdf = 1; // the Standard shader's BRDF, 1 (high) to 3 (low): the tier's (ViewSettings::brdf)
     int tier = 3;
     int msaa_samples = 1;
+    // The tier's "screen space shadows" (ShadowSettings::screen_space): directional lights'
+    // shadows come from the ScreenShadows pass (one texel read), else the lighting passes sample
+    // the cascades at the fragment's world position themselves (no Depth or ScreenShadows pass).
+    bool screen_space_shadows = true;
+    // The main light's shadow filter width (LightInfo::shadow_kernel; 0 unshadowed): the forward
+    // base pass's pipeline samples its cascades with it when there is no screen-space pass.
+    std::uint32_t main_light_shadow_kernel = 0;
     // The view's settings the backend honours: the deferred debug view and FXAA (the deferred
     // path's anti-aliasing, in HDR one pass with the resolve). Forward frames show the shaded image
     // and have MSAA instead.

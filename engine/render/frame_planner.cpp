@@ -328,6 +328,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.hdr_format = request.view.hdr_format;
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
+    out.screen_space_shadows = request.view.shadows.screen_space;
     out.debug_view = request.view.debug_view;
     out.fxaa = request.view.fxaa;
     out.settings = request.view.settings; // the features' declared settings, resolved
@@ -413,9 +414,13 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         c.main_light_color = glm::vec4(lights.color[main_light_], 0.0f);
     }
     c.main_light_shadow = glm::vec4(0.0f);
-    if (main_light_ != kNoLight && shadows_.screen_layer[main_light_] != kNoShadow) {
-        c.main_light_shadow.x = static_cast<float>(shadows_.screen_layer[main_light_] + 1);
-        c.main_light_shadow.y = static_cast<float>(shadows_.light_shadow[main_light_]);
+    out.main_light_shadow_kernel = 0;
+    if (main_light_ != kNoLight && shadows_.light_shadow[main_light_] != kNoShadow) {
+        const std::uint32_t shadow = shadows_.light_shadow[main_light_];
+        const std::uint32_t layer = shadows_.screen_layer[main_light_];
+        c.main_light_shadow = glm::vec4(layer == kNoShadow ? 0.0f : static_cast<float>(layer + 1),
+                                        static_cast<float>(shadow), 1.0f, 0.0f);
+        out.main_light_shadow_kernel = shadows_.kernel[shadow];
     }
 
     out.materials.reserve(materials.size());

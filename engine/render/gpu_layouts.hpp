@@ -137,7 +137,9 @@ struct FrameConstants {
     // forward path, whose base pass always adds it); z: 1 when the tier box-projects probes; w: 1
     // when the tier blends probes.
     glm::vec4 reflections;
-    // x: the main light's screen-space shadow layer + 1 (0: unshadowed), y: its FramePlan::shadows index.
+    // x: the main light's screen-space shadow layer + 1 (0: unshadowed, or no screen-space pass),
+    // y: its FramePlan::shadows index, z: 1 when it casts shadows (with or without the pass).
+    // The CPU's copy of z is FramePlan::main_light_shadow_kernel != 0.
     glm::vec4 main_light_shadow;
 };
 static_assert(sizeof(FrameConstants) == 224);

@@ -50,6 +50,7 @@ TierSettings default_tier_settings(int tier) {
             s.shadow_distance = 40.0f;
             s.spot_shadow_resolution = 256;
             s.point_shadow_resolution = 128;
+            s.screen_space_shadows = false;
             s.msaa_samples = 1;
             s.pixel_light_count = 2;
             break;
@@ -63,6 +64,7 @@ TierSettings default_tier_settings(int tier) {
             s.spot_shadow_resolution = 512;
             s.point_shadow_resolution = 256;
             s.soft_shadow_kernel = 3;
+            s.screen_space_shadows = false;
             s.msaa_samples = 2;
             s.pixel_light_count = 4;
             break;
@@ -161,6 +163,7 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     shadows.point_resolution = map_size(tier.point_shadow_resolution);
     shadows.soft_kernel = tier.soft_shadow_kernel >= 5 ? 5 : 3;
     shadows.depth_clamp = caps.depth_clamp;
+    shadows.screen_space = tier.screen_space_shadows;
     v.settings = resolve_settings(settings, tier.tier, overrides.settings);
     return v;
 }

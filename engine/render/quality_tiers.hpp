@@ -41,6 +41,10 @@ struct ShadowSettings {
     // toward the light by the shadow distance instead (casters farther toward the light than that
     // are clipped).
     bool depth_clamp = true;
+    // Unity's "screen space shadows": directional lights' shadows are made per pixel by a pass of
+    // their own (PassId::ScreenShadows) that the lighting reads one texel of. false: the passes
+    // that shade with them sample the cascades themselves (no depth pre-pass, no screen pass).
+    bool screen_space = true;
 };
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };
 std::optional<LightingMode> lighting_mode_from_name(std::string_view name); // "volumes", "tiled"
@@ -61,6 +65,10 @@ struct TierSettings {
     int spot_shadow_resolution = 1024;
     int point_shadow_resolution = 512;
     int soft_shadow_kernel = 5; // 3 or 5 texels
+    // Unity's tier setting "screen space shadows" (ShadowSettings::screen_space): on at tier 3.
+    // Below it the screen-space pass (~20 ms a light at 1280x720 on lavapipe) costs more than the
+    // shading passes' own cascade taps.
+    bool screen_space_shadows = true;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
     LightingMode lighting = LightingMode::Volumes;
     int msaa_samples = 4;      // forward only: deferred has no per-sample G-buffer

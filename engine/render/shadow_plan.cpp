@@ -80,11 +80,12 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
     std::array<std::vector<std::uint32_t>, kShadowMapKinds>& by_kind = out.lights_by_kind;
     for (std::vector<std::uint32_t>& lights_of_kind : by_kind) lights_of_kind.clear();
     std::size_t views_taken = 0;
+    std::uint32_t directional = 0;
     const auto consider = [&](std::uint32_t light) {
         if (effective_shadow_mode(lights.shadow[light].mode, settings) == scene::ShadowMode::None) return;
         const scene::LightType type = lights.type[light];
-        if (type == scene::LightType::Directional &&
-            (camera.orthographic || out.screen_layers == kMaxScreenShadowLayers)) {
+        // The same lights are shadowed with or without the screen-space pass.
+        if (type == scene::LightType::Directional && (camera.orthographic || directional == kMaxScreenShadowLayers)) {
             ++out.dropped;
             return;
         }
@@ -93,7 +94,10 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
             ++out.dropped;
             return;
         }
-        if (type == scene::LightType::Directional) out.screen_layer[light] = out.screen_layers++;
+        if (type == scene::LightType::Directional) {
+            ++directional;
+            if (settings.screen_space) out.screen_layer[light] = out.screen_layers++;
+        }
         by_kind[static_cast<std::size_t>(map_kind(type))].push_back(light);
         views_taken += needed;
     };

@@ -19,7 +19,7 @@
 namespace engine::render {
 
 // The most shadowed directional lights a frame has: each has a layer of the screen-space shadow
-// texture (and 1 to 4 cascades of the frame's views).
+// texture where the frame has one (ShadowSettings::screen_space), and 1 to 4 cascades of its views.
 inline constexpr std::uint32_t kMaxScreenShadowLayers = 4;
 
 struct ShadowPlan {
@@ -28,10 +28,12 @@ struct ShadowPlan {
     std::vector<ShadowGpu> shadows;          // FramePlan::shadows
     std::vector<std::uint32_t> kernel;       // per shadow: its filter's width in texels (1, 3, 5; LightInfo)
     std::vector<std::uint32_t> light_shadow; // per LightSoa light: its index in `shadows`, or kNoShadow
-    std::vector<std::uint32_t> screen_layer; // per LightSoa light: a directional light's screen layer, or kNoShadow
+    // Per LightSoa light: a directional light's screen layer, or kNoShadow (every light without the
+    // screen-space pass).
+    std::vector<std::uint32_t> screen_layer;
     std::array<std::uint32_t, kShadowMapKinds> map_size{};   // per ShadowMapKind (0: no map)
     std::array<std::uint32_t, kShadowMapKinds> map_layers{}; // per ShadowMapKind
-    std::uint32_t screen_layers = 0;                         // shadowed directional lights
+    std::uint32_t screen_layers = 0; // one per shadowed directional light; 0 without the screen-space pass
     std::uint32_t dropped = 0;
     // plan_shadows' scratch (kept, so a steady scene plans without allocating): the shadowed
     // lights of each map kind, in layer order.

@@ -132,6 +132,10 @@ void check_lights(const FramePlan& plan) {
             }
         }
         if (light.screen_layer != kNoShadow) {
+            if (!plan.screen_space_shadows) {
+                fail(name + " has screen-space shadow layer " + to_string(light.screen_layer) +
+                     ", but the plan has no screen-space shadows (screen_space_shadows false)");
+            }
             if (light.screen_layer >= kMaxScreenShadowLayers) {
                 fail(name + " has screen-space shadow layer " + to_string(light.screen_layer) + " (0 to " +
                      to_string(kMaxScreenShadowLayers - 1) + ")");
@@ -142,17 +146,30 @@ void check_lights(const FramePlan& plan) {
             }
         }
     }
-    // The main light's screen-space shadow, which the forward base pass and the debug view read.
+    // The main light's shadow, which the forward base pass and the debug view read: its
+    // screen-space layer, or (without the screen-space pass) its cascades with the plan's kernel.
     const glm::vec4& main = plan.constants.main_light_shadow;
     if (main.x > 0.0f) {
+        if (!plan.screen_space_shadows) {
+            fail("FrameConstants::main_light_shadow names screen-space shadow layer " + number(main.x - 1.0f) +
+                 ", but the plan has no screen-space shadows (screen_space_shadows false)");
+        }
         if (!(main.x - 1.0f < static_cast<float>(kMaxScreenShadowLayers))) {
             fail("FrameConstants::main_light_shadow names screen-space shadow layer " + number(main.x - 1.0f) +
                  " (0 to " + to_string(kMaxScreenShadowLayers - 1) + ")");
         }
+    }
+    if (main.x > 0.0f || main.z > 0.0f) {
         if (!(main.y >= 0.0f && main.y < static_cast<float>(plan.shadows.size()))) {
             fail("FrameConstants::main_light_shadow names shadow " + number(main.y) + " of " +
                  to_string(plan.shadows.size()));
         }
+    }
+    const float kernel = main.z > 0.0f ? plan.shadows[static_cast<std::size_t>(main.y)].filter.y : 0.0f;
+    if (static_cast<float>(plan.main_light_shadow_kernel) != kernel) {
+        fail("main_light_shadow_kernel is " + to_string(plan.main_light_shadow_kernel) +
+             ", but FrameConstants::main_light_shadow gives the main light's shadow kernel " + number(kernel) +
+             " (0 when unshadowed)");
     }
 }
 
@@ -227,6 +244,11 @@ public:
         if (materials && reads_objects) check_objects(draw);
         if (draw.mesh == kDynamicBatch) check_batch(draw);
         if (pass.id == PassId::ScreenShadows) {
+            if (!plan_.screen_space_shadows) {
+                fail(where() +
+                     ": a screen-space shadow draw, but the plan has no screen-space shadows "
+                     "(screen_space_shadows false)");
+            }
             if (draw.light == kNoLight) fail(where() + ": a screen-space shadow draw names no light");
             if (plan_.lights[draw.light].shadow == kNoShadow) {
                 fail(where() + ": light " + to_string(draw.light) + " casts no shadow to draw");

@@ -34,15 +34,17 @@ struct PlanLimits {
 //    name a material, and each of their instances' objects a material and probes that exist;
 //    draws that read objects (all but full-screen ones, light passes included) stay within the
 //    instances; a draw's light exists; a dynamic batch's indices and the vertices they reach are
-//    within batched_indices/vertices; a screen-space shadow draw names a shadowed light;
+//    within batched_indices/vertices; a screen-space shadow draw names a shadowed light, in a plan
+//    with screen_space_shadows;
 //  - light volume and tiled-lighting draws: their range of volume_lights exists, each names a
 //    light, and the instance's ObjectGpu::material names the same; a shadowed batch is one
 //    instance of its shadowed draw.light; a probe box names a probe (DrawCommand::probe) that its
 //    instances' materials name too;
 //  - lights: light_info has one entry each, of the kind LightGpu::color_type.w says, its
 //    shadow_kernel 0 unshadowed, else 1, 3 or 5 as ShadowGpu::filter.y; LightGpu::shadow below
-//    shadows.size(); screen_layer below kMaxScreenShadowLayers, for directional lights only;
-//    FrameConstants::main_light_shadow's layer and shadow likewise;
+//    shadows.size(); screen_layer below kMaxScreenShadowLayers, for directional lights only, and
+//    none without screen_space_shadows; FrameConstants::main_light_shadow's layer and shadow
+//    likewise, and main_light_shadow_kernel its shadow's ShadowGpu::filter.y (0 unshadowed);
 //  - probes' environment map slots below limits.environment_maps; shown_map names a depth view,
 //    an existing screen-space shadow layer or an environment map slot (and a mip up to
 //    kProbeMipSteps); brdf is 1, 2 or 3.

@@ -40,9 +40,11 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
     auto light_blend = [&, fragment_shader = shader == DeferredShader::ReflectionsToLight ? "deferred_reflections.frag"
                                                                                           : "deferred_light.frag"] {
         desc.fragment_shader = fragment_shader;
-        // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows, volumes their maps.
+        // deferred_light.frag's SHADOWS: directional lights read the screen-space shadows (or
+        // sample their cascades where the plan has none), volumes their maps.
+        const LightShadows directional = key.cascades_here ? LightShadows::Cascades : LightShadows::ScreenSpace;
         const LightShadows shadows = !key.shadowed                                ? LightShadows::None
-                                     : shader == DeferredShader::LightDirectional ? LightShadows::ScreenSpace
+                                     : shader == DeferredShader::LightDirectional ? directional
                                                                                   : LightShadows::Maps;
         desc.constants.set(SpecConstant::OUTPUT, overdraw ? kOverdrawCount
                                                  : hdr    ? kHdrRadiance

@@ -6,12 +6,29 @@
 namespace engine::vulkan {
 namespace {
 
-// What an additive draw's light shadows with: its kind and filter kernel, into its key.
+// What a draw's light shadows with, into its key: an additive draw's light by its kind and filter
+// kernel; a base draw's main light only when it samples the cascades itself. Without the
+// screen-space pass a directional light's cascades are sampled by the draw, and then only for
+// materials that receive shadows (Fade and Transparent ones do not), so their draws run no taps.
 void add_shadows(const render::FramePlan& plan, const render::DrawCommand& draw, ScenePipelineKey& key) {
+    const bool receives = plan.materials[draw.material].mode < 2;
+    if (key.shader == SceneShader::ForwardBase) {
+        if (plan.screen_space_shadows || plan.main_light_shadow_kernel == 0 || !receives) return;
+        key.shadows = LightShadows::Cascades;
+        key.kernel = plan.main_light_shadow_kernel;
+        return;
+    }
     const render::LightInfo& light = plan.light_info[draw.light];
     if (light.shadow_kernel == 0) return;
-    // A directional light reads the screen-space texture, the others their maps.
-    key.shadows = light.kind == render::LightKind::Directional ? LightShadows::ScreenSpace : LightShadows::Maps;
+    if (light.kind != render::LightKind::Directional) {
+        key.shadows = LightShadows::Maps;
+    } else if (plan.screen_space_shadows) {
+        key.shadows = LightShadows::ScreenSpace;
+    } else if (receives) {
+        key.shadows = LightShadows::Cascades;
+    } else {
+        return;
+    }
     key.kernel = light.shadow_kernel;
 }
 
@@ -74,7 +91,7 @@ void record_forward_draws(PassRecording& rec, const render::PassPlan& pass, VkSa
             .hdr = hdr,
             .samples = samples,
             .maps = material_maps(plan.materials[draw.material])};
-        if (key.shader == SceneShader::ForwardAdd) add_shadows(plan, draw, key);
+        add_shadows(plan, draw, key);
         recorder.bind_pipeline(pipelines.scene(key));
         recorder.bind_material_textures(draw.material);
         recorder.draw(pass, draw);

@@ -53,7 +53,8 @@ std::size_t PipelineKeyHash::operator()(const ScenePipelineKey& k) const {
 }
 std::size_t PipelineKeyHash::operator()(const DeferredPipelineKey& k) const {
     return hash_fields(k.format.brdf, k.format.hdr_format, k.format.ambient_harmonics, k.shader, k.hdr, k.layout,
-                       k.target, k.shadowed, k.kernel, k.reflections_here, k.maps, k.probe_weights, k.view);
+                       k.target, k.shadowed, k.cascades_here, k.kernel, k.reflections_here, k.maps, k.probe_weights,
+                       k.view);
 }
 std::size_t PipelineKeyHash::operator()(const DepthPipelineKey& k) const { return hash_fields(k.target, k.cutout); }
 std::size_t PipelineKeyHash::operator()(const TiledPipelineKey& k) const {
@@ -111,9 +112,10 @@ PipelineDesc describe(const ScenePipelineKey& key, const PipelineDevice& device)
         case SceneShader::ForwardAdd:
             desc.vertex_shader = "forward.vert";
             desc.fragment_shader = additive ? "forward_add.frag" : "forward_base.frag";
-            // forward_add.frag's SHADOWS and shadows.glsl's SHADOW_KERNEL, as the light needs.
-            if (additive) desc.constants.set(SpecConstant::SHADOWS, static_cast<std::uint32_t>(key.shadows));
-            desc.constants.set(SpecConstant::SHADOW_KERNEL, additive ? key.kernel : 0u)
+            // The SHADOWS and shadows.glsl's SHADOW_KERNEL the light needs (the base pass's main
+            // light: only when it samples the cascades itself).
+            desc.constants.set(SpecConstant::SHADOWS, static_cast<std::uint32_t>(key.shadows))
+                .set(SpecConstant::SHADOW_KERNEL, additive || key.shadows == LightShadows::Cascades ? key.kernel : 0u)
                 .set(SpecConstant::BRDF, key.format.brdf)
                 .set(SpecConstant::MATERIAL_MAPS, key.maps & kAllMaterialMaps)
                 .set(SpecConstant::AMBIENT_HARMONICS, key.format.ambient_harmonics);

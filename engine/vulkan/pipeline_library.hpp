@@ -39,8 +39,10 @@ struct PipelineFormat {
 inline constexpr std::uint32_t kAllMaterialMaps = 0xF;
 
 // A light's shadows, as forward_add.frag's and deferred_light.frag's SHADOWS read them: a
-// directional light's screen-space texture, or a spot or point light's maps.
-enum class LightShadows : std::uint8_t { None = 0, ScreenSpace = 1, Maps = 2 };
+// directional light's screen-space texture, a spot or point light's maps, or a directional
+// light's cascades sampled by the shading pass itself (plans without screen-space shadows; also
+// forward_base.frag's main light).
+enum class LightShadows : std::uint8_t { None = 0, ScreenSpace = 1, Maps = 2, Cascades = 3 };
 
 // The forward passes and the sky (forward_drawing.cpp), in the scene layout.
 enum class SceneShader : std::uint8_t { ForwardBase, ForwardAdd, Skybox };
@@ -51,9 +53,11 @@ struct ScenePipelineKey {
     SceneBlend blend = SceneBlend::Opaque;
     bool hdr = false; // into the HDR scene colour (format.hdr_format), else the output
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-    LightShadows shadows = LightShadows::None; // ForwardAdd: its light's
-    std::uint32_t kernel = 0;                  // ForwardAdd: the shadows' filter (SHADOW_KERNEL; 0: unknown)
-    std::uint32_t maps = kAllMaterialMaps;     // ForwardBase, ForwardAdd: MATERIAL_MAPS (material_maps)
+    // ForwardAdd: its light's; ForwardBase: Cascades when it samples the main light's cascades
+    // itself, else None (it reads the screen-space layer the frame names, if any).
+    LightShadows shadows = LightShadows::None;
+    std::uint32_t kernel = 0;              // ForwardAdd, ForwardBase: the shadows' filter (SHADOW_KERNEL; 0: unknown)
+    std::uint32_t maps = kAllMaterialMaps; // ForwardBase, ForwardAdd: MATERIAL_MAPS (material_maps)
     // Skybox: nothing was drawn before the sky (an empty scene): no depth to test, and lavapipe's
     // depth test alone costs 1.5 ms a 1280x720 frame.
     bool sky_alone = false;
@@ -84,11 +88,12 @@ struct DeferredPipelineKey {
     VkPipelineLayout layout = VK_NULL_HANDLE;      // the pass's (its declarations' sets)
     LightTarget target = LightTarget::LightBuffer; // the light and stencil pipelines
     bool shadowed = false;                         // the lights: the batch's one light casts shadows
-    std::uint32_t kernel = 0;                      // shadowed lights, ScreenShadows: SHADOW_KERNEL (0: unknown)
-    bool reflections_here = false;                 // GBuffer: deferred reflections "no support", the sky reflected here
-    std::uint32_t maps = kAllMaterialMaps;         // GBuffer: MATERIAL_MAPS
-    bool probe_weights = false;                    // SkyReflection, ProbeReflection: the probe-weights view
-    std::uint32_t view = 0;                        // Debug: the render::DebugView shown
+    bool cascades_here = false;            // LightDirectional, shadowed: samples its cascades (no screen-space pass)
+    std::uint32_t kernel = 0;              // shadowed lights, ScreenShadows: SHADOW_KERNEL (0: unknown)
+    bool reflections_here = false;         // GBuffer: deferred reflections "no support", the sky reflected here
+    std::uint32_t maps = kAllMaterialMaps; // GBuffer: MATERIAL_MAPS
+    bool probe_weights = false;            // SkyReflection, ProbeReflection: the probe-weights view
+    std::uint32_t view = 0;                // Debug: the render::DebugView shown
     bool operator==(const DeferredPipelineKey&) const = default;
 };
 

@@ -92,8 +92,9 @@ TEST(DemoReport, HdrCountsThePostPass) {
 // The frame debugger's "render up to event" on the tutorial's Shadows scene (Unity's batching, so
 // the G-buffer pass has one draw per batch): the last event is the whole frame, and a cut inside
 // the G-buffer pass shows only what was drawn so far.
-DemoRun shadows_until(int event, const char* view) {
+DemoRun shadows_until(int event, const char* view, int tier = 0) {
     DemoOptions options = small_headless(false);
+    options.tier = tier;
     options.scene = "shadows";
     options.path = PathChoice::Deferred;
     options.instancing = false;
@@ -149,14 +150,20 @@ TEST(FrameDebugger, TheLastEventIsTheWholeFrameAndGBufferEventsShowWhatIsDrawnSo
     EXPECT_EQ(last.validation_errors + whole.validation_errors, 0u);
 }
 
-// A cut inside a shadow map's pass shows that map, inside the screen-space shadows that texture:
-// grey images (the stored values), with both near and far depths / lit and shadowed pixels.
-TEST(FrameDebugger, ACutInAShadowPassShowsItsMap) {
+// A cut inside a shadow map's pass shows that map, inside the screen-space shadows (tier 3) that
+// texture: grey images (the stored values), with both near and far depths / lit and shadowed
+// pixels. Tier 2 has no screen-space pass: its events are the maps' and the lighting's.
+class FrameDebuggerTiers : public ::testing::TestWithParam<int> {};
+
+TEST_P(FrameDebuggerTiers, ACutInAShadowPassShowsItsMap) {
+    const int tier = GetParam();
     DemoOptions whole_options = small_headless(false);
+    whole_options.tier = tier;
     whole_options.scene = "shadows";
     whole_options.path = PathChoice::Deferred;
     whole_options.instancing = false; // as shadows_until plans it
     const DemoRun whole = run_demo(whole_options);
+    EXPECT_EQ(whole.report["screenSpaceShadows"], tier == 3);
     int first_shadow = -1, first_screen = -1;
     const nlohmann::json& events = whole.report["events"];
     for (int i = 0; i < static_cast<int>(events.size()); ++i) {
@@ -164,9 +171,15 @@ TEST(FrameDebugger, ACutInAShadowPassShowsItsMap) {
         if (first_screen < 0 && events[i]["pass"] == "screenShadows") first_screen = i;
     }
     ASSERT_GE(first_shadow, 0);
-    ASSERT_GT(first_screen, first_shadow);
-    for (const int event : {first_shadow, first_screen}) {
-        const DemoRun cut = shadows_until(event, "shaded");
+    std::vector<int> cuts = {first_shadow};
+    if (tier == 3) {
+        ASSERT_GT(first_screen, first_shadow);
+        cuts.push_back(first_screen);
+    } else {
+        EXPECT_LT(first_screen, 0) << "no screen-space shadows below tier 3";
+    }
+    for (const int event : cuts) {
+        const DemoRun cut = shadows_until(event, "shaded", tier);
         EXPECT_EQ(cut.validation_errors, 0u);
         int darkest = 255, brightest = 0;
         bool grey = true;
@@ -180,6 +193,9 @@ TEST(FrameDebugger, ACutInAShadowPassShowsItsMap) {
         EXPECT_GT(brightest - darkest, 100) << "event " << event << ": a map with something in it";
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Tiers, FrameDebuggerTiers, ::testing::Values(2, 3),
+                         [](const auto& info) { return "tier" + std::to_string(info.param); });
 
 } // namespace
 } // namespace game

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 
+#include "engine/render/quality_tiers.hpp"
 #include "engine/render/shadow_plan.hpp"
+#include "engine/render/validate_plan.hpp"
 #include "planner_world.hpp"
 
 namespace engine::render {
@@ -170,6 +172,47 @@ TEST(ShadowPlan, ADirectionalShadowAddsTheDepthItsScreenSpacePassReads) {
     const FramePlan unshadowed = world.plan(RenderingPath::Forward, false, {}, {}, off);
     EXPECT_EQ(unshadowed.find_pass(PassId::Depth), nullptr);
     EXPECT_EQ(unshadowed.find_pass(PassId::ScreenShadows), nullptr);
+}
+
+// The tier's "screen space shadows": tier 3 plans Unity's screen-space pass (and the depth it
+// reads); tiers 1 and 2 plan neither, and the lighting samples the same cascades itself: the
+// same lights shadowed, no screen layers, the main light's shadow and kernel still named.
+TEST(ShadowPlan, BelowTier3TheLightingSamplesTheCascadesWithoutAScreenSpacePass) {
+    EXPECT_FALSE(default_tier_settings(1).screen_space_shadows);
+    EXPECT_FALSE(default_tier_settings(2).screen_space_shadows);
+    EXPECT_TRUE(default_tier_settings(3).screen_space_shadows);
+    PlannerWorld world;
+    scene::Material forward_only;
+    forward_only.supports_deferred = false;
+    world.add_object(glm::vec3(-2.0f, 0.0f, 0.0f));
+    world.add_object(glm::vec3(0.0f), world.materials.add(forward_only));
+    world.add_light(LightType::Directional, glm::vec3(0.0f), 5.0f, ShadowMode::Soft);
+    world.add_light(LightType::Directional, glm::vec3(0.0f), 5.0f, ShadowMode::Hard);
+    QualitySettings quality({.device_class = DeviceCaps::Class::Cpu});
+    for (const int tier : {1, 2, 3}) {
+        quality.emulate(tier);
+        const ViewSettings view = resolve_view_settings(quality, scene::Camera{});
+        EXPECT_EQ(view.shadows.screen_space, tier == 3) << "tier " << tier;
+        for (const RenderingPath path : {RenderingPath::Deferred, RenderingPath::Forward}) {
+            const FramePlan plan = world.plan(path, false, {}, {}, view.shadows);
+            const std::string where = "tier " + std::to_string(tier) + ", " + std::string(path_name(path));
+            EXPECT_EQ(plan.screen_space_shadows, tier == 3) << where;
+            EXPECT_EQ(plan.stats.shadowed_lights, 2u) << where;
+            EXPECT_EQ(draws_in(plan, PassId::ScreenShadows), tier == 3 ? 2u : 0u) << where;
+            EXPECT_EQ(plan.find_pass(PassId::Depth) != nullptr, tier == 3) << where << ": the depth only it reads";
+            std::size_t layers = 0;
+            for (const LightGpu& light : plan.lights) layers += light.screen_layer != kNoShadow;
+            EXPECT_EQ(layers, tier == 3 ? 2u : 0u) << where;
+            const glm::vec4 main = plan.constants.main_light_shadow;
+            EXPECT_EQ(main.x, tier == 3 ? 1.0f : 0.0f) << where << ": a screen layer only with the pass";
+            EXPECT_EQ(main.z, 1.0f) << where << ": the main light is shadowed either way";
+            ASSERT_LT(static_cast<std::size_t>(main.y), plan.shadows.size());
+            EXPECT_EQ(static_cast<float>(plan.main_light_shadow_kernel),
+                      plan.shadows[static_cast<std::size_t>(main.y)].filter.y)
+                << where;
+            EXPECT_NO_THROW(validate_plan(plan, {.meshes = static_cast<std::uint32_t>(world.meshes.size())})) << where;
+        }
+    }
 }
 
 } // namespace

@@ -1,7 +1,9 @@
 // Shadows on lavapipe with validation on, tested as geometry: a box floats over a ground plane
 // and every ground pixel the camera sees is classified by a ray toward the light (does it hit the
 // box?). Pixels whose whole 5x5 neighbourhood agrees (2 px from any shadow edge) must be dark or
-// lit as the rays say, for a directional, a spot and a point light, in both paths, at 400x400.
+// lit as the rays say, for a directional, a spot and a point light, in both paths, at 400x400, and
+// in both of the tiers' ways of shadowing a directional light: tier 3's screen-space pass (in HDR,
+// as tier 3 draws) and tier 2's cascades sampled by the lighting passes themselves (in LDR).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -74,6 +76,8 @@ struct ShadowWorld {
     LightType light_type = LightType::Directional;
     glm::vec3 light_position{0.0f}, light_direction{0.0f, -1.0f, 0.0f};
     bool instancing = true; // off: Unity's dynamic batching merges the ground and the box
+    // Tier 3's screen-space shadows (in HDR), or tier 2's cascades sampled in the lighting (in LDR).
+    bool screen_space = true;
 
     ShadowWorld(glm::vec3 caster_centre, glm::vec3 eye, glm::vec3 look_at) {
         camera = registry.create();
@@ -114,18 +118,19 @@ struct ShadowWorld {
         light.shadows = mode;
         registry.emplace<engine::scene::Light>(e, light);
     }
-    FramePlan plan(RenderingPath path, bool hdr,
+    FramePlan plan(RenderingPath path,
                    engine::render::ShadowSwitch shadow_switch = engine::render::ShadowSwitch::Scene) {
         engine::scene::update_world_transforms(registry);
         engine::render::PlanRequest request;
         request.camera = camera;
         request.aspect = 1.0f;
         request.view.path = path;
-        request.view.hdr = hdr;
+        request.view.hdr = screen_space;
         request.view.pixel_light_count = 4;
         request.batching.instancing = instancing;
         engine::render::ShadowSettings& shadows = request.view.shadows;
         shadows.lights = shadow_switch;
+        shadows.screen_space = screen_space;
         shadows.distance = 20.0f;
         shadows.cascades = 2;
         shadows.directional_resolution = 2048;
@@ -233,22 +238,35 @@ const LightCase kLights[] = {
     {"point", LightType::Point, glm::vec3(-0.8f, 4.0f, 0.4f), glm::vec3(0.0f, -1.0f, 0.0f)},
 };
 
-class ShadowGeometry : public ::testing::TestWithParam<std::tuple<int, RenderingPath>> {};
+// The two ways of shadowing a directional light, as tests name them.
+std::string mode_name(bool screen_space) { return screen_space ? "screen_space" : "in_pass"; }
+
+// A plan shadows as its world asks: tier 3's screen-space pass or tier 2's cascades in the lighting.
+void expect_shadow_mode(const FramePlan& plan, bool screen_space) {
+    EXPECT_EQ(plan.screen_space_shadows, screen_space);
+    const bool directional = plan.constants.main_light_shadow.z > 0.0f;
+    EXPECT_EQ(plan.find_pass(PassId::ScreenShadows) != nullptr, screen_space && directional);
+}
+
+class ShadowGeometry : public ::testing::TestWithParam<std::tuple<int, RenderingPath, bool>> {};
 
 TEST_P(ShadowGeometry, ACastersShadowLandsWhereRaysPastItsEdgesMeetTheGround) {
     const LightCase& light = kLights[std::get<0>(GetParam())];
     const RenderingPath path = std::get<1>(GetParam());
     ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+    world.screen_space = std::get<2>(GetParam());
     world.add_light(light.type, light.position, light.direction, engine::scene::ShadowMode::Hard);
-    const FramePlan plan = world.plan(path, true);
+    const FramePlan plan = world.plan(path);
     ASSERT_EQ(plan.stats.shadowed_lights, 1u);
+    expect_shadow_mode(plan, world.screen_space);
     engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
     backend.upload_meshes(world.meshes);
     const RgbaImage image = render(backend, plan);
-    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
+    const RgbaImage unshadowed = render(backend, world.plan(path, engine::render::ShadowSwitch::Off));
     const Verdict verdict =
         check_shadow_geometry(world, plan, image, unshadowed,
-                              std::string("shadow_geometry_") + light.name + "_" + std::string(path_name(path)));
+                              std::string("shadow_geometry_") + light.name + "_" + std::string(path_name(path)) + "_" +
+                                  mode_name(world.screen_space));
     EXPECT_GT(verdict.shadowed, 1000u) << "the shadow should cover a good patch of ground";
     EXPECT_GT(verdict.lit, 10000u);
     EXPECT_EQ(verdict.wrong, 0u);
@@ -258,22 +276,26 @@ TEST_P(ShadowGeometry, ACastersShadowLandsWhereRaysPastItsEdgesMeetTheGround) {
 
 INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry,
                          ::testing::Combine(::testing::Values(0, 1, 2),
-                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred)),
+                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred),
+                                            ::testing::Bool()),
                          [](const auto& info) {
                              return std::string(kLights[std::get<0>(info.param)].name) + "_" +
-                                    std::string(path_name(std::get<1>(info.param)));
+                                    std::string(path_name(std::get<1>(info.param))) + "_" +
+                                    mode_name(std::get<2>(info.param));
                          });
 
 // The camera looks down at ground beside the box, which stands outside its view: its shadow must
 // still fall on the visible ground (a depth view culls casters by its own volume, not the camera's).
-class ShadowsFromOutsideTheView : public ::testing::TestWithParam<RenderingPath> {};
+class ShadowsFromOutsideTheView : public ::testing::TestWithParam<std::tuple<RenderingPath, bool>> {};
 
 TEST_P(ShadowsFromOutsideTheView, ACasterTheCameraCannotSeeStillShadesTheGroundItSees) {
-    const RenderingPath path = GetParam();
+    const RenderingPath path = std::get<0>(GetParam());
     ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(2.0f, 2.5f, 0.6f), glm::vec3(2.0f, 0.0f, 0.59f));
+    world.screen_space = std::get<1>(GetParam());
     world.add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(0.5f, -1.0f, 0.3f),
                     engine::scene::ShadowMode::Hard);
-    const FramePlan plan = world.plan(path, true);
+    const FramePlan plan = world.plan(path);
+    expect_shadow_mode(plan, world.screen_space);
     ASSERT_EQ(plan.view_masks.size(), 2u);
     const std::size_t box = plan.objects[0].model_rows[1].w > 1.0f ? 0 : 1; // the one floating at y = 1.5
     EXPECT_EQ(plan.view_masks[box] & 1u, 0u) << "the box is outside the camera's frustum";
@@ -281,17 +303,22 @@ TEST_P(ShadowsFromOutsideTheView, ACasterTheCameraCannotSeeStillShadesTheGroundI
     engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
     backend.upload_meshes(world.meshes);
     const RgbaImage image = render(backend, plan);
-    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
-    const Verdict verdict =
-        check_shadow_geometry(world, plan, image, unshadowed, "shadow_from_outside_" + std::string(path_name(path)));
+    const RgbaImage unshadowed = render(backend, world.plan(path, engine::render::ShadowSwitch::Off));
+    const Verdict verdict = check_shadow_geometry(
+        world, plan, image, unshadowed,
+        "shadow_from_outside_" + std::string(path_name(path)) + "_" + mode_name(world.screen_space));
     EXPECT_GT(verdict.shadowed, 1000u);
     EXPECT_EQ(verdict.wrong, 0u);
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Paths, ShadowsFromOutsideTheView,
-                         ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred),
-                         [](const auto& info) { return std::string(path_name(info.param)); });
+                         ::testing::Combine(::testing::Values(RenderingPath::Forward, RenderingPath::Deferred),
+                                            ::testing::Bool()),
+                         [](const auto& info) {
+                             return std::string(path_name(std::get<0>(info.param))) + "_" +
+                                    mode_name(std::get<1>(info.param));
+                         });
 
 // A ground that receives no shadows, or a box that casts none: the ground looks as without shadows.
 // With instancing off, as Unity batches: the two boxes would be one dynamic batch, but not when one
@@ -301,24 +328,25 @@ struct SwitchCase {
     bool ground_receives, box_casts;
 };
 
-class ShadowSwitches : public ::testing::TestWithParam<std::tuple<SwitchCase, RenderingPath>> {};
+class ShadowSwitches : public ::testing::TestWithParam<std::tuple<SwitchCase, RenderingPath, bool>> {};
 
 TEST_P(ShadowSwitches, TheGroundLooksAsWithoutShadows) {
-    const auto [c, path] = GetParam();
+    const auto [c, path, screen_space] = GetParam();
     ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+    world.screen_space = screen_space;
     world.registry.get<engine::scene::MeshRef>(world.ground_entity).receive_shadows = c.ground_receives;
     world.registry.get<engine::scene::MeshRef>(world.caster_entity).cast_shadows = c.box_casts;
     world.instancing = false;
     world.add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(0.5f, -1.0f, 0.3f),
                     engine::scene::ShadowMode::Hard);
-    const FramePlan plan = world.plan(path, true);
+    const FramePlan plan = world.plan(path);
     const PassId scene_pass = path == RenderingPath::Deferred ? PassId::GBuffer : PassId::ForwardBase;
     const std::size_t draws = plan.find_pass(scene_pass)->draws.size();
     EXPECT_EQ(draws, c.ground_receives ? 1u : 2u) << "one dynamic batch unless the receive switches differ";
     engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
     backend.upload_meshes(world.meshes);
     const RgbaImage image = render(backend, plan);
-    const RgbaImage unshadowed = render(backend, world.plan(path, true, engine::render::ShadowSwitch::Off));
+    const RgbaImage unshadowed = render(backend, world.plan(path, engine::render::ShadowSwitch::Off));
     std::size_t where_shadow_would_be = 0, differ = 0;
     for (std::uint32_t y = 0; y < kSize; ++y) {
         for (std::uint32_t x = 0; x < kSize; ++x) {
@@ -328,9 +356,10 @@ TEST_P(ShadowSwitches, TheGroundLooksAsWithoutShadows) {
             differ += std::abs(brightness(image, x, y) - brightness(unshadowed, x, y)) > 3;
         }
     }
-    engine::assets::write_png(engine::testing::output_path(std::string("shadow_switch_") + c.name + "_" +
-                                                           std::string(path_name(path)) + ".png"),
-                              image);
+    engine::assets::write_png(
+        engine::testing::output_path(std::string("shadow_switch_") + c.name + "_" + std::string(path_name(path)) + "_" +
+                                     mode_name(screen_space) + ".png"),
+        image);
     EXPECT_GT(where_shadow_would_be, 1000u);
     EXPECT_EQ(differ, 0u);
     EXPECT_EQ(backend.validation_errors(), 0u);
@@ -339,10 +368,12 @@ TEST_P(ShadowSwitches, TheGroundLooksAsWithoutShadows) {
 INSTANTIATE_TEST_SUITE_P(Switches, ShadowSwitches,
                          ::testing::Combine(::testing::Values(SwitchCase{"ground_receives_none", false, true},
                                                               SwitchCase{"box_casts_none", true, false}),
-                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred)),
+                                            ::testing::Values(RenderingPath::Forward, RenderingPath::Deferred),
+                                            ::testing::Bool()),
                          [](const auto& info) {
                              return std::string(std::get<0>(info.param).name) + "_" +
-                                    std::string(path_name(std::get<1>(info.param)));
+                                    std::string(path_name(std::get<1>(info.param))) + "_" +
+                                    mode_name(std::get<2>(info.param));
                          });
 
 } // namespace

@@ -9,6 +9,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/render/frame_debugger.hpp"
@@ -94,14 +95,18 @@ TEST(ValidatePlan, EveryPlanOfTheBuiltInScenesPasses) {
 }
 
 // The frame debugger's cut at every event of a deferred frame with shadows (and of a forward
-// one): a cut inside a shadow map or the screen-space shadows shows that map.
+// one): a cut inside a shadow map or the screen-space shadows shows that map. At tier 2 too,
+// whose plans have no screen-space shadows.
 TEST(ValidatePlan, EveryFrameDebuggerCutPasses) {
     for (const char* name : {"shadows", "spotlights", "reflections"}) {
         SCOPED_TRACE(name);
         const std::unique_ptr<testing::TestScene> world = testing::open_test_scene(name);
         scene::update_world_transforms(world->registry);
-        for (const RenderingPath path : {RenderingPath::Deferred, RenderingPath::Forward}) {
+        for (const auto [path, tier] : {std::pair{RenderingPath::Deferred, 3}, std::pair{RenderingPath::Forward, 3},
+                                        std::pair{RenderingPath::Deferred, 2}, std::pair{RenderingPath::Forward, 2}}) {
+            SCOPED_TRACE(tier);
             QualitySettings quality{DeviceCaps{}};
+            quality.emulate(tier);
             ViewOverrides overrides;
             overrides.path = path;
             overrides.shadows = ShadowSwitch::On;
@@ -394,6 +399,16 @@ const BadPlan kBadPlans[] = {
     {"MainLightScreenLayerPastTheLayers", Base::Forward,
      [](FramePlan& p, PlanLimits&) { p.constants.main_light_shadow = glm::vec4(9.0f, 0.0f, 0.0f, 0.0f); },
      "main_light_shadow names screen-space shadow layer 8"},
+    {"ScreenLayersWithoutScreenSpaceShadows", Base::Deferred,
+     [](FramePlan& p, PlanLimits&) { p.screen_space_shadows = false; }, "but the plan has no screen-space shadows"},
+    {"MainLightKernelNotItsShadows", Base::Forward, [](FramePlan& p, PlanLimits&) { p.main_light_shadow_kernel = 7; },
+     "main_light_shadow_kernel is 7"},
+    {"MainLightKernelWithoutAShadow", Base::Forward,
+     [](FramePlan& p, PlanLimits&) {
+         p.constants.main_light_shadow = glm::vec4(0.0f);
+         p.main_light_shadow_kernel = 3;
+     },
+     "main_light_shadow_kernel is 3, but FrameConstants::main_light_shadow gives the main light's shadow kernel 0"},
     // Probes, the shown map, the BRDF.
     {"ProbeMapPastTheSlots", Base::Deferred,
      [](FramePlan& p, PlanLimits&) { p.probes[1].position_map.w = float(kEnvironmentMaps); },

@@ -163,6 +163,34 @@ TEST(FrameDeclaration, TheForwardFrameDrawsItsDepthBeforeTheScreenShadowsAndHdrE
     }));
 }
 
+// Below tier 3 (no screen-space shadows) neither path declares the depth pre-pass or the
+// screen-space pass: the lighting and the forward passes sample the cascades' map themselves.
+TEST(FrameDeclaration, WithoutScreenSpaceShadowsTheShadingPassesSampleTheCascades) {
+    render::PlannerWorld world = lit_world();
+    render::ShadowSettings in_pass = two_cascades();
+    in_pass.screen_space = false;
+    // The shadow-set resources a pass binds, by name.
+    const auto bound_shadows = [](const DeclaredFrame& frame, const char* pass) {
+        std::vector<std::string> names;
+        for (const Access& a : frame.graph.pass(frame.compiled(pass).pass).accesses) {
+            if (a.set == kShadowSet && a.resource != kNoResource)
+                names.push_back(frame.graph.resource(a.resource).name);
+        }
+        return names;
+    };
+    DeclaredFrame deferred;
+    deferred.declare(world.plan(RenderingPath::Deferred, false, {}, {}, in_pass));
+    EXPECT_EQ(deferred.passes(), (std::vector<std::string>{"depth view 1", "depth view 2", "gbuffer", "reflections",
+                                                           "lighting", "forward phases"}));
+    EXPECT_EQ(bound_shadows(deferred, "lighting").size(), 1u) << "the cascades' map alone";
+    DeclaredFrame forward;
+    forward.declare(world.plan(RenderingPath::Forward, true, {}, {}, in_pass));
+    EXPECT_EQ(forward.passes(), (std::vector<std::string>{"depth view 1", "depth view 2", "forward", "post"}));
+    EXPECT_EQ(bound_shadows(forward, "forward").size(), 1u);
+    EXPECT_EQ(forward.compiled("forward").sets, (std::vector<SetLayoutDesc>{shadow_set()}))
+        << "the same set, a dummy where the screen-space shadows were";
+}
+
 TEST(FrameDeclaration, AnEmptyDeferredFrameDeclaresNoGBuffer) {
     render::PlannerWorld world;
     world.add_light(scene::LightType::Directional, glm::vec3(0));

@@ -101,6 +101,18 @@ TEST(PipelineLibraryKeys, DeferredKeysDistinguishEveryField) {
         {"layout", light, with(light, [](auto& k) { k.layout = fake_layout(0x300); })},
         {"target", light, with(light, [](auto& k) { k.target = LightTarget::Overdraw; })},
         {"shadowed", light, with(light, [](auto& k) { k.shadowed = true; })},
+        {"cascades_here",
+         with(light,
+              [](auto& k) {
+                  k.shader = DeferredShader::LightDirectional;
+                  k.shadowed = true;
+              }),
+         with(light,
+              [](auto& k) {
+                  k.shader = DeferredShader::LightDirectional;
+                  k.shadowed = true;
+                  k.cascades_here = true;
+              })},
         {"kernel", with(light, [](auto& k) { k.shadowed = true; }),
          with(light,
               [](auto& k) {
@@ -166,6 +178,18 @@ TEST(PipelineLibraryKeys, FieldsBecomeTheShadersNamedConstants) {
     const PipelineDesc light = describe(
         DeferredPipelineKey{.shader = DeferredShader::LightDirectional, .shadowed = true, .kernel = 3}, kDevice);
     EXPECT_EQ(light.constants.get(SpecConstant::SHADOWS), 1u) << "a directional light reads the screen-space shadows";
+    const PipelineDesc in_pass = describe(
+        DeferredPipelineKey{
+            .shader = DeferredShader::LightDirectional, .shadowed = true, .cascades_here = true, .kernel = 3},
+        kDevice);
+    EXPECT_EQ(in_pass.constants.get(SpecConstant::SHADOWS), 3u) << "or, without them, samples its cascades";
+    EXPECT_EQ(in_pass.constants.get(SpecConstant::SHADOW_KERNEL), 3u);
+    const PipelineDesc base = describe(
+        ScenePipelineKey{.shader = SceneShader::ForwardBase, .shadows = LightShadows::Cascades, .kernel = 5}, kDevice);
+    EXPECT_EQ(base.constants.get(SpecConstant::SHADOWS), 3u) << "the base pass's main light, likewise";
+    EXPECT_EQ(base.constants.get(SpecConstant::SHADOW_KERNEL), 5u);
+    EXPECT_EQ(describe(ScenePipelineKey{.kernel = 5}, kDevice).constants.get(SpecConstant::SHADOW_KERNEL), 0u)
+        << "a base pass reading the screen-space layer has no kernel";
     EXPECT_EQ(light.constants.get(SpecConstant::OUTPUT), 1u) << "LDR: exp2(-radiance)";
     const PipelineDesc tiled = describe(TiledPipelineKey{}, kDevice);
     EXPECT_EQ(tiled.constants.get(SpecConstant::BLEND_ROUNDS_UP), 1u) << "the device's quirk";

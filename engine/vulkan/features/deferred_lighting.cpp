@@ -63,6 +63,8 @@ void record_light_volumes(PassRecording& rec) {
                     // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
                     if (draw.shadowed && target == LightTarget::LightBuffer) {
                         key.shadowed = true;
+                        key.cascades_here =
+                            key.shader == DeferredShader::LightDirectional && !plan.screen_space_shadows;
                         key.kernel = plan.light_info[draw.light].shadow_kernel;
                     }
                     recorder.bind_pipeline(rec.backend.pipelines.deferred(key));
