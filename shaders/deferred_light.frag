@@ -38,7 +38,7 @@ void main() {
     // A shadowed light is a batch of its own, its index the draw's push constant: its shadow reads
     // are the same for every fragment.
     if (SHADOWS == 1u && receives_shadows) radiance *= screen_shadow(lights[draw.light_index].screen_layer, pixel);
-    if (SHADOWS == 3u && receives_shadows) {
+    if (SHADOWS == 3u && receives_shadows && faces_light(s.normal, to_light)) {
         radiance *= directional_shadow_seen(lights[draw.light_index].shadow, world_position, to_light);
     }
     if (SHADOWS == 2u && receives_shadows) {

@@ -34,7 +34,7 @@ void main() {
     // Shadows as the deferred light pass has them; Fade and Transparent objects receive none.
     bool receives = in_receives_shadows != 0u && material.mode < 2u;
     if (SHADOWS == 1u && receives) radiance *= screen_shadow(light.screen_layer, ivec2(gl_FragCoord.xy));
-    if (SHADOWS == 3u && receives) {
+    if (SHADOWS == 3u && receives && faces_light(s.normal, to_light)) {
         radiance *= directional_shadow_seen(light.shadow, in_world_position, to_light);
     }
     if (SHADOWS == 2u && receives) {

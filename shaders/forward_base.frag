@@ -39,7 +39,7 @@ void main() {
         vec3 to_light = normalize(frame.main_light_direction.xyz);
         bool receives = in_receives_shadows != 0u && material.mode < 2u;
         if (SHADOWS == 3u) {
-            if (receives) {
+            if (receives && faces_light(s.normal, to_light)) {
                 shadow = directional_shadow_seen(uint(frame.main_light_shadow.y), in_world_position, to_light);
             }
         } else if (frame.main_light_shadow.x > 0.5 && receives) {

@@ -143,6 +143,12 @@ float directional_shadow_seen(uint index, vec3 world_position, vec3 to_light) {
     return directional_shadow(index, world_position, to_light, view_depth);
 }
 
+// Whether a surface of this normal receives any of the light: every BRDF (lighting.glsl) scales the
+// light by the clamped N.L, so where it is 0 the shadow cannot change a pixel. The passes that
+// sample the cascades themselves skip the taps there (lavapipe skips a branch no lane takes); the
+// screen-space pass knows no normal and filters every pixel.
+bool faces_light(vec3 normal, vec3 to_light) { return dot(normal, to_light) > 0.0; }
+
 // A spot or point light's shadow at a world position (1 = lit), `to_light` the unit direction to it.
 float punctual_shadow(uint index, vec3 world_position, vec3 to_light, vec3 eye) {
     vec3 light_position = shadows[index].position.xyz;
