@@ -25,7 +25,8 @@
 layout(constant_id = SPEC_OUTPUT) const uint OUTPUT = 0u;
 // What it reflects: 0 nothing, 1 the sky's map, 2 the boxes' buffer over the sky's map.
 layout(constant_id = SPEC_STAGE) const uint STAGE = 0u;
-// The draw adds its directional light (draw.light_index), shadowed when SHADOWS is 1.
+// The draw adds its directional light (draw.light_index), shadowed when SHADOWS is 1 (the
+// screen-space shadows) or 3 (its cascades sampled here, below tier 3).
 layout(constant_id = SPEC_MAIN_LIGHT) const bool MAIN_LIGHT = false;
 layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
 
@@ -57,6 +58,9 @@ void main() {
         vec3 radiance;
         punctual_light(light_position_range, light_direction_spot, light_color_type, position, to_light, radiance);
         if (SHADOWS == 1u && receives_shadows) radiance *= screen_shadow(lights[draw.light_index].screen_layer, pixel);
+        if (SHADOWS == 3u && receives_shadows && faces_light(s.normal, to_light)) {
+            radiance *= directional_shadow_seen(lights[draw.light_index].shadow, position, to_light);
+        }
         color += brdf_direct(s, to_view, to_light, radiance);
     }
     if (OUTPUT == 1u) color += ldr_light_decode(texelFetch(light_buffer, pixel, 0).rgb);

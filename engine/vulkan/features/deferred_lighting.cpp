@@ -78,6 +78,8 @@ void record_light_volumes(PassRecording& rec, const render::DrawCommand* skipped
                     // A shadowed light (a batch of its own) samples its shadows; overdraw counts need none.
                     if (draw.shadowed && target == LightTarget::LightBuffer) {
                         key.shadowed = true;
+                        key.cascades_here =
+                            key.shader == DeferredShader::LightDirectional && !plan.screen_space_shadows;
                         key.kernel = plan.light_info[draw.light].shadow_kernel;
                     }
                     recorder.bind_pipeline(rec.backend.pipelines.deferred(key));
@@ -108,6 +110,7 @@ void record_composite(PassRecording& rec, const render::DrawCommand& draw, Compo
          .hdr = rec.plan.hdr,
          .layout = rec.layout,
          .shadowed = light && draw.shadowed,
+         .cascades_here = !rec.plan.screen_space_shadows,
          .kernel = light && draw.shadowed ? rec.plan.light_info[draw.light].shadow_kernel : 0u,
          .reflections = reflections,
          .main_light = light}));
