@@ -874,11 +874,11 @@ assets::SceneAsset build_builtin_scene(const std::string& name, const BuiltinSce
     return scene.build(options);
 }
 
-std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, const assets::SceneAsset& asset) {
+std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, assets::SceneAsset asset) {
     auto world = std::make_unique<SceneWorld>();
     world->name = name;
     const assets::InstantiatedScene scene =
-        assets::instantiate_scene(asset, world->registry, world->meshes, world->materials, world->textures);
+        assets::instantiate_scene(std::move(asset), world->registry, world->meshes, world->materials, world->textures);
     world->camera = scene.camera;
     world->environment.ambient = scene.environment.ambient;
     world->environment.sky_zenith = scene.environment.sky_zenith;

@@ -65,7 +65,9 @@ std::unique_ptr<SceneWorld> load_scene_file(const std::string& path);
 // A path ending in .gltf or .glb is loaded as a file, anything else is a built-in scene name.
 std::unique_ptr<SceneWorld> open_scene(const std::string& name_or_file, const BuiltinSceneOptions& options = {});
 
-// Instantiates `asset` into a new world called `name` (what the functions above end with).
-std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, const engine::assets::SceneAsset& asset);
+// Instantiates `asset` into a new world called `name` (what the functions above end with). By
+// value: an asset handed over (a temporary, std::move) has its pixels and vertices moved into the
+// world, so a loaded scene is never held twice.
+std::unique_ptr<SceneWorld> make_scene_world(const std::string& name, engine::assets::SceneAsset asset);
 
 } // namespace game

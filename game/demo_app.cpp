@@ -18,6 +18,7 @@
 #include "demo_panel.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
+#include "engine/render/batching.hpp"
 #include "engine/render/frame_debugger.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
@@ -107,9 +108,17 @@ FlyInput fly_input(const engine::platform::InputFrame& input, bool ui_has_mouse,
     return fly;
 }
 
-void upload_world(engine::vulkan::Backend& backend, const SceneWorld& world) {
+// Once on the device, the world's CPU copies go: nothing in the demo reads a texture's pixels
+// again (a scene reload decodes the file anew; shader reload and the probes' captures use what
+// the GPU holds), and only dynamic batching reads vertices, of small meshes, which
+// release_uploaded_meshes keeps. Each texture goes as soon as it is up, so the largest is the
+// only one held twice.
+void upload_world(engine::vulkan::Backend& backend, SceneWorld& world) {
     backend.upload_meshes(world.meshes);
-    backend.upload_textures(world.textures.all());
+    engine::render::release_uploaded_meshes(world.meshes);
+    backend.upload_textures(world.textures.all(), [&world](std::size_t texture) {
+        world.textures.release_pixels(engine::scene::TextureHandle{static_cast<std::uint32_t>(texture)});
+    });
 }
 
 void add_pass_sample(ReportContext& context, const std::string& name, double ms) {

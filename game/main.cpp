@@ -7,6 +7,9 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#if defined(__GLIBC__)
+#include <malloc.h> // mallopt
+#endif
 
 #include "builtin_scenes.hpp"
 #include "demo_app.hpp"
@@ -49,6 +52,13 @@ std::string help_footer(std::span<const engine::render::SettingDecl> settings) {
 } // namespace
 
 int main(int argc, char** argv) {
+#if defined(__GLIBC__)
+    // glibc raises its mmap threshold to each large block freed (up to 32 MiB), and blocks below it
+    // then come from the heap, whose free middle stays resident: the staging buffers, and on
+    // lavapipe the device memory, of every later upload. Fixed at glibc's default, a freed block
+    // of 128 KiB or more goes back to the system (peer scene: 24 MiB less resident).
+    mallopt(M_MMAP_THRESHOLD, 128 * 1024);
+#endif
     game::DemoOptions options;
     const std::span<const engine::render::SettingDecl> declared = engine::vulkan::declared_settings();
     CLI::App app{"Deferred and forward shading demo (Unity's built-in paths on Vulkan)", "demo"};

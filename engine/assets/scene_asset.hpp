@@ -35,6 +35,13 @@ struct TextureAsset {
     TextureFilter mag_filter = TextureFilter::Linear;
     TextureFilter min_filter = TextureFilter::Linear;
     bool mipmaps = true;
+    // Once the backend holds a texture nothing in the engine reads its pixels again (the GPU
+    // samples its own copy; a scene reload decodes the file again), so TextureLibrary::
+    // release_pixels frees them unless this is set: for whoever reads them after the upload
+    // (a tool writing the world out, a test comparing them).
+    bool keep_pixels = false;
+    // Set by release_pixels: every mip's pixels are gone; its width and height stay.
+    bool pixels_released = false;
 };
 
 // One drawable piece: a glTF primitive (triangles) with its material. A node's mesh is a list of these.

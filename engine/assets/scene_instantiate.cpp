@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <glm/common.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -108,13 +109,18 @@ void check_scene_asset(const SceneAsset& asset) {
     }
 }
 
-InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& registry, MeshLibrary& meshes,
-                                    scene::MaterialTable& materials, TextureLibrary& textures) {
+namespace {
+
+// `movable` is the asset itself when its pixels and vertices may be moved out, else null.
+InstantiatedScene instantiate(const SceneAsset& asset, SceneAsset* movable, ecs::Registry& registry,
+                              MeshLibrary& meshes, scene::MaterialTable& materials, TextureLibrary& textures) {
     // Everything is checked before anything is created, so a bad asset leaves the world untouched.
     check_scene_asset(asset);
 
     const std::size_t texture_base = textures.size();
-    for (const TextureAsset& texture : asset.textures) textures.add(texture);
+    for (std::size_t t = 0; t < asset.textures.size(); ++t) {
+        textures.add(movable ? std::move(movable->textures[t]) : asset.textures[t]);
+    }
 
     std::vector<scene::MaterialHandle> material_of(asset.materials.size());
     for (std::size_t m = 0; m < asset.materials.size(); ++m) {
@@ -133,11 +139,19 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
     };
 
     // Geometry ids are asset mesh indices; the first mesh of each shape is added to the library.
+    // Every mesh is compared before any is moved: the index reads the earlier meshes' vertices.
     GeometryIndex geometry;
+    std::vector<std::uint32_t> first_of(asset.meshes.size());
+    for (std::size_t m = 0; m < asset.meshes.size(); ++m) {
+        first_of[m] = geometry.find_or_add(asset.meshes[m].data, static_cast<std::uint32_t>(m));
+    }
     std::vector<MeshHandle> mesh_of(asset.meshes.size());
     for (std::size_t m = 0; m < asset.meshes.size(); ++m) {
-        const std::uint32_t first = geometry.find_or_add(asset.meshes[m].data, static_cast<std::uint32_t>(m));
-        mesh_of[m] = first == m ? meshes.add(asset.meshes[m].data) : mesh_of[first];
+        if (first_of[m] != m) {
+            mesh_of[m] = mesh_of[first_of[m]];
+        } else {
+            mesh_of[m] = meshes.add(movable ? std::move(movable->meshes[m].data) : asset.meshes[m].data);
+        }
     }
     auto attach_mesh = [&](ecs::Entity entity, std::uint32_t index, const NodeAsset& node) {
         const MeshData& data = meshes.get(mesh_of[index]);
@@ -183,6 +197,18 @@ InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& regi
         }
     }
     return result;
+}
+
+} // namespace
+
+InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& registry, MeshLibrary& meshes,
+                                    scene::MaterialTable& materials, TextureLibrary& textures) {
+    return instantiate(asset, nullptr, registry, meshes, materials, textures);
+}
+
+InstantiatedScene instantiate_scene(SceneAsset&& asset, ecs::Registry& registry, MeshLibrary& meshes,
+                                    scene::MaterialTable& materials, TextureLibrary& textures) {
+    return instantiate(asset, &asset, registry, meshes, materials, textures);
 }
 
 } // namespace engine::assets

@@ -36,5 +36,10 @@ void check_scene_asset(const SceneAsset& asset);
 // Throws what check_scene_asset throws.
 InstantiatedScene instantiate_scene(const SceneAsset& asset, ecs::Registry& registry, geometry::MeshLibrary& meshes,
                                     scene::MaterialTable& materials, TextureLibrary& textures);
+// The same, moving the asset's pixels and vertices into the libraries instead of copying them:
+// a loaded scene is then held once, not twice until the asset goes. The asset's textures and
+// meshes are left empty; on a bad asset nothing is moved.
+InstantiatedScene instantiate_scene(SceneAsset&& asset, ecs::Registry& registry, geometry::MeshLibrary& meshes,
+                                    scene::MaterialTable& materials, TextureLibrary& textures);
 
 } // namespace engine::assets

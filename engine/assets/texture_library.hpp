@@ -17,6 +17,9 @@ public:
     scene::TextureHandle add(TextureAsset texture);
     // Throws std::out_of_range for a handle this library never gave out.
     const TextureAsset& get(scene::TextureHandle handle) const;
+    // After the backend uploaded the texture (Backend::upload_textures' on_uploaded): frees its
+    // pixels (their memory) unless keep_pixels. Throws like get().
+    void release_pixels(scene::TextureHandle handle);
     std::size_t size() const { return textures_.size(); }
     std::span<const TextureAsset> all() const { return textures_; }
 

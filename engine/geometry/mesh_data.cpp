@@ -21,6 +21,23 @@ const MeshData& MeshLibrary::get(MeshHandle handle) const {
     return meshes_[handle.id];
 }
 
+void MeshLibrary::release_cpu_copy(MeshHandle handle) {
+    get(handle); // the range check
+    MeshData& mesh = meshes_[handle.id];
+    if (mesh.keep_cpu_copy || mesh.cpu_copy_released) return;
+    mesh.released_vertex_count = static_cast<std::uint32_t>(mesh.vertices.size());
+    mesh.released_index_count = static_cast<std::uint32_t>(mesh.indices.size());
+    mesh.cpu_copy_released = true;
+    // Swapped with empty vectors: clear() would keep the capacity.
+    std::vector<Vertex>().swap(mesh.vertices);
+    std::vector<std::uint32_t>().swap(mesh.indices);
+}
+
+void MeshLibrary::keep_cpu_copy(MeshHandle handle) {
+    get(handle);
+    meshes_[handle.id].keep_cpu_copy = true;
+}
+
 void compute_bounds(MeshData& mesh) {
     if (mesh.vertices.empty()) {
         mesh.bounds_min = mesh.bounds_max = glm::vec3(0.0f);

@@ -2,6 +2,7 @@
 // CPU-side mesh data: what a loader or a primitive generator produces and the backend uploads.
 // Meshes live in a MeshLibrary; a scene refers to one by its MeshHandle (the index in the library),
 // and the backend mirrors the library index-for-index on the GPU.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,6 +30,18 @@ struct MeshData {
     std::vector<std::uint32_t> indices; // triangle list, counter-clockwise front faces
     glm::vec3 bounds_min{0.0f};
     glm::vec3 bounds_max{0.0f};
+    // Once the backend holds a mesh, the CPU copy is dead weight unless something on the CPU reads
+    // it afterwards: MeshLibrary::release_cpu_copy frees it unless this is set (render's
+    // release_uploaded_meshes sets it for the meshes dynamic batching may transform).
+    bool keep_cpu_copy = false;
+    // Set by release_cpu_copy: the vertices and indices are gone, their counts stay (the planner's
+    // statistics and batching limits read them).
+    bool cpu_copy_released = false;
+    std::uint32_t released_vertex_count = 0;
+    std::uint32_t released_index_count = 0;
+
+    std::size_t vertex_count() const { return cpu_copy_released ? released_vertex_count : vertices.size(); }
+    std::size_t index_count() const { return cpu_copy_released ? released_index_count : indices.size(); }
 };
 
 class MeshLibrary {
@@ -36,6 +49,11 @@ public:
     MeshHandle add(MeshData mesh);
     // Throws std::out_of_range for a handle this library did not give out.
     const MeshData& get(MeshHandle handle) const;
+    // After the backend uploaded the mesh: frees its vertices and indices (their memory, not just
+    // their size) unless keep_cpu_copy; the counts and bounds stay. Throws like get().
+    void release_cpu_copy(MeshHandle handle);
+    // Marks the mesh as read on the CPU after its upload (release_cpu_copy leaves it). Throws like get().
+    void keep_cpu_copy(MeshHandle handle);
     std::size_t size() const { return meshes_.size(); }
     const std::vector<MeshData>& all() const { return meshes_; }
 

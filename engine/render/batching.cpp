@@ -41,6 +41,7 @@ inline glm::vec3 normalized_or_zero(const glm::vec3& v) {
 // Appends `mesh` in world space; its indices are offset by `base_vertex` (relative to the batch).
 void append_world_geometry(const geometry::MeshData& mesh, const glm::mat4& model, std::uint32_t base_vertex,
                            BatchOutput& out) {
+    ENGINE_ASSERT(!mesh.cpu_copy_released, "release_uploaded_meshes keeps every dynamically batchable mesh's vertices");
     const NormalMatrix normal = normal_matrix_of(model);
     const glm::mat3 linear(model);
     const glm::vec3 translation(model[3]);
@@ -283,9 +284,9 @@ private:
         const geometry::MeshData* open_mesh = single ? &mesh_of(open_.renderable) : nullptr;
         if (open_mesh && !dynamically_batchable(*open_mesh, attributes)) return BreakReason::TooManyVertices;
 
-        const std::uint32_t vertices = static_cast<std::uint32_t>(mesh.vertices.size());
+        const std::uint32_t vertices = static_cast<std::uint32_t>(mesh.vertex_count());
         const std::uint32_t so_far =
-            single ? static_cast<std::uint32_t>(open_mesh->vertices.size()) : open_.batch_vertices;
+            single ? static_cast<std::uint32_t>(open_mesh->vertex_count()) : open_.batch_vertices;
         if (so_far + vertices > kMaxBatchVertices) return BreakReason::BatchFull;
 
         if (single) convert_to_batch(*open_mesh);
@@ -315,9 +316,9 @@ private:
     void append_to_batch(const geometry::MeshData& mesh, std::uint32_t renderable) {
         append_world_geometry(mesh, model_matrix(out_.objects[renderable]), open_.batch_vertices, out_);
         DrawCommand& draw = out_.draws[open_.draw];
-        draw.index_count += static_cast<std::uint32_t>(mesh.indices.size());
+        draw.index_count += static_cast<std::uint32_t>(mesh.index_count());
         ++draw.batched_objects;
-        open_.batch_vertices += static_cast<std::uint32_t>(mesh.vertices.size());
+        open_.batch_vertices += static_cast<std::uint32_t>(mesh.vertex_count());
     }
 
     // A new draw of `items` (one, or an instanced run): one instance each, the renderable's own
@@ -355,8 +356,16 @@ ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material) {
 }
 
 bool dynamically_batchable(const geometry::MeshData& mesh, std::uint8_t attributes) {
-    const std::size_t vertices = mesh.vertices.size();
+    const std::size_t vertices = mesh.vertex_count();
     return vertices <= kMaxBatchableMeshVertices && vertices * attributes < kMaxBatchableVertexAttributes;
+}
+
+void release_uploaded_meshes(geometry::MeshLibrary& meshes) {
+    for (std::uint32_t m = 0; m < meshes.size(); ++m) {
+        const geometry::MeshHandle handle{m};
+        if (meshes.get(handle).vertex_count() <= kMaxBatchableMeshVertices) meshes.keep_cpu_copy(handle);
+        meshes.release_cpu_copy(handle);
+    }
 }
 
 void build_draws(std::span<const DrawItem> sorted, const BatchingInputs& inputs, const BatchingSettings& settings,

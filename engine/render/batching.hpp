@@ -99,4 +99,11 @@ ObjectGpu make_object_gpu(const glm::mat4& model, std::uint32_t material);
 // Whether a mesh is small enough for dynamic batching with a shader reading `attributes` attributes.
 bool dynamically_batchable(const geometry::MeshData& mesh, std::uint8_t attributes);
 
+// The release step after Backend::upload_meshes: the GPU holds every mesh of the library, so the
+// CPU copies go (MeshLibrary::release_cpu_copy), but for those the CPU reads again. Dynamic
+// batching transforms a mesh of at most kMaxBatchableMeshVertices vertices on the CPU each frame
+// it batches it (whatever its material), so those are marked keep_cpu_copy and keep theirs, as do
+// meshes marked already. Counts and bounds stay for the planner.
+void release_uploaded_meshes(geometry::MeshLibrary& meshes);
+
 } // namespace engine::render

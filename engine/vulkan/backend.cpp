@@ -415,7 +415,10 @@ Backend::~Backend() = default;
 
 void Backend::upload_meshes(const geometry::MeshLibrary& library) { impl_->gpu_scene->upload_meshes(library); }
 
-void Backend::upload_textures(std::span<const assets::TextureAsset> list) { impl_->gpu_scene->upload_textures(list); }
+void Backend::upload_textures(std::span<const assets::TextureAsset> list,
+                              const std::function<void(std::size_t)>& on_uploaded) {
+    impl_->gpu_scene->upload_textures(list, on_uploaded);
+}
 
 FrameResult Backend::render(const render::FramePlan& plan, const FrameRequest& request) {
     return impl_->render(plan, request);

@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -151,8 +152,12 @@ public:
     // Uploads every library mesh not uploaded yet; GPU meshes mirror the library's indices.
     void upload_meshes(const geometry::MeshLibrary& library);
     // Uploads every texture not uploaded yet: texture i of the list is slot kFirstSceneTexture + i
-    // (see render/frame_plan.hpp), mipmaps and sampler included. Throws past kMaxTextures.
-    void upload_textures(std::span<const assets::TextureAsset> textures);
+    // (see render/frame_plan.hpp), mipmaps and sampler included. Throws past kMaxTextures, and for
+    // a texture whose pixels were released. `on_uploaded(i)` runs once texture i is on the device
+    // and its staging buffer freed, before the next one is staged: the caller may free its pixels
+    // there (TextureLibrary::release_pixels), so at most one texture is held twice at a time.
+    void upload_textures(std::span<const assets::TextureAsset> textures,
+                         const std::function<void(std::size_t)>& on_uploaded = {});
 
     FrameResult render(const render::FramePlan& plan, const FrameRequest& request = {});
     const RgbaImage& captured() const;

@@ -110,8 +110,11 @@ struct EnvironmentMap {
 };
 struct EnvironmentArray {
     std::uint32_t resolution = 0; // face size of every cube
-    // kEnvironmentFormat cube array, kEnvironmentMaps cubes, render::probe_mip_levels; its views of
-    // each (mip, layer) are the prefilter's attachments (Image::attachment_view).
+    // How many cubes it holds: slots 0 to cubes - 1, grown as higher slots are prefiltered (or
+    // shown), so a scene with few probes does not hold render::kEnvironmentMaps of them.
+    std::uint32_t cubes = 0;
+    // kEnvironmentFormat cube array (a cube array view even of one cube), render::probe_mip_levels;
+    // its views of each (mip, layer) are the prefilter's attachments (Image::attachment_view).
     Image image;
 };
 // What the environment map passes push per draw (shaders/cube_face.glsl's EnvironmentBlock).
@@ -256,7 +259,10 @@ struct Backend::Impl {
     CubeMapImage read_environment_map(std::uint32_t slot, std::uint32_t mip);
     // The cube array at least `resolution` large (made anew, the device idle, when it grows:
     // then every ready map is prefiltered into it again).
-    void ensure_environment_array(std::uint32_t resolution);
+    // The array at least `resolution` texels a face and `cubes` cubes: a new one, black, where it is
+    // smaller; the ready maps are copied over (a larger face size prefilters them again).
+    void ensure_environment_array(std::uint32_t resolution, std::uint32_t cubes);
+    void copy_environment_cubes(const EnvironmentArray& from, const EnvironmentArray& to); // every mip of from's cubes
     // The slot the shaders read for `slot`: itself when ready, else the sky's (0).
     std::uint32_t shown_environment_slot(std::uint32_t slot) const;
 };

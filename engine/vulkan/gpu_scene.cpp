@@ -17,6 +17,10 @@ GpuScene::GpuScene(Context& context) : context_(context), textures_(context) {
 void GpuScene::upload_meshes(const geometry::MeshLibrary& library) {
     for (std::size_t i = meshes_.size(); i < library.size(); ++i) {
         const geometry::MeshData& data = library.get(geometry::MeshHandle{static_cast<std::uint32_t>(i)});
+        if (data.cpu_copy_released) {
+            throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name +
+                        "') was released after an earlier upload (keep_cpu_copy keeps it)");
+        }
         if (data.vertices.empty() || data.indices.empty()) {
             throw Error("backend: mesh " + std::to_string(i) + " ('" + data.name + "') has no vertices or indices");
         }

@@ -5,6 +5,7 @@
 // textures, and a set of them per material). Frames name these by the plan's indices (MeshId, a
 // material's texture slots), which render::validate_plan checks against it once per frame.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -34,7 +35,10 @@ public:
     // without vertices or indices is an Error naming it.
     void upload_meshes(const geometry::MeshLibrary& library);
     // Textures, likewise appended (TextureTable::upload).
-    void upload_textures(std::span<const assets::TextureAsset> textures) { textures_.upload(textures); }
+    void upload_textures(std::span<const assets::TextureAsset> textures,
+                         const std::function<void(std::size_t)>& on_uploaded) {
+        textures_.upload(textures, on_uploaded);
+    }
     // Drops the scene's meshes and textures (the caller waits for the device first); the
     // backend's own meshes and the default textures stay.
     void release_scene();

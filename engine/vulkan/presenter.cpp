@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "engine/platform/window.hpp"
+#include "engine/render/probe_capture.hpp"
 #include "engine/vulkan/frame_features.hpp"
 #include "engine/vulkan/ui_overlay.hpp"
 
@@ -220,6 +221,11 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         throw Error("backend: a deferred frame plan on a device that cannot run it: " + caps.deferred_unsupported);
     }
     update_sky_map(plan.constants); // before the frame's descriptors name it
+    // A shown map's cube exists, black until its probe is prefiltered (show_cube.frag reads its slot).
+    const render::ShownMap& shown = plan.shown_map;
+    if (shown.kind == render::ShownMap::Kind::EnvironmentMap && shown.index < render::kEnvironmentMaps) {
+        ensure_environment_array(environment_array.resolution, shown.index + 1);
+    }
     upload_plan_data(frame, plan);
     ++history.frames_declared;
     FrameRecording recording{frame, pipeline_format(plan), extent};

@@ -105,7 +105,7 @@ void Backend::Impl::create_environment_resources() {
         layouts->pipeline_layout({&source, 1}, {VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(EnvironmentPushConstants)});
     environment_descriptors = DescriptorAllocator(context->device);
     // The array exists from the start: the frames bind it before any map is made.
-    ensure_environment_array(kSkyMapResolution);
+    ensure_environment_array(kSkyMapResolution, 1);
 }
 
 void Backend::Impl::run_environment_graph(const char* label) {
@@ -151,23 +151,25 @@ EnvironmentMap& Backend::Impl::environment_map(std::uint32_t slot, std::uint32_t
     return map;
 }
 
-void Backend::Impl::ensure_environment_array(std::uint32_t resolution) {
-    if (environment_array.resolution >= resolution) return;
+void Backend::Impl::ensure_environment_array(std::uint32_t resolution, std::uint32_t cubes) {
+    if (environment_array.resolution >= resolution && environment_array.cubes >= cubes) return;
     VK_CHECK(vkDeviceWaitIdle(context->device)); // frames in flight may sample the old array
-    environment_array = EnvironmentArray{};
-    const std::uint32_t mips = render::probe_mip_levels(resolution);
-    const std::uint32_t layers = render::kEnvironmentMaps * render::kCubeFaces;
-    environment_array.image =
-        Image(*context, {.format = kEnvironmentFormat,
-                         .extent = {resolution, resolution},
-                         .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                  VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
-                         .mip_levels = mips,
-                         .layers = layers,
-                         .cube = true});
+    EnvironmentArray grown;
+    grown.resolution = std::max(resolution, environment_array.resolution);
+    grown.cubes = std::max(cubes, environment_array.cubes);
+    const std::uint32_t mips = render::probe_mip_levels(grown.resolution);
+    const std::uint32_t layers = grown.cubes * render::kCubeFaces;
+    grown.image = Image(*context, {.format = kEnvironmentFormat,
+                                   .extent = {grown.resolution, grown.resolution},
+                                   .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                            VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                                   .mip_levels = mips,
+                                   .layers = layers,
+                                   .cube = true,
+                                   .array = true});
     // Black until a map is prefiltered into a cube.
     context->submit_and_wait([&](VkCommandBuffer cmd) {
-        const VkImage image = environment_array.image.handle();
+        const VkImage image = grown.image.handle();
         transition_image(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
                          VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
@@ -178,10 +180,42 @@ void Backend::Impl::ensure_environment_array(std::uint32_t resolution) {
                          kEnvironmentRest.layout, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                          kEnvironmentRest.stages, kEnvironmentRest.access);
     });
-    environment_array.resolution = resolution;
+    const bool same_faces = environment_array.resolution == grown.resolution;
+    if (same_faces) copy_environment_cubes(environment_array, grown);
+    environment_array = std::move(grown);
+    if (same_faces) return;
     for (std::uint32_t slot = 0; slot < render::kEnvironmentMaps; ++slot) {
         if (environment_maps[slot].ready) prefilter_environment_map(slot);
     }
+}
+
+void Backend::Impl::copy_environment_cubes(const EnvironmentArray& from, const EnvironmentArray& to) {
+    const std::uint32_t mips = from.image.desc().mip_levels;
+    const std::uint32_t layers = from.cubes * render::kCubeFaces;
+    RenderGraph& graph = environment_graph;
+    graph.begin_frame({from.resolution, from.resolution});
+    const ResourceId source =
+        graph.import("environment maps (before growing)", from.image, kEnvironmentRest, kEnvironmentRest);
+    const ResourceId target = graph.import("environment maps", to.image, kEnvironmentRest, kEnvironmentRest);
+    const VkImage source_image = from.image.handle();
+    const VkImage target_image = to.image.handle();
+    const std::uint32_t size = from.resolution;
+    graph.add_pass({.name = "copy environment maps",
+                    .accesses = {transfer_src(source).mips(0, mips).layers(0, layers),
+                                 transfer_dst(target).mips(0, mips).layers(0, layers)},
+                    .renders = false},
+                   [=](PassContext& pass) {
+                       std::vector<VkImageCopy> regions(mips);
+                       for (std::uint32_t mip = 0; mip < mips; ++mip) {
+                           const std::uint32_t extent = std::max(size >> mip, 1u);
+                           regions[mip].srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, layers};
+                           regions[mip].dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, mip, 0, layers};
+                           regions[mip].extent = {extent, extent, 1};
+                       }
+                       vkCmdCopyImage(pass.cmd, source_image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target_image,
+                                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, mips, regions.data());
+                   });
+    run_environment_graph("copy environment maps");
 }
 
 std::uint32_t Backend::Impl::shown_environment_slot(std::uint32_t slot) const {
@@ -251,7 +285,7 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     const VkPipeline prefilter = pipelines.environment({EnvironmentShader::Prefilter, environment_layout});
     // Before this map's graph is declared: a larger array prefilters every ready map into it again
     // (each a graph of its own, run to the end).
-    ensure_environment_array(map.resolution);
+    ensure_environment_array(map.resolution, slot + 1);
     const std::uint32_t source_mips = map.captured.desc().mip_levels;
     const std::uint32_t mips = environment_array.image.desc().mip_levels;
     const std::uint32_t first_layer = slot * render::kCubeFaces;

@@ -303,6 +303,34 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
             pooled.named_as = resource.desc.name;
         }
     }
+    retire_replaced(by_first_use, retired);
+}
+
+void RenderGraph::retire_replaced(const std::vector<ResourceId>& realized, RetireQueue& retired) {
+    // An idle image last used as a resource that got an image of another shape this frame was made
+    // for settings that changed (a tier's shadow map size or cascade count): kept, it would hold its
+    // memory for good, since nothing of that shape may come again. Idle images of other names stay
+    // (a path or view switch back finds them).
+    const auto replaced = [&](const PooledImage& pooled) {
+        if (pooled.taken || !pooled.persistent_name.empty()) return false;
+        return std::any_of(realized.begin(), realized.end(), [&](ResourceId id) {
+            const Resource& resource = resources_[id];
+            return resource.desc.name == pooled.named_as &&
+                   !same_image(pool_[resource.pooled].image.desc(), pooled.image.desc());
+        });
+    };
+    std::vector<std::size_t> new_index(pool_.size(), SIZE_MAX);
+    std::vector<PooledImage> kept;
+    for (std::size_t i = 0; i < pool_.size(); ++i) {
+        if (replaced(pool_[i])) {
+            retired.retire(std::move(pool_[i].image));
+        } else {
+            new_index[i] = kept.size();
+            kept.push_back(std::move(pool_[i]));
+        }
+    }
+    pool_ = std::move(kept);
+    for (const ResourceId id : realized) resources_[id].pooled = new_index[resources_[id].pooled];
 }
 
 const Image& RenderGraph::image(ResourceId id) const {

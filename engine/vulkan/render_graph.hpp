@@ -351,6 +351,8 @@ private:
     static std::uint32_t subresource_count(const ResourceDesc& desc) { return desc.layers * desc.mip_levels; }
     VkExtent2D extent_of(const Resource& resource) const;
     ImageDesc image_desc(const Resource& resource) const;
+    // After realize: retires the idle pool images whose resource got an image of another shape.
+    void retire_replaced(const std::vector<ResourceId>& realized, RetireQueue& retired);
     // One subresource of one resource as a pass uses it (its accesses to that mip and layer merged).
     struct SubresourceUse {
         ResourceId resource;

@@ -103,9 +103,10 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
 
         VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         view_info.image = image_;
-        view_info.viewType = desc.cube ? (desc.layers > 6 ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE)
-                             : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
-                                                             : VK_IMAGE_VIEW_TYPE_2D;
+        view_info.viewType =
+            desc.cube ? (desc.layers > 6 || desc.array ? VK_IMAGE_VIEW_TYPE_CUBE_ARRAY : VK_IMAGE_VIEW_TYPE_CUBE)
+            : desc.layers > 1 || desc.array ? VK_IMAGE_VIEW_TYPE_2D_ARRAY
+                                            : VK_IMAGE_VIEW_TYPE_2D;
         view_info.format = desc.format;
         view_info.subresourceRange = {desc.aspect, 0, desc.mip_levels, 0, desc.layers};
         VK_CHECK(vkCreateImageView(device_, &view_info, nullptr, &view_));

@@ -51,7 +51,9 @@ struct ImageDesc {
     // mip of each layer too (attachment_view()).
     std::uint32_t layers = 1;
     bool cube = false;
-    bool array = false; // the whole-image view is a 2D array even with one layer (sampler2DArray reads it)
+    // The whole-image view is an array even of one layer (sampler2DArray reads it), or with `cube`
+    // of one cube (samplerCubeArray).
+    bool array = false;
 };
 bool same_image(const ImageDesc& a, const ImageDesc& b); // every field equal
 

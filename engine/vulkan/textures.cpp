@@ -81,14 +81,18 @@ void TextureTable::release_scene_textures() {
     sets_in_last_pool_ = 0;
 }
 
-void TextureTable::upload(std::span<const assets::TextureAsset> textures) {
+void TextureTable::upload(std::span<const assets::TextureAsset> textures,
+                          const std::function<void(std::size_t)>& on_uploaded) {
     const std::size_t already = scene_texture_count();
     if (textures.size() <= already) return;
     if (render::kFirstSceneTexture + textures.size() > render::kMaxTextures) {
         throw Error("textures: the scene has " + std::to_string(textures.size()) + " textures; the backend holds " +
                     std::to_string(render::kMaxTextures - render::kFirstSceneTexture));
     }
-    for (std::size_t i = already; i < textures.size(); ++i) add(textures[i]);
+    for (std::size_t i = already; i < textures.size(); ++i) {
+        add(textures[i]);
+        if (on_uploaded) on_uploaded(i);
+    }
 }
 
 VkSampler TextureTable::sampler_for(const assets::TextureAsset& t) {
@@ -111,6 +115,10 @@ VkSampler TextureTable::sampler_for(const assets::TextureAsset& t) {
 }
 
 void TextureTable::add(const assets::TextureAsset& texture) {
+    if (texture.pixels_released) {
+        throw Error("textures: texture '" + texture.name +
+                    "' has no pixels: they were released after an earlier upload (keep_pixels keeps them)");
+    }
     if (texture.mips.empty() || texture.mips[0].width == 0 || texture.mips[0].height == 0) {
         throw Error("textures: texture '" + texture.name + "' has no image");
     }

@@ -4,6 +4,7 @@
 // distinct combination the materials use, made on first use and cached. Per-material sets rather
 // than one indexed array: lavapipe has no dynamic indexing of sampler arrays. Every binding of
 // every set is written (lavapipe reads unwritten bindings as NULL).
+#include <functional>
 #include <map>
 #include <span>
 #include <vector>
@@ -22,7 +23,10 @@ public:
 
     // Uploads the textures past those already uploaded (scene texture i keeps slot 2 + i). Waits for
     // the device first: the set is shared by the frames in flight. Throws past kMaxTextures.
-    void upload(std::span<const assets::TextureAsset> textures);
+    // `on_uploaded(i)` (when given) runs after texture i's copy finished and its staging buffer
+    // was freed (Backend::upload_textures).
+    void upload(std::span<const assets::TextureAsset> textures,
+                const std::function<void(std::size_t)>& on_uploaded = {});
 
     VkDescriptorSetLayout layout() const { return layout_; }
     // The set for a material's four texture slots; throws when a slot was never uploaded.

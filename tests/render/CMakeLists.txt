@@ -10,6 +10,7 @@ add_executable(render_frontend_tests
   sky_ambient_test.cpp
   sort_key_test.cpp
   batching_test.cpp
+  cpu_copies_test.cpp
   quality_tiers_test.cpp
   feature_settings_test.cpp
   forward_lights_test.cpp

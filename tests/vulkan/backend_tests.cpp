@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "backend_test_plans.hpp"
+#include "engine/assets/texture_library.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
 #include "engine/render/batching.hpp"
@@ -126,14 +127,9 @@ TEST(Backend, DrawsUploadedMeshes) {
     EXPECT_EQ(backend.validation_errors(), 0u);
 }
 
-TEST(Backend, MaterialsSampleTheirUploadedTextures) {
-    Backend backend(headless(16, 16));
-    upload_cube(backend);
-    assets::TextureAsset green;
-    green.name = "green";
-    green.mips.push_back(assets::RgbaImage{1, 1, {0, 255, 0, 255}});
-    backend.upload_textures(std::vector<assets::TextureAsset>{green});
-
+// Mesh 0 (upload_cube's, 16x16 output) under white ambient light with scene texture 0 as its
+// albedo, which the caller uploaded green: the centre pixel is green. Returns the plan it drew.
+render::FramePlan draw_textured_cube_expecting_green(Backend& backend) {
     render::FramePlan plan = sky_plan(false);
     add_instance(plan, render::make_object_gpu(glm::mat4(1.0f), 0));
     render::MaterialGpu material{glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f), 0.0f, 0.0f, 0.5f, 0};
@@ -147,6 +143,17 @@ TEST(Backend, MaterialsSampleTheirUploadedTextures) {
     EXPECT_EQ(backend.captured().pixels[centre + 0], 0);
     EXPECT_NEAR(backend.captured().pixels[centre + 1], 250, 2); // white albedo x green texel x 0.96
     EXPECT_EQ(backend.validation_errors(), 0u);
+    return plan;
+}
+
+TEST(Backend, MaterialsSampleTheirUploadedTextures) {
+    Backend backend(headless(16, 16));
+    upload_cube(backend);
+    assets::TextureAsset green;
+    green.name = "green";
+    green.mips.push_back(assets::RgbaImage{1, 1, {0, 255, 0, 255}});
+    backend.upload_textures(std::vector<assets::TextureAsset>{green});
+    render::FramePlan plan = draw_textured_cube_expecting_green(backend);
 
     // A material naming a texture that was never uploaded is an error, not a crash.
     plan.materials[0].albedo_texture = render::kFirstSceneTexture + 5;
@@ -170,6 +177,49 @@ TEST(Backend, CountsTheDeviceMemoryItsBuffersAndImagesHold) {
     backend.release_scene();
     EXPECT_EQ(backend.stats().device_allocations, start.device_allocations);
     EXPECT_EQ(backend.stats().device_bytes, start.device_bytes);
+}
+
+// The release step after an upload (issue 26, "Memory"): on_uploaded runs once per texture, after
+// its copy, and the pixels freed there are not needed for the frames, which sample the device's
+// copy; a kept texture keeps its pixels; a released texture or mesh cannot be uploaded again.
+TEST(Backend, PixelsAndVerticesReleasedAfterTheUploadStillDraw) {
+    Backend backend(headless(16, 16));
+    geometry::MeshLibrary meshes;
+    const geometry::MeshHandle cube = meshes.add(geometry::make_cube(2.0f));
+    backend.upload_meshes(meshes);
+    meshes.release_cpu_copy(cube); // what release_uploaded_meshes does to a large mesh
+    ASSERT_TRUE(meshes.get(cube).vertices.empty());
+
+    assets::TextureLibrary textures;
+    assets::TextureAsset green;
+    green.name = "green";
+    green.mips.push_back(assets::RgbaImage{2, 2, std::vector<std::uint8_t>(16, 0)});
+    for (std::size_t texel = 0; texel < 4; ++texel) {
+        green.mips[0].pixels[texel * 4 + 1] = 255;
+        green.mips[0].pixels[texel * 4 + 3] = 255;
+    }
+    textures.add(green);
+    green.keep_pixels = true;
+    textures.add(green);
+    std::vector<std::size_t> uploaded;
+    backend.upload_textures(textures.all(), [&](std::size_t texture) {
+        uploaded.push_back(texture);
+        textures.release_pixels(scene::TextureHandle{static_cast<std::uint32_t>(texture)});
+    });
+    EXPECT_EQ(uploaded, (std::vector<std::size_t>{0, 1}));
+    const assets::TextureAsset& released = textures.get(scene::TextureHandle{0});
+    EXPECT_TRUE(released.pixels_released);
+    EXPECT_EQ(released.mips[0].pixels.capacity(), 0u) << "the memory goes, not only the size";
+    EXPECT_EQ(released.mips[0].width, 2u);
+    EXPECT_FALSE(textures.get(scene::TextureHandle{1}).pixels_released);
+    EXPECT_EQ(textures.get(scene::TextureHandle{1}).mips[0].pixels.size(), 16u) << "keep_pixels keeps them";
+
+    draw_textured_cube_expecting_green(backend); // scene texture 0: the released one
+
+    backend.release_scene();
+    testing::expect_error_containing([&] { backend.upload_textures(textures.all()); },
+                                     "texture 'green' has no pixels: they were released");
+    testing::expect_error_containing([&] { backend.upload_meshes(meshes); }, "was released after an earlier upload");
 }
 
 TEST(Backend, ExecutesDeferredPlansLikeForwardOnes) {

@@ -139,12 +139,12 @@ std::string describe(const BackendStats& s) {
 }
 
 // The mixed scene (deferred and forward-only materials, a directional and two point lights; its
-// stored file, tests/support/test_scenes.hpp)
+// stored file, tests/support/test_scenes.hpp), or another test scene by name,
 // planned by the frontend with the given settings applied, as the demo would apply them.
 class SwitchingScene {
 public:
-    explicit SwitchingScene(Backend& backend)
-        : world_(engine::testing::open_test_scene("mixed")), quality_(backend.device_caps()) {
+    explicit SwitchingScene(Backend& backend, const std::string& name = "mixed")
+        : world_(engine::testing::open_test_scene(name)), quality_(backend.device_caps()) {
         backend.upload_meshes(world_->meshes);
         backend.upload_textures(world_->textures.all());
         scene::update_world_transforms(world_->registry);
@@ -222,6 +222,45 @@ TEST(Switching, EverySwitchBackAndForth100TimesLeaksNoVulkanObjects) {
 
     backend.reset(); // the device goes: anything still alive is an object-tracker error now
     EXPECT_EQ(errors->load(), 0u) << "validation errors, those reported at teardown included";
+}
+
+// Shadow maps go by the tier: after tier 3 (four 2048 cascades) the frames of tier 2 (two 1024
+// ones) hold what a backend that only ever drew tier 2 holds. The tier 3 cascade array was made
+// for settings that changed, so the graph retires it instead of keeping it in its pool for good.
+TEST(Switching, ATierSwitchGivesTheLargerShadowMapsBack) {
+    const Settings tier2{"tier 2 deferred LDR",
+                         2,
+                         RenderingPath::Deferred,
+                         false,
+                         0,
+                         DebugView::Shaded,
+                         false,
+                         DeferredReflections::BuiltIn,
+                         RenderingPath::Deferred,
+                         false};
+    Settings tier3 = tier2;
+    tier3.name = "tier 3 deferred LDR";
+    tier3.tier = 3;
+    const auto render_frames = [](Backend& backend, SwitchingScene& scene, const Settings& settings) {
+        // More frames than are in flight: what was retired is freed by then.
+        for (int frame = 0; frame < 4; ++frame) backend.render(scene.plan(backend, settings));
+        backend.wait_idle();
+        return backend.stats().device_bytes;
+    };
+    Backend only_tier2(headless(160, 90));
+    SwitchingScene scene2(only_tier2, "shadows");
+    const std::int64_t tier2_bytes = render_frames(only_tier2, scene2, tier2);
+
+    Backend switching(headless(160, 90));
+    SwitchingScene scene(switching, "shadows");
+    const std::int64_t tier3_bytes = render_frames(switching, scene, tier3);
+    const std::int64_t back_bytes = render_frames(switching, scene, tier2);
+    // The shadows scene's two directional lights: 8 x 2048^2 against 4 x 1024^2 texels of depth.
+    EXPECT_GT(tier3_bytes - tier2_bytes, std::int64_t(8) * 2048 * 2048 * 2) << "tier 3's cascades are larger";
+    // The frame slots' buffers never shrink (tier 3 plans more views): a few KiB.
+    EXPECT_NEAR(double(back_bytes), double(tier2_bytes), 64.0 * 1024.0)
+        << "tier 3: " << tier3_bytes << " bytes, tier 2 after it: " << back_bytes << ", tier 2 alone: " << tier2_bytes;
+    EXPECT_EQ(switching.validation_errors(), 0u);
 }
 
 // The check above can fail: a leaked object is reported when the backend destroys its device, and
