@@ -261,8 +261,12 @@ TEST(Switching, ATierSwitchGivesTheLargerShadowMapsBack) {
     const std::int64_t back_bytes = render_frames(switching, scene, tier2);
     // The shadows scene's two directional lights: 8 x 2048^2 against 4 x 1024^2 texels of depth.
     EXPECT_GT(tier3_bytes - tier2_bytes, std::int64_t(8) * 2048 * 2048 * 2) << "tier 3's cascades are larger";
-    // The frame slots' buffers never shrink (tier 3 plans more views): a few KiB.
-    EXPECT_NEAR(double(back_bytes), double(tier2_bytes), 64.0 * 1024.0)
+    // What stays: the frame slots' buffers, which never shrink (tier 3 plans more views), and the
+    // frame-size images of tier 3's own passes that tier 2's fused layout and in-pass shadows do
+    // not make (the reflection buffer, the screen-space shadows: ~150 KiB at 160x90), kept idle
+    // for a switch back. The cascades' 64 MiB are gone.
+    EXPECT_GE(back_bytes, tier2_bytes);
+    EXPECT_LT(back_bytes - tier2_bytes, std::int64_t(256) * 1024)
         << "tier 3: " << tier3_bytes << " bytes, tier 2 after it: " << back_bytes << ", tier 2 alone: " << tier2_bytes;
     EXPECT_EQ(switching.validation_errors(), 0u);
 }
