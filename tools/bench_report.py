@@ -97,6 +97,27 @@ def yardstick(results_dir):
     return {name: sorted(v)[len(v) // 2] for name, v in times.items()}
 
 
+def issue26(results_dir):
+    """tools/run-benchmarks' issue 26 runs (i26-VARIANT-CASE-ROUND.json): per case, each variant's
+    median round (frame ms, resident MiB) and the deferred layouts against forward."""
+    found = {}
+    for path in sorted(results_dir.glob("i26-*-*-[0-9].json")):
+        match = re.fullmatch(r"i26-(forward|fused|unity)-(.+)-[0-9]\.json", path.name)
+        if match:
+            ms, report = frame_ms(path)
+            resident = report.get("memory", {}).get("residentBytes", 0) / 2**20
+            found.setdefault(match[2], {}).setdefault(match[1], []).append((ms, resident))
+    table = {}
+    for case, variants in found.items():
+        entry = {variant: sorted(rounds)[len(rounds) // 2] for variant, rounds in variants.items()}
+        if "forward" in entry:
+            for variant in ("fused", "unity"):
+                if variant in entry:
+                    entry[variant + "/forward"] = entry[variant][0] / entry["forward"][0]
+        table[case] = entry
+    return table
+
+
 def collect(results_dir):
     results = {
         "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
@@ -171,6 +192,7 @@ def collect(results_dir):
     results["issue15"] = before_after
     results["issue25"] = before_after_paths(results_dir, "i25")
     results["yardstick"] = yardstick(results_dir)
+    results["issue26"] = issue26(results_dir)
 
     scenes = {}
     for name, file in (("demo, deferred LDR", "demo-hdr-off.json"), ("demo, deferred HDR", "demo-hdr-on.json"),
@@ -379,6 +401,23 @@ def markdown(results):
             rounds = {b: ", ".join(f"{ms:.0f}" for ms in entry[b]["rounds"]) for b in ("before", "after")}
             lines.append(f"| {case} | {entry['before']['ms']:.1f} ms ({rounds['before']}) | "
                          f"{entry['after']['ms']:.1f} ms ({rounds['after']}) | {entry['ratio']:.2f}x |")
+        lines.append("")
+    issue26_cases = results.get("issue26", {})
+    if issue26_cases:
+        lines += ["Issue 26, tier 2, 1280x720, LDR, validation off (frame: median wall time of three alternating "
+                  "rounds; deferred in the tier's fused layout and in Unity's):", "",
+                  "| case | forward | deferred, fused | deferred, Unity's layout | fused / forward | Unity's / forward |"
+                  " resident (fused) |", "|---|---|---|---|---|---|---|"]
+        for case, e in issue26_cases.items():
+            cell = lambda v: f"{e[v][0]:.1f} ms" if v in e else "-"
+            ratio = lambda v: f"{e[v + '/forward']:.2f}x" if v + "/forward" in e else "-"
+            resident = f"{e['fused'][1]:.0f} MiB" if "fused" in e else "-"
+            lines.append(f"| {case} | {cell('forward')} | {cell('fused')} | {cell('unity')} | {ratio('fused')} | "
+                         f"{ratio('unity')} | {resident} |")
+        on, off = issue26_cases.get("shadows-on", {}), issue26_cases.get("shadows-off", {})
+        if all(v in on and v in off for v in ("forward", "fused")):
+            lines += ["", f"Shadows on against off: deferred {on['fused'][0] / off['fused'][0]:.2f}x, "
+                          f"forward {on['forward'][0] / off['forward'][0]:.2f}x."]
         lines.append("")
     floor = results.get("yardstick", {})
     if floor.get("fill"):
