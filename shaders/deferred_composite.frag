@@ -6,9 +6,10 @@
 //   alpha is what they cover, so the sky fills the rest, as Unity's sky-first buffer holds), times
 //   the indirect-specular factor (deferred_reflections.frag's composite);
 // - the draw's directional light, with its screen-space shadows (deferred_light.frag);
-// - LDR: the light buffer decoded (deferred_final.frag), so the sum goes straight to the output,
-//   and the sky (skybox.frag) where no geometry was drawn; HDR: the sum is added to RT3 by the
-//   blend, where the depth test found geometry.
+// - LDR: the light buffer decoded (deferred_final.frag), so the sum goes straight to the output;
+//   HDR: the sum is added to RT3 by the blend.
+// Only where geometry was drawn (the depth test): a branch on the depth instead would cost every
+// pixel both sides on lavapipe.
 // The same functions as those shaders, so both layouts compute the same terms: only the LDR
 // buffer's rounding of each term differs (a term added here is not rounded to a 10-bit code).
 #include "frame.glsl"
@@ -34,12 +35,7 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float depth = texelFetch(gbuffer_depth, pixel, 0).r;
-    if (OUTPUT == 1u && depth >= 1.0) {
-        out_color = vec4(skybox_color(view_ray), 1.0);
-        return;
-    }
-    vec3 position = world_position_along(view_ray, depth);
+    vec3 position = world_position_along(view_ray, texelFetch(gbuffer_depth, pixel, 0).r);
     bool receives_shadows;
     Surface s = gbuffer_surface(pixel, receives_shadows);
     vec3 to_view = normalize(view.eye_position.xyz - position);

@@ -460,8 +460,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
         if (surfaces)
             add_light_passes(view, request.view.lighting, fused && !request.view.hdr ? &final_draw : nullptr, out);
         if (surfaces && !request.view.hdr) add_pass(out, PassId::Final).draws.push_back(final_draw);
-        // Fused LDR: the composite draws the sky too, where no geometry was.
-        if (!(fused && surfaces && !request.view.hdr)) add_fullscreen_pass(out, PassId::Skybox);
+        add_fullscreen_pass(out, PassId::Skybox);
         add_geometry_pass(PassId::ForwardOpaque, meshes, request, true, out);
     } else {
         add_geometry_pass(PassId::Depth, meshes, request, false, out);

@@ -170,14 +170,9 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             desc.color_formats = {kOutputFormat};
             break;
         case DeferredShader::Composite:
-            // HDR: full screen where geometry was drawn (in the light pass), added to RT3 like a
-            // light. LDR: every pixel of the output (its own pass, no depth attachment: it reads
-            // the depth and draws the sky where nothing was drawn), RT3 decoded.
+            // Full screen where geometry was drawn: HDR in the light pass, added to RT3 like a
+            // light; LDR in a pass of its own, into the output, RT3 decoded.
             where_drawn("deferred_composite.vert", "deferred_composite.frag");
-            if (!hdr) {
-                desc.depth_test = false;
-                desc.depth_format = desc.stencil_format = VK_FORMAT_UNDEFINED;
-            }
             desc.color_formats = {hdr ? light_buffer : kOutputFormat};
             desc.blend = hdr;
             desc.dst_color = hdr ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ZERO;

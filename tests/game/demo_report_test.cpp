@@ -56,15 +56,15 @@ TEST(DemoReport, TheDefaultTierRendersDeferred) {
     EXPECT_FALSE(r.contains("pathFallbackReason")) << r.value("pathFallbackReason", "");
     EXPECT_EQ(r["validationErrors"], 0);
     // Tier 2 fuses the deferred full-screen work: the same 7 batches fill the G-buffer, then one
-    // composite (the final pass's draw) reflects the sky, adds the directional light, decodes
-    // RT3 and draws the sky.
+    // composite (the final pass's draw) reflects the sky, adds the directional light and decodes
+    // RT3; then the sky.
     EXPECT_EQ(r["deferredPasses"], "fused");
     EXPECT_EQ(r["drawCalls"]["byPass"]["gbuffer"], 7);
     EXPECT_EQ(r["drawCalls"]["byPass"]["final"], 1);
     EXPECT_FALSE(r["drawCalls"]["byPass"].contains("reflections"));
     EXPECT_FALSE(r["drawCalls"]["byPass"].contains("lights"));
-    EXPECT_FALSE(r["drawCalls"]["byPass"].contains("skybox"));
-    EXPECT_EQ(r["drawCalls"]["total"], 8);
+    EXPECT_EQ(r["drawCalls"]["byPass"]["skybox"], 1);
+    EXPECT_EQ(r["drawCalls"]["total"], 9);
     // Unity's layout, as the seed's draw-call table counts it: one reflection draw (the sky, no
     // probes), one directional light, the LDR final pass and the sky.
     options.deferred_passes = "unity";

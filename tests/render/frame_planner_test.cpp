@@ -60,9 +60,8 @@ TEST(FramePlanner, DeferredPassesInOrderLdrAndHdr) {
 }
 
 // The fused layout: no sky draw in the reflections (no pass without boxes), the directional light
-// of a batch of one is the LDR composite's (the final pass's draw, naming its light), the sky is
-// the composite's too. HDR keeps the light in the lights (the backend draws it as the composite),
-// and so do debug views, which show Unity's buffers.
+// of a batch of one is the LDR composite's (the final pass's draw, naming its light). HDR keeps the light in the lights
+// (the backend draws it as the composite), and so do debug views, which show Unity's buffers.
 TEST(FramePlanner, FusedLayoutGivesTheCompositeTheSkyAndTheDirectionalLight) {
     SmallWorld world;
     world.add_object(glm::vec3(1, 0, 0));
@@ -71,8 +70,8 @@ TEST(FramePlanner, FusedLayoutGivesTheCompositeTheSkyAndTheDirectionalLight) {
     world.deferred_passes = DeferredPasses::Fused;
     const FramePlan ldr = world.plan(RenderingPath::Deferred);
     EXPECT_EQ(ldr.deferred_passes, DeferredPasses::Fused);
-    EXPECT_EQ(pass_ids(ldr),
-              (std::vector<PassId>{PassId::GBuffer, PassId::LightStencil, PassId::Lights, PassId::Final}));
+    EXPECT_EQ(pass_ids(ldr), (std::vector<PassId>{PassId::GBuffer, PassId::LightStencil, PassId::Lights, PassId::Final,
+                                                  PassId::Skybox}));
     const PassPlan* final_pass = ldr.find_pass(PassId::Final);
     ASSERT_EQ(final_pass->draws.size(), 1u);
     const DrawCommand& composite = final_pass->draws[0];

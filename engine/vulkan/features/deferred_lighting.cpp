@@ -120,10 +120,10 @@ void record_composite(PassRecording& rec, const render::DrawCommand& draw, Compo
 
 namespace {
 
-// Fused LDR: the composite in a pass of its own (the final pass's draw) over every pixel of the
-// output (or FXAA's LDR colour): the lit surfaces, and the sky where nothing was drawn. The
-// forward phases then load it, when they have objects to draw. Its own pass because it samples
-// the depth, which the forward phases write.
+// Fused LDR: the composite in a pass of its own (the final pass's draw) into the output (or FXAA's
+// LDR colour) where geometry was drawn, then the sky where none was, both by the depth test
+// (read-only: the composite samples the depth too). The forward phases then load it, when they
+// have objects to draw; they write the depth, hence the pass of its own.
 void add_composite_pass(FrameBuilder& frame) {
     const render::FramePlan& plan = frame.plan();
     Blackboard& published = frame.board();
@@ -135,7 +135,10 @@ void add_composite_pass(FrameBuilder& frame) {
                        {GBufferInput::Depth, GBufferInput::Albedo, GBufferInput::Specular, GBufferInput::Normal,
                         GBufferInput::LightBuffer, GBufferInput::Reflections},
                        accesses);
-    accesses.push_back(color(target, VK_ATTACHMENT_LOAD_OP_DONT_CARE));
+    const VkAttachmentLoadOp load = VK_ATTACHMENT_LOAD_OP_LOAD;
+    accesses.push_back(depth_stencil(published.get(board::kDepth), Use::DepthReadStencilWrite, load,
+                                     VK_ATTACHMENT_STORE_OP_NONE, load, VK_ATTACHMENT_STORE_OP_NONE));
+    accesses.push_back(color(target, VK_ATTACHMENT_LOAD_OP_DONT_CARE)); // every pixel: lit or sky
     add_shadow_reads(published, accesses);
     const CompositeReflections reflections = composite_reflections(frame);
     frame.add_pass({"composite", std::move(accesses)}, [reflections](PassRecording& rec) {
@@ -143,6 +146,7 @@ void add_composite_pass(FrameBuilder& frame) {
         if (!final_pass) return;
         rec.draws.bind_view(final_pass->view);
         for (const render::DrawCommand& draw : final_pass->draws) record_composite(rec, draw, reflections);
+        if (const render::PassPlan* sky = rec.plan.find_pass(render::PassId::Skybox)) record_forward_draws(rec, *sky);
     });
 }
 

@@ -63,7 +63,12 @@ void add_forward_phases(FrameBuilder& frame) {
                 case render::PassId::Final: // fused: the composite's draw, recorded in its pass
                     if (rec.plan.deferred_passes == render::DeferredPasses::Unity) record_final(rec, pass);
                     break;
-                case render::PassId::Skybox:
+                case render::PassId::Skybox: // fused: drawn in the composite's pass
+                    if (rec.plan.deferred_passes == render::DeferredPasses::Unity ||
+                        !rec.plan.find_pass(render::PassId::Final)) {
+                        record_forward_draws(rec, pass);
+                    }
+                    break;
                 case render::PassId::ForwardOpaque:
                 case render::PassId::Transparent:
                     record_forward_draws(rec, pass);
