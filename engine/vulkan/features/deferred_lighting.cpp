@@ -104,6 +104,14 @@ CompositeReflections composite_reflections(const FrameBuilder& frame) {
 
 void record_composite(PassRecording& rec, const render::DrawCommand& draw, CompositeReflections reflections) {
     const bool light = draw.light != render::kNoLight;
+    if (!light && reflections == CompositeReflections::None && !rec.plan.hdr) {
+        // Nothing to add to the decode (the peer scene: no directional light, no reflections):
+        // Unity's final pass, which reads RT3 alone, not the whole G-buffer.
+        rec.draws.bind_pipeline(rec.backend.pipelines.deferred(
+            {.format = rec.frame.format, .shader = DeferredShader::Final, .hdr = false, .layout = rec.layout}));
+        rec.draws.draw_fullscreen();
+        return;
+    }
     rec.draws.bind_pipeline(rec.backend.pipelines.deferred(
         {.format = rec.frame.format,
          .shader = DeferredShader::Composite,
