@@ -174,7 +174,9 @@ TEST_P(FusedLayout, MatchesUnitysLayout) {
     // No more draws: the sky's reflection and a directional light, where the scene has them, are
     // the composite's (peer has neither: its composite is just the final decode).
     EXPECT_LE(fused.plan.draw_call_count(), unity.plan.draw_call_count());
-    if (std::string(c.scene) != "peer") EXPECT_LT(fused.plan.draw_call_count(), unity.plan.draw_call_count());
+    if (std::string(c.scene) != "peer") {
+        EXPECT_LT(fused.plan.draw_call_count(), unity.plan.draw_call_count());
+    }
     constexpr engine::testing::ImageTolerance kLayouts{.max_channel_difference = 2, .max_fraction_off = 0.001};
     engine::assets::RgbaImage difference;
     const auto comparison = engine::testing::compare_images(fused.image, unity.image, kLayouts, &difference);

@@ -102,8 +102,8 @@ TEST(ValidatePlan, EveryFrameDebuggerCutPasses) {
         SCOPED_TRACE(name);
         const std::unique_ptr<testing::TestScene> world = testing::open_test_scene(name);
         scene::update_world_transforms(world->registry);
-        for (const auto [path, tier] : {std::pair{RenderingPath::Deferred, 3}, std::pair{RenderingPath::Forward, 3},
-                                        std::pair{RenderingPath::Deferred, 2}, std::pair{RenderingPath::Forward, 2}}) {
+        for (const auto& [path, tier] : {std::pair{RenderingPath::Deferred, 3}, std::pair{RenderingPath::Forward, 3},
+                                         std::pair{RenderingPath::Deferred, 2}, std::pair{RenderingPath::Forward, 2}}) {
             SCOPED_TRACE(tier);
             QualitySettings quality{DeviceCaps{}};
             quality.emulate(tier);
