@@ -4,9 +4,9 @@
 // shaded where marked, or (crossing the near plane) shaded through their back faces. The lights
 // read the surfaces and the depth (world positions) and test against the depth, read-only, while
 // the stencil takes the volumes' marks. The pass's first draw adds the deferred reflections.
-// The fused layout (render::DeferredPasses::Fused): in LDR the composite is the final pass's
-// draw (forward_phases.cpp) and this pass draws the other lights, or is not added when there are
-// none; in HDR the composite is this pass's first draw, with the first directional light of one.
+// The fused layout (render::DeferredPasses::Fused): in LDR the composite (the final pass's draw)
+// has a pass of its own here, "composite", and the light pass draws the other lights, or is not
+// added when there are none; in HDR the composite is this pass's first draw, with the first directional light of one.
 #include "engine/vulkan/features/features.hpp"
 #include "engine/vulkan/scene_drawing.hpp"
 
@@ -100,6 +100,10 @@ CompositeReflections composite_reflections(const FrameBuilder& frame) {
     if (frame.board().has(board::kReflections)) return CompositeReflections::BoxesOverSky;
     const bool reflects = plan.constants.reflections.x > 0.0f && !plan.reflections_in_gbuffer;
     return reflects ? CompositeReflections::Sky : CompositeReflections::None;
+}
+
+bool composite_pass_runs(const render::FramePlan& plan) {
+    return plan.deferred_passes == render::DeferredPasses::Fused && !plan.hdr && plan.find_pass(render::PassId::Final);
 }
 
 void record_composite(PassRecording& rec, const render::DrawCommand& draw, CompositeReflections reflections) {
@@ -208,11 +212,9 @@ void add_light_pass(FrameBuilder& frame) {
 } // namespace
 
 void add_deferred_lighting(FrameBuilder& frame) {
-    const render::FramePlan& plan = frame.plan();
     if (!frame.board().has(board::kAlbedo)) return;
     add_light_pass(frame);
-    const bool fused_ldr = plan.deferred_passes == render::DeferredPasses::Fused && !plan.hdr;
-    if (fused_ldr && plan.find_pass(render::PassId::Final)) add_composite_pass(frame);
+    if (composite_pass_runs(frame.plan())) add_composite_pass(frame);
 }
 
 } // namespace engine::vulkan

@@ -26,6 +26,9 @@ void add_forward_phases(FrameBuilder& frame);       // forward_phases.cpp: final
 // The fused layout's composite (render::DeferredPasses::Fused; deferred_lighting.cpp): what it
 // reflects, from what the frame published, and its draw (the draw names its light or none).
 CompositeReflections composite_reflections(const FrameBuilder& frame);
+// A fused LDR frame with surfaces: the composite's pass draws the final pass's draw and the sky,
+// which the forward phases then leave out.
+bool composite_pass_runs(const render::FramePlan& plan);
 void record_composite(PassRecording& rec, const render::DrawCommand& draw, CompositeReflections reflections);
 // Both paths, beyond Unity's built-in path.
 void add_ambient_occlusion(FrameBuilder& frame); // ambient_occlusion.cpp: SSAO (ssao.*)

@@ -35,8 +35,7 @@ void add_forward_phases(FrameBuilder& frame) {
     ResourceId ldr_target = published.get(board::kOutput);
     // Fused, the composite drew the lit surfaces and the sky into the LDR target first
     // (deferred_lighting.cpp): this pass is left with the forward objects, if any.
-    const bool composited = after_gbuffer && !hdr && plan.deferred_passes == render::DeferredPasses::Fused &&
-                            plan.find_pass(render::PassId::Final);
+    const bool composited = after_gbuffer && composite_pass_runs(plan);
     const auto draws_in = [&plan](render::PassId id) {
         const render::PassPlan* pass = plan.find_pass(id);
         return pass && !pass->draws.empty();
@@ -57,17 +56,14 @@ void add_forward_phases(FrameBuilder& frame) {
         if (after_gbuffer && !composited) add_gbuffer_inputs(published, {GBufferInput::LightBuffer}, accesses);
         accesses.push_back(color(ldr_target, composited ? VK_ATTACHMENT_LOAD_OP_LOAD : clear, kBlack));
     }
-    frame.add_pass({"forward phases", std::move(accesses)}, [](PassRecording& rec) {
+    frame.add_pass({"forward phases", std::move(accesses)}, [composited](PassRecording& rec) {
         for (const render::PassPlan& pass : rec.plan.passes) {
             switch (pass.id) {
-                case render::PassId::Final: // fused: the composite's draw, recorded in its pass
-                    if (rec.plan.deferred_passes == render::DeferredPasses::Unity) record_final(rec, pass);
+                case render::PassId::Final: // composited: the composite's draw, recorded in its pass
+                    if (!composited) record_final(rec, pass);
                     break;
-                case render::PassId::Skybox: // fused: drawn in the composite's pass
-                    if (rec.plan.deferred_passes == render::DeferredPasses::Unity ||
-                        !rec.plan.find_pass(render::PassId::Final)) {
-                        record_forward_draws(rec, pass);
-                    }
+                case render::PassId::Skybox: // composited: drawn in the composite's pass
+                    if (!composited) record_forward_draws(rec, pass);
                     break;
                 case render::PassId::ForwardOpaque:
                 case render::PassId::Transparent:
