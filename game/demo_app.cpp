@@ -43,6 +43,20 @@ std::uint64_t resident_memory_kib() {
     return read == 2 ? resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE)) / 1024 : 0;
 }
 
+// The most resident memory the process has had (/proc/self/status's VmHWM), 0 where it cannot be
+// read: loading holds a texture's pixels, its staging copy and its image at once.
+std::uint64_t peak_resident_memory_kib() {
+    std::FILE* status = std::fopen("/proc/self/status", "r");
+    if (!status) return 0;
+    char line[256];
+    unsigned long long kib = 0;
+    while (std::fgets(line, sizeof line, status)) {
+        if (std::sscanf(line, "VmHWM: %llu kB", &kib) == 1) break;
+    }
+    std::fclose(status);
+    return kib;
+}
+
 double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
@@ -403,6 +417,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.set_pass_calls = last_result.pipeline_binds;
     context.render_target_bytes = last_result.render_target_bytes;
     context.resident_bytes = resident_memory_kib() * 1024;
+    context.peak_resident_bytes = peak_resident_memory_kib() * 1024;
     const engine::vulkan::BackendStats held = backend.stats();
     context.device_bytes = held.device_bytes;
     context.device_allocations = held.device_allocations;

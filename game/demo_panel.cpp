@@ -146,6 +146,7 @@ void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Acti
         radio(label.c_str(), frame.active_tier == tier, out, {ActionKind::SetTier, tier});
     }
     ImGui::Text("screen-space shadows: %s", plan.screen_space_shadows ? "on" : "off (sampled in the lighting)");
+    ImGui::Text("shadow maps: %s", plan.shadow_maps_32bit ? "32-bit where the device has them" : "16-bit");
     ImGui::Text("rendering path");
     ImGui::SameLine();
     radio("use tier", s.path == PathChoice::UseTier, out, {ActionKind::SetPath, static_cast<int>(PathChoice::UseTier)});

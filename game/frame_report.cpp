@@ -115,6 +115,8 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["shadowMaps"] = std::move(shadow_maps);
     // The tier's "screen space shadows": false, the lighting passes sample the cascades themselves.
     report["screenSpaceShadows"] = plan.screen_space_shadows;
+    // The tier's "prefer 32-bit shadow maps": the maps are D32 where the device has it, else D16.
+    report["prefer32BitShadowMaps"] = plan.shadow_maps_32bit;
     report["msaaSamples"] = plan.msaa_samples;
     report["settings"] = settings_report(plan.settings, context.setting_decls);
     report["instancing"] = context.instancing;
@@ -151,6 +153,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
         {"renderTargetBytes", context.render_target_bytes},
     };
     report["memory"] = {{"residentBytes", context.resident_bytes},
+                        {"peakResidentBytes", context.peak_resident_bytes},
                         {"deviceBytes", context.device_bytes},
                         {"deviceAllocations", context.device_allocations}};
     // Frame-debugger style: one event per draw, in execution order.

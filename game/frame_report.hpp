@@ -41,6 +41,7 @@ struct ReportContext {
     // After the last frame: the process's resident memory (0: unknown) and the backend's device
     // memory (BackendStats::device_bytes, device_allocations).
     std::uint64_t resident_bytes = 0;
+    std::uint64_t peak_resident_bytes = 0; // the most the process has had resident (0: unknown)
     std::int64_t device_bytes = 0;
     std::int64_t device_allocations = 0;
     std::vector<std::uint32_t> drawn_depth_views;     // the depth views whose maps the backend drew

@@ -292,6 +292,9 @@ struct FramePlan {
     // shadows come from the ScreenShadows pass (one texel read), else the lighting passes sample
     // the cascades at the fragment's world position themselves (no Depth or ScreenShadows pass).
     bool screen_space_shadows = true;
+    // The depth maps' bits (ShadowSettings::prefer_32bit_maps): 32 where the device has a 32-bit
+    // depth format it renders and samples, else 16.
+    bool shadow_maps_32bit = false;
     // The main light's shadow filter width (LightInfo::shadow_kernel; 0 unshadowed): the forward
     // base pass's pipeline samples its cascades with it when there is no screen-space pass.
     std::uint32_t main_light_shadow_kernel = 0;

@@ -332,6 +332,7 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.tier = request.view.tier;
     out.msaa_samples = request.view.msaa_samples;
     out.screen_space_shadows = request.view.shadows.screen_space;
+    out.shadow_maps_32bit = request.view.shadows.prefer_32bit_maps;
     out.debug_view = request.view.debug_view;
     out.fxaa = request.view.fxaa;
     out.settings = request.view.settings; // the features' declared settings, resolved

@@ -167,6 +167,7 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     shadows.soft_kernel = tier.soft_shadow_kernel >= 5 ? 5 : 3;
     shadows.depth_clamp = caps.depth_clamp;
     shadows.screen_space = tier.screen_space_shadows;
+    shadows.prefer_32bit_maps = tier.prefer_32bit_shadow_maps;
     v.settings = resolve_settings(settings, tier.tier, overrides.settings);
     return v;
 }

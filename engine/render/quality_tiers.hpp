@@ -45,6 +45,11 @@ struct ShadowSettings {
     // their own (PassId::ScreenShadows) that the lighting reads one texel of. false: the passes
     // that shade with them sample the cascades themselves (no depth pre-pass, no screen pass).
     bool screen_space = true;
+    // Unity's tier setting "prefer 32-bit shadow maps": the depth maps are 32-bit float where the
+    // device renders and samples them, else 16-bit unorm (half the memory and bandwidth). 16 bits
+    // hold a cascade's slice (its depth range is its own, with depth clamp) to well under a texel's
+    // bias; spot maps are perspective, so their precision falls off toward the range.
+    bool prefer_32bit_maps = false;
 };
 enum class DeferredReflections : std::uint8_t { BuiltIn, NoSupport };
 std::optional<LightingMode> lighting_mode_from_name(std::string_view name); // "volumes", "tiled"
@@ -69,6 +74,10 @@ struct TierSettings {
     // Below it the screen-space pass (~20 ms a light at 1280x720 on lavapipe) costs more than the
     // shading passes' own cascade taps.
     bool screen_space_shadows = true;
+    // Unity's "prefer 32-bit shadow maps" (ShadowSettings::prefer_32bit_maps): off by default, as
+    // in Unity's tier defaults. The Shadows scene at tier 3 holds two lights' four 2048x2048
+    // cascades: 128 MiB in 32 bits, 64 MiB in 16.
+    bool prefer_32bit_shadow_maps = false;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;
     LightingMode lighting = LightingMode::Volumes;
     // Unity's layout at tier 3, the fused composite below it (frame_plan.hpp, DeferredPasses).

@@ -217,8 +217,10 @@ void Backend::Impl::create_layouts() {
     // which need not support linear filtering.
     nearest_sampler = {device, make_sampler(device, VK_FILTER_NEAREST)};
     // Hard shadows' one tap is a 2x2 bilinear comparison where the depth map format filters.
+    // One sampler serves both map formats, so both must filter.
     const bool filters =
-        context->format_supports(context->depth_map_format, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
+        context->format_supports(VK_FORMAT_D16_UNORM, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT) &&
+        context->format_supports(context->depth_map_format_32bit, VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT);
     shadow_sampler = {device, make_sampler(device, filters ? VK_FILTER_LINEAR : VK_FILTER_NEAREST, true)};
     VkSamplerCreateInfo trilinear{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     trilinear.magFilter = VK_FILTER_LINEAR;
@@ -227,7 +229,7 @@ void Backend::Impl::create_layouts() {
     trilinear.addressModeU = trilinear.addressModeV = trilinear.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     trilinear.maxLod = VK_LOD_CLAMP_NONE;
     VK_CHECK(vkCreateSampler(device, &trilinear, nullptr, environment_sampler.replace(device)));
-    dummy_shadow_map = make_dummy_array(*context, context->depth_map_format, VK_IMAGE_ASPECT_DEPTH_BIT, 1.0f);
+    dummy_shadow_map = make_dummy_array(*context, VK_FORMAT_D16_UNORM, VK_IMAGE_ASPECT_DEPTH_BIT, 1.0f);
     dummy_screen_shadows = make_dummy_array(*context, kScreenShadowFormat, VK_IMAGE_ASPECT_COLOR_BIT, 1.0f);
 
     dummy_texture = Image(*context, {VK_FORMAT_R8G8B8A8_UNORM,
@@ -251,7 +253,6 @@ void Backend::Impl::create_layouts() {
 void Backend::Impl::create_pipelines() {
     pipelines.attach(*context, shaders,
                      {.depth_stencil_format = context->depth_stencil_format,
-                      .depth_map_format = context->depth_map_format,
                       .depth_clamp = context->depth_clamp,
                       .blend_rounds_up = caps.quirks.blend_rounds_up,
                       .scene_layout = scene_layout});

@@ -240,7 +240,7 @@ Context::Context(const ContextOptions& options)
 
     if (format_supports(VK_FORMAT_D32_SFLOAT,
                         VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT)) {
-        depth_map_format = VK_FORMAT_D32_SFLOAT;
+        depth_map_format_32bit = VK_FORMAT_D32_SFLOAT;
     }
 
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

@@ -95,9 +95,13 @@ public:
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memory_properties{};
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
-    // Depth maps of depth views (shadow casters): D32 where it renders and samples, else D16 (which
-    // every device must).
-    VkFormat depth_map_format = VK_FORMAT_D16_UNORM;
+    // Depth maps of depth views (shadow casters): D16, which every device renders and samples, and
+    // D32 where this device does (else D16 again): a frame takes one by its plan's
+    // shadow_maps_32bit.
+    VkFormat depth_map_format_32bit = VK_FORMAT_D16_UNORM;
+    VkFormat depth_map_format_for(bool prefer_32bit) const {
+        return prefer_32bit ? depth_map_format_32bit : VK_FORMAT_D16_UNORM;
+    }
     bool depth_clamp = false; // the depthClamp feature is enabled
     // The independentBlend feature is enabled: attachments of one pipeline may blend differently
     // (PipelineDesc::attachment_blends; without it they must all be alike).

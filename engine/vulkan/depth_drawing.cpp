@@ -18,7 +18,8 @@ void record_depth_draws(PassRecording& rec, const render::PassPlan& pass, DepthT
     rec.draws.bind_view(pass.view);
     for (const render::DrawCommand& draw : pass.draws) {
         const bool cutout = is_cutout(rec.plan, draw);
-        rec.draws.bind_pipeline(rec.backend.pipelines.depth({target, cutout}));
+        rec.draws.bind_pipeline(rec.backend.pipelines.depth(
+            {target, cutout, rec.backend.context->depth_map_format_for(rec.plan.shadow_maps_32bit)}));
         // depth_caster.frag declares the material textures (set 1), read only by the alpha test.
         if (cutout || target == DepthTarget::DistanceMap) rec.draws.bind_material_textures(draw.material);
         rec.draws.draw(pass, draw);

@@ -17,7 +17,7 @@ namespace engine::vulkan {
 struct FrameSetup {
     VkExtent2D output{1, 1};
     VkFormat depth_stencil_format = VK_FORMAT_D24_UNORM_S8_UINT;
-    VkFormat depth_map_format = VK_FORMAT_D32_SFLOAT;
+    VkFormat depth_map_format = VK_FORMAT_D16_UNORM;            // the shadow maps' (FramePlan::shadow_maps_32bit)
     VkFormat hdr_format = VK_FORMAT_R16G16B16A16_SFLOAT;        // the plan's HDR colour on this device
     std::uint32_t max_image_size = 16384;                       // maxImageDimension2D
     VkSampleCountFlagBits msaa_samples = VK_SAMPLE_COUNT_1_BIT; // the device's nearest to the plan's
@@ -54,8 +54,9 @@ struct FrameHistory {
 
 // What declaring found out, for the frame's result.
 struct FrameDeclared {
-    std::vector<std::uint32_t> drawn_depth_views; // FrameResult::drawn_depth_views
-    VkExtent2D depth_capture_extent{};            // of the depth map layer read back (0: none)
+    std::vector<std::uint32_t> drawn_depth_views;        // FrameResult::drawn_depth_views
+    VkExtent2D depth_capture_extent{};                   // of the depth map layer read back (0: none)
+    VkFormat depth_capture_format = VK_FORMAT_D16_UNORM; // its format (the frame's depth_map_format)
 };
 
 } // namespace engine::vulkan

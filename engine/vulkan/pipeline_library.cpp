@@ -56,7 +56,9 @@ std::size_t PipelineKeyHash::operator()(const DeferredPipelineKey& k) const {
                        k.target, k.shadowed, k.cascades_here, k.kernel, k.reflections_here, k.maps, k.probe_weights,
                        k.view, k.reflections, k.main_light);
 }
-std::size_t PipelineKeyHash::operator()(const DepthPipelineKey& k) const { return hash_fields(k.target, k.cutout); }
+std::size_t PipelineKeyHash::operator()(const DepthPipelineKey& k) const {
+    return hash_fields(k.target, k.cutout, k.map_format);
+}
 std::size_t PipelineKeyHash::operator()(const TiledPipelineKey& k) const {
     return hash_fields(k.brdf, k.hdr_format, k.hdr, k.overdraw, k.layout);
 }
@@ -156,7 +158,7 @@ PipelineDesc describe(const DepthPipelineKey& key, const PipelineDevice& device)
         desc.depth_format = device.depth_stencil_format;
         desc.stencil_format = device.depth_stencil_format;
     } else {
-        desc.depth_format = device.depth_map_format;
+        desc.depth_format = key.map_format;
     }
     desc.depth_compare = VK_COMPARE_OP_LESS;
     // A cascade keeps the casters between it and the light, flattened onto its near plane.

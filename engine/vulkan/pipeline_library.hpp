@@ -110,6 +110,7 @@ enum class DepthTarget : std::uint8_t { Camera, Map, ClampedMap, DistanceMap };
 struct DepthPipelineKey {
     DepthTarget target = DepthTarget::Camera;
     bool cutout = false; // the alpha test (depth_caster.frag); opaque casters have no fragment stage
+    VkFormat map_format = VK_FORMAT_D16_UNORM; // the maps' (FrameSetup::depth_map_format); not Camera's
     bool operator==(const DepthPipelineKey&) const = default;
 };
 
@@ -147,7 +148,6 @@ struct EnvironmentPipelineKey {
 // What the descriptions take from the device and the backend besides their key.
 struct PipelineDevice {
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED; // the camera's depth (Context)
-    VkFormat depth_map_format = VK_FORMAT_UNDEFINED;     // the shadow maps' (Context)
     bool depth_clamp = false;                            // the depthClamp feature (Context)
     bool blend_rounds_up = false;                        // DeviceQuirks::blend_rounds_up
     VkPipelineLayout scene_layout = VK_NULL_HANDLE;      // set 0 the scene, set 1 material textures, set 2 shadows

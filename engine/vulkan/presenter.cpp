@@ -138,7 +138,7 @@ void Backend::Impl::record(FrameRecording& recording, RenderGraph& frame_graph, 
     FrameSetup setup;
     setup.output = recording.output;
     setup.depth_stencil_format = context->depth_stencil_format;
-    setup.depth_map_format = context->depth_map_format;
+    setup.depth_map_format = context->depth_map_format_for(plan.shadow_maps_32bit);
     setup.hdr_format = recording.format.hdr_format;
     setup.max_image_size = context->properties.limits.maxImageDimension2D;
     setup.msaa_samples = caps.nearest_samples(plan.msaa_samples);
@@ -300,7 +300,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         captured_depth.width = depth_capture_extent.width;
         captured_depth.height = depth_capture_extent.height;
         captured_depth.depth.resize(texels);
-        if (context->depth_map_format == VK_FORMAT_D32_SFLOAT) {
+        if (declared.depth_capture_format == VK_FORMAT_D32_SFLOAT) {
             std::memcpy(captured_depth.depth.data(), frame.depth_readback.mapped(), texels * sizeof(float));
         } else {
             const auto* unorm = static_cast<const std::uint16_t*>(frame.depth_readback.mapped());

@@ -80,7 +80,8 @@ endif()
 expect_type("NUMBER|NULL" timings gpuFrameMs)
 foreach(field "timings;frameMsMedian" "timings;cpuFrameMs" "timings;frames" "drawCalls;total" "validationErrors"
               "stats;triangles" "stats;vertices" "stats;setPassCalls" "stats;renderTargetBytes"
-              "memory;residentBytes" "memory;deviceBytes" "memory;deviceAllocations" width height tier)
+              "memory;residentBytes" "memory;peakResidentBytes" "memory;deviceBytes" "memory;deviceAllocations"
+              width height tier)
   expect_type(NUMBER ${field})
 endforeach()
 foreach(field scene path device view)
@@ -99,13 +100,19 @@ endif()
 # The counters of the last frame, and memory after the run: the process's resident bytes (Linux)
 # and the backend's device memory, at least the output's render targets.
 foreach(field "stats;triangles" "stats;setPassCalls" "stats;renderTargetBytes" "memory;residentBytes"
-              "memory;deviceBytes" "memory;deviceAllocations")
+              "memory;peakResidentBytes" "memory;deviceBytes" "memory;deviceAllocations")
   string(JSON value GET "${report}" ${field})
   if(value LESS 1)
     message(FATAL_ERROR "${field} is ${value}")
   endif()
 endforeach()
 string(JSON targets GET "${report}" stats renderTargetBytes)
+# The peak is at least what is resident at the end.
+string(JSON resident GET "${report}" memory residentBytes)
+string(JSON peak GET "${report}" memory peakResidentBytes)
+if(peak LESS resident)
+  message(FATAL_ERROR "memory.peakResidentBytes ${peak} is below residentBytes ${resident}")
+endif()
 string(JSON device_bytes GET "${report}" memory deviceBytes)
 if(device_bytes LESS targets)
   message(FATAL_ERROR "memory.deviceBytes ${device_bytes} is less than the render targets' ${targets}")

@@ -174,6 +174,27 @@ TEST(ShadowPlan, ADirectionalShadowAddsTheDepthItsScreenSpacePassReads) {
     EXPECT_EQ(unshadowed.find_pass(PassId::ScreenShadows), nullptr);
 }
 
+// The tiers' "prefer 32-bit shadow maps": off at every tier (Unity's default), so the maps are
+// 16-bit; a tier that turns it on plans 32-bit maps.
+TEST(ShadowPlan, ShadowMapsAre16BitUnlessTheTierPrefers32) {
+    PlannerWorld world;
+    world.add_object(glm::vec3(0.0f));
+    world.add_light(LightType::Directional, glm::vec3(0.0f), 5.0f, ShadowMode::Hard);
+    QualitySettings quality({.device_class = DeviceCaps::Class::Cpu});
+    for (const int tier : {1, 2, 3}) {
+        EXPECT_FALSE(default_tier_settings(tier).prefer_32bit_shadow_maps) << "tier " << tier;
+        quality.emulate(tier);
+        const ViewSettings view = resolve_view_settings(quality, scene::Camera{});
+        EXPECT_FALSE(view.shadows.prefer_32bit_maps) << "tier " << tier;
+        EXPECT_FALSE(world.plan(RenderingPath::Deferred, false, {}, {}, view.shadows).shadow_maps_32bit);
+    }
+    quality.tier(3).prefer_32bit_shadow_maps = true;
+    quality.emulate(3);
+    const ViewSettings view = resolve_view_settings(quality, scene::Camera{});
+    EXPECT_TRUE(view.shadows.prefer_32bit_maps);
+    EXPECT_TRUE(world.plan(RenderingPath::Forward, false, {}, {}, view.shadows).shadow_maps_32bit);
+}
+
 // The tier's "screen space shadows": tier 3 plans Unity's screen-space pass (and the depth it
 // reads); tiers 1 and 2 plan neither, and the lighting samples the same cascades itself: the
 // same lights shadowed, no screen layers, the main light's shadow and kernel still named.

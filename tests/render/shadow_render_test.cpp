@@ -78,6 +78,8 @@ struct ShadowWorld {
     bool instancing = true; // off: Unity's dynamic batching merges the ground and the box
     // Tier 3's screen-space shadows (in HDR), or tier 2's cascades sampled in the lighting (in LDR).
     bool screen_space = true;
+    // The tiers' "prefer 32-bit shadow maps": off (16-bit maps, the tiers' default) in most tests.
+    bool prefer_32bit_maps = false;
 
     ShadowWorld(glm::vec3 caster_centre, glm::vec3 eye, glm::vec3 look_at) {
         camera = registry.create();
@@ -131,6 +133,7 @@ struct ShadowWorld {
         engine::render::ShadowSettings& shadows = request.view.shadows;
         shadows.lights = shadow_switch;
         shadows.screen_space = screen_space;
+        shadows.prefer_32bit_maps = prefer_32bit_maps;
         shadows.distance = 20.0f;
         shadows.cascades = 2;
         shadows.directional_resolution = 2048;
@@ -283,6 +286,34 @@ INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry,
                                     std::string(path_name(std::get<1>(info.param))) + "_" +
                                     mode_name(std::get<2>(info.param));
                          });
+
+// The same shadows from 32-bit maps (D32 where the device has it): the tests above use the tiers'
+// 16-bit default.
+class ShadowGeometry32Bit : public ::testing::TestWithParam<int> {};
+
+TEST_P(ShadowGeometry32Bit, LandsWhereRaysPastTheCastersEdgesMeetTheGround) {
+    const LightCase& light = kLights[GetParam()];
+    ShadowWorld world(glm::vec3(0.0f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+    world.screen_space = false;
+    world.prefer_32bit_maps = true;
+    world.add_light(light.type, light.position, light.direction, engine::scene::ShadowMode::Hard);
+    const FramePlan plan = world.plan(RenderingPath::Deferred);
+    EXPECT_TRUE(plan.shadow_maps_32bit);
+    engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
+    backend.upload_meshes(world.meshes);
+    const RgbaImage image = render(backend, plan);
+    const RgbaImage unshadowed =
+        render(backend, world.plan(RenderingPath::Deferred, engine::render::ShadowSwitch::Off));
+    const Verdict verdict =
+        check_shadow_geometry(world, plan, image, unshadowed, std::string("shadow_geometry_32bit_") + light.name);
+    EXPECT_GT(verdict.shadowed, 1000u);
+    EXPECT_EQ(verdict.wrong, 0u);
+    backend.wait_idle();
+    EXPECT_EQ(backend.validation_errors(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry32Bit, ::testing::Values(0, 1, 2),
+                         [](const auto& info) { return std::string(kLights[info.param].name); });
 
 // The camera looks down at ground beside the box, which stands outside its view: its shadow must
 // still fall on the visible ground (a depth view culls casters by its own volume, not the camera's).

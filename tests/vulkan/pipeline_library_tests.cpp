@@ -33,7 +33,6 @@ constexpr std::size_t field_count() {
 VkPipelineLayout fake_layout(std::uintptr_t value) { return reinterpret_cast<VkPipelineLayout>(value); }
 
 const PipelineDevice kDevice{.depth_stencil_format = VK_FORMAT_D24_UNORM_S8_UINT,
-                             .depth_map_format = VK_FORMAT_D32_SFLOAT,
                              .depth_clamp = true,
                              .blend_rounds_up = true,
                              .scene_layout = fake_layout(0x100)};
@@ -134,6 +133,7 @@ TEST(PipelineLibraryKeys, DepthKeysDistinguishEveryField) {
     expect_every_field_distinguished<DepthPipelineKey>({
         {"target", {}, {.target = DepthTarget::Map}},
         {"cutout", {}, {.cutout = true}},
+        {"map_format", {.target = DepthTarget::Map}, {.target = DepthTarget::Map, .map_format = VK_FORMAT_D32_SFLOAT}},
     });
     // The device's depth clamp reaches the cascades alone; distance maps have a fragment stage.
     EXPECT_TRUE(describe(DepthPipelineKey{.target = DepthTarget::ClampedMap}, kDevice).depth_clamp);

@@ -259,8 +259,10 @@ TEST(Switching, ATierSwitchGivesTheLargerShadowMapsBack) {
     SwitchingScene scene(switching, "shadows");
     const std::int64_t tier3_bytes = render_frames(switching, scene, tier3);
     const std::int64_t back_bytes = render_frames(switching, scene, tier2);
-    // The shadows scene's two directional lights: 8 x 2048^2 against 4 x 1024^2 texels of depth.
-    EXPECT_GT(tier3_bytes - tier2_bytes, std::int64_t(8) * 2048 * 2048 * 2) << "tier 3's cascades are larger";
+    // The shadows scene's two directional lights: 8 x 2048^2 against 4 x 1024^2 texels of depth,
+    // 16-bit (the tiers' default: prefer_32bit_shadow_maps off).
+    EXPECT_GE(tier3_bytes - tier2_bytes, (std::int64_t(8) * 2048 * 2048 - std::int64_t(4) * 1024 * 1024) * 2)
+        << "tier 3's cascades are larger";
     // What stays: the frame slots' buffers, which never shrink (tier 3 plans more views), and the
     // frame-size images of tier 3's own passes that tier 2's fused layout and in-pass shadows do
     // not make (the reflection buffer, the screen-space shadows: ~150 KiB at 160x90), kept idle

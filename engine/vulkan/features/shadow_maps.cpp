@@ -72,6 +72,7 @@ void add_depth_capture(FrameBuilder& frame, std::uint32_t view) {
     const std::uint32_t size = plan.views[view].size;
     const VkDeviceSize texel_bytes = frame.setup().depth_map_format == VK_FORMAT_D32_SFLOAT ? 4 : 2;
     frame.declared().depth_capture_extent = {size, size};
+    frame.declared().depth_capture_format = frame.setup().depth_map_format;
     Access source = transfer_src(map);
     source.first_layer = layer;
     source.layer_count = 1;
