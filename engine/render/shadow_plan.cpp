@@ -109,6 +109,10 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
     for (std::size_t kind = 0; kind < kShadowMapKinds; ++kind) {
         const auto map = kShadowMapIds + static_cast<std::uint32_t>(kind);
         const std::uint32_t size = out.map_size[kind];
+        // With the screen-space pass the cascades are read there alone, one light after another:
+        // every directional light draws into the same layers once the light before it has been
+        // collected (Unity renders, collects and releases one light's shadow map at a time).
+        const bool shares_layers = kind == static_cast<std::size_t>(ShadowMapKind::Cascades) && settings.screen_space;
         for (const std::uint32_t light : by_kind[kind]) {
             const LightShadow& shadow = lights.shadow[light];
             const bool soft = effective_shadow_mode(shadow.mode, settings) == scene::ShadowMode::Soft;
@@ -119,7 +123,7 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
             const float normal_texels = shadow.normal_bias * kNormalBiasTexelsPerUnit;
             const float bias_texels = shadow.bias * kBiasTexelsPerUnit + 0.5f * (kernel - 1.0f);
             ShadowGpu gpu{};
-            const std::uint32_t first_layer = out.map_layers[kind];
+            const std::uint32_t first_layer = shares_layers ? 0u : out.map_layers[kind];
             const auto first_view = out.views.size();
             gpu.params = glm::vec4(std::clamp(shadow.strength, 0.0f, 1.0f), static_cast<float>(kind),
                                    static_cast<float>(first_layer), 0.0f);
@@ -184,7 +188,9 @@ void plan_shadows(const LightSoa& lights, std::span<const std::uint32_t> visible
                     break;
                 }
             }
-            out.map_layers[kind] += static_cast<std::uint32_t>(out.views.size() - first_view);
+            const auto light_layers = static_cast<std::uint32_t>(out.views.size() - first_view);
+            out.map_layers[kind] =
+                shares_layers ? std::max(out.map_layers[kind], light_layers) : out.map_layers[kind] + light_layers;
             out.view_light.resize(out.views.size(), light);
             out.light_shadow[light] = static_cast<std::uint32_t>(out.shadows.size());
             out.shadows.push_back(gpu);

@@ -31,8 +31,11 @@ struct ShadowPlan {
     // Per LightSoa light: a directional light's screen layer, or kNoShadow (every light without the
     // screen-space pass).
     std::vector<std::uint32_t> screen_layer;
-    std::array<std::uint32_t, kShadowMapKinds> map_size{};   // per ShadowMapKind (0: no map)
-    std::array<std::uint32_t, kShadowMapKinds> map_layers{}; // per ShadowMapKind
+    std::array<std::uint32_t, kShadowMapKinds> map_size{}; // per ShadowMapKind (0: no map)
+    // Per ShadowMapKind. With the screen-space pass every directional light's cascades are the
+    // same layers (drawn and collected one light after another), so the cascade map has as many
+    // layers as one light has cascades.
+    std::array<std::uint32_t, kShadowMapKinds> map_layers{};
     std::uint32_t screen_layers = 0; // one per shadowed directional light; 0 without the screen-space pass
     std::uint32_t dropped = 0;
     // plan_shadows' scratch (kept, so a steady scene plans without allocating): the shadowed

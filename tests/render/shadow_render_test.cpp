@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,6 +81,7 @@ struct ShadowWorld {
     bool screen_space = true;
     // The tiers' "prefer 32-bit shadow maps": off (16-bit maps, the tiers' default) in most tests.
     bool prefer_32bit_maps = false;
+    std::optional<bool> hdr; // nullopt: HDR with the screen-space pass (tier 3), LDR without (tier 2)
 
     ShadowWorld(glm::vec3 caster_centre, glm::vec3 eye, glm::vec3 look_at) {
         camera = registry.create();
@@ -127,7 +129,7 @@ struct ShadowWorld {
         request.camera = camera;
         request.aspect = 1.0f;
         request.view.path = path;
-        request.view.hdr = screen_space;
+        request.view.hdr = hdr.value_or(screen_space);
         request.view.pixel_light_count = 4;
         request.batching.instancing = instancing;
         engine::render::ShadowSettings& shadows = request.view.shadows;
@@ -314,6 +316,56 @@ TEST_P(ShadowGeometry32Bit, LandsWhereRaysPastTheCastersEdgesMeetTheGround) {
 
 INSTANTIATE_TEST_SUITE_P(Lights, ShadowGeometry32Bit, ::testing::Values(0, 1, 2),
                          [](const auto& info) { return std::string(kLights[info.param].name); });
+
+// Two shadowed directional lights from two sides, each box casting both ways. With the
+// screen-space pass the lights share the cascades' layers (drawn, collected, drawn again); without
+// it each has its own layers, sampled in the lighting. Both give the same image: had the second
+// light's collection read the first light's cascades, its shadows would fall the first's way.
+TEST(ShadowLayers, TwoDirectionalLightsSharingTheCascadesShadowAsWithLayersOfTheirOwn) {
+    const auto make_world = [](bool screen_space) {
+        auto world =
+            std::make_unique<ShadowWorld>(glm::vec3(-1.5f, 1.5f, 0.0f), glm::vec3(0.0f, 9.0f, 0.01f), glm::vec3(0.0f));
+        world->add_box(glm::vec3(1.8f, 1.0f, -1.0f), glm::vec3(0.8f));
+        world->screen_space = screen_space;
+        world->hdr = false;
+        world->add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(0.6f, -1.0f, 0.2f),
+                         engine::scene::ShadowMode::Hard);
+        world->add_light(LightType::Directional, glm::vec3(0.0f), glm::vec3(-0.5f, -1.0f, -0.4f),
+                         engine::scene::ShadowMode::Hard);
+        return world;
+    };
+    std::vector<RgbaImage> images;
+    for (const bool screen_space : {true, false}) {
+        const auto world = make_world(screen_space);
+        const FramePlan plan = world->plan(RenderingPath::Deferred);
+        ASSERT_EQ(plan.stats.shadowed_lights, 2u);
+        expect_shadow_mode(plan, screen_space);
+        const auto cascades = plan.shadow_map_layers[static_cast<std::size_t>(engine::render::ShadowMapKind::Cascades)];
+        EXPECT_EQ(cascades, screen_space ? 2u : 4u) << "two cascades a light, shared with the screen-space pass";
+        engine::vulkan::Backend backend(engine::testing::headless_backend(kSize, kSize));
+        backend.upload_meshes(world->meshes);
+        images.push_back(render(backend, plan));
+        if (!screen_space) {
+            // Both lights' shadows are in the picture: each darkens ground the other leaves lit.
+            const RgbaImage unshadowed =
+                render(backend, world->plan(RenderingPath::Deferred, engine::render::ShadowSwitch::Off));
+            const auto differs = engine::testing::compare_images(
+                images.back(), unshadowed, {.max_channel_difference = 8, .max_fraction_off = 0.01}, nullptr);
+            EXPECT_FALSE(differs.passed) << "the shadows cover over 1% of the picture: " << differs.message;
+        }
+        backend.wait_idle();
+        EXPECT_EQ(backend.validation_errors(), 0u);
+    }
+    RgbaImage difference;
+    const auto same = engine::testing::compare_images(
+        images[0], images[1], {.max_channel_difference = 6, .max_fraction_off = 0.002}, &difference);
+    if (!same.passed) {
+        engine::assets::write_png(engine::testing::output_path("shadow_layers_shared.png"), images[0]);
+        engine::assets::write_png(engine::testing::output_path("shadow_layers_own.png"), images[1]);
+        engine::assets::write_png(engine::testing::output_path("shadow_layers_difference.png"), difference);
+    }
+    EXPECT_TRUE(same.passed) << same.message;
+}
 
 // The camera looks down at ground beside the box, which stands outside its view: its shadow must
 // still fall on the visible ground (a depth view culls casters by its own volume, not the camera's).

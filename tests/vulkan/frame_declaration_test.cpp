@@ -163,6 +163,31 @@ TEST(FrameDeclaration, TheForwardFrameDrawsItsDepthBeforeTheScreenShadowsAndHdrE
     }));
 }
 
+// With the screen-space pass the directional lights share the cascades' layers, as Unity renders,
+// collects and releases one light's map at a time: the second light's cascades are drawn after
+// the first light's screen-space pass has read the layers, and just before its own.
+TEST(FrameDeclaration, ScreenSpaceShadowsCollectOneLightsCascadesBeforeTheNextIsDrawn) {
+    render::PlannerWorld world = lit_world();
+    world.add_light(scene::LightType::Directional, glm::vec3(0, 5, 0), 5.0f, scene::ShadowMode::Hard);
+    const render::FramePlan plan = world.plan(RenderingPath::Deferred, false, {}, {}, two_cascades());
+    ASSERT_EQ(plan.views.size(), 5u);
+    EXPECT_EQ(plan.shadow_map_layers[static_cast<std::size_t>(render::ShadowMapKind::Cascades)], 2u);
+    for (std::uint32_t v = 1; v <= 4; ++v) EXPECT_EQ(plan.views[v].layer, (v - 1) % 2) << "view " << v;
+    EXPECT_NE(plan.views[1].light, plan.views[3].light);
+    DeclaredFrame frame;
+    frame.declare(plan);
+    EXPECT_EQ(frame.passes(), (std::vector<std::string>{"depth view 1", "depth view 2", "gbuffer", "screen shadows 0",
+                                                        "depth view 3", "depth view 4", "screen shadows 1",
+                                                        "reflections", "lighting", "forward phases"}));
+    EXPECT_EQ(frame.declared.drawn_depth_views, (std::vector<std::uint32_t>{1, 2, 3, 4}));
+    // Below tier 3 the lighting samples every light's cascades at once: a layer each.
+    render::ShadowSettings in_pass = two_cascades();
+    in_pass.screen_space = false;
+    const render::FramePlan separate = world.plan(RenderingPath::Deferred, false, {}, {}, in_pass);
+    EXPECT_EQ(separate.shadow_map_layers[static_cast<std::size_t>(render::ShadowMapKind::Cascades)], 4u);
+    for (std::uint32_t v = 1; v <= 4; ++v) EXPECT_EQ(separate.views[v].layer, v - 1) << "view " << v;
+}
+
 // Below tier 3 (no screen-space shadows) neither path declares the depth pre-pass or the
 // screen-space pass: the lighting and the forward passes sample the cascades' map themselves.
 TEST(FrameDeclaration, WithoutScreenSpaceShadowsTheShadingPassesSampleTheCascades) {

@@ -259,14 +259,15 @@ TEST(Switching, ATierSwitchGivesTheLargerShadowMapsBack) {
     SwitchingScene scene(switching, "shadows");
     const std::int64_t tier3_bytes = render_frames(switching, scene, tier3);
     const std::int64_t back_bytes = render_frames(switching, scene, tier2);
-    // The shadows scene's two directional lights: 8 x 2048^2 against 4 x 1024^2 texels of depth,
-    // 16-bit (the tiers' default: prefer_32bit_shadow_maps off).
-    EXPECT_GE(tier3_bytes - tier2_bytes, (std::int64_t(8) * 2048 * 2048 - std::int64_t(4) * 1024 * 1024) * 2)
+    // The shadows scene's two directional lights: at tier 3 they share four 2048^2 cascades (the
+    // screen-space pass collects one light before the next is drawn), at tier 2 each has two of
+    // 1024^2; 16-bit (the tiers' default: prefer_32bit_shadow_maps off).
+    EXPECT_GE(tier3_bytes - tier2_bytes, (std::int64_t(4) * 2048 * 2048 - std::int64_t(4) * 1024 * 1024) * 2)
         << "tier 3's cascades are larger";
     // What stays: the frame slots' buffers, which never shrink (tier 3 plans more views), and the
     // frame-size images of tier 3's own passes that tier 2's fused layout and in-pass shadows do
     // not make (the reflection buffer, the screen-space shadows: ~150 KiB at 160x90), kept idle
-    // for a switch back. The cascades' 64 MiB are gone.
+    // for a switch back. The cascades' 32 MiB are gone.
     EXPECT_GE(back_bytes, tier2_bytes);
     EXPECT_LT(back_bytes - tier2_bytes, std::int64_t(256) * 1024)
         << "tier 3: " << tier3_bytes << " bytes, tier 2 after it: " << back_bytes << ", tier 2 alone: " << tier2_bytes;

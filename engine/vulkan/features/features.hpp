@@ -6,7 +6,10 @@
 namespace engine::vulkan {
 
 // Both paths.
-void add_shadow_maps(FrameBuilder& frame);    // shadow_maps.cpp: the depth views, one pass each
+void add_shadow_maps(FrameBuilder& frame); // shadow_maps.cpp: the depth views, one pass each
+// shadow_maps.cpp: a later directional light's cascades, which share the first one's layers when
+// the frame has the screen-space pass, declared just before that pass collects them.
+void add_collected_cascades(FrameBuilder& frame, std::uint32_t light);
 void add_scene_targets(FrameBuilder& frame);  // scene_targets.cpp: the output, depth and HDR colour
 void add_camera_depth(FrameBuilder& frame);   // camera_depth.cpp: the camera's depth for screen-space shadows
 void add_screen_shadows(FrameBuilder& frame); // screen_shadows.cpp

@@ -1,7 +1,9 @@
 // Screen-space shadows (the plan's ScreenShadows pass, Unity's): per shadowed directional light,
 // its shadow term for every pixel from the camera's depth (screen_shadows.frag: the cascade whose
 // slice holds the pixel, filtered by the light's kernel), into its layer of one R8 array. A pass
-// per layer, after the depth it reads and before the passes that shade. Publishes "screen shadows".
+// per layer, after the depth it reads and before the passes that shade; each light's cascades
+// after the first's are drawn just before its layer (they share the map's layers). Publishes
+// "screen shadows".
 #include "engine/vulkan/features/features.hpp"
 #include "engine/vulkan/scene_drawing.hpp"
 
@@ -16,6 +18,7 @@ void add_screen_shadows(FrameBuilder& frame) {
                                             .shape = ImageShape::Array2D,
                                             .layers = layers});
     for (std::uint32_t layer = 0; layer < layers; ++layer) {
+        add_collected_cascades(frame, pass->draws[layer].light); // every light's but the first
         std::vector<Access> accesses;
         add_gbuffer_inputs(frame.board(), {GBufferInput::Depth}, accesses);
         add_shadow_reads(frame.board(), accesses); // the cascades (published before this)

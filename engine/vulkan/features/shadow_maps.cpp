@@ -4,7 +4,9 @@
 // last frame's depths. The spot and point maps are persistent: a cached view whose layer the
 // image still holds loads it and draws nothing. Publishes "shadow map K" per ShadowMapKind (what
 // the lighting samples) and each depth view's map; FrameRequest::capture_depth_view copies one
-// view's layer back to the host.
+// view's layer back to the host. With the screen-space pass, every directional light's cascades
+// are the same layers: a later light's are drawn just before its screen-space pass collects them
+// (add_collected_cascades), as Unity renders, collects and releases one light's map at a time.
 #include <algorithm>
 
 #include "engine/vulkan/features/features.hpp"
@@ -89,6 +91,23 @@ void add_depth_capture(FrameBuilder& frame, std::uint32_t view) {
                    });
 }
 
+constexpr std::uint32_t kCascadeMap =
+    render::kShadowMapIds + static_cast<std::uint32_t>(render::ShadowMapKind::Cascades);
+
+// With the screen-space pass every directional light's cascades are the same layers
+// (shadow_plan.cpp).
+bool shares_cascade_layers(const render::FramePlan& plan, std::uint32_t v) {
+    return plan.screen_space_shadows && plan.views[v].map == kCascadeMap;
+}
+
+// Whether view v is a cascade of a light the screen-space pass collects after the first: drawn
+// just before that light's collection (add_collected_cascades), not with the other maps.
+bool collected_later(const render::FramePlan& plan, std::uint32_t v) {
+    if (!shares_cascade_layers(plan, v)) return false;
+    const render::PassPlan* collect = plan.find_pass(render::PassId::ScreenShadows);
+    return collect && !collect->draws.empty() && plan.views[v].light != collect->draws.front().light;
+}
+
 void record_depth_view(PassRecording& rec, std::uint32_t view) {
     const render::ViewPlan& plan = rec.plan.views[view];
     // Orthographic views are cascades (their casters toward the light are clamped); perspective
@@ -99,6 +118,22 @@ void record_depth_view(PassRecording& rec, std::uint32_t view) {
     for (const render::PassPlan& pass : rec.plan.passes) {
         if (pass.view == view) record_depth_draws(rec, pass, target);
     }
+}
+
+// Depth view v's pass into its layer of `map` (keep: a cached layer the image still holds, loaded
+// and not drawn), and the frame debugger's copy of the layer right after it when asked.
+void add_depth_view_pass(FrameBuilder& frame, std::uint32_t v, ResourceId map, bool keep) {
+    const render::ViewPlan& view = frame.plan().views[v];
+    Access target =
+        depth_stencil(map, Use::DepthStencilWrite, keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR,
+                      VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE);
+    target.first_layer = view.layer;
+    target.layer_count = 1;
+    if (!keep) frame.declared().drawn_depth_views.push_back(v);
+    frame.add_pass({"depth view " + std::to_string(v), {target}}, [v, keep](PassRecording& rec) {
+        if (!keep) record_depth_view(rec, v);
+    });
+    if (frame.request().capture_depth_view == v) add_depth_capture(frame, v);
 }
 
 } // namespace
@@ -122,25 +157,34 @@ void add_shadow_maps(FrameBuilder& frame) {
                                      .persistent = map.cached_kind},
                                     shadow_map ? map.name : std::string());
     }
+    // A frame debugger's cut inside a shadow pass shows that view's layer: a later light's cascades,
+    // past the cut, would clear it.
+    const bool cut_in_shadows = plan.shown_map.kind == render::ShownMap::Kind::DepthView;
     for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
         const render::ViewPlan& view = plan.views[v];
         if (view.kind != render::ViewKind::Depth) continue;
         const ViewMap& map =
             *std::find_if(maps.begin(), maps.end(), [&](const ViewMap& m) { return m.id == view.map; });
         frame.board().put(board::depth_view_map(v), map.resource);
+        if (cut_in_shadows && shares_cascade_layers(plan, v) && v > plan.shown_map.index) continue;
+        if (collected_later(plan, v)) continue;
         const bool keep =
             map.cached_kind && keeps_map_layer(frame.history(), frame.graph(), view, map.name, map.layers);
-        Access target = depth_stencil(
-            map.resource, Use::DepthStencilWrite, keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR,
-            VK_ATTACHMENT_STORE_OP_STORE, VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE);
-        target.first_layer = view.layer;
-        target.layer_count = 1;
-        if (!keep) frame.declared().drawn_depth_views.push_back(v);
-        frame.add_pass({"depth view " + std::to_string(v), {target}}, [v, keep](PassRecording& rec) {
-            if (!keep) record_depth_view(rec, v);
-        });
+        add_depth_view_pass(frame, v, map.resource, keep);
     }
-    if (frame.request().capture_depth_view) add_depth_capture(frame, *frame.request().capture_depth_view);
+    // A capture is declared after its view's pass; one of a view this plan does not draw fails.
+    const std::optional<std::uint32_t> capture = frame.request().capture_depth_view;
+    if (capture && (*capture >= plan.views.size() || plan.views[*capture].kind != render::ViewKind::Depth)) {
+        add_depth_capture(frame, *capture);
+    }
+}
+
+void add_collected_cascades(FrameBuilder& frame, std::uint32_t light) {
+    const render::FramePlan& plan = frame.plan();
+    for (std::uint32_t v = 1; v < plan.views.size(); ++v) {
+        if (plan.views[v].light != light || !collected_later(plan, v)) continue;
+        add_depth_view_pass(frame, v, frame.board().get(board::depth_view_map(v)), false);
+    }
 }
 
 void add_shadow_reads(const Blackboard& published, std::vector<Access>& accesses) {
