@@ -67,7 +67,7 @@ void main() {
     if (NORMAL_MAP) {
         // Tangent space along the box: u is +X, the map's green points to v = 0 (glTF's image
         // top), which is -Z, and the map's blue is +Y.
-        vec3 t = texture(normal_map, uv).xyz * 2.0 - 1.0;
+        vec3 t = unpack_normal(texture(normal_map, uv));
         t.xy *= material.emission.a;
         vec3 n = normalize(in_axis_x * t.x - in_axis_z * t.y + in_axis_y * t.z);
         out_normal = vec4(n * 0.5 + 0.5, coverage);

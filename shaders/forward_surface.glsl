@@ -53,7 +53,7 @@ Surface forward_surface(MaterialData material, vec3 world_normal, vec4 world_tan
     if ((MATERIAL_MAPS & 2u) != 0u && dot(t, t) > 1e-12) {
         t = normalize(t);
         vec3 b = cross(n, t) * (world_tangent.w < 0.0 ? -1.0 : 1.0);
-        vec3 mapped = texture(normal_map, uv).xyz * 2.0 - 1.0;
+        vec3 mapped = unpack_normal(texture(normal_map, uv));
         mapped.xy *= material.emission.a; // normal scale
         n = normalize(t * mapped.x + b * mapped.y + n * mapped.z);
     }

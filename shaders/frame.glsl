@@ -108,6 +108,14 @@ layout(set = 0, binding = 3, std430) readonly buffer LightBlock { LightData ligh
 // Set 1 is the pass's own: the material textures (forward_surface.glsl) or the deferred inputs
 // (gbuffer_inputs.glsl).
 
+// A tangent-space normal map's texel: x and y from red and green, z rebuilt (a tangent-space normal
+// points out of the surface), as Unity's UnpackNormal does. One decoding serves an RGBA8 map (whose
+// blue it ignores) and a BC5 one, which holds red and green alone (texture_compression.hpp).
+vec3 unpack_normal(vec4 texel) {
+    vec2 xy = texel.xy * 2.0 - 1.0;
+    return vec3(xy, sqrt(max(1.0 - dot(xy, xy), 0.0)));
+}
+
 // Per draw: which light an additive pass adds (DrawCommand::light). A compute shader with push
 // constants of its own defines FRAME_OWN_PUSH_CONSTANTS first.
 #ifndef FRAME_OWN_PUSH_CONSTANTS

@@ -11,6 +11,7 @@ set(ENGINE_GLTF_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/gltf/nodes.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/image_io.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mipmaps.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/texture_compression.cpp
   CACHE INTERNAL "The glTF loader's sources")
 # And the procedural stand-in textures (panel_textures: colour and normal maps a scene makes at load).
 add_library(engine_assets ${ENGINE_GLTF_SOURCES} panel_textures.cpp)

@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "engine/assets/image_io.hpp"
+#include "engine/assets/texture_compression.hpp"
 #include "engine/geometry/mesh_data.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/decal.hpp"
@@ -35,6 +36,10 @@ struct TextureAsset {
     TextureFilter mag_filter = TextureFilter::Linear;
     TextureFilter min_filter = TextureFilter::Linear;
     bool mipmaps = true;
+    // How the device stores it (texture_compression.hpp): None keeps RGBA8; a BCn format is made at
+    // upload where the device samples it (textureCompressionBC), RGBA8 elsewhere. A BC5 normal map
+    // holds x and y only: the shaders rebuild z.
+    TextureCompression compression = TextureCompression::None;
     // Once the backend holds a texture nothing in the engine reads its pixels again (the GPU
     // samples its own copy; a scene reload decodes the file again), so TextureLibrary::
     // release_pixels frees them unless this is set: for whoever reads them after the upload

@@ -208,6 +208,9 @@ Context::Context(const ContextOptions& options)
     independent_blend = supported.independentBlend == VK_TRUE;
     features.features.independentBlend = independent_blend ? VK_TRUE : VK_FALSE;
     features.features.imageCubeArray = VK_TRUE;
+    // Optional: textures marked for block compression are uploaded as BCn (textures.cpp).
+    texture_compression_bc = supported.textureCompressionBC == VK_TRUE;
+    features.features.textureCompressionBC = texture_compression_bc ? VK_TRUE : VK_FALSE;
 
     std::vector<const char*> device_extensions;
     if (surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);

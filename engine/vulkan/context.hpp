@@ -106,6 +106,8 @@ public:
     // The independentBlend feature is enabled: attachments of one pipeline may blend differently
     // (PipelineDesc::attachment_blends; without it they must all be alike).
     bool independent_blend = false;
+    // The textureCompressionBC feature is enabled: BC1, BC3 and BC5 textures can be sampled.
+    bool texture_compression_bc = false;
     VkCommandPool upload_pool = VK_NULL_HANDLE;
     LiveObjects live;
 

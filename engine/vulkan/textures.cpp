@@ -34,6 +34,20 @@ assets::TextureAsset solid_texture(const char* name, std::uint8_t r, std::uint8_
     return t;
 }
 
+VkFormat texture_format(assets::TextureCompression compression, bool srgb) {
+    switch (compression) {
+        case assets::TextureCompression::Bc1:
+            return srgb ? VK_FORMAT_BC1_RGB_SRGB_BLOCK : VK_FORMAT_BC1_RGB_UNORM_BLOCK;
+        case assets::TextureCompression::Bc3:
+            return srgb ? VK_FORMAT_BC3_SRGB_BLOCK : VK_FORMAT_BC3_UNORM_BLOCK;
+        case assets::TextureCompression::Bc5:
+            return VK_FORMAT_BC5_UNORM_BLOCK; // two linear channels whatever `srgb` says
+        case assets::TextureCompression::None:
+            break;
+    }
+    return srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+}
+
 constexpr std::uint32_t kSetsPerPool = 256;
 constexpr std::uint32_t kBindings = 4; // albedo, normal, occlusion, emission
 
@@ -122,15 +136,26 @@ void TextureTable::add(const assets::TextureAsset& texture) {
     if (texture.mips.empty() || texture.mips[0].width == 0 || texture.mips[0].height == 0) {
         throw Error("textures: texture '" + texture.name + "' has no image");
     }
-    VkDeviceSize total = 0;
     for (const assets::RgbaImage& mip : texture.mips) {
         if (mip.pixels.size() != std::size_t(mip.width) * mip.height * 4) {
             throw Error("textures: texture '" + texture.name +
                         "' has a mip level whose size does not match its pixels");
         }
-        total += mip.pixels.size();
     }
-    const VkFormat format = texture.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+    // Each mip's bytes as the image holds them: RGBA8 as given, or compressed here.
+    const assets::TextureCompression compression =
+        context_.texture_compression_bc ? texture.compression : assets::TextureCompression::None;
+    std::vector<std::vector<std::uint8_t>> compressed;
+    VkDeviceSize total = 0;
+    for (const assets::RgbaImage& mip : texture.mips) {
+        if (compression != assets::TextureCompression::None) {
+            compressed.push_back(assets::compress_mip(mip, compression));
+            total += compressed.back().size();
+        } else {
+            total += mip.pixels.size();
+        }
+    }
+    const VkFormat format = texture_format(compression, texture.srgb);
     const auto levels = static_cast<std::uint32_t>(texture.mips.size());
     Image image(context_, {format,
                            {texture.mips[0].width, texture.mips[0].height},
@@ -142,13 +167,14 @@ void TextureTable::add(const assets::TextureAsset& texture) {
     VkDeviceSize offset = 0;
     for (std::uint32_t level = 0; level < levels; ++level) {
         const assets::RgbaImage& mip = texture.mips[level];
-        std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + offset, mip.pixels.data(), mip.pixels.size());
+        const std::vector<std::uint8_t>& bytes = compressed.empty() ? mip.pixels : compressed[level];
+        std::memcpy(static_cast<std::uint8_t*>(staging.mapped()) + offset, bytes.data(), bytes.size());
         VkBufferImageCopy copy{};
-        copy.bufferOffset = offset;
+        copy.bufferOffset = offset; // a multiple of the block's bytes: every level is whole blocks
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
         copy.imageExtent = {mip.width, mip.height, 1};
         copies.push_back(copy);
-        offset += mip.pixels.size();
+        offset += bytes.size();
     }
     context_.submit_and_wait([&](VkCommandBuffer cmd) {
         transition_image(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,

@@ -4,6 +4,7 @@
 add_executable(assets_tests
   image_io_test.cpp
   mipmaps_test.cpp
+  texture_compression_test.cpp
   gltf_bad_input_test.cpp
   gltf_corpus_test.cpp
   gltf_decal_test.cpp

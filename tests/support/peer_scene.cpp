@@ -53,6 +53,11 @@ assets::SceneAsset build_peer() {
     scene.textures.push_back(assets::make_panel_normal_map(2048, 16));
     scene.textures.push_back(assets::make_panel_colour_map(1024, glm::vec3(0.55f, 0.5f, 0.45f), 8));
     scene.textures.push_back(assets::make_panel_normal_map(1024, 8));
+    // Compressed as the sample's own are (its KTX files are BC3 on a device with BC): here as an
+    // importer would, BC1 colour and BC5 normals (4 and 8 bits a texel against RGBA8's 32).
+    for (std::size_t t = 0; t < scene.textures.size(); ++t) {
+        scene.textures[t].compression = assets::compression_for(scene.textures[t].mips[0], t % 2 == 1);
+    }
     for (std::uint32_t first_texture : {0u, 2u}) { // the models', then the floor's
         scene::Material textured;
         textured.smoothness = 0.4f;

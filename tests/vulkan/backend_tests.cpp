@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include "backend_test_plans.hpp"
+#include "engine/assets/mipmaps.hpp"
 #include "engine/assets/texture_library.hpp"
 #include "engine/core/error.hpp"
 #include "engine/geometry/primitives.hpp"
@@ -177,6 +178,27 @@ TEST(Backend, CountsTheDeviceMemoryItsBuffersAndImagesHold) {
     backend.release_scene();
     EXPECT_EQ(backend.stats().device_allocations, start.device_allocations);
     EXPECT_EQ(backend.stats().device_bytes, start.device_bytes);
+}
+
+// A texture marked for block compression (on a device with textureCompressionBC, as lavapipe
+// has) is sampled as before, from an eighth of the memory: a 256x256 BC1 map with its mips holds
+// 32 KiB + 10 KiB where RGBA8 holds 341 KiB.
+TEST(Backend, BlockCompressedTexturesSampleAsTheirPixelsFromLessMemory) {
+    Backend backend(headless(16, 16));
+    upload_cube(backend);
+    const BackendStats start = backend.stats();
+    assets::TextureAsset green;
+    green.name = "green, BC1";
+    assets::RgbaImage top{256, 256, {}};
+    for (std::uint32_t i = 0; i < 256 * 256; ++i) top.pixels.insert(top.pixels.end(), {0, 255, 0, 255});
+    green.mips = assets::build_mips(top, true);
+    green.compression = assets::compression_for(green.mips[0], false);
+    ASSERT_EQ(green.compression, assets::TextureCompression::Bc1);
+    backend.upload_textures(std::vector<assets::TextureAsset>{green});
+    const std::int64_t bytes = backend.stats().device_bytes - start.device_bytes;
+    EXPECT_GE(bytes, 256 * 256 / 2);
+    EXPECT_LT(bytes, 256 * 256) << "BC1 holds 4 bits a texel (RGBA8: 32)";
+    draw_textured_cube_expecting_green(backend);
 }
 
 // The release step after an upload (issue 26, "Memory"): on_uploaded runs once per texture, after
