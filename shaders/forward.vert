@@ -30,13 +30,7 @@ void main() {
     vec4 world = vec4(object_to_world(object, in_position), 1.0);
     mat3 normal_matrix = object_normal_matrix(object);
     out_world_normal = normal_matrix * in_normal;
-    // Shadow casters move in along their normals (Unity's normal bias; 0 for the camera), by a
-    // texel's size at their distance from the light.
-    if (view.depth_params.x != 0.0) {
-        float scale = view.depth_params.z > 0.0 ? distance(world.xyz, view.eye_position.xyz) : 1.0;
-        world.xyz -= normalize(out_world_normal) * (view.depth_params.x * scale);
-    }
-    out_world_position = world.xyz;
+    out_world_position = world.xyz; // camera views only: depth views draw with depth_caster.vert
     // Tangents lie in the surface and follow the model matrix; a mirrored object flips the
     // bitangent (the cofactor's determinant sign tells which).
     mat3 linear = transpose(mat3(object.model_rows[0].xyz, object.model_rows[1].xyz, object.model_rows[2].xyz));

@@ -99,14 +99,17 @@ def yardstick(results_dir):
 
 def issue26(results_dir):
     """tools/run-benchmarks' issue 26 runs (i26-VARIANT-CASE-ROUND.json): per case, each variant's
-    median round (frame ms, resident MiB) and the deferred layouts against forward."""
+    median round (frame ms, resident MiB after the run, peak resident MiB) and the deferred layouts
+    against forward. The tier-3 Shadows case (i26-tier3-shadows-ROUND.json) is there for its memory."""
     found = {}
     for path in sorted(results_dir.glob("i26-*-*-[0-9].json")):
-        match = re.fullmatch(r"i26-(forward|fused|unity)-(.+)-[0-9]\.json", path.name)
+        match = re.fullmatch(r"i26-(forward|fused|unity|tier3)-(.+)-[0-9]\.json", path.name)
         if match:
             ms, report = frame_ms(path)
-            resident = report.get("memory", {}).get("residentBytes", 0) / 2**20
-            found.setdefault(match[2], {}).setdefault(match[1], []).append((ms, resident))
+            memory = report.get("memory", {})
+            resident = memory.get("residentBytes", 0) / 2**20
+            peak = memory.get("peakResidentBytes", memory.get("residentBytes", 0)) / 2**20
+            found.setdefault(match[2], {}).setdefault(match[1], []).append((ms, resident, peak))
     table = {}
     for case, variants in found.items():
         entry = {variant: sorted(rounds)[len(rounds) // 2] for variant, rounds in variants.items()}
@@ -407,11 +410,17 @@ def markdown(results):
         lines += ["Issue 26, tier 2, 1280x720, LDR, validation off (frame: median wall time of three alternating "
                   "rounds; deferred in the tier's fused layout and in Unity's):", "",
                   "| case | forward | deferred, fused | deferred, Unity's layout | fused / forward | Unity's / forward |"
-                  " resident (fused) |", "|---|---|---|---|---|---|---|"]
+                  " resident (fused): after the run, peak |", "|---|---|---|---|---|---|---|"]
         for case, e in issue26_cases.items():
+            if "tier3" in e:
+                t = e["tier3"]
+                lines.append(f"| {case}, tier 3 (deferred HDR) | - | {t[0]:.1f} ms | - | - | - | "
+                             f"{t[1]:.0f} MiB, {t[2]:.0f} MiB ({t[2] * 2**20 / 1e6:.0f} MB) |")
+                continue
             cell = lambda v: f"{e[v][0]:.1f} ms" if v in e else "-"
             ratio = lambda v: f"{e[v + '/forward']:.2f}x" if v + "/forward" in e else "-"
-            resident = f"{e['fused'][1]:.0f} MiB" if "fused" in e else "-"
+            resident = (f"{e['fused'][1]:.0f} MiB, {e['fused'][2]:.0f} MiB ({e['fused'][2] * 2**20 / 1e6:.0f} MB)"
+                        if "fused" in e else "-")
             lines.append(f"| {case} | {cell('forward')} | {cell('fused')} | {cell('unity')} | {ratio('fused')} | "
                          f"{ratio('unity')} | {resident} |")
         on, off = issue26_cases.get("shadows-on", {}), issue26_cases.get("shadows-off", {})

@@ -151,7 +151,7 @@ PipelineDesc describe(const DepthPipelineKey& key, const PipelineDevice& device)
     const bool distance = key.target == DepthTarget::DistanceMap;
     PipelineDesc desc;
     desc.layout = device.scene_layout;
-    desc.vertex_shader = "forward.vert";
+    desc.vertex_shader = "depth_caster.vert";
     desc.fragment_shader = key.cutout || distance ? "depth_caster.frag" : "";
     desc.constants.set(SpecConstant::CUTOUT, key.cutout).set(SpecConstant::STORES_DISTANCE, distance);
     if (key.target == DepthTarget::Camera) {
