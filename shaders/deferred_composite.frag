@@ -5,7 +5,8 @@
 // - the reflections: the sky's map, or the probe boxes' reflection buffer over it (the boxes'
 //   alpha is what they cover, so the sky fills the rest, as Unity's sky-first buffer holds), times
 //   the indirect-specular factor (deferred_reflections.frag's composite);
-// - the draw's directional light, with its screen-space shadows (deferred_light.frag);
+// - the draw's directional lights (deferred_light.frag): one shadowed one, or a full-screen batch of
+//   up to render::kCompositeLights unshadowed ones, each of which Unity's layout draws full screen;
 // - LDR: the light buffer decoded (deferred_final.frag), so the sum goes straight to the output;
 //   HDR: the sum is added to RT3 by the blend.
 // Only where geometry was drawn (the depth test): a branch on the depth instead would cost every
@@ -26,10 +27,13 @@
 layout(constant_id = SPEC_OUTPUT) const uint OUTPUT = 0u;
 // What it reflects: 0 nothing, 1 the sky's map, 2 the boxes' buffer over the sky's map.
 layout(constant_id = SPEC_STAGE) const uint STAGE = 0u;
-// The draw adds its directional light (draw.light_index), shadowed when SHADOWS is 1 (the
-// screen-space shadows) or 3 (its cascades sampled here, below tier 3).
-layout(constant_id = SPEC_MAIN_LIGHT) const bool MAIN_LIGHT = false;
+// The draw adds LIGHTS directional lights: the first (draw.light_index, in the varyings) shadowed
+// when SHADOWS is 1 (the screen-space shadows) or 3 (its cascades sampled here, below tier 3); the
+// others, unshadowed, are the batch's next instances (instance i names light i, as the full-screen
+// light draw's instances do).
+layout(constant_id = SPEC_LIGHTS) const uint LIGHTS = 0u;
 layout(constant_id = SPEC_SHADOWS) const uint SHADOWS = 0u;
+layout(location = 4) flat in uint first_light_instance;
 
 layout(location = 0) out vec4 out_color;
 
@@ -49,7 +53,7 @@ void main() {
         }
         color += reflected * indirect_specular_factor(s, to_view);
     }
-    if (MAIN_LIGHT) {
+    if (LIGHTS > 0u) {
         vec3 to_light;
         vec3 radiance;
         punctual_light(light_position_range, light_direction_spot, light_color_type, position, to_light, radiance);
@@ -57,6 +61,13 @@ void main() {
         if (SHADOWS == 3u && receives_shadows && faces_light(s.normal, to_light)) {
             radiance *= directional_shadow_seen(lights[draw.light_index].shadow, position, to_light);
         }
+        color += brdf_direct(s, to_view, to_light, radiance);
+    }
+    for (uint i = 1u; i < LIGHTS; ++i) {
+        LightData light = lights[instance_object(int(first_light_instance + i)).material];
+        vec3 to_light;
+        vec3 radiance;
+        punctual_light(light.position_range, light.direction_spot, light.color_type, position, to_light, radiance);
         color += brdf_direct(s, to_view, to_light, radiance);
     }
     if (OUTPUT == 1u) color += ldr_light_decode(texelFetch(light_buffer, pixel, 0).rgb);

@@ -112,6 +112,9 @@ inline constexpr MeshId kLightPyramid = 0xFFFFFFF3u;
 // box, or a decal's box.
 inline constexpr MeshId kUnitCube = 0xFFFFFFF4u;
 inline constexpr std::uint32_t kNoLight = 0xFFFFFFFFu;
+// The most directional lights the fused composite adds (DeferredPasses::Fused): a full-screen batch
+// of up to this many unshadowed lights, or one shadowed light.
+inline constexpr std::uint32_t kCompositeLights = 4;
 inline constexpr std::uint32_t kNoProbe = 0xFFFFFFFFu; // no FramePlan::probes entry
 inline constexpr std::uint32_t kNoDecal = 0xFFFFFFFFu; // no FramePlan::decals entry
 // Tiled lighting (PassId::LightTiles): the screen is cut into square tiles of this many pixels a

@@ -170,9 +170,10 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         draw.first_volume_light = static_cast<std::uint32_t>(out.volume_lights.size());
         draw.instance_count = batch.count;
         draw.batched_objects = batch.count;
-        // The composite shades one light a pixel: a batch of one directional light.
-        const bool to_composite =
-            composite && !composite_has_light && batch.kind == LightVolumeKind::FullScreen && batch.count == 1;
+        // The composite adds the first full-screen batch: one shadowed directional light, or up to
+        // kCompositeLights unshadowed ones (each would be a full-screen pass of its own).
+        const bool to_composite = composite && !composite_has_light && batch.kind == LightVolumeKind::FullScreen &&
+                                  (batch.count == 1 || (!batch.shadowed && batch.count <= kCompositeLights));
         draw.break_reason = first || to_composite ? BreakReason::FirstInPass : BreakReason::DifferentVolume;
         first = first && to_composite;
         for (std::uint32_t v = batch.first; v < batch.first + batch.count; ++v) {
@@ -186,7 +187,9 @@ void FramePlanner::add_light_passes(const ViewInfo& view, LightingMode lighting,
         // A shadowed batch has one light: the shaders read it (and its shadows) as the draw's light.
         if (batch.shadowed) draw.light = light_slot_[volumes_.volumes[batch.first].light];
         if (to_composite) {
-            draw.light = light_slot_[volumes_.volumes[batch.first].light]; // the composite reads it by index
+            // The composite reads the first light by index (with its shadows), the batch's others
+            // from its instances.
+            draw.light = light_slot_[volumes_.volumes[batch.first].light];
             *composite = draw;
             composite_has_light = true;
             continue;

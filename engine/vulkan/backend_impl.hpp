@@ -292,7 +292,9 @@ public:
     // Error, not a crash).
     void draw(const render::PassPlan& pass, const render::DrawCommand& draw);
     // The full-screen triangle of a pass that reads no object (final, skybox, debug view).
-    void draw_fullscreen();
+    // One triangle over the screen; its instance index is `first_instance` (the fused composite
+    // reads its lights from there).
+    void draw_fullscreen(std::uint32_t first_instance = 0);
 
 private:
     void bind_scene_set();

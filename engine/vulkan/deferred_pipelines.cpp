@@ -178,7 +178,7 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             desc.dst_color = hdr ? VK_BLEND_FACTOR_ONE : VK_BLEND_FACTOR_ZERO;
             desc.constants.set(SpecConstant::OUTPUT, hdr ? kHdrRadiance : kLdrEncoded)
                 .set(SpecConstant::STAGE, static_cast<std::uint32_t>(key.reflections))
-                .set(SpecConstant::MAIN_LIGHT, key.main_light)
+                .set(SpecConstant::LIGHTS, key.lights)
                 .set(SpecConstant::SHADOWS, static_cast<std::uint32_t>(!key.shadowed       ? LightShadows::None
                                                                        : key.cascades_here ? LightShadows::Cascades
                                                                                            : LightShadows::ScreenSpace))

@@ -139,8 +139,8 @@ void DrawRecorder::draw(const render::PassPlan& pass, const render::DrawCommand&
     frame_.counters.add_draw(mesh->index_count / 3, mesh->vertex_count, draw.instance_count);
 }
 
-void DrawRecorder::draw_fullscreen() {
-    vkCmdDraw(cmd_, 3, 1, 0, 0);
+void DrawRecorder::draw_fullscreen(std::uint32_t first_instance) {
+    vkCmdDraw(cmd_, 3, 1, 0, first_instance);
     frame_.counters.add_draw(1, 3, 1);
 }
 

@@ -54,7 +54,7 @@ std::size_t PipelineKeyHash::operator()(const ScenePipelineKey& k) const {
 std::size_t PipelineKeyHash::operator()(const DeferredPipelineKey& k) const {
     return hash_fields(k.format.brdf, k.format.hdr_format, k.format.ambient_harmonics, k.shader, k.hdr, k.layout,
                        k.target, k.shadowed, k.cascades_here, k.kernel, k.reflections_here, k.maps, k.probe_weights,
-                       k.view, k.reflections, k.main_light);
+                       k.view, k.reflections, k.lights);
 }
 std::size_t PipelineKeyHash::operator()(const DepthPipelineKey& k) const {
     return hash_fields(k.target, k.cutout, k.map_format);

@@ -99,7 +99,7 @@ struct DeferredPipelineKey {
     bool probe_weights = false;            // SkyReflection, ProbeReflection: the probe-weights view
     std::uint32_t view = 0;                // Debug: the render::DebugView shown
     CompositeReflections reflections = CompositeReflections::None; // Composite: what it reflects
-    bool main_light = false;                                       // Composite: it adds the draw's light
+    std::uint32_t lights = 0; // Composite: the directional lights it adds (the draw's instances, <= kCompositeLights)
     bool operator==(const DeferredPipelineKey&) const = default;
 };
 

@@ -185,17 +185,29 @@ TEST_P(FusedLayout, MatchesUnitysLayout) {
     std::printf("fused against Unity's layout, %s %s: %s\n", c.scene, c.hdr ? "HDR" : "LDR",
                 comparison.message.c_str());
     EXPECT_TRUE(comparison.passed) << c.scene << (c.hdr ? " HDR: " : " LDR: ") << comparison.message;
+    if (std::string(c.scene) == "shadows" && std::string(c.shadows) == "off") {
+        // Both unshadowed directional lights are one full-screen batch, which the composite adds
+        // whole: LDR draws no light pass at all, HDR's light pass is the composite alone.
+        const engine::render::PassPlan* lights = fused.plan.find_pass(PassId::Lights);
+        const engine::render::PassPlan* composite = c.hdr ? lights : fused.plan.find_pass(PassId::Final);
+        ASSERT_NE(composite, nullptr);
+        ASSERT_EQ(composite->draws.size(), 1u);
+        EXPECT_EQ(composite->draws[0].instance_count, 2u) << "the composite adds both lights";
+        if (!c.hdr) EXPECT_EQ(lights, nullptr);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, FusedLayout,
                          ::testing::Values(LayoutCase{"demo", false}, LayoutCase{"demo", true},
                                            LayoutCase{"reflections", false}, LayoutCase{"reflections", true},
                                            LayoutCase{"shadows", false}, LayoutCase{"shadows", true},
+                                           LayoutCase{"shadows", false, "off"}, LayoutCase{"shadows", true, "off"},
                                            LayoutCase{"mixed", false, "on"}, LayoutCase{"manylights", false},
                                            LayoutCase{"transparent", false}, LayoutCase{"peer", false}),
                          [](const auto& info) {
                              std::string scene = info.param.scene;
-                             return scene + (info.param.hdr ? "Hdr" : "Ldr");
+                             return scene + (info.param.hdr ? "Hdr" : "Ldr") +
+                                    (std::string(info.param.shadows) == "off" ? "ShadowsOff" : "");
                          });
 
 // The empty scene (the sky alone): the deferred frame plans and draws only the sky (HDR: and the

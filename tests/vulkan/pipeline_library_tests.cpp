@@ -125,7 +125,7 @@ TEST(PipelineLibraryKeys, DeferredKeysDistinguishEveryField) {
         {"view", debug, with(debug, [](auto& k) { k.view = 4; })},
         {"reflections", composite,
          with(composite, [](auto& k) { k.reflections = CompositeReflections::BoxesOverSky; })},
-        {"main_light", composite, with(composite, [](auto& k) { k.main_light = true; })},
+        {"lights", composite, with(composite, [](auto& k) { k.lights = 2; })},
     });
 }
 

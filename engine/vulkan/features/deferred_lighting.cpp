@@ -125,9 +125,9 @@ void record_composite(PassRecording& rec, const render::DrawCommand& draw, Compo
          .cascades_here = !rec.plan.screen_space_shadows,
          .kernel = light && draw.shadowed ? rec.plan.light_info[draw.light].shadow_kernel : 0u,
          .reflections = reflections,
-         .main_light = light}));
+         .lights = light ? draw.instance_count : 0u}));
     vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(draw.light), &draw.light);
-    rec.draws.draw_fullscreen();
+    rec.draws.draw_fullscreen(light ? draw.first_instance : 0u); // the batch's lights are its instances
 }
 
 namespace {
