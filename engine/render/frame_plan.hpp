@@ -284,8 +284,9 @@ struct FramePlan {
     LightingMode lighting = LightingMode::Volumes; // the deferred path's (ViewSettings::lighting)
     // The deferred path's layout this frame: the view's, except that debug views use Unity's
     // (they show its intermediate buffers). In Fused, an LDR frame's Final draw is the composite
-    // and carries the light it adds (kNoLight: none); an HDR frame's first Lights draw, when full
-    // screen, is the composite.
+    // and carries the lights it adds (its first as `light`, kNoLight: none; the batch as its
+    // instances); an HDR frame's first full-screen Lights draw of at most kCompositeLights lights
+    // is the composite.
     DeferredPasses deferred_passes = DeferredPasses::Unity;
     HdrFormat hdr_format = HdrFormat::Rgba16F; // with `hdr`
     int brdf = 1; // the Standard shader's BRDF, 1 (high) to 3 (low): the tier's (ViewSettings::brdf)

@@ -106,8 +106,9 @@ private:
     void write_lights_and_probes(const ViewSettings& view, FramePlan& out);
     // Fused (DeferredPasses): no sky draw (the composite reflects the sky), and no pass without boxes.
     void add_reflection_passes(const ViewInfo& view, bool fused, FramePlan& out);
-    // With `composite`, the first full-screen batch of one light is the composite's light: its draw
-    // goes there (light named), not into the Lights pass.
+    // With `composite`, the first full-screen batch (one shadowed light or up to kCompositeLights
+    // unshadowed ones) is the composite's: its draw goes there (its first light named), not into
+    // the Lights pass.
     void add_light_passes(const ViewInfo& view, LightingMode lighting, DrawCommand* composite, FramePlan& out);
     void add_screen_shadow_passes(FramePlan& out);
     // planner_depth_views.cpp: the depth views, their Shadows passes and the shadow map cache.

@@ -193,7 +193,9 @@ TEST_P(FusedLayout, MatchesUnitysLayout) {
         ASSERT_NE(composite, nullptr);
         ASSERT_EQ(composite->draws.size(), 1u);
         EXPECT_EQ(composite->draws[0].instance_count, 2u) << "the composite adds both lights";
-        if (!c.hdr) EXPECT_EQ(lights, nullptr);
+        if (!c.hdr) {
+            EXPECT_EQ(lights, nullptr);
+        }
     }
 }
 

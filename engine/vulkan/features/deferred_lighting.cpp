@@ -26,12 +26,14 @@ void record_reflections_to_light(PassRecording& rec) {
     rec.draws.draw_fullscreen();
 }
 
-// HDR fused: the Lights draw the composite takes, a full-screen batch of one light; or null.
+// HDR fused: the Lights draw the composite takes, the first full-screen batch (one shadowed light,
+// or up to kCompositeLights unshadowed ones, as the planner gives LDR's composite); or null.
 const render::DrawCommand* composite_light(const render::FramePlan& plan) {
     for (const render::PassPlan& pass : plan.passes) {
         if (pass.id != render::PassId::Lights) continue;
         for (const render::DrawCommand& draw : pass.draws) {
-            if (draw.mesh == render::kFullscreenTriangle && draw.instance_count == 1) return &draw;
+            if (draw.mesh == render::kFullscreenTriangle && draw.instance_count <= render::kCompositeLights)
+                return &draw;
         }
     }
     return nullptr;
