@@ -44,7 +44,8 @@ std::uint64_t resident_memory_kib() {
 }
 
 // The most resident memory the process has had (/proc/self/status's VmHWM), 0 where it cannot be
-// read: loading holds a texture's pixels, its staging copy and its image at once.
+// read: what the memory targets measure (on lavapipe the peak comes in the first frames, while
+// their pipelines are compiled).
 std::uint64_t peak_resident_memory_kib() {
     std::FILE* status = std::fopen("/proc/self/status", "r");
     if (!status) return 0;

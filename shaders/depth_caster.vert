@@ -4,8 +4,8 @@
 // the normal by the view's normal bias (ViewConstants::depth_params), and what the fragment stage
 // some of them have (depth_caster.frag) reads: the world position, the uv and the material. A lean
 // shader of its own, as Unity's ShadowCaster pass is: forward.vert's tangents, probes and material
-// factors cost every caster vertex of every cascade (lavapipe, Shadows scene: the four cascades'
-// vertices cost more than the camera's two passes).
+// factors cost every caster vertex of every cascade (lavapipe, the Shadows scene's deferred frame
+// with shadows: 4% of its instructions).
 #include "frame.glsl"
 
 layout(location = 0) in vec3 in_position;

@@ -14,8 +14,6 @@
 namespace engine::assets {
 namespace {
 
-constexpr std::array kNames = {"none", "bc1", "bc3", "bc5"};
-
 // The 4x4 texels of block (bx, by), clamped to the image: a block past an edge repeats it.
 std::array<std::uint8_t, 64> block_texels(const RgbaImage& mip, std::uint32_t bx, std::uint32_t by) {
     std::array<std::uint8_t, 64> texels{};
@@ -54,17 +52,6 @@ void compress_block(const std::array<std::uint8_t, 64>& texels, TextureCompressi
 
 } // namespace
 
-std::string_view texture_compression_name(TextureCompression compression) {
-    return kNames[static_cast<std::size_t>(compression)];
-}
-
-std::optional<TextureCompression> texture_compression_from_name(std::string_view name) {
-    for (std::size_t i = 0; i < kNames.size(); ++i) {
-        if (name == kNames[i]) return static_cast<TextureCompression>(i);
-    }
-    return std::nullopt;
-}
-
 std::size_t block_bytes(TextureCompression compression) {
     switch (compression) {
         case TextureCompression::Bc1:
@@ -91,7 +78,7 @@ std::vector<std::uint8_t> compress_mip(const RgbaImage& mip, TextureCompression 
     }
     const std::uint32_t blocks_x = (mip.width + 3) / 4, blocks_y = (mip.height + 3) / 4;
     const std::size_t bytes = block_bytes(compression);
-    std::vector<std::uint8_t> out(std::size_t(blocks_x) * blocks_y * bytes);
+    std::vector<std::uint8_t> out(compressed_bytes(mip.width, mip.height, compression));
     // Rows of blocks split between the cores: a 2048x2048 map is 262,144 blocks.
     const auto compress_rows = [&](std::uint32_t first, std::uint32_t end) {
         for (std::uint32_t by = first; by < end; ++by) {

@@ -8,8 +8,6 @@
 // (textures.cpp), and keeps RGBA8 where it cannot.
 #include <cstddef>
 #include <cstdint>
-#include <optional>
-#include <string_view>
 #include <vector>
 
 #include "engine/assets/image_io.hpp"
@@ -17,8 +15,6 @@
 namespace engine::assets {
 
 enum class TextureCompression : std::uint8_t { None, Bc1, Bc3, Bc5 };
-std::string_view texture_compression_name(TextureCompression compression); // "none", "bc1", "bc3", "bc5"
-std::optional<TextureCompression> texture_compression_from_name(std::string_view name);
 
 // Bytes of one compressed 4x4 block (8 for BC1, 16 for BC3 and BC5; 0 for None).
 std::size_t block_bytes(TextureCompression compression);

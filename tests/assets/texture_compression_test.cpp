@@ -179,11 +179,6 @@ TEST(TextureCompression, TheImporterPicksByAlphaAndByUse) {
     EXPECT_EQ(engine::assets::compression_for(opaque, true), TextureCompression::Bc5);
     opaque.pixels[7 * 4 + 3] = 254;
     EXPECT_EQ(engine::assets::compression_for(opaque, false), TextureCompression::Bc3);
-    for (const TextureCompression c :
-         {TextureCompression::None, TextureCompression::Bc1, TextureCompression::Bc3, TextureCompression::Bc5}) {
-        EXPECT_EQ(engine::assets::texture_compression_from_name(engine::assets::texture_compression_name(c)), c);
-    }
-    EXPECT_FALSE(engine::assets::texture_compression_from_name("dxt9").has_value());
 }
 
 TEST(TextureCompression, NothingToCompressOrPixelsThatDoNotFitAreErrors) {
