@@ -383,6 +383,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                                          {"images", held.images},
                                          {"pipelines", held.pipelines},
                                          {"descriptorSets", held.descriptor_sets},
+                                         {"deviceAllocations", held.device_allocations},
                                          {"retired", held.retired}});
         }
         if (headless && !last && Clock::now() - last_progress >= std::chrono::seconds(1)) {
@@ -422,6 +423,10 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     const engine::vulkan::BackendStats held = backend.stats();
     context.device_bytes = held.device_bytes;
     context.device_allocations = held.device_allocations;
+    context.device_used_bytes = held.device_used_bytes;
+    context.budget_bytes = held.budget_bytes;
+    context.budget_usage_bytes = held.budget_usage_bytes;
+    context.budget_from_extension = held.budget_from_extension;
     context.drawn_depth_views = last_result.drawn_depth_views;
     context.setting_decls = settings.setting_decls;
     run.report = make_frame_report(plan, context);

@@ -269,9 +269,13 @@ void stats_panel(const PanelFrame& frame) {
         ImGui::Text("render targets: %.1f MiB", double(frame.last->render_target_bytes) / (1024.0 * 1024.0));
         if (frame.backend) {
             const engine::vulkan::BackendStats held = frame.backend->stats();
-            ImGui::Text("memory: resident %.1f MiB, device %.1f MiB in %lld allocations",
-                        double(frame.resident_bytes) / (1024.0 * 1024.0), double(held.device_bytes) / (1024.0 * 1024.0),
-                        static_cast<long long>(held.device_allocations));
+            constexpr double kMiB = 1024.0 * 1024.0;
+            ImGui::Text("memory: resident %.1f MiB, device %.1f MiB in %lld allocations (%.1f MiB used)",
+                        double(frame.resident_bytes) / kMiB, double(held.device_bytes) / kMiB,
+                        static_cast<long long>(held.device_allocations), double(held.device_used_bytes) / kMiB);
+            ImGui::Text("device budget: %.0f MiB, %.1f MiB used%s", double(held.budget_bytes) / kMiB,
+                        double(held.budget_usage_bytes) / kMiB,
+                        held.budget_from_extension ? "" : " (no VK_EXT_memory_budget: heap size)");
         }
         for (const engine::vulkan::PassTime& pass : frame.last->gpu_pass_ms) {
             ImGui::BulletText("GPU %s: %.3f ms", pass.name.c_str(), pass.ms);

@@ -155,7 +155,12 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["memory"] = {{"residentBytes", context.resident_bytes},
                         {"peakResidentBytes", context.peak_resident_bytes},
                         {"deviceBytes", context.device_bytes},
-                        {"deviceAllocations", context.device_allocations}};
+                        {"deviceAllocations", context.device_allocations},
+                        {"deviceUsedBytes", context.device_used_bytes},
+                        {"budget",
+                         {{"bytes", context.budget_bytes},
+                          {"usageBytes", context.budget_usage_bytes},
+                          {"fromExtension", context.budget_from_extension}}}};
     // Frame-debugger style: one event per draw, in execution order.
     nlohmann::json events = nlohmann::json::array();
     for (const engine::render::PassPlan& pass : plan.passes) {

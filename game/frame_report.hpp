@@ -44,6 +44,11 @@ struct ReportContext {
     std::uint64_t peak_resident_bytes = 0; // the most the process has had resident (0: unknown)
     std::int64_t device_bytes = 0;
     std::int64_t device_allocations = 0;
+    std::int64_t device_used_bytes = 0; // of device_bytes, what buffers and images hold
+    // BackendStats' budget: VK_EXT_memory_budget's, else the device-local heaps' size.
+    std::int64_t budget_bytes = 0;
+    std::int64_t budget_usage_bytes = 0;
+    bool budget_from_extension = false;
     std::vector<std::uint32_t> drawn_depth_views;     // the depth views whose maps the backend drew
     nlohmann::json actions = nlohmann::json::array(); // switches applied during the run (key, panel, script)
     // The frames that captured or prefiltered reflection probes: frame, faces, prefilters and ms

@@ -20,6 +20,8 @@ add_library(engine_vulkan
   fault_injection.cpp
   context.cpp
   device_caps.cpp
+  memory_ranges.cpp
+  memory_allocator.cpp
   resources.cpp
   pipelines.cpp
   pipeline_library.cpp

@@ -540,6 +540,11 @@ BackendStats Backend::stats() const {
     stats.pipelines = s.context->live.pipelines.load();
     stats.device_allocations = s.context->live.device_allocations.load();
     stats.device_bytes = s.context->live.device_bytes.load();
+    stats.device_used_bytes = s.context->live.device_used_bytes.load();
+    const MemoryBudget budget = s.context->memory_budget_now();
+    stats.budget_bytes = budget.budget_bytes;
+    stats.budget_usage_bytes = budget.usage_bytes;
+    stats.budget_from_extension = budget.from_extension;
     // The frames' sets are a frame's own (reset with its slot): their pools are what lasts.
     std::uint32_t pools = 0;
     for (const FrameSlot& frame : s.frames) pools += static_cast<std::uint32_t>(frame.descriptors.pool_count());

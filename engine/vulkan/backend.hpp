@@ -64,10 +64,17 @@ struct BackendStats {
     std::int64_t buffers = 0;   // live Buffer objects (frame data, meshes, readback, staging)
     std::int64_t images = 0;    // live Image objects (targets, textures, retired ones not yet freed)
     std::int64_t pipelines = 0; // live pipelines, retired ones included
-    // The device memory the backend's buffers and images hold: VkDeviceMemory objects and bytes
-    // (Dear ImGui's own font and buffers not counted).
+    // The device memory of the backend's buffers and images (memory_allocator.hpp): VkDeviceMemory
+    // objects (blocks and dedicated allocations) and their bytes, and the bytes the resources hold
+    // of them (Dear ImGui's own font and buffers not counted).
     std::int64_t device_allocations = 0;
     std::int64_t device_bytes = 0;
+    std::int64_t device_used_bytes = 0;
+    // VK_EXT_memory_budget's budget and usage of the device-local heaps (from_extension false: the
+    // heaps' sizes and device_bytes).
+    std::int64_t budget_bytes = 0;
+    std::int64_t budget_usage_bytes = 0;
+    bool budget_from_extension = false;
     std::uint32_t descriptor_sets = 0; // the frames' descriptor pools plus the material texture sets
     std::uint32_t retired = 0;         // objects waiting in the frame slots' retire queues
 };

@@ -1,5 +1,7 @@
 #include "engine/vulkan/context.hpp"
 
+#include "engine/vulkan/memory_allocator.hpp"
+
 #include "engine/core/log.hpp"
 
 #include <algorithm>
@@ -16,6 +18,15 @@ bool has_instance_extension(const char* name) {
     if (vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr) != VK_SUCCESS) return false;
     std::vector<VkExtensionProperties> extensions(count);
     if (vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()) != VK_SUCCESS) return false;
+    return std::any_of(extensions.begin(), extensions.end(),
+                       [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
+}
+
+bool has_device_extension(VkPhysicalDevice device, const char* name) {
+    std::uint32_t count = 0;
+    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr) != VK_SUCCESS) return false;
+    std::vector<VkExtensionProperties> extensions(count);
+    if (vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()) != VK_SUCCESS) return false;
     return std::any_of(extensions.begin(), extensions.end(),
                        [&](const VkExtensionProperties& e) { return std::strcmp(e.extensionName, name) == 0; });
 }
@@ -214,6 +225,21 @@ Context::Context(const ContextOptions& options)
 
     std::vector<const char*> device_extensions;
     if (surface) device_extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    // Optional: memory priorities and the budget, where the device has them (lavapipe has neither).
+    VkPhysicalDeviceMemoryPriorityFeaturesEXT priority_features{
+        VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PRIORITY_FEATURES_EXT};
+    if (has_device_extension(physical_device, VK_EXT_MEMORY_PRIORITY_EXTENSION_NAME)) {
+        VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &priority_features};
+        vkGetPhysicalDeviceFeatures2(physical_device, &query);
+        priority_features.pNext = nullptr;
+        memory_priority = priority_features.memoryPriority == VK_TRUE;
+        if (memory_priority) {
+            device_extensions.push_back(VK_EXT_MEMORY_PRIORITY_EXTENSION_NAME);
+            features13.pNext = &priority_features;
+        }
+    }
+    memory_budget = has_device_extension(physical_device, VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
+    if (memory_budget) device_extensions.push_back(VK_EXT_MEMORY_BUDGET_EXTENSION_NAME);
 
     VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO, &features};
     device_info.queueCreateInfoCount = 1;
@@ -222,6 +248,7 @@ Context::Context(const ContextOptions& options)
     device_info.ppEnabledExtensionNames = device_extensions.data();
     VK_CHECK(vkCreateDevice(physical_device, &device_info, nullptr, &device));
     vkGetDeviceQueue(device, queue_family, 0, &queue);
+    memory = std::make_unique<MemoryAllocator>(device, physical_device, live, memory_priority);
 
     // Depth with stencil: the deferred light volumes need the stencil bits, and the light passes
     // sample the depth, so a format that can also be sampled wins over one that cannot.
@@ -256,6 +283,7 @@ Context::~Context() {
     if (device) {
         vkDeviceWaitIdle(device);
         vkDestroyCommandPool(device, upload_pool, nullptr);
+        memory.reset();
         vkDestroyDevice(device, nullptr);
     }
     if (surface) vkDestroySurfaceKHR(instance, surface, nullptr);
@@ -267,11 +295,21 @@ Context::~Context() {
     if (instance) vkDestroyInstance(instance, nullptr);
 }
 
-std::uint32_t Context::find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
-    for (std::uint32_t i = 0; i < memory_properties.memoryTypeCount; ++i) {
-        if ((type_bits & (1u << i)) && (memory_properties.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+MemoryBudget Context::memory_budget_now() const {
+    MemoryBudget out;
+    VkPhysicalDeviceMemoryBudgetPropertiesEXT budget{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_BUDGET_PROPERTIES_EXT};
+    VkPhysicalDeviceMemoryProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MEMORY_PROPERTIES_2,
+                                                  memory_budget ? &budget : nullptr};
+    vkGetPhysicalDeviceMemoryProperties2(physical_device, &properties2);
+    const VkPhysicalDeviceMemoryProperties& heaps = properties2.memoryProperties;
+    for (std::uint32_t h = 0; h < heaps.memoryHeapCount; ++h) {
+        if (!(heaps.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)) continue;
+        out.budget_bytes += static_cast<std::int64_t>(memory_budget ? budget.heapBudget[h] : heaps.memoryHeaps[h].size);
+        if (memory_budget) out.usage_bytes += static_cast<std::int64_t>(budget.heapUsage[h]);
     }
-    throw Error("vulkan: no memory type with the required properties (flags " + std::to_string(wanted) + ")");
+    if (!memory_budget) out.usage_bytes = live.device_bytes.load();
+    out.from_extension = memory_budget;
+    return out;
 }
 
 bool Context::format_supports(VkFormat format, VkFormatFeatureFlags features) const {

@@ -30,9 +30,11 @@ struct LiveObjects {
     std::atomic<std::int64_t> buffers{0};
     std::atomic<std::int64_t> images{0};
     std::atomic<std::int64_t> pipelines{0};
-    // The VkDeviceMemory objects the buffers and images hold (one each today) and their bytes.
+    // The VkDeviceMemory objects (memory_allocator.hpp: blocks and dedicated allocations), their
+    // bytes, and the bytes of them that buffers and images hold.
     std::atomic<std::int64_t> device_allocations{0};
     std::atomic<std::int64_t> device_bytes{0};
+    std::atomic<std::int64_t> device_used_bytes{0};
 };
 
 // One object's share of a LiveObjects count: counted while held, moved with its owner.
@@ -65,18 +67,14 @@ private:
     std::int64_t amount_ = 0;
 };
 
-// One VkDeviceMemory's share of LiveObjects' device_allocations and device_bytes (the report's
-// memory.deviceAllocations, memory.deviceBytes): held by the Buffer or Image that allocated it.
-struct MemoryTally {
-    MemoryTally() = default;
-    MemoryTally(LiveObjects& live, VkDeviceSize size)
-        : allocation(live.device_allocations), bytes(live.device_bytes, static_cast<std::int64_t>(size)) {}
-    void release() {
-        allocation.release();
-        bytes.release();
-    }
-    LiveTally allocation;
-    LiveTally bytes;
+class MemoryAllocator;
+
+// The device's memory budget (VK_EXT_memory_budget), summed over its device-local heaps: what this
+// process may use and uses. Without the extension, the heaps' sizes and LiveObjects' bytes.
+struct MemoryBudget {
+    std::int64_t budget_bytes = 0;
+    std::int64_t usage_bytes = 0;
+    bool from_extension = false;
 };
 
 class Context {
@@ -108,13 +106,18 @@ public:
     bool independent_blend = false;
     // The textureCompressionBC feature is enabled: BC1, BC3 and BC5 textures can be sampled.
     bool texture_compression_bc = false;
+    // VK_EXT_memory_priority's feature is enabled: blocks are given priorities (memory_allocator.hpp).
+    bool memory_priority = false;
+    bool memory_budget = false; // VK_EXT_memory_budget is enabled (memory_budget())
     VkCommandPool upload_pool = VK_NULL_HANDLE;
     LiveObjects live;
+    std::unique_ptr<MemoryAllocator> memory; // every Buffer's and Image's memory
+
+    MemoryBudget memory_budget_now() const;
 
     std::uint32_t validation_errors() const { return validation_errors_->load(); }
     bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
 
-    std::uint32_t find_memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const;
     bool format_supports(VkFormat format, VkFormatFeatureFlags features) const;
 
     // Records with `record` into a one-time command buffer, submits it and waits: for uploads.

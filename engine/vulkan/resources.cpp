@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "engine/vulkan/memory_allocator.hpp"
+
 namespace engine::vulkan {
 
 namespace {
@@ -15,10 +17,43 @@ namespace {
     }
 }
 
+// The resource's memory needs (`query` fills them), with whether the driver prefers (or requires)
+// memory of its own.
+template <class Query>
+MemoryRequest memory_request(Query&& query) {
+    VkMemoryDedicatedRequirements dedicated{VK_STRUCTURE_TYPE_MEMORY_DEDICATED_REQUIREMENTS};
+    VkMemoryRequirements2 requirements{VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2, &dedicated};
+    query(requirements);
+    MemoryRequest request;
+    request.requirements = requirements.memoryRequirements;
+    request.dedicated = dedicated.prefersDedicatedAllocation || dedicated.requiresDedicatedAllocation;
+    return request;
+}
+
+MemoryRequest buffer_request(VkDevice device, VkBuffer buffer) {
+    MemoryRequest request = memory_request([&](VkMemoryRequirements2& requirements) {
+        const VkBufferMemoryRequirementsInfo2 info{VK_STRUCTURE_TYPE_BUFFER_MEMORY_REQUIREMENTS_INFO_2, nullptr,
+                                                   buffer};
+        vkGetBufferMemoryRequirements2(device, &info, &requirements);
+    });
+    request.buffer = buffer;
+    return request;
+}
+
+MemoryRequest image_request(VkDevice device, VkImage image) {
+    MemoryRequest request = memory_request([&](VkMemoryRequirements2& requirements) {
+        const VkImageMemoryRequirementsInfo2 info{VK_STRUCTURE_TYPE_IMAGE_MEMORY_REQUIREMENTS_INFO_2, nullptr, image};
+        vkGetImageMemoryRequirements2(device, &info, &requirements);
+    });
+    request.image = image;
+    request.optimal_image = true;
+    return request;
+}
+
 } // namespace
 
 Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bool host_visible)
-    : device_(context.device), size_(size) {
+    : device_(context.device), allocator_(context.memory.get()), size_(size) {
     // A failed call part-way (an allocation the device refuses) must not leak what was made.
     try {
         VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
@@ -27,18 +62,14 @@ Buffer::Buffer(Context& context, VkDeviceSize size, VkBufferUsageFlags usage, bo
         info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
         VK_CHECK(vkCreateBuffer(device_, &info, nullptr, &buffer_));
 
-        VkMemoryRequirements requirements{};
-        vkGetBufferMemoryRequirements(device_, buffer_, &requirements);
-        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        alloc.allocationSize = requirements.size;
-        alloc.memoryTypeIndex = context.find_memory_type(
-            requirements.memoryTypeBits,
-            host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-        memory_tally_ = MemoryTally(context.live, alloc.allocationSize);
-        VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_, 0));
-        if (host_visible) VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+        MemoryRequest request = buffer_request(device_, buffer_);
+        request.properties = host_visible ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                          : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+        // Written by the GPU: storage buffers (the tiled lighting's); the rest the host or a copy writes.
+        request.gpu_written = (usage & VK_BUFFER_USAGE_STORAGE_BUFFER_BIT) != 0 && !host_visible;
+        memory_ = allocator_->allocate(request);
+        VK_CHECK(vkBindBufferMemory(device_, buffer_, memory_.memory, memory_.offset));
+        mapped_ = memory_.mapped;
         tally_ = LiveTally(context.live.buffers);
     } catch (...) {
         reset();
@@ -51,11 +82,11 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
         reset();
         device_ = std::exchange(other.device_, VK_NULL_HANDLE);
         buffer_ = std::exchange(other.buffer_, VK_NULL_HANDLE);
-        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        allocator_ = std::exchange(other.allocator_, nullptr);
+        memory_ = std::exchange(other.memory_, MemoryAllocation{});
         size_ = std::exchange(other.size_, 0);
         mapped_ = std::exchange(other.mapped_, nullptr);
         tally_ = std::move(other.tally_);
-        memory_tally_ = std::move(other.memory_tally_);
     }
     return *this;
 }
@@ -63,17 +94,16 @@ Buffer& Buffer::operator=(Buffer&& other) noexcept {
 void Buffer::reset() {
     if (!device_) return;
     if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr); // unmaps implicitly
+    if (allocator_) allocator_->free(memory_);
     buffer_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
     mapped_ = nullptr;
     size_ = 0;
     device_ = VK_NULL_HANDLE;
     tally_.release();
-    memory_tally_.release();
 }
 
-Image::Image(Context& context, const ImageDesc& desc) : device_(context.device), desc_(desc) {
+Image::Image(Context& context, const ImageDesc& desc)
+    : device_(context.device), allocator_(context.memory.get()), desc_(desc) {
     // A failed call part-way (an allocation the device refuses) must not leak what was made.
     try {
         VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -90,16 +120,14 @@ Image::Image(Context& context, const ImageDesc& desc) : device_(context.device),
         info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
         VK_CHECK(vkCreateImage(device_, &info, nullptr, &image_));
 
-        VkMemoryRequirements requirements{};
-        vkGetImageMemoryRequirements(device_, image_, &requirements);
-        VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-        alloc.allocationSize = requirements.size;
-        bytes_ = requirements.size;
-        alloc.memoryTypeIndex =
-            context.find_memory_type(requirements.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-        VK_CHECK_FAULTABLE(FaultPoint::Allocation, vkAllocateMemory(device_, &alloc, nullptr, &memory_));
-        memory_tally_ = MemoryTally(context.live, alloc.allocationSize);
-        VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+        MemoryRequest request = image_request(device_, image_);
+        constexpr VkImageUsageFlags kGpuWritten = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                                  VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT |
+                                                  VK_IMAGE_USAGE_STORAGE_BIT;
+        request.gpu_written = (desc.usage & kGpuWritten) != 0;
+        memory_ = allocator_->allocate(request);
+        bytes_ = memory_.size;
+        VK_CHECK(vkBindImageMemory(device_, image_, memory_.memory, memory_.offset));
 
         VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         view_info.image = image_;
@@ -166,7 +194,8 @@ Image& Image::operator=(Image&& other) noexcept {
         reset();
         device_ = std::exchange(other.device_, VK_NULL_HANDLE);
         image_ = std::exchange(other.image_, VK_NULL_HANDLE);
-        memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
+        allocator_ = std::exchange(other.allocator_, nullptr);
+        memory_ = std::exchange(other.memory_, MemoryAllocation{});
         view_ = std::exchange(other.view_, VK_NULL_HANDLE);
         sampled_view_ = std::exchange(other.sampled_view_, VK_NULL_HANDLE);
         layer_views_ = std::move(other.layer_views_);
@@ -176,7 +205,6 @@ Image& Image::operator=(Image&& other) noexcept {
         desc_ = other.desc_;
         bytes_ = std::exchange(other.bytes_, 0);
         tally_ = std::move(other.tally_);
-        memory_tally_ = std::move(other.memory_tally_);
     }
     return *this;
 }
@@ -190,15 +218,13 @@ void Image::reset() {
     if (sampled_view_) vkDestroyImageView(device_, sampled_view_, nullptr);
     if (view_) vkDestroyImageView(device_, view_, nullptr);
     if (image_) vkDestroyImage(device_, image_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);
+    if (allocator_) allocator_->free(memory_);
     view_ = VK_NULL_HANDLE;
     sampled_view_ = VK_NULL_HANDLE;
     image_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
     device_ = VK_NULL_HANDLE;
     bytes_ = 0;
     tally_.release();
-    memory_tally_.release();
 }
 
 VkImageMemoryBarrier2 image_barrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,

@@ -6,11 +6,12 @@
 #include <vector>
 
 #include "engine/vulkan/context.hpp"
+#include "engine/vulkan/memory_allocator.hpp"
 
 namespace engine::vulkan {
 
-// One VkDeviceMemory per resource: the engine owns a few dozen resources, so a sub-allocator
-// would add code without saving anything measurable.
+// Their memory is the context's allocator's (memory_allocator.hpp): a range of a shared block, or
+// an allocation of its own.
 class Buffer {
 public:
     Buffer() = default;
@@ -27,12 +28,12 @@ public:
 
 private:
     VkDevice device_ = VK_NULL_HANDLE;
+    MemoryAllocator* allocator_ = nullptr;
     VkBuffer buffer_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    MemoryAllocation memory_;
     VkDeviceSize size_ = 0;
     void* mapped_ = nullptr;
     LiveTally tally_;
-    MemoryTally memory_tally_;
 };
 
 struct ImageDesc {
@@ -80,8 +81,9 @@ public:
 
 private:
     VkDevice device_ = VK_NULL_HANDLE;
+    MemoryAllocator* allocator_ = nullptr;
     VkImage image_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
+    MemoryAllocation memory_;
     VkImageView view_ = VK_NULL_HANDLE;
     VkImageView sampled_view_ = VK_NULL_HANDLE;
     std::vector<VkImageView> layer_views_;
@@ -89,7 +91,6 @@ private:
     ImageDesc desc_{};
     VkDeviceSize bytes_ = 0;
     LiveTally tally_;
-    MemoryTally memory_tally_;
 };
 
 // Owns one handle a device made and destroys it with `Destroy` when it goes (or is replaced), so

@@ -5,7 +5,8 @@ class Backend;
 
 // Device faults on demand (test builds: every configuration but Release). After `calls_first`
 // more calls at `point` reach the driver, the next one returns `fault` instead (once), as a lost
-// device or a full heap would: queue submits, presents, fence waits, memory allocations. Returns
+// device or a full heap would: queue submits, presents, fence waits, memory allocations (every
+// buffer's and image's request to the allocator, memory_allocator.hpp, block or not). Returns
 // false, arming nothing, in a build without the hook.
 // The environment variable ENGINE_INJECT_FAULT=POINT:FAULT[:CALLS_FIRST] (POINT submit, present,
 // fence-wait, allocation or acquire; FAULT device-lost, out-of-device-memory, out-of-date or

@@ -2,7 +2,7 @@
 // scene, tier, path, HDR and view on a 100-frame cycle, with the process's resident memory and the
 // backend's live objects sampled at the same point of every cycle (so in the same state). After
 // the first 1,000 frames (warm-up: pipelines and caches fill) the memory must stay within 2% and
-// the object counts must not change. Not a unit test: tools/dev bench runs it.
+// the object counts (device memory allocations included) must not change. Not a unit test: tools/dev bench runs it.
 //   long_run [FRAMES] [REPORT.json]
 #include <algorithm>
 #include <chrono>
@@ -88,7 +88,7 @@ int main(int argc, char** argv) {
     const double last = steady.back()->at("residentKiB").get<double>();
     const double spread = (high - low) / low;
     bool objects_constant = true;
-    for (const char* kind : {"buffers", "images", "pipelines", "descriptorSets"}) {
+    for (const char* kind : {"buffers", "images", "pipelines", "descriptorSets", "deviceAllocations"}) {
         for (const nlohmann::json* sample : steady) {
             if (sample->at(kind) != steady.front()->at(kind)) objects_constant = false;
         }
@@ -110,10 +110,12 @@ int main(int argc, char** argv) {
     std::printf(
         "long run: %d frames in %.0f s, %zu switches, resident %.1f MiB after warm-up -> %.1f MiB at the end (spread "
         "%.2f%% over %zu "
-        "samples), objects %s (buffers %lld, images %lld, pipelines %lld, descriptor sets %lld); %s\n",
+        "samples), objects %s (buffers %lld, images %lld, pipelines %lld, descriptor sets %lld, device "
+        "allocations %lld); %s\n",
         frames, seconds, report.at("actions").size(), first / 1024.0, last / 1024.0, spread * 100.0, steady.size(),
         objects_constant ? "constant" : "CHANGED", steady.front()->at("buffers").get<long long>(),
         steady.front()->at("images").get<long long>(), steady.front()->at("pipelines").get<long long>(),
-        steady.front()->at("descriptorSets").get<long long>(), report_path.c_str());
+        steady.front()->at("descriptorSets").get<long long>(), steady.front()->at("deviceAllocations").get<long long>(),
+        report_path.c_str());
     return memory_flat && objects_constant ? 0 : 1;
 }

@@ -165,19 +165,41 @@ TEST(Backend, CountsTheDeviceMemoryItsBuffersAndImagesHold) {
     Backend backend(headless(16, 16));
     const BackendStats start = backend.stats();
     EXPECT_GT(start.device_allocations, 0); // frame buffers, dummies, the backend's own meshes
-    EXPECT_GT(start.device_bytes, 0);
-    // A 256x256 RGBA8 texture (mips as given: one) holds at least its 256 KiB, in one allocation.
+    EXPECT_GE(start.device_bytes, start.device_used_bytes);
+    EXPECT_GT(start.device_used_bytes, 0);
+    // A 256x256 RGBA8 texture (mips as given: one) holds at least its 256 KiB.
     assets::TextureAsset big;
     big.name = "big";
     big.mips.push_back(assets::RgbaImage{256, 256, std::vector<std::uint8_t>(256 * 256 * 4, 128)});
     backend.upload_textures(std::vector<assets::TextureAsset>{big});
     const BackendStats uploaded = backend.stats();
-    EXPECT_EQ(uploaded.device_allocations, start.device_allocations + 1) << "the staging buffer is gone again";
-    EXPECT_GE(uploaded.device_bytes - start.device_bytes, 256 * 256 * 4);
-    // Releasing the scene gives it all back.
+    EXPECT_GE(uploaded.device_used_bytes - start.device_used_bytes, 256 * 256 * 4) << "the staging buffer is gone";
+    EXPECT_LT(uploaded.device_used_bytes - start.device_used_bytes, 2 * 256 * 256 * 4);
+    EXPECT_LE(uploaded.device_allocations, start.device_allocations + 1) << "at most a block of its own kind";
+    EXPECT_GE(uploaded.device_bytes, uploaded.device_used_bytes);
+    // Releasing the scene gives it all back (a class's last block stays for the next texture).
     backend.release_scene();
-    EXPECT_EQ(backend.stats().device_allocations, start.device_allocations);
-    EXPECT_EQ(backend.stats().device_bytes, start.device_bytes);
+    EXPECT_EQ(backend.stats().device_used_bytes, start.device_used_bytes);
+    EXPECT_LE(backend.stats().device_allocations, uploaded.device_allocations);
+}
+
+// Buffers and images share a few blocks (memory_allocator.hpp): a hundred small textures add at
+// most one block of textures, not a hundred allocations, and freeing them frees their ranges.
+TEST(Backend, SubAllocatesManyResourcesFromFewBlocks) {
+    Backend backend(headless(16, 16));
+    const BackendStats start = backend.stats();
+    std::vector<assets::TextureAsset> textures(100);
+    for (std::size_t i = 0; i < textures.size(); ++i) {
+        textures[i].name = "small " + std::to_string(i);
+        textures[i].mips.push_back(assets::RgbaImage{32, 32, std::vector<std::uint8_t>(32 * 32 * 4, 7)});
+    }
+    backend.upload_textures(textures);
+    const BackendStats uploaded = backend.stats();
+    EXPECT_EQ(uploaded.images - start.images, 100);
+    EXPECT_LE(uploaded.device_allocations - start.device_allocations, 1);
+    EXPECT_GE(uploaded.device_used_bytes - start.device_used_bytes, 100 * 32 * 32 * 4);
+    backend.release_scene();
+    EXPECT_EQ(backend.stats().device_used_bytes, start.device_used_bytes);
 }
 
 // A texture marked for block compression (on a device with textureCompressionBC, as lavapipe
@@ -195,7 +217,7 @@ TEST(Backend, BlockCompressedTexturesSampleAsTheirPixelsFromLessMemory) {
     green.compression = assets::compression_for(green.mips[0], false);
     ASSERT_EQ(green.compression, assets::TextureCompression::Bc1);
     backend.upload_textures(std::vector<assets::TextureAsset>{green});
-    const std::int64_t bytes = backend.stats().device_bytes - start.device_bytes;
+    const std::int64_t bytes = backend.stats().device_used_bytes - start.device_used_bytes;
     EXPECT_GE(bytes, 256 * 256 / 2);
     EXPECT_LT(bytes, 256 * 256) << "BC1 holds 4 bits a texel (RGBA8: 32)";
     draw_textured_cube_expecting_green(backend);

@@ -249,7 +249,7 @@ TEST(Switching, ATierSwitchGivesTheLargerShadowMapsBack) {
         // More frames than are in flight: what was retired is freed by then.
         for (int frame = 0; frame < 4; ++frame) backend.render(scene.plan(backend, settings));
         backend.wait_idle();
-        return backend.stats().device_bytes;
+        return backend.stats().device_used_bytes;
     };
     Backend only_tier2(headless(160, 90));
     SwitchingScene scene2(only_tier2, "shadows");
