@@ -70,7 +70,9 @@ VkSampler make_sampler(VkDevice device, VkFilter filter, bool compare = false) {
     info.addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
     info.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-    info.maxLod = 0.0f;
+    // The images these read have one mip: no clamp is needed (and a clamp costs some GPUs, Arm's
+    // best practices say).
+    info.maxLod = VK_LOD_CLAMP_NONE;
     VkSampler sampler = VK_NULL_HANDLE;
     VK_CHECK(vkCreateSampler(device, &info, nullptr, &sampler));
     return sampler;
@@ -97,7 +99,7 @@ Image make_dummy_array(Context& context, VkFormat format, VkImageAspectFlags asp
         transition_image(cmd, image.handle(), aspect, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                         VK_ACCESS_2_SHADER_READ_BIT);
     });
     return image;
 }
@@ -246,7 +248,7 @@ void Backend::Impl::create_layouts() {
         transition_image(cmd, dummy_texture.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                         VK_ACCESS_2_SHADER_READ_BIT);
     });
 }
 

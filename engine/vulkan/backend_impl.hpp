@@ -101,8 +101,7 @@ std::uint32_t material_maps(const render::MaterialGpu& material);
 // shaders, the frames' (set 0, binding 7; the shown map) and the prefilter's. No compute shader
 // reads them. Their one-time creation commands leave them so too.
 inline constexpr ImportedState kEnvironmentRest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+                                                VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_READ_BIT};
 struct EnvironmentMap {
     std::uint32_t resolution = 0; // face size; 0: not made
     Image captured;               // kEnvironmentFormat cube, full mip chain, SHADER_READ_ONLY between uses

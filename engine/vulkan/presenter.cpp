@@ -33,7 +33,8 @@ void Backend::Impl::create_frame_slot(FrameSlot& frame) {
         VK_CHECK(vkCreateQueryPool(device, &query_info, nullptr, frame.timestamps.replace(device)));
     }
     VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-    pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    // The slot's one command buffer is reset with its pool (cheaper than one buffer at a time).
+    pool_info.flags = VK_COMMAND_POOL_CREATE_TRANSIENT_BIT;
     pool_info.queueFamilyIndex = context->queue_family;
     VK_CHECK(vkCreateCommandPool(device, &pool_info, nullptr, frame.pool.replace(device)));
     VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -85,14 +86,16 @@ public:
         context_.begin_label(cmd, name.c_str());
         if (!slot_.timestamps || slot_.pass_names.size() >= kMaxTimedPasses) return;
         const auto query = static_cast<std::uint32_t>(2 + 2 * slot_.pass_names.size());
-        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot_.timestamps, query);
+        // Bottom of the pipe: written once every earlier command is done, as ALL_COMMANDS would be
+        // (which the vendors' best practices flag), so a pass's time excludes the one before it.
+        vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, slot_.timestamps, query);
         slot_.pass_names.push_back(name);
         timing_ = true;
     }
     void end(VkCommandBuffer cmd) override {
         if (timing_) {
             const auto query = static_cast<std::uint32_t>(1 + 2 * slot_.pass_names.size());
-            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, slot_.timestamps, query);
+            vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, slot_.timestamps, query);
             timing_ = false;
         }
         context_.end_label(cmd);
@@ -157,7 +160,7 @@ void Backend::Impl::record(FrameRecording& recording, RenderGraph& frame_graph, 
     write_scene_set(frame);
 
     VkCommandBuffer cmd = frame.cmd;
-    VK_CHECK(vkResetCommandBuffer(cmd, 0));
+    VK_CHECK(vkResetCommandPool(context->device, frame.pool, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));

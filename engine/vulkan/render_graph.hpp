@@ -43,6 +43,14 @@ using ResourceId = std::uint32_t;
 inline constexpr ResourceId kNoResource = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kAllLayers = 0xFFFFFFFFu;
 inline constexpr std::uint32_t kAllMips = 0xFFFFFFFFu;
+// Every stage a frame touches images in: what a frame's first use of an image waits for (the
+// previous frame may still be using it). Named, not ALL_COMMANDS, which would also wait for
+// stages no frame uses (and which the vendors' best practices flag).
+inline constexpr VkPipelineStageFlags2 kEveryFrameStage =
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT |
+    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT |
+    VK_PIPELINE_STAGE_2_TRANSFER_BIT;
 
 enum class ImageShape : std::uint8_t { Image2D, Array2D, Cube };
 

@@ -147,7 +147,7 @@ RenderGraph::SubresourceState RenderGraph::first_state(const Resource& resource,
     // Nothing this frame yet: the previous frame (or another resource sharing the image) may still
     // be using it, so the first barrier waits for everything before it.
     state.layout = VK_IMAGE_LAYOUT_UNDEFINED;
-    state.write_stages = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    state.write_stages = kEveryFrameStage;
     state.write_access = VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
     state.written = false;
     return state;

@@ -185,7 +185,7 @@ void TextureTable::add(const assets::TextureAsset& texture) {
         transition_image(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                         VK_ACCESS_2_SHADER_READ_BIT);
     });
     samplers_.push_back(sampler_for(texture));
     images_.push_back(std::move(image));

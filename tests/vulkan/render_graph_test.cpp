@@ -37,8 +37,7 @@ ImageBarrier barrier(ResourceId resource, VkImageLayout from, VkImageLayout to, 
 // everything before (the previous frame may still be using the image).
 ImageBarrier discard(ResourceId resource, VkImageLayout to, VkPipelineStageFlags2 dst_stages,
                      VkAccessFlags2 dst_access) {
-    return barrier(resource, VK_IMAGE_LAYOUT_UNDEFINED, to, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, kEverything,
-                   dst_stages, dst_access);
+    return barrier(resource, VK_IMAGE_LAYOUT_UNDEFINED, to, kEveryFrameStage, kEverything, dst_stages, dst_access);
 }
 
 // The same barrier on mips first .. first + count - 1.
@@ -96,9 +95,9 @@ TEST(RenderGraph, DerivesTheDeferredFramesTransitions) {
     EXPECT_EQ(passes[1].barriers,
               (std::vector<ImageBarrier>{
                   barrier(rt0, color_layout, shader_read, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                          kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT),
+                          kFragment, VK_ACCESS_2_SHADER_READ_BIT),
                   barrier(depth, depth_write, depth_read, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                          kFragment | kTests, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | kDepthRW),
+                          kFragment | kTests, VK_ACCESS_2_SHADER_READ_BIT | kDepthRW),
                   barrier(rt3, color_layout, color_layout, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
                           kColorStage, kColorRW),
               }));
@@ -107,7 +106,7 @@ TEST(RenderGraph, DerivesTheDeferredFramesTransitions) {
     EXPECT_EQ(passes[2].barriers,
               (std::vector<ImageBarrier>{
                   barrier(rt3, color_layout, shader_read, kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT,
-                          kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT),
+                          kFragment, VK_ACCESS_2_SHADER_READ_BIT),
                   discard(output, color_layout, kColorStage, kColorRW),
                   barrier(depth, depth_read, depth_write, kFragment | kTests,
                           VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kTests, kDepthRW),
@@ -152,7 +151,7 @@ TEST(RenderGraph, APassThatReadsWhatALaterDeclaredPassWritesRunsAfterIt) {
     // A depth-only image is sampled in SHADER_READ_ONLY_OPTIMAL.
     const ImageBarrier expected =
         barrier(shadow, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+                kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_READ_BIT);
     const auto& camera = graph.compiled()[1].barriers;
     EXPECT_NE(std::find(camera.begin(), camera.end(), expected), camera.end());
 }
@@ -184,10 +183,10 @@ TEST(RenderGraph, LayersAreTrackedOneByOneAndMergedWhenTheyAgree) {
     }
     // The four layers arrive in the same state, so sampling them is one barrier over all four.
     const auto& camera = passes[4].barriers;
-    EXPECT_EQ(camera[0],
-              barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
-                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                      kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 4));
+    EXPECT_EQ(
+        camera[0],
+        barrier(cascades, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_READ_BIT, 0, 4));
 }
 
 TEST(RenderGraph, AMipChainBuiltByBlitsMovesEachMipOnItsOwn) {
@@ -238,7 +237,7 @@ TEST(RenderGraph, AMipChainBuiltByBlitsMovesEachMipOnItsOwn) {
     // Sampled whole: mip 0 (drawn, then blitted from), mips 1 and 2 (blitted into and from: one
     // barrier) and mip 3 (only blitted into) come from three states.
     const auto to_sampled = [&](VkImageLayout from, VkPipelineStageFlags2 src, VkAccessFlags2 written) {
-        return barrier(chain, from, kShaderRead, src, written, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+        return barrier(chain, from, kShaderRead, src, written, kFragment, VK_ACCESS_2_SHADER_READ_BIT);
     };
     EXPECT_EQ(passes[4].barriers,
               (std::vector<ImageBarrier>{
@@ -251,8 +250,7 @@ TEST(RenderGraph, AMipChainBuiltByBlitsMovesEachMipOnItsOwn) {
 }
 
 // The environment cubes' rest: sampled by fragment shaders.
-constexpr ImportedState kSampledRest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment,
-                                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT};
+constexpr ImportedState kSampledRest{VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kFragment, VK_ACCESS_2_SHADER_READ_BIT};
 
 TEST(RenderGraph, ADrawIntoOneMipOfOneLayerOfAnImportedCubeArrayMovesOnlyThatSubresource) {
     RenderGraph graph;
@@ -268,12 +266,12 @@ TEST(RenderGraph, ADrawIntoOneMipOfOneLayerOfAnImportedCubeArrayMovesOnlyThatSub
                   on_mips(barrier(cubes, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kFragment,
                                   VK_ACCESS_2_NONE, kColorStage, kColorRW, 7, 1),
                           2)}));
-    EXPECT_EQ(graph.final_barriers(),
-              (std::vector<ImageBarrier>{on_mips(
-                  barrier(cubes, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                          kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment,
-                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 7, 1),
-                  2)}));
+    EXPECT_EQ(
+        graph.final_barriers(),
+        (std::vector<ImageBarrier>{on_mips(
+            barrier(cubes, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                    kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_READ_BIT, 7, 1),
+            2)}));
 }
 
 TEST(RenderGraph, AnImportedImageLeavesInItsStateEveryMip) {
@@ -296,7 +294,7 @@ TEST(RenderGraph, AnImportedImageLeavesInItsStateEveryMip) {
             0)}));
     const auto leave = [&](VkPipelineStageFlags2 src) {
         return barrier(cube, kDst, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, src, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                       kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, 0, 6);
+                       kFragment, VK_ACCESS_2_SHADER_READ_BIT, 0, 6);
     };
     EXPECT_EQ(graph.final_barriers(),
               (std::vector<ImageBarrier>{on_mips(leave(VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT), 0),
@@ -393,10 +391,9 @@ TEST(RenderGraph, APersistentImageKeepsItsContentsAndLayoutIntoTheNextFrame) {
     graph.compile();
     const auto& barriers = graph.compiled()[0].barriers;
     ASSERT_FALSE(barriers.empty());
-    EXPECT_EQ(
-        barriers[0],
-        barrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kColorStage,
-                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
+    EXPECT_EQ(barriers[0],
+              barrier(image, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      kColorStage, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, kFragment, VK_ACCESS_2_SHADER_READ_BIT));
 }
 
 TEST(RenderGraph, AnImportedImageArrivesAndLeavesAsDeclared) {
