@@ -413,6 +413,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.height = backend.output_height();
     context.device = backend.device_name();
     context.validation_errors = run.validation_errors;
+    context.validation_warnings = backend.validation_warnings();
     context.validation_enabled = backend.validation_enabled();
     context.triangles = last_result.triangles;
     context.vertices = last_result.vertices;

@@ -181,6 +181,8 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["events"] = std::move(events);
     report["validationEnabled"] = context.validation_enabled;
     report["validationErrors"] = context.validation_errors;
+    report["validationWarnings"] = nlohmann::json::object();
+    for (const auto& [id, count] : context.validation_warnings) report["validationWarnings"][id] = count;
     report["timings"] = {
         {"frames", context.frame_ms.size()},
         {"cpuFrameMs", median_after_first(context.cpu_frame_ms)},

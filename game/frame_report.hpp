@@ -1,6 +1,7 @@
 #pragma once
 // The frame report (--report): what was drawn, how, on which device, and how long it took.
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -21,6 +22,7 @@ struct ReportContext {
     std::uint32_t height = 0;
     std::string device;
     std::uint32_t validation_errors = 0;
+    std::map<std::string, std::uint32_t> validation_warnings; // by message id
     bool validation_enabled = false;
     bool instancing = true;
     std::string view = "shaded";

@@ -13,16 +13,15 @@ vec3 cube_texel_direction(uint face, vec2 st) {
     return vec3(-c.x, -c.y, -1.0);
 }
 
-// What the environment map passes get per draw (engine/vulkan/probe_maps.cpp's
-// EnvironmentPushConstants): the face drawn, the sky's colours (sky_cube.frag) or the prefilter's
-// roughness, source size and sample count (prefilter.frag).
+// What the environment map passes get per draw (engine/vulkan/backend_impl.hpp's
+// EnvironmentPushConstants, 48 bytes): the face drawn, the sky's colours (sky_cube.frag) or the
+// prefilter's roughness and source size (prefilter.frag).
 layout(push_constant) uniform EnvironmentBlock {
-    vec4 zenith;
-    vec4 horizon;
-    vec4 ground;
+    vec3 zenith;
     uint face;
-    float roughness;   // perceptual
+    vec3 horizon;
+    float roughness; // perceptual
+    vec3 ground;
     float source_size; // texels of the source cube's face, mip 0
-    uint samples;
 } environment_draw;
 #endif

@@ -9,6 +9,10 @@
 
 layout(set = 0, binding = 0) uniform samplerCube source;
 
+#include "specialization_constants.h" // SPEC_<NAME>: the ids, generated from specialization_constants.txt
+// GGX samples per texel (engine/vulkan/pipeline_library.hpp's kPrefilterSamples).
+layout(constant_id = SPEC_SAMPLES) const uint SAMPLES = 32u;
+
 layout(location = 0) in vec2 in_ndc;
 layout(location = 0) out vec4 out_color;
 
@@ -31,9 +35,8 @@ void main() {
     float texel_solid_angle = 4.0 * PI / (6.0 * environment_draw.source_size * environment_draw.source_size);
     vec3 sum = vec3(0.0);
     float weight = 0.0;
-    uint count = environment_draw.samples;
-    for (uint i = 0u; i < count; ++i) {
-        vec2 xi = hammersley(i, count);
+    for (uint i = 0u; i < SAMPLES; ++i) {
+        vec2 xi = hammersley(i, SAMPLES);
         float phi = 2.0 * PI * xi.x;
         float cos_theta = sqrt((1.0 - xi.y) / (1.0 + (a2 - 1.0) * xi.y));
         float sin_theta = sqrt(1.0 - cos_theta * cos_theta);
@@ -44,7 +47,7 @@ void main() {
         // pdf of l with n = v: D(h) / 4.
         float d_denominator = cos_theta * cos_theta * (a2 - 1.0) + 1.0;
         float d = a2 / (PI * d_denominator * d_denominator);
-        float sample_solid_angle = 1.0 / (float(count) * d * 0.25 + 1e-6);
+        float sample_solid_angle = 1.0 / (float(SAMPLES) * d * 0.25 + 1e-6);
         float lod = max(0.5 * log2(sample_solid_angle / texel_solid_angle) + 1.0, 0.0);
         sum += textureLod(source, l, lod).rgb * nl;
         weight += nl;

@@ -10,6 +10,6 @@ layout(location = 0) out vec4 out_color;
 void main() {
     vec2 st = in_ndc * 0.5 + 0.5;
     vec3 direction = normalize(cube_texel_direction(environment_draw.face, st));
-    out_color = vec4(sky_gradient(direction, environment_draw.zenith.rgb, environment_draw.horizon.rgb,
-                                  environment_draw.ground.rgb), 1.0);
+    out_color = vec4(sky_gradient(direction, environment_draw.zenith, environment_draw.horizon,
+                                  environment_draw.ground), 1.0);
 }

@@ -517,6 +517,9 @@ void Backend::begin_ui_frame() {
 }
 
 std::uint32_t Backend::validation_errors() const { return impl_->context->validation_errors(); }
+std::map<std::string, std::uint32_t> Backend::validation_warnings() const {
+    return impl_->context->validation_warnings();
+}
 bool Backend::validation_enabled() const { return impl_->context->validation_enabled(); }
 void Backend::wait_idle() { VK_CHECK(vkDeviceWaitIdle(impl_->context->device)); }
 

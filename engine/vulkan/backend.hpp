@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -196,6 +197,8 @@ public:
     // The G-buffer a deferred frame with this HDR setting renders into (on this device).
     GBufferInfo gbuffer_info(bool hdr, render::HdrFormat hdr_format = render::HdrFormat::Rgba16F) const;
     std::uint32_t validation_errors() const;
+    // The validation layer's warnings so far, by message id (Context::validation_warnings).
+    std::map<std::string, std::uint32_t> validation_warnings() const;
     bool validation_enabled() const;
     void wait_idle();
     // Whether the queue writes timestamps (FrameResult::gpu_ms).

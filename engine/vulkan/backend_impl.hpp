@@ -116,15 +116,18 @@ struct EnvironmentArray {
     // its views of each (mip, layer) are the prefilter's attachments (Image::attachment_view).
     Image image;
 };
-// What the environment map passes push per draw (shaders/cube_face.glsl's EnvironmentBlock).
+// What the environment map passes push per draw (shaders/cube_face.glsl's EnvironmentBlock): 12
+// words, which with the layout's one set keeps it within AMD's 13 (its best practices); the
+// prefilter's sample count is a pipeline constant (SAMPLES).
 struct EnvironmentPushConstants {
-    float zenith[4], horizon[4], ground[4];
+    float zenith[3];
     std::uint32_t face;
-    float roughness;
-    float source_size;
-    std::uint32_t samples;
+    float horizon[3];
+    float roughness; // perceptual
+    float ground[3];
+    float source_size; // texels of the source cube's face, mip 0
 };
-static_assert(sizeof(EnvironmentPushConstants) == 64);
+static_assert(sizeof(EnvironmentPushConstants) == 48);
 
 class DrawRecorder;
 class UiOverlay;

@@ -85,6 +85,8 @@ VkBool32 Context::on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT s
         log::error(std::string("vulkan validation: ") + data->pMessage);
     } else if (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) {
         log::warn(std::string("vulkan validation: ") + data->pMessage);
+        const std::lock_guard lock(self->warnings_mutex_);
+        ++self->validation_warnings_[data->pMessageIdName ? data->pMessageIdName : "(no id)"];
     }
     return VK_FALSE;
 }
@@ -293,6 +295,11 @@ Context::~Context() {
         if (destroy_messenger) destroy_messenger(instance, messenger_, nullptr);
     }
     if (instance) vkDestroyInstance(instance, nullptr);
+}
+
+std::map<std::string, std::uint32_t> Context::validation_warnings() const {
+    const std::lock_guard lock(warnings_mutex_);
+    return validation_warnings_;
 }
 
 MemoryBudget Context::memory_budget_now() const {

@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -116,6 +118,10 @@ public:
     MemoryBudget memory_budget_now() const;
 
     std::uint32_t validation_errors() const { return validation_errors_->load(); }
+    // The layer's warnings so far by message id (best practices' "UNASSIGNED-BestPractices-..."
+    // among them, where VK_LAYER_ENABLES turns them on): what tests/game/best_practices.cmake
+    // checks against engine/vulkan/README.md's allow-list.
+    std::map<std::string, std::uint32_t> validation_warnings() const;
     bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
 
     bool format_supports(VkFormat format, VkFormatFeatureFlags features) const;
@@ -140,6 +146,8 @@ private:
     PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;
     PFN_vkSetDebugUtilsObjectNameEXT set_name_ = nullptr;
     std::shared_ptr<std::atomic<std::uint32_t>> validation_errors_;
+    mutable std::mutex warnings_mutex_; // the layer may call back from any thread
+    std::map<std::string, std::uint32_t> validation_warnings_;
 
     static VKAPI_ATTR VkBool32 VKAPI_CALL on_validation_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                                 VkDebugUtilsMessageTypeFlagsEXT types,

@@ -199,6 +199,8 @@ PipelineDesc describe(const EnvironmentPipelineKey& key, const PipelineDevice&) 
     PipelineDesc desc = fullscreen_output_desc(
         key.shader == EnvironmentShader::SkyCube ? "sky_cube.frag" : "prefilter.frag", key.layout);
     desc.color_formats = {kEnvironmentFormat};
+    // The prefilter's GGX samples per texel.
+    if (key.shader == EnvironmentShader::Prefilter) desc.constants.set(SpecConstant::SAMPLES, kPrefilterSamples);
     return desc;
 }
 

@@ -139,6 +139,7 @@ struct OutputPipelineKey {
 // The environment maps' passes (probe_maps.cpp): the sky into a cube's face, and the prefilter
 // of a captured cube into a mip of the array, in the environment layout.
 enum class EnvironmentShader : std::uint8_t { SkyCube, Prefilter };
+inline constexpr std::uint32_t kPrefilterSamples = 32; // GGX samples per texel of a prefiltered mip (SAMPLES)
 struct EnvironmentPipelineKey {
     EnvironmentShader shader = EnvironmentShader::SkyCube;
     VkPipelineLayout layout = VK_NULL_HANDLE;

@@ -26,7 +26,6 @@ namespace engine::vulkan {
 namespace {
 
 constexpr std::uint32_t kSkyMapResolution = 128;
-constexpr std::uint32_t kPrefilterSamples = 32;
 // The prefilter's source cube (prefilter.frag's set 0, binding 0), as its passes' binding declares it.
 constexpr SetBinding kSourceBinding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT};
 
@@ -228,7 +227,7 @@ void Backend::Impl::update_sky_map(const render::FrameConstants& constants) {
     if (map.ready && std::equal(colors, colors + 3, sky_map_colors)) return;
     const VkPipeline sky_cube = pipelines.environment({EnvironmentShader::SkyCube, environment_layout});
     EnvironmentPushConstants push{};
-    std::memcpy(push.zenith, &colors[0], sizeof(push.zenith));
+    std::memcpy(push.zenith, &colors[0], sizeof(push.zenith)); // rgb
     std::memcpy(push.horizon, &colors[1], sizeof(push.horizon));
     std::memcpy(push.ground, &colors[2], sizeof(push.ground));
     RenderGraph& graph = environment_graph;
@@ -320,7 +319,6 @@ void Backend::Impl::prefilter_environment_map(std::uint32_t slot) {
     // The other mips: GGX of the source for the mip's roughness, a face a pass.
     EnvironmentPushConstants push{};
     push.source_size = float(map.resolution);
-    push.samples = kPrefilterSamples;
     for (std::uint32_t mip = 1; mip < mips; ++mip) {
         push.roughness = render::roughness_for_probe_mip(float(mip));
         for (std::uint32_t face = 0; face < render::kCubeFaces; ++face) {

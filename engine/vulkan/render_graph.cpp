@@ -191,6 +191,7 @@ void RenderGraph::compile() {
     std::vector<std::vector<SubresourceState>> states(resources_.size());
     for (ResourceId id = 0; id < resources_.size(); ++id) states[id].resize(subresource_count(resources_[id].desc));
     first_use_.assign(resources_.size(), UINT32_MAX);
+    stored_.assign(resources_.size(), false);
     for (std::uint32_t position = 0; position < order.size(); ++position) {
         CompiledPass compiled;
         compiled.pass = order[position];
@@ -201,6 +202,8 @@ void RenderGraph::compile() {
                 if (id == kNoResource) continue;
                 first_use_[id] = std::min(first_use_[id], position);
             }
+            if (access.resource != kNoResource && (access.use == Use::Storage || access.use == Use::StorageWrite))
+                stored_[access.resource] = true;
         }
         compiled_.push_back(std::move(compiled));
     }
@@ -242,7 +245,7 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
                      [&](ResourceId a, ResourceId b) { return first_use_[a] < first_use_[b]; });
     for (const ResourceId id : by_first_use) {
         Resource& resource = resources_[id];
-        // Usage covers every use an image of this kind gets in any frame, so switching paths or
+        // Usage covers every use an image of this kind gets in any frame (storage aside), so switching paths or
         // views reuses it instead of making it again.
         const VkFormat format = resource.desc.format;
         if (resource.desc.samples != VK_SAMPLE_COUNT_1_BIT) {
@@ -257,10 +260,10 @@ void RenderGraph::realize(Context& context, RetireQueue& retired) {
         } else {
             resource.usage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
                              VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-            // Compute shaders store into the formats that allow it (the tiled lighting's light buffer).
-            if (context.format_supports(format, VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT)) {
-                resource.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
-            }
+            // Storage only where a compute shader stores into it this frame (the tiled lighting's
+            // light buffer): a render target that may also be stored into is laid out for neither
+            // on some GPUs (AMD's best practices), so a tiled frame's light buffer is an image apart.
+            if (stored_[id]) resource.usage |= VK_IMAGE_USAGE_STORAGE_BIT;
         }
         ImageDesc desc = image_desc(resource);
         if (is_depth(format) && (desc.usage & VK_IMAGE_USAGE_SAMPLED_BIT))

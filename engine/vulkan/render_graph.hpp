@@ -345,6 +345,9 @@ private:
         VkPipelineStageFlags2 visible_stages = VK_PIPELINE_STAGE_2_NONE; // the last write is visible to
         VkAccessFlags2 visible_access = VK_ACCESS_2_NONE;
         bool written = false; // this frame (or, persistent, ever)
+        // A barrier since the last write made it available: later barriers wait for the stages
+        // alone (a source access would also not match the layout the image is in by then).
+        bool write_available = false;
     };
     struct PooledImage {
         Image image;
@@ -397,6 +400,7 @@ private:
     // Persistent resources' subresource states at the end of the last compiled frame, by name.
     std::vector<std::pair<std::string, std::vector<SubresourceState>>> persistent_states_;
     std::vector<std::uint32_t> first_use_; // per resource: the compiled position it is first used at
+    std::vector<bool> stored_;             // per resource: a pass stores into it (Use::Storage, StorageWrite)
     std::vector<PooledImage> pool_;
 };
 

@@ -196,13 +196,16 @@ void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<Subresour
             barrier.old_layout = u.reads_contents ? state.layout : VK_IMAGE_LAYOUT_UNDEFINED;
             barrier.new_layout = u.layout;
             barrier.src_stages = state.write_stages | state.read_stages;
-            // Only writes need making available; the first barrier of a frame covers whatever the
-            // image was used for before.
-            barrier.src_access = first_touch ? state.write_access : (state.write_access & kWriteAccess);
+            // Only writes need making available, once; the first barrier of a frame covers whatever
+            // the image was used for before.
+            barrier.src_access = first_touch             ? state.write_access
+                                 : state.write_available ? VK_ACCESS_2_NONE
+                                                         : (state.write_access & kWriteAccess);
             barrier.dst_stages = u.stages;
             barrier.dst_access = u.access;
             if (barrier.src_stages == 0) barrier.src_stages = VK_PIPELINE_STAGE_2_NONE;
             append_layer(out, barrier);
+            state.write_available = true;
             if (state.layout != u.layout || u.writes || first_touch) {
                 state.visible_stages = u.stages;
                 state.visible_access = u.access;
@@ -219,6 +222,7 @@ void RenderGraph::add_barriers(const PassDesc& pass, const std::vector<Subresour
             state.visible_stages = VK_PIPELINE_STAGE_2_NONE;
             state.visible_access = VK_ACCESS_2_NONE;
             state.written = true;
+            state.write_available = false;
         } else {
             state.read_stages |= u.stages;
         }
@@ -245,7 +249,7 @@ void RenderGraph::finish_states(std::vector<std::vector<SubresourceState>>& stat
                 barrier.old_layout = state.layout;
                 barrier.new_layout = resource.leaves.layout;
                 barrier.src_stages = state.write_stages | state.read_stages;
-                barrier.src_access = state.write_access & kWriteAccess;
+                barrier.src_access = state.write_available ? VK_ACCESS_2_NONE : state.write_access & kWriteAccess;
                 barrier.dst_stages = resource.leaves.stages;
                 barrier.dst_access = resource.leaves.access;
                 append_layer(final_barriers_, barrier);

@@ -64,8 +64,9 @@ TextureTable::TextureTable(Context& context) : context_(context) {
     layout_info.pBindings = bindings.data();
     VK_CHECK(vkCreateDescriptorSetLayout(device, &layout_info, nullptr, &layout_));
     try {
-        add(solid_texture("white", 255, 255, 255, true));
-        add(solid_texture("flat normal", 128, 128, 255, false));
+        Buffer staging;
+        add(solid_texture("white", 255, 255, 255, true), staging);
+        add(solid_texture("flat normal", 128, 128, 255, false), staging);
     } catch (...) {
         release(); // the destructor does not run for a constructor that throws
         throw;
@@ -103,16 +104,22 @@ void TextureTable::upload(std::span<const assets::TextureAsset> textures,
         throw Error("textures: the scene has " + std::to_string(textures.size()) + " textures; the backend holds " +
                     std::to_string(render::kMaxTextures - render::kFirstSceneTexture));
     }
+    // One staging buffer for the batch, grown to the largest texture's bytes: not a new
+    // allocation each texture (which the vendors' best practices flag), and no larger than before.
+    Buffer staging;
     for (std::size_t i = already; i < textures.size(); ++i) {
-        add(textures[i]);
+        add(textures[i], staging);
         if (on_uploaded) on_uploaded(i);
     }
 }
 
 VkSampler TextureTable::sampler_for(const assets::TextureAsset& t) {
+    // A texture sampled without mipmaps but with mips is held to the top one; one with a single
+    // mip needs no clamp (a clamp costs some GPUs, Arm's best practices say).
+    const bool clamp_to_top = !t.mipmaps && t.mips.size() > 1;
     const std::uint32_t key = static_cast<std::uint32_t>(t.wrap_u) | static_cast<std::uint32_t>(t.wrap_v) << 4 |
                               static_cast<std::uint32_t>(t.mag_filter) << 8 |
-                              static_cast<std::uint32_t>(t.min_filter) << 12 | (t.mipmaps ? 1u << 16 : 0u);
+                              static_cast<std::uint32_t>(t.min_filter) << 12 | (clamp_to_top ? 1u << 16 : 0u);
     if (auto found = sampler_cache_.find(key); found != sampler_cache_.end()) return found->second;
     VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     info.magFilter = filter(t.mag_filter);
@@ -120,15 +127,15 @@ VkSampler TextureTable::sampler_for(const assets::TextureAsset& t) {
     info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
     info.addressModeU = address_mode(t.wrap_u);
     info.addressModeV = address_mode(t.wrap_v);
-    info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
-    info.maxLod = t.mipmaps ? VK_LOD_CLAMP_NONE : 0.0f;
+    info.addressModeW = info.addressModeU; // unused by 2D images; alike, as Arm's best practices ask
+    info.maxLod = clamp_to_top ? 0.0f : VK_LOD_CLAMP_NONE;
     VkSampler sampler = VK_NULL_HANDLE;
     VK_CHECK(vkCreateSampler(context_.device, &info, nullptr, &sampler));
     sampler_cache_.emplace(key, sampler);
     return sampler;
 }
 
-void TextureTable::add(const assets::TextureAsset& texture) {
+void TextureTable::add(const assets::TextureAsset& texture, Buffer& staging) {
     if (texture.pixels_released) {
         throw Error("textures: texture '" + texture.name +
                     "' has no pixels: they were released after an earlier upload (keep_pixels keeps them)");
@@ -162,7 +169,7 @@ void TextureTable::add(const assets::TextureAsset& texture) {
                            VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                            VK_IMAGE_ASPECT_COLOR_BIT,
                            levels});
-    Buffer staging(context_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
+    if (!staging || staging.size() < total) staging = Buffer(context_, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, true);
     std::vector<VkBufferImageCopy> copies;
     VkDeviceSize offset = 0;
     for (std::uint32_t level = 0; level < levels; ++level) {

@@ -40,7 +40,8 @@ public:
 
 private:
     void release(); // everything the table made, as the destructor frees it
-    void add(const assets::TextureAsset& texture);
+    // Uploads through `staging`, made larger when the texture needs more.
+    void add(const assets::TextureAsset& texture, Buffer& staging);
     VkSampler sampler_for(const assets::TextureAsset& texture);
 
     Context& context_;

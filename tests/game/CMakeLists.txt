@@ -37,12 +37,12 @@ foreach(bad_flags "--size;banana" "--size;65536x65536" "--path;sideways" "--tier
 endforeach()
 
 # Device faults (engine/vulkan/testing.hpp) in the demo's own process: every fifth allocation up to
-# the first frame's targets (39-44 are the frame-size ones at tier 2, 54 the last), submits and fence waits of uploads
+# the first frame's targets (39-44 are the frame-size ones at tier 2, 53 the last), submits and fence waits of uploads
 # and of frames, a present in a window. Each must be exit code 3 with the VkResult named, no
 # validation error, nothing written.
 set(demo_fault_args --frames 8 --size 160x90 --scene demo)
 foreach(set_of_faults
-    "allocations=allocation:out-of-device-memory:0,allocation:out-of-device-memory:5,allocation:out-of-device-memory:10,allocation:out-of-device-memory:15,allocation:out-of-device-memory:20,allocation:out-of-device-memory:25,allocation:out-of-device-memory:30,allocation:out-of-device-memory:35,allocation:out-of-device-memory:40,allocation:out-of-device-memory:45,allocation:out-of-device-memory:42,allocation:out-of-device-memory:50,allocation:out-of-device-memory:54"
+    "allocations=allocation:out-of-device-memory:0,allocation:out-of-device-memory:5,allocation:out-of-device-memory:10,allocation:out-of-device-memory:15,allocation:out-of-device-memory:20,allocation:out-of-device-memory:25,allocation:out-of-device-memory:30,allocation:out-of-device-memory:35,allocation:out-of-device-memory:40,allocation:out-of-device-memory:45,allocation:out-of-device-memory:42,allocation:out-of-device-memory:50,allocation:out-of-device-memory:53"
     "submits=submit:device-lost:0,submit:device-lost:6,submit:device-lost:12,submit:device-lost:16,submit:device-lost:19,submit:out-of-device-memory:17"
     "fence_waits=fence-wait:device-lost:0,fence-wait:device-lost:8,fence-wait:device-lost:14,fence-wait:device-lost:18")
   string(REGEX REPLACE "=.*" "" name "${set_of_faults}")
@@ -52,6 +52,23 @@ foreach(set_of_faults
                    "-DARGS=--headless;${demo_fault_args}" -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_fault_runs.cmake)
   set_tests_properties(demo_device_faults_${name} PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 600)
 endforeach()
+# The vendors' best practices (issue 27): every built-in scene, forward, deferred, tiled and tier 3,
+# no warning outside engine/vulkan/README.md's allow-list, and none at all with plain validation.
+# best_practices_scene_list checks that this list is the demo's own (--help).
+set(best_practices_scenes demo shadows spotlights reflections mixed transparent manylights decals peer
+                          reflections-inside-sharp reflections-middle-short reflections-one-probe empty)
+foreach(scene IN LISTS best_practices_scenes)
+  add_test(NAME best_practices_${scene}
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DSCENE=${scene} -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
+                   -DALLOW_LIST=${PROJECT_SOURCE_DIR}/engine/vulkan/README.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/best_practices.cmake)
+  set_tests_properties(best_practices_${scene} PROPERTIES LABELS "render" TIMEOUT 600)
+endforeach()
+string(REPLACE ";" " " best_practices_scene_words "${best_practices_scenes}")
+add_test(NAME best_practices_scene_list COMMAND $<TARGET_FILE:demo> --help)
+set_tests_properties(best_practices_scene_list PROPERTIES LABELS "render"
+                     PASS_REGULAR_EXPRESSION "Scenes \\(--scene\\):\n  ${best_practices_scene_words}\n")
+
 add_test(NAME demo_device_faults_present
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DFAULTS=present:device-lost:0,present:device-lost:3
                  -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR} -DWRAPPER=${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh

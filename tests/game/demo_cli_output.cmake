@@ -93,6 +93,7 @@ expect_type(ARRAY events)
 expect_type(OBJECT drawCalls byPass)
 expect_type(OBJECT timings byPass)
 expect_type(OBJECT settings) # the declared feature settings, {} while no feature declares one
+expect_type(OBJECT validationWarnings) # the layer's warnings by id, {} without any
 string(JSON gbuffer_ms ERROR_VARIABLE no_gbuffer GET "${report}" timings byPass gbuffer)
 string(JSON gpu_type TYPE "${report}" timings gpuFrameMs)
 if(gpu_type STREQUAL "NUMBER" AND no_gbuffer)

@@ -235,17 +235,18 @@ TEST(RenderGraph, AMipChainBuiltByBlitsMovesEachMipOnItsOwn) {
             << "mip " << level;
     }
     // Sampled whole: mip 0 (drawn, then blitted from), mips 1 and 2 (blitted into and from: one
-    // barrier) and mip 3 (only blitted into) come from three states.
+    // barrier) and mip 3 (only blitted into) come from three states. The blits' barriers already
+    // made the writes to mips 0..2 available: only mip 3's write still needs a source access (one
+    // that also matches the transfer layouts these leave, as the vendors' best practices want).
     const auto to_sampled = [&](VkImageLayout from, VkPipelineStageFlags2 src, VkAccessFlags2 written) {
         return barrier(chain, from, kShaderRead, src, written, kFragment, VK_ACCESS_2_SHADER_READ_BIT);
     };
-    EXPECT_EQ(passes[4].barriers,
-              (std::vector<ImageBarrier>{
-                  on_mips(to_sampled(kSrc, kColorStage | kTransfer, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT), 0),
-                  on_mips(to_sampled(kSrc, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 1, 2),
-                  on_mips(to_sampled(kDst, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 3),
-                  discard(output, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorRW),
-              }));
+    EXPECT_EQ(passes[4].barriers, (std::vector<ImageBarrier>{
+                                      on_mips(to_sampled(kSrc, kColorStage | kTransfer, VK_ACCESS_2_NONE), 0),
+                                      on_mips(to_sampled(kSrc, kTransfer, VK_ACCESS_2_NONE), 1, 2),
+                                      on_mips(to_sampled(kDst, kTransfer, VK_ACCESS_2_TRANSFER_WRITE_BIT), 3),
+                                      discard(output, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage, kColorRW),
+                                  }));
     EXPECT_TRUE(graph.final_barriers().empty());
 }
 

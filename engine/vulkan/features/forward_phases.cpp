@@ -27,7 +27,9 @@ void add_forward_phases(FrameBuilder& frame) {
     const bool after_gbuffer = published.has(board::kAlbedo);
     if (after_gbuffer && plan.debug_view != render::DebugView::Shaded) return;
     const bool hdr = plan.hdr;
-    constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
+    // All zero: GPUs clear that fast (NVIDIA compresses a clear only of 0 or 1 in every channel),
+    // and the sky draws over every pixel that geometry does not.
+    constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 0.0f}};
     const VkAttachmentLoadOp clear = VK_ATTACHMENT_LOAD_OP_CLEAR;
     const VkAttachmentLoadOp load = after_gbuffer ? VK_ATTACHMENT_LOAD_OP_LOAD : clear;
     // Without FXAA, LDR draws straight into the output; with it, into the LDR colour first. The

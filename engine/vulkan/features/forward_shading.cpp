@@ -14,7 +14,9 @@ void add_forward_shading(FrameBuilder& frame) {
     const ResourceId scene_color = published.get(plan.hdr ? board::kHdrColor : board::kOutput);
     const VkFormat scene_format = plan.hdr ? frame.setup().hdr_format : kOutputFormat;
     const VkSampleCountFlagBits samples = frame.setup().msaa_samples;
-    constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 1.0f}};
+    // All zero: GPUs clear that fast (NVIDIA compresses a clear only of 0 or 1 in every channel),
+    // and the sky draws over every pixel that geometry does not.
+    constexpr VkClearColorValue kBlack{{0.0f, 0.0f, 0.0f, 0.0f}};
     Access target = color(scene_color, VK_ATTACHMENT_LOAD_OP_CLEAR, kBlack);
     ResourceId depth = published.get(board::kDepth);
     if (samples != VK_SAMPLE_COUNT_1_BIT) {
