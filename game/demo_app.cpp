@@ -412,6 +412,16 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.width = backend.output_width();
     context.height = backend.output_height();
     context.device = backend.device_name();
+    context.device_profile = backend.device_profile();
+    const engine::vulkan::DeviceLimits limits = backend.device_limits();
+    context.device_limits = {{"minUniformBufferOffsetAlignment", limits.min_uniform_buffer_offset_alignment},
+                             {"maxMemoryAllocationCount", limits.max_memory_allocation_count},
+                             {"maxPushConstantsSize", limits.max_push_constants_size},
+                             {"maxImageDimension2D", limits.max_image_dimension_2d},
+                             {"timestampValidBits", limits.timestamp_valid_bits},
+                             {"msaaSamples", limits.msaa_samples},
+                             {"hostVisibleDeviceLocal", limits.host_visible_device_local},
+                             {"depthStencilFormat", limits.depth_stencil_format}};
     context.validation_errors = run.validation_errors;
     context.validation_warnings = backend.validation_warnings();
     context.validation_enabled = backend.validation_enabled();

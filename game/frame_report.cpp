@@ -67,6 +67,8 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["scene"] = context.scene;
     report["path"] = std::string(engine::render::path_name(plan.path));
     if (!plan.path_fallback_reason.empty()) report["pathFallbackReason"] = plan.path_fallback_reason;
+    if (!plan.hdr_format_fallback_reason.empty()) report["hdrFormatFallbackReason"] = plan.hdr_format_fallback_reason;
+    if (!plan.lighting_fallback_reason.empty()) report["lightingFallbackReason"] = plan.lighting_fallback_reason;
     if (!plan.decals_not_drawn.empty()) report["decalsNotDrawn"] = plan.decals_not_drawn;
     report["tier"] = context.tier;
     report["lighting"] = std::string(engine::render::lighting_mode_name(plan.lighting));
@@ -181,6 +183,9 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["events"] = std::move(events);
     report["validationEnabled"] = context.validation_enabled;
     report["validationErrors"] = context.validation_errors;
+    report["deviceLimits"] = context.device_limits;
+    report["deviceProfile"] =
+        context.device_profile.empty() ? nlohmann::json(nullptr) : nlohmann::json(context.device_profile);
     report["validationWarnings"] = nlohmann::json::object();
     for (const auto& [id, count] : context.validation_warnings) report["validationWarnings"][id] = count;
     report["timings"] = {

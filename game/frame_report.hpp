@@ -22,6 +22,8 @@ struct ReportContext {
     std::uint32_t height = 0;
     std::string device;
     std::uint32_t validation_errors = 0;
+    std::string device_profile;                               // the device profile laid over the device (empty: none)
+    nlohmann::json device_limits = nlohmann::json::object();  // engine::vulkan::DeviceLimits, by report name
     std::map<std::string, std::uint32_t> validation_warnings; // by message id
     bool validation_enabled = false;
     bool instancing = true;

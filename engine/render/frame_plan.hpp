@@ -280,7 +280,10 @@ struct ShownMap {
 struct FramePlan {
     RenderingPath path = RenderingPath::Forward;
     bool hdr = false;
-    std::string path_fallback_reason;              // empty unless the requested path could not be used
+    std::string path_fallback_reason; // empty unless the requested path could not be used
+    // Empty unless the view's HDR format or tiled lighting could not be used (ViewSettings').
+    std::string hdr_format_fallback_reason;
+    std::string lighting_fallback_reason;
     LightingMode lighting = LightingMode::Volumes; // the deferred path's (ViewSettings::lighting)
     // The deferred path's layout this frame: the view's, except that debug views use Unity's
     // (they show its intermediate buffers). In Fused, an LDR frame's Final draw is the composite

@@ -323,6 +323,8 @@ void FramePlanner::plan(const ecs::Registry& registry, const scene::MaterialTabl
     out.path = request.view.path;
     out.hdr = request.view.hdr;
     out.path_fallback_reason = request.view.fallback_reason;
+    out.hdr_format_fallback_reason = request.view.hdr_format_fallback_reason;
+    out.lighting_fallback_reason = request.view.lighting_fallback_reason;
     out.lighting = request.view.lighting;
     const bool deferred_path = request.view.path == RenderingPath::Deferred;
     out.deferred_passes = deferred_path && request.view.debug_view == DebugView::Shaded ? request.view.deferred_passes

@@ -136,7 +136,11 @@ ViewSettings resolve_view_settings(const QualitySettings& quality, const scene::
     // an explicit override wins over both.
     v.hdr = overrides.hdr.value_or(camera.hdr && tier.hdr);
     v.hdr_format = overrides.hdr_format.value_or(tier.hdr_format);
-    if (v.hdr_format == HdrFormat::Rg11B10F && !caps.hdr_r11g11b10) v.hdr_format = HdrFormat::Rgba16F;
+    if (v.hdr_format == HdrFormat::Rg11B10F && !caps.hdr_r11g11b10) {
+        v.hdr_format = HdrFormat::Rgba16F;
+        v.hdr_format_fallback_reason =
+            "the device cannot blend, sample and store R11G11B10F (B10G11R11_UFLOAT_PACK32): RGBA16F instead";
+    }
     v.msaa_samples = v.path == RenderingPath::Forward
                          ? std::clamp(tier.msaa_samples, 1, static_cast<int>(caps.max_msaa_samples))
                          : 1;

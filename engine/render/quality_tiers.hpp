@@ -145,6 +145,7 @@ struct ViewSettings {
     std::string fallback_reason; // empty unless `path` differs from `requested_path`
     bool hdr = false;
     HdrFormat hdr_format = HdrFormat::Rgba16F;
+    std::string hdr_format_fallback_reason; // empty unless the asked-for HDR format cannot be used
     int msaa_samples = 1;
     int pixel_light_count = 4;
     DeferredReflections deferred_reflections = DeferredReflections::BuiltIn;

@@ -18,6 +18,7 @@ file(GLOB ENGINE_FEATURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/f
 add_library(engine_vulkan
   vk_common.cpp
   fault_injection.cpp
+  device_profile.cpp
   context.cpp
   device_caps.cpp
   memory_ranges.cpp
@@ -51,8 +52,9 @@ add_dependencies(engine_vulkan engine_shaders)
 # specialization_constants.h (spec_constants.hpp), generated with the shaders: from the build's
 # folder here; an install puts it beside spec_constants.hpp, where its quoted #include finds it first.
 target_include_directories(engine_vulkan PUBLIC $<BUILD_INTERFACE:${ENGINE_SHADER_INCLUDE_DIR}>)
-# The device-fault hook (testing.hpp) is built into every configuration but Release.
-set_source_files_properties(fault_injection.cpp PROPERTIES
+# The device-fault hook (testing.hpp) and device profiles (device_profile.hpp) are built into every
+# configuration but Release.
+set_source_files_properties(fault_injection.cpp device_profile.cpp PROPERTIES
   COMPILE_DEFINITIONS "ENGINE_FAULT_INJECTION=$<IF:$<CONFIG:Release>,0,1>")
 
 # ImGui's GLFW and Vulkan backends, compiled from libimgui-dev's copies (not vendored here). Only

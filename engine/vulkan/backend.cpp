@@ -443,6 +443,27 @@ std::uint32_t Backend::output_height() const {
 }
 
 std::string Backend::device_name() const { return impl_->context->properties.deviceName; }
+DeviceLimits Backend::device_limits() const {
+    const Context& context = *impl_->context;
+    const VkPhysicalDeviceLimits& limits = context.properties.limits;
+    DeviceLimits out;
+    out.min_uniform_buffer_offset_alignment = limits.minUniformBufferOffsetAlignment;
+    out.max_memory_allocation_count = limits.maxMemoryAllocationCount;
+    out.max_push_constants_size = limits.maxPushConstantsSize;
+    out.max_image_dimension_2d = limits.maxImageDimension2D;
+    out.timestamp_valid_bits = context.timestamp_valid_bits;
+    for (std::uint32_t s = 1; s <= 64; s *= 2) {
+        if (impl_->caps.msaa_counts & s) out.msaa_samples.push_back(static_cast<int>(s));
+    }
+    out.host_visible_device_local = context.memory->host_visible_device_local();
+    out.depth_stencil_format = format_name(context.depth_stencil_format);
+    return out;
+}
+
+std::string Backend::device_profile() const {
+    const DeviceProfile* profile = impl_->context->profile();
+    return profile ? profile->name : std::string();
+}
 
 render::DeviceCaps Backend::device_caps() const {
     const VkPhysicalDeviceProperties& props = impl_->context->properties;

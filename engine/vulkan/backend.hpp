@@ -33,6 +33,19 @@ using render::DebugView;
 
 // The deferred path's G-buffer as the report shows it: RT0..RT3 then depth/stencil, as Vulkan format
 // names without the VK_FORMAT_ prefix, and the bits per pixel of all five together.
+// The device's limits and choices as the engine uses them (a device profile's where one is laid
+// over it): the report's "deviceLimits", what the profile tests check took effect.
+struct DeviceLimits {
+    std::uint64_t min_uniform_buffer_offset_alignment = 0;
+    std::uint32_t max_memory_allocation_count = 0;
+    std::uint32_t max_push_constants_size = 0;
+    std::uint32_t max_image_dimension_2d = 0;
+    std::uint32_t timestamp_valid_bits = 0;
+    std::vector<int> msaa_samples;          // the sample counts colour, depth and stencil all have
+    bool host_visible_device_local = false; // a memory type is both (uploads could skip staging)
+    std::string depth_stencil_format;       // the camera's depth/stencil format, by Vulkan's name
+};
+
 struct GBufferInfo {
     std::vector<std::string> targets;
     int bits_per_pixel = 0;
@@ -192,6 +205,9 @@ public:
     std::uint32_t output_height() const;
 
     std::string device_name() const;
+    // The device profile laid over the device (test builds, ENGINE_DEVICE_PROFILE): its name; empty: none.
+    std::string device_profile() const;
+    DeviceLimits device_limits() const;
     // What the device and this backend can do, for picking the default tier and path fallbacks.
     render::DeviceCaps device_caps() const;
     // The G-buffer a deferred frame with this HDR setting renders into (on this device).

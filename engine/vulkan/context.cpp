@@ -201,6 +201,18 @@ Context::Context(const ContextOptions& options)
     }
     vkGetPhysicalDeviceProperties(physical_device, &properties);
     vkGetPhysicalDeviceMemoryProperties(physical_device, &memory_properties);
+    // Test builds: a device unlike this one, laid over it (device_profile.hpp).
+    profile_ = device_profile_from_environment();
+    if (profile_) apply_limits(*profile_, properties.limits);
+    {
+        std::uint32_t family_count = 0;
+        vkGetPhysicalDeviceQueueFamilyProperties(physical_device, &family_count, nullptr);
+        std::vector<VkQueueFamilyProperties> families(family_count);
+        vkGetPhysicalDeviceQueueFamilyProperties(physical_device, &family_count, families.data());
+        timestamp_valid_bits = queue_family < family_count ? families[queue_family].timestampValidBits : 0;
+        if (profile_ && profile_->timestamp_valid_bits)
+            timestamp_valid_bits = std::min(timestamp_valid_bits, *profile_->timestamp_valid_bits);
+    }
 
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -250,7 +262,8 @@ Context::Context(const ContextOptions& options)
     device_info.ppEnabledExtensionNames = device_extensions.data();
     VK_CHECK(vkCreateDevice(physical_device, &device_info, nullptr, &device));
     vkGetDeviceQueue(device, queue_family, 0, &queue);
-    memory = std::make_unique<MemoryAllocator>(device, physical_device, live, memory_priority);
+    memory = std::make_unique<MemoryAllocator>(device, apply_memory(profile_ ? &*profile_ : nullptr, memory_properties),
+                                               properties.limits.maxMemoryAllocationCount, live, memory_priority);
 
     // Depth with stencil: the deferred light volumes need the stencil bits, and the light passes
     // sample the depth, so a format that can also be sampled wins over one that cannot.
@@ -322,7 +335,9 @@ MemoryBudget Context::memory_budget_now() const {
 bool Context::format_supports(VkFormat format, VkFormatFeatureFlags features) const {
     VkFormatProperties props{};
     vkGetPhysicalDeviceFormatProperties(physical_device, format, &props);
-    return (props.optimalTilingFeatures & features) == features;
+    const VkFormatFeatureFlags supported =
+        profile_ ? apply_format(*profile_, format, props.optimalTilingFeatures) : props.optimalTilingFeatures;
+    return (supported & features) == features;
 }
 
 void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record) {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/vulkan/device_profile.hpp"
 #include "engine/vulkan/vk_common.hpp"
 
 namespace engine::vulkan {
@@ -92,8 +93,9 @@ public:
     VkDevice device = VK_NULL_HANDLE;
     VkQueue queue = VK_NULL_HANDLE;
     std::uint32_t queue_family = 0;
-    VkPhysicalDeviceProperties properties{};
+    VkPhysicalDeviceProperties properties{}; // limits as a device profile shows them, if one is laid over
     VkPhysicalDeviceMemoryProperties memory_properties{};
+    std::uint32_t timestamp_valid_bits = 0; // the queue family's (0: no timestamps)
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
     // Depth maps of depth views (shadow casters): D16, which every device renders and samples, and
     // D32 where this device does (else D16 again): a frame takes one by its plan's
@@ -116,6 +118,8 @@ public:
     std::unique_ptr<MemoryAllocator> memory; // every Buffer's and Image's memory
 
     MemoryBudget memory_budget_now() const;
+    // The device profile laid over this device (test builds, ENGINE_DEVICE_PROFILE); null: none.
+    const DeviceProfile* profile() const { return profile_ ? &*profile_ : nullptr; }
 
     std::uint32_t validation_errors() const { return validation_errors_->load(); }
     // The layer's warnings so far by message id (best practices' "UNASSIGNED-BestPractices-..."
@@ -141,6 +145,7 @@ public:
     }
 
 private:
+    std::optional<DeviceProfile> profile_;
     VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
     PFN_vkCmdBeginDebugUtilsLabelEXT begin_label_ = nullptr;
     PFN_vkCmdEndDebugUtilsLabelEXT end_label_ = nullptr;

@@ -8,14 +8,14 @@
 
 namespace engine::vulkan {
 
-MemoryAllocator::MemoryAllocator(VkDevice device, VkPhysicalDevice physical_device, LiveObjects& live,
-                                 bool memory_priority)
-    : device_(device), live_(live), memory_priority_(memory_priority) {
-    vkGetPhysicalDeviceMemoryProperties(physical_device, &properties_);
-    VkPhysicalDeviceProperties device_properties{};
-    vkGetPhysicalDeviceProperties(physical_device, &device_properties);
-    max_allocations_ = device_properties.limits.maxMemoryAllocationCount;
-}
+MemoryAllocator::MemoryAllocator(VkDevice device, ProfiledMemoryTypes types, std::uint32_t max_allocations,
+                                 LiveObjects& live, bool memory_priority)
+    : device_(device),
+      properties_(types.properties),
+      device_type_(std::move(types.device_type)),
+      max_allocations_(max_allocations),
+      live_(live),
+      memory_priority_(memory_priority) {}
 
 MemoryAllocator::~MemoryAllocator() {
     // Every resource is gone by now (they are members declared after the context); what is left
@@ -30,8 +30,10 @@ MemoryAllocator::~MemoryAllocator() {
 }
 
 std::uint32_t MemoryAllocator::memory_type(std::uint32_t type_bits, VkMemoryPropertyFlags wanted) const {
+    // The resource's allowed types are the device's: a shown type is allowed where its device type is.
     for (std::uint32_t i = 0; i < properties_.memoryTypeCount; ++i) {
-        if ((type_bits & (1u << i)) && (properties_.memoryTypes[i].propertyFlags & wanted) == wanted) return i;
+        if ((type_bits & (1u << device_type_[i])) && (properties_.memoryTypes[i].propertyFlags & wanted) == wanted)
+            return i;
     }
     throw Error("vulkan: no memory type with the required properties (flags " + std::to_string(wanted) +
                 ", allowed types " + std::to_string(type_bits) + ")");
@@ -45,7 +47,7 @@ VkDeviceMemory MemoryAllocator::allocate_memory(VkDeviceSize size, std::uint32_t
     }
     VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     info.allocationSize = size;
-    info.memoryTypeIndex = type;
+    info.memoryTypeIndex = device_type_[type];
     VkMemoryDedicatedAllocateInfo dedicated_info{VK_STRUCTURE_TYPE_MEMORY_DEDICATED_ALLOCATE_INFO};
     VkMemoryPriorityAllocateInfoEXT priority{VK_STRUCTURE_TYPE_MEMORY_PRIORITY_ALLOCATE_INFO_EXT};
     const void** next = &info.pNext;
@@ -171,6 +173,14 @@ void MemoryAllocator::free(MemoryAllocation& allocation) {
         }
     }
     allocation = {};
+}
+
+bool MemoryAllocator::host_visible_device_local() const {
+    constexpr VkMemoryPropertyFlags kBoth = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT | VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+    for (std::uint32_t i = 0; i < properties_.memoryTypeCount; ++i) {
+        if ((properties_.memoryTypes[i].propertyFlags & kBoth) == kBoth) return true;
+    }
+    return false;
 }
 
 std::size_t MemoryAllocator::block_count() const {

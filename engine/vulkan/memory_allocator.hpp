@@ -50,7 +50,10 @@ public:
     static constexpr VkDeviceSize kLargestBlock = VkDeviceSize(64) << 20;
     static constexpr VkDeviceSize kFirstBlock = VkDeviceSize(4) << 20;
 
-    MemoryAllocator(VkDevice device, VkPhysicalDevice physical_device, LiveObjects& live, bool memory_priority);
+    // `types`: the memory types as the engine sees them (a device profile may split one, each
+    // shown type naming the device's type it allocates from).
+    MemoryAllocator(VkDevice device, ProfiledMemoryTypes types, std::uint32_t max_allocations, LiveObjects& live,
+                    bool memory_priority);
     ~MemoryAllocator();
     MemoryAllocator(const MemoryAllocator&) = delete;
     MemoryAllocator& operator=(const MemoryAllocator&) = delete;
@@ -63,6 +66,8 @@ public:
     void free(MemoryAllocation& allocation); // the empty allocation is ignored
 
     std::size_t block_count() const;
+    // A memory type (as shown) is both device-local and host-visible.
+    bool host_visible_device_local() const;
 
 private:
     struct Block {
@@ -79,7 +84,8 @@ private:
     void* map_if_host_visible(VkDeviceMemory memory, std::uint32_t type);
 
     VkDevice device_;
-    VkPhysicalDeviceMemoryProperties properties_{};
+    VkPhysicalDeviceMemoryProperties properties_{}; // as shown
+    std::vector<std::uint32_t> device_type_;        // per shown type
     std::uint32_t max_allocations_ = 0;
     LiveObjects& live_;
     bool memory_priority_;

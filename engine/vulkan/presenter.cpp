@@ -15,11 +15,7 @@
 namespace engine::vulkan {
 
 void Backend::Impl::create_frame_slots() {
-    std::uint32_t family_count = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, nullptr);
-    std::vector<VkQueueFamilyProperties> families(family_count);
-    vkGetPhysicalDeviceQueueFamilyProperties(context->physical_device, &family_count, families.data());
-    timestamp_bits = context->queue_family < family_count ? families[context->queue_family].timestampValidBits : 0;
+    timestamp_bits = context->timestamp_valid_bits;
     for (FrameSlot& frame : frames) create_frame_slot(frame);
     create_frame_slot(capture_slot);
 }

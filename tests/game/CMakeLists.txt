@@ -69,6 +69,33 @@ add_test(NAME best_practices_scene_list COMMAND $<TARGET_FILE:demo> --help)
 set_tests_properties(best_practices_scene_list PROPERTIES LABELS "render"
                      PASS_REGULAR_EXPRESSION "Scenes \\(--scene\\):\n  ${best_practices_scene_words}\n")
 
+# Devices unlike lavapipe (issue 27): each profile of tests/data/device_profiles takes effect in the
+# demo's report (device_profile_applied.cmake) and the golden scenes render under it within their
+# tolerance (tests/render/CMakeLists.txt, device_profile_goldens_*).
+set(device_profile_expectations
+    "discrete-no-host-visible-device-local|deviceLimits.hostVisibleDeviceLocal=OFF"
+    "windows-limits|deviceLimits.minUniformBufferOffsetAlignment=256&deviceLimits.maxMemoryAllocationCount=4096"
+    "no-d24s8|deviceLimits.depthStencilFormat=D32_SFLOAT_S8_UINT"
+    "no-d32s8|deviceLimits.depthStencilFormat=D24_UNORM_S8_UINT"
+    "no-r11g11b10f-storage|hdrFormat=rgba16f&hdrFormatFallbackReason|--hdr&on&--hdr-format&r11g11b10f"
+    "no-timestamps|deviceLimits.timestampValidBits=0&timings.gpuFrameMs="
+    "msaa-1-2-4-8|deviceLimits.msaaSamples.0=1"
+    "small-limits|deviceLimits.maxPushConstantsSize=128&deviceLimits.maxImageDimension2D=8192")
+foreach(entry IN LISTS device_profile_expectations)
+  # profile|expectations|demo flags (the last two &-separated, the flags optional)
+  string(REGEX MATCH "^([^|]*)\\|([^|]*)(\\|(.*))?$" matched "${entry}")
+  set(profile "${CMAKE_MATCH_1}")
+  string(REPLACE "&" ";" expect "${CMAKE_MATCH_2}")
+  string(REPLACE "&" ";" args "${CMAKE_MATCH_4}")
+  add_test(NAME device_profile_applied_${profile}
+           COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR}
+                   -DPROFILE=${PROJECT_SOURCE_DIR}/tests/data/device_profiles/${profile}.json "-DEXPECT=${expect}"
+                   "-DARGS=${args}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/device_profile_applied.cmake)
+  set_tests_properties(device_profile_applied_${profile} PROPERTIES LABELS "render"
+                       ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}" TIMEOUT 300)
+endforeach()
+
 add_test(NAME demo_device_faults_present
          COMMAND ${CMAKE_COMMAND} -DDEMO=$<TARGET_FILE:demo> -DFAULTS=present:device-lost:0,present:device-lost:3
                  -DOUT_DIR=${ENGINE_TEST_OUTPUT_DIR} -DWRAPPER=${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh

@@ -48,6 +48,20 @@ add_executable(deferred_render_tests deferred_render_test.cpp)
 target_link_libraries(deferred_render_tests
   PRIVATE engine_render_harness engine_vulkan engine_scene engine_test_support GTest::gtest_main)
 gtest_discover_tests(deferred_render_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+# The golden scenes under each device profile (issue 27, engine/vulkan/device_profile.hpp): the
+# same images within the goldens' own tolerance. Five scenes, both paths, LDR and HDR (20 goldens
+# a profile); tests/game's device_profile_applied_* check that each profile takes effect.
+file(GLOB device_profiles CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/device_profiles/*.json)
+set(profile_goldens "EveryScene/SceneGolden.MatchesGolden/demo_*:EveryScene/SceneGolden.MatchesGolden/shadows_*")
+string(APPEND profile_goldens ":EveryScene/SceneGolden.MatchesGolden/reflections_*_*:EveryScene/SceneGolden.MatchesGolden/spotlights_*")
+string(APPEND profile_goldens ":EveryScene/SceneGolden.MatchesGolden/peer_*")
+foreach(profile IN LISTS device_profiles)
+  get_filename_component(profile_name ${profile} NAME_WE)
+  add_test(NAME device_profile_goldens_${profile_name}
+           COMMAND deferred_render_tests --gtest_filter=${profile_goldens})
+  set_tests_properties(device_profile_goldens_${profile_name} PROPERTIES LABELS "render"
+                       ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT};ENGINE_DEVICE_PROFILE=${profile}")
+endforeach()
 
 # Shadows as geometry: where a caster's shadow must land, for each light kind, in both paths.
 add_executable(shadow_render_tests shadow_render_test.cpp)

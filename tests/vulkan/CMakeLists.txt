@@ -14,10 +14,10 @@ target_link_libraries(pipeline_cache_tests PRIVATE engine_vulkan Vulkan::Vulkan 
 target_compile_definitions(pipeline_cache_tests PRIVATE ENGINE_SHADER_OUTPUT_DIR="${ENGINE_SHADER_OUTPUT_DIR}")
 gtest_discover_tests(pipeline_cache_tests DISCOVERY_MODE PRE_TEST)
 
-# The render graph's pass order and barrier derivation (plain data), and the device memory
-# allocator's range bookkeeping: no device.
+# The render graph's pass order and barrier derivation (plain data), the device memory
+# allocator's range bookkeeping and the device profiles' files: no device.
 add_executable(render_graph_tests render_graph_test.cpp frame_declaration_test.cpp device_quirks_test.cpp
-                                  memory_ranges_test.cpp)
+                                  memory_ranges_test.cpp device_profile_test.cpp)
 target_link_libraries(render_graph_tests PRIVATE engine_vulkan engine_test_support Vulkan::Vulkan GTest::gtest_main)
 gtest_discover_tests(render_graph_tests DISCOVERY_MODE PRE_TEST)
 
