@@ -87,7 +87,8 @@ DeviceProfile load_device_profile(const std::string& path) {
             profile.host_visible_device_local = value.get<bool>();
         } else if (key == "formats") {
             if (!value.is_object()) profile_error(path, "formats must be an object");
-            for (const auto& [name, what] : value.items()) {
+            for (const auto& [format_name, what] : value.items()) {
+                const std::string name = format_name; // a lambda cannot capture a structured binding (clang 14)
                 const auto* found = std::find_if(std::begin(kFormats), std::end(kFormats),
                                                  [&](const NamedFormat& f) { return name == f.name; });
                 if (found == std::end(kFormats)) profile_error(path, "formats: unknown format '" + name + "'");
