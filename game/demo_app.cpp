@@ -411,7 +411,11 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.until_event = settings.until_event;
     context.width = backend.output_width();
     context.height = backend.output_height();
-    context.device = backend.device_name();
+    const engine::vulkan::DeviceIdentity device = backend.device_identity();
+    context.device = device.name;
+    context.device_type = device.type;
+    context.device_driver = device.driver;
+    context.device_vulkan_version = device.vulkan_version;
     context.device_profile = backend.device_profile();
     const engine::vulkan::DeviceLimits limits = backend.device_limits();
     context.device_limits = {{"minUniformBufferOffsetAlignment", limits.min_uniform_buffer_offset_alignment},

@@ -79,6 +79,9 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["width"] = context.width;
     report["height"] = context.height;
     report["device"] = context.device;
+    report["deviceType"] = context.device_type;
+    report["deviceDriver"] = context.device_driver;
+    report["deviceVulkanVersion"] = context.device_vulkan_version;
     report["passes"] = passes;
     report["drawCalls"] = {{"total", plan.draw_call_count()}, {"byPass", by_pass}};
     // The shadow maps per light and cascade (or spot map, or cube face): one entry per depth view,

@@ -21,6 +21,9 @@ struct ReportContext {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::string device;
+    std::string device_type; // engine::vulkan::DeviceIdentity
+    std::string device_driver;
+    std::string device_vulkan_version;
     std::uint32_t validation_errors = 0;
     std::string device_profile;                               // the device profile laid over the device (empty: none)
     nlohmann::json device_limits = nlohmann::json::object();  // engine::vulkan::DeviceLimits, by report name

@@ -443,6 +443,29 @@ std::uint32_t Backend::output_height() const {
 }
 
 std::string Backend::device_name() const { return impl_->context->properties.deviceName; }
+
+DeviceIdentity Backend::device_identity() const {
+    const Context& context = *impl_->context;
+    const VkPhysicalDeviceProperties& properties = context.properties;
+    const auto type = [&]() -> const char* {
+        switch (properties.deviceType) {
+            case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU:
+                return "discrete";
+            case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU:
+                return "integrated";
+            case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU:
+                return "virtual";
+            case VK_PHYSICAL_DEVICE_TYPE_CPU:
+                return "cpu";
+            default:
+                return "other";
+        }
+    };
+    const std::uint32_t api = properties.apiVersion;
+    return {properties.deviceName, type(), context.driver,
+            std::to_string(VK_API_VERSION_MAJOR(api)) + "." + std::to_string(VK_API_VERSION_MINOR(api)) + "." +
+                std::to_string(VK_API_VERSION_PATCH(api))};
+}
 DeviceLimits Backend::device_limits() const {
     const Context& context = *impl_->context;
     const VkPhysicalDeviceLimits& limits = context.properties.limits;

@@ -46,6 +46,14 @@ struct DeviceLimits {
     std::string depth_stencil_format;       // the camera's depth/stencil format, by Vulkan's name
 };
 
+// Which device this is, as the report and tools/dev gpu-check print it.
+struct DeviceIdentity {
+    std::string name;           // VkPhysicalDeviceProperties::deviceName
+    std::string type;           // "discrete", "integrated", "virtual", "cpu" or "other"
+    std::string driver;         // the driver's name and version text
+    std::string vulkan_version; // the version the device supports, "1.3.230"
+};
+
 struct GBufferInfo {
     std::vector<std::string> targets;
     int bits_per_pixel = 0;
@@ -205,6 +213,7 @@ public:
     std::uint32_t output_height() const;
 
     std::string device_name() const;
+    DeviceIdentity device_identity() const;
     // The device profile laid over the device (test builds, ENGINE_DEVICE_PROFILE): its name; empty: none.
     std::string device_profile() const;
     DeviceLimits device_limits() const;

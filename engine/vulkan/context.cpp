@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 namespace engine::vulkan {
@@ -156,7 +157,10 @@ Context::Context(const ContextOptions& options)
 
     if (options.create_surface) surface = options.create_surface(instance);
 
-    // Pick a device: the preferred name if given, else discrete > integrated > virtual > CPU.
+    // Pick a device: the preferred name if given (or $ENGINE_DEVICE: the render tests and the demo
+    // on a machine with a GPU beside lavapipe), else discrete > integrated > virtual > CPU.
+    std::string preference = options.device_preference;
+    if (const char* env = std::getenv("ENGINE_DEVICE"); preference.empty() && env) preference = env;
     std::uint32_t count = 0;
     VK_CHECK(vkEnumeratePhysicalDevices(instance, &count, nullptr));
     std::vector<VkPhysicalDevice> devices(count);
@@ -171,8 +175,8 @@ Context::Context(const ContextOptions& options)
             rejected += " '" + name + "' lacks " + missing + ";";
             continue;
         }
-        if (!options.device_preference.empty() && name.find(options.device_preference) == std::string::npos) {
-            rejected += " '" + name + "' does not match '" + options.device_preference + "';";
+        if (!preference.empty() && name.find(preference) == std::string::npos) {
+            rejected += " '" + name + "' does not match '" + preference + "';";
             continue;
         }
         std::uint32_t family_count = 0;
@@ -199,7 +203,13 @@ Context::Context(const ContextOptions& options)
         throw Error("vulkan: no usable device among " + std::to_string(count) + ":" +
                     (rejected.empty() ? std::string(" none has a graphics queue") : rejected));
     }
-    vkGetPhysicalDeviceProperties(physical_device, &properties);
+    {
+        VkPhysicalDeviceVulkan12Properties properties12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+        VkPhysicalDeviceProperties2 properties2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &properties12};
+        vkGetPhysicalDeviceProperties2(physical_device, &properties2);
+        properties = properties2.properties;
+        driver = std::string(properties12.driverName) + " " + properties12.driverInfo;
+    }
     vkGetPhysicalDeviceMemoryProperties(physical_device, &memory_properties);
     // Test builds: a device unlike this one, laid over it (device_profile.hpp).
     profile_ = device_profile_from_environment();

@@ -17,7 +17,7 @@ namespace engine::vulkan {
 
 struct ContextOptions {
     bool validation = true;
-    std::string device_preference;                // substring of the device name; empty = best
+    std::string device_preference;                // substring of the device name; empty = $ENGINE_DEVICE, else the best
     std::vector<const char*> instance_extensions; // e.g. what GLFW needs for a surface
     // Called once the instance exists, to make the window surface the device must present to.
     std::function<VkSurfaceKHR(VkInstance)> create_surface;
@@ -96,6 +96,7 @@ public:
     VkPhysicalDeviceProperties properties{}; // limits as a device profile shows them, if one is laid over
     VkPhysicalDeviceMemoryProperties memory_properties{};
     std::uint32_t timestamp_valid_bits = 0; // the queue family's (0: no timestamps)
+    std::string driver;                     // VkPhysicalDeviceVulkan12Properties: driverName and driverInfo
     VkFormat depth_stencil_format = VK_FORMAT_UNDEFINED;
     // Depth maps of depth views (shadow casters): D16, which every device renders and samples, and
     // D32 where this device does (else D16 again): a frame takes one by its plan's

@@ -89,6 +89,7 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
                 .set(SpecConstant::AMBIENT_HARMONICS, key.format.ambient_harmonics);
             break;
         case DeferredShader::LightStencil:
+        case DeferredShader::LightStencilReset:
             // Z-fail counting, so one instanced draw can mark many volumes: a back face behind the
             // geometry adds one, a front face behind it takes one away; what is left is the number
             // of volumes the geometry lies inside (front <= depth < back).
@@ -100,6 +101,9 @@ PipelineDesc describe(const DeferredPipelineKey& key, const PipelineDevice& devi
             desc.stencil_test = true;
             desc.stencil_front = stencil_state(VK_STENCIL_OP_DECREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
             desc.stencil_back = stencil_state(VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_COMPARE_OP_ALWAYS, 0xFF);
+            // The reset: the same fragments fail the same depth test, and each zeroes what it counted.
+            if (shader == DeferredShader::LightStencilReset)
+                desc.stencil_front = desc.stencil_back = stencil_state(VK_STENCIL_OP_ZERO, VK_COMPARE_OP_ALWAYS, 0xFF);
             break;
         case DeferredShader::LightDirectional:
         case DeferredShader::ReflectionsToLight:

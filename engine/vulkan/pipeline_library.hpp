@@ -68,6 +68,7 @@ struct ScenePipelineKey {
 enum class DeferredShader : std::uint8_t {
     GBuffer,            // forward.vert + gbuffer.frag into RT0..RT3
     LightStencil,       // volume, colour off: z-fail count of the geometry inside the volumes
+    LightStencilReset,  // the same volumes again: the stencil their count changed back to zero
     LightDirectional,   // full-screen, only where geometry was drawn
     LightVolume,        // volume back faces, no stencil (volumes that cross the near plane)
     LightVolumeMarked,  // volume back faces where the stencil pass marked geometry

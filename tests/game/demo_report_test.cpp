@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <regex>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "demo_app.hpp"
@@ -32,6 +35,12 @@ TEST(DemoReport, CarriesTheFieldsToolsRead) {
     EXPECT_EQ(r["width"], 160);
     EXPECT_EQ(r["height"], 90);
     EXPECT_FALSE(r["device"].get<std::string>().empty());
+    // The device's identity, as tools/dev gpu-check prints it: the type by name, a driver, a version.
+    const std::set<std::string> types{"discrete", "integrated", "virtual", "cpu", "other"};
+    EXPECT_TRUE(types.contains(r["deviceType"].get<std::string>())) << r["deviceType"];
+    EXPECT_FALSE(r["deviceDriver"].get<std::string>().empty());
+    EXPECT_TRUE(std::regex_match(r["deviceVulkanVersion"].get<std::string>(), std::regex("1\\.[0-9]+\\.[0-9]+")))
+        << r["deviceVulkanVersion"];
     EXPECT_EQ(r["validationErrors"], 0);
     // 13 objects: the floor, three cubes and a sphere of their own materials, and 8 stones of one
     // material, 7 instanced plus a mirrored one (different winding) -> 7 forward base draws.

@@ -604,7 +604,7 @@ TEST(DeferredLightVolumes, StencilShadesOnlyGeometryInsideTheVolumes) {
     const Pixel inside = pixel_of(plan, FloatingVolumes::kInside);
     EXPECT_GT(brightest_channel(overdraw, inside), 100);
     // Exactly the two spheres shade it (heat: red 36 for 2, 73 for 3): the pyramid behind it does
-    // not, because the spheres' marks were cleared before the pyramid's batch.
+    // not, because the spheres' draws zeroed their marks again before the pyramid's batch.
     EXPECT_NEAR(overdraw.pixels[(std::size_t(inside.y) * kWidth + inside.x) * 4], 36, 8);
     EXPECT_EQ(brightest_channel(overdraw, pixel_of(plan, scene.wall_behind_volume())), 0);
     EXPECT_EQ(brightest_channel(overdraw, pixel_of(plan, FloatingVolumes::kOccluder)), 0);

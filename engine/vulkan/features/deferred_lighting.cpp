@@ -50,22 +50,26 @@ void record_light_volumes(PassRecording& rec, const render::DrawCommand* skipped
     // other batch draws with 0 there, never an unset push constant.
     const std::uint32_t no_light = 0;
     vkCmdPushConstants(rec.cmd, rec.layout, kDrawPushConstants.stageFlags, 0, sizeof(no_light), &no_light);
-    bool stencil_marked = false; // the stencil holds an earlier batch's marks
+    // The stencil pass before this one, whose marks would let its pixels pass this batch's test.
+    const render::PassPlan* marked = nullptr;
     for (const render::PassPlan& pass : plan.passes) {
         switch (pass.id) {
             case render::PassId::LightStencil: {
-                recorder.bind_view(pass.view);
-                if (stencil_marked) {
-                    // The previous batch's marks would let its pixels pass this batch's test.
-                    const VkClearAttachment clear{VK_IMAGE_ASPECT_STENCIL_BIT, 0, {.depthStencil = {1.0f, 0}}};
-                    const VkClearRect rect{{{0, 0}, rec.extent}, 0, 1};
-                    vkCmdClearAttachments(rec.cmd, 1, &clear, 1, &rect);
+                if (marked != nullptr) {
+                    // Its draws again, zeroing where they counted: exactly the stencil they changed,
+                    // where a clear of the attachment inside the pass would write every pixel.
+                    DeferredPipelineKey reset = lights;
+                    reset.shader = DeferredShader::LightStencilReset;
+                    recorder.bind_view(marked->view);
+                    recorder.bind_pipeline(rec.backend.pipelines.deferred(reset));
+                    for (const render::DrawCommand& draw : marked->draws) recorder.draw(*marked, draw);
                 }
+                recorder.bind_view(pass.view);
                 DeferredPipelineKey stencil = lights;
                 stencil.shader = DeferredShader::LightStencil;
                 recorder.bind_pipeline(rec.backend.pipelines.deferred(stencil));
                 for (const render::DrawCommand& draw : pass.draws) recorder.draw(pass, draw);
-                stencil_marked = true;
+                marked = &pass;
                 break;
             }
             case render::PassId::Lights: {
