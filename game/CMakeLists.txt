@@ -4,6 +4,8 @@ add_library(game_scenes builtin_scenes.cpp)
 target_include_directories(game_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(game_scenes PUBLIC engine_render engine_scene engine_assets)
 
+add_subdirectory(editor)
+
 # The demo: the run loop and the frame report live in a library so the render tests drive exactly
 # the code the demo runs; main.cpp only parses flags.
 add_library(game_demo
@@ -14,7 +16,7 @@ add_library(game_demo
   frame_report.cpp)
 target_include_directories(game_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(game_demo
-  PUBLIC game_scenes engine_render engine_scene engine_assets nlohmann_json::nlohmann_json
+  PUBLIC game_scenes game_editor engine_render engine_scene engine_assets nlohmann_json::nlohmann_json
   PRIVATE engine_vulkan engine_platform imgui_lib)
 
 add_executable(demo main.cpp)

@@ -16,6 +16,7 @@
 #include "builtin_scenes.hpp"
 #include "demo_controls.hpp"
 #include "demo_panel.hpp"
+#include "editor/edit_script.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/batching.hpp"
@@ -128,8 +129,13 @@ FlyInput fly_input(const engine::platform::InputFrame& input, bool ui_has_mouse,
 // the GPU holds), and only dynamic batching reads vertices, of small meshes, which
 // release_uploaded_meshes keeps. Each texture goes as soon as it is up, so the largest is the
 // only one held twice.
-void upload_world(engine::vulkan::Backend& backend, SceneWorld& world) {
+void upload_world(engine::vulkan::Backend& backend, SceneWorld& world, bool keep_cpu_copies) {
     backend.upload_meshes(world.meshes);
+    if (keep_cpu_copies) {
+        // An edited world: picking reads the triangles, save writes the vertices and pixels.
+        backend.upload_textures(world.textures.all());
+        return;
+    }
     engine::render::release_uploaded_meshes(world.meshes);
     backend.upload_textures(world.textures.all(), [&world](std::size_t texture) {
         world.textures.release_pixels(engine::scene::TextureHandle{static_cast<std::uint32_t>(texture)});
@@ -156,6 +162,9 @@ std::string screenshot_path(const DemoOptions& options, const std::string& scene
 DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& actions) {
     DemoSettings settings = settings_from(options);
     const std::vector<ScriptedKey> script = parse_script(options.script);
+    const std::vector<editor::ScriptedEdit> edits =
+        options.edit.empty() ? std::vector<editor::ScriptedEdit>{} : editor::load_edit_script(options.edit);
+    const bool editing = !options.edit.empty();
     if (std::error_code error; !std::filesystem::is_directory(options.screenshot_dir, error)) {
         throw engine::Error("--screenshot-dir " + options.screenshot_dir, "not a folder (F12 writes its PNGs there)");
     }
@@ -187,7 +196,9 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         }
     }
     if (imgui) backend.enable_ui();
-    upload_world(backend, *world);
+    upload_world(backend, *world, editing);
+    std::unique_ptr<editor::SceneEditor> scene_editor;
+    if (editing) scene_editor = std::make_unique<editor::SceneEditor>(*world);
 
     engine::render::PlanRequest request;
     request.batching.instancing = options.instancing;
@@ -238,7 +249,8 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                 std::unique_ptr<SceneWorld> next = open_scene(settings.scene, {.lights = settings.lights});
                 backend.release_scene();
                 world = std::move(next);
-                upload_world(backend, *world);
+                upload_world(backend, *world, editing);
+                if (editing) scene_editor = std::make_unique<editor::SceneEditor>(*world);
                 fly = fly_camera_from(world->registry.get<engine::scene::Transform>(world->camera));
                 plan = {}; // it named the old world's meshes
                 probe_updater.reset();
@@ -283,6 +295,24 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             if (scripted.frame == frame) handle(scripted.action, frame);
         }
         if (quit) break;
+        if (scene_editor) {
+            // This frame's edits, on the world as the last frame left it (picking reads its transforms).
+            engine::scene::update_world_transforms(world->registry);
+            const glm::vec2 view_size(window ? window->framebuffer_size().width : backend.output_width(),
+                                      window ? window->framebuffer_size().height : backend.output_height());
+            for (const editor::ScriptedEdit& edit : edits) {
+                if (edit.frame != frame) continue;
+                const editor::EditResult result = editor::run_edit(*scene_editor, *world, edit.command, view_size);
+                nlohmann::json entry = {{"frame", frame}, {"command", edit.command}, {"applied", result.applied}};
+                if (!result.applied) {
+                    entry["reason"] = result.reason;
+                    std::fprintf(stderr, "demo: edit %s refused: %s\n", edit.command.dump().c_str(),
+                                 result.reason.c_str());
+                }
+                context.edits.push_back(entry);
+            }
+            backend.upload_meshes(world->meshes); // what create() added
+        }
 
         const Clock::time_point started = Clock::now();
         const float seconds = std::chrono::duration<float>(started - previous_frame).count();
@@ -444,7 +474,10 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.budget_from_extension = held.budget_from_extension;
     context.drawn_depth_views = last_result.drawn_depth_views;
     context.setting_decls = settings.setting_decls;
+    context.editing = editing;
+    if (scene_editor && !scene_editor->selected().is_null()) context.selection = scene_editor->selected_name();
     run.report = make_frame_report(plan, context);
+    run.plan = plan;
     if (want_image) run.image = backend.captured();
 
     std::string wrote;

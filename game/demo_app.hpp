@@ -10,6 +10,7 @@
 #include "demo_controls.hpp"
 #include "demo_options.hpp"
 #include "engine/assets/image_io.hpp"
+#include "engine/render/frame_plan.hpp"
 
 namespace game {
 
@@ -17,6 +18,7 @@ struct DemoRun {
     nlohmann::json report;           // what --report writes
     engine::assets::RgbaImage image; // the last frame (always captured headless)
     std::uint32_t validation_errors = 0;
+    engine::render::FramePlan plan; // the last frame's
 };
 
 // An action injected at a frame (0-based), handled exactly like a key press or a panel change.

@@ -48,6 +48,9 @@ struct DemoOptions {
     std::string device; // substring of the device name; empty = best
     // Key presses injected at frames ("F1@5,F4@10,V@15,F12@29"), through the key handler.
     std::string script;
+    // --edit FILE.json: the editor's commands to run, each at its frame (editor/edit_script.hpp).
+    // An edited world keeps its meshes' and textures' CPU copies (picking and save read them).
+    std::string edit;
     std::string screenshot_dir = "."; // where F12 writes demo-<scene>-<frame>.png
     bool ui = true;                   // the ImGui panel in a window (never headless)
     bool ui_in_screenshot = false;    // draw the panel into screenshots (F12 and --screenshot) too

@@ -79,6 +79,10 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     report["width"] = context.width;
     report["height"] = context.height;
     report["device"] = context.device;
+    if (context.editing) {
+        report["selection"] = context.selection ? nlohmann::json(*context.selection) : nlohmann::json(nullptr);
+        report["edits"] = context.edits;
+    }
     report["deviceType"] = context.device_type;
     report["deviceDriver"] = context.device_driver;
     report["deviceVulkanVersion"] = context.device_vulkan_version;

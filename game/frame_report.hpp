@@ -2,6 +2,7 @@
 // The frame report (--report): what was drawn, how, on which device, and how long it took.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -21,6 +22,11 @@ struct ReportContext {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
     std::string device;
+    // The editor (--edit): the selected entity's name (nullopt: none) and every command run, with
+    // whether it was applied or why not.
+    bool editing = false;
+    std::optional<std::string> selection;
+    nlohmann::json edits = nlohmann::json::array();
     std::string device_type; // engine::vulkan::DeviceIdentity
     std::string device_driver;
     std::string device_vulkan_version;

@@ -145,6 +145,10 @@ int main(int argc, char** argv) {
     app.add_flag("--ui-in-screenshot", options.ui_in_screenshot, "Draw the panel into screenshots too");
     app.add_option("--script", options.script,
                    "Key presses injected at frames, e.g. \"F1@5,F4@10,V@15,F12@29\" (same handler as the keys)");
+    app.add_option("--edit", options.edit,
+                   "The editor's commands to run, a JSON array (game/editor/README.md), e.g. "
+                   "[{\"frame\": 1, \"op\": \"select\", \"name\": \"Cube\"}]")
+        ->check(CLI::ExistingFile);
     app.add_option("--screenshot-dir", options.screenshot_dir, "Where F12 writes its PNGs")->capture_default_str();
     std::vector<std::string> assignments;
     app.add_option("--set", assignments,

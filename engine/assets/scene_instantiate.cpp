@@ -14,6 +14,7 @@
 #include "engine/scene/decal.hpp"
 #include "engine/scene/light.hpp"
 #include "engine/scene/mesh.hpp"
+#include "engine/scene/name.hpp"
 #include "engine/scene/reflection_probe.hpp"
 #include "engine/scene/transform.hpp"
 
@@ -172,14 +173,18 @@ InstantiatedScene instantiate(const SceneAsset& asset, SceneAsset* movable, ecs:
         const ecs::Entity parent = node.parent == kNone ? ecs::Entity::null() : result.nodes[node.parent];
         registry.emplace<scene::Transform>(entity,
                                            scene::Transform{node.translation, node.rotation, node.scale, parent});
+        registry.emplace<scene::Name>(entity, scene::Name{node.name});
         if (node.meshes.size() == 1) {
             attach_mesh(entity, node.meshes.front(), node);
         } else {
-            for (std::uint32_t mesh : node.meshes) {
+            for (std::size_t m = 0; m < node.meshes.size(); ++m) {
+                const std::uint32_t mesh = node.meshes[m];
                 const ecs::Entity part = registry.create();
                 scene::Transform transform;
                 transform.parent = entity;
                 registry.emplace<scene::Transform>(part, transform);
+                // A part is a node of its own once written (one mesh a node), so it is named as one.
+                registry.emplace<scene::Name>(part, scene::Name{node.name + " (mesh " + std::to_string(m) + ")"});
                 attach_mesh(part, mesh, node);
             }
         }

@@ -2,9 +2,11 @@
 // instantiate_scene: SceneAsset (plain data from a file or from code) -> entities in a registry.
 //
 //   node i               -> entity nodes[i]: Transform (TRS, parent = the parent node's entity),
-//                           plus Light / Camera / ReflectionProbe / Decal when the node has them
+//                           Name (the node's), plus Light / Camera / ReflectionProbe / Decal when
+//                           the node has them
 //   a node with one mesh -> MeshRef + MaterialRef on the node's entity itself
-//   a node with several  -> one child entity per mesh (identity Transform, parent = the node's entity)
+//   a node with several  -> one child entity per mesh (identity Transform, parent = the node's
+//                           entity, Name "<node> (mesh i)")
 //
 // The asset's tables are appended to the caller's: meshes to the MeshLibrary (MeshAssets with
 // identical geometry share one entry), materials to the MaterialTable (a mesh without a material

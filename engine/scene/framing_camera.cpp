@@ -14,6 +14,7 @@
 #include "engine/scene/bounds.hpp"
 #include "engine/scene/camera.hpp"
 #include "engine/scene/mesh.hpp"
+#include "engine/scene/name.hpp"
 #include "engine/scene/transform.hpp"
 #include "engine/scene/transform_system.hpp"
 
@@ -48,6 +49,7 @@ ecs::Entity add_framing_camera(ecs::Registry& registry, const std::string& what)
     const ecs::Entity entity = registry.create();
     registry.emplace<Transform>(entity, Transform{position, glm::quatLookAtRH(forward, up)});
     registry.emplace<Camera>(entity, camera);
+    registry.emplace<Name>(entity, Name{"Camera"});
     return entity;
 }
 

@@ -1,6 +1,6 @@
 # game_tests: the demo's controls, feature settings (ImGui without a renderer) and fly camera, plain
 # C++ without a device.
-add_executable(game_tests demo_controls_test.cpp demo_feature_settings_test.cpp fly_camera_test.cpp)
+add_executable(game_tests demo_controls_test.cpp demo_feature_settings_test.cpp editor_test.cpp fly_camera_test.cpp)
 target_link_libraries(game_tests PRIVATE game_demo engine_test_support imgui_lib GTest::gtest_main)
 gtest_discover_tests(game_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "unit")
 
@@ -120,3 +120,10 @@ set_tests_properties(demo_cli_output PROPERTIES LABELS "render" ENVIRONMENT "${E
 add_executable(harness_parity_tests harness_parity_test.cpp)
 target_link_libraries(harness_parity_tests PRIVATE game_demo engine_render_harness engine_test_support GTest::gtest_main)
 gtest_discover_tests(harness_parity_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
+# The editor through the demo's run loop: scripted edits (--edit) against geometry, undo and save
+# giving back the same plan and bits, picking in both paths.
+add_executable(demo_editor_tests demo_editor_test.cpp)
+target_link_libraries(demo_editor_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
+target_compile_definitions(demo_editor_tests PRIVATE ENGINE_TEST_OUTPUT_DIR="${ENGINE_TEST_OUTPUT_DIR}")
+gtest_discover_tests(demo_editor_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
