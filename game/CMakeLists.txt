@@ -12,6 +12,7 @@ add_library(game_demo
   demo_app.cpp
   demo_controls.cpp
   demo_panel.cpp
+  editor/editor_panels.cpp
   fly_camera.cpp
   frame_report.cpp)
 target_include_directories(game_demo PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

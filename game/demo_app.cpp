@@ -17,6 +17,7 @@
 #include "demo_controls.hpp"
 #include "demo_panel.hpp"
 #include "editor/edit_script.hpp"
+#include "editor/editor_panels.hpp"
 #include "engine/core/error.hpp"
 #include "engine/platform/window.hpp"
 #include "engine/render/batching.hpp"
@@ -106,7 +107,9 @@ struct ImGuiContextGuard {
 FlyInput fly_input(const engine::platform::InputFrame& input, bool ui_has_mouse, bool ui_has_keyboard) {
     using engine::platform::Key;
     FlyInput fly;
-    if (!ui_has_keyboard) {
+    // As in Unity's scene view, the keys fly only while the right button is held: W, E and R
+    // alone are the editor's.
+    if (!ui_has_keyboard && input.right_button) {
         fly.forward = input.is_held(Key::W);
         fly.back = input.is_held(Key::S);
         fly.left = input.is_held(Key::A);
@@ -164,7 +167,9 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     const std::vector<ScriptedKey> script = parse_script(options.script);
     const std::vector<editor::ScriptedEdit> edits =
         options.edit.empty() ? std::vector<editor::ScriptedEdit>{} : editor::load_edit_script(options.edit);
-    const bool editing = !options.edit.empty();
+    // The editor: a window with the panel is one, and --edit drives one headless.
+    const bool editing =
+        !options.edit.empty() || (!(options.headless || !engine::platform::display_available()) && options.ui);
     if (std::error_code error; !std::filesystem::is_directory(options.screenshot_dir, error)) {
         throw engine::Error("--screenshot-dir " + options.screenshot_dir, "not a folder (F12 writes its PNGs there)");
     }
@@ -218,6 +223,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     engine::render::QualitySettings quality = make_quality(settings, device_caps);
     FrameState now;
     PanelState panel_state;
+    editor::EditorPanelState editor_panel_state;
     panel_state.lights = settings.lights;
     std::string status;
     std::vector<Action> pending; // from the panel: applied at the start of the next frame
@@ -323,12 +329,18 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             apply_fly_camera(fly, camera_transform);
         }
         engine::scene::update_world_transforms(world->registry);
-        const std::uint32_t width = window ? window->framebuffer_size().width : backend.output_width();
-        const std::uint32_t height = window ? window->framebuffer_size().height : backend.output_height();
-        if (width == 0 || height == 0) {
+        const std::uint32_t window_width = window ? window->framebuffer_size().width : backend.output_width();
+        const std::uint32_t window_height = window ? window->framebuffer_size().height : backend.output_height();
+        if (window_width == 0 || window_height == 0) {
             window->wait_events(); // minimised: wait instead of spinning
             continue;
         }
+        // The editor's columns beside the view, which renders at the size left to it.
+        const bool columns = imgui && scene_editor;
+        const editor::EditorLayout layout = editor::editor_layout(
+            static_cast<float>(window_width), static_cast<float>(window_height), columns && settings.panel);
+        const std::uint32_t width = columns ? static_cast<std::uint32_t>(layout.view.width) : window_width;
+        const std::uint32_t height = columns ? static_cast<std::uint32_t>(layout.view.height) : window_height;
         request.camera = world->camera;
         request.environment = world->environment;
         request.aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -372,14 +384,21 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             shown.frame_ms_history = frame_times.oldest_first();
             shown.status = status;
             shown.scene_names = scene_names;
+            if (columns) shown.layout = &layout;
             pending = draw_panels(shown, panel_state);
+            if (columns) editor::draw_editor_panels(*scene_editor, *world, layout, editor_panel_state, context.edits);
             ImGui::Render();
         }
 
         const bool last = frame + 1 == frame_count;
         const bool capture = (last && want_image) || screenshot_requested;
-        const engine::vulkan::FrameResult result =
-            backend.render(plan, {.capture = capture, .draw_ui = draw_ui, .ui_in_capture = options.ui_in_screenshot});
+        engine::vulkan::FrameRequest frame_request{
+            .capture = capture, .draw_ui = draw_ui, .ui_in_capture = options.ui_in_screenshot};
+        if (columns && settings.panel) {
+            frame_request.view_rect = {static_cast<std::uint32_t>(layout.view.x),
+                                       static_cast<std::uint32_t>(layout.view.y), width, height};
+        }
+        const engine::vulkan::FrameResult result = backend.render(plan, frame_request);
         print_new_shader_reload_error(backend, shown_reload_error);
         if (!result.rendered) continue;
         last_result = result;

@@ -115,10 +115,22 @@ void feature_settings_section(const PanelFrame& frame, std::vector<Action>& out)
 
 namespace {
 
+// In the editor's columns: the panel's rectangle, fixed; else where it floats first.
+ImGuiWindowFlags place_in_column(const PanelFrame& frame, const editor::PanelRect editor::EditorLayout::*rect,
+                                 ImGuiWindowFlags floating) {
+    if (frame.layout == nullptr) return floating;
+    const editor::PanelRect& r = frame.layout->*rect;
+    ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(r.width, r.height), ImGuiCond_Always);
+    return ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
+}
+
 void settings_panel(const PanelFrame& frame, PanelState& state, std::vector<Action>& out) {
     const DemoSettings& s = *frame.settings;
     const engine::render::FramePlan& plan = *frame.plan;
-    if (!ImGui::Begin("Demo", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const ImGuiWindowFlags flags =
+        place_in_column(frame, &editor::EditorLayout::demo, ImGuiWindowFlags_AlwaysAutoResize);
+    if (!ImGui::Begin("Demo", nullptr, flags)) {
         ImGui::End();
         return;
     }
@@ -246,7 +258,9 @@ void stats_panel(const PanelFrame& frame) {
     const engine::render::FramePlan& plan = *frame.plan;
     const engine::render::FrameStats& st = plan.stats;
     ImGui::SetNextWindowPos(ImVec2(10, 420), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    const ImGuiWindowFlags flags =
+        place_in_column(frame, &editor::EditorLayout::stats, ImGuiWindowFlags_AlwaysAutoResize);
+    if (!ImGui::Begin("Stats", nullptr, flags)) {
         ImGui::End();
         return;
     }
@@ -314,7 +328,8 @@ void frame_debugger(const PanelFrame& frame, PanelState& state, std::vector<Acti
     ImGui::SetNextWindowPos(ImVec2(std::max(10.0f, display.x - 430.0f), 10), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(420, std::min(400.0f, std::max(100.0f, display.y - 20.0f))),
                              ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Frame debugger")) {
+    const ImGuiWindowFlags flags = place_in_column(frame, &editor::EditorLayout::frame_debugger, 0);
+    if (!ImGui::Begin("Frame debugger", nullptr, flags)) {
         ImGui::End();
         return;
     }

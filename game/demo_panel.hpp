@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "demo_controls.hpp"
+#include "editor/editor_panels.hpp"
 #include "engine/render/frame_plan.hpp"
 #include "engine/vulkan/backend.hpp"
 
@@ -41,6 +42,7 @@ struct PanelFrame {
     std::span<const float> frame_ms_history;           // the latest frames' wall times, oldest first
     std::string status;                                // the last action's summary or error
     std::span<const std::string> scene_names;          // built-in scenes the picker lists
+    const editor::EditorLayout* layout = nullptr;      // the editor's columns (null: floating windows)
 };
 
 // The panel's own state between frames (text being typed, the selected event).

@@ -122,6 +122,13 @@ struct FrameRequest {
     // Also read back this depth view's layer of its depth map (the frame debugger's view of a shadow
     // map; waits for the frame like `capture`). The plan must have that view, of kind Depth, drawn.
     std::optional<std::uint32_t> capture_depth_view;
+    // A window only: the scene renders at this rectangle's size into it (window pixels, from the
+    // top-left); the rest of the window is cleared and left to the UI (the editor's columns). The
+    // capture is the rectangle's scene, without the UI. Clamped to the window; empty: the whole.
+    struct ViewRect {
+        std::uint32_t x = 0, y = 0, width = 0, height = 0;
+    };
+    std::optional<ViewRect> view_rect;
 };
 
 // A depth view's map as read back: depth 0 (near) .. 1 (far) per texel, rows top to bottom.

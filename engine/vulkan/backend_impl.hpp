@@ -86,6 +86,7 @@ struct FrameRecording {
     FrameSlot& slot;
     PipelineFormat format;
     VkExtent2D output{};
+    std::optional<VkRect2D> view_rect; // FrameSetup::view_rect
     DrawCounters counters;
 };
 

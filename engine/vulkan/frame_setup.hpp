@@ -28,6 +28,9 @@ struct FrameSetup {
         VkExtent2D extent{};
     };
     std::optional<Swapchain> swapchain; // the frame is presented into this image
+    // Where in the swapchain image the output goes (FrameRequest::view_rect), `output` large; the
+    // UI then draws over the whole window. Empty: the output is the window.
+    std::optional<VkRect2D> view_rect;
     struct ProbeFace {
         std::uint32_t slot = 0, face = 0;
         VkImage cube = VK_NULL_HANDLE; // the probe's captured cube (at rest: kEnvironmentRest)

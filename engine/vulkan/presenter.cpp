@@ -144,6 +144,7 @@ void Backend::Impl::record(FrameRecording& recording, RenderGraph& frame_graph, 
     setup.tiled_lighting = caps.tiled_lighting;
     setup.ui = request.draw_ui && ui;
     if (swapchain_image) setup.swapchain = {swapchain->image(*swapchain_image), swapchain->extent()};
+    if (swapchain_image && recording.view_rect) setup.view_rect = recording.view_rect;
     setup.probe_face = capturing_face;
     setup.environment_maps = environment_array.image.view();
     FrameBuilder builder(setup, history, frame_graph, plan, request);
@@ -214,6 +215,16 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
         image_index = index;
         extent = swapchain->extent();
     }
+    // The scene at the view rectangle's size, inside the window (clamped to it).
+    std::optional<VkRect2D> view_rect;
+    if (swapchain && request.view_rect) {
+        const FrameRequest::ViewRect& asked = *request.view_rect;
+        const std::uint32_t x = std::min(asked.x, extent.width - 1), y = std::min(asked.y, extent.height - 1);
+        const VkExtent2D size{std::max(1u, std::min(asked.width, extent.width - x)),
+                              std::max(1u, std::min(asked.height, extent.height - y))};
+        view_rect = VkRect2D{{static_cast<std::int32_t>(x), static_cast<std::int32_t>(y)}, size};
+        extent = size;
+    }
 
     const bool deferred = plan.path == render::RenderingPath::Deferred;
     if (deferred && !caps.deferred_unsupported.empty()) {
@@ -227,7 +238,7 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
     }
     upload_plan_data(frame, plan);
     ++history.frames_declared;
-    FrameRecording recording{frame, pipeline_format(plan), extent};
+    FrameRecording recording{frame, pipeline_format(plan), extent, view_rect, {}};
     record(recording, graph, plan, request, image_index);
 
     VkCommandBufferSubmitInfo cmd_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
@@ -283,9 +294,12 @@ FrameResult Backend::Impl::render(const render::FramePlan& plan, const FrameRequ
                            vkWaitForFences(device, 1, frame.fence.address(), VK_TRUE, UINT64_MAX));
         frame.in_flight = false;
         read_timestamps(frame);
-        captured.width = extent.width;
-        captured.height = extent.height;
-        const std::size_t bytes = std::size_t(extent.width) * extent.height * 4;
+        // The whole window where the UI belongs in a capture of a view rectangle (frame_output.cpp).
+        const VkExtent2D shown =
+            view_rect && request.draw_ui && ui && request.ui_in_capture ? swapchain->extent() : extent;
+        captured.width = shown.width;
+        captured.height = shown.height;
+        const std::size_t bytes = std::size_t(shown.width) * shown.height * 4;
         const auto* source = static_cast<const std::uint8_t*>(frame.readback.mapped());
         captured.pixels.assign(source, source + bytes);
     }

@@ -3,6 +3,7 @@
 add_library(game_editor
   edit_script.cpp
   entity_fields.cpp
+  gizmo.cpp
   picking.cpp
   scene_editor.cpp
   scene_file.cpp)

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "builtin_scenes.hpp"
+#include "editor/gizmo.hpp"
 #include "editor/picking.hpp"
 #include "editor/scene_file.hpp"
 #include "engine/core/error.hpp"
@@ -35,6 +36,7 @@ const std::vector<OpSpec>& op_specs() {
         {"undo", {}},
         {"redo", {}},
         {"save", {{"path", json::value_t::string}}},
+        {"drag", {{"axis", json::value_t::string}, {"from", json::value_t::array}, {"to", json::value_t::array}}},
     };
     return specs;
 }
@@ -67,9 +69,12 @@ std::string malformed_edit(const json& command) {
                 return "\"" + op + "\": \"" + member + "\" has the wrong type: " + command[member].dump();
             }
         }
-        if (op == "pick" &&
-            (command["pixel"].size() != 2 || !command["pixel"][0].is_number() || !command["pixel"][1].is_number())) {
-            return "\"pick\": \"pixel\" must be [x, y], got " + command["pixel"].dump();
+        for (const char* member : {"pixel", "from", "to"}) {
+            if (!command.contains(member)) continue;
+            const json& p = command[member];
+            if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+                return "\"" + op + "\": \"" + member + "\" must be [x, y], got " + p.dump();
+            }
         }
         return {};
     }
@@ -140,6 +145,16 @@ EditResult run_edit(SceneEditor& editor, SceneWorld& world, const json& command,
     }
     if (op == "addComponent") return editor.add_component(command["component"].get<std::string>());
     if (op == "removeComponent") return editor.remove_component(command["component"].get<std::string>());
+    if (op == "drag") {
+        // The move gizmo: the selection along a world axis by the cursor's move, one command.
+        const std::optional<glm::vec3> axis = axis_named(command["axis"].get<std::string>());
+        if (!axis) return {false, "\"drag\": \"axis\" must be x, y or z, got " + command["axis"].dump()};
+        const auto pixel = [](const json& p) { return glm::vec2(p[0].get<float>(), p[1].get<float>()); };
+        const EditResult result = drag_along_axis(editor, world, *axis, pixel(command["from"]), pixel(command["to"]),
+                                                  view_size, command.value("snap", 0.0f));
+        editor.end_merge();
+        return result;
+    }
     if (op == "undo") return editor.undo();
     if (op == "redo") return editor.redo();
     // save

@@ -10,6 +10,7 @@
 //   {"op": "reparent", "parent": "Table"}              or "parent": null for a root
 //   {"op": "addComponent", "component": "Light"}  {"op": "removeComponent", "component": "Light"}
 //   {"op": "undo"}  {"op": "redo"}  {"op": "save", "path": "out.gltf"}
+//   {"op": "drag", "axis": "x", "from": [x, y], "to": [x, y], "snap": 0.25}   the move gizmo
 //
 // Every op but select, pick, create and save acts on the selection. A command that cannot be
 // carried out (nothing selected, a refused value, a file that cannot be written) is reported

@@ -127,3 +127,13 @@ add_executable(demo_editor_tests demo_editor_test.cpp)
 target_link_libraries(demo_editor_tests PRIVATE game_demo engine_test_support GTest::gtest_main)
 target_compile_definitions(demo_editor_tests PRIVATE ENGINE_TEST_OUTPUT_DIR="${ENGINE_TEST_OUTPUT_DIR}")
 gtest_discover_tests(demo_editor_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "render" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}")
+
+# The editor in a window (Xvfb) at 1280x720: its columns beside the view, scripted edits, the
+# panel drawn into the screenshot (tests/test-output/editor-window.png, to look at).
+add_test(NAME demo_editor_window
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/support/with_xvfb.sh $<TARGET_FILE:demo> --scene demo --frames 6
+                 --size 1280x720 --ui-in-screenshot --edit ${PROJECT_SOURCE_DIR}/tests/data/editor/window_session.json
+                 --screenshot ${ENGINE_TEST_OUTPUT_DIR}/editor-window.png --report ${ENGINE_TEST_OUTPUT_DIR}/editor-window.json)
+set_tests_properties(demo_editor_window PROPERTIES LABELS "render;window" ENVIRONMENT "${ENGINE_RENDER_TEST_ENVIRONMENT}"
+                     PASS_REGULAR_EXPRESSION "1280x720, 6 frames.* 0 validation errors; wrote"
+                     FAIL_REGULAR_EXPRESSION "refused")

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "demo_app.hpp"
+#include "editor/editor_panels.hpp"
 #include "engine/assets/image_io.hpp"
 #include "engine/platform/window.hpp"
 
@@ -81,7 +82,8 @@ TEST(DemoWindow, ScriptedKeysSwitchEverythingWithoutValidationErrors) {
     // F12 in the deferred normal view, then of the shaded forward frame: neither is blank.
     const engine::assets::RgbaImage normals = engine::assets::read_png(kOut + "/demo-demo-10.png");
     const engine::assets::RgbaImage shaded = engine::assets::read_png(kOut + "/demo-demo-29.png");
-    EXPECT_EQ(shaded.width, 320u);
+    // The scene view beside the editor's columns: F12 captures the view alone.
+    EXPECT_EQ(shaded.width, std::uint32_t(game::editor::editor_layout(320.0f, 180.0f, true).view.width));
     expect_not_blank(normals);
     expect_not_blank(shaded);
     EXPECT_GT(pixel_difference(normals, shaded), shaded.pixels.size() / 4);

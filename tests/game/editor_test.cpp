@@ -58,6 +58,19 @@ std::string scene_state(const game::SceneWorld& world, const SceneEditor& editor
     return out.dump();
 }
 
+// Where the world's camera shows a point, in pixels of a view `size` large (the centre of a pixel
+// at its integer coordinates, as ray_through_pixel takes them).
+auto pixel_function(const game::SceneWorld& world, glm::vec2 size) {
+    const auto& camera = world.registry.get<engine::scene::Camera>(world.camera);
+    const glm::mat4 view_projection =
+        engine::scene::projection_matrix(camera, size.x / size.y) *
+        engine::scene::view_matrix(world.registry.get<engine::scene::WorldTransform>(world.camera).matrix);
+    return [view_projection, size](glm::vec3 point) {
+        const glm::vec4 clip = view_projection * glm::vec4(point, 1.0f);
+        return (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size - 0.5f;
+    };
+}
+
 TEST(EditorFields, RefusesInvalidValuesAndChangesNothing) {
     auto world = demo_world();
     SceneEditor editor(*world);
@@ -206,14 +219,7 @@ TEST(EditorPicking, TheFrontmostMeshUnderThePixelAndNothingForTheSky) {
     auto world = demo_world();
     SceneEditor editor(*world);
     const glm::vec2 size(320.0f, 180.0f);
-    const auto& camera = world->registry.get<engine::scene::Camera>(world->camera);
-    const glm::mat4 view_projection =
-        engine::scene::projection_matrix(camera, size.x / size.y) *
-        engine::scene::view_matrix(world->registry.get<engine::scene::WorldTransform>(world->camera).matrix);
-    const auto pixel_of = [&](glm::vec3 point) {
-        const glm::vec4 clip = view_projection * glm::vec4(point, 1.0f);
-        return (glm::vec2(clip) / clip.w * 0.5f + 0.5f) * size - 0.5f;
-    };
+    const auto pixel_of = pixel_function(*world, size);
     // The green cube's centre (0, 0.75, 1): the cube, not the floor behind it.
     const glm::vec3 centre(0.0f, 0.75f, 1.0f);
     const game::editor::Ray ray = game::editor::ray_through_pixel(*world, pixel_of(centre), size);
@@ -236,6 +242,45 @@ TEST(EditorPicking, TheFrontmostMeshUnderThePixelAndNothingForTheSky) {
     ASSERT_TRUE(game::editor::run_edit(editor, *world, {{"op", "pick"}, {"pixel", {160, 0}}}, size));
     EXPECT_TRUE(editor.selected().is_null());
     EXPECT_FALSE(game::editor::run_edit(editor, *world, {{"op", "pick"}, {"pixel", {400, 0}}}, size).applied);
+}
+
+// A drag of the move handle from the pixel of the cube's centre to the pixel of a point 1.5 along
+// x moves the cube by 1.5 along x: the cursor's ray meets the axis there.
+TEST(EditorGizmo, ADragMovesByTheWorldDistanceTheCursorsRaySays) {
+    auto world = demo_world();
+    SceneEditor editor(*world);
+    ASSERT_TRUE(editor.select_named("green cube"));
+    const glm::vec2 size(320.0f, 180.0f);
+    const auto pixel_of = pixel_function(*world, size);
+    const glm::vec3 start(0.0f, 0.75f, 1.0f);
+    const auto position = [&] { return world->registry.get<engine::scene::Transform>(editor.selected()).position; };
+    const json drag = {
+        {"op", "drag"},
+        {"axis", "x"},
+        {"from", {pixel_of(start).x, pixel_of(start).y}},
+        {"to", {pixel_of(start + glm::vec3(1.5f, 0.0f, 0.0f)).x, pixel_of(start + glm::vec3(1.5f, 0.0f, 0.0f)).y}}};
+    ASSERT_TRUE(game::editor::run_edit(editor, *world, drag, size));
+    EXPECT_NEAR(position().x, 1.5f, 1e-3f);
+    EXPECT_NEAR(position().y, 0.75f, 1e-5f);
+    EXPECT_NEAR(position().z, 1.0f, 1e-5f);
+    // Up by 0.6 with a snap of 0.25: 0.5.
+    engine::scene::update_world_transforms(world->registry);
+    const glm::vec3 moved = position();
+    const json up = {
+        {"op", "drag"},
+        {"axis", "y"},
+        {"from", {pixel_of(moved).x, pixel_of(moved).y}},
+        {"to", {pixel_of(moved + glm::vec3(0.0f, 0.6f, 0.0f)).x, pixel_of(moved + glm::vec3(0.0f, 0.6f, 0.0f)).y}},
+        {"snap", 0.25}};
+    ASSERT_TRUE(game::editor::run_edit(editor, *world, up, size));
+    EXPECT_NEAR(position().y, 0.75f + 0.5f, 1e-5f);
+    // Each drag is one command: two undos give the start back.
+    ASSERT_TRUE(editor.undo());
+    ASSERT_TRUE(editor.undo());
+    EXPECT_EQ(position(), start);
+    EXPECT_FALSE(
+        game::editor::run_edit(editor, *world, {{"op", "drag"}, {"axis", "w"}, {"from", {0, 0}}, {"to", {1, 1}}}, size)
+            .applied);
 }
 
 TEST(EditorSave, AWorldSavedInstantiatesToTheSameEntities) {

@@ -1,0 +1,56 @@
+#include "editor/gizmo.hpp"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
+
+#include "builtin_scenes.hpp"
+#include "engine/scene/transform.hpp"
+
+namespace game::editor {
+
+std::optional<float> along_axis(const Ray& ray, const glm::vec3& origin, const glm::vec3& axis) {
+    // Closest points of two lines: origin + t axis and ray.origin + s ray.direction.
+    const glm::vec3 w = origin - ray.origin;
+    const float b = glm::dot(axis, ray.direction);
+    const float denominator = 1.0f - b * b; // both unit length
+    if (denominator < 1.0e-6f) return std::nullopt;
+    const float d = glm::dot(axis, w), e = glm::dot(ray.direction, w);
+    return (b * e - d) / denominator;
+}
+
+std::optional<glm::vec3> axis_named(const std::string& name) {
+    if (name == "x") return glm::vec3(1.0f, 0.0f, 0.0f);
+    if (name == "y") return glm::vec3(0.0f, 1.0f, 0.0f);
+    if (name == "z") return glm::vec3(0.0f, 0.0f, 1.0f);
+    return std::nullopt;
+}
+
+EditResult drag_along_axis(SceneEditor& editor, SceneWorld& world, const glm::vec3& axis, glm::vec2 from, glm::vec2 to,
+                           glm::vec2 view_size, float snap) {
+    const engine::ecs::Entity entity = editor.selected();
+    if (entity.is_null()) return {false, "nothing is selected"};
+    const auto* world_transform = world.registry.try_get<engine::scene::WorldTransform>(entity);
+    if (world_transform == nullptr) return {false, "the selection has no world transform yet"};
+    const glm::vec3 origin = engine::scene::world_position(world_transform->matrix);
+    const std::optional<float> start = along_axis(ray_through_pixel(world, from, view_size), origin, axis);
+    const std::optional<float> end = along_axis(ray_through_pixel(world, to, view_size), origin, axis);
+    if (!start || !end) return {false, "the view looks along that axis: the drag cannot follow it"};
+    float distance = *end - *start;
+    if (snap > 0.0f) distance = std::round(distance / snap) * snap;
+    // The world move in the parent's space, where Transform.position lives.
+    glm::vec3 move = axis * distance;
+    const engine::scene::Transform& transform = world.registry.get<engine::scene::Transform>(entity);
+    if (const auto* parent = transform.parent.is_null()
+                                 ? nullptr
+                                 : world.registry.try_get<engine::scene::WorldTransform>(transform.parent)) {
+        move = glm::inverse(glm::mat3(parent->matrix)) * move;
+    }
+    const glm::vec3 position = transform.position + move;
+    return editor.set("Transform", "position", {position.x, position.y, position.z}, true);
+}
+
+} // namespace game::editor
