@@ -224,6 +224,7 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     FrameState now;
     PanelState panel_state;
     editor::EditorPanelState editor_panel_state;
+    std::vector<nlohmann::json> window_input; // this frame's scripted clicks and keys
     panel_state.lights = settings.lights;
     std::string status;
     std::vector<Action> pending; // from the panel: applied at the start of the next frame
@@ -308,6 +309,11 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
                                       window ? window->framebuffer_size().height : backend.output_height());
             for (const editor::ScriptedEdit& edit : edits) {
                 if (edit.frame != frame) continue;
+                const std::string op = edit.command["op"].get<std::string>();
+                if ((op == "click" || op == "key") && imgui && settings.panel) {
+                    window_input.push_back(edit.command); // at the UI frame below, through the panels
+                    continue;
+                }
                 const editor::EditResult result = editor::run_edit(*scene_editor, *world, edit.command, view_size);
                 nlohmann::json entry = {{"frame", frame}, {"command", edit.command}, {"applied", result.applied}};
                 if (!result.applied) {
@@ -369,6 +375,16 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
         const bool draw_ui = imgui && settings.panel;
         if (draw_ui) {
             backend.begin_ui_frame();
+            if (scene_editor) {
+                editor::release_window_input(editor_panel_state);
+                for (const nlohmann::json& command : window_input) {
+                    const std::string problem = editor::inject_window_input(editor_panel_state, command);
+                    nlohmann::json entry = {{"frame", frame}, {"command", command}, {"applied", problem.empty()}};
+                    if (!problem.empty()) entry["reason"] = problem;
+                    context.edits.push_back(entry);
+                }
+            }
+            window_input.clear();
             ImGui::NewFrame();
             PanelFrame shown;
             shown.settings = &settings;

@@ -37,6 +37,9 @@ const std::vector<OpSpec>& op_specs() {
         {"redo", {}},
         {"save", {{"path", json::value_t::string}}},
         {"drag", {{"axis", json::value_t::string}, {"from", json::value_t::array}, {"to", json::value_t::array}}},
+        // A window's input, which the demo gives the panels (editor_panels.hpp), not run_edit.
+        {"click", {{"pixel", json::value_t::array}}},
+        {"key", {{"keys", json::value_t::string}}},
     };
     return specs;
 }
@@ -155,6 +158,8 @@ EditResult run_edit(SceneEditor& editor, SceneWorld& world, const json& command,
         editor.end_merge();
         return result;
     }
+    if (op == "click" || op == "key")
+        return {false, "\"" + op + "\" is a window's input: it needs the demo in a window"};
     if (op == "undo") return editor.undo();
     if (op == "redo") return editor.redo();
     // save

@@ -11,6 +11,8 @@
 //   {"op": "addComponent", "component": "Light"}  {"op": "removeComponent", "component": "Light"}
 //   {"op": "undo"}  {"op": "redo"}  {"op": "save", "path": "out.gltf"}
 //   {"op": "drag", "axis": "x", "from": [x, y], "to": [x, y], "snap": 0.25}   the move gizmo
+//   {"op": "click", "pixel": [x, y]}  {"op": "key", "keys": "ctrl+z"}   a window's input, given to the
+//                                                  panels as the user's (the demo in a window only)
 //
 // Every op but select, pick, create and save acts on the selection. A command that cannot be
 // carried out (nothing selected, a refused value, a file that cannot be written) is reported

@@ -1,6 +1,7 @@
 #include "editor/editor_panels.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 
 #include <imgui.h>
@@ -374,6 +375,48 @@ float distance_to_segment(ImVec2 p, ImVec2 a, ImVec2 b) {
 }
 
 } // namespace
+
+void release_window_input(EditorPanelState& state) {
+    ImGuiIO& io = ImGui::GetIO();
+    for (int key : state.injected_keys) io.KeysDown[key] = false;
+    state.injected_keys.clear();
+    if (state.injected_modifiers) io.KeyCtrl = io.KeyShift = false;
+    state.injected_modifiers = false;
+}
+
+std::string inject_window_input(EditorPanelState& state, const json& command) {
+    ImGuiIO& io = ImGui::GetIO();
+    if (command["op"] == "click") {
+        // Pressed this frame; the window's own (released) button state comes back the next.
+        io.MousePos = ImVec2(command["pixel"][0].get<float>(), command["pixel"][1].get<float>());
+        io.MouseDown[ImGuiMouseButton_Left] = true;
+        return {};
+    }
+    // "ctrl+shift+z": modifiers, then one letter (GLFW's key code for a letter is its capital).
+    std::string keys = command["keys"].get<std::string>();
+    for (char& c : keys) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto take = [&](const std::string& modifier) {
+        const bool has = keys.rfind(modifier + "+", 0) == 0;
+        if (has) keys.erase(0, modifier.size() + 1);
+        return has;
+    };
+    bool ctrl = false, shift = false;
+    for (bool more = true; more;) {
+        more = false;
+        if (take("ctrl")) more = ctrl = true;
+        if (take("shift")) more = shift = true;
+    }
+    if (keys.size() != 1 || keys[0] < 'a' || keys[0] > 'z') {
+        return "\"key\": \"keys\" must be modifiers and a letter, as \"ctrl+shift+z\", got " + command["keys"].dump();
+    }
+    io.KeyCtrl = ctrl;
+    io.KeyShift = shift;
+    state.injected_modifiers = true;
+    const int key = std::toupper(keys[0]);
+    io.KeysDown[key] = true;
+    state.injected_keys.push_back(key);
+    return {};
+}
 
 EditorLayout editor_layout(float width, float height, bool panels_shown) {
     EditorLayout layout;

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <glm/vec2.hpp>
 #include <nlohmann/json.hpp>
@@ -35,7 +36,17 @@ struct EditorPanelState {
     std::uint32_t name_of = 0;
     int drag_axis = -1; // the move handle being dragged (0 x, 1 y, 2 z), -1: none
     glm::vec2 drag_from{0.0f};
+    std::vector<int> injected_keys; // what inject_window_input pressed last frame, released this one
+    bool injected_modifiers = false;
 };
+
+// The --edit script's window input ({"op": "click", "pixel": [x, y]} in window pixels, {"op":
+// "key", "keys": "ctrl+shift+z"}), given to ImGui as if the user did it, so it goes through the
+// panels' own handling (a click on a panel does not pick). Call after Backend::begin_ui_frame
+// and before ImGui::NewFrame, every frame (it releases what the last frame pressed). Returns why
+// a command cannot be injected, empty when it was.
+std::string inject_window_input(EditorPanelState& state, const nlohmann::json& command);
+void release_window_input(EditorPanelState& state);
 
 // Draws the two panels and handles the view's clicks and the editor's keys. `edits` gets one
 // entry a command, as the report's "edits".

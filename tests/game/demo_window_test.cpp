@@ -6,8 +6,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <set>
 #include <string>
+
+#include <glm/vec4.hpp>
+#include <nlohmann/json.hpp>
 
 #include "demo_app.hpp"
 #include "editor/editor_panels.hpp"
@@ -109,4 +113,59 @@ TEST(DemoWindow, ThePanelIsInScreenshotsOnlyWhenAsked) {
 }
 
 } // namespace
+// The editor in a window at 1280x720, driven by clicks and keys given to the panels as a user's:
+// a click on the green cube selects it, a click on the Hierarchy panel picks nothing, Ctrl+Z
+// undoes a move and Ctrl+Shift+Z redoes it. editor-session.png shows the last frame with the panel.
+TEST(DemoWindow, TheEditorTakesClicksAndKeys) {
+    ASSERT_TRUE(engine::platform::display_available()) << "run this test through tests/support/with_xvfb.sh";
+    const editor::EditorLayout layout = editor::editor_layout(1280.0f, 720.0f, true);
+    DemoOptions options = windowed("");
+    options.width = 1280;
+    options.height = 720;
+    options.frames = 1;
+    const DemoRun view = run_demo(options);
+    // The green cube's centre in window pixels: the view's rectangle, then the camera.
+    const glm::vec4 clip = view.plan.camera().constants.view_projection * glm::vec4(0.0f, 0.75f, 1.0f, 1.0f);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    const nlohmann::json cube = {layout.view.x + (ndc.x * 0.5f + 0.5f) * layout.view.width,
+                                 layout.view.y + (ndc.y * 0.5f + 0.5f) * layout.view.height};
+    const nlohmann::json script = nlohmann::json::array(
+        {{{"frame", 2}, {"op", "click"}, {"pixel", cube}},
+         {{"frame", 4}, {"op", "set"}, {"component", "Transform"}, {"field", "position"}, {"value", {0, 3, 1}}},
+         {{"frame", 5}, {"op", "key"}, {"keys", "ctrl+z"}},
+         {{"frame", 7}, {"op", "key"}, {"keys", "ctrl+shift+z"}},
+         {{"frame", 9}, {"op", "key"}, {"keys", "ctrl+z"}},
+         {{"frame", 11}, {"op", "click"}, {"pixel", {layout.hierarchy.x + 40, layout.hierarchy.y + 200}}}});
+    const std::string path = kOut + "/editor-session.json";
+    {
+        std::FILE* file = std::fopen(path.c_str(), "w");
+        ASSERT_NE(file, nullptr);
+        std::fputs(script.dump().c_str(), file);
+        std::fclose(file);
+    }
+    options.frames = 14;
+    options.edit = path;
+    options.ui_in_screenshot = true;
+    options.screenshot = kOut + "/editor-session.png";
+    const DemoRun run = run_demo(options);
+    EXPECT_EQ(run.validation_errors, 0u);
+    // What the panels did with the input, in order: the pick, the set, undo, redo, undo; the click
+    // on the Hierarchy selected no entity by picking (it lands on the panel's list).
+    std::vector<std::string> panel_ops;
+    for (const nlohmann::json& edit : run.report["edits"]) {
+        EXPECT_TRUE(edit["applied"].get<bool>()) << edit;
+        if (edit.value("from", "") == "panel") panel_ops.push_back(edit["command"]["op"]);
+    }
+    EXPECT_EQ(panel_ops, (std::vector<std::string>{"pick", "undo", "redo", "undo"}));
+    EXPECT_EQ(run.report["selection"], "green cube");
+    // Undone last: the cube is back where the scene has it, so every object's data is the untouched run's.
+    ASSERT_EQ(run.plan.objects.size(), view.plan.objects.size());
+    EXPECT_EQ(std::memcmp(run.plan.objects.data(), view.plan.objects.data(),
+                          run.plan.objects.size() * sizeof(run.plan.objects[0])),
+              0);
+    const engine::assets::RgbaImage shot = engine::assets::read_png(options.screenshot);
+    EXPECT_EQ(shot.width, 1280u);
+    expect_not_blank(shot);
+}
+
 } // namespace game
