@@ -24,6 +24,7 @@
 #include "engine/render/frame_debugger.hpp"
 #include "engine/render/frame_planner.hpp"
 #include "engine/scene/camera.hpp"
+#include "engine/scene/name.hpp"
 #include "engine/scene/transform_system.hpp"
 #include "engine/vulkan/backend.hpp"
 #include "engine/vulkan/probe_renderer.hpp"
@@ -310,6 +311,12 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             for (const editor::ScriptedEdit& edit : edits) {
                 if (edit.frame != frame) continue;
                 const std::string op = edit.command["op"].get<std::string>();
+                if (op == "capture") {
+                    probe_updater.request_capture(-1);
+                    scene_editor->mark_probes_captured();
+                    context.edits.push_back({{"frame", frame}, {"command", edit.command}, {"applied", true}});
+                    continue;
+                }
                 if ((op == "click" || op == "key") && imgui && settings.panel) {
                     window_input.push_back(edit.command); // at the UI frame below, through the panels
                     continue;
@@ -402,7 +409,14 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
             shown.scene_names = scene_names;
             if (columns) shown.layout = &layout;
             pending = draw_panels(shown, panel_state);
-            if (columns) editor::draw_editor_panels(*scene_editor, *world, layout, editor_panel_state, context.edits);
+            if (columns) {
+                editor::draw_editor_panels(*scene_editor, *world, layout, editor_panel_state, context.edits);
+                if (editor_panel_state.capture_requested) {
+                    editor_panel_state.capture_requested = false;
+                    probe_updater.request_capture(-1);
+                    scene_editor->mark_probes_captured();
+                }
+            }
             ImGui::Render();
         }
 
@@ -511,6 +525,12 @@ DemoRun run_demo(const DemoOptions& options, const std::vector<ScriptedAction>& 
     context.setting_decls = settings.setting_decls;
     context.editing = editing;
     if (scene_editor && !scene_editor->selected().is_null()) context.selection = scene_editor->selected_name();
+    if (scene_editor) {
+        for (const engine::ecs::Entity probe : scene_editor->stale_probes()) {
+            const auto* name = world->registry.try_get<engine::scene::Name>(probe);
+            context.stale_probes.push_back(name ? name->text : std::string());
+        }
+    }
     run.report = make_frame_report(plan, context);
     run.plan = plan;
     if (want_image) run.image = backend.captured();

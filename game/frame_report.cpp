@@ -82,6 +82,7 @@ nlohmann::json make_frame_report(const engine::render::FramePlan& plan, const Re
     if (context.editing) {
         report["selection"] = context.selection ? nlohmann::json(*context.selection) : nlohmann::json(nullptr);
         report["edits"] = context.edits;
+        report["staleProbes"] = context.stale_probes;
     }
     report["deviceType"] = context.device_type;
     report["deviceDriver"] = context.device_driver;

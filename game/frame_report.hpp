@@ -27,7 +27,8 @@ struct ReportContext {
     bool editing = false;
     std::optional<std::string> selection;
     nlohmann::json edits = nlohmann::json::array();
-    std::string device_type; // engine::vulkan::DeviceIdentity
+    std::vector<std::string> stale_probes; // baked probes the edits made out of date, by name
+    std::string device_type;               // engine::vulkan::DeviceIdentity
     std::string device_driver;
     std::string device_vulkan_version;
     std::uint32_t validation_errors = 0;

@@ -39,6 +39,7 @@ const std::vector<OpSpec>& op_specs() {
         {"drag", {{"axis", json::value_t::string}, {"from", json::value_t::array}, {"to", json::value_t::array}}},
         // A window's input, which the demo gives the panels (editor_panels.hpp), not run_edit.
         {"click", {{"pixel", json::value_t::array}}},
+        {"capture", {}}, // every probe captured again (the demo's probe updater), stale marks cleared
         {"key", {{"keys", json::value_t::string}}},
     };
     return specs;
@@ -158,6 +159,7 @@ EditResult run_edit(SceneEditor& editor, SceneWorld& world, const json& command,
         editor.end_merge();
         return result;
     }
+    if (op == "capture") return {false, "\"capture\" needs the demo's probe updater"};
     if (op == "click" || op == "key")
         return {false, "\"" + op + "\" is a window's input: it needs the demo in a window"};
     if (op == "undo") return editor.undo();

@@ -11,6 +11,7 @@
 //   {"op": "addComponent", "component": "Light"}  {"op": "removeComponent", "component": "Light"}
 //   {"op": "undo"}  {"op": "redo"}  {"op": "save", "path": "out.gltf"}
 //   {"op": "drag", "axis": "x", "from": [x, y], "to": [x, y], "snap": 0.25}   the move gizmo
+//   {"op": "capture"}                              every probe captured again (a stale baked one's fix)
 //   {"op": "click", "pixel": [x, y]}  {"op": "key", "keys": "ctrl+z"}   a window's input, given to the
 //                                                  panels as the user's (the demo in a window only)
 //

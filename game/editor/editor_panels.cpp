@@ -211,6 +211,11 @@ void inspector_panel(SceneEditor& editor, SceneWorld& world, const EditorLayout&
     if (ImGui::InputText("name", state.name.data(), state.name.size(), ImGuiInputTextFlags_EnterReturnsTrue)) {
         run(editor, world, {{"op", "rename"}, {"name", state.name.data()}}, {1.0f, 1.0f}, state, edits);
     }
+    if (editor.probe_stale(entity)) {
+        ImGui::TextColored(ImVec4(1.0f, 0.75f, 0.3f, 1.0f), "baked probe out of date: the scene changed");
+        ImGui::SameLine();
+        if (ImGui::SmallButton("capture")) state.capture_requested = true;
+    }
     std::string removed;
     for (std::string_view component : component_names()) {
         if (component == "Name" || !has_component(world, entity, component)) continue;

@@ -36,6 +36,7 @@ struct EditorPanelState {
     std::uint32_t name_of = 0;
     int drag_axis = -1; // the move handle being dragged (0 x, 1 y, 2 z), -1: none
     glm::vec2 drag_from{0.0f};
+    bool capture_requested = false; // the Inspector's "capture" of a stale probe: the demo's probe updater does it
     std::vector<int> injected_keys; // what inject_window_input pressed last frame, released this one
     bool injected_modifiers = false;
 };

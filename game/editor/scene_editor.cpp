@@ -10,6 +10,9 @@
 #include "builtin_scenes.hpp"
 #include "editor/entity_fields.hpp"
 #include "engine/geometry/primitives.hpp"
+#include "engine/scene/bounds.hpp"
+
+#include <glm/vector_relational.hpp>
 
 namespace game::editor {
 namespace {
@@ -195,7 +198,53 @@ std::vector<std::pair<Entity, int>> SceneEditor::hierarchy() const {
     return out;
 }
 
+void SceneEditor::mark_stale(const std::vector<EntityState>& states) {
+    auto& registry = world_.registry;
+    // Where each state's mesh or light reaches in the world (a directional light: everywhere).
+    std::vector<engine::scene::Bounds> reached;
+    std::vector<std::uint32_t> probes_changed;
+    for (const EntityState& state : states) {
+        if (!state.exists || !state.transform) continue;
+        const Entity parent = entity_of(state.parent);
+        const glm::mat4 world = (parent.is_null() ? glm::mat4(1.0f) : world_matrix(registry, parent)) *
+                                engine::scene::local_matrix(*state.transform);
+        if (state.probe) probes_changed.push_back(state.id);
+        if (state.mesh) reached.push_back(engine::scene::transform_bounds(state.mesh->local_bounds, world));
+        if (state.light) {
+            const glm::vec3 at = engine::scene::world_position(world);
+            const float range =
+                state.light->type == engine::scene::LightType::Directional ? 1.0e30f : state.light->range;
+            reached.push_back({at - glm::vec3(range), at + glm::vec3(range)});
+        }
+    }
+    for (auto [entity, probe, id] : registry.view<const engine::scene::ReflectionProbe, const EditorId>()) {
+        if (probe.type != engine::scene::ProbeType::Baked) continue;
+        const engine::scene::Bounds box = engine::scene::probe_bounds(probe, world_matrix(registry, entity));
+        bool stale = std::find(probes_changed.begin(), probes_changed.end(), id.value) != probes_changed.end();
+        for (const engine::scene::Bounds& bounds : reached) {
+            stale = stale || (glm::all(glm::lessThanEqual(bounds.min, box.max)) &&
+                              glm::all(glm::lessThanEqual(box.min, bounds.max)));
+        }
+        if (stale && std::find(stale_.begin(), stale_.end(), id.value) == stale_.end()) stale_.push_back(id.value);
+    }
+}
+
+bool SceneEditor::probe_stale(Entity probe) const {
+    return std::find(stale_.begin(), stale_.end(), id_of(probe)) != stale_.end();
+}
+
+std::vector<Entity> SceneEditor::stale_probes() const {
+    std::vector<Entity> out;
+    for (std::uint32_t id : stale_) {
+        if (const Entity entity = entity_of(id); !entity.is_null()) out.push_back(entity);
+    }
+    return out;
+}
+
 EditResult SceneEditor::push(Command command) {
+    // Both sides: a mesh moved out of a probe's box leaves it as stale as one moved in.
+    mark_stale(command.before);
+    mark_stale(command.after);
     if (!command.merge_key.empty() && merging_ && !done_.empty() && done_.back().merge_key == command.merge_key) {
         Command& last = done_.back();
         last.after = std::move(command.after);
@@ -407,6 +456,8 @@ EditResult SceneEditor::undo() {
     Command command = std::move(done_.back());
     done_.pop_back();
     restore(command.before, command.materials, false);
+    mark_stale(command.before);
+    mark_stale(command.after);
     // The selection stays where it still exists, else goes to what the undo brought back.
     if (entity_of(selected_).is_null()) {
         selected_ = !command.before.empty() && command.before.front().exists ? command.before.front().id : 0;
@@ -422,6 +473,8 @@ EditResult SceneEditor::redo() {
     Command command = std::move(undone_.back());
     undone_.pop_back();
     restore(command.after, command.materials, true);
+    mark_stale(command.before);
+    mark_stale(command.after);
     done_.push_back(std::move(command));
     merging_ = false;
     dirty_ = true;

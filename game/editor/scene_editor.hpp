@@ -121,6 +121,13 @@ public:
     bool dirty() const { return dirty_; }
     void mark_saved() { dirty_ = false; }
 
+    // Baked probes whose capture the edits made out of date (as Unity marks baked lighting): the
+    // probe itself changed, or a mesh or light whose bounds (before or after the edit) reach into
+    // its box. Realtime probes capture again by themselves and are never stale.
+    bool probe_stale(engine::ecs::Entity probe) const;
+    std::vector<engine::ecs::Entity> stale_probes() const;
+    void mark_probes_captured() { stale_.clear(); }
+
 private:
     EntityState capture(std::uint32_t id) const;
     void restore(const std::vector<EntityState>& states, const std::vector<MaterialChange>& materials, bool after);
@@ -128,6 +135,7 @@ private:
     EditResult push(Command command);
     EditResult refuse(std::string reason) const { return {false, std::move(reason)}; }
     std::uint32_t next_id();
+    void mark_stale(const std::vector<EntityState>& states);
 
     SceneWorld& world_;
     std::uint32_t selected_ = 0;
@@ -135,6 +143,7 @@ private:
     std::vector<Command> done_, undone_;
     bool merging_ = false;
     bool dirty_ = false;
+    std::vector<std::uint32_t> stale_; // baked probes, by id
 };
 
 } // namespace game::editor

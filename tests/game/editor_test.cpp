@@ -283,6 +283,37 @@ TEST(EditorGizmo, ADragMovesByTheWorldDistanceTheCursorsRaySays) {
             .applied);
 }
 
+// A baked probe's capture goes out of date when a mesh or light reaching into its box changes (or
+// the probe itself); an edit elsewhere does not touch it, and a realtime probe never is.
+TEST(EditorProbes, EditsInsideABakedProbesBoxMarkItStale) {
+    auto world = demo_world();
+    SceneEditor editor(*world);
+    ASSERT_TRUE(editor.create("reflectionProbe", "Red corner", glm::vec3(-2.5f, 1.0f, 0.0f)));
+    const auto baked = editor.selected();
+    ASSERT_TRUE(editor.set("ReflectionProbe", "boxSize", json::array({2, 2, 2})));
+    ASSERT_TRUE(editor.set("ReflectionProbe", "blendDistance", 0.0));
+    ASSERT_TRUE(editor.create("reflectionProbe", "Live", glm::vec3(-2.5f, 1.0f, 0.0f)));
+    const auto realtime = editor.selected();
+    ASSERT_TRUE(editor.set("ReflectionProbe", "type", "realtime"));
+    EXPECT_TRUE(editor.probe_stale(baked)); // its own box changed
+    editor.mark_probes_captured();
+    engine::scene::update_world_transforms(world->registry);
+    // The blue cube (x 2.5) is far from the box (x -3.5 .. -1.5).
+    ASSERT_TRUE(editor.select_named("blue cube"));
+    ASSERT_TRUE(editor.set("Transform", "position", json::array({2.5, 1.5, -0.5})));
+    EXPECT_FALSE(editor.probe_stale(baked));
+    // The red cube sits inside it.
+    ASSERT_TRUE(editor.select_named("red cube"));
+    ASSERT_TRUE(editor.set("MeshRef", "castShadows", false));
+    EXPECT_TRUE(editor.probe_stale(baked));
+    EXPECT_FALSE(editor.probe_stale(realtime));
+    EXPECT_EQ(editor.stale_probes(), std::vector<engine::ecs::Entity>{baked});
+    editor.mark_probes_captured();
+    // Undo changes the scene again, so it marks the probe too.
+    ASSERT_TRUE(editor.undo());
+    EXPECT_TRUE(editor.probe_stale(baked));
+}
+
 TEST(EditorSave, AWorldSavedInstantiatesToTheSameEntities) {
     auto world = demo_world();
     SceneEditor editor(*world);
