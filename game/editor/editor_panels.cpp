@@ -351,32 +351,67 @@ void outline_selection(const SceneWorld& world, engine::ecs::Entity entity, cons
     }
 }
 
-// The move handles (W): an axis each, long in proportion to the selection's distance, so they
-// keep their size on screen. Returns each axis' end.
-std::array<glm::vec3, 3> move_handles(const SceneWorld& world, engine::ecs::Entity entity, const ViewLines& lines) {
-    const glm::vec3 position =
-        engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(entity).matrix);
-    const glm::vec3 eye =
-        engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(world.camera).matrix);
-    const float length = 0.15f * glm::distance(position, eye);
-    std::array<glm::vec3, 3> ends;
+// The handles' axes in the world: the world's, or the selection's own (local, and always for scale).
+std::array<glm::vec3, 3> handle_axes(const glm::mat4& matrix, bool local) {
+    std::array<glm::vec3, 3> axes;
     for (int axis = 0; axis < 3; ++axis) {
-        glm::vec3 direction(0.0f);
-        direction[axis] = 1.0f;
-        ends[axis] = position + direction * length;
-        lines.line(position, ends[axis], kAxisColors[axis], 3.0f);
-        if (const auto end = lines.project(ends[axis])) {
-            ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(end->x - 4, end->y - 4),
-                                                          ImVec2(end->x + 4, end->y + 4), kAxisColors[axis]);
+        glm::vec3 world_axis(0.0f);
+        world_axis[axis] = 1.0f;
+        axes[axis] = local ? glm::normalize(glm::vec3(matrix[axis])) : world_axis;
+    }
+    return axes;
+}
+
+// The handles of a mode: move (W) and scale (T) an axis each, ending in a square; rotate (E) a
+// circle about each axis. Long in proportion to the selection's distance, so they keep their size
+// on screen. Returns their length.
+float draw_handles(int mode, const glm::vec3& position, const std::array<glm::vec3, 3>& axes, float length,
+                   const ViewLines& lines) {
+    for (int axis = 0; axis < 3; ++axis) {
+        if (mode == 1) {
+            lines.circle(position, axes[(axis + 1) % 3], axes[(axis + 2) % 3], length, kAxisColors[axis]);
+            continue;
+        }
+        const glm::vec3 end = position + axes[axis] * length;
+        lines.line(position, end, kAxisColors[axis], 3.0f);
+        if (const auto shown = lines.project(end)) {
+            const float half = mode == 2 ? 5.0f : 4.0f;
+            ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(shown->x - half, shown->y - half),
+                                                          ImVec2(shown->x + half, shown->y + half), kAxisColors[axis]);
         }
     }
-    return ends;
+    return length;
 }
+
+// Which handle the cursor is on (within 8 pixels), or -1.
+int handle_under(int mode, ImVec2 cursor, const glm::vec3& position, const std::array<glm::vec3, 3>& axes, float length,
+                 const ViewLines& lines);
 
 float distance_to_segment(ImVec2 p, ImVec2 a, ImVec2 b) {
     const glm::vec2 ab(b.x - a.x, b.y - a.y), ap(p.x - a.x, p.y - a.y);
     const float t = std::clamp(glm::dot(ap, ab) / std::max(glm::dot(ab, ab), 1e-6f), 0.0f, 1.0f);
     return glm::length(ap - ab * t);
+}
+
+int handle_under(int mode, ImVec2 cursor, const glm::vec3& position, const std::array<glm::vec3, 3>& axes, float length,
+                 const ViewLines& lines) {
+    for (int axis = 0; axis < 3; ++axis) {
+        if (mode == 1) {
+            // The circle's outline, as the drawn segments.
+            const glm::vec3 u = axes[(axis + 1) % 3], v = axes[(axis + 2) % 3];
+            for (int i = 0; i < 48; ++i) {
+                const float a = glm::two_pi<float>() * float(i) / 48.0f,
+                            b = glm::two_pi<float>() * float(i + 1) / 48.0f;
+                const auto pa = lines.project(position + length * (std::cos(a) * u + std::sin(a) * v));
+                const auto pb = lines.project(position + length * (std::cos(b) * u + std::sin(b) * v));
+                if (pa && pb && distance_to_segment(cursor, *pa, *pb) < 8.0f) return axis;
+            }
+            continue;
+        }
+        const auto origin = lines.project(position), end = lines.project(position + axes[axis] * length);
+        if (origin && end && distance_to_segment(cursor, *origin, *end) < 8.0f) return axis;
+    }
+    return -1;
 }
 
 } // namespace
@@ -454,53 +489,82 @@ void draw_editor_panels(SceneEditor& editor, SceneWorld& world, const EditorLayo
     const glm::vec2 view_size(layout.view.width, layout.view.height);
     const ViewLines lines(world, layout.view);
     const engine::ecs::Entity selected = editor.selected();
-    std::array<glm::vec3, 3> handles{};
+    // W move, E rotate, T scale (R stays the demo's reflections switch); X: world or local axes.
+    if (!io.WantCaptureKeyboard && !io.KeyCtrl && !ImGui::IsMouseDown(ImGuiMouseButton_Right)) {
+        if (ImGui::IsKeyPressed('W', false)) state.handle_mode = 0;
+        if (ImGui::IsKeyPressed('E', false)) state.handle_mode = 1;
+        if (ImGui::IsKeyPressed('T', false)) state.handle_mode = 2;
+        if (ImGui::IsKeyPressed('X', false)) state.local_handles = !state.local_handles;
+    }
     const bool has_handles = !selected.is_null() && world.registry.has<engine::scene::WorldTransform>(selected);
+    glm::vec3 position(0.0f);
+    std::array<glm::vec3, 3> axes{};
+    float length = 1.0f;
     if (has_handles) {
+        const glm::mat4& matrix = world.registry.get<engine::scene::WorldTransform>(selected).matrix;
         outline_selection(world, selected, lines);
-        handles = move_handles(world, selected, lines);
+        position = engine::scene::world_position(matrix);
+        axes = handle_axes(matrix, state.local_handles || state.handle_mode == 2);
+        const glm::vec3 eye =
+            engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(world.camera).matrix);
+        length = draw_handles(state.handle_mode, position, axes, 0.15f * glm::distance(position, eye), lines);
     }
     const glm::vec2 mouse(io.MousePos.x - layout.view.x, io.MousePos.y - layout.view.y);
     const bool in_view = mouse.x >= 0 && mouse.y >= 0 && mouse.x < view_size.x && mouse.y < view_size.y;
     if (ImGui::IsMouseClicked(ImGuiMouseButton_Left) && !io.WantCaptureMouse && in_view) {
-        // A press on a handle starts a drag along its axis; anywhere else it picks.
-        state.drag_axis = -1;
-        if (has_handles) {
-            const auto origin = lines.project(
-                engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(selected).matrix));
-            for (int axis = 0; axis < 3 && origin; ++axis) {
-                const auto end = lines.project(handles[axis]);
-                if (end && distance_to_segment(io.MousePos, *origin, *end) < 8.0f) state.drag_axis = axis;
-            }
-        }
+        // A press on a handle starts a drag; anywhere else it picks.
+        state.drag_axis =
+            has_handles ? handle_under(state.handle_mode, io.MousePos, position, axes, length, lines) : -1;
         if (state.drag_axis >= 0) {
             state.drag_from = mouse;
         } else {
             run(editor, world, {{"op", "pick"}, {"pixel", {mouse.x, mouse.y}}}, view_size, state, edits);
         }
     }
-    if (state.drag_axis >= 0 && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+    if (state.drag_axis >= 0 && has_handles && ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
         if (mouse != state.drag_from) {
-            glm::vec3 axis(0.0f);
-            axis[state.drag_axis] = 1.0f;
-            // Ctrl snaps to quarter units, as Unity's increment snapping; the start advances
-            // only once a step was taken, so slow moves still add up.
-            const float snap = io.KeyCtrl ? 0.25f : 0.0f;
-            const glm::vec3 before =
-                engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(selected).matrix);
-            if (drag_along_axis(editor, world, axis, state.drag_from, mouse, view_size, snap)) {
+            const glm::vec3 axis = axes[state.drag_axis];
+            const Ray from = ray_through_pixel(world, state.drag_from, view_size);
+            const Ray to = ray_through_pixel(world, mouse, view_size);
+            bool moved = false;
+            if (state.handle_mode == 0) {
+                // Ctrl snaps to quarter units, as Unity's increment snapping; the start advances
+                // only once a step was taken, so slow moves still add up.
+                const float snap = io.KeyCtrl ? 0.25f : 0.0f;
+                const glm::vec3 before = position;
+                if (drag_along_axis(editor, world, axis, state.drag_from, mouse, view_size, snap)) {
+                    engine::scene::update_world_transforms(world.registry);
+                    moved = engine::scene::world_position(
+                                world.registry.get<engine::scene::WorldTransform>(selected).matrix) != before;
+                }
+            } else if (state.handle_mode == 1) {
+                // Ctrl snaps to 15 degrees.
+                if (const std::optional<float> angle = angle_on_plane(from, to, position, axis)) {
+                    const float step = glm::radians(15.0f);
+                    const float turned = io.KeyCtrl ? std::round(*angle / step) * step : *angle;
+                    moved = turned != 0.0f &&
+                            rotate_selection(editor, world, state.drag_axis, state.local_handles, turned).applied;
+                }
+            } else {
+                const std::optional<float> t0 = along_axis(from, position, axis);
+                const std::optional<float> t1 = along_axis(to, position, axis);
+                if (t0 && t1 && std::abs(*t0) > 1.0e-3f * length) {
+                    moved = scale_selection(editor, state.drag_axis, *t1 / *t0, world).applied;
+                }
+            }
+            if (moved) {
                 engine::scene::update_world_transforms(world.registry);
-                const glm::vec3 after =
-                    engine::scene::world_position(world.registry.get<engine::scene::WorldTransform>(selected).matrix);
-                if (after != before) state.drag_from = mouse;
+                state.drag_from = mouse;
             }
         }
     } else if (state.drag_axis >= 0) {
         // Let go: the drag is one command.
         editor.end_merge();
-        edits.push_back({{"command", {{"op", "drag"}, {"axis", std::string(1, char('x' + state.drag_axis))}}},
-                         {"applied", true},
-                         {"from", "panel"}});
+        const char* ops[] = {"drag", "rotate", "scale"};
+        edits.push_back(
+            {{"command", {{"op", ops[state.handle_mode]}, {"axis", std::string(1, char('x' + state.drag_axis))}}},
+             {"applied", true},
+             {"from", "panel"}});
         state.drag_axis = -1;
     }
     // Unity's keys: Ctrl+Z undo, Ctrl+Shift+Z redo, Ctrl+S save (GLFW's key codes are the letters').

@@ -34,7 +34,9 @@ struct EditorPanelState {
     std::array<char, 512> save_path{};
     std::array<char, 128> name{}; // the Inspector's name field, for the entity it was filled for
     std::uint32_t name_of = 0;
-    int drag_axis = -1; // the move handle being dragged (0 x, 1 y, 2 z), -1: none
+    int handle_mode = 0;        // 0 move (W), 1 rotate (E), 2 scale (T)
+    bool local_handles = false; // the selection's own axes (X toggles); scale always uses them
+    int drag_axis = -1;         // the handle being dragged (0 x, 1 y, 2 z), -1: none
     glm::vec2 drag_from{0.0f};
     bool capture_requested = false; // the Inspector's "capture" of a stale probe: the demo's probe updater does it
     std::vector<int> injected_keys; // what inject_window_input pressed last frame, released this one

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <nlohmann/json.hpp>
@@ -27,6 +28,51 @@ std::optional<glm::vec3> axis_named(const std::string& name) {
     if (name == "y") return glm::vec3(0.0f, 1.0f, 0.0f);
     if (name == "z") return glm::vec3(0.0f, 0.0f, 1.0f);
     return std::nullopt;
+}
+
+std::optional<float> angle_on_plane(const Ray& from, const Ray& to, const glm::vec3& centre, const glm::vec3& axis) {
+    const auto on_plane = [&](const Ray& ray) -> std::optional<glm::vec3> {
+        const float facing = glm::dot(ray.direction, axis);
+        if (std::abs(facing) < 1.0e-4f) return std::nullopt;
+        return ray.origin + ray.direction * (glm::dot(centre - ray.origin, axis) / facing) - centre;
+    };
+    const auto a = on_plane(from), b = on_plane(to);
+    if (!a || !b || glm::length(*a) < 1.0e-6f || glm::length(*b) < 1.0e-6f) return std::nullopt;
+    return std::atan2(glm::dot(axis, glm::cross(*a, *b)), glm::dot(*a, *b));
+}
+
+EditResult rotate_selection(SceneEditor& editor, SceneWorld& world, int axis, bool local, float radians) {
+    const engine::ecs::Entity entity = editor.selected();
+    if (entity.is_null()) return {false, "nothing is selected"};
+    const engine::scene::Transform& transform = world.registry.get<engine::scene::Transform>(entity);
+    glm::vec3 direction(0.0f);
+    direction[axis] = 1.0f;
+    glm::quat rotation;
+    if (local) {
+        rotation = transform.rotation * glm::angleAxis(radians, direction);
+    } else {
+        // A world turn in the parent's space: parent^-1 * turn * parent, then the local rotation.
+        glm::quat parent(1.0f, 0.0f, 0.0f, 0.0f);
+        if (const auto* p = transform.parent.is_null()
+                                ? nullptr
+                                : world.registry.try_get<engine::scene::WorldTransform>(transform.parent)) {
+            parent = glm::quat_cast(glm::mat3(glm::normalize(glm::vec3(p->matrix[0])),
+                                              glm::normalize(glm::vec3(p->matrix[1])),
+                                              glm::normalize(glm::vec3(p->matrix[2]))));
+        }
+        rotation = glm::inverse(parent) * glm::angleAxis(radians, direction) * parent * transform.rotation;
+    }
+    rotation = glm::normalize(rotation);
+    return editor.set("Transform", "rotation", {rotation.x, rotation.y, rotation.z, rotation.w}, true);
+}
+
+EditResult scale_selection(SceneEditor& editor, int axis, float factor, SceneWorld& world) {
+    const engine::ecs::Entity entity = editor.selected();
+    if (entity.is_null()) return {false, "nothing is selected"};
+    if (!(factor > 0.0f) || !std::isfinite(factor)) return {false, "a scale factor must be > 0"};
+    glm::vec3 scale = world.registry.get<engine::scene::Transform>(entity).scale;
+    scale[axis] *= factor;
+    return editor.set("Transform", "scale", {scale.x, scale.y, scale.z}, true);
 }
 
 EditResult drag_along_axis(SceneEditor& editor, SceneWorld& world, const glm::vec3& axis, glm::vec2 from, glm::vec2 to,

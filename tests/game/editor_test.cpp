@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "builtin_scenes.hpp"
 #include "editor/edit_script.hpp"
 #include "editor/entity_fields.hpp"
+#include "editor/gizmo.hpp"
 #include "editor/picking.hpp"
 #include "editor/scene_editor.hpp"
 #include "editor/scene_file.hpp"
@@ -281,6 +283,39 @@ TEST(EditorGizmo, ADragMovesByTheWorldDistanceTheCursorsRaySays) {
     EXPECT_FALSE(
         game::editor::run_edit(editor, *world, {{"op", "drag"}, {"axis", "w"}, {"from", {0, 0}}, {"to", {1, 1}}}, size)
             .applied);
+}
+
+// The rotate handle turns by the angle the cursor's rays sweep on the handle's plane, about the
+// world axis whatever the parent; the scale handle multiplies the selection's own axis.
+TEST(EditorGizmo, RotateAndScaleFollowTheCursor) {
+    auto world = demo_world();
+    SceneEditor editor(*world);
+    const glm::vec2 size(320.0f, 180.0f);
+    const auto pixel_of = pixel_function(*world, size);
+    const glm::vec3 centre(1.4f, 0.6f, 2.4f); // the gold sphere
+    const auto ray = [&](glm::vec3 p) { return game::editor::ray_through_pixel(*world, pixel_of(p), size); };
+    // From +x of the centre to +z of it, about +y: a quarter turn, clockwise seen from above.
+    const auto angle = game::editor::angle_on_plane(ray(centre + glm::vec3(1, 0, 0)), ray(centre + glm::vec3(0, 0, 1)),
+                                                    centre, glm::vec3(0, 1, 0));
+    ASSERT_TRUE(angle.has_value());
+    EXPECT_NEAR(*angle, -glm::half_pi<float>(), 1e-3f);
+    // Under a turned parent, a world turn still turns the world axes.
+    ASSERT_TRUE(editor.select_named("green cube")); // turned 30 degrees about y
+    const auto parent = editor.selected();
+    ASSERT_TRUE(editor.select_named("gold sphere"));
+    ASSERT_TRUE(editor.reparent(parent));
+    engine::scene::update_world_transforms(world->registry);
+    const glm::mat4 before = world->registry.get<engine::scene::WorldTransform>(editor.selected()).matrix;
+    ASSERT_TRUE(game::editor::rotate_selection(editor, *world, 1, false, glm::half_pi<float>()));
+    engine::scene::update_world_transforms(world->registry);
+    const glm::mat4 after = world->registry.get<engine::scene::WorldTransform>(editor.selected()).matrix;
+    const glm::vec3 expected = glm::angleAxis(glm::half_pi<float>(), glm::vec3(0, 1, 0)) * glm::vec3(before[0]);
+    EXPECT_LT(glm::distance(glm::vec3(after[0]), expected), 1e-4f);
+    EXPECT_LT(glm::distance(glm::vec3(after[3]), glm::vec3(before[3])), 1e-5f); // it turns in place
+    const glm::vec3 scale = world->registry.get<engine::scene::Transform>(editor.selected()).scale;
+    ASSERT_TRUE(game::editor::scale_selection(editor, 0, 2.0f, *world));
+    EXPECT_EQ(world->registry.get<engine::scene::Transform>(editor.selected()).scale, scale * glm::vec3(2, 1, 1));
+    EXPECT_FALSE(game::editor::scale_selection(editor, 0, 0.0f, *world).applied);
 }
 
 // A baked probe's capture goes out of date when a mesh or light reaching into its box changes (or
