@@ -110,14 +110,6 @@ std::vector<ScriptedEdit> load_edit_script(const std::string& path) {
 EditResult run_edit(SceneEditor& editor, SceneWorld& world, const json& command, glm::vec2 view_size) {
     if (const std::string problem = malformed_edit(command); !problem.empty()) return {false, problem};
     const std::string op = command["op"].get<std::string>();
-    const auto named = [&](const json& name) -> std::optional<engine::ecs::Entity> {
-        if (name.is_null()) return engine::ecs::Entity::null();
-        for (const auto& [entity, depth] : editor.hierarchy()) {
-            const auto* entity_name = world.registry.try_get<engine::scene::Name>(entity);
-            if (entity_name && name.is_string() && entity_name->text == name.get<std::string>()) return entity;
-        }
-        return std::nullopt;
-    };
     if (op == "pick") {
         const glm::vec2 pixel{command["pixel"][0].get<float>(), command["pixel"][1].get<float>()};
         if (pixel.x < 0 || pixel.y < 0 || pixel.x >= view_size.x || pixel.y >= view_size.y) {
@@ -143,9 +135,12 @@ EditResult run_edit(SceneEditor& editor, SceneWorld& world, const json& command,
     if (op == "delete") return editor.remove();
     if (op == "rename") return editor.rename(command["name"].get<std::string>());
     if (op == "reparent") {
-        const std::optional<engine::ecs::Entity> parent = named(command["parent"]);
-        if (!parent) return {false, "no entity is named " + command["parent"].dump()};
-        return editor.reparent(*parent);
+        const json& name = command["parent"];
+        if (name.is_null()) return editor.reparent(engine::ecs::Entity::null());
+        const engine::ecs::Entity parent =
+            name.is_string() ? editor.find_named(name.get<std::string>()) : engine::ecs::Entity::null();
+        if (parent.is_null()) return {false, "no entity is named " + name.dump()};
+        return editor.reparent(parent);
     }
     if (op == "addComponent") return editor.add_component(command["component"].get<std::string>());
     if (op == "removeComponent") return editor.remove_component(command["component"].get<std::string>());

@@ -36,14 +36,18 @@ void place(const PanelRect& rect) {
     ImGui::SetNextWindowSize(ImVec2(rect.width, rect.height), ImGuiCond_Always);
 }
 
-// Runs a command as the script would, logs it, and keeps a refusal's reason for the panel.
-void run(SceneEditor& editor, SceneWorld& world, const json& command, glm::vec2 view_size, EditorPanelState& state,
-         json& edits) {
-    const EditResult result = run_edit(editor, world, command, view_size);
+// Logs a command the panel carried out, and keeps a refusal's reason for the panel to show.
+void log_edit(const json& command, const EditResult& result, EditorPanelState& state, json& edits) {
     json entry = {{"command", command}, {"applied", result.applied}, {"from", "panel"}};
     if (!result.applied) entry["reason"] = result.reason;
     edits.push_back(entry);
     state.last_result = result.applied ? std::string() : result.reason;
+}
+
+// Runs a command as the script would, and logs it.
+void run(SceneEditor& editor, SceneWorld& world, const json& command, glm::vec2 view_size, EditorPanelState& state,
+         json& edits) {
+    log_edit(command, run_edit(editor, world, command, view_size), state, edits);
 }
 
 std::string entity_label(const SceneWorld& world, const SceneEditor& editor, engine::ecs::Entity entity) {
@@ -96,11 +100,11 @@ void hierarchy_panel(SceneEditor& editor, SceneWorld& world, const EditorLayout&
         if (const ImGuiPayload* payload = ImGui::AcceptDragDropPayload("entity")) {
             std::uint32_t dragged = 0;
             std::memcpy(&dragged, payload->Data, sizeof(dragged));
+            // By the entity itself: names need not be unique.
             const auto* name = world.registry.try_get<engine::scene::Name>(parent);
             editor.select(editor.entity_of(dragged));
-            run(editor, world,
-                {{"op", "reparent"}, {"parent", parent.is_null() || !name ? json(nullptr) : json(name->text)}},
-                view_size, state, edits);
+            log_edit({{"op", "reparent"}, {"parent", parent.is_null() || !name ? json(nullptr) : json(name->text)}},
+                     editor.reparent(parent), state, edits);
         }
         ImGui::EndDragDropTarget();
     };
@@ -531,12 +535,9 @@ void draw_editor_panels(SceneEditor& editor, SceneWorld& world, const EditorLayo
                 // Ctrl snaps to quarter units, as Unity's increment snapping; the start advances
                 // only once a step was taken, so slow moves still add up.
                 const float snap = io.KeyCtrl ? 0.25f : 0.0f;
-                const glm::vec3 before = position;
-                if (drag_along_axis(editor, world, axis, state.drag_from, mouse, view_size, snap)) {
-                    engine::scene::update_world_transforms(world.registry);
-                    moved = engine::scene::world_position(
-                                world.registry.get<engine::scene::WorldTransform>(selected).matrix) != before;
-                }
+                const glm::vec3 before = world.registry.get<engine::scene::Transform>(selected).position;
+                moved = drag_along_axis(editor, world, axis, state.drag_from, mouse, view_size, snap).applied &&
+                        world.registry.get<engine::scene::Transform>(selected).position != before;
             } else if (state.handle_mode == 1) {
                 // Ctrl snaps to 15 degrees.
                 if (const std::optional<float> angle = angle_on_plane(from, to, position, axis)) {

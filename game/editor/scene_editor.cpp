@@ -89,12 +89,17 @@ EditResult SceneEditor::select(Entity entity) {
     return {true, {}};
 }
 
-EditResult SceneEditor::select_named(const std::string& name) {
+Entity SceneEditor::find_named(const std::string& name) const {
     for (const auto& [entity, depth] : hierarchy()) {
         const auto* entity_name = world_.registry.try_get<engine::scene::Name>(entity);
-        if (entity_name && entity_name->text == name) return select(entity);
+        if (entity_name && entity_name->text == name) return entity;
     }
-    return refuse("no entity is named '" + name + "'");
+    return Entity::null();
+}
+
+EditResult SceneEditor::select_named(const std::string& name) {
+    const Entity entity = find_named(name);
+    return entity.is_null() ? refuse("no entity is named '" + name + "'") : select(entity);
 }
 
 std::string SceneEditor::selected_name() const {

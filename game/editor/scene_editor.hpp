@@ -89,6 +89,8 @@ public:
     engine::ecs::Entity selected() const;
     EditResult select(engine::ecs::Entity entity); // null: select nothing
     EditResult select_named(const std::string& name);
+    // The first entity of that name, in hierarchy order (null: none).
+    engine::ecs::Entity find_named(const std::string& name) const;
     std::string selected_name() const; // empty when none
 
     // Edits of the selection (each a command; refused ones change nothing and push none).
